@@ -1,0 +1,72 @@
+cmake_minimum_required(VERSION 3.25)
+project(valvemap VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "Electrohydraulic valve characterisation and system identification")
+
+# C++23 for std::expected (g++ 12 has it in C++23 mode); the runtime is C99 (lib/runtime).
+set(CMAKE_CXX_STANDARD 23)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(VALVEMAP_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(VALVEMAP_BUILD_BENCHMARKS "Build the Google Benchmark programs in bench/" OFF)
+option(VALVEMAP_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(VALVEMAP_RUNTIME_ONLY "Configure only the C99 runtime (no third-party packages)" OFF)
+
+if(VALVEMAP_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+include(cmake/ValvemapHelpers.cmake)
+
+if(VALVEMAP_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+endif()
+
+# The runtime configures with no third-party package at all (STYLE.md, CMake).
+add_subdirectory(lib/runtime)
+
+if(NOT VALVEMAP_RUNTIME_ONLY)
+  find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+  find_package(Ceres 2.1 REQUIRED)
+  find_package(NLopt REQUIRED)
+  find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+  find_package(CLI11 REQUIRED)
+  find_package(nlohmann_json 3.10 REQUIRED)
+  find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+  if(VALVEMAP_BUILD_BENCHMARKS)
+    find_package(benchmark REQUIRED)
+  endif()
+
+  # Pipeline stages, in the direction data flows (ARCHITECTURE.md).
+  foreach(stage IN ITEMS base log signal plot orifice stage kinematics zone design export sim report)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/lib/${stage}/CMakeLists.txt)
+      add_subdirectory(lib/${stage})
+    endif()
+  endforeach()
+
+  add_subdirectory(apps)
+  if(VALVEMAP_BUILD_TESTS)
+    add_subdirectory(tests)
+  endif()
+  if(VALVEMAP_BUILD_BENCHMARKS)
+    add_subdirectory(bench)
+  endif()
+endif()
+
+# find_package(valvemap) for controller projects: valvemap::runtime.
+install(EXPORT valvemapTargets NAMESPACE valvemap:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/valvemap)
+configure_package_config_file(cmake/valvemapConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/valvemapConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/valvemap)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/valvemapConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/valvemapConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/valvemapConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/valvemap)

@@ -1,0 +1,21 @@
+# The three tools. apps/ parse arguments, call one library function and print; all logic is in lib/.
+# Each tool's subcommands are a library (valvemap_<tool>_commands) so tests can call Run... directly.
+add_library(valvemap_cli STATIC common/cli.cc)
+add_library(valvemap::cli ALIAS valvemap_cli)
+target_include_directories(valvemap_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(valvemap_cli PUBLIC valvemap::base CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_options(valvemap_cli PRIVATE ${VALVEMAP_CXX_WARNINGS})
+
+# valvemap_add_tool(NAME tool COMMANDS src... DEPS ...)
+function(valvemap_add_tool)
+  cmake_parse_arguments(ARG "" "NAME" "COMMANDS;DEPS" ${ARGN})
+  add_library(valvemap_${ARG_NAME}_commands STATIC ${ARG_COMMANDS})
+  target_include_directories(valvemap_${ARG_NAME}_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(valvemap_${ARG_NAME}_commands PUBLIC valvemap::cli ${ARG_DEPS})
+  target_compile_options(valvemap_${ARG_NAME}_commands PRIVATE ${VALVEMAP_CXX_WARNINGS})
+  add_executable(${ARG_NAME} ${ARG_NAME}/main.cc)
+  target_link_libraries(${ARG_NAME} PRIVATE valvemap_${ARG_NAME}_commands)
+  install(TARGETS ${ARG_NAME} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endfunction()
+
+# Tools and their subcommand files (one subcommand per file).

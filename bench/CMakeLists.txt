@@ -1,0 +1,1 @@
+# Google Benchmark programs (-DVALVEMAP_BUILD_BENCHMARKS=ON; scripts/bench builds and runs them).

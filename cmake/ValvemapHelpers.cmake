@@ -1,0 +1,43 @@
+# Warnings every C++ target of the toolkit builds with.
+set(VALVEMAP_CXX_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+
+# valvemap_add_library(NAME stage SOURCES ... DEPS ...)
+# One static library per pipeline stage, aliased valvemap::<stage>, headers included as
+# "<stage>/<file>.h" from lib/.
+function(valvemap_add_library)
+  cmake_parse_arguments(ARG "" "NAME" "SOURCES;DEPS" ${ARGN})
+  add_library(valvemap_${ARG_NAME} STATIC ${ARG_SOURCES})
+  add_library(valvemap::${ARG_NAME} ALIAS valvemap_${ARG_NAME})
+  target_include_directories(valvemap_${ARG_NAME} PUBLIC ${PROJECT_SOURCE_DIR}/lib)
+  target_link_libraries(valvemap_${ARG_NAME} PUBLIC ${ARG_DEPS})
+  target_compile_options(valvemap_${ARG_NAME} PRIVATE ${VALVEMAP_CXX_WARNINGS})
+endfunction()
+
+# valvemap_add_test(NAME name SOURCES ... DEPS ... [LABELS ...])
+# A GoogleTest executable registered with CTest. Tests run from the build directory with
+# VALVEMAP_SOURCE_DIR and VALVEMAP_SHARED_DIR (../shared beside the checkout) in the environment.
+function(valvemap_add_test)
+  if(NOT VALVEMAP_BUILD_TESTS)
+    return()
+  endif()
+  cmake_parse_arguments(ARG "" "NAME" "SOURCES;DEPS;LABELS" ${ARGN})
+  add_executable(${ARG_NAME} ${ARG_SOURCES})
+  target_link_libraries(${ARG_NAME} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
+  target_compile_options(${ARG_NAME} PRIVATE ${VALVEMAP_CXX_WARNINGS})
+  target_compile_definitions(${ARG_NAME} PRIVATE
+    VALVEMAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    VALVEMAP_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+  add_test(NAME ${ARG_NAME} COMMAND ${ARG_NAME})
+  set_tests_properties(${ARG_NAME} PROPERTIES LABELS "${ARG_LABELS}")
+endfunction()
+
+# valvemap_add_benchmark(NAME name SOURCES ... DEPS ...)
+function(valvemap_add_benchmark)
+  if(NOT VALVEMAP_BUILD_BENCHMARKS)
+    return()
+  endif()
+  cmake_parse_arguments(ARG "" "NAME" "SOURCES;DEPS" ${ARGN})
+  add_executable(${ARG_NAME} ${ARG_SOURCES})
+  target_link_libraries(${ARG_NAME} PRIVATE ${ARG_DEPS} benchmark::benchmark)
+  target_compile_definitions(${ARG_NAME} PRIVATE VALVEMAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endfunction()

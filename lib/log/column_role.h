@@ -1,0 +1,39 @@
+// What a column of a recording means to valvemap, independent of how the rig named it.
+#pragma once
+
+#include <optional>
+#include <string_view>
+#include <vector>
+
+#include "log/units.h"
+
+namespace valvemap {
+
+enum class Role {
+  kTime,          // t      [s]
+  kSpool,         // x      [m]      main-stage spool position (LVDT)
+  kPressureDrop,  // dp     [Pa]     across the metering edge (or primary-stage dP, see below)
+  kPressureA,     // p1     [Pa]
+  kPressureB,     // p2     [Pa]
+  kSupply,        // ps     [Pa]
+  kTank,          // pt     [Pa]
+  kFlow,          // q      [m^3/s]
+  kVoltage,       // v      [V]      command voltage
+  kTemperature,   // temp   [degC]
+  kAngle,         // theta  [rad]    arm angle (RVDT)
+};
+
+// The role names used on the command line and in JSON: t, x, dp, p1, p2, ps, pt, q, v, temp, theta.
+std::string_view ToString(Role role);
+std::optional<Role> RoleFromString(std::string_view name);
+const std::vector<Role>& AllRoles();
+
+// The quantity a role's column must measure (Quantity::kPressure for dp, ...).
+Quantity RoleQuantity(Role role);
+
+// The role whose case-insensitive alias list contains `column_name` (the header without its
+// unit), if any. Aliases: t/time; x/xv/x_v/spool/lvdt; dp/delta_p; p1/pa/p_a; p2/pb/p_b;
+// ps/supply; pt/tank; q/flow; v/u/cmd/voltage/input; temp/T/temperature; theta/angle.
+std::optional<Role> RoleFromAlias(std::string_view column_name);
+
+}  // namespace valvemap
