@@ -23,6 +23,7 @@ function(valvemap_add_test)
   cmake_parse_arguments(ARG "" "NAME" "SOURCES;DEPS;LABELS" ${ARGN})
   add_executable(${ARG_NAME} ${ARG_SOURCES})
   target_link_libraries(${ARG_NAME} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
+  target_include_directories(${ARG_NAME} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   target_compile_options(${ARG_NAME} PRIVATE ${VALVEMAP_CXX_WARNINGS})
   target_compile_definitions(${ARG_NAME} PRIVATE
     VALVEMAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
