@@ -1,9 +1,10 @@
 # The three tools. apps/ parse arguments, call one library function and print; all logic is in lib/.
 # Each tool's subcommands are a library (valvemap_<tool>_commands) so tests can call Run... directly.
-add_library(valvemap_cli STATIC common/cli.cc)
+add_library(valvemap_cli STATIC common/cli.cc common/ingest_options.cc)
 add_library(valvemap::cli ALIAS valvemap_cli)
 target_include_directories(valvemap_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(valvemap_cli PUBLIC valvemap::base CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(valvemap_cli PUBLIC valvemap::base valvemap::log CLI11::CLI11
+                      nlohmann_json::nlohmann_json)
 target_compile_options(valvemap_cli PRIVATE ${VALVEMAP_CXX_WARNINGS})
 
 # valvemap_add_tool(NAME tool COMMANDS src... DEPS ...)
@@ -19,3 +20,13 @@ function(valvemap_add_tool)
 endfunction()
 
 # Tools and their subcommand files (one subcommand per file).
+valvemap_add_tool(NAME valvemap
+  COMMANDS valvemap/info_command.cc valvemap/zone_command.cc
+  DEPS valvemap::log valvemap::zone)
+
+valvemap_add_tool(NAME valvesim
+  COMMANDS valvesim/procedure_command.cc valvesim/static_flow_command.cc valvesim/low_flow_command.cc
+           valvesim/primary_static_command.cc valvesim/primary_step_command.cc
+           valvesim/primary_ramp_command.cc valvesim/main_step_command.cc valvesim/sinusoid_command.cc
+           valvesim/rig_command.cc
+  DEPS valvemap::sim)

@@ -1,2 +1,6 @@
 # Cross-stage tests: the tools' Run... functions (exit codes, pinned messages) and the pipeline
 # end to end. Unit tests live beside each stage in lib/<stage>/test/.
+
+valvemap_add_test(NAME info_command_test
+  SOURCES info_command_test.cc
+  DEPS valvemap_valvemap_commands)

@@ -34,6 +34,8 @@ Quantity RoleQuantity(Role role);
 // The role whose case-insensitive alias list contains `column_name` (the header without its
 // unit), if any. Aliases: t/time; x/xv/x_v/spool/lvdt; dp/delta_p; p1/pa/p_a; p2/pb/p_b;
 // ps/supply; pt/tank; q/flow; v/u/cmd/voltage/input; temp/T/temperature; theta/angle.
+// The name is compared lower-cased with runs of ' ', '-', '_' folded to one '_' ("Delta-P" is
+// delta_p, "X V" is x_v). The exception: "T" (capital, alone) is temperature while "t" is time.
 std::optional<Role> RoleFromAlias(std::string_view column_name);
 
 }  // namespace valvemap

@@ -1,19 +1,30 @@
-// Reading rig CSV recordings (issue: Foundation, log ingestion).
+// Reading rig CSV recordings (issue 2: Foundation, log ingestion).
 //
-// Format: optional '#' comment lines, among them "# key: value" metadata; then a header row;
-// then data rows. Delimiter ',', ';' or tab, detected from the header. UTF-8, CRLF accepted.
-// Units in the header in brackets or parentheses: "spool [mm]", "dP (psi)"; converted to SI
-// here. A column with no unit is taken as SI and warned about once. Where dp is absent but p1
-// and p2 exist, a dp column (p1 - p2) is appended.
+// Format: optional '#' comment lines, among them "# key: value" metadata (recording.h; the unit
+// may follow the number, "650 psi" or "650 [psi]", or the key, "supply pressure [psi]: 650");
+// then a header row; then data rows. Delimiter ',', ';' or tab: whichever occurs most often in
+// the header. UTF-8 (a byte-order mark is skipped), CRLF accepted, blank lines and '#' lines
+// among the data skipped, cells and headers may be enclosed in double quotes. Units in the
+// header in brackets or parentheses: "spool [mm]", "dP (psi)"; converted to SI here. A column
+// with no unit is taken as SI and warned about once. Where dp is absent but p1 and p2 exist, a
+// dp column (header "dp = p1 - p2", in Pa) is appended.
 //
-// Errors (kBadInput, exit code 3), exact texts pinned by tests:
+// Errors, exact texts pinned by lib/log/test/csv_reader_badinput_test.cc. Bad input (exit 3):
 //   file:line:column: expected a number, got "abc"
-//   file:line:column: unknown unit "furlong" (known: ...)
+//   file:line:column: unknown unit "furlong" (known: s, ms, ...)
+//   file:line:column: column "x [psi]": unit "psi" is a pressure unit; role 'x' needs a length unit
 //   file: missing column for role 'q' (needed: x, dp, q; headers found: "t [s]", ...)
 //   file:line: time not strictly increasing (t = 0.1 s after 0.1 s)
 //   file: empty file (no header row)
-//   file:line: expected N cells as in the header, got M
-//   file:line:column: ambiguous columns for role 'x': "x [mm]" (column 2), "spool [mm]" (column 3)
+//   file: no data rows after the header (line 3)
+//   file:line: expected 6 cells as in the header, got 5
+//   file:line:column: ambiguous columns for role 'x': "x [mm]" (column 2), "spool [mm]"
+//     (column 3); choose one with --column x=HEADER
+//   file:line:column: empty cell (--strict)       file:line:column: NaN cell (--strict)
+// Usage errors (exit 2), from the overrides:
+//   file: --column x="foo" matches no header (headers found: ...)
+//   --unit x=psi: "psi" is a pressure unit; role 'x' needs a length unit
+// Line and column are 1-based; columns count UTF-8 characters.
 // Empty or NaN cells: the row is dropped and counted in a warning; with `strict`, an error.
 #pragma once
 
@@ -33,15 +44,16 @@ struct ReadOptions {
   std::vector<Role> required_roles;              // missing ones are an error
   bool strict = false;                           // empty/NaN cells are an error, not a dropped row
 
-  // Checks the overrides name known units; kUsage error otherwise.
+  // Checks the unit overrides are known units of their role's quantity; kUsage error otherwise.
   Expected<void> Validate() const;
 };
 
 // Parses "ROLE=VALUE" strings from the command line into `overrides` (kUsage on a bad role).
 Expected<std::map<Role, std::string>> ParseRoleAssignments(const std::vector<std::string>& items);
 
-// Reads `path`. Warnings (unit assumed, rows dropped) are appended to `warnings` (the apps print
-// them on stderr), one per column or kind.
+// Reads `path` in one go and parses it as ParseRecording does. "cannot open PATH: reason" when
+// it cannot be read. Warnings (unit assumed, rows dropped, metadata unit unknown) are appended
+// to `warnings` (the apps print them on stderr), one per column or kind.
 Expected<Recording> ReadRecording(const std::string& path, const ReadOptions& options,
                                   std::vector<std::string>* warnings);
 

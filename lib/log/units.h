@@ -46,7 +46,11 @@ struct Unit {
 //   flow m^3/s, m3/s, L/min, l/min, lpm, gpm (US); voltage V, mV; current A, mA;
 //   temperature degC, °C, C, K, degF, °F; angle rad, deg, °; velocity m/s, mm/s;
 //   angular velocity rad/s, deg/s; dimensionless "1" or "-".
-// Unknown symbol -> kBadInput error "unknown unit \"furlong\"" (callers add file:line:col).
+// Unknown symbol -> kBadInput error `unknown unit "furlong" (known: s, ms, ...)` (callers add
+// file:line:column).
 Expected<Unit> ParseUnit(std::string_view symbol);
+
+// The internal unit of `quantity` (scale 1, offset 0), e.g. what a column with no unit is read in.
+Unit SiUnit(Quantity quantity);
 
 }  // namespace valvemap

@@ -1,0 +1,12 @@
+// The subcommands of the sysid tool; each lives in its own <name>_command.cc.
+#pragma once
+
+#include "common/cli.h"
+
+namespace valvemap {
+
+cli::Runner SetupStaticCommand(CLI::App& tool);
+cli::Runner SetupStepCommand(CLI::App& tool);
+cli::Runner SetupFitCommand(CLI::App& tool);
+
+}  // namespace valvemap

@@ -1,0 +1,127 @@
+#include "sysid/fit_command.h"
+
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "stage/fit_figures.h"
+#include "stage/input_output_fit.h"
+#include "stage/stage_documents.h"
+#include "sysid/commands.h"
+#include "sysid/sysid_common.h"
+
+namespace valvemap {
+namespace {
+
+constexpr const char* kTool = "sysid fit";
+
+std::string Table(const InputOutputFit& fit, const FitCommandOptions& options, const StageRecord& record) {
+  std::ostringstream table;
+  const std::string& unit = record.output_unit;
+  table << kTool << ": " << record.name << ", " << options.input << " -> " << options.output << ", model "
+        << options.model << ", Ts " << sysid::Format(record.ts_s, "s") << "\n";
+  if (fit.process) {
+    const std::vector<std::string> names = fit.process->model.spec.ParameterNames();
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      table << "  " << names[i] << " = " << sysid::Format(fit.process->model.parameters[i], "");
+      if (fit.process->fit.standard_errors) table << " +- " << sysid::Format((*fit.process->fit.standard_errors)[i], "", 2);
+      table << "\n";
+    }
+    table << "  poles:";
+    for (const auto& p : fit.process->model.ToTransferFunction().Poles()) {
+      table << " " << sysid::Format(p.real(), "") << (p.imag() != 0.0 ? (p.imag() > 0 ? "+" : "") + sysid::Format(p.imag(), "") + "j" : "");
+    }
+    table << " rad/s\n";
+  } else {
+    const ArxModel& arx = *fit.arx;
+    table << "  A(q) = 1";
+    for (std::size_t i = 0; i < arx.a.size(); ++i) table << " " << (arx.a[i] < 0 ? "- " : "+ ") << sysid::Format(std::abs(arx.a[i]), "") << " q^-" << i + 1;
+    table << "\n  B(q) q^-" << arx.orders.nk << ", B(q) =";
+    for (std::size_t i = 0; i < arx.b.size(); ++i) table << " " << (arx.b[i] < 0 ? "- " : "+ ") << sysid::Format(std::abs(arx.b[i]), "") << " q^-" << i;
+    table << "\n  constant = " << sysid::Format(arx.constant, unit) << ", one-step prediction RMS (estimation) "
+          << sysid::Format(arx.one_step_rms, unit, 4) << "\n";
+  }
+  table << "  estimation (" << fit.estimation_samples << " samples): fit " << sysid::Format(fit.estimation.fit_pct, "%", 4)
+        << ", RMS " << sysid::Format(fit.estimation.rms, unit, 4) << "\n";
+  if (fit.validation) {
+    table << "  validation, " << fit.validation_source << ": fit " << sysid::Format(fit.validation->fit_pct, "%", 4)
+          << ", RMS " << sysid::Format(fit.validation->rms, unit, 4) << "\n";
+  }
+  table << "  fit % = 100 (1 - NRMSE) of the simulated response, not one-step prediction\n";
+  return table.str();
+}
+
+}  // namespace
+
+int RunFit(const FitCommandOptions& options, std::ostream& out) {
+  InputOutputFitOptions fit_options{options.model, options.split, !options.no_offset};
+  if (Expected<void> valid = fit_options.Validate(); !valid) return cli::ReportError(kTool, valid.error());
+  if (options.split && !options.validate.empty()) {
+    return cli::ReportError(kTool, {Error::Kind::kUsage, "give --split or --validate, not both"});
+  }
+  if (options.ts_s && !(*options.ts_s > 0.0)) return cli::ReportError(kTool, {Error::Kind::kUsage, "--ts must be positive"});
+  std::vector<std::string> files{options.file};
+  if (!options.validate.empty()) files.push_back(options.validate);
+  const RecordColumns columns{options.input, options.output, options.ts_s.value_or(1.0)};
+  Expected<std::vector<StageRecord>> records = sysid::ReadStageRecords(kTool, files, options.ingest, columns, std::cerr);
+  if (!records) return cli::ReportError(kTool, records.error());
+  if (!options.ts_s) {
+    std::cerr << kTool << ": warning: without a time column the sample period is --ts, default 1 s (one sample)\n";
+  }
+  std::optional<StageRecord> validation;
+  if (records->size() > 1) validation = records->back();
+  Expected<InputOutputFit> fit = FitInputOutput(records->front(), validation, fit_options);
+  if (!fit) return cli::ReportError(kTool, fit.error());
+
+  if (!options.plot_dir.empty()) {
+    std::vector<ResponseRecord> shown{fit->estimation_record};
+    std::vector<std::vector<double>> simulated{fit->estimation_simulated};
+    if (fit->validation_record) {
+      shown.push_back(*fit->validation_record);
+      shown.back().name += "-validation";
+      simulated.push_back(fit->validation_simulated);
+    }
+    Expected<std::vector<std::string>> paths = WriteFitFigures(
+        options.plot_dir, "fit", shown, simulated, {options.output, records->front().output_unit, 1.0});
+    if (!paths) return cli::ReportError(kTool, paths.error());
+  }
+  const nlohmann::json provenance_options{{"input", options.input},   {"output", options.output},
+                                          {"model", options.model},   {"ts_s", records->front().ts_s},
+                                          {"split", options.split ? nlohmann::json(*options.split) : nlohmann::json()},
+                                          {"offset", !options.no_offset}, {"min_fit_pct", options.min_fit_pct},
+                                          {"ingest", options.ingest.ToJson()}};
+  nlohmann::ordered_json body = InputOutputBody(*fit, fit_options, records->front().ts_s);
+  body["input"] = options.input;
+  body["output"] = options.output;
+  Expected<nlohmann::ordered_json> document =
+      sysid::MakeDocument("process-model", kTool, files, provenance_options, body);
+  if (!document) return cli::ReportError(kTool, document.error());
+  const double judged = fit->validation ? fit->validation->fit_pct : fit->estimation.fit_pct;
+  const bool converged = !fit->process || fit->process->fit.converged;
+  return sysid::DeliverChecked(kTool, options.output_options, *document, Table(*fit, options, records->front()), out,
+                               judged, options.min_fit_pct, converged);
+}
+
+cli::Runner SetupFitCommand(CLI::App& tool) {
+  auto options = std::make_shared<FitCommandOptions>();
+  CLI::App* command = tool.add_subcommand(
+      "fit", "Process model (p1d, p2ud, ...) or ARX for any input/output record; simulation fit on validation data");
+  command->add_option("file", options->file, "Recording (CSV)")->required();
+  command->add_option("--input", options->input, "Input column (header name or role, e.g. u, v)")->required();
+  command->add_option("--output", options->output, "Output column (header name or role, e.g. p, x)")->required();
+  command->add_option("--model", options->model,
+                      "p1, p2, p3 with optional u (underdamped pair), z (zero), d (dead time), e.g. p1d, p2ud; "
+                      "or arx:na,nb,nk")
+      ->capture_default_str();
+  command->add_option("--ts", options->ts_s, "Sample period [s] when the record has no time column (default 1)");
+  command->add_option("--split", options->split, "Fraction of the record used for estimation (rest: validation)");
+  command->add_option("--validate", options->validate, "Separate validation recording");
+  command->add_flag("--no-offset", options->no_offset, "No output offset / ARX constant term");
+  command->add_option("--min-fit", options->min_fit_pct, "Failed check (exit 1) below this fit % [%]")->capture_default_str();
+  command->add_option("--plot", options->plot_dir, "Write measured vs model figures (PNG) to this folder");
+  cli::AddIngestOptions(*command, options->ingest);
+  cli::AddOutputOptions(*command, options->output_options);
+  return [options] { return RunFit(*options, std::cout); };
+}
+
+}  // namespace valvemap

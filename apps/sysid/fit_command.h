@@ -1,0 +1,37 @@
+// sysid fit FILE --input COLUMN --output COLUMN --model p1d|p2d|p2ud|p3d|arx:na,nb,nk
+//            [--ts S] [--split F | --validate OTHER.csv] [--no-offset] [--min-fit PCT] [--plot DIR]
+// A process model (gain, up to three real poles or an underdamped pair, optional zero, dead
+// time) or the ARX baseline for any input/output record, fitted on the estimation part and
+// judged by SIMULATION (not one-step prediction) on the validation part. Document
+// valvemap/process-model/1 (lib/stage/stage_documents.h). Exit 1 when the validation fit %
+// (the estimation fit % without validation) is below --min-fit (default 0: worse than the mean).
+#pragma once
+
+#include <iosfwd>
+#include <limits>
+#include <optional>
+#include <string>
+
+#include "common/cli.h"
+#include "common/ingest_options.h"
+
+namespace valvemap {
+
+struct FitCommandOptions {
+  std::string file;
+  std::string input;
+  std::string output;
+  std::string model = "p1d";
+  std::optional<double> ts_s;     // sample period when the record has no time column
+  std::optional<double> split;    // estimation fraction
+  std::string validate;           // validation record
+  bool no_offset = false;
+  double min_fit_pct = 0.0;
+  std::string plot_dir;
+  cli::IngestOptions ingest;
+  cli::OutputOptions output_options;
+};
+
+int RunFit(const FitCommandOptions& options, std::ostream& out);
+
+}  // namespace valvemap

@@ -1,0 +1,58 @@
+#include "sysid/sysid_common.h"
+
+#include <cstdio>
+#include <iostream>
+
+#include "base/json_document.h"
+#include "base/provenance.h"
+
+namespace valvemap::sysid {
+
+Expected<std::vector<StageRecord>> ReadStageRecords(const std::string& tool, const std::vector<std::string>& files,
+                                                    const cli::IngestOptions& ingest, const RecordColumns& columns,
+                                                    std::ostream& warnings) {
+  Expected<ReadOptions> read = ingest.ToReadOptions();
+  if (!read) return std::unexpected(read.error());
+  Expected<std::vector<Recording>> recordings = cli::ReadRecordings(tool, files, *read, warnings);
+  if (!recordings) return std::unexpected(recordings.error());
+  std::vector<StageRecord> records;
+  for (const Recording& recording : *recordings) {
+    Expected<StageRecord> record = ToStageRecord(recording, columns);
+    if (!record) return std::unexpected(record.error());
+    records.push_back(std::move(*record));
+  }
+  return records;
+}
+
+Expected<nlohmann::ordered_json> MakeDocument(const std::string& kind, const std::string& tool,
+                                              const std::vector<std::string>& inputs, const nlohmann::json& options,
+                                              const nlohmann::ordered_json& body) {
+  Expected<nlohmann::json> provenance = MakeProvenance(tool, inputs, options);
+  if (!provenance) return std::unexpected(provenance.error());
+  nlohmann::ordered_json document;
+  document["schema"] = SchemaName(kind, 1);
+  document["provenance"] = *provenance;
+  for (const auto& [key, value] : body.items()) document[key] = value;
+  return document;
+}
+
+std::string Format(double value, const std::string& unit, int digits) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.*g", digits, value);
+  return unit.empty() ? std::string(text) : std::string(text) + " " + unit;
+}
+
+int DeliverChecked(const std::string& tool, const cli::OutputOptions& output, const nlohmann::ordered_json& document,
+                   const std::string& table, std::ostream& out, double fit_pct, double min_fit_pct, bool converged) {
+  if (const int code = cli::Deliver(tool, output, document, table, out); code != 0) return code;
+  if (!converged) {
+    return cli::ReportError(tool, {Error::Kind::kCheckFailed, "check failed: the solver did not converge (see fit.solver)"});
+  }
+  if (fit_pct < min_fit_pct) {
+    return cli::ReportError(tool, {Error::Kind::kCheckFailed, "check failed: fit " + Format(fit_pct, "%", 4) +
+                                                                  " is below --min-fit " + Format(min_fit_pct, "%", 4)});
+  }
+  return 0;
+}
+
+}  // namespace valvemap::sysid

@@ -1,0 +1,35 @@
+// What the sysid subcommands share: reading the recordings into stage records, assembling the
+// result document, the fit-quality check and number formatting for the tables.
+#pragma once
+
+#include <iosfwd>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "base/error.h"
+#include "common/cli.h"
+#include "common/ingest_options.h"
+#include "stage/stage_record.h"
+
+namespace valvemap::sysid {
+
+// Reads `files` (ingestion flags, warnings on `warnings`) and extracts `columns` from each.
+Expected<std::vector<StageRecord>> ReadStageRecords(const std::string& tool, const std::vector<std::string>& files,
+                                                    const cli::IngestOptions& ingest, const RecordColumns& columns,
+                                                    std::ostream& warnings);
+
+// {"schema": valvemap/<kind>/1, "provenance": ..., then the fields of `body`}.
+Expected<nlohmann::ordered_json> MakeDocument(const std::string& kind, const std::string& tool,
+                                              const std::vector<std::string>& inputs, const nlohmann::json& options,
+                                              const nlohmann::ordered_json& body);
+
+// "1.234e+05 Pa/V": `digits` significant digits, then the unit.
+std::string Format(double value, const std::string& unit, int digits = 5);
+
+// Delivers the document (cli::Deliver), then applies the checks: a fit that did not converge,
+// or a fit % below `min_fit_pct`, is reported on stderr as a failed check (exit 1).
+int DeliverChecked(const std::string& tool, const cli::OutputOptions& output, const nlohmann::ordered_json& document,
+                   const std::string& table, std::ostream& out, double fit_pct, double min_fit_pct, bool converged);
+
+}  // namespace valvemap::sysid

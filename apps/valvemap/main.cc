@@ -1,0 +1,10 @@
+#include "common/cli.h"
+#include "valvemap/commands.h"
+
+int main(int argc, char** argv) {
+  const valvemap::cli::Tool tool{"valvemap",
+                                 "Valve maps from rig recordings: ingest, fit, predict, invert, "
+                                 "zone, export, regress",
+                                 {valvemap::SetupInfoCommand, valvemap::SetupZoneCommand}};
+  return valvemap::cli::RunTool(tool, argc, argv);
+}

@@ -1,0 +1,126 @@
+#include "valvemap/zone_command.h"
+
+#include <iostream>
+#include <memory>
+
+#include "base/provenance.h"
+#include "orifice/orifice_model_file.h"
+#include "plot/heat_map.h"
+#include "valvemap/commands.h"
+#include "zone/zone_analysis.h"
+#include "zone/zone_document.h"
+
+namespace valvemap {
+namespace {
+
+constexpr const char* kTool = "valvemap zone";
+
+Expected<ZoneOptions> ToZoneOptions(const ZoneCommandOptions& command) {
+  ZoneOptions options;
+  options.threshold_percent = command.threshold_percent;
+  options.min_count = command.min_count;
+  options.max_delay_s = command.max_delay_s;
+  Expected<ZoneAxes> axes = ZoneAxesFromString(command.axes);
+  if (!axes) return std::unexpected(axes.error());
+  options.axes = *axes;
+  Expected<ZoneStatistic> statistic = ZoneStatisticFromString(command.statistic);
+  if (!statistic) return std::unexpected(statistic.error());
+  options.statistic = *statistic;
+  if (Expected<void> grid = ParseGrid(command.grid, &options); !grid) {
+    return std::unexpected(grid.error());
+  }
+  if (Expected<void> valid = options.Validate(); !valid) return std::unexpected(valid.error());
+  return options;
+}
+
+nlohmann::json OptionsJson(const ZoneCommandOptions& command) {
+  return {{"threshold_percent", command.threshold_percent},
+          {"statistic", command.statistic},
+          {"axes", command.axes},
+          {"grid", command.grid},
+          {"min_count", command.min_count},
+          {"max_delay_s", command.max_delay_s},
+          {"ingest", command.ingest.ToJson()}};
+}
+
+}  // namespace
+
+int RunZone(const ZoneCommandOptions& command, std::ostream& out) {
+  Expected<ZoneOptions> options = ToZoneOptions(command);
+  if (!options) return cli::ReportError(kTool, options.error());
+  Expected<ReadOptions> read = command.ingest.ToReadOptions();
+  if (!read) return cli::ReportError(kTool, read.error());
+  Expected<OrificeModelFile> model = ReadOrificeModel(command.model_path);
+  if (!model) return cli::ReportError(kTool, model.error());
+  Expected<std::vector<Recording>> recordings =
+      cli::ReadRecordings(kTool, command.runs, *read, std::cerr);
+  if (!recordings) return cli::ReportError(kTool, recordings.error());
+
+  std::vector<ZoneRun> runs;
+  for (const Recording& recording : *recordings) {
+    Expected<ZoneRun> run = MakeZoneRun(recording, model->model);
+    if (!run) return cli::ReportError(kTool, run.error());
+    if (run->unusable > 0) {
+      std::cerr << kTool << ": warning: " << recording.source << ": " << run->unusable
+                << " samples off the model's branch, with dP <= 0 Pa or Q = 0 m^3/s left out\n";
+    }
+    runs.push_back(std::move(*run));
+  }
+  Expected<ZoneAnalysis> analysis = AnalyseZone(runs, *options);
+  if (!analysis) return cli::ReportError(kTool, analysis.error());
+  for (const DynamicCheck& check : analysis->dynamic) {
+    if (check.delay.at_search_limit) {
+      std::cerr << kTool << ": warning: " << check.source << ": delay at the search limit "
+                << command.max_delay_s << " s; raise --max-delay\n";
+    }
+  }
+
+  std::vector<std::string> inputs{command.model_path};
+  inputs.insert(inputs.end(), command.runs.begin(), command.runs.end());
+  Expected<nlohmann::json> provenance = MakeProvenance(kTool, inputs, OptionsJson(command));
+  if (!provenance) return cli::ReportError(kTool, provenance.error());
+  nlohmann::ordered_json document = ZoneDocument(*analysis);
+  document["provenance"] = *provenance;
+
+  if (!command.png_path.empty()) {
+    if (Expected<void> written = plot::WriteHeatMapPng(ZoneHeatMap(*analysis), command.png_path);
+        !written) {
+      return cli::ReportError(kTool, written.error());
+    }
+  }
+  if (const int delivered = cli::Deliver(kTool, command.output, document, ZoneTable(*analysis), out);
+      delivered != 0) {
+    return delivered;
+  }
+  if (analysis->map.empty()) {
+    return cli::ReportError(kTool, CheckFailed(EmptyZoneMessage(*analysis)).error());
+  }
+  return static_cast<int>(ExitCode::kOk);
+}
+
+cli::Runner SetupZoneCommand(CLI::App& tool) {
+  auto options = std::make_shared<ZoneCommandOptions>();
+  CLI::App* command = tool.add_subcommand(
+      "zone", "Zone of confidence of a valve map: %RSRE map, zone polygon and rectangle, per-run "
+              "and dynamic checks (thesis Sec. 3.3)");
+  command->add_option("MODEL", options->model_path, "Valve-map document (valvemap fit -o)")
+      ->required();
+  command->add_option("RUN", options->runs, "Rig recordings (CSV): static and time-varying tests")
+      ->required();
+  command->add_option("--threshold", options->threshold_percent,
+                      "Largest %RSRE (eq 3.15) inside the zone [%] (thesis: 10)");
+  command->add_option("--statistic", options->statistic,
+                      "Per-cell statistic compared with the threshold: mean or p95");
+  command->add_option("--axes", options->axes, "The zone's plane: dp,q or x,dp");
+  command->add_option("--grid", options->grid, "Cells NxM (across x up), e.g. 20x20");
+  command->add_option("--min-count", options->min_count,
+                      "Samples a cell needs; fewer is \"no data\", never in the zone");
+  command->add_option("--max-delay", options->max_delay_s,
+                      "Largest line delay searched in the dynamic check [s]");
+  command->add_option("--png", options->png_path, "Write the heat map (PNG) here");
+  cli::AddIngestOptions(*command, options->ingest);
+  cli::AddOutputOptions(*command, options->output);
+  return [options] { return RunZone(*options, std::cout); };
+}
+
+}  // namespace valvemap

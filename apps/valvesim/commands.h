@@ -1,0 +1,80 @@
+// valvesim subcommands: the thesis's rig procedures (lib/sim/procedures.h), one file each, plus
+// `rig` (print the default rig description). Each has an options struct, a Setup...Command that
+// registers it and a Run... that tests call.
+#pragma once
+
+#include <iosfwd>
+#include <string>
+
+#include "common/cli.h"
+#include "sim/procedures.h"
+#include "valvesim/procedure_command.h"
+
+namespace valvemap {
+
+// Display units on the command line (MPa, mm, degC), SI in the library options.
+struct StaticFlowCommandOptions {
+  valvesim::CommonOptions common;
+  sim::StaticFlowOptions procedure;
+  valvesim::ScaledList spool_mm, load_MPa;
+  double supply_MPa = 0.0;  // 0: the procedure's default
+};
+cli::Runner SetupStaticFlowCommand(CLI::App& tool);
+int RunStaticFlow(const StaticFlowCommandOptions& options, std::ostream& out);
+
+struct LowFlowCommandOptions {
+  valvesim::CommonOptions common;
+  sim::LowFlowOptions procedure;
+  valvesim::ScaledList spool_mm, supply_MPa;
+};
+cli::Runner SetupLowFlowCommand(CLI::App& tool);
+int RunLowFlow(const LowFlowCommandOptions& options, std::ostream& out);
+
+struct PrimaryStaticCommandOptions {
+  valvesim::CommonOptions common;
+  sim::PrimaryStaticOptions procedure;
+  valvesim::ScaledList supply_MPa;
+};
+cli::Runner SetupPrimaryStaticCommand(CLI::App& tool);
+int RunPrimaryStatic(const PrimaryStaticCommandOptions& options, std::ostream& out);
+
+struct PrimaryStepCommandOptions {
+  valvesim::CommonOptions common;
+  sim::PrimaryStepOptions procedure;
+  double supply_MPa = 0.0;
+};
+cli::Runner SetupPrimaryStepCommand(CLI::App& tool);
+int RunPrimaryStep(const PrimaryStepCommandOptions& options, std::ostream& out);
+
+struct PrimaryRampCommandOptions {
+  valvesim::CommonOptions common;
+  sim::PrimaryRampOptions procedure;
+  double supply_MPa = 0.0;
+};
+cli::Runner SetupPrimaryRampCommand(CLI::App& tool);
+int RunPrimaryRamp(const PrimaryRampCommandOptions& options, std::ostream& out);
+
+struct MainStepCommandOptions {
+  valvesim::CommonOptions common;
+  sim::MainStepOptions procedure;
+  double supply_MPa = 0.0;
+};
+cli::Runner SetupMainStepCommand(CLI::App& tool);
+int RunMainStep(const MainStepCommandOptions& options, std::ostream& out);
+
+struct SinusoidCommandOptions {
+  valvesim::CommonOptions common;
+  sim::SinusoidOptions procedure;
+  valvesim::ScaledList supply_MPa;
+  double amplitude_mm = 0.0;
+};
+cli::Runner SetupSinusoidCommand(CLI::App& tool);
+int RunSinusoid(const SinusoidCommandOptions& options, std::ostream& out);
+
+struct RigCommandOptions {
+  std::string output_path;  // empty: print on stdout
+};
+cli::Runner SetupRigCommand(CLI::App& tool);
+int RunRig(const RigCommandOptions& options, std::ostream& out);
+
+}  // namespace valvemap

@@ -1,0 +1,165 @@
+// The controller design on the thesis's corner plants (eqs 2.37-2.38) against the thesis's
+// numbers (Sec. 2.3) and against closed-form responses.
+#include "design/controller_design.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "design/step_response.h"
+#include "design/thesis_controller.h"
+#include "runtime/spool_controller.h"
+#include "stage/thesis_parameters.h"
+#include "tolerance.h"
+
+namespace valvemap::testing {
+namespace {
+
+// Issue 7: the thesis's table to 1 %.
+constexpr double kThesisTolerance = 0.01;
+// Issue 7: discretised step response equal to the continuous one at the sample instants.
+constexpr double kDiscretisationTolerance = 1e-6;
+
+std::vector<DesignCorner> ThesisCorners() {
+  const std::vector<double> denominator(std::begin(thesis::kCornerDenominator),
+                                        std::end(thesis::kCornerDenominator));
+  return {{"high", {{thesis::kHighCornerGain_m_per_V_s3}, denominator}},
+          {"low", {{thesis::kLowCornerGain_m_per_V_s3}, denominator}}};
+}
+
+ControllerDesignOptions ThesisOptions() {
+  ControllerDesignOptions options;
+  options.reference_plant_gain = thesis::kReferencePlantGain;
+  options.loop_gain_V_per_m = thesis::kReferenceLoopGain_V_per_m;
+  options.period_s = thesis::kControlPeriod_s;
+  return options;
+}
+
+TEST(ControllerDesignTest, ReproducesTheThesisReferenceModel) {
+  const Expected<ControllerDesign> design = DesignController(ThesisCorners(), ThesisOptions());
+  ASSERT_TRUE(design) << design.error().message;
+  // Sec. 2.3: dominant pole -18.4 rad/s, settling time 0.218 s; digest: poles -83562, -181.8.
+  ASSERT_EQ(design->reference_loop_poles.size(), 3u);
+  EXPECT_TRUE(IsNearRelative(design->reference_loop_poles[0].real(),
+                             thesis::kReferenceDominantPole_rad_s, kThesisTolerance, "dominant pole [rad/s]"));
+  EXPECT_TRUE(IsNearRelative(design->reference_loop_poles[1].real(), -181.8, kThesisTolerance, "second pole [rad/s]"));
+  EXPECT_TRUE(IsNearRelative(design->dropped_pole.real(), -83562, kThesisTolerance, "dropped pole [rad/s]"));
+  EXPECT_TRUE(IsNearRelative(design->reference_loop_settling_time_s, thesis::kReferenceSettlingTime_s,
+                             kThesisTolerance, "settling time [s]"));
+  // eq 2.39 and the digest: s^2 + 200.2 s + 3344 (thesis 200.36, 3341.52), DC gain 0.988 of the
+  // full loop, numerator ~3303 (the printed 3003 is G_low's gain).
+  const TransferFunction& g = design->reference_model;
+  ASSERT_EQ(g.denominator.size(), 3u);
+  EXPECT_EQ(g.denominator[0], 1.0);
+  EXPECT_TRUE(IsNearRelative(g.denominator[1], thesis::kReducedDenominatorPrinted[1], kThesisTolerance, "a1 [1/s]"));
+  EXPECT_TRUE(IsNearRelative(g.denominator[2], thesis::kReducedDenominatorPrinted[2], kThesisTolerance, "a0 [1/s^2]"));
+  EXPECT_TRUE(IsNearRelative(g.DcGain(), 6e7 / 6.0744e7, 1e-9, "DC gain"));
+  EXPECT_TRUE(IsNearRelative(g.numerator[0], 3303.0, kThesisTolerance, "numerator [1/s^2]"));
+  EXPECT_FALSE(IsNearRelative(g.numerator[0], thesis::kReducedNumeratorPrinted, kThesisTolerance));
+}
+
+TEST(ControllerDesignTest, AutomaticLoopGainPlacesThePole) {
+  ControllerDesignOptions options = ThesisOptions();
+  options.loop_gain_V_per_m.reset();
+  options.pole_rad_s = thesis::kReferenceDominantPole_rad_s;
+  const Expected<ControllerDesign> design = DesignController(ThesisCorners(), options);
+  ASSERT_TRUE(design) << design.error().message;
+  // P = -D(-18.4) / 6000 = 10002 V/m: the thesis's 10000 to 1 %.
+  EXPECT_TRUE(IsNearRelative(design->loop_gain_V_per_m, thesis::kReferenceLoopGain_V_per_m,
+                             kThesisTolerance, "loop gain [V/m]"));
+  EXPECT_TRUE(IsNearRelative(design->reference_loop_poles[0].real(), options.pole_rad_s, 1e-9, "pole [rad/s]"));
+  // Without --reference-plant-gain: the geometric mean of the corner gains.
+  options.reference_plant_gain.reset();
+  const Expected<ControllerDesign> mid = DesignController(ThesisCorners(), options);
+  ASSERT_TRUE(mid);
+  EXPECT_TRUE(IsNearRelative(mid->reference_plant_gain,
+                             std::sqrt(thesis::kHighCornerGain_m_per_V_s3 * thesis::kLowCornerGain_m_per_V_s3),
+                             1e-12, "reference plant gain"));
+}
+
+// Closed form: n0 / ((s - p1)(s - p2)) has the step response
+// K (1 + (p2 e^{p1 t} - p1 e^{p2 t}) / (p1 - p2)), K = n0 / (p1 p2).
+TEST(ControllerDesignTest, DiscreteModelMatchesContinuousStepAtSamples) {
+  const Expected<ControllerDesign> design = DesignController(ThesisCorners(), ThesisOptions());
+  ASSERT_TRUE(design);
+  const double p1 = design->reference_model_poles[0].real();
+  const double p2 = design->reference_model_poles[1].real();
+  const double k = design->reference_model.numerator[0] / (p1 * p2);
+  const auto continuous = [&](double t) {
+    return k * (1.0 + (p2 * std::exp(p1 * t) - p1 * std::exp(p2 * t)) / (p1 - p2));
+  };
+  // Through the runtime controller: its reference output x_ref(k) for a 1 mm step command.
+  vm_spool_controller params{};
+  for (int i = 0; i < 2; ++i) {
+    for (int j = 0; j < 2; ++j) params.a[i][j] = design->discrete.phi(i, j);
+    params.b[i] = design->discrete.gamma_late(i);
+    params.c[i] = design->discrete.c(i);
+  }
+  params.period_s = thesis::kControlPeriod_s;
+  params.voltage_min_V = -3;
+  params.voltage_max_V = 3;
+  params.command_limit_m = 4e-3;
+  vm_spool_controller_state state{};
+  constexpr double kStep_m = 1e-3;
+  double worst = 0.0;
+  for (int n = 0; n < 1000; ++n) {
+    vm_real voltage = 0, reference = 0;
+    vm_spool_controller_step(&params, &state, kStep_m, 0, &voltage, &reference);
+    const double truth = kStep_m * continuous(n * thesis::kControlPeriod_s);
+    worst = std::max(worst, std::abs(reference - truth) / kStep_m);
+  }
+  EXPECT_LE(worst, kDiscretisationTolerance) << "worst |x_ref - x_ref(t_k)| per unit step";
+  EXPECT_GT(worst, 0.0);
+}
+
+TEST(ControllerDesignTest, CornersAndSpoolLoop) {
+  const Expected<ControllerDesign> design = DesignController(ThesisCorners(), ThesisOptions());
+  ASSERT_TRUE(design);
+  ASSERT_EQ(design->corners.size(), 2u);
+  // The automatic spool gain is the largest with real poles at every corner: the high corner's
+  // two slow poles meet there, so 1 % more gain makes them complex.
+  ControllerDesignOptions options = ThesisOptions();
+  options.spool_gain_V_per_m = 1.01 * design->spool_gain_V_per_m;
+  const Expected<ControllerDesign> faster = DesignController(ThesisCorners(), options);
+  ASSERT_TRUE(faster);
+  EXPECT_GT(std::abs(faster->corners[0].spool_loop_poles[0].imag()), 0.0);
+  EXPECT_EQ(design->corners[0].spool_loop_poles[0].imag(), 0.0);
+  for (const CornerAnalysis& corner : design->corners) {
+    // Type-0 spool loop: spool / command at rest = DC(ref) K P / (D(0) + K P).
+    const double kp = corner.plant.numerator[0] * design->spool_gain_V_per_m;
+    EXPECT_TRUE(IsNearRelative(corner.steady_state_ratio,
+                               design->reference_model.DcGain() * kp / (thesis::kCornerDenominator[3] + kp),
+                               1e-9, corner.name + " steady state"));
+    EXPECT_LE(corner.dominant_pole_rad_s, -1.0);
+    EXPECT_GT(corner.settling_time_s, design->reference_model_settling_time_s * 0.99);
+  }
+  // With the integrator: unit DC gain of the reference model and of every corner.
+  options = ThesisOptions();
+  options.integrator = true;
+  const Expected<ControllerDesign> integral = DesignController(ThesisCorners(), options);
+  ASSERT_TRUE(integral);
+  EXPECT_TRUE(IsNearRelative(integral->reference_model.DcGain(), 1.0, 1e-12, "reference DC gain"));
+  for (const CornerAnalysis& corner : integral->corners) {
+    EXPECT_TRUE(IsNearRelative(corner.steady_state_ratio, 1.0, 1e-12, corner.name + " steady state"));
+  }
+}
+
+TEST(ControllerDesignTest, BadOptions) {
+  ControllerDesignOptions options = ThesisOptions();
+  options.pole_rad_s = 5;
+  Expected<ControllerDesign> design = DesignController(ThesisCorners(), options);
+  ASSERT_FALSE(design);
+  EXPECT_EQ(design.error().message, "--pole: expected a negative pole in rad/s, got 5");
+  options = ThesisOptions();
+  options.loop_gain_V_per_m = -1;
+  design = DesignController(ThesisCorners(), options);
+  ASSERT_FALSE(design);
+  EXPECT_EQ(design.error().message, "--loop-gain: expected a positive gain, got -1");
+  design = DesignController({}, ThesisOptions());
+  ASSERT_FALSE(design);
+  EXPECT_EQ(design.error().message, "expected at least one corner plant, got none");
+}
+
+}  // namespace
+}  // namespace valvemap::testing

@@ -1,0 +1,492 @@
+#include "log/csv_reader.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <optional>
+
+#include "log/text.h"
+
+namespace valvemap {
+namespace {
+
+constexpr std::string_view kUtf8ByteOrderMark = "\xEF\xBB\xBF";
+
+// 1-based column of byte `offset` in `line`, counting UTF-8 characters (so "°C" is one).
+long CharacterColumn(std::string_view line, std::size_t offset) {
+  long column = 1;
+  for (std::size_t i = 0; i < offset && i < line.size(); ++i) {
+    if ((static_cast<unsigned char>(line[i]) & 0xC0) != 0x80) ++column;
+  }
+  return column;
+}
+
+// Walks `text` line by line: '\n' ends a line, a '\r' before it is dropped; numbers are 1-based.
+class LineCursor {
+ public:
+  explicit LineCursor(std::string_view text) : text_(text) {}
+
+  bool Next(std::string_view* line, long* number) {
+    if (position_ >= text_.size()) return false;
+    const char* begin = text_.data() + position_;
+    const void* newline = std::memchr(begin, '\n', text_.size() - position_);
+    const std::size_t length = newline == nullptr ? text_.size() - position_
+                                                  : static_cast<const char*>(newline) - begin;
+    position_ += length + 1;
+    *line = std::string_view(begin, length);
+    if (!line->empty() && line->back() == '\r') line->remove_suffix(1);
+    *number = ++line_number_;
+    return true;
+  }
+
+  // Lines left, counted by their '\n' (plus an unterminated last one): a capacity estimate.
+  std::size_t RemainingLineEstimate() const {
+    if (position_ >= text_.size()) return 0;
+    return static_cast<std::size_t>(
+               std::count(text_.begin() + static_cast<std::ptrdiff_t>(position_), text_.end(), '\n')) +
+           1;
+  }
+
+ private:
+  std::string_view text_;
+  std::size_t position_ = 0;
+  long line_number_ = 0;
+};
+
+bool IsBlank(std::string_view line) { return TrimSpaces(line).empty(); }
+
+bool IsComment(std::string_view line) {
+  const std::string_view trimmed = TrimSpaces(line);
+  return !trimmed.empty() && trimmed.front() == '#';
+}
+
+std::string_view StripQuotes(std::string_view cell) {
+  if (cell.size() >= 2 && cell.front() == '"' && cell.back() == '"') {
+    return cell.substr(1, cell.size() - 2);
+  }
+  return cell;
+}
+
+// The delimiter that occurs most often in the header; ties go to tab, then ';', then ','.
+// A header with none of them is a single column (',' then, which it does not contain).
+char DetectDelimiter(std::string_view header) {
+  char best = ',';
+  std::ptrdiff_t best_count = 0;
+  for (const char candidate : {'\t', ';', ','}) {
+    const std::ptrdiff_t count = std::count(header.begin(), header.end(), candidate);
+    if (count > best_count) {
+      best = candidate;
+      best_count = count;
+    }
+  }
+  return best;
+}
+
+// Appends the cells of `line` (split at `delimiter`, not trimmed) with their byte offsets.
+void SplitCells(std::string_view line, char delimiter, std::vector<std::string_view>* cells,
+                std::vector<std::size_t>* offsets) {
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t end = line.find(delimiter, start);
+    cells->push_back(line.substr(start, end == std::string_view::npos ? end : end - start));
+    offsets->push_back(start);
+    if (end == std::string_view::npos) return;
+    start = end + 1;
+  }
+}
+
+std::string Quoted(std::string_view text) { return "\"" + std::string(text) + "\""; }
+
+std::string HeaderList(const std::vector<Column>& columns) {
+  std::string list;
+  for (const Column& column : columns) {
+    if (!list.empty()) list += ", ";
+    list += Quoted(column.header);
+  }
+  return list;
+}
+
+std::string RoleList(const std::vector<Role>& roles, std::string_view quote = "") {
+  std::string list;
+  for (const Role role : roles) {
+    if (!list.empty()) list += ", ";
+    list += std::string(quote) + std::string(ToString(role)) + std::string(quote);
+  }
+  return list;
+}
+
+std::string FormatNumber(double value) {
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::general, 6);
+  return std::string(buffer, result.ptr);
+}
+
+// Why `unit` cannot be the unit of a column with `role`, or nothing when it can.
+std::optional<std::string> UnitMismatch(Role role, const Unit& unit) {
+  const Quantity needed = RoleQuantity(role);
+  if (unit.quantity == needed) return std::nullopt;
+  return Quoted(unit.symbol) + " is a " + std::string(ToString(unit.quantity)) + " unit; role '" +
+         std::string(ToString(role)) + "' needs a " + std::string(ToString(needed)) + " unit";
+}
+
+// Parses the number at the start of `text` the way a rig writes it: optional sign (a leading
+// '+' too), decimal or exponent form, "nan"/"NaN" for a missing sample. Returns where the
+// number ends, or nullptr when `text` does not start with one.
+const char* ParseLeadingNumber(std::string_view text, double* value) {
+  const char* begin = text.data();
+  const char* end = begin + text.size();
+  if (end - begin >= 2 && *begin == '+' && begin[1] != '-') ++begin;
+  const auto result = std::from_chars(begin, end, *value);
+  return result.ec == std::errc() ? result.ptr : nullptr;
+}
+
+// True when all of `text` is one number (NaN included, infinities not).
+bool ParseNumber(std::string_view text, double* value) {
+  return ParseLeadingNumber(text, value) == text.data() + text.size() && !std::isinf(*value);
+}
+
+// "# key: value" metadata (see recording.h). The key may carry its unit, "# ps [bar]: 210"; the
+// value may, "# ps: 210 bar" or "# ps: 210 [bar]". A value that is a number followed by one
+// word that is no known unit stays text, with a warning.
+MetadataEntry ParseMetadata(std::string_view raw_key, std::string_view value_text,
+                            const std::string& where, std::vector<std::string>* warnings) {
+  MetadataEntry entry;
+  entry.raw_key = std::string(raw_key);
+  const NameAndUnit key = SplitNameAndUnit(raw_key);
+  entry.key = NormaliseKey(key.name);
+  entry.text = std::string(value_text);
+
+  double number = 0.0;
+  const char* number_end = ParseLeadingNumber(value_text, &number);
+  if (number_end == nullptr || !std::isfinite(number)) return entry;
+  std::string_view rest =
+      TrimSpaces(value_text.substr(static_cast<std::size_t>(number_end - value_text.data())));
+  if (!rest.empty() && rest.front() != '[' && rest.front() != '(' &&
+      (rest.front() == '-' || rest.front() == ':' || rest.front() == '.' ||
+       (rest.front() >= '0' && rest.front() <= '9'))) {
+    return entry;  // a date, a time of day, a version: text
+  }
+  if (rest.size() >= 2 && ((rest.front() == '[' && rest.back() == ']') ||
+                           (rest.front() == '(' && rest.back() == ')'))) {
+    rest = TrimSpaces(rest.substr(1, rest.size() - 2));
+  }
+  const std::string_view unit_text = rest.empty() ? key.unit : rest;
+  if (unit_text.empty()) {
+    entry.value = number;
+    return entry;
+  }
+  if (unit_text.find(' ') != std::string_view::npos) return entry;  // "3 bar gauge": text
+  Expected<Unit> unit = ParseUnit(unit_text);
+  if (!unit) {
+    warnings->push_back(where + ": metadata \"" + std::string(raw_key) + "\": " +
+                        unit.error().message.substr(0, unit.error().message.find(" (known")) +
+                        "; kept as text");
+    return entry;
+  }
+  entry.value = unit->ToSi(number);
+  entry.unit = *unit;
+  return entry;
+}
+
+// Assigns roles to `columns`: --column overrides first, then aliases. Errors name the header line.
+Expected<void> AssignRoles(const std::string& source, long header_line, std::string_view header,
+                           const std::vector<std::size_t>& header_offsets,
+                           const ReadOptions& options, std::vector<Column>* columns) {
+  std::vector<bool> overridden(columns->size(), false);
+  for (const auto& [role, wanted] : options.column_overrides) {
+    std::vector<std::size_t> matches;
+    for (std::size_t c = 0; c < columns->size(); ++c) {
+      const Column& column = (*columns)[c];
+      if (column.header == TrimSpaces(wanted) || column.name == TrimSpaces(wanted)) matches.push_back(c);
+    }
+    const std::string flag = "--column " + std::string(ToString(role)) + "=" + Quoted(wanted);
+    if (matches.empty()) {
+      return UsageError(source + ": " + flag + " matches no header (headers found: " +
+                        HeaderList(*columns) + ")");
+    }
+    if (matches.size() > 1) {
+      return UsageError(source + ": " + flag + " matches more than one header (columns " +
+                        std::to_string(matches[0] + 1) + " and " + std::to_string(matches[1] + 1) +
+                        ")");
+    }
+    Column& column = (*columns)[matches.front()];
+    if (overridden[matches.front()]) {
+      return UsageError(source + ": " + flag + " names the column already given to role '" +
+                        std::string(ToString(*column.role)) + "'");
+    }
+    overridden[matches.front()] = true;
+    column.role = role;
+  }
+
+  for (const Role role : AllRoles()) {
+    if (options.column_overrides.contains(role)) continue;
+    std::vector<std::size_t> candidates;
+    for (std::size_t c = 0; c < columns->size(); ++c) {
+      if (!overridden[c] && RoleFromAlias((*columns)[c].name) == role) candidates.push_back(c);
+    }
+    if (candidates.size() > 1) {
+      std::string list;
+      for (const std::size_t c : candidates) {
+        if (!list.empty()) list += ", ";
+        list += Quoted((*columns)[c].header) + " (column " + std::to_string(c + 1) + ")";
+      }
+      const std::size_t second = candidates[1];
+      return BadInputAt(source, header_line, CharacterColumn(header, header_offsets[second]),
+                        "ambiguous columns for role '" + std::string(ToString(role)) + "': " +
+                            list + "; choose one with --column " + std::string(ToString(role)) +
+                            "=HEADER");
+    }
+    if (candidates.size() == 1) (*columns)[candidates.front()].role = role;
+  }
+  return {};
+}
+
+// Resolves each column's unit: --unit override, the unit in the header, or SI with a warning.
+Expected<void> AssignUnits(const std::string& source, long header_line, std::string_view header,
+                           const std::vector<std::size_t>& header_offsets,
+                           const std::vector<std::size_t>& unit_offsets, const ReadOptions& options,
+                           std::vector<Column>* columns, std::vector<std::string>* warnings) {
+  for (std::size_t c = 0; c < columns->size(); ++c) {
+    Column& column = (*columns)[c];
+    const long unit_column = CharacterColumn(header, header_offsets[c] + unit_offsets[c]);
+    const auto unit_override =
+        column.role ? options.unit_overrides.find(*column.role) : options.unit_overrides.end();
+    if (unit_override != options.unit_overrides.end()) {
+      Expected<Unit> unit = ParseUnit(unit_override->second);
+      if (!unit) return UsageError("--unit " + std::string(ToString(*column.role)) + ": " + unit.error().message);
+      column.unit = *unit;
+    } else if (!column.unit_text.empty()) {
+      Expected<Unit> unit = ParseUnit(column.unit_text);
+      if (!unit) return BadInputAt(source, header_line, unit_column, unit.error().message);
+      column.unit = *unit;
+    } else if (column.role) {
+      column.unit = SiUnit(RoleQuantity(*column.role));
+      warnings->push_back(source + ": column " + Quoted(column.header) + " has no unit; assuming " +
+                          column.unit.symbol + " (SI)");
+    } else {
+      column.unit = SiUnit(Quantity::kDimensionless);
+      warnings->push_back(source + ": column " + Quoted(column.header) +
+                          " has no unit and no role; values taken as written");
+    }
+    if (column.role) {
+      if (const auto mismatch = UnitMismatch(*column.role, column.unit)) {
+        return BadInputAt(source, header_line, unit_column,
+                          "column " + Quoted(column.header) + ": unit " + *mismatch);
+      }
+    }
+  }
+  return {};
+}
+
+}  // namespace
+
+Expected<void> ReadOptions::Validate() const {
+  for (const auto& [role, symbol] : unit_overrides) {
+    const std::string flag = "--unit " + std::string(ToString(role)) + "=" + symbol;
+    Expected<Unit> unit = ParseUnit(symbol);
+    if (!unit) return UsageError(flag + ": " + unit.error().message);
+    if (const auto mismatch = UnitMismatch(role, *unit)) return UsageError(flag + ": " + *mismatch);
+  }
+  return {};
+}
+
+Expected<std::map<Role, std::string>> ParseRoleAssignments(const std::vector<std::string>& items) {
+  std::map<Role, std::string> assignments;
+  for (const std::string& item : items) {
+    const std::size_t equals = item.find('=');
+    if (equals == std::string::npos || equals == 0 || equals + 1 == item.size()) {
+      return UsageError("expected ROLE=VALUE, got " + Quoted(item));
+    }
+    const std::string name = item.substr(0, equals);
+    const std::optional<Role> role = RoleFromString(name);
+    if (!role) {
+      return UsageError("unknown role " + Quoted(name) + " in " + Quoted(item) +
+                        " (roles: " + RoleList(AllRoles()) + ")");
+    }
+    if (const auto [it, inserted] = assignments.emplace(*role, item.substr(equals + 1)); !inserted) {
+      return UsageError("role '" + name + "' given twice (" + Quoted(name + "=" + it->second) +
+                        ", " + Quoted(item) + ")");
+    }
+  }
+  return assignments;
+}
+
+Expected<Recording> ParseRecording(std::string_view text, const std::string& source,
+                                   const ReadOptions& options, std::vector<std::string>* warnings) {
+  if (Expected<void> valid = options.Validate(); !valid) return std::unexpected(valid.error());
+  if (text.starts_with(kUtf8ByteOrderMark)) text.remove_prefix(kUtf8ByteOrderMark.size());
+
+  Recording recording;
+  recording.source = source;
+  LineCursor cursor(text);
+  std::string_view line;
+  long line_number = 0;
+
+  // '#' lines before the header: metadata "key: value", other comments.
+  bool have_header = false;
+  while (cursor.Next(&line, &line_number)) {
+    if (IsBlank(line)) continue;
+    if (!IsComment(line)) {
+      have_header = true;
+      break;
+    }
+    const std::string_view body = TrimSpaces(TrimSpaces(line).substr(1));
+    const std::size_t colon = body.find(':');
+    if (colon == std::string_view::npos || TrimSpaces(body.substr(0, colon)).empty()) {
+      recording.comments.emplace_back(body);
+      continue;
+    }
+    recording.metadata.push_back(ParseMetadata(TrimSpaces(body.substr(0, colon)),
+                                               TrimSpaces(body.substr(colon + 1)),
+                                               source + ":" + std::to_string(line_number), warnings));
+  }
+  if (!have_header) return BadInput(source + ": empty file (no header row)");
+
+  // The header row.
+  const std::string_view header = line;
+  const long header_line = line_number;
+  const char delimiter = DetectDelimiter(header);
+  std::vector<std::string_view> cells;
+  std::vector<std::size_t> header_offsets;
+  SplitCells(header, delimiter, &cells, &header_offsets);
+  std::vector<std::size_t> unit_offsets;
+  for (std::size_t c = 0; c < cells.size(); ++c) {
+    const std::string_view trimmed = TrimSpaces(cells[c]);
+    const std::string_view unquoted = StripQuotes(trimmed);
+    header_offsets[c] += static_cast<std::size_t>(unquoted.data() - cells[c].data());
+    const NameAndUnit split = SplitNameAndUnit(unquoted);
+    Column column;
+    column.header = std::string(unquoted);
+    column.name = std::string(split.name);
+    column.unit_text = std::string(split.unit);
+    recording.columns.push_back(std::move(column));
+    unit_offsets.push_back(split.unit_offset);
+  }
+  if (Expected<void> roles = AssignRoles(source, header_line, header, header_offsets, options,
+                                         &recording.columns);
+      !roles) {
+    return std::unexpected(roles.error());
+  }
+  if (Expected<void> units = AssignUnits(source, header_line, header, header_offsets, unit_offsets,
+                                         options, &recording.columns, warnings);
+      !units) {
+    return std::unexpected(units.error());
+  }
+
+  // Data rows. Per column the affine map to SI; the time column for the monotonicity check.
+  const std::size_t width = recording.columns.size();
+  std::vector<double> scale(width), offset(width);
+  std::optional<std::size_t> time_column;
+  const std::size_t capacity = cursor.RemainingLineEstimate();
+  for (std::size_t c = 0; c < width; ++c) {
+    Column& column = recording.columns[c];
+    scale[c] = column.unit.scale;
+    offset[c] = column.unit.offset;
+    column.values.reserve(capacity);
+    if (column.role == Role::kTime) time_column = c;
+  }
+  std::vector<double> row(width);
+  std::size_t first_dropped_line = 0;
+  while (cursor.Next(&line, &line_number)) {
+    if (IsBlank(line) || IsComment(line)) continue;
+    const std::size_t cell_count =
+        static_cast<std::size_t>(std::count(line.begin(), line.end(), delimiter)) + 1;
+    if (cell_count != width) {
+      return BadInput(source + ":" + std::to_string(line_number) + ": expected " +
+                      std::to_string(width) + " cells as in the header, got " +
+                      std::to_string(cell_count));
+    }
+    bool missing = false;
+    std::size_t start = 0;
+    for (std::size_t c = 0; c < width; ++c) {
+      const std::size_t end = c + 1 == width ? line.size() : line.find(delimiter, start);
+      const std::string_view raw = line.substr(start, end - start);
+      const std::string_view cell = StripQuotes(TrimSpaces(raw));
+      double value = 0.0;
+      const bool parsed = !cell.empty() && ParseNumber(cell, &value);
+      if (!parsed || std::isnan(value)) {
+        const bool bad_number = !cell.empty() && !parsed;
+        if (bad_number || options.strict) {
+          const std::size_t at = start + static_cast<std::size_t>(cell.data() - raw.data());
+          return BadInputAt(source, line_number, CharacterColumn(line, at),
+                            bad_number ? "expected a number, got " + Quoted(cell)
+                            : parsed   ? "NaN cell (--strict)"
+                                       : "empty cell (--strict)");
+        }
+        missing = true;
+      }
+      row[c] = value * scale[c] + offset[c];
+      start = end + 1;
+    }
+    if (missing) {
+      if (recording.dropped_rows++ == 0) first_dropped_line = static_cast<std::size_t>(line_number);
+      continue;
+    }
+    if (time_column && recording.rows > 0) {
+      const double previous = recording.columns[*time_column].values.back();
+      if (!(row[*time_column] > previous)) {
+        return BadInput(source + ":" + std::to_string(line_number) +
+                        ": time not strictly increasing (t = " + FormatNumber(row[*time_column]) +
+                        " s after " + FormatNumber(previous) + " s)");
+      }
+    }
+    for (std::size_t c = 0; c < width; ++c) recording.columns[c].values.push_back(row[c]);
+    ++recording.rows;
+  }
+  if (recording.dropped_rows > 0) {
+    warnings->push_back(source + ": dropped " + std::to_string(recording.dropped_rows) + " row" +
+                        (recording.dropped_rows == 1 ? "" : "s") +
+                        " with an empty or NaN cell (first at line " +
+                        std::to_string(first_dropped_line) + ")");
+  }
+  if (recording.rows == 0) {
+    return BadInput(source + ": no data rows after the header (line " +
+                    std::to_string(header_line) + ")");
+  }
+
+  // dp = p1 - p2 where the rig logged the two port pressures only.
+  if (!recording.Has(Role::kPressureDrop) && recording.Has(Role::kPressureA) &&
+      recording.Has(Role::kPressureB)) {
+    Column dp;
+    dp.header = "dp = p1 - p2";
+    dp.name = "dp";
+    dp.unit = SiUnit(Quantity::kPressure);
+    dp.role = Role::kPressureDrop;
+    const std::span<const double> p1 = recording.Values(Role::kPressureA);
+    const std::span<const double> p2 = recording.Values(Role::kPressureB);
+    dp.values.resize(recording.rows);
+    for (std::size_t i = 0; i < recording.rows; ++i) dp.values[i] = p1[i] - p2[i];
+    recording.columns.push_back(std::move(dp));
+  }
+
+  std::vector<Role> missing_roles;
+  for (const Role role : options.required_roles) {
+    if (!recording.Has(role)) missing_roles.push_back(role);
+  }
+  if (!missing_roles.empty()) {
+    return BadInput(source + ": missing column" + (missing_roles.size() == 1 ? "" : "s") +
+                    " for role" + (missing_roles.size() == 1 ? " " : "s ") +
+                    RoleList(missing_roles, "'") + " (needed: " + RoleList(options.required_roles) +
+                    "; headers found: " + HeaderList(recording.columns) + ")");
+  }
+  return recording;
+}
+
+Expected<Recording> ReadRecording(const std::string& path, const ReadOptions& options,
+                                  std::vector<std::string>* warnings) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return BadInput("cannot open " + path + ": " + std::strerror(errno));
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  in.seekg(0, std::ios::beg);
+  std::string text(static_cast<std::size_t>(std::max<std::streamoff>(size, 0)), '\0');
+  if (!in.read(text.data(), static_cast<std::streamsize>(text.size()))) {
+    return BadInput("cannot read " + path + ": " + std::strerror(errno));
+  }
+  return ParseRecording(text, path, options, warnings);
+}
+
+}  // namespace valvemap

@@ -1,0 +1,258 @@
+#include "log/csv_reader.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+#include "log/csv_writer.h"
+#include "tolerance.h"
+
+namespace valvemap {
+namespace {
+
+using testing::IsNearRelative;
+
+// Unit conversion is one multiply and one add in double: a few ulp.
+constexpr double kConversionTolerance = 1e-15;
+// Issue 2: a file written in psi / L/min / mm reads back to SI within 1e-12 relative.
+constexpr double kRoundTripTolerance = 1e-12;
+
+struct Parsed {
+  Recording recording;
+  std::vector<std::string> warnings;
+};
+
+Parsed ParseOk(std::string_view text, const ReadOptions& options = {}) {
+  Parsed parsed;
+  Expected<Recording> recording = ParseRecording(text, "run.csv", options, &parsed.warnings);
+  EXPECT_TRUE(recording.has_value()) << recording.error().message;
+  if (recording) parsed.recording = std::move(*recording);
+  return parsed;
+}
+
+TEST(ParseRecording, ReadsHeaderUnitsAndRowsIntoSi) {
+  const Parsed p = ParseOk(
+      "t [s],x [mm],dP (psi),q [L/min]\n"
+      "0,0.5,100,6\n"
+      "0.001,1.0,200,12\n");
+  const Recording& r = p.recording;
+  EXPECT_TRUE(p.warnings.empty());
+  ASSERT_EQ(r.rows, 2u);
+  ASSERT_EQ(r.columns.size(), 4u);
+  EXPECT_EQ(r.columns[2].header, "dP (psi)");
+  EXPECT_EQ(r.columns[2].name, "dP");
+  EXPECT_EQ(r.columns[2].unit_text, "psi");
+  EXPECT_EQ(r.columns[2].role, Role::kPressureDrop);
+  EXPECT_TRUE(IsNearRelative(r.Values(Role::kSpool)[1], 1e-3, kConversionTolerance, "x [m]"));
+  EXPECT_TRUE(IsNearRelative(r.Values(Role::kPressureDrop)[0], 689475.7293168361,
+                             kConversionTolerance, "dp [Pa]"));
+  EXPECT_TRUE(IsNearRelative(r.Values(Role::kFlow)[1], 2e-4, kConversionTolerance, "q [m^3/s]"));
+  EXPECT_EQ(r.Values(Role::kTime)[1], 0.001);
+  EXPECT_FALSE(r.Has(Role::kSupply));
+  EXPECT_TRUE(r.Values(Role::kSupply).empty());
+}
+
+TEST(ParseRecording, DetectsSemicolonAndTabDelimiters) {
+  for (const std::string delimiter : {";", "\t", ","}) {
+    const Parsed p = ParseOk("t [s]" + delimiter + "x [mm]\n0" + delimiter + "2\n1" + delimiter + "3\n");
+    ASSERT_EQ(p.recording.columns.size(), 2u) << "delimiter '" << delimiter << "'";
+    EXPECT_TRUE(IsNearRelative(p.recording.Values(Role::kSpool)[1], 3e-3, kConversionTolerance));
+  }
+}
+
+TEST(ParseRecording, AcceptsCrlfByteOrderMarkUtf8DegreesQuotesAndBlankLines) {
+  const Parsed p = ParseOk(
+      "\xEF\xBB\xBF# rig: bench 2\r\n"
+      "\"time [ms]\";\"T [°C]\";\"theta [°]\"\r\n"
+      "\r\n"
+      "0;40;90\r\n"
+      "# operator paused here\r\n"
+      "+10;\"-5\";1.8e2\r\n");
+  const Recording& r = p.recording;
+  ASSERT_EQ(r.rows, 2u);
+  EXPECT_EQ(r.columns[1].header, "T [°C]");
+  EXPECT_EQ(r.columns[1].role, Role::kTemperature);
+  EXPECT_EQ(r.columns[1].unit.symbol, "°C");
+  EXPECT_EQ(r.Values(Role::kTemperature)[1], -5.0);
+  EXPECT_TRUE(IsNearRelative(r.Values(Role::kTime)[1], 0.01, kConversionTolerance, "t [s]"));
+  EXPECT_TRUE(IsNearRelative(r.Values(Role::kAngle)[1], 3.141592653589793, kConversionTolerance,
+                             "theta [rad]"));
+  ASSERT_EQ(r.metadata.size(), 1u);
+  EXPECT_EQ(r.metadata[0].text, "bench 2");
+}
+
+TEST(ParseRecording, ConvertsTemperaturesWithOffsetsToDegC) {
+  const Parsed kelvin = ParseOk("t,temp [K]\n0,313.15\n");
+  EXPECT_TRUE(IsNearRelative(kelvin.recording.Values(Role::kTemperature)[0], 40.0, kConversionTolerance));
+  const Parsed fahrenheit = ParseOk("t,temp (degF)\n0,104\n");
+  EXPECT_TRUE(IsNearRelative(fahrenheit.recording.Values(Role::kTemperature)[0], 40.0,
+                             kConversionTolerance));
+}
+
+TEST(ParseRecording, ReadsEveryMetadataLineForm) {
+  const Parsed p = ParseOk(
+      "# valvemap example recording\n"
+      "# supply pressure: 650 psi\n"
+      "# Tank-Pressure: 2 [bar]\n"
+      "#oil temperature (degC): 40\n"
+      "# orifice count: 4\n"
+      "# rig: bench 2 (west hall)\n"
+      "# date: 2026-12-12\n"
+      "# started: 12:30\n"
+      "# relief: 3 bar gauge\n"
+      "# pump speed: 1450 rpm\n"
+      "t [s],x [mm]\n0,1\n");
+  const Recording& r = p.recording;
+  ASSERT_EQ(r.comments.size(), 1u);
+  EXPECT_EQ(r.comments[0], "valvemap example recording");
+  ASSERT_EQ(r.metadata.size(), 9u);
+
+  // "<number> <unit>": 650 psi = 4.4816e6 Pa.
+  const MetadataEntry* supply = r.FindMetadata("supply_pressure");
+  ASSERT_NE(supply, nullptr);
+  EXPECT_EQ(supply->raw_key, "supply pressure");
+  EXPECT_EQ(supply->text, "650 psi");
+  ASSERT_TRUE(supply->unit.has_value());
+  EXPECT_EQ(supply->unit->symbol, "psi");
+  EXPECT_TRUE(IsNearRelative(*supply->value, 650 * 6894.757293168361, kConversionTolerance));
+  // "<number> [unit]", key with capitals and a dash.
+  EXPECT_TRUE(IsNearRelative(*r.MetadataValue("tank_pressure"), 2e5, kConversionTolerance));
+  // Unit in the key.
+  const MetadataEntry* oil = r.FindMetadata("oil_temperature");
+  ASSERT_NE(oil, nullptr);
+  EXPECT_EQ(oil->raw_key, "oil temperature (degC)");
+  EXPECT_EQ(oil->unit->quantity, Quantity::kTemperature);
+  EXPECT_EQ(*oil->value, 40.0);
+  // A bare number: dimensionless, no unit.
+  EXPECT_EQ(r.MetadataValue("orifice_count"), 4.0);
+  EXPECT_FALSE(r.FindMetadata("orifice_count")->unit.has_value());
+  // Text values: words, dates, times of day, a number with more than one word after it.
+  EXPECT_EQ(r.FindMetadata("rig")->text, "bench 2 (west hall)");
+  EXPECT_FALSE(r.MetadataValue("rig").has_value());
+  EXPECT_FALSE(r.MetadataValue("date").has_value());
+  EXPECT_EQ(r.FindMetadata("started")->text, "12:30");
+  EXPECT_FALSE(r.MetadataValue("started").has_value());
+  EXPECT_FALSE(r.MetadataValue("relief").has_value());
+  // A number with an unknown unit stays text and is warned about.
+  EXPECT_FALSE(r.MetadataValue("pump_speed").has_value());
+  ASSERT_EQ(p.warnings.size(), 1u);
+  EXPECT_EQ(p.warnings[0], "run.csv:10: metadata \"pump speed\": unknown unit \"rpm\"; kept as text");
+  EXPECT_EQ(r.FindMetadata("no_such_key"), nullptr);
+  EXPECT_FALSE(r.MetadataValue("no_such_key").has_value());
+}
+
+TEST(ParseRecording, ColumnWithoutUnitIsSiWithOneWarningPerColumn) {
+  const Parsed p = ParseOk("t,x,flag\n0,0.001,1\n1,0.002,0\n2,0.003,1\n");
+  EXPECT_EQ(p.recording.Values(Role::kSpool)[2], 0.003);
+  EXPECT_EQ(p.recording.columns[1].unit.symbol, "m");
+  ASSERT_EQ(p.warnings.size(), 3u);
+  EXPECT_EQ(p.warnings[0], "run.csv: column \"t\" has no unit; assuming s (SI)");
+  EXPECT_EQ(p.warnings[1], "run.csv: column \"x\" has no unit; assuming m (SI)");
+  EXPECT_EQ(p.warnings[2], "run.csv: column \"flag\" has no unit and no role; values taken as written");
+}
+
+TEST(ParseRecording, DerivesDpFromPortPressuresWhenAbsent) {
+  const Parsed p = ParseOk("t [s],p_a [bar],P_B [bar]\n0,100,40\n1,90,45\n");
+  const Column* dp = p.recording.Find(Role::kPressureDrop);
+  ASSERT_NE(dp, nullptr);
+  EXPECT_EQ(dp->header, "dp = p1 - p2");
+  EXPECT_EQ(dp->unit.symbol, "Pa");
+  EXPECT_TRUE(IsNearRelative(dp->values[0], 60e5, kConversionTolerance, "dp [Pa]"));
+  EXPECT_TRUE(IsNearRelative(dp->values[1], 45e5, kConversionTolerance, "dp [Pa]"));
+  // A logged dp is kept as it is.
+  const Parsed logged = ParseOk("p1 [bar],p2 [bar],dp [bar]\n100,40,59\n");
+  EXPECT_EQ(logged.recording.columns.size(), 3u);
+  EXPECT_TRUE(IsNearRelative(logged.recording.Values(Role::kPressureDrop)[0], 59e5, kConversionTolerance));
+}
+
+TEST(ParseRecording, ColumnOverrideMatchesHeaderWithOrWithoutUnit) {
+  const std::string text = "t [s],lvdt2 [mm],spool [mm]\n0,1,2\n";
+  for (const std::string header : {"lvdt2 [mm]", "lvdt2"}) {
+    ReadOptions options;
+    options.column_overrides[Role::kSpool] = header;
+    const Parsed p = ParseOk(text, options);
+    EXPECT_TRUE(IsNearRelative(p.recording.Values(Role::kSpool)[0], 1e-3, kConversionTolerance))
+        << "--column x=" << header;
+    EXPECT_EQ(p.recording.columns[2].role, std::nullopt);  // the alias lost to the override
+  }
+}
+
+TEST(ParseRecording, ColumnOverrideResolvesAmbiguityAndReassignsAnAliasedColumn) {
+  ReadOptions options;
+  options.column_overrides[Role::kSpool] = "spool [mm]";
+  options.column_overrides[Role::kVoltage] = "x [V]";  // a rig that called its command "x"
+  const Parsed p = ParseOk("t [s],x [V],spool [mm]\n0,5,2\n", options);
+  EXPECT_EQ(p.recording.Values(Role::kVoltage)[0], 5.0);
+  EXPECT_TRUE(IsNearRelative(p.recording.Values(Role::kSpool)[0], 2e-3, kConversionTolerance));
+}
+
+TEST(ParseRecording, UnitOverrideReplacesMissingOrWrongUnit) {
+  ReadOptions options;
+  options.unit_overrides[Role::kFlow] = "lpm";
+  options.unit_overrides[Role::kSpool] = "um";
+  const Parsed p = ParseOk("t [s],q,x [mm]\n0,60,250\n", options);
+  EXPECT_TRUE(p.warnings.empty());  // q's unit is given by --unit, not assumed
+  EXPECT_TRUE(IsNearRelative(p.recording.Values(Role::kFlow)[0], 1e-3, kConversionTolerance));
+  EXPECT_TRUE(IsNearRelative(p.recording.Values(Role::kSpool)[0], 250e-6, kConversionTolerance));
+  EXPECT_EQ(p.recording.columns[2].unit_text, "mm");  // as written, for `valvemap info`
+  EXPECT_EQ(p.recording.columns[2].unit.symbol, "um");
+}
+
+TEST(ParseRecording, DropsAndCountsRowsWithEmptyOrNanCells) {
+  const Parsed p = ParseOk("t [s],x [mm]\n0,1\n1,\n2,nan\n3,NaN\n4,5\n");
+  EXPECT_EQ(p.recording.rows, 2u);
+  EXPECT_EQ(p.recording.dropped_rows, 3u);
+  EXPECT_EQ(p.recording.Values(Role::kTime)[1], 4.0);
+  ASSERT_EQ(p.warnings.size(), 1u);
+  EXPECT_EQ(p.warnings[0], "run.csv: dropped 3 rows with an empty or NaN cell (first at line 3)");
+}
+
+TEST(ParseRecording, RequiredRolesPresentOrDerivedAreAccepted) {
+  ReadOptions options;
+  options.required_roles = {Role::kSpool, Role::kPressureDrop};
+  const Parsed p = ParseOk("x [mm],pa [bar],pb [bar]\n1,10,2\n", options);
+  EXPECT_TRUE(p.recording.Has(Role::kPressureDrop));
+}
+
+TEST(ReadRecording, RoundTripsAFileWrittenInPsiLitresPerMinuteAndMillimetres) {
+  // SI values with no short decimal form in the written units, so the round trip really goes
+  // through the conversions: written with 17 significant digits, read back within 1e-12.
+  const std::vector<double> t = {0.0, 0.001, 0.002, 0.003};
+  const std::vector<double> x = {1.0 / 3.0 * 1e-3, 2.0 / 7.0 * 1e-3, -1.1e-4, 7.77e-3};
+  const std::vector<double> dp = {4.4815922405594348e6, 1.0 / 9.0 * 1e7, 12345.678, -2e5};
+  const std::vector<double> q = {1.2345678901e-4, 3.3e-5, -2.0 / 3.0 * 1e-4, 1e-6};
+  const std::filesystem::path path = std::filesystem::temp_directory_path() /
+                                     ("valvemap_round_trip_" + std::to_string(::getpid()) + ".csv");
+  ASSERT_TRUE(WriteRecording(path.string(), {{"supply pressure", "650 psi"}},
+                             {{"t", "s", t, 17}, {"x", "mm", x, 17}, {"dp", "psi", dp, 17},
+                              {"q", "L/min", q, 17}})
+                  .has_value());
+  std::vector<std::string> warnings;
+  const Expected<Recording> r = ReadRecording(path.string(), {}, &warnings);
+  std::filesystem::remove(path);
+  ASSERT_TRUE(r.has_value()) << r.error().message;
+  EXPECT_TRUE(warnings.empty());
+  ASSERT_EQ(r->rows, t.size());
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    EXPECT_EQ(r->Values(Role::kTime)[i], t[i]);
+    EXPECT_TRUE(IsNearRelative(r->Values(Role::kSpool)[i], x[i], kRoundTripTolerance, "x"));
+    EXPECT_TRUE(IsNearRelative(r->Values(Role::kPressureDrop)[i], dp[i], kRoundTripTolerance, "dp"));
+    EXPECT_TRUE(IsNearRelative(r->Values(Role::kFlow)[i], q[i], kRoundTripTolerance, "q"));
+  }
+  EXPECT_TRUE(IsNearRelative(*r->MetadataValue("supply_pressure"), 650 * 6894.757293168361,
+                             kRoundTripTolerance));
+}
+
+TEST(ParseRoleAssignments, ParsesRoleEqualsValue) {
+  const auto parsed = ParseRoleAssignments({"x=lvdt2 [mm]", "q=flow"});
+  ASSERT_TRUE(parsed.has_value());
+  EXPECT_EQ(parsed->at(Role::kSpool), "lvdt2 [mm]");
+  EXPECT_EQ(parsed->at(Role::kFlow), "flow");
+}
+
+}  // namespace
+}  // namespace valvemap

@@ -1,0 +1,10 @@
+# Valve maps: the modified orifice equation (eq 3.8), the classical orifice (eqs 3.1-3.2), their
+# fits and the model document.
+valvemap_add_library(NAME orifice
+  SOURCES orifice_model_file.cc nelder_mead.cc spool_groups.cc flow_points.cc
+          scaled_orifice_problem.cc curve_fit_route.cc flow_metrics.cc orifice_fit.cc
+  DEPS valvemap::base valvemap::log valvemap::signal Ceres::ceres NLopt::nlopt Eigen3::Eigen)
+
+valvemap_add_test(NAME orifice_test
+  SOURCES test/orifice_fit_test.cc
+  DEPS valvemap::orifice)

@@ -1,0 +1,46 @@
+// The fit's outputs: the model document (schema valvemap/orifice-model/1, orifice_model_file.h
+// lists the fields read back) and the table a person reads. Document fields written here, SI:
+//   coefficients.C1..C6, branch, domain.*              (orifice_model_file.h)
+//   stderr.C1..C6, covariance[6][6], correlation[6][6]  only when every coefficient is identified
+//   fit.status              "converged" | "not_converged" | "unidentifiable"; fit.message
+//   fit.points, fit.point_kind ("steady-window means" | "samples"), fit.sources[]
+//                           {file, rows, windows, points, dropped_dp_rows, dropped_other_rows}
+//   fit.weighting           "relative" (r = Q_model/Q_measured - 1) | "absolute" (eq 3.9)
+//   fit.loss, fit.loss_scale, fit.spread_weights
+//   fit.scaling             {x_scale_m, dp_scale_Pa, q_scale_m3_per_s, description}
+//   fit.residual_sigma      sqrt(sum rho(r^2) / (N - 6)), residual units
+//   fit.rmse_m3_per_s, fit.mean_rsre_pct, fit.max_rsre_pct (eq 3.15), fit.r_squared
+//   fit.per_spool[]         {x_m, points, mean_rsre_pct, turbulent_mean_rsre_pct}
+//   fit.identifiability     {singular_values[6], reciprocal_condition, identifiable,
+//                            weakest_direction}
+//   fit.starts[]            {name, available, note, start.C1.., simplex{termination,
+//                            evaluations, cost}, ceres{termination, iterations, cost},
+//                            coefficients.C1..}; fit.best_start
+//   fit.prediction_band     {level, max_half_width_pct, points[] {x_m, dp_Pa, q_m3_per_s,
+//                            half_width_m3_per_s}}
+//   baselines.{turbulent_orifice, curve_fit, nelder_mead, nelder_mead_ceres}
+//                           {rmse_m3_per_s, mean_rsre_pct, max_rsre_pct, r_squared, ...}
+//   baselines.turbulent_orifice.cd_w_m, .density_kg_per_m3; baselines.curve_fit.available
+//   comparison              {turbulent_over_modified_mean_rsre, modified_beats_turbulent_3x}
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "orifice/flow_points.h"
+#include "orifice/orifice_fit.h"
+
+namespace valvemap {
+
+// `samples`: the points are single samples (--samples), else steady-window means.
+nlohmann::ordered_json FitDocument(const OrificeFit& fit, const std::vector<FlowPointSource>& sources,
+                                   bool samples);
+
+std::string FitTable(const OrificeFit& fit, const std::vector<FlowPointSource>& sources,
+                     bool samples);
+
+// The coefficients as {"C1": ..., "C6": ...}.
+nlohmann::ordered_json CoefficientsJson(const std::array<double, 6>& c);
+
+}  // namespace valvemap

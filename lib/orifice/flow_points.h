@@ -1,0 +1,54 @@
+// The operating points a valve map is fitted to: from static-flow recordings, either the
+// steady-window means (default, as the thesis time-averaged each held condition) or every
+// sample (--samples). SI: x m (>= 0, the opening on the chosen branch), dP Pa, Q m^3/s.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "base/error.h"
+#include "log/recording.h"
+#include "orifice/modified_orifice.h"
+#include "signal/steady_window.h"
+
+namespace valvemap {
+
+struct FlowPoints {
+  std::vector<double> x_m;
+  std::vector<double> dp_Pa;
+  std::vector<double> q_m3_per_s;
+  // Standard error of each point's flow (window spread / sqrt(count)); 0 for single samples.
+  std::vector<double> q_sem_m3_per_s;
+  std::vector<std::size_t> count;  // samples behind each point
+
+  std::size_t size() const { return x_m.size(); }
+  void Reserve(std::size_t n);
+  void Add(double x, double dp, double q, double q_sem, std::size_t samples);
+};
+
+struct FlowPointOptions {
+  bool samples = false;                 // every sample instead of steady-window means
+  std::optional<OrificeBranch> branch;  // required when the data has x < 0
+  SteadyWindowOptions windows;
+};
+
+// What was taken from one file, for the report.
+struct FlowPointSource {
+  std::string file;
+  std::size_t rows = 0;             // samples read
+  std::size_t windows = 0;          // steady windows found (0 with --samples)
+  std::size_t points = 0;           // points contributed
+  std::size_t dropped_dp = 0;       // rows with dP <= 0 (dropped, warned)
+  std::size_t dropped_branch = 0;   // rows on the other branch or at x = 0 / Q = 0 (dropped)
+};
+
+// Appends the points of `recording` (needs roles x, q and dp, the reader derives dp from p1/p2;
+// t for windows). Bad input (kBadInput): x < 0 without a branch, Q < 0 on the positive branch,
+// no usable point. Warnings (dropped rows) are appended to `warnings`.
+Expected<FlowPointSource> AppendFlowPoints(const Recording& recording,
+                                           const FlowPointOptions& options, FlowPoints* points,
+                                           std::vector<std::string>* warnings);
+
+}  // namespace valvemap

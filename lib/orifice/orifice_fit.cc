@@ -1,0 +1,494 @@
+#include "orifice/orifice_fit.h"
+
+#include <ceres/ceres.h>
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <sstream>
+
+namespace valvemap {
+namespace {
+
+constexpr std::array<const char*, 6> kNames = {"C1", "C2", "C3", "C4", "C5", "C6"};
+
+// Scaled exponents a = C x_max are kept within +-50 (e^{-50} ~ 2e-22: a term that vanishes
+// over the whole spool range long before this bound is unidentifiable anyway).
+constexpr double kMaxScaledExponent = 50.0;
+// Initial simplex: 10 % of each exponent (eq 3.11), at least 0.1 for an exponent near zero.
+constexpr double kMinSimplexStep = 0.1;
+// The singular values of the scaled Jacobian are known to ~sqrt(machine epsilon) of the largest
+// (they come from J^T J); a direction below 1e-7 of the largest moves the cost by less than
+// the data's rounding and is reported as not determined by the data.
+constexpr double kMinReciprocalCondition = 1e-7;
+// Huber and Cauchy parameters for 95 % efficiency under Gaussian noise (Holland and Welsch
+// 1977), times the robust residual scale 1.4826 MAD.
+constexpr double kHuberEfficiency95 = 1.345;
+constexpr double kCauchyEfficiency95 = 2.385;
+constexpr double kMadToSigma = 1.4826;
+// Two-sided 95 % normal quantile for the prediction band (N >> 6: normal approximation).
+constexpr double kBand95 = 1.959964;
+constexpr int kBandGrid = 9;  // 9 x 9 grid over the data domain
+// Simplex results closer than this (scaled exponents) are one optimum, refined once.
+constexpr double kSameExponent = 1e-6;
+
+// The data enter Ceres through one fused pass (ScaledOrificeProblem::Evaluate) that forms
+// G = J^T W J, g = J^T W r and the cost C. Ceres is handed the equivalent 7-residual problem
+//   J~ = Lambda^{1/2} V^T (6 rows; G = V Lambda V^T),  r~ = Lambda^{-1/2} V^T g,
+//   r~_7 = sqrt(C - |r~|^2) (zero Jacobian row),
+// which has J~^T J~ = G, J~^T r~ = g and |r~|^2 = C: the same Levenberg-Marquardt steps, step
+// acceptance and covariance as the N-residual problem, at one data pass per evaluation.
+class NormalEquationCost final : public ceres::SizedCostFunction<7, 6> {
+ public:
+  NormalEquationCost(const ScaledOrificeProblem& problem, const ceres::LossFunction* loss)
+      : problem_(problem), loss_(loss) {}
+
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
+    std::array<double, 6> p;
+    std::copy(parameters[0], parameters[0] + 6, p.begin());
+    const NormalEquations& sums = Sums(p);
+    if (!std::isfinite(sums.cost) || !sums.jtj.allFinite()) return false;
+    const Eigen::SelfAdjointEigenSolver<Matrix6> eigen(sums.jtj);
+    const Vector6 lambda = eigen.eigenvalues();
+    const Matrix6& v = eigen.eigenvectors();
+    const Vector6 vtg = v.transpose() * sums.jtr;
+    const double floor = lambda.maxCoeff() * std::numeric_limits<double>::epsilon();
+    double explained = 0.0;
+    for (int i = 0; i < 6; ++i) {
+      const bool kept = lambda[i] > floor;
+      const double sqrt_lambda = kept ? std::sqrt(lambda[i]) : 0.0;
+      residuals[i] = kept ? vtg[i] / sqrt_lambda : 0.0;
+      explained += residuals[i] * residuals[i];
+      if (jacobians != nullptr && jacobians[0] != nullptr) {
+        for (int k = 0; k < 6; ++k) jacobians[0][i * 6 + k] = sqrt_lambda * v(k, i);
+      }
+    }
+    residuals[6] = std::sqrt(std::max(0.0, sums.cost - explained));
+    if (jacobians != nullptr && jacobians[0] != nullptr) {
+      std::fill(jacobians[0] + 36, jacobians[0] + 42, 0.0);
+    }
+    return true;
+  }
+
+  // The sums at p, from the last evaluation when p is the same point (Ceres evaluates the
+  // final point, the covariance and the identifiability check need it again).
+  const NormalEquations& Sums(const std::array<double, 6>& p) const {
+    if (!cached_ || p != cached_p_) {
+      cached_sums_ = problem_.Evaluate(p, loss_);
+      cached_p_ = p;
+      cached_ = true;
+    }
+    return cached_sums_;
+  }
+
+ private:
+  const ScaledOrificeProblem& problem_;
+  const ceres::LossFunction* loss_;
+  mutable bool cached_ = false;
+  mutable std::array<double, 6> cached_p_{};
+  mutable NormalEquations cached_sums_;
+};
+
+struct Refinement {
+  std::array<double, 6> p{};
+  double cost = 0.0;
+  std::string termination;
+  int iterations = 0;
+  bool usable = false;
+  NormalEquations at_optimum;
+  std::optional<Matrix6> covariance;  // (J^T J)^{-1} from ceres::Covariance, scaled units
+};
+
+// Levenberg-Marquardt from `start`; with `covariance`, also ceres::Covariance at the optimum
+// (DENSE_SVD; absent when J^T J is rank deficient).
+Refinement RefineWithCeres(const ScaledOrificeProblem& problem, const ceres::LossFunction* loss,
+                           const std::array<double, 6>& start, bool covariance) {
+  Refinement result;
+  result.p = start;
+  auto* cost = new NormalEquationCost(problem, loss);
+  ceres::Problem ceres_problem;  // owns the cost function
+  ceres_problem.AddResidualBlock(cost, nullptr, result.p.data());
+  ceres::Solver::Options options;
+  options.minimizer_type = ceres::TRUST_REGION;
+  options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  options.linear_solver_type = ceres::DENSE_QR;
+  options.max_num_iterations = 200;
+  options.function_tolerance = 1e-12;
+  options.gradient_tolerance = 1e-14;
+  options.parameter_tolerance = 1e-12;
+  options.num_threads = 1;
+  options.logging_type = ceres::SILENT;
+  ceres::Solver::Summary summary;
+  ceres::Solve(options, &ceres_problem, &summary);
+  result.cost = 2.0 * summary.final_cost;  // Ceres' cost is half the sum of squares
+  result.termination = ceres::TerminationTypeToString(summary.termination_type);
+  result.iterations = static_cast<int>(summary.iterations.size()) - 1;
+  result.usable = summary.IsSolutionUsable() && summary.termination_type == ceres::CONVERGENCE;
+  result.at_optimum = cost->Sums(result.p);
+  if (covariance) {
+    ceres::Covariance::Options covariance_options;
+    covariance_options.algorithm_type = ceres::DENSE_SVD;
+    // Pseudo-inverse instead of a logged error when J^T J is rank deficient; such a fit is
+    // reported unidentifiable and its covariance is not used. Ceres' eigenvalue threshold
+    // 1e-14 is kMinReciprocalCondition squared.
+    covariance_options.null_space_rank = -1;
+    covariance_options.num_threads = 1;
+    ceres::Covariance ceres_covariance(covariance_options);
+    const std::vector<std::pair<const double*, const double*>> blocks = {
+        {result.p.data(), result.p.data()}};
+    Matrix6 block;
+    if (ceres_covariance.Compute(blocks, &ceres_problem) &&
+        ceres_covariance.GetCovarianceBlock(result.p.data(), result.p.data(), block.data())) {
+      result.covariance = block;  // symmetric: storage order does not matter
+    }
+  }
+  return result;
+}
+
+Identifiability CheckIdentifiability(const Matrix6& jtj) {
+  Identifiability id;
+  const Eigen::SelfAdjointEigenSolver<Matrix6> eigen(jtj);
+  const Vector6 lambda = eigen.eigenvalues();  // ascending
+  for (int i = 0; i < 6; ++i) id.singular_values[5 - i] = std::sqrt(std::max(0.0, lambda[i]));
+  const double largest = id.singular_values[0];
+  id.reciprocal_condition = largest > 0.0 ? id.singular_values[5] / largest : 0.0;
+  id.identifiable = std::isfinite(id.reciprocal_condition) &&
+                    id.reciprocal_condition >= kMinReciprocalCondition;
+  std::ostringstream text;
+  text.precision(2);
+  bool first_direction = true;
+  for (int i = 0; i < 6; ++i) {
+    const double sigma = std::sqrt(std::max(0.0, lambda[i]));
+    if (largest > 0.0 && sigma >= kMinReciprocalCondition * largest) break;
+    if (!first_direction) text << "; ";
+    first_direction = false;
+    const auto v = eigen.eigenvectors().col(i);
+    const int lead = [&] {
+      int k = 0;
+      v.cwiseAbs().maxCoeff(&k);
+      return k;
+    }();
+    const double sign = v[lead] < 0 ? -1.0 : 1.0;  // deterministic sign: leading term positive
+    for (int k = 0; k < 6; ++k) {
+      constexpr double kShownComponent = 0.1;
+      if (std::abs(v[k]) < kShownComponent) continue;
+      text << std::showpos << std::fixed << sign * v[k] << std::noshowpos << " " << kNames[k]
+           << " ";
+    }
+  }
+  id.unidentifiable = text.str();
+  while (!id.unidentifiable.empty() && id.unidentifiable.back() == ' ') id.unidentifiable.pop_back();
+  return id;
+}
+
+// Weights w_n (RMS 1): 1 / standard error of each window mean (in the residual's units), with
+// a floor at a tenth of the median error so one very quiet window cannot dominate.
+std::vector<double> PointWeights(const FlowPoints& points, Weighting weighting,
+                                 double q_scale, bool use_spread) {
+  const std::size_t n = points.size();
+  std::vector<double> w(n, 1.0);
+  if (!use_spread) return w;
+  std::vector<double> sigma(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    sigma[i] = points.q_sem_m3_per_s[i] /
+               (weighting == Weighting::kRelative ? points.q_m3_per_s[i] : q_scale);
+  }
+  std::vector<double> sorted = sigma;
+  std::nth_element(sorted.begin(), sorted.begin() + n / 2, sorted.end());
+  constexpr double kMedianFloor = 0.1;
+  const double floor = kMedianFloor * sorted[n / 2];
+  if (!(floor > 0.0)) return w;  // no spreads (single samples): uniform
+  double sum_squares = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    w[i] = 1.0 / std::max(sigma[i], floor);
+    sum_squares += w[i] * w[i];
+  }
+  const double rms = std::sqrt(sum_squares / static_cast<double>(n));
+  for (double& v : w) v /= rms;
+  return w;
+}
+
+double RobustScale(std::vector<double> r) {
+  const std::size_t mid = r.size() / 2;
+  std::nth_element(r.begin(), r.begin() + mid, r.end());
+  const double median = r[mid];
+  for (double& v : r) v = std::abs(v - median);
+  std::nth_element(r.begin(), r.begin() + mid, r.end());
+  return kMadToSigma * r[mid];
+}
+
+}  // namespace
+
+std::string ToString(Weighting weighting) {
+  return weighting == Weighting::kRelative ? "relative" : "absolute";
+}
+
+Expected<Weighting> WeightingFromString(const std::string& text) {
+  if (text == "relative") return Weighting::kRelative;
+  if (text == "absolute") return Weighting::kAbsolute;
+  return UsageError("expected --weighting relative or absolute, got \"" + text + "\"");
+}
+
+std::string ToString(RobustLoss loss) {
+  switch (loss) {
+    case RobustLoss::kNone: return "none";
+    case RobustLoss::kHuber: return "huber";
+    case RobustLoss::kCauchy: return "cauchy";
+  }
+  VALVEMAP_CHECK(false);
+  return {};
+}
+
+Expected<RobustLoss> RobustLossFromString(const std::string& text) {
+  for (const auto loss : {RobustLoss::kNone, RobustLoss::kHuber, RobustLoss::kCauchy}) {
+    if (text == ToString(loss)) return loss;
+  }
+  return UsageError("expected --loss none, huber or cauchy, got \"" + text + "\"");
+}
+
+std::string ToString(FitStatus status) {
+  switch (status) {
+    case FitStatus::kConverged: return "converged";
+    case FitStatus::kNotConverged: return "not_converged";
+    case FitStatus::kUnidentifiable: return "unidentifiable";
+  }
+  VALVEMAP_CHECK(false);
+  return {};
+}
+
+Expected<void> OrificeFitOptions::Validate() const {
+  if (!(spool_group_tolerance_m > 0.0)) return UsageError("spool group tolerance must be > 0 m");
+  if (simplex_points < 7) return UsageError("the simplex needs at least 7 points");
+  if (!(density_kg_per_m3 > 0.0)) return UsageError("density must be > 0 kg/m^3");
+  if (user_start) {
+    for (double v : *user_start) {
+      if (!std::isfinite(v)) return UsageError("the start model has a non-finite coefficient");
+    }
+  }
+  return {};
+}
+
+Expected<OrificeFit> FitModifiedOrifice(const FlowPoints& points, const OrificeFitOptions& options) {
+  if (auto valid = options.Validate(); !valid) return std::unexpected(valid.error());
+  constexpr std::size_t kMinPoints = 7;  // six coefficients and one degree of freedom
+  if (points.size() < kMinPoints) {
+    return BadInput("expected at least 7 operating points for six coefficients, got " +
+                    std::to_string(points.size()));
+  }
+  OrificeFit fit;
+  fit.points = points.size();
+  fit.weighting = options.weighting;
+  fit.loss = options.loss;
+  fit.model.branch = options.branch;
+
+  OrificeDomain& domain = fit.model.domain;
+  domain.x_min_m = *std::min_element(points.x_m.begin(), points.x_m.end());
+  domain.x_max_m = *std::max_element(points.x_m.begin(), points.x_m.end());
+  domain.dp_min_Pa = *std::min_element(points.dp_Pa.begin(), points.dp_Pa.end());
+  domain.dp_max_Pa = *std::max_element(points.dp_Pa.begin(), points.dp_Pa.end());
+  domain.q_min_m3_per_s = *std::min_element(points.q_m3_per_s.begin(), points.q_m3_per_s.end());
+  domain.q_max_m3_per_s = *std::max_element(points.q_m3_per_s.begin(), points.q_m3_per_s.end());
+  fit.scales = {domain.x_max_m, domain.dp_max_Pa, domain.q_max_m3_per_s};
+
+  fit.spread_weights = options.spread_weights &&
+                       std::any_of(points.q_sem_m3_per_s.begin(), points.q_sem_m3_per_s.end(),
+                                   [](double s) { return s > 0.0; });
+  const std::vector<double> weight =
+      PointWeights(points, options.weighting, fit.scales.q_m3_per_s, fit.spread_weights);
+  const ScaledOrificeProblem problem(points.x_m, points.dp_Pa, points.q_m3_per_s, weight,
+                                     options.weighting, fit.scales);
+  const std::size_t stride = (points.size() + options.simplex_points - 1) / options.simplex_points;
+  const ScaledOrificeProblem subsample(points.x_m, points.dp_Pa, points.q_m3_per_s, weight,
+                                       options.weighting, fit.scales, stride);
+  fit.simplex_points = subsample.size();
+  fit.groups = GroupSpoolPositions(points.x_m, options.spool_group_tolerance_m);
+  fit.curve_route = FitCurveFitRoute(points, fit.groups);
+
+  // Starts (issue 4 item 2).
+  auto add_start = [&](std::string name, bool available, std::string note,
+                       const std::array<double, 6>& c) {
+    FitStart start;
+    start.name = std::move(name);
+    start.available = available;
+    start.note = std::move(note);
+    start.start = c;
+    fit.starts.push_back(std::move(start));
+  };
+  add_start("curve-fit route (eqs 3.5-3.7)", fit.curve_route.available, fit.curve_route.note,
+            fit.curve_route.c);
+  add_start("thesis S0 (Sec. 3.2.3), scaled", true, "", thesis::kSimplexStart);
+  if (options.user_start) add_start(options.user_start_name, true, "", *options.user_start);
+
+  // Simplex over the scaled exponents with the linear coefficients projected out.
+  const auto simplex_objective = [&](const std::vector<double>& a) {
+    double cost = 0.0;
+    subsample.ProjectLinear(a[0], a[1], &cost);
+    return cost;
+  };
+  for (FitStart& start : fit.starts) {
+    if (!start.available) continue;
+    const auto scaled = fit.scales.ScaledFromSi(start.start);
+    std::vector<double> a = {std::clamp(scaled[2], -kMaxScaledExponent, kMaxScaledExponent),
+                             std::clamp(scaled[5], -kMaxScaledExponent, kMaxScaledExponent)};
+    NelderMeadOptions nm;
+    nm.initial_step = {std::max(kMinSimplexStep, thesis::kSimplexMutation * std::abs(a[0])),
+                       std::max(kMinSimplexStep, thesis::kSimplexMutation * std::abs(a[1]))};
+    nm.lower = {-kMaxScaledExponent, -kMaxScaledExponent};
+    nm.upper = {kMaxScaledExponent, kMaxScaledExponent};
+    start.simplex = MinimizeNelderMead(simplex_objective, a, nm);
+    const auto p = problem.ProjectLinear(start.simplex.x[0], start.simplex.x[1], &start.simplex_cost);
+    start.simplex_c = fit.scales.SiFromScaled(p);
+  }
+
+  // Robust loss scale from the best simplex result's residuals on the subsample.
+  std::size_t best_simplex = fit.starts.size();
+  for (std::size_t i = 0; i < fit.starts.size(); ++i) {
+    if (!fit.starts[i].available || !std::isfinite(fit.starts[i].simplex_cost)) continue;
+    if (best_simplex == fit.starts.size() ||
+        fit.starts[i].simplex_cost < fit.starts[best_simplex].simplex_cost) {
+      best_simplex = i;
+    }
+  }
+  if (best_simplex == fit.starts.size()) {
+    fit.status = FitStatus::kNotConverged;
+    fit.message = "no start gave a finite cost";
+    return fit;
+  }
+  std::unique_ptr<ceres::LossFunction> loss;
+  if (options.loss != RobustLoss::kNone) {
+    const double sigma = std::max(
+        RobustScale(subsample.Residuals(fit.scales.ScaledFromSi(fit.starts[best_simplex].simplex_c))),
+        std::numeric_limits<double>::min());
+    fit.loss_scale = (options.loss == RobustLoss::kHuber ? kHuberEfficiency95 : kCauchyEfficiency95) *
+                     sigma;
+    if (options.loss == RobustLoss::kHuber) {
+      loss = std::make_unique<ceres::HuberLoss>(fit.loss_scale);
+    } else {
+      loss = std::make_unique<ceres::CauchyLoss>(fit.loss_scale);
+    }
+  }
+
+  // Ceres from each distinct simplex result (starts that reached the same exponents share one
+  // refinement).
+  std::vector<Refinement> refinements(fit.starts.size());
+  for (std::size_t i = 0; i < fit.starts.size(); ++i) {
+    FitStart& start = fit.starts[i];
+    if (!start.available) continue;
+    std::optional<std::size_t> same;
+    for (std::size_t k = 0; k < i; ++k) {
+      if (fit.starts[k].available &&
+          std::abs(fit.starts[k].simplex.x[0] - start.simplex.x[0]) < kSameExponent &&
+          std::abs(fit.starts[k].simplex.x[1] - start.simplex.x[1]) < kSameExponent) {
+        same = k;
+      }
+    }
+    refinements[i] = same ? refinements[*same]
+                          : RefineWithCeres(problem, loss.get(),
+                                            fit.scales.ScaledFromSi(start.simplex_c), true);
+    start.refined_c = fit.scales.SiFromScaled(refinements[i].p);
+    start.refined_cost = refinements[i].cost;
+    start.ceres_termination = refinements[i].termination;
+    start.ceres_iterations = refinements[i].iterations;
+  }
+  fit.best_start = best_simplex;
+  for (std::size_t i = 0; i < fit.starts.size(); ++i) {
+    if (fit.starts[i].available && std::isfinite(fit.starts[i].refined_cost) &&
+        fit.starts[i].refined_cost < fit.starts[fit.best_start].refined_cost) {
+      fit.best_start = i;
+    }
+  }
+  const FitStart& best = fit.starts[fit.best_start];
+  const Refinement& refined = refinements[fit.best_start];
+  fit.model.c = best.refined_c;
+
+  // Identifiability and uncertainty at the optimum.
+  fit.identifiability = CheckIdentifiability(refined.at_optimum.jtj);
+  const double dof = static_cast<double>(points.size() - 6);
+  fit.residual_sigma = std::sqrt(refined.at_optimum.cost / dof);
+  if (fit.identifiability.identifiable) {
+    const std::optional<Matrix6>& scaled_covariance = refined.covariance;
+    if (scaled_covariance) {
+      const auto f = fit.scales.Factors();
+      Matrix6 c;
+      for (int i = 0; i < 6; ++i) {
+        for (int k = 0; k < 6; ++k) {
+          c(i, k) = fit.residual_sigma * fit.residual_sigma * (*scaled_covariance)(i, k) / (f[i] * f[k]);
+        }
+      }
+      fit.covariance = c;
+      for (int i = 0; i < 6; ++i) fit.standard_error[i] = std::sqrt(c(i, i));
+      for (int i = 0; i < 6; ++i) {
+        for (int k = 0; k < 6; ++k) {
+          fit.correlation(i, k) = c(i, k) / (fit.standard_error[i] * fit.standard_error[k]);
+        }
+      }
+    }
+  }
+
+  if (!fit.identifiability.identifiable) {
+    fit.status = FitStatus::kUnidentifiable;
+    std::ostringstream text;
+    text.precision(3);
+    text << "the data do not determine every coefficient: singular value ratio "
+         << fit.identifiability.reciprocal_condition << " < " << kMinReciprocalCondition
+         << " along " << fit.identifiability.unidentifiable;
+    if (fit.groups.center_m.size() < 3) {
+      text << " (" << fit.groups.center_m.size()
+           << " spool position(s): the exponents C3, C6 need at least 3)";
+    }
+    fit.message = text.str();
+  } else if (!refined.usable || !fit.covariance) {
+    fit.status = FitStatus::kNotConverged;
+    fit.message = "Ceres did not converge (" + refined.termination + ")";
+  } else {
+    fit.status = FitStatus::kConverged;
+  }
+
+  // 95 % prediction band over the data domain: parameter uncertainty (first order) plus the
+  // residual scatter of a new point of typical weight.
+  if (fit.covariance) {
+    for (int i = 0; i < kBandGrid; ++i) {
+      for (int k = 0; k < kBandGrid; ++k) {
+        const double x = domain.x_min_m + (domain.x_max_m - domain.x_min_m) * i / (kBandGrid - 1);
+        const double dp = domain.dp_min_Pa + (domain.dp_max_Pa - domain.dp_min_Pa) * k / (kBandGrid - 1);
+        std::array<ceres::Jet<double, 6>, 6> c;
+        for (int j = 0; j < 6; ++j) c[j] = ceres::Jet<double, 6>(fit.model.c[j], j);
+        const auto q = ModifiedOrificeFlow(c, x, dp);
+        const double variance_model = q.v.dot(*fit.covariance * q.v);
+        const double noise = fit.residual_sigma *
+                             (options.weighting == Weighting::kRelative ? q.a : fit.scales.q_m3_per_s);
+        fit.band.push_back({x, dp, q.a, kBand95 * std::sqrt(variance_model + noise * noise)});
+      }
+    }
+  }
+
+  // Baselines on the same points (issue 4 item 5).
+  const std::span<const double> measured = points.q_m3_per_s;
+  auto metrics = [&](const std::array<double, 6>& c) {
+    return ComputeFlowMetrics(measured, problem.Predict(fit.scales.ScaledFromSi(c)), fit.groups);
+  };
+  fit.fit = metrics(fit.model.c);
+  fit.simplex = metrics(fit.starts[best_simplex].simplex_c);
+  if (fit.curve_route.available) fit.curve_fit = metrics(fit.curve_route.c);
+  // Classical orifice, eq 3.2 with A = w x: Q = (Cd w) h, h = x sqrt(2 dP / rho); Cd w by
+  // linear least squares under the same weighting.
+  fit.turbulent_model.density_kg_per_m3 = options.density_kg_per_m3;
+  fit.turbulent_model.cd_w_m = 1.0;
+  double num = 0.0, den = 0.0;
+  std::vector<double> h(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    h[i] = fit.turbulent_model.Flow(points.x_m[i], points.dp_Pa[i]);
+    const double s = weight[i] / (options.weighting == Weighting::kRelative ? points.q_m3_per_s[i] : 1.0);
+    const double target = options.weighting == Weighting::kRelative ? weight[i] : weight[i] * points.q_m3_per_s[i];
+    num += s * h[i] * target;
+    den += s * h[i] * s * h[i];
+  }
+  fit.turbulent_model.cd_w_m = num / den;
+  for (double& v : h) v *= fit.turbulent_model.cd_w_m;
+  fit.turbulent = ComputeFlowMetrics(measured, h, fit.groups);
+  return fit;
+}
+
+}  // namespace valvemap

@@ -1,0 +1,43 @@
+// The valve-map document, schema "valvemap/orifice-model/1", written by `valvemap fit` and read
+// by predict, invert, zone and export. Fields (SI, units in the names):
+//   "schema": "valvemap/orifice-model/1"
+//   "equation": "modified turbulent orifice, thesis eq 3.8"
+//   "coefficients": {"C1": ..., "C6": ...}   x m, dP Pa, Q m^3/s (modified_orifice.h for units)
+//   "branch": "positive" | "negative" | "mirrored"
+//   "domain": {"x_min_m", "x_max_m", "dp_min_Pa", "dp_max_Pa", "q_min_m3_per_s", "q_max_m3_per_s"}
+//   "stderr": {"C1": ...}                     standard errors, same units (absent if unidentifiable)
+//   "covariance": [[...6...] x6]              C1..C6 order, SI
+//   "fit": {...}, "baselines": {...}          metrics (fit_report.h documents them)
+//   "provenance": {...}                       base/provenance.h
+// ReadOrificeModel needs only schema, coefficients, branch and domain.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "base/error.h"
+#include "orifice/modified_orifice.h"
+
+namespace valvemap {
+
+inline constexpr const char* kOrificeModelKind = "orifice-model";
+inline constexpr int kOrificeModelVersion = 1;
+
+// "positive" | "negative" | "mirrored" and back; FromString is a kBadInput error otherwise.
+std::string ToString(OrificeBranch branch);
+Expected<OrificeBranch> OrificeBranchFromString(const std::string& text);
+
+struct OrificeModelFile {
+  ModifiedOrifice model;            // coefficients, domain, branch
+  nlohmann::ordered_json document;  // the whole document as read (fit, baselines, stderr, ...)
+};
+
+// Reads and validates a model document: schema, six finite coefficients, a known branch, a
+// finite domain with min <= max. kBadInput error "path: expected ..." otherwise.
+Expected<OrificeModelFile> ReadOrificeModel(const std::string& path);
+
+// The "coefficients", "branch" and "domain" members of the document (schema first), for a
+// writer to extend with fit, baselines, stderr, covariance and provenance.
+nlohmann::ordered_json OrificeModelDocument(const ModifiedOrifice& model);
+
+}  // namespace valvemap

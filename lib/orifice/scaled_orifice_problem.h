@@ -1,0 +1,95 @@
+// The least-squares problem of fitting eq 3.8, scaled so every optimiser sees O(1) numbers
+// (issue 4: the SI coefficients span 1e-11 to 1e4).
+//
+// Scaling: xi = x / x_s, pi = dP / p_s, Q~ = Q / q_s with x_s, p_s, q_s the largest |x|, dP, Q
+// of the data. In these units eq 3.8 reads
+//   Q~ = [(b1 + b2 e^{a3 xi}) pi + b4 + b5 e^{a6 xi}] xi sqrt(pi)
+// with scaled parameters p = (b1, b2, a3, b4, b5, a6):
+//   b1 = C1 p_s^1.5 x_s / q_s, b2 likewise, a3 = C3 x_s, b4 = C4 p_s^0.5 x_s / q_s, b5 likewise,
+//   a6 = C6 x_s.
+// Residual of point n, weight w_n:
+//   relative (default): r_n = w_n (Q_model / Q_n - 1)  (maximum likelihood for a meter whose
+//                                                       noise is a percentage of reading)
+//   absolute (eq 3.9):  r_n = w_n (Q~_model - Q~_n)
+// Both are r_n = s_n Q~_model - t_n; for fixed (a3, a6) they are linear in (b1, b2, b4, b5),
+// which ProjectLinear solves exactly (variable projection).
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace ceres {
+class LossFunction;
+}
+
+namespace valvemap {
+
+enum class Weighting { kRelative, kAbsolute };
+
+struct OrificeScales {
+  double x_m = 1.0;
+  double dp_Pa = 1.0;
+  double q_m3_per_s = 1.0;
+
+  // p_i = C_i * factor_i (see the file comment).
+  std::array<double, 6> Factors() const;
+  std::array<double, 6> ScaledFromSi(const std::array<double, 6>& c) const;
+  std::array<double, 6> SiFromScaled(const std::array<double, 6>& p) const;
+};
+
+using Matrix6 = Eigen::Matrix<double, 6, 6>;
+using Vector6 = Eigen::Matrix<double, 6, 1>;
+
+// Sums over the data of one fused residual + Jacobian pass.
+struct NormalEquations {
+  double cost = 0.0;  // sum rho(r_n^2) (rho(s) = s without a robust loss)
+  Matrix6 jtj = Matrix6::Zero();  // sum w'_n J_n^T J_n, w'_n = rho'(r_n^2) (IRLS)
+  Vector6 jtr = Vector6::Zero();  // sum w'_n J_n^T r_n (the exact half gradient of the cost)
+};
+
+class ScaledOrificeProblem {
+ public:
+  // Points (SI) with their weights w_n (any positive scale); `stride` > 1 keeps every
+  // stride-th point (a deterministic subsample for the simplex).
+  ScaledOrificeProblem(std::span<const double> x_m, std::span<const double> dp_Pa,
+                       std::span<const double> q_m3_per_s, std::span<const double> weight,
+                       Weighting weighting, const OrificeScales& scales, std::size_t stride = 1);
+
+  std::size_t size() const { return a_.size(); }
+
+  // Variable projection: for scaled exponents (a3, a6) the (b1, b2, b4, b5) minimising sum r^2
+  // (4x4 normal equations, LDLT); returns the full parameter vector and writes the cost.
+  std::array<double, 6> ProjectLinear(double a3, double a6, double* cost) const;
+
+  // One pass: cost, J^T J and J^T r at scaled parameters p, with the analytic Jacobian row
+  //   dr/dp = s_n xi sqrt(pi) [pi, pi e3, b2 xi pi e3, 1, e6, b5 xi e6],  e3 = e^{a3 xi}, ...
+  // `loss` (may be null) is applied per point, IRLS-weighted as described above.
+  NormalEquations Evaluate(const std::array<double, 6>& p, const ceres::LossFunction* loss) const;
+
+  // The residuals r_n at p (for the robust scale estimate).
+  std::vector<double> Residuals(const std::array<double, 6>& p) const;
+
+  // Predicted flows Q_n at p, SI (m^3/s), for the metrics.
+  std::vector<double> Predict(const std::array<double, 6>& p) const;
+
+ private:
+  // e^{a3 xi} and e^{a6 xi} once per run of equal consecutive spool readings (a held position
+  // read by an ADC repeats its value), gathered per point: exact, and it spares most of the
+  // exponentials on rig data.
+  void Exponentials(double a3, double a6, Eigen::ArrayXd* e3, Eigen::ArrayXd* e6) const;
+  // visit(lane, n) for every point, in groups of kLanes consecutive points (lane = n mod 4).
+  template <typename Visit>
+  void ForEachPoint(Visit&& visit) const;
+
+  // Per point: a = s u pi and b = s u (u = xi sqrt(pi)), target t, factor s, run index.
+  std::vector<double> a_, b_, t_, s_;
+  std::vector<std::uint32_t> run_;
+  std::vector<double> run_xi_;  // xi of each run
+  double q_scale_m3_per_s_ = 1.0;
+};
+
+}  // namespace valvemap

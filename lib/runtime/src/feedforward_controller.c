@@ -1,0 +1,33 @@
+/* Linearizing feedforward velocity controller, thesis Fig. 5.8. */
+#include "runtime/feedforward_controller.h"
+
+vm_status vm_feedforward_step(const vm_feedforward_controller* params,
+                              vm_feedforward_state* state, const vm_feedforward_input* input,
+                              vm_feedforward_output* output) {
+  vm_status status;
+  vm_real velocity = 0, flow, spool = 0, dp = 0, voltage = 0;
+  if (output == 0) return VM_STATUS_INVALID_ARGUMENT;
+  output->voltage_V = 0;
+  output->spool_command_m = 0;
+  output->flow_desired_m3_per_s = 0;
+  output->actuator_velocity_m_per_s = 0;
+  output->dp_Pa = 0;
+  output->in_zone = 0;
+  if (params == 0 || state == 0 || input == 0) return VM_STATUS_INVALID_ARGUMENT;
+  status = vm_actuator_velocity_from_angular_velocity(
+      &params->arm, input->theta_rad, input->theta_dot_desired_rad_per_s, &velocity);
+  flow = params->arm.piston_area_m2 * velocity; /* leakage neglected (Sec. 5.2) */
+  status |= vm_spool_from_blank_flow(&params->metering, flow, input->supply_Pa, input->blank_Pa,
+                                     input->tank_Pa, &spool, &dp);
+  /* A stop (no flow) is safe anywhere; a flow is trusted only inside the zone. */
+  output->in_zone = flow == 0 ? 1 : vm_in_zone(&params->zone, dp, flow < 0 ? -flow : flow);
+  if (!output->in_zone) status |= VM_STATUS_OUT_OF_ZONE;
+  status |= vm_spool_controller_step(&params->spool, &state->spool, spool,
+                                     input->spool_measured_m, &voltage, 0);
+  output->voltage_V = voltage;
+  output->spool_command_m = spool;
+  output->flow_desired_m3_per_s = flow;
+  output->actuator_velocity_m_per_s = velocity;
+  output->dp_Pa = dp;
+  return status;
+}

@@ -1,0 +1,41 @@
+# Fails unless the only symbols the runtime archive needs from outside itself are the libm
+# functions it is allowed (sqrt, exp, sin, cos, sincos and their float versions): no malloc,
+# no stdio, nothing else.
+cmake_policy(SET CMP0057 NEW)  # if(... IN_LIST ...)
+execute_process(COMMAND ${NM} --format=posix ${ARCHIVE}
+  OUTPUT_VARIABLE listing RESULT_VARIABLE result)
+if(NOT result EQUAL 0)
+  message(FATAL_ERROR "nm failed on ${ARCHIVE}")
+endif()
+# posix format: "name type [value size]"; U is undefined, anything else is defined here.
+string(REPLACE "\n" ";" lines "${listing}")
+set(defined "")
+set(undefined "")
+foreach(line IN LISTS lines)
+  if(line MATCHES "^([^ ]+) ([A-Za-z])( |$)")
+    set(type ${CMAKE_MATCH_2})
+    string(REGEX REPLACE "@.*" "" symbol "${CMAKE_MATCH_1}")
+    if(type STREQUAL "U")
+      list(APPEND undefined ${symbol})
+    else()
+      list(APPEND defined ${symbol})
+    endif()
+  endif()
+endforeach()
+# gcc fuses sin(t) and cos(t) of the same argument into one sincos call.
+set(allowed sqrt exp sin cos sincos sqrtf expf sinf cosf sincosf)
+set(external "")
+foreach(symbol IN LISTS undefined)
+  if(symbol IN_LIST defined OR symbol MATCHES "^__(asan|ubsan|sanitizer|lsan)_")
+    continue()  # another object of the archive, or instrumentation of the sanitizer build
+  endif()
+  if(NOT symbol IN_LIST allowed)
+    message(FATAL_ERROR "runtime references ${symbol}: only ${allowed} are allowed")
+  endif()
+  list(APPEND external ${symbol})
+endforeach()
+list(REMOVE_DUPLICATES external)
+if(NOT external)
+  message(FATAL_ERROR "no libm reference found in ${ARCHIVE}: the nm listing format changed?")
+endif()
+message(STATUS "external references, all libm: ${external}")

@@ -1,0 +1,9 @@
+# Signal processing between ingestion and the fits: steady windows, filters, delays, derivatives.
+valvemap_add_library(NAME signal
+  SOURCES steady_window.cc delay_estimate.cc
+    mains_removal.cc step_features.cc
+  DEPS valvemap::base Eigen3::Eigen)
+
+valvemap_add_test(NAME signal_test
+  SOURCES test/steady_window_test.cc test/delay_estimate_test.cc
+  DEPS valvemap::signal)

@@ -1,0 +1,436 @@
+#include "sim/procedures.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <functional>
+#include <numbers>
+#include <sstream>
+
+#include "base/json_document.h"
+#include "base/provenance.h"
+#include "base/sha256.h"
+#include "kinematics/arm_kinematics.h"
+#include "sim/rig_simulator.h"
+#include "sim/spool_controller.h"
+
+namespace valvemap::sim {
+namespace {
+
+constexpr double kMPa = 1e6;
+constexpr double kMm = 1e-3;
+constexpr double kDegree_rad = std::numbers::pi / 180.0;
+// The low-flow runs end this far below the top of the arm's range.
+constexpr double kLowFlowStopMargin_rad = 0.5 * kDegree_rad;
+// Cylinder position loop of the flow-estimator test (Fig. 3.24); tuned on the default rig:
+// crossover near 10 rad/s on the full edge's flow gain, the deadband taking the spool through
+// the overlap and most of the notches.
+constexpr CylinderLoopGains kSinusoidLoop{0.08, 0.2, 3.5e-3, 1.0e-3};
+
+// "%g" of a value in a unit, for names and metadata.
+std::string Format(double value, int digits = 6) {
+  std::ostringstream text;
+  text.precision(digits);
+  text << value;
+  return text.str();
+}
+std::string WithUnit(double si, double scale, const std::string& unit) {
+  return Format(si / scale) + " " + unit;
+}
+std::string ListWithUnit(const std::vector<double>& si, double scale, const std::string& unit) {
+  std::string text;
+  for (std::size_t i = 0; i < si.size(); ++i) text += (i ? ", " : "") + Format(si[i] / scale);
+  return text + " " + unit;
+}
+
+// A recorded column: header, unit, digits, and what it records.
+struct ColumnSpec {
+  const char* name;
+  const char* unit;
+  int digits;
+  std::function<double(const SensorReadings&, const PlantState&, double command_V)> value;
+};
+
+std::vector<ColumnSpec> ColumnsFor(Circuit circuit) {
+  using R = const SensorReadings&;
+  using S = const PlantState&;
+  constexpr int kMeasured = 7, kTruth = 9, kTime = 10;
+  std::vector<ColumnSpec> columns = {
+      {"t", "s", kTime, [](R r, S, double) { return r.t_s; }},
+      {"v", "V", kMeasured, [](R, S, double v) { return v; }},
+      {"x", "mm", kMeasured, [](R r, S, double) { return r.spool_m; }},
+      {"ps", "MPa", kMeasured, [](R r, S, double) { return r.supply_Pa; }},
+      {"temp", "degC", kMeasured, [](R r, S, double) { return r.temperature_degC; }},
+  };
+  if (circuit == Circuit::kPortsBlocked) {
+    columns.push_back({"dp_pilot", "MPa", kMeasured, [](R r, S, double) { return r.pilot_pressure_Pa; }});
+    columns.push_back({"dp_pilot_true", "MPa", kTruth, [](R, S s, double) { return s.pilot_pressure_Pa; }});
+    columns.push_back({"x_true", "mm", kTruth, [](R, S s, double) { return s.spool_m; }});
+    return columns;
+  }
+  columns.push_back({"p1", "MPa", kMeasured, [](R r, S, double) { return r.port_a_Pa; }});
+  columns.push_back({"p2", "MPa", kMeasured, [](R r, S, double) { return r.port_b_Pa; }});
+  columns.push_back({"pt", "MPa", kMeasured, [](R r, S, double) { return r.tank_Pa; }});
+  columns.push_back({"dp", "MPa", kMeasured, [](R r, S, double) { return r.meter_in_drop_Pa; }});
+  columns.push_back({"q", "L/min", kMeasured, [](R r, S, double) { return r.flow_m3_per_s; }});
+  if (circuit == Circuit::kCylinder) {
+    columns.push_back({"cyl", "mm", kMeasured, [](R r, S, double) { return r.cylinder_m; }});
+    columns.push_back({"theta", "deg", kMeasured, [](R r, S, double) { return r.angle_rad; }});
+  }
+  columns.push_back({"x_true", "mm", kTruth, [](R, S s, double) { return s.spool_m; }});
+  columns.push_back({"dp_true", "MPa", kTruth, [](R, S s, double) { return s.meter_in_drop_Pa; }});
+  columns.push_back({"q_true", "L/min", kTruth, [](R, S s, double) { return s.metered_flow_m3_per_s; }});
+  if (circuit == Circuit::kCylinder) {
+    columns.push_back({"q_valve_true", "L/min", kTruth, [](R, S s, double) { return s.valve_flow_m3_per_s; }});
+  }
+  return columns;
+}
+
+// One run to simulate.
+struct RunSpec {
+  std::string name;
+  Circuit circuit = Circuit::kPortsBlocked;
+  OperatingConditions conditions;
+  double duration_s = 0.0;
+  double sample_rate_Hz = 0.0;
+  // Given the rig and the control period, the controller for this run.
+  std::function<Controller(const Rig&)> make_controller;
+  std::function<void(double t_s, RigSimulator&)> schedule;  // optional: set points over time
+  std::function<bool(const PlantState&)> stop;              // optional: end the run early
+  std::vector<std::pair<std::string, std::string>> metadata;
+};
+
+std::string RigHash(const Rig& rig) {
+  const Expected<std::string> text = SerializeDocument(RigToJson(rig));
+  VALVEMAP_CHECK(text.has_value());  // a validated rig is finite
+  return Sha256Hex(*text);
+}
+
+Run Simulate(const SimulationSetup& setup, const Rig& rig, const std::string& procedure,
+             std::size_t index, std::size_t count, const RunSpec& spec) {
+  const double period = rig.integration.control_period_s;
+  RigSimulator sim(rig, spec.circuit, spec.conditions, setup.seed, index);
+  const Controller controller = spec.make_controller(rig);
+  const auto periods = static_cast<long long>(std::llround(spec.duration_s / period));
+  const long long decimation = std::max(1LL, std::llround(1.0 / (spec.sample_rate_Hz * period)));
+
+  const std::vector<ColumnSpec> specs = ColumnsFor(spec.circuit);
+  std::vector<std::vector<double>> values(specs.size());
+  for (long long k = 0; k <= periods; ++k) {
+    if (spec.schedule) spec.schedule(static_cast<double>(k) * period, sim);
+    const SensorReadings readings = sim.Sense();
+    const double command = controller(readings);
+    if (k % decimation == 0) {
+      for (std::size_t c = 0; c < specs.size(); ++c) values[c].push_back(specs[c].value(readings, sim.truth(), command));
+    }
+    if (spec.stop && spec.stop(sim.truth())) break;
+    sim.Advance(command);
+  }
+
+  Run run;
+  run.name = procedure + "_" + spec.name;
+  run.metadata = {
+      {"generator", std::string("valvesim ") + ToolkitVersion() + " (SIMULATED data, not a rig measurement)"},
+      {"procedure", procedure},
+      {"run", std::to_string(index + 1) + " of " + std::to_string(count)},
+      {"seed", std::to_string(setup.seed)},
+      {"noise_stream", std::to_string(index)},
+      {"rig", setup.rig_source},
+      {"rig_sha256", RigHash(rig)},
+      {"control_period", WithUnit(period, 1.0, "s")},
+      {"sample_period", WithUnit(static_cast<double>(decimation) * period, 1.0, "s")},
+  };
+  run.metadata.insert(run.metadata.end(), spec.metadata.begin(), spec.metadata.end());
+  if (spec.circuit == Circuit::kCylinder) {
+    run.metadata.push_back({"piston_area", WithUnit(sim.cylinder_cap_area_m2(), 1e-6, "mm^2")});
+    run.metadata.push_back({"line_delay", WithUnit(sim.line_delay_s(), 1.0, "s")});
+  }
+  if (spec.circuit == Circuit::kPortsBlocked) {
+    run.metadata.push_back({"dp_pilot", "primary-stage differential pressure (spool ends), the main stage's drive"});
+  }
+  run.metadata.push_back({"truth_columns", "*_true are noise-free simulator truth"});
+  for (std::size_t c = 0; c < specs.size(); ++c) {
+    run.columns.push_back(OutputColumn{specs[c].name, specs[c].unit, std::move(values[c]), specs[c].digits});
+  }
+  return run;
+}
+
+std::vector<Run> SimulateAll(const SimulationSetup& setup, const Rig& rig, const std::string& procedure,
+                             const std::vector<RunSpec>& specs) {
+  std::vector<Run> runs;
+  for (std::size_t i = 0; i < specs.size(); ++i) runs.push_back(Simulate(setup, rig, procedure, i, specs.size(), specs[i]));
+  return runs;
+}
+
+// An open-loop command as a function of time.
+std::function<Controller(const Rig&)> OpenLoop(std::function<double(double)> command) {
+  return [command = std::move(command)](const Rig&) {
+    return Controller([command](const SensorReadings& r) { return command(r.t_s); });
+  };
+}
+
+std::function<Controller(const Rig&)> HoldSpool(double spool_m) {
+  return [spool_m](const Rig& rig) {
+    return MakeSpoolPositionController([spool_m](double) { return spool_m; }, SpoolLoopGains{},
+                                       rig.integration.control_period_s);
+  };
+}
+
+Expected<void> Require(bool condition, const std::string& message) {
+  if (!condition) return UsageError(message);
+  return {};
+}
+
+bool AllPositive(const std::vector<double>& values) {
+  return !values.empty() && std::all_of(values.begin(), values.end(), [](double v) { return std::isfinite(v) && v > 0.0; });
+}
+
+std::vector<std::pair<std::string, std::string>> Conditions(double supply_Pa, double temperature_degC) {
+  return {{"supply_pressure", WithUnit(supply_Pa, kMPa, "MPa")},
+          {"temperature", WithUnit(temperature_degC, 1.0, "degC")}};
+}
+
+}  // namespace
+
+const std::vector<double>& Run::Values(const std::string& column_name) const {
+  const auto found = std::find_if(columns.begin(), columns.end(),
+                                  [&](const OutputColumn& c) { return c.name == column_name; });
+  VALVEMAP_CHECK(found != columns.end());
+  return found->values;
+}
+
+Expected<void> StaticFlowOptions::Validate() const {
+  if (auto ok = Require(AllPositive(spool_m), "static-flow: spool positions must be positive"); !ok) return ok;
+  if (auto ok = Require(AllPositive(load_Pa), "static-flow: load pressures must be positive"); !ok) return ok;
+  if (auto ok = Require(supply_Pa > *std::max_element(load_Pa.begin(), load_Pa.end()),
+                        "static-flow: every load pressure must be below the supply pressure"); !ok) return ok;
+  if (auto ok = Require(step_duration_s >= 10.0, "static-flow: each load step lasts >= 10 s (Sec. 3.2.1)"); !ok) return ok;
+  return Require(sample_rate_Hz > 0.0, "static-flow: sample rate must be positive");
+}
+
+Expected<void> LowFlowOptions::Validate() const {
+  if (auto ok = Require(AllPositive(spool_m), "low-flow: spool positions must be positive"); !ok) return ok;
+  if (auto ok = Require(AllPositive(supply_Pa), "low-flow: supply pressures must be positive"); !ok) return ok;
+  if (auto ok = Require(max_duration_s > 0.0, "low-flow: duration must be positive"); !ok) return ok;
+  return Require(sample_rate_Hz > 0.0, "low-flow: sample rate must be positive");
+}
+
+Expected<void> PrimaryStaticOptions::Validate() const {
+  if (auto ok = Require(AllPositive(supply_Pa), "primary-static: supply pressures must be positive"); !ok) return ok;
+  if (auto ok = Require(repeats >= 1, "primary-static: repeats must be >= 1"); !ok) return ok;
+  if (auto ok = Require(step_V > 0.0 && max_V >= step_V, "primary-static: need 0 < step <= max voltage"); !ok) return ok;
+  if (auto ok = Require(step_duration_s > 0.0, "primary-static: step duration must be positive"); !ok) return ok;
+  return Require(sample_rate_Hz > 0.0, "primary-static: sample rate must be positive");
+}
+
+Expected<void> PrimaryStepOptions::Validate() const {
+  if (auto ok = Require(!command_V.empty(), "primary-step: give at least one step voltage"); !ok) return ok;
+  if (auto ok = Require(supply_Pa > 0.0, "primary-step: supply pressure must be positive"); !ok) return ok;
+  if (auto ok = Require(duration_s > step_time_s && step_time_s >= 0.0, "primary-step: the step must come before the end"); !ok) return ok;
+  return Require(sample_rate_Hz > 0.0, "primary-step: sample rate must be positive");
+}
+
+Expected<void> PrimaryRampOptions::Validate() const {
+  if (auto ok = Require(peak_V > 0.0 && ramp_rate_V_per_s > 0.0, "primary-ramp: peak and rate must be positive"); !ok) return ok;
+  if (auto ok = Require(supply_Pa > 0.0, "primary-ramp: supply pressure must be positive"); !ok) return ok;
+  return Require(sample_rate_Hz > 0.0, "primary-ramp: sample rate must be positive");
+}
+
+Expected<void> MainStepOptions::Validate() const {
+  if (auto ok = Require(!temperature_degC.empty(), "main-step: give at least one temperature"); !ok) return ok;
+  if (auto ok = Require(supply_Pa > 0.0, "main-step: supply pressure must be positive"); !ok) return ok;
+  if (auto ok = Require(duration_s > step_time_s && step_time_s >= 0.0, "main-step: the step must come before the end"); !ok) return ok;
+  return Require(sample_rate_Hz > 0.0, "main-step: sample rate must be positive");
+}
+
+Expected<void> SinusoidOptions::Validate() const {
+  if (auto ok = Require(AllPositive(frequency_Hz), "sinusoid: frequencies must be positive"); !ok) return ok;
+  if (auto ok = Require(AllPositive(supply_Pa), "sinusoid: supply pressures must be positive"); !ok) return ok;
+  if (auto ok = Require(amplitude_m > 0.0 && duration_s > 0.0, "sinusoid: amplitude and duration must be positive"); !ok) return ok;
+  return Require(sample_rate_Hz > 0.0, "sinusoid: sample rate must be positive");
+}
+
+Expected<std::vector<Run>> SimulateStaticFlow(const SimulationSetup& setup, const StaticFlowOptions& o) {
+  if (auto ok = o.Validate(); !ok) return std::unexpected(ok.error());
+  std::vector<RunSpec> specs;
+  for (const double x : o.spool_m) {
+    RunSpec spec;
+    spec.name = "x" + Format(x / kMm) + "mm";
+    spec.circuit = Circuit::kLoadValve;
+    spec.conditions = {o.supply_Pa, o.temperature_degC, o.load_Pa.front(), 0.0};
+    spec.duration_s = o.step_duration_s * static_cast<double>(o.load_Pa.size());
+    spec.sample_rate_Hz = o.sample_rate_Hz;
+    spec.make_controller = HoldSpool(x);
+    spec.schedule = [o](double t, RigSimulator& sim) {
+      const auto step = std::min(static_cast<std::size_t>(t / o.step_duration_s), o.load_Pa.size() - 1);
+      sim.SetLoadPressure(o.load_Pa[step]);
+    };
+    spec.metadata = Conditions(o.supply_Pa, o.temperature_degC);
+    spec.metadata.push_back({"spool_setpoint", WithUnit(x, kMm, "mm")});
+    spec.metadata.push_back({"load_pressures", ListWithUnit(o.load_Pa, kMPa, "MPa")});
+    spec.metadata.push_back({"load_step_duration", WithUnit(o.step_duration_s, 1.0, "s")});
+    specs.push_back(std::move(spec));
+  }
+  return SimulateAll(setup, setup.rig, "static-flow", specs);
+}
+
+Expected<std::vector<Run>> SimulateLowFlow(const SimulationSetup& setup, const LowFlowOptions& o) {
+  if (auto ok = o.Validate(); !ok) return std::unexpected(ok.error());
+  const ArmGeometry& arm = setup.rig.arm.geometry;
+  std::vector<RunSpec> specs;
+  for (const double x : o.spool_m) {
+    for (const double ps : o.supply_Pa) {
+      RunSpec spec;
+      spec.name = "x" + Format(x / kMm) + "mm_ps" + Format(ps / kMPa) + "MPa";
+      spec.circuit = Circuit::kCylinder;
+      spec.conditions = {ps, o.temperature_degC, 0.0, arm.theta_min_rad};
+      spec.duration_s = o.max_duration_s;
+      spec.sample_rate_Hz = o.sample_rate_Hz;
+      spec.make_controller = HoldSpool(x);
+      const double top = arm.theta_max_rad - kLowFlowStopMargin_rad;
+      spec.stop = [top](const PlantState& s) { return s.angle_rad >= top; };
+      spec.metadata = Conditions(ps, o.temperature_degC);
+      spec.metadata.push_back({"spool_setpoint", WithUnit(x, kMm, "mm")});
+      specs.push_back(std::move(spec));
+    }
+  }
+  return SimulateAll(setup, setup.rig, "low-flow", specs);
+}
+
+Expected<std::vector<Run>> SimulatePrimaryStatic(const SimulationSetup& setup, const PrimaryStaticOptions& o) {
+  if (auto ok = o.Validate(); !ok) return std::unexpected(ok.error());
+  const int steps = static_cast<int>(std::floor(o.max_V / o.step_V + 1e-9));
+  std::vector<RunSpec> specs;
+  for (const double ps : o.supply_Pa) {
+    for (int repeat = 1; repeat <= o.repeats; ++repeat) {
+      RunSpec spec;
+      spec.name = "ps" + Format(ps / kMPa) + "MPa_r" + std::to_string(repeat);
+      spec.conditions = {ps, o.temperature_degC, 0.0, 0.0};
+      spec.duration_s = o.step_duration_s * (steps + 1);
+      spec.sample_rate_Hz = o.sample_rate_Hz;
+      spec.make_controller = OpenLoop([o, steps](double t) {
+        return o.step_V * std::min(std::floor(t / o.step_duration_s), static_cast<double>(steps));
+      });
+      spec.metadata = Conditions(ps, o.temperature_degC);
+      spec.metadata.push_back({"staircase", "0 V to " + Format(steps * o.step_V) + " V by " + Format(o.step_V) +
+                                                " V, " + Format(o.step_duration_s) + " s each"});
+      specs.push_back(std::move(spec));
+    }
+  }
+  return SimulateAll(setup, setup.rig, "primary-static", specs);
+}
+
+Expected<std::vector<Run>> SimulatePrimaryStep(const SimulationSetup& setup, const PrimaryStepOptions& o) {
+  if (auto ok = o.Validate(); !ok) return std::unexpected(ok.error());
+  // The primary stage's 5 ms lag needs a fast record: the DAQ and the command run at the
+  // sample rate for this test.
+  Rig rig = setup.rig;
+  rig.integration.control_period_s = 1.0 / o.sample_rate_Hz;
+  std::vector<RunSpec> specs;
+  for (const double v : o.command_V) {
+    RunSpec spec;
+    spec.name = Format(v) + "V";
+    spec.conditions = {o.supply_Pa, o.temperature_degC, 0.0, 0.0};
+    spec.duration_s = o.duration_s;
+    spec.sample_rate_Hz = o.sample_rate_Hz;
+    spec.make_controller = OpenLoop([v, step = o.step_time_s](double t) { return t >= step ? v : 0.0; });
+    spec.metadata = Conditions(o.supply_Pa, o.temperature_degC);
+    spec.metadata.push_back({"step", WithUnit(v, 1.0, "V")});
+    spec.metadata.push_back({"step_time", WithUnit(o.step_time_s, 1.0, "s")});
+    specs.push_back(std::move(spec));
+  }
+  return SimulateAll(setup, rig, "primary-step", specs);
+}
+
+Expected<std::vector<Run>> SimulatePrimaryRamp(const SimulationSetup& setup, const PrimaryRampOptions& o) {
+  if (auto ok = o.Validate(); !ok) return std::unexpected(ok.error());
+  const double rise_s = o.peak_V / o.ramp_rate_V_per_s;
+  std::vector<RunSpec> specs;
+  for (const double sign : {1.0, -1.0}) {
+    RunSpec spec;
+    spec.name = sign > 0 ? "up" : "down";
+    spec.conditions = {o.supply_Pa, o.temperature_degC, 0.0, 0.0};
+    spec.duration_s = 2.0 * rise_s;
+    spec.sample_rate_Hz = o.sample_rate_Hz;
+    spec.make_controller = OpenLoop([sign, rise_s, o](double t) {
+      return sign * o.ramp_rate_V_per_s * (t <= rise_s ? t : std::max(2.0 * rise_s - t, 0.0));
+    });
+    spec.metadata = Conditions(o.supply_Pa, o.temperature_degC);
+    spec.metadata.push_back({"ramp", "0 V to " + Format(sign * o.peak_V) + " V and back at " +
+                                         Format(o.ramp_rate_V_per_s) + " V/s"});
+    specs.push_back(std::move(spec));
+  }
+  return SimulateAll(setup, setup.rig, "primary-ramp", specs);
+}
+
+Expected<std::vector<Run>> SimulateMainStep(const SimulationSetup& setup, const MainStepOptions& o) {
+  if (auto ok = o.Validate(); !ok) return std::unexpected(ok.error());
+  std::vector<RunSpec> specs;
+  for (const double temperature : o.temperature_degC) {
+    RunSpec spec;
+    spec.name = Format(temperature) + "degC";
+    spec.conditions = {o.supply_Pa, temperature, 0.0, 0.0};
+    spec.duration_s = o.duration_s;
+    spec.sample_rate_Hz = o.sample_rate_Hz;
+    spec.make_controller = OpenLoop([v = o.command_V, step = o.step_time_s](double t) { return t >= step ? v : 0.0; });
+    spec.metadata = Conditions(o.supply_Pa, temperature);
+    spec.metadata.push_back({"step", WithUnit(o.command_V, 1.0, "V")});
+    spec.metadata.push_back({"step_time", WithUnit(o.step_time_s, 1.0, "s")});
+    specs.push_back(std::move(spec));
+  }
+  return SimulateAll(setup, setup.rig, "main-step", specs);
+}
+
+Expected<std::vector<Run>> SimulateSinusoid(const SimulationSetup& setup, const SinusoidOptions& o) {
+  if (auto ok = o.Validate(); !ok) return std::unexpected(ok.error());
+  const ArmGeometry& arm = setup.rig.arm.geometry;
+  const double retracted = CylinderLengthFromAngle(arm, arm.theta_min_rad);
+  const double stroke = CylinderLengthFromAngle(arm, arm.theta_max_rad) - retracted;
+  if (auto ok = Require(2.0 * o.amplitude_m < stroke, "sinusoid: the amplitude must fit in the stroke of " +
+                                                          WithUnit(stroke, kMm, "mm"));
+      !ok) {
+    return std::unexpected(ok.error());
+  }
+  const double middle = 0.5 * stroke;
+  const double start_angle = AngleFromCylinderLength(arm, retracted + middle);
+  std::vector<RunSpec> specs;
+  for (const double f : o.frequency_Hz) {
+    for (const double ps : o.supply_Pa) {
+      RunSpec spec;
+      spec.name = Format(f) + "Hz_ps" + Format(ps / kMPa) + "MPa";
+      spec.circuit = Circuit::kCylinder;
+      spec.conditions = {ps, o.temperature_degC, 0.0, start_angle};
+      spec.duration_s = o.duration_s;
+      spec.sample_rate_Hz = o.sample_rate_Hz;
+      const double amplitude = o.amplitude_m;
+      spec.make_controller = [=](const Rig& rig) {
+        return MakeCylinderPositionController(
+            [=](double t) { return middle + amplitude * std::sin(2.0 * std::numbers::pi * f * t); },
+            kSinusoidLoop, SpoolLoopGains{}, rig.integration.control_period_s);
+      };
+      spec.metadata = Conditions(ps, o.temperature_degC);
+      spec.metadata.push_back({"frequency", Format(f) + " Hz"});
+      spec.metadata.push_back({"cylinder_reference", WithUnit(middle, kMm, "mm") + " + " +
+                                                         WithUnit(amplitude, kMm, "mm") + " sin(2 pi f t)"});
+      specs.push_back(std::move(spec));
+    }
+  }
+  return SimulateAll(setup, setup.rig, "sinusoid", specs);
+}
+
+Expected<std::vector<std::string>> WriteRuns(const std::vector<Run>& runs, const std::string& directory) {
+  std::error_code error;
+  std::filesystem::create_directories(directory, error);
+  if (error) return BadInput("cannot create directory " + directory + ": " + error.message());
+  std::vector<std::string> paths;
+  for (const Run& run : runs) {
+    const std::string path = (std::filesystem::path(directory) / (run.name + ".csv")).string();
+    if (Expected<void> written = WriteRecording(path, run.metadata, run.columns); !written) {
+      return std::unexpected(written.error());
+    }
+    paths.push_back(path);
+  }
+  return paths;
+}
+
+}  // namespace valvemap::sim

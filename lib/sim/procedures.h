@@ -1,0 +1,145 @@
+// The rig procedures of the source thesis, each returning its recordings in memory (one Run
+// per CSV file) so that other stages' tests can generate data in-process, and WriteRuns to put
+// them in a folder. Every procedure is reproducible from its seed: run i of a procedure draws
+// its noise from stream i of that seed (noise_source.h).
+//
+// Columns (read by log/csv_reader.h with no overrides; units in brackets):
+//   all:            t [s], v [V] (command), x [mm] (spool LVDT), ps [MPa], temp [degC]
+//   ports blocked:  dp_pilot [MPa] (primary-stage dP, the main stage's drive; not "dp", which is
+//                   the orifice pressure drop), dp_pilot_true [MPa], x_true [mm]
+//   load valve and cylinder: p1 [MPa], p2 [MPa] (valve ports A, B), pt [MPa], dp [MPa] (meter-in
+//                   edge: ps - p1 for x >= 0, ps - p2 for x < 0, from the transducers),
+//                   q [L/min] (flow meter), x_true [mm], dp_true [MPa], q_true [L/min] (true flow
+//                   where the meter is)
+//   cylinder also:  cyl [mm] (cylinder LVDT, extension), theta [deg] (RVDT),
+//                   q_valve_true [L/min] (true flow out of valve port A, before the line delay)
+// The *_true columns are noise-free truth, named so that no role alias matches them.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "base/error.h"
+#include "log/csv_writer.h"
+#include "sim/rig.h"
+
+namespace valvemap::sim {
+
+// One recording.
+struct Run {
+  std::string name;  // file stem, e.g. "main-step_30.2degC"
+  std::vector<std::pair<std::string, std::string>> metadata;  // "# key: value unit" lines
+  std::vector<OutputColumn> columns;                          // SI values
+  // The column named `name` (without unit); programmer error when absent.
+  const std::vector<double>& Values(const std::string& column_name) const;
+};
+
+// What every procedure needs besides its own options.
+struct SimulationSetup {
+  Rig rig = DefaultRig();
+  std::string rig_source = "default";  // the --rig file, or "default" (data/rig/thesis.json)
+  std::uint64_t seed = 1;
+};
+
+// Static flow test (Sec. 3.2.1, Fig. 3.2): spool held at each position by a PI loop, load
+// pressure raised in steps, each held step_duration_s (>= 10 s). One run per spool position.
+struct StaticFlowOptions {
+  std::vector<double> spool_m = {0.6e-3, 1.0e-3, 1.4e-3, 1.8e-3, 2.2e-3, 2.6e-3, 3.0e-3};
+  std::vector<double> load_Pa = {0.5e6, 1.5e6, 2.5e6, 3.5e6, 4.5e6, 5.5e6};
+  double supply_Pa = 6.89e6;
+  double temperature_degC = 38.0;  // Sec. 3.2.1
+  double step_duration_s = 12.0;
+  double sample_rate_Hz = 50.0;
+  Expected<void> Validate() const;
+};
+
+// Low-flow test (Sec. 3.2.3): the arm's cylinder as the load; spool 0.2..2.6 mm by 0.2 mm,
+// supply 3.44..6.9 MPa by 0.69 MPa, 36 degC; each run from the arm's lowest angle until it
+// reaches the top of its range or max_duration_s. One run per (spool, supply).
+struct LowFlowOptions {
+  std::vector<double> spool_m = {0.2e-3, 0.4e-3, 0.6e-3, 0.8e-3, 1.0e-3, 1.2e-3, 1.4e-3,
+                                 1.6e-3, 1.8e-3, 2.0e-3, 2.2e-3, 2.4e-3, 2.6e-3};
+  std::vector<double> supply_Pa = {3.44e6, 4.13e6, 4.82e6, 5.51e6, 6.20e6, 6.89e6};
+  double temperature_degC = 36.0;
+  double max_duration_s = 30.0;
+  double sample_rate_Hz = 50.0;
+  Expected<void> Validate() const;
+};
+
+// Primary-stage staircase (Sec. 2.2.1.5): 0 -> 2.5 V in 0.5 V steps, 5 s each, at several
+// supply pressures, `repeats` runs each. One run per (supply, repeat).
+struct PrimaryStaticOptions {
+  std::vector<double> supply_Pa = {3.45e6, 5.17e6, 6.89e6};
+  int repeats = 2;
+  double step_V = 0.5;
+  double max_V = 2.5;
+  double step_duration_s = 5.0;
+  double temperature_degC = 38.0;  // cooler set point (Sec. 2.2.2.1): K_T = 1
+  double sample_rate_Hz = 100.0;
+  Expected<void> Validate() const;
+};
+
+// Primary-stage steps (Sec. 2.2.2.1): 0.5, 1.5, 3 V at 4.48 MPa, 0.1 s records. Sampled at
+// sample_rate_Hz (10 kHz: the control period is shortened to the sample period for this test).
+struct PrimaryStepOptions {
+  std::vector<double> command_V = {0.5, 1.5, 3.0};
+  double supply_Pa = 4.48e6;
+  double temperature_degC = 38.0;
+  double duration_s = 0.1;
+  double step_time_s = 0.01;
+  double sample_rate_Hz = 10000.0;
+  Expected<void> Validate() const;
+};
+
+// Primary-stage ramp (Sec. 2.2.1.5, Fig. 2.18): 0 -> +peak -> 0 and 0 -> -peak -> 0 at 5.17 MPa,
+// hysteresis and saturation beyond 3 V. Two runs ("up", "down").
+struct PrimaryRampOptions {
+  double peak_V = 5.0;
+  double ramp_rate_V_per_s = 1.0;
+  double supply_Pa = 5.17e6;
+  double temperature_degC = 38.0;
+  double sample_rate_Hz = 100.0;
+  Expected<void> Validate() const;
+};
+
+// Main-stage step (Sec. 2.2.3.2, Fig. 2.23): 0.5 V step at 4.48 MPa at several temperatures,
+// 50 s records. One run per temperature.
+struct MainStepOptions {
+  double command_V = 0.5;
+  double supply_Pa = 4.48e6;
+  std::vector<double> temperature_degC = {28.6, 29.4, 30.2};
+  double duration_s = 50.0;
+  double step_time_s = 1.0;
+  double sample_rate_Hz = 100.0;
+  Expected<void> Validate() const;
+};
+
+// Flow-estimator test (Sec. 3.3.2): the cylinder tracks a sinusoid of 18 cm peak to peak about
+// mid-stroke under a linear position loop (Fig. 3.24), at 0.1, 0.16, 0.2 Hz and 4.13, 5.52,
+// 6.89 MPa. One run per (frequency, supply).
+struct SinusoidOptions {
+  std::vector<double> frequency_Hz = {0.1, 0.16, 0.2};
+  std::vector<double> supply_Pa = {4.13e6, 5.52e6, 6.89e6};
+  double amplitude_m = 0.09;
+  double temperature_degC = 38.0;
+  double duration_s = 25.0;
+  double sample_rate_Hz = 100.0;
+  Expected<void> Validate() const;
+};
+
+// Each returns its runs, or a kUsage error when the options are out of range.
+Expected<std::vector<Run>> SimulateStaticFlow(const SimulationSetup& setup, const StaticFlowOptions& options);
+Expected<std::vector<Run>> SimulateLowFlow(const SimulationSetup& setup, const LowFlowOptions& options);
+Expected<std::vector<Run>> SimulatePrimaryStatic(const SimulationSetup& setup, const PrimaryStaticOptions& options);
+Expected<std::vector<Run>> SimulatePrimaryStep(const SimulationSetup& setup, const PrimaryStepOptions& options);
+Expected<std::vector<Run>> SimulatePrimaryRamp(const SimulationSetup& setup, const PrimaryRampOptions& options);
+Expected<std::vector<Run>> SimulateMainStep(const SimulationSetup& setup, const MainStepOptions& options);
+Expected<std::vector<Run>> SimulateSinusoid(const SimulationSetup& setup, const SinusoidOptions& options);
+
+// Writes <directory>/<run.name>.csv for every run (creating the directory), each atomically.
+// Returns the paths written.
+Expected<std::vector<std::string>> WriteRuns(const std::vector<Run>& runs, const std::string& directory);
+
+}  // namespace valvemap::sim

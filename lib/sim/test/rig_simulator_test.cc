@@ -1,0 +1,103 @@
+#include "sim/rig_simulator.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "kinematics/arm_kinematics.h"
+#include "sim/procedures.h"
+#include "sim/spool_controller.h"
+#include "tolerance.h"
+
+namespace valvemap::sim {
+namespace {
+
+using testing::IsNearAbsolute;
+using testing::IsNearRelative;
+
+constexpr double kMm = 1e-3;
+constexpr double kMPa = 1e6;
+constexpr double kDegree_rad = std::numbers::pi / 180.0;
+
+// Done when: eq 4.11 (lib/kinematics) gives the simulated geometry's cylinder length to 1e-9 m.
+TEST(ArmGeometry, Eq411MatchesTheSimulatedPivotsTo1nm) {
+  const ArmGeometry g = DefaultRig().arm.geometry;
+  constexpr double kGeometryAgreement_m = 1e-9;
+  for (double theta = g.theta_min_rad; theta <= g.theta_max_rad + 1e-12; theta += 0.25 * kDegree_rad) {
+    EXPECT_TRUE(IsNearAbsolute(CylinderLengthFromAngle(g, theta), PinDistance(g, theta), kGeometryAgreement_m,
+                               "l_AB [m] at " + std::to_string(theta / kDegree_rad) + " deg"));
+  }
+}
+
+// Done when: the flow at a steady operating point equals the orifice law. In the static-flow
+// circuit the port node balances valve flow against the load valve; at the end of every load
+// step the metered truth must be the law at the recorded (x, dp), minus the A->T edge's
+// clearance leakage (covered by 1.6 mm more at these openings: < 1e-4 of the flow).
+TEST(RigSimulator, SteadyFlowEqualsTheOrificeLaw) {
+  StaticFlowOptions options;
+  options.spool_m = {1.0 * kMm, 2.2 * kMm};
+  const Expected<std::vector<Run>> runs = SimulateStaticFlow(SimulationSetup{}, options);
+  ASSERT_TRUE(runs.has_value());
+  const Rig rig = DefaultRig();
+  SpoolFlowLaw law(rig.metering_edge, rig.fluid);
+  law.SetTemperature(options.temperature_degC);
+  constexpr double kLeakageShare = 1e-4;
+  for (const Run& run : *runs) {
+    const auto& t = run.Values("t");
+    const auto& x = run.Values("x_true");
+    const auto& dp = run.Values("dp_true");
+    const auto& q = run.Values("q_true");
+    for (std::size_t step = 1; step <= options.load_Pa.size(); ++step) {
+      const auto i = static_cast<std::size_t>(std::lround((step * options.step_duration_s - 0.1) * options.sample_rate_Hz));
+      ASSERT_LT(i, t.size());
+      EXPECT_TRUE(IsNearRelative(q[i], law.MeterInFlow(x[i], dp[i]), kLeakageShare, run.name + " Q [m^3/s]"));
+    }
+  }
+}
+
+// A controller is a plug-in: any callable per control period. Here a plain proportional spool
+// loop; the spool must settle where a type-0 loop puts it, x = r L / (1 + L) with the loop gain
+// L = P K_p K_T A_p / k, within the LVDT noise.
+TEST(RigSimulator, ControllerPlugsInPerControlPeriod) {
+  const Rig rig = DefaultRig();
+  const double ps = 4.48 * kMPa, reference = 1.0 * kMm, p_gain = 2000.0;
+  RigSimulator sim(rig, Circuit::kPortsBlocked, {ps, 38.0, 0.0, 0.0}, 7, 0);
+  int calls = 0;
+  const Controller controller = [&](const SensorReadings& r) {
+    ++calls;
+    return p_gain * (reference - r.spool_m);
+  };
+  for (int k = 0; k < 3000; ++k) sim.Advance(controller(sim.Sense()));
+  EXPECT_EQ(calls, 3000);
+  const double loop = p_gain * PrimaryGain(rig.primary_stage, ps) * rig.main_stage.pilot_area_m2 / rig.main_stage.spring_N_per_m;
+  // Hysteresis (h = 0.02 V) and stiction (0.8 N) leave an offset of at most their equivalent
+  // spool error; 2 um LVDT noise on top.
+  const double offset_bound = rig.primary_stage.hysteresis_half_width_V / p_gain +
+                              rig.main_stage.stiction_N / (rig.main_stage.spring_N_per_m * (1.0 + loop)) + 1e-5;
+  EXPECT_TRUE(IsNearAbsolute(sim.truth().spool_m, reference * loop / (1.0 + loop), offset_bound, "x [m]"));
+}
+
+// The cylinder circuit conserves volume: in steady motion, flow into the cap side equals cap
+// area times the cylinder's velocity (compressibility only in transients).
+TEST(RigSimulator, CylinderFlowIsAreaTimesVelocityInSteadyMotion) {
+  const Rig rig = DefaultRig();
+  RigSimulator sim(rig, Circuit::kCylinder, {6.89 * kMPa, 36.0, 0.0, rig.arm.geometry.theta_min_rad}, 3, 0);
+  const Controller hold = MakeSpoolPositionController([](double) { return 1.8e-3; }, SpoolLoopGains{}, 1e-3);
+  for (int k = 0; k < 1500; ++k) sim.Advance(hold(sim.Sense()));
+  const double y0 = sim.truth().cylinder_m;
+  double flow = 0.0;
+  constexpr int kPeriods = 100;
+  for (int k = 0; k < kPeriods; ++k) {
+    sim.Advance(hold(sim.Sense()));
+    flow += sim.truth().metered_flow_m3_per_s / kPeriods;
+  }
+  const double velocity = (sim.truth().cylinder_m - y0) / (kPeriods * 1e-3);
+  ASSERT_GT(velocity, 0.0);
+  // Chamber compression while the load pressure drifts slowly: well under 1 %.
+  constexpr double kCompressibility = 0.01;
+  EXPECT_TRUE(IsNearRelative(flow, sim.cylinder_cap_area_m2() * velocity, kCompressibility, "cap flow [m^3/s]"));
+}
+
+}  // namespace
+}  // namespace valvemap::sim

@@ -1,0 +1,15 @@
+# Primary and main stage models of the two-stage valve, the combined plant and its corner
+# plants, LTI simulation by exact discretisation, and the fitters beside them (issue 6).
+valvemap_add_library(NAME stage
+  SOURCES
+    transfer_function.cc lti_simulation.cc fit_quality.cc response_fit.cc
+    primary_stage.cc temperature_factor.cc main_stage.cc valve_plant.cc
+    process_model.cc process_fit.cc arx_model.cc stage_record.cc
+    primary_static_fit.cc primary_step_fit.cc main_step_fit.cc stage_documents.cc fit_figures.cc
+    input_output_fit.cc
+  DEPS valvemap::base valvemap::log valvemap::signal valvemap::plot Eigen3::Eigen Ceres::ceres NLopt::nlopt)
+
+valvemap_add_test(NAME stage_test
+  SOURCES test/lti_simulation_test.cc test/thesis_figures_test.cc test/primary_fit_test.cc
+          test/main_step_fit_test.cc test/process_fit_test.cc
+  DEPS valvemap::stage)

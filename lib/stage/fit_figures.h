@@ -1,0 +1,27 @@
+// Figures of a dynamic fit: measured and simulated output against time, one PNG per record
+// (lib/plot), axes with units.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "base/error.h"
+#include "stage/response_fit.h"
+
+namespace valvemap {
+
+struct OutputAxis {
+  std::string name;          // "spool position x"
+  std::string unit;          // printed unit, "mm"
+  double unit_per_si = 1.0;  // 1e3 for m -> mm
+};
+
+// Writes <directory>/<prefix>-<record stem>.png for every record (creating the directory);
+// returns the paths. `simulated[i]` is the model response for records[i]. kBadInput when the
+// directory cannot be created or written.
+Expected<std::vector<std::string>> WriteFitFigures(const std::string& directory, const std::string& prefix,
+                                                   const std::vector<ResponseRecord>& records,
+                                                   const std::vector<std::vector<double>>& simulated,
+                                                   const OutputAxis& axis);
+
+}  // namespace valvemap

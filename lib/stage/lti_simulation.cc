@@ -1,0 +1,114 @@
+#include "stage/lti_simulation.h"
+
+#include <cmath>
+#include <unsupported/Eigen/MatrixFunctions>
+
+#include "base/error.h"
+
+namespace valvemap {
+namespace {
+
+struct StateSpace {
+  Eigen::MatrixXd a;
+  Eigen::VectorXd b;
+  Eigen::RowVectorXd c;
+  double d = 0.0;
+};
+
+// Controllable canonical form of a proper transfer function.
+StateSpace ToStateSpace(const TransferFunction& g) {
+  const std::size_t n = g.denominator.size() - 1;
+  VALVEMAP_CHECK(g.denominator.front() != 0.0 && g.numerator.size() <= n + 1);
+  const double lead = g.denominator.front();
+  std::vector<double> num(n + 1 - g.numerator.size(), 0.0);
+  for (double coefficient : g.numerator) num.push_back(coefficient / lead);
+  StateSpace ss;
+  const auto size = static_cast<Eigen::Index>(n);
+  ss.a = Eigen::MatrixXd::Zero(size, size);
+  ss.b = Eigen::VectorXd::Zero(size);
+  ss.c = Eigen::RowVectorXd::Zero(size);
+  ss.d = num[0];
+  if (n == 0) return ss;
+  for (std::size_t j = 0; j < n; ++j) {
+    const double a_j = g.denominator[j + 1] / lead;
+    ss.a(0, static_cast<Eigen::Index>(j)) = -a_j;
+    ss.c(static_cast<Eigen::Index>(j)) = num[j + 1] - a_j * ss.d;
+  }
+  for (Eigen::Index i = 1; i < size; ++i) ss.a(i, i - 1) = 1.0;
+  ss.b(0) = 1.0;
+  return ss;
+}
+
+// [exp(A h), integral_0^h exp(A s) ds B] from one exponential of the augmented matrix.
+std::pair<Eigen::MatrixXd, Eigen::VectorXd> HoldStep(const StateSpace& ss, double h) {
+  const Eigen::Index n = ss.a.rows();
+  Eigen::MatrixXd augmented = Eigen::MatrixXd::Zero(n + 1, n + 1);
+  augmented.topLeftCorner(n, n) = ss.a * h;
+  augmented.topRightCorner(n, 1) = ss.b * h;
+  const Eigen::MatrixXd exponential = augmented.exp();
+  return {exponential.topLeftCorner(n, n), exponential.topRightCorner(n, 1)};
+}
+
+}  // namespace
+
+DiscreteSystem DiscretiseZoh(const TransferFunction& g, double ts_s, double delay_s) {
+  VALVEMAP_CHECK(ts_s > 0.0 && delay_s >= 0.0);
+  const StateSpace ss = ToStateSpace(g);
+  const Eigen::Index n = ss.a.rows();
+  DiscreteSystem system;
+  system.c = ss.c;
+  system.d = ss.d;
+  const double samples = delay_s / ts_s;
+  system.delay_samples = static_cast<int>(std::floor(samples));
+  const double fraction = samples - system.delay_samples;
+  system.fractional = fraction > 1e-12;
+  if (n == 0) {
+    system.phi.resize(0, 0);
+    system.gamma_late.resize(0);
+    system.gamma_early.resize(0);
+    system.steady_state_per_input.resize(0);
+    return system;
+  }
+  const auto [phi, gamma] = HoldStep(ss, ts_s);
+  system.phi = phi;
+  if (system.fractional) {
+    const auto [phi_late, gamma_late] = HoldStep(ss, (1.0 - fraction) * ts_s);
+    const auto [phi_early, gamma_early] = HoldStep(ss, fraction * ts_s);
+    system.gamma_late = gamma_late;
+    system.gamma_early = phi_late * gamma_early;
+  } else {
+    system.gamma_late = gamma;
+    system.gamma_early = Eigen::VectorXd::Zero(n);
+  }
+  const Eigen::FullPivLU<Eigen::MatrixXd> lu(ss.a);
+  system.steady_state_per_input =
+      lu.isInvertible() ? Eigen::VectorXd(-lu.solve(ss.b)) : Eigen::VectorXd::Zero(n);
+  return system;
+}
+
+std::vector<double> SimulateResponse(const DiscreteSystem& system, std::span<const double> u) {
+  std::vector<double> y(u.size());
+  if (u.empty()) return y;
+  const Eigen::Index n = system.phi.rows();
+  const auto input = [&](long k) { return u[static_cast<std::size_t>(std::max(k, 0L))]; };
+  const long lag = system.delay_samples;
+  Eigen::VectorXd x = system.steady_state_per_input * u[0];
+  Eigen::VectorXd next(n);
+  for (long k = 0; k < static_cast<long>(u.size()); ++k) {
+    const double u_now = system.fractional ? input(k - lag - 1) : input(k - lag);
+    y[static_cast<std::size_t>(k)] = (n > 0 ? system.c.dot(x) : 0.0) + system.d * u_now;
+    if (n == 0) continue;
+    next.noalias() = system.phi * x;
+    next += system.gamma_late * input(k - lag);
+    if (system.fractional) next += system.gamma_early * input(k - lag - 1);
+    x.swap(next);
+  }
+  return y;
+}
+
+std::vector<double> SimulateResponse(const TransferFunction& g, std::span<const double> u,
+                                     double ts_s, double delay_s) {
+  return SimulateResponse(DiscretiseZoh(g, ts_s, delay_s), u);
+}
+
+}  // namespace valvemap

@@ -1,0 +1,40 @@
+// Simulation of a continuous-time LTI model driven by a sampled input, by exact (zero-order-hold)
+// discretisation: the input is held constant between samples, the state is propagated with the
+// matrix exponential (Eigen unsupported/MatrixFunctions), so no derivative of the data is taken.
+// A dead time that is not a whole number of samples is exact too (modified z-transform: the hold
+// interval is split at the delayed switching instant).
+#pragma once
+
+#include <Eigen/Dense>
+#include <span>
+#include <vector>
+
+#include "stage/transfer_function.h"
+
+namespace valvemap {
+
+// x[k+1] = phi x[k] + gamma_late u[k-n] + gamma_early u[k-n-1];  y[k] = c x[k] + d u(kT - delay),
+// with n = floor(delay / T) and the fraction f = delay / T - n splitting each hold interval.
+struct DiscreteSystem {
+  Eigen::MatrixXd phi;
+  Eigen::VectorXd gamma_late;   // input applied during the last (1 - f) T of the interval
+  Eigen::VectorXd gamma_early;  // input applied during the first f T (zero when f = 0)
+  Eigen::RowVectorXd c;
+  double d = 0.0;
+  Eigen::VectorXd steady_state_per_input;  // -A^-1 B: the state at rest for a unit input
+  int delay_samples = 0;                   // n
+  bool fractional = false;                 // f > 0
+};
+
+// Discretises `g` (proper, stable or not) for sample period `ts_s` [s] and dead time
+// `delay_s` [s] >= 0. Programmer error when g is improper or ts_s <= 0.
+DiscreteSystem DiscretiseZoh(const TransferFunction& g, double ts_s, double delay_s = 0.0);
+
+// Response of `g` to `u` (samples every `ts_s`), starting at rest at the first input value
+// (state -A^-1 B u[0] and u(t < 0) = u[0]) when A is invertible, else from zero state.
+// Output has the size of u, in the unit of g times the unit of u.
+std::vector<double> SimulateResponse(const TransferFunction& g, std::span<const double> u,
+                                     double ts_s, double delay_s = 0.0);
+std::vector<double> SimulateResponse(const DiscreteSystem& system, std::span<const double> u);
+
+}  // namespace valvemap

@@ -1,0 +1,78 @@
+// Static identification of the primary stage (thesis Sec. 2.2.1, Figs. 2.16-2.17):
+//  1. in each staircase test (command held at levels, e.g. 0 -> 2.5 V in 0.5 V steps every
+//     5 s) the steady dP of every level: the mean over the last `settled_fraction` of it;
+//  2. per supply pressure, a line dP = K_p V + c through the levels inside the linear range
+//     (saturation beyond: a level more than `saturation_tolerance` below the line of the lower
+//     levels ends the range);
+//  3. the gain law K_p = a Ps + b (eq 2.17) through the per-run slopes, with standard errors
+//     and R^2;
+//  4. from ramp tests (command rising then falling), the hysteresis: the largest gap between the
+//     rising and falling branches at equal command, in % of the dP span.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "base/error.h"
+#include "stage/primary_stage.h"
+#include "stage/stage_record.h"
+
+namespace valvemap {
+
+struct PrimaryStaticOptions {
+  double settled_fraction = 0.5;       // last part of each level averaged
+  double level_tolerance_V = 0.02;     // command noise within one level
+  double saturation_tolerance = 0.05;  // relative shortfall from the line that marks saturation
+
+  Expected<void> Validate() const;
+};
+
+struct StaticLevel {
+  double voltage_V = 0.0;
+  double dp_Pa = 0.0;         // mean over the settled part
+  double spread_Pa = 0.0;     // sample standard deviation there
+  bool in_linear_range = true;
+};
+
+struct StaticRun {
+  std::string name;
+  double supply_Pa = 0.0;
+  std::vector<StaticLevel> levels;
+  double gain_Pa_per_V = 0.0;     // slope K_p(Ps)
+  double gain_se_Pa_per_V = 0.0;  // its standard error
+  double bias_Pa = 0.0;           // dP at V = 0 (removed before the gain law, as in the thesis)
+  double r_squared = 0.0;
+  double linear_range_V = 0.0;    // largest |V| inside the linear range
+  bool saturation_seen = false;   // a level beyond the linear range was found
+};
+
+struct GainLaw {
+  double slope_per_V = 0.0;      // a
+  double offset_Pa_per_V = 0.0;  // b
+  double slope_se_per_V = 0.0;
+  double offset_se_Pa_per_V = 0.0;
+  double r_squared = 0.0;
+};
+
+struct PrimaryStaticFit {
+  PrimaryStageModel model;  // tau_s = 0 (statics only)
+  GainLaw gain_law;
+  std::vector<StaticRun> runs;
+  std::optional<double> hysteresis_pct;  // from the ramps, when given
+};
+
+// kBadInput when a run has no supply pressure, fewer than 3 levels, or the runs cover fewer than
+// two distinct supply pressures (a and b cannot be separated); when a ramp has no rising and
+// falling branch.
+Expected<PrimaryStaticFit> FitPrimaryStatic(const std::vector<StageRecord>& staircases,
+                                            const std::vector<StageRecord>& ramps,
+                                            const PrimaryStaticOptions& options = {});
+
+// Least-squares line y = slope x + intercept with the slope's and intercept's standard errors
+// and R^2. Precondition: at least two distinct x.
+struct LineFit {
+  double slope = 0.0, intercept = 0.0, slope_se = 0.0, intercept_se = 0.0, r_squared = 0.0;
+};
+LineFit FitLine(std::span<const double> x, std::span<const double> y);
+
+}  // namespace valvemap

@@ -1,0 +1,159 @@
+#include "stage/primary_step_fit.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <set>
+
+#include "stage/lti_simulation.h"
+#include "stage/primary_static_fit.h"
+
+namespace valvemap {
+namespace {
+
+// Smooth step-response shapes for the mains fit to leave alone: the input through first-order
+// lags spanning the record's time scales.
+std::vector<std::vector<double>> ResponseShapes(const ResponseRecord& record) {
+  std::vector<std::vector<double>> shapes{record.u};
+  const double duration = record.ts_s * static_cast<double>(record.u.size());
+  constexpr int kShapes = 6;
+  for (int i = 0; i < kShapes; ++i) {
+    const double tau = 2.0 * record.ts_s * std::pow(duration / (4.0 * record.ts_s), i / (kShapes - 1.0));
+    shapes.push_back(SimulateResponse({{1.0}, {tau, 1.0}}, record.u, record.ts_s));
+  }
+  return shapes;
+}
+
+double Median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  return values[values.size() / 2];
+}
+
+}  // namespace
+
+ResponseRecord ToResponseRecord(const StageRecord& record) {
+  return {record.name, record.input, record.output, record.ts_s};
+}
+
+Expected<ResponseRecord> PreparePrimaryRecord(const StageRecord& run, const PrimaryStepOptions& options,
+                                              MainsEstimate* mains) {
+  ResponseRecord record = ToResponseRecord(run);
+  if (!options.remove_mains) return record;
+  Expected<MainsEstimate> estimate = RemoveMains(record.y, record.ts_s, ResponseShapes(record), options.mains);
+  if (!estimate) return std::unexpected(Error{estimate.error().kind, run.name + ": " + estimate.error().message});
+  if (mains != nullptr) *mains = *estimate;
+  return record;
+}
+
+Expected<std::vector<ValidationRun>> ValidatePrimaryStep(const PrimaryStageModel& model,
+                                                         const std::vector<StageRecord>& runs,
+                                                         const PrimaryStepOptions& options) {
+  std::vector<ValidationRun> validation;
+  for (const StageRecord& run : runs) {
+    if (!run.supply_Pa) return BadInput(run.name + ": no supply pressure, needed for the gain law K_p = a Ps + b");
+    Expected<ResponseRecord> record = PreparePrimaryRecord(run, options, nullptr);
+    if (!record) return std::unexpected(record.error());
+    std::vector<double> simulated =
+        SimulateRecord(*record, {model.TransferFunctionAt(*run.supply_Pa), model.delay_s, 0.0});
+    const FitQuality quality = EvaluateFit(record->y, simulated);
+    validation.push_back({std::move(*record), std::move(simulated), quality});
+  }
+  return validation;
+}
+
+Expected<PrimaryStepFit> FitPrimaryStep(const std::vector<StageRecord>& runs, const PrimaryStepOptions& options) {
+  VALVEMAP_CHECK(!runs.empty());
+  PrimaryStepFit result;
+  std::vector<double> gains, t63s;
+  for (const StageRecord& run : runs) {
+    if (!run.supply_Pa && !options.free_gain) {
+      return BadInput(run.name + ": no supply pressure (a 'ps' column or '# supply pressure: ...' metadata); "
+                      "the gain law K_p = a Ps + b needs it (or use --free-gain)");
+    }
+    MainsEstimate mains;
+    Expected<ResponseRecord> prepared = PreparePrimaryRecord(run, options, &mains);
+    if (!prepared) return std::unexpected(prepared.error());
+    ResponseRecord record = std::move(*prepared);
+    if (options.remove_mains) result.mains.push_back(mains);
+    Expected<StepFeatures> features = ExtractStepFeatures(record.u, record.y, record.ts_s, run.name, options.features);
+    if (!features) return std::unexpected(features.error());
+    gains.push_back(features->gain);
+    t63s.push_back(features->t63_s);
+    result.supply_Pa.push_back(run.supply_Pa.value_or(0.0));
+    result.records.push_back(std::move(record));
+  }
+
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<FitParameter> parameters;
+  if (options.free_gain) {
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      parameters.push_back({"gain_" + std::to_string(i + 1) + "_Pa_per_V", gains[i], -inf, inf});
+    }
+  } else if (options.gain_law) {
+    parameters.push_back({"slope_per_V", options.gain_law->slope_per_V, -inf, inf, true});
+    parameters.push_back({"offset_Pa_per_V", options.gain_law->offset_Pa_per_V, -inf, inf, true});
+  } else {
+    const std::set<double> supplies(result.supply_Pa.begin(), result.supply_Pa.end());
+    if (supplies.size() < 2) {
+      return BadInput("all steps share one supply pressure: a and b of K_p = a Ps + b cannot be separated "
+                      "(use --free-gain, or --gain-law with the static fit's primary-stage document)");
+    }
+    const LineFit law = FitLine(result.supply_Pa, gains);
+    parameters.push_back({"slope_per_V", law.slope, -inf, inf});
+    parameters.push_back({"offset_Pa_per_V", law.intercept, -inf, inf});
+  }
+  const std::size_t gain_count = parameters.size();
+  const double ts = result.records.front().ts_s;
+  const double tau0 = std::max(Median(t63s), ts);
+  parameters.push_back({"tau_s", tau0, ts / 100.0, 100.0 * tau0});
+  const std::size_t tau_index = parameters.size() - 1;
+  if (options.delay) parameters.push_back({"delay_s", 0.0, 0.0, tau0});
+
+  const bool free_gain = options.free_gain;
+  const std::vector<double> supply = result.supply_Pa;
+  const bool delay = options.delay;
+  const ResponseModel model = [=](std::span<const double> p, std::size_t run) {
+    const double gain = free_gain ? p[run] : p[0] * supply[run] + p[1];
+    return LtiResponse{{{gain}, {p[tau_index], 1.0}}, delay ? p[tau_index + 1] : 0.0, 0.0};
+  };
+  ResponseFitOptions fit_options;
+  if (free_gain) {
+    for (std::size_t run = 0; run < runs.size(); ++run) {
+      std::vector<int> indices{static_cast<int>(run), static_cast<int>(tau_index)};
+      if (delay) indices.push_back(static_cast<int>(tau_index + 1));
+      fit_options.run_parameters.push_back(indices);
+    }
+  }
+  result.fit = FitResponse(result.records, parameters, model, fit_options);
+  for (const FitParameter& p : parameters) result.parameter_names.push_back(p.name);
+
+  const std::vector<double>& p = result.fit.parameters;
+  if (free_gain) {
+    // The law through the per-run gains, when the supply pressures allow it.
+    const std::set<double> supplies(result.supply_Pa.begin(), result.supply_Pa.end());
+    if (supplies.size() >= 2) {
+      const LineFit law = FitLine(result.supply_Pa, std::span<const double>(p.data(), gain_count));
+      result.model.slope_per_V = law.slope;
+      result.model.offset_Pa_per_V = law.intercept;
+    } else {  // one pressure: K_p = b there, a = 0 (the law is only known at that pressure)
+      result.model.offset_Pa_per_V = std::accumulate(p.begin(), p.begin() + static_cast<std::ptrdiff_t>(gain_count), 0.0) /
+                                     static_cast<double>(gain_count);
+    }
+  } else {
+    result.model.slope_per_V = p[0];
+    result.model.offset_Pa_per_V = p[1];
+  }
+  result.model.tau_s = p[tau_index];
+  result.model.delay_s = delay ? p[tau_index + 1] : 0.0;
+  const auto [low, high] = std::minmax_element(result.supply_Pa.begin(), result.supply_Pa.end());
+  result.model.supply_min_Pa = *low;
+  result.model.supply_max_Pa = *high;
+  double largest_step = 0.0;
+  for (const ResponseRecord& record : result.records) {
+    for (double v : record.u) largest_step = std::max(largest_step, std::abs(v));
+  }
+  result.model.linear_range_V = options.gain_law ? options.gain_law->linear_range_V : largest_step;
+  return result;
+}
+
+}  // namespace valvemap

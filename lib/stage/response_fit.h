@@ -1,0 +1,80 @@
+// Output-error fitting of continuous LTI models to sampled records: the model response to the
+// recorded input is simulated exactly (stage/lti_simulation.h) and the sum of squared output
+// errors over all records is minimised with Ceres (trust region, bounds; Jacobians by central
+// differences, because the matrix exponential of the discretisation is not templated on Ceres
+// jets). Several records can share parameters (a joint fit) or own some (per-run gains).
+#pragma once
+
+#include <functional>
+#include <limits>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "stage/fit_quality.h"
+#include "stage/transfer_function.h"
+
+namespace valvemap {
+
+// One sampled record: input u and measured output y (same size), sample period ts_s [s].
+struct ResponseRecord {
+  std::string name;  // for messages and per-run reports (file name)
+  std::vector<double> u;
+  std::vector<double> y;
+  double ts_s = 0.0;
+};
+
+// One scalar parameter of the model. Bounds keep the model physical (positive time constants
+// keep poles stable); the model is only ever evaluated with parameters clamped to them.
+struct FitParameter {
+  std::string name;  // with its unit, as printed: "tau_s"
+  double initial = 0.0;
+  double lower = -std::numeric_limits<double>::infinity();
+  double upper = std::numeric_limits<double>::infinity();
+  bool fixed = false;
+};
+
+// What a parameter vector means for record `run`: y_sim = G * u (delayed by delay_s) + offset.
+struct LtiResponse {
+  TransferFunction g;
+  double delay_s = 0.0;
+  double offset = 0.0;  // unit of y
+};
+using ResponseModel = std::function<LtiResponse(std::span<const double> parameters, std::size_t run)>;
+
+struct ResponseFitOptions {
+  // For each record, the indices of the parameters its response depends on (empty: all).
+  std::vector<std::vector<int>> run_parameters;
+  int max_iterations = 100;
+  // Derivative-free NLopt search (bounded Nelder-Mead on the same cost) before the Ceres solve,
+  // for starts that step-response features cannot give (random or chirp inputs).
+  bool global_initialisation = false;
+  int initialisation_evaluations = 400;
+
+  // kUsage error naming the problem (bad sizes, bounds that exclude the start, ...).
+  std::string Validate(std::size_t parameters, std::size_t records) const;
+};
+
+struct ResponseFit {
+  std::vector<double> parameters;
+  // 1-sigma standard errors from the Gauss-Newton covariance scaled by the residual variance;
+  // 0 for fixed parameters; absent when the covariance is rank deficient (unidentifiable).
+  std::optional<std::vector<double>> standard_errors;
+  std::vector<FitQuality> per_run;
+  FitQuality overall;  // over all records concatenated
+  std::vector<std::vector<double>> simulated;  // y_sim per record
+  bool converged = false;
+  std::string report;  // Ceres' one-line brief report
+};
+
+// Fits `parameters` to `records`. Preconditions (programmer errors): non-empty records with
+// u.size() == y.size() >= 2, ts_s > 0, initial values inside bounds.
+ResponseFit FitResponse(const std::vector<ResponseRecord>& records,
+                        const std::vector<FitParameter>& parameters, const ResponseModel& model,
+                        const ResponseFitOptions& options = {});
+
+// The simulated response of `model` at `parameters` for record `run` (the same code path).
+std::vector<double> SimulateRecord(const ResponseRecord& record, const LtiResponse& response);
+
+}  // namespace valvemap

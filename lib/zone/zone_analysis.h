@@ -1,0 +1,64 @@
+// The whole zone-of-confidence analysis of issue 5 over a set of recordings:
+//  - the map and zone from the static runs (zone_map.h), on the chosen axes;
+//  - each static run's operating range as a rectangle, pass/fail (thesis Fig. 3.22);
+//  - the dynamic check of each time-varying run (Sec. 3.3.2): the delay between estimated and
+//    measured flow by cross-correlation (signal/delay_estimate.h), removed; then mean and
+//    standard deviation of %RSRE over the samples inside the zone (thesis: 8.7 % +- 6.1 % at
+//    0.16 Hz and 4.14 MPa).
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "base/error.h"
+#include "signal/delay_estimate.h"
+#include "zone/zone_map.h"
+#include "zone/zone_options.h"
+#include "zone/zone_run.h"
+
+namespace valvemap {
+
+// A static run's operating range and verdict.
+struct RunCheck {
+  std::string source;
+  std::array<double, 2> min{};  // SI, the map's axes
+  std::array<double, 2> max{};
+  std::size_t samples = 0;
+  double mean_percent = 0.0;    // mean %RSRE over the run's samples
+  double p95_percent = 0.0;
+  bool pass = false;            // the statistic chosen in the options <= threshold
+};
+
+// A dynamic run's check against the zone.
+struct DynamicCheck {
+  std::string source;
+  DelayEstimate delay;
+  std::size_t samples_in_zone = 0;   // aligned samples whose operating point is in the zone
+  std::optional<double> mean_percent;  // over those samples; none when there are none
+  std::optional<double> std_percent;   // sample standard deviation (n - 1), >= 2 samples
+  bool pass = false;                   // mean <= threshold
+};
+
+struct ZoneAnalysis {
+  ZoneOptions options;
+  ZoneMap map;
+  std::vector<RunCheck> runs;
+  std::vector<DynamicCheck> dynamic;
+
+  // Median of the dynamic runs' delays [s]; nullopt without dynamic runs.
+  std::optional<double> MedianDelay() const;
+};
+
+// The operating point of a sample on the map's axes: (dp, q) or (x, dp), SI.
+std::array<double, 2> ZonePoint(ZoneAxes axes, double x_m, double dp_Pa, double q_m3_per_s);
+
+// Runs the analysis. kBadInput error when no run is static ("expected at least one static
+// recording (held spool and pressure) to map the zone; all N are time-varying"), or when a
+// dynamic run cannot be delay-estimated (non-uniform sampling, too short, no time column).
+// options must be valid.
+Expected<ZoneAnalysis> AnalyseZone(const std::vector<ZoneRun>& runs, const ZoneOptions& options);
+
+}  // namespace valvemap
