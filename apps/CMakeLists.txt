@@ -22,7 +22,8 @@ endfunction()
 # Tools and their subcommand files (one subcommand per file).
 valvemap_add_tool(NAME valvemap
   COMMANDS valvemap/info_command.cc valvemap/zone_command.cc
-  DEPS valvemap::log valvemap::zone)
+           valvemap/fit_command.cc valvemap/predict_command.cc valvemap/invert_command.cc
+  DEPS valvemap::log valvemap::zone valvemap::orifice)
 
 valvemap_add_tool(NAME valvesim
   COMMANDS valvesim/procedure_command.cc valvesim/static_flow_command.cc valvesim/low_flow_command.cc
@@ -30,3 +31,8 @@ valvemap_add_tool(NAME valvesim
            valvesim/primary_ramp_command.cc valvesim/main_step_command.cc valvesim/sinusoid_command.cc
            valvesim/rig_command.cc
   DEPS valvemap::sim)
+
+valvemap_add_tool(NAME sysid
+  COMMANDS sysid/sysid_common.cc sysid/static_command.cc sysid/step_command.cc sysid/fit_command.cc
+           sysid/design_command.cc
+  DEPS valvemap::stage valvemap::plot valvemap::design)

@@ -5,6 +5,8 @@ int main(int argc, char** argv) {
   const valvemap::cli::Tool tool{"valvemap",
                                  "Valve maps from rig recordings: ingest, fit, predict, invert, "
                                  "zone, export, regress",
-                                 {valvemap::SetupInfoCommand, valvemap::SetupZoneCommand}};
+                                 {valvemap::SetupInfoCommand, valvemap::SetupZoneCommand,
+                                  valvemap::SetupFitCommand, valvemap::SetupPredictCommand,
+                                  valvemap::SetupInvertCommand}};
   return valvemap::cli::RunTool(tool, argc, argv);
 }

@@ -1,6 +1,6 @@
 // valvesim subcommands: the thesis's rig procedures (lib/sim/procedures.h), one file each, plus
 // `rig` (print the default rig description). Each has an options struct, a Setup...Command that
-// registers it and a Run... that tests call.
+// registers it and a SimulatedRun... that tests call.
 #pragma once
 
 #include <iosfwd>

@@ -27,13 +27,13 @@ void AddScaledList(CLI::App& command, const std::string& name, ScaledList& list,
 }
 
 int RunProcedure(const std::string& procedure, const CommonOptions& options,
-                 const std::function<Expected<std::vector<sim::Run>>(const sim::SimulationSetup&)>& simulate,
+                 const std::function<Expected<std::vector<sim::SimulatedRun>>(const sim::SimulationSetup&)>& simulate,
                  std::ostream& out) {
   const std::string tool = "valvesim " + procedure;
   const Expected<sim::Rig> rig = sim::ReadRig(options.rig_path);
   if (!rig) return cli::ReportError(tool, rig.error());
   sim::SimulationSetup setup{*rig, options.rig_path.empty() ? "default" : options.rig_path, options.seed};
-  const Expected<std::vector<sim::Run>> runs = simulate(setup);
+  const Expected<std::vector<sim::SimulatedRun>> runs = simulate(setup);
   if (!runs) return cli::ReportError(tool, runs.error());
   const Expected<std::vector<std::string>> paths = sim::WriteRuns(*runs, options.output_directory);
   if (!paths) return cli::ReportError(tool, paths.error());

@@ -37,7 +37,7 @@ void AddScaledList(CLI::App& command, const std::string& name, ScaledList& list,
 // per file on `out` (path, rows, duration with units). Returns the exit code (2 for bad
 // options, 3 for a bad rig file or an unwritable directory).
 int RunProcedure(const std::string& procedure, const CommonOptions& options,
-                 const std::function<Expected<std::vector<sim::Run>>(const sim::SimulationSetup&)>& simulate,
+                 const std::function<Expected<std::vector<sim::SimulatedRun>>(const sim::SimulationSetup&)>& simulate,
                  std::ostream& out);
 
 }  // namespace valvemap::valvesim

@@ -134,13 +134,13 @@ Expected<ControllerDesign> DesignController(const std::vector<DesignCorner>& cor
     TransferFunction scaled = g;
     for (double& c : scaled.denominator) c *= scale;
     scaled.numerator[0] *= scale;
-    for (std::size_t i = 0; i < order; ++i) mean_denominator[i] += scaled.denominator[i] / corners.size();
+    for (std::size_t i = 0; i < order; ++i) mean_denominator[i] += scaled.denominator[i] / static_cast<double>(corners.size());
     log_gain_sum += std::log(scaled.numerator[0]);
     plants.push_back(std::move(scaled));
   }
   design.reference_plant_gain_given = options.reference_plant_gain.has_value();
   design.reference_plant_gain =
-      options.reference_plant_gain.value_or(std::exp(log_gain_sum / corners.size()));
+      options.reference_plant_gain.value_or(std::exp(log_gain_sum / static_cast<double>(corners.size())));
   design.reference_plant = {{design.reference_plant_gain}, mean_denominator};
 
   // 2. Loop gain: given, or placing the dominant pole: D(p) + P K = 0.

@@ -21,7 +21,9 @@
 #include <vector>
 
 #include "base/error.h"
+#include "design/thesis_controller.h"
 #include "stage/lti_simulation.h"
+#include "stage/thesis_parameters.h"
 #include "stage/transfer_function.h"
 
 namespace valvemap {
@@ -33,13 +35,13 @@ struct DesignCorner {
 };
 
 struct ControllerDesignOptions {
-  double pole_rad_s = -18.4;      // target dominant pole of the reference loop (< 0)
-  double period_s = 1e-3;         // control period (> 0)
+  double pole_rad_s = thesis::kReferenceDominantPole_rad_s;  // target dominant pole (< 0)
+  double period_s = thesis::kControlPeriod_s;                // control period (> 0)
   bool integrator = false;
   std::optional<double> reference_plant_gain;  // numerator of the reference plant
   std::optional<double> loop_gain_V_per_m;     // P of the reference loop
   std::optional<double> spool_gain_V_per_m;    // P of the spool loop
-  double voltage_limit_V = 3.0;   // +- output limit (primary stage linear range)
+  double voltage_limit_V = thesis::kPrimaryLinearRange_V;  // +- output limit
 
   // kBadInput error naming the option when a value is out of range.
   Expected<void> Validate() const;

@@ -40,7 +40,4 @@ nlohmann::ordered_json FitDocument(const OrificeFit& fit, const std::vector<Flow
 std::string FitTable(const OrificeFit& fit, const std::vector<FlowPointSource>& sources,
                      bool samples);
 
-// The coefficients as {"C1": ..., "C6": ...}.
-nlohmann::ordered_json CoefficientsJson(const std::array<double, 6>& c);
-
 }  // namespace valvemap

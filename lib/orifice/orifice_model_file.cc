@@ -83,15 +83,17 @@ Expected<OrificeModelFile> ReadOrificeModel(const std::string& path) {
   return file;
 }
 
+nlohmann::ordered_json CoefficientsJson(const std::array<double, 6>& c) {
+  nlohmann::ordered_json coefficients;
+  for (std::size_t i = 0; i < kCoefficientNames.size(); ++i) coefficients[kCoefficientNames[i]] = c[i];
+  return coefficients;
+}
+
 nlohmann::ordered_json OrificeModelDocument(const ModifiedOrifice& model) {
   nlohmann::ordered_json document;
   document["schema"] = SchemaName(kOrificeModelKind, kOrificeModelVersion);
   document["equation"] = "modified turbulent orifice, thesis eq 3.8";
-  nlohmann::ordered_json coefficients;
-  for (std::size_t i = 0; i < kCoefficientNames.size(); ++i) {
-    coefficients[kCoefficientNames[i]] = model.c[i];
-  }
-  document["coefficients"] = coefficients;
+  document["coefficients"] = CoefficientsJson(model.c);
   document["branch"] = ToString(model.branch);
   const OrificeDomain& d = model.domain;
   document["domain"] = {{"x_min_m", d.x_min_m},

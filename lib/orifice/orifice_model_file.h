@@ -12,6 +12,7 @@
 // ReadOrificeModel needs only schema, coefficients, branch and domain.
 #pragma once
 
+#include <array>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -35,6 +36,9 @@ struct OrificeModelFile {
 // Reads and validates a model document: schema, six finite coefficients, a known branch, a
 // finite domain with min <= max. kBadInput error "path: expected ..." otherwise.
 Expected<OrificeModelFile> ReadOrificeModel(const std::string& path);
+
+// Six coefficients as {"C1": ..., "C6": ...} (SI).
+nlohmann::ordered_json CoefficientsJson(const std::array<double, 6>& c);
 
 // The "coefficients", "branch" and "domain" members of the document (schema first), for a
 // writer to extend with fit, baselines, stderr, covariance and provenance.

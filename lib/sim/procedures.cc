@@ -79,6 +79,8 @@ std::vector<ColumnSpec> ColumnsFor(Circuit circuit) {
   }
   columns.push_back({"x_true", "mm", kTruth, [](R, S s, double) { return s.spool_m; }});
   columns.push_back({"dp_true", "MPa", kTruth, [](R, S s, double) { return s.meter_in_drop_Pa; }});
+  columns.push_back({"p1_true", "MPa", kTruth, [](R, S s, double) { return s.port_a_Pa; }});
+  columns.push_back({"p2_true", "MPa", kTruth, [](R, S s, double) { return s.port_b_Pa; }});
   columns.push_back({"q_true", "L/min", kTruth, [](R, S s, double) { return s.metered_flow_m3_per_s; }});
   if (circuit == Circuit::kCylinder) {
     columns.push_back({"q_valve_true", "L/min", kTruth, [](R, S s, double) { return s.valve_flow_m3_per_s; }});
@@ -106,7 +108,7 @@ std::string RigHash(const Rig& rig) {
   return Sha256Hex(*text);
 }
 
-Run Simulate(const SimulationSetup& setup, const Rig& rig, const std::string& procedure,
+SimulatedRun Simulate(const SimulationSetup& setup, const Rig& rig, const std::string& procedure,
              std::size_t index, std::size_t count, const RunSpec& spec) {
   const double period = rig.integration.control_period_s;
   RigSimulator sim(rig, spec.circuit, spec.conditions, setup.seed, index);
@@ -127,7 +129,7 @@ Run Simulate(const SimulationSetup& setup, const Rig& rig, const std::string& pr
     sim.Advance(command);
   }
 
-  Run run;
+  SimulatedRun run;
   run.name = procedure + "_" + spec.name;
   run.metadata = {
       {"generator", std::string("valvesim ") + ToolkitVersion() + " (SIMULATED data, not a rig measurement)"},
@@ -136,13 +138,13 @@ Run Simulate(const SimulationSetup& setup, const Rig& rig, const std::string& pr
       {"seed", std::to_string(setup.seed)},
       {"noise_stream", std::to_string(index)},
       {"rig", setup.rig_source},
-      {"rig_sha256", RigHash(rig)},
+      {"rig_sha256", "sha256:" + RigHash(rig)},
       {"control_period", WithUnit(period, 1.0, "s")},
       {"sample_period", WithUnit(static_cast<double>(decimation) * period, 1.0, "s")},
   };
   run.metadata.insert(run.metadata.end(), spec.metadata.begin(), spec.metadata.end());
   if (spec.circuit == Circuit::kCylinder) {
-    run.metadata.push_back({"piston_area", WithUnit(sim.cylinder_cap_area_m2(), 1e-6, "mm^2")});
+    run.metadata.push_back({"piston_area_m2", Format(sim.cylinder_cap_area_m2(), 9)});
     run.metadata.push_back({"line_delay", WithUnit(sim.line_delay_s(), 1.0, "s")});
   }
   if (spec.circuit == Circuit::kPortsBlocked) {
@@ -155,9 +157,9 @@ Run Simulate(const SimulationSetup& setup, const Rig& rig, const std::string& pr
   return run;
 }
 
-std::vector<Run> SimulateAll(const SimulationSetup& setup, const Rig& rig, const std::string& procedure,
+std::vector<SimulatedRun> SimulateAll(const SimulationSetup& setup, const Rig& rig, const std::string& procedure,
                              const std::vector<RunSpec>& specs) {
-  std::vector<Run> runs;
+  std::vector<SimulatedRun> runs;
   for (std::size_t i = 0; i < specs.size(); ++i) runs.push_back(Simulate(setup, rig, procedure, i, specs.size(), specs[i]));
   return runs;
 }
@@ -192,7 +194,7 @@ std::vector<std::pair<std::string, std::string>> Conditions(double supply_Pa, do
 
 }  // namespace
 
-const std::vector<double>& Run::Values(const std::string& column_name) const {
+const std::vector<double>& SimulatedRun::Values(const std::string& column_name) const {
   const auto found = std::find_if(columns.begin(), columns.end(),
                                   [&](const OutputColumn& c) { return c.name == column_name; });
   VALVEMAP_CHECK(found != columns.end());
@@ -250,7 +252,7 @@ Expected<void> SinusoidOptions::Validate() const {
   return Require(sample_rate_Hz > 0.0, "sinusoid: sample rate must be positive");
 }
 
-Expected<std::vector<Run>> SimulateStaticFlow(const SimulationSetup& setup, const StaticFlowOptions& o) {
+Expected<std::vector<SimulatedRun>> SimulateStaticFlow(const SimulationSetup& setup, const StaticFlowOptions& o) {
   if (auto ok = o.Validate(); !ok) return std::unexpected(ok.error());
   std::vector<RunSpec> specs;
   for (const double x : o.spool_m) {
@@ -274,7 +276,7 @@ Expected<std::vector<Run>> SimulateStaticFlow(const SimulationSetup& setup, cons
   return SimulateAll(setup, setup.rig, "static-flow", specs);
 }
 
-Expected<std::vector<Run>> SimulateLowFlow(const SimulationSetup& setup, const LowFlowOptions& o) {
+Expected<std::vector<SimulatedRun>> SimulateLowFlow(const SimulationSetup& setup, const LowFlowOptions& o) {
   if (auto ok = o.Validate(); !ok) return std::unexpected(ok.error());
   const ArmGeometry& arm = setup.rig.arm.geometry;
   std::vector<RunSpec> specs;
@@ -297,7 +299,7 @@ Expected<std::vector<Run>> SimulateLowFlow(const SimulationSetup& setup, const L
   return SimulateAll(setup, setup.rig, "low-flow", specs);
 }
 
-Expected<std::vector<Run>> SimulatePrimaryStatic(const SimulationSetup& setup, const PrimaryStaticOptions& o) {
+Expected<std::vector<SimulatedRun>> SimulatePrimaryStatic(const SimulationSetup& setup, const PrimaryStaticOptions& o) {
   if (auto ok = o.Validate(); !ok) return std::unexpected(ok.error());
   const int steps = static_cast<int>(std::floor(o.max_V / o.step_V + 1e-9));
   std::vector<RunSpec> specs;
@@ -320,7 +322,7 @@ Expected<std::vector<Run>> SimulatePrimaryStatic(const SimulationSetup& setup, c
   return SimulateAll(setup, setup.rig, "primary-static", specs);
 }
 
-Expected<std::vector<Run>> SimulatePrimaryStep(const SimulationSetup& setup, const PrimaryStepOptions& o) {
+Expected<std::vector<SimulatedRun>> SimulatePrimaryStep(const SimulationSetup& setup, const PrimaryStepOptions& o) {
   if (auto ok = o.Validate(); !ok) return std::unexpected(ok.error());
   // The primary stage's 5 ms lag needs a fast record: the DAQ and the command run at the
   // sample rate for this test.
@@ -342,7 +344,7 @@ Expected<std::vector<Run>> SimulatePrimaryStep(const SimulationSetup& setup, con
   return SimulateAll(setup, rig, "primary-step", specs);
 }
 
-Expected<std::vector<Run>> SimulatePrimaryRamp(const SimulationSetup& setup, const PrimaryRampOptions& o) {
+Expected<std::vector<SimulatedRun>> SimulatePrimaryRamp(const SimulationSetup& setup, const PrimaryRampOptions& o) {
   if (auto ok = o.Validate(); !ok) return std::unexpected(ok.error());
   const double rise_s = o.peak_V / o.ramp_rate_V_per_s;
   std::vector<RunSpec> specs;
@@ -363,7 +365,7 @@ Expected<std::vector<Run>> SimulatePrimaryRamp(const SimulationSetup& setup, con
   return SimulateAll(setup, setup.rig, "primary-ramp", specs);
 }
 
-Expected<std::vector<Run>> SimulateMainStep(const SimulationSetup& setup, const MainStepOptions& o) {
+Expected<std::vector<SimulatedRun>> SimulateMainStep(const SimulationSetup& setup, const MainStepOptions& o) {
   if (auto ok = o.Validate(); !ok) return std::unexpected(ok.error());
   std::vector<RunSpec> specs;
   for (const double temperature : o.temperature_degC) {
@@ -381,7 +383,7 @@ Expected<std::vector<Run>> SimulateMainStep(const SimulationSetup& setup, const 
   return SimulateAll(setup, setup.rig, "main-step", specs);
 }
 
-Expected<std::vector<Run>> SimulateSinusoid(const SimulationSetup& setup, const SinusoidOptions& o) {
+Expected<std::vector<SimulatedRun>> SimulateSinusoid(const SimulationSetup& setup, const SinusoidOptions& o) {
   if (auto ok = o.Validate(); !ok) return std::unexpected(ok.error());
   const ArmGeometry& arm = setup.rig.arm.geometry;
   const double retracted = CylinderLengthFromAngle(arm, arm.theta_min_rad);
@@ -409,7 +411,7 @@ Expected<std::vector<Run>> SimulateSinusoid(const SimulationSetup& setup, const 
             kSinusoidLoop, SpoolLoopGains{}, rig.integration.control_period_s);
       };
       spec.metadata = Conditions(ps, o.temperature_degC);
-      spec.metadata.push_back({"frequency", Format(f) + " Hz"});
+      spec.metadata.push_back({"frequency_Hz", Format(f)});
       spec.metadata.push_back({"cylinder_reference", WithUnit(middle, kMm, "mm") + " + " +
                                                          WithUnit(amplitude, kMm, "mm") + " sin(2 pi f t)"});
       specs.push_back(std::move(spec));
@@ -418,12 +420,12 @@ Expected<std::vector<Run>> SimulateSinusoid(const SimulationSetup& setup, const 
   return SimulateAll(setup, setup.rig, "sinusoid", specs);
 }
 
-Expected<std::vector<std::string>> WriteRuns(const std::vector<Run>& runs, const std::string& directory) {
+Expected<std::vector<std::string>> WriteRuns(const std::vector<SimulatedRun>& runs, const std::string& directory) {
   std::error_code error;
   std::filesystem::create_directories(directory, error);
   if (error) return BadInput("cannot create directory " + directory + ": " + error.message());
   std::vector<std::string> paths;
-  for (const Run& run : runs) {
+  for (const SimulatedRun& run : runs) {
     const std::string path = (std::filesystem::path(directory) / (run.name + ".csv")).string();
     if (Expected<void> written = WriteRecording(path, run.metadata, run.columns); !written) {
       return std::unexpected(written.error());

@@ -1,4 +1,4 @@
-// The rig procedures of the source thesis, each returning its recordings in memory (one Run
+// The rig procedures of the source thesis, each returning its recordings in memory (one SimulatedRun
 // per CSV file) so that other stages' tests can generate data in-process, and WriteRuns to put
 // them in a folder. Every procedure is reproducible from its seed: run i of a procedure draws
 // its noise from stream i of that seed (noise_source.h).
@@ -9,8 +9,8 @@
 //                   the orifice pressure drop), dp_pilot_true [MPa], x_true [mm]
 //   load valve and cylinder: p1 [MPa], p2 [MPa] (valve ports A, B), pt [MPa], dp [MPa] (meter-in
 //                   edge: ps - p1 for x >= 0, ps - p2 for x < 0, from the transducers),
-//                   q [L/min] (flow meter), x_true [mm], dp_true [MPa], q_true [L/min] (true flow
-//                   where the meter is)
+//                   q [L/min] (flow meter), x_true [mm], dp_true [MPa], p1_true [MPa],
+//                   p2_true [MPa], q_true [L/min] (true flow where the meter is)
 //   cylinder also:  cyl [mm] (cylinder LVDT, extension), theta [deg] (RVDT),
 //                   q_valve_true [L/min] (true flow out of valve port A, before the line delay)
 // The *_true columns are noise-free truth, named so that no role alias matches them.
@@ -28,7 +28,7 @@
 namespace valvemap::sim {
 
 // One recording.
-struct Run {
+struct SimulatedRun {
   std::string name;  // file stem, e.g. "main-step_30.2degC"
   std::vector<std::pair<std::string, std::string>> metadata;  // "# key: value unit" lines
   std::vector<OutputColumn> columns;                          // SI values
@@ -130,16 +130,16 @@ struct SinusoidOptions {
 };
 
 // Each returns its runs, or a kUsage error when the options are out of range.
-Expected<std::vector<Run>> SimulateStaticFlow(const SimulationSetup& setup, const StaticFlowOptions& options);
-Expected<std::vector<Run>> SimulateLowFlow(const SimulationSetup& setup, const LowFlowOptions& options);
-Expected<std::vector<Run>> SimulatePrimaryStatic(const SimulationSetup& setup, const PrimaryStaticOptions& options);
-Expected<std::vector<Run>> SimulatePrimaryStep(const SimulationSetup& setup, const PrimaryStepOptions& options);
-Expected<std::vector<Run>> SimulatePrimaryRamp(const SimulationSetup& setup, const PrimaryRampOptions& options);
-Expected<std::vector<Run>> SimulateMainStep(const SimulationSetup& setup, const MainStepOptions& options);
-Expected<std::vector<Run>> SimulateSinusoid(const SimulationSetup& setup, const SinusoidOptions& options);
+Expected<std::vector<SimulatedRun>> SimulateStaticFlow(const SimulationSetup& setup, const StaticFlowOptions& options);
+Expected<std::vector<SimulatedRun>> SimulateLowFlow(const SimulationSetup& setup, const LowFlowOptions& options);
+Expected<std::vector<SimulatedRun>> SimulatePrimaryStatic(const SimulationSetup& setup, const PrimaryStaticOptions& options);
+Expected<std::vector<SimulatedRun>> SimulatePrimaryStep(const SimulationSetup& setup, const PrimaryStepOptions& options);
+Expected<std::vector<SimulatedRun>> SimulatePrimaryRamp(const SimulationSetup& setup, const PrimaryRampOptions& options);
+Expected<std::vector<SimulatedRun>> SimulateMainStep(const SimulationSetup& setup, const MainStepOptions& options);
+Expected<std::vector<SimulatedRun>> SimulateSinusoid(const SimulationSetup& setup, const SinusoidOptions& options);
 
 // Writes <directory>/<run.name>.csv for every run (creating the directory), each atomically.
 // Returns the paths written.
-Expected<std::vector<std::string>> WriteRuns(const std::vector<Run>& runs, const std::string& directory);
+Expected<std::vector<std::string>> WriteRuns(const std::vector<SimulatedRun>& runs, const std::string& directory);
 
 }  // namespace valvemap::sim

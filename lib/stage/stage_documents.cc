@@ -34,7 +34,7 @@ nlohmann::ordered_json OptionalNumber(std::optional<double> value) {
 }
 
 std::optional<double> Number(const nlohmann::ordered_json& object, const char* key) {
-  if (!object.is_object() || !object.contains(key) || !object[key].is_Number()) return std::nullopt;
+  if (!object.is_object() || !object.contains(key) || !object[key].is_number()) return std::nullopt;
   return object[key].get<double>();
 }
 

@@ -14,7 +14,7 @@ namespace {
 using testing::IsNearRelative;
 
 // Short versions of every procedure (the full defaults take seconds each).
-std::vector<std::pair<std::string, std::function<Expected<std::vector<Run>>(const SimulationSetup&)>>> ShortProcedures() {
+std::vector<std::pair<std::string, std::function<Expected<std::vector<SimulatedRun>>(const SimulationSetup&)>>> ShortProcedures() {
   return {
       {"static-flow", [](const SimulationSetup& s) {
          StaticFlowOptions o;
@@ -63,7 +63,7 @@ TEST(Procedures, EveryProcedureIsReadByIngestionWithoutOverrides) {
   const std::filesystem::path directory = std::filesystem::temp_directory_path() / "valvemap_sim_procedures_test";
   std::filesystem::remove_all(directory);
   for (const auto& [name, simulate] : ShortProcedures()) {
-    const Expected<std::vector<Run>> runs = simulate(SimulationSetup{});
+    const Expected<std::vector<SimulatedRun>> runs = simulate(SimulationSetup{});
     ASSERT_TRUE(runs.has_value()) << name;
     const Expected<std::vector<std::string>> paths = WriteRuns(*runs, directory.string());
     ASSERT_TRUE(paths.has_value()) << name;
@@ -87,7 +87,9 @@ TEST(Procedures, EveryProcedureIsReadByIngestionWithoutOverrides) {
       ASSERT_EQ(x.size(), written.size());
       constexpr double kPrintedDigits = 1e-6;
       for (std::size_t k = 0; k < x.size(); k += 97) {
-        if (written[k] != 0.0) EXPECT_TRUE(IsNearRelative(x[k], written[k], kPrintedDigits, "x [m]"));
+        if (written[k] != 0.0) {
+          EXPECT_TRUE(IsNearRelative(x[k], written[k], kPrintedDigits, "x [m]"));
+        }
       }
     }
   }
@@ -101,7 +103,7 @@ TEST(Procedures, SameSeedGivesByteIdenticalFiles) {
     setup.seed = seed;
     std::string text;
     for (const auto& [name, simulate] : ShortProcedures()) {
-      for (const Run& run : *simulate(setup)) text += FormatRecording(run.metadata, run.columns);
+      for (const SimulatedRun& run : *simulate(setup)) text += FormatRecording(run.metadata, run.columns);
     }
     return text;
   };

@@ -52,7 +52,7 @@ TEST(ProcedureBadArguments, OptionsOutOfRangeAreUsageErrors) {
   sinusoid.amplitude_m = 0.2;
   const auto too_big = SimulateSinusoid(SimulationSetup{}, sinusoid);
   ASSERT_FALSE(too_big.has_value());
-  EXPECT_EQ(too_big.error().message, "sinusoid: the amplitude must fit in the stroke of 194.658 mm");
+  EXPECT_EQ(too_big.error().message, "sinusoid: the amplitude must fit in the stroke of 194.782 mm");
 }
 
 }  // namespace

@@ -31,27 +31,32 @@ TEST(ArmGeometry, Eq411MatchesTheSimulatedPivotsTo1nm) {
 }
 
 // Done when: the flow at a steady operating point equals the orifice law. In the static-flow
-// circuit the port node balances valve flow against the load valve; at the end of every load
-// step the metered truth must be the law at the recorded (x, dp), minus the A->T edge's
-// clearance leakage (covered by 1.6 mm more at these openings: < 1e-4 of the flow).
+// circuit the port node balances the valve's flow against the load valve's; at the end of every
+// load step the load valve's flow, (p1 - p_load) / R, must equal the law at the recorded
+// (x, dp): meter-in edge minus the A->T edge's clearance leakage at (p1 - pt).
 TEST(RigSimulator, SteadyFlowEqualsTheOrificeLaw) {
   StaticFlowOptions options;
   options.spool_m = {1.0 * kMm, 2.2 * kMm};
-  const Expected<std::vector<Run>> runs = SimulateStaticFlow(SimulationSetup{}, options);
+  const Expected<std::vector<SimulatedRun>> runs = SimulateStaticFlow(SimulationSetup{}, options);
   ASSERT_TRUE(runs.has_value());
   const Rig rig = DefaultRig();
   SpoolFlowLaw law(rig.metering_edge, rig.fluid);
   law.SetTemperature(options.temperature_degC);
-  constexpr double kLeakageShare = 1e-4;
-  for (const Run& run : *runs) {
-    const auto& t = run.Values("t");
+  // The node pressure is solved to 1e-3 Pa; flows move by dQ/dp x that, < 1e-8 of Q.
+  constexpr double kNodeSolve = 1e-6;
+  for (const SimulatedRun& run : *runs) {
     const auto& x = run.Values("x_true");
     const auto& dp = run.Values("dp_true");
+    const auto& p1 = run.Values("p1_true");
     const auto& q = run.Values("q_true");
     for (std::size_t step = 1; step <= options.load_Pa.size(); ++step) {
-      const auto i = static_cast<std::size_t>(std::lround((step * options.step_duration_s - 0.1) * options.sample_rate_Hz));
-      ASSERT_LT(i, t.size());
-      EXPECT_TRUE(IsNearRelative(q[i], law.MeterInFlow(x[i], dp[i]), kLeakageShare, run.name + " Q [m^3/s]"));
+      const auto i = static_cast<std::size_t>(
+          std::lround((static_cast<double>(step) * options.step_duration_s - 0.1) * options.sample_rate_Hz));
+      ASSERT_LT(i, q.size());
+      const double law_flow = law.MeterInFlow(x[i], dp[i]) - law.Edge(-x[i], p1[i] - rig.supply.tank_pressure_Pa).q_m3_per_s;
+      const double load_flow = (p1[i] - options.load_Pa[step - 1]) / rig.supply.load_valve_override_Pa_s_per_m3;
+      EXPECT_TRUE(IsNearRelative(load_flow, law_flow, kNodeSolve, run.name + " load-valve Q [m^3/s]"));
+      EXPECT_TRUE(IsNearRelative(q[i], law_flow, kNodeSolve, run.name + " metered Q [m^3/s]"));
     }
   }
 }

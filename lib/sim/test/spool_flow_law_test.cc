@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "tolerance.h"
 
@@ -42,9 +43,13 @@ TEST_F(SpoolFlowLawTest, TurbulentLimitIsEq32) {
   const double x = 4.0 * kMm, dp = 7.0 * kMPa;
   const double area = e.notch_area_gradient_m * (e.notch_end_m - e.overlap_m) + e.full_area_gradient_m * (x - e.notch_end_m);
   const double turbulent = e.discharge_coefficient * area * std::sqrt(2.0 * dp / rig_.fluid.density_kg_per_m3);
-  // tanh(2 lambda / lambda_crit) with lambda ~ 1.5e4 here: 1 - tanh < 1e-12; leakage 1e-6 of Q.
-  constexpr double kTurbulentLimit = 1e-5;
-  EXPECT_TRUE(IsNearRelative(law_.MeterInFlow(x, dp), turbulent, kTurbulentLimit, "Q [m^3/s]"));
+  // Plus the clearance leakage along the shortest seal (laminar annulus, the law's third path).
+  const double mu = rig_.fluid.density_kg_per_m3 * rig_.fluid.viscosity_m2_per_s;  // at T_ref
+  const double c = e.radial_clearance_m;
+  const double leakage = std::numbers::pi * e.spool_diameter_m * c * c * c / (12.0 * mu * e.min_seal_length_m) * dp;
+  // tanh(2 lambda / lambda_crit) with lambda > 8e3 on both orifices here: 1 - tanh < 1e-12.
+  constexpr double kTurbulentLimit = 1e-9;
+  EXPECT_TRUE(IsNearRelative(law_.MeterInFlow(x, dp), turbulent + leakage, kTurbulentLimit, "Q [m^3/s]"));
 }
 
 // Tiny dp: laminar, Q proportional to dp (eq 3.3 form).

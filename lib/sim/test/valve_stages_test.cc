@@ -43,12 +43,12 @@ TEST(TemperatureGainFactor, FollowsEq228OnItsRisingBranchAndIsOneAtThePrimaryTes
 TEST(PrimaryStage, StaticGainEqualsAPsPlusB) {
   PrimaryStaticOptions options;
   options.repeats = 1;
-  const Expected<std::vector<Run>> runs = SimulatePrimaryStatic(SimulationSetup{}, options);
+  const Expected<std::vector<SimulatedRun>> runs = SimulatePrimaryStatic(SimulationSetup{}, options);
   ASSERT_TRUE(runs.has_value());
   const PrimaryStageParameters p = DefaultRig().primary_stage;
   ASSERT_EQ(runs->size(), options.supply_Pa.size());
   for (std::size_t i = 0; i < runs->size(); ++i) {
-    const Run& run = (*runs)[i];
+    const SimulatedRun& run = (*runs)[i];
     const auto& t = run.Values("t");
     const auto& dp = run.Values("dp_pilot_true");
     // Last sample of the 0.5 V and the 2.5 V step (each 5 s = 1000 tau_p: settled exactly).
@@ -59,8 +59,10 @@ TEST(PrimaryStage, StaticGainEqualsAPsPlusB) {
     const double slope = (at(6.0 * options.step_duration_s - 0.01) - at(2.0 * options.step_duration_s - 0.01)) /
                          (5.0 * options.step_V - 1.0 * options.step_V);
     const double ps = options.supply_Pa[i];
-    // Hysteresis shifts the whole staircase by h K_p (a constant): it cancels in the slope.
-    EXPECT_TRUE(IsNearRelative(slope, p.gain_slope_per_V * ps + p.gain_offset_Pa_per_V, kExactDiscretisation,
+    // Hysteresis shifts the whole staircase by h K_p (a constant): it cancels in the slope. The
+    // supply droops by R_relief x the plugged ports' leakage (a few Pa): K_p moves by < 1e-5.
+    constexpr double kSupplyDroop = 1e-5;
+    EXPECT_TRUE(IsNearRelative(slope, p.gain_slope_per_V * ps + p.gain_offset_Pa_per_V, kSupplyDroop,
                                "dP/V at " + std::to_string(ps / kMPa) + " MPa [Pa/V]"));
     EXPECT_TRUE(IsNearAbsolute(t.back(), 30.0, 1e-9, "record length [s]"));
   }
@@ -111,7 +113,7 @@ TEST(MainStage, StepSettlesWithTheDominantPole) {
   options.temperature_degC = {30.2};
   SimulationSetup setup;
   setup.rig = rig;
-  const Expected<std::vector<Run>> runs = SimulateMainStep(setup, options);
+  const Expected<std::vector<SimulatedRun>> runs = SimulateMainStep(setup, options);
   ASSERT_TRUE(runs.has_value());
   const auto& t = runs->front().Values("t");
   const auto& x = runs->front().Values("x_true");

@@ -1,0 +1,113 @@
+#include "sysid/design_command.h"
+
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "design/controller_document.h"
+#include "sysid/commands.h"
+#include "sysid/sysid_common.h"
+
+namespace valvemap {
+namespace {
+
+constexpr const char* kTool = "sysid design";
+
+std::string PolesText(const Poles& poles) {
+  std::string text;
+  for (const auto& p : poles) {
+    if (!text.empty()) text += ", ";
+    text += sysid::Format(p.real(), "", 5);
+    if (p.imag() != 0.0) text += (p.imag() > 0 ? " + " : " - ") + sysid::Format(std::abs(p.imag()), "", 5) + "j";
+  }
+  return text + " rad/s";
+}
+
+std::string PolynomialText(const std::vector<double>& p) {
+  std::string text;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const std::size_t power = p.size() - 1 - i;
+    if (!text.empty()) text += " + ";
+    text += sysid::Format(p[i], "", 6);
+    if (power > 0) text += power == 1 ? " s" : " s^" + std::to_string(power);
+  }
+  return text;
+}
+
+std::string Table(const ControllerDesign& d) {
+  std::ostringstream t;
+  t << "reference plant   " << sysid::Format(d.reference_plant_gain, "", 5) << " / ("
+    << PolynomialText(d.reference_plant.denominator) << ")  [m/V]"
+    << (d.reference_plant_gain_given ? "" : "  (geometric mean of the corners)") << "\n";
+  t << "loop gain P       " << sysid::Format(d.loop_gain_V_per_m, "V/m")
+    << (d.loop_gain_given ? "" : "  (placing the dominant pole)") << "\n";
+  t << "reference loop    poles " << PolesText(d.reference_loop_poles) << "\n";
+  t << "                  dominant pole " << sysid::Format(d.reference_loop_poles.front().real(), "rad/s")
+    << ", settling time (2 %) " << sysid::Format(d.reference_loop_settling_time_s, "s") << ", DC gain "
+    << sysid::Format(d.reference_loop.DcGain(), "") << "\n";
+  t << "reference model   " << sysid::Format(d.reference_model.numerator[0], "", 6) << " / ("
+    << PolynomialText(d.reference_model.denominator) << ")"
+    << (d.options.integrator ? "  (integrator: unit DC gain)" : "") << "\n";
+  t << "                  dropped pole " << sysid::Format(d.dropped_pole.real(), "rad/s") << ", settling time "
+    << sysid::Format(d.reference_model_settling_time_s, "s") << ", discretised (ZOH) at "
+    << sysid::Format(d.options.period_s, "s") << "\n";
+  t << "spool loop        P " << sysid::Format(d.spool_gain_V_per_m, "V/m")
+    << (d.spool_gain_given ? "" : "  (largest without overshoot at every corner)");
+  if (d.spool_integral_V_per_m_s > 0) t << ", I " << sysid::Format(d.spool_integral_V_per_m_s, "V/(m s)");
+  t << ", output +-" << sysid::Format(d.options.voltage_limit_V, "V") << "\n";
+  t << "corners (command -> spool through the whole controller)\n";
+  for (const CornerAnalysis& c : d.corners) {
+    t << "  " << c.name << ": dominant pole " << sysid::Format(c.dominant_pole_rad_s, "rad/s")
+      << ", settling time " << sysid::Format(c.settling_time_s, "s") << ", steady state "
+      << sysid::Format(100.0 * c.steady_state_ratio, "%", 4) << " of the command\n"
+      << "    spool-loop poles " << PolesText(c.spool_loop_poles) << "\n";
+  }
+  return t.str();
+}
+
+nlohmann::json ProvenanceOptions(const DesignCommandOptions& o) {
+  nlohmann::json options = {{"pole_rad_s", o.design.pole_rad_s},
+                            {"ts_s", o.design.period_s},
+                            {"integrator", o.design.integrator}};
+  if (o.design.reference_plant_gain) options["reference_plant_gain"] = *o.design.reference_plant_gain;
+  if (o.design.loop_gain_V_per_m) options["loop_gain_V_per_m"] = *o.design.loop_gain_V_per_m;
+  if (o.design.spool_gain_V_per_m) options["spool_gain_V_per_m"] = *o.design.spool_gain_V_per_m;
+  return options;
+}
+
+}  // namespace
+
+int RunDesign(const DesignCommandOptions& options, std::ostream& out) {
+  Expected<std::vector<DesignCorner>> corners = ReadDesignCorners(options.plant_path);
+  if (!corners) return cli::ReportError(kTool, corners.error());
+  Expected<ControllerDesign> design = DesignController(*corners, options.design);
+  if (!design) return cli::ReportError(kTool, design.error());
+  Expected<nlohmann::ordered_json> document = sysid::MakeDocument(
+      kControllerKind, kTool, {options.plant_path}, ProvenanceOptions(options), ControllerBody(*design));
+  if (!document) return cli::ReportError(kTool, document.error());
+  return cli::Deliver(kTool, options.output, *document, Table(*design), out);
+}
+
+cli::Runner SetupDesignCommand(CLI::App& tool) {
+  auto options = std::make_shared<DesignCommandOptions>();
+  CLI::App* command = tool.add_subcommand(
+      "design", "Model-reference spool controller from the corner plants (thesis Sec. 2.3)");
+  command->add_option("PLANT", options->plant_path, "Valve plant document (valvemap/valve-plant/1)")
+      ->required();
+  command->add_option("--pole", options->design.pole_rad_s,
+                      "Dominant closed-loop pole of the reference loop [rad/s]")
+      ->capture_default_str();
+  command->add_option("--ts", options->design.period_s, "Control period [s]")->capture_default_str();
+  command->add_flag("--integrator", options->design.integrator,
+                    "Unit-DC-gain reference model and integral action in the spool loop");
+  command->add_option("--reference-plant-gain", options->design.reference_plant_gain,
+                      "Gain of the mid-range reference plant (default: geometric mean of the corners)");
+  command->add_option("--loop-gain", options->design.loop_gain_V_per_m,
+                      "P of the reference loop [V/m] (default: from --pole)");
+  command->add_option("--spool-gain", options->design.spool_gain_V_per_m,
+                      "P of the spool loop [V/m] (default: largest without overshoot at every corner)");
+  cli::AddOutputOptions(*command, options->output);
+  return [options] { return RunDesign(*options, std::cout); };
+}
+
+}  // namespace valvemap

@@ -1,0 +1,121 @@
+#include "sysid/static_command.h"
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "plot/plot.h"
+#include "stage/primary_static_fit.h"
+#include "stage/stage_documents.h"
+#include "sysid/commands.h"
+#include "sysid/sysid_common.h"
+
+namespace valvemap {
+namespace {
+
+constexpr const char* kTool = "sysid static";
+
+using sysid::Format;
+
+// dP against command per supply pressure: the held levels and the fitted lines.
+Expected<void> PlotLevels(const std::string& directory, const PrimaryStaticFit& fit) {
+  plot::Chart chart;
+  chart.title = "Primary stage staircase: steady dP per held command";
+  chart.x_axis = {"command V", "V"};
+  chart.y_axis = {"primary-stage dP", "MPa", 1e-6};
+  for (std::size_t r = 0; r < fit.runs.size(); ++r) {
+    const StaticRun& run = fit.runs[r];
+    plot::Series levels{.label = "Ps " + Format(run.supply_Pa * 1e-6, "MPa", 3), .color = plot::SeriesColor(static_cast<int>(r)),
+                        .style = plot::SeriesStyle::kMarkers};
+    plot::Series line{.color = plot::SeriesColor(static_cast<int>(r))};
+    for (const StaticLevel& level : run.levels) {
+      levels.x.push_back(level.voltage_V);
+      levels.y.push_back(level.dp_Pa);
+      line.x.push_back(level.voltage_V);
+      line.y.push_back(run.bias_Pa + fit.model.GainAt(run.supply_Pa) * level.voltage_V);
+    }
+    chart.series.push_back(levels);
+    chart.series.push_back(line);
+  }
+  std::error_code error;
+  std::filesystem::create_directories(directory, error);
+  if (error) return BadInput("cannot create the figure folder " + directory + ": " + error.message());
+  return plot::WriteChartPng(chart, (std::filesystem::path(directory) / "primary-static.png").string());
+}
+
+}  // namespace
+
+int RunStatic(const StaticCommandOptions& options, std::ostream& out) {
+  if (options.stage != "primary") {
+    return cli::ReportError(kTool, {Error::Kind::kUsage, "--stage " + options.stage + ": static tests exist for the primary stage only"});
+  }
+  if (options.files.empty()) return cli::ReportError(kTool, {Error::Kind::kUsage, "no staircase recordings given"});
+  PrimaryStaticOptions fit_options;
+  fit_options.settled_fraction = options.settled_fraction;
+  fit_options.saturation_tolerance = options.saturation_tolerance;
+  if (Expected<void> valid = fit_options.Validate(); !valid) return cli::ReportError(kTool, valid.error());
+  const RecordColumns columns{options.input, options.output, std::nullopt};
+  Expected<std::vector<StageRecord>> staircases = sysid::ReadStageRecords(kTool, options.files, options.ingest, columns, std::cerr);
+  if (!staircases) return cli::ReportError(kTool, staircases.error());
+  Expected<std::vector<StageRecord>> ramps = sysid::ReadStageRecords(kTool, options.ramps, options.ingest, columns, std::cerr);
+  if (!ramps) return cli::ReportError(kTool, ramps.error());
+  Expected<PrimaryStaticFit> fit = FitPrimaryStatic(*staircases, *ramps, fit_options);
+  if (!fit) return cli::ReportError(kTool, fit.error());
+  if (!options.plot_dir.empty()) {
+    if (Expected<void> plotted = PlotLevels(options.plot_dir, *fit); !plotted) return cli::ReportError(kTool, plotted.error());
+  }
+
+  std::ostringstream table;
+  table << kTool << " --stage primary: K_p = a Ps + b (eq 2.17) from " << fit->runs.size() << " staircases\n";
+  for (const StaticRun& run : fit->runs) {
+    table << "  " << run.name << ": Ps " << Format(run.supply_Pa * 1e-6, "MPa") << ", " << run.levels.size()
+          << " levels, K_p " << Format(run.gain_Pa_per_V, "Pa/V") << " +- " << Format(run.gain_se_Pa_per_V, "Pa/V", 2)
+          << ", bias " << Format(run.bias_Pa, "Pa", 3) << ", R^2 " << Format(run.r_squared, "", 5) << ", linear to "
+          << Format(run.linear_range_V, "V") << (run.saturation_seen ? " (saturates beyond)" : " (no saturation seen)") << "\n";
+  }
+  const GainLaw& law = fit->gain_law;
+  table << "  a = " << Format(law.slope_per_V, "1/V") << " +- " << Format(law.slope_se_per_V, "1/V", 2) << ", b = "
+        << Format(law.offset_Pa_per_V, "Pa/V") << " +- " << Format(law.offset_se_Pa_per_V, "Pa/V", 2) << ", R^2 "
+        << Format(law.r_squared, "", 5) << "\n";
+  table << "  linear range |V| <= " << Format(fit->model.linear_range_V, "V") << ", supply "
+        << Format(fit->model.supply_min_Pa * 1e-6, "MPa") << " .. " << Format(fit->model.supply_max_Pa * 1e-6, "MPa") << "\n";
+  if (fit->hysteresis_pct) table << "  hysteresis " << Format(*fit->hysteresis_pct, "% of span", 3) << "\n";
+
+  std::vector<std::string> inputs = options.files;
+  inputs.insert(inputs.end(), options.ramps.begin(), options.ramps.end());
+  const nlohmann::json provenance_options{{"stage", options.stage}, {"input", options.input}, {"output", options.output},
+                                          {"ramps", options.ramps}, {"settled_fraction", options.settled_fraction},
+                                          {"saturation_tolerance", options.saturation_tolerance},
+                                          {"min_r2", options.min_r_squared}, {"ingest", options.ingest.ToJson()}};
+  Expected<nlohmann::ordered_json> document =
+      sysid::MakeDocument("primary-stage", kTool, inputs, provenance_options, PrimaryStaticBody(*fit));
+  if (!document) return cli::ReportError(kTool, document.error());
+  if (const int code = cli::Deliver(kTool, options.output_options, *document, table.str(), out); code != 0) return code;
+  if (law.r_squared < options.min_r_squared) {
+    return cli::ReportError(kTool, {Error::Kind::kCheckFailed, "check failed: gain law R^2 " + Format(law.r_squared, "", 4) +
+                                                                   " is below --min-r2 " + Format(options.min_r_squared, "", 4)});
+  }
+  return 0;
+}
+
+cli::Runner SetupStaticCommand(CLI::App& tool) {
+  auto options = std::make_shared<StaticCommandOptions>();
+  CLI::App* command = tool.add_subcommand("static", "Primary-stage gain law from staircase tests (eq 2.17), hysteresis from ramps");
+  command->add_option("files", options->files, "Staircase recordings (CSV), at two or more supply pressures");
+  command->add_option("--ramp", options->ramps, "Ramp recordings for the hysteresis. Repeatable")->allow_extra_args(false);
+  command->add_option("--stage", options->stage, "primary")->capture_default_str();
+  command->add_option("--input", options->input, "Command column")->capture_default_str();
+  command->add_option("--output", options->output, "Primary-stage dP column")->capture_default_str();
+  command->add_option("--settled-fraction", options->settled_fraction, "Last part of each level averaged")->capture_default_str();
+  command->add_option("--saturation-tolerance", options->saturation_tolerance,
+                      "Relative shortfall from the line that marks saturation")->capture_default_str();
+  command->add_option("--min-r2", options->min_r_squared, "Failed check (exit 1) when the gain law's R^2 is below this")
+      ->capture_default_str();
+  command->add_option("--plot", options->plot_dir, "Write the levels and lines (PNG) to this folder");
+  cli::AddIngestOptions(*command, options->ingest);
+  cli::AddOutputOptions(*command, options->output_options);
+  return [options] { return RunStatic(*options, std::cout); };
+}
+
+}  // namespace valvemap

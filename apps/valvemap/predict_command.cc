@@ -1,0 +1,76 @@
+#include "valvemap/predict_command.h"
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "base/atomic_file.h"
+#include "log/csv_writer.h"
+#include "orifice/orifice_model_file.h"
+#include "orifice/recording_prediction.h"
+#include "valvemap/commands.h"
+
+namespace valvemap {
+namespace {
+
+constexpr const char* kTool = "valvemap predict";
+
+}  // namespace
+
+int RunPredict(const PredictCommandOptions& command, std::ostream& out) {
+  Expected<OrificeModelFile> model = ReadOrificeModel(command.model_path);
+  if (!model) return cli::ReportError(kTool, model.error());
+  Expected<ReadOptions> read = command.ingest.ToReadOptions({Role::kSpool});
+  if (!read) return cli::ReportError(kTool, read.error());
+  Expected<std::vector<Recording>> recordings =
+      cli::ReadRecordings(kTool, {command.run_path}, *read, std::cerr);
+  if (!recordings) return cli::ReportError(kTool, recordings.error());
+  const Recording& recording = recordings->front();
+  Expected<RecordingPrediction> prediction = PredictRecording(model->model, recording);
+  if (!prediction) return cli::ReportError(kTool, prediction.error());
+  if (prediction->off_branch > 0) {
+    std::cerr << kTool << ": warning: " << recording.source << ": " << prediction->off_branch
+              << " rows off the model's " << ToString(model->model.branch)
+              << " branch or with dP <= 0 Pa: q_model = 0\n";
+  }
+  if (prediction->outside_domain > 0) {
+    std::cerr << kTool << ": warning: " << recording.source << ": " << prediction->outside_domain
+              << " rows outside the model's fitted domain (extrapolated)\n";
+  }
+
+  std::vector<OutputColumn> columns;
+  for (const Column& column : recording.columns) {
+    columns.push_back({column.name, column.unit_text, column.values});
+  }
+  columns.push_back({"q_model", "L/min", prediction->q_model_m3_per_s});
+  if (!prediction->rsre_pct.empty()) columns.push_back({"rsre_pct", "", prediction->rsre_pct});
+  const std::vector<std::pair<std::string, std::string>> metadata = {
+      {"predicted_by", "valvemap predict " + command.model_path},
+      {"source", recording.source}};
+  if (command.output_path.empty()) {
+    out << FormatRecording(metadata, columns);
+    return static_cast<int>(ExitCode::kOk);
+  }
+  if (auto written = WriteRecording(command.output_path, metadata, columns); !written) {
+    return cli::ReportError(kTool, written.error());
+  }
+  char line[256];
+  std::snprintf(line, sizeof line, "%s: %zu rows -> %s; mean %%RSRE %.3f %%, max %.3f %%\n",
+                recording.source.c_str(), recording.rows, command.output_path.c_str(),
+                prediction->mean_rsre_pct, prediction->max_rsre_pct);
+  out << line;
+  return static_cast<int>(ExitCode::kOk);
+}
+
+cli::Runner SetupPredictCommand(CLI::App& tool) {
+  auto options = std::make_shared<PredictCommandOptions>();
+  CLI::App* command = tool.add_subcommand(
+      "predict", "Valve-map flow (eq 3.8) and %RSRE (eq 3.15) for every row of a recording");
+  command->add_option("MODEL", options->model_path, "Valve-map document (valvemap fit -o)")->required();
+  command->add_option("RUN", options->run_path, "Recording (CSV) with x and dp (or p1, p2)")->required();
+  command->add_option("-o,--output", options->output_path, "Write the CSV here (atomically)");
+  cli::AddIngestOptions(*command, options->ingest);
+  return [options]() { return RunPredict(*options, std::cout); };
+}
+
+}  // namespace valvemap

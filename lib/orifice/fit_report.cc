@@ -1,0 +1,250 @@
+#include "orifice/fit_report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "base/json_document.h"
+#include "orifice/orifice_model_file.h"
+
+namespace valvemap {
+namespace {
+
+constexpr std::array<const char*, 6> kNames = {"C1", "C2", "C3", "C4", "C5", "C6"};
+constexpr std::array<const char*, 6> kUnits = {"m^2/(s Pa^1.5)", "m^2/(s Pa^1.5)", "1/m",
+                                               "m^2/(s Pa^0.5)", "m^2/(s Pa^0.5)", "1/m"};
+// Issue 4: the modified equation must beat the classical orifice's mean %RSRE by this factor.
+constexpr double kRequiredImprovement = 3.0;
+
+std::string Format(const char* format, auto... values) {
+  char buffer[512];
+  std::snprintf(buffer, sizeof buffer, format, values...);
+  return buffer;
+}
+
+nlohmann::ordered_json MetricsJson(const FlowMetrics& m) {
+  return {{"rmse_m3_per_s", m.rmse_m3_per_s},
+          {"mean_rsre_pct", m.mean_rsre_pct},
+          {"max_rsre_pct", m.max_rsre_pct},
+          {"r_squared", m.r_squared}};
+}
+
+nlohmann::ordered_json MatrixJson(const Matrix6& m) {
+  nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+  for (int i = 0; i < 6; ++i) {
+    nlohmann::ordered_json row = nlohmann::ordered_json::array();
+    for (int k = 0; k < 6; ++k) row.push_back(m(i, k));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+// Ratio of the classical orifice's mean %RSRE to the modified equation's; 0 when undefined.
+double Improvement(const OrificeFit& fit) {
+  return fit.fit.mean_rsre_pct > 0.0 ? fit.turbulent.mean_rsre_pct / fit.fit.mean_rsre_pct : 0.0;
+}
+
+double MaxBandPercent(const OrificeFit& fit, const BandPoint** where) {
+  double worst = 0.0;
+  *where = nullptr;
+  for (const BandPoint& b : fit.band) {
+    const double pct = b.q_m3_per_s > 0.0 ? 100.0 * b.half_width_m3_per_s / b.q_m3_per_s : 0.0;
+    if (pct > worst) {
+      worst = pct;
+      *where = &b;
+    }
+  }
+  return worst;
+}
+
+std::string ScalingDescription(const OrificeFit& fit) {
+  return Format("x / %.6g mm, dP / %.6g MPa, Q / %.6g m^3/s; exponents C3, C6 in units of "
+                "1/x_max; C1, C2, C4, C5 scaled to the flow (scaled_orifice_problem.h)",
+                fit.scales.x_m * 1e3, fit.scales.dp_Pa * 1e-6, fit.scales.q_m3_per_s);
+}
+
+std::string WeightingDescription(const OrificeFit& fit) {
+  return fit.weighting == Weighting::kRelative
+             ? "relative: r = Q_model / Q_measured - 1 (meter noise a percentage of reading)"
+             : "absolute: r = Q_model - Q_measured (thesis eq 3.9)";
+}
+
+}  // namespace
+
+nlohmann::ordered_json FitDocument(const OrificeFit& fit, const std::vector<FlowPointSource>& sources,
+                                   bool samples) {
+  nlohmann::ordered_json document = OrificeModelDocument(fit.model);
+  if (fit.covariance) {
+    document["stderr"] = CoefficientsJson(fit.standard_error);
+    document["covariance"] = MatrixJson(*fit.covariance);
+    document["correlation"] = MatrixJson(fit.correlation);
+  }
+  nlohmann::ordered_json f;
+  f["status"] = ToString(fit.status);
+  f["message"] = fit.message;
+  f["points"] = fit.points;
+  f["point_kind"] = samples ? "samples" : "steady-window means";
+  nlohmann::ordered_json files = nlohmann::ordered_json::array();
+  for (const FlowPointSource& s : sources) {
+    files.push_back({{"file", s.file},
+                     {"rows", s.rows},
+                     {"windows", s.windows},
+                     {"points", s.points},
+                     {"dropped_dp_rows", s.dropped_dp},
+                     {"dropped_other_rows", s.dropped_branch}});
+  }
+  f["sources"] = files;
+  f["weighting"] = ToString(fit.weighting);
+  f["weighting_description"] = WeightingDescription(fit);
+  f["loss"] = ToString(fit.loss);
+  f["loss_scale"] = fit.loss_scale;
+  f["spread_weights"] = fit.spread_weights;
+  f["scaling"] = {{"x_scale_m", fit.scales.x_m},
+                  {"dp_scale_Pa", fit.scales.dp_Pa},
+                  {"q_scale_m3_per_s", fit.scales.q_m3_per_s},
+                  {"description", ScalingDescription(fit)}};
+  f["residual_sigma"] = fit.residual_sigma;
+  const nlohmann::ordered_json metrics = MetricsJson(fit.fit);
+  for (const auto& [key, value] : metrics.items()) f[key] = value;
+  nlohmann::ordered_json per_spool = nlohmann::ordered_json::array();
+  for (std::size_t g = 0; g < fit.groups.center_m.size(); ++g) {
+    per_spool.push_back({{"x_m", fit.groups.center_m[g]},
+                         {"points", fit.groups.size[g]},
+                         {"mean_rsre_pct", fit.fit.per_spool_mean_rsre_pct[g]},
+                         {"turbulent_mean_rsre_pct", fit.turbulent.per_spool_mean_rsre_pct[g]}});
+  }
+  f["per_spool"] = per_spool;
+  const Identifiability& id = fit.identifiability;
+  f["identifiability"] = {{"singular_values", id.singular_values},
+                          {"reciprocal_condition", id.reciprocal_condition},
+                          {"identifiable", id.identifiable},
+                          {"weakest_direction", id.unidentifiable}};
+  nlohmann::ordered_json starts = nlohmann::ordered_json::array();
+  for (const FitStart& s : fit.starts) {
+    nlohmann::ordered_json start = {{"name", s.name}, {"available", s.available}, {"note", s.note}};
+    if (s.available) {
+      start["start"] = CoefficientsJson(s.start);
+      start["simplex"] = {{"termination", s.simplex.termination},
+                          {"evaluations", s.simplex.evaluations},
+                          {"cost", s.simplex_cost}};
+      start["ceres"] = {{"termination", s.ceres_termination},
+                        {"iterations", s.ceres_iterations},
+                        {"cost", s.refined_cost}};
+      start["coefficients"] = CoefficientsJson(s.refined_c);
+    }
+    starts.push_back(start);
+  }
+  f["starts"] = starts;
+  f["best_start"] = fit.starts[fit.best_start].name;
+  const BandPoint* worst = nullptr;
+  const double worst_pct = MaxBandPercent(fit, &worst);
+  nlohmann::ordered_json band = nlohmann::ordered_json::array();
+  for (const BandPoint& b : fit.band) {
+    band.push_back({{"x_m", b.x_m},
+                    {"dp_Pa", b.dp_Pa},
+                    {"q_m3_per_s", b.q_m3_per_s},
+                    {"half_width_m3_per_s", b.half_width_m3_per_s}});
+  }
+  f["prediction_band"] = {{"level", 0.95}, {"max_half_width_pct", worst_pct}, {"points", band}};
+  document["fit"] = f;
+
+  nlohmann::ordered_json baselines;
+  baselines["turbulent_orifice"] = MetricsJson(fit.turbulent);
+  baselines["turbulent_orifice"]["cd_w_m"] = fit.turbulent_model.cd_w_m;
+  baselines["turbulent_orifice"]["density_kg_per_m3"] = fit.turbulent_model.density_kg_per_m3;
+  if (fit.curve_route.available) {
+    baselines["curve_fit"] = MetricsJson(fit.curve_fit);
+    baselines["curve_fit"]["available"] = true;
+    baselines["curve_fit"]["coefficients"] = CoefficientsJson(fit.curve_route.c);
+  } else {
+    baselines["curve_fit"] = {{"available", false}, {"note", fit.curve_route.note}};
+  }
+  baselines["nelder_mead"] = MetricsJson(fit.simplex);
+  baselines["nelder_mead"]["coefficients"] = CoefficientsJson(fit.starts[fit.best_start].simplex_c);
+  baselines["nelder_mead_ceres"] = MetricsJson(fit.fit);
+  document["baselines"] = baselines;
+  document["comparison"] = {{"turbulent_over_modified_mean_rsre", Improvement(fit)},
+                            {"modified_beats_turbulent_3x", Improvement(fit) >= kRequiredImprovement}};
+  return document;
+}
+
+std::string FitTable(const OrificeFit& fit, const std::vector<FlowPointSource>& sources,
+                     bool samples) {
+  std::ostringstream out;
+  out << "valvemap fit: " << fit.points << (samples ? " samples" : " operating points (steady-window means)")
+      << " from " << sources.size() << " file(s)\n";
+  for (const FlowPointSource& s : sources) {
+    out << "  " << s.file << ": " << s.rows << " rows";
+    if (!samples) out << ", " << s.windows << " steady windows";
+    out << "\n";
+  }
+  out << "Model: Q = [(C1 + C2 e^{C3 x}) dP + C4 + C5 e^{C6 x}] x sqrt(dP) (thesis eq 3.8), SI; branch "
+      << ToString(fit.model.branch) << "\n";
+  out << "Weighting: " << WeightingDescription(fit)
+      << (fit.spread_weights ? "; points weighted by 1/(standard error of their window mean)" : "")
+      << "\n";
+  out << "Loss: " << ToString(fit.loss);
+  if (fit.loss != RobustLoss::kNone) out << Format(" (scale %.3g, residual units)", fit.loss_scale);
+  out << "\nScaling: " << ScalingDescription(fit) << "\n";
+  out << "Status: " << ToString(fit.status) << (fit.message.empty() ? "" : " - " + fit.message) << "\n\n";
+
+  out << Format("  %-4s %16s %12s  %s\n", "", "value", "std error", "unit");
+  for (int i = 0; i < 6; ++i) {
+    out << Format("  %-4s %16.6e %12s  %s\n", kNames[i], fit.model.c[i],
+                  fit.covariance ? Format("%.2e", fit.standard_error[i]).c_str() : "-", kUnits[i]);
+  }
+  out << "\nStarts (simplex over the scaled exponents with the linear coefficients solved, then Ceres LM):\n";
+  for (const FitStart& s : fit.starts) {
+    if (!s.available) {
+      out << "  " << s.name << ": unavailable (" << s.note << ")\n";
+      continue;
+    }
+    out << Format("  %s: simplex %s (%d evaluations, cost %.6g) -> Ceres %s (%d iterations, cost %.6g)\n",
+                  s.name.c_str(), s.simplex.termination.c_str(), s.simplex.evaluations, s.simplex_cost,
+                  s.ceres_termination.c_str(), s.ceres_iterations, s.refined_cost);
+  }
+  out << "  best: " << fit.starts[fit.best_start].name << "\n";
+  const Identifiability& id = fit.identifiability;
+  out << "\nIdentifiability: singular values of the scaled Jacobian";
+  for (double v : id.singular_values) out << Format(" %.3g", v);
+  out << Format(" (smallest/largest %.3g): ", id.reciprocal_condition)
+      << (id.identifiable ? "all six coefficients determined" : "NOT determined along " + id.unidentifiable)
+      << "\n";
+
+  out << Format("\nBaselines on the same %zu points: %14s %11s %11s %9s\n", fit.points,
+                "RMSE [m^3/s]", "mean %RSRE", "max %RSRE", "R^2");
+  auto row = [&](const std::string& name, const FlowMetrics& m) {
+    out << Format("  %-41s %14.4e %10.3f%% %10.3f%% %9.5f\n", name.c_str(), m.rmse_m3_per_s,
+                  m.mean_rsre_pct, m.max_rsre_pct, m.r_squared);
+  };
+  row(Format("turbulent orifice (Cd w = %.4g m)", fit.turbulent_model.cd_w_m), fit.turbulent);
+  if (fit.curve_route.available) {
+    row("curve-fit route (eqs 3.5-3.7)", fit.curve_fit);
+  } else {
+    out << "  curve-fit route: unavailable (" << fit.curve_route.note << ")\n";
+  }
+  row("Nelder-Mead alone", fit.simplex);
+  row("Nelder-Mead + Ceres (the fit)", fit.fit);
+  const double improvement = Improvement(fit);
+  out << Format("Modified equation vs classical orifice: mean %%RSRE %.3f%% vs %.3f%%, %.1fx better (%s the 3x of issue 4)\n",
+                fit.fit.mean_rsre_pct, fit.turbulent.mean_rsre_pct, improvement,
+                improvement >= kRequiredImprovement ? "meets" : "does NOT meet");
+
+  out << "\nPer spool position:   x [mm]   points   mean %RSRE fit   turbulent\n";
+  for (std::size_t g = 0; g < fit.groups.center_m.size(); ++g) {
+    out << Format("  %22.4f %8zu %15.3f%% %10.3f%%\n", fit.groups.center_m[g] * 1e3,
+                  fit.groups.size[g], fit.fit.per_spool_mean_rsre_pct[g],
+                  fit.turbulent.per_spool_mean_rsre_pct[g]);
+  }
+  const BandPoint* worst = nullptr;
+  const double worst_pct = MaxBandPercent(fit, &worst);
+  if (worst != nullptr) {
+    out << Format("\n95 %% prediction band over the data domain (9 x 9 grid): max half-width %.3f%% of Q "
+                  "at x = %.4g mm, dP = %.4g MPa (residual sigma %.4g)\n",
+                  worst_pct, worst->x_m * 1e3, worst->dp_Pa * 1e-6, fit.residual_sigma);
+  }
+  return out.str();
+}
+
+}  // namespace valvemap
