@@ -1,3 +1,4 @@
 # Google Benchmark programs (-DVALVEMAP_BUILD_BENCHMARKS=ON; scripts/bench builds and runs them).
 
 valvemap_add_benchmark(NAME log_benchmark SOURCES log_benchmark.cc DEPS valvemap::log)
+valvemap_add_benchmark(NAME sim_benchmark SOURCES sim_benchmark.cc DEPS valvemap::sim)

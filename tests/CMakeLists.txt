@@ -4,3 +4,15 @@
 valvemap_add_test(NAME info_command_test
   SOURCES info_command_test.cc
   DEPS valvemap_valvemap_commands)
+
+valvemap_add_test(NAME valvesim_command_test
+  SOURCES valvesim_command_test.cc
+  DEPS valvemap_valvesim_commands)
+
+valvemap_add_test(NAME sysid_command_test
+  SOURCES sysid_command_test.cc
+  DEPS valvemap_sysid_commands)
+
+valvemap_add_test(NAME sysid_sim_test
+  SOURCES sysid_sim_test.cc
+  DEPS valvemap_sysid_commands valvemap::sim)

@@ -114,7 +114,7 @@ cli::Runner SetupStaticCommand(CLI::App& tool) {
       ->capture_default_str();
   command->add_option("--plot", options->plot_dir, "Write the levels and lines (PNG) to this folder");
   cli::AddIngestOptions(*command, options->ingest);
-  cli::AddOutputOptions(*command, options->output_options);
+  sysid::AddDocumentOptions(*command, options->output_options);
   return [options] { return RunStatic(*options, std::cout); };
 }
 

@@ -375,7 +375,7 @@ cli::Runner SetupStepCommand(CLI::App& tool) {
   command->add_option("--min-fit", options->min_fit_pct, "Failed check (exit 1) below this overall fit % [%]")->capture_default_str();
   command->add_option("--plot", options->plot_dir, "Write measured vs model figures (PNG) to this folder");
   cli::AddIngestOptions(*command, options->ingest);
-  cli::AddOutputOptions(*command, options->output_options);
+  sysid::AddDocumentOptions(*command, options->output_options);
   return [options] { return RunStep(*options, std::cout); };
 }
 

@@ -36,10 +36,15 @@ Expected<nlohmann::ordered_json> MakeDocument(const std::string& kind, const std
   return document;
 }
 
+void AddDocumentOptions(CLI::App& command, cli::OutputOptions& options) {
+  command.add_flag("--json", options.json, "Print the result as JSON on stdout");
+  command.add_option("-o,--document", options.output_path, "Write the result document (JSON) to this file, atomically");
+}
+
 std::string Format(double value, const std::string& unit, int digits) {
   char text[64];
   std::snprintf(text, sizeof text, "%.*g", digits, value);
-  return unit.empty() ? std::string(text) : std::string(text) + " " + unit;
+  return unit.empty() || unit == "1" ? std::string(text) : std::string(text) + " " + unit;
 }
 
 int DeliverChecked(const std::string& tool, const cli::OutputOptions& output, const nlohmann::ordered_json& document,

@@ -7,7 +7,8 @@ namespace valvemap {
 
 cli::Runner SetupInfoCommand(CLI::App& tool);
 cli::Runner SetupZoneCommand(CLI::App& tool);
-cli::Runner SetupFitCommand(CLI::App& tool);
+// Named MapFit: apps/sysid has its own SetupFitCommand in this namespace.
+cli::Runner SetupMapFitCommand(CLI::App& tool);
 cli::Runner SetupPredictCommand(CLI::App& tool);
 cli::Runner SetupInvertCommand(CLI::App& tool);
 

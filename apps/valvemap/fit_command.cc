@@ -15,7 +15,7 @@ namespace {
 
 constexpr const char* kTool = "valvemap fit";
 
-nlohmann::json OptionsJson(const FitCommandOptions& o) {
+nlohmann::json OptionsJson(const MapFitCommandOptions& o) {
   return {{"samples", o.samples},         {"branch", o.branch},
           {"weighting", o.weighting},     {"loss", o.loss},
           {"start", o.start_path},        {"uniform_weights", o.uniform_weights},
@@ -24,7 +24,7 @@ nlohmann::json OptionsJson(const FitCommandOptions& o) {
           {"ingest", o.ingest.ToJson()}};
 }
 
-Expected<std::pair<FlowPointOptions, OrificeFitOptions>> ToOptions(const FitCommandOptions& o) {
+Expected<std::pair<FlowPointOptions, OrificeFitOptions>> ToOptions(const MapFitCommandOptions& o) {
   FlowPointOptions points;
   OrificeFitOptions fit;
   points.samples = o.samples;
@@ -58,7 +58,7 @@ Expected<std::pair<FlowPointOptions, OrificeFitOptions>> ToOptions(const FitComm
 
 }  // namespace
 
-int RunFit(const FitCommandOptions& command, std::ostream& out) {
+int RunMapFit(const MapFitCommandOptions& command, std::ostream& out) {
   auto options = ToOptions(command);
   if (!options) return cli::ReportError(kTool, options.error());
   auto& [point_options, fit_options] = *options;
@@ -110,8 +110,8 @@ int RunFit(const FitCommandOptions& command, std::ostream& out) {
   return static_cast<int>(ExitCode::kOk);
 }
 
-cli::Runner SetupFitCommand(CLI::App& tool) {
-  auto options = std::make_shared<FitCommandOptions>();
+cli::Runner SetupMapFitCommand(CLI::App& tool) {
+  auto options = std::make_shared<MapFitCommandOptions>();
   CLI::App* command = tool.add_subcommand(
       "fit", "Fit the modified orifice equation (thesis eq 3.8) to static-flow recordings: "
              "Nelder-Mead then Ceres, uncertainty, baselines");
@@ -140,7 +140,7 @@ cli::Runner SetupFitCommand(CLI::App& tool) {
                       "Write fit_flow.png and fit_residuals.png into this folder");
   cli::AddIngestOptions(*command, options->ingest);
   cli::AddOutputOptions(*command, options->output);
-  return [options]() { return RunFit(*options, std::cout); };
+  return [options]() { return RunMapFit(*options, std::cout); };
 }
 
 }  // namespace valvemap

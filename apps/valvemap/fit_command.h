@@ -23,7 +23,7 @@
 
 namespace valvemap {
 
-struct FitCommandOptions {
+struct MapFitCommandOptions {
   std::vector<std::string> runs;
   bool samples = false;
   std::string branch;  // empty: none (an error if the data has x < 0)
@@ -40,6 +40,6 @@ struct FitCommandOptions {
   cli::OutputOptions output;
 };
 
-int RunFit(const FitCommandOptions& options, std::ostream& out);
+int RunMapFit(const MapFitCommandOptions& options, std::ostream& out);
 
 }  // namespace valvemap

@@ -6,7 +6,7 @@ int main(int argc, char** argv) {
                                  "Valve maps from rig recordings: ingest, fit, predict, invert, "
                                  "zone, export, regress",
                                  {valvemap::SetupInfoCommand, valvemap::SetupZoneCommand,
-                                  valvemap::SetupFitCommand, valvemap::SetupPredictCommand,
+                                  valvemap::SetupMapFitCommand, valvemap::SetupPredictCommand,
                                   valvemap::SetupInvertCommand}};
   return valvemap::cli::RunTool(tool, argc, argv);
 }

@@ -256,7 +256,7 @@ Expected<void> AssignUnits(const std::string& source, long header_line, std::str
         column.role ? options.unit_overrides.find(*column.role) : options.unit_overrides.end();
     if (unit_override != options.unit_overrides.end()) {
       Expected<Unit> unit = ParseUnit(unit_override->second);
-      if (!unit) return UsageError("--unit " + std::string(ToString(*column.role)) + ": " + unit.error().message);
+      VALVEMAP_CHECK(unit.has_value());  // ReadOptions::Validate() has checked it
       column.unit = *unit;
     } else if (!column.unit_text.empty()) {
       Expected<Unit> unit = ParseUnit(column.unit_text);

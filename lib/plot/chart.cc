@@ -55,7 +55,7 @@ cv::Mat RenderChart(const Chart& chart) {
     }
     if (!series.label.empty()) legend.push_back({series.label, series.color, lines, markers});
   }
-  if (chart.legend) DrawLegend(frame, legend, image);
+  if (chart.legend) DrawLegend(frame, legend, chart.legend_placement, {kWhite, kGridColor}, image);
   return image;
 }
 

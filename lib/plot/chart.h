@@ -33,6 +33,7 @@ struct Chart {
   int height = 500;
   bool grid = true;
   bool legend = true;
+  LegendPlacement legend_placement = LegendPlacement::kAuto;
 };
 
 // The frame the chart is drawn in: axis ranges from Axis::min/max or the data of all series.

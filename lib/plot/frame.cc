@@ -1,6 +1,7 @@
 #include "plot/frame.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
@@ -19,7 +20,6 @@ constexpr double kTickTextScale = 0.45;
 constexpr double kLabelTextScale = 0.5;
 constexpr double kTitleTextScale = 0.6;
 constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
-const Color kGridColor{225, 225, 225};
 
 }  // namespace
 
@@ -132,31 +132,65 @@ void DrawAxes(const Frame& frame, const std::string& title, bool grid, cv::Mat& 
            kBlack);
 }
 
-void DrawLegend(const Frame& frame, const std::vector<LegendEntry>& entries, cv::Mat& image) {
+void DrawLegend(const Frame& frame, const std::vector<LegendEntry>& entries,
+                LegendPlacement placement, const std::vector<Color>& background, cv::Mat& image) {
   if (entries.empty()) return;
   constexpr int kRow = 18;
   constexpr int kSwatch = 24;
+  constexpr int kInset = 8;
   int widest = 0;
   for (const LegendEntry& entry : entries) {
     widest = std::max(widest, TextSize(entry.label, kTickTextScale).width);
   }
   const int width = kSwatch + widest + 18;
   const int height = kRow * static_cast<int>(entries.size()) + 8;
-  const cv::Rect box(frame.box_right - width - 8, frame.box_top + 8, width, height);
+  const int left = frame.box_left + kInset;
+  const int right = frame.box_right - width - kInset;
+  const int top = frame.box_top + kInset;
+  const int bottom = frame.box_bottom - height - kInset;
+  const std::array<cv::Rect, 4> corners{cv::Rect(right, top, width, height),
+                                        cv::Rect(left, top, width, height),
+                                        cv::Rect(right, bottom, width, height),
+                                        cv::Rect(left, bottom, width, height)};
+  cv::Rect box = corners[0];
+  if (placement == LegendPlacement::kAuto) {
+    const auto hidden = [&](const cv::Rect& corner) {
+      const cv::Rect inside = corner & cv::Rect(0, 0, image.cols, image.rows);
+      int count = 0;
+      for (int row = inside.y; row < inside.y + inside.height; ++row) {
+        for (int column = inside.x; column < inside.x + inside.width; ++column) {
+          const cv::Vec3b bgr = image.at<cv::Vec3b>(row, column);
+          const Color color{bgr[2], bgr[1], bgr[0]};
+          count += std::find(background.begin(), background.end(), color) == background.end();
+        }
+      }
+      return count;
+    };
+    int fewest = hidden(box);
+    for (const cv::Rect& corner : corners) {
+      if (const int count = hidden(corner); count < fewest) {
+        fewest = count;
+        box = corner;
+      }
+    }
+  } else {
+    box = corners[static_cast<std::size_t>(placement) - 1];
+  }
   cv::rectangle(image, box, ToScalar(kWhite), cv::FILLED);
   cv::rectangle(image, box, ToScalar(kGrey));
   for (std::size_t i = 0; i < entries.size(); ++i) {
     const LegendEntry& entry = entries[i];
     const int row = box.y + 4 + kRow * static_cast<int>(i) + kRow / 2;
-    const int left = box.x + 6;
+    const int swatch_left = box.x + 6;
     if (entry.line) {
-      cv::line(image, {left, row}, {left + kSwatch - 6, row}, ToScalar(entry.color), 2, cv::LINE_AA);
+      cv::line(image, {swatch_left, row}, {swatch_left + kSwatch - 6, row}, ToScalar(entry.color), 2,
+               cv::LINE_AA);
     }
     if (entry.marker) {
-      cv::circle(image, {left + (kSwatch - 6) / 2, row}, 3, ToScalar(entry.color), cv::FILLED,
-                 cv::LINE_AA);
+      cv::circle(image, {swatch_left + (kSwatch - 6) / 2, row}, 3, ToScalar(entry.color),
+                 cv::FILLED, cv::LINE_AA);
     }
-    DrawText(image, entry.label, {left + kSwatch, row + 5}, kTickTextScale, kBlack);
+    DrawText(image, entry.label, {swatch_left + kSwatch, row + 5}, kTickTextScale, kBlack);
   }
 }
 

@@ -60,8 +60,17 @@ struct LegendEntry {
   bool line = true;
   bool marker = false;
 };
-// Draws a legend box in the top-right corner of the plot box (nothing for no entries).
-void DrawLegend(const Frame& frame, const std::vector<LegendEntry>& entries, cv::Mat& image);
+// Where the legend goes inside the plot box. kAuto: the corner (top right, top left, bottom
+// right, bottom left, first wins a tie) where the box would hide the fewest drawn pixels, a
+// drawn pixel being one whose colour is not in `background`.
+enum class LegendPlacement { kAuto, kTopRight, kTopLeft, kBottomRight, kBottomLeft };
+
+// Draws a legend box in a corner of the plot box (nothing for no entries).
+void DrawLegend(const Frame& frame, const std::vector<LegendEntry>& entries,
+                LegendPlacement placement, const std::vector<Color>& background, cv::Mat& image);
+
+// The light grey of grid lines.
+inline constexpr Color kGridColor{225, 225, 225};
 
 // Text helpers shared by the figures (Hershey simplex, anti-aliased).
 void DrawText(cv::Mat& image, const std::string& text, cv::Point origin, double scale, Color color);

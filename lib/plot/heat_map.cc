@@ -104,7 +104,7 @@ cv::Mat RenderHeatMap(const HeatMap& map) {
                                     [&](const LegendEntry& e) { return e.label == overlay.label; });
     if (!overlay.label.empty() && !listed) legend.push_back({overlay.label, overlay.color, true, false});
   }
-  DrawLegend(frame, legend, image);
+  DrawLegend(frame, legend, map.legend_placement, {kWhite, kNoDataFill, kNoDataHatch}, image);
   DrawColorBar(map, frame, image);
   return image;
 }

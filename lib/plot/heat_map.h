@@ -34,6 +34,7 @@ struct HeatMap {
   double color_min = 0.0;          // value at the dark end of the map (colour-axis units)
   double color_max = 1.0;          // value at the bright end; values beyond are clamped
   std::vector<Overlay> overlays = {};
+  LegendPlacement legend_placement = LegendPlacement::kAuto;  // the overlays' labels
   int width = 860;                 // image size [px]
   int height = 560;
 };

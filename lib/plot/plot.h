@@ -6,11 +6,13 @@
 //       around the data.
 //   plot::Series{label, x, y, color, style, line_width, marker_radius}
 //       style SeriesStyle::kLine | kMarkers | kLineAndMarkers; NaN breaks a line.
-//   plot::Chart{title, x_axis, y_axis, series, width, height, grid, legend}
+//   plot::Chart{title, x_axis, y_axis, series, width, height, grid, legend, legend_placement}
+//       legend_placement LegendPlacement::kAuto (the emptiest corner) | kTopRight | ...
 //       RenderChart(chart) -> cv::Mat (BGR); WriteChartPng(chart, path) -> Expected<void>;
 //       ChartFrame(chart).ToPixel(x_si, y_si) -> the pixel of a data point.
 //   plot::HeatMap{title, x_axis, y_axis, color_axis, x_edges, y_edges, values (row-major,
-//       NaN = no data, drawn hatched grey), color_min, color_max, overlays, width, height}
+//       NaN = no data, drawn hatched grey), color_min, color_max, overlays, legend_placement,
+//       width, height}
 //       plot::Overlay{points [[x_si, y_si]...], color, thickness, closed, label}
 //       RenderHeatMap / WriteHeatMapPng / HeatMapFrame / HeatMapColor.
 //   Colours: plot::Color{r, g, b}; palette kBlue, kVermillion, kGreen, kOrange, kSkyBlue,

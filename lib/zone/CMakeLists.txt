@@ -10,3 +10,8 @@ valvemap_add_test(NAME zone_test
   SOURCES test/bin_axis_test.cc test/zone_shape_test.cc test/zone_map_test.cc
           test/zone_analysis_test.cc
   DEPS valvemap::zone)
+
+# Issue 5's acceptance on the virtual rig: its recordings, the real fitter, the truth columns.
+valvemap_add_test(NAME zone_simulated_test
+  SOURCES test/simulated_zone_test.cc
+  DEPS valvemap::zone valvemap::sim)

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "orifice/recording_prediction.h"
 #include "signal/steady_window.h"
 
 namespace valvemap {
@@ -9,15 +10,6 @@ namespace {
 
 // A pressure-drop tolerance no recording exceeds [Pa] (1 TPa).
 constexpr double kAnyPressureDrop = 1e12;
-
-bool OnBranch(double x, OrificeBranch branch) {
-  switch (branch) {
-    case OrificeBranch::kPositive: return x > 0.0;
-    case OrificeBranch::kNegative: return x < 0.0;
-    case OrificeBranch::kMirrored: break;
-  }
-  return x != 0.0;
-}
 
 bool IsStatic(const ZoneRun& run) {
   if (run.t_s.empty()) return true;  // no time: nothing to track dynamically
@@ -44,6 +36,9 @@ Expected<ZoneRun> MakeZoneRun(const Recording& recording, const ModifiedOrifice&
   if (x.empty() || dp.empty() || q.empty()) {
     return BadInput(recording.source + ": expected columns for roles x, dp (or p1 and p2) and q");
   }
+  // The model's flow on its branch, and eq 3.15 where it applies (orifice/recording_prediction.h).
+  Expected<RecordingPrediction> prediction = PredictRecording(model, recording);
+  if (!prediction) return std::unexpected(prediction.error());
   ZoneRun run;
   run.source = recording.source;
   run.t_s.assign(t.begin(), t.end());
@@ -54,7 +49,7 @@ Expected<ZoneRun> MakeZoneRun(const Recording& recording, const ModifiedOrifice&
   run.q_estimated_m3_per_s.assign(n, 0.0);
   run.usable.assign(n, false);
   for (std::size_t i = 0; i < n; ++i) {
-    if (!OnBranch(x[i], model.branch) || !(dp[i] > 0.0) || q[i] == 0.0) {
+    if (std::isnan(prediction->rsre_pct[i])) {
       ++run.unusable;
       continue;
     }
@@ -62,7 +57,7 @@ Expected<ZoneRun> MakeZoneRun(const Recording& recording, const ModifiedOrifice&
     run.x_m[i] = std::abs(x[i]);
     run.dp_Pa[i] = dp[i];
     run.q_measured_m3_per_s[i] = std::abs(q[i]);
-    run.q_estimated_m3_per_s[i] = model.Flow(run.x_m[i], dp[i]);
+    run.q_estimated_m3_per_s[i] = prediction->q_model_m3_per_s[i];
   }
   if (run.unusable == n) {
     return BadInput(recording.source + ": no usable sample (x on the model's branch, dP > 0, "

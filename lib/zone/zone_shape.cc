@@ -25,20 +25,27 @@ cv::Mat ToMat(const CellMask& mask, int nx, int ny) {
 
 }  // namespace
 
-CellMask CleanCellMask(const CellMask& mask, const CellMask& fillable, int nx, int ny,
+CellMask CleanCellMask(const CellMask& mask, const CellMask& has_data, int nx, int ny,
                        int min_part_cells, int max_hole_cells) {
   cv::Mat image = ToMat(mask, nx, ny);
   cv::Mat labels;
   cv::Mat stats;
   cv::Mat centroids;
   const int parts = cv::connectedComponentsWithStats(image, labels, stats, centroids, 8, CV_32S);
+  const cv::Mat data = ToMat(has_data, nx, ny);
+  const cv::Mat bad = (image == 0) & (data != 0);
+  const cv::Mat neighbourhood = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3));
   for (int label = 1; label < parts; ++label) {
-    if (stats.at<int>(label, cv::CC_STAT_AREA) < min_part_cells) image.setTo(0, labels == label);
+    if (stats.at<int>(label, cv::CC_STAT_AREA) >= min_part_cells) continue;
+    const cv::Mat part = labels == label;
+    cv::Mat grown;
+    cv::dilate(part, grown, neighbourhood, cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, 0);
+    const cv::Mat ring = grown & ~part;
+    if (cv::countNonZero(ring & ~bad) == 0) image.setTo(0, part);
   }
   cv::Mat holes_image = image == 0;
   const int holes = cv::connectedComponentsWithStats(holes_image, labels, stats, centroids, 4,
                                                      CV_32S);
-  const cv::Mat allowed = ToMat(fillable, nx, ny);
   for (int label = 1; label < holes; ++label) {
     const int left = stats.at<int>(label, cv::CC_STAT_LEFT);
     const int top = stats.at<int>(label, cv::CC_STAT_TOP);
@@ -47,7 +54,7 @@ CellMask CleanCellMask(const CellMask& mask, const CellMask& fillable, int nx, i
     const bool touches_border = left == 0 || top == 0 || left + width == nx || top + height == ny;
     if (touches_border || stats.at<int>(label, cv::CC_STAT_AREA) > max_hole_cells) continue;
     const cv::Mat hole = labels == label;
-    if (cv::countNonZero(hole & (allowed == 0)) > 0) continue;
+    if (cv::countNonZero(hole & (data == 0)) > 0) continue;
     image.setTo(1, hole);
   }
   return CellMask(image.datastart, image.dataend);

@@ -26,10 +26,14 @@ struct ZoneRectangle {
 // Cell masks are row-major, mask[iy * nx + ix], 1 = in, 0 = out.
 using CellMask = std::vector<std::uint8_t>;
 
-// Removes parts (8-connected) with fewer than `min_part_cells` cells and fills holes
-// (4-connected regions of 0 not touching the grid border) of at most `max_hole_cells` cells in
-// which `fillable` is 1 for every cell.
-CellMask CleanCellMask(const CellMask& mask, const CellMask& fillable, int nx, int ny,
+// Cleans a zone mask; `has_data` marks the cells with enough samples (a cell with data that is
+// not in `mask` is bad):
+//  - specks: parts (8-connected) with fewer than `min_part_cells` cells whose every neighbour
+//    inside the grid is bad are removed (a lone good cell inside a bad region is noise; one
+//    next to cells without data, like a held operating point of a static test, is kept);
+//  - holes: 4-connected regions of 0 not touching the grid border, of at most `max_hole_cells`
+//    cells, all with data, are filled (a hole without data stays: no data is never good).
+CellMask CleanCellMask(const CellMask& mask, const CellMask& has_data, int nx, int ny,
                        int min_part_cells, int max_hole_cells);
 
 // Outer boundaries of the parts of `mask`, largest (in cells) first, simplified to within a

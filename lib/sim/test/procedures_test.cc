@@ -103,7 +103,8 @@ TEST(Procedures, SameSeedGivesByteIdenticalFiles) {
     setup.seed = seed;
     std::string text;
     for (const auto& [name, simulate] : ShortProcedures()) {
-      for (const SimulatedRun& run : *simulate(setup)) text += FormatRecording(run.metadata, run.columns);
+      const Expected<std::vector<SimulatedRun>> runs = simulate(setup);
+      for (const SimulatedRun& run : *runs) text += FormatRecording(run.metadata, run.columns);
     }
     return text;
   };

@@ -121,8 +121,10 @@ TEST(ArxTest, ActuatorBenchmarkReproducesTheReferenceNumbers) {
   const Expected<ArxModel> plain = FitArx(u_est, p_est, orders, false);
   ASSERT_TRUE(plain.has_value());
   const double a[] = {-1.6279, 0.4830, 0.2048}, b[] = {-0.6765, 0.5774};
-  for (int i = 0; i < 3; ++i) EXPECT_TRUE(IsNearAbsolute(plain->a[i], a[i], kCoefficientTolerance, "a" + std::to_string(i + 1)));
-  for (int i = 0; i < 2; ++i) EXPECT_TRUE(IsNearAbsolute(plain->b[i], b[i], kCoefficientTolerance, "b" + std::to_string(i + 1)));
+  const char* a_names[] = {"a1", "a2", "a3"};
+  const char* b_names[] = {"b1", "b2"};
+  for (int i = 0; i < 3; ++i) EXPECT_TRUE(IsNearAbsolute(plain->a[i], a[i], kCoefficientTolerance, a_names[i]));
+  for (int i = 0; i < 2; ++i) EXPECT_TRUE(IsNearAbsolute(plain->b[i], b[i], kCoefficientTolerance, b_names[i]));
 
   // With a constant: simulation RMS 0.9519 and fit 39.9 % on samples 513..1024, run from the start.
   const Expected<ArxModel> with_constant = FitArx(u_est, p_est, orders, true);

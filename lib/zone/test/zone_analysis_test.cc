@@ -6,7 +6,7 @@
 
 #include "synthetic_runs.h"
 #include "tolerance.h"
-#include "zone/rsre.h"
+#include "orifice/flow_metrics.h"
 #include "zone/zone_document.h"
 
 namespace valvemap {
@@ -72,7 +72,7 @@ TEST(AnalyseZoneTest, MatchesTheTrueZoneAndTheRunVerdicts) {
   for (const ZoneRun& run : prepared) {
     for (std::size_t i = 0; i < run.size(); ++i) {
       const double truth_rsre =
-          PercentRsre(valvemap::testing::TrueFlow(run.x_m[i], run.dp_Pa[i]), run.q_estimated_m3_per_s[i]);
+          RootSquaredRelativeError_pct(valvemap::testing::TrueFlow(run.x_m[i], run.dp_Pa[i]), run.q_estimated_m3_per_s[i]);
       const bool truth = truth_rsre <= kThesisRsreThresholdPercent;
       const bool computed = analysis->map.Contains(run.dp_Pa[i], run.q_measured_m3_per_s[i]);
       const bool polygon =
@@ -99,7 +99,7 @@ TEST(AnalyseZoneTest, MatchesTheTrueZoneAndTheRunVerdicts) {
     double truth_sum = 0.0, q_lo = 1e9, q_hi = 0.0;
     for (std::size_t i = 0; i < run.size(); ++i) {
       const double q_true = valvemap::testing::TrueFlow(run.x_m[i], run.dp_Pa[i]);
-      truth_sum += PercentRsre(q_true, run.q_estimated_m3_per_s[i]);
+      truth_sum += RootSquaredRelativeError_pct(q_true, run.q_estimated_m3_per_s[i]);
       q_lo = std::min(q_lo, q_true);
       q_hi = std::max(q_hi, q_true);
     }

@@ -65,18 +65,22 @@ TEST(LargestRectangleTest, FindsTheMaximalBlock) {
 }
 
 TEST(CleanCellMaskTest, RemovesSpecksFillsSmallHolesWithData) {
+  // Top left: a speck among bad cells and the grid border (removed); bottom left: a lone good
+  // cell next to cells without data and one bad cell (kept); a one-cell hole with data (filled) and one without (kept).
   const TextMask m = FromText({
       "#.......",
       "...#####",
-      "...#.#o#",
-      "...#####",
+      "ooo#.#o#",
+      "o#.#####",
+      "ooo.....",
   });
   const CellMask cleaned = CleanCellMask(m.mask, m.has_data, m.nx, m.ny, 2, 2);
   const TextMask expected = FromText({
       "........",
       "...#####",
-      "...###o#",
-      "...#####",
+      "ooo###o#",
+      "o#.#####",
+      "ooo.....",
   });
   EXPECT_EQ(cleaned, expected.mask);
 }

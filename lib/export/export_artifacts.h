@@ -1,0 +1,32 @@
+// `valvemap export`: the valve map, zone and controller documents -> the generated C header
+// (export/c_header.h) and the golden vectors (export/golden_vectors.h).
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "base/error.h"
+#include "export/runtime_parameters.h"
+
+namespace valvemap {
+
+struct ExportOptions {
+  std::string model_path;       // valvemap/orifice-model/1 (required)
+  std::string zone_path;        // valvemap/zone/1 (optional)
+  std::string controller_path;  // valvemap/controller/1 (optional)
+  std::string prefix = "valve"; // symbol prefix, a C identifier
+  double meter_out_bias_m = 0.0;
+};
+
+struct ExportResult {
+  RuntimeParameters parameters;
+  std::string header;
+  std::string golden;
+  nlohmann::json provenance;  // tool, version, inputs with SHA-256, options, date
+};
+
+// Reads the documents and generates both texts. kUsage for a prefix that is not a C
+// identifier; kBadInput (naming the file) for unreadable or malformed documents.
+Expected<ExportResult> ExportController(const ExportOptions& options);
+
+}  // namespace valvemap

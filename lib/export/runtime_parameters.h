@@ -1,0 +1,54 @@
+// The runtime's parameter structs (lib/runtime, double build) filled from the toolkit's models:
+// the valve map (orifice-model/1), the zone (zone/1) and the controller (controller/1). This is
+// what `valvemap export` prints into the generated header.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "base/error.h"
+#include "design/controller_document.h"
+#include "orifice/modified_orifice.h"
+#include "runtime/runtime.h"
+
+namespace valvemap {
+
+// The parts of a valvemap/zone/1 document the runtime checks against (axes dp_Pa, q_m3_per_s).
+struct ExportZone {
+  bool empty = true;
+  std::vector<std::vector<std::array<double, 2>>> polygons;  // [dp_Pa, q_m3_per_s] vertices
+  std::optional<std::array<double, 4>> rectangle;            // dp_min, q_min, dp_max, q_max
+};
+
+// Reads the zone document. kBadInput "path: field: expected ..." when a field is malformed, the
+// axes are not ["dp_Pa", "q_m3_per_s"], or the polygons exceed the runtime's VM_ZONE_MAX_*.
+Expected<ExportZone> ReadExportZone(const std::string& path);
+
+struct RuntimeParameters {
+  vm_valve_map map{};
+  vm_metering metering{};
+  vm_first_order_inverse_params first_order{};
+  std::optional<vm_zone> zone;
+  std::optional<vm_spool_controller> spool_controller;
+  bool monotone_branch_cut = false;  // spool_max_m < the data's x_max (Q stops rising there)
+};
+
+// End of the monotone branch of eq 3.8 in [0, x_max_m]: the largest x such that Q rises with x
+// on [0, x] for every dP of the domain. dQ/dx = sqrt(dP) [(m + x m') dP + (b + x b')] is linear
+// in dP, so checking dP_min and dP_max covers the domain; x_max_m when it rises throughout.
+double MonotoneSpoolLimit(const ModifiedOrifice& model);
+
+// The runtime structs. The map's opening range is [0, MonotoneSpoolLimit]; both metering edges
+// use the one model (measured on the positive side, Sec. 5.3) with the meter-out deadzone bias;
+// the first-order solver's gain is deadbeat at the largest K of the domain (stable everywhere:
+// K_s dT K <= 1); the controller's reference model, gains and limits as designed, commands
+// limited to the map's opening range. kBadInput when the model's domain is unusable (x_max <= 0,
+// dp_max <= 0) or the bias is negative.
+Expected<RuntimeParameters> MakeRuntimeParameters(const ModifiedOrifice& model,
+                                                  const std::optional<ExportZone>& zone,
+                                                  const std::optional<ControllerParameters>& controller,
+                                                  double meter_out_bias_m);
+
+}  // namespace valvemap

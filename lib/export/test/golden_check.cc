@@ -1,0 +1,2 @@
+// golden_check.c compiled as C++: the generated header and the runtime used from C++.
+#include "golden_check.c"

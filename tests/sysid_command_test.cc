@@ -1,0 +1,143 @@
+// The sysid tool's Run... functions: the real-data benchmark, exit codes and pinned messages.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "sysid/fit_command.h"
+#include "sysid/step_command.h"
+#include "tolerance.h"
+
+namespace valvemap {
+namespace {
+
+const std::string kActuator =
+    std::string(VALVEMAP_SHARED_DIR) + "/data/external/hydraulic-actuator-sjoberg/actuator.csv";
+
+// Issue 6 "Done when": the linear-model level on the Linköping actuator, validation half.
+constexpr double kMaxValidationRms = 1.0;
+constexpr double kMinValidationFitPct = 35.0;
+
+nlohmann::json FitActuator(const std::string& model, int* code) {
+  FitCommandOptions options;
+  options.file = kActuator;
+  options.input = "u";
+  options.output = "p";
+  options.model = model;
+  options.split = 0.5;
+  options.output_options.json = true;
+  std::ostringstream out;
+  *code = RunFit(options, out);
+  return *code == 0 ? nlohmann::json::parse(out.str()) : nlohmann::json();
+}
+
+TEST(SysidFitCommandTest, ActuatorBenchmarkReachesTheLinearModelLevel) {
+  int code = 0;
+  const nlohmann::json arx = FitActuator("arx:3,2,1", &code);
+  ASSERT_EQ(code, 0);
+  const nlohmann::json process = FitActuator("p2ud", &code);  // the best process model here
+  ASSERT_EQ(code, 0);
+  for (const nlohmann::json* doc : {&arx, &process}) {
+    EXPECT_LE((*doc)["validation"]["rms"].get<double>(), kMaxValidationRms) << (*doc)["model"];
+    EXPECT_GE((*doc)["validation"]["fit_pct"].get<double>(), kMinValidationFitPct) << (*doc)["model"];
+    EXPECT_EQ((*doc)["validation"]["samples"], 512);
+    EXPECT_TRUE((*doc).contains("delay_s"));
+  }
+  EXPECT_EQ(arx["schema"], "valvemap/process-model/1");
+  // For context (SOURCE.md; the published figures are recalled, not verified against the papers):
+  std::cout << "Linköping hydraulic actuator, validation simulation RMS (samples 513..1024):\n"
+            << "  ours ARX [3 2 1] + constant  " << arx["validation"]["rms"] << " (fit " << arx["validation"]["fit_pct"] << " %)\n"
+            << "  ours p2ud process model      " << process["validation"]["rms"] << " (fit " << process["validation"]["fit_pct"] << " %)\n"
+            << "  recalled, NOT verified: Sjoberg et al. 1995 linear ARX 0.925, sigmoid network 0.328;\n"
+            << "  Doerr et al. 2018: GP-NARX 0.627, NIGP 0.599, REVARB-1 0.438, REVARB-2 0.613, MSGP 0.771,\n"
+            << "  SS-GP-SSM 0.696, PR-SSM 0.502\n";
+}
+
+TEST(SysidFitCommandTest, LowFitBelowTheThresholdIsAFailedCheck) {
+  FitCommandOptions options;
+  options.file = kActuator;
+  options.input = "u";
+  options.output = "p";
+  options.model = "arx:3,2,1";
+  options.split = 0.5;
+  options.min_fit_pct = 60.0;  // the linear models reach ~40 % here
+  std::ostringstream out;
+  EXPECT_EQ(RunFit(options, out), 1);
+}
+
+TEST(SysidFitCommandTest, MissingInputColumnIsBadInput) {
+  FitCommandOptions options;
+  options.file = kActuator;
+  options.input = "valve";
+  options.output = "p";
+  std::ostringstream out;
+  EXPECT_EQ(RunFit(options, out), 3);
+}
+
+TEST(SysidFitCommandTest, BadModelIsAUsageError) {
+  FitCommandOptions options;
+  options.file = kActuator;
+  options.input = "u";
+  options.output = "p";
+  options.model = "p4";
+  std::ostringstream out;
+  EXPECT_EQ(RunFit(options, out), 2);
+}
+
+// A main-stage step record, first-order with time constant `tau_s` for the spool, 100 Hz.
+std::string StepFile(const std::string& name, double duration_s, double tau_s, bool flat) {
+  const std::filesystem::path path = std::filesystem::temp_directory_path() / ("valvemap_sysid_" + name + ".csv");
+  std::ofstream file(path);
+  file << "# supply pressure: 4.48 MPa\n# temperature: 30 degC\nt [s],v [V],dp_pilot [MPa],x [mm]\n";
+  for (int k = 0; k <= static_cast<int>(duration_s * 100); ++k) {
+    const double t = k * 0.01, on = t >= 1.0 ? 1.0 : 0.0;
+    const double x = flat ? 0.5 : on * 1.0 * (1.0 - std::exp(-(t - 1.0) / tau_s));
+    file << t << "," << 0.5 * on << "," << 0.03 * on << "," << x << "\n";
+  }
+  return path.string();
+}
+
+int RunMain(const std::string& file, std::ostream& err_sink) {
+  StepCommandOptions options;
+  options.stage = "main";
+  options.files = {file};
+  options.fix = {"m=0.2174"};
+  std::ostringstream out;
+  std::streambuf* saved = std::cerr.rdbuf(err_sink.rdbuf());
+  const int code = RunStep(options, out);
+  std::cerr.rdbuf(saved);
+  return code;
+}
+
+TEST(SysidStepCommandTest, BadStepRecordsAreRefusedWithAClearMessage) {
+  struct Case {
+    std::string file;
+    std::string message;
+  } cases[] = {
+      {StepFile("unsettled", 12.0, 8.0, false), "does not settle within the record"},
+      {StepFile("short", 3.0, 5.0, false), "record is shorter than the time constant"},
+      {StepFile("flat", 20.0, 1.0, true), "no run moved the spool"},
+  };
+  for (const Case& c : cases) {
+    std::ostringstream err;
+    EXPECT_EQ(RunMain(c.file, err), 3) << c.file;
+    EXPECT_NE(err.str().find(c.message), std::string::npos) << err.str();
+  }
+  std::ostringstream err;
+  EXPECT_EQ(RunMain(StepFile("good", 20.0, 1.0, false), err), 0) << err.str();
+}
+
+TEST(SysidStepCommandTest, UnknownStageIsAUsageError) {
+  StepCommandOptions options;
+  options.stage = "pilot";
+  options.files = {kActuator};
+  std::ostringstream out;
+  EXPECT_EQ(RunStep(options, out), 2);
+}
+
+}  // namespace
+}  // namespace valvemap

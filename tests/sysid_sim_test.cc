@@ -1,0 +1,126 @@
+// sysid on the virtual rig's recordings (lib/sim procedures written as CSV, read back through
+// ingestion), against the rig's known parameters: issue 6 "Done when", simulated recordings.
+// The accuracy targets are checked on a rig whose valve is linear (no command play, no spool
+// friction): the models fitted are linear, and the default rig's friction and play bias an
+// effective gain by design. The default rig is used for what the nonlinearities cause
+// (stiction: no motion).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <sstream>
+
+#include "sim/procedures.h"
+#include "sim/valve_stages.h"
+#include "sysid/static_command.h"
+#include "sysid/step_command.h"
+#include "tolerance.h"
+
+namespace valvemap {
+namespace {
+
+using testing::IsNearRelative;
+
+// Issue 6 "Done when".
+constexpr double kGainLawTolerance = 0.02;
+constexpr double kTimeConstantTolerance = 0.05;
+constexpr double kDampingTolerance = 0.03;
+constexpr double kPoleTolerance = 0.03;
+constexpr double kTemperatureFactorTolerance = 0.05;
+
+std::filesystem::path Folder(const std::string& name) {
+  const std::filesystem::path folder = std::filesystem::temp_directory_path() / ("valvemap_sysid_sim_" + name);
+  std::filesystem::remove_all(folder);
+  return folder;
+}
+
+std::vector<std::string> Write(const Expected<std::vector<sim::SimulatedRun>>& runs, const std::filesystem::path& folder) {
+  EXPECT_TRUE(runs.has_value());
+  const Expected<std::vector<std::string>> paths = sim::WriteRuns(*runs, folder.string());
+  EXPECT_TRUE(paths.has_value());
+  return *paths;
+}
+
+sim::SimulationSetup LinearRig() {
+  sim::SimulationSetup setup;
+  setup.rig.primary_stage.hysteresis_half_width_V = 0.0;
+  setup.rig.main_stage.stiction_N = 0.0;
+  setup.rig.main_stage.coulomb_N = 0.0;
+  return setup;
+}
+
+nlohmann::json Json(const std::string& text) { return nlohmann::json::parse(text); }
+
+TEST(SysidSimTest, PrimaryGainLawTimeConstantAndMainStageFromTheRig) {
+  const sim::SimulationSetup setup = LinearRig();
+  const std::filesystem::path folder = Folder("linear");
+  const sim::Rig& rig = setup.rig;
+
+  // Static: staircases at 3.45, 5.17, 6.89 MPa (the procedure's defaults).
+  StaticCommandOptions statics;
+  statics.files = Write(sim::SimulatePrimaryStatic(setup, {}), folder / "static");
+  statics.output_options.json = true;
+  statics.output_options.output_path = (folder / "primary-static.json").string();
+  std::ostringstream static_out;
+  ASSERT_EQ(RunStatic(statics, static_out), 0);
+  const nlohmann::json law = Json(static_out.str())["gain_law"];
+  EXPECT_TRUE(IsNearRelative(law["slope_per_V"], rig.primary_stage.gain_slope_per_V, kGainLawTolerance, "a [1/V]"));
+  EXPECT_TRUE(IsNearRelative(law["offset_Pa_per_V"], rig.primary_stage.gain_offset_Pa_per_V, kGainLawTolerance, "b [Pa/V]"));
+
+  // Steps at one supply pressure (4.48 MPa): a, b held from the static fit, tau identified.
+  StepCommandOptions primary;
+  primary.files = Write(sim::SimulatePrimaryStep(setup, {}), folder / "primary-step");
+  primary.gain_law_path = statics.output_options.output_path;
+  primary.output_options.json = true;
+  primary.output_options.output_path = (folder / "primary.json").string();
+  std::ostringstream primary_out;
+  ASSERT_EQ(RunStep(primary, primary_out), 0) << primary_out.str();
+  const nlohmann::json primary_doc = Json(primary_out.str());
+  EXPECT_TRUE(IsNearRelative(primary_doc["tau_s"], rig.primary_stage.time_constant_s, kTimeConstantTolerance, "tau [s]"));
+
+  // Main stage: 0.5 V steps at 28.6, 29.4, 30.2 degC through the identified primary stage,
+  // m and k fixed at the measured values (as the thesis does).
+  StepCommandOptions main;
+  main.stage = "main";
+  main.files = Write(sim::SimulateMainStep(setup, {}), folder / "main-step");
+  main.primary_path = primary.output_options.output_path;
+  main.fix = {"m=" + std::to_string(rig.main_stage.mass_kg), "k=" + std::to_string(rig.main_stage.spring_N_per_m)};
+  main.output_options.json = true;
+  std::ostringstream main_out;
+  ASSERT_EQ(RunStep(main, main_out), 0) << main_out.str();
+  const nlohmann::json main_doc = Json(main_out.str());
+  EXPECT_TRUE(IsNearRelative(main_doc["beta_Ns_per_m"], rig.main_stage.damping_Ns_per_m, kDampingTolerance, "beta [N s/m]"));
+  const double m = rig.main_stage.mass_kg, beta = rig.main_stage.damping_Ns_per_m, k = rig.main_stage.spring_N_per_m;
+  const double dominant = (-beta + std::sqrt(beta * beta - 4.0 * m * k)) / (2.0 * m);
+  EXPECT_TRUE(IsNearRelative(main_doc["dominant_pole_rad_s"], dominant, kPoleTolerance, "dominant pole [rad/s]"));
+  const nlohmann::json factor = main_doc["temperature_factor"];
+  for (const double t : sim::MainStepOptions{}.temperature_degC) {
+    const double fitted = factor["c2_per_degC2"].get<double>() * t * t + factor["c1_per_degC"].get<double>() * t +
+                          factor["c0"].get<double>();
+    EXPECT_TRUE(IsNearRelative(fitted, sim::TemperatureGainFactor(rig.primary_stage, t), kTemperatureFactorTolerance,
+                               "K_T at " + std::to_string(t) + " degC"));
+  }
+}
+
+TEST(SysidSimTest, DefaultRigColdRunDoesNotMoveAndBoundsStiction) {
+  sim::SimulationSetup setup;  // thesis rig: stiction 0.8 N, K_T = 0 below ~28.45 degC
+  const std::filesystem::path folder = Folder("cold");
+  sim::MainStepOptions procedure;
+  procedure.temperature_degC = {28.0, 29.4, 30.2};
+  procedure.duration_s = 30.0;
+  StepCommandOptions main;
+  main.stage = "main";
+  main.files = Write(sim::SimulateMainStep(setup, procedure), folder);
+  main.input = "dp_pilot";  // measured activation pressure as the input
+  main.fix = {"m=0.2174", "k=3720"};
+  main.min_fit_pct = 0.0;
+  main.output_options.json = true;
+  std::ostringstream out;
+  ASSERT_EQ(RunStep(main, out), 0);
+  const nlohmann::json doc = Json(out.str());
+  ASSERT_EQ(doc["stiction"]["runs"].size(), 1u);
+  EXPECT_NE(doc["stiction"]["runs"][0]["file"].get<std::string>().find("28"), std::string::npos);
+  EXPECT_EQ(doc["runs"].size(), 2u);
+}
+
+}  // namespace
+}  // namespace valvemap
