@@ -23,7 +23,8 @@ endfunction()
 valvemap_add_tool(NAME valvemap
   COMMANDS valvemap/info_command.cc valvemap/zone_command.cc
            valvemap/fit_command.cc valvemap/predict_command.cc valvemap/invert_command.cc
-  DEPS valvemap::log valvemap::zone valvemap::orifice)
+           valvemap/export_command.cc
+  DEPS valvemap::log valvemap::zone valvemap::orifice valvemap::export)
 
 valvemap_add_tool(NAME valvesim
   COMMANDS valvesim/procedure_command.cc valvesim/static_flow_command.cc valvesim/low_flow_command.cc

@@ -119,7 +119,7 @@ TEST(SysidStepCommandTest, BadStepRecordsAreRefusedWithAClearMessage) {
     std::string message;
   } cases[] = {
       {StepFile("unsettled", 12.0, 8.0, false), "does not settle within the record"},
-      {StepFile("short", 3.0, 5.0, false), "record is shorter than the time constant"},
+      {StepFile("short", 3.0, 5.0, false), "is shorter than the time constant"},
       {StepFile("flat", 20.0, 1.0, true), "no run moved the spool"},
   };
   for (const Case& c : cases) {

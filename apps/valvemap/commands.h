@@ -11,5 +11,6 @@ cli::Runner SetupZoneCommand(CLI::App& tool);
 cli::Runner SetupMapFitCommand(CLI::App& tool);
 cli::Runner SetupPredictCommand(CLI::App& tool);
 cli::Runner SetupInvertCommand(CLI::App& tool);
+cli::Runner SetupExportCommand(CLI::App& tool);
 
 }  // namespace valvemap

@@ -7,6 +7,7 @@ int main(int argc, char** argv) {
                                  "zone, export, regress",
                                  {valvemap::SetupInfoCommand, valvemap::SetupZoneCommand,
                                   valvemap::SetupMapFitCommand, valvemap::SetupPredictCommand,
-                                  valvemap::SetupInvertCommand}};
+                                  valvemap::SetupInvertCommand,
+                                  valvemap::SetupExportCommand}};
   return valvemap::cli::RunTool(tool, argc, argv);
 }

@@ -64,6 +64,10 @@ int RunZone(const ZoneCommandOptions& command, std::ostream& out) {
       std::cerr << kTool << ": warning: " << recording.source << ": " << run->unusable
                 << " samples off the model's branch, with dP <= 0 Pa or Q = 0 m^3/s left out\n";
     }
+    if (run->not_held > 0) {
+      std::cerr << kTool << ": warning: " << recording.source << ": " << run->not_held
+                << " samples while the spool was not held left out of the map\n";
+    }
     runs.push_back(std::move(*run));
   }
   Expected<ZoneAnalysis> analysis = AnalyseZone(runs, *options);

@@ -140,11 +140,13 @@ Expected<FlowPointSource> AppendFlowPoints(const Recording& recording,
     source.points = windows.size();
   }
   if (source.points == 0) {
-    return BadInput(file + (options.samples
-                                ? ": no usable rows (x != 0, dP > 0, Q != 0 on the branch)"
-                                : ": no steady window found (held x and dP for at least " +
-                                      Number(options.windows.min_duration_s) +
-                                      " s); fit every sample with --samples"));
+    // A file can hold nothing usable (e.g. flows below the meter's resolution, thesis
+    // Fig. 3.3): the fit goes on with the other files; too few points overall is the fit's error.
+    warnings->push_back(file + (xk.empty() ? ": no usable rows (x != 0, dP > 0, Q != 0 on the branch)"
+                                           : options.samples ? ": no usable rows"
+                                           : ": no steady window found (x and dP held for at least " +
+                                                 Number(options.windows.min_duration_s) +
+                                                 " s); fit every sample with --samples"));
   }
   return source;
 }

@@ -45,8 +45,8 @@ struct FlowPointSource {
 };
 
 // Appends the points of `recording` (needs roles x, q and dp, the reader derives dp from p1/p2;
-// t for windows). Bad input (kBadInput): x < 0 without a branch, Q < 0 on the positive branch,
-// no usable point. Warnings (dropped rows) are appended to `warnings`.
+// t for windows). Bad input (kBadInput): x < 0 without a branch, Q < 0 on the positive branch.
+// Warnings (dropped rows, a file with no usable point) are appended to `warnings`.
 Expected<FlowPointSource> AppendFlowPoints(const Recording& recording,
                                            const FlowPointOptions& options, FlowPoints* points,
                                            std::vector<std::string>* warnings);

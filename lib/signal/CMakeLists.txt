@@ -6,4 +6,5 @@ valvemap_add_library(NAME signal
 
 valvemap_add_test(NAME signal_test
   SOURCES test/steady_window_test.cc test/delay_estimate_test.cc
+          test/mains_removal_test.cc test/step_features_test.cc
   DEPS valvemap::signal)

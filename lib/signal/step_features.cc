@@ -89,6 +89,16 @@ Expected<StepFeatures> ExtractStepFeatures(std::span<const double> u, std::span<
   // A drift within three standard errors of the two half-window means is noise, not motion.
   const double drift_noise = 3.0 * noise * std::sqrt(2.0 / static_cast<double>(half));
   if (std::abs(late - early) > std::max(options.settle_tolerance * std::abs(dy), drift_noise)) {
+    // A first-order response cut off before one time constant reaches 63 % of its last value
+    // after more than half of the record (0.51 of it when cut at one time constant).
+    const double after_step_s = static_cast<double>(y.size() - step) * ts_s;
+    if (features.t63_s > 0.5 * after_step_s) {
+      char message[160];
+      std::snprintf(message, sizeof message,
+                    ": the response is still rising at the end: the record (%.3g s after the step) is shorter than the time constant",
+                    after_step_s);
+      return BadInput(source + message);
+    }
     char message[160];
     std::snprintf(message, sizeof message,
                   ": the response does not settle within the record (drift %.1f %% of the step over the last %.3g s)",

@@ -143,14 +143,51 @@ Rig DefaultRig() {
                   kTravelLimit_m};
   // Flow law geometry chosen so that flows stay below 20 L/min up to x = 2.6 mm at 3.5 MPa
   // (the arm's range, Sec. 3.2.3) with the abrupt change at 1.3 mm.
-  r.metering_edge = {0.2e-3, 1.3e-3, 1.2e-4, 5e-3, 0.61, 1000.0, 5e-6, 9.5e-3, 50e-6};
-  r.cylinder = {38.1e-3, 19.05e-3, 2e-5, 2000.0, 100.0, 1e-3};
-  r.arm = {ArmGeometry{0.35, 0.30, 0.05, kArmThetaMin_rad, kArmThetaMax_rad}, 45.0, 100.0, 0.6, 20.0};
-  r.line = {5.0, 6.35e-3, 500.0};  // 10 ms delay (hose compliance lowers the wave speed)
-  r.supply = {6.67e-4, 4.5e8, 0.1e6, 3e8};
-  r.sensors = {2e-6,   1e-6,   7e3,    1e3,  10e3,  60.0,          0.05,
-               8.3e-6, 8.3e-7, 0.005,  5e-4, 0.2,   6.67e-4,       0.05 * kDegree_rad,
-               0.01 * kDegree_rad,     20e-6, 10e-6, 0.1,          0.1};
+  r.metering_edge = {.overlap_m = 0.2e-3,
+                     .notch_end_m = 1.3e-3,
+                     .notch_area_gradient_m = 1.2e-4,
+                     .full_area_gradient_m = 5e-3,
+                     .discharge_coefficient = 0.61,
+                     .critical_flow_number = 1000.0,
+                     .radial_clearance_m = 5e-6,
+                     .spool_diameter_m = 9.5e-3,
+                     .min_seal_length_m = 50e-6};
+  r.cylinder = {.bore_m = 38.1e-3,  // 1.5 in x 0.75 in rod
+                .rod_m = 19.05e-3,
+                .dead_volume_m3 = 2e-5,
+                .viscous_Ns_per_m = 2000.0,
+                .coulomb_N = 100.0,
+                .coulomb_velocity_m_per_s = 1e-3};
+  r.arm = {.geometry = ArmGeometry{0.35, 0.30, 0.05, kArmThetaMin_rad, kArmThetaMax_rad},
+           .inertia_kg_m2 = 45.0,
+           .mass_kg = 100.0,  // arm and payload: load pressures of a few MPa, as in Sec. 3.3.1
+           .center_of_mass_m = 0.6,
+           .viscous_Nms_per_rad = 20.0};
+  // Hose compliance lowers the wave speed: 5 m / 500 m/s = 10 ms transmission delay.
+  r.line = {.length_m = 5.0, .inner_diameter_m = 6.35e-3, .wave_speed_m_per_s = 500.0};
+  r.supply = {.pump_flow_m3_per_s = 6.67e-4,             // 40 L/min
+              .relief_override_Pa_s_per_m3 = 4.5e8,      // 0.3 MPa at full pump flow
+              .tank_pressure_Pa = 0.1e6,
+              .load_valve_override_Pa_s_per_m3 = 3e8};
+  r.sensors = {.lvdt_noise_m = 2e-6,
+               .lvdt_quantum_m = 1e-6,
+               .pressure_noise_Pa = 7e3,  // the thesis's 0.034 MPa spread ~ +-2.5 sigma
+               .pressure_quantum_Pa = 1e3,
+               .mains_amplitude_Pa = 10e3,
+               .mains_frequency_Hz = 60.0,
+               .flow_time_constant_s = 0.05,
+               .flow_floor_m3_per_s = 8.3e-6,  // 0.5 L/min
+               .flow_quantum_m3_per_s = 8.3e-7,
+               .flow_noise_fraction = 0.005,
+               .flow_spike_probability = 5e-4,
+               .flow_spike_fraction = 0.2,
+               .flow_full_scale_m3_per_s = 6.67e-4,
+               .rvdt_noise_rad = 0.05 * kDegree_rad,
+               .rvdt_quantum_rad = 0.01 * kDegree_rad,
+               .cylinder_lvdt_noise_m = 20e-6,
+               .cylinder_lvdt_quantum_m = 10e-6,
+               .thermocouple_noise_degC = 0.1,
+               .thermocouple_quantum_degC = 0.1};
   r.integration = {kControlPeriod_s, 10};
   return r;
 }

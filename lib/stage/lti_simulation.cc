@@ -86,22 +86,46 @@ DiscreteSystem DiscretiseZoh(const TransferFunction& g, double ts_s, double dela
   return system;
 }
 
+namespace {
+
+// The recursion with fixed-size matrices for the orders the stage models have (N > 0), or
+// dynamic ones (N = Eigen::Dynamic): fixed sizes make the 1e5-sample fits several times faster.
+template <int N>
+void Propagate(const DiscreteSystem& system, std::span<const double> u, std::vector<double>& y) {
+  using Vector = Eigen::Matrix<double, N, 1>;
+  const Eigen::Matrix<double, N, N> phi = system.phi;
+  const Vector late = system.gamma_late, early = system.gamma_early;
+  const Eigen::Matrix<double, 1, N> c = system.c;
+  const auto input = [&](long k) { return u[static_cast<std::size_t>(std::max(k, 0L))]; };
+  const long lag = system.delay_samples;
+  Vector x = system.steady_state_per_input * u[0];
+  for (long k = 0; k < static_cast<long>(u.size()); ++k) {
+    const double u_early = input(k - lag - 1), u_late = input(k - lag);
+    y[static_cast<std::size_t>(k)] = c.dot(x) + system.d * (system.fractional ? u_early : u_late);
+    Vector next = phi * x + late * u_late;
+    if (system.fractional) next += early * u_early;
+    x = next;
+  }
+}
+
+}  // namespace
+
 std::vector<double> SimulateResponse(const DiscreteSystem& system, std::span<const double> u) {
   std::vector<double> y(u.size());
   if (u.empty()) return y;
-  const Eigen::Index n = system.phi.rows();
-  const auto input = [&](long k) { return u[static_cast<std::size_t>(std::max(k, 0L))]; };
-  const long lag = system.delay_samples;
-  Eigen::VectorXd x = system.steady_state_per_input * u[0];
-  Eigen::VectorXd next(n);
-  for (long k = 0; k < static_cast<long>(u.size()); ++k) {
-    const double u_now = system.fractional ? input(k - lag - 1) : input(k - lag);
-    y[static_cast<std::size_t>(k)] = (n > 0 ? system.c.dot(x) : 0.0) + system.d * u_now;
-    if (n == 0) continue;
-    next.noalias() = system.phi * x;
-    next += system.gamma_late * input(k - lag);
-    if (system.fractional) next += system.gamma_early * input(k - lag - 1);
-    x.swap(next);
+  switch (system.phi.rows()) {
+    case 0: {  // static gain
+      const long lag = system.delay_samples + (system.fractional ? 1 : 0);
+      for (long k = 0; k < static_cast<long>(u.size()); ++k) {
+        y[static_cast<std::size_t>(k)] = system.d * u[static_cast<std::size_t>(std::max(k - lag, 0L))];
+      }
+      break;
+    }
+    case 1: Propagate<1>(system, u, y); break;
+    case 2: Propagate<2>(system, u, y); break;
+    case 3: Propagate<3>(system, u, y); break;
+    case 4: Propagate<4>(system, u, y); break;
+    default: Propagate<Eigen::Dynamic>(system, u, y); break;
   }
   return y;
 }

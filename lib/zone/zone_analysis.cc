@@ -9,6 +9,10 @@
 namespace valvemap {
 namespace {
 
+double CappedRsre(double measured, double estimated) {
+  return std::min(RootSquaredRelativeError_pct(measured, estimated), kMaxSampleRsrePercent);
+}
+
 // Nearest-rank percentile of `values` (non-empty; reorders them).
 double Percentile(std::vector<double>& values, double fraction) {
   const auto rank = static_cast<std::ptrdiff_t>(std::ceil(fraction * static_cast<double>(values.size()))) - 1;
@@ -29,7 +33,7 @@ RunCheck CheckStaticRun(const ZoneRun& run, const ZoneOptions& options) {
       check.min[k] = std::min(check.min[k], point[k]);
       check.max[k] = std::max(check.max[k], point[k]);
     }
-    errors.push_back(RootSquaredRelativeError_pct(run.q_measured_m3_per_s[i], run.q_estimated_m3_per_s[i]));
+    errors.push_back(CappedRsre(run.q_measured_m3_per_s[i], run.q_estimated_m3_per_s[i]));
   }
   check.samples = errors.size();
   double sum = 0.0;
@@ -61,7 +65,7 @@ Expected<DynamicCheck> CheckDynamicRun(const ZoneRun& run, const ZoneMap& map,
     if (!run.usable[i] || !(aligned[i] > 0.0)) continue;
     const auto point = ZonePoint(options.axes, run.x_m[i], run.dp_Pa[i], aligned[i]);
     if (!map.Contains(point[0], point[1])) continue;
-    errors.push_back(RootSquaredRelativeError_pct(aligned[i], run.q_estimated_m3_per_s[i]));
+    errors.push_back(CappedRsre(aligned[i], run.q_estimated_m3_per_s[i]));
   }
   check.samples_in_zone = errors.size();
   if (errors.empty()) return check;
@@ -107,7 +111,7 @@ Expected<ZoneAnalysis> AnalyseZone(const std::vector<ZoneRun>& runs, const ZoneO
       const auto point = ZonePoint(options.axes, run.x_m[i], run.dp_Pa[i], run.q_measured_m3_per_s[i]);
       a.push_back(point[0]);
       b.push_back(point[1]);
-      rsre.push_back(RootSquaredRelativeError_pct(run.q_measured_m3_per_s[i], run.q_estimated_m3_per_s[i]));
+      rsre.push_back(CappedRsre(run.q_measured_m3_per_s[i], run.q_estimated_m3_per_s[i]));
     }
     analysis.runs.push_back(CheckStaticRun(run, options));
   }

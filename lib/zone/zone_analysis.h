@@ -21,6 +21,13 @@
 
 namespace valvemap {
 
+// Each sample's %RSRE (eq 3.15) enters the statistics capped at this value [%]. Past 100 % the
+// estimate is off by more than the flow itself, and how far past no longer matters; uncapped,
+// one absurd sample (a flow-meter spike where the true flow is near zero, a map evaluated far
+// outside its fitted domain: 1e10 % has been seen on the virtual rig) would decide the mean of
+// a cell of hundreds. A capped sample moves a cell of n samples' mean by at most 100 / n %.
+inline constexpr double kMaxSampleRsrePercent = 100.0;
+
 // A static run's operating range and verdict.
 struct RunCheck {
   std::string source;

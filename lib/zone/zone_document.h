@@ -12,6 +12,7 @@
 //   "polygons": [[[a, b], ...], ...]   outer boundaries of the zone's parts, largest first
 //   "polygon": [[a, b], ...] | null    the largest part
 //   "rectangle": {"min": [a, b], "max": [a, b]} | null    largest axis-aligned rectangle inside
+//   (every %RSRE statistic is over per-sample values capped at 100 %, zone_analysis.h)
 //   "cells": [{"index": [ix, iy], "min": [a, b], "max": [a, b], "count": n,
 //              "mean_rsre_percent": m, "p95_rsre_percent": p, "state": "good"|"bad"|"no-data",
 //              "in_zone": bool}, ...]  cells with at least one sample, row-major

@@ -1,5 +1,6 @@
 #include "zone/zone_run.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "orifice/recording_prediction.h"
@@ -11,19 +12,21 @@ namespace {
 // A pressure-drop tolerance no recording exceeds [Pa] (1 TPa).
 constexpr double kAnyPressureDrop = 1e12;
 
-bool IsStatic(const ZoneRun& run) {
-  if (run.t_s.empty()) return true;  // no time: nothing to track dynamically
-  // Only the spool has to be held: the thesis's static tests hold x while the load pressure
-  // varies (Sec. 3.3.1, "fixed spool displacement and variable pressure"), so the pressure
-  // tolerance is opened wide.
+// Marks the samples of `run` that lie in windows of held spool position; false when none
+// hold. Only the spool has to be held: the thesis's static tests hold x while the load pressure
+// varies (Sec. 3.3.1, "fixed spool displacement and variable pressure"), so the pressure
+// tolerance is opened wide.
+std::vector<bool> HeldSpool(const ZoneRun& run) {
   SteadyWindowOptions held_spool;
   held_spool.dp_tolerance_Pa = kAnyPressureDrop;
   held_spool.settle_fraction = 0.0;
-  const std::vector<SteadyWindow> windows =
-      FindSteadyWindows(run.t_s, run.x_m, run.dp_Pa, run.q_measured_m3_per_s, held_spool);
-  std::size_t covered = 0;
-  for (const SteadyWindow& window : windows) covered += window.end - window.begin;
-  return static_cast<double>(covered) >= kStaticWindowCoverage * static_cast<double>(run.size());
+  std::vector<bool> held(run.size(), false);
+  for (const SteadyWindow& window :
+       FindSteadyWindows(run.t_s, run.x_m, run.dp_Pa, run.q_measured_m3_per_s, held_spool)) {
+    std::fill(held.begin() + static_cast<std::ptrdiff_t>(window.begin),
+              held.begin() + static_cast<std::ptrdiff_t>(window.end), true);
+  }
+  return held;
 }
 
 }  // namespace
@@ -63,7 +66,17 @@ Expected<ZoneRun> MakeZoneRun(const Recording& recording, const ModifiedOrifice&
     return BadInput(recording.source + ": no usable sample (x on the model's branch, dP > 0, "
                     "Q != 0)");
   }
-  run.dynamic = !IsStatic(run);
+  if (run.t_s.empty()) return run;  // no time: a static run, nothing to track dynamically
+  const std::vector<bool> held = HeldSpool(run);
+  const auto held_count = static_cast<std::size_t>(std::count(held.begin(), held.end(), true));
+  run.dynamic = static_cast<double>(held_count) < kStaticWindowCoverage * static_cast<double>(n);
+  if (run.dynamic) return run;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (run.usable[i] && !held[i]) {
+      run.usable[i] = false;
+      ++run.not_held;
+    }
+  }
   return run;
 }
 

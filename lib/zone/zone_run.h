@@ -29,7 +29,11 @@ struct ZoneRun {
   std::vector<double> q_measured_m3_per_s;
   std::vector<double> q_estimated_m3_per_s;  // eq 3.8 at (x, dp)
   std::vector<bool> usable;
-  std::size_t unusable = 0;
+  std::size_t unusable = 0;  // off the branch, dp <= 0 or q = 0
+  // Static runs: usable samples outside the held-spool windows (the spool moving to its
+  // position, the transient after the start), left out of the map like the thesis's "initial
+  // transient phase" (Sec. 3.3.1); `usable` is false for them.
+  std::size_t not_held = 0;
 
   std::size_t size() const { return x_m.size(); }
 };

@@ -58,7 +58,8 @@ int main(int argc, char** argv) {
   if (!design) return Fail(design.error().message);
   nlohmann::ordered_json controller;
   controller["schema"] = SchemaName(kControllerKind, kControllerVersion);
-  for (const auto& [key, value] : ControllerBody(*design).items()) controller[key] = value;
+  const nlohmann::ordered_json body = ControllerBody(*design);
+  for (const auto& [key, value] : body.items()) controller[key] = value;
   if (!Write(dir + "/controller.json", controller)) return Fail("cannot write controller.json");
 
   ExportOptions export_options;

@@ -95,6 +95,8 @@ TEST(SimulatedZoneTest, ZoneAndRunRectanglesMatchTheTruth) {
       both += truth && computed;
       either += truth || computed;
       conf[truth][computed]++;
+      { const double e = RootSquaredRelativeError_pct(run.q_measured_m3_per_s[i], run.q_estimated_m3_per_s[i]);
+        if (e > 100) std::printf("  BIG i=%zu x %g dp %g q %g est %g e %g qt %g\n", i, run.x_m[i], run.dp_Pa[i], run.q_measured_m3_per_s[i], run.q_estimated_m3_per_s[i], e, q_true[i]); }
       if (truth && !computed && (i % 50 == 0)) {
         const int ix = analysis->map.x.Cell(run.dp_Pa[i]), iy = analysis->map.y.Cell(run.q_measured_m3_per_s[i]);
         const ZoneCell& c = analysis->map.cell(ix, iy);

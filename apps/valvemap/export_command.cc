@@ -1,0 +1,103 @@
+#include "valvemap/export_command.h"
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "base/atomic_file.h"
+#include "base/json_document.h"
+#include "valvemap/commands.h"
+
+namespace valvemap {
+namespace {
+
+constexpr const char* kTool = "valvemap export";
+
+std::string WithUnit(double value, const char* unit) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.6g %s", value, unit);
+  return text;
+}
+
+}  // namespace
+
+int RunExport(const ExportCommandOptions& options, std::ostream& out) {
+  if (options.header_path.empty()) {
+    return cli::ReportError(kTool, {Error::Kind::kUsage, "expected -o FILE for the header"});
+  }
+  Expected<ExportResult> result = ExportController(options.export_options);
+  if (!result) return cli::ReportError(kTool, result.error());
+  const RuntimeParameters& p = result->parameters;
+  if (p.monotone_branch_cut) {
+    std::cerr << kTool << ": warning: the map's flow stops rising at x = "
+              << WithUnit(p.map.spool_max_m, "m") << ", inside the data (x_max "
+              << WithUnit(p.map.domain.x_max_m, "m") << "); the inverse is cut there\n";
+  }
+  if (Expected<void> written = WriteFileAtomically(options.header_path, result->header); !written) {
+    return cli::ReportError(kTool, written.error());
+  }
+  if (!options.golden_path.empty()) {
+    if (Expected<void> written = WriteFileAtomically(options.golden_path, result->golden); !written) {
+      return cli::ReportError(kTool, written.error());
+    }
+  }
+  const int vertices = p.zone ? [&] {
+    int n = 0;
+    for (int i = 0; i < p.zone->ring_total; ++i) n += p.zone->ring_count[i];
+    return n;
+  }() : 0;
+  if (options.json) {
+    nlohmann::ordered_json document;
+    document["schema"] = SchemaName("export", 1);
+    document["provenance"] = result->provenance;
+    document["header"] = options.header_path;
+    document["golden"] = options.golden_path.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(options.golden_path);
+    document["prefix"] = options.export_options.prefix;
+    document["spool_max_m"] = p.map.spool_max_m;
+    document["monotone_branch_cut"] = p.monotone_branch_cut;
+    document["first_order_gain_Pa05_per_m2"] = p.first_order.gain_Pa05_per_m2;
+    document["zone_vertices"] = vertices;
+    document["has_spool_controller"] = p.spool_controller.has_value();
+    Expected<std::string> text = SerializeDocument(document);
+    if (!text) return cli::ReportError(kTool, text.error());
+    out << *text;
+    return 0;
+  }
+  out << "header            " << options.header_path << " (prefix " << options.export_options.prefix << "_)\n";
+  if (!options.golden_path.empty()) out << "golden vectors    " << options.golden_path << "\n";
+  out << "map               openings 0 .. " << WithUnit(p.map.spool_max_m, "m")
+      << (p.monotone_branch_cut ? " (cut at the end of the monotone branch)" : "") << "\n"
+      << "first-order gain  " << WithUnit(p.first_order.gain_Pa05_per_m2, "Pa^0.5/m^2")
+      << " (deadbeat at the largest K of the domain)\n"
+      << "zone              " << (p.zone ? std::to_string(p.zone->ring_total) + " polygons, " +
+                                           std::to_string(vertices) + " vertices"
+                                     : std::string("none"))
+      << "\n"
+      << "spool controller  " << (p.spool_controller ? "yes" : "none") << "\n"
+      << "compile: cc -std=c99 -I<valvemap>/include/valvemap -I" << "<dir of the header> your_controller.c "
+      << "-lvalvemap_runtime -lm (or find_package(valvemap) and link valvemap::runtime)\n";
+  return 0;
+}
+
+cli::Runner SetupExportCommand(CLI::App& tool) {
+  auto options = std::make_shared<ExportCommandOptions>();
+  CLI::App* command = tool.add_subcommand(
+      "export", "C header for the runtime (map, zone, controller) and golden vectors");
+  command->add_option("MODEL", options->export_options.model_path, "Valve map (valvemap/orifice-model/1)")
+      ->required();
+  command->add_option("--zone", options->export_options.zone_path, "Zone of confidence (valvemap/zone/1)");
+  command->add_option("--controller", options->export_options.controller_path,
+                      "Spool controller (valvemap/controller/1, from sysid design)");
+  command->add_option("--prefix", options->export_options.prefix, "Symbol prefix (a C identifier)")
+      ->capture_default_str();
+  command->add_option("--meter-out-bias", options->export_options.meter_out_bias_m,
+                      "Meter-out deadzone bias added to the opening [m] (thesis Sec. 5.3)")
+      ->capture_default_str();
+  command->add_option("-o,--output", options->header_path, "The header to write (atomically)")->required();
+  command->add_option("--golden", options->golden_path, "Also write the golden vectors here");
+  command->add_flag("--json", options->json, "Print the summary as JSON on stdout");
+  return [options] { return RunExport(*options, std::cout); };
+}
+
+}  // namespace valvemap

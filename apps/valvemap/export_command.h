@@ -1,0 +1,26 @@
+// valvemap export model.json [--zone zone.json] [--controller controller.json] [--prefix NAME]
+//   [--meter-out-bias M] -o valve_params.h [--golden FILE] [--json]
+// The generated C header for the runtime (lib/export/c_header.h) and, with --golden, the golden
+// vectors a target build must reproduce (lib/export/golden_vectors.h). Both written atomically.
+// stdout: a summary (--json: document valvemap/export/1 with the parameters in SI,
+// `spool_max_m`, `first_order_gain_Pa05_per_m2`, `zone_vertices`, `has_spool_controller`,
+// `header`, `golden`, provenance).
+#pragma once
+
+#include <iosfwd>
+#include <string>
+
+#include "export/export_artifacts.h"
+
+namespace valvemap {
+
+struct ExportCommandOptions {
+  ExportOptions export_options;
+  std::string header_path;
+  std::string golden_path;
+  bool json = false;
+};
+
+int RunExport(const ExportCommandOptions& options, std::ostream& out);
+
+}  // namespace valvemap

@@ -1,0 +1,161 @@
+// sysid design and valvemap export through their Run... functions (issue 7): the controller
+// document's fields for the thesis's corner plants, the header and golden vectors, exit codes
+// and pinned messages for bad input.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include <unistd.h>
+
+#include "design/thesis_controller.h"
+#include "orifice/orifice_model_file.h"
+#include "runtime/test/runtime_fixture.h"
+#include "stage/thesis_parameters.h"
+#include "sysid/design_command.h"
+#include "tolerance.h"
+#include "valvemap/export_command.h"
+
+namespace valvemap {
+namespace {
+
+using testing::IsNearRelative;
+
+constexpr double kThesisTolerance = 0.01;  // issue 7: the thesis's table to 1 %
+
+class TempDir {
+ public:
+  TempDir()
+      : path_(std::filesystem::temp_directory_path() /
+              ("valvemap_artefacts_test_" + std::to_string(::getpid()))) {
+    std::filesystem::create_directories(path_);
+  }
+  ~TempDir() { std::filesystem::remove_all(path_); }
+  std::string Write(const std::string& name, const std::string& content) const {
+    const std::string file = Path(name);
+    std::ofstream(file, std::ios::binary) << content;
+    return file;
+  }
+  std::string Path(const std::string& name) const { return (path_ / name).string(); }
+
+ private:
+  std::filesystem::path path_;
+};
+
+std::string Read(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// The thesis's corner plants (eqs 2.37-2.38) as a valve-plant document.
+std::string ThesisPlantDocument() {
+  const nlohmann::json denominator(std::vector<double>(std::begin(thesis::kCornerDenominator),
+                                                       std::end(thesis::kCornerDenominator)));
+  nlohmann::json document = {{"schema", "valvemap/valve-plant/1"},
+                             {"corners",
+                              {{{"name", "high"}, {"numerator", {thesis::kHighCornerGain_m_per_V_s3}},
+                                {"denominator", denominator}},
+                               {{"name", "low"}, {"numerator", {thesis::kLowCornerGain_m_per_V_s3}},
+                                {"denominator", denominator}}}}};
+  return document.dump();
+}
+
+TEST(DesignCommandTest, ThesisCornerPlantsReproduceTheTable) {
+  TempDir dir;
+  DesignCommandOptions options;
+  options.plant_path = dir.Write("plant.json", ThesisPlantDocument());
+  options.design.reference_plant_gain = thesis::kReferencePlantGain;
+  options.design.loop_gain_V_per_m = thesis::kReferenceLoopGain_V_per_m;
+  options.output.output_path = dir.Path("controller.json");
+  options.output.json = true;
+  std::ostringstream out;
+  ASSERT_EQ(RunDesign(options, out), 0);
+  const nlohmann::json doc = nlohmann::json::parse(out.str());
+  EXPECT_EQ(doc["schema"], "valvemap/controller/1");
+  EXPECT_EQ(doc["loop_gain"].get<double>(), thesis::kReferenceLoopGain_V_per_m);
+  EXPECT_TRUE(IsNearRelative(doc["dominant_pole_rad_s"], thesis::kReferenceDominantPole_rad_s, kThesisTolerance, "pole"));
+  EXPECT_TRUE(IsNearRelative(doc["settling_time_s"], thesis::kReferenceSettlingTime_s, kThesisTolerance, "settling"));
+  const auto& model = doc["reference_model"];
+  EXPECT_TRUE(IsNearRelative(model["numerator"][0], 3303.0, kThesisTolerance, "numerator"));
+  EXPECT_EQ(model["denominator"][0].get<double>(), 1.0);
+  EXPECT_TRUE(IsNearRelative(model["denominator"][1], thesis::kReducedDenominatorPrinted[1], kThesisTolerance, "a1"));
+  EXPECT_TRUE(IsNearRelative(model["denominator"][2], thesis::kReducedDenominatorPrinted[2], kThesisTolerance, "a0"));
+  ASSERT_EQ(doc["corners"].size(), 2u);
+  for (const auto& corner : doc["corners"]) {
+    EXPECT_LT(corner["dominant_pole_rad_s"].get<double>(), 0.0);
+    EXPECT_GT(corner["settling_time_s"].get<double>(), 0.0);
+  }
+  EXPECT_EQ(Read(options.output.output_path), out.str()) << "-o writes the same document";
+}
+
+TEST(DesignCommandTest, BadInputExitCodes) {
+  TempDir dir;
+  DesignCommandOptions options;
+  options.plant_path = dir.Write("plant.json", R"({"schema": "valvemap/valve-plant/1", "corners": [{"numerator": [1]}]})");
+  std::ostringstream out;
+  testing::internal::CaptureStderr();
+  EXPECT_EQ(RunDesign(options, out), 3);
+  EXPECT_EQ(testing::internal::GetCapturedStderr(),
+            "sysid design: " + options.plant_path + ": corners/0/denominator: expected a non-empty array of numbers\n");
+  options.plant_path = dir.Write("plant2.json", ThesisPlantDocument());
+  options.design.pole_rad_s = 2;
+  testing::internal::CaptureStderr();
+  EXPECT_EQ(RunDesign(options, out), 3);
+  EXPECT_EQ(testing::internal::GetCapturedStderr(),
+            "sysid design: --pole: expected a negative pole in rad/s, got 2\n");
+}
+
+TEST(ExportCommandTest, HeaderGoldenAndSummary) {
+  TempDir dir;
+  const std::string model = dir.Write("model.json", OrificeModelDocument(testing::ThesisOrifice()).dump());
+  ExportCommandOptions options;
+  options.export_options.model_path = model;
+  options.export_options.prefix = "arm";
+  options.header_path = dir.Path("arm_params.h");
+  options.golden_path = dir.Path("golden.txt");
+  options.json = true;
+  std::ostringstream out;
+  ASSERT_EQ(RunExport(options, out), 0);
+  const nlohmann::json doc = nlohmann::json::parse(out.str());
+  EXPECT_EQ(doc["schema"], "valvemap/export/1");
+  // The thesis map rises with the opening over the whole 0..4 mm: no cut.
+  EXPECT_EQ(doc["spool_max_m"].get<double>(), thesis::kSpoolSaturation_m);
+  EXPECT_FALSE(doc["monotone_branch_cut"].get<bool>());
+  const std::string header = Read(options.header_path);
+  EXPECT_NE(header.find("#ifndef ARM_PARAMS_H"), std::string::npos);
+  EXPECT_NE(header.find("static const vm_valve_map arm_map ="), std::string::npos);
+  EXPECT_NE(header.find("sha256 " + doc["provenance"]["inputs"][0]["sha256"].get<std::string>()), std::string::npos);
+  EXPECT_EQ(header.find("arm_zone"), std::string::npos) << "no zone given, none exported";
+  EXPECT_NE(Read(options.golden_path).find("\ninverse "), std::string::npos);
+}
+
+TEST(ExportCommandTest, BadInputExitCodes) {
+  TempDir dir;
+  ExportCommandOptions options;
+  options.export_options.model_path = dir.Write("model.json", OrificeModelDocument(testing::ThesisOrifice()).dump());
+  options.header_path = dir.Path("valve_params.h");
+  options.export_options.prefix = "3d";
+  std::ostringstream out;
+  testing::internal::CaptureStderr();
+  EXPECT_EQ(RunExport(options, out), 2);
+  EXPECT_EQ(testing::internal::GetCapturedStderr(),
+            "valvemap export: --prefix: expected a C identifier (letters, digits, _), got \"3d\"\n");
+  options.export_options.prefix = "valve";
+  options.export_options.zone_path =
+      dir.Write("zone.json", R"({"schema": "valvemap/zone/1", "axes": ["x_m", "dp_Pa"], "empty": false})");
+  testing::internal::CaptureStderr();
+  EXPECT_EQ(RunExport(options, out), 3);
+  EXPECT_EQ(testing::internal::GetCapturedStderr(),
+            "valvemap export: " + options.export_options.zone_path +
+                ": axes: expected [\"dp_Pa\", \"q_m3_per_s\"] (the runtime checks (dP, Q); make the zone with "
+                "--axes dp,q)\n");
+  EXPECT_FALSE(std::filesystem::exists(options.header_path)) << "nothing written on failure";
+}
+
+}  // namespace
+}  // namespace valvemap
