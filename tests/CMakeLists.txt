@@ -20,3 +20,7 @@ valvemap_add_test(NAME sysid_sim_test
 valvemap_add_test(NAME controller_artefacts_command_test
   SOURCES controller_artefacts_command_test.cc
   DEPS valvemap_sysid_commands valvemap_valvemap_commands valvemap::kinematics)
+
+valvemap_add_test(NAME zone_command_test
+  SOURCES zone_command_test.cc
+  DEPS valvemap_valvemap_commands)

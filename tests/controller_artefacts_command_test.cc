@@ -98,15 +98,15 @@ TEST(DesignCommandTest, BadInputExitCodes) {
   DesignCommandOptions options;
   options.plant_path = dir.Write("plant.json", R"({"schema": "valvemap/valve-plant/1", "corners": [{"numerator": [1]}]})");
   std::ostringstream out;
-  testing::internal::CaptureStderr();
+  ::testing::internal::CaptureStderr();
   EXPECT_EQ(RunDesign(options, out), 3);
-  EXPECT_EQ(testing::internal::GetCapturedStderr(),
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(),
             "sysid design: " + options.plant_path + ": corners/0/denominator: expected a non-empty array of numbers\n");
   options.plant_path = dir.Write("plant2.json", ThesisPlantDocument());
   options.design.pole_rad_s = 2;
-  testing::internal::CaptureStderr();
+  ::testing::internal::CaptureStderr();
   EXPECT_EQ(RunDesign(options, out), 3);
-  EXPECT_EQ(testing::internal::GetCapturedStderr(),
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(),
             "sysid design: --pole: expected a negative pole in rad/s, got 2\n");
 }
 
@@ -141,16 +141,16 @@ TEST(ExportCommandTest, BadInputExitCodes) {
   options.header_path = dir.Path("valve_params.h");
   options.export_options.prefix = "3d";
   std::ostringstream out;
-  testing::internal::CaptureStderr();
+  ::testing::internal::CaptureStderr();
   EXPECT_EQ(RunExport(options, out), 2);
-  EXPECT_EQ(testing::internal::GetCapturedStderr(),
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(),
             "valvemap export: --prefix: expected a C identifier (letters, digits, _), got \"3d\"\n");
   options.export_options.prefix = "valve";
   options.export_options.zone_path =
       dir.Write("zone.json", R"({"schema": "valvemap/zone/1", "axes": ["x_m", "dp_Pa"], "empty": false})");
-  testing::internal::CaptureStderr();
+  ::testing::internal::CaptureStderr();
   EXPECT_EQ(RunExport(options, out), 3);
-  EXPECT_EQ(testing::internal::GetCapturedStderr(),
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(),
             "valvemap export: " + options.export_options.zone_path +
                 ": axes: expected [\"dp_Pa\", \"q_m3_per_s\"] (the runtime checks (dP, Q); make the zone with "
                 "--axes dp,q)\n");

@@ -85,6 +85,7 @@ TEST(SysidSimTest, PrimaryGainLawTimeConstantAndMainStageFromTheRig) {
   main.primary_path = primary.output_options.output_path;
   main.fix = {"m=" + std::to_string(rig.main_stage.mass_kg), "k=" + std::to_string(rig.main_stage.spring_N_per_m)};
   main.output_options.json = true;
+  main.output_options.output_path = (folder / "main.json").string();
   std::ostringstream main_out;
   ASSERT_EQ(RunStep(main, main_out), 0) << main_out.str();
   const nlohmann::json main_doc = Json(main_out.str());
@@ -99,6 +100,28 @@ TEST(SysidSimTest, PrimaryGainLawTimeConstantAndMainStageFromTheRig) {
     EXPECT_TRUE(IsNearRelative(fitted, sim::TemperatureGainFactor(rig.primary_stage, t), kTemperatureFactorTolerance,
                                "K_T at " + std::to_string(t) + " degC"));
   }
+
+  // The combined plant from the two documents: corners over the tested ranges (eqs 2.36-2.38).
+  StepCommandOptions valve;
+  valve.stage = "valve";
+  valve.primary_path = primary.output_options.output_path;
+  valve.main_path = main.output_options.output_path;
+  valve.supply_range_Pa = {3.45e6, 6.89e6};
+  valve.output_options.json = true;
+  std::ostringstream valve_out;
+  ASSERT_EQ(RunStep(valve, valve_out), 0) << valve_out.str();
+  const nlohmann::json plant = Json(valve_out.str());
+  EXPECT_EQ(plant["schema"], "valvemap/valve-plant/1");
+  ASSERT_EQ(plant["corners"].size(), 2u);
+  const nlohmann::json& high = plant["corners"][0];
+  // Denominator (s + 1/tau_p)(m s^2 + beta s + k): leading m, constant k / tau_p.
+  const double tau = primary_doc["tau_s"];
+  EXPECT_TRUE(IsNearRelative(high["denominator"][0], m, kDampingTolerance, "corner s^3 coefficient"));
+  EXPECT_TRUE(IsNearRelative(high["denominator"][3], k / tau, kTimeConstantTolerance, "corner s^0 coefficient"));
+  // DC gain K_T K_p(Ps) A_p / k at the high corner (6.89 MPa, 30.2 degC).
+  const double expected_gain = sim::TemperatureGainFactor(rig.primary_stage, 30.2) *
+                               sim::PrimaryGain(rig.primary_stage, 6.89e6) * rig.main_stage.pilot_area_m2 / k;
+  EXPECT_TRUE(IsNearRelative(high["dc_gain_m_per_V"], expected_gain, kTemperatureFactorTolerance, "high corner DC gain [m/V]"));
 }
 
 TEST(SysidSimTest, DefaultRigColdRunDoesNotMoveAndBoundsStiction) {

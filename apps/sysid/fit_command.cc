@@ -65,8 +65,9 @@ int RunFit(const FitCommandOptions& options, std::ostream& out) {
   const RecordColumns columns{options.input, options.output, options.ts_s.value_or(1.0)};
   Expected<std::vector<StageRecord>> records = sysid::ReadStageRecords(kTool, files, options.ingest, columns, std::cerr);
   if (!records) return cli::ReportError(kTool, records.error());
-  if (!options.ts_s) {
-    std::cerr << kTool << ": warning: without a time column the sample period is --ts, default 1 s (one sample)\n";
+  if (!options.ts_s && !records->front().ts_from_time_column) {
+    std::cerr << kTool << ": warning: " << records->front().name
+              << " has no time column: the sample period is --ts, default 1 s (one sample)\n";
   }
   std::optional<StageRecord> validation;
   if (records->size() > 1) validation = records->back();

@@ -227,8 +227,8 @@ Expected<MainResult> FitMain(const StepCommandOptions& options, bool need_primar
   table << " rad/s; dominant " << Format(m.DominantPole_rad_s(), "rad/s") << " (tau " << Format(-1.0 / m.DominantPole_rad_s(), "s") << ")\n";
   if (m.temperature_factor) {
     const TemperatureFactor& f = *m.temperature_factor;
-    table << "  K_T(T) = " << Format(f.c2_per_degC2, "") << " T^2 + " << Format(f.c1_per_degC, "") << " T + "
-          << Format(f.c0, "") << " (eq 2.28 form), valid only for " << Format(f.min_degC, "degC") << " .. "
+    table << "  K_T(T) = " << sysid::Polynomial({f.c2_per_degC2, f.c1_per_degC, f.c0}, "T")
+          << " (T in degC, eq 2.28 form), valid only for " << Format(f.min_degC, "degC") << " .. "
           << Format(f.max_degC, "degC") << "\n";
   }
   for (const NoMotionRun& run : result.fit.no_motion) {
@@ -319,12 +319,7 @@ int RunValve(const StepCommandOptions& options, std::ostream& out) {
   for (const CornerPlant& corner : *corners) {
     table << "  " << corner.name << " corner (Ps " << Format(corner.supply_Pa * 1e-6, "MPa") << ", "
           << Format(corner.temperature_degC, "degC") << ", K_T " << Format(corner.temperature_factor, "", 4) << "): G = "
-          << Format(corner.g.numerator[0], "") << " / (";
-    for (std::size_t i = 0; i < corner.g.denominator.size(); ++i) {
-      const int power = static_cast<int>(corner.g.denominator.size() - 1 - i);
-      table << (i ? " + " : "") << Format(corner.g.denominator[i], "") << (power ? " s^" + std::to_string(power) : "");
-    }
-    table << ") m/V\n";
+          << Format(corner.g.numerator[0], "") << " / (" << sysid::Polynomial(corner.g.denominator, "s") << ") m/V\n";
   }
   nlohmann::ordered_json body = ValvePlantBody(plant, range, *corners);
   if (fitted) {

@@ -1,5 +1,6 @@
 #include "sysid/sysid_common.h"
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 
@@ -45,6 +46,18 @@ std::string Format(double value, const std::string& unit, int digits) {
   char text[64];
   std::snprintf(text, sizeof text, "%.*g", digits, value);
   return unit.empty() || unit == "1" ? std::string(text) : std::string(text) + " " + unit;
+}
+
+std::string Polynomial(const std::vector<double>& coefficients, const std::string& variable) {
+  std::string text;
+  for (std::size_t i = 0; i < coefficients.size(); ++i) {
+    const double c = coefficients[i];
+    const std::size_t power = coefficients.size() - 1 - i;
+    text += i == 0 ? (c < 0 ? "-" : "") : (c < 0 ? " - " : " + ");
+    text += Format(std::abs(c), "");
+    if (power > 0) text += " " + variable + (power > 1 ? "^" + std::to_string(power) : "");
+  }
+  return text;
 }
 
 int DeliverChecked(const std::string& tool, const cli::OutputOptions& output, const nlohmann::ordered_json& document,

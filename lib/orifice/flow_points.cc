@@ -50,8 +50,11 @@ Expected<FlowPointSource> AppendFlowPoints(const Recording& recording,
   source.file = file;
   source.rows = x.size();
 
+  // A spool at rest reads a little below zero through LVDT noise: only x below minus the
+  // window tolerance counts as the meter-out side; readings in [-tol, 0] count as closed.
+  const double closed_m = options.windows.x_tolerance_m;
   std::size_t negative_x = 0;
-  for (double v : x) negative_x += v < 0.0;
+  for (double v : x) negative_x += v < -closed_m;
   if (negative_x > 0 && !options.branch) {
     return BadInput(file + ": " + std::to_string(negative_x) +
                     " rows have x < 0 (the meter-out side); choose --branch positive, negative "
@@ -63,7 +66,7 @@ Expected<FlowPointSource> AppendFlowPoints(const Recording& recording,
   auto side_sign = [&](bool negative_side) -> Expected<double> {
     bool any_positive = false, any_negative = false;
     for (std::size_t i = 0; i < x.size(); ++i) {
-      if ((x[i] < 0.0) != negative_side || x[i] == 0.0) continue;
+      if ((x[i] < -closed_m) != negative_side || (x[i] <= 0.0 && x[i] >= -closed_m)) continue;
       any_positive |= q[i] > 0.0;
       any_negative |= q[i] < 0.0;
     }
@@ -104,7 +107,8 @@ Expected<FlowPointSource> AppendFlowPoints(const Recording& recording,
   qk.reserve(x.size());
   for (std::size_t i = 0; i < x.size(); ++i) {
     const bool negative = x[i] < 0.0;
-    if (x[i] == 0.0 || (negative ? !use_negative : !use_positive) || q[i] == 0.0) {
+    const bool closed = x[i] == 0.0 || (negative && x[i] >= -closed_m);
+    if (closed || (negative ? !use_negative : !use_positive) || q[i] == 0.0) {
       ++source.dropped_branch;
       continue;
     }

@@ -44,7 +44,7 @@ struct FlowPointSource {
   std::size_t dropped_branch = 0;   // rows on the other branch or at x = 0 / Q = 0 (dropped)
 };
 
-// Appends the points of `recording` (needs roles x, q and dp, the reader derives dp from p1/p2;
+// Appends the points of `recording`; x in [-windows.x_tolerance_m, 0] is a closed spool (dropped). (needs roles x, q and dp, the reader derives dp from p1/p2;
 // t for windows). Bad input (kBadInput): x < 0 without a branch, Q < 0 on the positive branch.
 // Warnings (dropped rows, a file with no usable point) are appended to `warnings`.
 Expected<FlowPointSource> AppendFlowPoints(const Recording& recording,

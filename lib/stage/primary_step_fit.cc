@@ -148,6 +148,10 @@ Expected<PrimaryStepFit> FitPrimaryStep(const std::vector<StageRecord>& runs, co
   const auto [low, high] = std::minmax_element(result.supply_Pa.begin(), result.supply_Pa.end());
   result.model.supply_min_Pa = *low;
   result.model.supply_max_Pa = *high;
+  if (options.gain_law) {  // the held law was identified over its own (static) supply range
+    result.model.supply_min_Pa = std::min(*low, options.gain_law->supply_min_Pa);
+    result.model.supply_max_Pa = std::max(*high, options.gain_law->supply_max_Pa);
+  }
   double largest_step = 0.0;
   for (const ResponseRecord& record : result.records) {
     for (double v : record.u) largest_step = std::max(largest_step, std::abs(v));

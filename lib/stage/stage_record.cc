@@ -54,6 +54,7 @@ Expected<StageRecord> ToStageRecord(const Recording& recording, const RecordColu
     Expected<double> ts = UniformSamplePeriod(t, recording.source);
     if (!ts) return std::unexpected(ts.error());
     record.ts_s = *ts;
+    record.ts_from_time_column = true;
   } else if (columns.default_ts_s) {
     record.ts_s = *columns.default_ts_s;
   } else {

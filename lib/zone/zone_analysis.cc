@@ -23,19 +23,20 @@ double Percentile(std::vector<double>& values, double fraction) {
 RunCheck CheckStaticRun(const ZoneRun& run, const ZoneOptions& options) {
   RunCheck check;
   check.source = run.source;
-  check.min = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
-  check.max = {-check.min[0], -check.min[1]};
+  std::array<std::vector<double>, 2> coordinates;
   std::vector<double> errors;
   for (std::size_t i = 0; i < run.size(); ++i) {
     if (!run.usable[i]) continue;
     const auto point = ZonePoint(options.axes, run.x_m[i], run.dp_Pa[i], run.q_measured_m3_per_s[i]);
-    for (int k = 0; k < 2; ++k) {
-      check.min[k] = std::min(check.min[k], point[k]);
-      check.max[k] = std::max(check.max[k], point[k]);
-    }
+    coordinates[0].push_back(point[0]);
+    coordinates[1].push_back(point[1]);
     errors.push_back(CappedRsre(run.q_measured_m3_per_s[i], run.q_estimated_m3_per_s[i]));
   }
   check.samples = errors.size();
+  for (int k = 0; k < 2; ++k) {
+    check.min[k] = Percentile(coordinates[k], kRunRangeLow);
+    check.max[k] = Percentile(coordinates[k], kRunRangeHigh);
+  }
   double sum = 0.0;
   for (const double e : errors) sum += e;
   check.mean_percent = sum / static_cast<double>(errors.size());

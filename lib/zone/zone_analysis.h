@@ -28,11 +28,17 @@ namespace valvemap {
 // a cell of hundreds. A capped sample moves a cell of n samples' mean by at most 100 / n %.
 inline constexpr double kMaxSampleRsrePercent = 100.0;
 
+// A static run's operating range is the 1st to 99th percentile of its mapped samples on each
+// axis: the range it held, without the rare flow-meter spike (the virtual rig's meter spikes
+// once in 2000 samples) stretching the rectangle.
+inline constexpr double kRunRangeLow = 0.01;
+inline constexpr double kRunRangeHigh = 0.99;
+
 // A static run's operating range and verdict.
 struct RunCheck {
   std::string source;
-  std::array<double, 2> min{};  // SI, the map's axes
-  std::array<double, 2> max{};
+  std::array<double, 2> min{};  // SI, the map's axes: kRunRangeLow percentile
+  std::array<double, 2> max{};  // kRunRangeHigh percentile
   std::size_t samples = 0;
   double mean_percent = 0.0;    // mean %RSRE over the run's samples
   double p95_percent = 0.0;

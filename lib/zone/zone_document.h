@@ -17,7 +17,9 @@
 //              "mean_rsre_percent": m, "p95_rsre_percent": p, "state": "good"|"bad"|"no-data",
 //              "in_zone": bool}, ...]  cells with at least one sample, row-major
 //   "runs": [{"file", "min": [a, b], "max": [a, b], "samples", "mean_rsre_percent",
-//             "p95_rsre_percent", "pass"}]            static runs, Fig. 3.22
+//             "p95_rsre_percent", "pass"}]            static runs, Fig. 3.22; min/max are
+//                                                     the 1st/99th percentiles of the run
+//                                                     (held-spool samples)
 //   "dynamic": [{"file", "delay_s", "delay_at_search_limit", "correlation", "samples_in_zone",
 //                "mean_rsre_percent", "std_rsre_percent", "pass"}]   (means absent: no sample)
 //   "delay_s": median delay of the dynamic runs (absent without dynamic runs)

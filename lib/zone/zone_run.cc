@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 
 #include "orifice/recording_prediction.h"
 #include "signal/steady_window.h"
@@ -12,17 +13,17 @@ namespace {
 // A pressure-drop tolerance no recording exceeds [Pa] (1 TPa).
 constexpr double kAnyPressureDrop = 1e12;
 
-// Marks the samples of `run` that lie in windows of held spool position; false when none
-// hold. Only the spool has to be held: the thesis's static tests hold x while the load pressure
-// varies (Sec. 3.3.1, "fixed spool displacement and variable pressure"), so the pressure
-// tolerance is opened wide.
-std::vector<bool> HeldSpool(const ZoneRun& run) {
+// Marks the samples in windows of held spool position `x_m` (as recorded, both signs). Only the
+// spool has to be held: the thesis's static tests hold x while the load pressure varies
+// (Sec. 3.3.1, "fixed spool displacement and variable pressure"), so the pressure tolerance is
+// opened wide.
+std::vector<bool> HeldSpool(std::span<const double> t_s, std::span<const double> x_m,
+                            std::span<const double> dp_Pa, std::span<const double> q_m3_per_s) {
   SteadyWindowOptions held_spool;
   held_spool.dp_tolerance_Pa = kAnyPressureDrop;
   held_spool.settle_fraction = 0.0;
-  std::vector<bool> held(run.size(), false);
-  for (const SteadyWindow& window :
-       FindSteadyWindows(run.t_s, run.x_m, run.dp_Pa, run.q_measured_m3_per_s, held_spool)) {
+  std::vector<bool> held(x_m.size(), false);
+  for (const SteadyWindow& window : FindSteadyWindows(t_s, x_m, dp_Pa, q_m3_per_s, held_spool)) {
     std::fill(held.begin() + static_cast<std::ptrdiff_t>(window.begin),
               held.begin() + static_cast<std::ptrdiff_t>(window.end), true);
   }
@@ -67,7 +68,7 @@ Expected<ZoneRun> MakeZoneRun(const Recording& recording, const ModifiedOrifice&
                     "Q != 0)");
   }
   if (run.t_s.empty()) return run;  // no time: a static run, nothing to track dynamically
-  const std::vector<bool> held = HeldSpool(run);
+  const std::vector<bool> held = HeldSpool(t, x, dp, q);
   const auto held_count = static_cast<std::size_t>(std::count(held.begin(), held.end(), true));
   run.dynamic = static_cast<double>(held_count) < kStaticWindowCoverage * static_cast<double>(n);
   if (run.dynamic) return run;
