@@ -87,7 +87,10 @@ Expected<PrimaryStepFit> FitPrimaryStep(const std::vector<StageRecord>& runs, co
   std::vector<FitParameter> parameters;
   if (options.free_gain) {
     for (std::size_t i = 0; i < runs.size(); ++i) {
-      parameters.push_back({"gain_" + std::to_string(i + 1) + "_Pa_per_V", gains[i], -inf, inf});
+      std::string name = "gain_";  // piecewise: g++ 12 warns falsely on "..." + std::string
+      name += std::to_string(i + 1);
+      name += "_Pa_per_V";
+      parameters.push_back({name, gains[i], -inf, inf});
     }
   } else if (options.gain_law) {
     parameters.push_back({"slope_per_V", options.gain_law->slope_per_V, -inf, inf, true});

@@ -67,26 +67,24 @@ Expected<ProcessFit> FitProcessModel(const ResponseRecord& record, const Process
   const double duration = record.ts_s * static_cast<double>(record.u.size());
   const double t_low = record.ts_s / 100.0, t_high = 100.0 * duration;
   const double inf = std::numeric_limits<double>::infinity();
-  const auto time_constant = [&](const char* name, double value) {
-    return FitParameter{name, std::clamp(value, t_low, t_high), t_low, t_high};
-  };
-  std::vector<FitParameter> parameters{{"gain", start.gain, -inf, inf}};
+  const auto time_constant = [&](double value) { return FitParameter{"", std::clamp(value, t_low, t_high), t_low, t_high}; };
+  // Named below from spec.ParameterNames(), the one list of names.
+  std::vector<FitParameter> parameters{{"", start.gain, -inf, inf}};
   if (spec.underdamped) {
-    parameters.push_back(time_constant("tw_s", start.tau_s / 2.0));
-    parameters.push_back({"zeta", 0.7, 0.0, 1.0});
-    if (spec.poles == 3) parameters.push_back(time_constant("tp3_s", start.tau_s / 4.0));
+    parameters.push_back(time_constant(start.tau_s / 2.0));
+    parameters.push_back({"", 0.7, 0.0, 1.0});
+    if (spec.poles == 3) parameters.push_back(time_constant(start.tau_s / 4.0));
   } else {
     // Split the first-order time constant so the sum (the mean residence time) is kept.
     const double shares[3][3] = {{1.0, 0, 0}, {0.7, 0.3, 0}, {0.6, 0.3, 0.1}};
-    for (int i = 0; i < spec.poles; ++i) {
-      const std::string name = "tp" + std::to_string(i + 1) + "_s";
-      parameters.push_back(time_constant("", start.tau_s * shares[spec.poles - 1][i]));
-      parameters.back().name = name;
-    }
+    for (int i = 0; i < spec.poles; ++i) parameters.push_back(time_constant(start.tau_s * shares[spec.poles - 1][i]));
   }
-  if (spec.zero) parameters.push_back({"tz_s", 0.0, -t_high, t_high});
-  if (spec.delay) parameters.push_back({"delay_s", start.delay_s, 0.0, duration / 2.0});
-  parameters.push_back({"offset", start.offset, -inf, inf, !options.offset});
+  if (spec.zero) parameters.push_back({"", 0.0, -t_high, t_high});
+  if (spec.delay) parameters.push_back({"", start.delay_s, 0.0, duration / 2.0});
+  parameters.push_back({"", start.offset, -inf, inf, !options.offset});
+  const std::vector<std::string> names = spec.ParameterNames();
+  VALVEMAP_CHECK(names.size() == parameters.size());
+  for (std::size_t i = 0; i < names.size(); ++i) parameters[i].name = names[i];
 
   const ResponseModel model = [&spec](std::span<const double> p, std::size_t) { return ProcessResponse(spec, p); };
   ResponseFitOptions fit_options;

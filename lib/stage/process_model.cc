@@ -6,7 +6,9 @@
 namespace valvemap {
 
 std::string ProcessModelSpec::ToString() const {
-  std::string text = "p" + std::to_string(poles);
+  // Appended piecewise: "p" + std::to_string(...) trips g++ 12's false -Wrestrict.
+  std::string text = "p";
+  text += std::to_string(poles);
   if (underdamped) text += 'u';
   if (zero) text += 'z';
   if (delay) text += 'd';
@@ -19,7 +21,12 @@ std::vector<std::string> ProcessModelSpec::ParameterNames() const {
     names.insert(names.end(), {"tw_s", "zeta"});
     if (poles == 3) names.push_back("tp3_s");
   } else {
-    for (int i = 1; i <= poles; ++i) names.push_back("tp" + std::to_string(i) + "_s");
+    for (int i = 1; i <= poles; ++i) {
+      std::string name = "tp";
+      name += std::to_string(i);
+      name += "_s";
+      names.push_back(name);
+    }
   }
   if (zero) names.push_back("tz_s");
   if (delay) names.push_back("delay_s");

@@ -8,8 +8,8 @@
  *   I(k+1) = I(k) + K_i T e(k)  (not while u is saturated in the direction of e: anti-windup)
  *   z(k+1) = A z(k) + B r(k)
  *
- * z = (x_ref m, x_ref' m/s) for the controllable-canonical realisation written by
- * `valvemap export`. One call per control period T. */
+ * z is the state of whatever 2-state realisation the parameters hold; `valvemap export` writes
+ * the controllable canonical form of `sysid design` (x_ref = c[1] z[1]). One call per period T. */
 #ifndef VM_RUNTIME_SPOOL_CONTROLLER_H
 #define VM_RUNTIME_SPOOL_CONTROLLER_H
 
@@ -20,7 +20,7 @@ extern "C" {
 #endif
 
 typedef struct vm_spool_controller {
-  vm_real a[2][2];             /* A of the discrete reference model (row-major, 1 and s) */
+  vm_real a[2][2];             /* A of the discrete reference model (row-major, 1) */
   vm_real b[2];                /* B (per m of command) */
   vm_real c[2];                /* C (output x_ref = c . z, m) */
   vm_real proportional_V_per_m;
