@@ -6,3 +6,5 @@ valvemap_add_benchmark(NAME sysid_benchmark SOURCES sysid_benchmark.cc DEPS valv
 valvemap_add_benchmark(NAME zone_benchmark SOURCES zone_benchmark.cc DEPS valvemap::zone)
 valvemap_add_benchmark(NAME runtime_benchmark SOURCES runtime_benchmark.cc
   DEPS valvemap::runtime valvemap::design valvemap::orifice valvemap::kinematics)
+valvemap_add_benchmark(NAME orifice_fit_benchmark SOURCES orifice_fit_benchmark.cc
+  DEPS valvemap::orifice)

@@ -24,3 +24,7 @@ valvemap_add_test(NAME controller_artefacts_command_test
 valvemap_add_test(NAME zone_command_test
   SOURCES zone_command_test.cc
   DEPS valvemap_valvemap_commands)
+
+valvemap_add_test(NAME fit_command_test
+  SOURCES fit_command_test.cc
+  DEPS valvemap_valvemap_commands valvemap::sim)

@@ -131,6 +131,22 @@ TEST(SysidStepCommandTest, BadStepRecordsAreRefusedWithAClearMessage) {
   EXPECT_EQ(RunMain(StepFile("good", 20.0, 1.0, false), err), 0) << err.str();
 }
 
+TEST(SysidStepCommandTest, ValidationRunsAreReported) {
+  StepCommandOptions options;
+  options.stage = "main";
+  options.files = {StepFile("estimate", 20.0, 1.0, false)};
+  options.validate = {StepFile("check", 25.0, 1.0, false)};
+  options.fix = {"m=0.2174"};
+  options.output_options.json = true;
+  std::ostringstream out;
+  ASSERT_EQ(RunStep(options, out), 0);
+  const nlohmann::json doc = nlohmann::json::parse(out.str());
+  ASSERT_EQ(doc["validation"].size(), 1u);
+  // The same first-order spool in a longer record: the model fitted on the first reproduces it.
+  EXPECT_GT(doc["validation"][0]["fit_pct"].get<double>(), 99.0);
+  EXPECT_EQ(doc["schema"], "valvemap/main-stage/1");
+}
+
 TEST(SysidStepCommandTest, UnknownStageIsAUsageError) {
   StepCommandOptions options;
   options.stage = "pilot";

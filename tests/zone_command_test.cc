@@ -25,6 +25,10 @@
 namespace valvemap {
 namespace {
 
+// A run's mean %RSRE from 4000 ramp samples against the continuous fraction above the break:
+// the ramp's discretisation moves the fraction by < 1 sample in 4000, 0.005 % of 20 %.
+constexpr double kRunMeanTolerance = 0.01;  // [%]
+
 // Captures std::cerr for the lifetime of the object.
 class CerrCapture {
  public:
@@ -115,7 +119,11 @@ TEST_F(ZoneCommandTest, WritesTheZoneDocumentAndFigure) {
   EXPECT_LE(document["rectangle"]["max"][0].get<double>(), break_cell);
   for (const auto& vertex : document["polygon"]) EXPECT_LE(vertex[0].get<double>(), break_cell);
   ASSERT_EQ(document["runs"].size(), 4u);
-  for (const auto& run : document["runs"]) EXPECT_FALSE(run["pass"].get<bool>()) << run["file"];
+  // (5 - 3) / 4.5 = 44 % of each run lies above the break at 20 %: a mean of 8.9 %, a pass.
+  for (const auto& run : document["runs"]) {
+    EXPECT_TRUE(run["pass"].get<bool>()) << run["file"];
+    EXPECT_NEAR(run["mean_rsre_percent"].get<double>(), 20.0 * 2.0 / 4.5, kRunMeanTolerance);
+  }
   EXPECT_EQ(document["dynamic"].size(), 0u);
   EXPECT_FALSE(document.contains("delay_s"));
   EXPECT_EQ(document["provenance"]["tool"], "valvemap zone");

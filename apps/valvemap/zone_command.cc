@@ -72,6 +72,10 @@ int RunZone(const ZoneCommandOptions& command, std::ostream& out) {
   }
   Expected<ZoneAnalysis> analysis = AnalyseZone(runs, *options);
   if (!analysis) return cli::ReportError(kTool, analysis.error());
+  for (const std::string& source : analysis->skipped) {
+    std::cerr << kTool << ": warning: " << source
+              << ": no sample with the spool held, the flow measured and dP > 0 Pa: not mapped\n";
+  }
   for (const DynamicCheck& check : analysis->dynamic) {
     if (check.delay.at_search_limit) {
       std::cerr << kTool << ": warning: " << check.source << ": delay at the search limit "

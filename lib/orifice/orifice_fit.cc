@@ -147,6 +147,10 @@ Refinement RefineWithCeres(const ScaledOrificeProblem& problem, const ceres::Los
   return result;
 }
 
+bool SameExponents(const std::vector<double>& a, const std::vector<double>& b) {
+  return std::abs(a[0] - b[0]) < kSameExponent && std::abs(a[1] - b[1]) < kSameExponent;
+}
+
 Identifiability CheckIdentifiability(const Matrix6& jtj) {
   Identifiability id;
   const Eigen::SelfAdjointEigenSolver<Matrix6> eigen(jtj);
@@ -156,30 +160,23 @@ Identifiability CheckIdentifiability(const Matrix6& jtj) {
   id.reciprocal_condition = largest > 0.0 ? id.singular_values[5] / largest : 0.0;
   id.identifiable = std::isfinite(id.reciprocal_condition) &&
                     id.reciprocal_condition >= kMinReciprocalCondition;
-  std::ostringstream text;
-  text.precision(2);
-  bool first_direction = true;
   for (int i = 0; i < 6; ++i) {
     const double sigma = std::sqrt(std::max(0.0, lambda[i]));
     if (largest > 0.0 && sigma >= kMinReciprocalCondition * largest) break;
-    if (!first_direction) text << "; ";
-    first_direction = false;
     const auto v = eigen.eigenvectors().col(i);
-    const int lead = [&] {
-      int k = 0;
-      v.cwiseAbs().maxCoeff(&k);
-      return k;
-    }();
+    int lead = 0;
+    v.cwiseAbs().maxCoeff(&lead);
     const double sign = v[lead] < 0 ? -1.0 : 1.0;  // deterministic sign: leading term positive
+    std::ostringstream direction;
+    direction.precision(2);
     for (int k = 0; k < 6; ++k) {
       constexpr double kShownComponent = 0.1;
       if (std::abs(v[k]) < kShownComponent) continue;
-      text << std::showpos << std::fixed << sign * v[k] << std::noshowpos << " " << kNames[k]
-           << " ";
+      if (direction.tellp() > 0) direction << " ";
+      direction << std::showpos << std::fixed << sign * v[k] << std::noshowpos << " " << kNames[k];
     }
+    id.unidentifiable += (id.unidentifiable.empty() ? "" : "; ") + direction.str();
   }
-  id.unidentifiable = text.str();
-  while (!id.unidentifiable.empty() && id.unidentifiable.back() == ' ') id.unidentifiable.pop_back();
   return id;
 }
 
@@ -338,8 +335,19 @@ Expected<OrificeFit> FitModifiedOrifice(const FlowPoints& points, const OrificeF
     nm.lower = {-kMaxScaledExponent, -kMaxScaledExponent};
     nm.upper = {kMaxScaledExponent, kMaxScaledExponent};
     start.simplex = MinimizeNelderMead(simplex_objective, a, nm);
-    const auto p = problem.ProjectLinear(start.simplex.x[0], start.simplex.x[1], &start.simplex_cost);
-    start.simplex_c = fit.scales.SiFromScaled(p);
+    // The linear coefficients on all points: one data pass per distinct simplex optimum.
+    const FitStart* same = nullptr;
+    for (const FitStart& earlier : fit.starts) {
+      if (&earlier == &start) break;
+      if (earlier.available && SameExponents(earlier.simplex.x, start.simplex.x)) same = &earlier;
+    }
+    if (same != nullptr) {
+      start.simplex_c = same->simplex_c;
+      start.simplex_cost = same->simplex_cost;
+    } else {
+      const auto p = problem.ProjectLinear(start.simplex.x[0], start.simplex.x[1], &start.simplex_cost);
+      start.simplex_c = fit.scales.SiFromScaled(p);
+    }
   }
 
   // Robust loss scale from the best simplex result's residuals on the subsample.
@@ -378,11 +386,7 @@ Expected<OrificeFit> FitModifiedOrifice(const FlowPoints& points, const OrificeF
     if (!start.available) continue;
     std::optional<std::size_t> same;
     for (std::size_t k = 0; k < i; ++k) {
-      if (fit.starts[k].available &&
-          std::abs(fit.starts[k].simplex.x[0] - start.simplex.x[0]) < kSameExponent &&
-          std::abs(fit.starts[k].simplex.x[1] - start.simplex.x[1]) < kSameExponent) {
-        same = k;
-      }
+      if (fit.starts[k].available && SameExponents(fit.starts[k].simplex.x, start.simplex.x)) same = k;
     }
     refinements[i] = same ? refinements[*same]
                           : RefineWithCeres(problem, loss.get(),

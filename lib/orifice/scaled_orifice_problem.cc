@@ -60,6 +60,16 @@ ScaledOrificeProblem::ScaledOrificeProblem(std::span<const double> x_m,
     t_[k] = relative ? weight[i] : weight[i] * q;
     s_[k] = s;
   }
+  moments_.assign(run_xi_.size(), RunMoments{});
+  for (std::size_t k = 0; k < n; ++k) {
+    RunMoments& m = moments_[run_[k]];
+    m.aa += a_[k] * a_[k];
+    m.ab += a_[k] * b_[k];
+    m.bb += b_[k] * b_[k];
+    m.at += a_[k] * t_[k];
+    m.bt += b_[k] * t_[k];
+    m.tt += t_[k] * t_[k];
+  }
 }
 
 void ScaledOrificeProblem::Exponentials(double a3, double a6, Eigen::ArrayXd* e3,
@@ -125,15 +135,18 @@ std::array<double, 6> ScaledOrificeProblem::ProjectLinear(double a3, double a6,
                                                           double* cost) const {
   Eigen::ArrayXd e3, e6;
   Exponentials(a3, a6, &e3, &e6);
-  LaneSums<4> sums;
-  ForEachPoint([&](int lane, std::size_t n) {
-    const double h[4] = {a_[n], a_[n] * e3[run_[n]], b_[n], b_[n] * e6[run_[n]]};
-    sums.Add(lane, h, t_[n], 1.0, t_[n] * t_[n]);
-  });
-  Eigen::Matrix4d hth;
-  Eigen::Vector4d htt;
+  // h = a u + b v per point, u = (1, e3, 0, 0), v = (0, 0, 1, e6) per run.
+  Eigen::Matrix4d hth = Eigen::Matrix4d::Zero();
+  Eigen::Vector4d htt = Eigen::Vector4d::Zero();
   double tt = 0.0;
-  sums.Finish(&hth, &htt, &tt);
+  for (std::size_t k = 0; k < moments_.size(); ++k) {
+    const RunMoments& m = moments_[k];
+    const Eigen::Vector4d u(1.0, e3[k], 0.0, 0.0), v(0.0, 0.0, 1.0, e6[k]);
+    hth.noalias() += m.aa * u * u.transpose() + m.ab * (u * v.transpose() + v * u.transpose()) +
+                     m.bb * v * v.transpose();
+    htt.noalias() += m.at * u + m.bt * v;
+    tt += m.tt;
+  }
   const Eigen::Vector4d beta = hth.ldlt().solve(htt);
   *cost = tt - 2.0 * beta.dot(htt) + beta.dot(hth * beta);
   return {beta[0], beta[1], a3, beta[2], beta[3], a6};
@@ -144,27 +157,35 @@ NormalEquations ScaledOrificeProblem::Evaluate(const std::array<double, 6>& p,
   Eigen::ArrayXd e3, e6;
   Exponentials(p[2], p[5], &e3, &e6);
   LaneSums<6> sums;
-  auto point = [&](int lane, std::size_t n, auto with_loss) {
+  auto point = [&](int lane, std::size_t n) {
     const std::uint32_t k = run_[n];
     const double a = a_[n], b = b_[n], xi = run_xi_[k];
     // Jacobian row dr/dp (see the header); r = s Q~_model - t, eq 3.8 scaled.
     const double j[6] = {a, a * e3[k], p[1] * xi * a * e3[k], b, b * e6[k], p[4] * xi * b * e6[k]};
     const double r = p[0] * j[0] + p[1] * j[1] + p[3] * j[3] + p[4] * j[4] - t_[n];
-    if constexpr (decltype(with_loss)::value) {
-      double rho[3];
-      loss->Evaluate(r * r, rho);
-      sums.Add(lane, j, r, rho[1], rho[0]);
-    } else {
-      sums.Add(lane, j, r, 1.0, r * r);
-    }
+    double rho[3];
+    loss->Evaluate(r * r, rho);
+    sums.Add(lane, j, r, rho[1], rho[0]);
   };
-  if (loss == nullptr) {
-    ForEachPoint([&](int lane, std::size_t n) { point(lane, n, std::false_type{}); });
-  } else {
-    ForEachPoint([&](int lane, std::size_t n) { point(lane, n, std::true_type{}); });
-  }
   NormalEquations result;
-  sums.Finish(&result.jtj, &result.jtr, &result.cost);
+  if (loss != nullptr) {
+    ForEachPoint(point);
+    sums.Finish(&result.jtj, &result.jtr, &result.cost);
+    return result;
+  }
+  // Squared loss: per run, J_n = a_n u + b_n v and r_n = A a_n + B b_n - t_n (see RunMoments).
+  for (std::size_t k = 0; k < moments_.size(); ++k) {
+    const RunMoments& m = moments_[k];
+    const double xi = run_xi_[k];
+    const Vector6 u(1.0, e3[k], p[1] * xi * e3[k], 0.0, 0.0, 0.0);
+    const Vector6 v(0.0, 0.0, 0.0, 1.0, e6[k], p[4] * xi * e6[k]);
+    const double big_a = p[0] + p[1] * e3[k], big_b = p[3] + p[4] * e6[k];
+    result.jtj.noalias() += m.aa * u * u.transpose() + m.ab * (u * v.transpose() + v * u.transpose()) +
+                            m.bb * v * v.transpose();
+    result.jtr.noalias() += (big_a * m.aa + big_b * m.ab - m.at) * u + (big_a * m.ab + big_b * m.bb - m.bt) * v;
+    result.cost += big_a * big_a * m.aa + 2.0 * big_a * big_b * m.ab + big_b * big_b * m.bb -
+                   2.0 * big_a * m.at - 2.0 * big_b * m.bt + m.tt;
+  }
   return result;
 }
 

@@ -89,6 +89,13 @@ class ScaledOrificeProblem {
   std::vector<double> a_, b_, t_, s_;
   std::vector<std::uint32_t> run_;
   std::vector<double> run_xi_;  // xi of each run
+  // Per run, sums over its points of a a, a b, b b, a t, b t, t t: within a run the residual is
+  // r = A a + B b - t with A = b1 + b2 e3, B = b4 + b5 e6 the same for every point, so the
+  // normal equations of the squared loss follow from these six sums exactly, per run.
+  struct RunMoments {
+    double aa = 0.0, ab = 0.0, bb = 0.0, at = 0.0, bt = 0.0, tt = 0.0;
+  };
+  std::vector<RunMoments> moments_;
   double q_scale_m3_per_s_ = 1.0;
 };
 

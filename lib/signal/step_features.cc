@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numeric>
+#include <vector>
 
 namespace valvemap {
 namespace {
@@ -37,11 +38,22 @@ Expected<StepFeatures> ExtractStepFeatures(std::span<const double> u, std::span<
                                            const std::string& source, const StepFeatureOptions& options) {
   VALVEMAP_CHECK(u.size() == y.size() && ts_s > 0.0 && options.Validate().has_value());
   if (u.size() < 10) return BadInput(source + ": record too short for a step response (" + std::to_string(u.size()) + " samples)");
+  // The step: the split that best separates the input into two means (the single change-point
+  // estimator, weight sqrt(i (n - i)) / n), robust to noise on a measured input, unlike the
+  // largest sample-to-sample jump. Prefix sums keep it O(n).
+  std::vector<double> prefix(u.size() + 1, 0.0);
+  for (std::size_t i = 0; i < u.size(); ++i) prefix[i + 1] = prefix[i] + u[i];
+  const double n = static_cast<double>(u.size());
   std::size_t step = 1;
-  double jump = 0.0;
+  double best = -1.0;
   for (std::size_t i = 1; i < u.size(); ++i) {
-    if (std::abs(u[i] - u[i - 1]) > jump) jump = std::abs(u[i] - u[i - 1]), step = i;
+    const double before = prefix[i] / static_cast<double>(i);
+    const double after = (prefix[u.size()] - prefix[i]) / (n - static_cast<double>(i));
+    const double score = std::abs(after - before) * std::sqrt(static_cast<double>(i) * (n - static_cast<double>(i))) / n;
+    if (score > best) best = score, step = i;
   }
+  const double jump = std::abs((prefix[u.size()] - prefix[step]) / (n - static_cast<double>(step)) -
+                               prefix[step] / static_cast<double>(step));
   const double u_scale = std::max(std::abs(*std::max_element(u.begin(), u.end())),
                                   std::abs(*std::min_element(u.begin(), u.end())));
   if (!(jump > options.flat_tolerance * u_scale) || jump == 0.0) return BadInput(source + ": no step in the input (the command is flat)");
@@ -53,7 +65,8 @@ Expected<StepFeatures> ExtractStepFeatures(std::span<const double> u, std::span<
   StepFeatures features;
   features.step_index = step;
   features.step_time_s = static_cast<double>(step) * ts_s;
-  features.input_change = Mean(u.subspan(step, u.size() - step)) - Mean(u.subspan(0, step));
+  features.initial_input = Mean(u.subspan(0, step));
+  features.input_change = Mean(u.subspan(step, u.size() - step)) - features.initial_input;
   features.initial_output = Mean(y.subspan(0, step));
   features.final_output = Mean(y.subspan(y.size() - window, window));
   const double dy = features.final_output - features.initial_output;

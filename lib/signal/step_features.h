@@ -35,6 +35,7 @@ struct StepFeatureOptions {
 struct StepFeatures {
   std::size_t step_index = 0;   // first sample at the new command level
   double step_time_s = 0.0;     // relative to the record start
+  double initial_input = 0.0;   // mean command before the step, unit of u
   double input_change = 0.0;    // du, unit of u
   double initial_output = 0.0;  // mean before the step, unit of y
   double final_output = 0.0;    // mean over the settle window
@@ -43,7 +44,7 @@ struct StepFeatures {
   double drift_fraction = 0.0;  // change over the settle window / dy
 };
 
-// Features of a single step in `u` (the largest jump between consecutive samples) and the
+// Features of a single step in `u` (the split that best separates two input levels) and the
 // response `y`, sampled every ts_s. kBadInput errors, with `source` in front:
 //   "<source>: no step in the input (the command is flat)"
 //   "<source>: the response is flat (no output change after the step)"

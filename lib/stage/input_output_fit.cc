@@ -8,7 +8,7 @@ namespace {
 std::vector<double> Simulate(const InputOutputFit& fit, const std::vector<double>& u, const std::vector<double>& y,
                              double ts_s) {
   if (fit.arx) return fit.arx->Simulate(u, y);
-  return SimulateRecord({"", u, y, ts_s}, fit.process->model.ToResponse());
+  return SimulateRecord({"", u, y, ts_s, std::nullopt}, fit.process->model.ToResponse());
 }
 
 std::vector<double> Tail(const std::vector<double>& values, std::size_t first) {
@@ -44,7 +44,7 @@ Expected<InputOutputFit> FitInputOutput(const StageRecord& record, const std::op
   fit.estimation_record = {record.name,
                            {record.input.begin(), record.input.begin() + static_cast<std::ptrdiff_t>(estimation)},
                            {record.output.begin(), record.output.begin() + static_cast<std::ptrdiff_t>(estimation)},
-                           record.ts_s};
+                           record.ts_s, std::nullopt};
   const ResponseRecord& part = fit.estimation_record;
   if (options.model.starts_with("arx")) {
     Expected<ArxModel> arx = FitArx(part.u, part.y, *ArxOrdersFromString(options.model), options.offset);
@@ -65,7 +65,7 @@ Expected<InputOutputFit> FitInputOutput(const StageRecord& record, const std::op
     fit.validation = EvaluateFit(validation->output, simulated);
     fit.validation_source = validation->name;
     fit.validation_samples = validation->output.size();
-    fit.validation_record = ResponseRecord{validation->name, validation->input, validation->output, validation->ts_s};
+    fit.validation_record = ResponseRecord{validation->name, validation->input, validation->output, validation->ts_s, std::nullopt};
     fit.validation_simulated = simulated;
   } else if (options.split) {
     const std::vector<double> simulated = Simulate(fit, record.input, record.output, record.ts_s);
@@ -75,7 +75,7 @@ Expected<InputOutputFit> FitInputOutput(const StageRecord& record, const std::op
     fit.validation_source = "split " + std::to_string(*options.split).substr(0, 4) + " of " + record.name + " (samples " +
                             std::to_string(estimation) + ".." + std::to_string(n - 1) + ", 0-based)";
     fit.validation_samples = n - estimation;
-    fit.validation_record = ResponseRecord{record.name + " (validation part)", Tail(record.input, estimation), measured, record.ts_s};
+    fit.validation_record = ResponseRecord{record.name + " (validation part)", Tail(record.input, estimation), measured, record.ts_s, std::nullopt};
   }
   return fit;
 }

@@ -91,14 +91,14 @@ namespace {
 // The recursion with fixed-size matrices for the orders the stage models have (N > 0), or
 // dynamic ones (N = Eigen::Dynamic): fixed sizes make the 1e5-sample fits several times faster.
 template <int N>
-void Propagate(const DiscreteSystem& system, std::span<const double> u, std::vector<double>& y) {
+void Propagate(const DiscreteSystem& system, std::span<const double> u, double rest, std::vector<double>& y) {
   using Vector = Eigen::Matrix<double, N, 1>;
   const Eigen::Matrix<double, N, N> phi = system.phi;
   const Vector late = system.gamma_late, early = system.gamma_early;
   const Eigen::Matrix<double, 1, N> c = system.c;
-  const auto input = [&](long k) { return u[static_cast<std::size_t>(std::max(k, 0L))]; };
+  const auto input = [&](long k) { return k < 0 ? rest : u[static_cast<std::size_t>(k)]; };
   const long lag = system.delay_samples;
-  Vector x = system.steady_state_per_input * u[0];
+  Vector x = system.steady_state_per_input * rest;
   for (long k = 0; k < static_cast<long>(u.size()); ++k) {
     const double u_early = input(k - lag - 1), u_late = input(k - lag);
     y[static_cast<std::size_t>(k)] = c.dot(x) + system.d * (system.fractional ? u_early : u_late);
@@ -110,29 +110,31 @@ void Propagate(const DiscreteSystem& system, std::span<const double> u, std::vec
 
 }  // namespace
 
-std::vector<double> SimulateResponse(const DiscreteSystem& system, std::span<const double> u) {
+std::vector<double> SimulateResponse(const DiscreteSystem& system, std::span<const double> u,
+                                     std::optional<double> rest_input) {
   std::vector<double> y(u.size());
   if (u.empty()) return y;
+  const double rest = rest_input.value_or(u[0]);
   switch (system.phi.rows()) {
     case 0: {  // static gain
       const long lag = system.delay_samples + (system.fractional ? 1 : 0);
       for (long k = 0; k < static_cast<long>(u.size()); ++k) {
-        y[static_cast<std::size_t>(k)] = system.d * u[static_cast<std::size_t>(std::max(k - lag, 0L))];
+        y[static_cast<std::size_t>(k)] = system.d * (k < lag ? rest : u[static_cast<std::size_t>(k - lag)]);
       }
       break;
     }
-    case 1: Propagate<1>(system, u, y); break;
-    case 2: Propagate<2>(system, u, y); break;
-    case 3: Propagate<3>(system, u, y); break;
-    case 4: Propagate<4>(system, u, y); break;
-    default: Propagate<Eigen::Dynamic>(system, u, y); break;
+    case 1: Propagate<1>(system, u, rest, y); break;
+    case 2: Propagate<2>(system, u, rest, y); break;
+    case 3: Propagate<3>(system, u, rest, y); break;
+    case 4: Propagate<4>(system, u, rest, y); break;
+    default: Propagate<Eigen::Dynamic>(system, u, rest, y); break;
   }
   return y;
 }
 
 std::vector<double> SimulateResponse(const TransferFunction& g, std::span<const double> u,
-                                     double ts_s, double delay_s) {
-  return SimulateResponse(DiscretiseZoh(g, ts_s, delay_s), u);
+                                     double ts_s, double delay_s, std::optional<double> rest_input) {
+  return SimulateResponse(DiscretiseZoh(g, ts_s, delay_s), u, rest_input);
 }
 
 }  // namespace valvemap

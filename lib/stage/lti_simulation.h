@@ -6,6 +6,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -30,11 +31,15 @@ struct DiscreteSystem {
 // `delay_s` [s] >= 0. Programmer error when g is improper or ts_s <= 0.
 DiscreteSystem DiscretiseZoh(const TransferFunction& g, double ts_s, double delay_s = 0.0);
 
-// Response of `g` to `u` (samples every `ts_s`), starting at rest at the first input value
-// (state -A^-1 B u[0] and u(t < 0) = u[0]) when A is invertible, else from zero state.
-// Output has the size of u, in the unit of g times the unit of u.
+// Response of `g` to `u` (samples every `ts_s`), starting at rest at the input level
+// `rest_input` (default u[0]; state -A^-1 B rest and u(t < 0) = rest) when A is invertible, else
+// from zero state. On a measured, noisy input give the mean level before the test: a noise spike
+// in u[0] would start a slow system far from rest. Output has the size of u, in the unit of g
+// times the unit of u.
 std::vector<double> SimulateResponse(const TransferFunction& g, std::span<const double> u,
-                                     double ts_s, double delay_s = 0.0);
-std::vector<double> SimulateResponse(const DiscreteSystem& system, std::span<const double> u);
+                                     double ts_s, double delay_s = 0.0,
+                                     std::optional<double> rest_input = std::nullopt);
+std::vector<double> SimulateResponse(const DiscreteSystem& system, std::span<const double> u,
+                                     std::optional<double> rest_input = std::nullopt);
 
 }  // namespace valvemap

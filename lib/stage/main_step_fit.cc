@@ -27,6 +27,7 @@ Expected<std::vector<ValidationRun>> ValidateMainStep(const MainStageModel& mode
   std::vector<ValidationRun> validation;
   for (const StageRecord& run : runs) {
     ResponseRecord record = ToResponseRecord(run);
+    record.rest_input = RestInput(record);
     LtiResponse response{model.PositionFromPressure(), 0.0, 0.0};
     if (options.primary) {
       if (!run.supply_Pa) return BadInput(run.name + ": no supply pressure, needed for the primary stage's gain");
@@ -84,6 +85,7 @@ Expected<MainStepFit> FitMainStep(const std::vector<StageRecord>& runs, const Ma
     }
     Expected<StepFeatures> features = ExtractStepFeatures(record.u, record.y, record.ts_s, run.name);
     if (!features) return std::unexpected(features.error());
+    record.rest_input = features->initial_input;
     const double force_per_input =
         options.pilot_area_m2 * (options.primary ? options.primary->GainAt(*run.supply_Pa) : 1.0);
     static_gains.push_back(features->gain / force_per_input);

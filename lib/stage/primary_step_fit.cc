@@ -32,7 +32,12 @@ double Median(std::vector<double> values) {
 }  // namespace
 
 ResponseRecord ToResponseRecord(const StageRecord& record) {
-  return {record.name, record.input, record.output, record.ts_s};
+  return {record.name, record.input, record.output, record.ts_s, std::nullopt};
+}
+
+double RestInput(const ResponseRecord& record) {
+  const Expected<StepFeatures> features = ExtractStepFeatures(record.u, record.y, record.ts_s, record.name);
+  return features ? features->initial_input : record.u.front();
 }
 
 Expected<ResponseRecord> PreparePrimaryRecord(const StageRecord& run, const PrimaryStepOptions& options,
@@ -53,6 +58,7 @@ Expected<std::vector<ValidationRun>> ValidatePrimaryStep(const PrimaryStageModel
     if (!run.supply_Pa) return BadInput(run.name + ": no supply pressure, needed for the gain law K_p = a Ps + b");
     Expected<ResponseRecord> record = PreparePrimaryRecord(run, options, nullptr);
     if (!record) return std::unexpected(record.error());
+    record->rest_input = RestInput(*record);
     std::vector<double> simulated =
         SimulateRecord(*record, {model.TransferFunctionAt(*run.supply_Pa), model.delay_s, 0.0});
     const FitQuality quality = EvaluateFit(record->y, simulated);
@@ -77,6 +83,7 @@ Expected<PrimaryStepFit> FitPrimaryStep(const std::vector<StageRecord>& runs, co
     if (options.remove_mains) result.mains.push_back(mains);
     Expected<StepFeatures> features = ExtractStepFeatures(record.u, record.y, record.ts_s, run.name, options.features);
     if (!features) return std::unexpected(features.error());
+    record.rest_input = features->initial_input;
     gains.push_back(features->gain);
     t63s.push_back(features->t63_s);
     result.supply_Pa.push_back(run.supply_Pa.value_or(0.0));

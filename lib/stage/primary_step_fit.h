@@ -46,6 +46,10 @@ Expected<PrimaryStepFit> FitPrimaryStep(const std::vector<StageRecord>& runs, co
 // Builds the fitted records (input, output, ts) of stage records.
 ResponseRecord ToResponseRecord(const StageRecord& record);
 
+// The input level before the record's step (mean of the samples before the change point of
+// signal/step_features.h), the rest level a simulation of a noisy measured input starts from.
+double RestInput(const ResponseRecord& record);
+
 // A run not used for fitting, simulated with a fitted model.
 struct ValidationRun {
   ResponseRecord record;  // as compared (after mains removal for the primary stage)

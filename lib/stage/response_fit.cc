@@ -116,19 +116,20 @@ void InitialiseGlobally(const std::vector<ResponseRecord>& records, const std::v
 
 }  // namespace
 
-std::string ResponseFitOptions::Validate(std::size_t parameters, std::size_t records) const {
-  if (!run_parameters.empty() && run_parameters.size() != records) return "run_parameters must list every record";
+Expected<void> ResponseFitOptions::Validate(std::size_t parameters, std::size_t records) const {
+  if (!run_parameters.empty() && run_parameters.size() != records) return UsageError("run_parameters must list every record");
   for (const auto& indices : run_parameters) {
     for (int index : indices) {
-      if (index < 0 || static_cast<std::size_t>(index) >= parameters) return "run_parameters index out of range";
+      if (index < 0 || static_cast<std::size_t>(index) >= parameters) return UsageError("run_parameters index out of range");
     }
   }
-  if (max_iterations < 1) return "max_iterations must be positive";
+  if (max_iterations < 1) return UsageError("max_iterations must be positive");
   return {};
 }
 
 std::vector<double> SimulateRecord(const ResponseRecord& record, const LtiResponse& response) {
-  std::vector<double> y = SimulateResponse(response.g, record.u, record.ts_s, std::max(response.delay_s, 0.0));
+  std::vector<double> y =
+      SimulateResponse(response.g, record.u, record.ts_s, std::max(response.delay_s, 0.0), record.rest_input);
   for (double& value : y) value += response.offset;
   return y;
 }
@@ -136,7 +137,7 @@ std::vector<double> SimulateRecord(const ResponseRecord& record, const LtiRespon
 ResponseFit FitResponse(const std::vector<ResponseRecord>& records, const std::vector<FitParameter>& parameters,
                         const ResponseModel& model, const ResponseFitOptions& options) {
   VALVEMAP_CHECK(!records.empty() && !parameters.empty());
-  VALVEMAP_CHECK(options.Validate(parameters.size(), records.size()).empty());
+  VALVEMAP_CHECK(options.Validate(parameters.size(), records.size()).has_value());
   for (const ResponseRecord& record : records) {
     VALVEMAP_CHECK(record.u.size() == record.y.size() && record.u.size() >= 2 && record.ts_s > 0.0);
   }

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "base/error.h"
 #include "stage/fit_quality.h"
 #include "stage/transfer_function.h"
 
@@ -23,6 +24,7 @@ struct ResponseRecord {
   std::vector<double> u;
   std::vector<double> y;
   double ts_s = 0.0;
+  std::optional<double> rest_input;  // input level the system rested at before the record (default u[0])
 };
 
 // One scalar parameter of the model. Bounds keep the model physical (positive time constants
@@ -52,8 +54,8 @@ struct ResponseFitOptions {
   bool global_initialisation = false;
   int initialisation_evaluations = 400;
 
-  // kUsage error naming the problem (bad sizes, bounds that exclude the start, ...).
-  std::string Validate(std::size_t parameters, std::size_t records) const;
+  // kUsage error naming the problem (run_parameters sizes or indices, iterations).
+  Expected<void> Validate(std::size_t parameters, std::size_t records) const;
 };
 
 struct ResponseFit {

@@ -107,6 +107,10 @@ Expected<ZoneAnalysis> AnalyseZone(const std::vector<ZoneRun>& runs, const ZoneO
   analysis.options = options;
   for (const ZoneRun& run : runs) {
     if (run.dynamic) continue;
+    if (std::none_of(run.usable.begin(), run.usable.end(), [](bool usable) { return usable; })) {
+      analysis.skipped.push_back(run.source);
+      continue;
+    }
     for (std::size_t i = 0; i < run.size(); ++i) {
       if (!run.usable[i]) continue;
       const auto point = ZonePoint(options.axes, run.x_m[i], run.dp_Pa[i], run.q_measured_m3_per_s[i]);

@@ -58,7 +58,9 @@ struct DynamicCheck {
 struct ZoneAnalysis {
   ZoneOptions options;
   ZoneMap map;
-  std::vector<RunCheck> runs;
+  std::vector<RunCheck> runs;        // static runs with at least one mapped sample
+  std::vector<std::string> skipped;  // static runs with none (every usable sample while the
+                                     // spool moved): no rectangle, no verdict
   std::vector<DynamicCheck> dynamic;
 
   // Median of the dynamic runs' delays [s]; nullopt without dynamic runs.

@@ -58,7 +58,10 @@ ZoneMap BuildZoneMap(std::span<const double> a, std::span<const double> b,
   std::vector<double> sums(cell_count, 0.0);
   for (std::size_t i = 0; i < a.size(); ++i) {
     VALVEMAP_CHECK(std::isfinite(rsre[i]));
-    const int cell = map.y.Cell(b[i]) * nx + map.x.Cell(a[i]);
+    const int ix = map.x.Cell(a[i]);
+    const int iy = map.y.Cell(b[i]);
+    VALVEMAP_CHECK(ix >= 0 && iy >= 0);  // the bins span the samples
+    const int cell = iy * nx + ix;
     cell_of[i] = cell;
     ++map.cells[cell].count;
     sums[cell] += rsre[i];

@@ -2,7 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <ceres/jet.h>
+
 #include <cmath>
+
+#include "log/csv_reader.h"
+#include "orifice/scaled_orifice_problem.h"
 
 #include "orifice/test/synthetic_flow.h"
 #include "tolerance.h"
@@ -59,6 +64,61 @@ TEST(OrificeFitTest, RecoversTheSixCoefficientLawFromEveryStart) {
   ASSERT_TRUE(fit->covariance.has_value());
   for (double se : fit->standard_error) EXPECT_TRUE(std::isfinite(se) && se > 0.0);
   EXPECT_EQ(fit->band.size(), 81u);
+}
+
+TEST(OrificeFitTest, RecoversTheLawFromSteadyWindowsOfARecording) {
+  // The rig procedure: each grid point held 4 s at 50 Hz, 1.5 % noise and meter spikes.
+  const SyntheticFlowOptions truth;
+  const std::string csv = testing::MakeSyntheticRecording(truth, 4.0, 50.0);
+  std::vector<std::string> warnings;
+  const auto recording = ParseRecording(csv, "synthetic.csv", ReadOptions{}, &warnings);
+  ASSERT_TRUE(recording.has_value()) << recording.error().message;
+  FlowPoints points;
+  const auto source = AppendFlowPoints(*recording, FlowPointOptions{}, &points, &warnings);
+  ASSERT_TRUE(source.has_value()) << source.error().message;
+  EXPECT_EQ(source->windows, truth.x_m.size() * truth.dp_Pa.size());  // every hold found
+  const auto fit = FitModifiedOrifice(points, OrificeFitOptions{});
+  ASSERT_TRUE(fit.has_value());
+  EXPECT_EQ(fit->status, FitStatus::kConverged) << fit->message;
+  EXPECT_TRUE(fit->spread_weights);
+  for (const FitStart& start : fit->starts) {
+    if (!start.available) continue;
+    ModifiedOrifice model = fit->model;
+    model.c = start.refined_c;
+    EXPECT_LT(RmsRelativeErrorOverDomain(model, truth.truth), kDomainRmsTolerance) << start.name;
+  }
+}
+
+// The fused pass's analytic Jacobian against automatic differentiation of eq 3.8 as written
+// once in modified_orifice.h (STYLE.md: every analytic Jacobian checked).
+TEST(ScaledOrificeProblemTest, AnalyticNormalEquationsMatchAutodiff) {
+  const std::vector<double> x = {0.05e-3, 0.1e-3, 0.2e-3, 0.28e-3, 0.15e-3};
+  const std::vector<double> dp = {1e6, 5e6, 2e6, 6.9e6, 3e6};
+  const std::vector<double> q = {1e-4, 4e-4, 3e-4, 7e-4, 2.5e-4};
+  const std::vector<double> w = {1.0, 0.5, 2.0, 1.0, 1.5};
+  const OrificeScales scales{0.28e-3, 6.9e6, 7e-4};
+  const ScaledOrificeProblem problem(x, dp, q, w, Weighting::kRelative, scales);
+  const auto p = scales.ScaledFromSi(thesis::kOptimizedCoefficients);
+  const NormalEquations sums = problem.Evaluate(p, nullptr);
+  using Jet = ceres::Jet<double, 6>;
+  std::array<Jet, 6> pj;
+  for (int i = 0; i < 6; ++i) pj[i] = Jet(p[i], i);
+  Matrix6 jtj = Matrix6::Zero();
+  Vector6 jtr = Vector6::Zero();
+  for (std::size_t n = 0; n < x.size(); ++n) {
+    const double q_scaled = q[n] / scales.q_m3_per_s;
+    const Jet r = (w[n] / q_scaled) * ModifiedOrificeFlow(pj, x[n] / scales.x_m, dp[n] / scales.dp_Pa) - w[n];
+    jtj += r.v * r.v.transpose();
+    jtr += r.v * r.a;
+  }
+  // Same sums in a different order: agreement to a few round-offs.
+  constexpr double kRoundOff = 1e-12;
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_TRUE(testing::IsNearRelative(sums.jtr[i], jtr[i], kRoundOff, "J^T r"));
+    for (int k = 0; k < 6; ++k) {
+      EXPECT_TRUE(testing::IsNearRelative(sums.jtj(i, k), jtj(i, k), kRoundOff, "J^T J"));
+    }
+  }
 }
 
 TEST(OrificeFitTest, IsDeterministic) {

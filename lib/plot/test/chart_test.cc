@@ -71,6 +71,22 @@ TEST(RenderChartTest, LogAxisPlacesDecadesEvenly) {
   EXPECT_EQ(PixelColor(RenderChart(chart), frame.ToPixel(5.0, 1e-4)), kPurple);
 }
 
+TEST(RenderChartTest, AutomaticLegendAvoidsTheData) {
+  // Data filling the top-right corner: the legend goes to the top-left, the first empty corner,
+  // and the data there stay visible.
+  Chart chart = FixedChart();
+  chart.legend = true;
+  for (double x = 7.0; x <= 10.0; x += 0.25) {
+    chart.series.push_back(Series{"", {x, x}, {2.5e-3, 4e-3}, kGreen, SeriesStyle::kLine, 3});
+  }
+  chart.series.front().label = "data";
+  const cv::Mat image = RenderChart(chart);
+  const Frame frame = ChartFrame(chart);
+  EXPECT_EQ(PixelColor(image, frame.ToPixel(8.0, 3.8e-3)), kGreen);
+  // The legend's frame is grey; its top-left box starts 8 px inside the plot box.
+  EXPECT_EQ(PixelColor(image, {frame.box_left + 8.0, frame.box_top + 8.0}), kGrey);
+}
+
 TEST(PngTest, SameChartSameBytesAndLossless) {
   Chart chart = FixedChart();
   chart.legend = true;

@@ -37,7 +37,7 @@ std::vector<double> RandomSteps(std::size_t n, unsigned seed) {
 }
 
 ResponseRecord Synthetic(const LtiResponse& truth, unsigned seed) {
-  ResponseRecord record{"synthetic", RandomSteps(2000, seed), {}, 0.01};
+  ResponseRecord record{"synthetic", RandomSteps(2000, seed), {}, 0.01, std::nullopt};
   record.y = SimulateRecord(record, truth);
   std::mt19937 random(seed + 1);
   std::normal_distribution<double> noise(0.0, 0.01);
@@ -74,7 +74,7 @@ TEST(ProcessFitTest, UnderdampedPair) {
 }
 
 TEST(ProcessFitTest, FlatInputIsBadInput) {
-  ResponseRecord record{"flat.csv", std::vector<double>(100, 1.0), std::vector<double>(100, 0.0), 0.01};
+  ResponseRecord record{"flat.csv", std::vector<double>(100, 1.0), std::vector<double>(100, 0.0), 0.01, std::nullopt};
   record.y[50] = 1.0;
   const Expected<ProcessFit> fit = FitProcessModel(record, {});
   ASSERT_FALSE(fit.has_value());

@@ -28,8 +28,6 @@ typedef float vm_real;
 #define VM_COS cosf
 /* Unit round-off of float, 2^-23. */
 #define VM_REAL_EPSILON 1.1920928955078125e-7f
-#define VM_REAL_MAX 3.402823466e+38f
-#define VM_R(literal) literal##f
 #else
 typedef double vm_real;
 #define VM_SQRT sqrt
@@ -38,8 +36,6 @@ typedef double vm_real;
 #define VM_COS cos
 /* Unit round-off of double, 2^-52. */
 #define VM_REAL_EPSILON 2.220446049250313080847e-16
-#define VM_REAL_MAX 1.797693134862315708145e+308
-#define VM_R(literal) literal
 #endif
 
 typedef int32_t vm_status;

@@ -1,0 +1,57 @@
+// valvemap fit --samples in-process (issue 4 performance table): 1e3..1e6 samples of the
+// thesis large-flow law (orifice/test/synthetic_flow.h), 2 % multiplicative noise, full
+// x-by-dP grid, all six coefficients identifiable. One thread. The whole fit is timed: starts,
+// simplex, Ceres, identifiability, covariance, band and every baseline.
+//   scripts/bench   or   build/bench/orifice_fit_benchmark --benchmark_filter=Fit
+#include <benchmark/benchmark.h>
+
+#include "log/csv_reader.h"
+#include "orifice/orifice_fit.h"
+#include "orifice/test/synthetic_flow.h"
+
+namespace valvemap {
+namespace {
+
+testing::SyntheticFlowOptions BenchmarkCase() {
+  testing::SyntheticFlowOptions o;
+  o.noise_rel = 0.02;          // issue 4 benchmark case
+  o.spike_probability = 0.0;
+  return o;
+}
+
+void BM_FitSamples(benchmark::State& state) {
+  const FlowPoints points =
+      testing::MakeSyntheticSamples(BenchmarkCase(), static_cast<std::size_t>(state.range(0)));
+  const OrificeFitOptions options;
+  for (auto _ : state) {
+    auto fit = FitModifiedOrifice(points, options);
+    if (!fit || fit->status != FitStatus::kConverged) state.SkipWithError("fit did not converge");
+    benchmark::DoNotOptimize(fit);
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(BM_FitSamples)->RangeMultiplier(10)->Range(1000, 1000000)->Unit(benchmark::kMillisecond);
+
+// The same through CSV text: parse (lib/log), points, fit. 1e6 rows = 10 s holds at 5 kHz.
+void BM_ParseAndFitSamples(benchmark::State& state) {
+  const double rate_Hz = static_cast<double>(state.range(0)) / (10.0 * 14 * 9);
+  const std::string text = testing::MakeSyntheticRecording(BenchmarkCase(), 10.0, rate_Hz);
+  FlowPointOptions point_options;
+  point_options.samples = true;
+  for (auto _ : state) {
+    std::vector<std::string> warnings;
+    auto recording = ParseRecording(text, "bench.csv", ReadOptions{}, &warnings);
+    FlowPoints points;
+    auto source = AppendFlowPoints(*recording, point_options, &points, &warnings);
+    auto fit = FitModifiedOrifice(points, OrificeFitOptions{});
+    if (!source || !fit || fit->status != FitStatus::kConverged) state.SkipWithError("fit failed");
+    benchmark::DoNotOptimize(fit);
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(BM_ParseAndFitSamples)->Arg(1000000)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace valvemap
+
+BENCHMARK_MAIN();

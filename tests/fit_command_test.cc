@@ -1,0 +1,189 @@
+// valvemap fit / predict / invert through their Run... functions (issue 4): the fit on the rig
+// simulator's physical flow law beats the classical orifice by >= 3x and says so; byte-identical
+// outputs; exit codes and pinned messages for bad input; invert and predict agree with the model.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+#include "base/json_document.h"
+#include "orifice/orifice_model_file.h"
+#include "sim/procedures.h"
+#include "stream_capture.h"
+#include "tolerance.h"
+#include "valvemap/fit_command.h"
+#include "valvemap/invert_command.h"
+#include "valvemap/predict_command.h"
+
+namespace valvemap {
+namespace {
+
+using testing::CerrCapture;
+using testing::ReadAll;
+
+// Static-flow recordings from the rig simulator (lib/sim: notch + full-edge orifices with a
+// Reynolds-dependent discharge coefficient, not eq 3.8), written once for the suite.
+class FitCommandTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    directory_ = new std::filesystem::path(std::filesystem::temp_directory_path() /
+                                           ("valvemap_fit_command_test_" + std::to_string(::getpid())));
+    std::filesystem::create_directories(*directory_);
+    ::setenv("SOURCE_DATE_EPOCH", "1765540800", 1);  // reproducible provenance dates
+    sim::SimulationSetup setup;
+    setup.seed = 4;
+    sim::StaticFlowOptions options;
+    options.spool_m = {1.4e-3, 1.8e-3, 2.2e-3, 2.6e-3, 3.0e-3};
+    auto runs = sim::SimulateStaticFlow(setup, options);
+    ASSERT_TRUE(runs.has_value()) << runs.error().message;
+    auto files = sim::WriteRuns(*runs, directory_->string());
+    ASSERT_TRUE(files.has_value()) << files.error().message;
+    runs_ = new std::vector<std::string>(*files);
+  }
+  static void TearDownTestSuite() {
+    std::filesystem::remove_all(*directory_);
+    delete directory_;
+    delete runs_;
+  }
+  static std::string Path(const std::string& name) { return (*directory_ / name).string(); }
+
+  // Fits the suite's recordings into `name` (a model document); the test fails otherwise.
+  static void FitModel(const std::string& name) {
+    MapFitCommandOptions fit;
+    fit.runs = *runs_;
+    fit.output.output_path = Path(name);
+    std::ostringstream ignored;
+    CerrCapture cerr;
+    ASSERT_EQ(RunMapFit(fit, ignored), 0) << cerr.text();
+  }
+
+  static std::filesystem::path* directory_;
+  static std::vector<std::string>* runs_;
+};
+
+std::filesystem::path* FitCommandTest::directory_ = nullptr;
+std::vector<std::string>* FitCommandTest::runs_ = nullptr;
+
+TEST_F(FitCommandTest, BeatsTheClassicalOrificeOnTheSimulatorAndSaysSo) {
+  MapFitCommandOptions options;
+  options.runs = *runs_;
+  options.output.output_path = Path("model.json");
+  std::ostringstream out;
+  CerrCapture cerr;
+  ASSERT_EQ(RunMapFit(options, out), 0) << cerr.text() << out.str();
+  const auto document = ReadDocument(Path("model.json"), "orifice-model", 1);
+  ASSERT_TRUE(document.has_value()) << document.error().message;
+  const double modified = (*document)["fit"]["mean_rsre_pct"].get<double>();
+  const double classical = (*document)["baselines"]["turbulent_orifice"]["mean_rsre_pct"].get<double>();
+  // Issue 4: at least 3x lower mean %RSRE than the classical orifice, and the report says so.
+  constexpr double kRequiredImprovement = 3.0;
+  EXPECT_GE(classical, kRequiredImprovement * modified) << out.str();
+  EXPECT_TRUE((*document)["comparison"]["modified_beats_turbulent_3x"].get<bool>());
+  EXPECT_NE(out.str().find("(meets the 3x of issue 4)"), std::string::npos) << out.str();
+  EXPECT_EQ((*document)["fit"]["weighting"], "relative");
+  EXPECT_TRUE((*document)["baselines"]["curve_fit"].contains("mean_rsre_pct"));
+}
+
+TEST_F(FitCommandTest, SameInputSameOutputByteForByte) {
+  MapFitCommandOptions options;
+  options.runs = *runs_;
+  CerrCapture cerr;
+  std::ostringstream first, second;
+  options.output.output_path = Path("a.json");
+  ASSERT_EQ(RunMapFit(options, first), 0);
+  options.output.output_path = Path("b.json");
+  ASSERT_EQ(RunMapFit(options, second), 0);
+  EXPECT_EQ(first.str(), second.str());
+  // Provenance options are the same; only the output path differs, which is not recorded.
+  EXPECT_EQ(ReadAll(Path("a.json")), ReadAll(Path("b.json")));
+}
+
+TEST_F(FitCommandTest, OneSpoolPositionIsUnidentifiableExitOneNoModel) {
+  MapFitCommandOptions options;
+  options.runs = {runs_->front()};
+  options.samples = true;  // thousands of points, all at one spool position
+  options.output.output_path = Path("one.json");
+  std::ostringstream out;
+  CerrCapture cerr;
+  EXPECT_EQ(RunMapFit(options, out), 1);
+  EXPECT_FALSE(std::filesystem::exists(Path("one.json")));
+  EXPECT_NE(cerr.text().find("valvemap fit: unidentifiable: the data do not determine every "
+                             "coefficient"),
+            std::string::npos)
+      << cerr.text();
+  // (The samples of the spool's travel to its set point form a second, short group.)
+  EXPECT_NE(cerr.text().find("spool position(s): the exponents C3, C6 need at least 3"),
+            std::string::npos)
+      << cerr.text();
+  EXPECT_NE(out.str().find("Identifiability: singular values of the scaled Jacobian"),
+            std::string::npos);
+}
+
+TEST_F(FitCommandTest, NegativeSpoolWithoutBranchIsBadInput) {
+  std::ofstream(Path("negative.csv")) << "t [s],x [mm],dp [MPa],q [L/min]\n0,0.5,3,10\n0.1,-0.5,3,-10\n";
+  MapFitCommandOptions options;
+  options.runs = {Path("negative.csv")};
+  std::ostringstream out;
+  CerrCapture cerr;
+  EXPECT_EQ(RunMapFit(options, out), 3);
+  EXPECT_EQ(cerr.text(), "valvemap fit: " + Path("negative.csv") +
+                             ": 1 rows have x < 0 (the meter-out side); choose --branch positive, "
+                             "negative (fit the x < 0 side on |x|) or mirrored (both sides on |x|)\n");
+}
+
+TEST_F(FitCommandTest, BadLossIsAUsageError) {
+  MapFitCommandOptions options;
+  options.runs = *runs_;
+  options.loss = "l1";
+  std::ostringstream out;
+  CerrCapture cerr;
+  EXPECT_EQ(RunMapFit(options, out), 2);
+  EXPECT_EQ(cerr.text(), "valvemap fit: expected --loss none, huber or cauchy, got \"l1\"\n");
+}
+
+TEST_F(FitCommandTest, InvertReturnsTheOpeningThatGivesTheFlow) {
+  FitModel("inv_model.json");
+  CerrCapture cerr;
+  auto model = ReadOrificeModel(Path("inv_model.json"));
+  ASSERT_TRUE(model.has_value());
+  constexpr double kX_m = 2.0e-3, kDp_Pa = 4e6;
+  const double q = model->model.Flow(kX_m, kDp_Pa);
+  InvertCommandOptions invert;
+  invert.model_path = Path("inv_model.json");
+  invert.q = q * 6e4;  // L/min
+  invert.q_unit = "L/min";
+  invert.dp = 4.0;
+  invert.dp_unit = "MPa";
+  invert.output.json = true;
+  std::ostringstream out;
+  ASSERT_EQ(RunInvert(invert, out), 0) << cerr.text();
+  const auto document = nlohmann::json::parse(out.str());
+  // The runtime's Newton/bisection stops within 4 round-offs of x; allow 1e-9 relative.
+  constexpr double kInverseTolerance = 1e-9;
+  EXPECT_TRUE(testing::IsNearRelative(document["x_m"].get<double>(), kX_m, kInverseTolerance, "x_m"));
+  EXPECT_EQ(document["solver"], "vm_spool_from_flow (lib/runtime)");
+}
+
+TEST_F(FitCommandTest, PredictAddsModelFlowAndRsreColumns) {
+  FitModel("pred_model.json");
+  CerrCapture cerr;
+  PredictCommandOptions predict;
+  predict.model_path = Path("pred_model.json");
+  predict.run_path = runs_->back();
+  predict.output_path = Path("predicted.csv");
+  std::ostringstream out;
+  ASSERT_EQ(RunPredict(predict, out), 0) << cerr.text();
+  const std::string csv = ReadAll(Path("predicted.csv"));
+  EXPECT_NE(csv.find(",q_model [L/min],rsre_pct\n"), std::string::npos);
+  EXPECT_NE(out.str().find("mean %RSRE"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace valvemap
