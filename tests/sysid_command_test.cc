@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "stage/thesis_parameters.h"
 #include "sysid/fit_command.h"
 #include "sysid/step_command.h"
 #include "tolerance.h"
@@ -105,7 +106,7 @@ int RunMain(const std::string& file, std::ostream& err_sink) {
   StepCommandOptions options;
   options.stage = "main";
   options.files = {file};
-  options.fix = {"m=0.2174"};
+  options.fix = {"m=" + std::to_string(thesis::kSpoolMass_kg)};
   std::ostringstream out;
   std::streambuf* saved = std::cerr.rdbuf(err_sink.rdbuf());
   const int code = RunStep(options, out);
@@ -136,7 +137,7 @@ TEST(SysidStepCommandTest, ValidationRunsAreReported) {
   options.stage = "main";
   options.files = {StepFile("estimate", 20.0, 1.0, false)};
   options.validate = {StepFile("check", 25.0, 1.0, false)};
-  options.fix = {"m=0.2174"};
+  options.fix = {"m=" + std::to_string(thesis::kSpoolMass_kg)};
   options.output_options.json = true;
   std::ostringstream out;
   ASSERT_EQ(RunStep(options, out), 0);

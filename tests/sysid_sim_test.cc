@@ -11,6 +11,7 @@
 
 #include "sim/procedures.h"
 #include "sim/valve_stages.h"
+#include "stage/thesis_parameters.h"
 #include "sysid/static_command.h"
 #include "sysid/step_command.h"
 #include "tolerance.h"
@@ -101,6 +102,15 @@ TEST(SysidSimTest, PrimaryGainLawTimeConstantAndMainStageFromTheRig) {
                                "K_T at " + std::to_string(t) + " degC"));
   }
 
+  // The same runs with the measured (noisy, 60 Hz) activation pressure as the input.
+  StepCommandOptions measured = main;
+  measured.primary_path.clear();
+  measured.output_options = {true, ""};
+  std::ostringstream measured_out;
+  ASSERT_EQ(RunStep(measured, measured_out), 0) << measured_out.str();
+  EXPECT_TRUE(IsNearRelative(Json(measured_out.str())["beta_Ns_per_m"], beta, kDampingTolerance,
+                             "beta from measured dP [N s/m]"));
+
   // The combined plant from the two documents: corners over the tested ranges (eqs 2.36-2.38).
   StepCommandOptions valve;
   valve.stage = "valve";
@@ -134,7 +144,7 @@ TEST(SysidSimTest, DefaultRigColdRunDoesNotMoveAndBoundsStiction) {
   main.stage = "main";
   main.files = Write(sim::SimulateMainStep(setup, procedure), folder);
   main.input = "dp_pilot";  // measured activation pressure as the input
-  main.fix = {"m=0.2174", "k=3720"};
+  main.fix = {"m=" + std::to_string(thesis::kSpoolMass_kg), "k=" + std::to_string(thesis::kSpringRate_N_per_m)};
   main.min_fit_pct = 0.0;
   main.output_options.json = true;
   std::ostringstream out;

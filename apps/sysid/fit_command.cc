@@ -1,5 +1,6 @@
 #include "sysid/fit_command.h"
 
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -79,7 +80,7 @@ int RunFit(const FitCommandOptions& options, std::ostream& out) {
     std::vector<std::vector<double>> simulated{fit->estimation_simulated};
     if (fit->validation_record) {
       shown.push_back(*fit->validation_record);
-      shown.back().name += "-validation";
+      shown.back().name = std::filesystem::path(shown.back().name).stem().string() + "-validation";
       simulated.push_back(fit->validation_simulated);
     }
     Expected<std::vector<std::string>> paths = WriteFitFigures(

@@ -1,6 +1,7 @@
 #include "sysid/step_command.h"
 
 #include <algorithm>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -77,7 +78,7 @@ Expected<void> Plot(const StepCommandOptions& options, const std::string& prefix
   std::vector<std::vector<double>> curves = simulated;
   for (const ValidationRun& run : validation) {
     shown.push_back(run.record);
-    shown.back().name += "-validation";
+    shown.back().name = std::filesystem::path(run.record.name).stem().string() + "-validation";
     curves.push_back(run.simulated);
   }
   Expected<std::vector<std::string>> paths = WriteFitFigures(options.plot_dir, prefix, shown, curves, axis);
@@ -360,7 +361,7 @@ cli::Runner SetupStepCommand(CLI::App& tool) {
   command->add_option("--main", options->main_path, "Valve without recordings: main-stage document");
   command->add_option("--fix", options->fix, "Hold a main-stage parameter, NAME=VALUE in SI (m, beta, k). Repeatable")
       ->allow_extra_args(false);
-  command->add_option("--pilot-area-m2", options->pilot_area_m2, "Pilot area A_p [m^2] (default: the thesis's 2.54e-4)");
+  command->add_option("--pilot-area-m2", options->pilot_area_m2, "Pilot area A_p [m^2] (default: the thesis's A_p, stage/thesis_parameters.h)");
   command->add_option("--motion-threshold-m", options->motion_threshold_m, "Spool range below which a run did not move [m]")
       ->capture_default_str();
   command->add_option("--supply-range-pa", options->supply_range_Pa, "Valve corners: MIN,MAX supply pressure [Pa]")->delimiter(',');

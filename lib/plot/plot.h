@@ -27,7 +27,9 @@
 //                     .y_axis = {"spool x", "mm", 1e3}};
 //   chart.series.push_back({.label = "measured", .x = t, .y = x, .color = plot::kBlue});
 //   chart.series.push_back({.label = "model", .x = t, .y = x_model, .color = plot::kVermillion});
-//   if (auto written = plot::WriteChartPng(chart, "step.png"); !written) return written.error();
+//   if (auto written = plot::WriteChartPng(chart, "step.png"); !written) {
+//     return std::unexpected(written.error());
+//   }
 #pragma once
 
 #include "plot/axis.h"

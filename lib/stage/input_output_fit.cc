@@ -75,7 +75,7 @@ Expected<InputOutputFit> FitInputOutput(const StageRecord& record, const std::op
     fit.validation_source = "split " + std::to_string(*options.split).substr(0, 4) + " of " + record.name + " (samples " +
                             std::to_string(estimation) + ".." + std::to_string(n - 1) + ", 0-based)";
     fit.validation_samples = n - estimation;
-    fit.validation_record = ResponseRecord{record.name + " (validation part)", Tail(record.input, estimation), measured, record.ts_s, std::nullopt};
+    fit.validation_record = ResponseRecord{record.name, Tail(record.input, estimation), measured, record.ts_s, std::nullopt};
   }
   return fit;
 }

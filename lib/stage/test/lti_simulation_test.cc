@@ -50,12 +50,19 @@ TEST(LtiSimulationTest, StartsAtRestAtTheFirstInput) {
   for (double value : y) EXPECT_TRUE(IsNearAbsolute(value, 6.0, kExactTolerance, "y [1]"));
 }
 
+TEST(LtiSimulationTest, RestLevelOverridesANoisyFirstSample) {
+  std::vector<double> u(10, 1.0);
+  u[0] = 5.0;  // a spike in the first sample of a measured input
+  const std::vector<double> from_spike = SimulateResponse({{1.0}, {0.1, 1.0}}, u, 0.01);
+  const std::vector<double> from_rest = SimulateResponse({{1.0}, {0.1, 1.0}}, u, 0.01, 0.0, 1.0);
+  EXPECT_TRUE(IsNearAbsolute(from_spike[0], 5.0, kExactTolerance, "y [1]"));
+  // At rest at 1 the spike is one held sample: y(T) = 1 + 4 (1 - e^{-T/tau}).
+  EXPECT_TRUE(IsNearAbsolute(from_rest[0], 1.0, kExactTolerance, "y [1]"));
+  EXPECT_TRUE(IsNearAbsolute(from_rest[1], 1.0 + 4.0 * (1.0 - std::exp(-0.1)), kExactTolerance, "y [1]"));
+}
+
 TEST(LtiSimulationTest, ThesisSpoolStepMatchesTheTwoPoleSolution) {
-  MainStageModel stage;
-  stage.m_kg = 0.2174;
-  stage.beta_Ns_per_m = 18165.0;
-  stage.k_N_per_m = 3720.0;
-  stage.pilot_area_m2 = 2.54e-4;
+  const MainStageModel stage = ThesisMainStage();
   const TransferFunction g = stage.PositionFromPressure();
   const double dp = 1e5, ts = 0.01;
   std::vector<double> u = Step(2000, 1);

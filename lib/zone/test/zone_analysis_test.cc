@@ -20,12 +20,14 @@ using valvemap::testing::kSamplePeriod;
 
 // Issue 5, done when: intersection-over-union with the true zone >= 0.8.
 constexpr double kMinIou = 0.8;
-// A run's rectangle from noisy flows against the noise-free one: 1 % Gaussian meter noise over
-// 2000 samples puts the extremes within about 4 sigma = 4 %.
+// A run's rectangle from noisy flows against the noise-free one: at the 1st / 99th percentile
+// 1 % Gaussian meter noise moves the value by about 2.3 sigma; allow 4 sigma = 4 %.
 constexpr double kRectangleFlowTolerance = 4 * kFlowNoise;
 // Inside the zone the model is exact: %RSRE is the meter noise alone, mean |N(0, 1 %)| = 0.8 %,
 // plus what is left of the delay; 2 % bounds both.
 constexpr double kNoiseOnlyRsre = 2.0;  // [%]
+constexpr std::size_t kLowRank = 19;    // nearest rank ceil(0.01 * 2000) = 20, 0-based
+constexpr std::size_t kHighRank = 1979;  // ceil(0.99 * 2000) = 1980
 
 struct Runs {
   std::vector<Recording> recordings;
@@ -96,20 +98,21 @@ TEST(AnalyseZoneTest, MatchesTheTrueZoneAndTheRunVerdicts) {
   for (std::size_t k = 0; k < prepared.size(); ++k) {
     const ZoneRun& run = prepared[k];
     const RunCheck& check = analysis->runs[k];
-    double truth_sum = 0.0, q_lo = 1e9, q_hi = 0.0;
+    double truth_sum = 0.0;
+    std::vector<double> q_true;
     for (std::size_t i = 0; i < run.size(); ++i) {
-      const double q_true = valvemap::testing::TrueFlow(run.x_m[i], run.dp_Pa[i]);
-      truth_sum += RootSquaredRelativeError_pct(q_true, run.q_estimated_m3_per_s[i]);
-      q_lo = std::min(q_lo, q_true);
-      q_hi = std::max(q_hi, q_true);
+      q_true.push_back(valvemap::testing::TrueFlow(run.x_m[i], run.dp_Pa[i]));
+      truth_sum += RootSquaredRelativeError_pct(q_true.back(), run.q_estimated_m3_per_s[i]);
     }
     const bool truth_pass = truth_sum / static_cast<double>(run.size()) <= kThesisRsreThresholdPercent;
     EXPECT_EQ(check.pass, truth_pass) << check.source;
     EXPECT_EQ(check.pass, k < 7) << check.source;
-    EXPECT_EQ(check.min[0], run.dp_Pa.front()) << check.source;
-    EXPECT_EQ(check.max[0], run.dp_Pa.back()) << check.source;
-    EXPECT_TRUE(IsNearRelative(check.min[1], q_lo, kRectangleFlowTolerance, check.source + " q min"));
-    EXPECT_TRUE(IsNearRelative(check.max[1], q_hi, kRectangleFlowTolerance, check.source + " q max"));
+    // The ramp rises with the sample index, so the nearest-rank 1st / 99th percentiles of its
+    // 2000 samples are samples 20 and 1980 (indices 19, 1979), of dp and of the true flow alike.
+    EXPECT_EQ(check.min[0], run.dp_Pa[kLowRank]) << check.source;
+    EXPECT_EQ(check.max[0], run.dp_Pa[kHighRank]) << check.source;
+    EXPECT_TRUE(IsNearRelative(check.min[1], q_true[kLowRank], kRectangleFlowTolerance, check.source + " q min"));
+    EXPECT_TRUE(IsNearRelative(check.max[1], q_true[kHighRank], kRectangleFlowTolerance, check.source + " q max"));
   }
 }
 
