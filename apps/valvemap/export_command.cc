@@ -30,9 +30,11 @@ int RunExport(const ExportCommandOptions& options, std::ostream& out) {
   if (!result) return cli::ReportError(kTool, result.error());
   const RuntimeParameters& p = result->parameters;
   if (p.monotone_branch_cut) {
-    std::cerr << kTool << ": warning: the map's flow stops rising at x = "
-              << WithUnit(p.map.spool_max_m, "m") << ", inside the data (x_max "
-              << WithUnit(p.map.domain.x_max_m, "m") << "); the inverse is cut there\n";
+    std::cerr << kTool << ": warning: the map's flow rises with the opening only on "
+              << WithUnit(p.map.spool_min_m, "m") << " .. " << WithUnit(p.map.spool_max_m, "m")
+              << " of 0 .. " << WithUnit(p.map.domain.x_max_m, "m")
+              << " (data from " << WithUnit(p.map.domain.x_min_m, "m")
+              << "); the inverse is limited to that branch\n";
   }
   if (Expected<void> written = WriteFileAtomically(options.header_path, result->header); !written) {
     return cli::ReportError(kTool, written.error());
@@ -66,8 +68,9 @@ int RunExport(const ExportCommandOptions& options, std::ostream& out) {
   }
   out << "header            " << options.header_path << " (prefix " << options.export_options.prefix << "_)\n";
   if (!options.golden_path.empty()) out << "golden vectors    " << options.golden_path << "\n";
-  out << "map               openings 0 .. " << WithUnit(p.map.spool_max_m, "m")
-      << (p.monotone_branch_cut ? " (cut at the end of the monotone branch)" : "") << "\n"
+  out << "map               openings " << WithUnit(p.map.spool_min_m, "m") << " .. "
+      << WithUnit(p.map.spool_max_m, "m")
+      << (p.monotone_branch_cut ? " (the monotone branch)" : "") << "\n"
       << "first-order gain  " << WithUnit(p.first_order.gain_Pa05_per_m2, "Pa^0.5/m^2")
       << " (deadbeat at the largest K of the domain)\n"
       << "zone              " << (p.zone ? std::to_string(p.zone->ring_total) + " polygons, " +

@@ -39,3 +39,7 @@ if(VALVEMAP_BUILD_TESTS)
     add_test(NAME ${name} COMMAND ${name} ${golden_dir}/golden.txt)
   endforeach()
 endif()
+
+valvemap_add_test(NAME export_test
+  SOURCES test/runtime_parameters_test.cc
+  DEPS valvemap::export)

@@ -71,7 +71,7 @@ std::string CHeaderText(const RuntimeParameters& p, const std::string& prefix,
     << "#define " << macro << "_HAS_SPOOL_CONTROLLER " << (p.spool_controller ? 1 : 0) << "\n\n";
 
   h << "/* Valve map of the meter-in edge (eq 3.8); inverse openings in [spool_min_m, spool_max_m]"
-    << (p.monotone_branch_cut ? ",\n * cut where the flow stops rising with the opening" : "") << ". */\n"
+    << (p.monotone_branch_cut ? ",\n * limited to the branch where the flow rises with the opening" : "") << ". */\n"
     << "static const vm_valve_map " << prefix << "_map =\n";
   WriteMap(h, p.map, "    ");
   h << ";\n\n/* Bidirectional metering (Fig. 5.7): meter-in, meter-out (same map, measured on the\n"

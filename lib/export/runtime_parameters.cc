@@ -93,22 +93,43 @@ Expected<ExportZone> ReadExportZone(const std::string& path) {
   return zone;
 }
 
-double MonotoneSpoolLimit(const ModifiedOrifice& model) {
-  const double x_max = model.domain.x_max_m;
-  double previous = 0.0;
-  for (int i = 1; i <= kMonotoneGrid; ++i) {
-    const double x = x_max * i / kMonotoneGrid;
-    if (!Rising(model, x)) {
-      double lo = previous, hi = x;  // rising at lo, not at hi
-      for (int k = 0; k < 100 && hi - lo > 1e-15 * x_max; ++k) {
-        const double mid = 0.5 * (lo + hi);
-        (Rising(model, mid) ? lo : hi) = mid;
-      }
-      return lo;
-    }
-    previous = x;
+namespace {
+
+// The boundary between x_rising (where Rising holds) and x_falling, by bisection.
+double RisingBoundary(const ModifiedOrifice& model, double x_rising, double x_falling) {
+  for (int k = 0; k < 100 && std::abs(x_falling - x_rising) > 1e-15 * model.domain.x_max_m; ++k) {
+    const double mid = 0.5 * (x_rising + x_falling);
+    (Rising(model, mid) ? x_rising : x_falling) = mid;
   }
-  return x_max;
+  return x_rising;
+}
+
+}  // namespace
+
+std::array<double, 2> MonotoneSpoolRange(const ModifiedOrifice& model) {
+  const double x_max = model.domain.x_max_m;
+  const double x_min = std::max(0.0, model.domain.x_min_m);
+  auto grid = [&](int i) { return x_max * i / kMonotoneGrid; };
+  // Maximal runs of rising grid points; keep the one that covers most of the data's openings.
+  std::array<double, 2> best{0.0, 0.0};
+  double best_overlap = -1.0;
+  for (int i = 0; i <= kMonotoneGrid;) {
+    if (!Rising(model, grid(i))) {
+      ++i;
+      continue;
+    }
+    int j = i;
+    while (j < kMonotoneGrid && Rising(model, grid(j + 1))) ++j;
+    const double lo = i == 0 ? 0.0 : RisingBoundary(model, grid(i), grid(i - 1));
+    const double hi = j == kMonotoneGrid ? x_max : RisingBoundary(model, grid(j), grid(j + 1));
+    const double overlap = std::min(hi, x_max) - std::max(lo, x_min);
+    if (overlap > best_overlap) {
+      best_overlap = overlap;
+      best = {lo, hi};
+    }
+    i = j + 1;
+  }
+  return best;
 }
 
 Expected<RuntimeParameters> MakeRuntimeParameters(const ModifiedOrifice& model,
@@ -124,10 +145,10 @@ Expected<RuntimeParameters> MakeRuntimeParameters(const ModifiedOrifice& model,
   }
   RuntimeParameters p;
   for (int i = 0; i < 6; ++i) p.map.c[i] = Real(model.c[static_cast<std::size_t>(i)]);
-  p.map.spool_min_m = 0;
-  const double limit = MonotoneSpoolLimit(model);
-  if (!(limit > 0.0)) return BadInput("model: the flow does not rise with the opening anywhere in the domain");
-  p.monotone_branch_cut = limit < d.x_max_m;
+  const auto [lower, limit] = MonotoneSpoolRange(model);
+  if (!(limit > lower)) return BadInput("model: the flow does not rise with the opening anywhere in the domain");
+  p.monotone_branch_cut = lower > 0.0 || limit < d.x_max_m;
+  p.map.spool_min_m = Real(lower);
   p.map.spool_max_m = Real(limit);
   p.map.domain = {Real(d.x_min_m), Real(d.x_max_m), Real(d.dp_min_Pa), Real(d.dp_max_Pa),
                   Real(d.q_min_m3_per_s), Real(d.q_max_m3_per_s)};
@@ -137,7 +158,7 @@ Expected<RuntimeParameters> MakeRuntimeParameters(const ModifiedOrifice& model,
   // K is largest at x = 0 for decaying exponentials; the grid covers any sign of C3, C6.
   double k_max = 0.0;
   for (int i = 0; i <= kMonotoneGrid; ++i) {
-    const double x = limit * i / kMonotoneGrid;
+    const double x = lower + (limit - lower) * i / kMonotoneGrid;
     for (double dp : {d.dp_min_Pa, d.dp_max_Pa}) {
       const auto& c = model.c;
       k_max = std::max(k_max, (c[0] + c[1] * std::exp(c[2] * x)) * dp + c[3] + c[4] * std::exp(c[5] * x));

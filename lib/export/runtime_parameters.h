@@ -32,15 +32,17 @@ struct RuntimeParameters {
   vm_first_order_inverse_params first_order{};
   std::optional<vm_zone> zone;
   std::optional<vm_spool_controller> spool_controller;
-  bool monotone_branch_cut = false;  // spool_max_m < the data's x_max (Q stops rising there)
+  bool monotone_branch_cut = false;  // [spool_min_m, spool_max_m] narrower than [0, x_max] (Q falls outside)
 };
 
-// End of the monotone branch of eq 3.8 in [0, x_max_m]: the largest x such that Q rises with x
-// on [0, x] for every dP of the domain. dQ/dx = sqrt(dP) [(m + x m') dP + (b + x b')] is linear
-// in dP, so checking dP_min and dP_max covers the domain; x_max_m when it rises throughout.
-double MonotoneSpoolLimit(const ModifiedOrifice& model);
+// The monotone branch of eq 3.8 the inverse uses: the interval [lo, hi] of [0, x_max_m] on which
+// Q rises with x for every dP of the domain and which covers most of the data's openings
+// [x_min_m, x_max_m] (a fitted map can fall near x = 0, where it had no data). dQ/dx =
+// sqrt(dP) [(m + x m') dP + (b + x b')] is linear in dP, so checking dP_min and dP_max covers
+// the domain. {0, x_max_m} when Q rises throughout; {0, 0} when it rises nowhere.
+std::array<double, 2> MonotoneSpoolRange(const ModifiedOrifice& model);
 
-// The runtime structs. The map's opening range is [0, MonotoneSpoolLimit]; both metering edges
+// The runtime structs. The map's opening range is MonotoneSpoolRange; both metering edges
 // use the one model (measured on the positive side, Sec. 5.3) with the meter-out deadzone bias;
 // the first-order solver's gain is deadbeat at the largest K of the domain (stable everywhere:
 // K_s dT K <= 1); the controller's reference model, gains and limits as designed, commands
