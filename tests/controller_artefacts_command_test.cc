@@ -16,6 +16,7 @@
 #include "runtime/test/runtime_fixture.h"
 #include "stage/thesis_parameters.h"
 #include "sysid/design_command.h"
+#include "stream_capture.h"
 #include "tolerance.h"
 #include "valvemap/export_command.h"
 
@@ -45,12 +46,7 @@ class TempDir {
   std::filesystem::path path_;
 };
 
-std::string Read(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using testing::ReadAll;
 
 // The thesis's corner plants (eqs 2.37-2.38) as a valve-plant document.
 std::string ThesisPlantDocument() {
@@ -90,7 +86,7 @@ TEST(DesignCommandTest, ThesisCornerPlantsReproduceTheTable) {
     EXPECT_LT(corner["dominant_pole_rad_s"].get<double>(), 0.0);
     EXPECT_GT(corner["settling_time_s"].get<double>(), 0.0);
   }
-  EXPECT_EQ(Read(options.output.output_path), out.str()) << "-o writes the same document";
+  EXPECT_EQ(ReadAll(options.output.output_path), out.str()) << "-o writes the same document";
 }
 
 TEST(DesignCommandTest, BadInputExitCodes) {
@@ -126,12 +122,12 @@ TEST(ExportCommandTest, HeaderGoldenAndSummary) {
   // The thesis map rises with the opening over the whole 0..4 mm: no cut.
   EXPECT_EQ(doc["spool_max_m"].get<double>(), thesis::kSpoolSaturation_m);
   EXPECT_FALSE(doc["monotone_branch_cut"].get<bool>());
-  const std::string header = Read(options.header_path);
+  const std::string header = ReadAll(options.header_path);
   EXPECT_NE(header.find("#ifndef ARM_PARAMS_H"), std::string::npos);
   EXPECT_NE(header.find("static const vm_valve_map arm_map ="), std::string::npos);
   EXPECT_NE(header.find("sha256 " + doc["provenance"]["inputs"][0]["sha256"].get<std::string>()), std::string::npos);
   EXPECT_EQ(header.find("arm_zone"), std::string::npos) << "no zone given, none exported";
-  EXPECT_NE(Read(options.golden_path).find("\ninverse "), std::string::npos);
+  EXPECT_NE(ReadAll(options.golden_path).find("\ninverse "), std::string::npos);
 }
 
 TEST(ExportCommandTest, BadInputExitCodes) {

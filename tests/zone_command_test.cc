@@ -20,6 +20,7 @@
 #include "base/json_document.h"
 #include "log/csv_writer.h"
 #include "orifice/orifice_model_file.h"
+#include "stream_capture.h"
 #include "valvemap/zone_command.h"
 
 namespace valvemap {
@@ -29,22 +30,8 @@ namespace {
 // the ramp's discretisation moves the fraction by < 1 sample in 4000, 0.005 % of 20 %.
 constexpr double kRunMeanTolerance = 0.01;  // [%]
 
-// Captures std::cerr for the lifetime of the object.
-class CerrCapture {
- public:
-  CerrCapture() : old_(std::cerr.rdbuf(text_.rdbuf())) {}
-  ~CerrCapture() { std::cerr.rdbuf(old_); }
-  std::string text() const { return text_.str(); }
-
- private:
-  std::ostringstream text_;
-  std::streambuf* old_;
-};
-
-std::string ReadAll(const std::string& path) {
-  std::ifstream file(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(file), {});
-}
+using testing::CerrCapture;
+using testing::ReadAll;
 
 // Rig files written once per test: static runs (spool held, dp ramped 0.5..5 MPa, 1 kHz) whose
 // flow follows Q = 1e-4 x sqrt(dp) below 3 MPa and 1.25 times that above, and model files.
