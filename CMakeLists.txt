@@ -16,7 +16,9 @@ option(VALVEMAP_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(VALVEMAP_RUNTIME_ONLY "Configure only the C99 runtime (no third-party packages)" OFF)
 
 if(VALVEMAP_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  # -O1 (after the build type's -O3, so it wins): the sanitizers' recommended level, and half the
+  # compile time of -O3 on the Ceres-heavy files, which is most of CI's sanitizer pass.
+  add_compile_options(-O1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -45,7 +47,7 @@ if(NOT VALVEMAP_RUNTIME_ONLY)
   endif()
 
   # Pipeline stages, in the direction data flows (ARCHITECTURE.md).
-  foreach(stage IN ITEMS base log signal plot orifice stage kinematics zone design export sim report)
+  foreach(stage IN ITEMS base log signal plot orifice stage kinematics zone design export sim proof report)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/lib/${stage}/CMakeLists.txt)
       add_subdirectory(lib/${stage})
     endif()

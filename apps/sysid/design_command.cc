@@ -23,21 +23,10 @@ std::string PolesText(const Poles& poles) {
   return text + " rad/s";
 }
 
-std::string PolynomialText(const std::vector<double>& p) {
-  std::string text;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const std::size_t power = p.size() - 1 - i;
-    if (!text.empty()) text += " + ";
-    text += sysid::Format(p[i], "", 6);
-    if (power > 0) text += power == 1 ? " s" : " s^" + std::to_string(power);
-  }
-  return text;
-}
-
 std::string Table(const ControllerDesign& d) {
   std::ostringstream t;
   t << "reference plant   " << sysid::Format(d.reference_plant_gain, "", 5) << " / ("
-    << PolynomialText(d.reference_plant.denominator) << ")  [m/V]"
+    << sysid::Polynomial(d.reference_plant.denominator, "s", 6) << ")  [m/V]"
     << (d.reference_plant_gain_given ? "" : "  (geometric mean of the corners)") << "\n";
   t << "loop gain P       " << sysid::Format(d.loop_gain_V_per_m, "V/m")
     << (d.loop_gain_given ? "" : "  (placing the dominant pole)") << "\n";
@@ -46,7 +35,7 @@ std::string Table(const ControllerDesign& d) {
     << ", settling time (2 %) " << sysid::Format(d.reference_loop_settling_time_s, "s") << ", DC gain "
     << sysid::Format(d.reference_loop.DcGain(), "") << "\n";
   t << "reference model   " << sysid::Format(d.reference_model.numerator[0], "", 6) << " / ("
-    << PolynomialText(d.reference_model.denominator) << ")"
+    << sysid::Polynomial(d.reference_model.denominator, "s", 6) << ")"
     << (d.options.integrator ? "  (integrator: unit DC gain)" : "") << "\n";
   t << "                  dropped pole " << sysid::Format(d.dropped_pole.real(), "rad/s") << ", settling time "
     << sysid::Format(d.reference_model_settling_time_s, "s") << ", discretised (ZOH) at "

@@ -48,13 +48,13 @@ std::string Format(double value, const std::string& unit, int digits) {
   return unit.empty() || unit == "1" ? std::string(text) : std::string(text) + " " + unit;
 }
 
-std::string Polynomial(const std::vector<double>& coefficients, const std::string& variable) {
+std::string Polynomial(const std::vector<double>& coefficients, const std::string& variable, int digits) {
   std::string text;
   for (std::size_t i = 0; i < coefficients.size(); ++i) {
     const double c = coefficients[i];
     const std::size_t power = coefficients.size() - 1 - i;
     text += i == 0 ? (c < 0 ? "-" : "") : (c < 0 ? " - " : " + ");
-    text += Format(std::abs(c), "");
+    text += Format(std::abs(c), "", digits);
     if (power > 0) text += " " + variable + (power > 1 ? "^" + std::to_string(power) : "");
   }
   return text;

@@ -34,7 +34,7 @@ std::string Format(double value, const std::string& unit, int digits = 5);
 
 // "0.2174 s^3 + 1.821e+04 s^2 + 3.637e+06 s + 7.44e+05": coefficients in descending powers of
 // `variable`, signs folded into the operators.
-std::string Polynomial(const std::vector<double>& coefficients, const std::string& variable);
+std::string Polynomial(const std::vector<double>& coefficients, const std::string& variable, int digits = 5);
 
 // Delivers the document (cli::Deliver), then applies the checks: a fit that did not converge,
 // or a fit % below `min_fit_pct`, is reported on stderr as a failed check (exit 1).

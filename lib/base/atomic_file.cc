@@ -15,7 +15,11 @@ Expected<void> WriteFileAtomically(const std::string& path, std::string_view con
   const std::filesystem::path target(path);
   std::filesystem::path folder = target.parent_path();
   if (folder.empty()) folder = ".";
-  std::string temp = (folder / ("." + target.filename().string() + ".tmpXXXXXX")).string();
+  // Appended piecewise: g++ 12 warns falsely (-Wrestrict) on the chained operator+ here.
+  std::string name = ".";
+  name += target.filename().string();
+  name += ".tmpXXXXXX";
+  std::string temp = (folder / name).string();
   const int fd = mkstemp(temp.data());
   if (fd < 0) return BadInput("cannot write " + path + ": " + std::strerror(errno));
 
