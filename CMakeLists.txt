@@ -42,12 +42,16 @@ if(NOT VALVEMAP_RUNTIME_ONLY)
   find_package(CLI11 REQUIRED)
   find_package(nlohmann_json 3.10 REQUIRED)
   find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+  find_package(tomlplusplus 3 REQUIRED)  # lib/regress: the regression manifest (TOML)
+  if(VALVEMAP_BUILD_TESTS)
+    find_package(LibXml2 REQUIRED)  # tests of lib/regress: the JUnit XML is well-formed
+  endif()
   if(VALVEMAP_BUILD_BENCHMARKS)
     find_package(benchmark REQUIRED)
   endif()
 
   # Pipeline stages, in the direction data flows (ARCHITECTURE.md).
-  foreach(stage IN ITEMS base log signal plot orifice stage kinematics zone design export sim proof report)
+  foreach(stage IN ITEMS base log signal plot orifice stage kinematics zone design export sim proof report regress)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/lib/${stage}/CMakeLists.txt)
       add_subdirectory(lib/${stage})
     endif()

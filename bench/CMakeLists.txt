@@ -8,3 +8,10 @@ valvemap_add_benchmark(NAME runtime_benchmark SOURCES runtime_benchmark.cc
   DEPS valvemap::runtime valvemap::design valvemap::orifice valvemap::kinematics)
 valvemap_add_benchmark(NAME orifice_fit_benchmark SOURCES orifice_fit_benchmark.cc
   DEPS valvemap::orifice)
+valvemap_add_benchmark(NAME closed_loop_benchmark SOURCES closed_loop_benchmark.cc DEPS valvemap::proof)
+# valvemap regress launches the tools as child processes: build them and point it at them.
+valvemap_add_benchmark(NAME regress_benchmark SOURCES regress_benchmark.cc DEPS valvemap::regress)
+if(TARGET regress_benchmark)
+  add_dependencies(regress_benchmark valvemap sysid valvesim)
+  target_compile_definitions(regress_benchmark PRIVATE VALVEMAP_TOOLS_DIR="$<TARGET_FILE_DIR:valvemap>")
+endif()

@@ -3,9 +3,18 @@
 // x-by-dP grid, all six coefficients identifiable. One thread. The whole fit is timed: starts,
 // simplex, Ceres, identifiability, covariance, band and every baseline.
 //   scripts/bench   or   build/bench/orifice_fit_benchmark --benchmark_filter=Fit
+// The whole-process figure uses the same samples as a CSV file a rig writes (x mm, dP MPa,
+// Q L/min, 6 significant digits; 1e6 rows = 16 MB):
+//   build/bench/orifice_fit_benchmark --write-samples-csv big.csv 1000000
+//   /usr/bin/time build/apps/valvemap fit big.csv --samples
 #include <benchmark/benchmark.h>
 
+#include <cstdio>
+#include <string>
+#include <string_view>
+
 #include "log/csv_reader.h"
+#include "log/csv_writer.h"
 #include "orifice/orifice_fit.h"
 #include "orifice/test/synthetic_flow.h"
 
@@ -54,4 +63,22 @@ BENCHMARK(BM_ParseAndFitSamples)->Arg(1000000)->Unit(benchmark::kMillisecond);
 }  // namespace
 }  // namespace valvemap
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  if (argc == 4 && std::string_view(argv[1]) == "--write-samples-csv") {
+    const valvemap::FlowPoints points = valvemap::testing::MakeSyntheticSamples(
+        valvemap::BenchmarkCase(), static_cast<std::size_t>(std::stoull(argv[3])));
+    constexpr int kRigDigits = 6;
+    const auto written = valvemap::WriteRecording(
+        argv[2], {},
+        {{"x", "mm", points.x_m, kRigDigits},
+         {"dp", "MPa", points.dp_Pa, kRigDigits},
+         {"q", "L/min", points.q_m3_per_s, kRigDigits}});
+    if (!written) std::fprintf(stderr, "%s\n", written.error().message.c_str());
+    return written ? 0 : 3;
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

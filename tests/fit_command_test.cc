@@ -130,12 +130,14 @@ TEST_F(FitCommandTest, NegativeSpoolWithoutBranchIsBadInput) {
   std::ofstream(Path("negative.csv")) << "t [s],x [mm],dp [MPa],q [L/min]\n0,0.5,3,10\n0.1,-0.5,3,-10\n";
   MapFitCommandOptions options;
   options.runs = {Path("negative.csv")};
+  options.samples = true;  // every sample is fitted, so the x < 0 one is checked
   std::ostringstream out;
   CerrCapture cerr;
   EXPECT_EQ(RunMapFit(options, out), 3);
   EXPECT_EQ(cerr.text(), "valvemap fit: " + Path("negative.csv") +
-                             ": 1 rows have x < 0 (the meter-out side); choose --branch positive, "
-                             "negative (fit the x < 0 side on |x|) or mirrored (both sides on |x|)\n");
+                             ":3:5: expected x > 0 (meter-in) without --branch, got x = -0.5 mm (1 "
+                             "fitted sample on the x < 0 side); choose --branch positive, negative "
+                             "(fit the x < 0 side on |x|) or mirrored (both sides on |x|)\n");
 }
 
 TEST_F(FitCommandTest, BadLossIsAUsageError) {

@@ -12,5 +12,6 @@ cli::Runner SetupMapFitCommand(CLI::App& tool);
 cli::Runner SetupPredictCommand(CLI::App& tool);
 cli::Runner SetupInvertCommand(CLI::App& tool);
 cli::Runner SetupExportCommand(CLI::App& tool);
+cli::Runner SetupRegressCommand(CLI::App& tool);
 
 }  // namespace valvemap

@@ -8,6 +8,7 @@ int main(int argc, char** argv) {
                                  {valvemap::SetupInfoCommand, valvemap::SetupZoneCommand,
                                   valvemap::SetupMapFitCommand, valvemap::SetupPredictCommand,
                                   valvemap::SetupInvertCommand,
-                                  valvemap::SetupExportCommand}};
+                                  valvemap::SetupExportCommand,
+                                  valvemap::SetupRegressCommand}};
   return valvemap::cli::RunTool(tool, argc, argv);
 }

@@ -7,7 +7,11 @@
 #include <string>
 
 #include "common/cli.h"
+#include "proof/lffc_run.h"
+#include "proof/loop_parameters.h"
+#include "proof/mrc_step.h"
 #include "sim/procedures.h"
+#include "valvesim/bundled_pipeline.h"
 #include "valvesim/procedure_command.h"
 
 namespace valvemap {
@@ -76,5 +80,31 @@ struct RigCommandOptions {
 };
 cli::Runner SetupRigCommand(CLI::App& tool);
 int RunRig(const RigCommandOptions& options, std::ostream& out);
+
+// Closed loop on the virtual rig (lib/proof): the exported controller's documents in the loop.
+struct MrcStepCommandOptions {
+  proof::LoopDocuments documents;
+  proof::MrcStepOptions procedure;
+  valvesim::BundledOptions bundled;  // without documents: fit them from data/ first
+  valvesim::ScaledList steps_mm, supply_MPa;
+  std::string rig_path;
+  std::string plot_directory;
+  cli::OutputOptions output;
+};
+cli::Runner SetupMrcStepCommand(CLI::App& tool);
+int RunMrcStep(const MrcStepCommandOptions& options, std::ostream& out);
+
+struct LffcCommandOptions {
+  proof::LoopDocuments documents;
+  proof::LffcOptions loop;
+  valvesim::BundledOptions bundled;  // without documents: fit them from data/ first
+  std::vector<std::string> case_names;  // empty: the whole matrix
+  std::string rig_path;
+  std::string plot_directory;
+  std::string csv_directory;
+  cli::OutputOptions output;
+};
+cli::Runner SetupLffcCommand(CLI::App& tool);
+int RunLffc(const LffcCommandOptions& options, std::ostream& out);
 
 }  // namespace valvemap

@@ -8,12 +8,51 @@
 #include <fstream>
 #include <optional>
 
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include "log/text.h"
 
 namespace valvemap {
 namespace {
 
 constexpr std::string_view kUtf8ByteOrderMark = "\xEF\xBB\xBF";
+
+// A regular file's bytes mapped read-only: parsed in the page cache, without the copy into a
+// zero-filled buffer (a third of the ingestion time of a 16 MB file is that buffer's page
+// faults). Not mapped (a pipe, an empty file, any failure): the caller reads the stream.
+class MappedFile {
+ public:
+  explicit MappedFile(const std::string& path) {
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) return;
+    struct stat status;
+    if (::fstat(fd, &status) == 0 && S_ISREG(status.st_mode) && status.st_size > 0) {
+      const auto size = static_cast<std::size_t>(status.st_size);
+      void* data = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE, fd, 0);
+      if (data != MAP_FAILED) {
+        ::madvise(data, size, MADV_SEQUENTIAL);
+        data_ = data;
+        size_ = size;
+      }
+    }
+    ::close(fd);
+  }
+  ~MappedFile() {
+    if (data_ != nullptr) ::munmap(data_, size_);
+  }
+  MappedFile(const MappedFile&) = delete;
+  MappedFile& operator=(const MappedFile&) = delete;
+
+  bool mapped() const { return data_ != nullptr; }
+  std::string_view text() const { return {static_cast<const char*>(data_), size_}; }
+
+ private:
+  void* data_ = nullptr;
+  std::size_t size_ = 0;
+};
 
 // 1-based column of byte `offset` in `line`, counting UTF-8 characters (so "°C" is one).
 long CharacterColumn(std::string_view line, std::size_t offset) {
@@ -55,6 +94,13 @@ class LineCursor {
   std::size_t position_ = 0;
   long line_number_ = 0;
 };
+
+// TrimSpaces, with a fast path for the common cell that has no padding.
+std::string_view TrimCell(std::string_view cell) {
+  const auto space = [](char c) { return c == ' ' || c == '\t'; };
+  if (!cell.empty() && !space(cell.front()) && !space(cell.back())) return cell;
+  return TrimSpaces(cell);
+}
 
 bool IsBlank(std::string_view line) { return TrimSpaces(line).empty(); }
 
@@ -359,6 +405,7 @@ Expected<Recording> ParseRecording(std::string_view text, const std::string& sou
     header_offsets[c] += static_cast<std::size_t>(unquoted.data() - cells[c].data());
     const NameAndUnit split = SplitNameAndUnit(unquoted);
     Column column;
+    column.field = c;
     column.header = std::string(unquoted);
     column.name = std::string(split.name);
     column.unit_text = std::string(split.unit);
@@ -388,30 +435,37 @@ Expected<Recording> ParseRecording(std::string_view text, const std::string& sou
     column.values.reserve(capacity);
     if (column.role == Role::kTime) time_column = c;
   }
+  recording.fields = width;
+  recording.cell_steps.reserve(capacity * width);
   std::vector<double> row(width);
+  std::vector<std::size_t> number_start(width);  // byte offsets in the line
+  long last_row_line = 0;
   std::size_t first_dropped_line = 0;
   while (cursor.Next(&line, &line_number)) {
-    if (IsBlank(line) || IsComment(line)) continue;
-    const std::size_t cell_count =
-        static_cast<std::size_t>(std::count(line.begin(), line.end(), delimiter)) + 1;
-    if (cell_count != width) {
-      return BadInput(source + ":" + std::to_string(line_number) + ": expected " +
-                      std::to_string(width) + " cells as in the header, got " +
-                      std::to_string(cell_count));
-    }
+    // A line starting with a number's character is neither blank nor a comment (fast path).
+    const bool plain = !line.empty() && line.front() != ' ' && line.front() != '\t' &&
+                       line.front() != '#';
+    if (!plain && (IsBlank(line) || IsComment(line))) continue;
     bool missing = false;
     std::size_t start = 0;
     for (std::size_t c = 0; c < width; ++c) {
-      const std::size_t end = c + 1 == width ? line.size() : line.find(delimiter, start);
+      const std::size_t end = line.find(delimiter, start);
+      if ((end == std::string_view::npos) != (c + 1 == width)) {
+        const std::size_t cell_count =
+            static_cast<std::size_t>(std::count(line.begin(), line.end(), delimiter)) + 1;
+        return BadInput(source + ":" + std::to_string(line_number) + ": expected " +
+                        std::to_string(width) + " cells as in the header, got " +
+                        std::to_string(cell_count));
+      }
       const std::string_view raw = line.substr(start, end - start);
-      const std::string_view cell = StripQuotes(TrimSpaces(raw));
+      const std::string_view cell = StripQuotes(TrimCell(raw));
+      number_start[c] = static_cast<std::size_t>(cell.data() - line.data());
       double value = 0.0;
       const bool parsed = !cell.empty() && ParseNumber(cell, &value);
       if (!parsed || std::isnan(value)) {
         const bool bad_number = !cell.empty() && !parsed;
         if (bad_number || options.strict) {
-          const std::size_t at = start + static_cast<std::size_t>(cell.data() - raw.data());
-          return BadInputAt(source, line_number, CharacterColumn(line, at),
+          return BadInputAt(source, line_number, CharacterColumn(line, number_start[c]),
                             bad_number ? "expected a number, got " + Quoted(cell)
                             : parsed   ? "NaN cell (--strict)"
                                        : "empty cell (--strict)");
@@ -434,6 +488,22 @@ Expected<Recording> ParseRecording(std::string_view text, const std::string& sou
       }
     }
     for (std::size_t c = 0; c < width; ++c) recording.columns[c].values.push_back(row[c]);
+    // Source positions (recording.h). A kept row's cells are numbers, so bytes are characters.
+    if (line_number != last_row_line + 1 || recording.rows == 0) {
+      recording.line_runs.push_back({recording.rows, line_number});
+    }
+    last_row_line = line_number;
+    std::size_t previous_column = 0;
+    for (std::size_t c = 0; c < width; ++c) {
+      const std::size_t column = number_start[c] + 1;  // 1-based
+      const std::size_t step = column - previous_column;
+      previous_column = column;
+      if (step >= Recording::kLongStep) {
+        recording.long_steps.emplace_back(recording.cell_steps.size(), static_cast<long>(step));
+      }
+      recording.cell_steps.push_back(
+          static_cast<std::uint8_t>(std::min<std::size_t>(step, Recording::kLongStep)));
+    }
     ++recording.rows;
   }
   if (recording.dropped_rows > 0) {
@@ -455,6 +525,7 @@ Expected<Recording> ParseRecording(std::string_view text, const std::string& sou
     dp.name = "dp";
     dp.unit = SiUnit(Quantity::kPressure);
     dp.role = Role::kPressureDrop;
+    dp.field = recording.Find(Role::kPressureA)->field;  // located at its p1 cell
     const std::span<const double> p1 = recording.Values(Role::kPressureA);
     const std::span<const double> p2 = recording.Values(Role::kPressureB);
     dp.values.resize(recording.rows);
@@ -477,6 +548,9 @@ Expected<Recording> ParseRecording(std::string_view text, const std::string& sou
 
 Expected<Recording> ReadRecording(const std::string& path, const ReadOptions& options,
                                   std::vector<std::string>* warnings) {
+  if (const MappedFile mapped(path); mapped.mapped()) {
+    return ParseRecording(mapped.text(), path, options, warnings);
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) return BadInput("cannot open " + path + ": " + std::strerror(errno));
   in.seekg(0, std::ios::end);

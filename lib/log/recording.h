@@ -3,10 +3,12 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "log/column_role.h"
@@ -21,6 +23,14 @@ struct Column {
   Unit unit;                   // the parsed unit (SI assumed when none was given)
   std::optional<Role> role;    // role assigned by alias or --column override
   std::vector<double> values;  // samples in SI (degC for temperature)
+  std::size_t field = 0;       // 0-based cell index in the data lines (dp = p1 - p2: p1's cell)
+};
+
+// Where a value was read: 1-based line and column (UTF-8 characters) of its number; 0 when
+// unknown.
+struct SourcePosition {
+  long line = 0;
+  long column = 0;
 };
 
 // "# key: value" lines before the header. Keys are normalised: lower case, runs of spaces,
@@ -41,11 +51,35 @@ struct Recording {
   std::size_t rows = 0;             // rows kept (every column has this many values)
   std::size_t dropped_rows = 0;     // rows dropped for an empty or NaN cell
 
+  // Source positions of the rows as read, for file:line:column messages downstream; empty in
+  // a recording not made by the reader. Compact (about 1 byte per cell, against 8 for the
+  // value): a new line run starts where a blank, comment or dropped line was skipped, so data
+  // row r lies on line_runs[k].line + (r - line_runs[k].row) for the last run with row <= r;
+  // cell_steps[r * fields + f] is the number of characters from the start of cell f - 1's
+  // number (for f = 0: from column 0) to the start of cell f's, kLongStep when it is 255 or
+  // more (the exact step then in long_steps, by cell index, ascending).
+  struct LineRun {
+    std::size_t row = 0;
+    long line = 0;
+  };
+  static constexpr std::uint8_t kLongStep = 255;
+  std::vector<LineRun> line_runs;
+  std::size_t fields = 0;  // cells per data line (derived columns come after them)
+  std::vector<std::uint8_t> cell_steps;
+  std::vector<std::pair<std::size_t, long>> long_steps;
+
   // The column with `role`, or nullptr.
   const Column* Find(Role role) const;
   // Its values; empty span when the role is absent.
   std::span<const double> Values(Role role) const;
   bool Has(Role role) const { return Find(role) != nullptr; }
+
+  // Where the value of `column` in data row `row` (< rows) was read; {0, 0} without source
+  // positions (or when they no longer match `rows`).
+  SourcePosition Locate(std::size_t row, const Column& column) const;
+  // "source:line:column" of the value of `role` (which must be present) in data row `row`, or
+  // "source: data row N" (1-based) without source positions: the prefix of a row-level message.
+  std::string CellLocation(std::size_t row, Role role) const;
 
   // Metadata by normalised key; the numeric SI value when there is one.
   const MetadataEntry* FindMetadata(std::string_view key) const;

@@ -1,7 +1,11 @@
 #include "orifice/flow_points.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <sstream>
+
+#include "orifice/orifice_model_file.h"
 
 namespace valvemap {
 namespace {
@@ -11,6 +15,11 @@ std::string Number(double v) {
   text.precision(6);
   text << v;
   return text.str();
+}
+
+// "1 row", "2 rows".
+std::string Count(std::size_t n, const std::string& noun) {
+  return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
 }
 
 }  // namespace
@@ -50,107 +59,153 @@ Expected<FlowPointSource> AppendFlowPoints(const Recording& recording,
   source.file = file;
   source.rows = x.size();
 
-  // A spool at rest reads a little below zero through LVDT noise: only x below minus the
-  // window tolerance counts as the meter-out side; readings in [-tol, 0] count as closed.
+  // Usable rows: an open spool, a flow reading and dP > 0. A spool at rest reads a little
+  // either side of zero through LVDT noise: |x| <= the window tolerance counts as closed.
   const double closed_m = options.windows.x_tolerance_m;
-  std::size_t negative_x = 0;
-  for (double v : x) negative_x += v < -closed_m;
-  if (negative_x > 0 && !options.branch) {
-    return BadInput(file + ": " + std::to_string(negative_x) +
-                    " rows have x < 0 (the meter-out side); choose --branch positive, negative "
-                    "(fit the x < 0 side on |x|) or mirrored (both sides on |x|)");
+  std::size_t closed = 0, no_flow = 0;
+  std::optional<std::size_t> first_bad_dp;
+  std::vector<std::uint32_t> usable;  // row indices
+  usable.reserve(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (std::abs(x[i]) <= closed_m) {
+      ++closed;
+    } else if (q[i] == 0.0) {
+      ++no_flow;  // at or below the meter's resolution (thesis Fig. 3.3 note)
+    } else if (!(dp[i] > 0.0)) {
+      if (!first_bad_dp) first_bad_dp = i;
+      ++source.dropped_dp;
+    } else {
+      usable.push_back(static_cast<std::uint32_t>(i));
+    }
+  }
+
+  // The samples fitted: every usable row, or those of the steady windows found among them
+  // (samples outside the windows, e.g. start-up transients, do not matter).
+  const std::size_t usable_rows = usable.size();
+  std::vector<SteadyWindow> windows;
+  std::vector<std::uint32_t> fitted;
+  if (options.samples) {
+    fitted = std::move(usable);
+  } else {
+    std::vector<double> tk, xk, dpk, qk;
+    for (std::vector<double>* v : {&tk, &xk, &dpk, &qk}) v->reserve(usable.size());
+    for (const std::uint32_t i : usable) {
+      tk.push_back(t[i]);
+      xk.push_back(x[i]);
+      dpk.push_back(dp[i]);
+      qk.push_back(q[i]);
+    }
+    windows = FindSteadyWindows(tk, xk, dpk, qk, options.windows);
+    for (SteadyWindow& w : windows) {
+      for (std::size_t k = w.begin; k < w.end; ++k) fitted.push_back(usable[k]);
+    }
+  }
+
+  // Sides (issue 4 item 6). Without --branch the data must be meter-in: the first fitted
+  // sample at x < 0 is the error. The meter may read signed flow (negative on the meter-out
+  // side) or its magnitude, one or the other on each side; on the meter-in side Q > 0.
+  const auto negative = [&](std::uint32_t i) { return x[i] < 0.0; };
+  const std::size_t fitted_negative =
+      static_cast<std::size_t>(std::count_if(fitted.begin(), fitted.end(), negative));
+  if (fitted_negative > 0 && !options.branch) {
+    const std::uint32_t i = *std::find_if(fitted.begin(), fitted.end(), negative);
+    return BadInput(recording.CellLocation(i, Role::kSpool) +
+                    ": expected x > 0 (meter-in) without --branch, got x = " +
+                    Number(x[i] * 1e3) + " mm (" + Count(fitted_negative, "fitted sample") +
+                    " on the x < 0 side); choose --branch positive, negative (fit the x < 0 "
+                    "side on |x|) or mirrored (both sides on |x|)");
   }
   const OrificeBranch branch = options.branch.value_or(OrificeBranch::kPositive);
-  // The flow sign on each side: a meter may read signed flow (negative on the meter-out side)
-  // or its magnitude. Each side must be one or the other.
-  auto side_sign = [&](bool negative_side) -> Expected<double> {
-    bool any_positive = false, any_negative = false;
-    for (std::size_t i = 0; i < x.size(); ++i) {
-      if ((x[i] < -closed_m) != negative_side || (x[i] <= 0.0 && x[i] >= -closed_m)) continue;
-      any_positive |= q[i] > 0.0;
-      any_negative |= q[i] < 0.0;
-    }
-    if (!negative_side && any_negative) {
-      for (std::size_t i = 0; i < x.size(); ++i) {
-        if (x[i] > 0.0 && q[i] < 0.0) {
-          return BadInput(file + ": data row " + std::to_string(i + 1) +
-                          ": expected Q >= 0 at x > 0 (meter-in), got Q = " + Number(q[i]) +
-                          " m^3/s");
-        }
-      }
-    }
-    if (negative_side && any_positive && any_negative) {
-      return BadInput(file + ": expected one flow sign on the x < 0 side (signed or magnitude), "
-                      "found both");
-    }
-    return any_negative ? -1.0 : 1.0;
-  };
   const bool use_positive = branch != OrificeBranch::kNegative;
   const bool use_negative = branch != OrificeBranch::kPositive;
-  double positive_sign = 1.0, negative_sign = 1.0;
-  if (use_positive) {
-    auto sign = side_sign(false);
-    if (!sign) return std::unexpected(sign.error());
-    positive_sign = *sign;
-  }
-  if (use_negative) {
-    auto sign = side_sign(true);
-    if (!sign) return std::unexpected(sign.error());
-    negative_sign = *sign;
-  }
-
-  // Rows on the chosen branch, in branch coordinates (x >= 0, Q >= 0).
-  std::vector<double> tk, xk, dpk, qk;
-  tk.reserve(x.size());
-  xk.reserve(x.size());
-  dpk.reserve(x.size());
-  qk.reserve(x.size());
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    const bool negative = x[i] < 0.0;
-    const bool closed = x[i] == 0.0 || (negative && x[i] >= -closed_m);
-    if (closed || (negative ? !use_negative : !use_positive) || q[i] == 0.0) {
-      ++source.dropped_branch;
+  double negative_sign = 1.0;
+  std::optional<std::uint32_t> first_negative_side;
+  for (const std::uint32_t i : fitted) {
+    if (!negative(i)) {
+      if (use_positive && q[i] < 0.0) {
+        return BadInput(recording.CellLocation(i, Role::kFlow) +
+                        ": expected Q > 0 at x > 0 (meter-in), got Q = " + Number(q[i] * 6e4) +
+                        " L/min");
+      }
       continue;
     }
-    if (!(dp[i] > 0.0)) {
-      ++source.dropped_dp;
-      continue;
+    if (!use_negative) continue;
+    if (!first_negative_side) {
+      first_negative_side = i;
+      negative_sign = q[i] < 0.0 ? -1.0 : 1.0;
+    } else if ((q[i] < 0.0) != (negative_sign < 0.0)) {
+      return BadInput(recording.CellLocation(i, Role::kFlow) +
+                      ": expected one flow sign on the x < 0 side (signed or magnitude), got Q = " +
+                      Number(q[i] * 6e4) + " L/min after Q = " +
+                      Number(q[*first_negative_side] * 6e4) + " L/min at line " +
+                      std::to_string(recording.Locate(*first_negative_side,
+                                                      *recording.Find(Role::kFlow)).line));
     }
-    if (!t.empty()) tk.push_back(t[i]);
-    xk.push_back(std::abs(x[i]));
-    dpk.push_back(dp[i]);
-    qk.push_back(q[i] * (negative ? negative_sign : positive_sign));
-  }
-  if (source.dropped_dp > 0) {
-    warnings->push_back(file + ": " + std::to_string(source.dropped_dp) +
-                        " rows with dP <= 0 Pa dropped (eq 3.8 needs dP > 0)");
-  }
-  if (source.dropped_branch > 0) {
-    warnings->push_back(file + ": " + std::to_string(source.dropped_branch) +
-                        " rows at x = 0, Q = 0 or on the other branch dropped");
   }
 
+  // The points, in branch coordinates (x > 0, Q > 0).
+  const auto on_branch = [&](double x_m) { return x_m < 0.0 ? use_negative : use_positive; };
+  const auto flow = [&](double x_m, double q_m3_per_s) {
+    return x_m < 0.0 ? negative_sign * q_m3_per_s : q_m3_per_s;
+  };
+  std::size_t other_branch = 0;
   if (options.samples) {
-    points->Reserve(points->size() + xk.size());
-    for (std::size_t i = 0; i < xk.size(); ++i) points->Add(xk[i], dpk[i], qk[i], 0.0, 1);
-    source.points = xk.size();
+    points->Reserve(points->size() + fitted.size());
+    for (const std::uint32_t i : fitted) {
+      if (!on_branch(x[i])) {
+        ++other_branch;
+        continue;
+      }
+      points->Add(std::abs(x[i]), dp[i], flow(x[i], q[i]), 0.0, 1);
+      ++source.points;
+    }
   } else {
-    const auto windows = FindSteadyWindows(tk, xk, dpk, qk, options.windows);
     source.windows = windows.size();
     for (const SteadyWindow& w : windows) {
-      points->Add(w.x_mean_m, w.dp_mean_Pa, w.q_mean_m3_per_s,
+      if (!on_branch(w.x_mean_m)) {
+        other_branch += w.end - w.begin;
+        continue;
+      }
+      points->Add(std::abs(w.x_mean_m), w.dp_mean_Pa, flow(w.x_mean_m, w.q_mean_m3_per_s),
                   w.q_spread_m3_per_s / std::sqrt(static_cast<double>(w.count)), w.count);
+      ++source.points;
     }
-    source.points = windows.size();
+  }
+  source.dropped_branch = closed + no_flow + other_branch;
+
+  if (closed + no_flow > 0) {
+    std::string text = file + ": dropped ";
+    if (closed > 0) {
+      text += Count(closed, "row") + " with |x| <= " + Number(closed_m * 1e3) +
+              " mm (closed spool: LVDT noise, within the window x tolerance)";
+    }
+    if (no_flow > 0) {
+      text += std::string(closed > 0 ? ", " : "") + Count(no_flow, "row") +
+              " with Q = 0 (at or below the meter's resolution)";
+    }
+    warnings->push_back(text);
+  }
+  if (first_bad_dp) {
+    warnings->push_back(recording.CellLocation(*first_bad_dp, Role::kPressureDrop) + ": " +
+                        Count(source.dropped_dp, "row") +
+                        " with dP <= 0 Pa dropped, the first here (eq 3.8 needs dP > 0)");
+  }
+  if (other_branch > 0) {
+    warnings->push_back(file + ": " + Count(other_branch, "fitted sample") +
+                        " on the other side of the spool (--branch " + ToString(branch) +
+                        ") dropped");
   }
   if (source.points == 0) {
     // A file can hold nothing usable (e.g. flows below the meter's resolution, thesis
     // Fig. 3.3): the fit goes on with the other files; too few points overall is the fit's error.
-    warnings->push_back(file + (xk.empty() ? ": no usable rows (x != 0, dP > 0, Q != 0 on the branch)"
-                                           : options.samples ? ": no usable rows"
-                                           : ": no steady window found (x and dP held for at least " +
-                                                 Number(options.windows.min_duration_s) +
-                                                 " s); fit every sample with --samples"));
+    if (usable_rows == 0) {
+      warnings->push_back(file + ": no usable rows (|x| > " + Number(closed_m * 1e3) +
+                          " mm, dP > 0, Q != 0)");
+    } else if (!options.samples && windows.empty()) {
+      warnings->push_back(file + ": no steady window found (x and dP held for at least " +
+                          Number(options.windows.min_duration_s) +
+                          " s); fit every sample with --samples");
+    }
   }
   return source;
 }

@@ -44,9 +44,14 @@ struct FlowPointSource {
   std::size_t dropped_branch = 0;   // rows on the other branch or at x = 0 / Q = 0 (dropped)
 };
 
-// Appends the points of `recording`; x in [-windows.x_tolerance_m, 0] is a closed spool (dropped). (needs roles x, q and dp, the reader derives dp from p1/p2;
-// t for windows). Bad input (kBadInput): x < 0 without a branch, Q < 0 on the positive branch.
-// Warnings (dropped rows, a file with no usable point) are appended to `warnings`.
+// Appends the points of `recording` (needs roles x, q and dp, the reader derives dp from p1/p2;
+// t for windows). Rows are usable with an open spool (|x| > windows.x_tolerance_m: readings
+// within the LVDT noise of zero are a closed spool), a flow reading (Q != 0) and dP > 0; the
+// others are dropped with a warning. The samples fitted are every usable row (`samples`) or
+// those of the steady windows found among them: only they are checked. Bad input (kBadInput,
+// "file:line:column: expected ...", at the offending cell): a fitted sample at x < 0 without
+// a branch, Q < 0 at x > 0, both flow signs on the x < 0 side. Warnings (dropped rows, a file
+// with no usable point) are appended to `warnings`.
 Expected<FlowPointSource> AppendFlowPoints(const Recording& recording,
                                            const FlowPointOptions& options, FlowPoints* points,
                                            std::vector<std::string>* warnings);

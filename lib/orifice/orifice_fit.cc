@@ -299,7 +299,12 @@ Expected<OrificeFit> FitModifiedOrifice(const FlowPoints& points, const OrificeF
   const std::size_t stride = (points.size() + options.simplex_points - 1) / options.simplex_points;
   const ScaledOrificeProblem subsample(points.x_m, points.dp_Pa, points.q_m3_per_s, weight,
                                        options.weighting, fit.scales, stride);
-  fit.simplex_points = subsample.size();
+  // Each simplex evaluation costs O(distinct spool readings) (sufficient statistics): on a grid
+  // or on window means that is every point; on data whose x wanders sample to sample, the
+  // subsample bounds it.
+  const ScaledOrificeProblem& simplex_problem =
+      problem.spool_readings() <= options.simplex_points ? problem : subsample;
+  fit.simplex_points = simplex_problem.size();
   fit.groups = GroupSpoolPositions(points.x_m, options.spool_group_tolerance_m);
   fit.curve_route = FitCurveFitRoute(points, fit.groups);
 
@@ -321,7 +326,7 @@ Expected<OrificeFit> FitModifiedOrifice(const FlowPoints& points, const OrificeF
   // Simplex over the scaled exponents with the linear coefficients projected out.
   const auto simplex_objective = [&](const std::vector<double>& a) {
     double cost = 0.0;
-    subsample.ProjectLinear(a[0], a[1], &cost);
+    simplex_problem.ProjectLinear(a[0], a[1], &cost);
     return cost;
   };
   for (FitStart& start : fit.starts) {
@@ -470,8 +475,10 @@ Expected<OrificeFit> FitModifiedOrifice(const FlowPoints& points, const OrificeF
 
   // Baselines on the same points (issue 4 item 5).
   const std::span<const double> measured = points.q_m3_per_s;
+  std::vector<double> predicted;
   auto metrics = [&](const std::array<double, 6>& c) {
-    return ComputeFlowMetrics(measured, problem.Predict(fit.scales.ScaledFromSi(c)), fit.groups);
+    problem.Predict(fit.scales.ScaledFromSi(c), &predicted);
+    return ComputeFlowMetrics(measured, predicted, fit.groups);
   };
   fit.fit = metrics(fit.model.c);
   fit.simplex = metrics(fit.starts[best_simplex].simplex_c);
@@ -481,7 +488,8 @@ Expected<OrificeFit> FitModifiedOrifice(const FlowPoints& points, const OrificeF
   fit.turbulent_model.density_kg_per_m3 = options.density_kg_per_m3;
   fit.turbulent_model.cd_w_m = 1.0;
   double num = 0.0, den = 0.0;
-  std::vector<double> h(points.size());
+  std::vector<double>& h = predicted;  // the buffer of the metrics above, reused
+  h.resize(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) {
     h[i] = fit.turbulent_model.Flow(points.x_m[i], points.dp_Pa[i]);
     const double s = weight[i] / (options.weighting == Weighting::kRelative ? points.q_m3_per_s[i] : 1.0);

@@ -7,7 +7,9 @@
 //     scaled_orifice_problem.h.
 //  2. Downhill simplex (NLopt LN_NELDERMEAD, explicit xtol/ftol/maxeval) over the two scaled
 //     exponents (a3, a6), the four linear coefficients solved exactly for each trial (variable
-//     projection), on at most `simplex_points` points (a deterministic stride subsample).
+//     projection), on every point when they hold at most `simplex_points` distinct spool
+//     readings (an evaluation then costs O(readings), scaled_orifice_problem.h), else on a
+//     deterministic stride subsample of `simplex_points` points.
 //  3. Ceres Levenberg-Marquardt over all six scaled parameters on every point, with the exact
 //     analytic Jacobian. The data enter Ceres through one fused pass per evaluation that forms
 //     J^T J, J^T r and the cost (an equivalent 7-residual problem with the same normal
@@ -52,7 +54,8 @@ struct OrificeFitOptions {
   std::string user_start_name = "file";
   OrificeBranch branch = OrificeBranch::kPositive;   // recorded in the model
   double spool_group_tolerance_m = 1e-5;             // spool positions closer are one position
-  std::size_t simplex_points = 4096;                 // subsample for the simplex stage
+  std::size_t simplex_points = 4096;  // simplex on all points up to this many distinct x, else
+                                      // on a subsample of this many points
   double density_kg_per_m3 = thesis::kOilDensity_kg_per_m3;  // turbulent baseline (eq 3.2)
 
   Expected<void> Validate() const;  // kUsage error naming the bad field

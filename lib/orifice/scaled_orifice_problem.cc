@@ -6,6 +6,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <unordered_map>
 
 #include "base/error.h"
 
@@ -36,45 +37,66 @@ ScaledOrificeProblem::ScaledOrificeProblem(std::span<const double> x_m,
                                            std::span<const double> q_m3_per_s,
                                            std::span<const double> weight, Weighting weighting,
                                            const OrificeScales& scales, std::size_t stride)
-    : q_scale_m3_per_s_(scales.q_m3_per_s) {
+    : x_m_(x_m),
+      dp_Pa_(dp_Pa),
+      q_m3_per_s_(q_m3_per_s),
+      weight_(weight),
+      stride_(stride),
+      relative_(weighting == Weighting::kRelative),
+      scales_(scales) {
   VALVEMAP_CHECK(stride >= 1 && dp_Pa.size() == x_m.size() && q_m3_per_s.size() == x_m.size() &&
                  weight.size() == x_m.size());
   VALVEMAP_CHECK(x_m.size() < (std::size_t{1} << 32));
   const std::size_t n = (x_m.size() + stride - 1) / stride;
-  a_.resize(n);
-  b_.resize(n);
-  t_.resize(n);
-  s_.resize(n);
-  run_.resize(n);
-  const bool relative = weighting == Weighting::kRelative;
-  for (std::size_t k = 0, i = 0; k < n; ++k, i += stride) {
-    const double xi = x_m[i] / scales.x_m;
-    const double pi = dp_Pa[i] / scales.dp_Pa;
-    const double q = q_m3_per_s[i] / scales.q_m3_per_s;
-    const double s = relative ? weight[i] / q : weight[i];
-    const double u = s * xi * std::sqrt(pi);
-    if (run_xi_.empty() || xi != run_xi_.back()) run_xi_.push_back(xi);
-    run_[k] = static_cast<std::uint32_t>(run_xi_.size() - 1);
-    a_[k] = u * pi;
-    b_[k] = u;
-    t_[k] = relative ? weight[i] : weight[i] * q;
-    s_[k] = s;
-  }
-  moments_.assign(run_xi_.size(), RunMoments{});
+  spool_.resize(n);
+  // Distinct readings by value; consecutive equal readings (the common case) skip the lookup.
+  // Past kMaxLookedUpReadings distinct values (x that wanders sample to sample) only
+  // consecutive equal readings are merged: a reading may then have several entries, whose sums
+  // add up to the same normal equations, so this bounds the table without changing the result.
+  constexpr std::size_t kMaxLookedUpReadings = 65536;
+  std::unordered_map<double, std::uint32_t> index_of;
   for (std::size_t k = 0; k < n; ++k) {
-    RunMoments& m = moments_[run_[k]];
-    m.aa += a_[k] * a_[k];
-    m.ab += a_[k] * b_[k];
-    m.bb += b_[k] * b_[k];
-    m.at += a_[k] * t_[k];
-    m.bt += b_[k] * t_[k];
-    m.tt += t_[k] * t_[k];
+    const double xi = x_m[k * stride] / scales.x_m;
+    if (k > 0 && xi == spool_xi_[spool_[k - 1]]) {
+      spool_[k] = spool_[k - 1];
+      continue;
+    }
+    const auto next = static_cast<std::uint32_t>(spool_xi_.size());
+    if (index_of.size() < kMaxLookedUpReadings) {
+      const auto [it, inserted] = index_of.try_emplace(xi, next);
+      spool_[k] = it->second;
+      if (!inserted) continue;
+    } else {
+      spool_[k] = next;
+    }
+    spool_xi_.push_back(xi);
+    moments_.emplace_back();
   }
+  for (std::size_t k = 0; k < n; ++k) {
+    const Terms p = PointTerms(k);
+    SpoolMoments& m = moments_[spool_[k]];
+    m.aa += p.a * p.a;
+    m.ab += p.a * p.b;
+    m.bb += p.b * p.b;
+    m.at += p.a * p.t;
+    m.bt += p.b * p.t;
+    m.tt += p.t * p.t;
+  }
+}
+
+ScaledOrificeProblem::Terms ScaledOrificeProblem::PointTerms(std::size_t n) const {
+  const std::size_t i = n * stride_;
+  const double xi = x_m_[i] / scales_.x_m;
+  const double pi = dp_Pa_[i] / scales_.dp_Pa;
+  const double q = q_m3_per_s_[i] / scales_.q_m3_per_s;
+  const double s = relative_ ? weight_[i] / q : weight_[i];
+  const double u = s * xi * std::sqrt(pi);
+  return {u * pi, u, relative_ ? weight_[i] : weight_[i] * q, s};
 }
 
 void ScaledOrificeProblem::Exponentials(double a3, double a6, Eigen::ArrayXd* e3,
                                         Eigen::ArrayXd* e6) const {
-  const Eigen::Map<const Eigen::ArrayXd> xi(run_xi_.data(), static_cast<Eigen::Index>(run_xi_.size()));
+  const Eigen::Map<const Eigen::ArrayXd> xi(spool_xi_.data(), static_cast<Eigen::Index>(spool_xi_.size()));
   *e3 = (a3 * xi).exp();
   *e6 = (a6 * xi).exp();
 }
@@ -123,7 +145,7 @@ struct LaneSums {
 
 template <typename Visit>
 void ScaledOrificeProblem::ForEachPoint(Visit&& visit) const {
-  const std::size_t n = a_.size();
+  const std::size_t n = size();
   std::size_t i = 0;
   for (; i + kLanes <= n; i += kLanes) {
     for (int lane = 0; lane < kLanes; ++lane) visit(lane, i + static_cast<std::size_t>(lane));
@@ -135,18 +157,25 @@ std::array<double, 6> ScaledOrificeProblem::ProjectLinear(double a3, double a6,
                                                           double* cost) const {
   Eigen::ArrayXd e3, e6;
   Exponentials(a3, a6, &e3, &e6);
-  // h = a u + b v per point, u = (1, e3, 0, 0), v = (0, 0, 1, e6) per run.
-  Eigen::Matrix4d hth = Eigen::Matrix4d::Zero();
-  Eigen::Vector4d htt = Eigen::Vector4d::Zero();
+  // h = a u + b v per point with u = (1, e3) on (b1, b2) and v = (1, e6) on (b4, b5) per spool
+  // reading: H^T H is assembled from its three 2x2 blocks.
+  Eigen::Matrix2d uu = Eigen::Matrix2d::Zero(), uv = Eigen::Matrix2d::Zero(), vv = Eigen::Matrix2d::Zero();
+  Eigen::Vector2d ut = Eigen::Vector2d::Zero(), vt = Eigen::Vector2d::Zero();
   double tt = 0.0;
   for (std::size_t k = 0; k < moments_.size(); ++k) {
-    const RunMoments& m = moments_[k];
-    const Eigen::Vector4d u(1.0, e3[k], 0.0, 0.0), v(0.0, 0.0, 1.0, e6[k]);
-    hth.noalias() += m.aa * u * u.transpose() + m.ab * (u * v.transpose() + v * u.transpose()) +
-                     m.bb * v * v.transpose();
-    htt.noalias() += m.at * u + m.bt * v;
+    const SpoolMoments& m = moments_[k];
+    const Eigen::Vector2d u(1.0, e3[k]), v(1.0, e6[k]);
+    uu.noalias() += m.aa * u * u.transpose();
+    uv.noalias() += m.ab * u * v.transpose();
+    vv.noalias() += m.bb * v * v.transpose();
+    ut += m.at * u;
+    vt += m.bt * v;
     tt += m.tt;
   }
+  Eigen::Matrix4d hth;
+  hth << uu, uv, uv.transpose(), vv;
+  Eigen::Vector4d htt;
+  htt << ut, vt;
   const Eigen::Vector4d beta = hth.ldlt().solve(htt);
   *cost = tt - 2.0 * beta.dot(htt) + beta.dot(hth * beta);
   return {beta[0], beta[1], a3, beta[2], beta[3], a6};
@@ -158,11 +187,12 @@ NormalEquations ScaledOrificeProblem::Evaluate(const std::array<double, 6>& p,
   Exponentials(p[2], p[5], &e3, &e6);
   LaneSums<6> sums;
   auto point = [&](int lane, std::size_t n) {
-    const std::uint32_t k = run_[n];
-    const double a = a_[n], b = b_[n], xi = run_xi_[k];
+    const std::uint32_t k = spool_[n];
+    const Terms terms = PointTerms(n);
+    const double a = terms.a, b = terms.b, xi = spool_xi_[k];
     // Jacobian row dr/dp (see the header); r = s Q~_model - t, eq 3.8 scaled.
     const double j[6] = {a, a * e3[k], p[1] * xi * a * e3[k], b, b * e6[k], p[4] * xi * b * e6[k]};
-    const double r = p[0] * j[0] + p[1] * j[1] + p[3] * j[3] + p[4] * j[4] - t_[n];
+    const double r = p[0] * j[0] + p[1] * j[1] + p[3] * j[3] + p[4] * j[4] - terms.t;
     double rho[3];
     loss->Evaluate(r * r, rho);
     sums.Add(lane, j, r, rho[1], rho[0]);
@@ -173,37 +203,55 @@ NormalEquations ScaledOrificeProblem::Evaluate(const std::array<double, 6>& p,
     sums.Finish(&result.jtj, &result.jtr, &result.cost);
     return result;
   }
-  // Squared loss: per run, J_n = a_n u + b_n v and r_n = A a_n + B b_n - t_n (see RunMoments).
+  // Squared loss: per spool reading, J_n = a_n u + b_n v and r_n = A a_n + B b_n - t_n (see
+  // SpoolMoments), u = (1, e3, b2 xi e3) on (b1, b2, a3) and v = (1, e6, b5 xi e6) on
+  // (b4, b5, a6): J^T J from its three 3x3 blocks.
+  Eigen::Matrix3d uu = Eigen::Matrix3d::Zero(), uv = Eigen::Matrix3d::Zero(), vv = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d ur = Eigen::Vector3d::Zero(), vr = Eigen::Vector3d::Zero();
   for (std::size_t k = 0; k < moments_.size(); ++k) {
-    const RunMoments& m = moments_[k];
-    const double xi = run_xi_[k];
-    const Vector6 u(1.0, e3[k], p[1] * xi * e3[k], 0.0, 0.0, 0.0);
-    const Vector6 v(0.0, 0.0, 0.0, 1.0, e6[k], p[4] * xi * e6[k]);
+    const SpoolMoments& m = moments_[k];
+    const double xi = spool_xi_[k];
+    const Eigen::Vector3d u(1.0, e3[k], p[1] * xi * e3[k]);
+    const Eigen::Vector3d v(1.0, e6[k], p[4] * xi * e6[k]);
     const double big_a = p[0] + p[1] * e3[k], big_b = p[3] + p[4] * e6[k];
-    result.jtj.noalias() += m.aa * u * u.transpose() + m.ab * (u * v.transpose() + v * u.transpose()) +
-                            m.bb * v * v.transpose();
-    result.jtr.noalias() += (big_a * m.aa + big_b * m.ab - m.at) * u + (big_a * m.ab + big_b * m.bb - m.bt) * v;
+    uu.noalias() += m.aa * u * u.transpose();
+    uv.noalias() += m.ab * u * v.transpose();
+    vv.noalias() += m.bb * v * v.transpose();
+    ur += (big_a * m.aa + big_b * m.ab - m.at) * u;
+    vr += (big_a * m.ab + big_b * m.bb - m.bt) * v;
     result.cost += big_a * big_a * m.aa + 2.0 * big_a * big_b * m.ab + big_b * big_b * m.bb -
                    2.0 * big_a * m.at - 2.0 * big_b * m.bt + m.tt;
   }
+  result.jtj << uu, uv, uv.transpose(), vv;
+  result.jtr << ur, vr;
   return result;
 }
 
 std::vector<double> ScaledOrificeProblem::Residuals(const std::array<double, 6>& p) const {
   Eigen::ArrayXd e3, e6;
   Exponentials(p[2], p[5], &e3, &e6);
-  std::vector<double> r(a_.size());
-  for (std::size_t n = 0; n < a_.size(); ++n) {
-    const std::uint32_t k = run_[n];
-    r[n] = (p[0] + p[1] * e3[k]) * a_[n] + (p[3] + p[4] * e6[k]) * b_[n] - t_[n];  // as Evaluate
+  std::vector<double> r(size());
+  for (std::size_t n = 0; n < r.size(); ++n) {
+    const std::uint32_t k = spool_[n];
+    const Terms terms = PointTerms(n);
+    r[n] = (p[0] + p[1] * e3[k]) * terms.a + (p[3] + p[4] * e6[k]) * terms.b - terms.t;  // as Evaluate
   }
   return r;
 }
 
-std::vector<double> ScaledOrificeProblem::Predict(const std::array<double, 6>& p) const {
-  std::vector<double> q = Residuals(p);
-  for (std::size_t n = 0; n < q.size(); ++n) q[n] = q_scale_m3_per_s_ * (q[n] + t_[n]) / s_[n];
-  return q;
+void ScaledOrificeProblem::Predict(const std::array<double, 6>& p, std::vector<double>* q) const {
+  Eigen::ArrayXd e3, e6;
+  Exponentials(p[2], p[5], &e3, &e6);
+  q->resize(size());
+  for (std::size_t n = 0; n < q->size(); ++n) {
+    const std::size_t i = n * stride_;
+    const std::uint32_t k = spool_[n];
+    const double xi = spool_xi_[k];
+    const double pi = dp_Pa_[i] / scales_.dp_Pa;
+    // eq 3.8 in the scaled units of the file comment.
+    const double q_scaled = ((p[0] + p[1] * e3[k]) * pi + p[3] + p[4] * e6[k]) * xi * std::sqrt(pi);
+    (*q)[n] = scales_.q_m3_per_s * q_scaled;
+  }
 }
 
 }  // namespace valvemap

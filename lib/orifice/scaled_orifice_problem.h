@@ -54,12 +54,16 @@ struct NormalEquations {
 class ScaledOrificeProblem {
  public:
   // Points (SI) with their weights w_n (any positive scale); `stride` > 1 keeps every
-  // stride-th point (a deterministic subsample for the simplex).
+  // stride-th point (a deterministic subsample for the simplex). The spans are viewed, not
+  // copied: they must outlive the problem.
   ScaledOrificeProblem(std::span<const double> x_m, std::span<const double> dp_Pa,
                        std::span<const double> q_m3_per_s, std::span<const double> weight,
                        Weighting weighting, const OrificeScales& scales, std::size_t stride = 1);
 
-  std::size_t size() const { return a_.size(); }
+  std::size_t size() const { return spool_.size(); }
+  // Spool readings with their own sums (the distinct readings; past 65536 of them, runs of
+  // equal consecutive readings): the cost of one squared-loss evaluation or projection.
+  std::size_t spool_readings() const { return spool_xi_.size(); }
 
   // Variable projection: for scaled exponents (a3, a6) the (b1, b2, b4, b5) minimising sum r^2
   // (4x4 normal equations, LDLT); returns the full parameter vector and writes the cost.
@@ -73,30 +77,40 @@ class ScaledOrificeProblem {
   // The residuals r_n at p (for the robust scale estimate).
   std::vector<double> Residuals(const std::array<double, 6>& p) const;
 
-  // Predicted flows Q_n at p, SI (m^3/s), for the metrics.
-  std::vector<double> Predict(const std::array<double, 6>& p) const;
+  // Predicted flows Q_n at p, SI (m^3/s), for the metrics; `q` is resized to size().
+  void Predict(const std::array<double, 6>& p, std::vector<double>* q) const;
 
  private:
-  // e^{a3 xi} and e^{a6 xi} once per run of equal consecutive spool readings (a held position
-  // read by an ADC repeats its value), gathered per point: exact, and it spares most of the
-  // exponentials on rig data.
+  // e^{a3 xi} and e^{a6 xi} once per distinct spool reading (a held position read by an ADC
+  // repeats its value; a grid has one per position), gathered per point: exact, and it spares
+  // most of the exponentials on rig data.
   void Exponentials(double a3, double a6, Eigen::ArrayXd* e3, Eigen::ArrayXd* e6) const;
   // visit(lane, n) for every point, in groups of kLanes consecutive points (lane = n mod 4).
   template <typename Visit>
   void ForEachPoint(Visit&& visit) const;
 
-  // Per point: a = s u pi and b = s u (u = xi sqrt(pi)), target t, factor s, run index.
-  std::vector<double> a_, b_, t_, s_;
-  std::vector<std::uint32_t> run_;
-  std::vector<double> run_xi_;  // xi of each run
-  // Per run, sums over its points of a a, a b, b b, a t, b t, t t: within a run the residual is
-  // r = A a + B b - t with A = b1 + b2 e3, B = b4 + b5 e6 the same for every point, so the
-  // normal equations of the squared loss follow from these six sums exactly, per run.
-  struct RunMoments {
+  // Point n's terms of the residual r_n = A a + B b - t: a = s u pi, b = s u (u = xi sqrt(pi)),
+  // target t, factor s; computed from the viewed data when needed (storing them would cost
+  // 32 bytes a point, more memory traffic than the square root it saves).
+  struct Terms {
+    double a, b, t, s;
+  };
+  Terms PointTerms(std::size_t n) const;
+
+  std::span<const double> x_m_, dp_Pa_, q_m3_per_s_, weight_;
+  std::size_t stride_ = 1;
+  bool relative_ = true;
+  OrificeScales scales_;
+  std::vector<std::uint32_t> spool_;  // per point, the index of its distinct spool reading
+  std::vector<double> spool_xi_;  // xi of each distinct spool reading, in order of appearance
+  // Per distinct spool reading, sums over its points of a a, a b, b b, a t, b t, t t: there the
+  // residual is r = A a + B b - t with A = b1 + b2 e3, B = b4 + b5 e6 the same for every point,
+  // so the normal equations of the squared loss follow from these six sums exactly: each
+  // evaluation costs O(distinct spool readings), not O(points) (sufficient statistics).
+  struct SpoolMoments {
     double aa = 0.0, ab = 0.0, bb = 0.0, at = 0.0, bt = 0.0, tt = 0.0;
   };
-  std::vector<RunMoments> moments_;
-  double q_scale_m3_per_s_ = 1.0;
+  std::vector<SpoolMoments> moments_;
 };
 
 }  // namespace valvemap

@@ -211,6 +211,45 @@ TEST(ParseRecording, DropsAndCountsRowsWithEmptyOrNanCells) {
   EXPECT_EQ(p.warnings[0], "run.csv: dropped 3 rows with an empty or NaN cell (first at line 3)");
 }
 
+// Source positions (recording.h): counted by hand from the text below, lines and columns
+// 1-based, the column that of each number's first character (after spaces and quotes).
+TEST(ParseRecording, LocatesEveryValueAtItsLineAndColumn) {
+  const std::string padding(300, ' ');  // a step of 300 characters: above the 1-byte range
+  const Parsed p = ParseOk(
+      "# rig: A\n"                                    // line 1
+      "t [s],x [mm],p1 [MPa],p2 [MPa]\n"              // line 2
+      "0,0.5,3,1\n"                                   // line 3: row 0
+      "\n"                                            // line 4: blank
+      "0.1,  \"-0.25\",3.5,1\n"                       // line 5: row 1
+      "0.2,nan,3,1\n"                                 // line 6: dropped (NaN)
+      "# pause\n"                                     // line 7: comment
+      "0.3,0.75," + padding + "4,1\n"                 // line 8: row 2
+      "0.4,1,4,2\n");                                 // line 9: row 3
+  const Recording& r = p.recording;
+  ASSERT_EQ(r.rows, 4u);
+  const Column& x = *r.Find(Role::kSpool);
+  const Column& p1 = *r.Find(Role::kPressureA);
+  const Column& dp = *r.Find(Role::kPressureDrop);  // derived: located at its p1 cell
+  const auto at = [&](std::size_t row, const Column& column) {
+    const SourcePosition position = r.Locate(row, column);
+    return std::to_string(position.line) + ":" + std::to_string(position.column);
+  };
+  EXPECT_EQ(at(0, x), "3:3");
+  EXPECT_EQ(at(1, x), "5:8");   // "0.1,  \"" is 7 characters
+  EXPECT_EQ(at(1, p1), "5:15");
+  EXPECT_EQ(at(2, x), "8:5");
+  EXPECT_EQ(at(2, p1), "8:310");  // 9 characters, 300 spaces, then the number
+  EXPECT_EQ(at(2, dp), "8:310");
+  EXPECT_EQ(at(3, *r.Find(Role::kPressureB)), "9:9");
+  EXPECT_EQ(r.CellLocation(3, Role::kTime), "run.csv:9:1");
+  // A recording made in memory carries no positions: the message names the data row.
+  Recording made;
+  made.source = "made";
+  made.rows = 1;
+  made.columns.push_back({"x [m]", "x", "m", Unit{}, Role::kSpool, {0.0}, 0});
+  EXPECT_EQ(made.CellLocation(0, Role::kSpool), "made: data row 1");
+}
+
 TEST(ParseRecording, RequiredRolesPresentOrDerivedAreAccepted) {
   ReadOptions options;
   options.required_roles = {Role::kSpool, Role::kPressureDrop};

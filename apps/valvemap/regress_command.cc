@@ -1,0 +1,98 @@
+#include "valvemap/regress_command.h"
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <thread>
+
+#include "base/atomic_file.h"
+#include "base/provenance.h"
+#include "regress/manifest_update.h"
+#include "regress/regress_report.h"
+#include "valvemap/commands.h"
+
+namespace valvemap {
+namespace {
+
+constexpr const char* kTool = "valvemap regress";
+
+std::string ExecutableDirectory() {
+  std::error_code error;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", error);
+  return error ? std::string() : self.parent_path().string();
+}
+
+}  // namespace
+
+int RunRegress(const RegressCommandOptions& options, std::ostream& out) {
+  Expected<regress::Manifest> manifest = regress::ReadManifest(options.manifest_path);
+  if (!manifest) return cli::ReportError(kTool, manifest.error());
+  Expected<regress::Shard> shard = regress::ParseShard(options.shard);
+  if (!shard) return cli::ReportError(kTool, shard.error());
+  regress::RegressionOptions run_options;
+  run_options.tools_dir = options.tools_dir.empty() ? ExecutableDirectory() : options.tools_dir;
+  run_options.data_dir = options.data_dir;
+  run_options.work_dir = options.work_dir;
+  run_options.jobs = options.jobs != 0 ? options.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  run_options.shard = *shard;
+  run_options.cases = options.cases;
+  Expected<regress::RegressionResult> run = regress::RunRegression(*manifest, run_options, std::cerr);
+  if (!run) return cli::ReportError(kTool, run.error());
+
+  if (!options.junit_path.empty()) {
+    if (Expected<void> written = WriteFileAtomically(options.junit_path, regress::JUnitXml(*manifest, *run)); !written) {
+      return cli::ReportError(kTool, written.error());
+    }
+  }
+  if (options.update) {
+    const regress::ManifestUpdate update = regress::UpdateExpectations(*manifest, *run);
+    for (const auto& [path, text] : update.files) {
+      if (Expected<void> written = WriteFileAtomically(path, text); !written) return cli::ReportError(kTool, written.error());
+    }
+    if (update.text != manifest->text) {
+      if (Expected<void> written = WriteFileAtomically(options.manifest_path, update.text); !written) {
+        return cli::ReportError(kTool, written.error());
+      }
+    }
+    out << options.manifest_path << ": " << update.changes.size() << " expected value(s) updated\n";
+    for (const std::string& change : update.changes) out << "  " << change << "\n";
+    for (const std::string& skipped : update.skipped) std::cerr << kTool << ": not updated: " << skipped << "\n";
+    return static_cast<int>(update.skipped.empty() ? ExitCode::kOk : ExitCode::kCheckFailed);
+  }
+
+  nlohmann::ordered_json document = regress::RegressionDocument(*manifest, *shard, *run);
+  Expected<nlohmann::json> provenance =
+      MakeProvenance(kTool, {options.manifest_path},
+                     {{"shard", options.shard}, {"cases", options.cases}, {"data", options.data_dir}});
+  if (!provenance) return cli::ReportError(kTool, provenance.error());
+  document["provenance"] = *provenance;
+  const int delivered = cli::Deliver(kTool, options.output, document,
+                                     regress::RegressionTable(*manifest, *shard, *run), out);
+  if (delivered != 0) return delivered;
+  return static_cast<int>(run->failed() == 0 ? ExitCode::kOk : ExitCode::kCheckFailed);
+}
+
+cli::Runner SetupRegressCommand(CLI::App& tool) {
+  auto options = std::make_shared<RegressCommandOptions>();
+  CLI::App* command = tool.add_subcommand(
+      "regress", "Batch regression: run a manifest of cases, check figures against expectations");
+  command->add_option("MANIFEST", options->manifest_path, "Regression manifest (TOML, e.g. data/regress.toml)")
+      ->required();
+  command->add_option("-j,--jobs", options->jobs, "Cases run at once (default: one per hardware thread)")
+      ->check(CLI::NonNegativeNumber);
+  command->add_option("--shard", options->shard, "Run shard I of N (I/N, I 0-based; cases by name hash)")
+      ->capture_default_str();
+  command->add_option("--junit", options->junit_path, "Write JUnit XML for CI servers here (atomically)");
+  command->add_flag("--update", options->update,
+                    "Rewrite the manifest's expected values with the measured ones and print the diff");
+  command->add_option("--case", options->cases, "Run only this case (repeatable)");
+  command->add_option("--data", options->data_dir, "{data} directory (default: the manifest's directory)");
+  command->add_option("--tools", options->tools_dir,
+                      "Directory of valvemap, sysid, valvesim (default: this executable's)");
+  command->add_option("--work", options->work_dir,
+                      "Run cases in DIR/<case> and keep their outputs (default: a removed temporary dir)");
+  cli::AddOutputOptions(*command, options->output);
+  return [options] { return RunRegress(*options, std::cout); };
+}
+
+}  // namespace valvemap

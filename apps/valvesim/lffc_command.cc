@@ -1,0 +1,94 @@
+// valvesim lffc: the exported linearizing feedforward controller (thesis Fig. 5.8) in the loop on
+// the simulated valve, hoses, cylinder and arm; the test matrix of Sec. 5.5. lib/proof does the work.
+#include <algorithm>
+#include <iostream>
+#include <memory>
+
+#include "base/json_document.h"
+#include "base/provenance.h"
+#include "proof/lffc_run.h"
+#include "proof/loop_parameters.h"
+#include "proof/proof_report.h"
+#include "valvesim/bundled_pipeline.h"
+#include "valvesim/commands.h"
+
+namespace valvemap {
+
+cli::Runner SetupLffcCommand(CLI::App& tool) {
+  auto options = std::make_shared<LffcCommandOptions>();
+  CLI::App* command = tool.add_subcommand(
+      "lffc", "Runtime LFFC on the simulated valve + hoses + cylinder + arm: the thesis's Sec. 5.5 matrix "
+              "(24 constant velocities, 3 sinusoids, varying supply), mean %RSRE beside the thesis");
+  command->add_option("--model", options->documents.model_path, "Valve map (valvemap/orifice-model/1)");
+  command->add_option("--zone", options->documents.zone_path, "Zone of confidence (valvemap/zone/1)");
+  command->add_option("--controller", options->documents.controller_path,
+                      "Spool controller (valvemap/controller/1, from sysid design)");
+  command->add_option("--meter-out-bias", options->documents.meter_out_bias_m,
+                      "Meter-out deadzone bias [m], as given to valvemap export")
+      ->capture_default_str();
+  command->add_option("--rig", options->rig_path,
+                      "Rig description (valvemap/rig/1); default: the thesis rig. Its arm geometry and piston "
+                      "area feed the controller's kinematics (the header carries none)")
+      ->check(CLI::ExistingFile);
+  command->add_option("--seed", options->loop.seed, "Noise seed (case i runs on stream i)")->capture_default_str();
+  command->add_option("--temperature-degC", options->loop.temperature_degC, "Oil temperature [degC]")
+      ->capture_default_str();
+  command->add_option("--tip-length-m", options->loop.tip_link_length_m,
+                      "Pivot-to-tip length for the tip's vertical error [m]")
+      ->capture_default_str();
+  command->add_option("--case", options->case_names, "Run only these cases (names as in the table). Repeatable");
+  command->add_option("--plot", options->plot_directory,
+                      "Write one PNG per case (desired vs measured angular velocity) into this folder");
+  command->add_option("--csv", options->csv_directory,
+                      "Write each case's closed-loop record (1 ms rows, rig-log CSV) into this folder");
+  valvesim::AddBundledOptions(*command, options->bundled);
+  cli::AddOutputOptions(*command, options->output);
+  return [options] { return RunLffc(*options, std::cout); };
+}
+
+int RunLffc(const LffcCommandOptions& options, std::ostream& out) {
+  constexpr const char* kTool = "valvesim lffc";
+  if (Expected<void> valid = options.loop.Validate(); !valid) return cli::ReportError(kTool, valid.error());
+  std::vector<proof::LffcCase> cases;
+  for (const proof::LffcCase& c : proof::ThesisLffcMatrix()) {
+    if (options.case_names.empty() ||
+        std::find(options.case_names.begin(), options.case_names.end(), c.name) != options.case_names.end()) {
+      cases.push_back(c);
+    }
+  }
+  if (cases.size() < std::max<std::size_t>(1, options.case_names.size())) {
+    std::string known;
+    for (const proof::LffcCase& c : proof::ThesisLffcMatrix()) known += " " + c.name;
+    return cli::ReportError(kTool, {Error::Kind::kUsage, "--case: unknown case name; the cases are:" + known});
+  }
+  const Expected<sim::Rig> rig = sim::ReadRig(options.rig_path);
+  if (!rig) return cli::ReportError(kTool, rig.error());
+  Expected<proof::LoopInputs> inputs = valvesim::LoadLoop(options.documents, options.bundled, std::cerr);
+  if (!inputs) return cli::ReportError(kTool, inputs.error());
+  const vm_feedforward_controller controller = proof::MakeFeedforwardController(inputs->parameters, *rig);
+  const Expected<std::vector<proof::LffcResult>> results = proof::RunLffcMatrix(*rig, controller, cases, options.loop);
+  if (!results) return cli::ReportError(kTool, results.error());
+  if (!options.plot_directory.empty()) {
+    if (Expected<std::vector<std::string>> plots = proof::WriteLffcPlots(*results, options.plot_directory); !plots) {
+      return cli::ReportError(kTool, plots.error());
+    }
+  }
+  if (!options.csv_directory.empty()) {
+    if (Expected<std::vector<std::string>> files = proof::WriteLffcRecordings(*results, options.csv_directory); !files) {
+      return cli::ReportError(kTool, files.error());
+    }
+  }
+  Expected<nlohmann::json> provenance =
+      MakeProvenance(kTool, inputs->input_files,
+                     {{"seed", options.loop.seed}, {"temperature_degC", options.loop.temperature_degC},
+                      {"meter_out_bias_m", options.documents.meter_out_bias_m},
+                      {"rig", options.rig_path.empty() ? "default" : options.rig_path}, {"cases", options.case_names}});
+  if (!provenance) return cli::ReportError(kTool, provenance.error());
+  nlohmann::ordered_json document;
+  document["schema"] = SchemaName("lffc", 1);
+  document["provenance"] = *provenance;
+  document.update(proof::LffcJson(*results, options.loop));
+  return cli::Deliver(kTool, options.output, document, inputs->banner + proof::LffcTable(*results, options.loop), out);
+}
+
+}  // namespace valvemap

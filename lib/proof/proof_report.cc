@@ -1,0 +1,274 @@
+#include "proof/proof_report.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "log/csv_writer.h"
+#include "proof/angular_velocity.h"
+#include "plot/plot.h"
+
+namespace valvemap::proof {
+namespace {
+
+template <typename... Values>
+std::string Line(const char* format, Values... values) {
+  char text[256];
+  std::snprintf(text, sizeof text, format, values...);
+  return text;
+}
+
+Expected<void> MakeDirectory(const std::string& directory) {
+  std::error_code error;
+  std::filesystem::create_directories(directory, error);
+  if (error) return BadInput(directory + ": cannot create the directory: " + error.message());
+  return {};
+}
+
+// Counts of the target (issue 8): in-zone constant-velocity cases at or under 10 %, sinusoids at
+// or under the thesis's figure.
+struct LffcSummary {
+  int in_zone = 0, in_zone_ok = 0, sines = 0, sines_ok = 0;
+};
+
+LffcSummary Summarise(const std::vector<LffcResult>& results) {
+  LffcSummary s;
+  for (const LffcResult& r : results) {
+    if (r.spec.group == LffcGroup::kSinusoid && r.spec.thesis_pct) {
+      ++s.sines;
+      if (r.mean_rsre_pct <= *r.spec.thesis_pct) ++s.sines_ok;
+    }
+    if (r.spec.group == LffcGroup::kConstantVelocity && r.in_zone) {
+      ++s.in_zone;
+      if (r.mean_rsre_pct <= thesis::kInZoneRsreBound_pct) ++s.in_zone_ok;
+    }
+  }
+  return s;
+}
+
+}  // namespace
+
+std::string LffcTable(const std::vector<LffcResult>& results, const LffcOptions& options) {
+  std::string t;
+  t += Line("LFFC on the virtual rig (runtime vm_feedforward_step, 1 ms), oil %.1f degC, seed %llu\n",
+            options.temperature_degC, static_cast<unsigned long long>(options.seed));
+  t += "velocity: centred least-squares slope of the RVDT over 0.2 s; %RSRE = 100 |w - w_d| / |w_d|;\n"
+       "evaluated after the first " + Line("%.2f", options.transient_s) +
+       " s, sinusoids where |w_d| >= " + Line("%.0f", 100.0 * options.near_null_fraction) +
+       " % of the peak; in zone: >= " + Line("%.0f", 100.0 * options.in_zone_fraction) +
+       " % of the evaluated periods\n\n";
+  t += Line("%-24s %-8s %-10s %10s %10s %8s %5s %10s\n", "case", "Ps", "reference", "mean", "max", "in zone",
+            "zone", "thesis");
+  t += Line("%-24s %-8s %-10s %10s %10s %8s %5s %10s\n", "", "[MPa]", "model", "[%RSRE]", "[%RSRE]", "[%]", "",
+            "[%RSRE]");
+  for (const LffcResult& r : results) {
+    const LffcCase& c = r.spec;
+    const std::string thesis = c.thesis_pct                                  ? Line("%.2f", *c.thesis_pct)
+                               : c.group == LffcGroup::kConstantVelocity ? Line("<= %.0f", thesis::kInZoneRsreBound_pct)
+                               : c.group == LffcGroup::kVaryingSupply    ? Line("max <~ %.0f", thesis::kVaryingSupplyPeakRsre_pct)
+                                                                         : std::string("-");
+    const std::string ps = c.supply_swing_Pa != 0.0
+                               ? Line("%.2f-%.2f", (c.supply_Pa - c.supply_swing_Pa) * 1e-6,
+                                      (c.supply_Pa + c.supply_swing_Pa) * 1e-6)
+                               : Line("%.2f", c.supply_Pa * 1e-6);
+    t += Line("%-24s %-8s %-10s %10.2f %10.2f %8.1f %5s %10s\n", c.name.c_str(), ps.c_str(),
+              c.reference == ReferenceModel::kDesigned ? "designed" : "eq 5.11", r.mean_rsre_pct, r.max_rsre_pct,
+              100.0 * r.in_zone_fraction, r.in_zone ? "yes" : "OUT", thesis.c_str());
+    if (c.group == LffcGroup::kSinusoid) {
+      t += Line("%-24s drift after %.0f s %+.2f deg (thesis ~%.0f deg), tip vertical error max %.1f cm "
+                "(thesis < %.0f cm, link %.2f m)\n",
+                "", r.trace.t_s.back(), r.drift_rad / thesis::kDegree_rad, thesis::kSinusoidDrift_rad / thesis::kDegree_rad,
+                100.0 * r.tip_error_m, 100.0 * thesis::kSinusoidTipError_m, options.tip_link_length_m);
+    }
+  }
+  const LffcSummary s = Summarise(results);
+  t += Line("\nconstant velocity: %d of %d in-zone cases at or under %.0f %% mean %%RSRE\n", s.in_zone_ok, s.in_zone,
+            thesis::kInZoneRsreBound_pct);
+  t += Line("sinusoids: %d of %d at or under the thesis's mean %%RSRE\n", s.sines_ok, s.sines);
+  return t;
+}
+
+nlohmann::ordered_json LffcJson(const std::vector<LffcResult>& results, const LffcOptions& options) {
+  nlohmann::ordered_json d;
+  d["temperature_degC"] = options.temperature_degC;
+  d["seed"] = options.seed;
+  d["method"] = {
+      {"velocity_filter", "centred least-squares slope of the RVDT readings over 0.2 s (every 1 ms period)"},
+      {"rsre", "100 |w_measured - w_desired| / |w_desired| per period (eq 3.15, desired as reference)"},
+      {"evaluated", Line("after the first %g s; constant cases until the desired motion ends %g deg short of the "
+                         "far stop (minus the filter's half window); sinusoids where |w_desired| >= %g of its peak",
+                         options.transient_s, options.end_margin_rad / thesis::kDegree_rad,
+                         options.near_null_fraction)},
+      {"in_zone_rule", Line("in_zone when the runtime reports in_zone for >= %g of the evaluated periods",
+                            options.in_zone_fraction)},
+      {"tip_link_length_m", options.tip_link_length_m}};
+  nlohmann::ordered_json cases = nlohmann::ordered_json::array();
+  for (const LffcResult& r : results) {
+    const LffcCase& c = r.spec;
+    nlohmann::ordered_json j;
+    j["name"] = c.name;
+    j["group"] = ToString(c.group);
+    j["reference_model"] = ToString(c.reference);
+    j["supply_Pa"] = c.supply_Pa;
+    if (c.supply_swing_Pa != 0.0) {
+      j["supply_min_Pa"] = c.supply_Pa - c.supply_swing_Pa;
+      j["supply_max_Pa"] = c.supply_Pa + c.supply_swing_Pa;
+      j["supply_period_s"] = c.supply_period_s;
+    }
+    if (c.group == LffcGroup::kSinusoid) {
+      j["amplitude_rad"] = c.amplitude_rad;
+      j["frequency_Hz"] = c.frequency_Hz;
+    } else {
+      j["velocity_rad_s"] = c.velocity_rad_s;
+    }
+    j["mean_rsre_pct"] = r.mean_rsre_pct;
+    j["max_rsre_pct"] = r.max_rsre_pct;
+    j["evaluated_s"] = r.evaluated_periods * (r.trace.t_s.size() > 1 ? r.trace.t_s[1] - r.trace.t_s[0] : 0.0);
+    j["in_zone_fraction"] = r.in_zone_fraction;
+    j["in_zone"] = r.in_zone;
+    if (c.thesis_pct) j["thesis_pct"] = *c.thesis_pct;
+    if (c.group == LffcGroup::kSinusoid) {
+      j["drift_deg"] = r.drift_rad / thesis::kDegree_rad;
+      j["tip_error_m"] = r.tip_error_m;
+    }
+    cases.push_back(j);
+  }
+  d["cases"] = cases;
+  const LffcSummary s = Summarise(results);
+  d["summary"] = {{"in_zone_cases", s.in_zone},
+                  {"in_zone_within_10pct", s.in_zone_ok},
+                  {"sinusoids", s.sines},
+                  {"sinusoids_within_thesis", s.sines_ok}};
+  return d;
+}
+
+Expected<std::vector<std::string>> WriteLffcPlots(const std::vector<LffcResult>& results,
+                                                  const std::string& directory) {
+  if (Expected<void> made = MakeDirectory(directory); !made) return std::unexpected(made.error());
+  std::vector<std::string> paths;
+  for (const LffcResult& r : results) {
+    plot::Chart chart{.title = r.spec.name + Line(": mean %.2f %%RSRE", r.mean_rsre_pct),
+                      .x_axis = {"time t", "s"},
+                      .y_axis = {"angular velocity", "rad/s"}};
+    // The slope's window is truncated within half a window of either end: not drawn.
+    const std::size_t n = r.trace.t_s.size();
+    const double period = n > 1 ? r.trace.t_s[1] - r.trace.t_s[0] : 1.0;
+    const std::size_t half = static_cast<std::size_t>(std::lround(kVelocityHalfWindow_s / period));
+    std::vector<double> measured(n, std::nan("")), evaluated(n, std::nan(""));
+    for (std::size_t k = half; k + half < n; ++k) measured[k] = r.trace.measured_rad_s[k];
+    for (std::size_t k = 0; k < n; ++k) {
+      if (r.trace.evaluated[k]) evaluated[k] = r.trace.measured_rad_s[k];
+    }
+    chart.series.push_back({.label = "desired", .x = r.trace.t_s, .y = r.trace.desired_rad_s, .color = plot::kBlack});
+    chart.series.push_back(
+        {.label = "measured (RVDT, 0.2 s slope)", .x = r.trace.t_s, .y = measured, .color = plot::kSkyBlue,
+         .line_width = 1});
+    chart.series.push_back({.label = "evaluated", .x = r.trace.t_s, .y = evaluated, .color = plot::kVermillion});
+    const std::string path = (std::filesystem::path(directory) / ("lffc_" + r.spec.name + ".png")).string();
+    if (Expected<void> written = plot::WriteChartPng(chart, path); !written) return std::unexpected(written.error());
+    paths.push_back(path);
+  }
+  return paths;
+}
+
+Expected<std::vector<std::string>> WriteLffcRecordings(const std::vector<LffcResult>& results,
+                                                       const std::string& directory) {
+  if (Expected<void> made = MakeDirectory(directory); !made) return std::unexpected(made.error());
+  std::vector<std::string> paths;
+  for (const LffcResult& r : results) {
+    const LffcTrace& tr = r.trace;
+    const auto flags = [](const std::vector<char>& v) { return std::vector<double>(v.begin(), v.end()); };
+    const std::vector<OutputColumn> columns = {
+        {"t", "s", tr.t_s, 10},
+        {"w_d", "rad/s", tr.desired_rad_s, 7},
+        {"w", "rad/s", tr.measured_rad_s, 7},
+        {"theta_d", "deg", tr.desired_angle_rad, 7},
+        {"theta", "deg", tr.measured_angle_rad, 7},
+        {"ps", "MPa", tr.supply_Pa, 7},
+        {"p1", "MPa", tr.blank_Pa, 7},
+        {"dp", "MPa", tr.dp_Pa, 7},
+        {"q_d", "L/min", tr.flow_desired_m3_per_s, 7},
+        {"x_cmd", "mm", tr.spool_command_m, 7},
+        {"x", "mm", tr.spool_m, 7},
+        {"in_zone", "", flags(tr.in_zone), 1},
+        {"evaluated", "", flags(tr.evaluated), 1},
+        {"rsre_pct", "", tr.rsre_pct, 6}};
+    const std::string path = (std::filesystem::path(directory) / ("lffc_" + r.spec.name + ".csv")).string();
+    if (Expected<void> written = WriteRecording(path, {{"case", r.spec.name}, {"group", ToString(r.spec.group)}}, columns);
+        !written) {
+      return std::unexpected(written.error());
+    }
+    paths.push_back(path);
+  }
+  return paths;
+}
+
+std::string MrcStepTable(const MrcStepSummary& summary, const MrcStepOptions& options) {
+  std::string t = Line("MRC spool steps on the virtual rig (runtime vm_spool_controller, ports blocked), oil %.1f degC, "
+                       "seed %llu\nfigures of the true spool position; rise 10-90 %% of the final value, "
+                       "settling to +-2 %%\n\n",
+                       options.temperature_degC, static_cast<unsigned long long>(options.seed));
+  t += Line("%-18s %9s %9s %10s %10s %10s %10s %10s\n", "case", "step", "Ps", "rise", "overshoot", "ss error",
+            "settling", "ref. rise");
+  t += Line("%-18s %9s %9s %10s %10s %10s %10s %10s\n", "", "[mm]", "[MPa]", "[s]", "[%]", "[%]", "[s]", "[s]");
+  for (const MrcStepCase& c : summary.cases) {
+    const StepMetrics& m = c.result.spool;
+    t += Line("%-18s %9.2f %9.2f %10s %10.2f %10.2f %10.3f %10.3f\n", c.name.c_str(), c.step_m * 1e3,
+              c.supply_Pa * 1e-6, m.rose ? Line("%.3f", m.rise_time_s).c_str() : "never", m.overshoot_pct,
+              m.steady_state_error_pct, m.settling_time_s, c.result.reference.rise_time_s);
+  }
+  t += "\nrise-time spread across supply pressures (thesis < " + Line("%.1f", thesis::kMrcRiseTimeSpread_s) +
+       " s, no overshoot, steady state ~" + Line("%.0f", 100.0 * thesis::kMrcSteadyStateRatio) + " %):\n";
+  for (std::size_t i = 0; i < summary.rise_time_spread_s.size(); ++i) {
+    t += Line("  %.2f mm: %.3f s\n", options.steps_m[i] * 1e3, summary.rise_time_spread_s[i]);
+  }
+  return t;
+}
+
+nlohmann::ordered_json MrcStepJson(const MrcStepSummary& summary, const MrcStepOptions& options) {
+  nlohmann::ordered_json d;
+  d["temperature_degC"] = options.temperature_degC;
+  d["seed"] = options.seed;
+  nlohmann::ordered_json cases = nlohmann::ordered_json::array();
+  for (const MrcStepCase& c : summary.cases) {
+    const StepMetrics& m = c.result.spool;
+    const double period = c.result.trace.t_s.size() > 1 ? c.result.trace.t_s[1] - c.result.trace.t_s[0] : 0.0;
+    cases.push_back({{"name", c.name},
+                     {"step_m", c.step_m},
+                     {"supply_Pa", c.supply_Pa},
+                     {"rise_time_s", m.rise_time_s},
+                     {"rose", m.rose},
+                     {"overshoot_pct", m.overshoot_pct},
+                     {"steady_state_error_pct", m.steady_state_error_pct},
+                     {"settling_time_s", m.settling_time_s},
+                     {"reference_rise_time_s", c.result.reference.rise_time_s},
+                     {"saturated_s", c.result.saturated_periods * period}});
+  }
+  d["cases"] = cases;
+  nlohmann::ordered_json spread = nlohmann::ordered_json::array();
+  for (std::size_t i = 0; i < summary.rise_time_spread_s.size(); ++i) {
+    spread.push_back({{"step_m", options.steps_m[i]}, {"spread_s", summary.rise_time_spread_s[i]}});
+  }
+  d["rise_time_spread_s"] = spread;
+  return d;
+}
+
+Expected<std::vector<std::string>> WriteMrcStepPlots(const MrcStepSummary& summary, const std::string& directory) {
+  if (Expected<void> made = MakeDirectory(directory); !made) return std::unexpected(made.error());
+  std::vector<std::string> paths;
+  for (const MrcStepCase& c : summary.cases) {
+    const SpoolStepTrace& tr = c.result.trace;
+    plot::Chart chart{.title = "MRC spool step " + c.name,
+                      .x_axis = {"time t", "s"},
+                      .y_axis = {"spool x", "mm", 1e3}};
+    chart.series.push_back({.label = "command", .x = tr.t_s, .y = tr.command_m, .color = plot::kBlack});
+    chart.series.push_back({.label = "reference model", .x = tr.t_s, .y = tr.reference_m, .color = plot::kVermillion});
+    chart.series.push_back({.label = "spool (LVDT)", .x = tr.t_s, .y = tr.measured_m, .color = plot::kBlue});
+    const std::string path = (std::filesystem::path(directory) / ("mrc_step_" + c.name + ".png")).string();
+    if (Expected<void> written = plot::WriteChartPng(chart, path); !written) return std::unexpected(written.error());
+    paths.push_back(path);
+  }
+  return paths;
+}
+
+}  // namespace valvemap::proof

@@ -1,0 +1,53 @@
+// What people and CI read from the closed-loop runs: text tables beside the thesis's figures,
+// JSON documents, and one PNG per case.
+//
+// `valvesim lffc --json` / `-o FILE`, schema valvemap/lffc/1:
+//   provenance                  tool, version, inputs (documents, SHA-256), options, date
+//   temperature_degC, seed      of the run
+//   method                      {velocity_filter, rsre, evaluated, in_zone_rule, tip_link_length_m}
+//                               (text: how the figures are read, lffc_run.h)
+//   cases[]                     {name, group, reference_model, supply_Pa, velocity_rad_s,
+//                                frequency_Hz, mean_rsre_pct, max_rsre_pct, evaluated_s,
+//                                in_zone_fraction, in_zone, thesis_pct (where the thesis prints
+//                                one), drift_deg and tip_error_m (sinusoids)}
+//   summary                     {in_zone_cases, in_zone_within_10pct, sinusoids_within_thesis}
+// `valvesim mrc-step --json`, schema valvemap/mrc-step/1:
+//   provenance, temperature_degC, seed
+//   cases[]                     {name, step_m, supply_Pa, rise_time_s, overshoot_pct,
+//                                steady_state_error_pct, settling_time_s, rose,
+//                                reference_rise_time_s, saturated_s}
+//   rise_time_spread_s[]        {step_m, spread_s} (thesis: < 0.1 s)
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "base/error.h"
+#include "proof/lffc_run.h"
+#include "proof/mrc_step.h"
+
+namespace valvemap::proof {
+
+// The table: one line per case with the thesis's figure beside it, then the summary lines.
+std::string LffcTable(const std::vector<LffcResult>& results, const LffcOptions& options);
+// The document's body after schema and provenance.
+nlohmann::ordered_json LffcJson(const std::vector<LffcResult>& results, const LffcOptions& options);
+// <directory>/lffc_<name>.png per case: desired and measured angular velocity [rad/s] against
+// time [s], the evaluated window shaded by markers. Creates the directory. Returns the paths.
+Expected<std::vector<std::string>> WriteLffcPlots(const std::vector<LffcResult>& results,
+                                                  const std::string& directory);
+
+// <directory>/lffc_<name>.csv per case, one row per control period in the rig-log format
+// (log/csv_writer.h): t [s], w_d, w [rad/s] (desired, measured), theta_d, theta [deg], ps, p1,
+// dp [MPa] (supply, blank side, the active edge's drop), q_d [L/min] (desired blank-side flow),
+// x_cmd, x [mm] (spool command, LVDT), in_zone, evaluated (0/1), rsre_pct (%RSRE of the period).
+Expected<std::vector<std::string>> WriteLffcRecordings(const std::vector<LffcResult>& results,
+                                                       const std::string& directory);
+
+std::string MrcStepTable(const MrcStepSummary& summary, const MrcStepOptions& options);
+nlohmann::ordered_json MrcStepJson(const MrcStepSummary& summary, const MrcStepOptions& options);
+// <directory>/mrc_step_<name>.png per case: command, reference model and spool [mm] against time.
+Expected<std::vector<std::string>> WriteMrcStepPlots(const MrcStepSummary& summary, const std::string& directory);
+
+}  // namespace valvemap::proof

@@ -1,0 +1,12 @@
+# Batch regression (issue 8): a TOML manifest of cases over recorded data, run as child
+# processes of the tools in parallel, checked against expected figures with tolerances.
+valvemap_add_library(NAME regress
+  SOURCES manifest.cc check.cc zone_overlap.cc shard.cc child_process.cc case_run.cc regression.cc
+          regress_report.cc manifest_update.cc
+  DEPS valvemap::base valvemap::zone tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+
+
+valvemap_add_test(NAME regress_test
+  SOURCES test/manifest_test.cc test/manifest_badinput_test.cc test/check_test.cc test/shard_test.cc
+          test/manifest_update_test.cc test/regress_report_test.cc
+  DEPS valvemap::regress LibXml2::LibXml2)

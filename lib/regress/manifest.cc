@@ -1,0 +1,354 @@
+#include "regress/manifest.h"
+
+#include <algorithm>
+#include <array>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <toml++/toml.h>
+
+namespace valvemap::regress {
+namespace {
+
+constexpr std::array<const char*, 8> kToleranceKeys = {"sigma", "rel", "abs", "max",
+                                                       "min", "poles_rel", "iou_min", "sha256_from"};
+constexpr std::array<const char*, 4> kCaseKeys = {"name", "description", "steps", "check"};
+constexpr std::array<const char*, 6> kCheckKeys = {"figure", "document", "pointer", "unit",
+                                                   "expected", "k"};
+
+SourcePosition Begin(const toml::node& node) {
+  return {static_cast<long>(node.source().begin.line), static_cast<long>(node.source().begin.column)};
+}
+
+SourcePosition KeyPosition(const toml::key& key) {
+  return {static_cast<long>(key.source().begin.line), static_cast<long>(key.source().begin.column)};
+}
+
+SourceRange Range(const toml::node& node) {
+  return {Begin(node), {static_cast<long>(node.source().end.line),
+                        static_cast<long>(node.source().end.column)}};
+}
+
+template <std::size_t N>
+std::string JoinKeys(const std::array<const char*, N>& keys) {
+  std::string text;
+  for (const char* key : keys) text += (text.empty() ? "" : ", ") + std::string(key);
+  return text;
+}
+
+// Reads the manifest's TOML tree into Manifest, with file:line:column on every error.
+class ManifestReader {
+ public:
+  explicit ManifestReader(std::string path) : path_(std::move(path)) {}
+
+  std::unexpected<Error> ErrorAt(SourcePosition at, const std::string& message) const {
+    return BadInputAt(path_, at.line, at.column, message);
+  }
+  std::unexpected<Error> ErrorAt(const toml::node& node, const std::string& message) const {
+    return ErrorAt(Begin(node), message);
+  }
+
+  template <std::size_t N>
+  Expected<void> CheckKeys(const toml::table& table, const std::array<const char*, N>& known,
+                           const std::string& where, bool tolerance_keys) const {
+    for (const auto& [key, node] : table) {
+      const bool ok = std::find(known.begin(), known.end(), key.str()) != known.end() ||
+                      (tolerance_keys && ToleranceKindFromString(key.str()).has_value());
+      if (!ok) {
+        return ErrorAt(KeyPosition(key),
+                       "unknown key \"" + std::string(key.str()) + "\" in " + where +
+                           " (expected one of: " + JoinKeys(known) +
+                           (tolerance_keys ? ", " + JoinKeys(kToleranceKeys) : std::string()) + ")");
+      }
+    }
+    return {};
+  }
+
+  Expected<std::string> String(const toml::table& table, std::string_view key, SourcePosition owner,
+                               const std::string& where, bool required) const {
+    const toml::node* node = table.get(key);
+    if (!node) {
+      if (!required) return std::string();
+      return ErrorAt(owner, "expected " + std::string(key) + " = \"...\" in " + where);
+    }
+    if (!node->is_string()) return ErrorAt(*node, "expected a string for " + std::string(key));
+    const std::string value = node->as_string()->get();
+    if (required && value.empty()) return ErrorAt(*node, "expected a non-empty " + std::string(key));
+    return value;
+  }
+
+  Expected<double> Number(const toml::node& node, const std::string& what) const {
+    if (const auto* f = node.as_floating_point()) return f->get();
+    if (const auto* i = node.as_integer()) return static_cast<double>(i->get());
+    return ErrorAt(node, "expected a number for " + what);
+  }
+
+  Expected<Step> ReadStep(const toml::node& node) const {
+    const toml::array* words = node.as_array();
+    if (!words || words->empty()) {
+      return ErrorAt(node, "expected a step as a non-empty array of strings, e.g. [\"valvemap\", \"fit\", ...]");
+    }
+    Step step;
+    step.position = Begin(node);
+    for (const toml::node& word : *words) {
+      if (!word.is_string()) return ErrorAt(word, "expected a string (a word of the command line)");
+      const std::string text = word.as_string()->get();
+      for (std::size_t open = text.find('{'); open != std::string::npos; open = text.find('{', open + 1)) {
+        const std::size_t close = text.find('}', open);
+        const std::string name = close == std::string::npos ? text.substr(open) : text.substr(open, close - open + 1);
+        if (name != "{data}" && name != "{work}") {
+          return ErrorAt(word, "unknown placeholder \"" + name + "\" (expected {data} or {work})");
+        }
+      }
+      step.args.push_back(text);
+    }
+    const std::string& tool = step.args.front();
+    if (std::find(std::begin(kManifestTools), std::end(kManifestTools), tool) == std::end(kManifestTools)) {
+      return ErrorAt(*words->get(0), "expected a tool (valvemap, sysid or valvesim), got \"" + tool + "\"");
+    }
+    const auto redirect = std::find(step.args.begin(), step.args.end(), ">");
+    if (redirect != step.args.end()) {
+      const auto at = static_cast<std::size_t>(redirect - step.args.begin());
+      if (at + 2 != step.args.size() || step.args.back().empty()) {
+        return ErrorAt(*words->get(at), "expected \">\" to be followed by one file name, last in the step");
+      }
+      step.stdout_file = step.args.back();
+      step.args.resize(at);
+    }
+    return step;
+  }
+
+  Expected<Check> ReadCheck(const toml::node& node) const {
+    const toml::table* table = node.as_table();
+    if (!table) return ErrorAt(node, "expected a [[case.check]] table");
+    Check check;
+    // The check's first key in text order locates it (toml++ tables iterate by key name).
+    for (const auto& [key, value] : *table) {
+      (void)value;
+      const SourcePosition p = KeyPosition(key);
+      if (check.position.line == 0 || p.line < check.position.line ||
+          (p.line == check.position.line && p.column < check.position.column)) {
+        check.position = p;
+      }
+    }
+    if (check.position.line == 0) check.position = Begin(node);
+    if (Expected<void> keys = CheckKeys(*table, kCheckKeys, "a check", true); !keys) return std::unexpected(keys.error());
+    Expected<std::string> figure = String(*table, "figure", check.position, "a check", true);
+    if (!figure) return std::unexpected(figure.error());
+    check.figure = *figure;
+    const std::string where = "check \"" + check.figure + "\"";
+    Expected<std::string> document = String(*table, "document", check.position, where, true);
+    if (!document) return std::unexpected(document.error());
+    check.document = *document;
+
+    std::vector<std::pair<std::string, const toml::node*>> tolerance;
+    for (const char* key : kToleranceKeys) {
+      if (const toml::node* t = table->get(key)) tolerance.emplace_back(key, t);
+    }
+    if (tolerance.size() != 1) {
+      return ErrorAt(tolerance.size() > 1 ? Begin(*tolerance[1].second) : check.position,
+                     "expected exactly one tolerance key (" + JoinKeys(kToleranceKeys) + ") in " + where +
+                         ", found " + (tolerance.empty() ? std::string("none") : std::to_string(tolerance.size())));
+    }
+    check.kind = *ToleranceKindFromString(tolerance[0].first);
+    const toml::node& tol = *tolerance[0].second;
+    if (table->get("k") && check.kind != ToleranceKind::kSigma) {
+      return ErrorAt(*table->get("k"), "k belongs to a sigma check; " + where + " has " + tolerance[0].first);
+    }
+    switch (check.kind) {
+      case ToleranceKind::kSigma: {
+        if (!tol.is_string() || tol.as_string()->get().empty()) {
+          return ErrorAt(tol, "expected sigma = \"/pointer/to/the/standard/error\" in " + where);
+        }
+        check.sigma_pointer = tol.as_string()->get();
+        check.tolerance = 3.0;
+        if (const toml::node* k = table->get("k")) {
+          Expected<double> value = Number(*k, "k");
+          if (!value) return std::unexpected(value.error());
+          if (!(*value > 0.0)) return ErrorAt(*k, "expected k > 0 (standard errors)");
+          check.tolerance = *value;
+        }
+        break;
+      }
+      case ToleranceKind::kSha256:
+        if (!tol.is_string() || tol.as_string()->get().empty()) {
+          return ErrorAt(tol, "expected sha256_from = \"start of the first digested line\" in " + where);
+        }
+        check.digest_from = tol.as_string()->get();
+        break;
+      default: {
+        Expected<double> value = Number(tol, tolerance[0].first);
+        if (!value) return std::unexpected(value.error());
+        const bool bound = check.kind == ToleranceKind::kMax || check.kind == ToleranceKind::kMin;
+        if (!std::isfinite(*value) || (!bound && *value < 0.0)) {
+          return ErrorAt(tol, "expected a finite " + std::string(bound ? "" : "non-negative ") + "number for " +
+                                  tolerance[0].first);
+        }
+        check.tolerance = *value;
+      }
+    }
+
+    const bool needs_pointer = check.kind != ToleranceKind::kSha256;
+    Expected<std::string> pointer = String(*table, "pointer", check.position, where, needs_pointer);
+    if (!pointer) return std::unexpected(pointer.error());
+    check.pointer = *pointer;
+    for (const std::string* p : {&check.pointer, &check.sigma_pointer}) {
+      if (!p->empty() && p->front() != '/') {
+        const toml::node* at = p == &check.pointer ? table->get("pointer") : &tol;
+        return ErrorAt(*at, "expected a JSON pointer starting with '/', got \"" + *p + "\"");
+      }
+    }
+    // Poles are in rad/s, an IoU and a digest have no unit; every other figure names its unit.
+    const bool needs_unit = check.kind != ToleranceKind::kSha256 && check.kind != ToleranceKind::kZoneIou &&
+                            check.kind != ToleranceKind::kPoles;
+    if (!needs_unit && table->get("unit")) {
+      return ErrorAt(*table->get("unit"), "a " + ToString(check.kind) + " check has no unit (" + where + ")");
+    }
+    Expected<std::string> unit = String(*table, "unit", check.position, where, needs_unit);
+    if (!unit) return std::unexpected(unit.error());
+    check.unit = needs_unit ? *unit : (check.kind == ToleranceKind::kPoles ? "rad/s" : "1");
+
+    const toml::node* expected = table->get("expected");
+    if (!expected) return ErrorAt(check.position, "expected expected = ... in " + where);
+    check.expected_range = Range(*expected);
+    switch (check.kind) {
+      case ToleranceKind::kPoles: {
+        const toml::array* poles = expected->as_array();
+        if (!poles || poles->empty()) return ErrorAt(*expected, "expected poles as [[re, im], ...] (rad/s)");
+        for (const toml::node& pole : *poles) {
+          const toml::array* pair = pole.as_array();
+          if (!pair || pair->size() != 2) return ErrorAt(pole, "expected a pole as [re, im] (rad/s)");
+          Expected<double> re = Number(*pair->get(0), "a pole's real part");
+          if (!re) return std::unexpected(re.error());
+          Expected<double> im = Number(*pair->get(1), "a pole's imaginary part");
+          if (!im) return std::unexpected(im.error());
+          check.expected_poles.emplace_back(*re, *im);
+        }
+        break;
+      }
+      case ToleranceKind::kZoneIou:
+      case ToleranceKind::kSha256:
+        if (!expected->is_string() || expected->as_string()->get().empty()) {
+          return ErrorAt(*expected, check.kind == ToleranceKind::kSha256
+                                        ? "expected the digest as a string of 64 hex digits"
+                                        : "expected the expected zone's file (valvemap/zone/1) as a string");
+        }
+        check.expected_text = expected->as_string()->get();
+        break;
+      default: {
+        Expected<double> value = Number(*expected, "expected");
+        if (!value) return std::unexpected(value.error());
+        if (!std::isfinite(*value)) return ErrorAt(*expected, "expected a finite number for expected");
+        check.expected = *value;
+      }
+    }
+    return check;
+  }
+
+  Expected<Case> ReadCase(const toml::node& node) const {
+    const toml::table* table = node.as_table();
+    if (!table) return ErrorAt(node, "expected a [[case]] table");
+    Case c;
+    c.position = Begin(node);
+    if (Expected<void> keys = CheckKeys(*table, kCaseKeys, "a case", false); !keys) return std::unexpected(keys.error());
+    Expected<std::string> name = String(*table, "name", c.position, "a case", true);
+    if (!name) return std::unexpected(name.error());
+    c.name = *name;
+    if (!std::all_of(c.name.begin(), c.name.end(), [](char ch) {
+          return std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '_' || ch == '.';
+        }) || c.name.front() == '.') {
+      return ErrorAt(*table->get("name"), "expected a case name of letters, digits, '-', '_' and '.' "
+                                          "(it names the work directory), got \"" + c.name + "\"");
+    }
+    Expected<std::string> description = String(*table, "description", c.position, "a case", false);
+    if (!description) return std::unexpected(description.error());
+    c.description = *description;
+    const std::string where = "case \"" + c.name + "\"";
+    const toml::node* steps = table->get("steps");
+    if (!steps || !steps->is_array() || steps->as_array()->empty()) {
+      return ErrorAt(steps ? Begin(*steps) : c.position, "expected steps = [[\"tool\", ...], ...] in " + where);
+    }
+    for (const toml::node& s : *steps->as_array()) {
+      Expected<Step> step = ReadStep(s);
+      if (!step) return std::unexpected(step.error());
+      c.steps.push_back(std::move(*step));
+    }
+    const toml::node* checks = table->get("check");
+    if (!checks || !checks->is_array_of_tables() || checks->as_array()->empty()) {
+      return ErrorAt(checks ? Begin(*checks) : c.position, "expected at least one [[case.check]] in " + where);
+    }
+    std::set<std::string> figures;
+    for (const toml::node& k : *checks->as_array()) {
+      Expected<Check> check = ReadCheck(k);
+      if (!check) return std::unexpected(check.error());
+      if (!figures.insert(check->figure).second) {
+        return ErrorAt(check->position, "figure \"" + check->figure + "\" appears twice in " + where);
+      }
+      c.checks.push_back(std::move(*check));
+    }
+    return c;
+  }
+
+ private:
+  std::string path_;
+};
+
+}  // namespace
+
+std::string ToString(ToleranceKind kind) {
+  return kToleranceKeys[static_cast<std::size_t>(kind)];
+}
+
+Expected<ToleranceKind> ToleranceKindFromString(std::string_view key) {
+  for (std::size_t i = 0; i < kToleranceKeys.size(); ++i) {
+    if (key == kToleranceKeys[i]) return static_cast<ToleranceKind>(i);
+  }
+  return BadInput("unknown tolerance \"" + std::string(key) + "\" (expected one of: " + JoinKeys(kToleranceKeys) + ")");
+}
+
+Expected<Manifest> ParseManifest(std::string_view text, const std::string& path) {
+  toml::table root;
+  try {
+    root = toml::parse(text, std::string_view(path));
+  } catch (const toml::parse_error& e) {
+    return BadInputAt(path, static_cast<long>(e.source().begin.line), static_cast<long>(e.source().begin.column),
+                      "expected valid TOML: " + std::string(e.description()));
+  }
+  const ManifestReader reader(path);
+  Manifest manifest;
+  manifest.path = path;
+  manifest.directory = std::filesystem::absolute(std::filesystem::path(path)).parent_path().lexically_normal().string();
+  manifest.text = std::string(text);
+  for (const auto& [key, node] : root) {
+    if (key.str() != "case") {
+      return reader.ErrorAt(KeyPosition(key),
+                            "unknown key \"" + std::string(key.str()) + "\" (expected [[case]] tables)");
+    }
+  }
+  const toml::node* cases = root.get("case");
+  if (!cases || !cases->is_array_of_tables() || cases->as_array()->empty()) {
+    return reader.ErrorAt(cases ? Begin(*cases) : SourcePosition{1, 1}, "expected at least one [[case]]");
+  }
+  std::set<std::string> names;
+  for (const toml::node& node : *cases->as_array()) {
+    Expected<Case> c = reader.ReadCase(node);
+    if (!c) return std::unexpected(c.error());
+    if (!names.insert(c->name).second) return reader.ErrorAt(c->position, "case \"" + c->name + "\" appears twice");
+    manifest.cases.push_back(std::move(*c));
+  }
+  return manifest;
+}
+
+Expected<Manifest> ReadManifest(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return BadInput("cannot open " + path + ": " + std::strerror(errno));
+  std::ostringstream text;
+  text << in.rdbuf();
+  return ParseManifest(text.str(), path);
+}
+
+}  // namespace valvemap::regress

@@ -1,0 +1,123 @@
+// The regression manifest (`valvemap regress`, issue 8): a TOML file of cases, each what a user
+// would run on the command line (an ordered list of tool invocations in a fresh work directory)
+// followed by checks of the figures the steps wrote, each with its expected value and tolerance.
+//
+//   [[case]]
+//   name = "fit"                          # unique; letters, digits, '-', '_', '.'
+//   description = "..."                   # optional
+//   steps = [                             # run in order in the case's work directory
+//     ["valvemap", "fit", "{data}/sim-static/*.csv", "--branch", "positive", "-o", "model.json"],
+//     ["valvesim", "lffc", "--json", ">", "lffc.json"],     # "> FILE" last: stdout to FILE
+//   ]
+//     [[case.check]]
+//     figure = "C4"                       # the name in the table and in failure messages
+//     document = "model.json"             # a file the steps wrote, relative to the work directory
+//     pointer = "/coefficients/C4"        # JSON pointer (RFC 6901) to the measured value
+//     unit = "m^2/(s Pa^0.5)"             # printed beside every number of the check
+//     expected = 9.5716e-05               # what --update rewrites
+//     sigma = "/stderr/C4"                # exactly one tolerance key, see ToleranceKind
+//     k = 3
+//
+// Steps: the first word is a tool (valvemap, sysid or valvesim), found in the tools directory.
+// Placeholders {data} (the data directory: the manifest's own, or --data) and {work} (the case's
+// work directory); an argument with * ? or [ is a glob, expanded in sorted (byte) order. Every
+// step's stderr goes to step<i>.stderr (i from 1), its stdout to step<i>.stdout unless "> FILE".
+//
+// Errors are bad input (exit 3) with the place in the manifest, e.g.
+//   data/regress.toml:12:3: unknown key "expectd" in a check (expected one of: figure, ...)
+//   data/regress.toml:4:13: expected a tool (valvemap, sysid or valvesim), got "rm"
+//   data/regress.toml:9:1: expected exactly one tolerance key (sigma, rel, abs, max, min,
+//     poles_rel, iou_min, sha256_from) in check "C4", found none
+// Lines and columns are 1-based; columns count UTF-8 characters (toml++ source regions).
+#pragma once
+
+#include <complex>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "base/error.h"
+
+namespace valvemap::regress {
+
+// A place in the manifest text: 1-based line, 1-based column in UTF-8 characters.
+struct SourcePosition {
+  long line = 0;
+  long column = 0;
+};
+
+// [begin, end) of a value in the manifest text (what --update replaces).
+struct SourceRange {
+  SourcePosition begin;
+  SourcePosition end;
+};
+
+// How a measured figure is compared with its expected value (the TOML key that selects it):
+enum class ToleranceKind {
+  kSigma,     // sigma = "/pointer/to/stderr", k = 3: |measured - expected| <= k * stderr, the
+              // standard error read from the same document (coefficient drift)
+  kRelative,  // rel = 0.02: |measured - expected| <= rel * |expected|
+  kAbsolute,  // abs = 0.5: |measured - expected| <= abs, in the check's unit
+  kMax,       // max = 5: measured <= max (an upper bound, e.g. %RSRE); expected is the baseline
+  kMin,       // min = 95: measured >= min (a lower bound, e.g. fit %); expected is the baseline
+  kPoles,     // poles_rel = 0.02: the measured poles ([[re, im], ...], rad/s) matched to the
+              // expected ones in order of magnitude, each within poles_rel * |expected pole|
+  kZoneIou,   // iou_min = 0.9: intersection over union of the measured zone polygons with the
+              // expected zone (expected = a valvemap/zone/1 file relative to the manifest)
+  kSha256,    // sha256_from = "#ifndef": SHA-256 of the document from its first line starting
+              // with that text (a banner with paths, dates and input hashes is left out)
+};
+std::string ToString(ToleranceKind kind);  // the TOML key: "sigma", "rel", ...
+Expected<ToleranceKind> ToleranceKindFromString(std::string_view key);
+
+struct Check {
+  std::string figure;
+  std::string document;  // relative to the case's work directory
+  std::string pointer;   // JSON pointer; empty for kSha256
+  std::string unit;      // unit of the figure as printed ("1" for a pure number); not given
+                         // for poles (rad/s), iou_min and sha256_from
+  ToleranceKind kind = ToleranceKind::kRelative;
+  double tolerance = 0.0;       // k, rel, abs, max, min, poles_rel or iou_min (unused: sha256)
+  std::string sigma_pointer;    // kSigma: pointer to the standard error in the same document
+  std::string digest_from;      // kSha256
+  // The expected value: a number (kSigma .. kMin), poles (kPoles), the expected zone's file
+  // (kZoneIou) or a lower-case hex digest (kSha256).
+  double expected = 0.0;
+  std::vector<std::complex<double>> expected_poles;
+  std::string expected_text;
+  SourceRange expected_range;  // where the expected value is written
+  SourcePosition position;     // the check's first key, for messages
+};
+
+struct Step {
+  std::vector<std::string> args;  // args[0] is the tool; placeholders not yet substituted
+  std::string stdout_file;        // from "> FILE"; empty: step<i>.stdout
+  SourcePosition position;
+};
+
+struct Case {
+  std::string name;
+  std::string description;
+  std::vector<Step> steps;
+  std::vector<Check> checks;
+  SourcePosition position;
+};
+
+struct Manifest {
+  std::string path;       // as given (for messages)
+  std::string directory;  // the manifest's directory (absolute): default {data}, expected files
+  std::string text;       // the manifest as read (for --update)
+  std::vector<Case> cases;
+};
+
+// The tools a step may run.
+inline constexpr const char* kManifestTools[] = {"valvemap", "sysid", "valvesim"};
+
+// Parses manifest `text`; `path` names it in messages and gives the manifest's directory.
+Expected<Manifest> ParseManifest(std::string_view text, const std::string& path);
+
+// Reads and parses the manifest at `path` ("cannot open PATH: reason" when unreadable).
+Expected<Manifest> ReadManifest(const std::string& path);
+
+}  // namespace valvemap::regress

@@ -1,0 +1,143 @@
+// valvesim mrc-step and lffc through the tool's dispatch (issue 8): the JSON fields CI reads,
+// determinism, the PNG and CSV outputs, and exit codes for bad input and bad usage.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "common/cli.h"
+#include "proof/test/loop_fixture.h"
+#include "stream_capture.h"
+#include "valvesim/commands.h"
+
+namespace valvemap {
+namespace {
+
+cli::Tool Valvesim() { return {"valvesim", "test", {SetupMrcStepCommand, SetupLffcCommand}}; }
+
+int RunValvesim(std::vector<std::string> args, std::string* printed) {
+  args.insert(args.begin(), "valvesim");
+  std::vector<char*> argv;
+  for (std::string& arg : args) argv.push_back(arg.data());
+  std::ostringstream captured;
+  std::streambuf* saved = std::cout.rdbuf(captured.rdbuf());
+  const int code = cli::RunTool(Valvesim(), static_cast<int>(argv.size()), argv.data());
+  std::cout.rdbuf(saved);
+  *printed = captured.str();
+  return code;
+}
+
+class ClosedLoopCommand : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ::setenv("SOURCE_DATE_EPOCH", "0", 1);  // provenance date fixed: outputs comparable byte for byte
+    documents_ = proof::testing::WriteLoopDocuments(dir_, proof::testing::ExactMap(proof::testing::ExactMapRig()),
+                                                    proof::testing::ThesisCornerDesign());
+  }
+  std::vector<std::string> Documents() const {
+    return {"--model", documents_.model_path, "--zone", documents_.zone_path, "--controller",
+            documents_.controller_path};
+  }
+  std::vector<std::string> Lffc(std::vector<std::string> extra) const {
+    std::vector<std::string> args = {"lffc"};
+    for (const std::string& a : Documents()) args.push_back(a);
+    args.insert(args.end(), extra.begin(), extra.end());
+    return args;
+  }
+  proof::testing::ScratchDir dir_{"valvemap_closed_loop_command_test"};
+  proof::LoopDocuments documents_;
+};
+
+// The fields a CI check reads (issue 8): cases[] with name, mean_rsre_pct, in_zone, and
+// thesis_pct exactly where the thesis prints one.
+TEST_F(ClosedLoopCommand, LffcJsonFields) {
+  std::string printed;
+  ASSERT_EQ(RunValvesim(Lffc({"--case", "const+0.3_6.21MPa", "--case", "sine0.3Hz_5.17MPa", "--json"}), &printed), 0);
+  const nlohmann::json d = nlohmann::json::parse(printed);
+  EXPECT_EQ(d["schema"], "valvemap/lffc/1");
+  ASSERT_EQ(d["cases"].size(), 2u);
+  for (const auto& c : d["cases"]) {
+    EXPECT_TRUE(c["name"].is_string());
+    EXPECT_TRUE(c["mean_rsre_pct"].is_number());
+    EXPECT_TRUE(c["in_zone"].is_boolean());
+  }
+  EXPECT_EQ(d["cases"][0]["name"], "const+0.3_6.21MPa");
+  EXPECT_FALSE(d["cases"][0].contains("thesis_pct"));
+  EXPECT_EQ(d["cases"][1]["thesis_pct"], 8.40);  // thesis Sec. 5.5.2, 0.3 Hz
+  EXPECT_TRUE(d["cases"][1]["drift_deg"].is_number());
+  EXPECT_TRUE(d["cases"][1]["tip_error_m"].is_number());
+}
+
+// Same inputs and seed, same bytes; -o writes what --json prints; --plot and --csv one file per case.
+TEST_F(ClosedLoopCommand, LffcDeterministicAndWritesItsFiles) {
+  std::string first, second, table;
+  const std::string json_path = dir_.Path("lffc.json");
+  ASSERT_EQ(RunValvesim(Lffc({"--case", "const-0.3_4.83MPa", "--json"}), &first), 0);
+  ASSERT_EQ(RunValvesim(Lffc({"--case", "const-0.3_4.83MPa", "--json"}), &second), 0);
+  EXPECT_EQ(first, second);
+  ASSERT_EQ(RunValvesim(Lffc({"--case", "const-0.3_4.83MPa", "-o", json_path, "--plot", dir_.Path("png"), "--csv",
+                      dir_.Path("csv")}),
+                &table),
+            0);
+  EXPECT_EQ(testing::ReadAll(json_path), first);
+  EXPECT_NE(table.find("const-0.3_4.83MPa"), std::string::npos) << table;
+  EXPECT_NE(table.find("[%RSRE]"), std::string::npos) << table;
+  EXPECT_TRUE(std::filesystem::exists(dir_.Path("png/lffc_const-0.3_4.83MPa.png")));
+  EXPECT_TRUE(std::filesystem::exists(dir_.Path("csv/lffc_const-0.3_4.83MPa.csv")));
+}
+
+TEST_F(ClosedLoopCommand, MrcStepJsonFields) {
+  std::string printed;
+  ASSERT_EQ(RunValvesim({"mrc-step", "--model", documents_.model_path, "--controller", documents_.controller_path,
+                 "--steps-mm", "1", "--supply-MPa", "3.45,6.89", "--duration-s", "1", "--json"},
+                &printed),
+            0);
+  const nlohmann::json d = nlohmann::json::parse(printed);
+  EXPECT_EQ(d["schema"], "valvemap/mrc-step/1");
+  ASSERT_EQ(d["cases"].size(), 2u);
+  for (const char* field : {"rise_time_s", "overshoot_pct", "steady_state_error_pct", "settling_time_s"}) {
+    EXPECT_TRUE(d["cases"][0][field].is_number()) << field;
+  }
+  EXPECT_EQ(d["rise_time_spread_s"].size(), 1u);
+}
+
+// A malformed document is bad input (exit 3) with file:line:column; a missing document or an
+// unknown case is a usage error (exit 2).
+TEST_F(ClosedLoopCommand, BadInputAndUsage) {
+  const std::string broken = dir_.Write("broken.json", "{\n  \"schema\": \"valvemap/orifice-model/1\",\n  oops\n}\n");
+  std::string printed;
+  {
+    testing::CerrCapture cerr;
+    EXPECT_EQ(RunValvesim({"lffc", "--model", broken, "--controller", documents_.controller_path}, &printed), 3);
+    EXPECT_NE(cerr.text().find(broken + ":3:"), std::string::npos) << cerr.text();
+  }
+  {
+    testing::CerrCapture cerr;
+    EXPECT_EQ(RunValvesim({"mrc-step", "--model", documents_.model_path, "--controller", broken}, &printed), 3);
+  }
+  {
+    testing::CerrCapture cerr;
+    EXPECT_EQ(RunValvesim({"mrc-step", "--model", documents_.model_path}, &printed), 2);
+    EXPECT_NE(cerr.text().find("--controller"), std::string::npos) << cerr.text();
+  }
+  {
+    testing::CerrCapture cerr;
+    EXPECT_EQ(RunValvesim(Lffc({"--case", "no-such-case"}), &printed), 2);
+    EXPECT_NE(cerr.text().find("const+0.1_4.14MPa"), std::string::npos) << cerr.text();
+  }
+  {
+    testing::CerrCapture cerr;
+    EXPECT_EQ(RunValvesim({"mrc-step", "--model", documents_.model_path, "--controller", documents_.controller_path,
+                   "--steps-mm", "5"},
+                  &printed),
+              2);
+  }
+}
+
+}  // namespace
+}  // namespace valvemap
