@@ -79,7 +79,7 @@ cli::Runner SetupRegressCommand(CLI::App& tool) {
   command->add_option("MANIFEST", options->manifest_path, "Regression manifest (TOML, e.g. data/regress.toml)")
       ->required();
   command->add_option("-j,--jobs", options->jobs, "Cases run at once (default: one per hardware thread)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, 1024));
   command->add_option("--shard", options->shard, "Run shard I of N (I/N, I 0-based; cases by name hash)")
       ->capture_default_str();
   command->add_option("--junit", options->junit_path, "Write JUnit XML for CI servers here (atomically)");

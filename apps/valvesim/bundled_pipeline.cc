@@ -115,15 +115,28 @@ Expected<proof::LoopDocuments> RunBundledPipeline(const std::string& data, const
   return documents;
 }
 
-void AddBundledOptions(CLI::App& command, BundledOptions& options) {
+void AddLoopOptions(CLI::App& command, proof::LoopDocuments& documents, std::string& rig_path,
+                    BundledOptions& options) {
+  command.add_option("--model", documents.model_path, "Valve map (valvemap/orifice-model/1)");
+  command.add_option("--zone", documents.zone_path, "Zone of confidence (valvemap/zone/1)");
+  command.add_option("--controller", documents.controller_path,
+                     "Spool controller (valvemap/controller/1, from sysid design)");
+  command.add_option("--meter-out-bias", documents.meter_out_bias_m,
+                     "Meter-out deadzone bias [m], as given to valvemap export")
+      ->capture_default_str();
+  command.add_option("--rig", rig_path,
+                     "Rig description (valvemap/rig/1); default: the thesis rig. Its arm geometry and piston "
+                     "area feed the controller's kinematics (the header carries none)")
+      ->check(CLI::ExistingFile);
   command.add_option("--data", options.data_directory,
                      "Without --model/--controller: the bundled recordings to fit from")
       ->capture_default_str();
   command.add_option("--work", options.work_directory,
                      "Without --model/--controller: where the fitted documents are written")
       ->capture_default_str();
-  command.add_flag("--integrator", options.integrator,
-                   "Without --model/--controller: design the MRC with an integrator (sysid design --integrator)");
+  command.add_flag("--integrator,!--no-integrator", options.integrator,
+                   "Without --model/--controller: design the MRC with (default) or without an integrator "
+                   "(sysid design --integrator)");
 }
 
 Expected<proof::LoopInputs> LoadLoop(const proof::LoopDocuments& documents, const BundledOptions& bundled,

@@ -8,7 +8,7 @@
 //   sysid step sim-primary/primary-step_*.csv --gain-law ...   -> primary.json
 //   sysid step sim-main/*.csv --stage main --primary ... --fix m=0.2174 --fix k=3720 -> main.json
 //   sysid step --stage valve --primary ... --main ... --supply-range-pa 3.45e6,6.89e6 -> plant.json
-//   sysid design plant.json [--integrator]                     -> controller.json
+//   sysid design plant.json --integrator (unless --no-integrator) -> controller.json
 // The documents are written into `work_directory` (kept: they are the run's inputs).
 #pragma once
 
@@ -36,9 +36,14 @@ Expected<proof::LoopDocuments> RunBundledPipeline(const std::string& data_direct
 struct BundledOptions {
   std::string data_directory = BundledDataDirectory();
   std::string work_directory = BundledWorkDirectory();
-  bool integrator = false;  // sysid design --integrator (thesis future work 1)
+  // sysid design --integrator (thesis future work 1): on by default here, unlike scripts/demo,
+  // because it improves the matrix (README, "Closed loop on the virtual rig").
+  bool integrator = true;
 };
-void AddBundledOptions(CLI::App& command, BundledOptions& options);
+// Registers what both closed-loop commands take: --model, --zone, --controller, --meter-out-bias
+// (the documents), --rig, and the no-argument mode's --data, --work, --[no-]integrator.
+void AddLoopOptions(CLI::App& command, proof::LoopDocuments& documents, std::string& rig_path,
+                    BundledOptions& bundled);
 
 // The loop's parameters: from the documents when any is given (proof::ReadLoopParameters), else
 // from RunBundledPipeline (progress on `progress`).

@@ -19,17 +19,7 @@ cli::Runner SetupLffcCommand(CLI::App& tool) {
   CLI::App* command = tool.add_subcommand(
       "lffc", "Runtime LFFC on the simulated valve + hoses + cylinder + arm: the thesis's Sec. 5.5 matrix "
               "(24 constant velocities, 3 sinusoids, varying supply), mean %RSRE beside the thesis");
-  command->add_option("--model", options->documents.model_path, "Valve map (valvemap/orifice-model/1)");
-  command->add_option("--zone", options->documents.zone_path, "Zone of confidence (valvemap/zone/1)");
-  command->add_option("--controller", options->documents.controller_path,
-                      "Spool controller (valvemap/controller/1, from sysid design)");
-  command->add_option("--meter-out-bias", options->documents.meter_out_bias_m,
-                      "Meter-out deadzone bias [m], as given to valvemap export")
-      ->capture_default_str();
-  command->add_option("--rig", options->rig_path,
-                      "Rig description (valvemap/rig/1); default: the thesis rig. Its arm geometry and piston "
-                      "area feed the controller's kinematics (the header carries none)")
-      ->check(CLI::ExistingFile);
+  valvesim::AddLoopOptions(*command, options->documents, options->rig_path, options->bundled);
   command->add_option("--seed", options->loop.seed, "Noise seed (case i runs on stream i)")->capture_default_str();
   command->add_option("--temperature-degC", options->loop.temperature_degC, "Oil temperature [degC]")
       ->capture_default_str();
@@ -41,7 +31,6 @@ cli::Runner SetupLffcCommand(CLI::App& tool) {
                       "Write one PNG per case (desired vs measured angular velocity) into this folder");
   command->add_option("--csv", options->csv_directory,
                       "Write each case's closed-loop record (1 ms rows, rig-log CSV) into this folder");
-  valvesim::AddBundledOptions(*command, options->bundled);
   cli::AddOutputOptions(*command, options->output);
   return [options] { return RunLffc(*options, std::cout); };
 }

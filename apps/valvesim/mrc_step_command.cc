@@ -18,12 +18,7 @@ cli::Runner SetupMrcStepCommand(CLI::App& tool) {
   CLI::App* command = tool.add_subcommand(
       "mrc-step", "Runtime MRC spool controller on the simulated valve, ports blocked: 1/1.5/2 mm steps at "
                   "3.45/5.17/6.89 MPa (Sec. 2.3); rise time, overshoot, steady-state error, settling");
-  command->add_option("--controller", options->documents.controller_path,
-                      "Spool controller (valvemap/controller/1, from sysid design)");
-  command->add_option("--model", options->documents.model_path, "Valve map (valvemap/orifice-model/1): command limit");
-  command->add_option("--zone", options->documents.zone_path, "Zone of confidence (valvemap/zone/1), as exported");
-  command->add_option("--rig", options->rig_path, "Rig description (valvemap/rig/1); default: the thesis rig")
-      ->check(CLI::ExistingFile);
+  valvesim::AddLoopOptions(*command, options->documents, options->rig_path, options->bundled);
   command->add_option("--seed", options->procedure.seed, "Noise seed")->capture_default_str();
   command->add_option("--temperature-degC", options->procedure.temperature_degC, "Oil temperature [degC]")
       ->capture_default_str();
@@ -33,7 +28,6 @@ cli::Runner SetupMrcStepCommand(CLI::App& tool) {
   command->add_option("--duration-s", options->procedure.duration_s, "Record length per step [s]")
       ->capture_default_str();
   command->add_option("--plot", options->plot_directory, "Write one PNG per case into this folder");
-  valvesim::AddBundledOptions(*command, options->bundled);
   cli::AddOutputOptions(*command, options->output);
   return [options] { return RunMrcStep(*options, std::cout); };
 }

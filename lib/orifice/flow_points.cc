@@ -28,16 +28,32 @@ void FlowPoints::Reserve(std::size_t n) {
   x_m.reserve(n);
   dp_Pa.reserve(n);
   q_m3_per_s.reserve(n);
-  q_sem_m3_per_s.reserve(n);
-  count.reserve(n);
+  if (!count.empty()) {
+    q_sem_m3_per_s.reserve(n);
+    count.reserve(n);
+  }
 }
 
 void FlowPoints::Add(double x, double dp, double q, double q_sem, std::size_t samples) {
+  if (count.empty()) {  // the single samples so far get their 0 and 1
+    q_sem_m3_per_s.assign(x_m.size(), 0.0);
+    count.assign(x_m.size(), 1);
+  }
   x_m.push_back(x);
   dp_Pa.push_back(dp);
   q_m3_per_s.push_back(q);
   q_sem_m3_per_s.push_back(q_sem);
   count.push_back(samples);
+}
+
+void FlowPoints::AddSample(double x, double dp, double q) {
+  x_m.push_back(x);
+  dp_Pa.push_back(dp);
+  q_m3_per_s.push_back(q);
+  if (!count.empty()) {
+    q_sem_m3_per_s.push_back(0.0);
+    count.push_back(1);
+  }
 }
 
 Expected<FlowPointSource> AppendFlowPoints(const Recording& recording,
@@ -64,6 +80,7 @@ Expected<FlowPointSource> AppendFlowPoints(const Recording& recording,
   const double closed_m = options.windows.x_tolerance_m;
   std::size_t closed = 0, no_flow = 0;
   std::optional<std::size_t> first_bad_dp;
+  VALVEMAP_CHECK(x.size() < (std::size_t{1} << 32));
   std::vector<std::uint32_t> usable;  // row indices
   usable.reserve(x.size());
   for (std::size_t i = 0; i < x.size(); ++i) {
@@ -156,7 +173,7 @@ Expected<FlowPointSource> AppendFlowPoints(const Recording& recording,
         ++other_branch;
         continue;
       }
-      points->Add(std::abs(x[i]), dp[i], flow(x[i], q[i]), 0.0, 1);
+      points->AddSample(std::abs(x[i]), dp[i], flow(x[i], q[i]));
       ++source.points;
     }
   } else {

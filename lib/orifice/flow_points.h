@@ -19,13 +19,18 @@ struct FlowPoints {
   std::vector<double> x_m;
   std::vector<double> dp_Pa;
   std::vector<double> q_m3_per_s;
-  // Standard error of each point's flow (window spread / sqrt(count)); 0 for single samples.
+  // Standard error of each point's flow (window spread / sqrt(count)) and the samples behind
+  // each point: both empty while every point is a single sample (--samples: 16 bytes a point
+  // not written), else one per point. Read them through q_sem() and samples().
   std::vector<double> q_sem_m3_per_s;
-  std::vector<std::size_t> count;  // samples behind each point
+  std::vector<std::size_t> count;
 
   std::size_t size() const { return x_m.size(); }
+  double q_sem(std::size_t i) const { return q_sem_m3_per_s.empty() ? 0.0 : q_sem_m3_per_s[i]; }
+  std::size_t samples(std::size_t i) const { return count.empty() ? 1 : count[i]; }
   void Reserve(std::size_t n);
   void Add(double x, double dp, double q, double q_sem, std::size_t samples);
+  void AddSample(double x, double dp, double q);  // one sample: standard error 0, count 1
 };
 
 struct FlowPointOptions {
@@ -41,7 +46,8 @@ struct FlowPointSource {
   std::size_t windows = 0;          // steady windows found (0 with --samples)
   std::size_t points = 0;           // points contributed
   std::size_t dropped_dp = 0;       // rows with dP <= 0 (dropped, warned)
-  std::size_t dropped_branch = 0;   // rows on the other branch or at x = 0 / Q = 0 (dropped)
+  std::size_t dropped_branch = 0;   // rows with a closed spool or Q = 0, plus fitted samples on
+                                    // the other branch (dropped)
 };
 
 // Appends the points of `recording` (needs roles x, q and dp, the reader derives dp from p1/p2;

@@ -189,7 +189,7 @@ std::vector<double> PointWeights(const FlowPoints& points, Weighting weighting,
   if (!use_spread) return w;
   std::vector<double> sigma(n);
   for (std::size_t i = 0; i < n; ++i) {
-    sigma[i] = points.q_sem_m3_per_s[i] /
+    sigma[i] = points.q_sem(i) /
                (weighting == Weighting::kRelative ? points.q_m3_per_s[i] : q_scale);
   }
   std::vector<double> sorted = sigma;
@@ -291,7 +291,7 @@ Expected<OrificeFit> FitModifiedOrifice(const FlowPoints& points, const OrificeF
 
   fit.spread_weights = options.spread_weights &&
                        std::any_of(points.q_sem_m3_per_s.begin(), points.q_sem_m3_per_s.end(),
-                                   [](double s) { return s > 0.0; });
+                                   [](double s) { return s > 0.0; });  // empty: single samples
   const std::vector<double> weight =
       PointWeights(points, options.weighting, fit.scales.q_m3_per_s, fit.spread_weights);
   const ScaledOrificeProblem problem(points.x_m, points.dp_Pa, points.q_m3_per_s, weight,

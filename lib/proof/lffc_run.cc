@@ -180,7 +180,10 @@ LffcResult RunLffcCase(const sim::Rig& rig, const vm_feedforward_controller& con
   tr.evaluated.assign(tr.t_s.size(), 0);
   for (std::size_t k = 0; k < tr.t_s.size(); ++k) {
     const double wd = tr.desired_rad_s[k];
-    const bool evaluated = tr.t_s[k] >= options.transient_s && tr.t_s[k] <= t_end &&
+    // An arm that reached an end stop early (it ran fast) is not tracking anything any more.
+    const bool off_stops = tr.measured_angle_rad[k] > g.theta_min_rad + options.end_margin_rad &&
+                           tr.measured_angle_rad[k] < g.theta_max_rad - options.end_margin_rad;
+    const bool evaluated = tr.t_s[k] >= options.transient_s && tr.t_s[k] <= t_end && off_stops &&
                            std::abs(wd) >= options.near_null_fraction * peak_speed && wd != 0.0;
     if (!evaluated) continue;
     const double rsre = 100.0 * std::abs(tr.measured_rad_s[k] - wd) / std::abs(wd);

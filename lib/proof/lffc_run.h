@@ -10,8 +10,9 @@
 //  - %RSRE per period: 100 |w_measured - w_desired| / |w_desired| (eq 3.15 with the desired
 //    velocity as the reference: a stalled arm reads 100 %, not infinity);
 //  - evaluated periods: after the start transient (the first 0.5 s of motion), while the
-//    desired motion lasts (constant cases stop 0.5 deg before the far end stop), and for the
-//    sinusoids only where |w_desired| >= 20 % of its peak (the thesis zeroed the near-null values);
+//    desired motion lasts (constant cases stop 0.5 deg before the far end stop) and the arm is
+//    more than 0.5 deg from either end stop, and for the sinusoids only where |w_desired| >= 20 %
+//    of its peak (the thesis zeroed the near-null values);
 //  - a case is in the zone when the runtime reports in_zone for >= 90 % of its evaluated periods.
 #pragma once
 

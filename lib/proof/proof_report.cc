@@ -11,10 +11,11 @@
 namespace valvemap::proof {
 namespace {
 
+// printf into a string of the size it needs.
 template <typename... Values>
 std::string Line(const char* format, Values... values) {
-  char text[256];
-  std::snprintf(text, sizeof text, format, values...);
+  std::string text(static_cast<std::size_t>(std::snprintf(nullptr, 0, format, values...)), '\0');
+  std::snprintf(text.data(), text.size() + 1, format, values...);
   return text;
 }
 
@@ -46,6 +47,15 @@ LffcSummary Summarise(const std::vector<LffcResult>& results) {
   return s;
 }
 
+// Writes `chart` as <directory>/<stem>.png and records the path.
+Expected<void> WriteChart(const plot::Chart& chart, const std::string& directory, const std::string& stem,
+                          std::vector<std::string>& paths) {
+  const std::string path = (std::filesystem::path(directory) / (stem + ".png")).string();
+  if (Expected<void> written = plot::WriteChartPng(chart, path); !written) return written;
+  paths.push_back(path);
+  return {};
+}
+
 }  // namespace
 
 std::string LffcTable(const std::vector<LffcResult>& results, const LffcOptions& options) {
@@ -54,7 +64,7 @@ std::string LffcTable(const std::vector<LffcResult>& results, const LffcOptions&
             options.temperature_degC, static_cast<unsigned long long>(options.seed));
   t += "velocity: centred least-squares slope of the RVDT over 0.2 s; %RSRE = 100 |w - w_d| / |w_d|;\n"
        "evaluated after the first " + Line("%.2f", options.transient_s) +
-       " s, sinusoids where |w_d| >= " + Line("%.0f", 100.0 * options.near_null_fraction) +
+       " s and off the end stops, sinusoids where |w_d| >= " + Line("%.0f", 100.0 * options.near_null_fraction) +
        " % of the peak; in zone: >= " + Line("%.0f", 100.0 * options.in_zone_fraction) +
        " % of the evaluated periods\n\n";
   t += Line("%-24s %-8s %-10s %10s %10s %8s %5s %10s\n", "case", "Ps", "reference", "mean", "max", "in zone",
@@ -96,7 +106,8 @@ nlohmann::ordered_json LffcJson(const std::vector<LffcResult>& results, const Lf
       {"velocity_filter", "centred least-squares slope of the RVDT readings over 0.2 s (every 1 ms period)"},
       {"rsre", "100 |w_measured - w_desired| / |w_desired| per period (eq 3.15, desired as reference)"},
       {"evaluated", Line("after the first %g s; constant cases until the desired motion ends %g deg short of the "
-                         "far stop (minus the filter's half window); sinusoids where |w_desired| >= %g of its peak",
+                         "far stop (minus the filter's half window); only while the arm is more than that from "
+                         "either stop; sinusoids where |w_desired| >= %g of its peak",
                          options.transient_s, options.end_margin_rad / thesis::kDegree_rad,
                          options.near_null_fraction)},
       {"in_zone_rule", Line("in_zone when the runtime reports in_zone for >= %g of the evaluated periods",
@@ -164,9 +175,9 @@ Expected<std::vector<std::string>> WriteLffcPlots(const std::vector<LffcResult>&
         {.label = "measured (RVDT, 0.2 s slope)", .x = r.trace.t_s, .y = measured, .color = plot::kSkyBlue,
          .line_width = 1});
     chart.series.push_back({.label = "evaluated", .x = r.trace.t_s, .y = evaluated, .color = plot::kVermillion});
-    const std::string path = (std::filesystem::path(directory) / ("lffc_" + r.spec.name + ".png")).string();
-    if (Expected<void> written = plot::WriteChartPng(chart, path); !written) return std::unexpected(written.error());
-    paths.push_back(path);
+    if (Expected<void> written = WriteChart(chart, directory, "lffc_" + r.spec.name, paths); !written) {
+      return std::unexpected(written.error());
+    }
   }
   return paths;
 }
@@ -264,9 +275,9 @@ Expected<std::vector<std::string>> WriteMrcStepPlots(const MrcStepSummary& summa
     chart.series.push_back({.label = "command", .x = tr.t_s, .y = tr.command_m, .color = plot::kBlack});
     chart.series.push_back({.label = "reference model", .x = tr.t_s, .y = tr.reference_m, .color = plot::kVermillion});
     chart.series.push_back({.label = "spool (LVDT)", .x = tr.t_s, .y = tr.measured_m, .color = plot::kBlue});
-    const std::string path = (std::filesystem::path(directory) / ("mrc_step_" + c.name + ".png")).string();
-    if (Expected<void> written = plot::WriteChartPng(chart, path); !written) return std::unexpected(written.error());
-    paths.push_back(path);
+    if (Expected<void> written = WriteChart(chart, directory, "mrc_step_" + c.name, paths); !written) {
+      return std::unexpected(written.error());
+    }
   }
   return paths;
 }

@@ -127,7 +127,7 @@ Json RegressionDocument(const Manifest& manifest, const Shard& shard, const Regr
       entry["message"] = o.message;
       checks.push_back(std::move(entry));
     }
-    cases.push_back(Json{{"name", c.name}, {"pass", r.pass()}, {"steps_ok", r.steps_ok},
+    cases.push_back(Json{{"name", c.name}, {"description", c.description}, {"pass", r.pass()}, {"steps_ok", r.steps_ok},
                          {"message", r.message}, {"checks", std::move(checks)}});
   }
   document["cases"] = std::move(cases);

@@ -4,7 +4,7 @@
 // The document, schema valvemap/regress/1 (provenance added by the command):
 //   "manifest": "data/regress.toml", "shard": {"index": 0, "count": 1},
 //   "cases_run": 8, "passed": 8, "failed": 0,
-//   "cases": [{"name", "pass", "steps_ok", "message" ("" when it passed),
+//   "cases": [{"name", "description", "pass", "steps_ok", "message" ("" when it passed),
 //              "checks": [{"figure", "document", "pointer", "unit", "tolerance_kind" (the TOML
 //                          key: sigma, rel, abs, max, min, poles_rel, iou_min, sha256_from),
 //                          "tolerance" (k, fraction, bound in `unit`, IoU; null for sha256),

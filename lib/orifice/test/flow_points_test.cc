@@ -108,6 +108,25 @@ TEST(FlowPointsTest, NegativeBranchFitsTheMagnitudes) {
   EXPECT_EQ(warnings[0], "run.csv: 1 fitted sample on the other side of the spool (--branch negative) dropped");
 }
 
+// Single samples store no spread and count (--samples memory); a window mean arriving later
+// gives the earlier samples their standard error 0 and count 1.
+TEST(FlowPointsTest, SingleSamplesCarryNoSpreadUntilAWindowMeanArrives) {
+  FlowPoints points;
+  points.AddSample(1e-3, 2e6, 1e-4);
+  EXPECT_TRUE(points.count.empty() && points.q_sem_m3_per_s.empty());
+  EXPECT_EQ(points.samples(0), 1u);
+  points.Add(2e-3, 3e6, 2e-4, 1e-6, 24);
+  points.AddSample(3e-3, 4e6, 3e-4);
+  ASSERT_EQ(points.count.size(), 3u);
+  ASSERT_EQ(points.q_sem_m3_per_s.size(), 3u);
+  EXPECT_EQ(points.samples(0), 1u);
+  EXPECT_EQ(points.q_sem(0), 0.0);
+  EXPECT_EQ(points.samples(1), 24u);
+  EXPECT_EQ(points.q_sem(1), 1e-6);
+  EXPECT_EQ(points.samples(2), 1u);
+  EXPECT_EQ(points.q_m3_per_s[2], 3e-4);
+}
+
 // Issue 4 item 6 as a user expects it (valvesim static-flow start-up): the spool at rest reads
 // within the LVDT noise of zero (closed, dropped with a warning) and a start-up transient at
 // x < 0 lies outside every steady window, so neither needs --branch; the two holds are found
@@ -130,7 +149,7 @@ TEST(FlowPointsTest, StartUpSamplesOutsideSteadyWindowsNeedNoBranch) {
   EXPECT_NEAR(points.x_m[1] / 2e-3, 1.0, kMeanTolerance);
   EXPECT_NEAR(points.dp_Pa[1] / 3e6, 1.0, kMeanTolerance);
   EXPECT_NEAR(points.q_m3_per_s[0] / (10.0 * kLitresPerMinute), 1.0, kMeanTolerance);
-  EXPECT_EQ(points.count[0], 24u);  // 30 held samples less the 20 % settle part
+  EXPECT_EQ(points.samples(0), 24u);  // 30 held samples less the 20 % settle part
   ASSERT_EQ(warnings.size(), 1u);
   EXPECT_EQ(warnings[0],
             "run.csv: dropped 3 rows with |x| <= 0.01 mm (closed spool: LVDT noise, within the "

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <ceres/jet.h>
+#include <ceres/loss_function.h>
 
 #include <cmath>
 
@@ -121,6 +122,53 @@ TEST(ScaledOrificeProblemTest, AnalyticNormalEquationsMatchAutodiff) {
   }
 }
 
+// The squared-loss pass works on sums per spool reading (sufficient statistics); it must give
+// the normal equations and cost of the point-by-point pass (the robust-loss path, here with
+// the trivial loss rho(s) = s), also where readings repeat out of order (a cycled grid) and
+// past the 65536 readings that are looked up (the rest merged as consecutive runs only).
+TEST(ScaledOrificeProblemTest, SumsPerSpoolReadingEqualThePointByPointPass) {
+  SyntheticFlowOptions truth;
+  truth.spike_probability = 0.0;
+  FlowPoints points;
+  constexpr int kDistinct = 70000;  // above the looked-up readings
+  for (int i = 0; i < kDistinct; ++i) {
+    const double x = 0.02e-3 + 0.26e-3 * i / kDistinct;
+    const double dp = truth.dp_Pa[static_cast<std::size_t>(i) % truth.dp_Pa.size()];
+    points.AddSample(x, dp, 1.1 * ModifiedOrificeFlow(truth.truth, x, dp));  // 10 % off the law
+  }
+  const FlowPoints grid = MakeSyntheticSamples(truth, 30000);  // 14 readings, cycled
+  for (std::size_t i = 0; i < grid.size(); ++i) {
+    points.AddSample(grid.x_m[i], grid.dp_Pa[i], grid.q_m3_per_s[i]);
+  }
+  const std::vector<double> w(points.size(), 1.0);
+  const OrificeScales scales{0.28e-3, 6.9e6, 7e-4};
+  const ScaledOrificeProblem problem(points.x_m, points.dp_Pa, points.q_m3_per_s, w,
+                                     Weighting::kRelative, scales);
+  EXPECT_LT(problem.spool_readings(), points.size());  // the grid's repeats were merged
+  const auto p = scales.ScaledFromSi(thesis::kOptimizedCoefficients);
+  const ceres::TrivialLoss trivial;
+  const NormalEquations merged = problem.Evaluate(p, nullptr);
+  const NormalEquations by_point = problem.Evaluate(p, &trivial);
+  // 1e5 terms summed in two orders: a few hundred round-offs of the largest term at most.
+  constexpr double kSumOrder = 1e-11;
+  EXPECT_TRUE(testing::IsNearRelative(merged.cost, by_point.cost, kSumOrder, "cost"));
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_TRUE(testing::IsNearRelative(merged.jtr[i], by_point.jtr[i], kSumOrder, "J^T r"));
+    for (int k = 0; k < 6; ++k) {
+      EXPECT_TRUE(testing::IsNearRelative(merged.jtj(i, k), by_point.jtj(i, k), kSumOrder, "J^T J"));
+    }
+  }
+  // The projection's cost is the sum of squared residuals at the parameters it returns.
+  double projected_cost = 0.0;
+  const auto projected = problem.ProjectLinear(p[2], p[5], &projected_cost);
+  double residual_squares = 0.0;
+  for (double r : problem.Residuals(projected)) residual_squares += r * r;
+  // The closed form t't - 2 b'h + b'Hb cancels: relative to t't (= N here), round-off.
+  constexpr double kClosedFormCancellation = 1e-9;
+  EXPECT_NEAR(projected_cost, residual_squares,
+              kClosedFormCancellation * static_cast<double>(points.size()));
+}
+
 TEST(OrificeFitTest, IsDeterministic) {
   const SyntheticFlowOptions truth;
   const FlowPoints points = MakeSyntheticSamples(truth, 5000);
@@ -159,7 +207,7 @@ TEST(OrificeFitTest, NegligibleExponentialTermsAreReportedUnidentifiable) {
 
 TEST(OrificeFitTest, TooFewPointsIsBadInput) {
   FlowPoints points;
-  for (int i = 0; i < 5; ++i) points.Add(1e-4 * (i + 1), 1e6, 1e-4, 0.0, 1);
+  for (int i = 0; i < 5; ++i) points.AddSample(1e-4 * (i + 1), 1e6, 1e-4);
   const auto fit = FitModifiedOrifice(points, OrificeFitOptions{});
   ASSERT_FALSE(fit.has_value());
   EXPECT_EQ(fit.error().message, "expected at least 7 operating points for six coefficients, got 5");

@@ -55,7 +55,7 @@ inline FlowPoints MakeSyntheticSamples(const SyntheticFlowOptions& o, std::size_
   for (std::size_t i = 0; i < n; ++i) {
     const double x = o.x_m[(i % grid) / o.dp_Pa.size()];
     const double dp = o.dp_Pa[i % o.dp_Pa.size()];
-    points.Add(x, dp, NoisyFlow(o, x, dp, rng), 0.0, 1);
+    points.AddSample(x, dp, NoisyFlow(o, x, dp, rng));
   }
   return points;
 }

@@ -9,6 +9,9 @@
 namespace valvemap::regress {
 namespace {
 
+// g++ 12 warns falsely on these string assignments once inlined (-Wrestrict, GCC bug 105329).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wrestrict"
 Check Scalar(ToleranceKind kind, double expected, double tolerance) {
   Check check;
   check.figure = "C4";
@@ -21,6 +24,7 @@ Check Scalar(ToleranceKind kind, double expected, double tolerance) {
   check.sigma_pointer = "/se/C4";
   return check;
 }
+#pragma GCC diagnostic pop
 
 constexpr const char* kDocument = R"json({"c": {"C4": 10.5}, "se": {"C4": 0.25}, "name": "x",
   "poles": [[-200, 0], [-0.2, 0], [-5, 3], [-5, -3]]})json";
