@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "common/cli.h"
+#include "export/export_artifacts.h"
 #include "proof/test/loop_fixture.h"
 #include "stream_capture.h"
 #include "valvesim/commands.h"
@@ -91,6 +92,24 @@ TEST_F(ClosedLoopCommand, LffcDeterministicAndWritesItsFiles) {
   EXPECT_TRUE(std::filesystem::exists(dir_.Path("csv/lffc_const-0.3_4.83MPa.csv")));
 }
 
+// --header runs what the header holds: the same cases as the documents it was exported from.
+TEST_F(ClosedLoopCommand, HeaderGivesTheSameRunAsItsDocuments) {
+  ExportOptions options;
+  options.model_path = documents_.model_path;
+  options.zone_path = documents_.zone_path;
+  options.controller_path = documents_.controller_path;
+  Expected<ExportResult> exported = ExportController(options);
+  ASSERT_TRUE(exported.has_value()) << exported.error().message;
+  const std::string header = dir_.Write("valve_params.h", exported->header);
+  std::string from_documents, from_header;
+  ASSERT_EQ(RunValvesim(Lffc({"--case", "const+0.2_4.83MPa", "--json"}), &from_documents), 0);
+  ASSERT_EQ(RunValvesim({"lffc", "--header", header, "--case", "const+0.2_4.83MPa", "--json"}, &from_header), 0);
+  EXPECT_EQ(nlohmann::json::parse(from_header)["cases"], nlohmann::json::parse(from_documents)["cases"]);
+  std::string printed;
+  testing::CerrCapture cerr;
+  EXPECT_EQ(RunValvesim({"lffc", "--header", header, "--model", documents_.model_path}, &printed), 2);
+}
+
 TEST_F(ClosedLoopCommand, MrcStepJsonFields) {
   std::string printed;
   ASSERT_EQ(RunValvesim({"mrc-step", "--model", documents_.model_path, "--controller", documents_.controller_path,
@@ -106,8 +125,8 @@ TEST_F(ClosedLoopCommand, MrcStepJsonFields) {
   EXPECT_EQ(d["rise_time_spread_s"].size(), 1u);
 }
 
-// A malformed document is bad input (exit 3) with file:line:column; a missing document or an
-// unknown case is a usage error (exit 2).
+// A malformed document is bad input (exit 3) with file:line:column, so is a missing data/ in the
+// no-argument mode; a missing document or an unknown case is a usage error (exit 2).
 TEST_F(ClosedLoopCommand, BadInputAndUsage) {
   const std::string broken = dir_.Write("broken.json", "{\n  \"schema\": \"valvemap/orifice-model/1\",\n  oops\n}\n");
   std::string printed;
@@ -124,6 +143,12 @@ TEST_F(ClosedLoopCommand, BadInputAndUsage) {
     testing::CerrCapture cerr;
     EXPECT_EQ(RunValvesim({"mrc-step", "--model", documents_.model_path}, &printed), 2);
     EXPECT_NE(cerr.text().find("--controller"), std::string::npos) << cerr.text();
+  }
+  {
+    // No documents: the bundled pipeline, which needs the recordings.
+    testing::CerrCapture cerr;
+    EXPECT_EQ(RunValvesim({"lffc", "--data", dir_.Path("no-data"), "--work", dir_.Path("work")}, &printed), 3);
+    EXPECT_NE(cerr.text().find("expected the bundled recordings"), std::string::npos) << cerr.text();
   }
   {
     testing::CerrCapture cerr;

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <vector>
 
+#include "proof/thesis_results.h"
 #include "stage/thesis_parameters.h"
 #include "sysid/design_command.h"
 #include "sysid/static_command.h"
@@ -63,7 +64,7 @@ Expected<proof::LoopDocuments> RunBundledPipeline(const std::string& data, const
   if (error) return BadInput(work + ": cannot create the directory: " + error.message());
   const auto path = [&](const char* name) { return (std::filesystem::path(work) / name).string(); };
 
-  proof::LoopDocuments documents{path("model.json"), path("zone.json"), path("controller.json"), 0.0};
+  proof::LoopDocuments documents{path("model.json"), path("zone.json"), path("controller.json"), 0.0, ""};
   MapFitCommandOptions fit;
   fit.runs = Join(*statics, *lowflow);
   fit.output.output_path = documents.model_path;
@@ -89,7 +90,8 @@ Expected<proof::LoopDocuments> RunBundledPipeline(const std::string& data, const
   valve.stage = "valve";
   valve.primary_path = primary.output_options.output_path;
   valve.main_path = main.output_options.output_path;
-  valve.supply_range_Pa = {3.45e6, 6.89e6};  // scripts/demo: the thesis's spool-test supplies
+  // scripts/demo: --supply-range-pa 3.45e6,6.89e6, the thesis's spool-test supplies.
+  valve.supply_range_Pa = {thesis::kMrcStepSupplies_Pa[0], thesis::kMrcStepSupplies_Pa[2]};
   valve.output_options.output_path = path("plant.json");
   DesignCommandOptions design;
   design.plant_path = valve.output_options.output_path;
@@ -116,11 +118,13 @@ Expected<proof::LoopDocuments> RunBundledPipeline(const std::string& data, const
 }
 
 void AddLoopOptions(CLI::App& command, proof::LoopDocuments& documents, std::string& rig_path,
-                    BundledOptions& options) {
+                    std::uint64_t& seed, double& temperature_degC, BundledOptions& options) {
   command.add_option("--model", documents.model_path, "Valve map (valvemap/orifice-model/1)");
   command.add_option("--zone", documents.zone_path, "Zone of confidence (valvemap/zone/1)");
   command.add_option("--controller", documents.controller_path,
                      "Spool controller (valvemap/controller/1, from sysid design)");
+  command.add_option("--header", documents.header_path,
+                     "Instead of --model/--zone/--controller: the C header valvemap export wrote");
   command.add_option("--meter-out-bias", documents.meter_out_bias_m,
                      "Meter-out deadzone bias [m], as given to valvemap export")
       ->capture_default_str();
@@ -128,6 +132,8 @@ void AddLoopOptions(CLI::App& command, proof::LoopDocuments& documents, std::str
                      "Rig description (valvemap/rig/1); default: the thesis rig. Its arm geometry and piston "
                      "area feed the controller's kinematics (the header carries none)")
       ->check(CLI::ExistingFile);
+  command.add_option("--seed", seed, "Noise seed (case i runs on noise stream i)")->capture_default_str();
+  command.add_option("--temperature-degC", temperature_degC, "Oil temperature [degC]")->capture_default_str();
   command.add_option("--data", options.data_directory,
                      "Without --model/--controller: the bundled recordings to fit from")
       ->capture_default_str();
@@ -141,7 +147,8 @@ void AddLoopOptions(CLI::App& command, proof::LoopDocuments& documents, std::str
 
 Expected<proof::LoopInputs> LoadLoop(const proof::LoopDocuments& documents, const BundledOptions& bundled,
                                      std::ostream& progress) {
-  if (!documents.model_path.empty() || !documents.controller_path.empty() || !documents.zone_path.empty()) {
+  if (!documents.model_path.empty() || !documents.controller_path.empty() || !documents.zone_path.empty() ||
+      !documents.header_path.empty()) {
     return proof::ReadLoopParameters(documents);
   }
   progress << "no documents given: fitting, designing and exporting from " << bundled.data_directory << " into "

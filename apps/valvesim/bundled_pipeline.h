@@ -13,6 +13,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <cstdint>
 #include <iosfwd>
 #include <string>
 
@@ -41,11 +42,12 @@ struct BundledOptions {
   bool integrator = true;
 };
 // Registers what both closed-loop commands take: --model, --zone, --controller, --meter-out-bias
-// (the documents), --rig, and the no-argument mode's --data, --work, --[no-]integrator.
+// (the documents) or --header, --rig, --seed, --temperature-degC, and the no-argument mode's --data, --work,
+// --[no-]integrator.
 void AddLoopOptions(CLI::App& command, proof::LoopDocuments& documents, std::string& rig_path,
-                    BundledOptions& bundled);
+                    std::uint64_t& seed, double& temperature_degC, BundledOptions& bundled);
 
-// The loop's parameters: from the documents when any is given (proof::ReadLoopParameters), else
+// The loop's parameters: from the documents or header when any is given (proof::ReadLoopParameters), else
 // from RunBundledPipeline (progress on `progress`).
 Expected<proof::LoopInputs> LoadLoop(const proof::LoopDocuments& documents, const BundledOptions& bundled,
                                      std::ostream& progress);

@@ -18,11 +18,9 @@ cli::Runner SetupLffcCommand(CLI::App& tool) {
   auto options = std::make_shared<LffcCommandOptions>();
   CLI::App* command = tool.add_subcommand(
       "lffc", "Runtime LFFC on the simulated valve + hoses + cylinder + arm: the thesis's Sec. 5.5 matrix "
-              "(24 constant velocities, 3 sinusoids, varying supply), mean %RSRE beside the thesis");
-  valvesim::AddLoopOptions(*command, options->documents, options->rig_path, options->bundled);
-  command->add_option("--seed", options->loop.seed, "Noise seed (case i runs on stream i)")->capture_default_str();
-  command->add_option("--temperature-degC", options->loop.temperature_degC, "Oil temperature [degC]")
-      ->capture_default_str();
+              "(24 constant velocities, 3 sinusoids (+3 with eq 5.11), varying supply), mean %RSRE beside the thesis");
+  valvesim::AddLoopOptions(*command, options->documents, options->rig_path, options->loop.seed,
+                           options->loop.temperature_degC, options->bundled);
   command->add_option("--tip-length-m", options->loop.tip_link_length_m,
                       "Pivot-to-tip length for the tip's vertical error [m]")
       ->capture_default_str();

@@ -18,10 +18,8 @@ cli::Runner SetupMrcStepCommand(CLI::App& tool) {
   CLI::App* command = tool.add_subcommand(
       "mrc-step", "Runtime MRC spool controller on the simulated valve, ports blocked: 1/1.5/2 mm steps at "
                   "3.45/5.17/6.89 MPa (Sec. 2.3); rise time, overshoot, steady-state error, settling");
-  valvesim::AddLoopOptions(*command, options->documents, options->rig_path, options->bundled);
-  command->add_option("--seed", options->procedure.seed, "Noise seed")->capture_default_str();
-  command->add_option("--temperature-degC", options->procedure.temperature_degC, "Oil temperature [degC]")
-      ->capture_default_str();
+  valvesim::AddLoopOptions(*command, options->documents, options->rig_path, options->procedure.seed,
+                           options->procedure.temperature_degC, options->bundled);
   valvesim::AddScaledList(*command, "--steps-mm", options->steps_mm, 1e-3, "Spool steps [mm] (default 1,1.5,2)");
   valvesim::AddScaledList(*command, "--supply-MPa", options->supply_MPa, 1e6,
                           "Supply pressures [MPa] (default 3.45,5.17,6.89)");

@@ -2,9 +2,10 @@
 # the loop on the virtual rig; the thesis's spool-step and LFFC test matrices, tables and figures.
 valvemap_add_library(NAME proof
   SOURCES step_metrics.cc angular_velocity.cc loop_parameters.cc mrc_step.cc lffc_run.cc proof_report.cc
+          header_reader.cc
   DEPS valvemap::base valvemap::sim valvemap::runtime valvemap::export valvemap::kinematics valvemap::plot
        valvemap::stage valvemap::design valvemap::orifice)
 
 valvemap_add_test(NAME proof_test
-  SOURCES test/step_metrics_test.cc test/mrc_step_test.cc test/lffc_run_test.cc
+  SOURCES test/step_metrics_test.cc test/mrc_step_test.cc test/lffc_run_test.cc test/header_reader_test.cc
   DEPS valvemap::proof)

@@ -16,8 +16,8 @@ namespace {
 // Varying supply (Sec. 5.5.3): the thesis turned the relief valve by hand (Fig. 5.25); here a
 // triangle between the matrix's lowest and highest supplies, one cycle about every T_traj of
 // the 0.2 rad/s case.
-constexpr double kVaryingSupplyLow_Pa = 4.14e6;
-constexpr double kVaryingSupplyHigh_Pa = 6.21e6;
+constexpr double kVaryingSupplyLow_Pa = thesis::kConstantVelocitySupplies_Pa[0];
+constexpr double kVaryingSupplyHigh_Pa = thesis::kConstantVelocitySupplies_Pa[3];
 constexpr double kVaryingSupplyPeriod_s = 4.0;
 
 template <typename... Values>

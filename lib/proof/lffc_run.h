@@ -50,7 +50,7 @@ struct LffcCase {
 };
 
 struct LffcOptions {
-  double temperature_degC = 38.0;  // oil set point of the rig (Sec. 2.2.2.1): K_T = 1
+  double temperature_degC = thesis::kClosedLoopOil_degC;
   double transient_s = 0.5;        // start transient left out of the figures
   double end_margin_rad = 0.5 * thesis::kDegree_rad;  // constant cases stop this short of the far stop
   double near_null_fraction = 0.2;  // sinusoids: |w_d| below this fraction of the peak is not evaluated

@@ -6,11 +6,23 @@
 #include "design/controller_document.h"
 #include "kinematics/arm_kinematics.h"
 #include "orifice/orifice_model_file.h"
+#include "proof/header_reader.h"
 #include "stage/lti_simulation.h"
 
 namespace valvemap::proof {
 
 Expected<LoopInputs> ReadLoopParameters(const LoopDocuments& documents) {
+  if (!documents.header_path.empty()) {
+    if (!documents.model_path.empty() || !documents.zone_path.empty() || !documents.controller_path.empty()) {
+      return UsageError("--header: expected either the header or the documents (--model, --zone, --controller)");
+    }
+    Expected<RuntimeParameters> read = ReadExportedHeader(documents.header_path);
+    if (!read) return std::unexpected(read.error());
+    if (!read->spool_controller) {
+      return BadInput(documents.header_path + ": expected a spool controller in the header (valvemap export --controller)");
+    }
+    return LoopInputs{*read, {documents.header_path}, "header     " + documents.header_path + "\n\n"};
+  }
   if (documents.model_path.empty()) return UsageError("expected --model FILE (valvemap/orifice-model/1)");
   if (documents.controller_path.empty()) return UsageError("expected --controller FILE (valvemap/controller/1)");
   Expected<OrificeModelFile> model = ReadOrificeModel(documents.model_path);

@@ -21,6 +21,7 @@ struct LoopDocuments {
   std::string zone_path;        // valvemap/zone/1 (optional; without it every point is out of zone)
   std::string controller_path;  // valvemap/controller/1 (required)
   double meter_out_bias_m = 0.0;  // the export's --meter-out-bias
+  std::string header_path;        // instead of the three: a header `valvemap export` wrote
 };
 
 // The loop's parameters and where they came from.
@@ -30,9 +31,10 @@ struct LoopInputs {
   std::string banner;                    // one line per document for the table's head
 };
 
-// MakeRuntimeParameters on the documents. kBadInput naming the file (file:line:column for a
-// syntax error, ReadDocument) when one is unreadable or malformed; kUsage without a model or
-// controller path.
+// MakeRuntimeParameters on the documents, or the header read back (header_reader.h) when
+// header_path is set. kBadInput naming the file (file:line:column for a syntax error) when one is
+// unreadable or malformed, or the header has no spool controller; kUsage without a model or
+// controller path, or with both a header and documents.
 Expected<LoopInputs> ReadLoopParameters(const LoopDocuments& documents);
 
 // The runtime's arm (eqs 4.2, 4.11, 4.21) for the rig's geometry: l_BC = |r_BC| (eq 4.1),

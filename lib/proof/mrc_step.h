@@ -5,11 +5,13 @@
 
 #include <cstdint>
 #include <functional>
+#include <iterator>
 #include <string>
 #include <vector>
 
 #include "base/error.h"
 #include "proof/step_metrics.h"
+#include "proof/thesis_results.h"
 #include "runtime/spool_controller.h"
 #include "sim/rig.h"
 #include "stage/transfer_function.h"
@@ -53,9 +55,9 @@ SpoolPlant PortsBlockedRig(const sim::Rig& rig, double supply_Pa, double tempera
                            std::uint64_t stream);
 
 struct MrcStepOptions {
-  std::vector<double> steps_m = {1.0e-3, 1.5e-3, 2.0e-3};          // thesis_results.h small/medium/large
-  std::vector<double> supplies_Pa = {3.45e6, 5.17e6, 6.89e6};      // thesis_results.h
-  double temperature_degC = 38.0;  // the rig's oil set point (Sec. 2.2.2.1), where the LFFC runs
+  std::vector<double> steps_m = {thesis::kMrcStepSmall_m, thesis::kMrcStepMedium_m, thesis::kMrcStepLarge_m};
+  std::vector<double> supplies_Pa = {std::begin(thesis::kMrcStepSupplies_Pa), std::end(thesis::kMrcStepSupplies_Pa)};
+  double temperature_degC = thesis::kClosedLoopOil_degC;
   double step_time_s = 0.1;
   double duration_s = 3.0;         // the designed low corner settles in ~1.5 s
   std::uint64_t seed = 1;

@@ -10,6 +10,11 @@ namespace valvemap::thesis {
 
 inline constexpr double kDegree_rad = std::numbers::pi / 180.0;
 
+// Oil temperature the closed-loop runs default to: the rig's cooler set point (Sec. 2.2.2.1),
+// where the primary-stage gain law was measured (K_T = 1); the thesis warmed up before its
+// Ch. 5 tests.
+inline constexpr double kClosedLoopOil_degC = 38.0;
+
 // MRC spool steps (Sec. 2.3, Figs. 2.31-2.33): small/medium/large displacements between 1 and
 // 2 mm at 3.45, 5.17 and 6.89 MPa; rise-time variation between the lowest and highest gain
 // cases below 0.1 s, no overshoot, steady state ~98 % of the command.

@@ -13,17 +13,54 @@ namespace {
 
 std::string Quoted(const std::string& text) { return "\"" + text + "\""; }
 
+}  // namespace
+
+std::expected<const nlohmann::json*, std::string> ResolvePointer(const nlohmann::json& document,
+                                                                 const std::string& pointer,
+                                                                 const std::string& file) {
+  if (pointer.empty() || pointer == "/") return &document;
+  const nlohmann::json* node = &document;
+  std::string resolved;  // the RFC 6901 pointer so far, for messages
+  for (std::size_t start = 1; start <= pointer.size();) {
+    const std::size_t slash = std::min(pointer.find('/', start), pointer.size());
+    const std::string segment = pointer.substr(start, slash - start);
+    start = slash + 1;
+    if (segment.size() > 2 && segment.front() == '[' && segment.back() == ']' &&
+        segment.find('=') != std::string::npos) {
+      // [key=value]: the element of the array whose member `key` is the string `value`.
+      const std::size_t equals = segment.find('=');
+      const std::string key = segment.substr(1, equals - 1);
+      const std::string value = segment.substr(equals + 1, segment.size() - equals - 2);
+      if (!node->is_array()) return std::unexpected(resolved + " in " + file + " is not an array (for " + segment + ")");
+      const auto match = std::find_if(node->begin(), node->end(), [&](const nlohmann::json& element) {
+        return element.is_object() && element.contains(key) && element[key] == value;
+      });
+      if (match == node->end()) return std::unexpected("no element " + segment + " in " + resolved + " of " + file);
+      resolved += "/" + std::to_string(match - node->begin());
+      node = &*match;
+      continue;
+    }
+    resolved += "/" + segment;
+    nlohmann::json::json_pointer step;
+    try {
+      step = nlohmann::json::json_pointer("/" + segment);
+    } catch (const nlohmann::json::exception&) {
+      return std::unexpected("\"" + pointer + "\" is not a JSON pointer");
+    }
+    if (!node->contains(step)) return std::unexpected(pointer + " not found in " + file);
+    node = &node->at(step);
+  }
+  return node;
+}
+
+namespace {
+
 // The number at `pointer` in `document`, or a message saying why there is none.
 std::expected<double, std::string> NumberAt(const nlohmann::json& document, const std::string& pointer,
                                             const std::string& file) {
-  nlohmann::json::json_pointer p;
-  try {
-    p = nlohmann::json::json_pointer(pointer);
-  } catch (const nlohmann::json::exception&) {
-    return std::unexpected("\"" + pointer + "\" is not a JSON pointer");
-  }
-  if (!document.contains(p)) return std::unexpected(pointer + " not found in " + file);
-  const nlohmann::json& value = document.at(p);
+  const auto node = ResolvePointer(document, pointer, file);
+  if (!node) return std::unexpected(node.error());
+  const nlohmann::json& value = **node;
   if (!value.is_number()) return std::unexpected(pointer + " in " + file + " is not a number (" + value.dump() + ")");
   const double number = value.get<double>();
   if (!std::isfinite(number)) return std::unexpected(pointer + " in " + file + " is not finite");
@@ -196,36 +233,21 @@ CheckOutcome EvaluateCheck(const Check& check, std::string_view document_text,
   }
   switch (check.kind) {
     case ToleranceKind::kPoles: {
-      nlohmann::json::json_pointer p;
-      try {
-        p = nlohmann::json::json_pointer(check.pointer);
-      } catch (const nlohmann::json::exception&) {
-        outcome.message = Quoted(check.pointer) + " is not a JSON pointer";
+      const auto node = ResolvePointer(document, check.pointer, check.document);
+      if (!node) {
+        outcome.message = node.error();
         return finish();
       }
-      if (!document.contains(p)) {
-        outcome.message = check.pointer + " not found in " + check.document;
-        return finish();
-      }
-      EvaluatePoles(check, document.at(p), outcome);
+      EvaluatePoles(check, **node, outcome);
       return finish();
     }
     case ToleranceKind::kZoneIou: {
-      nlohmann::json measured_document = document;
-      if (check.pointer != "/" && !check.pointer.empty()) {
-        nlohmann::json::json_pointer p;
-        try {
-          p = nlohmann::json::json_pointer(check.pointer);
-        } catch (const nlohmann::json::exception&) {
-          outcome.message = Quoted(check.pointer) + " is not a JSON pointer";
-          return finish();
-        }
-        if (!document.contains(p)) {
-          outcome.message = check.pointer + " not found in " + check.document;
-          return finish();
-        }
-        measured_document = document.at(p);
+      const auto node = ResolvePointer(document, check.pointer, check.document);
+      if (!node) {
+        outcome.message = node.error();
+        return finish();
       }
+      const nlohmann::json& measured_document = **node;
       Expected<ZoneOutline> measured = ReadZoneOutline(measured_document, check.document);
       if (!measured) {
         outcome.message = measured.error().message;

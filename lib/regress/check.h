@@ -3,6 +3,7 @@
 #pragma once
 
 #include <complex>
+#include <expected>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
@@ -24,6 +25,14 @@ struct CheckOutcome {
                                          // set also when the expected zone is unreadable)
   std::string message;              // why it failed; empty when it passed
 };
+
+// The value at `pointer` in `document`: a JSON pointer (RFC 6901; "/" is the whole document) in
+// which a segment "[key=value]" selects the element of an array whose member `key` is the
+// string `value` (e.g. "/cases/[name=sine0.1Hz_5.17MPa]/mean_rsre_pct"), so checks do not depend
+// on the order a tool lists its cases in. The error says what is missing, naming `file`.
+std::expected<const nlohmann::json*, std::string> ResolvePointer(const nlohmann::json& document,
+                                                                 const std::string& pointer,
+                                                                 const std::string& file);
 
 // Evaluates `check` on `document_text` (the file the check names, as read). kZoneIou compares
 // with `expected_zone` (the expected zone document; nullptr: the check fails saying so). Never

@@ -12,7 +12,8 @@
 //     [[case.check]]
 //     figure = "C4"                       # the name in the table and in failure messages
 //     document = "model.json"             # a file the steps wrote, relative to the work directory
-//     pointer = "/coefficients/C4"        # JSON pointer (RFC 6901) to the measured value
+//     pointer = "/coefficients/C4"        # JSON pointer (RFC 6901) to the measured value; a
+//                                         # segment [name=X] picks the array element named X
 //     unit = "m^2/(s Pa^0.5)"             # printed beside every number of the check
 //     expected = 9.5716e-05               # what --update rewrites
 //     sigma = "/stderr/C4"                # exactly one tolerance key, see ToleranceKind

@@ -74,6 +74,22 @@ TEST(CheckTest, MissingOrNonNumericFiguresFailWithTheReason) {
   EXPECT_FALSE(EvaluateCheck(check, "{not json", nullptr).measured_available);
 }
 
+TEST(CheckTest, PointerSelectsArrayElementsByName) {
+  const nlohmann::json document = nlohmann::json::parse(
+      R"json({"cases": [{"name": "a", "pct": 1.5}, {"name": "b", "pct": 2.5}], "x": {"a/b": 4}})json");
+  const auto b = ResolvePointer(document, "/cases/[name=b]/pct", "lffc.json");
+  ASSERT_TRUE(b.has_value()) << b.error();
+  EXPECT_EQ(**b, 2.5);
+  EXPECT_EQ(**ResolvePointer(document, "/cases/0/pct", "lffc.json"), 1.5);
+  EXPECT_EQ(**ResolvePointer(document, "/x/a~1b", "lffc.json"), 4);  // RFC 6901 escapes
+  EXPECT_EQ(*ResolvePointer(document, "/", "lffc.json"), &document);
+  EXPECT_EQ(ResolvePointer(document, "/cases/[name=c]/pct", "lffc.json").error(),
+            "no element [name=c] in /cases of lffc.json");
+  EXPECT_EQ(ResolvePointer(document, "/x/[name=a]", "lffc.json").error(),
+            "/x in lffc.json is not an array (for [name=a])");
+  EXPECT_EQ(ResolvePointer(document, "/cases/2/pct", "lffc.json").error(), "/cases/2/pct not found in lffc.json");
+}
+
 TEST(CheckTest, PolesMatchedByMagnitude) {
   Check check = Scalar(ToleranceKind::kPoles, 0.0, 0.02);
   check.pointer = "/poles";

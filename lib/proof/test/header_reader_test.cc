@@ -1,0 +1,85 @@
+// The generated header read back: exactly the structs it was written from (export/c_header.h
+// prints %.17g, which round-trips every double), and file:line:column for a broken one.
+#include "proof/header_reader.h"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "export/c_header.h"
+#include "proof/test/loop_fixture.h"
+
+namespace valvemap::proof {
+namespace {
+
+std::vector<double> Values(const vm_valve_map& m) {
+  return {m.c[0], m.c[1], m.c[2], m.c[3], m.c[4], m.c[5], m.spool_min_m, m.spool_max_m,
+          m.domain.x_min_m, m.domain.x_max_m, m.domain.dp_min_Pa, m.domain.dp_max_Pa,
+          m.domain.q_min_m3_per_s, m.domain.q_max_m3_per_s};
+}
+
+std::vector<double> Values(const vm_spool_controller& s) {
+  return {s.a[0][0], s.a[0][1], s.a[1][0], s.a[1][1], s.b[0], s.b[1], s.c[0], s.c[1], s.proportional_V_per_m,
+          s.integral_V_per_m_s, s.period_s, s.voltage_min_V, s.voltage_max_V, s.command_limit_m};
+}
+
+std::vector<double> Values(const vm_zone& z) {
+  std::vector<double> v = {static_cast<double>(z.empty), static_cast<double>(z.ring_total)};
+  for (int i = 0; i < VM_ZONE_MAX_RINGS; ++i) v.push_back(z.ring_start[i]), v.push_back(z.ring_count[i]);
+  for (int i = 0; i < VM_ZONE_MAX_VERTICES; ++i) v.push_back(z.dp_Pa[i]), v.push_back(z.q_m3_per_s[i]);
+  for (double r : {z.rect_dp_min_Pa, z.rect_dp_max_Pa, z.rect_q_min_m3_per_s, z.rect_q_max_m3_per_s}) v.push_back(r);
+  return v;
+}
+
+// The thesis's optimized map (irrational-looking coefficients), a two-ring zone with a rectangle,
+// and the MRC designed on the thesis's corners with the integrator: every member of every struct
+// comes back bit for bit.
+TEST(HeaderReader, ReadsBackExactlyWhatExportWrote) {
+  const testing::ScratchDir dir("valvemap_header_reader_test");
+  const LoopDocuments documents =
+      testing::WriteLoopDocuments(dir, testing::ExactMap(testing::ExactMapRig()), testing::ThesisCornerDesign(true));
+  Expected<ControllerParameters> controller = ReadControllerParameters(documents.controller_path);
+  ASSERT_TRUE(controller.has_value());
+  ModifiedOrifice model;
+  model.c = {2.0661e-11, 6.7309e-11, -11598.0, 6.313e-4, 3.0e-3, -12785.0};
+  model.domain = {1.4e-3, 2.6e-3, 0.5e6, 6.2e6, 1.0 / 3.0 * 1e-4, 6e-4};
+  ExportZone zone;
+  zone.empty = false;
+  zone.polygons = {{{1e6, 1e-4}, {3e6, 1.1e-4}, {2.5e6, 3.3e-4}},
+                   {{4e6, 2e-5}, {6e6, 2e-5}, {6e6, 4e-5}, {4e6, 4e-5}}};
+  zone.rectangle = std::array<double, 4>{1.2e6, 1.05e-4, 2.4e6, 2.9e-4};
+  Expected<RuntimeParameters> written = MakeRuntimeParameters(model, zone, *controller, 1.5e-4);
+  ASSERT_TRUE(written.has_value());
+  const std::string header = CHeaderText(*written, "valve", {{"tool", "test"}});
+  Expected<RuntimeParameters> read = ParseExportedHeader(header, "valve_params.h");
+  ASSERT_TRUE(read.has_value()) << read.error().message;
+  EXPECT_EQ(Values(read->map), Values(written->map));
+  EXPECT_EQ(Values(read->metering.meter_in), Values(written->metering.meter_in));
+  EXPECT_EQ(Values(read->metering.meter_out), Values(written->metering.meter_out));
+  EXPECT_EQ(read->metering.meter_out_bias_m, written->metering.meter_out_bias_m);
+  EXPECT_EQ(read->first_order.gain_Pa05_per_m2, written->first_order.gain_Pa05_per_m2);
+  EXPECT_EQ(read->first_order.period_s, written->first_order.period_s);
+  EXPECT_EQ(read->monotone_branch_cut, written->monotone_branch_cut);
+  ASSERT_TRUE(read->zone && read->spool_controller);
+  EXPECT_EQ(Values(*read->zone), Values(*written->zone));
+  EXPECT_EQ(Values(*read->spool_controller), Values(*written->spool_controller));
+}
+
+TEST(HeaderReader, BrokenHeaderNamesLineAndColumn) {
+  const std::string text =
+      "/* header */\n#define VALVE_HAS_ZONE 0\nstatic const vm_valve_map valve_map =\n    {{1.0, 2.0, x3,";
+  Expected<RuntimeParameters> read = ParseExportedHeader(text, "h.h");
+  ASSERT_FALSE(read.has_value());
+  EXPECT_EQ(read.error().message, "h.h:4:17: expected a finite number or \"{\", found \"x3\"");
+  Expected<RuntimeParameters> short_map =
+      ParseExportedHeader("static const vm_valve_map valve_map = {1.0, 2.0};\n", "h.h");
+  ASSERT_FALSE(short_map.has_value());
+  EXPECT_EQ(short_map.error().message, "h.h:1:39: expected 14 numbers in the vm_valve_map initializer, found 2");
+  Expected<RuntimeParameters> none = ParseExportedHeader("int x;\n", "h.h");
+  ASSERT_FALSE(none.has_value());
+  EXPECT_EQ(none.error().message,
+            "h.h: expected the declarations <prefix>_map and <prefix>_metering (a valvemap export header)");
+}
+
+}  // namespace
+}  // namespace valvemap::proof
