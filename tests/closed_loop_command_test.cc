@@ -14,6 +14,7 @@
 #include "export/export_artifacts.h"
 #include "proof/test/loop_fixture.h"
 #include "stream_capture.h"
+#include "tool_run.h"
 #include "valvesim/commands.h"
 
 namespace valvemap {
@@ -22,15 +23,7 @@ namespace {
 cli::Tool Valvesim() { return {"valvesim", "test", {SetupMrcStepCommand, SetupLffcCommand}}; }
 
 int RunValvesim(std::vector<std::string> args, std::string* printed) {
-  args.insert(args.begin(), "valvesim");
-  std::vector<char*> argv;
-  for (std::string& arg : args) argv.push_back(arg.data());
-  std::ostringstream captured;
-  std::streambuf* saved = std::cout.rdbuf(captured.rdbuf());
-  const int code = cli::RunTool(Valvesim(), static_cast<int>(argv.size()), argv.data());
-  std::cout.rdbuf(saved);
-  *printed = captured.str();
-  return code;
+  return testing::RunToolOn(Valvesim(), std::move(args), printed);
 }
 
 class ClosedLoopCommand : public ::testing::Test {

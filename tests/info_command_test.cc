@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include "tolerance.h"
+#include "tool_run.h"
 #include "valvemap/commands.h"
 #include "valvemap/info_command.h"
 
@@ -185,11 +186,7 @@ TEST(InfoCommand, BadFlagValueIsExitTwo) {
 }
 
 int RunValvemap(std::vector<std::string> args) {
-  const cli::Tool tool{"valvemap", "test", {SetupInfoCommand}};
-  args.insert(args.begin(), "valvemap");
-  std::vector<char*> argv;
-  for (std::string& arg : args) argv.push_back(arg.data());
-  return cli::RunTool(tool, static_cast<int>(argv.size()), argv.data());
+  return testing::RunToolOn({"valvemap", "test", {SetupInfoCommand}}, std::move(args));
 }
 
 TEST(InfoCommand, HelpWorksAndFlagsParse) {

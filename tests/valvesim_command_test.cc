@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include "common/cli.h"
+#include "tool_run.h"
 #include "valvesim/commands.h"
 
 namespace valvemap {
@@ -29,15 +30,7 @@ cli::Tool Valvesim() {
 
 // Runs the tool on `args`, returning the exit code and what it printed on stdout.
 int RunValvesim(std::vector<std::string> args, std::string* printed) {
-  args.insert(args.begin(), "valvesim");
-  std::vector<char*> argv;
-  for (std::string& arg : args) argv.push_back(arg.data());
-  std::ostringstream captured;
-  std::streambuf* saved = std::cout.rdbuf(captured.rdbuf());
-  const int code = cli::RunTool(Valvesim(), static_cast<int>(argv.size()), argv.data());
-  std::cout.rdbuf(saved);
-  *printed = captured.str();
-  return code;
+  return testing::RunToolOn(Valvesim(), std::move(args), printed);
 }
 
 TEST(ValvesimCommand, HelpListsEveryProcedure) {
