@@ -160,7 +160,7 @@ TEST(RegressCommandTest, JobsShardsAndUpdate) {
     EXPECT_EQ(RunRegress(options, diff), 0);
   }
   EXPECT_NE(diff.str().find("4 expected value(s) updated"), std::string::npos) << diff.str();
-  EXPECT_NE(diff.str().find("a / mean spool: 0.003 m -> 0.002 m"), std::string::npos) << diff.str();
+  EXPECT_NE(diff.str().find("a / mean spool: 0.003 m -> 0.002 m (0.003 -> 0.00"), std::string::npos) << diff.str();
   const std::string updated = ReadAll(manifest);
   EXPECT_NE(updated.find("# the example's spool: 1.4 .. 2.6 mm"), std::string::npos);
   EXPECT_EQ(updated.find("0.003000"), std::string::npos) << updated;

@@ -86,26 +86,27 @@ ManifestUpdate UpdateExpectations(const Manifest& manifest, const RegressionResu
         continue;
       }
       if (SameValue(check, o)) continue;
+      // The diff shows both values in full (a change may hide beyond the table's 6 digits).
       std::string replacement;
-      std::string shown;
+      std::string change;
       switch (check.kind) {
         case ToleranceKind::kPoles:
           replacement = PolesText(o.measured_poles);
-          shown = FormatMeasured(check, o);
+          change = FormatExpected(check) + " -> " + FormatMeasured(check, o);
           break;
         case ToleranceKind::kSha256:
           replacement = "\"" + o.measured_text + "\"";
-          shown = o.measured_text;
+          change = check.expected_text + " -> " + o.measured_text;
           break;
         default:
           replacement = RoundTripNumber(o.measured);
-          shown = FormatWithUnit(o.measured, check.unit);
+          change = FormatWithUnit(check.expected, check.unit) + " -> " + FormatWithUnit(o.measured, check.unit) +
+                   " (" + RoundTripNumber(check.expected) + " -> " + replacement + ")";
       }
       const std::size_t begin = ByteOffset(manifest.text, check.expected_range.begin);
       const std::size_t end = ByteOffset(manifest.text, check.expected_range.end);
       splices.emplace_back(begin, end, replacement);
-      update.changes.push_back(label + (check.kind == ToleranceKind::kSha256 ? check.expected_text : FormatExpected(check)) +
-                               " -> " + shown);
+      update.changes.push_back(label + change);
     }
   }
   update.text = manifest.text;

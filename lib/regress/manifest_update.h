@@ -14,7 +14,7 @@ namespace valvemap::regress {
 
 struct ManifestUpdate {
   std::string text;                  // the new manifest text
-  std::vector<std::string> changes;  // "fit / C4: 9.57164e-05 -> 9.61e-05 m^2/(s Pa^0.5)"
+  std::vector<std::string> changes;  // "fit / C4: 9.5716e-05 m -> 9.61e-05 m (9.5716e-05 -> 9.61e-05)"
   // Expected zone files (kZoneIou) to rewrite: absolute path and the measured zone's outline.
   std::vector<std::pair<std::string, std::string>> files;
   std::vector<std::string> skipped;  // cases not updated because a step failed (their messages)

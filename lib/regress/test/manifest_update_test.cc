@@ -84,7 +84,7 @@ TEST(ManifestUpdateTest, RewritesOnlyTheValues) {
   const ManifestUpdate update = UpdateExpectations(*manifest, run);
   EXPECT_EQ(update.text, kAfter);
   ASSERT_EQ(update.changes.size(), 2u);
-  EXPECT_EQ(update.changes[0], "fit / C4: 0.0015 m -> 0.00153 m");
+  EXPECT_EQ(update.changes[0], "fit / C4: 0.0015 m -> 0.00153 m (0.0015 -> 0.0015300000000000001)");
   EXPECT_EQ(update.changes[1], "fit / poles: -1, -2.5 rad/s -> -1.25, -2.5+0.5i rad/s");
   EXPECT_TRUE(update.skipped.empty());
   // The updated manifest reads back with the new values.
