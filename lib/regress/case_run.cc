@@ -108,7 +108,8 @@ CaseResult RunCase(const Case& c, const CaseEnvironment& environment) {
     (*args)[0] = (fs::path(environment.tools_dir) / (*args)[0]).string();
     const fs::path out = work / (step.stdout_file.empty() ? "step" + std::to_string(i + 1) + ".stdout" : step.stdout_file);
     const fs::path err = work / ("step" + std::to_string(i + 1) + ".stderr");
-    Expected<ChildExit> exit = RunChildProcess(*args, work.string(), out.string(), err.string(), environment.environment);
+    Expected<ChildExit> exit = RunChildProcess(*args, work.string(), out.string(), err.string(), environment.environment,
+                                               c.step_timeout_s);
     if (!exit) {
       result.message = prefix + label + ": " + exit.error().message;
       return done();

@@ -1,13 +1,17 @@
 #include "regress/child_process.h"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
+#include <chrono>
+#include <cstdio>
 #include <cstring>
+#include <thread>
 
 extern char** environ;
 
@@ -26,14 +30,21 @@ struct SpawnActions {
 }  // namespace
 
 std::string ChildExit::Describe() const {
+  if (timed_out) {
+    char limit[32];
+    std::snprintf(limit, sizeof limit, "%g", timeout_s);
+    return std::string("no exit after the ") + limit + " s limit (killed)";
+  }
   if (signalled) return "killed by signal " + std::to_string(signal) + " (" + strsignal(signal) + ")";
   return "exit code " + std::to_string(exit_code);
 }
 
 Expected<ChildExit> RunChildProcess(const std::vector<std::string>& argv, const std::string& directory,
                                     const std::string& stdout_path, const std::string& stderr_path,
-                                    const std::vector<std::pair<std::string, std::string>>& environment) {
+                                    const std::vector<std::pair<std::string, std::string>>& environment,
+                                    double timeout_s) {
   VALVEMAP_CHECK(!argv.empty());
+  VALVEMAP_CHECK(timeout_s > 0.0);
   std::vector<std::string> env_strings;
   for (char** e = environ; *e != nullptr; ++e) {
     const std::string_view entry(*e);
@@ -65,11 +76,32 @@ Expected<ChildExit> RunChildProcess(const std::vector<std::string>& argv, const 
       error != 0) {
     return BadInput("cannot run " + argv[0] + ": " + std::strerror(error));
   }
+  // Polled rather than signalled (SIGCHLD cannot be waited for per child across the runner's
+  // threads); the pause grows from 1 ms to 20 ms, so short steps end promptly and long ones cost
+  // nothing measurable.
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                                        std::chrono::duration<double>(timeout_s));
+  std::chrono::milliseconds pause(1);
   int status = 0;
-  while (waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) return BadInput("waiting for " + argv[0] + ": " + std::strerror(errno));
-  }
   ChildExit exit;
+  for (;;) {
+    const pid_t done = waitpid(pid, &status, WNOHANG);
+    if (done == pid) break;
+    if (done < 0 && errno != EINTR) return BadInput("waiting for " + argv[0] + ": " + std::strerror(errno));
+    if (Clock::now() >= deadline) {
+      kill(pid, SIGKILL);
+      while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+      }
+      exit.timed_out = true;
+      exit.timeout_s = timeout_s;
+      exit.signalled = true;
+      exit.signal = SIGKILL;
+      return exit;
+    }
+    std::this_thread::sleep_for(pause);
+    pause = std::min(pause * 2, std::chrono::milliseconds(20));
+  }
   if (WIFSIGNALED(status)) {
     exit.signalled = true;
     exit.signal = WTERMSIG(status);

@@ -16,7 +16,7 @@ namespace {
 
 constexpr std::array<const char*, 8> kToleranceKeys = {"sigma", "rel", "abs", "max",
                                                        "min", "poles_rel", "iou_min", "sha256_from"};
-constexpr std::array<const char*, 4> kCaseKeys = {"name", "description", "steps", "check"};
+constexpr std::array<const char*, 5> kCaseKeys = {"name", "description", "timeout_s", "steps", "check"};
 constexpr std::array<const char*, 6> kCheckKeys = {"figure", "document", "pointer", "unit",
                                                    "expected", "k"};
 
@@ -268,6 +268,12 @@ class ManifestReader {
     if (!description) return std::unexpected(description.error());
     c.description = *description;
     const std::string where = "case \"" + c.name + "\"";
+    if (const toml::node* timeout = table->get("timeout_s")) {
+      Expected<double> seconds = Number(*timeout, "timeout_s");
+      if (!seconds) return std::unexpected(seconds.error());
+      if (!(*seconds > 0.0)) return ErrorAt(*timeout, "expected timeout_s > 0 (seconds) in " + where);
+      c.step_timeout_s = *seconds;
+    }
     const toml::node* steps = table->get("steps");
     if (!steps || !steps->is_array() || steps->as_array()->empty()) {
       return ErrorAt(steps ? Begin(*steps) : c.position, "expected steps = [[\"tool\", ...], ...] in " + where);

@@ -5,6 +5,7 @@
 //   [[case]]
 //   name = "fit"                          # unique; letters, digits, '-', '_', '.'
 //   description = "..."                   # optional
+//   timeout_s = 120                       # optional: each step is killed after this [s]
 //   steps = [                             # run in order in the case's work directory
 //     ["valvemap", "fit", "{data}/sim-static/*.csv", "--branch", "positive", "-o", "model.json"],
 //     ["valvesim", "lffc", "--json", ">", "lffc.json"],     # "> FILE" last: stdout to FILE
@@ -97,9 +98,14 @@ struct Step {
   SourcePosition position;
 };
 
+// The wall-clock limit of each step unless a case sets timeout_s: ten times the slowest bundled
+// step (`valvesim lffc` with its pipeline, ~8 s), so only a hung tool reaches it.
+inline constexpr double kDefaultStepTimeout_s = 120.0;
+
 struct Case {
   std::string name;
   std::string description;
+  double step_timeout_s = kDefaultStepTimeout_s;  // timeout_s: each step is killed after this [s]
   std::vector<Step> steps;
   std::vector<Check> checks;
   SourcePosition position;

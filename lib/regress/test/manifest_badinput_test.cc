@@ -30,10 +30,18 @@ TEST(ManifestBadInputTest, NoCase) {
 
 TEST(ManifestBadInputTest, UnknownKeysAreNamedWithTheKnownOnes) {
   EXPECT_EQ(ErrorOf(std::string(kCaseHead) + "timeout = 3\n" + kCheck + "rel = 0.1\n"),
-            "r.toml:4:1: unknown key \"timeout\" in a case (expected one of: name, description, steps, check)");
+            "r.toml:4:1: unknown key \"timeout\" in a case (expected one of: name, description, timeout_s, steps, "
+            "check)");
   EXPECT_EQ(ErrorOf(std::string(kCaseHead) + kCheck + "rel = 0.1\nexpectd = 2\n"),
             "r.toml:11:1: unknown key \"expectd\" in a check (expected one of: figure, document, pointer, unit, "
             "expected, k, sigma, rel, abs, max, min, poles_rel, iou_min, sha256_from)");
+}
+
+TEST(ManifestBadInputTest, TimeoutMustBePositiveSeconds) {
+  EXPECT_EQ(ErrorOf(std::string(kCaseHead) + "timeout_s = 0\n" + kCheck + "rel = 0.1\n"),
+            "r.toml:4:13: expected timeout_s > 0 (seconds) in case \"c\"");
+  EXPECT_EQ(ErrorOf(std::string(kCaseHead) + "timeout_s = \"1 min\"\n" + kCheck + "rel = 0.1\n"),
+            "r.toml:4:13: expected a number for timeout_s");
 }
 
 TEST(ManifestBadInputTest, Steps) {
