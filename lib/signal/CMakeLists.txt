@@ -1,10 +1,10 @@
 # Signal processing between ingestion and the fits: steady windows, filters, delays, derivatives.
 valvemap_add_library(NAME signal
   SOURCES steady_window.cc delay_estimate.cc
-    mains_removal.cc step_features.cc
+    mains_removal.cc step_features.cc centred_slope.cc
   DEPS valvemap::base Eigen3::Eigen)
 
 valvemap_add_test(NAME signal_test
   SOURCES test/steady_window_test.cc test/delay_estimate_test.cc
-          test/mains_removal_test.cc test/step_features_test.cc
+          test/mains_removal_test.cc test/step_features_test.cc test/centred_slope_test.cc
   DEPS valvemap::signal)
