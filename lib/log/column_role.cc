@@ -14,7 +14,7 @@ struct RoleDefinition {
   std::string_view name;
   Quantity quantity;
   // Lower-case aliases, compared with the normalised column name (see NormaliseKey in log/text.h).
-  std::array<std::string_view, 5> aliases;
+  std::array<std::string_view, 6> aliases;
 };
 
 constexpr std::array kRoles{
@@ -29,6 +29,8 @@ constexpr std::array kRoles{
     RoleDefinition{Role::kVoltage, "v", Quantity::kVoltage, {"v", "u", "cmd", "voltage", "input"}},
     RoleDefinition{Role::kTemperature, "temp", Quantity::kTemperature, {"temp", "temperature"}},
     RoleDefinition{Role::kAngle, "theta", Quantity::kAngle, {"theta", "angle"}},
+    RoleDefinition{Role::kCylinder, "cyl", Quantity::kLength,
+                   {"cyl", "cylinder", "stroke", "actuator", "piston", "rod_position"}},
 };
 
 const RoleDefinition& Definition(Role role) {

@@ -21,9 +21,10 @@ enum class Role {
   kVoltage,       // v      [V]      command voltage
   kTemperature,   // temp   [degC]
   kAngle,         // theta  [rad]    arm angle (RVDT)
+  kCylinder,      // cyl    [m]      actuator (cylinder) position, extension (cylinder LVDT)
 };
 
-// The role names used on the command line and in JSON: t, x, dp, p1, p2, ps, pt, q, v, temp, theta.
+// The role names used on the command line and in JSON: t, x, dp, p1, p2, ps, pt, q, v, temp, theta, cyl.
 std::string_view ToString(Role role);
 std::optional<Role> RoleFromString(std::string_view name);
 const std::vector<Role>& AllRoles();
@@ -33,7 +34,8 @@ Quantity RoleQuantity(Role role);
 
 // The role whose case-insensitive alias list contains `column_name` (the header without its
 // unit), if any. Aliases: t/time; x/xv/x_v/spool/lvdt; dp/delta_p; p1/pa/p_a; p2/pb/p_b;
-// ps/supply; pt/tank; q/flow; v/u/cmd/voltage/input; temp/T/temperature; theta/angle.
+// ps/supply; pt/tank; q/flow; v/u/cmd/voltage/input; temp/T/temperature; theta/angle;
+// cyl/cylinder/stroke/actuator/piston/rod position.
 // The name is compared lower-cased with runs of ' ', '-', '_' folded to one '_' ("Delta-P" is
 // delta_p, "X V" is x_v). The exception: "T" (capital, alone) is temperature while "t" is time.
 std::optional<Role> RoleFromAlias(std::string_view column_name);

@@ -9,7 +9,7 @@
 namespace valvemap {
 namespace {
 
-// Every alias of issue 2, with the role it must map to.
+// Every alias, with the role it must map to.
 const std::vector<std::pair<std::string, Role>> kAliases = {
     {"t", Role::kTime},           {"time", Role::kTime},
     {"x", Role::kSpool},          {"xv", Role::kSpool},          {"x_v", Role::kSpool},
@@ -24,6 +24,8 @@ const std::vector<std::pair<std::string, Role>> kAliases = {
     {"voltage", Role::kVoltage},  {"input", Role::kVoltage},
     {"temp", Role::kTemperature}, {"T", Role::kTemperature},     {"temperature", Role::kTemperature},
     {"theta", Role::kAngle},      {"angle", Role::kAngle},
+    {"cyl", Role::kCylinder},     {"cylinder", Role::kCylinder}, {"stroke", Role::kCylinder},
+    {"actuator", Role::kCylinder}, {"piston", Role::kCylinder},  {"rod position", Role::kCylinder},
 };
 
 TEST(RoleFromAlias, MapsEveryAlias) {
@@ -62,7 +64,8 @@ TEST(Role, NamesRoundTripAndQuantitiesMatchTheRoles) {
       {"t", Quantity::kTime},         {"x", Quantity::kLength},    {"dp", Quantity::kPressure},
       {"p1", Quantity::kPressure},    {"p2", Quantity::kPressure}, {"ps", Quantity::kPressure},
       {"pt", Quantity::kPressure},    {"q", Quantity::kFlow},      {"v", Quantity::kVoltage},
-      {"temp", Quantity::kTemperature}, {"theta", Quantity::kAngle}};
+      {"temp", Quantity::kTemperature}, {"theta", Quantity::kAngle},
+      {"cyl", Quantity::kLength}};
   ASSERT_EQ(AllRoles().size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i) {
     const Role role = AllRoles()[i];
