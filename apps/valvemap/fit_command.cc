@@ -1,6 +1,8 @@
 #include "valvemap/fit_command.h"
 
+#include <cmath>
 #include <iostream>
+#include <optional>
 #include <memory>
 
 #include "base/provenance.h"
@@ -16,12 +18,42 @@ namespace {
 constexpr const char* kTool = "valvemap fit";
 
 nlohmann::json OptionsJson(const MapFitCommandOptions& o) {
-  return {{"samples", o.samples},         {"branch", o.branch},
+  nlohmann::json options = {{"samples", o.samples},         {"branch", o.branch},
           {"weighting", o.weighting},     {"loss", o.loss},
           {"start", o.start_path},        {"uniform_weights", o.uniform_weights},
           {"window_x_tol_mm", o.window_x_tol_mm}, {"window_dp_tol_mpa", o.window_dp_tol_mpa},
           {"window_min_s", o.window_min_s}, {"spool_tol_mm", o.spool_tol_mm},
           {"ingest", o.ingest.ToJson()}};
+  if (!o.fix.empty()) options["fix"] = o.fix;  // absent when unused: earlier documents unchanged
+  return options;
+}
+
+// "--fix Ck=VALUE" values into held coefficients (SI).
+Expected<HeldCoefficients> ParseFix(const std::vector<std::string>& fixes) {
+  HeldCoefficients held;
+  for (const std::string& fix : fixes) {
+    const std::size_t equals = fix.find('=');
+    const std::string name = fix.substr(0, equals);
+    if (equals == std::string::npos || name.size() != 2 || name[0] != 'C' || name[1] < '1' ||
+        name[1] > '6') {
+      return UsageError("--fix \"" + fix + "\": expected Ck=VALUE with k in 1..6, e.g. C2=0");
+    }
+    const std::string text = fix.substr(equals + 1);
+    std::size_t used = 0;
+    double value = 0.0;
+    try {
+      value = std::stod(text, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (text.empty() || used != text.size() || !std::isfinite(value)) {
+      return UsageError("--fix \"" + fix + "\": expected a finite number (SI) after \"" + name + "=\"");
+    }
+    std::optional<double>& slot = held[static_cast<std::size_t>(name[1] - '1')];
+    if (slot) return UsageError("--fix: " + name + " is held twice");
+    slot = value;
+  }
+  return held;
 }
 
 Expected<std::pair<FlowPointOptions, OrificeFitOptions>> ToOptions(const MapFitCommandOptions& o) {
@@ -45,6 +77,9 @@ Expected<std::pair<FlowPointOptions, OrificeFitOptions>> ToOptions(const MapFitC
   if (!loss) return std::unexpected(loss.error());
   fit.loss = *loss;
   fit.spread_weights = !o.uniform_weights;
+  auto fixed = ParseFix(o.fix);
+  if (!fixed) return std::unexpected(fixed.error());
+  fit.fixed = *fixed;
   fit.spool_group_tolerance_m = o.spool_tol_mm * 1e-3;
   if (!o.start_path.empty()) {
     auto start = ReadOrificeModel(o.start_path);
@@ -81,6 +116,10 @@ int RunMapFit(const MapFitCommandOptions& command, std::ostream& out) {
   }
   Expected<OrificeFit> fit = FitModifiedOrifice(points, fit_options);
   if (!fit) return cli::ReportError(kTool, fit.error());
+  if (fit->resolution.kind != ResolutionKind::kNone) {
+    std::cerr << kTool << ": warning: degenerate best optimum resolved (" << ToString(fit->resolution.kind)
+              << ", " << fit->resolution.start << "): " << fit->resolution.reason << "\n";
+  }
 
   std::vector<std::string> inputs = command.runs;
   if (!command.start_path.empty()) inputs.push_back(command.start_path);
@@ -127,6 +166,10 @@ cli::Runner SetupMapFitCommand(CLI::App& tool) {
   command->add_option("--start", options->start_path, "Also start from this model document");
   command->add_flag("--uniform-weights", options->uniform_weights,
                     "Weight window means equally instead of by 1/(standard error)");
+  command->add_option("--fix", options->fix,
+                      "Hold a coefficient of eq 3.8 at a value, Ck=VALUE (repeatable), SI: C1, C2 in "
+                      "m^2/(s Pa^1.5), C3, C6 in 1/m, C4, C5 in m^2/(s Pa^0.5)")
+      ->allow_extra_args(false);
   command->add_option("--window-x-tol-mm", options->window_x_tol_mm,
                       "Steady window: spool tolerance [mm]")->capture_default_str();
   command->add_option("--window-dp-tol-mpa", options->window_dp_tol_mpa,

@@ -3,15 +3,17 @@
 //
 //   valvemap fit run.csv ... [--samples] [--branch positive|negative|mirrored]
 //                [--weighting relative|absolute] [--loss none|huber|cauchy] [--start model.json]
-//                [--uniform-weights] [--window-x-tol-mm T] [--window-dp-tol-mpa T]
+//                [--uniform-weights] [--fix Ck=VALUE]... [--window-x-tol-mm T] [--window-dp-tol-mpa T]
 //                [--window-min-s S] [--spool-tol-mm T] [--plot DIR] [-o model.json] [--json]
 //                [--column ..] [--unit ..] [--strict]
 //
 // Prints the table (coefficients, standard errors, starts, identifiability, baselines, per-spool
 // %RSRE, prediction band); --json prints the model document (lib/orifice/fit_report.h lists
-// its fields), -o writes it atomically (only for a converged fit).
-// Exit codes: 0 converged; 1 not converged or unidentifiable (the table says which coefficients
-// and why; no model file written); 2 bad flag; 3 bad input.
+// its fields), -o writes it atomically (only for a converged fit). A degenerate best optimum is
+// resolved by the fit (orifice_fit.h: other start, huber loss or reduced model), said in the
+// table, the document's fit.resolution and a warning on stderr.
+// Exit codes: 0 converged; 1 not converged or unidentifiable even after the resolution (the
+// table says which coefficients and why; no model file written); 2 bad flag; 3 bad input.
 #pragma once
 
 #include <iosfwd>
@@ -31,6 +33,7 @@ struct MapFitCommandOptions {
   std::string loss = "none";
   std::string start_path;
   bool uniform_weights = false;
+  std::vector<std::string> fix;  // "Ck=VALUE", k in 1..6, VALUE SI (modified_orifice.h units)
   double window_x_tol_mm = 1e-2;
   double window_dp_tol_mpa = 5e-2;
   double window_min_s = 2.0;

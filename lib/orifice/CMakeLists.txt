@@ -8,5 +8,6 @@ valvemap_add_library(NAME orifice
        NLopt::nlopt Eigen3::Eigen)
 
 valvemap_add_test(NAME orifice_test
-  SOURCES test/orifice_fit_test.cc test/nelder_mead_test.cc test/flow_points_test.cc
-  DEPS valvemap::orifice)
+  SOURCES test/orifice_fit_test.cc test/orifice_fit_resolution_test.cc test/nelder_mead_test.cc
+          test/flow_points_test.cc
+  DEPS valvemap::orifice valvemap::sim)

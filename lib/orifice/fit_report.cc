@@ -70,11 +70,48 @@ std::string WeightingDescription(const OrificeFit& fit) {
              : "absolute: r = Q_model - Q_measured (thesis eq 3.9)";
 }
 
+// The table's line on a degenerate best optimum, empty when there was none.
+std::string ResolutionLine(const OrificeFit& fit) {
+  const Resolution& r = fit.resolution;
+  switch (r.kind) {
+    case ResolutionKind::kNone: return "";
+    case ResolutionKind::kOtherStart:
+      return "Resolution: the best start's optimum is degenerate (" + r.reason + "); the model is the optimum of " +
+             r.start + "\n";
+    case ResolutionKind::kRobustLoss:
+      return "Resolution: every start's optimum is degenerate (" + r.reason + "); refitted with the huber loss, " +
+             "the model is the optimum of " + r.start + "\n";
+    case ResolutionKind::kReduced: {
+      std::string removed;
+      for (const std::string& name : r.removed) removed += (removed.empty() ? "" : ", ") + name;
+      return "Resolution: every start's optimum is degenerate (" + r.reason + "); reduced model with " + removed +
+             " removed (held at 0), from " + r.start + "\n";
+    }
+  }
+  VALVEMAP_CHECK(false);
+  return {};
+}
+
+std::string DeterminedText(const Identifiability& id) {
+  return id.singular_values.size() == 6
+             ? std::string("all six coefficients determined")
+             : "all " + std::to_string(id.singular_values.size()) + " free coefficients determined";
+}
+
 }  // namespace
 
 nlohmann::ordered_json FitDocument(const OrificeFit& fit, const std::vector<FlowPointSource>& sources,
                                    bool samples) {
   nlohmann::ordered_json document = OrificeModelDocument(fit.model);
+  // Only when used, so a fit without them writes the document it always wrote.
+  if (std::find(fit.fixed.begin(), fit.fixed.end(), true) != fit.fixed.end()) {
+    nlohmann::ordered_json held;
+    for (int i = 0; i < 6; ++i) {
+      if (fit.fixed[i]) held[kNames[i]] = fit.model.c[i];
+    }
+    document["held"] = held;
+  }
+  if (!fit.resolution.removed.empty()) document["removed"] = fit.resolution.removed;
   if (fit.covariance) {
     document["stderr"] = CoefficientsJson(fit.standard_error);
     document["covariance"] = MatrixJson(*fit.covariance);
@@ -83,6 +120,12 @@ nlohmann::ordered_json FitDocument(const OrificeFit& fit, const std::vector<Flow
   nlohmann::ordered_json f;
   f["status"] = ToString(fit.status);
   f["message"] = fit.message;
+  if (fit.resolution.kind != ResolutionKind::kNone) {
+    f["resolution"] = {{"kind", ToString(fit.resolution.kind)},
+                       {"start", fit.resolution.start},
+                       {"removed", fit.resolution.removed},
+                       {"reason", fit.resolution.reason}};
+  }
   f["points"] = fit.points;
   f["point_kind"] = samples ? "samples" : "steady-window means";
   nlohmann::ordered_json files = nlohmann::ordered_json::array();
@@ -187,12 +230,16 @@ std::string FitTable(const OrificeFit& fit, const std::vector<FlowPointSource>& 
   out << "Loss: " << ToString(fit.loss);
   if (fit.loss != RobustLoss::kNone) out << Format(" (scale %.3g, residual units)", fit.loss_scale);
   out << "\nScaling: " << ScalingDescription(fit) << "\n";
-  out << "Status: " << ToString(fit.status) << (fit.message.empty() ? "" : " - " + fit.message) << "\n\n";
+  out << "Status: " << ToString(fit.status) << (fit.message.empty() ? "" : " - " + fit.message) << "\n";
+  out << ResolutionLine(fit) << "\n";
 
   out << Format("  %-4s %16s %12s  %s\n", "", "value", "std error", "unit");
   for (int i = 0; i < 6; ++i) {
-    out << Format("  %-4s %16.6e %12s  %s\n", kNames[i], fit.model.c[i],
-                  fit.covariance ? Format("%.2e", fit.standard_error[i]).c_str() : "-", kUnits[i]);
+    const std::string error = fit.removed[i]  ? "removed"
+                              : fit.fixed[i]  ? "held"
+                              : fit.covariance ? Format("%.2e", fit.standard_error[i])
+                                               : "-";
+    out << Format("  %-4s %16.6e %12s  %s\n", kNames[i], fit.model.c[i], error.c_str(), kUnits[i]);
   }
   out << "\nStarts (simplex over the scaled exponents with the linear coefficients solved, then Ceres LM):\n";
   for (const FitStart& s : fit.starts) {
@@ -209,7 +256,7 @@ std::string FitTable(const OrificeFit& fit, const std::vector<FlowPointSource>& 
   out << "\nIdentifiability: singular values of the scaled Jacobian";
   for (double v : id.singular_values) out << Format(" %.3g", v);
   out << Format(" (smallest/largest %.3g): ", id.reciprocal_condition)
-      << (id.identifiable ? "all six coefficients determined" : "NOT determined along " + id.unidentifiable)
+      << (id.identifiable ? DeterminedText(id) : "NOT determined along " + id.unidentifiable)
       << "\n";
 
   out << Format("\nBaselines on the same %zu points: %14s %11s %11s %9s\n", fit.points,

@@ -1,6 +1,7 @@
 #include "orifice/orifice_fit.h"
 
 #include <ceres/ceres.h>
+#include <ceres/manifold.h>
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -32,6 +33,9 @@ constexpr double kBand95 = 1.959964;
 constexpr int kBandGrid = 9;  // 9 x 9 grid over the data domain
 // Simplex results closer than this (scaled exponents) are one optimum, refined once.
 constexpr double kSameExponent = 1e-6;
+// An exponent (C3, C6) needs three spool positions to be determined: below that no reduced
+// model is tried either, the data show nothing of the x dependence beyond the factor x.
+constexpr std::size_t kMinSpoolPositions = 3;
 
 // The data enter Ceres through one fused pass (ScaledOrificeProblem::Evaluate) that forms
 // G = J^T W J, g = J^T W r and the cost C. Ceres is handed the equivalent 7-residual problem
@@ -101,15 +105,18 @@ struct Refinement {
   std::optional<Matrix6> covariance;  // (J^T J)^{-1} from ceres::Covariance, scaled units
 };
 
-// Levenberg-Marquardt from `start`; with `covariance`, also ceres::Covariance at the optimum
-// (DENSE_SVD; absent when J^T J is rank deficient).
+// Levenberg-Marquardt from `start` with the coefficients `held` (indices 0..5, at most five)
+// kept at their start values; with `covariance`, also ceres::Covariance at the optimum
+// (DENSE_SVD; absent when J^T J is rank deficient; zero rows and columns for the held ones).
 Refinement RefineWithCeres(const ScaledOrificeProblem& problem, const ceres::LossFunction* loss,
-                           const std::array<double, 6>& start, bool covariance) {
+                           const std::array<double, 6>& start, const std::vector<int>& held,
+                           bool covariance) {
   Refinement result;
   result.p = start;
   auto* cost = new NormalEquationCost(problem, loss);
-  ceres::Problem ceres_problem;  // owns the cost function
+  ceres::Problem ceres_problem;  // owns the cost function and the manifold
   ceres_problem.AddResidualBlock(cost, nullptr, result.p.data());
+  if (!held.empty()) ceres_problem.SetManifold(result.p.data(), new ceres::SubsetManifold(6, held));
   ceres::Solver::Options options;
   options.minimizer_type = ceres::TRUST_REGION;
   options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
@@ -151,33 +158,89 @@ bool SameExponents(const std::vector<double>& a, const std::vector<double>& b) {
   return std::abs(a[0] - b[0]) < kSameExponent && std::abs(a[1] - b[1]) < kSameExponent;
 }
 
-Identifiability CheckIdentifiability(const Matrix6& jtj) {
+// Singular values of the scaled Jacobian over the coefficients `free` (indices into C1..C6) from
+// J^T J restricted to them (`jtj` is that restriction, Matrix6 when all six are free).
+template <typename Matrix>
+Identifiability CheckIdentifiability(const Matrix& jtj, const std::vector<int>& free) {
   Identifiability id;
-  const Eigen::SelfAdjointEigenSolver<Matrix6> eigen(jtj);
-  const Vector6 lambda = eigen.eigenvalues();  // ascending
-  for (int i = 0; i < 6; ++i) id.singular_values[5 - i] = std::sqrt(std::max(0.0, lambda[i]));
+  const int n = static_cast<int>(free.size());
+  const Eigen::SelfAdjointEigenSolver<Matrix> eigen(jtj);
+  const auto lambda = eigen.eigenvalues();  // ascending
+  id.singular_values.resize(n);
+  for (int i = 0; i < n; ++i) id.singular_values[n - 1 - i] = std::sqrt(std::max(0.0, lambda[i]));
   const double largest = id.singular_values[0];
-  id.reciprocal_condition = largest > 0.0 ? id.singular_values[5] / largest : 0.0;
+  id.reciprocal_condition = largest > 0.0 ? id.singular_values[n - 1] / largest : 0.0;
   id.identifiable = std::isfinite(id.reciprocal_condition) &&
                     id.reciprocal_condition >= kMinReciprocalCondition;
-  for (int i = 0; i < 6; ++i) {
+  for (int i = 0; i < n; ++i) {
     const double sigma = std::sqrt(std::max(0.0, lambda[i]));
     if (largest > 0.0 && sigma >= kMinReciprocalCondition * largest) break;
     const auto v = eigen.eigenvectors().col(i);
     int lead = 0;
     v.cwiseAbs().maxCoeff(&lead);
     const double sign = v[lead] < 0 ? -1.0 : 1.0;  // deterministic sign: leading term positive
+    if (i == 0) {
+      for (int k = 0; k < n; ++k) id.weakest[free[k]] = sign * v[k];
+    }
     std::ostringstream direction;
     direction.precision(2);
-    for (int k = 0; k < 6; ++k) {
+    for (int k = 0; k < n; ++k) {
       constexpr double kShownComponent = 0.1;
       if (std::abs(v[k]) < kShownComponent) continue;
       if (direction.tellp() > 0) direction << " ";
-      direction << std::showpos << std::fixed << sign * v[k] << std::noshowpos << " " << kNames[k];
+      direction << std::showpos << std::fixed << sign * v[k] << std::noshowpos << " "
+                << kNames[free[k]];
     }
     id.unidentifiable += (id.unidentifiable.empty() ? "" : "; ") + direction.str();
   }
   return id;
+}
+
+Identifiability CheckIdentifiability(const Matrix6& jtj, const std::vector<int>& free) {
+  if (free.size() == 6) return CheckIdentifiability<Matrix6>(jtj, free);
+  const auto n = static_cast<Eigen::Index>(free.size());
+  Eigen::MatrixXd restricted(n, n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    for (Eigen::Index k = 0; k < n; ++k) restricted(i, k) = jtj(free[i], free[k]);
+  }
+  return CheckIdentifiability<Eigen::MatrixXd>(restricted, free);
+}
+
+// The held coefficients in scaled units and the indices of the free ones.
+struct Holding {
+  std::array<std::optional<double>, 6> scaled;
+  std::array<std::optional<double>, 4> linear;  // b1, b2, b4, b5 of `scaled`
+  std::vector<int> free, held;                  // indices into C1..C6
+};
+
+Holding MakeHolding(const HeldCoefficients& values, const OrificeScales& scales) {
+  Holding holding;
+  const auto factors = scales.Factors();
+  for (int i = 0; i < 6; ++i) {
+    if (values[i]) {
+      holding.scaled[i] = *values[i] * factors[i];
+      holding.held.push_back(i);
+    } else {
+      holding.free.push_back(i);
+    }
+  }
+  holding.linear = {holding.scaled[0], holding.scaled[1], holding.scaled[3], holding.scaled[4]};
+  return holding;
+}
+
+// The message of a degenerate optimum: the weak direction(s), and the reason when there are too
+// few spool positions for the exponents.
+std::string DegeneracyMessage(const Identifiability& id, const SpoolGroups& groups) {
+  std::ostringstream text;
+  text.precision(3);
+  text << "the data do not determine every coefficient: singular value ratio "
+       << id.reciprocal_condition << " < " << kMinReciprocalCondition << " along "
+       << id.unidentifiable;
+  if (groups.center_m.size() < kMinSpoolPositions) {
+    text << " (" << groups.center_m.size()
+         << " spool position(s): the exponents C3, C6 need at least 3)";
+  }
+  return text.str();
 }
 
 // Weights w_n (RMS 1): 1 / standard error of each window mean (in the residual's units), with
@@ -255,8 +318,27 @@ std::string ToString(FitStatus status) {
   return {};
 }
 
+std::string ToString(ResolutionKind kind) {
+  switch (kind) {
+    case ResolutionKind::kNone: return "none";
+    case ResolutionKind::kOtherStart: return "other_start";
+    case ResolutionKind::kRobustLoss: return "robust_loss";
+    case ResolutionKind::kReduced: return "reduced";
+  }
+  VALVEMAP_CHECK(false);
+  return {};
+}
+
 Expected<void> OrificeFitOptions::Validate() const {
   if (!(spool_group_tolerance_m > 0.0)) return UsageError("spool group tolerance must be > 0 m");
+  for (std::size_t i = 0; i < fixed.size(); ++i) {
+    if (fixed[i] && !std::isfinite(*fixed[i])) {
+      return UsageError(std::string("the held value of ") + kNames[i] + " is not finite");
+    }
+  }
+  if (std::all_of(fixed.begin(), fixed.end(), [](const auto& v) { return v.has_value(); })) {
+    return UsageError("at least one coefficient must stay free, all six are held");
+  }
   if (simplex_points < 7) return UsageError("the simplex needs at least 7 points");
   if (!(density_kg_per_m3 > 0.0)) return UsageError("density must be > 0 kg/m^3");
   if (user_start) {
@@ -267,13 +349,12 @@ Expected<void> OrificeFitOptions::Validate() const {
   return {};
 }
 
-Expected<OrificeFit> FitModifiedOrifice(const FlowPoints& points, const OrificeFitOptions& options) {
-  if (auto valid = options.Validate(); !valid) return std::unexpected(valid.error());
-  constexpr std::size_t kMinPoints = 7;  // six coefficients and one degree of freedom
-  if (points.size() < kMinPoints) {
-    return BadInput("expected at least 7 operating points for six coefficients, got " +
-                    std::to_string(points.size()));
-  }
+namespace {
+
+// Route stages 1-4 (the file comment of orifice_fit.h) with the coefficients `held_values`
+// held; a degenerate best optimum gives way to the best identifiable one of the other starts.
+OrificeFit FitOnce(const FlowPoints& points, const OrificeFitOptions& options,
+                   const HeldCoefficients& held_values) {
   OrificeFit fit;
   fit.points = points.size();
   fit.weighting = options.weighting;
@@ -288,6 +369,9 @@ Expected<OrificeFit> FitModifiedOrifice(const FlowPoints& points, const OrificeF
   domain.q_min_m3_per_s = *std::min_element(points.q_m3_per_s.begin(), points.q_m3_per_s.end());
   domain.q_max_m3_per_s = *std::max_element(points.q_m3_per_s.begin(), points.q_m3_per_s.end());
   fit.scales = {domain.x_max_m, domain.dp_max_Pa, domain.q_max_m3_per_s};
+  const Holding holding = MakeHolding(held_values, fit.scales);
+  for (int i = 0; i < 6; ++i) fit.fixed[i] = held_values[i].has_value();
+  const auto* held_linear = holding.held.empty() ? nullptr : &holding.linear;
 
   fit.spread_weights = options.spread_weights &&
                        std::any_of(points.q_sem_m3_per_s.begin(), points.q_sem_m3_per_s.end(),
@@ -316,6 +400,7 @@ Expected<OrificeFit> FitModifiedOrifice(const FlowPoints& points, const OrificeF
     start.available = available;
     start.note = std::move(note);
     start.start = c;
+    for (int i : holding.held) start.start[i] = *held_values[i];
     fit.starts.push_back(std::move(start));
   };
   add_start("curve-fit route (eqs 3.5-3.7)", fit.curve_route.available, fit.curve_route.note,
@@ -323,23 +408,41 @@ Expected<OrificeFit> FitModifiedOrifice(const FlowPoints& points, const OrificeF
   add_start("thesis S0 (Sec. 3.2.3), scaled", true, "", thesis::kSimplexStart);
   if (options.user_start) add_start(options.user_start_name, true, "", *options.user_start);
 
-  // Simplex over the scaled exponents with the linear coefficients projected out.
-  const auto simplex_objective = [&](const std::vector<double>& a) {
+  // Simplex over the free scaled exponents with the free linear coefficients projected out;
+  // simplex.x is (a3, a6) with the held ones at their values.
+  std::vector<int> free_exponents;  // 0: a3, 1: a6
+  for (int k = 0; k < 2; ++k) {
+    if (!held_values[2 + 3 * k]) free_exponents.push_back(k);
+  }
+  auto exponents = [&](const std::vector<double>& free_a) {
+    std::vector<double> a = {holding.scaled[2].value_or(0.0), holding.scaled[5].value_or(0.0)};
+    for (std::size_t j = 0; j < free_exponents.size(); ++j) a[free_exponents[j]] = free_a[j];
+    return a;
+  };
+  const auto simplex_objective = [&](const std::vector<double>& free_a) {
+    const std::vector<double> a = exponents(free_a);
     double cost = 0.0;
-    simplex_problem.ProjectLinear(a[0], a[1], &cost);
+    simplex_problem.ProjectLinear(a[0], a[1], &cost, held_linear);
     return cost;
   };
   for (FitStart& start : fit.starts) {
     if (!start.available) continue;
     const auto scaled = fit.scales.ScaledFromSi(start.start);
-    std::vector<double> a = {std::clamp(scaled[2], -kMaxScaledExponent, kMaxScaledExponent),
-                             std::clamp(scaled[5], -kMaxScaledExponent, kMaxScaledExponent)};
+    const std::array<double, 2> start_a = {scaled[2], scaled[5]};
+    std::vector<double> a;
     NelderMeadOptions nm;
-    nm.initial_step = {std::max(kMinSimplexStep, thesis::kSimplexMutation * std::abs(a[0])),
-                       std::max(kMinSimplexStep, thesis::kSimplexMutation * std::abs(a[1]))};
-    nm.lower = {-kMaxScaledExponent, -kMaxScaledExponent};
-    nm.upper = {kMaxScaledExponent, kMaxScaledExponent};
-    start.simplex = MinimizeNelderMead(simplex_objective, a, nm);
+    for (int k : free_exponents) {
+      a.push_back(std::clamp(start_a[k], -kMaxScaledExponent, kMaxScaledExponent));
+      nm.initial_step.push_back(std::max(kMinSimplexStep, thesis::kSimplexMutation * std::abs(a.back())));
+      nm.lower.push_back(-kMaxScaledExponent);
+      nm.upper.push_back(kMaxScaledExponent);
+    }
+    if (a.empty()) {  // both exponents held: the projection alone
+      start.simplex = {exponents({}), simplex_objective({}), 1, "EXPONENTS_HELD", true};
+    } else {
+      start.simplex = MinimizeNelderMead(simplex_objective, a, nm);
+      start.simplex.x = exponents(start.simplex.x);
+    }
     // The linear coefficients on all points: one data pass per distinct simplex optimum.
     const FitStart* same = nullptr;
     for (const FitStart& earlier : fit.starts) {
@@ -350,7 +453,8 @@ Expected<OrificeFit> FitModifiedOrifice(const FlowPoints& points, const OrificeF
       start.simplex_c = same->simplex_c;
       start.simplex_cost = same->simplex_cost;
     } else {
-      const auto p = problem.ProjectLinear(start.simplex.x[0], start.simplex.x[1], &start.simplex_cost);
+      const auto p = problem.ProjectLinear(start.simplex.x[0], start.simplex.x[1], &start.simplex_cost,
+                                           held_linear);
       start.simplex_c = fit.scales.SiFromScaled(p);
     }
   }
@@ -395,8 +499,11 @@ Expected<OrificeFit> FitModifiedOrifice(const FlowPoints& points, const OrificeF
     }
     refinements[i] = same ? refinements[*same]
                           : RefineWithCeres(problem, loss.get(),
-                                            fit.scales.ScaledFromSi(start.simplex_c), true);
+                                            fit.scales.ScaledFromSi(start.simplex_c), holding.held,
+                                            true);
     start.refined_c = fit.scales.SiFromScaled(refinements[i].p);
+    for (int k : holding.held) start.refined_c[k] = *held_values[k];  // exact, not via the scale
+    start.identifiable = CheckIdentifiability(refinements[i].at_optimum.jtj, holding.free).identifiable;
     start.refined_cost = refinements[i].cost;
     start.ceres_termination = refinements[i].termination;
     start.ceres_iterations = refinements[i].iterations;
@@ -408,13 +515,30 @@ Expected<OrificeFit> FitModifiedOrifice(const FlowPoints& points, const OrificeF
       fit.best_start = i;
     }
   }
+  // A degenerate best optimum: the lowest-cost identifiable one of the other starts, if any.
+  if (!fit.starts[fit.best_start].identifiable) {
+    std::optional<std::size_t> other;
+    for (std::size_t i = 0; i < fit.starts.size(); ++i) {
+      const FitStart& s = fit.starts[i];
+      if (!s.available || !s.identifiable || !refinements[i].usable || !std::isfinite(s.refined_cost)) continue;
+      if (!other || s.refined_cost < fit.starts[*other].refined_cost) other = i;
+    }
+    if (other) {
+      fit.resolution = {ResolutionKind::kOtherStart, fit.starts[*other].name, {},
+                        DegeneracyMessage(CheckIdentifiability(refinements[fit.best_start].at_optimum.jtj,
+                                                               holding.free),
+                                          fit.groups) +
+                            " at the optimum of " + fit.starts[fit.best_start].name};
+      fit.best_start = *other;
+    }
+  }
   const FitStart& best = fit.starts[fit.best_start];
   const Refinement& refined = refinements[fit.best_start];
   fit.model.c = best.refined_c;
 
   // Identifiability and uncertainty at the optimum.
-  fit.identifiability = CheckIdentifiability(refined.at_optimum.jtj);
-  const double dof = static_cast<double>(points.size() - 6);
+  fit.identifiability = CheckIdentifiability(refined.at_optimum.jtj, holding.free);
+  const double dof = static_cast<double>(points.size() - holding.free.size());
   fit.residual_sigma = std::sqrt(refined.at_optimum.cost / dof);
   if (fit.identifiability.identifiable) {
     const std::optional<Matrix6>& scaled_covariance = refined.covariance;
@@ -430,7 +554,8 @@ Expected<OrificeFit> FitModifiedOrifice(const FlowPoints& points, const OrificeF
       for (int i = 0; i < 6; ++i) fit.standard_error[i] = std::sqrt(c(i, i));
       for (int i = 0; i < 6; ++i) {
         for (int k = 0; k < 6; ++k) {
-          fit.correlation(i, k) = c(i, k) / (fit.standard_error[i] * fit.standard_error[k]);
+          const double se = fit.standard_error[i] * fit.standard_error[k];
+          fit.correlation(i, k) = se > 0.0 ? c(i, k) / se : 0.0;  // 0 for a held coefficient
         }
       }
     }
@@ -438,16 +563,7 @@ Expected<OrificeFit> FitModifiedOrifice(const FlowPoints& points, const OrificeF
 
   if (!fit.identifiability.identifiable) {
     fit.status = FitStatus::kUnidentifiable;
-    std::ostringstream text;
-    text.precision(3);
-    text << "the data do not determine every coefficient: singular value ratio "
-         << fit.identifiability.reciprocal_condition << " < " << kMinReciprocalCondition
-         << " along " << fit.identifiability.unidentifiable;
-    if (fit.groups.center_m.size() < 3) {
-      text << " (" << fit.groups.center_m.size()
-           << " spool position(s): the exponents C3, C6 need at least 3)";
-    }
-    fit.message = text.str();
+    fit.message = DegeneracyMessage(fit.identifiability, fit.groups);
   } else if (!refined.usable || !fit.covariance) {
     fit.status = FitStatus::kNotConverged;
     fit.message = "Ceres did not converge (" + refined.termination + ")";
@@ -500,6 +616,75 @@ Expected<OrificeFit> FitModifiedOrifice(const FlowPoints& points, const OrificeF
   fit.turbulent_model.cd_w_m = num / den;
   for (double& v : h) v *= fit.turbulent_model.cd_w_m;
   fit.turbulent = ComputeFlowMetrics(measured, h, fit.groups);
+  return fit;
+}
+
+// The exponential terms a reduction can remove, the one the weak direction `weakest` (over
+// C1..C6) leans on most first, then the other, then both: (C2, C3) is m(x)'s term, (C5, C6)
+// b(x)'s (eq 3.8).
+std::vector<std::vector<int>> ReductionOrder(const std::array<double, 6>& weakest) {
+  const std::vector<int> slope_term = {1, 2}, intercept_term = {4, 5};
+  const double on_slope = weakest[1] * weakest[1] + weakest[2] * weakest[2];
+  const double on_intercept = weakest[4] * weakest[4] + weakest[5] * weakest[5];
+  std::vector<std::vector<int>> order = {slope_term, intercept_term};
+  if (on_intercept > on_slope) std::swap(order[0], order[1]);
+  order.push_back({1, 2, 4, 5});
+  return order;
+}
+
+}  // namespace
+
+Expected<OrificeFit> FitModifiedOrifice(const FlowPoints& points, const OrificeFitOptions& options) {
+  if (auto valid = options.Validate(); !valid) return std::unexpected(valid.error());
+  constexpr std::size_t kMinPoints = 7;  // six coefficients and one degree of freedom
+  if (points.size() < kMinPoints) {
+    return BadInput("expected at least 7 operating points for six coefficients, got " +
+                    std::to_string(points.size()));
+  }
+  OrificeFit fit = FitOnce(points, options, options.fixed);
+  if (fit.status != FitStatus::kUnidentifiable) return fit;
+
+  // Every start degenerate: the huber loss (meter spikes can pull an optimum onto a vanishing
+  // term), then the reduced models; the first converged, identifiable one is the model.
+  const std::string reason = fit.message + " at the optimum of " + fit.starts[fit.best_start].name;
+  auto resolved = [&](OrificeFit candidate, ResolutionKind kind, std::vector<std::string> removed) {
+    candidate.resolution = {kind, candidate.starts[candidate.best_start].name, std::move(removed), reason};
+    return candidate;
+  };
+  if (options.loss != RobustLoss::kHuber) {
+    OrificeFitOptions robust = options;
+    robust.loss = RobustLoss::kHuber;
+    OrificeFit candidate = FitOnce(points, robust, options.fixed);
+    if (candidate.status == FitStatus::kConverged) {
+      return resolved(std::move(candidate), ResolutionKind::kRobustLoss, {});
+    }
+  }
+  bool reduced_tried = false;
+  if (fit.groups.center_m.size() >= kMinSpoolPositions) {
+    for (const std::vector<int>& term : ReductionOrder(fit.identifiability.weakest)) {
+      HeldCoefficients held = options.fixed;
+      const bool user_held = std::any_of(term.begin(), term.end(), [&](int i) { return held[i].has_value(); });
+      for (int i : term) held[i] = 0.0;
+      if (user_held || std::all_of(held.begin(), held.end(), [](const auto& v) { return v.has_value(); })) {
+        continue;  // a term with a coefficient the user holds stays; one coefficient must stay free
+      }
+      reduced_tried = true;
+      OrificeFit candidate = FitOnce(points, options, held);
+      if (candidate.status != FitStatus::kConverged) continue;
+      std::vector<std::string> removed;
+      for (int i : term) {
+        candidate.fixed[i] = false;
+        candidate.removed[i] = true;
+        removed.push_back(kNames[i]);
+      }
+      return resolved(std::move(candidate), ResolutionKind::kReduced, std::move(removed));
+    }
+  }
+  fit.message += options.loss != RobustLoss::kHuber
+                     ? (reduced_tried ? "; the other starts, the huber loss and every reduced model are degenerate too"
+                                      : "; the other starts and the huber loss are degenerate too")
+                     : (reduced_tried ? "; the other starts and every reduced model are degenerate too"
+                                      : "; the other starts are degenerate too");
   return fit;
 }
 

@@ -17,6 +17,15 @@
 //  4. Identifiability from the singular values of the scaled Jacobian; covariance (Ceres,
 //     whitened by the residual variance), standard errors, correlations, a 95 % prediction
 //     band; baselines on the same points.
+//  5. When the best start's optimum is degenerate (a negligible singular value), the fit does
+//     not dead-end: it takes the best identifiable optimum of the other starts, else refits with
+//     the huber loss, else fits eq 3.8 with the exponential term the weak singular direction
+//     points at removed (C2 = C3 = 0 or C5 = C6 = 0, then both), each re-checked; `resolution`
+//     says which. Only when none of these is identifiable does the fit stay unidentifiable.
+// Coefficients held by the user (`fixed`, --fix) keep their value in the simplex (the free
+// exponents only, the held linear coefficients out of the projection), in Ceres (a
+// SubsetManifold), in the covariance (a held coefficient has standard error 0) and in the
+// identifiability check (over the free coefficients only).
 #pragma once
 
 #include <array>
@@ -39,12 +48,18 @@ namespace valvemap {
 
 enum class RobustLoss { kNone, kHuber, kCauchy };
 enum class FitStatus { kConverged, kNotConverged, kUnidentifiable };
+// How a degenerate best optimum was resolved (item 5 of the route above).
+enum class ResolutionKind { kNone, kOtherStart, kRobustLoss, kReduced };
 
 std::string ToString(Weighting weighting);  // "relative" | "absolute"
 Expected<Weighting> WeightingFromString(const std::string& text);
 std::string ToString(RobustLoss loss);  // "none" | "huber" | "cauchy"
 Expected<RobustLoss> RobustLossFromString(const std::string& text);
 std::string ToString(FitStatus status);  // "converged" | "not_converged" | "unidentifiable"
+std::string ToString(ResolutionKind kind);  // "none" | "other_start" | "robust_loss" | "reduced"
+
+// C1..C6, SI; an entry with a value is held there (--fix), the others are fitted.
+using HeldCoefficients = std::array<std::optional<double>, 6>;
 
 struct OrificeFitOptions {
   Weighting weighting = Weighting::kRelative;
@@ -57,6 +72,7 @@ struct OrificeFitOptions {
   std::size_t simplex_points = 4096;  // simplex on all points up to this many distinct x, else
                                       // on a subsample of this many points
   double density_kg_per_m3 = thesis::kOilDensity_kg_per_m3;  // turbulent baseline (eq 3.2)
+  HeldCoefficients fixed;  // held coefficients (finite; at least one coefficient stays free)
 
   Expected<void> Validate() const;  // kUsage error naming the bad field
 };
@@ -74,13 +90,24 @@ struct FitStart {
   double refined_cost = 0.0;       // sum rho(r^2) after Ceres
   std::string ceres_termination;   // "CONVERGENCE", "NO_CONVERGENCE", "FAILURE", ...
   int ceres_iterations = 0;
+  bool identifiable = false;       // at this start's optimum (over the free coefficients)
 };
 
 struct Identifiability {
-  std::array<double, 6> singular_values{};  // of the scaled Jacobian, descending
-  double reciprocal_condition = 0.0;        // smallest / largest
+  std::vector<double> singular_values;  // of the scaled Jacobian over the free coefficients
+                                        // (all six unless some are held), descending
+  double reciprocal_condition = 0.0;    // smallest / largest
   bool identifiable = false;
   std::string unidentifiable;  // the weakest direction(s), e.g. "+0.71 C3 -0.70 C6" (scaled)
+  std::array<double, 6> weakest{};  // the weakest direction over C1..C6 (scaled; 0 if held)
+};
+
+// What was done about a degenerate best optimum (kind kNone: nothing was needed).
+struct Resolution {
+  ResolutionKind kind = ResolutionKind::kNone;
+  std::string start;                 // the start whose optimum the model is
+  std::vector<std::string> removed;  // reduced: the removed coefficients, e.g. {"C2", "C3"}
+  std::string reason;                // the best start's degeneracy, as the message would say
 };
 
 // 95 % prediction band of a new measurement at a grid point of the data domain.
@@ -101,11 +128,14 @@ struct OrificeFit {
   std::size_t simplex_points = 0;
   std::vector<FitStart> starts;
   std::size_t best_start = 0;
-  Identifiability identifiability;
-  double residual_sigma = 0.0;      // sqrt(sum rho / (N - 6)); relative weighting: a fraction
-  std::optional<Matrix6> covariance;  // SI, whitened; absent when unidentifiable
-  std::array<double, 6> standard_error{};  // SI
-  Matrix6 correlation = Matrix6::Zero();
+  Identifiability identifiability;  // at the optimum the model is (over the free coefficients)
+  Resolution resolution;
+  std::array<bool, 6> fixed{};      // held by the user (--fix)
+  std::array<bool, 6> removed{};    // held at 0 by a reduction (the term is not in the model)
+  double residual_sigma = 0.0;      // sqrt(sum rho / (N - free)); relative weighting: a fraction
+  std::optional<Matrix6> covariance;  // SI, whitened; absent when unidentifiable; held: 0
+  std::array<double, 6> standard_error{};  // SI; 0 for a held or removed coefficient
+  Matrix6 correlation = Matrix6::Zero();   // 0 in the rows of held or removed coefficients
   std::vector<BandPoint> band;
   SpoolGroups groups;
   FlowMetrics fit, simplex, curve_fit, turbulent;  // on the fitted points

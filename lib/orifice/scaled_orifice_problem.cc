@@ -153,8 +153,8 @@ void ScaledOrificeProblem::ForEachPoint(Visit&& visit) const {
   for (int lane = 0; i < n; ++i, ++lane) visit(lane, i);
 }
 
-std::array<double, 6> ScaledOrificeProblem::ProjectLinear(double a3, double a6,
-                                                          double* cost) const {
+std::array<double, 6> ScaledOrificeProblem::ProjectLinear(
+    double a3, double a6, double* cost, const std::array<std::optional<double>, 4>* held) const {
   Eigen::ArrayXd e3, e6;
   Exponentials(a3, a6, &e3, &e6);
   // h = a u + b v per point with u = (1, e3) on (b1, b2) and v = (1, e6) on (b4, b5) per spool
@@ -176,7 +176,27 @@ std::array<double, 6> ScaledOrificeProblem::ProjectLinear(double a3, double a6,
   hth << uu, uv, uv.transpose(), vv;
   Eigen::Vector4d htt;
   htt << ut, vt;
-  const Eigen::Vector4d beta = hth.ldlt().solve(htt);
+  Eigen::Vector4d beta;
+  if (held == nullptr) {
+    beta = hth.ldlt().solve(htt);
+  } else {
+    // Minimise over the free subset f with the held subset h fixed: H_ff b_f = t_f - H_fh b_h.
+    std::vector<int> free;
+    for (int i = 0; i < 4; ++i) {
+      beta[i] = (*held)[i].value_or(0.0);
+      if (!(*held)[i]) free.push_back(i);
+    }
+    const Eigen::Vector4d rhs = htt - hth * beta;  // beta holds only the held values here
+    const auto f = static_cast<Eigen::Index>(free.size());
+    Eigen::MatrixXd h_ff(f, f);
+    Eigen::VectorXd r_f(f);
+    for (Eigen::Index i = 0; i < f; ++i) {
+      r_f[i] = rhs[free[i]];
+      for (Eigen::Index k = 0; k < f; ++k) h_ff(i, k) = hth(free[i], free[k]);
+    }
+    const Eigen::VectorXd b_f = h_ff.ldlt().solve(r_f);
+    for (Eigen::Index i = 0; i < f; ++i) beta[free[i]] = b_f[i];
+  }
   *cost = tt - 2.0 * beta.dot(htt) + beta.dot(hth * beta);
   return {beta[0], beta[1], a3, beta[2], beta[3], a6};
 }

@@ -19,6 +19,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -67,7 +68,11 @@ class ScaledOrificeProblem {
 
   // Variable projection: for scaled exponents (a3, a6) the (b1, b2, b4, b5) minimising sum r^2
   // (4x4 normal equations, LDLT); returns the full parameter vector and writes the cost.
-  std::array<double, 6> ProjectLinear(double a3, double a6, double* cost) const;
+  // `held` (scaled, in the order b1, b2, b4, b5; may be null) keeps the linear coefficients that
+  // have a value at it and solves only for the others (the normal equations of the free ones
+  // with the held ones' terms moved to the right-hand side).
+  std::array<double, 6> ProjectLinear(double a3, double a6, double* cost,
+                                      const std::array<std::optional<double>, 4>* held = nullptr) const;
 
   // One pass: cost, J^T J and J^T r at scaled parameters p, with the analytic Jacobian row
   //   dr/dp = s_n xi sqrt(pi) [pi, pi e3, b2 xi pi e3, 1, e6, b5 xi e6],  e3 = e^{a3 xi}, ...

@@ -179,7 +179,7 @@ TEST(OrificeFitTest, IsDeterministic) {
   for (int i = 0; i < 6; ++i) EXPECT_EQ(a->model.c[i], b->model.c[i]) << "C" << i + 1;
 }
 
-TEST(OrificeFitTest, OneSpoolPositionIsReportedUnidentifiable) {
+TEST(OrificeFitTest, OneSpoolPositionIsReportedUnidentifiableAfterEveryResolution) {
   SyntheticFlowOptions truth;
   truth.x_m = {1.2e-4};
   truth.spike_probability = 0.0;
@@ -189,20 +189,30 @@ TEST(OrificeFitTest, OneSpoolPositionIsReportedUnidentifiable) {
   EXPECT_EQ(fit->status, FitStatus::kUnidentifiable);
   EXPECT_LT(fit->identifiability.reciprocal_condition, 1e-7);
   EXPECT_FALSE(fit->covariance.has_value());
-  EXPECT_NE(fit->message.find("1 spool position(s)"), std::string::npos) << fit->message;
+  // Fewer than three positions: no reduced model is tried (the exponents need three).
+  EXPECT_EQ(fit->message,
+            "the data do not determine every coefficient: singular value ratio 0 < 1e-07 along "
+            "-0.29 C1 +0.96 C2; -0.30 C4 +0.95 C5; +1.00 C3; +1.00 C6 (1 spool position(s): the "
+            "exponents C3, C6 need at least 3); the other starts and the huber loss are degenerate "
+            "too");
+  EXPECT_EQ(fit->resolution.kind, ResolutionKind::kNone);
 }
 
-TEST(OrificeFitTest, NegligibleExponentialTermsAreReportedUnidentifiable) {
-  // Exponential amplitudes 1e-12 of the constant terms over the recorded range.
+TEST(OrificeFitTest, NegligibleExponentialTermsAtTheBestStartAreResolved) {
+  // Exponential amplitudes 1e-12 of the constant terms over the recorded range: the best start's
+  // optimum is degenerate; another start's is determined and still predicts the law.
   SyntheticFlowOptions truth;
   truth.truth = {2.0661e-11, 2.0661e-23, -11598.0, 6.313e-4, 6.313e-16, -12785.0};
   truth.spike_probability = 0.0;
   const FlowPoints points = MakeSyntheticSamples(truth, 2000);
   const auto fit = FitModifiedOrifice(points, OrificeFitOptions{});
   ASSERT_TRUE(fit.has_value());
-  EXPECT_EQ(fit->status, FitStatus::kUnidentifiable) << fit->message;
-  EXPECT_NE(fit->identifiability.unidentifiable.find("C3"), std::string::npos)
-      << fit->identifiability.unidentifiable;
+  EXPECT_EQ(fit->status, FitStatus::kConverged) << fit->message;
+  EXPECT_EQ(fit->resolution.kind, ResolutionKind::kOtherStart);
+  EXPECT_EQ(fit->resolution.start, "thesis S0 (Sec. 3.2.3), scaled");
+  EXPECT_NE(fit->resolution.reason.find("C3"), std::string::npos) << fit->resolution.reason;
+  EXPECT_TRUE(fit->identifiability.identifiable);
+  EXPECT_LT(RmsRelativeErrorOverDomain(fit->model, truth.truth), kDomainRmsTolerance);
 }
 
 TEST(OrificeFitTest, TooFewPointsIsBadInput) {

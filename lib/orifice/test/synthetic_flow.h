@@ -38,12 +38,16 @@ struct SyntheticFlowOptions {
   }
 };
 
-inline double NoisyFlow(const SyntheticFlowOptions& o, double x, double dp, std::mt19937_64& rng) {
+// A meter reading of the true flow q with the noise and spikes of `o`.
+inline double NoisyReading(const SyntheticFlowOptions& o, double q, std::mt19937_64& rng) {
   std::normal_distribution<double> unit(0.0, 1.0);
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
-  const double q = ModifiedOrificeFlow(o.truth, x, dp);
   const double noisy = q * (1.0 + o.noise_rel * unit(rng));
   return uniform(rng) < o.spike_probability ? noisy * o.spike_factor : noisy;
+}
+
+inline double NoisyFlow(const SyntheticFlowOptions& o, double x, double dp, std::mt19937_64& rng) {
+  return NoisyReading(o, ModifiedOrificeFlow(o.truth, x, dp), rng);
 }
 
 // n samples cycling over the full x-by-dP grid, each a point of its own (--samples).
@@ -60,24 +64,35 @@ inline FlowPoints MakeSyntheticSamples(const SyntheticFlowOptions& o, std::size_
   return points;
 }
 
-// A static-flow recording as the rig writes it (thesis Sec. 3.2.1): each grid point held
-// `hold_s` at `rate_Hz`, CSV text with t [s], x [mm], dP [MPa], Q [L/min].
-inline std::string MakeSyntheticRecording(const SyntheticFlowOptions& o, double hold_s,
-                                          double rate_Hz) {
+// A static-flow recording as the rig writes it (thesis Sec. 3.2.1) of any flow law
+// `law(x_m, dp_Pa)` [m^3/s]: each grid point of `o` held `hold_s` at `rate_Hz` with the noise
+// and spikes of `o`, CSV text with t [s], x [mm], dP [MPa], Q [L/min].
+template <typename Law>
+std::string MakeRecordingOfLaw(const Law& law, const std::string& procedure,
+                               const SyntheticFlowOptions& o, double hold_s, double rate_Hz) {
   std::mt19937_64 rng(o.seed);
   OutputColumn t{"t", "s", {}}, x{"x", "mm", {}}, dp{"dP", "MPa", {}}, q{"Q", "L/min", {}};
   double time = 0.0;
   for (double xv : o.x_m) {
     for (double dpv : o.dp_Pa) {
+      const double truth = law(xv, dpv);
       for (int k = 0; k < static_cast<int>(hold_s * rate_Hz); ++k, time += 1.0 / rate_Hz) {
         t.values.push_back(time);
         x.values.push_back(xv);
         dp.values.push_back(dpv);
-        q.values.push_back(NoisyFlow(o, xv, dpv, rng));
+        q.values.push_back(NoisyReading(o, truth, rng));
       }
     }
   }
-  return FormatRecording({{"procedure", "static-flow (synthetic, eq 3.8 truth)"}}, {t, x, dp, q});
+  return FormatRecording({{"procedure", procedure}}, {t, x, dp, q});
+}
+
+// The same with eq 3.8 at `o.truth` as the law.
+inline std::string MakeSyntheticRecording(const SyntheticFlowOptions& o, double hold_s,
+                                          double rate_Hz) {
+  return MakeRecordingOfLaw(
+      [&](double x, double dp) { return ModifiedOrificeFlow(o.truth, x, dp); },
+      "static-flow (synthetic, eq 3.8 truth)", o, hold_s, rate_Hz);
 }
 
 }  // namespace valvemap::testing

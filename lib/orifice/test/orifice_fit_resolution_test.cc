@@ -1,0 +1,174 @@
+// A fit that never dead-ends silently: a degenerate best optimum is resolved (other start,
+// huber loss, reduced model) and said so; held coefficients (--fix) stay exactly at their value.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "log/csv_reader.h"
+#include "orifice/orifice_fit.h"
+#include "orifice/test/spool_law_recording.h"
+#include "orifice/test/synthetic_flow.h"
+
+namespace valvemap {
+namespace {
+
+using testing::SpoolLawBench;
+
+FlowPoints SteadyWindowPoints(const std::string& csv) {
+  std::vector<std::string> warnings;
+  const auto recording = ParseRecording(csv, "bench.csv", ReadOptions{}, &warnings);
+  EXPECT_TRUE(recording.has_value()) << recording.error().message;
+  FlowPoints points;
+  const auto source = AppendFlowPoints(*recording, FlowPointOptions{}, &points, &warnings);
+  EXPECT_TRUE(source.has_value()) << source.error().message;
+  return points;
+}
+
+// Mean |Q_model / Q_true - 1| in % over the recorded grid (eq 3.15 against the noise-free law).
+double MeanRsreAgainstTruth(const ModifiedOrifice& model, const SpoolLawBench& bench) {
+  double sum = 0.0;
+  for (double x : bench.grid.x_m) {
+    for (double dp : bench.grid.dp_Pa) sum += std::abs(model.Flow(x, dp) / bench.TrueFlow(x, dp) - 1.0);
+  }
+  return 100.0 * sum / static_cast<double>(bench.grid.x_m.size() * bench.grid.dp_Pa.size());
+}
+
+// Today's fit on these recordings stopped unidentifiable; now it removes the term the weak
+// direction points at, C2 e^{C3 x}, and writes the reduced law.
+TEST(OrificeFitResolutionTest, DegenerateBestOptimumOfASpoolLawGivesAReducedModel) {
+  const SpoolLawBench bench;
+  const FlowPoints points = SteadyWindowPoints(bench.Recording());
+  ASSERT_EQ(points.size(), 104u);
+  const auto fit = FitModifiedOrifice(points, OrificeFitOptions{});
+  ASSERT_TRUE(fit.has_value()) << fit.error().message;
+  EXPECT_EQ(fit->status, FitStatus::kConverged) << fit->message;
+  EXPECT_EQ(fit->resolution.kind, ResolutionKind::kReduced);
+  EXPECT_EQ(fit->resolution.reason,
+            "the data do not determine every coefficient: singular value ratio 1.48e-08 < 1e-07 "
+            "along +1.00 C2 at the optimum of thesis S0 (Sec. 3.2.3), scaled");
+  EXPECT_EQ(fit->resolution.removed, (std::vector<std::string>{"C2", "C3"}));
+  EXPECT_EQ(fit->resolution.start, "curve-fit route (eqs 3.5-3.7)");
+  // The removed term is exactly absent from the law the model evaluates.
+  EXPECT_EQ(fit->model.c[1], 0.0);
+  EXPECT_EQ(fit->model.c[2], 0.0);
+  EXPECT_TRUE(fit->removed[1] && fit->removed[2]);
+  EXPECT_EQ(fit->standard_error[1], 0.0);
+  EXPECT_EQ(fit->standard_error[2], 0.0);
+  // The four remaining coefficients are determined.
+  EXPECT_TRUE(fit->identifiability.identifiable);
+  EXPECT_EQ(fit->identifiability.singular_values.size(), 4u);
+  ASSERT_TRUE(fit->covariance.has_value());
+  for (int i : {0, 3, 4, 5}) EXPECT_GT(fit->standard_error[i], 0.0) << "C" << i + 1;
+  // Against the noise-free law at the recorded points: 8.64 % (the degenerate six-term optimum
+  // reached 6.7 % on the data), far below the classical orifice (33.3 % on the data).
+  constexpr double kMeasuredMeanRsrePct = 8.64;
+  constexpr double kRsreTolerancePct = 0.05;  // the figure's last printed digit
+  EXPECT_NEAR(MeanRsreAgainstTruth(fit->model, bench), kMeasuredMeanRsrePct, kRsreTolerancePct);
+  constexpr double kRequiredImprovement = 3.0;  // the modified equation's acceptance (README)
+  EXPECT_GT(fit->turbulent.mean_rsre_pct, kRequiredImprovement * fit->fit.mean_rsre_pct);
+}
+
+// Neighbours of the bench set where a lower rung of the resolution suffices.
+TEST(OrificeFitResolutionTest, AnIdentifiableOtherStartIsUsedFirst) {
+  SpoolLawBench bench;
+  bench.rig.metering_edge.critical_flow_number = 30000.0;
+  bench.rig.metering_edge.radial_clearance_m = 5e-6;
+  for (double& x : bench.grid.x_m) x -= 0.05e-3;  // 0.25..2.65 mm
+  const auto fit = FitModifiedOrifice(SteadyWindowPoints(bench.Recording()), OrificeFitOptions{});
+  ASSERT_TRUE(fit.has_value());
+  EXPECT_EQ(fit->status, FitStatus::kConverged) << fit->message;
+  EXPECT_EQ(fit->resolution.kind, ResolutionKind::kOtherStart);
+  EXPECT_EQ(fit->resolution.start, "curve-fit route (eqs 3.5-3.7)");
+  EXPECT_EQ(fit->starts[fit->best_start].name, fit->resolution.start);
+  EXPECT_NE(fit->resolution.reason.find("along +1.00 C2 at the optimum of thesis S0"), std::string::npos)
+      << fit->resolution.reason;
+  EXPECT_TRUE(fit->identifiability.identifiable);
+  EXPECT_EQ(fit->identifiability.singular_values.size(), 6u);
+}
+
+TEST(OrificeFitResolutionTest, TheHuberLossIsTriedBeforeAReduction) {
+  SpoolLawBench bench;
+  bench.rig.metering_edge.radial_clearance_m = 4e-6;
+  bench.grid.dp_Pa.clear();
+  for (int i = 0; i < 8; ++i) bench.grid.dp_Pa.push_back(1e6 + 1e6 * i);  // 1..8 MPa
+  const auto fit = FitModifiedOrifice(SteadyWindowPoints(bench.Recording()), OrificeFitOptions{});
+  ASSERT_TRUE(fit.has_value());
+  EXPECT_EQ(fit->status, FitStatus::kConverged) << fit->message;
+  EXPECT_EQ(fit->resolution.kind, ResolutionKind::kRobustLoss);
+  EXPECT_EQ(fit->loss, RobustLoss::kHuber);
+  EXPECT_GT(fit->loss_scale, 0.0);
+  EXPECT_TRUE(fit->identifiability.identifiable);
+  EXPECT_TRUE(fit->resolution.removed.empty());
+}
+
+// --fix on data whose true law is eq 3.8 (no spikes): a held coefficient comes out exactly as
+// given, the others recover the truth within three of their standard errors.
+void ExpectHeldFitRecoversTheRest(const HeldCoefficients& held, std::size_t free) {
+  testing::SyntheticFlowOptions truth;
+  truth.spike_probability = 0.0;
+  const FlowPoints points = testing::MakeSyntheticSamples(truth, 5000);
+  OrificeFitOptions options;
+  options.fixed = held;
+  const auto fit = FitModifiedOrifice(points, options);
+  ASSERT_TRUE(fit.has_value()) << fit.error().message;
+  ASSERT_EQ(fit->status, FitStatus::kConverged) << fit->message;
+  EXPECT_EQ(fit->resolution.kind, ResolutionKind::kNone);
+  EXPECT_EQ(fit->identifiability.singular_values.size(), free);
+  ASSERT_TRUE(fit->covariance.has_value());
+  constexpr double kStandardErrors = 3.0;  // 99.7 % per coefficient under Gaussian noise
+  for (int i = 0; i < 6; ++i) {
+    if (held[i]) {
+      EXPECT_EQ(fit->model.c[i], *held[i]) << "C" << i + 1;
+      EXPECT_TRUE(fit->fixed[i]);
+      EXPECT_EQ(fit->standard_error[i], 0.0);
+      EXPECT_EQ(fit->correlation(i, i), 0.0);
+    } else {
+      EXPECT_GT(fit->standard_error[i], 0.0) << "C" << i + 1;
+      EXPECT_LT(std::abs(fit->model.c[i] - truth.truth[i]), kStandardErrors * fit->standard_error[i])
+          << "C" << i + 1 << " = " << fit->model.c[i] << " vs " << truth.truth[i];
+    }
+  }
+}
+
+TEST(OrificeFitFixTest, HeldExponentAtItsTrueValue) {
+  HeldCoefficients held;
+  held[2] = thesis::kOptimizedCoefficients[2];
+  ExpectHeldFitRecoversTheRest(held, 5);
+}
+
+TEST(OrificeFitFixTest, HeldLinearCoefficientAtItsTrueValue) {
+  HeldCoefficients held;
+  held[3] = thesis::kOptimizedCoefficients[3];
+  ExpectHeldFitRecoversTheRest(held, 5);
+}
+
+TEST(OrificeFitFixTest, BothExponentsHeldLeaveTheProjectionAlone) {
+  HeldCoefficients held;
+  held[2] = thesis::kOptimizedCoefficients[2];
+  held[5] = thesis::kOptimizedCoefficients[5];
+  ExpectHeldFitRecoversTheRest(held, 4);
+}
+
+TEST(OrificeFitFixTest, AHeldValueOffTheTruthComesOutExactly) {
+  testing::SyntheticFlowOptions truth;
+  const FlowPoints points = testing::MakeSyntheticSamples(truth, 2000);
+  OrificeFitOptions options;
+  options.fixed[0] = 1.25 * thesis::kOptimizedCoefficients[0];
+  const auto fit = FitModifiedOrifice(points, options);
+  ASSERT_TRUE(fit.has_value());
+  EXPECT_EQ(fit->model.c[0], 1.25 * thesis::kOptimizedCoefficients[0]);
+  for (const FitStart& start : fit->starts) {
+    if (start.available) EXPECT_EQ(start.refined_c[0], *options.fixed[0]) << start.name;
+  }
+}
+
+TEST(OrificeFitFixTest, AllSixHeldIsAUsageError) {
+  OrificeFitOptions options;
+  for (auto& v : options.fixed) v = 1.0;
+  const auto valid = options.Validate();
+  ASSERT_FALSE(valid.has_value());
+  EXPECT_EQ(valid.error().message, "at least one coefficient must stay free, all six are held");
+}
+
+}  // namespace
+}  // namespace valvemap
