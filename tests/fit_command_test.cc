@@ -15,6 +15,7 @@
 
 #include "base/json_document.h"
 #include "orifice/orifice_model_file.h"
+#include "orifice/test/spool_law_recording.h"
 #include "sim/procedures.h"
 #include "stream_capture.h"
 #include "tolerance.h"
@@ -124,6 +125,15 @@ TEST_F(FitCommandTest, OneSpoolPositionIsUnidentifiableExitOneNoModel) {
       << cerr.text();
   EXPECT_NE(out.str().find("Identifiability: singular values of the scaled Jacobian"),
             std::string::npos);
+  // No identifiable map at all: the other start and the huber loss were tried, no reduction
+  // (fewer than 3 spool positions); the exact last line.
+  const std::string text = cerr.text();
+  const std::size_t last = text.rfind('\n', text.size() - 2) + 1;
+  EXPECT_EQ(text.substr(last),
+            "valvemap fit: unidentifiable: the data do not determine every coefficient: singular "
+            "value ratio 0 < 1e-07 along +1.00 C2; +1.00 C6; +0.85 C3 -0.52 C4; +0.52 C3 +0.85 C4; "
+            "+1.00 C1 (2 spool position(s): the exponents C3, C6 need at least 3); the other starts "
+            "and the huber loss are degenerate too; " + Path("one.json") + " not written\n");
 }
 
 TEST_F(FitCommandTest, NegativeSpoolWithoutBranchIsBadInput) {
@@ -148,6 +158,92 @@ TEST_F(FitCommandTest, BadLossIsAUsageError) {
   CerrCapture cerr;
   EXPECT_EQ(RunMapFit(options, out), 2);
   EXPECT_EQ(cerr.text(), "valvemap fit: expected --loss none, huber or cauchy, got \"l1\"\n");
+}
+
+TEST_F(FitCommandTest, BadFixValuesAreUsageErrors) {
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"C7=1"}, "valvemap fit: --fix \"C7=1\": expected Ck=VALUE with k in 1..6, e.g. C2=0\n"},
+      {{"C2"}, "valvemap fit: --fix \"C2\": expected Ck=VALUE with k in 1..6, e.g. C2=0\n"},
+      {{"C2=abc"}, "valvemap fit: --fix \"C2=abc\": expected a finite number (SI) after \"C2=\"\n"},
+      {{"C2=1e-9x"}, "valvemap fit: --fix \"C2=1e-9x\": expected a finite number (SI) after \"C2=\"\n"},
+      {{"C3=inf"}, "valvemap fit: --fix \"C3=inf\": expected a finite number (SI) after \"C3=\"\n"},
+      {{"C2=0", "C2=1"}, "valvemap fit: --fix: C2 is held twice\n"},
+      {{"C1=0", "C2=0", "C3=0", "C4=0", "C5=0", "C6=0"},
+       "valvemap fit: at least one coefficient must stay free, all six are held\n"},
+  };
+  for (const auto& [fix, message] : cases) {
+    MapFitCommandOptions options;
+    options.runs = *runs_;
+    options.fix = fix;
+    std::ostringstream out;
+    CerrCapture cerr;
+    EXPECT_EQ(RunMapFit(options, out), 2) << fix.front();
+    EXPECT_EQ(cerr.text(), message);
+  }
+}
+
+TEST_F(FitCommandTest, AHeldCoefficientIsRecordedInTheModelAndProvenance) {
+  MapFitCommandOptions options;
+  options.runs = *runs_;
+  options.fix = {"C3=-4000"};
+  options.output.output_path = Path("held.json");
+  std::ostringstream out;
+  CerrCapture cerr;
+  ASSERT_EQ(RunMapFit(options, out), 0) << cerr.text() << out.str();
+  const auto document = ReadDocument(Path("held.json"), "orifice-model", 1);
+  ASSERT_TRUE(document.has_value()) << document.error().message;
+  EXPECT_EQ((*document)["coefficients"]["C3"].get<double>(), -4000.0);
+  EXPECT_EQ((*document)["held"]["C3"].get<double>(), -4000.0);
+  EXPECT_EQ((*document)["stderr"]["C3"].get<double>(), 0.0);
+  EXPECT_GT((*document)["stderr"]["C2"].get<double>(), 0.0);
+  EXPECT_EQ((*document)["provenance"]["options"]["fix"], nlohmann::json::array({"C3=-4000"}));
+  EXPECT_EQ((*document)["fit"]["identifiability"]["singular_values"].size(), 5u);
+  EXPECT_NE(out.str().find("  C3      -4.000000e+03         held  1/m\n"), std::string::npos) << out.str();
+  EXPECT_NE(out.str().find("all 5 free coefficients determined"), std::string::npos) << out.str();
+}
+
+// Bench recordings of a law outside eq 3.8 (laminar-turbulent transition and leakage) whose best
+// optimum is degenerate: the default fit writes the reduced model and says what it removed.
+TEST_F(FitCommandTest, ADegenerateBestOptimumWritesAReducedModelAndSaysSo) {
+  const testing::SpoolLawBench bench;
+  std::ofstream(Path("bench.csv")) << bench.Recording();
+  MapFitCommandOptions options;
+  options.runs = {Path("bench.csv")};
+  options.output.output_path = Path("bench_model.json");
+  std::ostringstream out;
+  CerrCapture cerr;
+  ASSERT_EQ(RunMapFit(options, out), 0) << cerr.text() << out.str();
+  const std::string reason =
+      "the data do not determine every coefficient: singular value ratio 1.48e-08 < 1e-07 along "
+      "+1.00 C2 at the optimum of thesis S0 (Sec. 3.2.3), scaled";
+  EXPECT_EQ(cerr.text(), "valvemap fit: warning: degenerate best optimum resolved (reduced, curve-fit "
+                         "route (eqs 3.5-3.7)): " + reason + "\n");
+  EXPECT_NE(out.str().find("Resolution: every start's optimum is degenerate (" + reason +
+                           "); reduced model with C2, C3 removed (held at 0), from curve-fit route "
+                           "(eqs 3.5-3.7)\n"),
+            std::string::npos)
+      << out.str();
+  EXPECT_NE(out.str().find("  C2       0.000000e+00      removed  m^2/(s Pa^1.5)\n"), std::string::npos);
+  const std::string text = ReadAll(Path("bench_model.json"));
+  EXPECT_EQ(text.find("null"), std::string::npos);  // a NaN would be written as null
+  const auto document = ReadDocument(Path("bench_model.json"), "orifice-model", 1);
+  ASSERT_TRUE(document.has_value()) << document.error().message;
+  const auto& resolution = (*document)["fit"]["resolution"];
+  EXPECT_EQ(resolution["kind"], "reduced");
+  EXPECT_EQ(resolution["start"], "curve-fit route (eqs 3.5-3.7)");
+  EXPECT_EQ(resolution["removed"], nlohmann::json::array({"C2", "C3"}));
+  EXPECT_EQ(resolution["reason"], reason);
+  EXPECT_EQ((*document)["removed"], nlohmann::json::array({"C2", "C3"}));
+  EXPECT_EQ((*document)["fit"]["status"], "converged");
+  // The model read back evaluates the reduced law exactly: no C2 e^{C3 x} term.
+  const auto model = ReadOrificeModel(Path("bench_model.json"));
+  ASSERT_TRUE(model.has_value());
+  const auto& c = model->model.c;
+  EXPECT_EQ(c[1], 0.0);
+  EXPECT_EQ(c[2], 0.0);
+  constexpr double kX_m = 1.1e-3, kDp_Pa = 2e6;
+  EXPECT_EQ(model->model.Flow(kX_m, kDp_Pa),
+            (c[0] * kDp_Pa + c[3] + c[4] * std::exp(c[5] * kX_m)) * kX_m * std::sqrt(kDp_Pa));
 }
 
 TEST_F(FitCommandTest, InvertReturnsTheOpeningThatGivesTheFlow) {
