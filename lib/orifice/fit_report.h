@@ -1,18 +1,24 @@
 // The fit's outputs: the model document (schema valvemap/orifice-model/1, orifice_model_file.h
 // lists the fields read back) and the table a person reads. Document fields written here, SI:
 //   coefficients.C1..C6, branch, domain.*              (orifice_model_file.h)
-//   stderr.C1..C6, covariance[6][6], correlation[6][6]  only when every coefficient is identified
+//   stderr.C1..C6, covariance[6][6], correlation[6][6]  only when every free coefficient is
+//                           identified; 0 in the entries of a held or removed coefficient
+//   held                    {C3: ...}, the coefficients held by --fix (only when there are any)
+//   removed                 ["C2", "C3"], the coefficients of a term a reduction removed (held at
+//                           0; only after a reduction)
 //   fit.status              "converged" | "not_converged" | "unidentifiable"; fit.message
+//   fit.resolution          {kind "other_start" | "robust_loss" | "reduced", start, removed[],
+//                            reason}: how a degenerate best optimum was resolved (only then)
 //   fit.points, fit.point_kind ("steady-window means" | "samples"), fit.sources[]
 //                           {file, rows, windows, points, dropped_dp_rows, dropped_other_rows}
 //   fit.weighting           "relative" (r = Q_model/Q_measured - 1) | "absolute" (eq 3.9)
 //   fit.loss, fit.loss_scale, fit.spread_weights
 //   fit.scaling             {x_scale_m, dp_scale_Pa, q_scale_m3_per_s, description}
-//   fit.residual_sigma      sqrt(sum rho(r^2) / (N - 6)), residual units
+//   fit.residual_sigma      sqrt(sum rho(r^2) / (N - free coefficients)), residual units
 //   fit.rmse_m3_per_s, fit.mean_rsre_pct, fit.max_rsre_pct (eq 3.15), fit.r_squared
 //   fit.per_spool[]         {x_m, points, mean_rsre_pct, turbulent_mean_rsre_pct}
-//   fit.identifiability     {singular_values[6], reciprocal_condition, identifiable,
-//                            weakest_direction}
+//   fit.identifiability     {singular_values[6, or one per free coefficient], reciprocal_condition,
+//                            identifiable, weakest_direction} at the model's optimum
 //   fit.starts[]            {name, available, note, start.C1.., simplex{termination,
 //                            evaluations, cost}, ceres{termination, iterations, cost},
 //                            coefficients.C1..}; fit.best_start
