@@ -193,12 +193,12 @@ TEST_F(FitCommandTest, AHeldCoefficientIsRecordedInTheModelAndProvenance) {
   const auto document = ReadDocument(Path("held.json"), "orifice-model", 1);
   ASSERT_TRUE(document.has_value()) << document.error().message;
   EXPECT_EQ((*document)["coefficients"]["C3"].get<double>(), -4000.0);
-  EXPECT_EQ((*document)["held"]["C3"].get<double>(), -4000.0);
+  EXPECT_EQ((*document)["fixed"]["C3"].get<double>(), -4000.0);
   EXPECT_EQ((*document)["stderr"]["C3"].get<double>(), 0.0);
   EXPECT_GT((*document)["stderr"]["C2"].get<double>(), 0.0);
   EXPECT_EQ((*document)["provenance"]["options"]["fix"], nlohmann::json::array({"C3=-4000"}));
   EXPECT_EQ((*document)["fit"]["identifiability"]["singular_values"].size(), 5u);
-  EXPECT_NE(out.str().find("  C3      -4.000000e+03         held  1/m\n"), std::string::npos) << out.str();
+  EXPECT_NE(out.str().find("  C3      -4.000000e+03        fixed  1/m\n"), std::string::npos) << out.str();
   EXPECT_NE(out.str().find("all 5 free coefficients determined"), std::string::npos) << out.str();
 }
 

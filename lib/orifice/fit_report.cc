@@ -105,11 +105,11 @@ nlohmann::ordered_json FitDocument(const OrificeFit& fit, const std::vector<Flow
   nlohmann::ordered_json document = OrificeModelDocument(fit.model);
   // Only when used, so a fit without them writes the document it always wrote.
   if (std::find(fit.fixed.begin(), fit.fixed.end(), true) != fit.fixed.end()) {
-    nlohmann::ordered_json held;
+    nlohmann::ordered_json fixed;
     for (int i = 0; i < 6; ++i) {
-      if (fit.fixed[i]) held[kNames[i]] = fit.model.c[i];
+      if (fit.fixed[i]) fixed[kNames[i]] = fit.model.c[i];
     }
-    document["held"] = held;
+    document["fixed"] = fixed;
   }
   if (!fit.resolution.removed.empty()) document["removed"] = fit.resolution.removed;
   if (fit.covariance) {
@@ -236,7 +236,7 @@ std::string FitTable(const OrificeFit& fit, const std::vector<FlowPointSource>& 
   out << Format("  %-4s %16s %12s  %s\n", "", "value", "std error", "unit");
   for (int i = 0; i < 6; ++i) {
     const std::string error = fit.removed[i]  ? "removed"
-                              : fit.fixed[i]  ? "held"
+                              : fit.fixed[i]  ? "fixed"
                               : fit.covariance ? Format("%.2e", fit.standard_error[i])
                                                : "-";
     out << Format("  %-4s %16.6e %12s  %s\n", kNames[i], fit.model.c[i], error.c_str(), kUnits[i]);

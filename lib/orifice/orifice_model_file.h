@@ -5,7 +5,7 @@
 //   "coefficients": {"C1": ..., "C6": ...}   x m, dP Pa, Q m^3/s (modified_orifice.h for units)
 //   "branch": "positive" | "negative" | "mirrored"
 //   "domain": {"x_min_m", "x_max_m", "dp_min_Pa", "dp_max_Pa", "q_min_m3_per_s", "q_max_m3_per_s"}
-//   "held": {"C3": ...}, "removed": ["C2", "C3"]  coefficients held by --fix / removed by a
+//   "fixed": {"C3": ...}, "removed": ["C2", "C3"]  coefficients held by --fix / removed by a
 //                                             reduced fit (0 in "coefficients"); only when any
 //   "stderr": {"C1": ...}                     standard errors, same units (absent if unidentifiable)
 //   "covariance": [[...6...] x6]              C1..C6 order, SI

@@ -6,12 +6,15 @@
 
 #include "log/csv_reader.h"
 #include "orifice/orifice_fit.h"
+#include "orifice/scaled_orifice_problem.h"
 #include "orifice/test/spool_law_recording.h"
 #include "orifice/test/synthetic_flow.h"
+#include "tolerance.h"
 
 namespace valvemap {
 namespace {
 
+using testing::IsNearRelative;
 using testing::SpoolLawBench;
 
 FlowPoints SteadyWindowPoints(const std::string& csv) {
@@ -99,6 +102,37 @@ TEST(OrificeFitResolutionTest, TheHuberLossIsTriedBeforeAReduction) {
   EXPECT_GT(fit->loss_scale, 0.0);
   EXPECT_TRUE(fit->identifiability.identifiable);
   EXPECT_TRUE(fit->resolution.removed.empty());
+}
+
+// The projection with held linear coefficients: holding two of them at the free projection's
+// values returns the same other two (the restricted normal equations have the same solution),
+// and holding one elsewhere costs more and keeps its value exactly.
+TEST(ScaledOrificeProblemTest, HeldLinearCoefficientsLeaveTheRestOfTheProjection) {
+  testing::SyntheticFlowOptions truth;
+  truth.spike_probability = 0.0;
+  const FlowPoints points = testing::MakeSyntheticSamples(truth, 3000);
+  const std::vector<double> w(points.size(), 1.0);
+  const OrificeScales scales{0.28e-3, 6.9e6, 7e-4};
+  const ScaledOrificeProblem problem(points.x_m, points.dp_Pa, points.q_m3_per_s, w,
+                                     Weighting::kRelative, scales);
+  const auto p = scales.ScaledFromSi(thesis::kOptimizedCoefficients);
+  double free_cost = 0.0;
+  const auto free = problem.ProjectLinear(p[2], p[5], &free_cost);
+  const std::array<std::optional<double>, 4> two_held = {free[0], std::nullopt, free[3], std::nullopt};
+  double held_cost = 0.0;
+  const auto held = problem.ProjectLinear(p[2], p[5], &held_cost, &two_held);
+  EXPECT_EQ(held[0], free[0]);
+  EXPECT_EQ(held[3], free[3]);
+  // A 2x2 against a 4x4 solve of the same well-conditioned system: round-off.
+  constexpr double kSolveRoundOff = 1e-8;
+  EXPECT_TRUE(IsNearRelative(held[1], free[1], kSolveRoundOff, "b2"));
+  EXPECT_TRUE(IsNearRelative(held[4], free[4], kSolveRoundOff, "b5"));
+  EXPECT_TRUE(IsNearRelative(held_cost, free_cost, kSolveRoundOff, "cost"));
+  const std::array<std::optional<double>, 4> off = {1.2 * free[0], std::nullopt, std::nullopt, std::nullopt};
+  double off_cost = 0.0;
+  const auto off_projection = problem.ProjectLinear(p[2], p[5], &off_cost, &off);
+  EXPECT_EQ(off_projection[0], 1.2 * free[0]);
+  EXPECT_GT(off_cost, free_cost);
 }
 
 // --fix on data whose true law is eq 3.8 (no spikes): a held coefficient comes out exactly as
