@@ -11,8 +11,9 @@
 // one end of the travel: from the thesis start S0 the optimum has C3 = -3.06e4 1/m (C2 e^{C3 x}
 // is half of C1 at 0.3 mm and 2e-7 of C2 at 0.5 mm), from the curve-fit route C3 = +5.8e3 1/m
 // with C2 = -3e-20 (alive only at 2.7 mm). At both the singular value ratio of the scaled
-// Jacobian is below 1e-7, the weak direction +1.00 C2: the fit stopped "unidentifiable ... along
-// +1.00 C2" without a model before the resolution. Found by a scan over lambda_crit, clearance,
+// Jacobian is below 1e-7 (the huber loss ends degenerate too); at the better one, S0's, the weak
+// direction is +1.00 C2: the fit stopped "unidentifiable ... along +1.00 C2" without a model
+// before the resolution. Found by a scan over lambda_crit, clearance,
 // positions and dP levels; of seeds 1..8 of this set, 2 and 5 are identifiable, the others
 // degenerate along C2 or C3.
 #pragma once
