@@ -71,6 +71,29 @@ TEST(OrificeFitResolutionTest, DegenerateBestOptimumOfASpoolLawGivesAReducedMode
   EXPECT_GT(fit->turbulent.mean_rsre_pct, kRequiredImprovement * fit->fit.mean_rsre_pct);
 }
 
+// The weak direction chooses the term: a more laminar, leakier valve degenerates along C5, and
+// the reduction removes b(x)'s term C5 e^{C6 x} instead.
+TEST(OrificeFitResolutionTest, TheReductionFollowsTheWeakDirection) {
+  SpoolLawBench bench;
+  bench.rig.metering_edge.critical_flow_number = 3000.0;
+  bench.rig.metering_edge.radial_clearance_m = 10e-6;
+  for (double& x : bench.grid.x_m) x -= 0.05e-3;  // 0.25..2.65 mm
+  const auto fit = FitModifiedOrifice(SteadyWindowPoints(bench.Recording()), OrificeFitOptions{});
+  ASSERT_TRUE(fit.has_value());
+  EXPECT_EQ(fit->status, FitStatus::kConverged) << fit->message;
+  EXPECT_EQ(fit->resolution.kind, ResolutionKind::kReduced);
+  EXPECT_NE(fit->resolution.reason.find("along +1.00 C5 at the optimum of"), std::string::npos)
+      << fit->resolution.reason;
+  EXPECT_EQ(fit->resolution.removed, (std::vector<std::string>{"C5", "C6"}));
+  EXPECT_EQ(fit->model.c[4], 0.0);
+  EXPECT_EQ(fit->model.c[5], 0.0);
+  EXPECT_TRUE(fit->identifiability.identifiable);
+  // Measured: 4.33 % against the noise-free law, the classical orifice 17.6 % on the data.
+  constexpr double kMeasuredMeanRsrePct = 4.33;
+  constexpr double kRsreTolerancePct = 0.05;  // the figure's last printed digit
+  EXPECT_NEAR(MeanRsreAgainstTruth(fit->model, bench), kMeasuredMeanRsrePct, kRsreTolerancePct);
+}
+
 // Neighbours of the bench set where a lower rung of the resolution suffices.
 TEST(OrificeFitResolutionTest, AnIdentifiableOtherStartIsUsedFirst) {
   SpoolLawBench bench;
