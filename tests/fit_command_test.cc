@@ -132,8 +132,8 @@ TEST_F(FitCommandTest, OneSpoolPositionIsUnidentifiableExitOneNoModel) {
   EXPECT_EQ(text.substr(last),
             "valvemap fit: unidentifiable: the data do not determine every coefficient: singular "
             "value ratio 0 < 1e-07 along +1.00 C2; +1.00 C6; +0.85 C3 -0.52 C4; +0.52 C3 +0.85 C4; "
-            "+1.00 C1 (2 spool position(s): the exponents C3, C6 need at least 3); the other starts "
-            "and the huber loss are degenerate too; " + Path("one.json") + " not written\n");
+            "+1.00 C1 (2 spool position(s): the exponents C3, C6 need at least 3) - unresolved: the "
+            "other starts and the huber loss are degenerate too; " + Path("one.json") + " not written\n");
 }
 
 TEST_F(FitCommandTest, NegativeSpoolWithoutBranchIsBadInput) {

@@ -680,11 +680,10 @@ Expected<OrificeFit> FitModifiedOrifice(const FlowPoints& points, const OrificeF
       return resolved(std::move(candidate), ResolutionKind::kReduced, std::move(removed));
     }
   }
-  fit.message += options.loss != RobustLoss::kHuber
-                     ? (reduced_tried ? "; the other starts, the huber loss and every reduced model are degenerate too"
-                                      : "; the other starts and the huber loss are degenerate too")
-                     : (reduced_tried ? "; the other starts and every reduced model are degenerate too"
-                                      : "; the other starts are degenerate too");
+  std::string tried = "the other starts";
+  if (options.loss != RobustLoss::kHuber) tried += reduced_tried ? ", the huber loss" : " and the huber loss";
+  if (reduced_tried) tried += " and every reduced model";
+  fit.message += " - unresolved: " + tried + " are degenerate too";
   return fit;
 }
 

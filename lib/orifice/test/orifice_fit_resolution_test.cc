@@ -127,6 +127,23 @@ TEST(OrificeFitResolutionTest, TheHuberLossIsTriedBeforeAReduction) {
   EXPECT_TRUE(fit->resolution.removed.empty());
 }
 
+// One pressure drop: m(x) dP and b(x) cannot be told apart, with or without the exponential
+// terms, so no identifiable map exists and the fit says everything it tried.
+TEST(OrificeFitResolutionTest, NoIdentifiableMapAtAllStaysUnidentifiable) {
+  testing::SyntheticFlowOptions truth;
+  truth.dp_Pa = {3e6};
+  truth.spike_probability = 0.0;
+  const auto fit = FitModifiedOrifice(testing::MakeSyntheticSamples(truth, 1400), OrificeFitOptions{});
+  ASSERT_TRUE(fit.has_value());
+  EXPECT_EQ(fit->status, FitStatus::kUnidentifiable);
+  EXPECT_EQ(fit->resolution.kind, ResolutionKind::kNone);
+  EXPECT_FALSE(fit->covariance.has_value());
+  EXPECT_EQ(fit->message,
+            "the data do not determine every coefficient: singular value ratio 3.42e-12 < 1e-07 "
+            "along -0.71 C1 +0.71 C4; +1.00 C3 - unresolved: the other starts, the huber loss and "
+            "every reduced model are degenerate too");
+}
+
 // The projection with held linear coefficients: holding two of them at the free projection's
 // values returns the same other two (the restricted normal equations have the same solution),
 // and holding one elsewhere costs more and keeps its value exactly.

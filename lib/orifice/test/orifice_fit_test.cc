@@ -193,8 +193,8 @@ TEST(OrificeFitTest, OneSpoolPositionIsReportedUnidentifiableAfterEveryResolutio
   EXPECT_EQ(fit->message,
             "the data do not determine every coefficient: singular value ratio 0 < 1e-07 along "
             "-0.29 C1 +0.96 C2; -0.30 C4 +0.95 C5; +1.00 C3; +1.00 C6 (1 spool position(s): the "
-            "exponents C3, C6 need at least 3); the other starts and the huber loss are degenerate "
-            "too");
+            "exponents C3, C6 need at least 3) - unresolved: the other starts and the huber loss are "
+            "degenerate too");
   EXPECT_EQ(fit->resolution.kind, ResolutionKind::kNone);
 }
 
