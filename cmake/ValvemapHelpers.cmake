@@ -15,7 +15,7 @@ endfunction()
 
 # valvemap_add_test(NAME name SOURCES ... DEPS ... [LABELS ...])
 # A GoogleTest executable registered with CTest. Tests run from the build directory with
-# VALVEMAP_SOURCE_DIR and VALVEMAP_SHARED_DIR (../shared beside the checkout) in the environment.
+# VALVEMAP_SOURCE_DIR (the checkout) defined; every file a test reads is inside it.
 function(valvemap_add_test)
   if(NOT VALVEMAP_BUILD_TESTS)
     return()
@@ -25,9 +25,7 @@ function(valvemap_add_test)
   target_link_libraries(${ARG_NAME} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
   target_include_directories(${ARG_NAME} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   target_compile_options(${ARG_NAME} PRIVATE ${VALVEMAP_CXX_WARNINGS})
-  target_compile_definitions(${ARG_NAME} PRIVATE
-    VALVEMAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    VALVEMAP_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+  target_compile_definitions(${ARG_NAME} PRIVATE VALVEMAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_test(NAME ${ARG_NAME} COMMAND ${ARG_NAME})
   set_tests_properties(${ARG_NAME} PROPERTIES LABELS "${ARG_LABELS}")
 endfunction()

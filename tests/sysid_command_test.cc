@@ -17,7 +17,7 @@ namespace valvemap {
 namespace {
 
 const std::string kActuator =
-    std::string(VALVEMAP_SHARED_DIR) + "/data/external/hydraulic-actuator-sjoberg/actuator.csv";
+    std::string(VALVEMAP_SOURCE_DIR) + "/data/external/hydraulic-actuator-sjoberg/actuator.csv";
 
 // Issue 6 "Done when": the linear-model level on the Linköping actuator, validation half.
 constexpr double kMaxValidationRms = 1.0;

@@ -1,5 +1,5 @@
 // Process models and ARX: synthetic records with known truth, and the Linköping hydraulic
-// actuator benchmark (../shared/data/external/hydraulic-actuator-sjoberg, see its SOURCE.md).
+// actuator benchmark (data/external/hydraulic-actuator-sjoberg, see its SOURCE.md).
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -96,7 +96,7 @@ struct Actuator {
 };
 
 Actuator ReadActuator() {
-  std::ifstream file(std::string(VALVEMAP_SHARED_DIR) + "/data/external/hydraulic-actuator-sjoberg/actuator.csv");
+  std::ifstream file(std::string(VALVEMAP_SOURCE_DIR) + "/data/external/hydraulic-actuator-sjoberg/actuator.csv");
   Actuator data;
   std::string line;
   std::getline(file, line);  // k,u,p,x
