@@ -13,6 +13,7 @@
 #include "sim/valve_stages.h"
 #include "stage/thesis_parameters.h"
 #include "sysid/static_command.h"
+#include "stream_capture.h"
 #include "sysid/step_command.h"
 #include "tolerance.h"
 
@@ -153,6 +154,69 @@ TEST(SysidSimTest, DefaultRigColdRunDoesNotMoveAndBoundsStiction) {
   ASSERT_EQ(doc["stiction"]["runs"].size(), 1u);
   EXPECT_NE(doc["stiction"]["runs"][0]["file"].get<std::string>().find("28"), std::string::npos);
   EXPECT_EQ(doc["runs"].size(), 2u);
+}
+
+// A ports-blocked primary-stage test whose rig logged the pilot chambers as P1 and P2 [psi]
+// instead of dp_pilot: the same runs, the dP rewritten as two port pressures, fit to the same
+// tau and gains with no --output flag. Both files carry 17 significant digits, so the two dPs
+// agree to a few 1e-15 (psi conversions, P1 - P2 at ~3e6 Pa); 1e-6 leaves the solver's own
+// stopping tolerance room.
+constexpr double kRewrittenColumnsTolerance = 1e-6;
+
+nlohmann::json FitPrimarySteps(const std::vector<std::string>& files, std::string* warnings) {
+  StepCommandOptions options;
+  options.files = files;
+  options.free_gain = true;  // one supply pressure: a gain per run, no gain law needed
+  options.output_options.json = true;
+  std::ostringstream out;
+  testing::CerrCapture cerr;
+  EXPECT_EQ(RunStep(options, out), 0) << cerr.text();
+  *warnings = cerr.text();
+  return Json(out.str());
+}
+
+TEST(SysidSimTest, PrimaryStepWithPortPressuresInsteadOfPilotDpFitsTheSame) {
+  const sim::SimulationSetup setup = LinearRig();
+  const std::filesystem::path folder = Folder("ports");
+  Expected<std::vector<sim::SimulatedRun>> runs = sim::SimulatePrimaryStep(setup, {});
+  ASSERT_TRUE(runs.has_value());
+  std::vector<sim::SimulatedRun> ported = *runs;
+  for (sim::SimulatedRun& run : *runs) {
+    for (OutputColumn& column : run.columns) column.significant_digits = 17;
+  }
+  for (sim::SimulatedRun& run : ported) {
+    const std::vector<double> dp = run.Values("dp_pilot");
+    std::vector<double> p2 = run.Values("ps");
+    for (double& p : p2) p *= 0.5;  // a chamber pressure near half supply, as the pilot sets it
+    std::vector<double> p1 = p2;
+    for (std::size_t i = 0; i < p1.size(); ++i) p1[i] += dp[i];
+    std::erase_if(run.columns, [](const OutputColumn& c) { return c.name.starts_with("dp_pilot"); });
+    run.columns.push_back({"P1", "psi", p1, 17});
+    run.columns.push_back({"P2", "psi", p2, 17});
+    for (OutputColumn& column : run.columns) column.significant_digits = 17;
+  }
+  std::string pilot_warnings, port_warnings;
+  const nlohmann::json pilot = FitPrimarySteps(Write(*runs, folder / "pilot"), &pilot_warnings);
+  const std::vector<std::string> port_files = Write(ported, folder / "ports");
+  const nlohmann::json port = FitPrimarySteps(port_files, &port_warnings);
+
+  EXPECT_EQ(pilot_warnings.find("dp = p1 - p2"), std::string::npos) << pilot_warnings;
+  for (const std::string& file : port_files) {
+    EXPECT_NE(port_warnings.find("sysid step: " + file +
+                                 ": no dp_pilot column; the primary-stage dP is taken as dp = p1 - p2\n"),
+              std::string::npos)
+        << port_warnings;
+  }
+  EXPECT_TRUE(IsNearRelative(port["tau_s"], pilot["tau_s"], kRewrittenColumnsTolerance, "tau [s]"));
+  EXPECT_TRUE(IsNearRelative(pilot["tau_s"], setup.rig.primary_stage.time_constant_s, kTimeConstantTolerance,
+                             "tau against the rig [s]"));
+  const nlohmann::json& pilot_runs = pilot["fit"]["runs"];
+  const nlohmann::json& port_runs = port["fit"]["runs"];
+  ASSERT_EQ(port_runs.size(), pilot_runs.size());
+  for (std::size_t r = 0; r < pilot_runs.size(); ++r) {
+    EXPECT_TRUE(IsNearRelative(port_runs[r]["gain_Pa_per_V"], pilot_runs[r]["gain_Pa_per_V"],
+                               kRewrittenColumnsTolerance, "K_p of run " + std::to_string(r) + " [Pa/V]"));
+  }
 }
 
 }  // namespace

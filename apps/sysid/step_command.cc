@@ -6,6 +6,7 @@
 #include <memory>
 #include <sstream>
 
+#include "log/csv_reader.h"
 #include "stage/fit_figures.h"
 #include "stage/main_step_fit.h"
 #include "stage/primary_step_fit.h"
@@ -119,12 +120,23 @@ int RunPrimary(const StepCommandOptions& options, std::ostream& out) {
     if (!law) return cli::ReportError(kTool, law.error());
     fit_options.gain_law = *law;
   }
-  const RecordColumns columns{options.input.empty() ? "v" : options.input,
-                              options.output.empty() ? "dp_pilot" : options.output, std::nullopt};
+  // Without --output: the pilot dP column, else (ports blocked, the pilot chambers logged as
+  // p1 and p2) the dp the reader derives as p1 - p2.
+  RecordColumns columns{options.input.empty() ? "v" : options.input,
+                        options.output.empty() ? "dp_pilot" : options.output, std::nullopt};
+  if (options.output.empty()) columns.output_fallback = std::string(kDerivedDpHeader);
   Expected<std::vector<StageRecord>> runs = sysid::ReadStageRecords(kTool, options.files, options.ingest, columns, std::cerr);
   if (!runs) return cli::ReportError(kTool, runs.error());
   Expected<std::vector<StageRecord>> others = sysid::ReadStageRecords(kTool, options.validate, options.ingest, columns, std::cerr);
   if (!others) return cli::ReportError(kTool, others.error());
+  for (const std::vector<StageRecord>* records : {&*runs, &*others}) {
+    for (const StageRecord& record : *records) {
+      if (record.output_from_fallback) {
+        std::cerr << kTool << ": " << record.name
+                  << ": no dp_pilot column; the primary-stage dP is taken as dp = p1 - p2\n";
+      }
+    }
+  }
   Expected<PrimaryStepFit> fit = FitPrimaryStep(*runs, fit_options);
   if (!fit) return cli::ReportError(kTool, fit.error());
   Expected<std::vector<ValidationRun>> validation = ValidatePrimaryStep(fit->model, *others, fit_options);
@@ -352,7 +364,7 @@ cli::Runner SetupStepCommand(CLI::App& tool) {
   command->add_option("files", options->files, "Step recordings (CSV)");
   command->add_option("--stage", options->stage, "primary, main or valve")->capture_default_str();
   command->add_option("--input", options->input, "Input column (default: v for primary and voltage input, dp_pilot for main)");
-  command->add_option("--output", options->output, "Output column (default: dp_pilot for primary, x for main and valve)");
+  command->add_option("--output", options->output, "Output column (default: dp_pilot for primary, or dp = p1 - p2 where it has no dp_pilot but p1 and p2; x for main and valve)");
   command->add_flag("--free-gain", options->free_gain, "Primary: K_p free per run instead of a Ps + b");
   command->add_flag("--delay", options->delay, "Primary: fit a dead time");
   command->add_option("--mains", options->mains, "Mains removal: auto, 50, 60 or off (default auto for primary, off otherwise)");

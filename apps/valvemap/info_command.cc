@@ -75,6 +75,7 @@ nlohmann::ordered_json FileDocument(const Recording& r, const RecordingSummary& 
     nlohmann::ordered_json item;
     item["header"] = column.header;
     item["role"] = column.role ? nlohmann::ordered_json(ToString(*column.role)) : nlohmann::ordered_json();
+    item["role_from"] = column.role_match;
     item["unit"] = column.unit_text;
     item["unit_used"] = column.unit.symbol;
     item["si_unit"] = SiUnitName(column.unit.quantity);
@@ -105,7 +106,7 @@ std::string FileTable(const Recording& r, const RecordingSummary& s) {
     if (entry.unit) table << "  (= " << WithUnit(*entry.value, SiUnitName(entry.unit->quantity)) << ")";
     table << "\n";
   }
-  std::vector<std::vector<std::string>> rows = {{"header", "role", "unit", "min", "max", "mean"}};
+  std::vector<std::vector<std::string>> rows = {{"header", "role", "unit", "min", "max", "mean", "role from"}};
   for (std::size_t c = 0; c < r.columns.size(); ++c) {
     const Column& column = r.columns[c];
     const std::string_view si = SiUnitName(column.unit.quantity);
@@ -114,7 +115,7 @@ std::string FileTable(const Recording& r, const RecordingSummary& s) {
     if (column.unit.symbol != column.unit_text) unit += (unit.empty() ? "(" : " (") + column.unit.symbol + ")";
     rows.push_back({column.header, std::string(RoleName(column)), unit,
                     WithUnit(s.columns[c].min, si), WithUnit(s.columns[c].max, si),
-                    WithUnit(s.columns[c].mean, si)});
+                    WithUnit(s.columns[c].mean, si), column.role_match.empty() ? "-" : column.role_match});
   }
   table << AlignedTable(rows);
   return table.str();

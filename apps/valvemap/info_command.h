@@ -1,6 +1,6 @@
 // valvemap info FILE... : what ingestion made of rig recordings, so a user can check them
 // before fitting: rows, time span and sample rate, metadata, and per column its header, role,
-// unit as written and min / max / mean in SI.
+// unit as written, min / max / mean in SI and what gave it its role.
 //
 // JSON document (--json, -o), schema "valvemap/info/1":
 //   schema      "valvemap/info/1"
@@ -13,9 +13,12 @@
 //     sample_rate_hz   (rows - 1) / duration_s [Hz] (only with a time column and 2+ rows)
 //     metadata[]       {key (normalised), raw_key, text, and when numeric value_si + si_unit}
 //     comments[]       the other '#' lines before the header
-//     columns[]        {header, role (t, x, ... or null), unit (as written, "" when none),
-//                       unit_used (the unit the values were read in: a --unit override, or the
-//                       SI unit assumed), si_unit, min_si, max_si, mean_si}
+//     columns[]        {header, role (t, x, ... or null), role_from (how the role was found:
+//                       `alias "P_A"`, `words "lvdt", "spool"` (log/column_role.h MatchRoles),
+//                       "--column", "p1 - p2" for the derived dp; "" without a role),
+//                       unit (as written, "" when none), unit_used (the unit the values were read
+//                       in: a --unit override, or the SI unit assumed), si_unit, min_si, max_si,
+//                       mean_si}
 #pragma once
 
 #include <iosfwd>

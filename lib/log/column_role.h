@@ -2,6 +2,7 @@
 #pragma once
 
 #include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -39,5 +40,40 @@ Quantity RoleQuantity(Role role);
 // The name is compared lower-cased with runs of ' ', '-', '_' folded to one '_' ("Delta-P" is
 // delta_p, "X V" is x_v). The exception: "T" (capital, alone) is temperature while "t" is time.
 std::optional<Role> RoleFromAlias(std::string_view column_name);
+
+// How a header names a role: the whole header is an alias (RoleFromAlias), or some of its words
+// do (MatchRoles).
+struct RoleMatch {
+  Role role;
+  bool alias = false;              // the whole header is one of the role's aliases
+  // The name as written when it is an alias; else the words that named the role (lower case,
+  // in header order).
+  std::vector<std::string> words;
+
+  // `alias "P_A"`, `word "flow"` or `words "lvdt", "spool"`: what valvemap info prints.
+  std::string Describe() const;
+};
+
+// Every role `column_name` (the header without its unit) names: none, one, or more than one
+// (an ambiguous header, which the reader reports). A whole-header alias (RoleFromAlias) wins
+// outright. Otherwise the name is split into words at ' ', '_', '-' and '.', lower-cased, and
+// read with these rules (one rule fires per occurrence of its words):
+//   t      time
+//   x      spool, xv; also x, lvdt (the position sensor's names), unless a cylinder word is
+//          there: "Cyl LVDT" is the cylinder's sensor
+//   dp     dp; delta, differential or drop with p or pressure
+//   p1/p2  p1, pa / p2, pb; p or pressure with a, 1 / b, 2     ("Pressure A", "P 2")
+//   ps     ps, supply; p or pressure with s, supply or pump    ("p_supply", "Pump pressure")
+//   pt     pt, tank; p or pressure with t, tank or return      ("Return pressure")
+//   q      q, flow                                             ("Flow rate")
+//   v      v, u, cmd, command, voltage, input                  ("Valve command")
+//   temp   temp, temperature; t, temp or temperature with oil or fluid ("T_oil", "Oil temp")
+//   theta  theta, angle, rvdt                                  ("Arm angle", "RVDT")
+//   cyl    cyl, cylinder, stroke, actuator, piston, rod        ("Cyl LVDT", "Piston pos")
+// The words pos, position, displacement, rate, meter, meas, measured, signal, port, valve and
+// arm may stand beside them. A header with a word that is neither of these nor part of a rule
+// that fired names no role: so "dp_pilot" (pilot), "x_true" (true; the simulator's truth
+// columns) and "Oil pressure" (pressure, but of no port) are left alone, not guessed at.
+std::vector<RoleMatch> MatchRoles(std::string_view column_name);
 
 }  // namespace valvemap

@@ -237,7 +237,8 @@ MetadataEntry ParseMetadata(std::string_view raw_key, std::string_view value_tex
   return entry;
 }
 
-// Assigns roles to `columns`: --column overrides first, then aliases. Errors name the header line.
+// Assigns roles to `columns`: --column overrides first, then what the headers name
+// (MatchRoles; roles given by --column are not looked for). Errors name the header line.
 Expected<void> AssignRoles(const std::string& source, long header_line, std::string_view header,
                            const std::vector<std::size_t>& header_offsets,
                            const ReadOptions& options, std::vector<Column>* columns) {
@@ -265,13 +266,34 @@ Expected<void> AssignRoles(const std::string& source, long header_line, std::str
     }
     overridden[matches.front()] = true;
     column.role = role;
+    column.role_match = "--column";
+  }
+
+  // What each other header names: an error when it names more than one role.
+  std::vector<std::optional<RoleMatch>> named(columns->size());
+  for (std::size_t c = 0; c < columns->size(); ++c) {
+    if (overridden[c]) continue;
+    std::vector<RoleMatch> matches = MatchRoles((*columns)[c].name);
+    std::erase_if(matches, [&](const RoleMatch& m) { return options.column_overrides.contains(m.role); });
+    if (matches.size() > 1) {
+      const std::string& name = (*columns)[c].header;
+      std::string list, flags;
+      for (const RoleMatch& match : matches) {
+        const std::string role(ToString(match.role));
+        list += (list.empty() ? "'" : ", '") + role + "' (" + match.Describe() + ")";
+        flags += (flags.empty() ? "--column " : " or --column ") + role + "=" + Quoted(name);
+      }
+      return BadInputAt(source, header_line, CharacterColumn(header, header_offsets[c]),
+                        "header " + Quoted(name) + " names more than one role: " + list +
+                            "; choose one with " + flags);
+    }
+    if (matches.size() == 1) named[c] = std::move(matches.front());
   }
 
   for (const Role role : AllRoles()) {
-    if (options.column_overrides.contains(role)) continue;
     std::vector<std::size_t> candidates;
     for (std::size_t c = 0; c < columns->size(); ++c) {
-      if (!overridden[c] && RoleFromAlias((*columns)[c].name) == role) candidates.push_back(c);
+      if (named[c] && named[c]->role == role) candidates.push_back(c);
     }
     if (candidates.size() > 1) {
       std::string list;
@@ -285,7 +307,11 @@ Expected<void> AssignRoles(const std::string& source, long header_line, std::str
                             list + "; choose one with --column " + std::string(ToString(role)) +
                             "=HEADER");
     }
-    if (candidates.size() == 1) (*columns)[candidates.front()].role = role;
+    if (candidates.size() == 1) {
+      Column& column = (*columns)[candidates.front()];
+      column.role = role;
+      column.role_match = named[candidates.front()]->Describe();
+    }
   }
   return {};
 }
@@ -521,10 +547,11 @@ Expected<Recording> ParseRecording(std::string_view text, const std::string& sou
   if (!recording.Has(Role::kPressureDrop) && recording.Has(Role::kPressureA) &&
       recording.Has(Role::kPressureB)) {
     Column dp;
-    dp.header = "dp = p1 - p2";
+    dp.header = std::string(kDerivedDpHeader);
     dp.name = "dp";
     dp.unit = SiUnit(Quantity::kPressure);
     dp.role = Role::kPressureDrop;
+    dp.role_match = "p1 - p2";
     dp.field = recording.Find(Role::kPressureA)->field;  // located at its p1 cell
     const std::span<const double> p1 = recording.Values(Role::kPressureA);
     const std::span<const double> p2 = recording.Values(Role::kPressureB);

@@ -7,7 +7,8 @@
 // among the data skipped, cells and headers may be enclosed in double quotes. Units in the
 // header in brackets or parentheses: "spool [mm]", "dP (psi)"; converted to SI here. A column
 // with no unit is taken as SI and warned about once. Where dp is absent but p1 and p2 exist, a
-// dp column (header "dp = p1 - p2", in Pa) is appended.
+// dp column (header "dp = p1 - p2", in Pa) is appended. Roles: --column overrides, else what
+// each header names (MatchRoles in log/column_role.h: a whole-header alias, else its words).
 //
 // Errors, exact texts pinned by lib/log/test/csv_reader_badinput_test.cc. Bad input (exit 3):
 //   file:line:column: expected a number, got "abc"
@@ -20,6 +21,9 @@
 //   file:line: expected 6 cells as in the header, got 5
 //   file:line:column: ambiguous columns for role 'x': "x [mm]" (column 2), "spool [mm]"
 //     (column 3); choose one with --column x=HEADER
+//   file:line:column: header "Supply pressure A [bar]" names more than one role: 'p1' (words
+//     "pressure", "a"), 'ps' (words "supply", "pressure"); choose one with
+//     --column p1="Supply pressure A [bar]" or --column ps="Supply pressure A [bar]"
 //   file:line:column: empty cell (--strict)       file:line:column: NaN cell (--strict)
 // Usage errors (exit 2), from the overrides:
 //   file: --column x="foo" matches no header (headers found: ...)
@@ -37,6 +41,9 @@
 #include "log/recording.h"
 
 namespace valvemap {
+
+// The header of the dp column derived from p1 and p2 where the recording has no dp.
+inline constexpr std::string_view kDerivedDpHeader = "dp = p1 - p2";
 
 struct ReadOptions {
   std::map<Role, std::string> column_overrides;  // --column ROLE=HEADER (with or without unit)

@@ -21,9 +21,10 @@ struct Column {
   std::string name;            // header without the unit, trimmed: "dP"
   std::string unit_text;       // unit as written ("psi"), empty when none was given
   Unit unit;                   // the parsed unit (SI assumed when none was given)
-  std::optional<Role> role;    // role assigned by alias or --column override
+  std::optional<Role> role;    // role assigned by alias, header words or --column override
   std::vector<double> values;  // samples in SI (degC for temperature)
   std::size_t field = 0;       // 0-based cell index in the data lines (dp = p1 - p2: p1's cell)
+  std::string role_match = {};  // how the role was found: RoleMatch::Describe(), "--column", "p1 - p2"
 };
 
 // Where a value was read: 1-based line and column (UTF-8 characters) of its number; 0 when

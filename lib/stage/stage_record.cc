@@ -41,12 +41,15 @@ Expected<StageRecord> ToStageRecord(const Recording& recording, const RecordColu
   const Column* input = FindColumn(recording, columns.input);
   if (input == nullptr) return BadInput(recording.source + ": missing input column \"" + columns.input + "\" (columns: " + names + ")");
   const Column* output = FindColumn(recording, columns.output);
+  const bool fallback = output == nullptr && columns.output_fallback;
+  if (fallback) output = FindColumn(recording, *columns.output_fallback);
   if (output == nullptr) return BadInput(recording.source + ": missing output column \"" + columns.output + "\" (columns: " + names + ")");
 
   StageRecord record;
   record.name = recording.source;
   record.input = input->values;
   record.output = output->values;
+  record.output_from_fallback = fallback;
   record.input_unit = SiUnitName(input->unit.quantity);
   record.output_unit = SiUnitName(output->unit.quantity);
   const std::span<const double> t = recording.Values(Role::kTime);

@@ -21,6 +21,7 @@ struct StageRecord {
   std::string output_unit;
   std::optional<double> supply_Pa;
   std::optional<double> temperature_degC;
+  bool output_from_fallback = false;  // RecordColumns::output was absent; output_fallback used
 };
 
 // Which columns to use: a column name as written in the header (without its unit,
@@ -30,6 +31,9 @@ struct RecordColumns {
   std::string input;
   std::string output;
   std::optional<double> default_ts_s;
+  // Taken where `output` is absent (same matching), e.g. "dp = p1 - p2" (log/csv_reader.h) for
+  // a ports-blocked primary-stage test whose pilot chambers were logged as p1 and p2.
+  std::optional<std::string> output_fallback = std::nullopt;
 };
 
 // Extracts the record. Supply pressure: the mean of the 'ps' column, else the metadata

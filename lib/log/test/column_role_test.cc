@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cctype>
+#include <ostream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -57,6 +59,98 @@ TEST(RoleFromAlias, UnknownNameHasNoRole) {
   EXPECT_EQ(RoleFromAlias("pressure"), std::nullopt);
   EXPECT_EQ(RoleFromAlias("xx"), std::nullopt);
   EXPECT_EQ(RoleFromAlias(""), std::nullopt);
+}
+
+// MatchRoles: headers written by rig software other than valvesim, each with the one role it
+// must name and how (RoleMatch::Describe), with no --column flag.
+struct HeaderExample {
+  std::string header;
+  Role role;
+  std::string matched;
+};
+
+void PrintTo(const HeaderExample& example, std::ostream* out) { *out << '"' << example.header << '"'; }
+
+class MatchRolesOnRealHeaders : public ::testing::TestWithParam<HeaderExample> {};
+
+TEST_P(MatchRolesOnRealHeaders, NamesExactlyItsRole) {
+  const HeaderExample& example = GetParam();
+  const std::vector<RoleMatch> matches = MatchRoles(example.header);
+  ASSERT_EQ(matches.size(), 1u) << example.header;
+  EXPECT_EQ(matches[0].role, example.role) << example.header;
+  EXPECT_EQ(matches[0].Describe(), example.matched) << example.header;
+}
+
+// One instance per example of the brief: spool, supply, oil temperature, port A, flow, cylinder.
+INSTANTIATE_TEST_SUITE_P(
+    Examples, MatchRolesOnRealHeaders,
+    ::testing::Values(HeaderExample{"LVDT spool", Role::kSpool, "words \"lvdt\", \"spool\""},
+                      HeaderExample{"Spool Pos.", Role::kSpool, "word \"spool\""},
+                      HeaderExample{"x_spool", Role::kSpool, "words \"x\", \"spool\""},
+                      HeaderExample{"p_supply", Role::kSupply, "words \"p\", \"supply\""},
+                      HeaderExample{"Supply pressure", Role::kSupply, "words \"supply\", \"pressure\""},
+                      HeaderExample{"T_oil", Role::kTemperature, "words \"t\", \"oil\""},
+                      HeaderExample{"Oil temp", Role::kTemperature, "words \"oil\", \"temp\""},
+                      HeaderExample{"Oil temperature", Role::kTemperature, "words \"oil\", \"temperature\""},
+                      HeaderExample{"Pressure A", Role::kPressureA, "words \"pressure\", \"a\""},
+                      HeaderExample{"P_A", Role::kPressureA, "alias \"P_A\""},
+                      HeaderExample{"Flow rate", Role::kFlow, "word \"flow\""},
+                      HeaderExample{"Cyl LVDT", Role::kCylinder, "words \"cyl\", \"lvdt\""}),
+    [](const ::testing::TestParamInfo<HeaderExample>& example) {
+      std::string name;
+      for (const char c : example.param.header) name += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+      return name;
+    });
+
+TEST(MatchRoles, WholeHeaderAliasesKeepTheirRole) {
+  for (const auto& [alias, role] : kAliases) {
+    const std::vector<RoleMatch> matches = MatchRoles(alias);
+    ASSERT_EQ(matches.size(), 1u) << alias;
+    EXPECT_EQ(matches[0].role, role) << alias;
+    EXPECT_TRUE(matches[0].alias) << alias;
+  }
+}
+
+TEST(MatchRoles, MoreRigHeadersReadByTheirWords) {
+  const std::vector<std::pair<std::string, Role>> headers = {
+      {"Pressure B", Role::kPressureB},    {"P 2", Role::kPressureB},
+      {"Port A pressure", Role::kPressureA}, {"Pump pressure", Role::kSupply},
+      {"p_t", Role::kTank},                {"Return pressure", Role::kTank},
+      {"Differential pressure", Role::kPressureDrop}, {"Pressure drop", Role::kPressureDrop},
+      {"Valve command", Role::kVoltage},   {"u_cmd", Role::kVoltage},
+      {"Arm angle", Role::kAngle},         {"RVDT", Role::kAngle},
+      {"x_cyl", Role::kCylinder},          {"Piston pos", Role::kCylinder},
+      {"Time", Role::kTime},               {"Spool-Position", Role::kSpool},
+      {"Flow meter", Role::kFlow},         {"fluid.temperature", Role::kTemperature}};
+  for (const auto& [header, role] : headers) {
+    const std::vector<RoleMatch> matches = MatchRoles(header);
+    ASSERT_EQ(matches.size(), 1u) << header;
+    EXPECT_EQ(matches[0].role, role) << header;
+  }
+}
+
+TEST(MatchRoles, HeadersWithAWordOfNoRuleNameNothing) {
+  // The simulator's truth and pilot columns (valvesim, data/README.md) and headers that say
+  // too little: none may be guessed at.
+  for (const std::string header :
+       {"q_true", "x_true", "dp_true", "p1_true", "p2_true", "q_valve_true", "dp_pilot", "dp_pilot_true",
+        "Oil pressure", "pressure", "Pilot pressure", "Spool velocity", "Position", "a", "Tank level", ""}) {
+    EXPECT_TRUE(MatchRoles(header).empty()) << header;
+  }
+}
+
+TEST(MatchRoles, HeaderNamingTwoRolesGivesBoth) {
+  const std::vector<RoleMatch> matches = MatchRoles("Supply pressure A");
+  ASSERT_EQ(matches.size(), 2u);
+  EXPECT_EQ(matches[0].role, Role::kPressureA);
+  EXPECT_EQ(matches[0].Describe(), "words \"pressure\", \"a\"");
+  EXPECT_EQ(matches[1].role, Role::kSupply);
+  EXPECT_EQ(matches[1].Describe(), "words \"supply\", \"pressure\"");
+  // A spool word beside a cylinder word: the sensor words yield, "spool" does not.
+  const std::vector<RoleMatch> both = MatchRoles("Spool cylinder position");
+  ASSERT_EQ(both.size(), 2u);
+  EXPECT_EQ(both[0].role, Role::kSpool);
+  EXPECT_EQ(both[1].role, Role::kCylinder);
 }
 
 TEST(Role, NamesRoundTripAndQuantitiesMatchTheRoles) {

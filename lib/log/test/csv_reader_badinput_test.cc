@@ -88,6 +88,30 @@ TEST(CsvReaderBadInput, AmbiguousColumnsListTheCandidates) {
                  "\"spool [mm]\" (column 3); choose one with --column x=HEADER");
 }
 
+TEST(CsvReaderBadInput, TwoHeadersWhoseWordsNameOneRole) {
+  ExpectBadInput("t [s],x [mm],LVDT spool [mm]\n0,1,2\n",
+                 "run.csv:1:14: ambiguous columns for role 'x': \"x [mm]\" (column 2), "
+                 "\"LVDT spool [mm]\" (column 3); choose one with --column x=HEADER");
+  ExpectBadInput("Time [s],P_A [bar],Pressure A [bar]\n0,1,2\n",
+                 "run.csv:1:20: ambiguous columns for role 'p1': \"P_A [bar]\" (column 2), "
+                 "\"Pressure A [bar]\" (column 3); choose one with --column p1=HEADER");
+}
+
+TEST(CsvReaderBadInput, HeaderNamingTwoRolesListsThemAndTheFlags) {
+  ExpectBadInput("t [s],Supply pressure A [bar]\n0,1\n",
+                 "run.csv:1:7: header \"Supply pressure A [bar]\" names more than one role: 'p1' "
+                 "(words \"pressure\", \"a\"), 'ps' (words \"supply\", \"pressure\"); choose one "
+                 "with --column p1=\"Supply pressure A [bar]\" or --column ps=\"Supply pressure A [bar]\"");
+  ExpectBadInput("t [s];x [mm];Spool cylinder position [mm]\n0;1;2\n",
+                 "run.csv:1:14: header \"Spool cylinder position [mm]\" names more than one role: "
+                 "'x' (word \"spool\"), 'cyl' (word \"cylinder\"); choose one with "
+                 "--column x=\"Spool cylinder position [mm]\" or --column cyl=\"Spool cylinder position [mm]\"");
+  ExpectBadInput("Tank temperature [degC]\n1\n",
+                 "run.csv:1:1: header \"Tank temperature [degC]\" names more than one role: 'pt' "
+                 "(word \"tank\"), 'temp' (word \"temperature\"); choose one with "
+                 "--column pt=\"Tank temperature [degC]\" or --column temp=\"Tank temperature [degC]\"");
+}
+
 TEST(CsvReaderBadInput, StrictMakesEmptyAndNanCellsErrors) {
   ReadOptions strict;
   strict.strict = true;
@@ -144,7 +168,7 @@ TEST(ParseRoleAssignmentsBadArg, MalformedUnknownOrRepeatedRole) {
   expect_usage({"=mm"}, "expected ROLE=VALUE, got \"=mm\"");
   expect_usage({"x="}, "expected ROLE=VALUE, got \"x=\"");
   expect_usage({"spool=mm"},
-               "unknown role \"spool\" in \"spool=mm\" (roles: t, x, dp, p1, p2, ps, pt, q, v, temp, theta)");
+               "unknown role \"spool\" in \"spool=mm\" (roles: t, x, dp, p1, p2, ps, pt, q, v, temp, theta, cyl)");
   expect_usage({"x=a", "x=b"}, "role 'x' given twice (\"x=a\", \"x=b\")");
 }
 

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -190,6 +191,48 @@ TEST(ParseRecording, ColumnOverrideResolvesAmbiguityAndReassignsAnAliasedColumn)
   EXPECT_TRUE(IsNearRelative(p.recording.Values(Role::kSpool)[0], 2e-3, kConversionTolerance));
 }
 
+TEST(ParseRecording, RealRigHeadersNeedNoColumnFlags) {
+  ReadOptions options;
+  options.required_roles = {Role::kTime, Role::kSpool, Role::kPressureDrop, Role::kFlow};
+  const Parsed p = ParseOk(
+      "Time [s],LVDT spool [mm],Pressure A [psi],P_B [psi],p_supply [bar],Flow rate [L/min],"
+      "Valve command [V],T_oil [degC],Cyl LVDT [mm]\n0,1.5,100,40,210,6,2.5,38,97\n",
+      options);
+  const std::vector<std::pair<Role, std::string>> expected = {
+      {Role::kTime, "alias \"Time\""},         {Role::kSpool, "words \"lvdt\", \"spool\""},
+      {Role::kPressureA, "words \"pressure\", \"a\""}, {Role::kPressureB, "alias \"P_B\""},
+      {Role::kSupply, "words \"p\", \"supply\""},  {Role::kFlow, "word \"flow\""},
+      {Role::kVoltage, "word \"command\""},      {Role::kTemperature, "words \"t\", \"oil\""},
+      {Role::kCylinder, "words \"cyl\", \"lvdt\""}, {Role::kPressureDrop, "p1 - p2"}};
+  ASSERT_EQ(p.recording.columns.size(), expected.size());
+  for (std::size_t c = 0; c < expected.size(); ++c) {
+    EXPECT_EQ(p.recording.columns[c].role, expected[c].first) << p.recording.columns[c].header;
+    EXPECT_EQ(p.recording.columns[c].role_match, expected[c].second) << p.recording.columns[c].header;
+  }
+  EXPECT_TRUE(IsNearRelative(p.recording.Values(Role::kSpool)[0], 1.5e-3, kConversionTolerance, "x [m]"));
+  EXPECT_TRUE(IsNearRelative(p.recording.Values(Role::kPressureDrop)[0], 60 * 6894.757293168361,
+                             kConversionTolerance, "dp = p1 - p2 [Pa]"));
+  EXPECT_TRUE(IsNearRelative(p.recording.Values(Role::kSupply)[0], 210e5, kConversionTolerance, "ps [Pa]"));
+  EXPECT_TRUE(IsNearRelative(p.recording.Values(Role::kFlow)[0], 1e-4, kConversionTolerance, "q [m^3/s]"));
+  EXPECT_TRUE(IsNearRelative(p.recording.Values(Role::kCylinder)[0], 97e-3, kConversionTolerance, "cyl [m]"));
+}
+
+TEST(ParseRecording, ColumnFlagSettlesAHeaderNamingTwoRoles) {
+  const std::string text = "t [s],Supply pressure A [bar],p1 [bar]\n0,210,100\n";
+  ReadOptions supply;
+  supply.column_overrides[Role::kSupply] = "Supply pressure A";
+  const Parsed as_supply = ParseOk(text, supply);
+  EXPECT_TRUE(IsNearRelative(as_supply.recording.Values(Role::kSupply)[0], 210e5, kConversionTolerance));
+  EXPECT_EQ(as_supply.recording.columns[1].role_match, "--column");
+  EXPECT_TRUE(IsNearRelative(as_supply.recording.Values(Role::kPressureA)[0], 100e5, kConversionTolerance));
+  // Giving one of its roles to another header leaves the header the other role.
+  ReadOptions port;
+  port.column_overrides[Role::kPressureA] = "p1";
+  const Parsed as_port = ParseOk(text, port);
+  EXPECT_TRUE(IsNearRelative(as_port.recording.Values(Role::kSupply)[0], 210e5, kConversionTolerance));
+  EXPECT_EQ(as_port.recording.columns[1].role_match, "words \"supply\", \"pressure\"");
+}
+
 TEST(ParseRecording, UnitOverrideReplacesMissingOrWrongUnit) {
   ReadOptions options;
   options.unit_overrides[Role::kFlow] = "lpm";
@@ -284,6 +327,51 @@ TEST(ReadRecording, RoundTripsAFileWrittenInPsiLitresPerMinuteAndMillimetres) {
   }
   EXPECT_TRUE(IsNearRelative(*r->MetadataValue("supply_pressure"), 650 * 6894.757293168361,
                              kRoundTripTolerance));
+}
+
+// The bundled recordings, read with the header words as they are: each column keeps the role
+// the whole-header aliases alone gave it (RoleFromAlias, the rule before header words were
+// read), and the simulator's truth and pilot columns (valvesim) get none.
+std::vector<std::filesystem::path> BundledRecordings() {
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry :
+       std::filesystem::recursive_directory_iterator(std::string(VALVEMAP_SOURCE_DIR) + "/data")) {
+    if (entry.is_regular_file() && entry.path().extension() == ".csv") files.push_back(entry.path());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+TEST(ReadRecording, BundledRecordingsKeepTheRolesTheAliasesGave) {
+  const std::vector<std::filesystem::path> files = BundledRecordings();
+  // 108 valvesim runs, data/example/static_test.csv and the Linköping actuator (data/README.md).
+  ASSERT_EQ(files.size(), 110u);
+  for (const std::filesystem::path& file : files) {
+    std::vector<std::string> warnings;
+    const Expected<Recording> r = ReadRecording(file.string(), {}, &warnings);
+    ASSERT_TRUE(r.has_value()) << r.error().message;
+    for (const Column& column : r->columns) {
+      if (column.header == kDerivedDpHeader) continue;  // derived, not read
+      EXPECT_EQ(column.role, RoleFromAlias(column.name)) << file << ": " << column.header;
+    }
+  }
+}
+
+TEST(ReadRecording, ValvesimTruthColumnsHaveNoRole) {
+  const std::string data = std::string(VALVEMAP_SOURCE_DIR) + "/data/";
+  for (const std::string file : {"sim-lowflow/low-flow_x0.2mm_ps3.44MPa.csv", "sim-primary/primary-step_3V.csv"}) {
+    std::vector<std::string> warnings;
+    const Expected<Recording> r = ReadRecording(data + file, {}, &warnings);
+    ASSERT_TRUE(r.has_value()) << r.error().message;
+    std::size_t truths = 0;
+    for (const Column& column : r->columns) {
+      const bool truth = column.name.ends_with("_true") || column.name == "dp_pilot";
+      truths += truth ? 1 : 0;
+      EXPECT_EQ(column.role.has_value(), !truth) << file << ": " << column.header;
+    }
+    // low-flow: x, dp, p1, p2, q and q_valve truths; primary-step: dp_pilot, its truth and x's.
+    EXPECT_EQ(truths, file.starts_with("sim-lowflow") ? 6u : 3u) << file;
+  }
 }
 
 TEST(ParseRoleAssignments, ParsesRoleEqualsValue) {
