@@ -160,6 +160,55 @@ TEST(InfoCommand, BadInputIsExitThreeAndWritesNothing) {
   ::testing::internal::GetCapturedStderr();
 }
 
+TEST(InfoCommand, ShowsTheAliasOrWordsThatGaveEachRole) {
+  TempDir dir;
+  const std::string rig = dir.Write(
+      "rig.csv", "Time [s],LVDT spool [mm],Cyl LVDT [mm],Oil temp [degC],Pilot pressure [bar]\n0,1,2,40,3\n1,1,2,40,3\n");
+  std::ostringstream json;
+  ASSERT_EQ(RunInfo(JsonInfo({rig}), json), 0);
+  const nlohmann::json document = nlohmann::json::parse(json.str());
+  const nlohmann::json& columns = document["files"][0]["columns"];
+  ASSERT_EQ(columns.size(), 5u);
+  const std::vector<std::pair<std::string, std::string>> expected = {
+      {"t", "alias \"Time\""}, {"x", "words \"lvdt\", \"spool\""}, {"cyl", "words \"cyl\", \"lvdt\""},
+      {"temp", "words \"oil\", \"temp\""}};
+  for (std::size_t c = 0; c < expected.size(); ++c) {
+    EXPECT_EQ(columns[c]["role"], expected[c].first) << c;
+    EXPECT_EQ(columns[c]["role_from"], expected[c].second) << c;
+  }
+  EXPECT_TRUE(columns[4]["role"].is_null());  // "pilot" is in no rule
+  EXPECT_EQ(columns[4]["role_from"], "");
+
+  InfoOptions table_options;
+  table_options.files = {rig};
+  std::ostringstream table;
+  ::testing::internal::CaptureStderr();  // the unit-less warnings
+  ASSERT_EQ(RunInfo(table_options, table), 0);
+  ::testing::internal::GetCapturedStderr();
+  EXPECT_NE(table.str().find("  header                role  unit  min        max        mean       role from\n"),
+            std::string::npos)
+      << table.str();
+  EXPECT_NE(table.str().find("  Cyl LVDT [mm]         cyl   mm    0.002 m    0.002 m    0.002 m    words \"cyl\", \"lvdt\"\n"),
+            std::string::npos)
+      << table.str();
+  EXPECT_NE(table.str().find("  Pilot pressure [bar]  -     bar   300000 Pa  300000 Pa  300000 Pa  -\n"), std::string::npos)
+      << table.str();
+}
+
+TEST(InfoCommand, HeaderNamingTwoRolesIsExitThreeNamingTheFlags) {
+  TempDir dir;
+  const std::string file = dir.Write("two.csv", "t [s],Supply pressure A [bar]\n0,1\n");
+  std::ostringstream out;
+  ::testing::internal::CaptureStderr();
+  EXPECT_EQ(RunInfo(JsonInfo({file}), out), 3);
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(),
+            "valvemap info: " + file +
+                ":1:7: header \"Supply pressure A [bar]\" names more than one role: 'p1' (words \"pressure\", "
+                "\"a\"), 'ps' (words \"supply\", \"pressure\"); choose one with --column p1=\"Supply pressure A "
+                "[bar]\" or --column ps=\"Supply pressure A [bar]\"\n");
+  EXPECT_TRUE(out.str().empty());
+}
+
 TEST(InfoCommand, WarningsGoToStderr) {
   TempDir dir;
   const std::string file = dir.Write("gaps.csv", "t [s],x\n0,1\n1,\n2,3\n");
