@@ -24,8 +24,9 @@ nlohmann::json IngestOptions::ToJson() const {
 
 void AddIngestOptions(CLI::App& command, IngestOptions& options) {
   command.add_option("--column", options.columns,
-                     "ROLE=HEADER: the column that has ROLE (t x dp p1 p2 ps pt q v temp theta); "
-                     "HEADER as written, with or without its unit. Repeatable")
+                     "ROLE=HEADER: the column that has ROLE (t x dp p1 p2 ps pt q v temp theta cyl); "
+                     "HEADER as written, with or without its unit. Without it roles come from the "
+                     "headers' aliases and words (README, log ingestion). Repeatable")
       ->allow_extra_args(false);
   command.add_option("--unit", options.units,
                      "ROLE=UNIT: the unit ROLE's column is written in, overriding its header. "

@@ -81,7 +81,8 @@ TEST_P(MatchRolesOnRealHeaders, NamesExactlyItsRole) {
   EXPECT_EQ(matches[0].Describe(), example.matched) << example.header;
 }
 
-// One instance per example of the brief: spool, supply, oil temperature, port A, flow, cylinder.
+// One instance per header: spool, supply, oil temperature, port A, flow and cylinder, as
+// bench software writes them (README, log ingestion).
 INSTANTIATE_TEST_SUITE_P(
     Examples, MatchRolesOnRealHeaders,
     ::testing::Values(HeaderExample{"LVDT spool", Role::kSpool, "words \"lvdt\", \"spool\""},
