@@ -23,8 +23,8 @@ endfunction()
 valvemap_add_tool(NAME valvemap
   COMMANDS valvemap/info_command.cc valvemap/zone_command.cc
            valvemap/fit_command.cc valvemap/predict_command.cc valvemap/invert_command.cc
-           valvemap/export_command.cc valvemap/regress_command.cc
-  DEPS valvemap::log valvemap::zone valvemap::orifice valvemap::export valvemap::regress)
+           valvemap/export_command.cc valvemap/regress_command.cc valvemap/pipeline_command.cc
+  DEPS valvemap::log valvemap::zone valvemap::orifice valvemap::export valvemap::regress valvemap::pipeline)
 
 valvemap_add_tool(NAME valvesim
   COMMANDS valvesim/procedure_command.cc valvesim/static_flow_command.cc valvesim/low_flow_command.cc
@@ -32,8 +32,8 @@ valvemap_add_tool(NAME valvesim
            valvesim/primary_ramp_command.cc valvesim/main_step_command.cc valvesim/sinusoid_command.cc
            valvesim/rig_command.cc valvesim/mrc_step_command.cc valvesim/lffc_command.cc
            valvesim/bundled_pipeline.cc
-  DEPS valvemap::sim valvemap::proof valvemap_valvemap_commands valvemap_sysid_commands)
-# The closed-loop commands' no-argument mode fits from the checkout's bundled data/.
+  DEPS valvemap::sim valvemap::proof valvemap::pipeline)
+# The closed-loop commands' no-argument mode runs the checkout's bundled data/pipeline.toml.
 target_compile_definitions(valvemap_valvesim_commands PRIVATE VALVEMAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 valvemap_add_tool(NAME sysid

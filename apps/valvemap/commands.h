@@ -13,5 +13,6 @@ cli::Runner SetupPredictCommand(CLI::App& tool);
 cli::Runner SetupInvertCommand(CLI::App& tool);
 cli::Runner SetupExportCommand(CLI::App& tool);
 cli::Runner SetupRegressCommand(CLI::App& tool);
+cli::Runner SetupPipelineCommand(CLI::App& tool);
 
 }  // namespace valvemap

@@ -4,11 +4,11 @@
 int main(int argc, char** argv) {
   const valvemap::cli::Tool tool{"valvemap",
                                  "Valve maps from rig recordings: ingest, fit, predict, invert, "
-                                 "zone, export, regress",
+                                 "zone, export, regress, pipeline",
                                  {valvemap::SetupInfoCommand, valvemap::SetupZoneCommand,
                                   valvemap::SetupMapFitCommand, valvemap::SetupPredictCommand,
                                   valvemap::SetupInvertCommand,
                                   valvemap::SetupExportCommand,
-                                  valvemap::SetupRegressCommand}};
+                                  valvemap::SetupRegressCommand, valvemap::SetupPipelineCommand}};
   return valvemap::cli::RunTool(tool, argc, argv);
 }

@@ -7,6 +7,7 @@
 
 #include "base/atomic_file.h"
 #include "base/provenance.h"
+#include "pipeline/tools_directory.h"
 #include "regress/manifest_update.h"
 #include "regress/regress_report.h"
 #include "valvemap/commands.h"
@@ -16,12 +17,6 @@ namespace {
 
 constexpr const char* kTool = "valvemap regress";
 
-std::string ExecutableDirectory() {
-  std::error_code error;
-  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", error);
-  return error ? std::string() : self.parent_path().string();
-}
-
 }  // namespace
 
 int RunRegress(const RegressCommandOptions& options, std::ostream& out) {
@@ -30,7 +25,7 @@ int RunRegress(const RegressCommandOptions& options, std::ostream& out) {
   Expected<regress::Shard> shard = regress::ParseShard(options.shard);
   if (!shard) return cli::ReportError(kTool, shard.error());
   regress::RegressionOptions run_options;
-  run_options.tools_dir = options.tools_dir.empty() ? ExecutableDirectory() : options.tools_dir;
+  run_options.tools_dir = options.tools_dir.empty() ? pipeline::ToolsDirectory() : options.tools_dir;
   run_options.data_dir = options.data_dir;
   run_options.work_dir = options.work_dir;
   run_options.jobs = options.jobs != 0 ? options.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));

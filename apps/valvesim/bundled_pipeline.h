@@ -1,15 +1,7 @@
-// The no-argument mode of `valvesim lffc` and `valvesim mrc-step`: scripts/demo's pipeline run
-// in-process on the bundled recordings (data/), by calling the same Run... functions the
-// valvemap and sysid subcommands run (so the documents are those the commands would write), in
-// the same order and with the same options:
-//   valvemap fit sim-static/*.csv sim-lowflow/*.csv            -> model.json
-//   valvemap zone model.json sim-static/*.csv sim-sinusoid/*.csv --grid 8x8 -> zone.json
-//   sysid static sim-primary/primary-static_*.csv              -> primary_static.json
-//   sysid step sim-primary/primary-step_*.csv --gain-law ...   -> primary.json
-//   sysid step sim-main/*.csv --stage main --primary ... --fix m=0.2174 --fix k=3720 -> main.json
-//   sysid step --stage valve --primary ... --main ... --supply-range-pa 3.45e6,6.89e6 -> plant.json
-//   sysid design plant.json --integrator (unless --no-integrator) -> controller.json
-// The documents are written into `work_directory` (kept: they are the run's inputs).
+// The no-argument mode of `valvesim lffc` and `valvesim mrc-step`: the bundled pipeline
+// (data/pipeline.toml, lib/pipeline) run on the bundled recordings into a work directory, whose
+// documents (model.json, zone.json, controller.json or, with --no-integrator,
+// controller_type0.json) the loop then reads: the documents scripts/demo writes.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -27,8 +19,12 @@ std::string BundledDataDirectory();
 // Where the no-argument mode writes its documents: <checkout>/out/loop.
 std::string BundledWorkDirectory();
 
-// Runs the pipeline; one progress line per step on `progress`. kBadInput naming the step when
-// a step fails (the step's own message is on stderr), or when data_directory lacks a folder.
+// The bundled pipeline description: <checkout>/data/pipeline.toml.
+std::string BundledPipelineDescription();
+
+// Runs the bundled pipeline on `data_directory` into `work_directory`, one line per step on
+// `progress` (the step's command line); the loop's documents. kBadInput naming the step when one
+// fails (its exit status and the tail of its stderr).
 Expected<proof::LoopDocuments> RunBundledPipeline(const std::string& data_directory,
                                                   const std::string& work_directory, bool integrator,
                                                   std::ostream& progress);
@@ -37,8 +33,8 @@ Expected<proof::LoopDocuments> RunBundledPipeline(const std::string& data_direct
 struct BundledOptions {
   std::string data_directory = BundledDataDirectory();
   std::string work_directory = BundledWorkDirectory();
-  // sysid design --integrator (thesis future work 1): on by default here, unlike scripts/demo,
-  // because it improves the matrix (README, "Closed loop on the virtual rig").
+  // The controller designed with an integrator (thesis future work 1; controller.json, the one
+  // the pipeline exports) or the thesis's type-0 design (controller_type0.json).
   bool integrator = true;
 };
 // Registers what both closed-loop commands take: --model, --zone, --controller, --meter-out-bias

@@ -81,6 +81,29 @@ std::expected<std::vector<std::string>, std::string> ExpandArguments(const std::
   return expanded;
 }
 
+std::string StepStdoutFile(const Step& step, std::size_t index) {
+  return step.stdout_file.empty() ? "step" + std::to_string(index + 1) + ".stdout" : step.stdout_file;
+}
+
+std::expected<void, std::string> RunStep(const Step& step, std::size_t index, const CaseEnvironment& environment,
+                                         double timeout_s) {
+  const fs::path work(environment.work_dir);
+  const std::string label = "step " + std::to_string(index + 1) + " (" + CommandName(step.args) + ")";
+  auto args = ExpandArguments(step.args, environment.data_dir, work.string());
+  if (!args) return std::unexpected(label + ": " + args.error());
+  (*args)[0] = (fs::path(environment.tools_dir) / (*args)[0]).string();
+  const fs::path out = work / StepStdoutFile(step, index);
+  const fs::path err = work / ("step" + std::to_string(index + 1) + ".stderr");
+  Expected<ChildExit> exit =
+      RunChildProcess(*args, work.string(), out.string(), err.string(), environment.environment, timeout_s);
+  if (!exit) return std::unexpected(label + ": " + exit.error().message);
+  if (!exit->ok()) {
+    const std::string tail = StderrTail(err);
+    return std::unexpected(label + " failed with " + exit->Describe() + (tail.empty() ? "" : ": " + tail));
+  }
+  return {};
+}
+
 CaseResult RunCase(const Case& c, const CaseEnvironment& environment) {
   const auto start = std::chrono::steady_clock::now();
   CaseResult result;
@@ -98,25 +121,8 @@ CaseResult RunCase(const Case& c, const CaseEnvironment& environment) {
     return done();
   }
   for (std::size_t i = 0; i < c.steps.size(); ++i) {
-    const Step& step = c.steps[i];
-    const std::string label = "step " + std::to_string(i + 1) + " (" + CommandName(step.args) + ")";
-    auto args = ExpandArguments(step.args, environment.data_dir, work.string());
-    if (!args) {
-      result.message = prefix + label + ": " + args.error();
-      return done();
-    }
-    (*args)[0] = (fs::path(environment.tools_dir) / (*args)[0]).string();
-    const fs::path out = work / (step.stdout_file.empty() ? "step" + std::to_string(i + 1) + ".stdout" : step.stdout_file);
-    const fs::path err = work / ("step" + std::to_string(i + 1) + ".stderr");
-    Expected<ChildExit> exit = RunChildProcess(*args, work.string(), out.string(), err.string(), environment.environment,
-                                               c.step_timeout_s);
-    if (!exit) {
-      result.message = prefix + label + ": " + exit.error().message;
-      return done();
-    }
-    if (!exit->ok()) {
-      const std::string tail = StderrTail(err);
-      result.message = prefix + label + " failed with " + exit->Describe() + (tail.empty() ? "" : ": " + tail);
+    if (auto ran = RunStep(c.steps[i], i, environment, c.step_timeout_s); !ran) {
+      result.message = prefix + ran.error();
       return done();
     }
   }

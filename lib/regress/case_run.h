@@ -37,6 +37,17 @@ std::expected<std::vector<std::string>, std::string> ExpandArguments(const std::
                                                                      const std::string& data_dir,
                                                                      const std::string& work_dir);
 
+// Where step `index` (0-based) writes its stdout, relative to the work directory: its "> FILE",
+// else step<index + 1>.stdout.
+std::string StepStdoutFile(const Step& step, std::size_t index);
+
+// Runs step `index` (0-based) in environment.work_dir (which must exist), arguments expanded,
+// stdout to StepStdoutFile, stderr to step<index + 1>.stderr, killed after `timeout_s`. The
+// failure message when it cannot be started or exits non-zero, e.g. `step 2 (valvemap fit)
+// failed with exit code 3: <the tail of its stderr>`.
+std::expected<void, std::string> RunStep(const Step& step, std::size_t index, const CaseEnvironment& environment,
+                                         double timeout_s);
+
 // Runs the case; never throws. A step that cannot be started or exits non-zero fails the case
 // with its command, exit status and the tail of its stderr in the message; the later steps and
 // the checks are not run.

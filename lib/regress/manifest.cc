@@ -16,7 +16,8 @@ namespace {
 
 constexpr std::array<const char*, 8> kToleranceKeys = {"sigma", "rel", "abs", "max",
                                                        "min", "poles_rel", "iou_min", "sha256_from"};
-constexpr std::array<const char*, 5> kCaseKeys = {"name", "description", "timeout_s", "steps", "check"};
+constexpr std::array<const char*, 6> kCaseKeys = {"name", "description", "timeout_s", "pipeline", "steps", "check"};
+constexpr std::array<const char*, 3> kPipelineKeys = {"description", "timeout_s", "steps"};
 constexpr std::array<const char*, 6> kCheckKeys = {"figure", "document", "pointer", "unit",
                                                    "expected", "k"};
 
@@ -38,6 +39,15 @@ std::string JoinKeys(const std::array<const char*, N>& keys) {
   std::string text;
   for (const char* key : keys) text += (text.empty() ? "" : ", ") + std::string(key);
   return text;
+}
+
+// The whole file ("cannot open PATH: reason" when unreadable).
+Expected<std::string> ReadText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return BadInput("cannot open " + path + ": " + std::strerror(errno));
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
 // Reads the manifest's TOML tree into Manifest, with file:line:column on every error.
@@ -120,6 +130,34 @@ class ManifestReader {
       step.args.resize(at);
     }
     return step;
+  }
+
+  // The `steps` array of a case or a pipeline description; absent or empty is an error only
+  // when `required`.
+  Expected<std::vector<Step>> ReadSteps(const toml::table& table, SourcePosition owner, const std::string& where,
+                                        bool required) const {
+    std::vector<Step> steps;
+    const toml::node* node = table.get("steps");
+    if (!node && !required) return steps;
+    if (!node || !node->is_array() || (required && node->as_array()->empty())) {
+      return ErrorAt(node ? Begin(*node) : owner, "expected steps = [[\"tool\", ...], ...] in " + where);
+    }
+    for (const toml::node& s : *node->as_array()) {
+      Expected<Step> step = ReadStep(s);
+      if (!step) return std::unexpected(step.error());
+      steps.push_back(std::move(*step));
+    }
+    return steps;
+  }
+
+  // timeout_s of a case or a pipeline description: > 0 seconds, `fallback` when absent.
+  Expected<double> ReadTimeout(const toml::table& table, const std::string& where, double fallback) const {
+    const toml::node* timeout = table.get("timeout_s");
+    if (!timeout) return fallback;
+    Expected<double> seconds = Number(*timeout, "timeout_s");
+    if (!seconds) return std::unexpected(seconds.error());
+    if (!(*seconds > 0.0)) return ErrorAt(*timeout, "expected timeout_s > 0 (seconds) in " + where);
+    return *seconds;
   }
 
   Expected<Check> ReadCheck(const toml::node& node) const {
@@ -268,21 +306,23 @@ class ManifestReader {
     if (!description) return std::unexpected(description.error());
     c.description = *description;
     const std::string where = "case \"" + c.name + "\"";
-    if (const toml::node* timeout = table->get("timeout_s")) {
-      Expected<double> seconds = Number(*timeout, "timeout_s");
-      if (!seconds) return std::unexpected(seconds.error());
-      if (!(*seconds > 0.0)) return ErrorAt(*timeout, "expected timeout_s > 0 (seconds) in " + where);
-      c.step_timeout_s = *seconds;
+    Expected<double> timeout = ReadTimeout(*table, where, kDefaultStepTimeout_s);
+    if (!timeout) return std::unexpected(timeout.error());
+    c.step_timeout_s = *timeout;
+    if (const toml::node* pipeline = table->get("pipeline")) {
+      if (!pipeline->is_string() || pipeline->as_string()->get().empty()) {
+        return ErrorAt(*pipeline, "expected pipeline = \"FILE\" (a pipeline description, relative to the manifest)");
+      }
+      const std::filesystem::path file =
+          std::filesystem::absolute(std::filesystem::path(path_)).parent_path() / pipeline->as_string()->get();
+      Expected<Pipeline> read = ReadPipeline(file.lexically_normal().string());
+      if (!read) return std::unexpected(read.error());
+      c.steps = std::move(read->steps);
     }
-    const toml::node* steps = table->get("steps");
-    if (!steps || !steps->is_array() || steps->as_array()->empty()) {
-      return ErrorAt(steps ? Begin(*steps) : c.position, "expected steps = [[\"tool\", ...], ...] in " + where);
-    }
-    for (const toml::node& s : *steps->as_array()) {
-      Expected<Step> step = ReadStep(s);
-      if (!step) return std::unexpected(step.error());
-      c.steps.push_back(std::move(*step));
-    }
+    // With a pipeline the case's own steps are optional: they run after the pipeline's.
+    Expected<std::vector<Step>> steps = ReadSteps(*table, c.position, where, /*required=*/c.steps.empty());
+    if (!steps) return std::unexpected(steps.error());
+    c.steps.insert(c.steps.end(), steps->begin(), steps->end());
     const toml::node* checks = table->get("check");
     if (!checks || !checks->is_array_of_tables() || checks->as_array()->empty()) {
       return ErrorAt(checks ? Begin(*checks) : c.position, "expected at least one [[case.check]] in " + where);
@@ -349,12 +389,42 @@ Expected<Manifest> ParseManifest(std::string_view text, const std::string& path)
   return manifest;
 }
 
+Expected<Pipeline> ParsePipeline(std::string_view text, const std::string& path) {
+  toml::table root;
+  try {
+    root = toml::parse(text, std::string_view(path));
+  } catch (const toml::parse_error& e) {
+    return BadInputAt(path, static_cast<long>(e.source().begin.line), static_cast<long>(e.source().begin.column),
+                      "expected valid TOML: " + std::string(e.description()));
+  }
+  const ManifestReader reader(path);
+  if (Expected<void> keys = reader.CheckKeys(root, kPipelineKeys, "a pipeline description", false); !keys) {
+    return std::unexpected(keys.error());
+  }
+  Pipeline pipeline;
+  pipeline.path = path;
+  Expected<std::string> description = reader.String(root, "description", {1, 1}, "a pipeline description", false);
+  if (!description) return std::unexpected(description.error());
+  pipeline.description = *description;
+  Expected<double> timeout = reader.ReadTimeout(root, "the pipeline description", kDefaultStepTimeout_s);
+  if (!timeout) return std::unexpected(timeout.error());
+  pipeline.step_timeout_s = *timeout;
+  Expected<std::vector<Step>> steps = reader.ReadSteps(root, {1, 1}, "the pipeline description", true);
+  if (!steps) return std::unexpected(steps.error());
+  pipeline.steps = std::move(*steps);
+  return pipeline;
+}
+
+Expected<Pipeline> ReadPipeline(const std::string& path) {
+  Expected<std::string> text = ReadText(path);
+  if (!text) return std::unexpected(text.error());
+  return ParsePipeline(*text, path);
+}
+
 Expected<Manifest> ReadManifest(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return BadInput("cannot open " + path + ": " + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  return ParseManifest(text.str(), path);
+  Expected<std::string> text = ReadText(path);
+  if (!text) return std::unexpected(text.error());
+  return ParseManifest(*text, path);
 }
 
 }  // namespace valvemap::regress

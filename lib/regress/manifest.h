@@ -6,6 +6,7 @@
 //   name = "fit"                          # unique; letters, digits, '-', '_', '.'
 //   description = "..."                   # optional
 //   timeout_s = 120                       # optional: each step is killed after this [s]
+//   pipeline = "pipeline.toml"            # optional: that description's steps run first
 //   steps = [                             # run in order in the case's work directory
 //     ["valvemap", "fit", "{data}/sim-static/*.csv", "--branch", "positive", "-o", "model.json"],
 //     ["valvesim", "lffc", "--json", ">", "lffc.json"],     # "> FILE" last: stdout to FILE
@@ -120,6 +121,22 @@ struct Manifest {
 
 // The tools a step may run.
 inline constexpr const char* kManifestTools[] = {"valvemap", "sysid", "valvesim"};
+
+// A pipeline description (data/pipeline.toml, run by `valvemap pipeline`, by valvesim's
+// no-argument mode and, through a case's `pipeline` key, by regression cases): the steps of a
+// case without checks, in the same words.
+//   description = "..."                   # optional
+//   timeout_s = 120                       # optional: each step is killed after this [s]
+//   steps = [["valvemap", "fit", "{data}/sim-static/*.csv", "-o", "model.json"], ...]
+// Errors are bad input with the place in the description, as for a manifest.
+struct Pipeline {
+  std::string path;         // as given (for messages)
+  std::string description;
+  double step_timeout_s = kDefaultStepTimeout_s;
+  std::vector<Step> steps;
+};
+Expected<Pipeline> ParsePipeline(std::string_view text, const std::string& path);
+Expected<Pipeline> ReadPipeline(const std::string& path);  // "cannot open PATH: reason" when unreadable
 
 // Parses manifest `text`; `path` names it in messages and gives the manifest's directory.
 Expected<Manifest> ParseManifest(std::string_view text, const std::string& path);

@@ -30,8 +30,8 @@ TEST(ManifestBadInputTest, NoCase) {
 
 TEST(ManifestBadInputTest, UnknownKeysAreNamedWithTheKnownOnes) {
   EXPECT_EQ(ErrorOf(std::string(kCaseHead) + "timeout = 3\n" + kCheck + "rel = 0.1\n"),
-            "r.toml:4:1: unknown key \"timeout\" in a case (expected one of: name, description, timeout_s, steps, "
-            "check)");
+            "r.toml:4:1: unknown key \"timeout\" in a case (expected one of: name, description, timeout_s, pipeline, "
+            "steps, check)");
   EXPECT_EQ(ErrorOf(std::string(kCaseHead) + kCheck + "rel = 0.1\nexpectd = 2\n"),
             "r.toml:11:1: unknown key \"expectd\" in a check (expected one of: figure, document, pointer, unit, "
             "expected, k, sigma, rel, abs, max, min, poles_rel, iou_min, sha256_from)");

@@ -1,6 +1,10 @@
 // The manifest reader on a valid manifest: cases, steps, "> FILE", placeholders kept for the
 // runner, each tolerance kind with its defaults, and the source ranges --update splices at.
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
 
 #include "regress/manifest.h"
 
@@ -108,6 +112,48 @@ TEST(ManifestTest, ToleranceKindsRoundTripAsStrings) {
     EXPECT_EQ(*back, kind);
   }
   EXPECT_FALSE(ToleranceKindFromString("relative").has_value());
+}
+
+// A case's `pipeline` key: the description's steps (relative to the manifest) run first, then
+// the case's own; a malformed description is reported at its own place.
+TEST(ManifestTest, APipelineKeyPutsTheDescriptionsStepsFirst) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("manifest_pipeline_test_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "p.toml") << "description = \"two steps\"\n"
+                                   "steps = [[\"valvemap\", \"fit\", \"{data}/a.csv\", \"-o\", \"model.json\"],\n"
+                                   "         [\"sysid\", \"design\", \"plant.json\"]]\n";
+  std::ofstream(dir / "bad.toml") << "steps = [[\"valvemap\", \"fit\"]]\nname = \"x\"\n";
+  const std::string head = "[[case]]\nname = \"c\"\npipeline = \"";
+  const std::string check = "  [[case.check]]\n  figure = \"f\"\n  document = \"d.json\"\n  pointer = \"/x\"\n"
+                            "  unit = \"1\"\n  expected = 1\n  rel = 0.1\n";
+  Expected<Manifest> m = ParseManifest(head + "p.toml\"\nsteps = [[\"valvesim\", \"lffc\"]]\n" + check,
+                                       (dir / "r.toml").string());
+  ASSERT_TRUE(m.has_value()) << m.error().message;
+  ASSERT_EQ(m->cases[0].steps.size(), 3u);
+  EXPECT_EQ(m->cases[0].steps[0].args, (std::vector<std::string>{"valvemap", "fit", "{data}/a.csv", "-o", "model.json"}));
+  EXPECT_EQ(m->cases[0].steps[1].args, (std::vector<std::string>{"sysid", "design", "plant.json"}));
+  EXPECT_EQ(m->cases[0].steps[2].args, (std::vector<std::string>{"valvesim", "lffc"}));
+  // Without steps of its own the case runs the pipeline alone.
+  m = ParseManifest(head + "p.toml\"\n" + check, (dir / "r.toml").string());
+  ASSERT_TRUE(m.has_value()) << m.error().message;
+  EXPECT_EQ(m->cases[0].steps.size(), 2u);
+  m = ParseManifest(head + "bad.toml\"\n" + check, (dir / "r.toml").string());
+  ASSERT_FALSE(m.has_value());
+  EXPECT_EQ(m.error().message, (dir / "bad.toml").string() +
+                                   ":2:1: unknown key \"name\" in a pipeline description (expected one of: "
+                                   "description, timeout_s, steps)");
+  m = ParseManifest(head + "missing.toml\"\n" + check, (dir / "r.toml").string());
+  ASSERT_FALSE(m.has_value());
+  EXPECT_EQ(m.error().message, "cannot open " + (dir / "missing.toml").string() + ": No such file or directory");
+  fs::remove_all(dir);
+}
+
+TEST(ManifestTest, BundledPipelineParses) {
+  Expected<Pipeline> p = ReadPipeline(std::string(VALVEMAP_SOURCE_DIR) + "/data/pipeline.toml");
+  ASSERT_TRUE(p.has_value()) << p.error().message;
+  EXPECT_EQ(p->steps.front().args[1], "fit");
+  EXPECT_EQ(p->steps.back().args[1], "export");
 }
 
 TEST(ManifestTest, BundledManifestParses) {
