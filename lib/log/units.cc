@@ -62,6 +62,10 @@ constexpr std::array kUnits{
     UnitDefinition{"mm/s", Quantity::kVelocity, 1e-3, 0.0},
     UnitDefinition{"rad/s", Quantity::kAngularVelocity, 1.0, 0.0},
     UnitDefinition{"deg/s", Quantity::kAngularVelocity, kDegree_rad, 0.0},
+    UnitDefinition{"m^2", Quantity::kArea, 1.0, 0.0},
+    UnitDefinition{"cm^2", Quantity::kArea, 1e-4, 0.0},
+    UnitDefinition{"mm^2", Quantity::kArea, 1e-6, 0.0},
+    UnitDefinition{"in^2", Quantity::kArea, kInch_m * kInch_m, 0.0},
     UnitDefinition{"1", Quantity::kDimensionless, 1.0, 0.0},
     UnitDefinition{"-", Quantity::kDimensionless, 1.0, 0.0},
 };
@@ -81,6 +85,7 @@ std::string_view SiUnitName(Quantity quantity) {
     case Quantity::kAngle: return "rad";
     case Quantity::kVelocity: return "m/s";
     case Quantity::kAngularVelocity: return "rad/s";
+    case Quantity::kArea: return "m^2";
   }
   return "1";
 }
@@ -98,6 +103,7 @@ std::string_view ToString(Quantity quantity) {
     case Quantity::kAngle: return "angle";
     case Quantity::kVelocity: return "velocity";
     case Quantity::kAngularVelocity: return "angular velocity";
+    case Quantity::kArea: return "area";
   }
   return "dimensionless";
 }

@@ -22,6 +22,7 @@ enum class Quantity {
   kAngle,            // rad
   kVelocity,         // m/s
   kAngularVelocity,  // rad/s
+  kArea,             // m^2 (piston areas in recording metadata)
 };
 
 // Name of the SI unit valvemap uses inside for `quantity` ("Pa", "m^3/s", "degC", ...).
@@ -45,7 +46,7 @@ struct Unit {
 //   time s, ms; length m, mm, um, µm, in; pressure Pa, kPa, MPa, bar, psi;
 //   flow m^3/s, m3/s, L/min, l/min, lpm, gpm (US); voltage V, mV; current A, mA;
 //   temperature degC, °C, C, K, degF, °F; angle rad, deg, °; velocity m/s, mm/s;
-//   angular velocity rad/s, deg/s; dimensionless "1" or "-".
+//   angular velocity rad/s, deg/s; area m^2, cm^2, mm^2, in^2; dimensionless "1" or "-".
 // Unknown symbol -> kBadInput error `unknown unit "furlong" (known: s, ms, ...)` (callers add
 // file:line:column).
 Expected<Unit> ParseUnit(std::string_view symbol);

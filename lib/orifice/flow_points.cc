@@ -198,7 +198,7 @@ Expected<FlowPointSource> AppendFlowPoints(const Recording& recording,
     }
     if (no_flow > 0) {
       text += std::string(closed > 0 ? ", " : "") + Count(no_flow, "row") +
-              " with Q = 0 (at or below the meter's resolution)";
+              " with Q = 0 (" + options.zero_flow_reason + ")";
     }
     warnings->push_back(text);
   }

@@ -37,6 +37,9 @@ struct FlowPointOptions {
   bool samples = false;                 // every sample instead of steady-window means
   std::optional<OrificeBranch> branch;  // required when the data has x < 0
   SteadyWindowOptions windows;
+  // Why a row can read Q = 0, for the warning: a meter below its resolution (thesis Fig. 3.3
+  // note), or a sample the flow from displacement dropped (orifice/displacement_flow.h).
+  std::string zero_flow_reason = "at or below the meter's resolution";
 };
 
 // What was taken from one file, for the report.

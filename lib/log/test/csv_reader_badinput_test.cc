@@ -41,7 +41,7 @@ TEST(CsvReaderBadInput, UnknownUnitInHeaderNamesIt) {
   ExpectBadInput("t [s],x [furlong]\n0,1\n",
                  "run.csv:1:10: unknown unit \"furlong\" (known: s, ms, m, mm, um, µm, in, Pa, kPa, "
                  "MPa, bar, psi, m^3/s, m3/s, L/min, l/min, lpm, gpm, V, mV, A, mA, degC, °C, C, K, "
-                 "degF, °F, rad, deg, °, m/s, mm/s, rad/s, deg/s, 1, -)");
+                 "degF, °F, rad, deg, °, m/s, mm/s, rad/s, deg/s, m^2, cm^2, mm^2, in^2, 1, -)");
 }
 
 TEST(CsvReaderBadInput, UnitOfTheWrongQuantityForTheRole) {

@@ -60,6 +60,10 @@ const UnitCase kUnitCases[] = {
     {"mm/s", Quantity::kVelocity, 200.0, 0.2},
     {"rad/s", Quantity::kAngularVelocity, 3.0, 3.0},
     {"deg/s", Quantity::kAngularVelocity, 360.0, 2 * std::numbers::pi},
+    {"m^2", Quantity::kArea, 1.14e-3, 1.14e-3},
+    {"cm^2", Quantity::kArea, 11.4, 1.14e-3},
+    {"mm^2", Quantity::kArea, 1140.0, 1.14e-3},
+    {"in^2", Quantity::kArea, 1.77, 1.77 * 0.0254 * 0.0254},  // 1 in^2 = 645.16 mm^2 exactly
     {"1", Quantity::kDimensionless, 0.7, 0.7},
     {"-", Quantity::kDimensionless, 0.7, 0.7},
 };
@@ -96,7 +100,7 @@ TEST(ParseUnit, UnknownUnitIsBadInputNamingIt) {
   EXPECT_EQ(unit.error().message,
             "unknown unit \"furlong\" (known: s, ms, m, mm, um, µm, in, Pa, kPa, MPa, bar, psi, "
             "m^3/s, m3/s, L/min, l/min, lpm, gpm, V, mV, A, mA, degC, °C, C, K, degF, °F, rad, "
-            "deg, °, m/s, mm/s, rad/s, deg/s, 1, -)");
+            "deg, °, m/s, mm/s, rad/s, deg/s, m^2, cm^2, mm^2, in^2, 1, -)");
 }
 
 TEST(ParseUnit, IsCaseSensitiveWhereCaseChangesMeaning) {
@@ -116,11 +120,12 @@ TEST(SiUnitName, NamesTheInternalUnitOfEveryQuantity) {
   EXPECT_EQ(SiUnitName(Quantity::kAngle), "rad");
   EXPECT_EQ(SiUnitName(Quantity::kVelocity), "m/s");
   EXPECT_EQ(SiUnitName(Quantity::kAngularVelocity), "rad/s");
+  EXPECT_EQ(SiUnitName(Quantity::kArea), "m^2");
   EXPECT_EQ(SiUnitName(Quantity::kDimensionless), "1");
   // Every internal unit name parses back to itself with scale 1 and offset 0.
   for (const Quantity q : {Quantity::kTime, Quantity::kLength, Quantity::kPressure, Quantity::kFlow,
                            Quantity::kVoltage, Quantity::kCurrent, Quantity::kTemperature,
-                           Quantity::kAngle, Quantity::kVelocity, Quantity::kAngularVelocity,
+                           Quantity::kAngle, Quantity::kVelocity, Quantity::kAngularVelocity, Quantity::kArea,
                            Quantity::kDimensionless}) {
     const Expected<Unit> unit = ParseUnit(SiUnitName(q));
     ASSERT_TRUE(unit.has_value()) << ToString(q);

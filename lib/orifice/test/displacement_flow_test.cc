@@ -1,0 +1,188 @@
+// The flow from displacement (thesis Sec. 3.2.3) against an analytic cylinder, and a valve map
+// fitted from it on recordings whose true law is eq 3.8.
+#include "orifice/displacement_flow.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "cylinder_recording.h"
+#include "log/csv_reader.h"
+#include "orifice/flow_points.h"
+#include "orifice/flow_source.h"
+#include "orifice/orifice_fit.h"
+#include "orifice/thesis_coefficients.h"
+#include "tolerance.h"
+
+namespace valvemap {
+namespace {
+
+using testing::CylinderRecording;
+using testing::IsNearRelative;
+using testing::kPistonArea_m2;
+using testing::SampledLvdt;
+
+Recording Parse(const std::string& text, const std::string& name = "run.csv") {
+  std::vector<std::string> warnings;
+  auto recording = ParseRecording(text, name, ReadOptions{}, &warnings);
+  EXPECT_TRUE(recording.has_value()) << recording.error().message;
+  return *recording;
+}
+
+// A sine stroke, 40 mm amplitude at 0.1 Hz about 50 mm, 60 s, spool 1 mm, dP 3 MPa.
+constexpr double kAmplitude_m = 0.04;
+constexpr double kOmega_rad_per_s = 2.0 * std::numbers::pi * 0.1;
+double Stroke(double t) { return 0.05 + kAmplitude_m * std::sin(kOmega_rad_per_s * t); }
+double StrokeVelocity(double t) { return kAmplitude_m * kOmega_rad_per_s * std::cos(kOmega_rad_per_s * t); }
+
+std::string SineStrokeRun(const std::vector<std::pair<std::string, std::string>>& metadata) {
+  return CylinderRecording(SampledLvdt{}, 60.0, Stroke, [](double) { return 1e-3; },
+                           [](double) { return 3e6; }, metadata);
+}
+
+struct FlowError {
+  double rms_m3_per_s = 0.0;
+  std::size_t kept = 0;
+};
+
+// RMS of the flow column against area(v) x v over the samples with a flow.
+FlowError AgainstAnalytic(const Recording& r, double blank_m2, double rod_m2) {
+  const auto t = r.Values(Role::kTime);
+  const auto q = r.Values(Role::kFlow);
+  FlowError e;
+  double sum = 0.0;
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    if (q[i] == 0.0) continue;
+    const double v = StrokeVelocity(t[i]);
+    const double truth = (v < 0.0 ? rod_m2 : blank_m2) * v;
+    sum += (q[i] - truth) * (q[i] - truth);
+    ++e.kept;
+  }
+  e.rms_m3_per_s = std::sqrt(sum / static_cast<double>(e.kept));
+  return e;
+}
+
+TEST(DisplacementFlow, AnalyticCylinderWithTheAreaInSquareInches) {
+  std::vector<Recording> runs = {Parse(SineStrokeRun({{"piston area", "1.77 in^2"}}))};
+  std::vector<std::string> warnings;
+  auto flows = UseDisplacementFlow(&runs, {}, &warnings);
+  ASSERT_TRUE(flows.has_value()) << flows.error().message;
+  const DisplacementFlow& flow = flows->front();
+  EXPECT_TRUE(IsNearRelative(flow.areas.blank_m2, kPistonArea_m2, 1e-12, "area [m^2]"));
+  EXPECT_EQ(flow.areas.blank_from, "metadata");
+  EXPECT_EQ(flow.side(), "blank");  // no rod area: the blank side's throughout
+  EXPECT_EQ(flow.velocity.lag_s, 0.0);
+  // The flow column is the derived one; the meter is no longer q.
+  EXPECT_EQ(runs.front().Find(Role::kFlow)->name, kDisplacementFlowColumn);
+
+  const FlowError e = AgainstAnalytic(runs.front(), kPistonArea_m2, kPistonArea_m2);
+  const double predicted = kPistonArea_m2 * std::hypot(flow.velocity.velocity_noise_m_per_s,
+                                                       flow.velocity.velocity_bias_m_per_s);
+  // The error model (signal/velocity_window.h) predicts the RMS flow error to 25 % (the
+  // median curvature stands for the record's RMS curvature; white noise exactly).
+  constexpr double kPredictionFactor = 0.25;
+  EXPECT_TRUE(IsNearRelative(e.rms_m3_per_s, predicted, kPredictionFactor, "RMS flow error"));
+  // The reported flow noise is the noise term: at most the error, not below half of it.
+  EXPECT_LE(flow.flow_noise_m3_per_s(), e.rms_m3_per_s);
+  EXPECT_GE(flow.flow_noise_m3_per_s(), 0.5 * e.rms_m3_per_s);
+  // Within 0.2 % of the peak flow (1.14e-3 m^2 x 25 mm/s = 1.72 L/min).
+  EXPECT_LT(e.rms_m3_per_s, 2e-3 * kPistonArea_m2 * kAmplitude_m * kOmega_rad_per_s);
+
+  // Kept: all but the record ends and a window each side of the 12 reversals (6 periods; each
+  // turn is also still for |v| <= 3 sigma_v, a few samples): between 80 and 95 % of the record.
+  EXPECT_EQ(flow.kept, e.kept);
+  EXPECT_EQ(flow.kept + flow.dropped_ends + flow.dropped_events, flow.rows);
+  EXPECT_EQ(flow.dropped_ends, static_cast<std::size_t>(2 * flow.velocity.half_window));
+  const std::size_t per_turn = static_cast<std::size_t>(2 * flow.velocity.window_samples());
+  EXPECT_GE(flow.dropped_events, 11 * per_turn);
+  EXPECT_LE(flow.dropped_events, 13 * (per_turn + 20));
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_TRUE(warnings.front().starts_with("run.csv: flow from displacement: dropped ")) << warnings.front();
+}
+
+TEST(DisplacementFlow, RodSideAreaWhileRetractingAndTheOptionOverMetadata) {
+  std::vector<Recording> runs = {Parse(SineStrokeRun({{"piston_area_m2", "0.005"},
+                                                      {"rod area", "8 cm^2"}}))};
+  std::vector<std::string> warnings;
+  DisplacementFlowOptions options;
+  options.areas.piston_area_m2 = kPistonArea_m2;  // wins over the metadata's 0.005 m^2
+  auto flows = UseDisplacementFlow(&runs, options, &warnings);
+  ASSERT_TRUE(flows.has_value()) << flows.error().message;
+  const DisplacementFlow& flow = flows->front();
+  EXPECT_EQ(flow.areas.blank_from, "--piston-area-m2");
+  ASSERT_TRUE(flow.areas.rod_m2.has_value());
+  EXPECT_TRUE(IsNearRelative(*flow.areas.rod_m2, 8e-4, 1e-12, "rod area [m^2]"));
+  EXPECT_EQ(flow.side(), "blank and rod");
+  // Half the stroke each way.
+  EXPECT_TRUE(IsNearRelative(static_cast<double>(flow.rod_side),
+                             static_cast<double>(flow.blank_side), 0.02, "rod/blank samples"));
+  const FlowError e = AgainstAnalytic(runs.front(), kPistonArea_m2, 8e-4);
+  EXPECT_LT(e.rms_m3_per_s, 2e-3 * kPistonArea_m2 * kAmplitude_m * kOmega_rad_per_s);
+  const nlohmann::ordered_json source = FlowSourceJson(*flows);
+  EXPECT_EQ(source["kind"], "displacement");
+  EXPECT_EQ(source["side"], "blank and rod");
+  EXPECT_DOUBLE_EQ(source["area_m2"].get<double>(), kPistonArea_m2);
+  EXPECT_DOUBLE_EQ(source["window_s"].get<double>(), flow.velocity.window_s());
+  EXPECT_EQ(source["lag_s"], 0.0);
+  EXPECT_EQ(FlowSourceJson({})["kind"], "meter");
+}
+
+// Eq 3.8 truth (the thesis's S_optimized set): each file holds one spool opening, four dP
+// holds of 6 s with the spool closed 1 s before each (the cylinder at rest), the cylinder
+// moving at Q(x, dP) / A; a 10 um-noise, 5 um-step LVDT at 100 Hz; area 1.77 in^2 in the
+// metadata. The map fitted from the displacement flow alone (the meter reads 0) is within 3 %
+// RMS relative of the true law at the recorded points.
+TEST(DisplacementFlow, MapFromDisplacementMatchesEq38) {
+  const auto& truth = thesis::kOptimizedCoefficients;
+  const std::vector<double> dp_holds = {1.5e6, 3e6, 4.5e6, 6e6};
+  constexpr double kClosed_s = 1.0, kOpen_s = 6.0, kCycle_s = kClosed_s + kOpen_s;
+  std::vector<Recording> runs;
+  for (int i = 1; i <= 7; ++i) {
+    const double x = 4e-5 * i;
+    const auto hold = [&](double t) { return std::min(static_cast<std::size_t>(t / kCycle_s), dp_holds.size() - 1); };
+    const auto open = [&](double t) { return std::fmod(t, kCycle_s) >= kClosed_s; };
+    const auto spool = [&](double t) { return open(t) ? x : 0.0; };
+    const auto dp = [&](double t) { return dp_holds[hold(t)]; };
+    // Position: the integral of Q / A over the open intervals so far.
+    const auto position = [&](double t) {
+      double y = 0.01;
+      for (std::size_t k = 0; k < dp_holds.size(); ++k) {
+        const double start = static_cast<double>(k) * kCycle_s + kClosed_s;
+        const double moving = std::clamp(t - start, 0.0, kOpen_s);
+        y += ModifiedOrificeFlow(truth, x, dp_holds[k]) / kPistonArea_m2 * moving;
+      }
+      return y;
+    };
+    SampledLvdt lvdt;
+    lvdt.seed = static_cast<std::uint64_t>(i);
+    runs.push_back(Parse(CylinderRecording(lvdt, static_cast<double>(dp_holds.size()) * kCycle_s - 0.01, position,
+                                           spool, dp, {{"piston area", "1.77 in^2"}}),
+                         "x" + std::to_string(i) + ".csv"));
+  }
+  std::vector<std::string> warnings;
+  auto flows = UseDisplacementFlow(&runs, {}, &warnings);
+  ASSERT_TRUE(flows.has_value()) << flows.error().message;
+  FlowPoints points;
+  FlowPointOptions point_options;
+  for (const Recording& run : runs) {
+    auto source = AppendFlowPoints(run, point_options, &points, &warnings);
+    ASSERT_TRUE(source.has_value()) << source.error().message;
+  }
+  ASSERT_EQ(points.size(), 28u);  // one steady window per hold
+  auto fit = FitModifiedOrifice(points, OrificeFitOptions{});
+  ASSERT_TRUE(fit.has_value()) << fit.error().message;
+  double sum = 0.0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const double q_true = ModifiedOrificeFlow(truth, points.x_m[i], points.dp_Pa[i]);
+    const double r = fit->model.Flow(points.x_m[i], points.dp_Pa[i]) / q_true - 1.0;
+    sum += r * r;
+  }
+  const double rms_relative = std::sqrt(sum / static_cast<double>(points.size()));
+  constexpr double kMapTolerance = 0.03;  // the Done-when figure
+  EXPECT_LT(rms_relative, kMapTolerance);
+}
+
+}  // namespace
+}  // namespace valvemap
