@@ -23,7 +23,7 @@ endfunction()
 valvemap_add_tool(NAME valvemap
   COMMANDS valvemap/info_command.cc valvemap/zone_command.cc
            valvemap/fit_command.cc valvemap/predict_command.cc valvemap/invert_command.cc
-           valvemap/export_command.cc valvemap/regress_command.cc
+           valvemap/export_command.cc valvemap/regress_command.cc valvemap/flow_source_options.cc
   DEPS valvemap::log valvemap::zone valvemap::orifice valvemap::export valvemap::regress)
 
 valvemap_add_tool(NAME valvesim

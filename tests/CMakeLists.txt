@@ -42,3 +42,7 @@ endif()
 valvemap_add_test(NAME closed_loop_command_test
   SOURCES closed_loop_command_test.cc
   DEPS valvemap_valvesim_commands valvemap::proof)
+
+valvemap_add_test(NAME displacement_flow_sim_test
+  SOURCES displacement_flow_sim_test.cc
+  DEPS valvemap::orifice valvemap::zone valvemap::sim)

@@ -6,6 +6,7 @@
 #include "base/provenance.h"
 #include "orifice/fit_figures.h"
 #include "orifice/fit_report.h"
+#include "orifice/flow_source.h"
 #include "orifice/orifice_fit.h"
 #include "orifice/orifice_model_file.h"
 #include "valvemap/commands.h"
@@ -21,7 +22,7 @@ nlohmann::json OptionsJson(const MapFitCommandOptions& o) {
           {"start", o.start_path},        {"uniform_weights", o.uniform_weights},
           {"window_x_tol_mm", o.window_x_tol_mm}, {"window_dp_tol_mpa", o.window_dp_tol_mpa},
           {"window_min_s", o.window_min_s}, {"spool_tol_mm", o.spool_tol_mm},
-          {"ingest", o.ingest.ToJson()}};
+          {"ingest", o.ingest.ToJson()}, {"flow_source", o.flow_source.ToJson()}};
 }
 
 Expected<std::pair<FlowPointOptions, OrificeFitOptions>> ToOptions(const MapFitCommandOptions& o) {
@@ -64,11 +65,17 @@ int RunMapFit(const MapFitCommandOptions& command, std::ostream& out) {
   auto& [point_options, fit_options] = *options;
   std::vector<Role> required = {Role::kSpool, Role::kFlow};
   if (!command.samples) required.push_back(Role::kTime);
-  Expected<ReadOptions> read = command.ingest.ToReadOptions(required);
+  Expected<ReadOptions> read = command.flow_source.ToReadOptions(command.ingest, required);
   if (!read) return cli::ReportError(kTool, read.error());
   Expected<std::vector<Recording>> recordings =
       cli::ReadRecordings(kTool, command.runs, *read, std::cerr);
   if (!recordings) return cli::ReportError(kTool, recordings.error());
+  Expected<std::vector<DisplacementFlow>> flows =
+      command.flow_source.Apply(kTool, &*recordings, std::cerr);
+  if (!flows) return cli::ReportError(kTool, flows.error());
+  if (command.flow_source.from_displacement()) {
+    point_options.zero_flow_reason = "dropped from the flow from displacement";
+  }
 
   FlowPoints points;
   std::vector<FlowPointSource> sources;
@@ -87,6 +94,7 @@ int RunMapFit(const MapFitCommandOptions& command, std::ostream& out) {
   Expected<nlohmann::json> provenance = MakeProvenance(kTool, inputs, OptionsJson(command));
   if (!provenance) return cli::ReportError(kTool, provenance.error());
   nlohmann::ordered_json document = FitDocument(*fit, sources, command.samples);
+  document["flow_source"] = FlowSourceJson(*flows);
   document["provenance"] = *provenance;
 
   if (!command.plot_dir.empty()) {
@@ -98,7 +106,8 @@ int RunMapFit(const MapFitCommandOptions& command, std::ostream& out) {
   cli::OutputOptions output = command.output;
   if (!converged) output.output_path.clear();  // never hand on a model that failed its check
   if (const int delivered =
-          cli::Deliver(kTool, output, document, FitTable(*fit, sources, command.samples), out);
+          cli::Deliver(kTool, output, document,
+                       FitTable(*fit, sources, command.samples) + FlowSourceTable(*flows), out);
       delivered != 0) {
     return delivered;
   }
@@ -138,6 +147,7 @@ cli::Runner SetupMapFitCommand(CLI::App& tool) {
                       "Points closer in x are one spool position [mm]")->capture_default_str();
   command->add_option("--plot", options->plot_dir,
                       "Write fit_flow.png and fit_residuals.png into this folder");
+  cli::AddFlowSourceOptions(*command, options->flow_source);
   cli::AddIngestOptions(*command, options->ingest);
   cli::AddOutputOptions(*command, options->output);
   return [options]() { return RunMapFit(*options, std::cout); };

@@ -5,7 +5,8 @@
 //                [--weighting relative|absolute] [--loss none|huber|cauchy] [--start model.json]
 //                [--uniform-weights] [--window-x-tol-mm T] [--window-dp-tol-mpa T]
 //                [--window-min-s S] [--spool-tol-mm T] [--plot DIR] [-o model.json] [--json]
-//                [--column ..] [--unit ..] [--strict]
+//                [--flow-from-displacement COLUMN [--piston-area-m2 A] [--rod-area-m2 A]
+//                 [--velocity-window-s W]] [--column ..] [--unit ..] [--strict]
 //
 // Prints the table (coefficients, standard errors, starts, identifiability, baselines, per-spool
 // %RSRE, prediction band); --json prints the model document (lib/orifice/fit_report.h lists
@@ -20,6 +21,7 @@
 
 #include "common/cli.h"
 #include "common/ingest_options.h"
+#include "valvemap/flow_source_options.h"
 
 namespace valvemap {
 
@@ -37,6 +39,7 @@ struct MapFitCommandOptions {
   double spool_tol_mm = 1e-2;
   std::string plot_dir;
   cli::IngestOptions ingest;
+  cli::FlowSourceOptions flow_source;
   cli::OutputOptions output;
 };
 

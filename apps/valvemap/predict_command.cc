@@ -6,6 +6,7 @@
 
 #include "base/atomic_file.h"
 #include "log/csv_writer.h"
+#include "orifice/flow_source.h"
 #include "orifice/orifice_model_file.h"
 #include "orifice/recording_prediction.h"
 #include "valvemap/commands.h"
@@ -20,11 +21,14 @@ constexpr const char* kTool = "valvemap predict";
 int RunPredict(const PredictCommandOptions& command, std::ostream& out) {
   Expected<OrificeModelFile> model = ReadOrificeModel(command.model_path);
   if (!model) return cli::ReportError(kTool, model.error());
-  Expected<ReadOptions> read = command.ingest.ToReadOptions({Role::kSpool});
+  Expected<ReadOptions> read = command.flow_source.ToReadOptions(command.ingest, {Role::kSpool});
   if (!read) return cli::ReportError(kTool, read.error());
   Expected<std::vector<Recording>> recordings =
       cli::ReadRecordings(kTool, {command.run_path}, *read, std::cerr);
   if (!recordings) return cli::ReportError(kTool, recordings.error());
+  Expected<std::vector<DisplacementFlow>> flows =
+      command.flow_source.Apply(kTool, &*recordings, std::cerr);
+  if (!flows) return cli::ReportError(kTool, flows.error());
   const Recording& recording = recordings->front();
   Expected<RecordingPrediction> prediction = PredictRecording(model->model, recording);
   if (!prediction) return cli::ReportError(kTool, prediction.error());
@@ -44,9 +48,10 @@ int RunPredict(const PredictCommandOptions& command, std::ostream& out) {
   }
   columns.push_back({"q_model", "L/min", prediction->q_model_m3_per_s});
   if (!prediction->rsre_pct.empty()) columns.push_back({"rsre_pct", "", prediction->rsre_pct});
-  const std::vector<std::pair<std::string, std::string>> metadata = {
+  std::vector<std::pair<std::string, std::string>> metadata = {
       {"predicted_by", "valvemap predict " + command.model_path},
       {"source", recording.source}};
+  if (!flows->empty()) metadata.push_back({"flow_source", FlowSourceJson(*flows).dump()});
   if (command.output_path.empty()) {
     out << FormatRecording(metadata, columns);
     return static_cast<int>(ExitCode::kOk);
@@ -58,7 +63,7 @@ int RunPredict(const PredictCommandOptions& command, std::ostream& out) {
   std::snprintf(line, sizeof line, "%s: %zu rows -> %s; mean %%RSRE %.3f %%, max %.3f %%\n",
                 recording.source.c_str(), recording.rows, command.output_path.c_str(),
                 prediction->mean_rsre_pct, prediction->max_rsre_pct);
-  out << line;
+  out << line << FlowSourceTable(*flows);
   return static_cast<int>(ExitCode::kOk);
 }
 
@@ -69,6 +74,7 @@ cli::Runner SetupPredictCommand(CLI::App& tool) {
   command->add_option("MODEL", options->model_path, "Valve-map document (valvemap fit -o)")->required();
   command->add_option("RUN", options->run_path, "Recording (CSV) with x and dp (or p1, p2)")->required();
   command->add_option("-o,--output", options->output_path, "Write the CSV here (atomically)");
+  cli::AddFlowSourceOptions(*command, options->flow_source);
   cli::AddIngestOptions(*command, options->ingest);
   return [options]() { return RunPredict(*options, std::cout); };
 }

@@ -12,6 +12,7 @@
 
 #include "common/cli.h"
 #include "common/ingest_options.h"
+#include "valvemap/flow_source_options.h"
 
 namespace valvemap {
 
@@ -20,6 +21,7 @@ struct PredictCommandOptions {
   std::string run_path;
   std::string output_path;
   cli::IngestOptions ingest;
+  cli::FlowSourceOptions flow_source;
 };
 
 int RunPredict(const PredictCommandOptions& options, std::ostream& out);

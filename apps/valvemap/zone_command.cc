@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "base/provenance.h"
+#include "orifice/flow_source.h"
 #include "orifice/orifice_model_file.h"
 #include "plot/heat_map.h"
 #include "valvemap/commands.h"
@@ -40,7 +41,8 @@ nlohmann::json OptionsJson(const ZoneCommandOptions& command) {
           {"grid", command.grid},
           {"min_count", command.min_count},
           {"max_delay_s", command.max_delay_s},
-          {"ingest", command.ingest.ToJson()}};
+          {"ingest", command.ingest.ToJson()},
+          {"flow_source", command.flow_source.ToJson()}};
 }
 
 }  // namespace
@@ -48,13 +50,16 @@ nlohmann::json OptionsJson(const ZoneCommandOptions& command) {
 int RunZone(const ZoneCommandOptions& command, std::ostream& out) {
   Expected<ZoneOptions> options = ToZoneOptions(command);
   if (!options) return cli::ReportError(kTool, options.error());
-  Expected<ReadOptions> read = command.ingest.ToReadOptions();
+  Expected<ReadOptions> read = command.flow_source.ToReadOptions(command.ingest, {});
   if (!read) return cli::ReportError(kTool, read.error());
   Expected<OrificeModelFile> model = ReadOrificeModel(command.model_path);
   if (!model) return cli::ReportError(kTool, model.error());
   Expected<std::vector<Recording>> recordings =
       cli::ReadRecordings(kTool, command.runs, *read, std::cerr);
   if (!recordings) return cli::ReportError(kTool, recordings.error());
+  Expected<std::vector<DisplacementFlow>> flows =
+      command.flow_source.Apply(kTool, &*recordings, std::cerr);
+  if (!flows) return cli::ReportError(kTool, flows.error());
 
   std::vector<ZoneRun> runs;
   for (const Recording& recording : *recordings) {
@@ -88,6 +93,7 @@ int RunZone(const ZoneCommandOptions& command, std::ostream& out) {
   Expected<nlohmann::json> provenance = MakeProvenance(kTool, inputs, OptionsJson(command));
   if (!provenance) return cli::ReportError(kTool, provenance.error());
   nlohmann::ordered_json document = ZoneDocument(*analysis);
+  document["flow_source"] = FlowSourceJson(*flows);
   document["provenance"] = *provenance;
 
   if (!command.png_path.empty()) {
@@ -96,7 +102,8 @@ int RunZone(const ZoneCommandOptions& command, std::ostream& out) {
       return cli::ReportError(kTool, written.error());
     }
   }
-  if (const int delivered = cli::Deliver(kTool, command.output, document, ZoneTable(*analysis), out);
+  if (const int delivered = cli::Deliver(kTool, command.output, document,
+                                         ZoneTable(*analysis) + FlowSourceTable(*flows), out);
       delivered != 0) {
     return delivered;
   }
@@ -126,6 +133,7 @@ cli::Runner SetupZoneCommand(CLI::App& tool) {
   command->add_option("--max-delay", options->max_delay_s,
                       "Largest line delay searched in the dynamic check [s]");
   command->add_option("--png", options->png_path, "Write the heat map (PNG) here");
+  cli::AddFlowSourceOptions(*command, options->flow_source);
   cli::AddIngestOptions(*command, options->ingest);
   cli::AddOutputOptions(*command, options->output);
   return [options] { return RunZone(*options, std::cout); };

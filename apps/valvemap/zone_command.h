@@ -17,6 +17,7 @@
 
 #include "common/cli.h"
 #include "common/ingest_options.h"
+#include "valvemap/flow_source_options.h"
 #include "zone/zone_options.h"
 
 namespace valvemap {
@@ -32,6 +33,7 @@ struct ZoneCommandOptions {
   double max_delay_s = ZoneOptions{}.max_delay_s;
   std::string png_path;  // heat map, written atomically when given
   cli::IngestOptions ingest;
+  cli::FlowSourceOptions flow_source;
   cli::OutputOptions output;
 };
 

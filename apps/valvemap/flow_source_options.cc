@@ -1,0 +1,68 @@
+#include "valvemap/flow_source_options.h"
+
+#include <algorithm>
+
+namespace valvemap::cli {
+
+Expected<ReadOptions> FlowSourceOptions::ToReadOptions(const IngestOptions& ingest,
+                                                       std::vector<Role> required) const {
+  if (from_displacement()) {
+    std::erase(required, Role::kFlow);
+    for (const Role role : {Role::kCylinder, Role::kTime}) {
+      if (std::find(required.begin(), required.end(), role) == required.end()) {
+        required.push_back(role);
+      }
+    }
+  }
+  Expected<ReadOptions> read = ingest.ToReadOptions(required);
+  if (!read || !from_displacement() || RoleFromString(displacement_column) == Role::kCylinder) {
+    return read;
+  }
+  const auto given = read->column_overrides.find(Role::kCylinder);
+  if (given != read->column_overrides.end() && given->second != displacement_column) {
+    return UsageError("--flow-from-displacement " + displacement_column + ": --column cyl=" +
+                      given->second + " names another column");
+  }
+  read->column_overrides[Role::kCylinder] = displacement_column;
+  return read;
+}
+
+Expected<std::vector<DisplacementFlow>> FlowSourceOptions::Apply(
+    const std::string& tool, std::vector<Recording>* recordings, std::ostream& warnings) const {
+  if (!from_displacement()) return std::vector<DisplacementFlow>{};
+  DisplacementFlowOptions options;
+  options.areas.piston_area_m2 = piston_area_m2;
+  options.areas.rod_area_m2 = rod_area_m2;
+  options.velocity_window_s = velocity_window_s;
+  std::vector<std::string> found;
+  Expected<std::vector<DisplacementFlow>> flows = UseDisplacementFlow(recordings, options, &found);
+  for (const std::string& warning : found) warnings << tool << ": warning: " << warning << "\n";
+  return flows;
+}
+
+nlohmann::json FlowSourceOptions::ToJson() const {
+  const auto optional = [](const std::optional<double>& v) {
+    return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+  };
+  return {{"flow_from_displacement", displacement_column},
+          {"piston_area_m2", optional(piston_area_m2)},
+          {"rod_area_m2", optional(rod_area_m2)},
+          {"velocity_window_s", optional(velocity_window_s)}};
+}
+
+void AddFlowSourceOptions(CLI::App& command, FlowSourceOptions& options) {
+  command.add_option("--flow-from-displacement", options.displacement_column,
+                     "Flow = piston area x velocity of this cylinder position column (header, "
+                     "any length unit, or the role cyl) instead of the flow meter (thesis "
+                     "Sec. 3.2.3)");
+  command.add_option("--piston-area-m2", options.piston_area_m2,
+                     "Blank-side piston area [m^2] (else metadata piston_area_m2 or 'piston "
+                     "area: A UNIT')");
+  command.add_option("--rod-area-m2", options.rod_area_m2,
+                     "Rod-side area [m^2], used while retracting (else metadata rod_area_m2 or "
+                     "'rod area'; without one the blank side's)");
+  command.add_option("--velocity-window-s", options.velocity_window_s,
+                     "Velocity window [s] (else chosen from the sample rate and the LVDT noise)");
+}
+
+}  // namespace valvemap::cli
