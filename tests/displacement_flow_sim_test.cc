@@ -104,12 +104,18 @@ TEST(DisplacementFlowSim, MeterInMapWithinHalfAgainOfTheFitOnTheTrueFlow) {
   EXPECT_GT(yardstick.low_points, 0u);
 }
 
-TEST(DisplacementFlowSim, ZoneFromTheDisplacementFlow) {
-  const LowFlowSet& set = Set();
-  auto fit = FitModifiedOrifice(Points(set.displacement), OrificeFitOptions{});
-  ASSERT_TRUE(fit.has_value());
+// The flows [L/min] the zone of `recordings`, under the map fitted to them, admits at some dP:
+// the lowest and highest 0.05 L/min steps inside a zone cell; and above 1.7 L/min (the default
+// arm's 0.1 rad/s, README "closed loop") the best cell's mean %RSRE.
+struct Coverage {
+  double lo_L_per_min = 0.0, hi_L_per_min = 0.0;
+  double best_above_1_7_pct = 0.0;
+};
+Coverage ZoneCoverage(const std::vector<Recording>& recordings) {
+  auto fit = FitModifiedOrifice(Points(recordings), OrificeFitOptions{});
+  EXPECT_TRUE(fit.has_value());
   std::vector<ZoneRun> runs;
-  for (const Recording& r : set.displacement) {
+  for (const Recording& r : recordings) {
     auto run = MakeZoneRun(r, fit->model);
     if (run) runs.push_back(std::move(*run));
   }
@@ -118,27 +124,44 @@ TEST(DisplacementFlowSim, ZoneFromTheDisplacementFlow) {
   ZoneOptions options;
   options.max_delay_s = 0.1;
   auto analysis = AnalyseZone(runs, options);
-  ASSERT_TRUE(analysis.has_value()) << analysis.error().message;
-  // The flows the zone admits at some dP, 0.1 L/min apart.
-  double covered_lo = 0.0, covered_hi = 0.0;
-  bool in = false;
-  for (double q = 0.05; q <= 10.0; q += 0.05) {
-    bool any = false;
-    for (double dp = 0.05e6; dp <= 7e6; dp += 0.05e6) {
-      any = any || analysis->map.Contains(dp, q * kLitrePerMinute_m3_per_s);
+  EXPECT_TRUE(analysis.has_value()) << analysis.error().message;
+  const ZoneMap& map = analysis->map;
+  Coverage c;
+  c.best_above_1_7_pct = kMaxSampleRsrePercent;
+  for (int iy = 0; iy < map.y.cells(); ++iy) {
+    if (map.y.edges[static_cast<std::size_t>(iy)] < 1.7 * kLitrePerMinute_m3_per_s) continue;
+    for (int ix = 0; ix < map.x.cells(); ++ix) {
+      const ZoneCell& cell = map.cell(ix, iy);
+      if (cell.state != CellState::kNoData) c.best_above_1_7_pct = std::min(c.best_above_1_7_pct, cell.mean_percent);
     }
-    if (any && !in) covered_lo = q;
-    if (any) covered_hi = q;
+  }
+  bool in = false;
+  for (int step = 1; step <= 200; ++step) {
+    const double q = 0.05 * step;
+    bool any = false;
+    for (int k = 1; k <= 140; ++k) any = any || map.Contains(0.05e6 * k, q * kLitrePerMinute_m3_per_s);
+    if (any && !in) c.lo_L_per_min = q;
+    if (any) c.hi_L_per_min = q;
     in = in || any;
   }
-  std::printf("zone flows %.2f-%.2f L/min, rectangle %s\n", covered_lo, covered_hi,
-              analysis->map.rectangle ? "yes" : "no");
-  if (analysis->map.rectangle) {
-    std::printf("rectangle dp %.3f-%.3f MPa, q %.3f-%.3f L/min\n",
-                analysis->map.rectangle->min[0] / 1e6, analysis->map.rectangle->max[0] / 1e6,
-                analysis->map.rectangle->min[1] / kLitrePerMinute_m3_per_s,
-                analysis->map.rectangle->max[1] / kLitrePerMinute_m3_per_s);
-  }
+  return c;
+}
+
+// Measured: the zone does not reach 1.7-6 L/min from either flow, because the map is fitted to
+// steady windows and the low-flow runs at 1.6-2.6 mm reach the top of the arm's range in 1-5 s,
+// before any window (2 s of held x and dP) forms: the map has no point there and its
+// extrapolation reads the cells above 1.7 L/min at the 100 % cap. What the displacement route
+// must not do is lose zone the true flow has: its zone reaches at least as high.
+TEST(DisplacementFlowSim, ZoneFromTheDisplacementFlowReachesAsFarAsFromTheTrueFlow) {
+  const LowFlowSet& set = Set();
+  const Coverage truth = ZoneCoverage(set.meter_truth);
+  const Coverage route = ZoneCoverage(set.displacement);
+  std::printf("zone flows: from q_valve_true %.2f-%.2f L/min, from displacement %.2f-%.2f L/min; "
+              "best cell above 1.7 L/min %.1f %% / %.1f %%\n",
+              truth.lo_L_per_min, truth.hi_L_per_min, route.lo_L_per_min, route.hi_L_per_min,
+              truth.best_above_1_7_pct, route.best_above_1_7_pct);
+  EXPECT_LE(route.lo_L_per_min, truth.lo_L_per_min);
+  EXPECT_GE(route.hi_L_per_min, truth.hi_L_per_min);
 }
 
 }  // namespace
