@@ -14,7 +14,9 @@
 #include <unistd.h>
 
 #include "base/json_document.h"
+#include "cylinder_recording.h"
 #include "orifice/orifice_model_file.h"
+#include "orifice/thesis_coefficients.h"
 #include "sim/procedures.h"
 #include "stream_capture.h"
 #include "tolerance.h"
@@ -138,6 +140,61 @@ TEST_F(FitCommandTest, NegativeSpoolWithoutBranchIsBadInput) {
                              ":3:5: expected x > 0 (meter-in) without --branch, got x = -0.5 mm (1 "
                              "fitted sample on the x < 0 side); choose --branch positive, negative "
                              "(fit the x < 0 side on |x|) or mirrored (both sides on |x|)\n");
+}
+
+// The flow from displacement through the command: eq 3.8 cylinder runs (the meter column reads
+// 0), the column named by its header after renaming it off every alias.
+TEST_F(FitCommandTest, FlowFromDisplacementWritesItsSourceIntoTheModel) {
+  MapFitCommandOptions options;
+  int file = 0;
+  for (std::string text : testing::Eq38CylinderRuns(thesis::kOptimizedCoefficients)) {
+    text.replace(text.find("cyl [mm]"), 8, "lvdt 2 [mm]");
+    options.runs.push_back(Path("cylinder" + std::to_string(++file) + ".csv"));
+    std::ofstream(options.runs.back()) << text;
+  }
+  options.flow_source.displacement_column = "lvdt 2";
+  options.output.output_path = Path("displacement_model.json");
+  std::ostringstream out;
+  CerrCapture cerr;
+  ASSERT_EQ(RunMapFit(options, out), 0) << cerr.text() << out.str();
+  EXPECT_NE(out.str().find("Flow from displacement (piston area x centred least-squares "
+                           "velocity):"),
+            std::string::npos);
+  EXPECT_NE(out.str().find("lvdt 2 [mm], blank side 1141.93 mm^2 (metadata); window "),
+            std::string::npos)
+      << out.str();
+  const nlohmann::json document = nlohmann::json::parse(ReadAll(options.output.output_path));
+  const nlohmann::json& source = document["flow_source"];
+  EXPECT_EQ(source["kind"], "displacement");
+  EXPECT_EQ(source["column"], "lvdt 2 [mm]");
+  EXPECT_EQ(source["side"], "blank");
+  EXPECT_EQ(source["lag_s"], 0.0);
+  EXPECT_DOUBLE_EQ(source["area_m2"].get<double>(), testing::kPistonArea_m2);
+  EXPECT_GT(source["window_s"].get<double>(), 0.0);
+  EXPECT_EQ(source["files"].size(), 7u);
+  EXPECT_EQ(document["provenance"]["options"]["flow_source"]["flow_from_displacement"], "lvdt 2");
+}
+
+TEST_F(FitCommandTest, FlowFromDisplacementWithoutAreaIsBadInput) {
+  std::string text = "t [s],x [mm],dp [MPa],cyl [mm]\n";
+  for (int k = 0; k < 20; ++k) text += std::to_string(0.1 * k) + ",1,3," + std::to_string(0.5 * k) + "\n";
+  std::ofstream(Path("no_area.csv")) << text;
+  MapFitCommandOptions options;
+  options.runs = {Path("no_area.csv")};
+  options.flow_source.displacement_column = "cyl";
+  std::ostringstream out;
+  CerrCapture cerr;
+  EXPECT_EQ(RunMapFit(options, out), 3);
+  EXPECT_EQ(cerr.text(), "valvemap fit: " + Path("no_area.csv") +
+                             ": no piston area for the flow from displacement: give "
+                             "--piston-area-m2 A or the metadata line '# piston_area_m2: A' (or "
+                             "'# piston area: A UNIT', any area unit)\n");
+}
+
+TEST_F(FitCommandTest, DefaultModelRecordsTheMeterAsItsFlowSource) {
+  FitModel("meter_model.json");
+  const nlohmann::json document = nlohmann::json::parse(ReadAll(Path("meter_model.json")));
+  EXPECT_EQ(document["flow_source"], nlohmann::json({{"kind", "meter"}}));
 }
 
 TEST_F(FitCommandTest, BadLossIsAUsageError) {

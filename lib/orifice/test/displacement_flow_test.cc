@@ -129,37 +129,16 @@ TEST(DisplacementFlow, RodSideAreaWhileRetractingAndTheOptionOverMetadata) {
   EXPECT_EQ(FlowSourceJson({})["kind"], "meter");
 }
 
-// Eq 3.8 truth (the thesis's S_optimized set): each file holds one spool opening, four dP
-// holds of 6 s with the spool closed 1 s before each (the cylinder at rest), the cylinder
-// moving at Q(x, dP) / A; a 10 um-noise, 5 um-step LVDT at 100 Hz; area 1.77 in^2 in the
-// metadata. The map fitted from the displacement flow alone (the meter reads 0) is within 3 %
-// RMS relative of the true law at the recorded points.
+// Eq 3.8 truth (the thesis's S_optimized set) in cylinder runs (cylinder_recording.h: 10 um-noise,
+// 5 um-step LVDT at 100 Hz, area 1.77 in^2 in the metadata). The map fitted from the
+// displacement flow alone (the meter reads 0) is within 3 % RMS relative of the true law at
+// the recorded points.
 TEST(DisplacementFlow, MapFromDisplacementMatchesEq38) {
   const auto& truth = thesis::kOptimizedCoefficients;
-  const std::vector<double> dp_holds = {1.5e6, 3e6, 4.5e6, 6e6};
-  constexpr double kClosed_s = 1.0, kOpen_s = 6.0, kCycle_s = kClosed_s + kOpen_s;
   std::vector<Recording> runs;
-  for (int i = 1; i <= 7; ++i) {
-    const double x = 4e-5 * i;
-    const auto hold = [&](double t) { return std::min(static_cast<std::size_t>(t / kCycle_s), dp_holds.size() - 1); };
-    const auto open = [&](double t) { return std::fmod(t, kCycle_s) >= kClosed_s; };
-    const auto spool = [&](double t) { return open(t) ? x : 0.0; };
-    const auto dp = [&](double t) { return dp_holds[hold(t)]; };
-    // Position: the integral of Q / A over the open intervals so far.
-    const auto position = [&](double t) {
-      double y = 0.01;
-      for (std::size_t k = 0; k < dp_holds.size(); ++k) {
-        const double start = static_cast<double>(k) * kCycle_s + kClosed_s;
-        const double moving = std::clamp(t - start, 0.0, kOpen_s);
-        y += ModifiedOrificeFlow(truth, x, dp_holds[k]) / kPistonArea_m2 * moving;
-      }
-      return y;
-    };
-    SampledLvdt lvdt;
-    lvdt.seed = static_cast<std::uint64_t>(i);
-    runs.push_back(Parse(CylinderRecording(lvdt, static_cast<double>(dp_holds.size()) * kCycle_s - 0.01, position,
-                                           spool, dp, {{"piston area", "1.77 in^2"}}),
-                         "x" + std::to_string(i) + ".csv"));
+  int file = 0;
+  for (const std::string& text : testing::Eq38CylinderRuns(truth)) {
+    runs.push_back(Parse(text, "x" + std::to_string(++file) + ".csv"));
   }
   std::vector<std::string> warnings;
   auto flows = UseDisplacementFlow(&runs, {}, &warnings);
