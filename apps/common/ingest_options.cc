@@ -24,7 +24,7 @@ nlohmann::json IngestOptions::ToJson() const {
 
 void AddIngestOptions(CLI::App& command, IngestOptions& options) {
   command.add_option("--column", options.columns,
-                     "ROLE=HEADER: the column that has ROLE (t x dp p1 p2 ps pt q v temp theta); "
+                     "ROLE=HEADER: the column that has ROLE (t x dp p1 p2 ps pt q v temp theta cyl); "
                      "HEADER as written, with or without its unit. Repeatable")
       ->allow_extra_args(false);
   command.add_option("--unit", options.units,

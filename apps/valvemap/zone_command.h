@@ -3,6 +3,7 @@
 //   valvemap zone model.json run.csv ... [--threshold 10] [--statistic mean|p95]
 //                 [--axes dp,q | x,dp] [--grid NxM] [--min-count K] [--max-delay S]
 //                 [--png zone.png] [-o zone.json] [--json] [--column ..] [--unit ..] [--strict]
+//                 [--flow-from-displacement COLUMN ...] (valvemap/flow_source_options.h)
 //
 // Static recordings (held spool) build the %RSRE map and the zone; time-varying ones get the
 // dynamic check (delay removed). The document (schema valvemap/zone/1) is described field by

@@ -22,6 +22,7 @@
 //                           {rmse_m3_per_s, mean_rsre_pct, max_rsre_pct, r_squared, ...}
 //   baselines.turbulent_orifice.cd_w_m, .density_kg_per_m3; baselines.curve_fit.available
 //   comparison              {turbulent_over_modified_mean_rsre, modified_beats_turbulent_3x}
+//   flow_source             meter or displacement (orifice/flow_source.h; added by valvemap fit)
 #pragma once
 
 #include <nlohmann/json.hpp>

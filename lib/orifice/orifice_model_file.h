@@ -8,6 +8,7 @@
 //   "stderr": {"C1": ...}                     standard errors, same units (absent if unidentifiable)
 //   "covariance": [[...6...] x6]              C1..C6 order, SI
 //   "fit": {...}, "baselines": {...}          metrics (fit_report.h documents them)
+//   "flow_source": {"kind": "meter" | "displacement", ...}   orifice/flow_source.h
 //   "provenance": {...}                       base/provenance.h
 // ReadOrificeModel needs only schema, coefficients, branch and domain.
 #pragma once
