@@ -62,7 +62,14 @@ int RunZone(const ZoneCommandOptions& command, std::ostream& out) {
   if (!flows) return cli::ReportError(kTool, flows.error());
 
   std::vector<ZoneRun> runs;
-  for (const Recording& recording : *recordings) {
+  for (std::size_t i = 0; i < recordings->size(); ++i) {
+    const Recording& recording = (*recordings)[i];
+    if (!flows->empty() && (*flows)[i].kept == 0) {
+      // A run whose cylinder never moved steadily (a deadzone opening, say) has no flow to map.
+      std::cerr << kTool << ": warning: " << recording.source
+                << ": no sample kept by the flow from displacement: not mapped\n";
+      continue;
+    }
     Expected<ZoneRun> run = MakeZoneRun(recording, model->model);
     if (!run) return cli::ReportError(kTool, run.error());
     if (run->unusable > 0) {
