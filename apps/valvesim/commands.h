@@ -30,6 +30,7 @@ struct LowFlowCommandOptions {
   valvesim::CommonOptions common;
   sim::LowFlowOptions procedure;
   valvesim::ScaledList spool_mm, supply_MPa;
+  std::string direction = "both";  // both | extension | retraction
 };
 cli::Runner SetupLowFlowCommand(CLI::App& tool);
 int RunLowFlow(const LowFlowCommandOptions& options, std::ostream& out);

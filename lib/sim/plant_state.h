@@ -16,6 +16,11 @@ struct PlantState {
   double tank_Pa = 0.0;
   double meter_in_drop_Pa = 0.0;  // across the meter-in edge: ps - pa (x >= 0), ps - pb (x < 0)
   double valve_flow_m3_per_s = 0.0;    // out of port A at the valve (meter-in flow for x >= 0)
+  // Through the two edges of port A at the valve, each positive in its own direction (the
+  // spool_flow_law.h edges): P->A opens at x > 0 (meter-in), A->T at x < 0 (meter-out, the
+  // blank side emptying). valve_flow = p_to_a - a_to_t.
+  double p_to_a_m3_per_s = 0.0;
+  double a_to_t_m3_per_s = 0.0;
   double metered_flow_m3_per_s = 0.0;  // where the flow meter sits (see Circuit)
   double cylinder_m = 0.0;        // cylinder extension y (0 when the arm is down)
   double angle_rad = 0.0;         // arm angle theta

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <functional>
+#include <iterator>
 #include <numbers>
 #include <sstream>
 
@@ -51,7 +52,11 @@ struct ColumnSpec {
   std::function<double(const SensorReadings&, const PlantState&, double command_V)> value;
 };
 
-std::vector<ColumnSpec> ColumnsFor(Circuit circuit) {
+// The truth recorded as q_valve_true: by default the net flow out of valve port A.
+using FlowTruth = std::function<double(const PlantState&)>;
+double NetPortAFlow(const PlantState& s) { return s.valve_flow_m3_per_s; }
+
+std::vector<ColumnSpec> ColumnsFor(Circuit circuit, const FlowTruth& valve_flow) {
   using R = const SensorReadings&;
   using S = const PlantState&;
   constexpr int kMeasured = 7, kTruth = 9, kTime = 10;
@@ -83,7 +88,7 @@ std::vector<ColumnSpec> ColumnsFor(Circuit circuit) {
   columns.push_back({"p2_true", "MPa", kTruth, [](R, S s, double) { return s.port_b_Pa; }});
   columns.push_back({"q_true", "L/min", kTruth, [](R, S s, double) { return s.metered_flow_m3_per_s; }});
   if (circuit == Circuit::kCylinder) {
-    columns.push_back({"q_valve_true", "L/min", kTruth, [](R, S s, double) { return s.valve_flow_m3_per_s; }});
+    columns.push_back({"q_valve_true", "L/min", kTruth, [valve_flow](R, S s, double) { return valve_flow(s); }});
   }
   return columns;
 }
@@ -99,6 +104,7 @@ struct RunSpec {
   std::function<Controller(const Rig&)> make_controller;
   std::function<void(double t_s, RigSimulator&)> schedule;  // optional: set points over time
   std::function<bool(const PlantState&)> stop;              // optional: end the run early
+  FlowTruth valve_flow = NetPortAFlow;                      // q_valve_true (kCylinder)
   std::vector<std::pair<std::string, std::string>> metadata;
 };
 
@@ -108,15 +114,16 @@ std::string RigHash(const Rig& rig) {
   return Sha256Hex(*text);
 }
 
+// Run `index` of `count` of `procedure`, drawing its noise from `stream`.
 SimulatedRun Simulate(const SimulationSetup& setup, const Rig& rig, const std::string& procedure,
-             std::size_t index, std::size_t count, const RunSpec& spec) {
+             std::size_t index, std::size_t count, std::size_t stream, const RunSpec& spec) {
   const double period = rig.integration.control_period_s;
-  RigSimulator sim(rig, spec.circuit, spec.conditions, setup.seed, index);
+  RigSimulator sim(rig, spec.circuit, spec.conditions, setup.seed, stream);
   const Controller controller = spec.make_controller(rig);
   const auto periods = static_cast<long long>(std::llround(spec.duration_s / period));
   const long long decimation = std::max(1LL, std::llround(1.0 / (spec.sample_rate_Hz * period)));
 
-  const std::vector<ColumnSpec> specs = ColumnsFor(spec.circuit);
+  const std::vector<ColumnSpec> specs = ColumnsFor(spec.circuit, spec.valve_flow);
   std::vector<std::vector<double>> values(specs.size());
   for (long long k = 0; k <= periods; ++k) {
     if (spec.schedule) spec.schedule(static_cast<double>(k) * period, sim);
@@ -136,7 +143,7 @@ SimulatedRun Simulate(const SimulationSetup& setup, const Rig& rig, const std::s
       {"procedure", procedure},
       {"run", std::to_string(index + 1) + " of " + std::to_string(count)},
       {"seed", std::to_string(setup.seed)},
-      {"noise_stream", std::to_string(index)},
+      {"noise_stream", std::to_string(stream)},
       {"rig", setup.rig_source},
       {"rig_sha256", "sha256:" + RigHash(rig)},
       {"control_period", WithUnit(period, 1.0, "s")},
@@ -157,10 +164,13 @@ SimulatedRun Simulate(const SimulationSetup& setup, const Rig& rig, const std::s
   return run;
 }
 
+// Run i of `specs` draws noise stream first_stream + i.
 std::vector<SimulatedRun> SimulateAll(const SimulationSetup& setup, const Rig& rig, const std::string& procedure,
-                             const std::vector<RunSpec>& specs) {
+                             const std::vector<RunSpec>& specs, std::size_t first_stream = 0) {
   std::vector<SimulatedRun> runs;
-  for (std::size_t i = 0; i < specs.size(); ++i) runs.push_back(Simulate(setup, rig, procedure, i, specs.size(), specs[i]));
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    runs.push_back(Simulate(setup, rig, procedure, i, specs.size(), first_stream + i, specs[i]));
+  }
   return runs;
 }
 
@@ -214,6 +224,7 @@ Expected<void> LowFlowOptions::Validate() const {
   if (auto ok = Require(AllPositive(spool_m), "low-flow: spool positions must be positive"); !ok) return ok;
   if (auto ok = Require(AllPositive(supply_Pa), "low-flow: supply pressures must be positive"); !ok) return ok;
   if (auto ok = Require(max_duration_s > 0.0, "low-flow: duration must be positive"); !ok) return ok;
+  if (auto ok = Require(extension || retraction, "low-flow: record the extension or the retraction runs, or both"); !ok) return ok;
   return Require(sample_rate_Hz > 0.0, "low-flow: sample rate must be positive");
 }
 
@@ -279,24 +290,48 @@ Expected<std::vector<SimulatedRun>> SimulateStaticFlow(const SimulationSetup& se
 Expected<std::vector<SimulatedRun>> SimulateLowFlow(const SimulationSetup& setup, const LowFlowOptions& o) {
   if (auto ok = o.Validate(); !ok) return std::unexpected(ok.error());
   const ArmGeometry& arm = setup.rig.arm.geometry;
-  std::vector<RunSpec> specs;
-  for (const double x : o.spool_m) {
-    for (const double ps : o.supply_Pa) {
-      RunSpec spec;
-      spec.name = "x" + Format(x / kMm) + "mm_ps" + Format(ps / kMPa) + "MPa";
-      spec.circuit = Circuit::kCylinder;
-      spec.conditions = {ps, o.temperature_degC, 0.0, arm.theta_min_rad};
-      spec.duration_s = o.max_duration_s;
-      spec.sample_rate_Hz = o.sample_rate_Hz;
-      spec.make_controller = HoldSpool(x);
-      const double top = arm.theta_max_rad - kLowFlowStopMargin_rad;
-      spec.stop = [top](const PlantState& s) { return s.angle_rad >= top; };
-      spec.metadata = Conditions(ps, o.temperature_degC);
-      spec.metadata.push_back({"spool_setpoint", WithUnit(x, kMm, "mm")});
-      specs.push_back(std::move(spec));
+  const double top = arm.theta_max_rad - kLowFlowStopMargin_rad;
+  const double bottom = arm.theta_min_rad + kLowFlowStopMargin_rad;
+  // One direction's runs: spool at sign * x from the arm at rest at `start`.
+  const auto runs_for = [&](double sign) {
+    std::vector<RunSpec> specs;
+    for (const double x : o.spool_m) {
+      for (const double ps : o.supply_Pa) {
+        RunSpec spec;
+        spec.name = "x" + Format(x / kMm) + "mm_ps" + Format(ps / kMPa) + "MPa";
+        spec.circuit = Circuit::kCylinder;
+        spec.conditions = {ps, o.temperature_degC, 0.0, sign > 0 ? arm.theta_min_rad : arm.theta_max_rad};
+        spec.duration_s = o.max_duration_s;
+        spec.sample_rate_Hz = o.sample_rate_Hz;
+        spec.make_controller = HoldSpool(sign * x);
+        spec.metadata = Conditions(ps, o.temperature_degC);
+        spec.metadata.push_back({"spool_setpoint", WithUnit(sign * x, kMm, "mm")});
+        if (sign > 0) {
+          spec.stop = [top](const PlantState& s) { return s.angle_rad >= top; };
+          spec.valve_flow = [](const PlantState& s) { return s.p_to_a_m3_per_s; };
+          spec.metadata.push_back({"direction", "extension: the arm raised, P->A meters in (dP = ps - p1)"});
+          spec.metadata.push_back({"q_valve_true", "flow through the P->A edge, positive from P to A"});
+        } else {
+          spec.stop = [bottom](const PlantState& s) { return s.angle_rad <= bottom; };
+          spec.valve_flow = [](const PlantState& s) { return s.a_to_t_m3_per_s; };
+          spec.metadata.push_back({"direction", "retraction: the arm lowered under its own weight, A->T meters out "
+                                                "(dP = p1 - pt), the blank side emptying"});
+          spec.metadata.push_back({"q_valve_true", "flow through the A->T edge, positive from A to T "
+                                                   "(q, the meter at the cap port, reads it negative)"});
+        }
+        specs.push_back(std::move(spec));
+      }
     }
+    return specs;
+  };
+  std::vector<SimulatedRun> runs;
+  if (o.extension) runs = SimulateAll(setup, setup.rig, "low-flow", runs_for(1.0));
+  if (o.retraction) {
+    std::vector<SimulatedRun> out = SimulateAll(setup, setup.rig, "low-flow-out", runs_for(-1.0),
+                                                o.spool_m.size() * o.supply_Pa.size());
+    runs.insert(runs.end(), std::make_move_iterator(out.begin()), std::make_move_iterator(out.end()));
   }
-  return SimulateAll(setup, setup.rig, "low-flow", specs);
+  return runs;
 }
 
 Expected<std::vector<SimulatedRun>> SimulatePrimaryStatic(const SimulationSetup& setup, const PrimaryStaticOptions& o) {

@@ -12,7 +12,10 @@
 //                   q [L/min] (flow meter), x_true [mm], dp_true [MPa], p1_true [MPa],
 //                   p2_true [MPa], q_true [L/min] (true flow where the meter is)
 //   cylinder also:  cyl [mm] (cylinder LVDT, extension), theta [deg] (RVDT),
-//                   q_valve_true [L/min] (true flow out of valve port A, before the line delay)
+//                   q_valve_true [L/min] (true flow at valve port A, before the line delay:
+//                   the net flow out of port A, except in low-flow runs, where it is the flow
+//                   through the edge the run meters, positive in that edge's direction: P->A
+//                   in the extension runs, A->T in the retraction runs)
 // The *_true columns are noise-free truth, named so that no role alias matches them.
 #pragma once
 
@@ -56,8 +59,16 @@ struct StaticFlowOptions {
 };
 
 // Low-flow test (Sec. 3.2.3): the arm's cylinder as the load; spool 0.2..2.6 mm by 0.2 mm,
-// supply 3.44..6.9 MPa by 0.69 MPa, 36 degC; each run from the arm's lowest angle until it
-// reaches the top of its range or max_duration_s. One run per (spool, supply).
+// supply 3.44..6.9 MPa by 0.69 MPa, 36 degC. Both metering edges of port A:
+//  - extension runs "low-flow_x<mm>mm_ps<MPa>MPa": spool at +x (P->A meters in), the arm raised
+//    from its lowest angle until the top of its range or max_duration_s;
+//  - retraction runs "low-flow-out_x<mm>mm_ps<MPa>MPa": spool at -x (A->T meters out, the blank
+//    side emptying), the arm lowered under its own weight from its highest angle until the
+//    bottom of its range or max_duration_s. Their dp column is the meter-in drop of x < 0
+//    (ps - p2); the A->T drop is p1 - pt (valvemap fit --edge AT).
+// One run per (spool, supply) and direction. Noise streams: extension run i draws stream i,
+// retraction run i stream (spool count x supply count) + i, whichever directions are recorded,
+// so recording them separately gives the same files as recording both.
 struct LowFlowOptions {
   std::vector<double> spool_m = {0.2e-3, 0.4e-3, 0.6e-3, 0.8e-3, 1.0e-3, 1.2e-3, 1.4e-3,
                                  1.6e-3, 1.8e-3, 2.0e-3, 2.2e-3, 2.4e-3, 2.6e-3};
@@ -65,6 +76,8 @@ struct LowFlowOptions {
   double temperature_degC = 36.0;
   double max_duration_s = 30.0;
   double sample_rate_Hz = 50.0;
+  bool extension = true;   // record the extension (meter-in, P->A) runs
+  bool retraction = true;  // record the retraction (meter-out, A->T) runs
   Expected<void> Validate() const;
 };
 

@@ -141,8 +141,9 @@ void RigSimulator::Substep(double command_V, double dt) {
       break;
     }
   }
-  valve_flow_a_ = flow_law_.Edge(x, ps - port_a_Pa_).q_m3_per_s -
-                  flow_law_.Edge(-x, port_a_Pa_ - tank).q_m3_per_s;
+  p_to_a_ = flow_law_.Edge(x, ps - port_a_Pa_).q_m3_per_s;
+  a_to_t_ = flow_law_.Edge(-x, port_a_Pa_ - tank).q_m3_per_s;
+  valve_flow_a_ = p_to_a_ - a_to_t_;
   t_s_ += dt;
 }
 
@@ -167,6 +168,8 @@ void RigSimulator::UpdateTruth(double command_V) {
   s.tank_Pa = rig_.supply.tank_pressure_Pa;
   s.meter_in_drop_Pa = s.spool_m >= 0.0 ? supply_Pa_ - port_a_Pa_ : supply_Pa_ - port_b_Pa_;
   s.valve_flow_m3_per_s = valve_flow_a_;
+  s.p_to_a_m3_per_s = p_to_a_;
+  s.a_to_t_m3_per_s = a_to_t_;
   s.metered_flow_m3_per_s = circuit_ == Circuit::kCylinder ? cylinder_flow_a_ : valve_flow_a_;
   s.cylinder_m = arm_ ? arm_->extension_m() : 0.0;
   s.angle_rad = arm_ ? arm_->theta_rad() : 0.0;

@@ -84,6 +84,8 @@ class RigSimulator {
   double port_a_Pa_ = 0.0;
   double port_b_Pa_ = 0.0;
   double valve_flow_a_ = 0.0;
+  double p_to_a_ = 0.0;
+  double a_to_t_ = 0.0;
   double cylinder_flow_a_ = 0.0;
 };
 

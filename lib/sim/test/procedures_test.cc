@@ -6,6 +6,7 @@
 #include <functional>
 
 #include "log/csv_reader.h"
+#include "sim/spool_flow_law.h"
 #include "tolerance.h"
 
 namespace valvemap::sim {
@@ -111,6 +112,55 @@ TEST(Procedures, SameSeedGivesByteIdenticalFiles) {
   const std::string first = format(11);
   EXPECT_EQ(first, format(11));
   EXPECT_NE(first, format(12));
+}
+
+}  // namespace
+}  // namespace valvemap::sim
+
+namespace valvemap::sim {
+namespace {
+
+// Done when: a retraction run lowers the arm with the spool negative and its q_valve_true is
+// the A->T edge's flow (spool_flow_law.h Edge at s = -x, dP = p1 - pt), positive; the meter at
+// the cap port reads the same flow with the opposite sign once the arm moves steadily; the
+// extension run's is the P->A edge's. Both edges' flows are recomputed from the recorded truth
+// columns with the same law, so they agree to rounding.
+TEST(Procedures, LowFlowRecordsBothEdgesWithTheirOwnTruth) {
+  LowFlowOptions o;
+  o.spool_m = {1.8e-3};
+  o.supply_Pa = {4.13e6};
+  o.max_duration_s = 3.0;
+  const Rig rig = DefaultRig();
+  const Expected<std::vector<SimulatedRun>> runs = SimulateLowFlow(SimulationSetup{}, o);
+  ASSERT_TRUE(runs.has_value());
+  ASSERT_EQ(runs->size(), 2u);
+  EXPECT_EQ((*runs)[0].name, "low-flow_x1.8mm_ps4.13MPa");
+  EXPECT_EQ((*runs)[1].name, "low-flow-out_x1.8mm_ps4.13MPa");
+  SpoolFlowLaw law(rig.metering_edge, rig.fluid);
+  law.SetTemperature(o.temperature_degC);
+  constexpr double kSameLaw = 1e-12;  // the same expression evaluated on the same doubles
+  const double tank = rig.supply.tank_pressure_Pa;
+  for (const SimulatedRun& run : *runs) {
+    const bool out = run.name.starts_with("low-flow-out");
+    const auto& x = run.Values("x_true");
+    const auto& dp = run.Values("dp_true");  // ps - p1 at x > 0
+    const auto& p1 = run.Values("p1_true");
+    const auto& q_edge = run.Values("q_valve_true");
+    const auto& q_meter = run.Values("q_true");
+    const auto& theta = run.Values("theta");
+    ASSERT_GT(x.size(), 20u);
+    const std::size_t i = x.size() / 2;  // mid-run: the spool held, the arm moving
+    EXPECT_TRUE(out ? x[i] < -1.7e-3 : x[i] > 1.7e-3) << run.name;
+    const double truth = out ? law.Edge(-x[i], p1[i] - tank).q_m3_per_s : law.Edge(x[i], dp[i]).q_m3_per_s;
+    EXPECT_TRUE(IsNearRelative(q_edge[i], truth, kSameLaw, run.name + " q_valve_true [m^3/s]"));
+    EXPECT_GT(q_edge[i], 0.0);
+    if (!out) continue;
+    // The meter sees the cap port's flow, negative while the blank side empties; the line and
+    // the chamber's compressibility keep it within a few % of the edge's at a steady speed.
+    constexpr double kLineAndCompressibility = 0.05;
+    EXPECT_TRUE(IsNearRelative(-q_meter[i], q_edge[i], kLineAndCompressibility, run.name + " -q_true [m^3/s]"));
+    EXPECT_LT(theta.back(), theta.front()) << run.name << ": the arm must come down";
+  }
 }
 
 }  // namespace
