@@ -29,6 +29,11 @@ int RunExport(const ExportCommandOptions& options, std::ostream& out) {
   Expected<ExportResult> result = ExportController(options.export_options);
   if (!result) return cli::ReportError(kTool, result.error());
   const RuntimeParameters& p = result->parameters;
+  if (result->reused_meter_in_map) {
+    std::cerr << kTool << ": warning: no --meter-out model: the meter-out edge (A->T) reuses the meter-in map "
+              << "(thesis Sec. 5.3) with a bias of " << WithUnit(p.metering.meter_out_bias_m, "m")
+              << "; fit the retraction runs with valvemap fit --edge AT and give --meter-out\n";
+  }
   if (p.monotone_branch_cut) {
     std::cerr << kTool << ": warning: the map's flow rises with the opening only on "
               << WithUnit(p.map.spool_min_m, "m") << " .. " << WithUnit(p.map.spool_max_m, "m")
@@ -61,6 +66,9 @@ int RunExport(const ExportCommandOptions& options, std::ostream& out) {
     document["first_order_gain_Pa05_per_m2"] = p.first_order.gain_Pa05_per_m2;
     document["zone_vertices"] = vertices;
     document["has_spool_controller"] = p.spool_controller.has_value();
+    document["meter_out_own_map"] = !result->reused_meter_in_map;
+    document["meter_out_spool_max_m"] = p.metering.meter_out.spool_max_m;
+    document["meter_out_bias_m"] = p.metering.meter_out_bias_m;
     Expected<std::string> text = SerializeDocument(document);
     if (!text) return cli::ReportError(kTool, text.error());
     out << *text;
@@ -71,6 +79,12 @@ int RunExport(const ExportCommandOptions& options, std::ostream& out) {
   out << "map               openings " << WithUnit(p.map.spool_min_m, "m") << " .. "
       << WithUnit(p.map.spool_max_m, "m")
       << (p.monotone_branch_cut ? " (the monotone branch)" : "") << "\n"
+      << "meter-out         "
+      << (result->reused_meter_in_map ? std::string("the meter-in map (no --meter-out)")
+                                      : "own map (" + options.export_options.meter_out_model_path + "), openings " +
+                                            WithUnit(p.metering.meter_out.spool_min_m, "m") + " .. " +
+                                            WithUnit(p.metering.meter_out.spool_max_m, "m"))
+      << ", bias " << WithUnit(p.metering.meter_out_bias_m, "m") << "\n"
       << "first-order gain  " << WithUnit(p.first_order.gain_Pa05_per_m2, "Pa^0.5/m^2")
       << " (deadbeat at the largest K of the domain)\n"
       << "zone              " << (p.zone ? std::to_string(p.zone->ring_total) + " polygons, " +
@@ -94,8 +108,12 @@ cli::Runner SetupExportCommand(CLI::App& tool) {
                       "Spool controller (valvemap/controller/1, from sysid design)");
   command->add_option("--prefix", options->export_options.prefix, "Symbol prefix (a C identifier)")
       ->capture_default_str();
+  command->add_option("--meter-out", options->export_options.meter_out_model_path,
+                      "The meter-out edge's own map (valvemap fit --edge AT on retraction runs) for "
+                      "vm_metering.meter_out; without it meter-out reuses the meter-in map (a warning)");
   command->add_option("--meter-out-bias", options->export_options.meter_out_bias_m,
-                      "Meter-out deadzone bias added to the opening [m] (thesis Sec. 5.3)")
+                      "Meter-out deadzone bias added to the opening [m] (thesis Sec. 5.3); with the "
+                      "meter-out edge's own map its deadzone is in the map, so 0 unless overridden")
       ->capture_default_str();
   command->add_option("-o,--output", options->header_path, "The header to write (atomically)")->required();
   command->add_option("--golden", options->golden_path, "Also write the golden vectors here");

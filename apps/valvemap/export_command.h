@@ -1,10 +1,12 @@
 // valvemap export model.json [--zone zone.json] [--controller controller.json] [--prefix NAME]
-//   [--meter-out-bias M] -o valve_params.h [--golden FILE] [--json]
+//   [--meter-out model_at.json] [--meter-out-bias M] -o valve_params.h [--golden FILE] [--json]
+// --meter-out writes that model (valvemap fit --edge AT) as the runtime's meter-out map; without
+// it a warning on stderr says that meter-out reuses the meter-in map.
 // The generated C header for the runtime (lib/export/c_header.h) and, with --golden, the golden
 // vectors a target build must reproduce (lib/export/golden_vectors.h). Both written atomically.
 // stdout: a summary (--json: document valvemap/export/1 with the parameters in SI,
 // `spool_max_m`, `first_order_gain_Pa05_per_m2`, `zone_vertices`, `has_spool_controller`,
-// `header`, `golden`, provenance).
+// `header`, `golden`, `meter_out_own_map`, `meter_out_bias_m`, provenance).
 #pragma once
 
 #include <iosfwd>

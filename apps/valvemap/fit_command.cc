@@ -4,8 +4,10 @@
 #include <memory>
 
 #include "base/provenance.h"
+#include "orifice/edge_deadzone.h"
 #include "orifice/fit_figures.h"
 #include "orifice/fit_report.h"
+#include "orifice/metering_edge.h"
 #include "orifice/orifice_fit.h"
 #include "orifice/orifice_model_file.h"
 #include "valvemap/commands.h"
@@ -16,12 +18,39 @@ namespace {
 constexpr const char* kTool = "valvemap fit";
 
 nlohmann::json OptionsJson(const MapFitCommandOptions& o) {
-  return {{"samples", o.samples},         {"branch", o.branch},
+  nlohmann::json options = {{"samples", o.samples},         {"branch", o.branch},
           {"weighting", o.weighting},     {"loss", o.loss},
           {"start", o.start_path},        {"uniform_weights", o.uniform_weights},
           {"window_x_tol_mm", o.window_x_tol_mm}, {"window_dp_tol_mpa", o.window_dp_tol_mpa},
           {"window_min_s", o.window_min_s}, {"spool_tol_mm", o.spool_tol_mm},
           {"ingest", o.ingest.ToJson()}};
+  if (!o.edge.empty()) options["edge"] = o.edge;
+  return options;
+}
+
+// --edge: the edge's branch for the points and the model; a --branch that contradicts it is a
+// usage error.
+Expected<std::optional<MeteringEdge>> ApplyEdge(const MapFitCommandOptions& o, FlowPointOptions* points,
+                                                OrificeFitOptions* fit) {
+  if (o.edge.empty()) return std::nullopt;
+  Expected<MeteringEdge> edge = MeteringEdgeFromString(o.edge);
+  if (!edge) return UsageError("--edge: " + edge.error().message);
+  const OrificeBranch branch = OpeningBranch(*edge);
+  if (points->branch && *points->branch != branch) {
+    return UsageError("--branch " + o.branch + " contradicts --edge " + o.edge + ", which opens at x " +
+                      (branch == OrificeBranch::kPositive ? "> 0" : "< 0") + " (branch " + ToString(branch) +
+                      "); give one of them");
+  }
+  points->branch = branch;
+  fit->branch = branch;
+  return *edge;
+}
+
+nlohmann::ordered_json EdgeJson(MeteringEdge edge) {
+  return {{"name", ToString(edge)},
+          {"flow", FlowPath(edge)},
+          {"dp", PressureDropFormula(edge)},
+          {"opens_at", OpeningBranch(edge) == OrificeBranch::kPositive ? "x > 0" : "x < 0"}};
 }
 
 Expected<std::pair<FlowPointOptions, OrificeFitOptions>> ToOptions(const MapFitCommandOptions& o) {
@@ -62,6 +91,8 @@ int RunMapFit(const MapFitCommandOptions& command, std::ostream& out) {
   auto options = ToOptions(command);
   if (!options) return cli::ReportError(kTool, options.error());
   auto& [point_options, fit_options] = *options;
+  Expected<std::optional<MeteringEdge>> edge = ApplyEdge(command, &point_options, &fit_options);
+  if (!edge) return cli::ReportError(kTool, edge.error());
   std::vector<Role> required = {Role::kSpool, Role::kFlow};
   if (!command.samples) required.push_back(Role::kTime);
   Expected<ReadOptions> read = command.ingest.ToReadOptions(required);
@@ -72,22 +103,43 @@ int RunMapFit(const MapFitCommandOptions& command, std::ostream& out) {
 
   FlowPoints points;
   std::vector<FlowPointSource> sources;
-  for (const Recording& recording : *recordings) {
+  std::size_t negated_flow_files = 0;
+  for (Recording& recording : *recordings) {
+    if (*edge) {
+      Expected<bool> negated = SelectMeteringEdge(**edge, &recording);
+      if (!negated) return cli::ReportError(kTool, negated.error());
+      negated_flow_files += *negated ? 1 : 0;
+    }
     std::vector<std::string> warnings;
     auto source = AppendFlowPoints(recording, point_options, &points, &warnings);
     for (const std::string& warning : warnings) std::cerr << kTool << ": warning: " << warning << "\n";
     if (!source) return cli::ReportError(kTool, source.error());
     sources.push_back(*source);
   }
+  if (negated_flow_files > 0) {
+    std::cerr << kTool << ": warning: " << negated_flow_files << " of " << recordings->size()
+              << " files read the flow negative with " << FlowPath(**edge)
+              << " open (a signed meter at the work port): the edge's flow is taken as -q there\n";
+  }
   Expected<OrificeFit> fit = FitModifiedOrifice(points, fit_options);
   if (!fit) return cli::ReportError(kTool, fit.error());
+  const EdgeDeadzone deadzone = EstimateEdgeDeadzone(points, fit_options.spool_group_tolerance_m);
 
   std::vector<std::string> inputs = command.runs;
   if (!command.start_path.empty()) inputs.push_back(command.start_path);
   Expected<nlohmann::json> provenance = MakeProvenance(kTool, inputs, OptionsJson(command));
   if (!provenance) return cli::ReportError(kTool, provenance.error());
   nlohmann::ordered_json document = FitDocument(*fit, sources, command.samples);
+  if (*edge) document["edge"] = EdgeJson(**edge);
+  document["deadzone"] = DeadzoneJson(deadzone);
   document["provenance"] = *provenance;
+  std::string table = FitTable(*fit, sources, command.samples);
+  if (*edge) {
+    table += "edge              " + FlowPath(**edge) + " (--edge " + ToString(**edge) + "): dP = " +
+             PressureDropFormula(**edge) + ", fitted on |x| of the x " +
+             (OpeningBranch(**edge) == OrificeBranch::kPositive ? "> 0" : "< 0") + " samples\n";
+  }
+  table += DeadzoneLine(deadzone);
 
   if (!command.plot_dir.empty()) {
     if (auto written = WriteFitFigures(*fit, points, command.plot_dir); !written) {
@@ -98,7 +150,7 @@ int RunMapFit(const MapFitCommandOptions& command, std::ostream& out) {
   cli::OutputOptions output = command.output;
   if (!converged) output.output_path.clear();  // never hand on a model that failed its check
   if (const int delivered =
-          cli::Deliver(kTool, output, document, FitTable(*fit, sources, command.samples), out);
+          cli::Deliver(kTool, output, document, table, out);
       delivered != 0) {
     return delivered;
   }
@@ -121,6 +173,10 @@ cli::Runner SetupMapFitCommand(CLI::App& tool) {
   command->add_option("--branch", options->branch,
                       "Directional data: positive (x > 0), negative (x < 0 on |x|) or mirrored "
                       "(both on |x|); required when the data has x < 0");
+  command->add_option("--edge", options->edge,
+                      "Fit one metering edge: PA (dP = ps - p1, x > 0), AT (p1 - pt, x < 0), PB (ps - p2, "
+                      "x < 0) or BT (p2 - pt, x > 0), from the port pressures; on |x|, the edge's flow "
+                      "positive. Default: the dp column (meter-in)");
   command->add_option("--weighting", options->weighting,
                       "relative (r = Q_model/Q - 1, default) or absolute (thesis eq 3.9)");
   command->add_option("--loss", options->loss, "Robust loss for meter spikes: none, huber, cauchy");

@@ -1,6 +1,7 @@
 #include "export/c_header.h"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cstdio>
 #include <sstream>
@@ -35,6 +36,15 @@ void WriteMap(std::ostringstream& h, const vm_valve_map& m, const std::string& i
     << indent << "  " << R(m.domain.dp_min_Pa) << ", " << R(m.domain.dp_max_Pa) << ", /* dP [Pa] */\n"
     << indent << "  " << R(m.domain.q_min_m3_per_s) << ", " << R(m.domain.q_max_m3_per_s)
     << "}} /* Q [m^3/s] */";
+}
+
+bool SameMap(const vm_valve_map& a, const vm_valve_map& b) {
+  const auto values = [](const vm_valve_map& m) {
+    return std::array<double, 14>{m.c[0], m.c[1], m.c[2], m.c[3], m.c[4], m.c[5], m.spool_min_m, m.spool_max_m,
+                                  m.domain.x_min_m, m.domain.x_max_m, m.domain.dp_min_Pa, m.domain.dp_max_Pa,
+                                  m.domain.q_min_m3_per_s, m.domain.q_max_m3_per_s};
+  };
+  return values(a) == values(b);
 }
 
 }  // namespace
@@ -74,8 +84,11 @@ std::string CHeaderText(const RuntimeParameters& p, const std::string& prefix,
     << (p.monotone_branch_cut ? ",\n * limited to the branch where the flow rises with the opening" : "") << ". */\n"
     << "static const vm_valve_map " << prefix << "_map =\n";
   WriteMap(h, p.map, "    ");
-  h << ";\n\n/* Bidirectional metering (Fig. 5.7): meter-in, meter-out (same map, measured on the\n"
-    << " * positive side), meter-out deadzone bias [m]. */\n"
+  h << ";\n\n/* Bidirectional metering (Fig. 5.7): meter-in, meter-out ("
+    << (SameMap(p.metering.meter_in, p.metering.meter_out)
+            ? "same map, measured on the\n * positive side"
+            : "the meter-out edge's own map,\n * fitted on |x| of the negative spool")
+    << "), meter-out deadzone bias [m]. */\n"
     << "static const vm_metering " << prefix << "_metering = {\n";
   WriteMap(h, p.metering.meter_in, "    ");
   h << ",\n";

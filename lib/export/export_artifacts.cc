@@ -31,14 +31,26 @@ Expected<ExportResult> ExportController(const ExportOptions& options) {
   Expected<RuntimeParameters> parameters =
       MakeRuntimeParameters(model->model, zone, controller, options.meter_out_bias_m);
   if (!parameters) return std::unexpected(parameters.error());
-  Expected<nlohmann::json> provenance = MakeProvenance(
-      "valvemap export", inputs, {{"prefix", options.prefix}, {"meter_out_bias_m", options.meter_out_bias_m}});
+  ModifiedOrifice meter_out = model->model;
+  nlohmann::json provenance_options = {{"prefix", options.prefix}, {"meter_out_bias_m", options.meter_out_bias_m}};
+  if (!options.meter_out_model_path.empty()) {
+    Expected<OrificeModelFile> read = ReadOrificeModel(options.meter_out_model_path);
+    if (!read) return std::unexpected(read.error());
+    if (Expected<void> set = SetMeterOutMap(read->model, &*parameters); !set) {
+      return BadInput(options.meter_out_model_path + ": " + set.error().message);
+    }
+    meter_out = read->model;
+    inputs.push_back(options.meter_out_model_path);
+    provenance_options["meter_out"] = options.meter_out_model_path;
+  }
+  Expected<nlohmann::json> provenance = MakeProvenance("valvemap export", inputs, provenance_options);
   if (!provenance) return std::unexpected(provenance.error());
   ExportResult result;
   result.parameters = *parameters;
   result.provenance = *provenance;
+  result.reused_meter_in_map = options.meter_out_model_path.empty();
   result.header = CHeaderText(result.parameters, options.prefix, result.provenance);
-  result.golden = GoldenVectorsText(model->model, result.parameters, zone, controller, result.provenance);
+  result.golden = GoldenVectorsText(model->model, meter_out, result.parameters, zone, controller, result.provenance);
   return result;
 }
 

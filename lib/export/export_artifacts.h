@@ -15,6 +15,9 @@ struct ExportOptions {
   std::string zone_path;        // valvemap/zone/1 (optional)
   std::string controller_path;  // valvemap/controller/1 (optional)
   std::string prefix = "valve"; // symbol prefix, a C identifier
+  // The meter-out edge's own map (valvemap fit --edge AT; optional): without it the meter-out
+  // edge reuses the meter-in map (thesis Sec. 5.3), and reused_meter_in_map says so.
+  std::string meter_out_model_path;
   double meter_out_bias_m = 0.0;
 };
 
@@ -23,6 +26,7 @@ struct ExportResult {
   std::string header;
   std::string golden;
   nlohmann::json provenance;  // tool, version, inputs with SHA-256, options, date
+  bool reused_meter_in_map = true;  // meter-out without a map of its own
 };
 
 // Reads the documents and generates both texts. kUsage for a prefix that is not a C

@@ -125,9 +125,27 @@ void SpoolVectors(std::ostringstream& out, const ControllerParameters& c, double
   }
 }
 
+// Flow and inverse records (`tag` "" or "meter_out_") on a 12 x 12 grid over the map's data
+// domain, openings inside the runtime map's inverse range.
+void MapVectors(std::ostringstream& out, const std::string& tag, const ModifiedOrifice& model, const vm_valve_map& map) {
+  const OrificeDomain& d = model.domain;
+  const double x_hi = map.spool_max_m;
+  const double x_lo = std::min(d.x_min_m, x_hi);
+  for (int i = 0; i < kMapGrid; ++i) {
+    for (int j = 0; j < kMapGrid; ++j) {
+      const double x = x_lo + (x_hi - x_lo) * (i + 0.5) / kMapGrid;
+      const double dp = d.dp_min_Pa + (d.dp_max_Pa - d.dp_min_Pa) * (j + 0.5) / kMapGrid;
+      const double q = model.Flow<double>(x, dp);
+      out << tag << "flow " << G(x) << " " << G(dp) << " " << G(q) << "\n";
+      out << tag << "inverse " << G(q) << " " << G(dp) << " " << G(ReferenceInverse(model, q, dp, x_hi)) << "\n";
+    }
+  }
+}
+
 }  // namespace
 
-std::string GoldenVectorsText(const ModifiedOrifice& model, const RuntimeParameters& parameters,
+std::string GoldenVectorsText(const ModifiedOrifice& model, const ModifiedOrifice& meter_out,
+                              const RuntimeParameters& parameters,
                               const std::optional<ExportZone>& zone,
                               const std::optional<ControllerParameters>& controller,
                               const nlohmann::json& provenance) {
@@ -138,18 +156,8 @@ std::string GoldenVectorsText(const ModifiedOrifice& model, const RuntimeParamet
     out << "# input " << input.value("file", std::string()) << " sha256 " << input.value("sha256", std::string()) << "\n";
   }
   out << "# format: lib/export/golden_vectors.h\n";
-  const OrificeDomain& d = model.domain;
-  const double x_hi = parameters.map.spool_max_m;
-  const double x_lo = std::min(d.x_min_m, x_hi);
-  for (int i = 0; i < kMapGrid; ++i) {
-    for (int j = 0; j < kMapGrid; ++j) {
-      const double x = x_lo + (x_hi - x_lo) * (i + 0.5) / kMapGrid;
-      const double dp = d.dp_min_Pa + (d.dp_max_Pa - d.dp_min_Pa) * (j + 0.5) / kMapGrid;
-      const double q = model.Flow<double>(x, dp);
-      out << "flow " << G(x) << " " << G(dp) << " " << G(q) << "\n";
-      out << "inverse " << G(q) << " " << G(dp) << " " << G(ReferenceInverse(model, q, dp, x_hi)) << "\n";
-    }
-  }
+  MapVectors(out, "", model, parameters.map);
+  MapVectors(out, "meter_out_", meter_out, parameters.metering.meter_out);
   if (zone) ZoneVectors(out, *zone);
   if (controller && parameters.spool_controller) {
     SpoolVectors(out, *controller, parameters.spool_controller->command_limit_m);

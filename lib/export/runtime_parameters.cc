@@ -132,26 +132,48 @@ std::array<double, 2> MonotoneSpoolRange(const ModifiedOrifice& model) {
   return best;
 }
 
+namespace {
+
+// The runtime map of `model`: coefficients, the monotone opening range, the data domain.
+Expected<vm_valve_map> RuntimeMap(const ModifiedOrifice& model, const std::string& what) {
+  const OrificeDomain& d = model.domain;
+  if (!(d.x_max_m > 0.0) || !(d.dp_max_Pa > 0.0)) {
+    return BadInput(what + " domain: expected x_max_m > 0 and dp_max_Pa > 0 for the runtime map");
+  }
+  vm_valve_map map{};
+  for (int i = 0; i < 6; ++i) map.c[i] = Real(model.c[static_cast<std::size_t>(i)]);
+  const auto [lower, limit] = MonotoneSpoolRange(model);
+  if (!(limit > lower)) return BadInput(what + ": the flow does not rise with the opening anywhere in the domain");
+  map.spool_min_m = Real(lower);
+  map.spool_max_m = Real(limit);
+  map.domain = {Real(d.x_min_m), Real(d.x_max_m), Real(d.dp_min_Pa), Real(d.dp_max_Pa),
+                Real(d.q_min_m3_per_s), Real(d.q_max_m3_per_s)};
+  return map;
+}
+
+}  // namespace
+
+Expected<void> SetMeterOutMap(const ModifiedOrifice& meter_out, RuntimeParameters* parameters) {
+  Expected<vm_valve_map> map = RuntimeMap(meter_out, "meter-out model");
+  if (!map) return std::unexpected(map.error());
+  parameters->metering.meter_out = *map;
+  return {};
+}
+
 Expected<RuntimeParameters> MakeRuntimeParameters(const ModifiedOrifice& model,
                                                   const std::optional<ExportZone>& zone,
                                                   const std::optional<ControllerParameters>& controller,
                                                   double meter_out_bias_m) {
   const OrificeDomain& d = model.domain;
-  if (!(d.x_max_m > 0.0) || !(d.dp_max_Pa > 0.0)) {
-    return BadInput("model domain: expected x_max_m > 0 and dp_max_Pa > 0 for the runtime map");
-  }
+  Expected<vm_valve_map> map = RuntimeMap(model, "model");
+  if (!map) return std::unexpected(map.error());
   if (!(std::isfinite(meter_out_bias_m) && meter_out_bias_m >= 0.0)) {
     return BadInput("--meter-out-bias: expected a non-negative opening in m");
   }
   RuntimeParameters p;
-  for (int i = 0; i < 6; ++i) p.map.c[i] = Real(model.c[static_cast<std::size_t>(i)]);
-  const auto [lower, limit] = MonotoneSpoolRange(model);
-  if (!(limit > lower)) return BadInput("model: the flow does not rise with the opening anywhere in the domain");
+  p.map = *map;
+  const double lower = p.map.spool_min_m, limit = p.map.spool_max_m;
   p.monotone_branch_cut = lower > 0.0 || limit < d.x_max_m;
-  p.map.spool_min_m = Real(lower);
-  p.map.spool_max_m = Real(limit);
-  p.map.domain = {Real(d.x_min_m), Real(d.x_max_m), Real(d.dp_min_Pa), Real(d.dp_max_Pa),
-                  Real(d.q_min_m3_per_s), Real(d.q_max_m3_per_s)};
   p.metering.meter_in = p.map;
   p.metering.meter_out = p.map;
   p.metering.meter_out_bias_m = Real(meter_out_bias_m);

@@ -43,7 +43,8 @@ struct RuntimeParameters {
 std::array<double, 2> MonotoneSpoolRange(const ModifiedOrifice& model);
 
 // The runtime structs. The map's opening range is MonotoneSpoolRange; both metering edges
-// use the one model (measured on the positive side, Sec. 5.3) with the meter-out deadzone bias;
+// use the one model (measured on the positive side, Sec. 5.3: SetMeterOutMap gives the
+// meter-out edge its own) with the meter-out deadzone bias;
 // the first-order solver's gain is deadbeat at the largest K of the domain (stable everywhere:
 // K_s dT K <= 1); the controller's reference model, gains and limits as designed, commands
 // limited to the map's opening range. kBadInput when the model's domain is unusable (x_max <= 0,
@@ -52,5 +53,11 @@ Expected<RuntimeParameters> MakeRuntimeParameters(const ModifiedOrifice& model,
                                                   const std::optional<ExportZone>& zone,
                                                   const std::optional<ControllerParameters>& controller,
                                                   double meter_out_bias_m);
+
+// The meter-out edge's own map (an A->T fit, valvemap fit --edge AT: on |x| of the negative
+// spool, its flow positive) into parameters->metering.meter_out, with its own monotone opening
+// range and data domain; the meter-in map, the first-order gain and the controller's command
+// limit stay the meter-in map's. kBadInput as MakeRuntimeParameters for an unusable map.
+Expected<void> SetMeterOutMap(const ModifiedOrifice& meter_out, RuntimeParameters* parameters);
 
 }  // namespace valvemap

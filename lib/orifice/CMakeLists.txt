@@ -3,10 +3,12 @@
 valvemap_add_library(NAME orifice
   SOURCES orifice_model_file.cc nelder_mead.cc spool_groups.cc flow_points.cc
           scaled_orifice_problem.cc curve_fit_route.cc flow_metrics.cc orifice_fit.cc
-          fit_report.cc fit_figures.cc spool_from_flow.cc recording_prediction.cc
+          fit_report.cc fit_figures.cc spool_from_flow.cc recording_prediction.cc metering_edge.cc
+          edge_deadzone.cc
   DEPS valvemap::base valvemap::log valvemap::signal valvemap::plot valvemap::runtime Ceres::ceres
        NLopt::nlopt Eigen3::Eigen)
 
 valvemap_add_test(NAME orifice_test
   SOURCES test/orifice_fit_test.cc test/nelder_mead_test.cc test/flow_points_test.cc
+          test/metering_edge_test.cc
   DEPS valvemap::orifice)

@@ -38,7 +38,21 @@ int main(int argc, char** argv) {
     ++line_number;
     if (line[0] == '#' || line[0] == '\n') continue;
     ++records;
-    if (sscanf(line, "flow %lf %lf %lf", &a, &b, &c) == 3) {
+    if (sscanf(line, "meter_out_flow %lf %lf %lf", &a, &b, &c) == 3) {
+      vm_real q = -1;
+      vm_flow_from_spool(&valve_metering.meter_out, (vm_real)a, (vm_real)b, &q);
+      if (!Near(q, c, fabs(c))) {
+        ++failures;
+        printf("line %ld: meter-out flow(%.17g, %.17g) = %.17g, expected %.17g\n", line_number, a, b, (double)q, c);
+      }
+    } else if (sscanf(line, "meter_out_inverse %lf %lf %lf", &a, &b, &c) == 3) {
+      vm_real x = -1;
+      vm_spool_from_flow(&valve_metering.meter_out, (vm_real)a, (vm_real)b, &x, NULL);
+      if (!Near(x, c, fabs(c))) {
+        ++failures;
+        printf("line %ld: meter-out inverse(%.17g, %.17g) = %.17g, expected %.17g\n", line_number, a, b, (double)x, c);
+      }
+    } else if (sscanf(line, "flow %lf %lf %lf", &a, &b, &c) == 3) {
       vm_real q = -1;
       vm_flow_from_spool(&valve_map, (vm_real)a, (vm_real)b, &q);
       if (!Near(q, c, fabs(c))) {

@@ -1,5 +1,5 @@
 // Writes the inputs of the golden-vector test into a folder - the thesis's optimised valve map
-// (Sec. 3.2.3), a zone in (dP, Q) with two parts and a rectangle, the controller designed for
+// (Sec. 3.2.3) for meter-in and a variant of it as the meter-out edge's own map, a zone in (dP, Q) with two parts and a rectangle, the controller designed for
 // the thesis's corner plants (Sec. 2.3) - and exports the header and golden vectors from them
 // with the library behind `valvemap export`, exactly as the command does.
 //   write_golden_fixture OUT_DIR PREFIX
@@ -34,6 +34,14 @@ int main(int argc, char** argv) {
   const std::string dir = argv[1];
   const ModifiedOrifice model = testing::ThesisOrifice();
   if (!Write(dir + "/model.json", OrificeModelDocument(model))) return Fail("cannot write model.json");
+  // A meter-out edge of its own (branch negative, on |x|): weaker intercept, another domain, so
+  // that the golden vectors tell the two maps apart.
+  ModifiedOrifice meter_out = model;
+  meter_out.c[3] *= 0.8;
+  meter_out.c[4] *= 0.7;
+  meter_out.branch = OrificeBranch::kNegative;
+  meter_out.domain = {1.2e-3, 3.5e-3, 0.3e6, 5.0e6, 1.0e-5, 4.0e-4};
+  if (!Write(dir + "/model_at.json", OrificeModelDocument(meter_out))) return Fail("cannot write model_at.json");
 
   // Two parts: a pentagon over mid pressures and flows, a triangle at high pressure; the
   // rectangle inside the pentagon.
@@ -67,6 +75,7 @@ int main(int argc, char** argv) {
   export_options.zone_path = dir + "/zone.json";
   export_options.controller_path = dir + "/controller.json";
   export_options.prefix = argv[2];
+  export_options.meter_out_model_path = dir + "/model_at.json";
   export_options.meter_out_bias_m = 0.1e-3;
   const Expected<ExportResult> result = ExportController(export_options);
   if (!result) return Fail(result.error().message);

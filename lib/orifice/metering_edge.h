@@ -1,0 +1,46 @@
+// The four metering edges of a four-way valve (thesis Sec. 5.3, Fig. 5.7) and how a recording
+// gives one edge's operating points: which port pressures make its pressure drop, which spool
+// sign opens it, and which way its flow runs. SI: pressures Pa, flows m^3/s.
+//
+//   edge  opens at  dP            flow
+//   PA    x > 0     ps - p1       supply -> port A (meter-in of the blank side)
+//   AT    x < 0     p1 - pt       port A -> tank   (meter-out of the blank side)
+//   PB    x < 0     ps - p2       supply -> port B
+//   BT    x > 0     p2 - pt       port B -> tank
+// (lib/sim/spool_flow_law.h: the P->A and B->T edges open with s = x, P->B and A->T with s = -x.)
+// A map of an edge is fitted in |x| with the edge's flow positive. The flow column is read at
+// the edge's work port (A for PA and AT, B for PB and BT): a signed meter there reads the
+// meter-out edges' flow (AT, BT) negative, a magnitude meter positive; both are accepted.
+#pragma once
+
+#include <string>
+
+#include "base/error.h"
+#include "log/recording.h"
+#include "orifice/modified_orifice.h"
+
+namespace valvemap {
+
+enum class MeteringEdge { kPA, kAT, kPB, kBT };
+
+// "PA" | "AT" | "PB" | "BT" and back; FromString is a kUsage error otherwise.
+std::string ToString(MeteringEdge edge);
+Expected<MeteringEdge> MeteringEdgeFromString(const std::string& text);
+
+// "P->A", "A->T", ...
+std::string FlowPath(MeteringEdge edge);
+// "ps - p1", "p1 - pt", ...
+std::string PressureDropFormula(MeteringEdge edge);
+// The spool side that opens the edge: kPositive (PA, BT) or kNegative (AT, PB).
+OrificeBranch OpeningBranch(MeteringEdge edge);
+
+// Makes `recording` give the edge's operating points to AppendFlowPoints with
+// branch = OpeningBranch(edge): the role dp becomes the edge's drop (a derived column
+// "dp_AT = p1 - pt", located at the high-side pressure's cells; a recorded dp column loses its
+// role), and on a meter-out edge a flow column that reads negative on every sample with the
+// edge open and a flow reading (a signed meter at the work port) is negated. Returns whether
+// it was. kBadInput "file: --edge AT: expected columns for roles p1 and pt (dP = p1 - pt
+// across A->T), missing pt; headers found: ..." when a pressure is missing.
+Expected<bool> SelectMeteringEdge(MeteringEdge edge, Recording* recording);
+
+}  // namespace valvemap
