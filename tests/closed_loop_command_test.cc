@@ -20,7 +20,9 @@
 namespace valvemap {
 namespace {
 
-cli::Tool Valvesim() { return {"valvesim", "test", {SetupMrcStepCommand, SetupLffcCommand}}; }
+cli::Tool Valvesim() {
+  return {"valvesim", "test", {SetupMrcStepCommand, SetupLffcCommand, SetupScoreLffcCommand, SetupScoreStepCommand}};
+}
 
 int RunValvesim(std::vector<std::string> args, std::string* printed) {
   return testing::RunToolOn(Valvesim(), std::move(args), printed);
@@ -154,6 +156,88 @@ TEST_F(ClosedLoopCommand, BadInputAndUsage) {
                    "--steps-mm", "5"},
                   &printed),
               2);
+  }
+}
+
+// The recorded run scored again (valvesim score-lffc on the --csv records, no flags) gives the
+// very figures the live run printed, bit for bit: one scoring function, and the columns it reads
+// written round-trip exact. With preview (the default) and without it.
+TEST_F(ClosedLoopCommand, ScoreLffcReproducesTheLiveFiguresExactly) {
+  for (const bool preview : {true, false}) {
+    std::vector<std::string> args = {"--case", "const-0.2_4.14MPa", "--case", "sine0.2Hz_5.17MPa", "--json",
+                                     "--csv", dir_.Path(preview ? "with" : "without")};
+    if (!preview) args.push_back("--no-preview");
+    std::string live_text, scored_text;
+    ASSERT_EQ(RunValvesim(Lffc(args), &live_text), 0);
+    const nlohmann::json live = nlohmann::json::parse(live_text);
+    const std::string folder = dir_.Path(preview ? "with" : "without");
+    ASSERT_EQ(RunValvesim({"score-lffc", folder + "/lffc_const-0.2_4.14MPa.csv", folder + "/lffc_sine0.2Hz_5.17MPa.csv",
+                           "--json"},
+                          &scored_text),
+              0);
+    const nlohmann::json scored = nlohmann::json::parse(scored_text);
+    EXPECT_EQ(scored["schema"], "valvemap/score-lffc/1");
+    ASSERT_EQ(scored["runs"].size(), 2u);
+    for (std::size_t i = 0; i < 2; ++i) {
+      const nlohmann::json& a = live["cases"][i];
+      const nlohmann::json& b = scored["runs"][i];
+      for (const char* field : {"mean_rsre_pct", "max_rsre_pct", "evaluated_s", "in_zone_fraction", "in_zone"}) {
+        EXPECT_EQ(b[field], a[field]) << a["name"] << " " << field;
+      }
+      EXPECT_GT(b["mean_rsre_pct"].get<double>(), 0.0);
+    }
+    // Drift and tip error are printed for the sinusoids only.
+    EXPECT_EQ(scored["runs"][1]["drift_deg"], live["cases"][1]["drift_deg"]);
+    EXPECT_EQ(scored["runs"][1]["tip_error_m"], live["cases"][1]["tip_error_m"]);
+    EXPECT_EQ(live["cases"][1]["preview_s"].get<double>() > 0.0, preview);
+  }
+}
+
+// score-step on the mrc-step --csv records: the live run's rise time, overshoot, steady-state
+// error and settling time, bit for bit.
+TEST_F(ClosedLoopCommand, ScoreStepReproducesTheLiveFiguresExactly) {
+  std::string live_text, scored_text;
+  ASSERT_EQ(RunValvesim({"mrc-step", "--model", documents_.model_path, "--controller", documents_.controller_path,
+                         "--steps-mm", "1.5", "--supply-MPa", "5.17", "--duration-s", "1", "--json", "--csv",
+                         dir_.Path("steps")},
+                        &live_text),
+            0);
+  const nlohmann::json live = nlohmann::json::parse(live_text)["cases"][0];
+  ASSERT_EQ(RunValvesim({"score-step", dir_.Path("steps/mrc_step_1.50mm@5.17MPa.csv"), "--json"}, &scored_text), 0);
+  const nlohmann::json scored = nlohmann::json::parse(scored_text)["runs"][0];
+  for (const char* field : {"rise_time_s", "rose", "overshoot_pct", "steady_state_error_pct", "settling_time_s",
+                            "step_m"}) {
+    EXPECT_EQ(scored[field], live[field]) << field;
+  }
+  EXPECT_TRUE(scored["rose"].get<bool>());
+  EXPECT_EQ(scored["step_time_s"], 0.1);  // the command steps at 0.1 s (MrcStepOptions)
+}
+
+// A log without the desired angle or the spool command: bad input (exit 3), the reader's exact text.
+TEST_F(ClosedLoopCommand, ScoreCommandsNameAMissingColumn) {
+  const std::string log = dir_.Write("run.csv", "t [s],theta [deg],x [mm]\n0,1,0.5\n0.001,1.1,0.6\n");
+  std::string printed;
+  {
+    testing::CerrCapture cerr;
+    EXPECT_EQ(RunValvesim({"score-lffc", log}, &printed), 3);
+    EXPECT_EQ(cerr.text(), "valvesim score-lffc: " + log +
+                               ": missing column for role 'theta_d' (needed: t, theta, theta_d; headers found: "
+                               "\"t [s]\", \"theta [deg]\", \"x [mm]\")\n");
+  }
+  {
+    testing::CerrCapture cerr;
+    EXPECT_EQ(RunValvesim({"score-step", log}, &printed), 3);
+    EXPECT_EQ(cerr.text(), "valvesim score-step: " + log +
+                               ": missing column for role 'x_cmd' (needed: t, x_cmd, x; headers found: "
+                               "\"t [s]\", \"theta [deg]\", \"x [mm]\")\n");
+  }
+  {
+    // --column gives another log's header the role; two rows are too short for the 0.2 s filter.
+    const std::string other = dir_.Write("other.csv", "t [s],theta [deg],demand [deg]\n0,1,1\n0.001,1.1,1.2\n");
+    testing::CerrCapture cerr;
+    EXPECT_EQ(RunValvesim({"score-lffc", other, "--column", "theta_d=demand"}, &printed), 3);
+    EXPECT_EQ(cerr.text(), "valvesim score-lffc: " + other +
+                               ": expected at least 0.2 s of samples (the velocity filter's window), got 2 rows\n");
   }
 }
 

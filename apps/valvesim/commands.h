@@ -7,6 +7,7 @@
 #include <string>
 
 #include "common/cli.h"
+#include "common/ingest_options.h"
 #include "proof/lffc_run.h"
 #include "proof/loop_parameters.h"
 #include "proof/mrc_step.h"
@@ -89,6 +90,7 @@ struct MrcStepCommandOptions {
   valvesim::ScaledList steps_mm, supply_MPa;
   std::string rig_path;
   std::string plot_directory;
+  std::string csv_directory;
   cli::OutputOptions output;
 };
 cli::Runner SetupMrcStepCommand(CLI::App& tool);
@@ -106,5 +108,24 @@ struct LffcCommandOptions {
 };
 cli::Runner SetupLffcCommand(CLI::App& tool);
 int RunLffc(const LffcCommandOptions& options, std::ostream& out);
+
+// Recorded runs scored by the closed-loop commands' rules (lib/proof/recorded_run_scores.h).
+struct ScoreLffcCommandOptions {
+  std::vector<std::string> runs;
+  cli::IngestOptions ingest;
+  proof::LffcOptions loop;  // the scoring rules' settings (tip length)
+  std::string rig_path;     // the range of motion
+  cli::OutputOptions output;
+};
+cli::Runner SetupScoreLffcCommand(CLI::App& tool);
+int RunScoreLffc(const ScoreLffcCommandOptions& options, std::ostream& out);
+
+struct ScoreStepCommandOptions {
+  std::vector<std::string> runs;
+  cli::IngestOptions ingest;
+  cli::OutputOptions output;
+};
+cli::Runner SetupScoreStepCommand(CLI::App& tool);
+int RunScoreStep(const ScoreStepCommandOptions& options, std::ostream& out);
 
 }  // namespace valvemap

@@ -24,6 +24,9 @@ cli::Runner SetupLffcCommand(CLI::App& tool) {
   command->add_option("--tip-length-m", options->loop.tip_link_length_m,
                       "Pivot-to-tip length for the tip's vertical error [m]")
       ->capture_default_str();
+  command->add_flag("--no-preview{false}", options->loop.preview,
+                    "Give the controller the desired velocity now, not the reference model's lag ahead (the "
+                    "thesis's controller; default: preview, and each case also without it)");
   command->add_option("--case", options->case_names, "Run only these cases (names as in the table). Repeatable");
   command->add_option("--plot", options->plot_directory,
                       "Write one PNG per case (desired vs measured angular velocity) into this folder");
@@ -68,6 +71,7 @@ int RunLffc(const LffcCommandOptions& options, std::ostream& out) {
   Expected<nlohmann::json> provenance =
       MakeProvenance(kTool, inputs->input_files,
                      {{"seed", options.loop.seed}, {"temperature_degC", options.loop.temperature_degC},
+                      {"preview", options.loop.preview},
                       {"meter_out_bias_m", options.documents.meter_out_bias_m},
                       {"rig", options.rig_path.empty() ? "default" : options.rig_path}, {"cases", options.case_names}});
   if (!provenance) return cli::ReportError(kTool, provenance.error());

@@ -8,6 +8,7 @@ int main(int argc, char** argv) {
       {valvemap::SetupStaticFlowCommand, valvemap::SetupLowFlowCommand, valvemap::SetupPrimaryStaticCommand,
        valvemap::SetupPrimaryStepCommand, valvemap::SetupPrimaryRampCommand, valvemap::SetupMainStepCommand,
        valvemap::SetupSinusoidCommand, valvemap::SetupRigCommand,
-       valvemap::SetupMrcStepCommand, valvemap::SetupLffcCommand}};
+       valvemap::SetupMrcStepCommand, valvemap::SetupLffcCommand, valvemap::SetupScoreLffcCommand,
+       valvemap::SetupScoreStepCommand}};
   return valvemap::cli::RunTool(tool, argc, argv);
 }

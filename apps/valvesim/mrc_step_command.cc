@@ -26,6 +26,9 @@ cli::Runner SetupMrcStepCommand(CLI::App& tool) {
   command->add_option("--duration-s", options->procedure.duration_s, "Record length per step [s]")
       ->capture_default_str();
   command->add_option("--plot", options->plot_directory, "Write one PNG per case into this folder");
+  command->add_option("--csv", options->csv_directory,
+                      "Write each case's record (control-period rows, rig-log CSV: t, x_cmd, x_ref, x, x_lvdt, v) "
+                      "into this folder");
   cli::AddOutputOptions(*command, options->output);
   return [options] { return RunMrcStep(*options, std::cout); };
 }
@@ -46,6 +49,12 @@ int RunMrcStep(const MrcStepCommandOptions& options, std::ostream& out) {
   if (!options.plot_directory.empty()) {
     if (Expected<std::vector<std::string>> plots = proof::WriteMrcStepPlots(*summary, options.plot_directory); !plots) {
       return cli::ReportError(kTool, plots.error());
+    }
+  }
+  if (!options.csv_directory.empty()) {
+    if (Expected<std::vector<std::string>> files = proof::WriteMrcStepRecordings(*summary, options.csv_directory);
+        !files) {
+      return cli::ReportError(kTool, files.error());
     }
   }
   Expected<nlohmann::json> provenance =

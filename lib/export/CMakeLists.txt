@@ -1,7 +1,7 @@
 # The controller artefacts (issue 7): the generated C header for the runtime and its golden
 # vectors, from the valve map, zone and controller documents.
 valvemap_add_library(NAME export
-  SOURCES runtime_parameters.cc c_header.cc golden_vectors.cc export_artifacts.cc
+  SOURCES runtime_parameters.cc reference_model_lag.cc c_header.cc golden_vectors.cc export_artifacts.cc
   DEPS valvemap::base valvemap::orifice valvemap::zone valvemap::design valvemap::stage
        valvemap::runtime)
 
@@ -41,5 +41,5 @@ if(VALVEMAP_BUILD_TESTS)
 endif()
 
 valvemap_add_test(NAME export_test
-  SOURCES test/runtime_parameters_test.cc
+  SOURCES test/runtime_parameters_test.cc test/reference_model_lag_test.cc
   DEPS valvemap::export)

@@ -115,7 +115,11 @@ std::string CHeaderText(const RuntimeParameters& p, const std::string& prefix,
       << "    " << R(s.integral_V_per_m_s) << ", /* integral [V/(m s)] */\n"
       << "    " << R(s.period_s) << ", /* period [s] */\n"
       << "    " << R(s.voltage_min_V) << ", " << R(s.voltage_max_V) << ", /* voltage limits [V] */\n"
-      << "    " << R(s.command_limit_m) << "}; /* command limit [m] */\n";
+      << "    " << R(s.command_limit_m) << "}; /* command limit [m] */\n"
+      << "\n/* Preview for vm_feedforward_controller.preview_s [s]: the mean delay of the reference model\n"
+      << " * above, T C (I - A)^-2 B / (C (I - A)^-1 B) (runtime/feedforward_controller.h). The caller\n"
+      << " * passes the desired angular velocity at t + preview_s; 0 gives the thesis's controller. */\n"
+      << "static const vm_real " << prefix << "_preview_s = " << R(p.preview_s) << ";\n";
   }
   h << "\n#endif /* " << macro << "_PARAMS_H */\n";
   return h.str();

@@ -4,6 +4,7 @@
 
 #include "base/json_document.h"
 #include "design/thesis_controller.h"
+#include "export/reference_model_lag.h"
 
 namespace valvemap {
 namespace {
@@ -202,6 +203,7 @@ Expected<RuntimeParameters> MakeRuntimeParameters(const ModifiedOrifice& model,
     s.voltage_max_V = Real(controller->voltage_max_V);
     s.command_limit_m = Real(limit);
     p.spool_controller = s;
+    p.preview_s = ReferenceModelLag_s(s);
   }
   return p;
 }

@@ -32,6 +32,7 @@ struct RuntimeParameters {
   vm_first_order_inverse_params first_order{};
   std::optional<vm_zone> zone;
   std::optional<vm_spool_controller> spool_controller;
+  double preview_s = 0.0;  // the feedforward's preview: the reference model's lag (0 without a controller)
   bool monotone_branch_cut = false;  // [spool_min_m, spool_max_m] narrower than [0, x_max] (Q falls outside)
 };
 
@@ -46,7 +47,7 @@ std::array<double, 2> MonotoneSpoolRange(const ModifiedOrifice& model);
 // use the one model (measured on the positive side, Sec. 5.3) with the meter-out deadzone bias;
 // the first-order solver's gain is deadbeat at the largest K of the domain (stable everywhere:
 // K_s dT K <= 1); the controller's reference model, gains and limits as designed, commands
-// limited to the map's opening range. kBadInput when the model's domain is unusable (x_max <= 0,
+// limited to the map's opening range, the preview its lag (reference_model_lag.h). kBadInput when the model's domain is unusable (x_max <= 0,
 // dp_max <= 0) or the bias is negative.
 Expected<RuntimeParameters> MakeRuntimeParameters(const ModifiedOrifice& model,
                                                   const std::optional<ExportZone>& zone,

@@ -31,6 +31,8 @@ constexpr std::array kRoles{
     RoleDefinition{Role::kAngle, "theta", Quantity::kAngle, {"theta", "angle"}},
     RoleDefinition{Role::kCylinder, "cyl", Quantity::kLength,
                    {"cyl", "cylinder", "stroke", "actuator", "piston", "rod_position"}},
+    RoleDefinition{Role::kDesiredAngle, "theta_d", Quantity::kAngle, {"theta_d", "desired_angle", "theta_ref"}},
+    RoleDefinition{Role::kSpoolCommand, "x_cmd", Quantity::kLength, {"x_cmd", "spool_command", "x_d"}},
 };
 
 const RoleDefinition& Definition(Role role) {

@@ -1,11 +1,13 @@
 # Closed-loop proof (issue 8): the runtime's controllers, built from the exported documents, in
 # the loop on the virtual rig; the thesis's spool-step and LFFC test matrices, tables and figures.
 valvemap_add_library(NAME proof
-  SOURCES step_metrics.cc loop_parameters.cc mrc_step.cc lffc_run.cc proof_report.cc
+  SOURCES step_metrics.cc loop_parameters.cc mrc_step.cc lffc_score.cc lffc_run.cc proof_report.cc
+          recorded_run_scores.cc
           header_reader.cc
-  DEPS valvemap::base valvemap::signal valvemap::sim valvemap::runtime valvemap::export valvemap::kinematics valvemap::plot
+  DEPS valvemap::base valvemap::log valvemap::signal valvemap::sim valvemap::runtime valvemap::export valvemap::kinematics valvemap::plot
        valvemap::stage valvemap::design valvemap::orifice)
 
 valvemap_add_test(NAME proof_test
-  SOURCES test/step_metrics_test.cc test/mrc_step_test.cc test/lffc_run_test.cc test/header_reader_test.cc
+  SOURCES test/step_metrics_test.cc test/mrc_step_test.cc test/lffc_score_test.cc test/lffc_run_test.cc
+          test/header_reader_test.cc
   DEPS valvemap::proof)

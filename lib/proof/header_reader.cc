@@ -186,7 +186,8 @@ Expected<RuntimeParameters> ParseExportedHeader(const std::string& text, const s
     Expected<Node> init = p.Initializer();
     if (!init) return std::unexpected(init.error());
     if (Expected<void> ok = p.Expect(";"); !ok) return std::unexpected(ok.error());
-    for (const char* suffix : {"_map", "_metering", "_first_order_inverse", "_zone", "_spool_controller"}) {
+    for (const char* suffix : {"_map", "_metering", "_first_order_inverse", "_zone", "_spool_controller",
+                               "_preview_s"}) {
       const std::string s = suffix;
       if (name.text.size() > s.size() && name.text.compare(name.text.size() - s.size(), s.size(), s) == 0) {
         declarations[s] = {type.text, *init};
@@ -240,6 +241,12 @@ Expected<RuntimeParameters> ParseExportedHeader(const std::string& text, const s
     s.voltage_max_V = c[12];
     s.command_limit_m = c[13];
     r.spool_controller = s;
+  }
+  Expected<const Declaration*> preview = find("_preview_s", "vm_real");
+  if (!preview) return std::unexpected(preview.error());
+  if (*preview) {
+    if (v = Numbers(p, **preview, 1); !v) return std::unexpected(v.error());
+    r.preview_s = (*v)[0];
   }
   Expected<const Declaration*> zone = find("_zone", "vm_zone");
   if (!zone) return std::unexpected(zone.error());

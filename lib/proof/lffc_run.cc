@@ -6,7 +6,7 @@
 #include <numbers>
 
 #include "design/thesis_controller.h"
-#include "proof/angular_velocity.h"
+#include "export/reference_model_lag.h"
 #include "proof/loop_parameters.h"
 #include "sim/rig_simulator.h"
 
@@ -104,23 +104,37 @@ std::vector<LffcCase> ThesisLffcMatrix() {
   return cases;
 }
 
-LffcResult RunLffcCase(const sim::Rig& rig, const vm_feedforward_controller& controller, const LffcCase& spec,
-                       const LffcOptions& options, std::uint64_t stream) {
+LffcScoringRules ScoringRules(const LffcOptions& options, const ArmGeometry& arm) {
+  LffcScoringRules rules;
+  rules.transient_s = options.transient_s;
+  rules.end_margin_rad = options.end_margin_rad;
+  rules.theta_min_rad = arm.theta_min_rad;
+  rules.theta_max_rad = arm.theta_max_rad;
+  rules.near_null_fraction = options.near_null_fraction;
+  rules.in_zone_fraction = options.in_zone_fraction;
+  rules.tip_link_length_m = options.tip_link_length_m;
+  return rules;
+}
+
+namespace {
+
+// One closed-loop run of `spec` with `params` (preview included) into `tr`; the figures are
+// scored afterwards.
+void SimulateLffcCase(const sim::Rig& rig, const vm_feedforward_controller& params, const LffcCase& spec,
+                      const LffcOptions& options, std::uint64_t stream, LffcTrace& tr) {
   const ArmGeometry& g = rig.arm.geometry;
   const double period = rig.integration.control_period_s;
   const bool sinusoid = spec.group == LffcGroup::kSinusoid;
   // Desired angle and velocity; where the arm starts (at rest) and how long the case runs.
-  double start = 0.0, duration = 0.0, peak_speed = 0.0;
+  double start = 0.0, duration = 0.0;
   const double centre = 0.5 * (g.theta_min_rad + g.theta_max_rad);
   const double omega = 2.0 * std::numbers::pi * spec.frequency_Hz;
   if (sinusoid) {
     start = centre - spec.amplitude_rad;
     duration = thesis::kSinusoidDuration_s;
-    peak_speed = spec.amplitude_rad * omega;
   } else {
     start = spec.velocity_rad_s > 0.0 ? g.theta_min_rad : g.theta_max_rad;
     duration = (g.theta_max_rad - g.theta_min_rad - options.end_margin_rad) / std::abs(spec.velocity_rad_s);
-    peak_speed = std::abs(spec.velocity_rad_s);
   }
   const auto desired_angle = [&](double t) {
     return sinusoid ? centre - spec.amplitude_rad * std::cos(omega * t) : start + spec.velocity_rad_s * t;
@@ -132,33 +146,23 @@ LffcResult RunLffcCase(const sim::Rig& rig, const vm_feedforward_controller& con
     return spec.supply_swing_Pa == 0.0 ? spec.supply_Pa
                                        : spec.supply_Pa + spec.supply_swing_Pa * Triangle(t, spec.supply_period_s);
   };
-
-  vm_feedforward_controller params = controller;
-  if (spec.reference == ReferenceModel::kEq511) {
-    const TransferFunction eq511{{thesis::kFastReferenceNumerator},
-                                 {std::begin(thesis::kFastReferenceDenominator),
-                                  std::end(thesis::kFastReferenceDenominator)}};
-    params.spool = WithReferenceModel(controller.spool, eq511);
-  }
   sim::RigSimulator simulator(rig, sim::Circuit::kCylinder,
                               sim::OperatingConditions{supply(0.0), options.temperature_degC, 0.0, start},
                               options.seed, stream);
   vm_feedforward_state state{};
-  LffcResult r;
-  r.spec = spec;
-  LffcTrace& tr = r.trace;
   const int periods = static_cast<int>(std::floor(duration / period)) + 1;
   for (int k = 0; k < periods; ++k) {
     const double t = k * period;
     simulator.SetSupplyPressure(supply(t));
     const sim::SensorReadings reading = simulator.Sense();
-    const vm_feedforward_input input{desired_velocity(t), reading.angle_rad, reading.supply_Pa,
-                                     reading.port_a_Pa,   reading.tank_Pa,   reading.spool_m};
+    // The trajectory is planned: its velocity preview_s ahead is known now.
+    const double ahead = params.preview_s > 0.0 ? desired_velocity(t + params.preview_s) : desired_velocity(t);
+    const vm_feedforward_input input{ahead, reading.angle_rad, reading.supply_Pa,
+                                     reading.port_a_Pa, reading.tank_Pa, reading.spool_m};
     vm_feedforward_output output{};
     vm_feedforward_step(&params, &state, &input, &output);
     simulator.Advance(output.voltage_V);
     tr.t_s.push_back(t);
-    tr.desired_rad_s.push_back(input.theta_dot_desired_rad_per_s);
     tr.desired_angle_rad.push_back(desired_angle(t));
     tr.measured_angle_rad.push_back(reading.angle_rad);
     tr.supply_Pa.push_back(reading.supply_Pa);
@@ -169,44 +173,43 @@ LffcResult RunLffcCase(const sim::Rig& rig, const vm_feedforward_controller& con
     tr.spool_m.push_back(reading.spool_m);
     tr.in_zone.push_back(static_cast<char>(output.in_zone != 0));
   }
-  tr.measured_rad_s = CentredSlope(tr.measured_angle_rad, period,
-                                   static_cast<int>(std::lround(kVelocityHalfWindow_s / period)));
+}
 
-  // The figures: evaluated periods, %RSRE, zone fraction.
-  const double t_end = duration - kVelocityHalfWindow_s;  // the slope's window stays inside the run
-  double sum = 0.0;
-  int in_zone = 0;
-  tr.rsre_pct.assign(tr.t_s.size(), 0.0);
-  tr.evaluated.assign(tr.t_s.size(), 0);
-  for (std::size_t k = 0; k < tr.t_s.size(); ++k) {
-    const double wd = tr.desired_rad_s[k];
-    // An arm that reached an end stop early (it ran fast) is not tracking anything any more.
-    const bool off_stops = tr.measured_angle_rad[k] > g.theta_min_rad + options.end_margin_rad &&
-                           tr.measured_angle_rad[k] < g.theta_max_rad - options.end_margin_rad;
-    const bool evaluated = tr.t_s[k] >= options.transient_s && tr.t_s[k] <= t_end && off_stops &&
-                           std::abs(wd) >= options.near_null_fraction * peak_speed && wd != 0.0;
-    if (!evaluated) continue;
-    const double rsre = 100.0 * std::abs(tr.measured_rad_s[k] - wd) / std::abs(wd);
-    tr.rsre_pct[k] = rsre;
-    tr.evaluated[k] = 1;
-    sum += rsre;
-    r.max_rsre_pct = std::max(r.max_rsre_pct, rsre);
-    in_zone += tr.in_zone[k];
-    ++r.evaluated_periods;
+LffcScore Score(LffcTrace& tr, const LffcScoringRules& rules) {
+  LffcScoreTrace scored;
+  const LffcScore score = ScoreLffcRecord(tr.t_s, tr.desired_angle_rad, tr.measured_angle_rad, tr.in_zone, rules, &scored);
+  tr.desired_rad_s = std::move(scored.desired_rad_s);
+  tr.measured_rad_s = std::move(scored.measured_rad_s);
+  tr.rsre_pct = std::move(scored.rsre_pct);
+  tr.evaluated = std::move(scored.evaluated);
+  return score;
+}
+
+}  // namespace
+
+LffcResult RunLffcCase(const sim::Rig& rig, const vm_feedforward_controller& controller, const LffcCase& spec,
+                       const LffcOptions& options, std::uint64_t stream) {
+  vm_feedforward_controller params = controller;
+  if (spec.reference == ReferenceModel::kEq511) {
+    const TransferFunction eq511{{thesis::kFastReferenceNumerator},
+                                 {std::begin(thesis::kFastReferenceDenominator),
+                                  std::end(thesis::kFastReferenceDenominator)}};
+    params.spool = WithReferenceModel(controller.spool, eq511);
+    // The preview is the lag of the reference model the loop runs.
+    if (controller.preview_s > 0.0) params.preview_s = ReferenceModelLag_s(params.spool);
   }
-  if (r.evaluated_periods > 0) {
-    r.mean_rsre_pct = sum / r.evaluated_periods;
-    r.in_zone_fraction = static_cast<double>(in_zone) / r.evaluated_periods;
-  }
-  r.in_zone = r.evaluated_periods > 0 && r.in_zone_fraction >= options.in_zone_fraction;
-  // Drift: mean angle error over the last 0.1 s (the RVDT's noise averaged out).
-  const std::size_t tail = std::min<std::size_t>(tr.t_s.size(), static_cast<std::size_t>(std::lround(0.1 / period)));
-  for (std::size_t k = tr.t_s.size() - tail; k < tr.t_s.size(); ++k) {
-    r.drift_rad += (tr.measured_angle_rad[k] - tr.desired_angle_rad[k]) / static_cast<double>(tail);
-  }
-  for (std::size_t k = 0; k < tr.t_s.size(); ++k) {
-    r.tip_error_m = std::max(r.tip_error_m, options.tip_link_length_m * std::abs(std::sin(tr.measured_angle_rad[k]) -
-                                                                              std::sin(tr.desired_angle_rad[k])));
+  if (!options.preview) params.preview_s = 0.0;
+  const LffcScoringRules rules = ScoringRules(options, rig.arm.geometry);
+  LffcResult r;
+  r.spec = spec;
+  r.preview_s = params.preview_s;
+  SimulateLffcCase(rig, params, spec, options, stream, r.trace);
+  static_cast<LffcScore&>(r) = Score(r.trace, rules);
+  if (params.preview_s > 0.0) {
+    params.preview_s = 0.0;
+    LffcTrace without;
+    SimulateLffcCase(rig, params, spec, options, stream, without);
+    r.without_preview = Score(without, rules);
   }
   return r;
 }

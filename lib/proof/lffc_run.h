@@ -4,16 +4,12 @@
 // Sec. 5.5: constant angular velocity (24 cases), sinusoidal velocity (3), varying supply
 // pressure with the reference models of eq 2.39 and eq 5.11.
 //
-// How a case is judged (the thesis states no filter or window; these are this toolkit's):
-//  - measured angular velocity: centred least-squares slope of the RVDT readings over 0.2 s
-//    (angular_velocity.h), read every control period;
-//  - %RSRE per period: 100 |w_measured - w_desired| / |w_desired| (eq 3.15 with the desired
-//    velocity as the reference: a stalled arm reads 100 %, not infinity);
-//  - evaluated periods: after the start transient (the first 0.5 s of motion), while the
-//    desired motion lasts (constant cases stop 0.5 deg before the far end stop) and the arm is
-//    more than 0.5 deg from either end stop, and for the sinusoids only where |w_desired| >= 20 %
-//    of its peak (the thesis zeroed the near-null values);
-//  - a case is in the zone when the runtime reports in_zone for >= 90 % of its evaluated periods.
+// How a case is judged: lffc_score.h (the same function scores recorded runs).
+//
+// Preview (runtime/feedforward_controller.h): the desired trajectory of every case is known
+// ahead, so the runner passes the controller the desired angular velocity at t + preview_s, the
+// lag of the reference model the case runs (export/reference_model_lag.h). With preview on, each
+// case also runs without it (same noise stream), and both sets of figures are reported.
 #pragma once
 
 #include <cstdint>
@@ -22,6 +18,7 @@
 #include <vector>
 
 #include "base/error.h"
+#include "proof/lffc_score.h"
 #include "proof/thesis_results.h"
 #include "runtime/runtime.h"
 #include "sim/rig.h"
@@ -59,9 +56,13 @@ struct LffcOptions {
                                     // the rig's 0.6 m centre of mass (a uniform link; the thesis
                                     // prints no length)
   std::uint64_t seed = 1;
+  bool preview = true;  // command the flow for t + the reference model's lag; false: the thesis's controller
 
   Expected<void> Validate() const;
 };
+
+// The scoring rules of these options on the rig's range of motion.
+LffcScoringRules ScoringRules(const LffcOptions& options, const ArmGeometry& arm);
 
 // One sample per control period.
 struct LffcTrace {
@@ -70,15 +71,11 @@ struct LffcTrace {
   std::vector<char> in_zone, evaluated;
 };
 
-struct LffcResult {
+// The figures (LffcScore: with preview when it is on) and the record they were read from.
+struct LffcResult : LffcScore {
   LffcCase spec;
-  double mean_rsre_pct = 0.0;      // over the evaluated periods
-  double max_rsre_pct = 0.0;
-  int evaluated_periods = 0;
-  double in_zone_fraction = 0.0;   // of the evaluated periods
-  bool in_zone = false;            // in_zone_fraction >= options.in_zone_fraction
-  double drift_rad = 0.0;          // measured - desired angle at the end of the run
-  double tip_error_m = 0.0;        // max |L (sin theta - sin theta_d)| over the run
+  double preview_s = 0.0;                    // the preview the controller ran with [s]
+  std::optional<LffcScore> without_preview;  // the same case with preview_s = 0 (preview on only)
   LffcTrace trace;
 };
 
@@ -88,7 +85,9 @@ struct LffcResult {
 // each reference model.
 std::vector<LffcCase> ThesisLffcMatrix();
 
-// Runs one case, noise stream `stream`. Precondition: the controller's structs are usable.
+// Runs one case, noise stream `stream`, with the controller's preview_s (the reference model's lag
+// when the case swaps it for eq 5.11) when options.preview holds, else with none; with preview
+// also without it. Precondition: the controller's structs are usable.
 LffcResult RunLffcCase(const sim::Rig& rig, const vm_feedforward_controller& controller, const LffcCase& spec,
                        const LffcOptions& options, std::uint64_t stream);
 

@@ -73,6 +73,7 @@ vm_feedforward_controller MakeFeedforwardController(const RuntimeParameters& par
     c.zone.empty = 1;
   }
   c.spool = *parameters.spool_controller;
+  c.preview_s = parameters.preview_s;
   return c;
 }
 

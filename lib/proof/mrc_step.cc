@@ -34,8 +34,12 @@ SpoolStepResult RunSpoolStep(const vm_spool_controller& controller, const SpoolP
     tr.voltage_V.push_back(voltage);
     sample = plant(voltage);
   }
-  r.spool = MeasureStep(tr.t_s, tr.true_m, step_time_s, 0.0, step_m);
-  r.reference = MeasureStep(tr.t_s, tr.reference_m, step_time_s, 0.0, step_m);
+  // The step as a recording shows it (the first period with the new command), as score-step reads it.
+  const std::optional<StepMetrics> spool = MeasureCommandedStep(tr.t_s, tr.command_m, tr.true_m);
+  const std::optional<StepMetrics> reference = MeasureCommandedStep(tr.t_s, tr.command_m, tr.reference_m);
+  VALVEMAP_CHECK(spool && reference);  // step_m != 0 inside the record
+  r.spool = *spool;
+  r.reference = *reference;
   return r;
 }
 

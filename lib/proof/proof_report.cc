@@ -32,6 +32,14 @@ struct LffcSummary {
   int in_zone = 0, in_zone_ok = 0, sines = 0, sines_ok = 0;
 };
 
+// The preview of the first case with `reference`, 0 when none runs it.
+double PreviewOf(const std::vector<LffcResult>& results, ReferenceModel reference) {
+  for (const LffcResult& r : results) {
+    if (r.spec.reference == reference) return r.preview_s;
+  }
+  return 0.0;
+}
+
 LffcSummary Summarise(const std::vector<LffcResult>& results) {
   LffcSummary s;
   for (const LffcResult& r : results) {
@@ -62,15 +70,20 @@ std::string LffcTable(const std::vector<LffcResult>& results, const LffcOptions&
   std::string t;
   t += Line("LFFC on the virtual rig (runtime vm_feedforward_step, 1 ms), oil %.1f degC, seed %llu\n",
             options.temperature_degC, static_cast<unsigned long long>(options.seed));
-  t += "velocity: centred least-squares slope of the RVDT over 0.2 s; %RSRE = 100 |w - w_d| / |w_d|;\n"
+  t += results.empty() || !options.preview
+           ? std::string("preview: none (the thesis's controller)\n")
+           : Line("preview: the desired velocity %.1f ms ahead (the reference model's lag; eq 5.11 cases: %.1f ms)\n",
+                  1e3 * PreviewOf(results, ReferenceModel::kDesigned), 1e3 * PreviewOf(results, ReferenceModel::kEq511));
+  t += "velocity (measured and desired): centred least-squares slope of the angle over 0.2 s;\n"
+       "%RSRE = 100 |w - w_d| / |w_d|; "
        "evaluated after the first " + Line("%.2f", options.transient_s) +
        " s and off the end stops, sinusoids where |w_d| >= " + Line("%.0f", 100.0 * options.near_null_fraction) +
        " % of the peak; in zone: >= " + Line("%.0f", 100.0 * options.in_zone_fraction) +
        " % of the evaluated periods\n\n";
-  t += Line("%-24s %-8s %-10s %10s %10s %8s %5s %10s\n", "case", "Ps", "reference", "mean", "max", "in zone",
-            "zone", "thesis");
-  t += Line("%-24s %-8s %-10s %10s %10s %8s %5s %10s\n", "", "[MPa]", "model", "[%RSRE]", "[%RSRE]", "[%]", "",
-            "[%RSRE]");
+  t += Line("%-24s %-8s %-10s %10s %10s %8s %5s %10s %12s\n", "case", "Ps", "reference", "mean", "max", "in zone",
+            "zone", "thesis", "no preview");
+  t += Line("%-24s %-8s %-10s %10s %10s %8s %5s %10s %12s\n", "", "[MPa]", "model", "[%RSRE]", "[%RSRE]", "[%]", "",
+            "[%RSRE]", "mean [%RSRE]");
   for (const LffcResult& r : results) {
     const LffcCase& c = r.spec;
     const std::string thesis = c.thesis_pct                                  ? Line("%.2f", *c.thesis_pct)
@@ -81,14 +94,19 @@ std::string LffcTable(const std::vector<LffcResult>& results, const LffcOptions&
                                ? Line("%.2f-%.2f", (c.supply_Pa - c.supply_swing_Pa) * 1e-6,
                                       (c.supply_Pa + c.supply_swing_Pa) * 1e-6)
                                : Line("%.2f", c.supply_Pa * 1e-6);
-    t += Line("%-24s %-8s %-10s %10.2f %10.2f %8.1f %5s %10s\n", c.name.c_str(), ps.c_str(),
+    const std::string no_preview = r.without_preview ? Line("%.2f", r.without_preview->mean_rsre_pct) : std::string("-");
+    t += Line("%-24s %-8s %-10s %10.2f %10.2f %8.1f %5s %10s %12s\n", c.name.c_str(), ps.c_str(),
               c.reference == ReferenceModel::kDesigned ? "designed" : "eq 5.11", r.mean_rsre_pct, r.max_rsre_pct,
-              100.0 * r.in_zone_fraction, r.in_zone ? "yes" : "OUT", thesis.c_str());
+              100.0 * r.in_zone_fraction, r.in_zone ? "yes" : "OUT", thesis.c_str(), no_preview.c_str());
     if (c.group == LffcGroup::kSinusoid) {
       t += Line("%-24s drift after %.0f s %+.2f deg (thesis ~%.0f deg), tip vertical error max %.1f cm "
                 "(thesis < %.0f cm, link %.2f m)\n",
                 "", r.trace.t_s.back(), r.drift_rad / thesis::kDegree_rad, thesis::kSinusoidDrift_rad / thesis::kDegree_rad,
                 100.0 * r.tip_error_m, 100.0 * thesis::kSinusoidTipError_m, options.tip_link_length_m);
+      if (r.without_preview) {
+        t += Line("%-24s without preview: drift %+.2f deg, tip vertical error max %.1f cm\n", "",
+                  r.without_preview->drift_rad / thesis::kDegree_rad, 100.0 * r.without_preview->tip_error_m);
+      }
     }
   }
   const LffcSummary s = Summarise(results);
@@ -103,11 +121,15 @@ nlohmann::ordered_json LffcJson(const std::vector<LffcResult>& results, const Lf
   d["temperature_degC"] = options.temperature_degC;
   d["seed"] = options.seed;
   d["method"] = {
-      {"velocity_filter", "centred least-squares slope of the RVDT readings over 0.2 s (every 1 ms period)"},
+      {"velocity_filter", "centred least-squares slope over 0.2 s (every 1 ms period) of the RVDT readings and of "
+                          "the desired angle"},
+      {"preview", options.preview ? "the controller is given the desired velocity preview_s ahead (the lag of the "
+                                    "reference model it runs); the *_no_preview fields: the same case without"
+                                  : "none"},
       {"rsre", "100 |w_measured - w_desired| / |w_desired| per period (eq 3.15, desired as reference)"},
-      {"evaluated", Line("after the first %g s; constant cases until the desired motion ends %g deg short of the "
-                         "far stop (minus the filter's half window); only while the arm is more than that from "
-                         "either stop; sinusoids where |w_desired| >= %g of its peak",
+      {"evaluated", Line("after the first %g s; where the filter's window lies inside the record (constant cases "
+                         "end %g deg short of the far stop); only while the arm is more than that from either "
+                         "stop; where |w_desired| >= %g of its peak over the record",
                          options.transient_s, options.end_margin_rad / thesis::kDegree_rad,
                          options.near_null_fraction)},
       {"in_zone_rule", Line("in_zone when the runtime reports in_zone for >= %g of the evaluated periods",
@@ -141,6 +163,17 @@ nlohmann::ordered_json LffcJson(const std::vector<LffcResult>& results, const Lf
     if (c.group == LffcGroup::kSinusoid) {
       j["drift_deg"] = r.drift_rad / thesis::kDegree_rad;
       j["tip_error_m"] = r.tip_error_m;
+    }
+    j["preview_s"] = r.preview_s;
+    if (r.without_preview) {
+      const LffcScore& w = *r.without_preview;
+      j["mean_rsre_no_preview_pct"] = w.mean_rsre_pct;
+      j["max_rsre_no_preview_pct"] = w.max_rsre_pct;
+      j["in_zone_fraction_no_preview"] = w.in_zone_fraction;
+      if (c.group == LffcGroup::kSinusoid) {
+        j["drift_no_preview_deg"] = w.drift_rad / thesis::kDegree_rad;
+        j["tip_error_no_preview_m"] = w.tip_error_m;
+      }
     }
     cases.push_back(j);
   }
@@ -190,11 +223,12 @@ Expected<std::vector<std::string>> WriteLffcRecordings(const std::vector<LffcRes
     const LffcTrace& tr = r.trace;
     const auto flags = [](const std::vector<char>& v) { return std::vector<double>(v.begin(), v.end()); };
     const std::vector<OutputColumn> columns = {
-        {"t", "s", tr.t_s, 10},
+        // What `valvesim score-lffc` reads the figures from, round-trip exact (17 digits, rad).
+        {"t", "s", tr.t_s, 17},
+        {"theta_d", "rad", tr.desired_angle_rad, 17},
+        {"theta", "rad", tr.measured_angle_rad, 17},
         {"w_d", "rad/s", tr.desired_rad_s, 7},
         {"w", "rad/s", tr.measured_rad_s, 7},
-        {"theta_d", "deg", tr.desired_angle_rad, 7},
-        {"theta", "deg", tr.measured_angle_rad, 7},
         {"ps", "MPa", tr.supply_Pa, 7},
         {"p1", "MPa", tr.blank_Pa, 7},
         {"dp", "MPa", tr.dp_Pa, 7},
@@ -205,7 +239,9 @@ Expected<std::vector<std::string>> WriteLffcRecordings(const std::vector<LffcRes
         {"evaluated", "", flags(tr.evaluated), 1},
         {"rsre_pct", "", tr.rsre_pct, 6}};
     const std::string path = (std::filesystem::path(directory) / ("lffc_" + r.spec.name + ".csv")).string();
-    if (Expected<void> written = WriteRecording(path, {{"case", r.spec.name}, {"group", ToString(r.spec.group)}}, columns);
+    const std::vector<std::pair<std::string, std::string>> metadata = {
+        {"case", r.spec.name}, {"group", ToString(r.spec.group)}, {"preview_s", Line("%.17g", r.preview_s)}};
+    if (Expected<void> written = WriteRecording(path, metadata, columns);
         !written) {
       return std::unexpected(written.error());
     }
@@ -278,6 +314,23 @@ Expected<std::vector<std::string>> WriteMrcStepPlots(const MrcStepSummary& summa
     if (Expected<void> written = WriteChart(chart, directory, "mrc_step_" + c.name, paths); !written) {
       return std::unexpected(written.error());
     }
+  }
+  return paths;
+}
+
+Expected<std::vector<std::string>> WriteMrcStepRecordings(const MrcStepSummary& summary, const std::string& directory) {
+  if (Expected<void> made = MakeDirectory(directory); !made) return std::unexpected(made.error());
+  std::vector<std::string> paths;
+  for (const MrcStepCase& c : summary.cases) {
+    const SpoolStepTrace& tr = c.result.trace;
+    const std::vector<OutputColumn> columns = {{"t", "s", tr.t_s, 17},          {"x_cmd", "m", tr.command_m, 17},
+                                               {"x", "m", tr.true_m, 17},        {"x_ref", "mm", tr.reference_m, 7},
+                                               {"x_lvdt", "mm", tr.measured_m, 7}, {"v", "V", tr.voltage_V, 7}};
+    const std::string path = (std::filesystem::path(directory) / ("mrc_step_" + c.name + ".csv")).string();
+    if (Expected<void> written = WriteRecording(path, {{"case", c.name}}, columns); !written) {
+      return std::unexpected(written.error());
+    }
+    paths.push_back(path);
   }
   return paths;
 }

@@ -4,12 +4,17 @@
 // `valvesim lffc --json` / `-o FILE`, schema valvemap/lffc/1:
 //   provenance                  tool, version, inputs (documents, SHA-256), options, date
 //   temperature_degC, seed      of the run
-//   method                      {velocity_filter, rsre, evaluated, in_zone_rule, tip_link_length_m}
+//   method                      {velocity_filter, preview, rsre, evaluated, in_zone_rule, tip_link_length_m}
 //                               (text: how the figures are read, lffc_run.h)
 //   cases[]                     {name, group, reference_model, supply_Pa, velocity_rad_s,
 //                                frequency_Hz, mean_rsre_pct, max_rsre_pct, evaluated_s,
 //                                in_zone_fraction, in_zone, thesis_pct (where the thesis prints
-//                                one), drift_deg and tip_error_m (sinusoids)}
+//                                one), drift_deg and tip_error_m (sinusoids), preview_s (the
+//                                controller's preview, 0 without), and with preview on the same
+//                                case without it: mean_rsre_no_preview_pct, max_rsre_no_preview_pct,
+//                                in_zone_fraction_no_preview, drift_no_preview_deg and
+//                                tip_error_no_preview_m (sinusoids)}
+//                                (every figure with preview when it is on)
 //   summary                     {in_zone_cases, in_zone_within_10pct, sinusoids_within_thesis}
 // `valvesim mrc-step --json`, schema valvemap/mrc-step/1:
 //   provenance, temperature_degC, seed
@@ -39,9 +44,11 @@ Expected<std::vector<std::string>> WriteLffcPlots(const std::vector<LffcResult>&
                                                   const std::string& directory);
 
 // <directory>/lffc_<name>.csv per case, one row per control period in the rig-log format
-// (log/csv_writer.h): t [s], w_d, w [rad/s] (desired, measured), theta_d, theta [deg], ps, p1,
-// dp [MPa] (supply, blank side, the active edge's drop), q_d [L/min] (desired blank-side flow),
-// x_cmd, x [mm] (spool command, LVDT), in_zone, evaluated (0/1), rsre_pct (%RSRE of the period).
+// (log/csv_writer.h), metadata case, group, preview_s: t [s], theta_d, theta [rad] (desired, measured;
+// these three to 17 digits, so `valvesim score-lffc` reads the figures back exactly), w_d, w [rad/s]
+// (desired, measured: the scoring filter's), ps, p1, dp [MPa] (supply, blank side, the active
+// edge's drop), q_d [L/min] (desired blank-side flow), x_cmd, x [mm] (spool command, LVDT),
+// in_zone, evaluated (0/1), rsre_pct (%RSRE of the period).
 Expected<std::vector<std::string>> WriteLffcRecordings(const std::vector<LffcResult>& results,
                                                        const std::string& directory);
 
@@ -49,5 +56,11 @@ std::string MrcStepTable(const MrcStepSummary& summary, const MrcStepOptions& op
 nlohmann::ordered_json MrcStepJson(const MrcStepSummary& summary, const MrcStepOptions& options);
 // <directory>/mrc_step_<name>.png per case: command, reference model and spool [mm] against time.
 Expected<std::vector<std::string>> WriteMrcStepPlots(const MrcStepSummary& summary, const std::string& directory);
+// <directory>/mrc_step_<name>.csv per case, one row per control period (rig-log format): t [s],
+// x_cmd [m] (command), x [m] (the true spool position the figures are read from: the LVDT's
+// noise is no property of the controller), these three to 17 digits so `valvesim score-step`
+// reads the figures back exactly; x_ref [mm] (reference model), x_lvdt [mm] (the reading the
+// controller used), v [V].
+Expected<std::vector<std::string>> WriteMrcStepRecordings(const MrcStepSummary& summary, const std::string& directory);
 
 }  // namespace valvemap::proof

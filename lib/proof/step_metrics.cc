@@ -54,4 +54,19 @@ StepMetrics MeasureStep(std::span<const double> t, std::span<const double> y, do
   return m;
 }
 
+std::optional<CommandStep> FindCommandStep(std::span<const double> t, std::span<const double> command) {
+  VALVEMAP_CHECK(t.size() == command.size());
+  for (std::size_t k = 1; k < command.size(); ++k) {
+    if (command[k] != command[0]) return CommandStep{k, t[k], command[0], command[k] - command[0]};
+  }
+  return std::nullopt;
+}
+
+std::optional<StepMetrics> MeasureCommandedStep(std::span<const double> t, std::span<const double> command,
+                                                std::span<const double> y) {
+  const std::optional<CommandStep> step = FindCommandStep(t, command);
+  if (!step) return std::nullopt;
+  return MeasureStep(t, y, step->time_s, step->initial, step->step);
+}
+
 }  // namespace valvemap::proof

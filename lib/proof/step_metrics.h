@@ -2,6 +2,7 @@
 // rise time, overshoot, steady-state error and settling time, read from the record itself.
 #pragma once
 
+#include <optional>
 #include <span>
 
 namespace valvemap::proof {
@@ -21,5 +22,20 @@ struct StepMetrics {
 // Precondition: t_s.size() == y.size() >= 2, step != 0, final_fraction in (0, 1).
 StepMetrics MeasureStep(std::span<const double> t_s, std::span<const double> y, double step_time_s,
                         double initial, double step, double band = 0.02, double final_fraction = 0.1);
+
+// The step of a commanded record: the first sample whose command differs from the first one.
+struct CommandStep {
+  std::size_t index = 0;      // first sample of the new command
+  double time_s = 0.0;        // t_s[index]
+  double initial = 0.0;       // command before it (the response's value at rest)
+  double step = 0.0;          // new command - initial
+};
+// nullopt when the command never changes. Precondition: t_s.size() == command.size().
+std::optional<CommandStep> FindCommandStep(std::span<const double> t_s, std::span<const double> command);
+
+// MeasureStep of `y` for the step FindCommandStep finds in `command` (the live spool steps and
+// recorded ones, `valvesim score-step`, are read alike). nullopt when the command never changes.
+std::optional<StepMetrics> MeasureCommandedStep(std::span<const double> t_s, std::span<const double> command,
+                                                std::span<const double> y);
 
 }  // namespace valvemap::proof

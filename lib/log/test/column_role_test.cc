@@ -26,6 +26,8 @@ const std::vector<std::pair<std::string, Role>> kAliases = {
     {"theta", Role::kAngle},      {"angle", Role::kAngle},
     {"cyl", Role::kCylinder},     {"cylinder", Role::kCylinder}, {"stroke", Role::kCylinder},
     {"actuator", Role::kCylinder}, {"piston", Role::kCylinder},  {"rod position", Role::kCylinder},
+    {"theta_d", Role::kDesiredAngle}, {"desired angle", Role::kDesiredAngle}, {"theta_ref", Role::kDesiredAngle},
+    {"x_cmd", Role::kSpoolCommand}, {"spool command", Role::kSpoolCommand}, {"x_d", Role::kSpoolCommand},
 };
 
 TEST(RoleFromAlias, MapsEveryAlias) {
@@ -65,7 +67,7 @@ TEST(Role, NamesRoundTripAndQuantitiesMatchTheRoles) {
       {"p1", Quantity::kPressure},    {"p2", Quantity::kPressure}, {"ps", Quantity::kPressure},
       {"pt", Quantity::kPressure},    {"q", Quantity::kFlow},      {"v", Quantity::kVoltage},
       {"temp", Quantity::kTemperature}, {"theta", Quantity::kAngle},
-      {"cyl", Quantity::kLength}};
+      {"cyl", Quantity::kLength},     {"theta_d", Quantity::kAngle}, {"x_cmd", Quantity::kLength}};
   ASSERT_EQ(AllRoles().size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i) {
     const Role role = AllRoles()[i];

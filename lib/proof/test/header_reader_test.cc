@@ -63,6 +63,8 @@ TEST(HeaderReader, ReadsBackExactlyWhatExportWrote) {
   ASSERT_TRUE(read->zone && read->spool_controller);
   EXPECT_EQ(Values(*read->zone), Values(*written->zone));
   EXPECT_EQ(Values(*read->spool_controller), Values(*written->spool_controller));
+  EXPECT_GT(written->preview_s, 0.0);
+  EXPECT_EQ(read->preview_s, written->preview_s);
 }
 
 TEST(HeaderReader, BrokenHeaderNamesLineAndColumn) {

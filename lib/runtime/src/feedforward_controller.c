@@ -5,7 +5,7 @@ vm_status vm_feedforward_step(const vm_feedforward_controller* params,
                               vm_feedforward_state* state, const vm_feedforward_input* input,
                               vm_feedforward_output* output) {
   vm_status status;
-  vm_real velocity = 0, flow, spool = 0, dp = 0, voltage = 0;
+  vm_real velocity = 0, flow, spool = 0, dp = 0, voltage = 0, theta;
   if (output == 0) return VM_STATUS_INVALID_ARGUMENT;
   output->voltage_V = 0;
   output->spool_command_m = 0;
@@ -14,8 +14,20 @@ vm_status vm_feedforward_step(const vm_feedforward_controller* params,
   output->dp_Pa = 0;
   output->in_zone = 0;
   if (params == 0 || state == 0 || input == 0) return VM_STATUS_INVALID_ARGUMENT;
-  status = vm_actuator_velocity_from_angular_velocity(
-      &params->arm, input->theta_rad, input->theta_dot_desired_rad_per_s, &velocity);
+  if (!vm_is_finite(params->preview_s) || !(params->preview_s >= 0)) {
+    return VM_STATUS_INVALID_ARGUMENT;
+  }
+  /* Kinematics where the arm will be when the spool delivers this flow, kept inside the range of
+   * motion (a prediction past a stop is no measurement out of range: no CLAMPED flag for it);
+   * without preview, or for a measured angle outside the range, exactly the measured angle. */
+  theta = input->theta_rad;
+  if (params->preview_s > 0 && theta >= params->arm.theta_min_rad &&
+      theta <= params->arm.theta_max_rad) {
+    theta = vm_clamp(theta + params->preview_s * input->theta_dot_desired_rad_per_s,
+                     params->arm.theta_min_rad, params->arm.theta_max_rad);
+  }
+  status = vm_actuator_velocity_from_angular_velocity(&params->arm, theta,
+                                                      input->theta_dot_desired_rad_per_s, &velocity);
   flow = params->arm.piston_area_m2 * velocity; /* leakage neglected (Sec. 5.2) */
   status |= vm_spool_from_blank_flow(&params->metering, flow, input->supply_Pa, input->blank_Pa,
                                      input->tank_Pa, &spool, &dp);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "runtime/runtime.h"
 #include "runtime_fixture.h"
@@ -199,6 +200,51 @@ TEST(FeedforwardControllerTest, OnePeriodComposesTheStages) {
             VM_STATUS_OUT_OF_ZONE);
   EXPECT_EQ(out.in_zone, 0);
   EXPECT_LT(out.spool_command_m, 0);
+}
+
+// Preview: the caller passes the desired velocity at t + preview_s; the kinematics (eq 4.21) are
+// evaluated at the angle the arm reaches by then, theta + preview_s w_d, kept inside the range.
+TEST(FeedforwardControllerTest, PreviewEvaluatesTheKinematicsAheadAndZeroIsTheThesisController) {
+  const ModifiedOrifice model = ThesisOrifice();
+  const ArmGeometry g = TestArmGeometry();
+  vm_feedforward_controller c{};
+  c.arm = RuntimeArm(g, kTestPistonArea_m2);
+  c.metering.meter_in = RuntimeMap(model);
+  c.metering.meter_out = RuntimeMap(model);
+  c.zone = SquareZoneWithHole();
+  c.spool = StaticTestController(0);
+  const double w = 0.2, theta = 0.1, preview = 0.06;
+  const vm_feedforward_input in = {static_cast<vm_real>(w), static_cast<vm_real>(theta), 7e6, 3e6, 0, 0};
+  vm_feedforward_state state{};
+  vm_feedforward_output now{}, ahead{};
+  const vm_status status_now = vm_feedforward_step(&c, &state, &in, &now);
+  c.preview_s = static_cast<vm_real>(preview);
+  vm_feedforward_state state_ahead{};
+  const vm_status status_ahead = vm_feedforward_step(&c, &state_ahead, &in, &ahead);
+  EXPECT_EQ(status_ahead, status_now);
+  EXPECT_TRUE(IsNearRelative(now.flow_desired_m3_per_s,
+                             kTestPistonArea_m2 * CylinderVelocityFromAngularVelocity(g, theta, w),
+                             16 * kRealEpsilon, "desired flow, no preview [m^3/s]"));
+  EXPECT_TRUE(IsNearRelative(ahead.flow_desired_m3_per_s,
+                             kTestPistonArea_m2 * CylinderVelocityFromAngularVelocity(g, theta + preview * w, w),
+                             16 * kRealEpsilon, "desired flow at the previewed angle [m^3/s]"));
+  EXPECT_NE(ahead.flow_desired_m3_per_s, now.flow_desired_m3_per_s);
+  // Near the top stop the prediction stops at the stop, without a CLAMPED flag (the measured
+  // angle is inside the range).
+  const vm_feedforward_input top = {static_cast<vm_real>(w), static_cast<vm_real>(g.theta_max_rad - 1e-3), 7e6,
+                                    3e6, 0, 0};
+  vm_feedforward_state state_top{};
+  EXPECT_EQ(vm_feedforward_step(&c, &state_top, &top, &ahead) & VM_STATUS_CLAMPED, 0);
+  EXPECT_TRUE(IsNearRelative(ahead.flow_desired_m3_per_s,
+                             kTestPistonArea_m2 * CylinderVelocityFromAngularVelocity(g, g.theta_max_rad, w),
+                             16 * kRealEpsilon, "desired flow at the stop [m^3/s]"));
+  // A negative or non-finite preview is an unusable parameter struct: zero outputs.
+  for (const double bad : {-1e-3, std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
+    c.preview_s = static_cast<vm_real>(bad);
+    EXPECT_EQ(vm_feedforward_step(&c, &state, &in, &ahead), VM_STATUS_INVALID_ARGUMENT);
+    EXPECT_EQ(ahead.voltage_V, 0);
+    EXPECT_EQ(ahead.flow_desired_m3_per_s, 0);
+  }
 }
 
 }  // namespace

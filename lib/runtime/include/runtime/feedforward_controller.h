@@ -2,7 +2,15 @@
  * period: desired arm angular velocity -> actuator velocity (eq 4.21) -> desired blank-side flow
  * (piston area, leakage neglected, Sec. 5.2) -> signed spool position (inverse map with
  * bidirectional metering, Sec. 5.3, Fig. 5.7) -> model-reference spool controller (Sec. 2.3)
- * -> valve voltage. */
+ * -> valve voltage.
+ *
+ * Preview (thesis future work 1, one step further): the spool reaches its command only after the
+ * reference model's lag, so the flow commanded now arrives about preview_s later. The desired
+ * trajectory of a planned motion is known ahead, so the caller passes the desired angular
+ * velocity at t + preview_s instead of at t, and the controller evaluates the kinematics (eq 4.21)
+ * at the angle the arm is expected to have by then, theta + preview_s theta_d'(t + preview_s).
+ * The controller cannot see the future itself: reading the trajectory ahead is the caller's part.
+ * preview_s = 0 is the thesis's controller exactly (the desired velocity now, the angle now). */
 #ifndef VM_RUNTIME_FEEDFORWARD_CONTROLLER_H
 #define VM_RUNTIME_FEEDFORWARD_CONTROLLER_H
 
@@ -21,6 +29,14 @@ typedef struct vm_feedforward_controller {
   vm_metering metering;
   vm_zone zone;  /* checked on the meter-in side's (dP, Q), and on the meter-out side's */
   vm_spool_controller spool;
+  /* Preview time T_p (s), >= 0: the lag of the spool reference model, written by `valvemap export`
+   * as <prefix>_preview_s. Its mean delay (centroid of the impulse response h[j] = C A^(j-1) B,
+   * the reference model as vm_spool_controller_step runs it, period T):
+   *   T_p = T sum_j j h[j] / sum_j h[j] = T C (I - A)^-2 B / (C (I - A)^-1 B)
+   * A slow command r(t) comes out of the model as about r(t - T_p) (the phase of the model at
+   * low frequency is -w T_p), so commanding r(t + T_p) puts x_ref on r(t).
+   * 0: no preview. */
+  vm_real preview_s;
 } vm_feedforward_controller;
 
 typedef struct vm_feedforward_state {
@@ -29,7 +45,7 @@ typedef struct vm_feedforward_state {
 
 /* Measurements and the operator's demand for one period (SI). */
 typedef struct vm_feedforward_input {
-  vm_real theta_dot_desired_rad_per_s;
+  vm_real theta_dot_desired_rad_per_s; /* desired at t + params->preview_s (rad/s) */
   vm_real theta_rad;        /* measured arm angle (RVDT), rad */
   vm_real supply_Pa;
   vm_real blank_Pa;         /* blank (piston) side of the actuator */
@@ -47,7 +63,8 @@ typedef struct vm_feedforward_output {
 } vm_feedforward_output;
 
 /* One control period. The status ORs those of the stages; VM_STATUS_OUT_OF_ZONE also when the
- * operating point is outside the zone. Outputs are always finite. */
+ * operating point is outside the zone. A preview_s that is negative or not finite:
+ * VM_STATUS_INVALID_ARGUMENT and zero outputs. Outputs are always finite. */
 vm_status vm_feedforward_step(const vm_feedforward_controller* params,
                               vm_feedforward_state* state, const vm_feedforward_input* input,
                               vm_feedforward_output* output);
