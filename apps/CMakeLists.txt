@@ -32,6 +32,7 @@ valvemap_add_tool(NAME valvesim
            valvesim/primary_static_command.cc valvesim/primary_step_command.cc
            valvesim/primary_ramp_command.cc valvesim/main_step_command.cc valvesim/sinusoid_command.cc
            valvesim/rig_command.cc valvesim/mrc_step_command.cc valvesim/lffc_command.cc
+           valvesim/score_lffc_command.cc valvesim/score_step_command.cc
            valvesim/bundled_pipeline.cc
   DEPS valvemap::sim valvemap::proof valvemap::pipeline)
 # The closed-loop commands' no-argument mode runs the checkout's bundled data/pipeline.toml.
