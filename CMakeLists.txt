@@ -43,6 +43,10 @@ if(NOT VALVEMAP_RUNTIME_ONLY)
   find_package(nlohmann_json 3.10 REQUIRED)
   find_package(OpenSSL REQUIRED COMPONENTS Crypto)
   find_package(tomlplusplus 3 REQUIRED)  # lib/regress: the regression manifest (TOML)
+  # lib/log: MATLAB MAT-files (matio, which reads v7.3 through HDF5) and HDF5 recordings.
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
+  find_package(HDF5 REQUIRED COMPONENTS C)
   if(VALVEMAP_BUILD_TESTS)
     find_package(LibXml2 REQUIRED)  # tests of lib/regress: the JUnit XML is well-formed
   endif()

@@ -42,3 +42,9 @@ endif()
 valvemap_add_test(NAME closed_loop_command_test
   SOURCES closed_loop_command_test.cc
   DEPS valvemap_valvesim_commands valvemap::proof)
+
+# One data set written as CSV, MAT v5, MAT v7.3 and HDF5 in every layout (tests/support
+# recording_files.h writes them with matio and the HDF5 C API).
+valvemap_add_test(NAME recording_formats_test
+  SOURCES recording_formats_test.cc
+  DEPS valvemap_valvemap_commands valvemap_sysid_commands PkgConfig::MATIO hdf5::hdf5)

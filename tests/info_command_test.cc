@@ -2,6 +2,7 @@
 // fields, the table, -o, --help (issue 2).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -220,3 +221,39 @@ TEST(InfoCommand, UsageErrorsAreExitTwo) {
 
 }  // namespace
 }  // namespace valvemap
+
+// The Linköping actuator as a big-endian MAT v4 file and as its CSV (data/external/.../
+// SOURCE.md): info reports every variable of the MAT-file exactly as the CSV column of its
+// name (role, units, range and mean to the last bit); the CSV adds only its sample index k.
+TEST(InfoCommand, ActuatorMatEqualsActuatorCsvColumnByColumn) {
+  const std::string dir = std::string(VALVEMAP_SOURCE_DIR) + "/data/external/hydraulic-actuator-sjoberg/";
+  std::ostringstream mat_out, csv_out;
+  ASSERT_EQ(RunInfo(JsonInfo({dir + "actuator.mat"}), mat_out), 0);
+  ASSERT_EQ(RunInfo(JsonInfo({dir + "actuator.csv"}), csv_out), 0);
+  const nlohmann::json mat = nlohmann::json::parse(mat_out.str())["files"][0];
+  const nlohmann::json csv = nlohmann::json::parse(csv_out.str())["files"][0];
+  EXPECT_EQ(mat["rows"], csv["rows"]);
+  ASSERT_EQ(mat["columns"].size(), 3u);
+  std::vector<std::string> csv_only;
+  for (const nlohmann::json& column : csv["columns"]) {
+    const auto same = std::find_if(mat["columns"].begin(), mat["columns"].end(),
+                                   [&](const nlohmann::json& c) { return c["header"] == column["header"]; });
+    if (same == mat["columns"].end()) {
+      csv_only.push_back(column["header"]);
+      continue;
+    }
+    for (const char* field : {"role", "unit", "unit_used", "si_unit", "min_si", "max_si", "mean_si"}) {
+      EXPECT_EQ((*same)[field], column[field]) << column["header"] << " " << field;
+    }
+    EXPECT_EQ((*same)["variable"], column["header"]);  // one vector per signal, named by it
+  }
+  EXPECT_EQ(csv_only, std::vector<std::string>{"k"});
+
+  // The table names the variable each column came from.
+  InfoOptions table_options;
+  table_options.files = {dir + "actuator.mat"};
+  std::ostringstream table;
+  ASSERT_EQ(RunInfo(table_options, table), 0);
+  EXPECT_NE(table.str().find("header  role  unit  min"), std::string::npos) << table.str();
+  EXPECT_NE(table.str().find("  variable\n"), std::string::npos) << table.str();
+}

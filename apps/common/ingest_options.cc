@@ -42,7 +42,7 @@ Expected<std::vector<Recording>> ReadRecordings(const std::string& tool,
   std::vector<Recording> recordings;
   for (const std::string& path : paths) {
     std::vector<std::string> messages;
-    Expected<Recording> recording = ReadRecording(path, options, &messages);
+    Expected<Recording> recording = ReadRecordingFile(path, options, &messages);
     for (const std::string& message : messages) warnings << tool << ": warning: " << message << "\n";
     if (!recording) return std::unexpected(recording.error());
     recordings.push_back(std::move(*recording));

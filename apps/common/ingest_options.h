@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "base/error.h"
-#include "log/csv_reader.h"
+#include "log/recording_reader.h"
 
 namespace valvemap::cli {
 
@@ -31,8 +31,8 @@ struct IngestOptions {
 
 void AddIngestOptions(CLI::App& command, IngestOptions& options);
 
-// Reads every file in `paths` with `options`; each warning is printed on `warnings` as
-// "tool: warning: ...". Stops at the first file that fails (its Error is returned).
+// Reads every file in `paths` with `options` (CSV, MAT or HDF5: log/recording_reader.h); each
+// warning is printed on `warnings` as "tool: warning: ...". Stops at the first file that fails (its Error is returned).
 Expected<std::vector<Recording>> ReadRecordings(const std::string& tool,
                                                 const std::vector<std::string>& paths,
                                                 const ReadOptions& options,

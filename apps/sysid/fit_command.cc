@@ -108,7 +108,7 @@ cli::Runner SetupFitCommand(CLI::App& tool) {
   auto options = std::make_shared<FitCommandOptions>();
   CLI::App* command = tool.add_subcommand(
       "fit", "Process model (p1d, p2ud, ...) or ARX for any input/output record; simulation fit on validation data");
-  command->add_option("file", options->file, "Recording (CSV)")->required();
+  command->add_option("file", options->file, "Recording (CSV, MAT or HDF5)")->required();
   command->add_option("--input", options->input, "Input column (header name or role, e.g. u, v)")->required();
   command->add_option("--output", options->output, "Output column (header name or role, e.g. p, x)")->required();
   command->add_option("--model", options->model,

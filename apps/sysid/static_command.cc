@@ -102,7 +102,7 @@ int RunStatic(const StaticCommandOptions& options, std::ostream& out) {
 cli::Runner SetupStaticCommand(CLI::App& tool) {
   auto options = std::make_shared<StaticCommandOptions>();
   CLI::App* command = tool.add_subcommand("static", "Primary-stage gain law from staircase tests (eq 2.17), hysteresis from ramps");
-  command->add_option("files", options->files, "Staircase recordings (CSV), at two or more supply pressures");
+  command->add_option("files", options->files, "Staircase recordings (CSV, MAT or HDF5), at two or more supply pressures");
   command->add_option("--ramp", options->ramps, "Ramp recordings for the hysteresis. Repeatable")->allow_extra_args(false);
   command->add_option("--stage", options->stage, "primary")->capture_default_str();
   command->add_option("--input", options->input, "Command column")->capture_default_str();

@@ -349,7 +349,7 @@ int RunStep(const StepCommandOptions& options, std::ostream& out) {
 cli::Runner SetupStepCommand(CLI::App& tool) {
   auto options = std::make_shared<StepCommandOptions>();
   CLI::App* command = tool.add_subcommand("step", "Fit stage dynamics to step tests (primary eq 2.19, main eq 2.34, valve eq 2.36)");
-  command->add_option("files", options->files, "Step recordings (CSV)");
+  command->add_option("files", options->files, "Step recordings (CSV, MAT or HDF5)");
   command->add_option("--stage", options->stage, "primary, main or valve")->capture_default_str();
   command->add_option("--input", options->input, "Input column (default: v for primary and voltage input, dp_pilot for main)");
   command->add_option("--output", options->output, "Output column (default: dp_pilot for primary, x for main and valve)");

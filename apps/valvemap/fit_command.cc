@@ -115,7 +115,7 @@ cli::Runner SetupMapFitCommand(CLI::App& tool) {
   CLI::App* command = tool.add_subcommand(
       "fit", "Fit the modified orifice equation (thesis eq 3.8) to static-flow recordings: "
              "Nelder-Mead then Ceres, uncertainty, baselines");
-  command->add_option("RUN", options->runs, "Static-flow recordings (CSV)")->required();
+  command->add_option("RUN", options->runs, "Static-flow recordings (CSV, MAT or HDF5)")->required();
   command->add_flag("--samples", options->samples,
                     "Fit every sample instead of the steady-window means");
   command->add_option("--branch", options->branch,

@@ -74,6 +74,7 @@ nlohmann::ordered_json FileDocument(const Recording& r, const RecordingSummary& 
     const Column& column = r.columns[c];
     nlohmann::ordered_json item;
     item["header"] = column.header;
+    if (!column.variable.empty()) item["variable"] = column.variable;
     item["role"] = column.role ? nlohmann::ordered_json(ToString(*column.role)) : nlohmann::ordered_json();
     item["unit"] = column.unit_text;
     item["unit_used"] = column.unit.symbol;
@@ -105,7 +106,11 @@ std::string FileTable(const Recording& r, const RecordingSummary& s) {
     if (entry.unit) table << "  (= " << WithUnit(*entry.value, SiUnitName(entry.unit->quantity)) << ")";
     table << "\n";
   }
+  // MAT and HDF5 files: which variable each column came from, last so the rest reads as for CSV.
+  const bool variables = std::any_of(r.columns.begin(), r.columns.end(),
+                                     [](const Column& column) { return !column.variable.empty(); });
   std::vector<std::vector<std::string>> rows = {{"header", "role", "unit", "min", "max", "mean"}};
+  if (variables) rows.front().push_back("variable");
   for (std::size_t c = 0; c < r.columns.size(); ++c) {
     const Column& column = r.columns[c];
     const std::string_view si = SiUnitName(column.unit.quantity);
@@ -115,6 +120,7 @@ std::string FileTable(const Recording& r, const RecordingSummary& s) {
     rows.push_back({column.header, std::string(RoleName(column)), unit,
                     WithUnit(s.columns[c].min, si), WithUnit(s.columns[c].max, si),
                     WithUnit(s.columns[c].mean, si)});
+    if (variables) rows.back().push_back(column.variable.empty() ? "-" : column.variable);
   }
   table << AlignedTable(rows);
   return table.str();
@@ -149,7 +155,7 @@ cli::Runner SetupInfoCommand(CLI::App& tool) {
   auto options = std::make_shared<InfoOptions>();
   CLI::App* command = tool.add_subcommand(
       "info", "Show what ingestion makes of recordings: rows, time span, metadata, columns in SI");
-  command->add_option("FILE", options->files, "Rig recordings (CSV)")->required();
+  command->add_option("FILE", options->files, "Rig recordings (CSV, MAT or HDF5)")->required();
   cli::AddIngestOptions(*command, options->ingest);
   cli::AddOutputOptions(*command, options->output);
   return [options] { return RunInfo(*options, std::cout); };

@@ -67,7 +67,7 @@ cli::Runner SetupPredictCommand(CLI::App& tool) {
   CLI::App* command = tool.add_subcommand(
       "predict", "Valve-map flow (eq 3.8) and %RSRE (eq 3.15) for every row of a recording");
   command->add_option("MODEL", options->model_path, "Valve-map document (valvemap fit -o)")->required();
-  command->add_option("RUN", options->run_path, "Recording (CSV) with x and dp (or p1, p2)")->required();
+  command->add_option("RUN", options->run_path, "Recording (CSV, MAT or HDF5) with x and dp (or p1, p2)")->required();
   command->add_option("-o,--output", options->output_path, "Write the CSV here (atomically)");
   cli::AddIngestOptions(*command, options->ingest);
   return [options]() { return RunPredict(*options, std::cout); };

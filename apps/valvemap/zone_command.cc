@@ -113,7 +113,7 @@ cli::Runner SetupZoneCommand(CLI::App& tool) {
               "and dynamic checks (thesis Sec. 3.3)");
   command->add_option("MODEL", options->model_path, "Valve-map document (valvemap fit -o)")
       ->required();
-  command->add_option("RUN", options->runs, "Rig recordings (CSV): static and time-varying tests")
+  command->add_option("RUN", options->runs, "Rig recordings (CSV, MAT or HDF5): static and time-varying tests")
       ->required();
   command->add_option("--threshold", options->threshold_percent,
                       "Largest %RSRE (eq 3.15) inside the zone [%] (thesis: 10)");

@@ -194,6 +194,8 @@ bool ParseNumber(std::string_view text, double* value) {
   return ParseLeadingNumber(text, value) == text.data() + text.size() && !std::isinf(*value);
 }
 
+}  // namespace
+
 // "# key: value" metadata (see recording.h). The key may carry its unit, "# ps [bar]: 210"; the
 // value may, "# ps: 210 bar" or "# ps: 210 [bar]". A value that is a number followed by one
 // word that is no known unit stays text, with a warning.
@@ -237,9 +239,7 @@ MetadataEntry ParseMetadata(std::string_view raw_key, std::string_view value_tex
   return entry;
 }
 
-// Assigns roles to `columns`: --column overrides first, then aliases. Errors name the header line.
-Expected<void> AssignRoles(const std::string& source, long header_line, std::string_view header,
-                           const std::vector<std::size_t>& header_offsets,
+Expected<void> AssignRoles(const std::string& source, const HeaderLocation& where,
                            const ReadOptions& options, std::vector<Column>* columns) {
   std::vector<bool> overridden(columns->size(), false);
   for (const auto& [role, wanted] : options.column_overrides) {
@@ -280,24 +280,20 @@ Expected<void> AssignRoles(const std::string& source, long header_line, std::str
         list += Quoted((*columns)[c].header) + " (column " + std::to_string(c + 1) + ")";
       }
       const std::size_t second = candidates[1];
-      return BadInputAt(source, header_line, CharacterColumn(header, header_offsets[second]),
-                        "ambiguous columns for role '" + std::string(ToString(role)) + "': " +
-                            list + "; choose one with --column " + std::string(ToString(role)) +
-                            "=HEADER");
+      return BadInput(where(second, false) + ": ambiguous columns for role '" +
+                      std::string(ToString(role)) + "': " + list + "; choose one with --column " +
+                      std::string(ToString(role)) + "=HEADER");
     }
     if (candidates.size() == 1) (*columns)[candidates.front()].role = role;
   }
   return {};
 }
 
-// Resolves each column's unit: --unit override, the unit in the header, or SI with a warning.
-Expected<void> AssignUnits(const std::string& source, long header_line, std::string_view header,
-                           const std::vector<std::size_t>& header_offsets,
-                           const std::vector<std::size_t>& unit_offsets, const ReadOptions& options,
-                           std::vector<Column>* columns, std::vector<std::string>* warnings) {
+Expected<void> AssignUnits(const std::string& source, const HeaderLocation& where,
+                           const ReadOptions& options, std::vector<Column>* columns,
+                           std::vector<std::string>* warnings) {
   for (std::size_t c = 0; c < columns->size(); ++c) {
     Column& column = (*columns)[c];
-    const long unit_column = CharacterColumn(header, header_offsets[c] + unit_offsets[c]);
     const auto unit_override =
         column.role ? options.unit_overrides.find(*column.role) : options.unit_overrides.end();
     if (unit_override != options.unit_overrides.end()) {
@@ -306,7 +302,7 @@ Expected<void> AssignUnits(const std::string& source, long header_line, std::str
       column.unit = *unit;
     } else if (!column.unit_text.empty()) {
       Expected<Unit> unit = ParseUnit(column.unit_text);
-      if (!unit) return BadInputAt(source, header_line, unit_column, unit.error().message);
+      if (!unit) return BadInput(where(c, true) + ": " + unit.error().message);
       column.unit = *unit;
     } else if (column.role) {
       column.unit = SiUnit(RoleQuantity(*column.role));
@@ -319,15 +315,13 @@ Expected<void> AssignUnits(const std::string& source, long header_line, std::str
     }
     if (column.role) {
       if (const auto mismatch = UnitMismatch(*column.role, column.unit)) {
-        return BadInputAt(source, header_line, unit_column,
-                          "column " + Quoted(column.header) + ": unit " + *mismatch);
+        return BadInput(where(c, true) + ": column " + Quoted(column.header) + ": unit " + *mismatch);
       }
     }
   }
   return {};
 }
 
-}  // namespace
 
 Expected<void> ReadOptions::Validate() const {
   for (const auto& [role, symbol] : unit_overrides) {
@@ -358,6 +352,36 @@ Expected<std::map<Role, std::string>> ParseRoleAssignments(const std::vector<std
     }
   }
   return assignments;
+}
+
+Expected<void> CompleteRecording(const ReadOptions& options, Recording* recording) {
+  // dp = p1 - p2 where the rig logged the two port pressures only.
+  if (!recording->Has(Role::kPressureDrop) && recording->Has(Role::kPressureA) &&
+      recording->Has(Role::kPressureB)) {
+    Column dp;
+    dp.header = "dp = p1 - p2";
+    dp.name = "dp";
+    dp.unit = SiUnit(Quantity::kPressure);
+    dp.role = Role::kPressureDrop;
+    dp.field = recording->Find(Role::kPressureA)->field;  // located at its p1 cell
+    const std::span<const double> p1 = recording->Values(Role::kPressureA);
+    const std::span<const double> p2 = recording->Values(Role::kPressureB);
+    dp.values.resize(recording->rows);
+    for (std::size_t i = 0; i < recording->rows; ++i) dp.values[i] = p1[i] - p2[i];
+    recording->columns.push_back(std::move(dp));
+  }
+
+  std::vector<Role> missing_roles;
+  for (const Role role : options.required_roles) {
+    if (!recording->Has(role)) missing_roles.push_back(role);
+  }
+  if (!missing_roles.empty()) {
+    return BadInput(recording->source + ": missing column" + (missing_roles.size() == 1 ? "" : "s") +
+                    " for role" + (missing_roles.size() == 1 ? " " : "s ") +
+                    RoleList(missing_roles, "'") + " (needed: " + RoleList(options.required_roles) +
+                    "; headers found: " + HeaderList(recording->columns) + ")");
+  }
+  return {};
 }
 
 Expected<Recording> ParseRecording(std::string_view text, const std::string& source,
@@ -412,13 +436,15 @@ Expected<Recording> ParseRecording(std::string_view text, const std::string& sou
     recording.columns.push_back(std::move(column));
     unit_offsets.push_back(split.unit_offset);
   }
-  if (Expected<void> roles = AssignRoles(source, header_line, header, header_offsets, options,
-                                         &recording.columns);
-      !roles) {
+  const HeaderLocation where = [&](std::size_t c, bool at_unit) {
+    const std::size_t offset = header_offsets[c] + (at_unit ? unit_offsets[c] : 0);
+    return source + ":" + std::to_string(header_line) + ":" +
+           std::to_string(CharacterColumn(header, offset));
+  };
+  if (Expected<void> roles = AssignRoles(source, where, options, &recording.columns); !roles) {
     return std::unexpected(roles.error());
   }
-  if (Expected<void> units = AssignUnits(source, header_line, header, header_offsets, unit_offsets,
-                                         options, &recording.columns, warnings);
+  if (Expected<void> units = AssignUnits(source, where, options, &recording.columns, warnings);
       !units) {
     return std::unexpected(units.error());
   }
@@ -517,31 +543,8 @@ Expected<Recording> ParseRecording(std::string_view text, const std::string& sou
                     std::to_string(header_line) + ")");
   }
 
-  // dp = p1 - p2 where the rig logged the two port pressures only.
-  if (!recording.Has(Role::kPressureDrop) && recording.Has(Role::kPressureA) &&
-      recording.Has(Role::kPressureB)) {
-    Column dp;
-    dp.header = "dp = p1 - p2";
-    dp.name = "dp";
-    dp.unit = SiUnit(Quantity::kPressure);
-    dp.role = Role::kPressureDrop;
-    dp.field = recording.Find(Role::kPressureA)->field;  // located at its p1 cell
-    const std::span<const double> p1 = recording.Values(Role::kPressureA);
-    const std::span<const double> p2 = recording.Values(Role::kPressureB);
-    dp.values.resize(recording.rows);
-    for (std::size_t i = 0; i < recording.rows; ++i) dp.values[i] = p1[i] - p2[i];
-    recording.columns.push_back(std::move(dp));
-  }
-
-  std::vector<Role> missing_roles;
-  for (const Role role : options.required_roles) {
-    if (!recording.Has(role)) missing_roles.push_back(role);
-  }
-  if (!missing_roles.empty()) {
-    return BadInput(source + ": missing column" + (missing_roles.size() == 1 ? "" : "s") +
-                    " for role" + (missing_roles.size() == 1 ? " " : "s ") +
-                    RoleList(missing_roles, "'") + " (needed: " + RoleList(options.required_roles) +
-                    "; headers found: " + HeaderList(recording.columns) + ")");
+  if (Expected<void> complete = CompleteRecording(options, &recording); !complete) {
+    return std::unexpected(complete.error());
   }
   return recording;
 }

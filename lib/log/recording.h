@@ -1,5 +1,5 @@
 // A rig recording after ingestion: columns of samples in SI with their roles, plus metadata.
-// Produced by log/csv_reader.h; written by log/csv_writer.h (valvesim writes this format).
+// Produced by log/recording_reader.h (CSV: log/csv_reader.h; MAT, HDF5: log/signal_table.h); written by log/csv_writer.h (valvesim writes this format).
 #pragma once
 
 #include <cstddef>
@@ -24,6 +24,8 @@ struct Column {
   std::optional<Role> role;    // role assigned by alias or --column override
   std::vector<double> values;  // samples in SI (degC for temperature)
   std::size_t field = 0;       // 0-based cell index in the data lines (dp = p1 - p2: p1's cell)
+  std::string variable;        // MAT/HDF5: where it was read ("log.signals(2).values",
+                               // "/run/q"); empty in a CSV recording
 };
 
 // Where a value was read: 1-based line and column (UTF-8 characters) of its number; 0 when
