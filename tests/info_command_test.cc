@@ -219,9 +219,6 @@ TEST(InfoCommand, UsageErrorsAreExitTwo) {
   EXPECT_NE(::testing::internal::GetCapturedStderr().find("did you mean 'info'?"), std::string::npos);
 }
 
-}  // namespace
-}  // namespace valvemap
-
 // The Linköping actuator as a big-endian MAT v4 file and as its CSV (data/external/.../
 // SOURCE.md): info reports every variable of the MAT-file exactly as the CSV column of its
 // name (role, units, range and mean to the last bit); the CSV adds only its sample index k.
@@ -257,3 +254,6 @@ TEST(InfoCommand, ActuatorMatEqualsActuatorCsvColumnByColumn) {
   EXPECT_NE(table.str().find("header  role  unit  min"), std::string::npos) << table.str();
   EXPECT_NE(table.str().find("  variable\n"), std::string::npos) << table.str();
 }
+
+}  // namespace
+}  // namespace valvemap

@@ -2,6 +2,7 @@
 // the same numbers whichever file they read (lib/log/recording_reader.h, README "Recordings").
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <functional>
 #include <nlohmann/json.hpp>
@@ -36,7 +37,14 @@ testing::TestTable TableOf(const fs::path& csv) {
     const std::string unit(column.unit_text.empty() ? "" : SiUnitName(column.unit.quantity));
     table.columns.push_back({column.name, unit, column.values});
   }
-  for (const MetadataEntry& entry : recording->metadata) table.metadata.emplace_back(entry.key, entry.text);
+  // A MAT-file has one name space: metadata named as a column ("# dp_pilot: primary-stage ...")
+  // cannot sit beside it, so the data set leaves it out (of every format alike).
+  for (const MetadataEntry& entry : recording->metadata) {
+    const auto named = [&](const testing::TableColumn& c) { return c.name == entry.key; };
+    if (std::none_of(table.columns.begin(), table.columns.end(), named)) {
+      table.metadata.emplace_back(entry.key, entry.text);
+    }
+  }
   return table;
 }
 

@@ -13,8 +13,8 @@
 //     sample_rate_hz   (rows - 1) / duration_s [Hz] (only with a time column and 2+ rows)
 //     metadata[]       {key (normalised), raw_key, text, and when numeric value_si + si_unit}
 //     comments[]       the other '#' lines before the header
-//     columns[]        {header, role (t, x, ... or null), unit (as written, "" when none),
-//                       unit_used (the unit the values were read in: a --unit override, or the
+//     columns[]        {header, variable (MAT/HDF5 only: where it was read, "run.x", "/run/x"),
+//                       role (t, x, ... or null), unit (as written, "" when none), unit_used (the unit the values were read in: a --unit override, or the
 //                       SI unit assumed), si_unit, min_si, max_si, mean_si}
 #pragma once
 
