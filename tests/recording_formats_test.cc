@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -180,6 +182,33 @@ TEST(RecordingFormats, EveryFormatAndLayoutGivesTheCsvNumbers) {
     }
   }
   fs::remove_all(root);
+}
+
+// A partial read never yields a partial output: one truncated MAT-file among good ones and
+// valvemap fit exits 3 naming it, with no model written.
+TEST(RecordingFormats, ATruncatedFileStopsTheFitAndWritesNothing) {
+  const fs::path dir = fs::temp_directory_path() / ("valvemap-partial-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path data = fs::path(VALVEMAP_SOURCE_DIR) / "data/sim-static";
+  std::vector<std::string> args = {"fit", "-o", (dir / "model.json").string()};
+  for (const auto& entry : fs::directory_iterator(data)) {
+    const std::string path = (dir / entry.path().stem()).string() + ".mat";
+    testing::WriteMat(path, TableOf(entry.path()), testing::MatLayout::kStruct, MAT_FT_MAT5);
+    args.push_back(path);
+  }
+  const std::string last = args.back();
+  std::string bytes;
+  {
+    std::ifstream in(last, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  std::ofstream(last, std::ios::binary | std::ios::trunc) << bytes.substr(0, bytes.size() - 100);
+  ::testing::internal::CaptureStderr();
+  EXPECT_EQ(testing::RunToolOn(kValvemap, args), 3);
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  EXPECT_NE(err.find("valvemap fit: " + last + ": truncated: element 1 at byte 128 declares "), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(dir / "model.json"));
+  fs::remove_all(dir);
 }
 
 }  // namespace

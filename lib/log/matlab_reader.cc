@@ -1,6 +1,7 @@
 #include "log/matlab_reader.h"
 
 #include "log/hdf5_reader.h"
+#include "log/text.h"
 
 #include <cstdint>
 #include <cstring>
@@ -207,7 +208,11 @@ Expected<void> GatherSimulink(const std::string& source, matvar_t* log, Gathered
         const std::size_t rows = values->dims[0];
         for (std::size_t c = 0; c < values->dims[1]; ++c) {
           SignalCandidate candidate;
-          candidate.signal = {label + "(" + std::to_string(c + 1) + ")", unit, where + ".values",
+          // "p [bar]" -> "p(1) [bar]": the index on the name, so the unit stays last.
+          const NameAndUnit split = SplitNameAndUnit(label);
+          std::string header = std::string(split.name) + "(" + std::to_string(c + 1) + ")";
+          if (!split.unit.empty()) header += " [" + std::string(split.unit) + "]";
+          candidate.signal = {header, unit, where + ".values",
                               std::vector<double>(all->begin() + static_cast<std::ptrdiff_t>(c * rows),
                                                   all->begin() + static_cast<std::ptrdiff_t>((c + 1) * rows))};
           out->candidates.push_back(std::move(candidate));

@@ -9,7 +9,7 @@
 //   - a struct of equal-length vectors (field names name the signals), its "units" field a
 //     struct of strings by field name or a cell array in field order;
 //   - Simulink's "Structure with time": `time` (s) and `signals(i).values` named by
-//     `signals(i).label` (an n x m `values` gives m signals, "label(1)" ...).
+//     `signals(i).label` (an n x m `values` gives m signals: "p [bar]" gives "p(1) [bar]", ...).
 // A 1-row char variable or char field becomes metadata (its name the key, its text the value).
 // Bad input, exact texts:
 //   file: variable 'q': expected a real vector of 1441 values, got a 3x2 complex matrix

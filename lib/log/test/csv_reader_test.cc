@@ -246,7 +246,7 @@ TEST(ParseRecording, LocatesEveryValueAtItsLineAndColumn) {
   Recording made;
   made.source = "made";
   made.rows = 1;
-  made.columns.push_back({"x [m]", "x", "m", Unit{}, Role::kSpool, {0.0}, 0});
+  made.columns.push_back({"x [m]", "x", "m", Unit{}, Role::kSpool, {0.0}, 0, ""});
   EXPECT_EQ(made.CellLocation(0, Role::kSpool), "made: data row 1");
 }
 

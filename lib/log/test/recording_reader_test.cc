@@ -136,5 +136,63 @@ TEST(RecordingReader, LinkopingActuatorMat4EqualsItsCsv) {
   }
 }
 
+// MAT v4 has no magic: a little-endian file (matio writes the host's order) is found by the
+// structure of its first record, as the big-endian actuator file is.
+TEST(RecordingReader, LittleEndianMat4ByStructure) {
+  const fs::path path = Scratch("small4.mat");
+  mat_t* file = Mat_CreateVer(path.string().c_str(), nullptr, MAT_FT_MAT4);
+  ASSERT_NE(file, nullptr);
+  for (const testing::TableColumn& column : SmallTable().columns) {
+    size_t dims[2] = {column.values.size(), 1};
+    matvar_t* variable = Mat_VarCreate(column.name.c_str(), MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims,
+                                       const_cast<double*>(column.values.data()), 0);
+    ASSERT_EQ(Mat_VarWrite(file, variable, MAT_COMPRESSION_NONE), 0);
+    Mat_VarFree(variable);
+  }
+  Mat_Close(file);
+  std::ifstream in(path, std::ios::binary);
+  const std::string bytes(std::istreambuf_iterator<char>(in), {});
+  EXPECT_EQ(DetectRecordingFormat(bytes), RecordingFormat::kMat4);
+  std::vector<std::string> warnings;
+  ReadOptions options;
+  options.unit_overrides = {{Role::kSpool, "mm"}};
+  Expected<Recording> recording = ReadRecordingFile(path.string(), options, &warnings);
+  ASSERT_TRUE(recording.has_value()) << recording.error().message;
+  EXPECT_EQ(recording->Values(Role::kSpool)[2], 3.0 * 1e-3);  // --unit applies as for CSV
+  EXPECT_EQ(recording->Values(Role::kTime)[1], 0.5);
+}
+
+// A Simulink signal logged as an n x m matrix is m columns, "p(1) [bar]" ... "p(m) [bar]".
+TEST(RecordingReader, SimulinkMatrixSignalIsOneColumnPerElement) {
+  const fs::path path = Scratch("simulink-matrix.mat");
+  mat_t* file = Mat_CreateVer(path.string().c_str(), nullptr, MAT_FT_MAT5);
+  const char* log_fields[] = {"time", "signals", nullptr};
+  const char* signal_fields[] = {"values", "label", nullptr};
+  size_t one[2] = {1, 1};
+  matvar_t* log = Mat_VarCreateStruct2("log", 2, one, log_fields);
+  matvar_t* signals = Mat_VarCreateStruct2(nullptr, 2, one, signal_fields);
+  std::vector<double> time = {0.0, 0.1, 0.2}, pressures = {1, 2, 3, 10, 20, 30};
+  size_t time_dims[2] = {3, 1}, pressure_dims[2] = {3, 2};
+  const std::string label = "p [bar]";
+  size_t label_dims[2] = {1, label.size()};
+  Mat_VarSetStructFieldByName(log, "time", 0,
+                              Mat_VarCreate(nullptr, MAT_C_DOUBLE, MAT_T_DOUBLE, 2, time_dims, time.data(), 0));
+  Mat_VarSetStructFieldByName(signals, "values", 0,
+                              Mat_VarCreate(nullptr, MAT_C_DOUBLE, MAT_T_DOUBLE, 2, pressure_dims, pressures.data(), 0));
+  Mat_VarSetStructFieldByName(signals, "label", 0,
+                              Mat_VarCreate(nullptr, MAT_C_CHAR, MAT_T_UTF8, 2, label_dims,
+                                            const_cast<char*>(label.data()), 0));
+  Mat_VarSetStructFieldByName(log, "signals", 0, signals);
+  ASSERT_EQ(Mat_VarWrite(file, log, MAT_COMPRESSION_ZLIB), 0);
+  Mat_VarFree(log);
+  Mat_Close(file);
+  const Recording r = ReadOk(path);
+  ASSERT_EQ(r.columns.size(), 3u);
+  EXPECT_EQ(r.columns[1].header, "p(1) [bar]");
+  EXPECT_EQ(r.columns[2].header, "p(2) [bar]");
+  EXPECT_EQ(r.columns[2].values, (std::vector<double>{10e5, 20e5, 30e5}));
+  EXPECT_EQ(r.columns[0].values, time);
+}
+
 }  // namespace
 }  // namespace valvemap
