@@ -13,7 +13,8 @@
 //     sample_rate_hz   (rows - 1) / duration_s [Hz] (only with a time column and 2+ rows)
 //     metadata[]       {key (normalised), raw_key, text, and when numeric value_si + si_unit}
 //     comments[]       the other '#' lines before the header
-//     columns[]        {header, role (t, x, ... or null), role_from (how the role was found:
+//     columns[]        {header, variable (MAT/HDF5 only: where it was read, "run.x", "/run/x"),
+//                       role (t, x, ... or null), role_from (how the role was found:
 //                       `alias "P_A"`, `words "lvdt", "spool"` (log/column_role.h MatchRoles),
 //                       "--column", "p1 - p2" for the derived dp; "" without a role),
 //                       unit (as written, "" when none), unit_used (the unit the values were read
