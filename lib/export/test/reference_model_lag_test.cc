@@ -39,9 +39,10 @@ TEST(ReferenceModelLag, IsTheContinuousCentroidPlusHalfAPeriod) {
                                       kEulerMaclaurinRemainder_s, "T_p [s]"));
 }
 
-// A 0.2 Hz command comes out of the model delayed by T_p: the output's zero crossing follows the
-// command's by T_p, to the O(w^2) phase terms of the model (w^2 T_p^3 ~ 3e-7 s) and the
-// crossing's interpolation.
+// A 0.2 Hz command comes out of the model delayed by its phase delay, atan(a1 w / (a0 - w^2)) / w
+// plus the hold's T / 2: the output's zero crossing shows it to the crossing's interpolation
+// (1e-6 s). T_p, the zero-frequency limit, is within 0.1 ms of it (the O(w^2) terms: 8.4e-5 s,
+// 0.14 % of the lag, is what the preview leaves at 0.2 Hz).
 TEST(ReferenceModelLag, IsTheDelayOfASlowSinusoid) {
   const vm_spool_controller s = ReferenceModel();
   const double lag = ReferenceModelLag_s(s);
@@ -62,8 +63,11 @@ TEST(ReferenceModelLag, IsTheDelayOfASlowSinusoid) {
   }
   ASSERT_GT(crossing, 0);
   // The command crosses zero upwards at t = 15 s (3 periods); the model's output T_p later.
-  constexpr double kDelayTolerance_s = 2e-5;
-  EXPECT_TRUE(testing::IsNearAbsolute(crossing - 15.0, lag, kDelayTolerance_s, "delay of the 0.2 Hz output [s]"));
+  const double phase_delay = std::atan2(kA1 * w, kA0 - w * w) / w + kPeriod_s / 2;
+  constexpr double kCrossingTolerance_s = 1e-6;
+  EXPECT_TRUE(testing::IsNearAbsolute(crossing - 15.0, phase_delay, kCrossingTolerance_s, "delay of the 0.2 Hz output [s]"));
+  constexpr double kLowFrequencyTerms_s = 1e-4;
+  EXPECT_TRUE(testing::IsNearAbsolute(lag, phase_delay, kLowFrequencyTerms_s, "T_p against the 0.2 Hz delay [s]"));
 }
 
 TEST(ReferenceModelLag, IsZeroWithoutADcGain) {

@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <string>
 
 #include "proof/loop_parameters.h"
 #include "proof/test/loop_fixture.h"
@@ -75,6 +77,44 @@ TEST(LffcRun, ExactMapWithIntegratorIsWithinTheNoise) {
     const LffcResult r = RunLffcCase(loop.rig, loop.controller, Find(name), LffcOptions{}, 0);
     EXPECT_LE(r.mean_rsre_pct, kIntegratorMeanRsre_pct) << name;
   }
+}
+
+// Preview on the exact map with the integrator: with no map error left, the reference model's
+// lag (T_p = 60.3 ms) is what holds the sinusoids back. Commanding the flow for t + T_p removes
+// it: measured 3.03 / 3.94 / 5.36 % at 0.1 / 0.2 / 0.3 Hz against 3.94 / 8.78 / 15.30 % without,
+// drift under 0.6 deg and tip error under 1.4 cm (the thesis's < 1 deg and < 6 cm); the constant
+// cases gain from the kinematics evaluated at the previewed angle (0.54 / 0.52 % against 0.75 /
+// 0.68 %). Bounds: the thesis's drift and tip figures, 6 % mean (under its 8.40 % at 0.3 Hz), at
+// most half the lagging figure at 0.2 and 0.3 Hz.
+TEST(LffcRun, ExactMapPreviewRemovesTheReferenceModelLag) {
+  constexpr double kPreviewSineMeanRsre_pct = 6.0;
+  constexpr double kLagRemovedRatio = 0.5;
+  const ExactLoop loop = MakeExactLoop(true);
+  for (const char* name : {"sine0.1Hz_5.17MPa", "sine0.2Hz_5.17MPa", "sine0.3Hz_5.17MPa"}) {
+    const LffcResult r = RunLffcCase(loop.rig, loop.controller, Find(name), LffcOptions{}, 0);
+    ASSERT_TRUE(r.without_preview.has_value());
+    EXPECT_TRUE(valvemap::testing::IsNearAbsolute(r.preview_s, 0.0603, 5e-4, "preview [s]"));
+    EXPECT_LE(r.mean_rsre_pct, kPreviewSineMeanRsre_pct) << name;
+    EXPECT_LE(std::abs(r.drift_rad), thesis::kSinusoidDrift_rad) << name;
+    EXPECT_LT(r.tip_error_m, thesis::kSinusoidTipError_m) << name;
+    if (std::string(name) != "sine0.1Hz_5.17MPa") {
+      EXPECT_LE(r.mean_rsre_pct, kLagRemovedRatio * r.without_preview->mean_rsre_pct) << name;
+    }
+  }
+  for (const char* name : {"const+0.2_5.52MPa", "const-0.2_5.52MPa"}) {
+    const LffcResult r = RunLffcCase(loop.rig, loop.controller, Find(name), LffcOptions{}, 0);
+    EXPECT_LT(r.mean_rsre_pct, r.without_preview->mean_rsre_pct) << name;
+  }
+  // --no-preview: the thesis's controller, no second run.
+  LffcOptions off;
+  off.preview = false;
+  const LffcResult r = RunLffcCase(loop.rig, loop.controller, Find("sine0.2Hz_5.17MPa"), off, 0);
+  EXPECT_EQ(r.preview_s, 0.0);
+  EXPECT_FALSE(r.without_preview.has_value());
+  // ... the very run the preview run reports as its without-preview figures (same noise stream).
+  const LffcResult on = RunLffcCase(loop.rig, loop.controller, Find("sine0.2Hz_5.17MPa"), LffcOptions{}, 0);
+  EXPECT_EQ(r.mean_rsre_pct, on.without_preview->mean_rsre_pct);
+  EXPECT_EQ(r.drift_rad, on.without_preview->drift_rad);
 }
 
 }  // namespace
