@@ -1,6 +1,7 @@
 #include "common/ingest_options.h"
 
 #include <ostream>
+#include <string>
 
 namespace valvemap::cli {
 
@@ -23,9 +24,11 @@ nlohmann::json IngestOptions::ToJson() const {
 }
 
 void AddIngestOptions(CLI::App& command, IngestOptions& options) {
+  std::string roles;
+  for (const Role role : AllRoles()) roles += (roles.empty() ? "" : " ") + std::string(ToString(role));
   command.add_option("--column", options.columns,
-                     "ROLE=HEADER: the column that has ROLE (t x dp p1 p2 ps pt q v temp theta); "
-                     "HEADER as written, with or without its unit. Repeatable")
+                     "ROLE=HEADER: the column that has ROLE (" + roles +
+                         "); HEADER as written, with or without its unit. Repeatable")
       ->allow_extra_args(false);
   command.add_option("--unit", options.units,
                      "ROLE=UNIT: the unit ROLE's column is written in, overriding its header. "
