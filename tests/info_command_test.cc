@@ -182,7 +182,7 @@ TEST(InfoCommand, BadFlagValueIsExitTwo) {
   EXPECT_EQ(RunInfo(options, out), 2);
   EXPECT_EQ(::testing::internal::GetCapturedStderr(),
             "valvemap info: --column: unknown role \"spool\" in \"spool=x\" (roles: t, x, dp, p1, "
-            "p2, ps, pt, q, v, temp, theta)\n");
+            "p2, ps, pt, q, v, temp, theta, cyl)\n");
 }
 
 int RunValvemap(std::vector<std::string> args) {

@@ -144,7 +144,7 @@ TEST(ParseRoleAssignmentsBadArg, MalformedUnknownOrRepeatedRole) {
   expect_usage({"=mm"}, "expected ROLE=VALUE, got \"=mm\"");
   expect_usage({"x="}, "expected ROLE=VALUE, got \"x=\"");
   expect_usage({"spool=mm"},
-               "unknown role \"spool\" in \"spool=mm\" (roles: t, x, dp, p1, p2, ps, pt, q, v, temp, theta)");
+               "unknown role \"spool\" in \"spool=mm\" (roles: t, x, dp, p1, p2, ps, pt, q, v, temp, theta, cyl)");
   expect_usage({"x=a", "x=b"}, "role 'x' given twice (\"x=a\", \"x=b\")");
 }
 
