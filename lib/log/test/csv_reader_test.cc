@@ -145,6 +145,19 @@ TEST(ParseRecording, ReadsEveryMetadataLineForm) {
   EXPECT_FALSE(r.MetadataValue("no_such_key").has_value());
 }
 
+// Piston areas as rigs write them (the flow from displacement reads them): an area unit after
+// the number or in the key; 1 in^2 = 645.16 mm^2 exactly.
+TEST(CsvReader, AreaMetadataInAnyAreaUnit) {
+  std::vector<std::string> warnings;
+  auto r = ParseRecording("# piston area: 1.77 in^2\n# rod area [cm^2]: 8\nt [s]\n0\n", "run.csv",
+                          ReadOptions{}, &warnings);
+  ASSERT_TRUE(r.has_value()) << r.error().message;
+  EXPECT_TRUE(warnings.empty());
+  EXPECT_EQ(r->FindMetadata("piston_area")->unit->quantity, Quantity::kArea);
+  EXPECT_TRUE(IsNearRelative(*r->MetadataValue("piston_area"), 1.77 * 645.16e-6, kConversionTolerance));
+  EXPECT_TRUE(IsNearRelative(*r->MetadataValue("rod_area"), 8e-4, kConversionTolerance));
+}
+
 TEST(ParseRecording, ColumnWithoutUnitIsSiWithOneWarningPerColumn) {
   const Parsed p = ParseOk("t,x,flag\n0,0.001,1\n1,0.002,0\n2,0.003,1\n");
   EXPECT_EQ(p.recording.Values(Role::kSpool)[2], 0.003);
