@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "base/error.h"
@@ -12,7 +13,7 @@
 namespace valvemap {
 namespace {
 
-constexpr int kMaxIterations = 30;  // the window grows ~2.4x a step while noise dominates
+constexpr double kCandidateStep = 1.25;  // candidate half windows grow by this factor
 constexpr double kMmPerM = 1e3;
 
 std::string Number(double v) {
@@ -27,9 +28,9 @@ std::unexpected<VelocityError> Fail(VelocityError::Kind kind, std::size_t sample
   return std::unexpected(VelocityError{kind, sample, std::move(message)});
 }
 
-// Median |v''| [m/s^3] of `velocity` from second differences at lag 2 h (windows that barely
-// overlap, so the estimate's own noise stays small against the bias it predicts).
-double MedianCurvature(const std::vector<double>& velocity, double period_s, int h) {
+// The kCurvatureQuantile quantile of |v''| [m/s^3] of `velocity` from second differences at lag
+// 2 h (windows that barely overlap, so the estimate's own noise stays small).
+double CurvatureQuantile(const std::vector<double>& velocity, double period_s, int h) {
   const std::size_t lag = 2 * static_cast<std::size_t>(h);
   if (velocity.size() <= 2 * lag) return 0.0;
   const double span_s = static_cast<double>(lag) * period_s;
@@ -39,9 +40,10 @@ double MedianCurvature(const std::vector<double>& velocity, double period_s, int
   for (std::size_t k = lag; k + lag < velocity.size(); ++k) {
     curvature.push_back(std::abs(velocity[k + lag] - 2.0 * velocity[k] + velocity[k - lag]) * scale);
   }
-  const auto middle = curvature.begin() + static_cast<std::ptrdiff_t>(curvature.size() / 2);
-  std::nth_element(curvature.begin(), middle, curvature.end());
-  return *middle;
+  const auto rank = curvature.begin() + static_cast<std::ptrdiff_t>(
+                                            kCurvatureQuantile * static_cast<double>(curvature.size() - 1));
+  std::nth_element(curvature.begin(), rank, curvature.end());
+  return *rank;
 }
 
 }  // namespace
@@ -93,20 +95,26 @@ std::expected<VelocityEstimate, VelocityError> EstimateVelocity(std::span<const 
   const double dt = estimate.period_s;
   const double sigma = estimate.position_noise_m;
   if (estimate.automatic) {
+    // Each candidate window is scored with the curvature seen at its own scale; the best score
+    // wins. Too short a window sees noise as curvature (a large score); a window longer than the
+    // motion's features sees them (the bias term).
     const int max_half_window = static_cast<int>((n - 1) / 4);
-    int h = 1;
-    for (int iteration = 0; iteration < kMaxIterations; ++iteration) {
-      const double curvature = MedianCurvature(CentredSlope(position_m, dt, h), dt, h);
-      const int next = BestHalfWindow(sigma, curvature, dt, max_half_window);
-      estimate.curvature_m_per_s3 = curvature;
-      if (next == h) break;
-      h = next;
+    double best_error = std::numeric_limits<double>::infinity();
+    for (int h = 1; h <= max_half_window;
+         h = std::max(h + 1, static_cast<int>(std::lround(h * kCandidateStep)))) {
+      const double curvature = CurvatureQuantile(CentredSlope(position_m, dt, h), dt, h);
+      const double error = PredictedSlopeError(sigma, curvature, dt, h);
+      if (error < best_error) {
+        best_error = error;
+        estimate.half_window = h;
+        estimate.curvature_m_per_s3 = curvature;
+      }
     }
-    estimate.half_window = h;
   }
   estimate.velocity_m_per_s = CentredSlope(position_m, dt, estimate.half_window);
   if (!estimate.automatic) {
-    estimate.curvature_m_per_s3 = MedianCurvature(estimate.velocity_m_per_s, dt, estimate.half_window);
+    estimate.curvature_m_per_s3 =
+        CurvatureQuantile(estimate.velocity_m_per_s, dt, estimate.half_window);
   }
   estimate.velocity_noise_m_per_s = SlopeNoise(sigma, dt, estimate.half_window);
   estimate.velocity_bias_m_per_s =

@@ -4,11 +4,14 @@
 // window that minimises the predicted error (signal/velocity_window.h). The window is centred,
 // so it adds no lag. Sampling is taken as regular at the mean period.
 //
-// The curvature |v''| is the median over the record of the second difference of the velocity
-// at a lag of two half windows, / (2 h dt)^2: the median reads the typical motion, not the
-// few samples at stops and reversals (those are dropped downstream, signal/motion_margins.h).
-// It is found by a fixed-point iteration from h = 1: while noise dominates the measured v'' the
-// chosen window grows (by about 2.4x a step), until the real curvature dominates.
+// The window is chosen among candidate half windows h = 1, 2, 3, 4, 5, 6, 8, 10, ... (x1.25) up
+// to a quarter of the record: each is scored by its predicted error with the curvature |v''|
+// measured at its own scale (the 90th percentile over the record of the second difference of
+// its velocity at a lag of two half windows, / (2 h dt)^2), and the least score wins. The
+// percentile makes the window fit 90 % of the record, so a few sharp features (the starts and
+// stops of held operating points) set the window once they are a tenth of the record, and the
+// stops and reversals themselves are dropped downstream (signal/motion_margins.h). Too short a
+// window reads its noise as curvature and scores high; too long a one sees the real curvature.
 #pragma once
 
 #include <cstddef>
@@ -46,6 +49,9 @@ struct VelocityError {
   std::size_t sample = 0;
   std::string message;  // "expected ...": the caller adds where
 };
+
+// The quantile of |v''| the window must suit.
+inline constexpr double kCurvatureQuantile = 0.9;
 
 // A position that spans no more than this many noise sigmas has not moved: pure noise of a
 // record of 10^5 samples spans about 9 sigma.

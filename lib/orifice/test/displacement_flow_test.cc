@@ -81,7 +81,7 @@ TEST(DisplacementFlow, AnalyticCylinderWithTheAreaInSquareInches) {
   const double predicted = kPistonArea_m2 * std::hypot(flow.velocity.velocity_noise_m_per_s,
                                                        flow.velocity.velocity_bias_m_per_s);
   // The error model (signal/velocity_window.h) predicts the RMS flow error to 25 % (the
-  // median curvature stands for the record's RMS curvature; white noise exactly).
+  // 90th-percentile curvature stands for the record's RMS curvature; white noise exactly).
   constexpr double kPredictionFactor = 0.25;
   EXPECT_TRUE(IsNearRelative(e.rms_m3_per_s, predicted, kPredictionFactor, "RMS flow error"));
   // The reported flow noise is the noise term: at most the error, not below half of it.
@@ -133,34 +133,49 @@ TEST(DisplacementFlow, RodSideAreaWhileRetractingAndTheOptionOverMetadata) {
 // 5 um-step LVDT at 100 Hz, area 1.77 in^2 in the metadata). The map fitted from the
 // displacement flow alone (the meter reads 0) is within 3 % RMS relative of the true law at
 // the recorded points.
-TEST(DisplacementFlow, MapFromDisplacementMatchesEq38) {
+// RMS relative error of the map fitted to the displacement flow of the eq 3.8 runs, against
+// the true law at the points fitted: steady-window means, or every sample (--samples).
+double MapErrorAgainstEq38(bool samples, std::size_t* point_count) {
   const auto& truth = thesis::kOptimizedCoefficients;
   std::vector<Recording> runs;
   int file = 0;
   for (const std::string& text : testing::Eq38CylinderRuns(truth)) {
-    runs.push_back(Parse(text, "x" + std::to_string(++file) + ".csv"));
+    runs.push_back(Parse(text, std::to_string(++file) + ".csv"));
   }
   std::vector<std::string> warnings;
   auto flows = UseDisplacementFlow(&runs, {}, &warnings);
-  ASSERT_TRUE(flows.has_value()) << flows.error().message;
+  EXPECT_TRUE(flows.has_value()) << flows.error().message;
   FlowPoints points;
   FlowPointOptions point_options;
+  point_options.samples = samples;
   for (const Recording& run : runs) {
     auto source = AppendFlowPoints(run, point_options, &points, &warnings);
-    ASSERT_TRUE(source.has_value()) << source.error().message;
+    EXPECT_TRUE(source.has_value()) << source.error().message;
   }
-  ASSERT_EQ(points.size(), 28u);  // one steady window per hold
+  *point_count = points.size();
   auto fit = FitModifiedOrifice(points, OrificeFitOptions{});
-  ASSERT_TRUE(fit.has_value()) << fit.error().message;
+  EXPECT_TRUE(fit.has_value()) << fit.error().message;
   double sum = 0.0;
   for (std::size_t i = 0; i < points.size(); ++i) {
     const double q_true = ModifiedOrificeFlow(truth, points.x_m[i], points.dp_Pa[i]);
     const double r = fit->model.Flow(points.x_m[i], points.dp_Pa[i]) / q_true - 1.0;
     sum += r * r;
   }
-  const double rms_relative = std::sqrt(sum / static_cast<double>(points.size()));
-  constexpr double kMapTolerance = 0.03;  // the Done-when figure
-  EXPECT_LT(rms_relative, kMapTolerance);
+  return std::sqrt(sum / static_cast<double>(points.size()));
+}
+
+constexpr double kMapTolerance = 0.03;  // the Done-when figure: 3 % RMS relative
+
+TEST(DisplacementFlow, MapFromDisplacementMatchesEq38) {
+  std::size_t points = 0;
+  EXPECT_LT(MapErrorAgainstEq38(false, &points), kMapTolerance);
+  EXPECT_EQ(points, 28u);  // one steady window per hold
+}
+
+TEST(DisplacementFlow, MapFromDisplacementMatchesEq38EverySample) {
+  std::size_t points = 0;
+  EXPECT_LT(MapErrorAgainstEq38(true, &points), kMapTolerance);
+  EXPECT_GT(points, 28u * 300u);  // most of each 6 s hold at 100 Hz
 }
 
 }  // namespace

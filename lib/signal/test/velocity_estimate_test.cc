@@ -64,9 +64,10 @@ TEST(VelocityEstimate, ChoosesTheWindowTheErrorModelPredictsForTheTrueMotion) {
   const Record r = SineStroke(lvdt);
   auto v = EstimateVelocity(r.t, r.x, {});
   ASSERT_TRUE(v.has_value()) << v.error().message;
-  // The window the error model picks with the true noise and the true median |v''| =
-  // a w^3 median|cos| = a w^3 / sqrt(2) (median |cos| over a period is cos(pi / 4)).
-  const double true_curvature = kAmplitude_m * std::pow(kOmega_rad_per_s, 3) / std::sqrt(2.0);
+  // The window the error model picks with the true noise and the true 90th percentile of
+  // |v''| = a w^3 |cos| over a period: a w^3 cos(0.05 pi).
+  const double true_curvature =
+      kAmplitude_m * std::pow(kOmega_rad_per_s, 3) * std::cos(0.05 * std::numbers::pi);
   const int ideal = BestHalfWindow(lvdt.EffectiveNoise(), true_curvature, 0.01, 1500);
   // The error is flat near its optimum (N^-3/2 against N^2): a window within a factor 1.5 of
   // the ideal one costs under 10 % more error. Both estimates (noise, curvature) come from
@@ -74,7 +75,7 @@ TEST(VelocityEstimate, ChoosesTheWindowTheErrorModelPredictsForTheTrueMotion) {
   constexpr double kWindowFactor = 1.5;
   EXPECT_GE(v->half_window, ideal / kWindowFactor) << "ideal h = " << ideal;
   EXPECT_LE(v->half_window, ideal * kWindowFactor) << "ideal h = " << ideal;
-  EXPECT_TRUE(IsNearRelative(v->curvature_m_per_s3, true_curvature, 0.2, "median |v''| [m/s^3]"));
+  EXPECT_TRUE(IsNearRelative(v->curvature_m_per_s3, true_curvature, 0.2, "90th percentile |v''| [m/s^3]"));
   EXPECT_EQ(v->lag_s, 0.0);
   EXPECT_TRUE(v->automatic);
   EXPECT_EQ(v->window_samples(), 2 * v->half_window + 1);
@@ -88,8 +89,9 @@ TEST(VelocityEstimate, MeasuredErrorMatchesThePredictedError) {
   ASSERT_TRUE(v.has_value()) << v.error().message;
   const double measured = RmsError(r, *v);
   const double predicted = std::hypot(v->velocity_noise_m_per_s, v->velocity_bias_m_per_s);
-  // The prediction uses the median |v''| where the record's RMS |v''| is 1/sqrt(2) x the peak,
-  // equal to the median here, and the noise model is exact for white noise: 25 % allowed.
+  // The prediction's bias term uses the 90th percentile |v''| (0.99 x the peak) where the
+  // record's RMS is 0.71 x the peak, so it overstates the bias; the noise model is exact for
+  // white noise: 25 % allowed.
   constexpr double kPredictionFactor = 0.25;
   EXPECT_TRUE(IsNearRelative(measured, predicted, kPredictionFactor, "RMS velocity error [m/s]"));
   // The noise alone is a lower bound of the error, not far below it at the optimum.
