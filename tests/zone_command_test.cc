@@ -18,8 +18,10 @@
 
 #include "base/atomic_file.h"
 #include "base/json_document.h"
+#include "cylinder_recording.h"
 #include "log/csv_writer.h"
 #include "orifice/orifice_model_file.h"
+#include "orifice/thesis_coefficients.h"
 #include "stream_capture.h"
 #include "valvemap/zone_command.h"
 
@@ -83,6 +85,40 @@ class ZoneCommandTest : public ::testing::Test {
   std::filesystem::path directory_;
   std::vector<std::string> runs_;
 };
+
+// The zone from the flow from displacement: eq 3.8 cylinder runs (cylinder_recording.h; the
+// meter column reads 0) under their own true law. The displacement flow's error is the LVDT's
+// noise over 7-35 L/min flows, far below 1 %, so every run passes well inside 1 % mean %RSRE.
+TEST_F(ZoneCommandTest, FlowFromDisplacementUnderTheTrueLaw) {
+  ModifiedOrifice truth;
+  truth.c = thesis::kOptimizedCoefficients;
+  truth.domain = {0.0, 4e-3, 0.0, 7e6, 0.0, 1e-3};
+  const auto text = SerializeDocument(OrificeModelDocument(truth));
+  ASSERT_TRUE(text);
+  ASSERT_TRUE(WriteFileAtomically(Path("truth.json"), *text));
+  ZoneCommandOptions options = Options("truth.json");
+  options.runs.clear();
+  int file = 0;
+  for (const std::string& run : testing::Eq38CylinderRuns(truth.c)) {
+    options.runs.push_back(Path(std::to_string(++file) + "_cylinder.csv"));
+    std::ofstream(options.runs.back()) << run;
+  }
+  options.flow_source.displacement_column = "cyl";
+  options.output.output_path = Path("displacement_zone.json");
+  std::ostringstream out;
+  testing::CerrCapture cerr;
+  ASSERT_EQ(RunZone(options, out), 0) << cerr.text() << out.str();
+  EXPECT_NE(out.str().find("Flow from displacement (piston area x centred least-squares velocity):"),
+            std::string::npos);
+  const nlohmann::json document = nlohmann::json::parse(ReadAll(Path("displacement_zone.json")));
+  EXPECT_EQ(document["flow_source"]["kind"], "displacement");
+  EXPECT_EQ(document["provenance"]["options"]["flow_source"]["flow_from_displacement"], "cyl");
+  ASSERT_EQ(document["runs"].size(), 7u);
+  for (const auto& run : document["runs"]) {
+    EXPECT_TRUE(run["pass"].get<bool>());
+    EXPECT_LT(run["mean_rsre_percent"].get<double>(), 1.0) << run["source"];
+  }
+}
 
 TEST_F(ZoneCommandTest, WritesTheZoneDocumentAndFigure) {
   ::setenv("SOURCE_DATE_EPOCH", "0", 1);
