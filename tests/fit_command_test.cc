@@ -3,6 +3,7 @@
 // outputs; exit codes and pinned messages for bad input; invert and predict agree with the model.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -242,6 +243,36 @@ TEST_F(FitCommandTest, PredictAddsModelFlowAndRsreColumns) {
   const std::string csv = ReadAll(Path("predicted.csv"));
   EXPECT_NE(csv.find(",q_model [L/min],rsre_pct\n"), std::string::npos);
   EXPECT_NE(out.str().find("mean %RSRE"), std::string::npos);
+}
+
+// predict with the flow from displacement, under the true law of an eq 3.8 cylinder run: the
+// rows compare the map with the displacement flow, whose noise (the LVDT's through the chosen
+// window: 0.005 L/min) is 0.07 % of the smallest flow (7.4 L/min): a mean under 0.1 % and,
+// over about 2000 samples, a maximum within 0.5 % (7 sigma).
+TEST_F(FitCommandTest, PredictAgainstTheFlowFromDisplacement) {
+  ModifiedOrifice truth;
+  truth.c = thesis::kOptimizedCoefficients;
+  truth.domain = {0.0, 4e-3, 0.0, 7e6, 0.0, 1e-3};
+  std::ofstream(Path("truth.json")) << SerializeDocument(OrificeModelDocument(truth)).value();
+  std::ofstream(Path("cylinder_run.csv")) << testing::Eq38CylinderRuns(truth.c).front();
+  PredictCommandOptions predict;
+  predict.model_path = Path("truth.json");
+  predict.run_path = Path("cylinder_run.csv");
+  predict.output_path = Path("cylinder_predicted.csv");
+  predict.flow_source.displacement_column = "cyl";
+  std::ostringstream out;
+  CerrCapture cerr;
+  ASSERT_EQ(RunPredict(predict, out), 0) << cerr.text();
+  const std::string csv = ReadAll(Path("cylinder_predicted.csv"));
+  EXPECT_NE(csv.find("# flow_source: {\"kind\":\"displacement\""), std::string::npos);
+  EXPECT_NE(csv.find(",q_displacement [m^3/s],q_model [L/min],rsre_pct\n"), std::string::npos);
+  double mean_pct = 0.0, max_pct = 0.0;
+  ASSERT_EQ(std::sscanf(out.str().substr(out.str().find("mean %RSRE")).c_str(),
+                        "mean %%RSRE %lf %%, max %lf %%", &mean_pct, &max_pct), 2)
+      << out.str();
+  EXPECT_LT(mean_pct, 0.1);
+  EXPECT_LT(max_pct, 0.5);
+  EXPECT_NE(out.str().find("Flow from displacement"), std::string::npos);
 }
 
 }  // namespace
