@@ -42,3 +42,7 @@ endif()
 valvemap_add_test(NAME closed_loop_command_test
   SOURCES closed_loop_command_test.cc
   DEPS valvemap_valvesim_commands valvemap::proof)
+
+valvemap_add_test(NAME meter_out_fit_test
+  SOURCES meter_out_fit_test.cc
+  DEPS valvemap_valvemap_commands valvemap::sim)

@@ -103,12 +103,13 @@ int RunMapFit(const MapFitCommandOptions& command, std::ostream& out) {
 
   FlowPoints points;
   std::vector<FlowPointSource> sources;
-  std::size_t negated_flow_files = 0;
+  std::size_t negated_flow_files = 0, against_edge = 0;
   for (Recording& recording : *recordings) {
     if (*edge) {
-      Expected<bool> negated = SelectMeteringEdge(**edge, &recording);
-      if (!negated) return cli::ReportError(kTool, negated.error());
-      negated_flow_files += *negated ? 1 : 0;
+      Expected<EdgeFlowSign> sign = SelectMeteringEdge(**edge, &recording);
+      if (!sign) return cli::ReportError(kTool, sign.error());
+      negated_flow_files += sign->negated ? 1 : 0;
+      against_edge += sign->against_edge;
     }
     std::vector<std::string> warnings;
     auto source = AppendFlowPoints(recording, point_options, &points, &warnings);
@@ -120,6 +121,11 @@ int RunMapFit(const MapFitCommandOptions& command, std::ostream& out) {
     std::cerr << kTool << ": warning: " << negated_flow_files << " of " << recordings->size()
               << " files read the flow negative with " << FlowPath(**edge)
               << " open (a signed meter at the work port): the edge's flow is taken as -q there\n";
+  }
+  if (against_edge > 0) {
+    std::cerr << kTool << ": warning: " << against_edge << " flow readings against the direction of "
+              << FlowPath(**edge) << " with it open (meter spikes through zero, or a reversed flow) dropped "
+              << "(counted above as Q = 0)\n";
   }
   Expected<OrificeFit> fit = FitModifiedOrifice(points, fit_options);
   if (!fit) return cli::ReportError(kTool, fit.error());

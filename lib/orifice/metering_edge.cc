@@ -23,8 +23,6 @@ constexpr std::array<EdgeSpec, 4> kEdges = {{
 
 const EdgeSpec& Spec(MeteringEdge edge) { return kEdges[static_cast<std::size_t>(edge)]; }
 
-bool MetersOut(MeteringEdge edge) { return edge == MeteringEdge::kAT || edge == MeteringEdge::kBT; }
-
 }  // namespace
 
 std::string ToString(MeteringEdge edge) { return Spec(edge).name; }
@@ -44,7 +42,7 @@ std::string PressureDropFormula(MeteringEdge edge) {
 
 OrificeBranch OpeningBranch(MeteringEdge edge) { return Spec(edge).branch; }
 
-Expected<bool> SelectMeteringEdge(MeteringEdge edge, Recording* recording) {
+Expected<EdgeFlowSign> SelectMeteringEdge(MeteringEdge edge, Recording* recording) {
   const EdgeSpec& spec = Spec(edge);
   const Column* high = recording->Find(spec.high);
   const Column* low = recording->Find(spec.low);
@@ -73,24 +71,32 @@ Expected<bool> SelectMeteringEdge(MeteringEdge edge, Recording* recording) {
   }
   recording->columns.push_back(std::move(dp));
 
-  // A signed meter at the work port reads a meter-out edge's flow negative: where every flow
-  // reading with the edge open is negative, the edge's flow is -q.
-  if (!MetersOut(edge)) return false;
+  // The edge's flow sign on its open side is that of most readings (a signed meter at the work
+  // port reads a meter-out edge's flow negative).
+  EdgeFlowSign result;
   const double opening_sign = spec.branch == OrificeBranch::kPositive ? 1.0 : -1.0;
   const Column* spool = recording->Find(Role::kSpool);
   Column* flow = nullptr;
   for (Column& column : recording->columns) {
     if (column.role == Role::kFlow) flow = &column;
   }
-  if (spool == nullptr || flow == nullptr) return false;
+  if (spool == nullptr || flow == nullptr) return result;
+  const auto open = [&](std::size_t i) { return opening_sign * spool->values[i] > 0.0 && flow->values[i] != 0.0; };
   std::size_t negative = 0, positive = 0;
   for (std::size_t i = 0; i < recording->rows; ++i) {
-    if (opening_sign * spool->values[i] <= 0.0 || flow->values[i] == 0.0) continue;
-    ++(flow->values[i] < 0.0 ? negative : positive);
+    if (open(i)) ++(flow->values[i] < 0.0 ? negative : positive);
   }
-  if (negative == 0 || positive > 0) return false;
-  for (double& q : flow->values) q = -q;
-  return true;
+  result.negated = negative > positive;
+  for (std::size_t i = 0; i < recording->rows; ++i) {
+    if (open(i) && (flow->values[i] < 0.0) != result.negated) {
+      flow->values[i] = 0.0;
+      ++result.against_edge;
+    }
+  }
+  if (result.negated) {
+    for (double& q : flow->values) q = -q;
+  }
+  return result;
 }
 
 }  // namespace valvemap

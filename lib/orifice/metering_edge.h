@@ -13,6 +13,7 @@
 // meter-out edges' flow (AT, BT) negative, a magnitude meter positive; both are accepted.
 #pragma once
 
+#include <cstddef>
 #include <string>
 
 #include "base/error.h"
@@ -34,13 +35,20 @@ std::string PressureDropFormula(MeteringEdge edge);
 // The spool side that opens the edge: kPositive (PA, BT) or kNegative (AT, PB).
 OrificeBranch OpeningBranch(MeteringEdge edge);
 
+// What SelectMeteringEdge did to the flow column.
+struct EdgeFlowSign {
+  bool negated = false;         // the edge's flow read negative (a signed meter): taken as -q
+  std::size_t against_edge = 0; // readings of the minority sign with the edge open, set to 0
+};
+
 // Makes `recording` give the edge's operating points to AppendFlowPoints with
 // branch = OpeningBranch(edge): the role dp becomes the edge's drop (a derived column
 // "dp_AT = p1 - pt", located at the high-side pressure's cells; a recorded dp column loses its
-// role), and on a meter-out edge a flow column that reads negative on every sample with the
-// edge open and a flow reading (a signed meter at the work port) is negated. Returns whether
-// it was. kBadInput "file: --edge AT: expected columns for roles p1 and pt (dP = p1 - pt
-// across A->T), missing pt; headers found: ..." when a pressure is missing.
-Expected<bool> SelectMeteringEdge(MeteringEdge edge, Recording* recording);
+// role). On the edge's open side the flow's sign is that of most readings: negative (a signed
+// meter on a meter-out edge) negates the column; readings of the other sign (meter spikes
+// through zero, a reversed flow) are set to 0, so AppendFlowPoints drops them with the readings
+// at or below the meter's resolution. kBadInput "file: --edge AT: expected columns for roles p1
+// and pt (dP = p1 - pt across A->T), missing pt; headers found: ..." when a pressure is missing.
+Expected<EdgeFlowSign> SelectMeteringEdge(MeteringEdge edge, Recording* recording);
 
 }  // namespace valvemap

@@ -44,9 +44,10 @@ const char* kPorts =
 
 FlowPoints EdgePoints(MeteringEdge edge, std::vector<std::string>* warnings, bool* negated) {
   Recording r = Parse(kPorts);
-  Expected<bool> selected = SelectMeteringEdge(edge, &r);
+  Expected<EdgeFlowSign> selected = SelectMeteringEdge(edge, &r);
   EXPECT_TRUE(selected.has_value()) << selected.error().message;
-  *negated = *selected;
+  EXPECT_EQ(selected->against_edge, 0u);
+  *negated = selected->negated;
   FlowPointOptions options;
   options.samples = true;
   options.branch = OpeningBranch(edge);
@@ -68,8 +69,8 @@ TEST(MeteringEdge, PressureDropSideAndFlowOfEachEdge) {
       {MeteringEdge::kPA, {1.5, 1.5}, {1.5, 2.0}, {12, 13}, false},
       // AT: p1 - pt on the x < 0 rows; the signed meter reads it negative: -q.
       {MeteringEdge::kAT, {2, 2}, {3.25, 2.75}, {8, 9}, true},
-      // PB: ps - p2 on the x < 0 rows; flow_points takes one sign on that side (magnitude).
-      {MeteringEdge::kPB, {2, 2}, {1.0, 0.5}, {8, 9}, false},
+      // PB: ps - p2 on the x < 0 rows; the one flow column reads negative there: -q.
+      {MeteringEdge::kPB, {2, 2}, {1.0, 0.5}, {8, 9}, true},
       // BT: p2 - pt on the x > 0 rows (the meter at A reads positive there: taken as read).
       {MeteringEdge::kBT, {1.5, 1.5}, {1.0, 1.25}, {12, 13}, false},
   };
@@ -106,17 +107,30 @@ TEST(MeteringEdge, NamesAndFormulas) {
 
 TEST(MeteringEdge, MissingPressureIsAnExactError) {
   Recording r = Parse("x [mm],p1 [MPa],q [L/min]\n-2,3,-8\n");
-  const Expected<bool> at = SelectMeteringEdge(MeteringEdge::kAT, &r);
+  const Expected<EdgeFlowSign> at = SelectMeteringEdge(MeteringEdge::kAT, &r);
   ASSERT_FALSE(at.has_value());
   EXPECT_EQ(at.error().message,
             "run.csv: --edge AT: expected columns for roles p1 and pt (dP = p1 - pt across A->T), missing pt; "
             "headers found: x [mm], p1 [MPa], q [L/min]");
   Recording none = Parse("x [mm],q [L/min]\n2,8\n");
-  const Expected<bool> pb = SelectMeteringEdge(MeteringEdge::kPB, &none);
+  const Expected<EdgeFlowSign> pb = SelectMeteringEdge(MeteringEdge::kPB, &none);
   ASSERT_FALSE(pb.has_value());
   EXPECT_EQ(pb.error().message,
             "run.csv: --edge PB: expected columns for roles ps and p2 (dP = ps - p2 across P->B), missing ps and p2; "
             "headers found: x [mm], q [L/min]");
+}
+
+// A meter spike through zero on a meter-out edge (the signed meter reads -8, -9, +6, -8 L/min
+// with A->T open): the majority is negative, the edge's flow is -q, the +6 is dropped.
+TEST(MeteringEdge, ReadingAgainstTheEdgeIsDropped) {
+  Recording r = Parse("x [mm],p1 [MPa],pt [MPa],q [L/min]\n-2,3,0.25,-8\n-2,3,0.25,-9\n-2,3,0.25,6\n-2,3,0.25,-8\n");
+  const Expected<EdgeFlowSign> sign = SelectMeteringEdge(MeteringEdge::kAT, &r);
+  ASSERT_TRUE(sign.has_value());
+  EXPECT_TRUE(sign->negated);
+  EXPECT_EQ(sign->against_edge, 1u);
+  const auto q = r.Values(Role::kFlow);
+  const double expected[] = {8, 9, 0, 8};
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(q[i], expected[i] * kLitresPerMinute) << "row " << i;
 }
 
 // dP <= 0 across the chosen edge is located at the high-side pressure's cell (ps is column 2).

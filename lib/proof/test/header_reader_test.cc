@@ -32,8 +32,8 @@ std::vector<double> Values(const vm_zone& z) {
 }
 
 // The thesis's optimized map (irrational-looking coefficients), a two-ring zone with a rectangle,
-// and the MRC designed on the thesis's corners with the integrator: every member of every struct
-// comes back bit for bit.
+// the meter-out edge's own map, and the MRC designed on the thesis's corners with the integrator:
+// every member of every struct comes back bit for bit.
 TEST(HeaderReader, ReadsBackExactlyWhatExportWrote) {
   const testing::ScratchDir dir("valvemap_header_reader_test");
   const LoopDocuments documents =
@@ -50,6 +50,14 @@ TEST(HeaderReader, ReadsBackExactlyWhatExportWrote) {
   zone.rectangle = std::array<double, 4>{1.2e6, 1.05e-4, 2.4e6, 2.9e-4};
   Expected<RuntimeParameters> written = MakeRuntimeParameters(model, zone, *controller, 1.5e-4);
   ASSERT_TRUE(written.has_value());
+  // The meter-out edge's own map (valvemap export --meter-out), other coefficients and domain.
+  ModifiedOrifice meter_out = model;
+  meter_out.c[3] = 5.1e-4;
+  meter_out.c[4] = 2.3e-3;
+  meter_out.branch = OrificeBranch::kNegative;
+  meter_out.domain = {1.3e-3, 2.7e-3, 0.4e6, 5.9e6, 2.0 / 3.0 * 1e-5, 5.5e-4};
+  ASSERT_TRUE(SetMeterOutMap(meter_out, &*written).has_value());
+  ASSERT_NE(Values(written->metering.meter_out), Values(written->metering.meter_in));
   const std::string header = CHeaderText(*written, "valve", {{"tool", "test"}});
   Expected<RuntimeParameters> read = ParseExportedHeader(header, "valve_params.h");
   ASSERT_TRUE(read.has_value()) << read.error().message;
