@@ -3,6 +3,7 @@
 // and pinned messages for bad input.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -128,6 +129,54 @@ TEST(ExportCommandTest, HeaderGoldenAndSummary) {
   EXPECT_NE(header.find("sha256 " + doc["provenance"]["inputs"][0]["sha256"].get<std::string>()), std::string::npos);
   EXPECT_EQ(header.find("arm_zone"), std::string::npos) << "no zone given, none exported";
   EXPECT_NE(ReadAll(options.golden_path).find("\ninverse "), std::string::npos);
+}
+
+// --meter-out: the meter-out edge's own map goes into vm_metering.meter_out (its own opening
+// range: the thesis map rises over its whole domain, so up to that domain's x_max) and into the
+// golden vectors; without it a warning says that meter-out reuses the meter-in map.
+TEST(ExportCommandTest, MeterOutOwnMapAndTheReuseWarning) {
+  TempDir dir;
+  ModifiedOrifice meter_out = testing::ThesisOrifice();
+  meter_out.branch = OrificeBranch::kNegative;
+  meter_out.domain = {1.2e-3, 2.9e-3, 0.4e6, 5.0e6, 1e-5, 3e-4};
+  ExportCommandOptions options;
+  options.export_options.model_path = dir.Write("model.json", OrificeModelDocument(testing::ThesisOrifice()).dump());
+  options.header_path = dir.Path("valve_params.h");
+  options.golden_path = dir.Path("golden.txt");
+  options.json = true;
+  std::ostringstream reused;
+  ::testing::internal::CaptureStderr();
+  ASSERT_EQ(RunExport(options, reused), 0);
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(),
+            "valvemap export: warning: no --meter-out model: the meter-out edge (A->T) reuses the meter-in map "
+            "(thesis Sec. 5.3) with a bias of 0 m; fit the retraction runs with valvemap fit --edge AT and give "
+            "--meter-out\n");
+  EXPECT_FALSE(nlohmann::json::parse(reused.str())["meter_out_own_map"].get<bool>());
+  EXPECT_NE(ReadAll(options.header_path).find("(same map, measured on the\n * positive side)"), std::string::npos);
+
+  options.export_options.meter_out_model_path = dir.Write("model_at.json", OrificeModelDocument(meter_out).dump());
+  std::ostringstream own;
+  ::testing::internal::CaptureStderr();
+  ASSERT_EQ(RunExport(options, own), 0);
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
+  const nlohmann::json doc = nlohmann::json::parse(own.str());
+  EXPECT_TRUE(doc["meter_out_own_map"].get<bool>());
+  EXPECT_EQ(doc["meter_out_spool_max_m"].get<double>(), meter_out.domain.x_max_m);
+  EXPECT_EQ(doc["meter_out_bias_m"].get<double>(), 0.0);
+  EXPECT_EQ(doc["provenance"]["inputs"][1]["file"], options.export_options.meter_out_model_path);
+  EXPECT_NE(ReadAll(options.header_path).find("the meter-out edge's own map"), std::string::npos);
+  // The first meter-out record: the middle of the first of 12 cells over 1.2..2.9 mm and
+  // 0.4..5 MPa, with the thesis map's flow there (eq 3.8).
+  const std::string golden = ReadAll(options.golden_path);
+  const std::size_t at = golden.find("meter_out_flow ");
+  ASSERT_NE(at, std::string::npos);
+  double x = 0, dp = 0, q = 0;
+  ASSERT_EQ(std::sscanf(golden.c_str() + at, "meter_out_flow %lf %lf %lf", &x, &dp, &q), 3);
+  constexpr double kPrinted = 1e-15;  // %.17g round trip
+  EXPECT_TRUE(IsNearRelative(x, 1.2e-3 + 1.7e-3 * 0.5 / 12, kPrinted, "x [m]"));
+  EXPECT_TRUE(IsNearRelative(dp, 0.4e6 + 4.6e6 * 0.5 / 12, kPrinted, "dP [Pa]"));
+  EXPECT_TRUE(IsNearRelative(q, meter_out.Flow(x, dp), kPrinted, "Q [m^3/s]"));
+  EXPECT_NE(golden.find("\nmeter_out_inverse "), std::string::npos);
 }
 
 TEST(ExportCommandTest, BadInputExitCodes) {
