@@ -69,6 +69,8 @@ int RunExport(const ExportCommandOptions& options, std::ostream& out) {
     document["meter_out_own_map"] = !result->reused_meter_in_map;
     document["meter_out_spool_max_m"] = p.metering.meter_out.spool_max_m;
     document["meter_out_bias_m"] = p.metering.meter_out_bias_m;
+    document["meter_out_deadzone_m"] = result->meter_out_deadzone_m ? nlohmann::ordered_json(*result->meter_out_deadzone_m)
+                                                                     : nlohmann::ordered_json();
     Expected<std::string> text = SerializeDocument(document);
     if (!text) return cli::ReportError(kTool, text.error());
     out << *text;
@@ -84,7 +86,12 @@ int RunExport(const ExportCommandOptions& options, std::ostream& out) {
                                       : "own map (" + options.export_options.meter_out_model_path + "), openings " +
                                             WithUnit(p.metering.meter_out.spool_min_m, "m") + " .. " +
                                             WithUnit(p.metering.meter_out.spool_max_m, "m"))
-      << ", bias " << WithUnit(p.metering.meter_out_bias_m, "m") << "\n"
+      << ", bias " << WithUnit(p.metering.meter_out_bias_m, "m")
+      << (result->meter_out_deadzone_m
+              ? " (its deadzone " + WithUnit(*result->meter_out_deadzone_m, "m") + " +- " +
+                    WithUnit(*result->meter_out_deadzone_stderr_m, "m") + " is inside the map)"
+              : std::string())
+      << "\n"
       << "first-order gain  " << WithUnit(p.first_order.gain_Pa05_per_m2, "Pa^0.5/m^2")
       << " (deadbeat at the largest K of the domain)\n"
       << "zone              " << (p.zone ? std::to_string(p.zone->ring_total) + " polygons, " +

@@ -6,7 +6,8 @@
 // vectors a target build must reproduce (lib/export/golden_vectors.h). Both written atomically.
 // stdout: a summary (--json: document valvemap/export/1 with the parameters in SI,
 // `spool_max_m`, `first_order_gain_Pa05_per_m2`, `zone_vertices`, `has_spool_controller`,
-// `header`, `golden`, `meter_out_own_map`, `meter_out_bias_m`, provenance).
+// `header`, `golden`, `meter_out_own_map`, `meter_out_spool_max_m`, `meter_out_bias_m`,
+// `meter_out_deadzone_m` (the meter-out model's deadzone, null when not estimated), provenance).
 #pragma once
 
 #include <iosfwd>

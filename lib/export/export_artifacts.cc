@@ -32,6 +32,7 @@ Expected<ExportResult> ExportController(const ExportOptions& options) {
       MakeRuntimeParameters(model->model, zone, controller, options.meter_out_bias_m);
   if (!parameters) return std::unexpected(parameters.error());
   ModifiedOrifice meter_out = model->model;
+  nlohmann::ordered_json meter_out_document;
   nlohmann::json provenance_options = {{"prefix", options.prefix}, {"meter_out_bias_m", options.meter_out_bias_m}};
   if (!options.meter_out_model_path.empty()) {
     Expected<OrificeModelFile> read = ReadOrificeModel(options.meter_out_model_path);
@@ -40,6 +41,7 @@ Expected<ExportResult> ExportController(const ExportOptions& options) {
       return BadInput(options.meter_out_model_path + ": " + set.error().message);
     }
     meter_out = read->model;
+    meter_out_document = read->document;
     inputs.push_back(options.meter_out_model_path);
     provenance_options["meter_out"] = options.meter_out_model_path;
   }
@@ -49,6 +51,12 @@ Expected<ExportResult> ExportController(const ExportOptions& options) {
   result.parameters = *parameters;
   result.provenance = *provenance;
   result.reused_meter_in_map = options.meter_out_model_path.empty();
+  const auto deadzone = meter_out_document.find("deadzone");
+  if (deadzone != meter_out_document.end() && deadzone->is_object() && deadzone->contains("opening_m") &&
+      (*deadzone)["opening_m"].is_number() && deadzone->contains("stderr_m") && (*deadzone)["stderr_m"].is_number()) {
+    result.meter_out_deadzone_m = (*deadzone)["opening_m"].get<double>();
+    result.meter_out_deadzone_stderr_m = (*deadzone)["stderr_m"].get<double>();
+  }
   result.header = CHeaderText(result.parameters, options.prefix, result.provenance);
   result.golden = GoldenVectorsText(model->model, meter_out, result.parameters, zone, controller, result.provenance);
   return result;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "base/error.h"
@@ -27,6 +28,9 @@ struct ExportResult {
   std::string golden;
   nlohmann::json provenance;  // tool, version, inputs with SHA-256, options, date
   bool reused_meter_in_map = true;  // meter-out without a map of its own
+  // The meter-out model's deadzone (its document's deadzone.opening_m / stderr_m, when
+  // estimated): inside its map, reported, not added as a bias.
+  std::optional<double> meter_out_deadzone_m, meter_out_deadzone_stderr_m;
 };
 
 // Reads the documents and generates both texts. kUsage for a prefix that is not a C
