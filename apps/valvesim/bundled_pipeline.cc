@@ -125,6 +125,8 @@ void AddLoopOptions(CLI::App& command, proof::LoopDocuments& documents, std::str
                      "Spool controller (valvemap/controller/1, from sysid design)");
   command.add_option("--header", documents.header_path,
                      "Instead of --model/--zone/--controller: the C header valvemap export wrote");
+  command.add_option("--meter-out", documents.meter_out_model_path,
+                     "The meter-out edge's own map (valvemap fit --edge AT), as given to valvemap export");
   command.add_option("--meter-out-bias", documents.meter_out_bias_m,
                      "Meter-out deadzone bias [m], as given to valvemap export")
       ->capture_default_str();
@@ -157,6 +159,7 @@ Expected<proof::LoopInputs> LoadLoop(const proof::LoopDocuments& documents, cons
       RunBundledPipeline(bundled.data_directory, bundled.work_directory, bundled.integrator, progress);
   if (!fitted) return std::unexpected(fitted.error());
   fitted->meter_out_bias_m = documents.meter_out_bias_m;
+  fitted->meter_out_model_path = documents.meter_out_model_path;
   return proof::ReadLoopParameters(*fitted);
 }
 

@@ -13,8 +13,9 @@ namespace valvemap::proof {
 
 Expected<LoopInputs> ReadLoopParameters(const LoopDocuments& documents) {
   if (!documents.header_path.empty()) {
-    if (!documents.model_path.empty() || !documents.zone_path.empty() || !documents.controller_path.empty()) {
-      return UsageError("--header: expected either the header or the documents (--model, --zone, --controller)");
+    if (!documents.model_path.empty() || !documents.zone_path.empty() || !documents.controller_path.empty() ||
+        !documents.meter_out_model_path.empty()) {
+      return UsageError("--header: expected either the header or the documents (--model, --zone, --controller, --meter-out)");
     }
     Expected<RuntimeParameters> read = ReadExportedHeader(documents.header_path);
     if (!read) return std::unexpected(read.error());
@@ -39,6 +40,15 @@ Expected<LoopInputs> ReadLoopParameters(const LoopDocuments& documents) {
       MakeRuntimeParameters(model->model, zone, *controller, documents.meter_out_bias_m);
   if (!parameters) return std::unexpected(parameters.error());
   LoopInputs inputs{*parameters, {documents.model_path}, "map        " + documents.model_path + "\n"};
+  if (!documents.meter_out_model_path.empty()) {
+    Expected<OrificeModelFile> meter_out = ReadOrificeModel(documents.meter_out_model_path);
+    if (!meter_out) return std::unexpected(meter_out.error());
+    if (Expected<void> set = SetMeterOutMap(meter_out->model, &inputs.parameters); !set) {
+      return BadInput(documents.meter_out_model_path + ": " + set.error().message);
+    }
+    inputs.input_files.push_back(documents.meter_out_model_path);
+    inputs.banner += "meter-out  " + documents.meter_out_model_path + "\n";
+  }
   if (!documents.zone_path.empty()) {
     inputs.input_files.push_back(documents.zone_path);
     inputs.banner += "zone       " + documents.zone_path + "\n";

@@ -22,6 +22,7 @@ struct LoopDocuments {
   std::string controller_path;  // valvemap/controller/1 (required)
   double meter_out_bias_m = 0.0;  // the export's --meter-out-bias
   std::string header_path;        // instead of the three: a header `valvemap export` wrote
+  std::string meter_out_model_path;  // the export's --meter-out (optional: the meter-out edge's own map)
 };
 
 // The loop's parameters and where they came from.
