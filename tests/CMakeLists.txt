@@ -52,3 +52,7 @@ valvemap_add_test(NAME displacement_flow_sim_test
 valvemap_add_test(NAME recording_formats_test
   SOURCES recording_formats_test.cc
   DEPS valvemap_valvemap_commands valvemap_sysid_commands PkgConfig::MATIO hdf5::hdf5)
+
+valvemap_add_test(NAME meter_out_fit_test
+  SOURCES meter_out_fit_test.cc
+  DEPS valvemap_valvemap_commands valvemap::sim)
