@@ -46,6 +46,33 @@ std::size_t ElementCount(const matvar_t& variable) {
 
 std::string Shape(const matvar_t& variable) { return ShapeText(Dimensions(variable)); }
 
+// Fields and cells through matio, or nullptr where a corrupt file left a struct or cell
+// without its data (matio does not check).
+bool HasElements(const matvar_t* variable, matio_classes kind, std::size_t index) {
+  if (variable == nullptr || variable->class_type != kind || variable->data == nullptr ||
+      index >= ElementCount(*variable)) {
+    return false;
+  }
+  const std::size_t per_element =
+      kind == MAT_C_STRUCT ? Mat_VarGetNumberOfFields(const_cast<matvar_t*>(variable)) : 1;
+  if (variable->nbytes < ElementCount(*variable) * per_element * sizeof(matvar_t*)) return false;
+  if (kind != MAT_C_STRUCT) return true;
+  char* const* names = Mat_VarGetStructFieldnames(variable);
+  for (std::size_t f = 0; f < per_element; ++f) {
+    if (names == nullptr || names[f] == nullptr) return false;
+  }
+  return true;
+}
+matvar_t* FieldByName(matvar_t* group, const char* name, std::size_t index) {
+  return HasElements(group, MAT_C_STRUCT, index) ? Mat_VarGetStructFieldByName(group, name, index) : nullptr;
+}
+matvar_t* FieldByIndex(matvar_t* group, std::size_t field, std::size_t index) {
+  return HasElements(group, MAT_C_STRUCT, index) ? Mat_VarGetStructFieldByIndex(group, field, index) : nullptr;
+}
+matvar_t* Cell(matvar_t* cells, std::size_t index) {
+  return HasElements(cells, MAT_C_CELL, index) ? Mat_VarGetCell(cells, static_cast<int>(index)) : nullptr;
+}
+
 bool IsNumeric(const matvar_t& variable) {
   return variable.class_type >= MAT_C_DOUBLE && variable.class_type <= MAT_C_UINT64;
 }
@@ -68,9 +95,12 @@ std::string Describe(const matvar_t& variable) {
 std::optional<std::vector<double>> RealValues(const matvar_t& variable) {
   if (!IsNumeric(variable) || variable.isComplex != 0) return std::nullopt;
   const std::size_t count = ElementCount(variable);
+  if (count == 0) return std::vector<double>();
+  // Checked before allocating: a corrupt file's dimensions may promise more than its data holds.
+  if (variable.data == nullptr || variable.nbytes / count < Mat_SizeOf(variable.data_type)) {
+    return std::nullopt;
+  }
   std::vector<double> values(count);
-  if (count == 0) return values;
-  if (variable.data == nullptr) return std::nullopt;
   const auto convert = [&]<typename T>(T) {
     const T* data = static_cast<const T*>(variable.data);
     for (std::size_t i = 0; i < count; ++i) values[i] = static_cast<double>(data[i]);
@@ -96,7 +126,10 @@ std::optional<std::vector<std::string>> CharRows(const matvar_t* variable) {
   if (variable == nullptr || variable->class_type != MAT_C_CHAR || variable->rank != 2) return std::nullopt;
   const std::size_t rows = variable->dims[0], columns = variable->dims[1];
   const std::size_t width = Mat_SizeOf(variable->data_type);
-  if (rows * columns > 0 && (variable->data == nullptr || width == 0 || width > 2)) return std::nullopt;
+  if (rows * columns > 0 && (variable->data == nullptr || width == 0 || width > 2 ||
+                             variable->nbytes < rows * columns * width)) {
+    return std::nullopt;  // a corrupt file's dimensions promise more than its data holds
+  }
   std::vector<std::string> text(rows);
   for (std::size_t r = 0; r < rows; ++r) {
     for (std::size_t c = 0; c < columns; ++c) {
@@ -131,7 +164,7 @@ std::optional<std::vector<std::string>> NameList(matvar_t* variable) {
   if (variable->class_type != MAT_C_CELL) return std::nullopt;
   std::vector<std::string> names;
   for (std::size_t i = 0; i < ElementCount(*variable); ++i) {
-    std::optional<std::string> name = CharText(Mat_VarGetCell(variable, static_cast<int>(i)));
+    std::optional<std::string> name = CharText(Cell(variable, i));
     if (!name) return std::nullopt;
     names.push_back(std::move(*name));
   }
@@ -171,13 +204,14 @@ struct Gathered {
 };
 
 std::string FieldName(const matvar_t& variable, std::size_t f) {
-  return Mat_VarGetStructFieldnames(&variable)[f];
+  char* const* names = Mat_VarGetStructFieldnames(&variable);
+  return names != nullptr && names[f] != nullptr ? names[f] : "";
 }
 
 // Simulink's "Structure with time": time, signals(i).values / .label / .units.
 Expected<void> GatherSimulink(const std::string& source, matvar_t* log, Gathered* out) {
   const std::string name = log->name != nullptr ? log->name : "";
-  matvar_t* time = Mat_VarGetStructFieldByName(log, "time", 0);
+  matvar_t* time = FieldByName(log, "time", 0);
   if (time != nullptr && ElementCount(*time) > 0) {
     SignalCandidate candidate = Candidate(time, "time", name + ".time", "s");
     if (!out->simulink_time) {
@@ -189,7 +223,7 @@ Expected<void> GatherSimulink(const std::string& source, matvar_t* log, Gathered
                       out->simulink_time_variable + "'");
     }
   }
-  matvar_t* signals = Mat_VarGetStructFieldByName(log, "signals", 0);
+  matvar_t* signals = FieldByName(log, "signals", 0);
   if (signals == nullptr || signals->class_type != MAT_C_STRUCT || ElementCount(*signals) == 0) {
     return BadInput(source + ": variable '" + name + ".signals': expected a struct array of signals, got " +
                     (signals == nullptr ? std::string("nothing") : Describe(*signals)));
@@ -197,10 +231,10 @@ Expected<void> GatherSimulink(const std::string& source, matvar_t* log, Gathered
   const std::size_t count = ElementCount(*signals);
   for (std::size_t i = 0; i < count; ++i) {
     const std::string where = name + ".signals(" + std::to_string(i + 1) + ")";
-    matvar_t* values = Mat_VarGetStructFieldByName(signals, "values", i);
-    std::string label = CharText(Mat_VarGetStructFieldByName(signals, "label", i)).value_or("");
+    matvar_t* values = FieldByName(signals, "values", i);
+    std::string label = CharText(FieldByName(signals, "label", i)).value_or("");
     if (label.empty()) label = "signal " + std::to_string(i + 1);
-    const std::string unit = CharText(Mat_VarGetStructFieldByName(signals, "units", i)).value_or("");
+    const std::string unit = CharText(FieldByName(signals, "units", i)).value_or("");
     // An n x m values matrix is m signals, one per column.
     if (values != nullptr && values->rank == 2 && values->dims[0] > 1 && values->dims[1] > 1) {
       std::optional<std::vector<double>> all = RealValues(*values);
@@ -233,13 +267,13 @@ Expected<void> GatherStruct(const std::string& source, matvar_t* group, Gathered
     return BadInput(source + ": variable '" + name +
                     "': expected a struct of equal-length vectors, got " + Describe(*group));
   }
-  matvar_t* units = Mat_VarGetStructFieldByName(group, "units", 0);
+  matvar_t* units = FieldByName(group, "units", 0);
   const std::optional<std::vector<std::string>> unit_list =
       units != nullptr ? NameList(units) : std::nullopt;
   std::size_t numeric_index = 0;
   for (unsigned f = 0; f < fields; ++f) {
     const std::string field = FieldName(*group, f);
-    matvar_t* value = Mat_VarGetStructFieldByIndex(group, f, 0);
+    matvar_t* value = FieldByIndex(group, f, 0);
     if (value == nullptr || value == units) continue;
     if (value->class_type == MAT_C_CHAR) {
       if (std::optional<std::string> text = CharText(value)) out->texts.push_back({field, *text});
@@ -247,7 +281,7 @@ Expected<void> GatherStruct(const std::string& source, matvar_t* group, Gathered
     }
     std::string unit;
     if (units != nullptr && units->class_type == MAT_C_STRUCT) {
-      unit = CharText(Mat_VarGetStructFieldByName(units, field.c_str(), 0)).value_or("");
+      unit = CharText(FieldByName(units, field.c_str(), 0)).value_or("");
     } else if (unit_list && numeric_index < unit_list->size()) {
       unit = (*unit_list)[numeric_index];
     }
@@ -319,7 +353,7 @@ Expected<SignalTable> TableOfVariables(const std::string& source, std::vector<Va
     } else if (variable.class_type == MAT_C_STRUCT) {
       used[v] = true;
       const bool simulink = ElementCount(variable) == 1 &&
-                            Mat_VarGetStructFieldByName(&variable, "signals", 0) != nullptr;
+                            FieldByName(&variable, "signals", 0) != nullptr;
       Expected<void> gathered_struct = simulink ? GatherSimulink(source, &variable, &gathered)
                                                 : GatherStruct(source, &variable, &gathered);
       if (!gathered_struct) return std::unexpected(gathered_struct.error());
@@ -341,7 +375,7 @@ Expected<SignalTable> TableOfVariables(const std::string& source, std::vector<Va
     for (SignalCandidate& candidate : gathered.candidates) {
       if (candidate.signal.unit.empty() && candidate.signal.variable == candidate.signal.header) {
         candidate.signal.unit =
-            CharText(Mat_VarGetStructFieldByName(unit_struct, candidate.signal.header.c_str(), 0))
+            CharText(FieldByName(unit_struct, candidate.signal.header.c_str(), 0))
                 .value_or("");
       }
     }
