@@ -382,7 +382,7 @@ Expected<SignalTable> TableOfVariables(const std::string& source, std::vector<Va
   }
   for (std::size_t v = 0; v < variables.size(); ++v) {
     if (!used[v]) {
-      warnings->push_back(source + ": variable '" + std::string(variables[v]->name) + "' (" +
+      warnings->push_back(source + ": variable '" + std::string(variables[v]->name != nullptr ? variables[v]->name : "") + "' (" +
                           Describe(*variables[v]) + ") not used");
     }
   }
@@ -488,6 +488,7 @@ Expected<SignalTable> ReadMatlabSignals(const std::string& path, const std::stri
                                         RecordingFormat format, std::vector<std::string>* warnings) {
   SilenceLibraries();
   std::optional<std::vector<std::size_t>> offsets;
+  std::size_t file_bytes = 0;
   if (format == RecordingFormat::kMat73) {
     // matio opens a broken v7.3 file and then finds no variables in it: ask HDF5 why first.
     if (std::optional<std::string> failure = Hdf5OpenFailure(path)) {
@@ -496,6 +497,7 @@ Expected<SignalTable> ReadMatlabSignals(const std::string& path, const std::stri
   } else {
     Expected<std::string> bytes = FileBytes(path);
     if (!bytes) return std::unexpected(bytes.error());
+    file_bytes = bytes->size();
     Expected<std::vector<std::size_t>> walked = ElementOffsets(source, *bytes, format);
     if (!walked) return std::unexpected(walked.error());
     offsets = std::move(*walked);
@@ -506,7 +508,17 @@ Expected<SignalTable> ReadMatlabSignals(const std::string& path, const std::stri
                     " (a corrupt or truncated file)");
   }
   std::vector<Variable> variables;
-  while (Variable variable{Mat_VarReadNext(file.get())}) variables.push_back(std::move(variable));
+  while (Variable variable{Mat_VarReadNext(file.get())}) {
+    // zlib inflates at most 1032-fold: a variable larger than that is corrupt dimensions, not
+    // data, and would only be walked through zero pages.
+    constexpr std::size_t kMaxInflation = 1032;
+    if (offsets && Mat_VarGetSize(variable.get()) / kMaxInflation > file_bytes) {
+      return BadInput(source + ": variable '" + std::string(variable->name != nullptr ? variable->name : "") +
+                      "': " + Describe(*variable) + " cannot fit in a file of " +
+                      std::to_string(file_bytes) + " bytes");
+    }
+    variables.push_back(std::move(variable));
+  }
   if (!offsets && variables.size() < Hdf5RootObjectCount(path)) {
     return BadInput(source + ": variable " + std::to_string(variables.size() + 1) +
                     " cannot be read (a corrupt or unsupported dataset)");
