@@ -71,6 +71,7 @@ int RunExport(const ExportCommandOptions& options, std::ostream& out) {
     document["meter_out_bias_m"] = p.metering.meter_out_bias_m;
     document["meter_out_deadzone_m"] = result->meter_out_deadzone_m ? nlohmann::ordered_json(*result->meter_out_deadzone_m)
                                                                      : nlohmann::ordered_json();
+    document["meter_out_own_zone"] = p.zone_meter_out.has_value();
     Expected<std::string> text = SerializeDocument(document);
     if (!text) return cli::ReportError(kTool, text.error());
     out << *text;
@@ -97,6 +98,8 @@ int RunExport(const ExportCommandOptions& options, std::ostream& out) {
       << "zone              " << (p.zone ? std::to_string(p.zone->ring_total) + " polygons, " +
                                            std::to_string(vertices) + " vertices"
                                      : std::string("none"))
+      << (p.zone_meter_out ? "; meter-out: its own (" + options.export_options.meter_out_zone_path + ")"
+                           : std::string(p.zone ? "; serves the meter-out edge too" : ""))
       << "\n"
       << "spool controller  " << (p.spool_controller ? "yes" : "none") << "\n"
       << "compile: cc -std=c99 -I<valvemap>/include/valvemap -I" << "<dir of the header> your_controller.c "
@@ -118,6 +121,9 @@ cli::Runner SetupExportCommand(CLI::App& tool) {
   command->add_option("--meter-out", options->export_options.meter_out_model_path,
                       "The meter-out edge's own map (valvemap fit --edge AT on retraction runs) for "
                       "vm_metering.meter_out; without it meter-out reuses the meter-in map (a warning)");
+  command->add_option("--meter-out-zone", options->export_options.meter_out_zone_path,
+                      "The meter-out map's zone of confidence (valvemap zone on it and the retraction runs), "
+                      "checked when the actuator retracts; without it the meter-in zone serves both edges");
   command->add_option("--meter-out-bias", options->export_options.meter_out_bias_m,
                       "Meter-out deadzone bias added to the opening [m] (thesis Sec. 5.3); with the "
                       "meter-out edge's own map its deadzone is in the map, so 0 unless overridden")

@@ -36,6 +36,8 @@ void AddLoopOptions(CLI::App& command, proof::LoopDocuments& documents, std::str
                      "Instead of --model/--zone/--controller: the C header valvemap export wrote");
   command.add_option("--meter-out", documents.meter_out_model_path,
                      "The meter-out edge's own map (valvemap fit --edge AT), as given to valvemap export");
+  command.add_option("--meter-out-zone", documents.meter_out_zone_path,
+                     "The meter-out map's zone of confidence, as given to valvemap export");
   command.add_option("--meter-out-bias", documents.meter_out_bias_m,
                      "Meter-out deadzone bias [m], as given to valvemap export")
       ->capture_default_str();
@@ -59,7 +61,8 @@ void AddLoopOptions(CLI::App& command, proof::LoopDocuments& documents, std::str
 Expected<proof::LoopInputs> LoadLoop(const proof::LoopDocuments& documents, const BundledOptions& bundled,
                                      std::ostream& progress) {
   if (!documents.model_path.empty() || !documents.controller_path.empty() || !documents.zone_path.empty() ||
-      !documents.header_path.empty()) {
+      !documents.header_path.empty() || !documents.meter_out_model_path.empty() ||
+      !documents.meter_out_zone_path.empty()) {
     return proof::ReadLoopParameters(documents);
   }
   progress << "no documents given: running " << BundledPipelineDescription() << " on " << bundled.data_directory

@@ -47,6 +47,25 @@ bool SameMap(const vm_valve_map& a, const vm_valve_map& b) {
   return values(a) == values(b);
 }
 
+
+// A vm_zone initializer: `name`, with `comment` above it.
+void WriteZone(std::ostringstream& h, const vm_zone& z, const std::string& name, const std::string& comment) {
+  int vertices = 0;
+  for (int i = 0; i < z.ring_total; ++i) vertices += z.ring_count[i];
+  h << "\n/* " << comment << ". */\n"
+    << "static const vm_zone " << name << " = {\n    " << z.empty << ", " << z.ring_total
+    << ", /* empty, rings */\n    {";
+  for (int i = 0; i < VM_ZONE_MAX_RINGS; ++i) h << (i ? ", " : "") << z.ring_start[i];
+  h << "}, /* ring start */\n    {";
+  for (int i = 0; i < VM_ZONE_MAX_RINGS; ++i) h << (i ? ", " : "") << z.ring_count[i];
+  h << "}, /* ring vertex count */\n    {";
+  for (int i = 0; i < std::max(vertices, 1); ++i) h << (i ? ",\n     " : "") << R(z.dp_Pa[i]);
+  h << "}, /* dP [Pa] */\n    {";
+  for (int i = 0; i < std::max(vertices, 1); ++i) h << (i ? ",\n     " : "") << R(z.q_m3_per_s[i]);
+  h << "}, /* Q [m^3/s] */\n    " << R(z.rect_dp_min_Pa) << ", " << R(z.rect_dp_max_Pa)
+    << ", /* rectangle dP [Pa] */\n    " << R(z.rect_q_min_m3_per_s) << ", "
+    << R(z.rect_q_max_m3_per_s) << "}; /* rectangle Q [m^3/s] */\n";
+}
 }  // namespace
 
 bool IsCIdentifier(const std::string& prefix) {
@@ -78,6 +97,7 @@ std::string CHeaderText(const RuntimeParameters& p, const std::string& prefix,
   h << "#define " << macro << "_HAS_ZONE " << (p.zone ? 1 : 0) << "\n"
     << "#define " << macro << "_ZONE_RINGS " << rings << "\n"
     << "#define " << macro << "_ZONE_VERTICES " << vertices << "\n"
+    << "#define " << macro << "_HAS_ZONE_METER_OUT " << (p.zone_meter_out ? 1 : 0) << "\n"
     << "#define " << macro << "_HAS_SPOOL_CONTROLLER " << (p.spool_controller ? 1 : 0) << "\n\n";
 
   h << "/* Valve map of the meter-in edge (eq 3.8); inverse openings in [spool_min_m, spool_max_m]"
@@ -99,21 +119,13 @@ std::string CHeaderText(const RuntimeParameters& p, const std::string& prefix,
     << "static const vm_first_order_inverse_params " << prefix << "_first_order_inverse = {"
     << R(p.first_order.gain_Pa05_per_m2) << ", " << R(p.first_order.period_s) << "};\n";
   if (p.zone) {
-    const vm_zone& z = *p.zone;
-    h << "\n/* Zone of confidence (Sec. 3.3): polygons in (dP [Pa], Q [m^3/s]), even-odd rule, and the\n"
-      << " * largest rectangle inside the zone. */\n"
-      << "static const vm_zone " << prefix << "_zone = {\n    " << z.empty << ", " << z.ring_total
-      << ", /* empty, rings */\n    {";
-    for (int i = 0; i < VM_ZONE_MAX_RINGS; ++i) h << (i ? ", " : "") << z.ring_start[i];
-    h << "}, /* ring start */\n    {";
-    for (int i = 0; i < VM_ZONE_MAX_RINGS; ++i) h << (i ? ", " : "") << z.ring_count[i];
-    h << "}, /* ring vertex count */\n    {";
-    for (int i = 0; i < std::max(vertices, 1); ++i) h << (i ? ",\n     " : "") << R(z.dp_Pa[i]);
-    h << "}, /* dP [Pa] */\n    {";
-    for (int i = 0; i < std::max(vertices, 1); ++i) h << (i ? ",\n     " : "") << R(z.q_m3_per_s[i]);
-    h << "}, /* Q [m^3/s] */\n    " << R(z.rect_dp_min_Pa) << ", " << R(z.rect_dp_max_Pa)
-      << ", /* rectangle dP [Pa] */\n    " << R(z.rect_q_min_m3_per_s) << ", "
-      << R(z.rect_q_max_m3_per_s) << "}; /* rectangle Q [m^3/s] */\n";
+    WriteZone(h, *p.zone, prefix + "_zone",
+              "Zone of confidence of the meter-in map (Sec. 3.3): polygons in (dP [Pa], Q [m^3/s]),\n"
+              " * even-odd rule, and the largest rectangle inside the zone");
+  }
+  if (p.zone_meter_out) {
+    WriteZone(h, *p.zone_meter_out, prefix + "_zone_meter_out",
+              "Zone of confidence of the meter-out map, checked when the actuator retracts");
   }
   if (p.spool_controller) {
     const vm_spool_controller& s = *p.spool_controller;

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "base/error.h"
 #include "export/runtime_parameters.h"
@@ -19,8 +20,29 @@ struct ExportOptions {
   // The meter-out edge's own map (valvemap fit --edge AT; optional): without it the meter-out
   // edge reuses the meter-in map (thesis Sec. 5.3), and reused_meter_in_map says so.
   std::string meter_out_model_path;
+  // The zone of the meter-out map (valvemap zone on it and the retraction runs; optional): checked
+  // when the actuator retracts. Without it the meter-in map's zone serves both edges.
+  std::string meter_out_zone_path;
   double meter_out_bias_m = 0.0;
 };
+
+// The documents an export (or the closed loop, lib/proof) reads, and the runtime structs made
+// from them: the header's contents.
+struct ExportDocuments {
+  ModifiedOrifice model;                        // meter-in map
+  ModifiedOrifice meter_out;                    // the meter-out map: its own, or `model`
+  std::optional<ExportZone> zone;
+  std::optional<ControllerParameters> controller;
+  RuntimeParameters parameters;
+  std::vector<std::string> inputs;              // the files read, in order
+  bool reused_meter_in_map = true;              // meter-out without a map of its own
+  // The meter-out model's deadzone (its document's deadzone.opening_m / stderr_m), when it has one.
+  std::optional<double> meter_out_deadzone_m, meter_out_deadzone_stderr_m;
+};
+
+// Reads the documents `options` names and makes the runtime structs. kBadInput naming the file
+// for an unreadable or malformed document.
+Expected<ExportDocuments> ReadExportDocuments(const ExportOptions& options);
 
 struct ExportResult {
   RuntimeParameters parameters;

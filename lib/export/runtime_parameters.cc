@@ -161,6 +161,33 @@ Expected<void> SetMeterOutMap(const ModifiedOrifice& meter_out, RuntimeParameter
   return {};
 }
 
+vm_zone RuntimeZone(const ExportZone& zone) {
+  vm_zone z{};
+  z.empty = zone.empty ? 1 : 0;
+  int32_t next = 0;
+  for (const auto& ring : zone.polygons) {
+    z.ring_start[z.ring_total] = next;
+    z.ring_count[z.ring_total] = static_cast<int32_t>(ring.size());
+    for (const auto& vertex : ring) {
+      z.dp_Pa[next] = Real(vertex[0]);
+      z.q_m3_per_s[next] = Real(vertex[1]);
+      ++next;
+    }
+    ++z.ring_total;
+  }
+  if (zone.rectangle) {
+    z.rect_dp_min_Pa = Real((*zone.rectangle)[0]);
+    z.rect_q_min_m3_per_s = Real((*zone.rectangle)[1]);
+    z.rect_dp_max_Pa = Real((*zone.rectangle)[2]);
+    z.rect_q_max_m3_per_s = Real((*zone.rectangle)[3]);
+  }
+  return z;
+}
+
+void SetMeterOutZone(const ExportZone& zone, RuntimeParameters* parameters) {
+  parameters->zone_meter_out = RuntimeZone(zone);
+}
+
 Expected<RuntimeParameters> MakeRuntimeParameters(const ModifiedOrifice& model,
                                                   const std::optional<ExportZone>& zone,
                                                   const std::optional<ControllerParameters>& controller,
@@ -189,28 +216,7 @@ Expected<RuntimeParameters> MakeRuntimeParameters(const ModifiedOrifice& model,
   }
   const double period = controller ? controller->period_s : thesis::kControlPeriod_s;
   p.first_order = {Real(1.0 / (period * k_max)), Real(period)};
-  if (zone) {
-    vm_zone z{};
-    z.empty = zone->empty ? 1 : 0;
-    int32_t next = 0;
-    for (const auto& ring : zone->polygons) {
-      z.ring_start[z.ring_total] = next;
-      z.ring_count[z.ring_total] = static_cast<int32_t>(ring.size());
-      for (const auto& vertex : ring) {
-        z.dp_Pa[next] = Real(vertex[0]);
-        z.q_m3_per_s[next] = Real(vertex[1]);
-        ++next;
-      }
-      ++z.ring_total;
-    }
-    if (zone->rectangle) {
-      z.rect_dp_min_Pa = Real((*zone->rectangle)[0]);
-      z.rect_q_min_m3_per_s = Real((*zone->rectangle)[1]);
-      z.rect_dp_max_Pa = Real((*zone->rectangle)[2]);
-      z.rect_q_max_m3_per_s = Real((*zone->rectangle)[3]);
-    }
-    p.zone = z;
-  }
+  if (zone) p.zone = RuntimeZone(*zone);
   if (controller) {
     vm_spool_controller s{};
     for (int i = 0; i < 2; ++i) {

@@ -30,7 +30,9 @@ struct RuntimeParameters {
   vm_valve_map map{};
   vm_metering metering{};
   vm_first_order_inverse_params first_order{};
-  std::optional<vm_zone> zone;
+  std::optional<vm_zone> zone;            // of the meter-in map
+  std::optional<vm_zone> zone_meter_out;  // of the meter-out map (SetMeterOutZone); absent: `zone`
+                                          // serves both edges
   std::optional<vm_spool_controller> spool_controller;
   double preview_s = 0.0;  // the feedforward's preview: the reference model's lag (0 without a controller)
   bool monotone_branch_cut = false;  // [spool_min_m, spool_max_m] narrower than [0, x_max] (Q falls outside)
@@ -60,5 +62,12 @@ Expected<RuntimeParameters> MakeRuntimeParameters(const ModifiedOrifice& model,
 // range and data domain; the meter-in map, the first-order gain and the controller's command
 // limit stay the meter-in map's. kBadInput as MakeRuntimeParameters for an unusable map.
 Expected<void> SetMeterOutMap(const ModifiedOrifice& meter_out, RuntimeParameters* parameters);
+
+// The runtime's zone (polygons and rectangle in SI, as vm_in_zone checks them).
+vm_zone RuntimeZone(const ExportZone& zone);
+
+// Gives the meter-out edge the zone of its own map (valvemap zone on the meter-out map and the
+// retraction runs), checked when the actuator retracts.
+void SetMeterOutZone(const ExportZone& zone, RuntimeParameters* parameters);
 
 }  // namespace valvemap

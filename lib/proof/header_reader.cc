@@ -186,8 +186,8 @@ Expected<RuntimeParameters> ParseExportedHeader(const std::string& text, const s
     Expected<Node> init = p.Initializer();
     if (!init) return std::unexpected(init.error());
     if (Expected<void> ok = p.Expect(";"); !ok) return std::unexpected(ok.error());
-    for (const char* suffix : {"_map", "_metering", "_first_order_inverse", "_zone", "_spool_controller",
-                               "_preview_s"}) {
+    for (const char* suffix : {"_map", "_metering", "_first_order_inverse", "_zone", "_zone_meter_out",
+                               "_spool_controller", "_preview_s"}) {
       const std::string s = suffix;
       if (name.text.size() > s.size() && name.text.compare(name.text.size() - s.size(), s.size(), s) == 0) {
         declarations[s] = {type.text, *init};
@@ -248,11 +248,9 @@ Expected<RuntimeParameters> ParseExportedHeader(const std::string& text, const s
     if (v = Numbers(p, **preview, 1); !v) return std::unexpected(v.error());
     r.preview_s = (*v)[0];
   }
-  Expected<const Declaration*> zone = find("_zone", "vm_zone");
-  if (!zone) return std::unexpected(zone.error());
-  if (*zone) {
-    // {empty, rings, {starts x 8}, {counts x 8}, {dp...}, {q...}, rect x 4}
-    const Node& z = (*zone)->init;
+  // {empty, rings, {starts x 8}, {counts x 8}, {dp...}, {q...}, rect x 4}
+  const auto read_zone = [&](const Declaration& declaration) -> Expected<vm_zone> {
+    const Node& z = declaration.init;
     const auto bad = [&](const std::string& what) { return p.FailAt(z.at, "expected " + what + " in the vm_zone initializer"); };
     if (!z.list || z.items.size() != 10) return bad("10 members");
     vm_zone out{};
@@ -271,7 +269,15 @@ Expected<RuntimeParameters> ParseExportedHeader(const std::string& text, const s
     out.rect_dp_max_Pa = z.items[7].value;
     out.rect_q_min_m3_per_s = z.items[8].value;
     out.rect_q_max_m3_per_s = z.items[9].value;
-    r.zone = out;
+    return out;
+  };
+  for (const auto& [suffix, slot] : {std::pair{"_zone", &r.zone}, std::pair{"_zone_meter_out", &r.zone_meter_out}}) {
+    Expected<const Declaration*> zone = find(suffix, "vm_zone");
+    if (!zone) return std::unexpected(zone.error());
+    if (!*zone) continue;
+    Expected<vm_zone> read = read_zone(**zone);
+    if (!read) return std::unexpected(read.error());
+    *slot = *read;
   }
   return r;
 }

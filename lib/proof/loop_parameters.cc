@@ -4,8 +4,8 @@
 #include <numbers>
 
 #include "design/controller_document.h"
+#include "export/export_artifacts.h"
 #include "kinematics/arm_kinematics.h"
-#include "orifice/orifice_model_file.h"
 #include "proof/header_reader.h"
 #include "stage/lti_simulation.h"
 
@@ -26,36 +26,20 @@ Expected<LoopInputs> ReadLoopParameters(const LoopDocuments& documents) {
   }
   if (documents.model_path.empty()) return UsageError("expected --model FILE (valvemap/orifice-model/1)");
   if (documents.controller_path.empty()) return UsageError("expected --controller FILE (valvemap/controller/1)");
-  Expected<OrificeModelFile> model = ReadOrificeModel(documents.model_path);
-  if (!model) return std::unexpected(model.error());
-  std::optional<ExportZone> zone;
-  if (!documents.zone_path.empty()) {
-    Expected<ExportZone> read = ReadExportZone(documents.zone_path);
-    if (!read) return std::unexpected(read.error());
-    zone = *read;
-  }
-  Expected<ControllerParameters> controller = ReadControllerParameters(documents.controller_path);
-  if (!controller) return std::unexpected(controller.error());
-  Expected<RuntimeParameters> parameters =
-      MakeRuntimeParameters(model->model, zone, *controller, documents.meter_out_bias_m);
-  if (!parameters) return std::unexpected(parameters.error());
-  LoopInputs inputs{*parameters, {documents.model_path}, "map        " + documents.model_path + "\n"};
-  if (!documents.meter_out_model_path.empty()) {
-    Expected<OrificeModelFile> meter_out = ReadOrificeModel(documents.meter_out_model_path);
-    if (!meter_out) return std::unexpected(meter_out.error());
-    if (Expected<void> set = SetMeterOutMap(meter_out->model, &inputs.parameters); !set) {
-      return BadInput(documents.meter_out_model_path + ": " + set.error().message);
-    }
-    inputs.input_files.push_back(documents.meter_out_model_path);
-    inputs.banner += "meter-out  " + documents.meter_out_model_path + "\n";
-  }
-  if (!documents.zone_path.empty()) {
-    inputs.input_files.push_back(documents.zone_path);
-    inputs.banner += "zone       " + documents.zone_path + "\n";
-  } else {
-    inputs.banner += "zone       none: every operating point counts as out of zone\n";
-  }
-  inputs.input_files.push_back(documents.controller_path);
+  ExportOptions options;
+  options.model_path = documents.model_path;
+  options.zone_path = documents.zone_path;
+  options.controller_path = documents.controller_path;
+  options.meter_out_model_path = documents.meter_out_model_path;
+  options.meter_out_zone_path = documents.meter_out_zone_path;
+  options.meter_out_bias_m = documents.meter_out_bias_m;
+  Expected<ExportDocuments> read = ReadExportDocuments(options);
+  if (!read) return std::unexpected(read.error());
+  LoopInputs inputs{read->parameters, read->inputs, "map        " + documents.model_path + "\n"};
+  if (!documents.meter_out_model_path.empty()) inputs.banner += "meter-out  " + documents.meter_out_model_path + "\n";
+  inputs.banner += documents.zone_path.empty() ? "zone       none: every operating point counts as out of zone\n"
+                                               : "zone       " + documents.zone_path + "\n";
+  if (!documents.meter_out_zone_path.empty()) inputs.banner += "zone out   " + documents.meter_out_zone_path + "\n";
   inputs.banner += "controller " + documents.controller_path + "\n\n";
   return inputs;
 }
@@ -82,6 +66,7 @@ vm_feedforward_controller MakeFeedforwardController(const RuntimeParameters& par
   } else {
     c.zone.empty = 1;
   }
+  c.zone_meter_out = parameters.zone_meter_out ? *parameters.zone_meter_out : c.zone;
   c.spool = *parameters.spool_controller;
   c.preview_s = parameters.preview_s;
   return c;

@@ -23,6 +23,7 @@ struct LoopDocuments {
   double meter_out_bias_m = 0.0;  // the export's --meter-out-bias
   std::string header_path;        // instead of the three: a header `valvemap export` wrote
   std::string meter_out_model_path;  // the export's --meter-out (optional: the meter-out edge's own map)
+  std::string meter_out_zone_path;   // the export's --meter-out-zone (optional: that map's zone)
 };
 
 // The loop's parameters and where they came from.
@@ -32,7 +33,8 @@ struct LoopInputs {
   std::string banner;                    // one line per document for the table's head
 };
 
-// MakeRuntimeParameters on the documents, or the header read back (header_reader.h) when
+// The runtime structs of the documents, read as `valvemap export` reads them
+// (export/export_artifacts.h ReadExportDocuments), or the header read back (header_reader.h) when
 // header_path is set. kBadInput naming the file (file:line:column for a syntax error) when one is
 // unreadable or malformed, or the header has no spool controller; kUsage without a model or
 // controller path, or with both a header and documents.

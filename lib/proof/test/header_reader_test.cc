@@ -73,6 +73,34 @@ TEST(HeaderReader, ReadsBackExactlyWhatExportWrote) {
   EXPECT_EQ(Values(*read->spool_controller), Values(*written->spool_controller));
   EXPECT_GT(written->preview_s, 0.0);
   EXPECT_EQ(read->preview_s, written->preview_s);
+  EXPECT_FALSE(read->zone_meter_out.has_value());  // none exported: the meter-in zone serves both
+}
+
+// The meter-out map's own zone (export --meter-out-zone) comes back bit for bit beside the
+// meter-in one.
+TEST(HeaderReader, ReadsBackTheMeterOutZone) {
+  ModifiedOrifice model;
+  model.c = {2.0661e-11, 6.7309e-11, -11598.0, 6.313e-4, 3.0e-3, -12785.0};
+  model.domain = {1.4e-3, 2.6e-3, 0.5e6, 6.2e6, 1.0 / 3.0 * 1e-4, 6e-4};
+  ExportZone zone;
+  zone.empty = false;
+  zone.polygons = {{{1e6, 1e-4}, {3e6, 1.1e-4}, {2.5e6, 3.3e-4}}};
+  ExportZone meter_out;
+  meter_out.empty = false;
+  meter_out.polygons = {{{3.1e6, 2e-5}, {6.7e6, 2.3e-5}, {6.1e6, 9.7e-5}, {2.9e6, 8.1e-5}}};
+  meter_out.rectangle = std::array<double, 4>{3.3e6, 2.6e-5, 5.9e6, 7.7e-5};
+  Expected<RuntimeParameters> written = MakeRuntimeParameters(model, zone, std::nullopt, 0.0);
+  ASSERT_TRUE(written.has_value());
+  SetMeterOutZone(meter_out, &*written);
+  const std::string header = CHeaderText(*written, "valve", {{"tool", "test"}});
+  EXPECT_NE(header.find("#define VALVE_HAS_ZONE_METER_OUT 1"), std::string::npos);
+  Expected<RuntimeParameters> read = ParseExportedHeader(header, "valve_params.h");
+  ASSERT_TRUE(read.has_value()) << read.error().message;
+  ASSERT_TRUE(read->zone && read->zone_meter_out);
+  EXPECT_EQ(Values(*read->zone), Values(*written->zone));
+  EXPECT_EQ(Values(*read->zone_meter_out), Values(*written->zone_meter_out));
+  EXPECT_EQ(read->zone_meter_out->ring_count[0], 4);
+  EXPECT_EQ(read->zone_meter_out->rect_q_max_m3_per_s, 7.7e-5);
 }
 
 TEST(HeaderReader, BrokenHeaderNamesLineAndColumn) {

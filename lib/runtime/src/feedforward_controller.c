@@ -31,8 +31,10 @@ vm_status vm_feedforward_step(const vm_feedforward_controller* params,
   flow = params->arm.piston_area_m2 * velocity; /* leakage neglected (Sec. 5.2) */
   status |= vm_spool_from_blank_flow(&params->metering, flow, input->supply_Pa, input->blank_Pa,
                                      input->tank_Pa, &spool, &dp);
-  /* A stop (no flow) is safe anywhere; a flow is trusted only inside the zone. */
-  output->in_zone = flow == 0 ? 1 : vm_in_zone(&params->zone, dp, flow < 0 ? -flow : flow);
+  /* A stop (no flow) is safe anywhere; a flow is trusted only inside its edge's zone. */
+  output->in_zone = flow == 0   ? 1
+                    : flow > 0 ? vm_in_zone(&params->zone, dp, flow)
+                               : vm_in_zone(&params->zone_meter_out, dp, -flow);
   if (!output->in_zone) status |= VM_STATUS_OUT_OF_ZONE;
   status |= vm_spool_controller_step(&params->spool, &state->spool, spool,
                                      input->spool_measured_m, &voltage, 0);

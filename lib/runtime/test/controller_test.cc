@@ -202,6 +202,44 @@ TEST(FeedforwardControllerTest, OnePeriodComposesTheStages) {
   EXPECT_LT(out.spool_command_m, 0);
 }
 
+// Each edge's flow is checked against its own map's zone: extending against `zone`, retracting
+// against `zone_meter_out` (thesis Sec. 3.3 per map).
+TEST(FeedforwardControllerTest, RetractionIsCheckedAgainstTheMeterOutZone) {
+  const ModifiedOrifice model = ThesisOrifice();
+  vm_feedforward_controller c{};
+  c.arm = RuntimeArm(TestArmGeometry(), kTestPistonArea_m2);
+  c.metering.meter_in = RuntimeMap(model);
+  c.metering.meter_out = RuntimeMap(model);
+  c.zone = SquareZoneWithHole();
+  // The meter-out map's zone: 0.05..0.5 MPa x 1e-4..2e-4 m^3/s, where the meter-in zone is not.
+  vm_zone out_zone{};
+  const double dp[] = {0.05e6, 0.5e6, 0.5e6, 0.05e6}, q[] = {1e-4, 1e-4, 2e-4, 2e-4};
+  for (int i = 0; i < 4; ++i) {
+    out_zone.dp_Pa[i] = static_cast<vm_real>(dp[i]);
+    out_zone.q_m3_per_s[i] = static_cast<vm_real>(q[i]);
+  }
+  out_zone.ring_total = 1;
+  out_zone.ring_count[0] = 4;
+  c.zone_meter_out = out_zone;
+  c.spool = StaticTestController(0);
+  vm_feedforward_state state{};
+  vm_feedforward_output out{};
+  // Retracting at 0.1 MPa of blank pressure, ~1.2e-4 m^3/s: inside the meter-out zone only.
+  const vm_feedforward_input down = {static_cast<vm_real>(-0.2), static_cast<vm_real>(0.1), 7e6,
+                                     static_cast<vm_real>(0.1e6), 0, 0};
+  EXPECT_EQ(vm_feedforward_step(&c, &state, &down, &out) & VM_STATUS_OUT_OF_ZONE, 0);
+  EXPECT_EQ(out.in_zone, 1);
+  EXPECT_EQ(out.dp_Pa, static_cast<vm_real>(0.1e6));
+  // Extending at 4 MPa (inside `zone`) still reads `zone`; at 6.9 MPa of drop neither zone holds it.
+  const vm_feedforward_input up = {static_cast<vm_real>(0.2), static_cast<vm_real>(0.1), 7e6, 3e6, 0, 0};
+  vm_feedforward_step(&c, &state, &up, &out);
+  EXPECT_EQ(out.in_zone, 1);
+  const vm_feedforward_input up_low = {static_cast<vm_real>(0.2), static_cast<vm_real>(0.1), 7e6,
+                                       static_cast<vm_real>(0.1e6), 0, 0};
+  EXPECT_EQ(vm_feedforward_step(&c, &state, &up_low, &out) & VM_STATUS_OUT_OF_ZONE, VM_STATUS_OUT_OF_ZONE);
+  EXPECT_EQ(out.in_zone, 0);
+}
+
 // Preview: the caller passes the desired velocity at t + preview_s; the kinematics (eq 4.21) are
 // evaluated at the angle the arm reaches by then, theta + preview_s w_d, kept inside the range.
 TEST(FeedforwardControllerTest, PreviewEvaluatesTheKinematicsAheadAndZeroIsTheThesisController) {

@@ -27,7 +27,7 @@ extern "C" {
 typedef struct vm_feedforward_controller {
   vm_arm arm;
   vm_metering metering;
-  vm_zone zone;  /* checked on the meter-in side's (dP, Q), and on the meter-out side's */
+  vm_zone zone;  /* zone of the meter-in map: checked on the meter-in side's (dP, Q) */
   vm_spool_controller spool;
   /* Preview time T_p (s), >= 0: the lag of the spool reference model, written by `valvemap export`
    * as <prefix>_preview_s. Its mean delay (centroid of the impulse response h[j] = C A^(j-1) B,
@@ -37,6 +37,10 @@ typedef struct vm_feedforward_controller {
    * low frequency is -w T_p), so commanding r(t + T_p) puts x_ref on r(t).
    * 0: no preview. */
   vm_real preview_s;
+  /* Zone of the meter-out map, checked on the meter-out side's (dP, |Q|) when the actuator
+   * retracts: each edge's map is trusted where that map was validated (<prefix>_zone_meter_out;
+   * a copy of `zone` where the meter-out edge reuses the meter-in map, thesis Sec. 5.3). */
+  vm_zone zone_meter_out;
 } vm_feedforward_controller;
 
 typedef struct vm_feedforward_state {
@@ -59,7 +63,8 @@ typedef struct vm_feedforward_output {
   vm_real flow_desired_m3_per_s;   /* blank-side flow, + extends */
   vm_real actuator_velocity_m_per_s;
   vm_real dp_Pa;                   /* pressure drop across the active edge */
-  int32_t in_zone;                 /* 1 when (dp, |flow|) is inside the zone, or no flow wanted */
+  int32_t in_zone;                 /* 1 when (dp, |flow|) is inside the active edge's zone, or no
+                                      flow wanted */
 } vm_feedforward_output;
 
 /* One control period. The status ORs those of the stages; VM_STATUS_OUT_OF_ZONE also when the
