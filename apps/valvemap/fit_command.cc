@@ -29,6 +29,7 @@ nlohmann::json OptionsJson(const MapFitCommandOptions& o) {
           {"ingest", o.ingest.ToJson()}, {"flow_source", o.flow_source.ToJson()}};
   if (!o.fix.empty()) options["fix"] = o.fix;  // absent when unused: earlier documents unchanged
   if (!o.edge.empty()) options["edge"] = o.edge;
+  if (o.held_spool) options["held_spool"] = true;  // absent when unused: earlier documents unchanged
   return options;
 }
 
@@ -89,6 +90,8 @@ Expected<std::pair<FlowPointOptions, OrificeFitOptions>> ToOptions(const MapFitC
   FlowPointOptions points;
   OrificeFitOptions fit;
   points.samples = o.samples;
+  if (o.held_spool && !o.samples) return UsageError("--held-spool: goes with --samples");
+  points.held_spool = o.held_spool;
   if (!o.branch.empty()) {
     auto branch = OrificeBranchFromString(o.branch);
     if (!branch) return UsageError("--branch: " + branch.error().message);
@@ -222,6 +225,9 @@ cli::Runner SetupMapFitCommand(CLI::App& tool) {
   command->add_option("RUN", options->runs, "Static-flow recordings (CSV, MAT or HDF5)")->required();
   command->add_flag("--samples", options->samples,
                     "Fit every sample instead of the steady-window means");
+  command->add_flag("--held-spool", options->held_spool,
+                    "With --samples: only the samples while the spool is held (0.5 s or more within the "
+                    "window x tolerance, any dP), leaving out its travel to each position");
   command->add_option("--branch", options->branch,
                       "Directional data: positive (x > 0), negative (x < 0 on |x|) or mirrored "
                       "(both on |x|); required when the data has x < 0");

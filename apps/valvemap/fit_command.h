@@ -31,6 +31,7 @@ namespace valvemap {
 struct MapFitCommandOptions {
   std::vector<std::string> runs;
   bool samples = false;
+  bool held_spool = false;
   std::string branch;  // empty: none (an error if the data has x < 0)
   std::string edge;    // empty: the dp column (meter-in); else PA, AT, PB, BT (orifice/metering_edge.h)
   std::string weighting = "relative";

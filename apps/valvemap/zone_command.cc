@@ -5,6 +5,7 @@
 
 #include "base/provenance.h"
 #include "orifice/flow_source.h"
+#include "orifice/metering_edge.h"
 #include "orifice/orifice_model_file.h"
 #include "plot/heat_map.h"
 #include "valvemap/commands.h"
@@ -45,6 +46,17 @@ nlohmann::json OptionsJson(const ZoneCommandOptions& command) {
           {"flow_source", command.flow_source.ToJson()}};
 }
 
+// The edge the model was fitted on (its document's edge.name), if any.
+Expected<std::optional<MeteringEdge>> ModelEdge(const OrificeModelFile& model, const std::string& path) {
+  const auto edge = model.document.find("edge");
+  if (edge == model.document.end() || !edge->is_object() || !edge->contains("name") || !(*edge)["name"].is_string()) {
+    return std::nullopt;
+  }
+  Expected<MeteringEdge> parsed = MeteringEdgeFromString((*edge)["name"].get<std::string>());
+  if (!parsed) return BadInput(path + ": edge: " + parsed.error().message);
+  return *parsed;
+}
+
 }  // namespace
 
 int RunZone(const ZoneCommandOptions& command, std::ostream& out) {
@@ -60,6 +72,17 @@ int RunZone(const ZoneCommandOptions& command, std::ostream& out) {
   Expected<std::vector<DisplacementFlow>> flows =
       command.flow_source.Apply(kTool, &*recordings, std::cerr);
   if (!flows) return cli::ReportError(kTool, flows.error());
+  // A map of one metering edge (valvemap fit --edge) is checked on that edge's pressure drop and
+  // flow, as it was fitted.
+  Expected<std::optional<MeteringEdge>> edge = ModelEdge(*model, command.model_path);
+  if (!edge) return cli::ReportError(kTool, edge.error());
+  if (*edge) {
+    for (Recording& recording : *recordings) {
+      if (Expected<EdgeFlowSign> selected = SelectMeteringEdge(**edge, &recording); !selected) {
+        return cli::ReportError(kTool, selected.error());
+      }
+    }
+  }
 
   std::vector<ZoneRun> runs;
   for (std::size_t i = 0; i < recordings->size(); ++i) {

@@ -22,8 +22,13 @@ Expected<proof::LoopDocuments> RunBundledPipeline(const std::string& data, const
     return std::unexpected(run.error());
   }
   const auto path = [&](const char* name) { return (std::filesystem::path(work) / name).string(); };
-  return proof::LoopDocuments{path("model.json"), path("zone.json"),
-                              path(integrator ? "controller.json" : "controller_type0.json"), 0.0, ""};
+  proof::LoopDocuments documents;
+  documents.model_path = path("model.json");
+  documents.zone_path = path("zone.json");
+  documents.controller_path = path(integrator ? "controller.json" : "controller_type0.json");
+  documents.meter_out_model_path = path("model_meter_out.json");
+  documents.meter_out_zone_path = path("zone_meter_out.json");
+  return documents;
 }
 
 void AddLoopOptions(CLI::App& command, proof::LoopDocuments& documents, std::string& rig_path,

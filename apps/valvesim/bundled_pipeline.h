@@ -1,6 +1,7 @@
 // The no-argument mode of `valvesim lffc` and `valvesim mrc-step`: the bundled pipeline
 // (data/pipeline.toml, lib/pipeline) run on the bundled recordings into a work directory, whose
-// documents (model.json, zone.json, controller.json or, with --no-integrator,
+// documents (model.json and zone.json of the meter-in edge, model_meter_out.json and
+// zone_meter_out.json of the meter-out edge, controller.json or, with --no-integrator,
 // controller_type0.json) the loop then reads: the documents scripts/demo writes.
 #pragma once
 

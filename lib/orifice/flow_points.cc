@@ -101,7 +101,25 @@ Expected<FlowPointSource> AppendFlowPoints(const Recording& recording,
   const std::size_t usable_rows = usable.size();
   std::vector<SteadyWindow> windows;
   std::vector<std::uint32_t> fitted;
-  if (options.samples) {
+  std::size_t not_held = 0;
+  if (options.samples && options.held_spool) {
+    std::vector<double> tk, xk, dpk, qk;
+    for (std::vector<double>* v : {&tk, &xk, &dpk, &qk}) v->reserve(usable.size());
+    for (const std::uint32_t i : usable) {
+      tk.push_back(t.empty() ? 0.0 : t[i]);
+      xk.push_back(x[i]);
+      dpk.push_back(dp[i]);
+      qk.push_back(q[i]);
+    }
+    SteadyWindowOptions spool = options.windows;
+    spool.min_duration_s = kHeldSpoolMinimum_s;
+    spool.min_samples = kHeldSpoolMinimumSamples;
+    const std::vector<bool> held = HeldSpoolSamples(tk, xk, dpk, qk, spool);
+    for (std::size_t k = 0; k < usable.size(); ++k) {
+      if (held[k]) fitted.push_back(usable[k]);
+    }
+    not_held = usable.size() - fitted.size();
+  } else if (options.samples) {
     fitted = std::move(usable);
   } else {
     std::vector<double> tk, xk, dpk, qk;
@@ -188,7 +206,7 @@ Expected<FlowPointSource> AppendFlowPoints(const Recording& recording,
       ++source.points;
     }
   }
-  source.dropped_branch = closed + no_flow + other_branch;
+  source.dropped_branch = closed + no_flow + other_branch + not_held;
 
   if (closed + no_flow > 0) {
     std::string text = file + ": dropped ";
@@ -206,6 +224,10 @@ Expected<FlowPointSource> AppendFlowPoints(const Recording& recording,
     warnings->push_back(recording.CellLocation(*first_bad_dp, Role::kPressureDrop) + ": " +
                         Count(source.dropped_dp, "row") +
                         " with dP <= 0 Pa dropped, the first here (eq 3.8 needs dP > 0)");
+  }
+  if (not_held > 0) {
+    warnings->push_back(file + ": " + Count(not_held, "sample") + " while the spool was not held for " +
+                        Number(kHeldSpoolMinimum_s) + " s (--held-spool) dropped");
   }
   if (other_branch > 0) {
     warnings->push_back(file + ": " + Count(other_branch, "fitted sample") +

@@ -33,8 +33,16 @@ struct FlowPoints {
   void AddSample(double x, double dp, double q);  // one sample: standard error 0, count 1
 };
 
+// A held spool for FlowPointOptions::held_spool: the LVDT within the window x tolerance for at
+// least this long [s] and this many samples (signal/steady_window.h HeldSpoolSamples).
+inline constexpr double kHeldSpoolMinimum_s = 0.5;
+inline constexpr std::size_t kHeldSpoolMinimumSamples = 3;
+
 struct FlowPointOptions {
   bool samples = false;                 // every sample instead of steady-window means
+  // With `samples`: only the samples while the spool is held (kHeldSpoolMinimum_s, any dP), so
+  // the spool's travel to its position, where the flow lags the opening, is left out.
+  bool held_spool = false;
   std::optional<OrificeBranch> branch;  // required when the data has x < 0
   SteadyWindowOptions windows;
   // Why a row can read Q = 0, for the warning: a meter below its resolution (thesis Fig. 3.3
@@ -50,7 +58,8 @@ struct FlowPointSource {
   std::size_t points = 0;           // points contributed
   std::size_t dropped_dp = 0;       // rows with dP <= 0 (dropped, warned)
   std::size_t dropped_branch = 0;   // rows with a closed spool or Q = 0, plus fitted samples on
-                                    // the other branch (dropped)
+                                    // the other branch, plus (held_spool) samples while the
+                                    // spool moved (dropped)
 };
 
 // Appends the points of `recording` (needs roles x, q and dp, the reader derives dp from p1/p2;

@@ -1,5 +1,6 @@
 #include "signal/steady_window.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -103,6 +104,19 @@ std::vector<SteadyWindow> FindSteadyWindows(std::span<const double> t_s,
   }
   close(begin, n);
   return windows;
+}
+
+std::vector<bool> HeldSpoolSamples(std::span<const double> t_s, std::span<const double> x_m,
+                                   std::span<const double> dp_Pa, std::span<const double> q_m3_per_s,
+                                   SteadyWindowOptions spool) {
+  spool.dp_tolerance_Pa = 1e12;  // a pressure drop no recording exceeds [Pa]: any load
+  spool.settle_fraction = 0.0;
+  std::vector<bool> held(x_m.size(), false);
+  for (const SteadyWindow& window : FindSteadyWindows(t_s, x_m, dp_Pa, q_m3_per_s, spool)) {
+    std::fill(held.begin() + static_cast<std::ptrdiff_t>(window.begin),
+              held.begin() + static_cast<std::ptrdiff_t>(window.end), true);
+  }
+  return held;
 }
 
 }  // namespace valvemap

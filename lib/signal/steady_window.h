@@ -52,4 +52,12 @@ std::vector<SteadyWindow> FindSteadyWindows(std::span<const double> t_s,
                                             std::span<const double> q_m3_per_s,
                                             const SteadyWindowOptions& options);
 
+// The samples inside windows of held spool position at any pressure drop: the thesis's static
+// tests hold x while the load varies (Sec. 3.3.1, "fixed spool displacement and variable
+// pressure"). `spool` gives the spool tolerance, the shortest hold and the samples a hold needs;
+// its pressure-drop tolerance and settling fraction are not used.
+std::vector<bool> HeldSpoolSamples(std::span<const double> t_s, std::span<const double> x_m,
+                                   std::span<const double> dp_Pa, std::span<const double> q_m3_per_s,
+                                   SteadyWindowOptions spool);
+
 }  // namespace valvemap

@@ -8,29 +8,6 @@
 #include "signal/steady_window.h"
 
 namespace valvemap {
-namespace {
-
-// A pressure-drop tolerance no recording exceeds [Pa] (1 TPa).
-constexpr double kAnyPressureDrop = 1e12;
-
-// Marks the samples in windows of held spool position `x_m` (as recorded, both signs). Only the
-// spool has to be held: the thesis's static tests hold x while the load pressure varies
-// (Sec. 3.3.1, "fixed spool displacement and variable pressure"), so the pressure tolerance is
-// opened wide.
-std::vector<bool> HeldSpool(std::span<const double> t_s, std::span<const double> x_m,
-                            std::span<const double> dp_Pa, std::span<const double> q_m3_per_s) {
-  SteadyWindowOptions held_spool;
-  held_spool.dp_tolerance_Pa = kAnyPressureDrop;
-  held_spool.settle_fraction = 0.0;
-  std::vector<bool> held(x_m.size(), false);
-  for (const SteadyWindow& window : FindSteadyWindows(t_s, x_m, dp_Pa, q_m3_per_s, held_spool)) {
-    std::fill(held.begin() + static_cast<std::ptrdiff_t>(window.begin),
-              held.begin() + static_cast<std::ptrdiff_t>(window.end), true);
-  }
-  return held;
-}
-
-}  // namespace
 
 Expected<ZoneRun> MakeZoneRun(const Recording& recording, const ModifiedOrifice& model) {
   const auto x = recording.Values(Role::kSpool);
@@ -68,7 +45,7 @@ Expected<ZoneRun> MakeZoneRun(const Recording& recording, const ModifiedOrifice&
                     "Q != 0)");
   }
   if (run.t_s.empty()) return run;  // no time: a static run, nothing to track dynamically
-  const std::vector<bool> held = HeldSpool(t, x, dp, q);
+  const std::vector<bool> held = HeldSpoolSamples(t, x, dp, q, SteadyWindowOptions{});
   const auto held_count = static_cast<std::size_t>(std::count(held.begin(), held.end(), true));
   run.dynamic = static_cast<double>(held_count) < kStaticWindowCoverage * static_cast<double>(n);
   if (run.dynamic) return run;
