@@ -143,7 +143,10 @@ TEST_F(ClosedLoopCommand, BadInputAndUsage) {
     // No documents: the bundled pipeline, which needs the recordings.
     testing::CerrCapture cerr;
     EXPECT_EQ(RunValvesim({"lffc", "--data", dir_.Path("no-data"), "--work", dir_.Path("work")}, &printed), 3);
-    EXPECT_NE(cerr.text().find("expected the bundled recordings"), std::string::npos) << cerr.text();
+    EXPECT_NE(cerr.text().find(": step 1 (valvemap fit): no file matches \"" + dir_.Path("no-data") +
+                               "/sim-static/*.csv\""),
+              std::string::npos)
+        << cerr.text();
   }
   {
     testing::CerrCapture cerr;

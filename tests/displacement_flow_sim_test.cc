@@ -30,7 +30,9 @@ struct LowFlowSet {
 const LowFlowSet& Set() {
   static const LowFlowSet set = [] {
     LowFlowSet s;
-    auto runs = sim::SimulateLowFlow(sim::SimulationSetup{}, sim::LowFlowOptions{});
+    sim::LowFlowOptions extension;  // the arm raised: the meter-in (P->A) runs
+    extension.retraction = false;
+    auto runs = sim::SimulateLowFlow(sim::SimulationSetup{}, extension);
     EXPECT_TRUE(runs.has_value());
     ReadOptions truth;
     truth.column_overrides[Role::kFlow] = "q_valve_true";

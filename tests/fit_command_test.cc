@@ -283,7 +283,8 @@ TEST_F(FitCommandTest, ADegenerateBestOptimumWritesAReducedModelAndSaysSo) {
       << out.str();
   EXPECT_NE(out.str().find("  C2       0.000000e+00      removed  m^2/(s Pa^1.5)\n"), std::string::npos);
   const std::string text = ReadAll(Path("bench_model.json"));
-  EXPECT_EQ(text.find("null"), std::string::npos);  // a NaN would be written as null
+  EXPECT_EQ(text.find("null"), std::string::npos)  // a NaN would be written as null
+      << text.substr(text.find("null") > 200 ? text.find("null") - 200 : 0, 260);
   const auto document = ReadDocument(Path("bench_model.json"), "orifice-model", 1);
   ASSERT_TRUE(document.has_value()) << document.error().message;
   const auto& resolution = (*document)["fit"]["resolution"];

@@ -75,8 +75,12 @@ TEST(RegressCommandTest, FlowMeterGainErrorFailsTheFitCaseNamingTheFigure) {
   const std::string manifest = std::string(VALVEMAP_SOURCE_DIR) + "/data/regress.toml";
   for (const double gain : {1.0, kMeterGainError}) {
     const fs::path data = TempDir(gain == 1.0 ? "unperturbed" : "perturbed");
+    // The fit case runs the bundled pipeline (data/pipeline.toml): every folder it reads, the
+    // static-flow tests (the map the case checks) through the meter with the gain error.
     CopyRecordings("sim-static", data, gain);
-    CopyRecordings("sim-lowflow", data, gain);
+    for (const char* folder : {"sim-lowflow", "sim-lowflow-out", "sim-sinusoid", "sim-primary", "sim-main"}) {
+      fs::copy(fs::path(VALVEMAP_SOURCE_DIR) / "data" / folder, data / folder, fs::copy_options::recursive);
+    }
     RegressCommandOptions options = Options(manifest);
     options.cases = {"fit"};
     options.data_dir = data.string();

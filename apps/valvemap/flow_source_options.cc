@@ -41,13 +41,12 @@ Expected<std::vector<DisplacementFlow>> FlowSourceOptions::Apply(
 }
 
 nlohmann::json FlowSourceOptions::ToJson() const {
-  const auto optional = [](const std::optional<double>& v) {
-    return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
-  };
-  return {{"flow_from_displacement", displacement_column},
-          {"piston_area_m2", optional(piston_area_m2)},
-          {"rod_area_m2", optional(rod_area_m2)},
-          {"velocity_window_s", optional(velocity_window_s)}};
+  // An option not given is left out (a document holds no null: that is how a NaN would read).
+  nlohmann::json options = {{"flow_from_displacement", displacement_column}};
+  if (piston_area_m2) options["piston_area_m2"] = *piston_area_m2;
+  if (rod_area_m2) options["rod_area_m2"] = *rod_area_m2;
+  if (velocity_window_s) options["velocity_window_s"] = *velocity_window_s;
+  return options;
 }
 
 void AddFlowSourceOptions(CLI::App& command, FlowSourceOptions& options) {

@@ -76,7 +76,6 @@ Expected<proof::LoopInputs> LoadLoop(const proof::LoopDocuments& documents, cons
       RunBundledPipeline(bundled.data_directory, bundled.work_directory, bundled.integrator, progress);
   if (!fitted) return std::unexpected(fitted.error());
   fitted->meter_out_bias_m = documents.meter_out_bias_m;
-  fitted->meter_out_model_path = documents.meter_out_model_path;
   return proof::ReadLoopParameters(*fitted);
 }
 

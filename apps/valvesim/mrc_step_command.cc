@@ -27,7 +27,7 @@ cli::Runner SetupMrcStepCommand(CLI::App& tool) {
       ->capture_default_str();
   command->add_option("--plot", options->plot_directory, "Write one PNG per case into this folder");
   command->add_option("--csv", options->csv_directory,
-                      "Write each case's record (control-period rows, rig-log CSV: t, x_cmd, x_ref, x, x_lvdt, v) "
+                      "Write each case's record (control-period rows, rig-log CSV: t, x_cmd, x_ref, x, lvdt_reading, v) "
                       "into this folder");
   cli::AddOutputOptions(*command, options->output);
   return [options] { return RunMrcStep(*options, std::cout); };

@@ -81,8 +81,8 @@ EdgeDeadzone EstimateEdgeDeadzone(const FlowPoints& points, double spool_toleran
 
 nlohmann::ordered_json DeadzoneJson(const EdgeDeadzone& d) {
   nlohmann::ordered_json j;
+  j["available"] = d.available;  // without it no opening is written (never a null or NaN)
   if (!d.available) {
-    j["opening_m"] = nullptr;
     j["note"] = d.note;
     return j;
   }

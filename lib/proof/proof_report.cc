@@ -325,7 +325,7 @@ Expected<std::vector<std::string>> WriteMrcStepRecordings(const MrcStepSummary& 
     const SpoolStepTrace& tr = c.result.trace;
     const std::vector<OutputColumn> columns = {{"t", "s", tr.t_s, 17},          {"x_cmd", "m", tr.command_m, 17},
                                                {"x", "m", tr.true_m, 17},        {"x_ref", "mm", tr.reference_m, 7},
-                                               {"x_lvdt", "mm", tr.measured_m, 7}, {"v", "V", tr.voltage_V, 7}};
+                                               {"lvdt_reading", "mm", tr.measured_m, 7}, {"v", "V", tr.voltage_V, 7}};
     const std::string path = (std::filesystem::path(directory) / ("mrc_step_" + c.name + ".csv")).string();
     if (Expected<void> written = WriteRecording(path, {{"case", c.name}}, columns); !written) {
       return std::unexpected(written.error());

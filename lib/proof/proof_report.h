@@ -59,7 +59,7 @@ Expected<std::vector<std::string>> WriteMrcStepPlots(const MrcStepSummary& summa
 // <directory>/mrc_step_<name>.csv per case, one row per control period (rig-log format): t [s],
 // x_cmd [m] (command), x [m] (the true spool position the figures are read from: the LVDT's
 // noise is no property of the controller), these three to 17 digits so `valvesim score-step`
-// reads the figures back exactly; x_ref [mm] (reference model), x_lvdt [mm] (the reading the
+// reads the figures back exactly; x_ref [mm] (reference model), lvdt_reading [mm] (the reading the
 // controller used), v [V].
 Expected<std::vector<std::string>> WriteMrcStepRecordings(const MrcStepSummary& summary, const std::string& directory);
 
