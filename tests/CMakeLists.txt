@@ -45,7 +45,7 @@ valvemap_add_test(NAME closed_loop_command_test
 
 valvemap_add_test(NAME displacement_flow_sim_test
   SOURCES displacement_flow_sim_test.cc
-  DEPS valvemap::orifice valvemap::zone valvemap::sim)
+  DEPS valvemap::orifice valvemap::sim)
 
 # One data set written as CSV, MAT v5, MAT v7.3 and HDF5 in every layout (tests/support
 # recording_files.h writes them with matio and the HDF5 C API).

@@ -144,7 +144,7 @@ TEST_F(ClosedLoopCommand, BadInputAndUsage) {
     testing::CerrCapture cerr;
     EXPECT_EQ(RunValvesim({"lffc", "--data", dir_.Path("no-data"), "--work", dir_.Path("work")}, &printed), 3);
     EXPECT_NE(cerr.text().find(": step 1 (valvemap fit): no file matches \"" + dir_.Path("no-data") +
-                               "/sim-static/*.csv\""),
+                               "/sim-static/static-flow_x1.[4-9]*.csv\""),
               std::string::npos)
         << cerr.text();
   }

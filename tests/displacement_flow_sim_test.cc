@@ -2,7 +2,7 @@
 // low-flow recordings (lib/sim SimulateLowFlow, default rig and options), against the
 // simulator's true valve flow q_valve_true: the same fit done on q_valve_true itself is the
 // yardstick (the equation's own error on this valve), and the displacement route may add at
-// most half again (the Done-when figure). Also: the zone built from the displacement flow.
+// most half again (the acceptance figure).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,7 +14,6 @@
 #include "orifice/flow_points.h"
 #include "orifice/orifice_fit.h"
 #include "sim/procedures.h"
-#include "zone/zone_analysis.h"
 
 namespace valvemap {
 namespace {
@@ -101,70 +100,14 @@ TEST(DisplacementFlowSim, MeterInMapWithinHalfAgainOfTheFitOnTheTrueFlow) {
               ToString(on_displacement->status).c_str(), route.mean_pct, route.low_mean_pct);
   std::printf("ratio %.3f (0.4-1.2 mm %.3f)\n", route.mean_pct / yardstick.mean_pct,
               route.low_mean_pct / yardstick.low_mean_pct);
-  constexpr double kRouteFactor = 1.5;  // the Done-when figure
+  constexpr double kRouteFactor = 1.5;  // the acceptance figure
   EXPECT_LE(route.mean_pct, kRouteFactor * yardstick.mean_pct);
   EXPECT_GT(yardstick.low_points, 0u);
 }
 
-// The flows [L/min] the zone of `recordings`, under the map fitted to them, admits at some dP:
-// the lowest and highest 0.05 L/min steps inside a zone cell; and above 1.7 L/min (the default
-// arm's 0.1 rad/s, README "closed loop") the best cell's mean %RSRE.
-struct Coverage {
-  double lo_L_per_min = 0.0, hi_L_per_min = 0.0;
-  double best_above_1_7_pct = 0.0;
-};
-Coverage ZoneCoverage(const std::vector<Recording>& recordings) {
-  auto fit = FitModifiedOrifice(Points(recordings), OrificeFitOptions{});
-  EXPECT_TRUE(fit.has_value());
-  std::vector<ZoneRun> runs;
-  for (const Recording& r : recordings) {
-    auto run = MakeZoneRun(r, fit->model);
-    if (run) runs.push_back(std::move(*run));
-  }
-  // The shortest runs (the arm at the top of its range within 2 s) hold no steady window and
-  // count as time-varying; their line delay (0.01 s on the default rig) is searched up to 0.1 s.
-  ZoneOptions options;
-  options.max_delay_s = 0.1;
-  auto analysis = AnalyseZone(runs, options);
-  EXPECT_TRUE(analysis.has_value()) << analysis.error().message;
-  const ZoneMap& map = analysis->map;
-  Coverage c;
-  c.best_above_1_7_pct = kMaxSampleRsrePercent;
-  for (int iy = 0; iy < map.y.cells(); ++iy) {
-    if (map.y.edges[static_cast<std::size_t>(iy)] < 1.7 * kLitrePerMinute_m3_per_s) continue;
-    for (int ix = 0; ix < map.x.cells(); ++ix) {
-      const ZoneCell& cell = map.cell(ix, iy);
-      if (cell.state != CellState::kNoData) c.best_above_1_7_pct = std::min(c.best_above_1_7_pct, cell.mean_percent);
-    }
-  }
-  bool in = false;
-  for (int step = 1; step <= 200; ++step) {
-    const double q = 0.05 * step;
-    bool any = false;
-    for (int k = 1; k <= 140; ++k) any = any || map.Contains(0.05e6 * k, q * kLitrePerMinute_m3_per_s);
-    if (any && !in) c.lo_L_per_min = q;
-    if (any) c.hi_L_per_min = q;
-    in = in || any;
-  }
-  return c;
-}
-
-// Measured: the zone does not reach 1.7-6 L/min from either flow, because the map is fitted to
-// steady windows and the low-flow runs at 1.6-2.6 mm reach the top of the arm's range in 1-5 s,
-// before any window (2 s of held x and dP) forms: the map has no point there and its
-// extrapolation reads the cells above 1.7 L/min at the 100 % cap. What the displacement route
-// must not do is lose zone the true flow has: its zone reaches at least as high.
-TEST(DisplacementFlowSim, ZoneFromTheDisplacementFlowReachesAsFarAsFromTheTrueFlow) {
-  const LowFlowSet& set = Set();
-  const Coverage truth = ZoneCoverage(set.meter_truth);
-  const Coverage route = ZoneCoverage(set.displacement);
-  std::printf("zone flows: from q_valve_true %.2f-%.2f L/min, from displacement %.2f-%.2f L/min; "
-              "best cell above 1.7 L/min %.1f %% / %.1f %%\n",
-              truth.lo_L_per_min, truth.hi_L_per_min, route.lo_L_per_min, route.hi_L_per_min,
-              truth.best_above_1_7_pct, route.best_above_1_7_pct);
-  EXPECT_LE(route.lo_L_per_min, truth.lo_L_per_min);
-  EXPECT_GE(route.hi_L_per_min, truth.hi_L_per_min);
-}
+// The zone's reach (1.7-6 L/min, the flows of the default arm) is the pipeline's: the bundled
+// low-flow recordings at 0.05 mm steps through 1.3-1.7 mm, every sample while the spool is held
+// (valvemap fit --held-spool), checked by data/regress.toml's low-flow-maps case.
 
 }  // namespace
 }  // namespace valvemap

@@ -175,7 +175,7 @@ TEST(EdgeDeadzone, ZeroCrossingOfAnExactOrificeLaw) {
   EXPECT_FALSE(none.available);
   const std::string note = "needs at least 3 spool positions held for 10 samples or more, found 2";
   EXPECT_EQ(none.note, note);
-  EXPECT_EQ(DeadzoneJson(none).dump(), "{\"opening_m\":null,\"note\":\"" + note + "\"}");
+  EXPECT_EQ(DeadzoneJson(none).dump(), "{\"available\":false,\"note\":\"" + note + "\"}");
 }
 
 // Delta-method standard error against a hand computation: k = 1, 2, 4 (x 1e-6 units) at
