@@ -22,6 +22,22 @@ if(VALVEMAP_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+option(VALVEMAP_FUZZ "Build the libFuzzer harnesses of the readers in fuzz/ (clang only)" OFF)
+if(VALVEMAP_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "VALVEMAP_FUZZ needs clang (libFuzzer): configure with CMAKE_CXX_COMPILER=clang++-16")
+  endif()
+  # libstdc++ 12 offers std::expected only when __cpp_concepts >= 202002L; clang 16 implements
+  # what <expected> needs (conditionally trivial special members, P0848) but still reports
+  # 201907L, so the fuzz build states the level the header checks for.
+  add_compile_options("$<$<COMPILE_LANGUAGE:CXX>:-Wno-builtin-macro-redefined;-U__cpp_concepts;-D__cpp_concepts=202002L>")
+  # Every library the harnesses compile carries coverage and the sanitizers; -O1 as for
+  # VALVEMAP_SANITIZE, -g for the stack traces of a finding.
+  add_compile_options(-O1 -g -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 include(cmake/ValvemapHelpers.cmake)
@@ -57,6 +73,9 @@ if(NOT VALVEMAP_RUNTIME_ONLY)
     endif()
   endforeach()
 
+  if(VALVEMAP_FUZZ)
+    add_subdirectory(fuzz)
+  endif()
   add_subdirectory(apps)
   if(VALVEMAP_BUILD_TESTS)
     add_subdirectory(tests)

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <optional>
 #include <sstream>
+#include <utility>
 
 namespace valvemap {
 namespace {
@@ -25,6 +26,20 @@ std::optional<std::string> FindNonFinite(const nlohmann::ordered_json& node,
   return std::nullopt;
 }
 
+// 1-based line and column of byte `offset` of `text`, for the file:line:column convention.
+std::pair<long, long> LineAndColumn(std::string_view text, std::size_t offset) {
+  long line = 1, column = 1;
+  for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  return {line, column};
+}
+
 }  // namespace
 
 std::string SchemaName(const std::string& kind, int version) {
@@ -38,43 +53,50 @@ Expected<std::string> SerializeDocument(const nlohmann::ordered_json& document) 
   return document.dump(2) + "\n";
 }
 
-Expected<nlohmann::ordered_json> ReadDocument(const std::string& path, const std::string& kind,
-                                              int max_version) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return BadInput("cannot open " + path);
-  std::stringstream text;
-  text << in.rdbuf();
-  const std::string content = text.str();
+Expected<nlohmann::ordered_json> ParseDocument(std::string_view text, const std::string& source,
+                                               const std::string& kind, int max_version) {
   nlohmann::ordered_json document;
   try {
-    document = nlohmann::ordered_json::parse(content);
+    document = nlohmann::ordered_json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
-    // Byte offset -> line and column for the file:line:column convention.
-    long line = 1, column = 1;
-    for (std::size_t i = 0; i + 1 < e.byte && i < content.size(); ++i) {
-      if (content[i] == '\n') {
-        ++line;
-        column = 1;
-      } else {
-        ++column;
-      }
-    }
-    return BadInputAt(path, line, column, "expected valid JSON (" + std::string(e.what()) + ")");
+    const auto [line, column] = LineAndColumn(text, e.byte == 0 ? 0 : e.byte - 1);
+    return BadInputAt(source, line, column, "expected valid JSON (" + std::string(e.what()) + ")");
+  } catch (const nlohmann::json::out_of_range& e) {
+    // A number beyond double's range ("1e999"): the library names the number, not its offset,
+    // so the place is the number's first occurrence in the text.
+    const std::string what = e.what();
+    const std::size_t open = what.find('\'');
+    const std::size_t close = what.rfind('\'');
+    const std::size_t at = open < close ? text.find(what.substr(open + 1, close - open - 1)) : 0;
+    const auto [line, column] = LineAndColumn(text, at == std::string_view::npos ? 0 : at);
+    return BadInputAt(source, line, column, "expected a number within the range of a double (" + what + ")");
   }
   const std::string prefix = "valvemap/" + kind + "/";
   const std::string schema =
       document.contains("schema") && document["schema"].is_string() ? document["schema"].get<std::string>() : "";
   bool version_ok = false;
   if (schema.rfind(prefix, 0) == 0) {
+    // Compared as digits, not converted: a version too long for an int is simply not known.
     const std::string version = schema.substr(prefix.size());
-    version_ok = !version.empty() && version.find_first_not_of("0123456789") == std::string::npos &&
-                 std::stoi(version) >= 1 && std::stoi(version) <= max_version;
+    const std::string newest = std::to_string(max_version);
+    version_ok = !version.empty() && version[0] != '0' &&
+                 version.find_first_not_of("0123456789") == std::string::npos &&
+                 (version.size() < newest.size() || (version.size() == newest.size() && version <= newest));
   }
   if (!version_ok) {
-    return BadInput(path + ": expected a document with schema \"" + SchemaName(kind, max_version) +
+    return BadInput(source + ": expected a document with schema \"" + SchemaName(kind, max_version) +
                     "\", found " + (schema.empty() ? "no schema" : "\"" + schema + "\""));
   }
   return document;
+}
+
+Expected<nlohmann::ordered_json> ReadDocument(const std::string& path, const std::string& kind,
+                                              int max_version) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return BadInput("cannot open " + path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return ParseDocument(text.str(), path, kind, max_version);
 }
 
 }  // namespace valvemap

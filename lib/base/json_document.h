@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <string_view>
 
 #include "base/error.h"
 
@@ -19,9 +20,13 @@ std::string SchemaName(const std::string& kind, int version);
 // pointer of the first NaN or infinity.
 Expected<std::string> SerializeDocument(const nlohmann::ordered_json& document);
 
-// Reads a document from `path` and checks its schema kind (any version up to
-// `max_version`). kBadInput error with file:line:column on a parse error, or naming the
-// schema found and expected.
+// Parses document `text` and checks its schema kind (any version up to `max_version`);
+// `source` names it in messages. kBadInput error with source:line:column on a parse error, or
+// naming the schema found and expected.
+Expected<nlohmann::ordered_json> ParseDocument(std::string_view text, const std::string& source,
+                                               const std::string& kind, int max_version);
+
+// Reads the file at `path` ("cannot open PATH" when unreadable) and parses it as ParseDocument.
 Expected<nlohmann::ordered_json> ReadDocument(const std::string& path, const std::string& kind,
                                               int max_version);
 

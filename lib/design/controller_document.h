@@ -35,6 +35,9 @@ inline constexpr int kControllerVersion = 1;
 // The corner plants of a valvemap/valve-plant/1 document (`corners[]` with `name`,
 // `numerator`, `denominator`). kBadInput "path: corners/i/field: expected ..." otherwise.
 Expected<std::vector<DesignCorner>> ReadDesignCorners(const std::string& path);
+// The same from a parsed valve-plant document (schema already checked: ParseDocument).
+Expected<std::vector<DesignCorner>> DesignCornersFromDocument(const nlohmann::ordered_json& document,
+                                                              const std::string& path);
 
 // The document's fields after schema and provenance.
 nlohmann::ordered_json ControllerBody(const ControllerDesign& design);
@@ -55,5 +58,8 @@ struct ControllerParameters {
 
 // Reads a valvemap/controller/1 document. kBadInput naming the file and the field otherwise.
 Expected<ControllerParameters> ReadControllerParameters(const std::string& path);
+// The same from a parsed controller document (schema already checked: ParseDocument).
+Expected<ControllerParameters> ControllerParametersFromDocument(const nlohmann::ordered_json& document,
+                                                                const std::string& path);
 
 }  // namespace valvemap

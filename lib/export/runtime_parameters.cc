@@ -40,7 +40,10 @@ vm_real Real(double value) { return static_cast<vm_real>(value); }
 Expected<ExportZone> ReadExportZone(const std::string& path) {
   Expected<nlohmann::ordered_json> document = ReadDocument(path, "zone", 1);
   if (!document) return std::unexpected(document.error());
-  const nlohmann::ordered_json& d = *document;
+  return ExportZoneFromDocument(*document, path);
+}
+
+Expected<ExportZone> ExportZoneFromDocument(const nlohmann::ordered_json& d, const std::string& path) {
   if (!d.contains("axes") || d["axes"] != nlohmann::ordered_json::array({"dp_Pa", "q_m3_per_s"})) {
     return BadInput(path + ": axes: expected [\"dp_Pa\", \"q_m3_per_s\"] (the runtime checks (dP, Q); "
                     "make the zone with --axes dp,q)");

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -25,6 +26,10 @@ struct ExportZone {
 // Reads the zone document. kBadInput "path: field: expected ..." when a field is malformed, the
 // axes are not ["dp_Pa", "q_m3_per_s"], or the polygons exceed the runtime's VM_ZONE_MAX_*.
 Expected<ExportZone> ReadExportZone(const std::string& path);
+
+// The same from a parsed zone document (schema already checked: ParseDocument); `path` names it
+// in messages.
+Expected<ExportZone> ExportZoneFromDocument(const nlohmann::ordered_json& document, const std::string& path);
 
 struct RuntimeParameters {
   vm_valve_map map{};

@@ -48,14 +48,19 @@ Expected<OrificeBranch> OrificeBranchFromString(const std::string& text) {
 Expected<OrificeModelFile> ReadOrificeModel(const std::string& path) {
   auto document = ReadDocument(path, kOrificeModelKind, kOrificeModelVersion);
   if (!document) return std::unexpected(document.error());
+  return OrificeModelFromDocument(std::move(*document), path);
+}
+
+Expected<OrificeModelFile> OrificeModelFromDocument(nlohmann::ordered_json document,
+                                                    const std::string& path) {
   OrificeModelFile file;
   for (std::size_t i = 0; i < kCoefficientNames.size(); ++i) {
-    auto value = ReadNumber(*document, path, "coefficients", kCoefficientNames[i]);
+    auto value = ReadNumber(document, path, "coefficients", kCoefficientNames[i]);
     if (!value) return std::unexpected(value.error());
     file.model.c[i] = *value;
   }
-  const auto branch = document->find("branch");
-  if (branch == document->end() || !branch->is_string()) {
+  const auto branch = document.find("branch");
+  if (branch == document.end() || !branch->is_string()) {
     return BadInput(path + ": expected a string \"branch\" (positive, negative or mirrored)");
   }
   auto parsed = OrificeBranchFromString(branch->get<std::string>());
@@ -72,14 +77,14 @@ Expected<OrificeModelFile> ReadOrificeModel(const std::string& path) {
       {"q_max_m3_per_s", &d.q_max_m3_per_s},
   }};
   for (const auto& [key, target] : fields) {
-    auto value = ReadNumber(*document, path, "domain", key);
+    auto value = ReadNumber(document, path, "domain", key);
     if (!value) return std::unexpected(value.error());
     *target = *value;
   }
   if (d.x_min_m > d.x_max_m || d.dp_min_Pa > d.dp_max_Pa || d.q_min_m3_per_s > d.q_max_m3_per_s) {
     return BadInput(path + ": expected domain minima <= maxima");
   }
-  file.document = std::move(*document);
+  file.document = std::move(document);
   return file;
 }
 

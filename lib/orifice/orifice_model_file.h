@@ -37,6 +37,11 @@ struct OrificeModelFile {
 // finite domain with min <= max. kBadInput error "path: expected ..." otherwise.
 Expected<OrificeModelFile> ReadOrificeModel(const std::string& path);
 
+// The same checks on a parsed document (schema already checked: ParseDocument); `source` names
+// it in messages.
+Expected<OrificeModelFile> OrificeModelFromDocument(nlohmann::ordered_json document,
+                                                    const std::string& source);
+
 // Six coefficients as {"C1": ..., "C6": ...} (SI).
 nlohmann::ordered_json CoefficientsJson(const std::array<double, 6>& c);
 

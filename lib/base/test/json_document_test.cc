@@ -49,5 +49,39 @@ TEST(ReadDocument, ChecksSchemaAndReportsParseErrorLocation) {
   std::filesystem::remove_all(folder);
 }
 
+// A schema version too long for an int is an unknown version, not a crash (std::stoi used to
+// throw std::out_of_range out of the reader). Versions compare as numbers.
+TEST(ParseDocument, VersionBeyondAnyIntIsAnUnknownSchema) {
+  const auto huge = ParseDocument("{\"schema\": \"valvemap/zone/99999999999999999999\"}", "z.json", "zone", 1);
+  ASSERT_FALSE(huge.has_value());
+  EXPECT_EQ(huge.error().message,
+            "z.json: expected a document with schema \"valvemap/zone/1\", found "
+            "\"valvemap/zone/99999999999999999999\"");
+  EXPECT_TRUE(ParseDocument("{\"schema\": \"valvemap/zone/9\"}", "z.json", "zone", 10).has_value());
+  EXPECT_TRUE(ParseDocument("{\"schema\": \"valvemap/zone/10\"}", "z.json", "zone", 10).has_value());
+  EXPECT_FALSE(ParseDocument("{\"schema\": \"valvemap/zone/11\"}", "z.json", "zone", 10).has_value());
+  EXPECT_FALSE(ParseDocument("{\"schema\": \"valvemap/zone/0\"}", "z.json", "zone", 10).has_value());
+}
+
+// A number beyond double's range is bad input at its place, not an escaping
+// nlohmann::json::out_of_range (the documents fuzz harness, fuzz/, found it in a zone document).
+TEST(ParseDocument, NumberOverflowIsBadInputAtTheNumber) {
+  const std::string text =
+      "{\"schema\": \"valvemap/zone/1\",\n \"polygons\": [[[1175550.78125, 7.192801262373374e12794]]]}\n";
+  const auto overflow = ParseDocument(text, "zone.json", "zone", 1);
+  ASSERT_FALSE(overflow.has_value());
+  EXPECT_EQ(overflow.error().kind, Error::Kind::kBadInput);
+  EXPECT_EQ(overflow.error().message,
+            "zone.json:2:32: expected a number within the range of a double ([json.exception.out_of_range.406] "
+            "number overflow parsing '7.192801262373374e12794')");
+}
+
+// A document that is JSON but not an object (an array, a number) has no schema.
+TEST(ParseDocument, NonObjectHasNoSchema) {
+  const auto array = ParseDocument("[1, 2]", "a.json", "rig", 1);
+  ASSERT_FALSE(array.has_value());
+  EXPECT_EQ(array.error().message, "a.json: expected a document with schema \"valvemap/rig/1\", found no schema");
+}
+
 }  // namespace
 }  // namespace valvemap
