@@ -40,6 +40,34 @@ std::pair<long, long> LineAndColumn(std::string_view text, std::size_t offset) {
   return {line, column};
 }
 
+// Deepest nesting of arrays and objects a document may have: ours nest four levels (a zone's
+// polygons), and copying or walking a value recurses once per level, so a file of a million
+// '[' would overflow the stack instead of being bad input.
+constexpr int kMaxNesting = 100;
+
+// Offset of the bracket that opens level kMaxNesting + 1 (outside strings), if any.
+std::optional<std::size_t> TooDeep(std::string_view text) {
+  int depth = 0;
+  bool in_string = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (c == '\\') {
+        ++i;
+      } else if (c == '"') {
+        in_string = false;
+      }
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxNesting) return i;
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::string SchemaName(const std::string& kind, int version) {
@@ -55,6 +83,11 @@ Expected<std::string> SerializeDocument(const nlohmann::ordered_json& document) 
 
 Expected<nlohmann::ordered_json> ParseDocument(std::string_view text, const std::string& source,
                                                const std::string& kind, int max_version) {
+  if (const std::optional<std::size_t> at = TooDeep(text)) {
+    const auto [line, column] = LineAndColumn(text, *at);
+    return BadInputAt(source, line, column,
+                      "expected at most " + std::to_string(kMaxNesting) + " levels of nested arrays and objects");
+  }
   nlohmann::ordered_json document;
   try {
     document = nlohmann::ordered_json::parse(text);

@@ -72,6 +72,8 @@ std::vector<Token> Tokenize(const std::string& s) {
   return tokens;
 }
 
+constexpr int kMaxBraceDepth = 16;
+
 // A brace initializer: a number or a list.
 struct Node {
   bool list = false;
@@ -103,14 +105,17 @@ class Parser {
     return {};
   }
 
-  Expected<Node> Initializer() {
+  // `depth` counts the braces around this initializer: ours nest three deep (vm_metering), and
+  // each level is a recursion, so a header of a million '{' is bad input, not a stack overflow.
+  Expected<Node> Initializer(int depth = 0) {
     const Token t = take();
     Node n;
     n.at = t;
     if (t.text == "{") {
+      if (depth == kMaxBraceDepth) return Fail(t, "at most " + std::to_string(kMaxBraceDepth) + " nested braces");
       n.list = true;
       while (true) {
-        Expected<Node> item = Initializer();
+        Expected<Node> item = Initializer(depth + 1);
         if (!item) return item;
         n.items.push_back(*item);
         const Token sep = take();
@@ -248,13 +253,30 @@ Expected<RuntimeParameters> ParseExportedHeader(const std::string& text, const s
     const Node& z = (*zone)->init;
     const auto bad = [&](const std::string& what) { return p.FailAt(z.at, "expected " + what + " in the vm_zone initializer"); };
     if (!z.list || z.items.size() != 10) return bad("10 members");
+    // A whole number in [0, max] as the int32_t member it fills (a double beyond int32_t's range
+    // would make the conversion undefined).
+    const auto whole = [](const Node& n, double max) { return !n.list && n.value >= 0.0 && n.value <= max && n.value == std::floor(n.value); };
+    if (!whole(z.items[0], 1.0)) return bad("empty 0 or 1");
+    if (!whole(z.items[1], VM_ZONE_MAX_RINGS)) return bad("0.." + std::to_string(VM_ZONE_MAX_RINGS) + " rings");
     vm_zone out{};
     out.empty = static_cast<int32_t>(z.items[0].value);
     out.ring_total = static_cast<int32_t>(z.items[1].value);
-    if (out.ring_total < 0 || out.ring_total > VM_ZONE_MAX_RINGS) return bad("0.." + std::to_string(VM_ZONE_MAX_RINGS) + " rings");
     for (int k = 2; k <= 5; ++k) {
       const std::size_t limit = k < 4 ? VM_ZONE_MAX_RINGS : VM_ZONE_MAX_VERTICES;
       if (!z.items[k].list || z.items[k].items.size() > limit) return bad("an array of at most " + std::to_string(limit));
+    }
+    for (int k = 6; k <= 9; ++k) {
+      if (z.items[k].list) return bad("4 rectangle numbers");
+    }
+    for (int k = 4; k <= 5; ++k) {
+      for (const Node& n : z.items[k].items) {
+        if (n.list) return bad("vertex numbers");
+      }
+    }
+    for (int k = 2; k <= 3; ++k) {
+      for (const Node& n : z.items[k].items) {
+        if (!whole(n, VM_ZONE_MAX_VERTICES)) return bad("ring starts and counts 0.." + std::to_string(VM_ZONE_MAX_VERTICES));
+      }
     }
     for (std::size_t i = 0; i < z.items[2].items.size(); ++i) out.ring_start[i] = static_cast<int32_t>(z.items[2].items[i].value);
     for (std::size_t i = 0; i < z.items[3].items.size(); ++i) out.ring_count[i] = static_cast<int32_t>(z.items[3].items[i].value);

@@ -76,6 +76,18 @@ TEST(ParseDocument, NumberOverflowIsBadInputAtTheNumber) {
             "number overflow parsing '7.192801262373374e12794')");
 }
 
+// Nesting deeper than any document of ours is bad input at the bracket too deep, not a stack
+// overflow when the value is copied or walked (brackets inside strings do not count).
+TEST(ParseDocument, NestingBeyondAHundredLevelsIsBadInput) {
+  const std::string deep = "{\"schema\": \"valvemap/zone/1\", \"s\": \"[[[\",\n\"a\": " +
+                           std::string(300000, '[') + std::string(300000, ']') + "}";
+  const auto error = ParseDocument(deep, "deep.json", "zone", 1);
+  ASSERT_FALSE(error.has_value());
+  EXPECT_EQ(error.error().message, "deep.json:2:105: expected at most 100 levels of nested arrays and objects");
+  const std::string hundred = "{\"schema\": \"valvemap/zone/1\", \"a\": " + std::string(99, '[') + std::string(99, ']') + "}";
+  EXPECT_TRUE(ParseDocument(hundred, "ok.json", "zone", 1).has_value());
+}
+
 // A document that is JSON but not an object (an array, a number) has no schema.
 TEST(ParseDocument, NonObjectHasNoSchema) {
   const auto array = ParseDocument("[1, 2]", "a.json", "rig", 1);

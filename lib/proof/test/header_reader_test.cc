@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "export/c_header.h"
@@ -79,6 +81,45 @@ TEST(HeaderReader, BrokenHeaderNamesLineAndColumn) {
   ASSERT_FALSE(none.has_value());
   EXPECT_EQ(none.error().message,
             "h.h: expected the declarations <prefix>_map and <prefix>_metering (a valvemap export header)");
+}
+
+// The zone's counts are int32_t members: a number that is not a whole count in range is bad
+// input at the initializer, not an undefined conversion (UBSan float-cast-overflow on 1e300).
+TEST(HeaderReader, ZoneCountsMustBeWholeNumbersInRange) {
+  std::string metering;
+  for (int i = 0; i < 29; ++i) metering += (i ? ", " : "") + std::string("0");
+  const auto header = [&](const std::string& zone) {
+    return "static const vm_valve_map v_map = {0, 0, 0, 0, 0, 0, 0, 0.004, {0, 0.004, 0, 1e7, 0, 1e-3}};\n"
+           "static const vm_metering v_metering = {" + metering + "};\n" + zone + "\n";
+  };
+  const std::string good = "static const vm_zone v_zone = {0, 1, {0}, {3}, {1, 2, 3}, {1, 2, 3}, 0, 1, 0, 1};";
+  Expected<RuntimeParameters> read = ParseExportedHeader(header(good), "h.h");
+  ASSERT_TRUE(read.has_value()) << read.error().message;
+  ASSERT_TRUE(read->zone.has_value());
+  EXPECT_EQ(read->zone->ring_total, 1);
+  EXPECT_EQ(read->zone->ring_count[0], 3);
+  const std::pair<std::string, std::string> bad[] = {
+      {"{1e300, 1, {0}, {3}, {1, 2, 3}, {1, 2, 3}, 0, 1, 0, 1}", "expected empty 0 or 1"},
+      {"{0, 1.5, {0}, {3}, {1, 2, 3}, {1, 2, 3}, 0, 1, 0, 1}", "expected 0..8 rings"},
+      {"{0, 1, {3e9}, {3}, {1, 2, 3}, {1, 2, 3}, 0, 1, 0, 1}", "expected ring starts and counts 0..256"},
+      {"{0, 1, {0}, {-1}, {1, 2, 3}, {1, 2, 3}, 0, 1, 0, 1}", "expected ring starts and counts 0..256"},
+      {"{0, 1, {0}, {3}, {1, {2}, 3}, {1, 2, 3}, 0, 1, 0, 1}", "expected vertex numbers"},
+      {"{0, 1, {0}, {3}, {1, 2, 3}, {1, 2, 3}, {0}, 1, 0, 1}", "expected 4 rectangle numbers"},
+  };
+  for (const auto& [zone, expected] : bad) {
+    Expected<RuntimeParameters> error = ParseExportedHeader(header("static const vm_zone v_zone = " + zone + ";"), "h.h");
+    ASSERT_FALSE(error.has_value()) << zone;
+    EXPECT_EQ(error.error().message, "h.h:3:31: " + expected + " in the vm_zone initializer") << zone;
+  }
+}
+
+// Braces nested deeper than any header of ours are bad input at the brace too deep, not a stack
+// overflow of the recursive initializer parser.
+TEST(HeaderReader, BracesBeyondSixteenLevelsAreBadInput) {
+  const std::string deep = "static const vm_valve_map v_map = " + std::string(300000, '{');
+  Expected<RuntimeParameters> read = ParseExportedHeader(deep, "h.h");
+  ASSERT_FALSE(read.has_value());
+  EXPECT_EQ(read.error().message, "h.h:1:51: expected at most 16 nested braces, found \"{\"");
 }
 
 }  // namespace
