@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <numbers>
 #include <type_traits>
 #include <vector>
@@ -241,6 +243,15 @@ Expected<Rig> RigFromJson(const nlohmann::ordered_json& document, const std::str
     for (const auto& [key, value] : members.items()) {
       if (section == "integration" && key == "substeps") {
         if (!value.is_number_integer()) return BadInput(source + ": integration.substeps must be an integer");
+        // Range-checked before the conversion: 4294967297 must not wrap around to 1.
+        constexpr auto kMax = std::numeric_limits<int>::max();
+        const bool fits = value.is_number_unsigned() ? value.get<std::uint64_t>() <= static_cast<std::uint64_t>(kMax)
+                                                     : value.get<std::int64_t>() >= std::numeric_limits<int>::min() &&
+                                                           value.get<std::int64_t>() <= kMax;
+        if (!fits) {
+          return BadInput(source + ": integration.substeps must be an integer of at most " + std::to_string(kMax) +
+                          ", found " + value.dump());
+        }
         rig.integration.substeps = value.get<int>();
         continue;
       }

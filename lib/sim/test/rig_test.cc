@@ -4,6 +4,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <utility>
 
 #include "base/json_document.h"
 
@@ -31,6 +33,21 @@ TEST(Rig, PartialFileOverridesOnlyWhatItNames) {
   ASSERT_TRUE(rig.has_value());
   EXPECT_EQ(rig->main_stage.stiction_N, 0.0);
   EXPECT_EQ(rig->main_stage.mass_kg, DefaultRig().main_stage.mass_kg);
+}
+
+// A substep count beyond int is bad input, not a silent wrap-around (4294967297 would become 1).
+TEST(Rig, SubstepsBeyondIntAreBadInput) {
+  for (const auto& [text, found] : {std::pair{"4294967297", "4294967297"}, std::pair{"-4294967297", "-4294967297"}}) {
+    const nlohmann::ordered_json document =
+        nlohmann::ordered_json::parse(std::string("{\"integration\": {\"substeps\": ") + text + "}}");
+    const Expected<Rig> rig = RigFromJson(document, "r.json");
+    ASSERT_FALSE(rig.has_value()) << text;
+    EXPECT_EQ(rig.error().message,
+              std::string("r.json: integration.substeps must be an integer of at most 2147483647, found ") + found);
+  }
+  const Expected<Rig> ten = RigFromJson(nlohmann::ordered_json::parse("{\"integration\": {\"substeps\": 10}}"), "r.json");
+  ASSERT_TRUE(ten.has_value());
+  EXPECT_EQ(ten->integration.substeps, 10);
 }
 
 }  // namespace
