@@ -10,7 +10,7 @@ add_custom_target(fuzzers)
 function(valvemap_add_fuzzer)
   cmake_parse_arguments(ARG "" "NAME" "SOURCES;DEPS" ${ARGN})
   add_executable(fuzz_${ARG_NAME} ${ARG_NAME}_fuzzer.cc ${ARG_SOURCES})
-  target_include_directories(fuzz_${ARG_NAME} PRIVATE ${PROJECT_SOURCE_DIR}/lib)
+  target_include_directories(fuzz_${ARG_NAME} PRIVATE ${PROJECT_SOURCE_DIR}/lib ${PROJECT_SOURCE_DIR})
   target_link_libraries(fuzz_${ARG_NAME} PRIVATE ${ARG_DEPS})
   target_compile_options(fuzz_${ARG_NAME} PRIVATE ${VALVEMAP_CXX_WARNINGS})
   target_link_options(fuzz_${ARG_NAME} PRIVATE -fsanitize=fuzzer)
@@ -21,6 +21,9 @@ set(lib ${PROJECT_SOURCE_DIR}/lib)
 
 # Rig CSV recordings (lib/log).
 valvemap_add_fuzzer(NAME csv_reader DEPS valvemap::log)
+
+# Recordings by content: CSV, MAT v4/v5/v7.3 (matio) and HDF5 (lib/log/recording_reader.h).
+valvemap_add_fuzzer(NAME recording_bytes DEPS valvemap::log)
 
 # The regression manifest (lib/regress, TOML).
 valvemap_add_fuzzer(NAME regress_manifest

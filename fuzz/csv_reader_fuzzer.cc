@@ -1,36 +1,22 @@
 // libFuzzer harness of the CSV reader (lib/log/csv_reader.h): any bytes are either a recording
 // or a bad-input error, never a crash, a sanitizer report, or a NaN sample in the result.
-#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "fuzz/no_nan.h"
 #include "log/csv_reader.h"
-
-namespace {
-
-// A recording the reader accepted holds no NaN: NaN cells drop their row (or fail with --strict).
-void CheckNoNan(const valvemap::Expected<valvemap::Recording>& recording) {
-  if (!recording) return;
-  for (const valvemap::Column& column : recording->columns) {
-    for (double value : column.values) {
-      if (std::isnan(value)) __builtin_trap();
-    }
-  }
-}
-
-}  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   std::vector<std::string> warnings;
   // As `valvemap info` reads it (no role required), then as `valvemap fit --strict` does.
-  CheckNoNan(valvemap::ParseRecording(text, "fuzz.csv", {}, &warnings));
+  TrapOnNan(valvemap::ParseRecording(text, "fuzz.csv", {}, &warnings));
   valvemap::ReadOptions strict;
   strict.strict = true;
   strict.required_roles = {valvemap::Role::kSpool, valvemap::Role::kPressureDrop, valvemap::Role::kFlow};
-  CheckNoNan(valvemap::ParseRecording(text, "fuzz.csv", strict, &warnings));
+  TrapOnNan(valvemap::ParseRecording(text, "fuzz.csv", strict, &warnings));
   return 0;
 }
