@@ -2,7 +2,10 @@
 // the same numbers whichever file they read (lib/log/recording_reader.h, README "Recordings").
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -36,7 +39,14 @@ testing::TestTable TableOf(const fs::path& csv) {
     const std::string unit(column.unit_text.empty() ? "" : SiUnitName(column.unit.quantity));
     table.columns.push_back({column.name, unit, column.values});
   }
-  for (const MetadataEntry& entry : recording->metadata) table.metadata.emplace_back(entry.key, entry.text);
+  // A MAT-file has one name space: metadata named as a column ("# dp_pilot: primary-stage ...")
+  // cannot sit beside it, so the data set leaves it out (of every format alike).
+  for (const MetadataEntry& entry : recording->metadata) {
+    const auto named = [&](const testing::TableColumn& c) { return c.name == entry.key; };
+    if (std::none_of(table.columns.begin(), table.columns.end(), named)) {
+      table.metadata.emplace_back(entry.key, entry.text);
+    }
+  }
   return table;
 }
 
@@ -172,6 +182,33 @@ TEST(RecordingFormats, EveryFormatAndLayoutGivesTheCsvNumbers) {
     }
   }
   fs::remove_all(root);
+}
+
+// A partial read never yields a partial output: one truncated MAT-file among good ones and
+// valvemap fit exits 3 naming it, with no model written.
+TEST(RecordingFormats, ATruncatedFileStopsTheFitAndWritesNothing) {
+  const fs::path dir = fs::temp_directory_path() / ("valvemap-partial-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path data = fs::path(VALVEMAP_SOURCE_DIR) / "data/sim-static";
+  std::vector<std::string> args = {"fit", "-o", (dir / "model.json").string()};
+  for (const auto& entry : fs::directory_iterator(data)) {
+    const std::string path = (dir / entry.path().stem()).string() + ".mat";
+    testing::WriteMat(path, TableOf(entry.path()), testing::MatLayout::kStruct, MAT_FT_MAT5);
+    args.push_back(path);
+  }
+  const std::string last = args.back();
+  std::string bytes;
+  {
+    std::ifstream in(last, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  std::ofstream(last, std::ios::binary | std::ios::trunc) << bytes.substr(0, bytes.size() - 100);
+  ::testing::internal::CaptureStderr();
+  EXPECT_EQ(testing::RunToolOn(kValvemap, args), 3);
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  EXPECT_NE(err.find("valvemap fit: " + last + ": truncated: element 1 at byte 128 declares "), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(dir / "model.json"));
+  fs::remove_all(dir);
 }
 
 }  // namespace
