@@ -41,6 +41,16 @@ std::string JoinKeys(const std::array<const char*, N>& keys) {
   return text;
 }
 
+// The TOML tree of `text`; a syntax error is bad input at its place.
+Expected<toml::table> ParseToml(std::string_view text, const std::string& path) {
+  try {
+    return toml::parse(text, std::string_view(path));
+  } catch (const toml::parse_error& e) {
+    return BadInputAt(path, static_cast<long>(e.source().begin.line), static_cast<long>(e.source().begin.column),
+                      "expected valid TOML: " + std::string(e.description()));
+  }
+}
+
 // The whole file ("cannot open PATH: reason" when unreadable).
 Expected<std::string> ReadText(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -357,13 +367,9 @@ Expected<ToleranceKind> ToleranceKindFromString(std::string_view key) {
 }
 
 Expected<Manifest> ParseManifest(std::string_view text, const std::string& path) {
-  toml::table root;
-  try {
-    root = toml::parse(text, std::string_view(path));
-  } catch (const toml::parse_error& e) {
-    return BadInputAt(path, static_cast<long>(e.source().begin.line), static_cast<long>(e.source().begin.column),
-                      "expected valid TOML: " + std::string(e.description()));
-  }
+  Expected<toml::table> parsed = ParseToml(text, path);
+  if (!parsed) return std::unexpected(parsed.error());
+  const toml::table& root = *parsed;
   const ManifestReader reader(path);
   Manifest manifest;
   manifest.path = path;
@@ -390,13 +396,9 @@ Expected<Manifest> ParseManifest(std::string_view text, const std::string& path)
 }
 
 Expected<Pipeline> ParsePipeline(std::string_view text, const std::string& path) {
-  toml::table root;
-  try {
-    root = toml::parse(text, std::string_view(path));
-  } catch (const toml::parse_error& e) {
-    return BadInputAt(path, static_cast<long>(e.source().begin.line), static_cast<long>(e.source().begin.column),
-                      "expected valid TOML: " + std::string(e.description()));
-  }
+  Expected<toml::table> parsed = ParseToml(text, path);
+  if (!parsed) return std::unexpected(parsed.error());
+  const toml::table& root = *parsed;
   const ManifestReader reader(path);
   if (Expected<void> keys = reader.CheckKeys(root, kPipelineKeys, "a pipeline description", false); !keys) {
     return std::unexpected(keys.error());

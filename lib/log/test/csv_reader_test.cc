@@ -357,8 +357,9 @@ std::vector<std::filesystem::path> BundledRecordings() {
 
 TEST(ReadRecording, BundledRecordingsKeepTheRolesTheAliasesGave) {
   const std::vector<std::filesystem::path> files = BundledRecordings();
-  // 108 valvesim runs, data/example/static_test.csv and the Linköping actuator (data/README.md).
-  ASSERT_EQ(files.size(), 110u);
+  // 282 valvesim runs (7 static-flow, 126 + 126 low-flow, 11 primary, 3 main-stage, 9 sinusoid),
+  // data/example/static_test.csv and the Linköping actuator (data/README.md).
+  ASSERT_EQ(files.size(), 284u);
   for (const std::filesystem::path& file : files) {
     std::vector<std::string> warnings;
     const Expected<Recording> r = ReadRecording(file.string(), {}, &warnings);

@@ -165,15 +165,23 @@ TEST(ArmKinematicsTest, MatchesToolkitKinematics) {
   EXPECT_TRUE(IsNearRelative(length, CylinderLengthFromAngle(g, g.theta_max_rad), tolerance, "l_AB at the stop [m]"));
 }
 
-TEST(FeedforwardControllerTest, OnePeriodComposesTheStages) {
+// The feedforward controller on the test arm with the thesis map on both edges, the square zone
+// for the meter-in edge and a static spool loop.
+vm_feedforward_controller ThesisMapController() {
   const ModifiedOrifice model = ThesisOrifice();
-  const ArmGeometry g = TestArmGeometry();
   vm_feedforward_controller c{};
-  c.arm = RuntimeArm(g, kTestPistonArea_m2);
+  c.arm = RuntimeArm(TestArmGeometry(), kTestPistonArea_m2);
   c.metering.meter_in = RuntimeMap(model);
   c.metering.meter_out = RuntimeMap(model);
   c.zone = SquareZoneWithHole();
   c.spool = StaticTestController(0);
+  return c;
+}
+
+TEST(FeedforwardControllerTest, OnePeriodComposesTheStages) {
+  const ModifiedOrifice model = ThesisOrifice();
+  const ArmGeometry g = TestArmGeometry();
+  vm_feedforward_controller c = ThesisMapController();
   vm_feedforward_state state{};
   const vm_feedforward_input in = {static_cast<vm_real>(0.2), static_cast<vm_real>(0.1), 7e6, 3e6, 0,
                                    static_cast<vm_real>(0.5e-3)};
@@ -205,12 +213,7 @@ TEST(FeedforwardControllerTest, OnePeriodComposesTheStages) {
 // Each edge's flow is checked against its own map's zone: extending against `zone`, retracting
 // against `zone_meter_out` (thesis Sec. 3.3 per map).
 TEST(FeedforwardControllerTest, RetractionIsCheckedAgainstTheMeterOutZone) {
-  const ModifiedOrifice model = ThesisOrifice();
-  vm_feedforward_controller c{};
-  c.arm = RuntimeArm(TestArmGeometry(), kTestPistonArea_m2);
-  c.metering.meter_in = RuntimeMap(model);
-  c.metering.meter_out = RuntimeMap(model);
-  c.zone = SquareZoneWithHole();
+  vm_feedforward_controller c = ThesisMapController();
   // The meter-out map's zone: 0.05..0.5 MPa x 1e-4..2e-4 m^3/s, where the meter-in zone is not.
   vm_zone out_zone{};
   const double dp[] = {0.05e6, 0.5e6, 0.5e6, 0.05e6}, q[] = {1e-4, 1e-4, 2e-4, 2e-4};
@@ -221,7 +224,6 @@ TEST(FeedforwardControllerTest, RetractionIsCheckedAgainstTheMeterOutZone) {
   out_zone.ring_total = 1;
   out_zone.ring_count[0] = 4;
   c.zone_meter_out = out_zone;
-  c.spool = StaticTestController(0);
   vm_feedforward_state state{};
   vm_feedforward_output out{};
   // Retracting at 0.1 MPa of blank pressure, ~1.2e-4 m^3/s: inside the meter-out zone only (the
@@ -246,12 +248,7 @@ TEST(FeedforwardControllerTest, RetractionIsCheckedAgainstTheMeterOutZone) {
 TEST(FeedforwardControllerTest, PreviewEvaluatesTheKinematicsAheadAndZeroIsTheThesisController) {
   const ModifiedOrifice model = ThesisOrifice();
   const ArmGeometry g = TestArmGeometry();
-  vm_feedforward_controller c{};
-  c.arm = RuntimeArm(g, kTestPistonArea_m2);
-  c.metering.meter_in = RuntimeMap(model);
-  c.metering.meter_out = RuntimeMap(model);
-  c.zone = SquareZoneWithHole();
-  c.spool = StaticTestController(0);
+  vm_feedforward_controller c = ThesisMapController();
   const double w = 0.2, theta = 0.1, preview = 0.06;
   const vm_feedforward_input in = {static_cast<vm_real>(w), static_cast<vm_real>(theta), 7e6, 3e6, 0, 0};
   vm_feedforward_state state{};
