@@ -39,6 +39,7 @@ valvemap_add_fuzzer(NAME rig
 # valvemap/zone/1), controller and valve-plant corners (lib/design).
 valvemap_add_fuzzer(NAME documents
   SOURCES ${lib}/orifice/orifice_model_file.cc ${lib}/export/runtime_parameters.cc
+          ${lib}/export/reference_model_lag.cc
           ${lib}/design/controller_document_reader.cc ${lib}/stage/transfer_function.cc
   DEPS valvemap::base valvemap::runtime Eigen3::Eigen)
 
