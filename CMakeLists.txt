@@ -63,6 +63,7 @@ if(NOT VALVEMAP_RUNTIME_ONLY)
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
   find_package(HDF5 REQUIRED COMPONENTS C)
+  find_package(ZLIB REQUIRED)  # lib/log: inflates MAT v5 compressed elements to check their layout
   if(VALVEMAP_BUILD_TESTS)
     find_package(LibXml2 REQUIRED)  # tests of lib/regress: the JUnit XML is well-formed
   endif()

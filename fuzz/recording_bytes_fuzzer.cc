@@ -3,6 +3,8 @@
 // bad-input error, never a crash, a sanitizer report, or a NaN sample in the result.
 // ParseRecordingBytes hands MAT and HDF5 bytes to matio and HDF5 through a temporary file
 // (both libraries read by path), removed before it returns; the harness writes nothing else.
+// HDF5 and MAT v7.3 bytes are parsed in a forked child (log/isolated_reader.h): a sanitizer
+// report there is libhdf5's, printed by the child, and the parent gets a bad-input error.
 #include <cstddef>
 #include <cstdint>
 #include <string>

@@ -1,6 +1,7 @@
 #include "log/matlab_reader.h"
 
 #include "log/hdf5_reader.h"
+#include "log/matlab_layout.h"
 #include "log/text.h"
 
 #include <cstdint>
@@ -34,11 +35,16 @@ void SilenceLibraries() {
   });
 }
 
+// A corrupt element can leave matio's variable without dimensions: it has none, and no values.
+bool HasDimensions(const matvar_t& variable) { return variable.dims != nullptr && variable.rank > 0; }
+
 std::vector<std::size_t> Dimensions(const matvar_t& variable) {
+  if (!HasDimensions(variable)) return {};
   return std::vector<std::size_t>(variable.dims, variable.dims + variable.rank);
 }
 
 std::size_t ElementCount(const matvar_t& variable) {
+  if (!HasDimensions(variable)) return 0;
   std::size_t count = 1;
   for (int d = 0; d < variable.rank; ++d) count *= variable.dims[d];
   return count;
@@ -123,7 +129,10 @@ std::optional<std::vector<double>> RealValues(const matvar_t& variable) {
 
 // The rows of a char variable, trailing padding removed; 16-bit characters (v7.3) as UTF-8.
 std::optional<std::vector<std::string>> CharRows(const matvar_t* variable) {
-  if (variable == nullptr || variable->class_type != MAT_C_CHAR || variable->rank != 2) return std::nullopt;
+  if (variable == nullptr || variable->class_type != MAT_C_CHAR || variable->rank != 2 ||
+      !HasDimensions(*variable)) {
+    return std::nullopt;
+  }
   const std::size_t rows = variable->dims[0], columns = variable->dims[1];
   const std::size_t width = Mat_SizeOf(variable->data_type);
   if (rows * columns > 0 && (variable->data == nullptr || width == 0 || width > 2 ||
@@ -236,7 +245,7 @@ Expected<void> GatherSimulink(const std::string& source, matvar_t* log, Gathered
     if (label.empty()) label = "signal " + std::to_string(i + 1);
     const std::string unit = CharText(FieldByName(signals, "units", i)).value_or("");
     // An n x m values matrix is m signals, one per column.
-    if (values != nullptr && values->rank == 2 && values->dims[0] > 1 && values->dims[1] > 1) {
+    if (values != nullptr && values->rank == 2 && HasDimensions(*values) && values->dims[0] > 1 && values->dims[1] > 1) {
       std::optional<std::vector<double>> all = RealValues(*values);
       if (all) {
         const std::size_t rows = values->dims[0];
@@ -390,92 +399,6 @@ Expected<SignalTable> TableOfVariables(const std::string& source, std::vector<Va
                              gathered.found);
 }
 
-std::uint32_t Uint32(std::string_view bytes, std::size_t at, bool big_endian) {
-  std::uint32_t value = 0;
-  for (std::size_t i = 0; i < 4; ++i) {
-    value = (value << 8) | static_cast<unsigned char>(bytes[at + (big_endian ? i : 3 - i)]);
-  }
-  return value;
-}
-
-// The byte offset of every top-level element (v5) or record (v4), after checking each lies
-// inside the file: a truncated file is named as such, not as whatever matio makes of it.
-Expected<std::vector<std::size_t>> ElementOffsets(const std::string& source, std::string_view bytes,
-                                                  RecordingFormat format) {
-  std::vector<std::size_t> offsets;
-  if (format == RecordingFormat::kMat4) {
-    std::size_t at = 0;
-    while (at < bytes.size()) {
-      const Mat4RecordHeader header = DecodeMat4RecordHeader(bytes.substr(at));
-      if (bytes.size() - at < 20) {
-        return BadInput(source + ": truncated: a partial MAT v4 record header at byte " + std::to_string(at));
-      }
-      if (!header.valid) {
-        return BadInput(source + ": byte " + std::to_string(at) + ": not a MAT v4 record header");
-      }
-      const std::size_t name_at = at + 20;
-      const auto name_length = static_cast<std::size_t>(header.name_length);
-      if (bytes.size() - name_at < name_length) {
-        return BadInput(source + ": truncated: the name of the record at byte " + std::to_string(at));
-      }
-      const std::string name(bytes.substr(name_at, name_length - 1).data());
-      const std::uint64_t data = header.DataBytes();
-      const std::size_t left = bytes.size() - name_at - name_length;
-      if (data > left) {
-        return BadInput(source + ": truncated: variable '" + name + "' at byte " + std::to_string(at) +
-                        " needs " + std::to_string(data) + " bytes of data, " + std::to_string(left) +
-                        " follow");
-      }
-      offsets.push_back(at);
-      at = name_at + name_length + static_cast<std::size_t>(data);
-    }
-    return offsets;
-  }
-  constexpr std::size_t kHeaderBytes = 128;
-  if (bytes.size() < kHeaderBytes) {
-    return BadInput(source + ": truncated: " + std::to_string(bytes.size()) +
-                    " bytes, less than the 128-byte MAT-file header");
-  }
-  const std::string_view endian = bytes.substr(126, 2);
-  if (endian != "IM" && endian != "MI") {
-    return BadInput(source + ": MAT-file header: endian indicator \"" + std::string(endian) +
-                    "\" at byte 126, expected \"IM\" or \"MI\"");
-  }
-  const bool big_endian = endian == "MI";
-  const unsigned version = big_endian ? (static_cast<unsigned char>(bytes[124]) << 8) |
-                                            static_cast<unsigned char>(bytes[125])
-                                      : (static_cast<unsigned char>(bytes[125]) << 8) |
-                                            static_cast<unsigned char>(bytes[124]);
-  if (version != 0x0100) {
-    char text[16];
-    std::snprintf(text, sizeof text, "0x%04x", version);
-    return BadInput(source + ": MAT-file header: version " + text + " at byte 124, expected 0x0100");
-  }
-  std::size_t at = kHeaderBytes;
-  while (at < bytes.size()) {
-    if (bytes.size() - at < 8) {
-      return BadInput(source + ": truncated: a partial element tag at byte " + std::to_string(at));
-    }
-    const std::uint32_t type = Uint32(bytes, at, big_endian);
-    const std::uint32_t size = Uint32(bytes, at + 4, big_endian);
-    constexpr std::uint32_t kMatrix = 14, kCompressed = 15;
-    if (type != kMatrix && type != kCompressed) {
-      return BadInput(source + ": element " + std::to_string(offsets.size() + 1) + " at byte " +
-                      std::to_string(at) + ": type " + std::to_string(type) +
-                      ", expected a matrix (14) or a compressed element (15)");
-    }
-    const std::size_t left = bytes.size() - at - 8;
-    if (size > left) {
-      return BadInput(source + ": truncated: element " + std::to_string(offsets.size() + 1) +
-                      " at byte " + std::to_string(at) + " declares " + std::to_string(size) +
-                      " bytes, " + std::to_string(left) + " follow");
-    }
-    offsets.push_back(at);
-    at += 8 + size;
-  }
-  return offsets;
-}
-
 Expected<std::string> FileBytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return BadInput("cannot open " + path + ": " + std::strerror(errno));
@@ -488,7 +411,6 @@ Expected<SignalTable> ReadMatlabSignals(const std::string& path, const std::stri
                                         RecordingFormat format, std::vector<std::string>* warnings) {
   SilenceLibraries();
   std::optional<std::vector<std::size_t>> offsets;
-  std::size_t file_bytes = 0;
   if (format == RecordingFormat::kMat73) {
     // matio opens a broken v7.3 file and then finds no variables in it: ask HDF5 why first.
     if (std::optional<std::string> failure = Hdf5OpenFailure(path)) {
@@ -497,8 +419,7 @@ Expected<SignalTable> ReadMatlabSignals(const std::string& path, const std::stri
   } else {
     Expected<std::string> bytes = FileBytes(path);
     if (!bytes) return std::unexpected(bytes.error());
-    file_bytes = bytes->size();
-    Expected<std::vector<std::size_t>> walked = ElementOffsets(source, *bytes, format);
+    Expected<std::vector<std::size_t>> walked = CheckMatLayout(source, *bytes, format);
     if (!walked) return std::unexpected(walked.error());
     offsets = std::move(*walked);
   }
@@ -508,14 +429,15 @@ Expected<SignalTable> ReadMatlabSignals(const std::string& path, const std::stri
                     " (a corrupt or truncated file)");
   }
   std::vector<Variable> variables;
+  // v4 and v5: every allocation matio makes is bounded by CheckMatLayout above.
   while (Variable variable{Mat_VarReadNext(file.get())}) {
-    // zlib inflates at most 1032-fold: a variable larger than that is corrupt dimensions, not
-    // data, and would only be walked through zero pages.
-    constexpr std::size_t kMaxInflation = 1032;
-    if (offsets && Mat_VarGetSize(variable.get()) / kMaxInflation > file_bytes) {
-      return BadInput(source + ": variable '" + std::string(variable->name != nullptr ? variable->name : "") +
-                      "': " + Describe(*variable) + " cannot fit in a file of " +
-                      std::to_string(file_bytes) + " bytes");
+    if (!HasDimensions(*variable)) {
+      const std::size_t n = variables.size();
+      return BadInput(source + ": " +
+                      (offsets && n < offsets->size()
+                           ? "element " + std::to_string(n + 1) + " at byte " + std::to_string((*offsets)[n])
+                           : "variable " + std::to_string(n + 1)) +
+                      ": no dimensions (a corrupt element)");
     }
     variables.push_back(std::move(variable));
   }

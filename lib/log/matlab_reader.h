@@ -17,6 +17,8 @@
 //   file: truncated: element 2 at byte 1544 declares 11560 bytes, 5000 follow
 //   file: truncated: variable 'p' at byte 16428 needs 8192 bytes of data, 100 follow
 //   file: element 2 at byte 1544 cannot be read (a corrupt or unsupported element)
+//   file: element 4 at byte 488: no dimensions (a corrupt element)
+// and the layout's own (log/matlab_layout.h), checked before matio reads a v4 or v5 file.
 //   file: MAT-file header: endian indicator "XY" at byte 126, expected "IM" or "MI"
 //   file: no numeric variables (found: 'name' (a 1x4 char array))
 #pragma once

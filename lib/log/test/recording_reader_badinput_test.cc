@@ -6,6 +6,8 @@
 #include <fstream>
 #include <iterator>
 
+#include <zlib.h>
+
 #include "log/recording_reader.h"
 #include "recording_files.h"
 
@@ -133,7 +135,8 @@ TEST(RecordingReaderBadInput, BinaryThatIsNoKnownFormat) {
                                ": not a recording: binary, with no MAT-file header, HDF5 signature or MAT v4 record");
 }
 
-// A zlib stream with its middle overwritten: matio cannot inflate it, the element is named.
+// A zlib stream with its middle overwritten: the layout check inflates it first and names the
+// element and zlib's reason.
 TEST(RecordingReaderBadInput, CorruptCompressedElement) {
   const fs::path path = Scratch("corrupt.mat");
   mat_t* file = Mat_CreateVer(path.string().c_str(), nullptr, MAT_FT_MAT5);
@@ -146,7 +149,67 @@ TEST(RecordingReaderBadInput, CorruptCompressedElement) {
   std::string bytes = Bytes(path);
   for (std::size_t i = 128 + 8 + 2; i < bytes.size() - 8; ++i) bytes[i] = static_cast<char>(0xA5 ^ i);
   Put(path, bytes);
-  EXPECT_EQ(ErrorOf(path), path.string() + ": element 1 at byte 128 cannot be read (a corrupt or unsupported element)");
+  EXPECT_EQ(ErrorOf(path), path.string() + ": element 1 at byte 128: a corrupt compressed element (zlib: invalid block type)");
+}
+
+// The libFuzzer harness's findings (fuzz/recording_bytes_fuzzer.cc), kept as found: matio
+// allocated what a corrupt header promised (2 GB for the first) before reading the data behind
+// it; the layout check now refuses them first. The first file's fourth variable 'q' says
+// 8x33554432 doubles in a 112-byte element; the second's compressed element fails zlib's
+// Adler-32 check, which matio does not make.
+TEST(RecordingReaderBadInput, FuzzFindingsOfPromisedGigabytes) {
+  const fs::path data = fs::path(VALVEMAP_SOURCE_DIR) / "lib/log/test/data";
+  const fs::path dims = data / "fuzz-mat5-dims-promise-2GB.mat";
+  EXPECT_EQ(ErrorOf(dims), dims.string() +
+                               ": element 4 at byte 488: variable 'q' declares 8x33554432 values, its 112 "
+                               "bytes hold at most 112");
+  const fs::path second = data / "fuzz-mat5-zlib-bad-checksum.mat";
+  EXPECT_EQ(ErrorOf(second), second.string() +
+                                 ": element 1 at byte 128: a corrupt compressed element (zlib: incorrect data check)");
+  // matio leaves the fourth variable, a char array, without dimensions (UBSan: a load of null).
+  const fs::path no_dims = data / "fuzz-mat5-char-without-dimensions.mat";
+  EXPECT_EQ(ErrorOf(no_dims), no_dims.string() + ": element 4 at byte 488: no dimensions (a corrupt element)");
+  // A 1x17 char array (its name empty) whose UTF-8 data declares 1,730,181,137 bytes: matio
+  // allocated them.
+  const fs::path text = data / "fuzz-mat5-char-data-promise-1.7GB.mat";
+  EXPECT_EQ(ErrorOf(text), text.string() +
+                               ": element 2 at byte 440: variable '': its data declares 1730181137 bytes, 24 follow");
+}
+
+// The same promise one struct deep and inside a compressed element: the walk inflates the
+// element and descends into its fields. run.q: 1441x1 doubles, its rows patched to 2^30;
+// its element: flags 16 + dims 16 + empty name 8 + data tag 8 + 11528 bytes = 11576.
+TEST(RecordingReaderBadInput, PromiseInsideACompressedStruct) {
+  const fs::path path = Scratch("promise.mat");
+  std::vector<double> t = Ramp(1441, 0.05), q = Ramp(1441, 1e-3);
+  size_t dims[2] = {1441, 1};
+  size_t one[2] = {1, 1};
+  const char* fields[] = {"t", "q"};
+  matvar_t* run = Mat_VarCreateStruct("run", 2, one, fields, 2);
+  Mat_VarSetStructFieldByName(run, "t", 0, Mat_VarCreate(nullptr, MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims, t.data(), 0));
+  Mat_VarSetStructFieldByName(run, "q", 0, Mat_VarCreate(nullptr, MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims, q.data(), 0));
+  mat_t* file = Mat_CreateVer(path.string().c_str(), nullptr, MAT_FT_MAT5);
+  ASSERT_EQ(Mat_VarWrite(file, run, MAT_COMPRESSION_NONE), 0);
+  Mat_VarFree(run);
+  Mat_Close(file);
+  // The second field's dimensions: the second int32 pair 1441, 1 after the struct's own 1, 1.
+  std::string bytes = Bytes(path);
+  const std::string rows("\xa1\x05\x00\x00\x01\x00\x00\x00", 8);
+  const std::size_t first = bytes.find(rows), second = bytes.find(rows, first + 1);
+  ASSERT_NE(second, std::string::npos);
+  bytes.replace(second, 4, std::string("\x00\x00\x00\x40", 4));
+  // Recompressed as one miCOMPRESSED element (type 15) after the 128-byte header.
+  const std::string matrix = bytes.substr(128);
+  uLongf packed_size = compressBound(matrix.size());
+  std::string packed(packed_size, '\0');
+  ASSERT_EQ(compress(reinterpret_cast<Bytef*>(packed.data()), &packed_size,
+                     reinterpret_cast<const Bytef*>(matrix.data()), matrix.size()), Z_OK);
+  packed.resize(packed_size);
+  const auto word = [](std::uint32_t v) { return std::string(reinterpret_cast<const char*>(&v), 4); };
+  Put(path, bytes.substr(0, 128) + word(15) + word(static_cast<std::uint32_t>(packed.size())) + packed);
+  EXPECT_EQ(ErrorOf(path), path.string() +
+                               ": element 1 at byte 128: variable 'run.q' declares 1073741824x1 values, its "
+                               "11576 bytes hold at most 11576");
 }
 
 // HDF5 names the cut itself: its end of file against the one its superblock stored (in a

@@ -1,0 +1,40 @@
+// A third-party file parser run in a child process, so that its failures on a corrupt file
+// are bad input, not the tool's crash.
+//
+// Why: Debian 12's HDF5 (1.10.8), which reads HDF5 and MAT v7.3 files (through matio), is not
+// memory-safe on corrupt input. Fuzzing the recording reader (fuzz/recording_bytes_fuzzer.cc)
+// found, within minutes, heap-buffer overflows and segmentation faults inside libhdf5 and
+// allocations of 10-1000 GB from corrupt dimensions inside libmatio's v7.3 path: nothing the
+// reader can check before the library has parsed the file. A batch regression over a day's
+// recordings must survive one bad file, and say which it was.
+//
+// The child reads, and sends the table (or the reader's own error) back through a pipe. It
+// runs with its address space bounded (kIsolatedMemoryBytes plus 16 times the file, outside
+// sanitizer builds, whose shadow memory an address-space limit would forbid) and its CPU time
+// bounded (kIsolatedCpuSeconds plus one second per 10 MB). A child that dies, runs out of
+// memory or time, or sends a short reply gives, exact text:
+//   file: cannot be read as HDF5: the HDF5 library failed on it (killed by signal 11, Segmentation fault)
+//   file: cannot be read as MAT v7.3: the HDF5 library failed on it (exit status 1)
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "base/error.h"
+#include "log/signal_table.h"
+
+namespace valvemap {
+
+inline constexpr std::size_t kIsolatedMemoryBytes = std::size_t{4} << 30;  // 4 GiB
+inline constexpr long kIsolatedCpuSeconds = 20;
+
+// Runs `read` in a child process and returns what it returned, its warnings appended to
+// `warnings`. `file_bytes` sizes the limits; `failure_prefix` ("file: cannot be read as HDF5")
+// begins the message of a child that did not answer.
+Expected<SignalTable> ReadIsolated(
+    const std::function<Expected<SignalTable>(std::vector<std::string>*)>& read,
+    std::size_t file_bytes, const std::string& failure_prefix, std::vector<std::string>* warnings);
+
+}  // namespace valvemap
