@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
+#include "base/number_text.h"
 #include "design/step_response.h"
 
 namespace valvemap {
@@ -77,21 +77,14 @@ TransferFunction SpoolLoop(const TransferFunction& plant, double p, double i) {
   return {numerator, AddScaled(s_den, numerator, 1.0)};
 }
 
-std::string Format(double value) {
-  std::ostringstream text;
-  text.precision(6);
-  text << value;
-  return text.str();
-}
-
 }  // namespace
 
 Expected<void> ControllerDesignOptions::Validate() const {
   if (!(std::isfinite(pole_rad_s) && pole_rad_s < 0.0)) {
-    return BadInput("--pole: expected a negative pole in rad/s, got " + Format(pole_rad_s));
+    return BadInput("--pole: expected a negative pole in rad/s, got " + SixDigits(pole_rad_s));
   }
   if (!(std::isfinite(period_s) && period_s > 0.0)) {
-    return BadInput("--ts: expected a positive control period in s, got " + Format(period_s));
+    return BadInput("--ts: expected a positive control period in s, got " + SixDigits(period_s));
   }
   const std::pair<const char*, std::optional<double>> gains[] = {
       {"--reference-plant-gain", reference_plant_gain},
@@ -99,11 +92,11 @@ Expected<void> ControllerDesignOptions::Validate() const {
       {"--spool-gain", spool_gain_V_per_m}};
   for (const auto& [name, value] : gains) {
     if (value && !(std::isfinite(*value) && *value > 0.0)) {
-      return BadInput(std::string(name) + ": expected a positive gain, got " + Format(*value));
+      return BadInput(std::string(name) + ": expected a positive gain, got " + SixDigits(*value));
     }
   }
   if (!(std::isfinite(voltage_limit_V) && voltage_limit_V > 0.0)) {
-    return BadInput("voltage limit: expected a positive voltage, got " + Format(voltage_limit_V));
+    return BadInput("voltage limit: expected a positive voltage, got " + SixDigits(voltage_limit_V));
   }
   return {};
 }
@@ -150,7 +143,7 @@ Expected<ControllerDesign> DesignController(const std::vector<DesignCorner>& cor
   } else {
     design.loop_gain_V_per_m = -Evaluate(mean_denominator, options.pole_rad_s) / design.reference_plant_gain;
     if (!(design.loop_gain_V_per_m > 0.0)) {
-      return BadInput("--pole " + Format(options.pole_rad_s) +
+      return BadInput("--pole " + SixDigits(options.pole_rad_s) +
                       " rad/s: no positive loop gain puts a closed-loop pole there");
     }
   }
@@ -158,13 +151,13 @@ Expected<ControllerDesign> DesignController(const std::vector<DesignCorner>& cor
   design.reference_loop = {{pk}, AddScaled(mean_denominator, {1.0}, pk)};
   design.reference_loop_poles = design.reference_loop.Poles();
   if (!AllStable(design.reference_loop_poles)) {
-    return CheckFailed("the reference loop with P = " + Format(design.loop_gain_V_per_m) +
+    return CheckFailed("the reference loop with P = " + SixDigits(design.loop_gain_V_per_m) +
                        " V/m is unstable");
   }
   if (!design.loop_gain_given &&
       std::abs(design.reference_loop_poles.front() - options.pole_rad_s) > 1e-6 * std::abs(options.pole_rad_s)) {
-    return BadInput("--pole " + Format(options.pole_rad_s) + " rad/s: the loop gain placing a pole "
-                    "there leaves a slower one at " + Format(design.reference_loop_poles.front().real()) +
+    return BadInput("--pole " + SixDigits(options.pole_rad_s) + " rad/s: the loop gain placing a pole "
+                    "there leaves a slower one at " + SixDigits(design.reference_loop_poles.front().real()) +
                     " rad/s");
   }
   const double fine_step = options.period_s / kSettlingSamplesPerPeriod;
@@ -227,7 +220,7 @@ Expected<ControllerDesign> DesignController(const std::vector<DesignCorner>& cor
     analysis.spool_loop_poles = loop.Poles();
     if (!AllStable(analysis.spool_loop_poles)) {
       return CheckFailed("corner '" + analysis.name + "': the spool loop with P = " +
-                         Format(design.spool_gain_V_per_m) + " V/m is unstable");
+                         SixDigits(design.spool_gain_V_per_m) + " V/m is unstable");
     }
     analysis.overall = Multiply(design.reference_model, loop);
     analysis.dominant_pole_rad_s =

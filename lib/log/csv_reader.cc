@@ -13,6 +13,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "base/number_text.h"
 #include "log/text.h"
 
 namespace valvemap {
@@ -162,12 +163,6 @@ std::string RoleList(const std::vector<Role>& roles, std::string_view quote = ""
     list += std::string(quote) + std::string(ToString(role)) + std::string(quote);
   }
   return list;
-}
-
-std::string FormatNumber(double value) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::general, 6);
-  return std::string(buffer, result.ptr);
 }
 
 // Why `unit` cannot be the unit of a column with `role`, or nothing when it can.
@@ -536,8 +531,8 @@ Expected<Recording> ParseRecording(std::string_view text, const std::string& sou
       const double previous = recording.columns[*time_column].values.back();
       if (!(row[*time_column] > previous)) {
         return BadInput(source + ":" + std::to_string(line_number) +
-                        ": time not strictly increasing (t = " + FormatNumber(row[*time_column]) +
-                        " s after " + FormatNumber(previous) + " s)");
+                        ": time not strictly increasing (t = " + SixDigits(row[*time_column]) +
+                        " s after " + SixDigits(previous) + " s)");
       }
     }
     for (std::size_t c = 0; c < width; ++c) recording.columns[c].values.push_back(row[c]);

@@ -1,12 +1,15 @@
 #include "log/isolated_reader.h"
 
 #include <cerrno>
+#include <chrono>
+#include <csignal>
 #include <cstdint>
 #include <cstring>
 #include <new>
 #include <optional>
 #include <string_view>
 
+#include <poll.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -154,6 +157,10 @@ void WriteAll(int fd, const std::string& bytes) {
   }
 }
 
+long CpuSeconds(std::size_t file_bytes) {
+  return kIsolatedCpuSeconds + static_cast<long>(file_bytes / 10'000'000);
+}
+
 [[noreturn]] void RunChild(int fd, const std::function<Expected<SignalTable>(std::vector<std::string>*)>& read,
                            std::size_t file_bytes, const std::string& failure_prefix) {
 #ifdef VALVEMAP_SANITIZED
@@ -162,7 +169,7 @@ void WriteAll(int fd, const std::string& bytes) {
   const rlimit memory{kIsolatedMemoryBytes + 16 * file_bytes, kIsolatedMemoryBytes + 16 * file_bytes};
   ::setrlimit(RLIMIT_AS, &memory);
 #endif
-  const auto seconds = static_cast<rlim_t>(kIsolatedCpuSeconds + static_cast<long>(file_bytes / 10'000'000));
+  const auto seconds = static_cast<rlim_t>(CpuSeconds(file_bytes));
   const rlimit cpu{seconds, seconds + 1};  // SIGXCPU at the soft limit, SIGKILL a second later
   ::setrlimit(RLIMIT_CPU, &cpu);
   std::vector<std::string> warnings;
@@ -197,9 +204,22 @@ Expected<SignalTable> ReadIsolated(
     RunChild(pipe_ends[1], read, file_bytes, failure_prefix);
   }
   ::close(pipe_ends[1]);
+  // The CPU limit again as wall time: a child that waits or is starved of CPU is stopped too.
+  const long seconds = CpuSeconds(file_bytes);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(seconds);
   std::string reply;
+  bool late = false;
   char chunk[65536];
   for (;;) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    pollfd ready{pipe_ends[0], POLLIN, 0};
+    const int polled = left.count() > 0 ? ::poll(&ready, 1, static_cast<int>(left.count())) : 0;
+    if (polled < 0 && errno == EINTR) continue;
+    if (polled == 0) {
+      late = true;
+      ::kill(child, SIGKILL);
+      break;
+    }
     const ssize_t n = ::read(pipe_ends[0], chunk, sizeof chunk);
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) break;
@@ -210,6 +230,7 @@ Expected<SignalTable> ReadIsolated(
   while (::waitpid(child, &status, 0) < 0 && errno == EINTR) {
   }
   const std::string failed = failure_prefix + ": the HDF5 library failed on it (";
+  if (late) return BadInput(failed + "still reading after " + std::to_string(seconds) + " s)");
   if (WIFSIGNALED(status)) {
     return BadInput(failed + "killed by signal " + std::to_string(WTERMSIG(status)) + ", " +
                     ::strsignal(WTERMSIG(status)) + ")");

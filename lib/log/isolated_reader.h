@@ -11,10 +11,12 @@
 // The child reads, and sends the table (or the reader's own error) back through a pipe. It
 // runs with its address space bounded (kIsolatedMemoryBytes plus 16 times the file, outside
 // sanitizer builds, whose shadow memory an address-space limit would forbid) and its CPU time
-// bounded (kIsolatedCpuSeconds plus one second per 10 MB). A child that dies, runs out of
-// memory or time, or sends a short reply gives, exact text:
+// bounded (kIsolatedCpuSeconds plus one second per 10 MB; the same again as wall time, after
+// which the parent kills it). A child that dies, runs out of memory or time, or sends a short
+// reply gives, exact text:
 //   file: cannot be read as HDF5: the HDF5 library failed on it (killed by signal 11, Segmentation fault)
 //   file: cannot be read as MAT v7.3: the HDF5 library failed on it (exit status 1)
+//   file: cannot be read as HDF5: the HDF5 library failed on it (still reading after 20 s)
 #pragma once
 
 #include <cstddef>

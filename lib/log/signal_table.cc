@@ -1,10 +1,10 @@
 #include "log/signal_table.h"
 
-#include <charconv>
 #include <cmath>
 #include <map>
 #include <optional>
 
+#include "base/number_text.h"
 #include "log/text.h"
 
 namespace valvemap {
@@ -12,13 +12,6 @@ namespace {
 
 std::string VariablePrefix(const std::string& source, const std::string& variable) {
   return source + ": variable '" + variable + "'";
-}
-
-std::string SixDigits(double value) {
-  char buffer[32];
-  const auto result =
-      std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::general, 6);
-  return std::string(buffer, result.ptr);
 }
 
 }  // namespace

@@ -3,19 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <sstream>
 
+#include "base/number_text.h"
 #include "orifice/orifice_model_file.h"
 
 namespace valvemap {
 namespace {
-
-std::string Number(double v) {
-  std::ostringstream text;
-  text.precision(6);
-  text << v;
-  return text.str();
-}
 
 // "1 row", "2 rows".
 std::string Count(std::size_t n, const std::string& noun) {
@@ -146,7 +139,7 @@ Expected<FlowPointSource> AppendFlowPoints(const Recording& recording,
     const std::uint32_t i = *std::find_if(fitted.begin(), fitted.end(), negative);
     return BadInput(recording.CellLocation(i, Role::kSpool) +
                     ": expected x > 0 (meter-in) without --branch, got x = " +
-                    Number(x[i] * 1e3) + " mm (" + Count(fitted_negative, "fitted sample") +
+                    SixDigits(x[i] * 1e3) + " mm (" + Count(fitted_negative, "fitted sample") +
                     " on the x < 0 side); choose --branch positive, negative (fit the x < 0 "
                     "side on |x|) or mirrored (both sides on |x|)");
   }
@@ -159,7 +152,7 @@ Expected<FlowPointSource> AppendFlowPoints(const Recording& recording,
     if (!negative(i)) {
       if (use_positive && q[i] < 0.0) {
         return BadInput(recording.CellLocation(i, Role::kFlow) +
-                        ": expected Q > 0 at x > 0 (meter-in), got Q = " + Number(q[i] * 6e4) +
+                        ": expected Q > 0 at x > 0 (meter-in), got Q = " + SixDigits(q[i] * 6e4) +
                         " L/min");
       }
       continue;
@@ -171,8 +164,8 @@ Expected<FlowPointSource> AppendFlowPoints(const Recording& recording,
     } else if ((q[i] < 0.0) != (negative_sign < 0.0)) {
       return BadInput(recording.CellLocation(i, Role::kFlow) +
                       ": expected one flow sign on the x < 0 side (signed or magnitude), got Q = " +
-                      Number(q[i] * 6e4) + " L/min after Q = " +
-                      Number(q[*first_negative_side] * 6e4) + " L/min at line " +
+                      SixDigits(q[i] * 6e4) + " L/min after Q = " +
+                      SixDigits(q[*first_negative_side] * 6e4) + " L/min at line " +
                       std::to_string(recording.Locate(*first_negative_side,
                                                       *recording.Find(Role::kFlow)).line));
     }
@@ -211,7 +204,7 @@ Expected<FlowPointSource> AppendFlowPoints(const Recording& recording,
   if (closed + no_flow > 0) {
     std::string text = file + ": dropped ";
     if (closed > 0) {
-      text += Count(closed, "row") + " with |x| <= " + Number(closed_m * 1e3) +
+      text += Count(closed, "row") + " with |x| <= " + SixDigits(closed_m * 1e3) +
               " mm (closed spool: LVDT noise, within the window x tolerance)";
     }
     if (no_flow > 0) {
@@ -227,7 +220,7 @@ Expected<FlowPointSource> AppendFlowPoints(const Recording& recording,
   }
   if (not_held > 0) {
     warnings->push_back(file + ": " + Count(not_held, "sample") + " while the spool was not held for " +
-                        Number(kHeldSpoolMinimum_s) + " s (--held-spool) dropped");
+                        SixDigits(kHeldSpoolMinimum_s) + " s (--held-spool) dropped");
   }
   if (other_branch > 0) {
     warnings->push_back(file + ": " + Count(other_branch, "fitted sample") +
@@ -238,11 +231,11 @@ Expected<FlowPointSource> AppendFlowPoints(const Recording& recording,
     // A file can hold nothing usable (e.g. flows below the meter's resolution, thesis
     // Fig. 3.3): the fit goes on with the other files; too few points overall is the fit's error.
     if (usable_rows == 0) {
-      warnings->push_back(file + ": no usable rows (|x| > " + Number(closed_m * 1e3) +
+      warnings->push_back(file + ": no usable rows (|x| > " + SixDigits(closed_m * 1e3) +
                           " mm, dP > 0, Q != 0)");
     } else if (!options.samples && windows.empty()) {
       warnings->push_back(file + ": no steady window found (x and dP held for at least " +
-                          Number(options.windows.min_duration_s) +
+                          SixDigits(options.windows.min_duration_s) +
                           " s); fit every sample with --samples");
     }
   }

@@ -1,17 +1,11 @@
 #include "orifice/piston_areas.h"
 
 #include <cmath>
-#include <sstream>
+
+#include "base/number_text.h"
 
 namespace valvemap {
 namespace {
-
-std::string Number(double v) {
-  std::ostringstream text;
-  text.precision(6);
-  text << v;
-  return text.str();
-}
 
 bool IsArea(double value_m2) { return std::isfinite(value_m2) && value_m2 > 0.0; }
 
@@ -39,7 +33,7 @@ Expected<void> PistonAreaOptions::Validate() const {
   for (const auto& [flag, area] : {std::pair{"--piston-area-m2", piston_area_m2},
                                    std::pair{"--rod-area-m2", rod_area_m2}}) {
     if (area && !IsArea(*area)) {
-      return UsageError(std::string(flag) + ": expected an area > 0 m^2, got " + Number(*area));
+      return UsageError(std::string(flag) + ": expected an area > 0 m^2, got " + SixDigits(*area));
     }
   }
   return {};

@@ -5,6 +5,8 @@
 #include <csignal>
 #include <filesystem>
 
+#include <unistd.h>
+
 #include "log/isolated_reader.h"
 #include "log/recording_reader.h"
 
@@ -78,6 +80,19 @@ TEST(IsolatedReader, AChildThatDiesIsBadInput) {
   EXPECT_EQ(table.error().exit_code(), ExitCode::kBadInput);
   EXPECT_EQ(table.error().message,
             "file: cannot be read as MAT v7.3: the HDF5 library failed on it (killed by signal 9, Killed)");
+}
+
+// A child that never answers is stopped at the wall-time limit (20 s for a small file).
+TEST(IsolatedReader, AChildThatHangsIsStopped) {
+  std::vector<std::string> warnings;
+  Expected<SignalTable> table = ReadIsolated(
+      [](std::vector<std::string>*) -> Expected<SignalTable> {
+        ::pause();
+        return SignalTable{};
+      },
+      1000, "file: cannot be read as HDF5", &warnings);
+  ASSERT_FALSE(table.has_value());
+  EXPECT_EQ(table.error().message, "file: cannot be read as HDF5: the HDF5 library failed on it (still reading after 20 s)");
 }
 
 // The address-space limit: 4 GiB plus 16 times the file. A sanitizer build has none (its
