@@ -74,10 +74,8 @@ int RunStatic(const StaticCommandOptions& options, std::ostream& out) {
           << ", bias " << Format(run.bias_Pa, "Pa", 3) << ", R^2 " << Format(run.r_squared, "", 5) << ", linear to "
           << Format(run.linear_range_V, "V") << (run.saturation_seen ? " (saturates beyond)" : " (no saturation seen)") << "\n";
   }
-  const GainLaw& law = fit->gain_law;
-  table << "  a = " << Format(law.slope_per_V, "1/V") << " +- " << Format(law.slope_se_per_V, "1/V", 2) << ", b = "
-        << Format(law.offset_Pa_per_V, "Pa/V") << " +- " << Format(law.offset_se_Pa_per_V, "Pa/V", 2) << ", R^2 "
-        << Format(law.r_squared, "", 5) << "\n";
+  table << "  " << sysid::GainLawLine(fit->gain_law);
+  if (fit->gain_law.separable) table << "  R^2 of the law " << Format(fit->gain_law.r_squared, "", 5) << "\n";
   table << "  linear range |V| <= " << Format(fit->model.linear_range_V, "V") << ", supply "
         << Format(fit->model.supply_min_Pa * 1e-6, "MPa") << " .. " << Format(fit->model.supply_max_Pa * 1e-6, "MPa") << "\n";
   if (fit->hysteresis_pct) table << "  hysteresis " << Format(*fit->hysteresis_pct, "% of span", 3) << "\n";
@@ -92,7 +90,8 @@ int RunStatic(const StaticCommandOptions& options, std::ostream& out) {
       sysid::MakeDocument("primary-stage", kTool, inputs, provenance_options, PrimaryStaticBody(*fit));
   if (!document) return cli::ReportError(kTool, document.error());
   if (const int code = cli::Deliver(kTool, options.output_options, *document, table.str(), out); code != 0) return code;
-  if (law.r_squared < options.min_r_squared) {
+  const GainLaw& law = fit->gain_law;
+  if (law.separable && law.r_squared < options.min_r_squared) {  // one setting: no line, no R^2
     return cli::ReportError(kTool, {Error::Kind::kCheckFailed, "check failed: gain law R^2 " + Format(law.r_squared, "", 4) +
                                                                    " is below --min-r2 " + Format(options.min_r_squared, "", 4)});
   }

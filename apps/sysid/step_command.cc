@@ -139,6 +139,7 @@ int RunPrimary(const StepCommandOptions& options, std::ostream& out) {
   }
   Expected<PrimaryStepFit> fit = FitPrimaryStep(*runs, fit_options);
   if (!fit) return cli::ReportError(kTool, fit.error());
+  if (const std::optional<Error> undetermined = sysid::Undetermined(fit->fit)) return cli::ReportError(kTool, *undetermined);
   Expected<std::vector<ValidationRun>> validation = ValidatePrimaryStep(fit->model, *others, fit_options);
   if (!validation) return cli::ReportError(kTool, validation.error());
   if (Expected<void> plotted = Plot(options, "primary-step", fit->records, fit->fit.simulated, *validation,
@@ -151,12 +152,25 @@ int RunPrimary(const StepCommandOptions& options, std::ostream& out) {
   const PrimaryStageModel& m = fit->model;
   table << kTool << " --stage primary: dP/V = K_p / (tau s + 1), K_p = a Ps + b (eqs 2.17, 2.19), " << runs->size()
         << " runs\n";
+  const bool held = !options.gain_law_path.empty();
   for (std::size_t i = 0; i < fit->parameter_names.size(); ++i) {
-    table << "  " << fit->parameter_names[i] << " = " << Format(fit->fit.parameters[i], "");
-    if (fit->fit.standard_errors) table << " +- " << Format((*fit->fit.standard_errors)[i], "", 2);
-    table << (options.gain_law_path.empty() || i > 1 ? "" : " (held from --gain-law)") << "\n";
+    const double value = fit->fit.parameters[i];
+    table << "  " << fit->parameter_names[i] << " = ";
+    if (held && i <= 1) {
+      table << Format(value, "") << " (held from --gain-law)";
+    } else if (fit->fit.uncertainty) {
+      table << sysid::WithInterval(value, fit->fit.uncertainty->standard_errors[i], fit->fit.uncertainty->half_width_95[i], "");
+    } else {
+      table << Format(value, "");
+    }
+    table << "\n";
   }
-  table << "  gain law: a = " << Format(m.slope_per_V, "1/V") << ", b = " << Format(m.offset_Pa_per_V, "Pa/V") << "\n";
+  if (held) {
+    table << "  gain law (held): a = " << Format(m.slope_per_V, "1/V") << ", b = " << Format(m.offset_Pa_per_V, "Pa/V") << "\n";
+  } else {
+    table << "  " << sysid::GainLawLine(fit->gain_law);
+  }
+  table << sysid::UncertaintyLine(fit->fit);
   table << "  tau = " << Format(m.tau_s, "s") << " (pole " << Format(-1.0 / m.tau_s, "rad/s") << "), dead time "
         << Format(m.delay_s, "s") << "\n";
   for (std::size_t r = 0; r < fit->records.size(); ++r) {
@@ -210,6 +224,7 @@ Expected<MainResult> FitMain(const StepCommandOptions& options, bool need_primar
   if (!others) return std::unexpected(others.error());
   Expected<MainStepFit> fit = FitMainStep(*runs, result.options);
   if (!fit) return std::unexpected(fit.error());
+  if (const std::optional<Error> undetermined = sysid::Undetermined(fit->fit)) return std::unexpected(*undetermined);
   result.fit = std::move(*fit);
   Expected<std::vector<ValidationRun>> validation = ValidateMainStep(result.fit.model, *others, result.options);
   if (!validation) return std::unexpected(validation.error());
@@ -230,11 +245,14 @@ Expected<MainResult> FitMain(const StepCommandOptions& options, bool need_primar
     table << "  " << result.fit.parameter_names[i] << " = " << Format(result.fit.fit.parameters[i], i < 3 ? units[i] : "");
     if (i < 3 && result.options.fixed.contains(result.fit.parameter_names[i])) {
       table << " (fixed)";
-    } else if (result.fit.fit.standard_errors) {
-      table << " +- " << Format((*result.fit.fit.standard_errors)[i], "", 2);
+    } else if (result.fit.fit.uncertainty) {
+      table << " +- " << Format(result.fit.fit.uncertainty->standard_errors[i], "", 2) << " (95 % CI "
+            << Format(result.fit.fit.parameters[i] - result.fit.fit.uncertainty->half_width_95[i], "", 4) << " .. "
+            << Format(result.fit.fit.parameters[i] + result.fit.fit.uncertainty->half_width_95[i], "", 4) << ")";
     }
     table << "\n";
   }
+  table << sysid::UncertaintyLine(result.fit.fit);
   table << "  A_p = " << Format(m.pilot_area_m2, "m^2") << "; poles";
   for (const auto& p : m.Poles()) table << " " << Format(p.real(), "") << (p.imag() != 0.0 ? "(complex)" : "");
   table << " rad/s; dominant " << Format(m.DominantPole_rad_s(), "rad/s") << " (tau " << Format(-1.0 / m.DominantPole_rad_s(), "s") << ")\n";
@@ -365,7 +383,7 @@ cli::Runner SetupStepCommand(CLI::App& tool) {
   command->add_option("--stage", options->stage, "primary, main or valve")->capture_default_str();
   command->add_option("--input", options->input, "Input column (default: v for primary and voltage input, dp_pilot for main)");
   command->add_option("--output", options->output, "Output column (default: dp_pilot for primary, or dp = p1 - p2 where it has no dp_pilot but p1 and p2; x for main and valve)");
-  command->add_flag("--free-gain", options->free_gain, "Primary: K_p free per run instead of a Ps + b");
+  command->add_flag("--free-gain", options->free_gain, "Primary: K_p free per run instead of a Ps + b (a, b through the gains when the runs span two supply settings)");
   command->add_flag("--delay", options->delay, "Primary: fit a dead time");
   command->add_option("--mains", options->mains, "Mains removal: auto, 50, 60 or off (default auto for primary, off otherwise)");
   command->add_option("--gain-law", options->gain_law_path, "Primary: hold a, b from this primary-stage document (static fit)");

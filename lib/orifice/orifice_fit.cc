@@ -9,6 +9,8 @@
 #include <memory>
 #include <sstream>
 
+#include "signal/parameter_covariance.h"
+
 namespace valvemap {
 namespace {
 
@@ -19,10 +21,6 @@ constexpr std::array<const char*, 6> kNames = {"C1", "C2", "C3", "C4", "C5", "C6
 constexpr double kMaxScaledExponent = 50.0;
 // Initial simplex: 10 % of each exponent (eq 3.11), at least 0.1 for an exponent near zero.
 constexpr double kMinSimplexStep = 0.1;
-// The singular values of the scaled Jacobian are known to ~sqrt(machine epsilon) of the largest
-// (they come from J^T J); a direction below 1e-7 of the largest moves the cost by less than
-// the data's rounding and is reported as not determined by the data.
-constexpr double kMinReciprocalCondition = 1e-7;
 // Huber and Cauchy parameters for 95 % efficiency under Gaussian noise (Holland and Welsch
 // 1977), times the robust residual scale 1.4826 MAD.
 constexpr double kHuberEfficiency95 = 1.345;
@@ -102,15 +100,12 @@ struct Refinement {
   int iterations = 0;
   bool usable = false;
   NormalEquations at_optimum;
-  std::optional<Matrix6> covariance;  // (J^T J)^{-1} from ceres::Covariance, scaled units
 };
 
 // Levenberg-Marquardt from `start` with the coefficients `held` (indices 0..5, at most five)
-// kept at their start values; with `covariance`, also ceres::Covariance at the optimum
-// (DENSE_SVD; absent when J^T J is rank deficient; zero rows and columns for the held ones).
+// kept at their start values.
 Refinement RefineWithCeres(const ScaledOrificeProblem& problem, const ceres::LossFunction* loss,
-                           const std::array<double, 6>& start, const std::vector<int>& held,
-                           bool covariance) {
+                           const std::array<double, 6>& start, const std::vector<int>& held) {
   Refinement result;
   result.p = start;
   auto* cost = new NormalEquationCost(problem, loss);
@@ -134,23 +129,6 @@ Refinement RefineWithCeres(const ScaledOrificeProblem& problem, const ceres::Los
   result.iterations = static_cast<int>(summary.iterations.size()) - 1;
   result.usable = summary.IsSolutionUsable() && summary.termination_type == ceres::CONVERGENCE;
   result.at_optimum = cost->Sums(result.p);
-  if (covariance) {
-    ceres::Covariance::Options covariance_options;
-    covariance_options.algorithm_type = ceres::DENSE_SVD;
-    // Pseudo-inverse instead of a logged error when J^T J is rank deficient; such a fit is
-    // reported unidentifiable and its covariance is not used. Ceres' eigenvalue threshold
-    // 1e-14 is kMinReciprocalCondition squared.
-    covariance_options.null_space_rank = -1;
-    covariance_options.num_threads = 1;
-    ceres::Covariance ceres_covariance(covariance_options);
-    const std::vector<std::pair<const double*, const double*>> blocks = {
-        {result.p.data(), result.p.data()}};
-    Matrix6 block;
-    if (ceres_covariance.Compute(blocks, &ceres_problem) &&
-        ceres_covariance.GetCovarianceBlock(result.p.data(), result.p.data(), block.data())) {
-      result.covariance = block;  // symmetric: storage order does not matter
-    }
-  }
   return result;
 }
 
@@ -158,52 +136,21 @@ bool SameExponents(const std::vector<double>& a, const std::vector<double>& b) {
   return std::abs(a[0] - b[0]) < kSameExponent && std::abs(a[1] - b[1]) < kSameExponent;
 }
 
-// Singular values of the scaled Jacobian over the coefficients `free` (indices into C1..C6) from
-// J^T J restricted to them (`jtj` is that restriction, Matrix6 when all six are free).
-template <typename Matrix>
-Identifiability CheckIdentifiability(const Matrix& jtj, const std::vector<int>& free) {
-  Identifiability id;
-  const int n = static_cast<int>(free.size());
-  const Eigen::SelfAdjointEigenSolver<Matrix> eigen(jtj);
-  const auto lambda = eigen.eigenvalues();  // ascending
-  id.singular_values.resize(n);
-  for (int i = 0; i < n; ++i) id.singular_values[n - 1 - i] = std::sqrt(std::max(0.0, lambda[i]));
-  const double largest = id.singular_values[0];
-  id.reciprocal_condition = largest > 0.0 ? id.singular_values[n - 1] / largest : 0.0;
-  id.identifiable = std::isfinite(id.reciprocal_condition) &&
-                    id.reciprocal_condition >= kMinReciprocalCondition;
-  for (int i = 0; i < n; ++i) {
-    const double sigma = std::sqrt(std::max(0.0, lambda[i]));
-    if (largest > 0.0 && sigma >= kMinReciprocalCondition * largest) break;
-    const auto v = eigen.eigenvectors().col(i);
-    int lead = 0;
-    v.cwiseAbs().maxCoeff(&lead);
-    const double sign = v[lead] < 0 ? -1.0 : 1.0;  // deterministic sign: leading term positive
-    if (i == 0) {
-      for (int k = 0; k < n; ++k) id.weakest[free[k]] = sign * v[k];
-    }
-    std::ostringstream direction;
-    direction.precision(2);
-    for (int k = 0; k < n; ++k) {
-      constexpr double kShownComponent = 0.1;
-      if (std::abs(v[k]) < kShownComponent) continue;
-      if (direction.tellp() > 0) direction << " ";
-      direction << std::showpos << std::fixed << sign * v[k] << std::noshowpos << " "
-                << kNames[free[k]];
-    }
-    id.unidentifiable += (id.unidentifiable.empty() ? "" : "; ") + direction.str();
-  }
-  return id;
-}
-
-Identifiability CheckIdentifiability(const Matrix6& jtj, const std::vector<int>& free) {
-  if (free.size() == 6) return CheckIdentifiability<Matrix6>(jtj, free);
+// The shared check (signal/identifiability.h) over the coefficients `free` (indices into C1..C6),
+// on J^T J of the scaled Jacobian restricted to them.
+Eigen::MatrixXd Restricted(const Matrix6& jtj, const std::vector<int>& free) {
   const auto n = static_cast<Eigen::Index>(free.size());
   Eigen::MatrixXd restricted(n, n);
   for (Eigen::Index i = 0; i < n; ++i) {
     for (Eigen::Index k = 0; k < n; ++k) restricted(i, k) = jtj(free[i], free[k]);
   }
-  return CheckIdentifiability<Eigen::MatrixXd>(restricted, free);
+  return restricted;
+}
+
+Identifiability CheckIdentifiability(const Matrix6& jtj, const std::vector<int>& free) {
+  std::vector<std::string> names;
+  for (int i : free) names.push_back(kNames[i]);
+  return valvemap::CheckIdentifiability(Restricted(jtj, free), names);
 }
 
 // The held coefficients in scaled units and the indices of the free ones.
@@ -499,8 +446,7 @@ OrificeFit FitOnce(const FlowPoints& points, const OrificeFitOptions& options,
     }
     refinements[i] = same ? refinements[*same]
                           : RefineWithCeres(problem, loss.get(),
-                                            fit.scales.ScaledFromSi(start.simplex_c), holding.held,
-                                            true);
+                                            fit.scales.ScaledFromSi(start.simplex_c), holding.held);
     start.refined_c = fit.scales.SiFromScaled(refinements[i].p);
     for (int k : holding.held) start.refined_c[k] = *held_values[k];  // exact, not via the scale
     start.identifiable = CheckIdentifiability(refinements[i].at_optimum.jtj, holding.free).identifiable;
@@ -541,22 +487,26 @@ OrificeFit FitOnce(const FlowPoints& points, const OrificeFitOptions& options,
   const double dof = static_cast<double>(points.size() - holding.free.size());
   fit.residual_sigma = std::sqrt(refined.at_optimum.cost / dof);
   if (fit.identifiability.identifiable) {
-    const std::optional<Matrix6>& scaled_covariance = refined.covariance;
-    if (scaled_covariance) {
-      const auto f = fit.scales.Factors();
-      Matrix6 c;
-      for (int i = 0; i < 6; ++i) {
-        for (int k = 0; k < 6; ++k) {
-          c(i, k) = fit.residual_sigma * fit.residual_sigma * (*scaled_covariance)(i, k) / (f[i] * f[k]);
-        }
+    // The shared covariance route (signal/parameter_covariance.h) over the free coefficients:
+    // scaled coefficient a_i = f_i C_i, so C_i = (1 / f_i) a_i.
+    const auto f = fit.scales.Factors();
+    std::vector<double> scales;
+    for (int i : holding.free) scales.push_back(1.0 / f[i]);
+    const ParameterCovariance free = CovarianceFromScaledJacobian(
+        Restricted(refined.at_optimum.jtj, holding.free), scales, refined.at_optimum.cost,
+        static_cast<double>(points.size()));
+    Matrix6 c = Matrix6::Zero();  // held: 0
+    for (std::size_t i = 0; i < holding.free.size(); ++i) {
+      for (std::size_t k = 0; k < holding.free.size(); ++k) {
+        c(holding.free[i], holding.free[k]) = free.covariance(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k));
       }
-      fit.covariance = c;
-      for (int i = 0; i < 6; ++i) fit.standard_error[i] = std::sqrt(c(i, i));
-      for (int i = 0; i < 6; ++i) {
-        for (int k = 0; k < 6; ++k) {
-          const double se = fit.standard_error[i] * fit.standard_error[k];
-          fit.correlation(i, k) = se > 0.0 ? c(i, k) / se : 0.0;  // 0 for a held coefficient
-        }
+    }
+    fit.covariance = c;
+    for (int i = 0; i < 6; ++i) fit.standard_error[i] = std::sqrt(c(i, i));
+    for (int i = 0; i < 6; ++i) {
+      for (int k = 0; k < 6; ++k) {
+        const double se = fit.standard_error[i] * fit.standard_error[k];
+        fit.correlation(i, k) = se > 0.0 ? c(i, k) / se : 0.0;  // 0 for a held coefficient
       }
     }
   }
@@ -619,10 +569,12 @@ OrificeFit FitOnce(const FlowPoints& points, const OrificeFitOptions& options,
   return fit;
 }
 
-// The exponential terms a reduction can remove, the one the weak direction `weakest` (over
-// C1..C6) leans on most first, then the other, then both: (C2, C3) is m(x)'s term, (C5, C6)
+// The exponential terms a reduction can remove, the one the weak direction `weakest` (over the
+// free coefficients `free`, indices into C1..C6) leans on most first, then the other, then both: (C2, C3) is m(x)'s term, (C5, C6)
 // b(x)'s (eq 3.8).
-std::vector<std::vector<int>> ReductionOrder(const std::array<double, 6>& weakest) {
+std::vector<std::vector<int>> ReductionOrder(const std::vector<double>& weakest_free, const std::vector<int>& free) {
+  std::array<double, 6> weakest{};
+  for (std::size_t k = 0; k < free.size(); ++k) weakest[free[k]] = weakest_free[k];
   const std::vector<int> slope_term = {1, 2}, intercept_term = {4, 5};
   const double on_slope = weakest[1] * weakest[1] + weakest[2] * weakest[2];
   const double on_intercept = weakest[4] * weakest[4] + weakest[5] * weakest[5];
@@ -661,7 +613,7 @@ Expected<OrificeFit> FitModifiedOrifice(const FlowPoints& points, const OrificeF
   }
   bool reduced_tried = false;
   if (fit.groups.center_m.size() >= kMinSpoolPositions) {
-    for (const std::vector<int>& term : ReductionOrder(fit.identifiability.weakest)) {
+    for (const std::vector<int>& term : ReductionOrder(fit.identifiability.weakest, MakeHolding(options.fixed, fit.scales).free)) {
       HeldCoefficients held = options.fixed;
       const bool user_held = std::any_of(term.begin(), term.end(), [&](int i) { return held[i].has_value(); });
       for (int i : term) held[i] = 0.0;

@@ -14,8 +14,8 @@
 //     analytic Jacobian. The data enter Ceres through one fused pass per evaluation that forms
 //     J^T J, J^T r and the cost (an equivalent 7-residual problem with the same normal
 //     equations, see orifice_fit.cc), so Ceres' steps are those of the full problem.
-//  4. Identifiability from the singular values of the scaled Jacobian; covariance (Ceres,
-//     whitened by the residual variance), standard errors, correlations, a 95 % prediction
+//  4. Identifiability from the singular values of the scaled Jacobian (signal/identifiability.h);
+//     covariance (signal/parameter_covariance.h, whitened by the residual variance), standard errors, correlations, a 95 % prediction
 //     band; baselines on the same points.
 //  5. When the best start's optimum is degenerate (a negligible singular value), the fit does
 //     not dead-end: it takes the best identifiable optimum of the other starts, else refits with
@@ -43,6 +43,7 @@
 #include "orifice/spool_groups.h"
 #include "orifice/thesis_coefficients.h"
 #include "orifice/turbulent_orifice.h"
+#include "signal/identifiability.h"
 
 namespace valvemap {
 
@@ -93,14 +94,6 @@ struct FitStart {
   bool identifiable = false;       // at this start's optimum (over the free coefficients)
 };
 
-struct Identifiability {
-  std::vector<double> singular_values;  // of the scaled Jacobian over the free coefficients
-                                        // (all six unless some are held), descending
-  double reciprocal_condition = 0.0;    // smallest / largest
-  bool identifiable = false;
-  std::string unidentifiable;  // the weakest direction(s), e.g. "+0.71 C3 -0.70 C6" (scaled)
-  std::array<double, 6> weakest{};  // the weakest direction over C1..C6 (scaled; 0 if held)
-};
 
 // What was done about a degenerate best optimum (kind kNone: nothing was needed).
 struct Resolution {

@@ -1,7 +1,7 @@
 # Signal processing between ingestion and the fits: steady windows, filters, delays, derivatives.
 valvemap_add_library(NAME signal
   SOURCES steady_window.cc delay_estimate.cc
-    mains_removal.cc step_features.cc centred_slope.cc
+    mains_removal.cc step_features.cc centred_slope.cc identifiability.cc parameter_covariance.cc
     position_noise.cc velocity_window.cc velocity_estimate.cc motion_margins.cc
   DEPS valvemap::base Eigen3::Eigen)
 

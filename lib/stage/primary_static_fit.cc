@@ -5,6 +5,7 @@
 #include <numeric>
 #include <set>
 
+#include "signal/parameter_covariance.h"
 #include "signal/step_features.h"
 
 namespace valvemap {
@@ -129,20 +130,42 @@ Expected<PrimaryStaticFit> FitPrimaryStatic(const std::vector<StageRecord>& stai
     gains.push_back(run.gain_Pa_per_V);
     fit.runs.push_back(std::move(run));
   }
-  const std::set<double> distinct_supplies(supplies.begin(), supplies.end());
-  if (distinct_supplies.size() < 2) {
-    return BadInput("staircase tests at two or more supply pressures are needed to separate a and b of K_p = a Ps + b (found " +
-                    std::to_string(distinct_supplies.size()) + ")");
+  const auto [low, high] = std::minmax_element(supplies.begin(), supplies.end());
+  if (GainLawIdentifiability(supplies).identifiable) {
+    const LineFit law = FitLine(supplies, gains);
+    const double dof = static_cast<double>(supplies.size()) - 2.0;
+    const double t = dof >= 1.0 ? StudentT975(dof) : 0.0;
+    fit.gain_law.slope_per_V = law.slope;
+    fit.gain_law.offset_Pa_per_V = law.intercept;
+    fit.gain_law.slope_se_per_V = law.slope_se;
+    fit.gain_law.offset_se_Pa_per_V = law.intercept_se;
+    fit.gain_law.slope_half_width_95_per_V = t * law.slope_se;
+    fit.gain_law.offset_half_width_95_Pa_per_V = t * law.intercept_se;
+    fit.gain_law.dof = dof;
+    fit.gain_law.r_squared = law.r_squared;
+  } else {  // one setting: K_p there, the mean of the runs' gains (eq 2.17 at that Ps)
+    const double n = static_cast<double>(gains.size());
+    const double mean = std::accumulate(gains.begin(), gains.end(), 0.0) / n;
+    double squares = 0.0;
+    for (double g : gains) squares += (g - mean) * (g - mean);
+    GainLaw& law = fit.gain_law;
+    law.separable = false;
+    law.supply_Pa = SupplySettings(supplies).front();
+    law.gain_Pa_per_V = mean;
+    // Several runs: their scatter, n - 1 dof; one run: its line's error, levels - 2 dof.
+    law.gain_se_Pa_per_V = gains.size() > 1 ? std::sqrt(squares / (n - 1.0) / n) : fit.runs.front().gain_se_Pa_per_V;
+    law.dof = gains.size() > 1 ? n - 1.0 : static_cast<double>(std::count_if(fit.runs.front().levels.begin(), fit.runs.front().levels.end(),
+                                                                       [](const StaticLevel& l) { return l.in_linear_range; })) - 2.0;
+    law.gain_half_width_95_Pa_per_V = law.dof >= 1.0 ? StudentT975(law.dof) * law.gain_se_Pa_per_V : 0.0;
+    law.note = NotSeparableText("staircase", law.supply_Pa, mean);
   }
-  const LineFit law = FitLine(supplies, gains);
-  fit.gain_law = {law.slope, law.intercept, law.slope_se, law.intercept_se, law.r_squared};
-  fit.model.slope_per_V = law.slope;
-  fit.model.offset_Pa_per_V = law.intercept;
+  fit.model.slope_per_V = fit.gain_law.separable ? fit.gain_law.slope_per_V : 0.0;
+  fit.model.offset_Pa_per_V = fit.gain_law.separable ? fit.gain_law.offset_Pa_per_V : fit.gain_law.gain_Pa_per_V;
   fit.model.linear_range_V = std::min_element(fit.runs.begin(), fit.runs.end(), [](const auto& a, const auto& b) {
                                return a.linear_range_V < b.linear_range_V;
                              })->linear_range_V;
-  fit.model.supply_min_Pa = *distinct_supplies.begin();
-  fit.model.supply_max_Pa = *distinct_supplies.rbegin();
+  fit.model.supply_min_Pa = *low;
+  fit.model.supply_max_Pa = *high;
   for (const StageRecord& ramp : ramps) {
     Expected<double> hysteresis = RampHysteresis(ramp);
     if (!hysteresis) return std::unexpected(hysteresis.error());

@@ -4,8 +4,9 @@
 //  2. per supply pressure, a line dP = K_p V + c through the levels inside the linear range
 //     (saturation beyond: a level more than `saturation_tolerance` below the line of the lower
 //     levels ends the range);
-//  3. the gain law K_p = a Ps + b (eq 2.17) through the per-run slopes, with standard errors
-//     and R^2;
+//  3. the gain law K_p = a Ps + b (eq 2.17) through the per-run slopes, with standard errors,
+//     95 % intervals (n - 2 degrees of freedom) and R^2; from staircases at one supply setting
+//     (stage/gain_law.h) a and b are not separable and K_p there is what is fitted;
 //  4. from ramp tests (command rising then falling), the hysteresis: the largest gap between the
 //     rising and falling branches at equal command, in % of the dP span.
 #pragma once
@@ -14,6 +15,7 @@
 #include <vector>
 
 #include "base/error.h"
+#include "stage/gain_law.h"
 #include "stage/primary_stage.h"
 #include "stage/stage_record.h"
 
@@ -46,13 +48,6 @@ struct StaticRun {
   bool saturation_seen = false;   // a level beyond the linear range was found
 };
 
-struct GainLaw {
-  double slope_per_V = 0.0;      // a
-  double offset_Pa_per_V = 0.0;  // b
-  double slope_se_per_V = 0.0;
-  double offset_se_Pa_per_V = 0.0;
-  double r_squared = 0.0;
-};
 
 struct PrimaryStaticFit {
   PrimaryStageModel model;  // tau_s = 0 (statics only)
@@ -61,9 +56,8 @@ struct PrimaryStaticFit {
   std::optional<double> hysteresis_pct;  // from the ramps, when given
 };
 
-// kBadInput when a run has no supply pressure, fewer than 3 levels, or the runs cover fewer than
-// two distinct supply pressures (a and b cannot be separated); when a ramp has no rising and
-// falling branch.
+// kBadInput when a run has no supply pressure or fewer than 3 levels; when a ramp has no rising
+// and falling branch.
 Expected<PrimaryStaticFit> FitPrimaryStatic(const std::vector<StageRecord>& staircases,
                                             const std::vector<StageRecord>& ramps,
                                             const PrimaryStaticOptions& options = {});

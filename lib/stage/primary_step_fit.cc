@@ -5,6 +5,8 @@
 #include <numeric>
 #include <set>
 
+#include "signal/parameter_covariance.h"
+#include "stage/gain_law.h"
 #include "stage/lti_simulation.h"
 #include "stage/primary_static_fit.h"
 
@@ -90,44 +92,55 @@ Expected<PrimaryStepFit> FitPrimaryStep(const std::vector<StageRecord>& runs, co
     result.records.push_back(std::move(record));
   }
 
+  // What the runs determine of the gain (stage/gain_law.h): a and b need two supply settings.
+  const bool all_supplies = std::all_of(runs.begin(), runs.end(), [](const StageRecord& run) { return run.supply_Pa.has_value(); });
+  const bool separable = all_supplies && GainLawIdentifiability(result.supply_Pa).identifiable;
+  enum class Gain { kPerRun, kHeldLaw, kLaw, kOne };
+  const Gain form = options.free_gain ? Gain::kPerRun : options.gain_law ? Gain::kHeldLaw : separable ? Gain::kLaw : Gain::kOne;
+  std::vector<double> magnitudes;
+  for (double g : gains) magnitudes.push_back(std::abs(g));
+  const double gain_scale = std::max(Median(magnitudes), std::numeric_limits<double>::min());
+  const double mean_supply = std::accumulate(result.supply_Pa.begin(), result.supply_Pa.end(), 0.0) /
+                             static_cast<double>(result.supply_Pa.size());
+
   const double inf = std::numeric_limits<double>::infinity();
   std::vector<FitParameter> parameters;
-  if (options.free_gain) {
-    for (std::size_t i = 0; i < runs.size(); ++i) {
-      std::string name = "gain_";  // piecewise: g++ 12 warns falsely on "..." + std::string
-      name += std::to_string(i + 1);
-      name += "_Pa_per_V";
-      parameters.push_back({name, gains[i], -inf, inf});
+  switch (form) {
+    case Gain::kPerRun:
+      for (std::size_t i = 0; i < runs.size(); ++i) {
+        std::string name = "gain_";  // piecewise: g++ 12 warns falsely on "..." + std::string
+        name += std::to_string(i + 1);
+        name += "_Pa_per_V";
+        parameters.push_back({name, gains[i], -inf, inf, false, gain_scale});
+      }
+      break;
+    case Gain::kHeldLaw:
+      parameters.push_back({"slope_per_V", options.gain_law->slope_per_V, -inf, inf, true});
+      parameters.push_back({"offset_Pa_per_V", options.gain_law->offset_Pa_per_V, -inf, inf, true});
+      break;
+    case Gain::kLaw: {
+      const LineFit law = FitLine(result.supply_Pa, gains);
+      parameters.push_back({"slope_per_V", law.slope, -inf, inf, false, gain_scale / mean_supply});
+      parameters.push_back({"offset_Pa_per_V", law.intercept, -inf, inf, false, gain_scale});
+      break;
     }
-  } else if (options.gain_law) {
-    parameters.push_back({"slope_per_V", options.gain_law->slope_per_V, -inf, inf, true});
-    parameters.push_back({"offset_Pa_per_V", options.gain_law->offset_Pa_per_V, -inf, inf, true});
-  } else {
-    const std::set<double> supplies(result.supply_Pa.begin(), result.supply_Pa.end());
-    if (supplies.size() < 2) {
-      return BadInput("all steps share one supply pressure: a and b of K_p = a Ps + b cannot be separated "
-                      "(use --free-gain, or --gain-law with the static fit's primary-stage document)");
-    }
-    const LineFit law = FitLine(result.supply_Pa, gains);
-    parameters.push_back({"slope_per_V", law.slope, -inf, inf});
-    parameters.push_back({"offset_Pa_per_V", law.intercept, -inf, inf});
+    case Gain::kOne: parameters.push_back({"gain_Pa_per_V", Median(gains), -inf, inf, false, gain_scale}); break;
   }
   const std::size_t gain_count = parameters.size();
   const double ts = result.records.front().ts_s;
   const double tau0 = std::max(Median(t63s), ts);
   parameters.push_back({"tau_s", tau0, ts / 100.0, 100.0 * tau0});
   const std::size_t tau_index = parameters.size() - 1;
-  if (options.delay) parameters.push_back({"delay_s", 0.0, 0.0, tau0});
+  if (options.delay) parameters.push_back({"delay_s", 0.0, 0.0, tau0, false, tau0});
 
-  const bool free_gain = options.free_gain;
   const std::vector<double> supply = result.supply_Pa;
   const bool delay = options.delay;
   const ResponseModel model = [=](std::span<const double> p, std::size_t run) {
-    const double gain = free_gain ? p[run] : p[0] * supply[run] + p[1];
+    const double gain = form == Gain::kPerRun ? p[run] : form == Gain::kOne ? p[0] : p[0] * supply[run] + p[1];
     return LtiResponse{{{gain}, {p[tau_index], 1.0}}, delay ? p[tau_index + 1] : 0.0, 0.0};
   };
   ResponseFitOptions fit_options;
-  if (free_gain) {
+  if (form == Gain::kPerRun) {
     for (std::size_t run = 0; run < runs.size(); ++run) {
       std::vector<int> indices{static_cast<int>(run), static_cast<int>(tau_index)};
       if (delay) indices.push_back(static_cast<int>(tau_index + 1));
@@ -138,26 +151,59 @@ Expected<PrimaryStepFit> FitPrimaryStep(const std::vector<StageRecord>& runs, co
   for (const FitParameter& p : parameters) result.parameter_names.push_back(p.name);
 
   const std::vector<double>& p = result.fit.parameters;
-  if (free_gain) {
-    // The law through the per-run gains, when the supply pressures allow it.
-    const std::set<double> supplies(result.supply_Pa.begin(), result.supply_Pa.end());
-    if (supplies.size() >= 2) {
-      const LineFit law = FitLine(result.supply_Pa, std::span<const double>(p.data(), gain_count));
-      result.model.slope_per_V = law.slope;
-      result.model.offset_Pa_per_V = law.intercept;
-    } else {  // one pressure: K_p = b there, a = 0 (the law is only known at that pressure)
-      result.model.offset_Pa_per_V = std::accumulate(p.begin(), p.begin() + static_cast<std::ptrdiff_t>(gain_count), 0.0) /
-                                     static_cast<double>(gain_count);
+  const std::optional<ParameterCovariance>& u = result.fit.uncertainty;
+  GainLaw& law = result.gain_law;
+  law.dof = u ? u->dof : 0.0;
+  const double t = u ? StudentT975(u->dof) : 0.0;
+  // Gain combination c^T p of the fitted gains (rows `weights` over the first gain_count).
+  auto combined_se = [&](const Eigen::VectorXd& weights) {
+    if (!u) return 0.0;
+    const auto n = static_cast<Eigen::Index>(gain_count);
+    return std::sqrt(std::max(0.0, weights.dot(u->covariance.topLeftCorner(n, n) * weights)));
+  };
+  if (form == Gain::kLaw || form == Gain::kHeldLaw) {
+    law.slope_per_V = p[0];
+    law.offset_Pa_per_V = p[1];
+    if (form == Gain::kLaw && u) {
+      law.slope_se_per_V = u->standard_errors[0];
+      law.offset_se_Pa_per_V = u->standard_errors[1];
+      law.slope_half_width_95_per_V = u->half_width_95[0];
+      law.offset_half_width_95_Pa_per_V = u->half_width_95[1];
     }
-  } else {
-    result.model.slope_per_V = p[0];
-    result.model.offset_Pa_per_V = p[1];
+  } else if (form == Gain::kPerRun && separable) {
+    // The law through the per-run gains by least squares, its covariance propagated from theirs:
+    // (a, b) = L g with L = (X^T X)^{-1} X^T, X = [Ps 1].
+    const auto n = static_cast<Eigen::Index>(gain_count);
+    Eigen::MatrixXd x(n, 2);
+    for (Eigen::Index r = 0; r < n; ++r) x.row(r) << result.supply_Pa[static_cast<std::size_t>(r)], 1.0;
+    const Eigen::MatrixXd l = (x.transpose() * x).ldlt().solve(x.transpose());
+    const Eigen::Vector2d ab = l * Eigen::Map<const Eigen::VectorXd>(p.data(), n);
+    law.slope_per_V = ab[0];
+    law.offset_Pa_per_V = ab[1];
+    law.slope_se_per_V = combined_se(l.row(0).transpose());
+    law.offset_se_Pa_per_V = combined_se(l.row(1).transpose());
+    law.slope_half_width_95_per_V = t * law.slope_se_per_V;
+    law.offset_half_width_95_Pa_per_V = t * law.offset_se_Pa_per_V;
+  } else {  // one supply setting: K_p there (the per-run gains' mean, or the one fitted gain)
+    law.separable = false;
+    const Eigen::VectorXd mean = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(gain_count), 1.0 / static_cast<double>(gain_count));
+    law.gain_Pa_per_V = Eigen::Map<const Eigen::VectorXd>(p.data(), static_cast<Eigen::Index>(gain_count)).dot(mean);
+    law.gain_se_Pa_per_V = combined_se(mean);
+    law.gain_half_width_95_Pa_per_V = t * law.gain_se_Pa_per_V;
+    if (all_supplies) {
+      law.supply_Pa = SupplySettings(result.supply_Pa).front();
+      law.note = NotSeparableText("step", law.supply_Pa, law.gain_Pa_per_V);
+    } else {
+      law.note = "a and b are not determined: the runs give no supply pressure; the per-run gains are determined";
+    }
   }
+  result.model.slope_per_V = law.separable ? law.slope_per_V : 0.0;
+  result.model.offset_Pa_per_V = law.separable ? law.offset_Pa_per_V : law.gain_Pa_per_V;
   result.model.tau_s = p[tau_index];
   result.model.delay_s = delay ? p[tau_index + 1] : 0.0;
   const auto [low, high] = std::minmax_element(result.supply_Pa.begin(), result.supply_Pa.end());
-  result.model.supply_min_Pa = *low;
-  result.model.supply_max_Pa = *high;
+  result.model.supply_min_Pa = law.separable ? *low : law.supply_Pa;  // one setting: valid there only
+  result.model.supply_max_Pa = law.separable ? *high : law.supply_Pa;
   if (options.gain_law) {  // the held law was identified over its own (static) supply range
     result.model.supply_min_Pa = std::min(*low, options.gain_law->supply_min_Pa);
     result.model.supply_max_Pa = std::max(*high, options.gain_law->supply_max_Pa);

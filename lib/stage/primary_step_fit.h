@@ -1,7 +1,9 @@
 // Dynamic identification of the primary stage from voltage steps (thesis Sec. 2.2.2):
 //   dP/V = K_p / (tau s + 1) (eq 2.19), optional dead time,
 // fitted jointly over all steps and supply pressures by output error (stage/response_fit.h),
-// the gain constrained to the law K_p = a Ps + b (eq 2.17), or free per run. Mains hum (50/60
+// the gain constrained to the law K_p = a Ps + b (eq 2.17), or free per run. From steps at one
+// supply setting (stage/gain_law.h) a and b are not separable: one K_p is fitted there (per run
+// with free gains) and the law is reported as not separable, never as a and b. Mains hum (50/60
 // Hz) is removed from each record first (signal/mains_removal.h); the start comes from the
 // step features (gain per run, 63 % time).
 #pragma once
@@ -12,6 +14,7 @@
 #include "base/error.h"
 #include "signal/mains_removal.h"
 #include "signal/step_features.h"
+#include "stage/gain_law.h"
 #include "stage/primary_stage.h"
 #include "stage/response_fit.h"
 #include "stage/stage_record.h"
@@ -30,17 +33,19 @@ struct PrimaryStepOptions {
 };
 
 struct PrimaryStepFit {
-  PrimaryStageModel model;
-  std::vector<std::string> parameter_names;  // slope_per_V, offset_Pa_per_V | gain_<run>_Pa_per_V..., tau_s, [delay_s]
+  PrimaryStageModel model;  // one supply setting: slope 0, offset K_p there, supply range that pressure
+  GainLaw gain_law;         // a, b with errors and intervals, or (not separable) K_p at the one setting
+  // slope_per_V, offset_Pa_per_V | gain_<run>_Pa_per_V... (--free-gain) | gain_Pa_per_V (one
+  // supply setting), tau_s, [delay_s]
+  std::vector<std::string> parameter_names;
   ResponseFit fit;
   std::vector<double> supply_Pa;              // per run
   std::vector<MainsEstimate> mains;           // per run, when removed
   std::vector<ResponseRecord> records;        // what was fitted (after mains removal)
 };
 
-// kBadInput when a run has no supply pressure (gain law), a step feature check fails (flat,
-// never settles, shorter than the time constant), or the gain law cannot be identified (one
-// supply pressure, no --free-gain, no given law).
+// kBadInput when a run has no supply pressure (gain law) or a step feature check fails (flat,
+// never settles, shorter than the time constant).
 Expected<PrimaryStepFit> FitPrimaryStep(const std::vector<StageRecord>& runs, const PrimaryStepOptions& options);
 
 // Builds the fitted records (input, output, ts) of stage records.

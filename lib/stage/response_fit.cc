@@ -197,35 +197,69 @@ ResponseFit FitResponse(const std::vector<ResponseRecord>& records, const std::v
   }
   fit.overall = EvaluateFit(all_measured, all_simulated);
 
-  std::vector<const double*> free_blocks;
+  // Identifiability and covariance from the Jacobian at the optimum, scaled by the parameters'
+  // magnitudes (the shared route of signal/identifiability.h and signal/parameter_covariance.h).
+  std::vector<double*> free_blocks;
+  std::vector<std::size_t> free_index;
+  std::vector<std::string> free_names;
+  std::vector<double> scales;
   for (std::size_t i = 0; i < parameters.size(); ++i) {
-    if (!parameters[i].fixed) free_blocks.push_back(&values[i]);
+    if (parameters[i].fixed) continue;
+    free_blocks.push_back(&values[i]);
+    free_index.push_back(i);
+    free_names.push_back(parameters[i].name);
+    const double scale = parameters[i].scale > 0.0 ? parameters[i].scale : std::abs(parameters[i].initial);
+    scales.push_back(scale > 0.0 ? scale : 1.0);
   }
   if (free_blocks.empty()) {
+    fit.identifiability.identifiable = true;
     fit.standard_errors = std::vector<double>(parameters.size(), 0.0);
     return fit;
   }
-  ceres::Covariance::Options covariance_options;
-  covariance_options.algorithm_type = ceres::DENSE_SVD;
-  covariance_options.null_space_rank = -1;
-  covariance_options.min_reciprocal_condition_number = 1e-14;
-  covariance_options.num_threads = 1;
-  ceres::Covariance covariance(covariance_options);
-  if (!covariance.Compute(free_blocks, &problem)) return fit;
-  std::vector<double> matrix(free_blocks.size() * free_blocks.size());
-  if (!covariance.GetCovarianceMatrix(free_blocks, matrix.data())) return fit;
-  const double dof = static_cast<double>(total) - static_cast<double>(free_blocks.size());
-  const double variance = dof > 0.0 ? 2.0 * summary.final_cost / dof : 0.0;
-  std::vector<double> errors(parameters.size(), 0.0);
-  std::size_t j = 0;
-  for (std::size_t i = 0; i < parameters.size(); ++i) {
-    if (parameters[i].fixed) continue;
-    const double v = matrix[j * free_blocks.size() + j] * variance;
-    if (!(v >= 0.0) || !std::isfinite(v)) return fit;
-    errors[i] = std::sqrt(v);
-    ++j;
+  ceres::Problem::EvaluateOptions evaluate_options;
+  evaluate_options.parameter_blocks = free_blocks;
+  evaluate_options.num_threads = 1;
+  double cost = 0.0;
+  ceres::CRSMatrix jacobian;
+  if (!problem.Evaluate(evaluate_options, &cost, nullptr, nullptr, &jacobian)) return fit;
+  const auto p = static_cast<Eigen::Index>(free_blocks.size());
+  Eigen::MatrixXd scaled_jtj = Eigen::MatrixXd::Zero(p, p);
+  for (int row = 0; row < jacobian.num_rows; ++row) {
+    Eigen::VectorXd j_row = Eigen::VectorXd::Zero(p);
+    for (int k = jacobian.rows[static_cast<std::size_t>(row)]; k < jacobian.rows[static_cast<std::size_t>(row) + 1]; ++k) {
+      const auto column = static_cast<std::size_t>(jacobian.cols[static_cast<std::size_t>(k)]);
+      j_row[static_cast<Eigen::Index>(column)] = jacobian.values[static_cast<std::size_t>(k)] * scales[column];
+    }
+    scaled_jtj.selfadjointView<Eigen::Lower>().rankUpdate(j_row);
   }
-  fit.standard_errors = errors;
+  scaled_jtj = scaled_jtj.selfadjointView<Eigen::Lower>();
+  if (!scaled_jtj.allFinite()) return fit;
+  fit.identifiability = CheckIdentifiability(scaled_jtj, free_names);
+  if (!fit.identifiability.identifiable || total <= free_blocks.size()) return fit;
+
+  std::vector<std::vector<double>> residuals;
+  for (std::size_t run = 0; run < records.size(); ++run) {
+    residuals.emplace_back(records[run].y.size());
+    for (std::size_t k = 0; k < records[run].y.size(); ++k) residuals.back()[k] = fit.simulated[run][k] - records[run].y[k];
+  }
+  const std::vector<std::span<const double>> views(residuals.begin(), residuals.end());
+  const ParameterCovariance free = CovarianceFromScaledJacobian(scaled_jtj, scales, 2.0 * cost, static_cast<double>(total),
+                                                                ResidualVarianceInflation(views));
+  ParameterCovariance all = free;  // expanded to every parameter, fixed ones 0
+  const auto n = static_cast<Eigen::Index>(parameters.size());
+  all.covariance = Eigen::MatrixXd::Zero(n, n);
+  all.standard_errors.assign(parameters.size(), 0.0);
+  all.half_width_95.assign(parameters.size(), 0.0);
+  for (std::size_t a = 0; a < free_index.size(); ++a) {
+    all.standard_errors[free_index[a]] = free.standard_errors[a];
+    all.half_width_95[free_index[a]] = free.half_width_95[a];
+    for (std::size_t b = 0; b < free_index.size(); ++b) {
+      all.covariance(static_cast<Eigen::Index>(free_index[a]), static_cast<Eigen::Index>(free_index[b])) =
+          free.covariance(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b));
+    }
+  }
+  fit.standard_errors = all.standard_errors;
+  fit.uncertainty = std::move(all);
   return fit;
 }
 

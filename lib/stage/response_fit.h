@@ -13,6 +13,8 @@
 #include <vector>
 
 #include "base/error.h"
+#include "signal/identifiability.h"
+#include "signal/parameter_covariance.h"
 #include "stage/fit_quality.h"
 #include "stage/transfer_function.h"
 
@@ -35,6 +37,9 @@ struct FitParameter {
   double lower = -std::numeric_limits<double>::infinity();
   double upper = std::numeric_limits<double>::infinity();
   bool fixed = false;
+  // Typical magnitude, the column scale of the Jacobian for the identifiability check and the
+  // covariance (signal/identifiability.h); 0: |initial| (1 where that is 0).
+  double scale = 0.0;
 };
 
 // What a parameter vector means for record `run`: y_sim = G * u (delayed by delay_s) + offset.
@@ -60,8 +65,14 @@ struct ResponseFitOptions {
 
 struct ResponseFit {
   std::vector<double> parameters;
-  // 1-sigma standard errors from the Gauss-Newton covariance scaled by the residual variance;
-  // 0 for fixed parameters; absent when the covariance is rank deficient (unidentifiable).
+  // Whether the data determine the free parameters: the shared singular-value check of the
+  // Jacobian scaled by FitParameter::scale, in the parameters' names.
+  Identifiability identifiability;
+  // Present when identifiable: the whitened Gauss-Newton covariance over all parameters (rows
+  // and columns of fixed ones 0) with the residual-correlation inflation and its degrees of
+  // freedom (signal/parameter_covariance.h); standard_errors and half_width_95 are its
+  // 1-sigma errors and 95 % half widths (0 for fixed parameters).
+  std::optional<ParameterCovariance> uncertainty;
   std::optional<std::vector<double>> standard_errors;
   std::vector<FitQuality> per_run;
   FitQuality overall;  // over all records concatenated

@@ -12,6 +12,51 @@ nlohmann::ordered_json GainLawJson(const PrimaryStageModel& model) {
   return {{"slope_per_V", model.slope_per_V}, {"offset_Pa_per_V", model.offset_Pa_per_V}};
 }
 
+nlohmann::ordered_json Interval(double value, double half_width) { return {value - half_width, value + half_width}; }
+
+// A fitted law with errors and 95 % intervals; not separable: a and b null, K_p at the tested
+// pressure instead.
+nlohmann::ordered_json GainLawJson(const GainLaw& law) {
+  nlohmann::ordered_json json;
+  json["separable"] = law.separable;
+  if (!law.separable) {
+    json["slope_per_V"] = nullptr;
+    json["offset_Pa_per_V"] = nullptr;
+    json["note"] = law.note;
+    json["supply_Pa"] = law.supply_Pa;
+    json["gain_Pa_per_V"] = law.gain_Pa_per_V;
+    json["gain_se_Pa_per_V"] = law.gain_se_Pa_per_V;
+    json["gain_ci95_Pa_per_V"] = Interval(law.gain_Pa_per_V, law.gain_half_width_95_Pa_per_V);
+    json["dof"] = law.dof;
+    return json;
+  }
+  json["slope_per_V"] = law.slope_per_V;
+  json["offset_Pa_per_V"] = law.offset_Pa_per_V;
+  json["slope_se_per_V"] = law.slope_se_per_V;
+  json["offset_se_Pa_per_V"] = law.offset_se_Pa_per_V;
+  json["slope_ci95_per_V"] = Interval(law.slope_per_V, law.slope_half_width_95_per_V);
+  json["offset_ci95_Pa_per_V"] = Interval(law.offset_Pa_per_V, law.offset_half_width_95_Pa_per_V);
+  json["dof"] = law.dof;
+  return json;
+}
+
+// How the standard errors were made (signal/parameter_covariance.h).
+nlohmann::ordered_json UncertaintyJson(const ResponseFit& fit) {
+  nlohmann::ordered_json json;
+  json["method"] = "whitened Gauss-Newton covariance of the scaled Jacobian; variance inflated for residual "
+                   "autocorrelation (effective sample size); 95 % intervals +- t(0.975, dof) SE";
+  json["identifiable"] = fit.identifiability.identifiable;
+  json["singular_values"] = fit.identifiability.singular_values;
+  json["weakest_direction"] = fit.identifiability.unidentifiable;
+  if (fit.uncertainty) {
+    json["samples"] = fit.uncertainty->samples;
+    json["variance_inflation"] = fit.uncertainty->variance_inflation;
+    json["effective_samples"] = fit.uncertainty->effective_samples;
+    json["dof"] = fit.uncertainty->dof;
+  }
+  return json;
+}
+
 void AddValidity(const PrimaryStageModel& model, nlohmann::ordered_json& body) {
   body["linear_range_V"] = model.linear_range_V;
   body["supply_range_Pa"] = {model.supply_min_Pa, model.supply_max_Pa};
@@ -48,10 +93,8 @@ nlohmann::ordered_json PolesJson(const std::vector<std::complex<double>>& poles)
 
 nlohmann::ordered_json PrimaryStaticBody(const PrimaryStaticFit& fit) {
   nlohmann::ordered_json body;
-  body["gain_law"] = GainLawJson(fit.model);
-  body["gain_law"]["slope_se_per_V"] = fit.gain_law.slope_se_per_V;
-  body["gain_law"]["offset_se_Pa_per_V"] = fit.gain_law.offset_se_Pa_per_V;
-  body["gain_law"]["r_squared"] = fit.gain_law.r_squared;
+  body["gain_law"] = GainLawJson(fit.gain_law);
+  if (fit.gain_law.separable) body["gain_law"]["r_squared"] = fit.gain_law.r_squared;
   AddValidity(fit.model, body);
   if (fit.hysteresis_pct) body["hysteresis_pct"] = *fit.hysteresis_pct;
   body["static_runs"] = nlohmann::ordered_json::array();
@@ -72,15 +115,15 @@ nlohmann::ordered_json PrimaryStaticBody(const PrimaryStaticFit& fit) {
 
 nlohmann::ordered_json PrimaryStepBody(const PrimaryStepFit& fit) {
   nlohmann::ordered_json body;
-  body["gain_law"] = GainLawJson(fit.model);
+  body["gain_law"] = GainLawJson(fit.gain_law);
   const std::size_t tau_index = static_cast<std::size_t>(
       std::find(fit.parameter_names.begin(), fit.parameter_names.end(), "tau_s") - fit.parameter_names.begin());
-  if (fit.parameter_names[0] == "slope_per_V") {
-    body["gain_law"]["slope_se_per_V"] = OptionalNumber(ErrorOf(fit.fit, 0));
-    body["gain_law"]["offset_se_Pa_per_V"] = OptionalNumber(ErrorOf(fit.fit, 1));
-  }
   body["tau_s"] = fit.model.tau_s;
   body["tau_se_s"] = OptionalNumber(ErrorOf(fit.fit, tau_index));
+  if (fit.fit.uncertainty) {
+    body["tau_ci95_s"] = Interval(fit.model.tau_s, fit.fit.uncertainty->half_width_95[tau_index]);
+  }
+  body["uncertainty"] = UncertaintyJson(fit.fit);
   body["delay_s"] = fit.model.delay_s;
   body["pole_rad_s"] = -1.0 / fit.model.tau_s;
   AddValidity(fit.model, body);
@@ -92,8 +135,9 @@ nlohmann::ordered_json PrimaryStepBody(const PrimaryStepFit& fit) {
   for (std::size_t r = 0; r < fit.records.size(); ++r) {
     nlohmann::ordered_json run{{"file", fit.records[r].name}, {"supply_Pa", fit.supply_Pa[r]},
                                {"fit_pct", fit.fit.per_run[r].fit_pct}, {"rms_Pa", fit.fit.per_run[r].rms}};
-    if (fit.parameter_names[0].starts_with("gain_")) {  // --free-gain
+    if (fit.parameter_names[0].starts_with("gain_") && fit.parameter_names[0] != "gain_Pa_per_V") {  // --free-gain
       run["gain_Pa_per_V"] = fit.fit.parameters[r];
+      if (fit.fit.uncertainty) run["gain_se_Pa_per_V"] = fit.fit.uncertainty->standard_errors[r];
     }
     if (r < fit.mains.size()) {
       run["mains_Hz"] = fit.mains[r].frequency_Hz;
@@ -119,6 +163,14 @@ nlohmann::ordered_json MainStageBody(const MainStepFit& fit, const MainStepOptio
     if (options.fixed.contains(fit.parameter_names[i])) fixed.push_back(fit.parameter_names[i]);
   }
   body["standard_errors"] = errors;
+  if (fit.fit.uncertainty) {
+    nlohmann::ordered_json intervals;
+    for (std::size_t i = 0; i < 3; ++i) {
+      intervals[fit.parameter_names[i]] = Interval(fit.fit.parameters[i], fit.fit.uncertainty->half_width_95[i]);
+    }
+    body["ci95"] = intervals;
+  }
+  body["uncertainty"] = UncertaintyJson(fit.fit);
   body["fixed"] = fixed;
   body["input"] = options.primary ? "voltage" : "pressure";
   const auto poles = model.Poles();
@@ -252,10 +304,16 @@ Expected<PrimaryStageModel> ReadPrimaryStage(const std::string& path, bool need_
   if (!document) return std::unexpected(document.error());
   const nlohmann::ordered_json& law = document->contains("gain_law") ? (*document)["gain_law"] : nlohmann::ordered_json();
   const std::optional<double> a = Number(law, "slope_per_V"), b = Number(law, "offset_Pa_per_V");
-  if (!a || !b) return BadInput(path + ": expected gain_law.slope_per_V and gain_law.offset_Pa_per_V numbers");
+  // A law not separable (one supply setting) holds K_p at that pressure: a = 0, b = K_p there.
+  const std::optional<double> one_gain = law.is_object() && law.value("separable", true) == false
+                                             ? Number(law, "gain_Pa_per_V") : std::nullopt;
+  if (!(a && b) && !one_gain) {
+    return BadInput(path + ": expected gain_law.slope_per_V and gain_law.offset_Pa_per_V numbers "
+                    "(or gain_law.gain_Pa_per_V of a law not separable)");
+  }
   PrimaryStageModel model;
-  model.slope_per_V = *a;
-  model.offset_Pa_per_V = *b;
+  model.slope_per_V = one_gain ? 0.0 : *a;
+  model.offset_Pa_per_V = one_gain ? *one_gain : *b;
   model.linear_range_V = Number(*document, "linear_range_V").value_or(0.0);
   model.delay_s = Number(*document, "delay_s").value_or(0.0);
   if (document->contains("supply_range_Pa") && (*document)["supply_range_Pa"].size() == 2) {

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <random>
 
+#include "signal/parameter_covariance.h"
 #include "stage/lti_simulation.h"
 #include "stage/primary_static_fit.h"
 #include "stage/primary_step_fit.h"
@@ -71,20 +72,41 @@ TEST(PrimaryStepFitTest, RecoversGainLawAndTimeConstantThroughHum) {
   }
 }
 
-TEST(PrimaryStepFitTest, OneSupplyPressureNeedsFreeGainOrAGivenLaw) {
-  std::vector<double> volts(1000, 0.0);
-  std::fill(volts.begin() + 100, volts.end(), 1.0);
-  const std::vector<StageRecord> runs{Simulate(volts, 1e-4, 4.48e6, 7)};
-  const Expected<PrimaryStepFit> fit = FitPrimaryStep(runs, {});
-  ASSERT_FALSE(fit.has_value());
-  EXPECT_NE(fit.error().message.find("cannot be separated"), std::string::npos) << fit.error().message;
+// Readings of one regulator setting (stage/gain_law.h): 4.48 MPa with the ~0.01 % scatter of
+// record means that used to give a law through noise (a = 8.19 /V on the bundled steps).
+constexpr double kOneSetting_Pa[] = {4.4796e6, 4.4801e6, 4.4798e6};
+// K_p(4.48 MPa) = 1.58e-2 x 4.48e6 + 1.23e5 = 1.9378e5 Pa/V (eq 2.17): three digits in the text,
+// 2.8e2 Pa/V from the rounding boundary, four standard errors of the 3 V steps' K_p.
+constexpr const char* kNotSeparableSteps =
+    "a and b are not separable: every step is at Ps = 4.48 MPa; K_p(4.48 MPa) = 1.94e+05 Pa/V is determined";
 
-  PrimaryStepOptions free;
-  free.free_gain = true;
-  const Expected<PrimaryStepFit> free_fit = FitPrimaryStep(runs, free);
-  ASSERT_TRUE(free_fit.has_value()) << free_fit.error().message;
-  EXPECT_TRUE(IsNearRelative(free_fit->fit.parameters[0], kTruth.GainAt(4.48e6), kGainLawTolerance, "K_p [Pa/V]"));
-  EXPECT_TRUE(IsNearRelative(free_fit->model.tau_s, kTruth.tau_s, kTimeConstantTolerance, "tau [s]"));
+TEST(PrimaryStepFitTest, OneSupplySettingFitsKpThereAndSaysAAndBAreNotSeparable) {
+  std::vector<StageRecord> runs;
+  unsigned seed = 7;
+  for (double supply : kOneSetting_Pa) {
+    std::vector<double> volts(1000, 0.0);
+    std::fill(volts.begin() + 100, volts.end(), 3.0);  // the largest linear step: K_p to ~0.04 %
+    runs.push_back(Simulate(volts, 1e-4, supply, seed++));
+  }
+  for (const bool free_gain : {false, true}) {
+    PrimaryStepOptions options;
+    options.free_gain = free_gain;
+    const Expected<PrimaryStepFit> fit = FitPrimaryStep(runs, options);
+    ASSERT_TRUE(fit.has_value()) << fit.error().message;
+    const GainLaw& law = fit->gain_law;
+    EXPECT_FALSE(law.separable);
+    EXPECT_EQ(law.note, kNotSeparableSteps);
+    EXPECT_TRUE(IsNearRelative(law.gain_Pa_per_V, kTruth.GainAt(4.48e6), kGainLawTolerance, "K_p [Pa/V]"));
+    // The model holds K_p at the tested pressure only: a = 0, b = K_p, supply range that setting.
+    EXPECT_EQ(fit->model.slope_per_V, 0.0);
+    EXPECT_EQ(fit->model.offset_Pa_per_V, law.gain_Pa_per_V);
+    EXPECT_EQ(fit->model.supply_min_Pa, fit->model.supply_max_Pa);
+    EXPECT_TRUE(IsNearRelative(fit->model.tau_s, kTruth.tau_s, kTimeConstantTolerance, "tau [s]"));
+    // K_p's error from the covariance; the interval is the t quantile times it.
+    EXPECT_GT(law.gain_se_Pa_per_V, 0.0);
+    EXPECT_TRUE(IsNearRelative(law.gain_half_width_95_Pa_per_V, StudentT975(law.dof) * law.gain_se_Pa_per_V, 1e-12,
+                               "95 % half width [Pa/V]"));
+  }
 }
 
 TEST(PrimaryStaticFitTest, StaircasesGiveTheGainLawAndTheLinearRange) {
@@ -130,13 +152,17 @@ TEST(PrimaryStaticFitTest, StaircasesGiveTheGainLawAndTheLinearRange) {
                              "hysteresis [%]"));
 }
 
-TEST(PrimaryStaticFitTest, OneSupplyPressureIsRefused) {
+TEST(PrimaryStaticFitTest, OneSupplySettingGivesKpThereNotALaw) {
   std::vector<double> volts;
   for (int level = 0; level <= 5; ++level) volts.insert(volts.end(), 200, 0.5 * level);
-  const Expected<PrimaryStaticFit> fit = FitPrimaryStatic({Simulate(volts, 0.01, 4.48e6, 3)}, {});
-  ASSERT_FALSE(fit.has_value());
-  EXPECT_EQ(fit.error().kind, Error::Kind::kBadInput);
-  EXPECT_NE(fit.error().message.find("two or more supply pressures"), std::string::npos) << fit.error().message;
+  const Expected<PrimaryStaticFit> fit =
+      FitPrimaryStatic({Simulate(volts, 0.01, kOneSetting_Pa[0], 3), Simulate(volts, 0.01, kOneSetting_Pa[1], 4)}, {});
+  ASSERT_TRUE(fit.has_value()) << fit.error().message;
+  EXPECT_FALSE(fit->gain_law.separable);
+  EXPECT_EQ(fit->gain_law.note,
+            "a and b are not separable: every staircase is at Ps = 4.48 MPa; K_p(4.48 MPa) = 1.94e+05 Pa/V is determined");
+  EXPECT_TRUE(IsNearRelative(fit->gain_law.gain_Pa_per_V, kTruth.GainAt(4.48e6), kGainLawTolerance, "K_p [Pa/V]"));
+  EXPECT_EQ(fit->gain_law.dof, 1.0);  // two staircases: their scatter, n - 1
 }
 
 }  // namespace

@@ -1,0 +1,86 @@
+#include "signal/parameter_covariance.h"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "base/error.h"
+
+namespace valvemap {
+
+double StudentT975(double dof) {
+  VALVEMAP_CHECK(dof >= 1.0);
+  constexpr double p = 0.975;
+  if (dof < 1.5) return std::tan(std::numbers::pi * (p - 0.5));
+  if (dof < 2.5) return (2.0 * p - 1.0) / std::sqrt(2.0 * p * (1.0 - p));
+  // Cornish-Fisher expansion about the normal quantile (Abramowitz and Stegun 26.7.5).
+  constexpr double z = 1.959963984540054;
+  const double z2 = z * z, z3 = z2 * z, z5 = z3 * z2, z7 = z5 * z2, z9 = z7 * z2;
+  const double v = dof;
+  return z + (z3 + z) / (4.0 * v) + (5.0 * z5 + 16.0 * z3 + 3.0 * z) / (96.0 * v * v) +
+         (3.0 * z7 + 19.0 * z5 + 17.0 * z3 - 15.0 * z) / (384.0 * v * v * v) +
+         (79.0 * z9 + 776.0 * z7 + 1482.0 * z5 - 1920.0 * z3 - 945.0 * z) / (92160.0 * v * v * v * v);
+}
+
+double ResidualVarianceInflation(const std::vector<std::span<const double>>& residuals) {
+  double total = 0.0;
+  std::size_t shortest = 0;
+  for (const auto& r : residuals) {
+    total += static_cast<double>(r.size());
+    shortest = shortest == 0 ? r.size() : std::min(shortest, r.size());
+  }
+  if (total < 4.0 || shortest < 4) return 1.0;
+  // Each record's autocorrelation about its own mean, pooled with weight N_record.
+  auto pooled = [&](std::size_t lag) {
+    double sum = 0.0;
+    for (const auto& r : residuals) {
+      const double n = static_cast<double>(r.size());
+      double mean = 0.0;
+      for (double e : r) mean += e;
+      mean /= n;
+      double c0 = 0.0, ck = 0.0;
+      for (std::size_t i = 0; i < r.size(); ++i) c0 += (r[i] - mean) * (r[i] - mean);
+      for (std::size_t i = lag; i < r.size(); ++i) ck += (r[i] - mean) * (r[i - lag] - mean);
+      if (c0 > 0.0) sum += n * ck / c0;
+    }
+    return sum / total;
+  };
+  constexpr double kWhiteBand99 = 2.58;
+  const double band = kWhiteBand99 / std::sqrt(total);
+  double inflation = 1.0;
+  for (std::size_t lag = 1; lag < shortest / 2; ++lag) {
+    const double rho = pooled(lag);
+    if (!(rho > band)) break;
+    inflation += 2.0 * rho;
+  }
+  return inflation;
+}
+
+ParameterCovariance CovarianceFromScaledJacobian(const Eigen::MatrixXd& scaled_jtj, const std::vector<double>& scales,
+                                                 double sum_squares, double samples, double variance_inflation) {
+  const auto p = static_cast<Eigen::Index>(scales.size());
+  VALVEMAP_CHECK(p >= 1 && scaled_jtj.rows() == p && scaled_jtj.cols() == p);
+  VALVEMAP_CHECK(samples > static_cast<double>(p) && variance_inflation >= 1.0);
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(scaled_jtj);
+  VALVEMAP_CHECK(eigen.eigenvalues().minCoeff() > 0.0);
+  const Eigen::MatrixXd& v = eigen.eigenvectors();
+  const Eigen::MatrixXd inverse = v * eigen.eigenvalues().cwiseInverse().asDiagonal() * v.transpose();
+  ParameterCovariance result;
+  result.samples = samples;
+  result.variance_inflation = variance_inflation;
+  result.effective_samples = samples / variance_inflation;
+  result.dof = std::max(1.0, result.effective_samples - static_cast<double>(p));
+  result.residual_variance = sum_squares / (samples - static_cast<double>(p));
+  const Eigen::VectorXd d = Eigen::Map<const Eigen::VectorXd>(scales.data(), p);
+  result.covariance = result.residual_variance * variance_inflation * (d.asDiagonal() * inverse * d.asDiagonal());
+  const double t = StudentT975(result.dof);
+  for (Eigen::Index i = 0; i < p; ++i) {
+    const double se = std::sqrt(std::max(0.0, result.covariance(i, i)));
+    result.standard_errors.push_back(se);
+    result.half_width_95.push_back(t * se);
+  }
+  return result;
+}
+
+}  // namespace valvemap
