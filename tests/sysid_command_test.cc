@@ -148,6 +148,43 @@ TEST(SysidStepCommandTest, ValidationRunsAreReported) {
   EXPECT_EQ(doc["schema"], "valvemap/main-stage/1");
 }
 
+// The bundled primary-stage steps (data/sim-primary, the default rig) are all at the one
+// supply setting 4.48 MPa (record means 4.4796, 4.4801, 4.4798 MPa). A law through them used to
+// print a = 8.19 /V, b = -3.65e7 Pa/V; only K_p there is determined. The default rig's K_p(4.48
+// MPa) = 1.58e-2 x 4.48e6 + 1.23e5 = 1.938e5 Pa/V (eq 2.17); its command play lowers the
+// effective gain of small steps (sysid_sim_test.cc), 1.9 % on the mean of the three, so 3 %.
+constexpr double kBundledGainTolerance = 0.03;
+
+TEST(SysidStepCommandTest, OnePressureStepsReportTheNonSeparablePairAndTheDeterminedGain) {
+  const std::string folder = std::string(VALVEMAP_SOURCE_DIR) + "/data/sim-primary/";
+  StepCommandOptions options;
+  options.stage = "primary";
+  options.files = {folder + "primary-step_0.5V.csv", folder + "primary-step_1.5V.csv", folder + "primary-step_3V.csv"};
+  options.free_gain = true;
+  std::ostringstream table;
+  ASSERT_EQ(RunStep(options, table), 0);
+  EXPECT_NE(table.str().find("\n  a and b are not separable: every step is at Ps = 4.48 MPa; K_p(4.48 MPa) = 1.90e+05 "
+                             "Pa/V is determined\n"),
+            std::string::npos)
+      << table.str();
+  EXPECT_EQ(table.str().find("gain law: a ="), std::string::npos) << table.str();  // never a and b
+
+  options.output_options.json = true;
+  std::ostringstream json;
+  ASSERT_EQ(RunStep(options, json), 0);
+  const nlohmann::json law = nlohmann::json::parse(json.str())["gain_law"];
+  EXPECT_EQ(law["separable"], false);
+  EXPECT_TRUE(law["slope_per_V"].is_null());
+  EXPECT_TRUE(law["offset_Pa_per_V"].is_null());
+  const double truth = thesis::kPrimaryGainSlope_per_V * 4.48e6 + thesis::kPrimaryGainOffset_Pa_per_V;
+  EXPECT_TRUE(testing::IsNearRelative(law["gain_Pa_per_V"].get<double>(), truth, kBundledGainTolerance, "K_p [Pa/V]"));
+  EXPECT_TRUE(testing::IsNearRelative(law["supply_Pa"].get<double>(), 4.48e6, 1e-3, "Ps [Pa]"));
+  // The interval is centred on K_p and wider than one standard error.
+  const double low = law["gain_ci95_Pa_per_V"][0], high = law["gain_ci95_Pa_per_V"][1];
+  EXPECT_TRUE(testing::IsNearRelative(0.5 * (low + high), law["gain_Pa_per_V"].get<double>(), 1e-12, "CI centre"));
+  EXPECT_GT(0.5 * (high - low), law["gain_se_Pa_per_V"].get<double>());
+}
+
 TEST(SysidStepCommandTest, UnknownStageIsAUsageError) {
   StepCommandOptions options;
   options.stage = "pilot";

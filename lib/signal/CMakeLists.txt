@@ -8,5 +8,6 @@ valvemap_add_library(NAME signal
 valvemap_add_test(NAME signal_test
   SOURCES test/steady_window_test.cc test/delay_estimate_test.cc
           test/mains_removal_test.cc test/step_features_test.cc test/centred_slope_test.cc
-          test/velocity_estimate_test.cc test/motion_margins_test.cc
+          test/velocity_estimate_test.cc test/motion_margins_test.cc test/identifiability_test.cc
+          test/parameter_covariance_test.cc
   DEPS valvemap::signal)

@@ -1,0 +1,156 @@
+// Standard errors and 95 % intervals of the primary stage's gain law K_p = a Ps + b and lag tau
+// (eqs 2.17, 2.19) against Monte Carlo truth: 200 seeded noise realisations of small step
+// records at three supply pressures, each fitted; the spread of the estimates must match the
+// mean reported standard error and the intervals must cover the truth at their nominal rate.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+#include <random>
+
+#include "signal/parameter_covariance.h"
+#include "stage/lti_simulation.h"
+#include "stage/primary_step_fit.h"
+#include "stage/thesis_parameters.h"
+#include "tolerance.h"
+
+namespace valvemap {
+namespace {
+
+using testing::IsNearRelative;
+
+const PrimaryStageModel kTruth = ThesisPrimaryStage();
+constexpr double kSupplies_Pa[] = {3.45e6, 5.17e6, 6.89e6};  // the thesis's settings (Sec. 2.2.1)
+// Thesis repeatability (Sec. 2.2.1): pressure spread about 0.034 MPa.
+constexpr double kPressureNoise_Pa = 0.034e6 / 3.0;
+constexpr int kRealisations = 200;
+// Small records: a 2 V step at 5 ms into 100 ms at 4 kHz (400 samples, 19 time constants).
+constexpr double kSamplePeriod_s = 2.5e-4;
+constexpr std::size_t kSamples = 400;
+constexpr std::size_t kStepSample = 20;
+constexpr double kStep_V = 2.0;
+constexpr double kSettleTolerance = 0.2;
+
+// Issue "Done when" bands: a 95 % interval covers the truth in 90-98 % of 200 realisations
+// (binomial sd 1.5 points at 95 %), spread / mean SE within 0.8-1.25 (the sample sd of 200 is
+// itself known to 5 %).
+constexpr double kMinCoverage = 0.90, kMaxCoverage = 0.98;
+constexpr double kMinSpreadRatio = 0.8, kMaxSpreadRatio = 1.25;
+
+// Noise: white Gaussian, or AR(1) e_k = rho e_{k-1} + w_k with the same marginal sd.
+std::vector<StageRecord> Records(std::mt19937& random, double ar_coefficient) {
+  std::normal_distribution<double> white(0.0, kPressureNoise_Pa * std::sqrt(1.0 - ar_coefficient * ar_coefficient));
+  std::vector<StageRecord> records;
+  for (double supply : kSupplies_Pa) {
+    StageRecord record;
+    record.name = "mc";
+    record.ts_s = kSamplePeriod_s;
+    record.input.assign(kSamples, 0.0);
+    std::fill(record.input.begin() + kStepSample, record.input.end(), kStep_V);
+    record.output = SimulateResponse(kTruth.TransferFunctionAt(supply), record.input, kSamplePeriod_s);
+    double e = std::normal_distribution<double>(0.0, kPressureNoise_Pa)(random);
+    for (double& y : record.output) {
+      y += e;
+      e = ar_coefficient * e + white(random);
+    }
+    record.supply_Pa = supply;
+    records.push_back(std::move(record));
+  }
+  return records;
+}
+
+struct Row {
+  std::string name;
+  double truth = 0.0;
+  std::vector<double> estimates, errors;
+  int covered = 0;
+  double SpreadRatio() const {
+    double mean = 0.0, mean_se = 0.0;
+    for (std::size_t i = 0; i < estimates.size(); ++i) {
+      mean += estimates[i];
+      mean_se += errors[i];
+    }
+    mean /= static_cast<double>(estimates.size());
+    mean_se /= static_cast<double>(errors.size());
+    double squares = 0.0;
+    for (double x : estimates) squares += (x - mean) * (x - mean);
+    return std::sqrt(squares / static_cast<double>(estimates.size() - 1)) / mean_se;
+  }
+  double Coverage() const { return static_cast<double>(covered) / static_cast<double>(estimates.size()); }
+  void Add(double estimate, double se, double half_width) {
+    estimates.push_back(estimate);
+    errors.push_back(se);
+    if (std::abs(estimate - truth) <= half_width) ++covered;
+  }
+};
+
+// The gain law fitted directly (a, b, tau free) over kRealisations; rows a, b, tau.
+std::vector<Row> MonteCarlo(unsigned seed, double ar_coefficient, bool free_gain) {
+  std::vector<Row> rows{{"a [1/V]", kTruth.slope_per_V, {}, {}, 0},
+                        {"b [Pa/V]", kTruth.offset_Pa_per_V, {}, {}, 0},
+                        {"tau [s]", kTruth.tau_s, {}, {}, 0}};
+  std::mt19937 random(seed);
+  PrimaryStepOptions options;
+  options.remove_mains = false;  // white or AR noise, no hum: the covariance alone is tested
+  options.free_gain = free_gain;
+  // The records settle by construction (19 time constants); the drift check, meant for rig
+  // records, would reject realisations whose short settle window the noise tilts.
+  options.features.settle_tolerance = kSettleTolerance;
+  for (int k = 0; k < kRealisations; ++k) {
+    const Expected<PrimaryStepFit> fit = FitPrimaryStep(Records(random, ar_coefficient), options);
+    EXPECT_TRUE(fit.has_value() && fit->fit.converged && fit->fit.uncertainty && fit->gain_law.separable)
+        << (fit ? fit->fit.report : fit.error().message);
+    if (!fit || !fit->fit.uncertainty) continue;
+    const GainLaw& law = fit->gain_law;
+    const std::size_t tau = fit->parameter_names.size() - 1;
+    rows[0].Add(law.slope_per_V, law.slope_se_per_V, law.slope_half_width_95_per_V);
+    rows[1].Add(law.offset_Pa_per_V, law.offset_se_Pa_per_V, law.offset_half_width_95_Pa_per_V);
+    rows[2].Add(fit->model.tau_s, fit->fit.uncertainty->standard_errors[tau], fit->fit.uncertainty->half_width_95[tau]);
+  }
+  return rows;
+}
+
+void ExpectCalibrated(const std::vector<Row>& rows, const std::string& label) {
+  for (const Row& row : rows) {
+    std::cout << "| " << label << " | " << row.name << " | " << row.SpreadRatio() << " | " << 100.0 * row.Coverage()
+              << " % |\n";
+    EXPECT_GE(row.SpreadRatio(), kMinSpreadRatio) << label << " " << row.name;
+    EXPECT_LE(row.SpreadRatio(), kMaxSpreadRatio) << label << " " << row.name;
+    EXPECT_GE(row.Coverage(), kMinCoverage) << label << " " << row.name;
+    EXPECT_LE(row.Coverage(), kMaxCoverage) << label << " " << row.name;
+  }
+}
+
+TEST(GainLawUncertaintyTest, WhiteNoiseGainLawFit) { ExpectCalibrated(MonteCarlo(2026, 0.0, false), "gain law, white"); }
+
+TEST(GainLawUncertaintyTest, WhiteNoiseLawThroughFreeGains) { ExpectCalibrated(MonteCarlo(2027, 0.0, true), "free gains, white"); }
+
+// AR(1) noise with rho = 0.6: uncorrected, the errors would be sqrt((1 + rho) / (1 - rho)) = 2
+// times too small; the effective-sample-size inflation restores them.
+TEST(GainLawUncertaintyTest, CorrelatedNoiseIsCorrectedByTheEffectiveSampleSize) {
+  ExpectCalibrated(MonteCarlo(2028, 0.6, false), "gain law, AR(1) 0.6");
+}
+
+// One realisation of longer records: a and b recovered within 3 of their reported standard
+// errors and within the issue-6 2 % of the truth.
+TEST(GainLawUncertaintyTest, MultiPressureStepsRecoverAAndB) {
+  std::mt19937 random(99);
+  std::vector<StageRecord> records = Records(random, 0.0);
+  PrimaryStepOptions options;
+  options.remove_mains = false;
+  const Expected<PrimaryStepFit> fit = FitPrimaryStep(records, options);
+  ASSERT_TRUE(fit.has_value()) << fit.error().message;
+  const GainLaw& law = fit->gain_law;
+  ASSERT_TRUE(law.separable);
+  constexpr double kGainLawTolerance = 0.02;
+  constexpr double kStandardErrors = 3.0;
+  EXPECT_TRUE(IsNearRelative(law.slope_per_V, kTruth.slope_per_V, kGainLawTolerance, "a [1/V]"));
+  EXPECT_TRUE(IsNearRelative(law.offset_Pa_per_V, kTruth.offset_Pa_per_V, kGainLawTolerance, "b [Pa/V]"));
+  EXPECT_LE(std::abs(law.slope_per_V - kTruth.slope_per_V), kStandardErrors * law.slope_se_per_V);
+  EXPECT_LE(std::abs(law.offset_Pa_per_V - kTruth.offset_Pa_per_V), kStandardErrors * law.offset_se_Pa_per_V);
+  // The degrees of freedom: 3 x 400 samples less a, b, tau.
+  EXPECT_EQ(law.dof, 3.0 * kSamples - 3.0);
+}
+
+}  // namespace
+}  // namespace valvemap
