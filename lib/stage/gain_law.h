@@ -21,6 +21,8 @@ inline constexpr double kSameSupplyFraction = 0.02;
 struct GainLaw {
   // a and b are determined (two or more supply settings).
   bool separable = true;
+  // Held from a given law (sysid step --gain-law): not fitted here, errors 0, no interval.
+  bool held = false;
   double slope_per_V = 0.0;      // a
   double offset_Pa_per_V = 0.0;  // b
   double slope_se_per_V = 0.0;   // standard errors (signal/parameter_covariance.h)

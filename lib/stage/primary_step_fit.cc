@@ -164,6 +164,7 @@ Expected<PrimaryStepFit> FitPrimaryStep(const std::vector<StageRecord>& runs, co
   if (form == Gain::kLaw || form == Gain::kHeldLaw) {
     law.slope_per_V = p[0];
     law.offset_Pa_per_V = p[1];
+    law.held = form == Gain::kHeldLaw;
     if (form == Gain::kLaw && u) {
       law.slope_se_per_V = u->standard_errors[0];
       law.offset_se_Pa_per_V = u->standard_errors[1];

@@ -34,6 +34,10 @@ nlohmann::ordered_json GainLawJson(const GainLaw& law) {
   json["offset_Pa_per_V"] = law.offset_Pa_per_V;
   json["slope_se_per_V"] = law.slope_se_per_V;
   json["offset_se_Pa_per_V"] = law.offset_se_Pa_per_V;
+  if (law.held) {
+    json["held"] = true;
+    return json;
+  }
   json["slope_ci95_per_V"] = Interval(law.slope_per_V, law.slope_half_width_95_per_V);
   json["offset_ci95_Pa_per_V"] = Interval(law.offset_Pa_per_V, law.offset_half_width_95_Pa_per_V);
   json["dof"] = law.dof;

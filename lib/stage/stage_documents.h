@@ -3,7 +3,7 @@
 // valvemap/primary-stage/1 (sysid static / step --stage primary)
 //   gain_law          {separable, slope_per_V (a), offset_Pa_per_V (b), slope_se_per_V,
 //                      offset_se_Pa_per_V, slope_ci95_per_V, offset_ci95_Pa_per_V [low, high], dof,
-//                      [r_squared]}: K_p = a Ps + b [Pa/V] (eq 2.17); not separable (one supply
+//                      [r_squared]} (held from --gain-law: held true, errors 0, no interval): K_p = a Ps + b [Pa/V] (eq 2.17); not separable (one supply
 //                      setting): slope_per_V and offset_Pa_per_V null, note, supply_Pa,
 //                      gain_Pa_per_V (K_p there), gain_se_Pa_per_V, gain_ci95_Pa_per_V, dof
 //   tau_s, [tau_se_s, tau_ci95_s], delay_s, pole_rad_s    first-order dynamics (eq 2.19; step only)
