@@ -7,6 +7,7 @@
 #include <cmath>
 #include <iostream>
 #include <random>
+#include <span>
 
 #include "signal/parameter_covariance.h"
 #include "stage/lti_simulation.h"
@@ -38,10 +39,11 @@ constexpr double kMinCoverage = 0.90, kMaxCoverage = 0.98;
 constexpr double kMinSpreadRatio = 0.8, kMaxSpreadRatio = 1.25;
 
 // Noise: white Gaussian, or AR(1) e_k = rho e_{k-1} + w_k with the same marginal sd.
-std::vector<StageRecord> Records(std::mt19937& random, double ar_coefficient) {
+std::vector<StageRecord> Records(std::mt19937& random, double ar_coefficient,
+                                 std::span<const double> supplies = kSupplies_Pa) {
   std::normal_distribution<double> white(0.0, kPressureNoise_Pa * std::sqrt(1.0 - ar_coefficient * ar_coefficient));
   std::vector<StageRecord> records;
-  for (double supply : kSupplies_Pa) {
+  for (double supply : supplies) {
     StageRecord record;
     record.name = "mc";
     record.ts_s = kSamplePeriod_s;
@@ -84,11 +86,14 @@ struct Row {
   }
 };
 
-// The gain law fitted directly (a, b, tau free) over kRealisations; rows a, b, tau.
-std::vector<Row> MonteCarlo(unsigned seed, double ar_coefficient, bool free_gain) {
+// Fits over kRealisations: rows a, b, tau (the gain law fitted directly, or through free
+// per-run gains); with `one_setting`, every record at 4.48 MPa and rows K_p there, tau.
+std::vector<Row> MonteCarlo(unsigned seed, double ar_coefficient, bool free_gain, bool one_setting = false) {
+  constexpr double kOneSetting_Pa[] = {4.48e6, 4.48e6, 4.48e6};
   std::vector<Row> rows{{"a [1/V]", kTruth.slope_per_V, {}, {}, 0},
                         {"b [Pa/V]", kTruth.offset_Pa_per_V, {}, {}, 0},
                         {"tau [s]", kTruth.tau_s, {}, {}, 0}};
+  if (one_setting) rows = {{"K_p(4.48 MPa) [Pa/V]", kTruth.GainAt(4.48e6), {}, {}, 0}, rows[2]};
   std::mt19937 random(seed);
   PrimaryStepOptions options;
   options.remove_mains = false;  // white or AR noise, no hum: the covariance alone is tested
@@ -96,17 +101,25 @@ std::vector<Row> MonteCarlo(unsigned seed, double ar_coefficient, bool free_gain
   // The records settle by construction (19 time constants); the drift check, meant for rig
   // records, would reject realisations whose short settle window the noise tilts.
   options.features.settle_tolerance = kSettleTolerance;
+  double inflation = 0.0;
   for (int k = 0; k < kRealisations; ++k) {
-    const Expected<PrimaryStepFit> fit = FitPrimaryStep(Records(random, ar_coefficient), options);
-    EXPECT_TRUE(fit.has_value() && fit->fit.converged && fit->fit.uncertainty && fit->gain_law.separable)
+    const Expected<PrimaryStepFit> fit =
+        FitPrimaryStep(one_setting ? Records(random, ar_coefficient, kOneSetting_Pa) : Records(random, ar_coefficient), options);
+    EXPECT_TRUE(fit.has_value() && fit->fit.converged && fit->fit.uncertainty && fit->gain_law.separable != one_setting)
         << (fit ? fit->fit.report : fit.error().message);
     if (!fit || !fit->fit.uncertainty) continue;
     const GainLaw& law = fit->gain_law;
     const std::size_t tau = fit->parameter_names.size() - 1;
-    rows[0].Add(law.slope_per_V, law.slope_se_per_V, law.slope_half_width_95_per_V);
-    rows[1].Add(law.offset_Pa_per_V, law.offset_se_Pa_per_V, law.offset_half_width_95_Pa_per_V);
-    rows[2].Add(fit->model.tau_s, fit->fit.uncertainty->standard_errors[tau], fit->fit.uncertainty->half_width_95[tau]);
+    if (one_setting) {
+      rows[0].Add(law.gain_Pa_per_V, law.gain_se_Pa_per_V, law.gain_half_width_95_Pa_per_V);
+    } else {
+      rows[0].Add(law.slope_per_V, law.slope_se_per_V, law.slope_half_width_95_per_V);
+      rows[1].Add(law.offset_Pa_per_V, law.offset_se_Pa_per_V, law.offset_half_width_95_Pa_per_V);
+    }
+    rows.back().Add(fit->model.tau_s, fit->fit.uncertainty->standard_errors[tau], fit->fit.uncertainty->half_width_95[tau]);
+    inflation += fit->fit.uncertainty->variance_inflation / kRealisations;
   }
+  std::cout << "mean variance inflation " << inflation << "\n";
   return rows;
 }
 
@@ -124,6 +137,10 @@ void ExpectCalibrated(const std::vector<Row>& rows, const std::string& label) {
 TEST(GainLawUncertaintyTest, WhiteNoiseGainLawFit) { ExpectCalibrated(MonteCarlo(2026, 0.0, false), "gain law, white"); }
 
 TEST(GainLawUncertaintyTest, WhiteNoiseLawThroughFreeGains) { ExpectCalibrated(MonteCarlo(2027, 0.0, true), "free gains, white"); }
+
+TEST(GainLawUncertaintyTest, WhiteNoiseOneSettingGain) {
+  ExpectCalibrated(MonteCarlo(2029, 0.0, false, true), "one setting, white");
+}
 
 // AR(1) noise with rho = 0.6: uncorrected, the errors would be sqrt((1 + rho) / (1 - rho)) = 2
 // times too small; the effective-sample-size inflation restores them.
