@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "stage/stage_documents.h"
 #include "stage/thesis_parameters.h"
 #include "sysid/fit_command.h"
 #include "sysid/step_command.h"
@@ -170,9 +171,16 @@ TEST(SysidStepCommandTest, OnePressureStepsReportTheNonSeparablePairAndTheDeterm
   EXPECT_EQ(table.str().find("gain law: a ="), std::string::npos) << table.str();  // never a and b
 
   options.output_options.json = true;
+  options.output_options.output_path = (std::filesystem::temp_directory_path() / "valvemap_sysid_one_setting.json").string();
   std::ostringstream json;
   ASSERT_EQ(RunStep(options, json), 0);
   const nlohmann::json law = nlohmann::json::parse(json.str())["gain_law"];
+  // Read back (--gain-law, --primary): K_p valid at that pressure only.
+  const Expected<PrimaryStageModel> model = ReadPrimaryStage(options.output_options.output_path, true);
+  ASSERT_TRUE(model.has_value()) << model.error().message;
+  EXPECT_EQ(model->slope_per_V, 0.0);
+  EXPECT_EQ(model->offset_Pa_per_V, law["gain_Pa_per_V"].get<double>());
+  EXPECT_EQ(model->supply_min_Pa, model->supply_max_Pa);
   EXPECT_EQ(law["separable"], false);
   EXPECT_TRUE(law["slope_per_V"].is_null());
   EXPECT_TRUE(law["offset_Pa_per_V"].is_null());

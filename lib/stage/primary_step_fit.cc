@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
-#include <set>
 
 #include "signal/parameter_covariance.h"
 #include "stage/gain_law.h"

@@ -309,8 +309,9 @@ Expected<PrimaryStageModel> ReadPrimaryStage(const std::string& path, bool need_
   const nlohmann::ordered_json& law = document->contains("gain_law") ? (*document)["gain_law"] : nlohmann::ordered_json();
   const std::optional<double> a = Number(law, "slope_per_V"), b = Number(law, "offset_Pa_per_V");
   // A law not separable (one supply setting) holds K_p at that pressure: a = 0, b = K_p there.
-  const std::optional<double> one_gain = law.is_object() && law.value("separable", true) == false
-                                             ? Number(law, "gain_Pa_per_V") : std::nullopt;
+  const bool not_separable = law.is_object() && law.contains("separable") && law["separable"].is_boolean() &&
+                            !law["separable"].get<bool>();
+  const std::optional<double> one_gain = not_separable ? Number(law, "gain_Pa_per_V") : std::nullopt;
   if (!(a && b) && !one_gain) {
     return BadInput(path + ": expected gain_law.slope_per_V and gain_law.offset_Pa_per_V numbers "
                     "(or gain_law.gain_Pa_per_V of a law not separable)");
