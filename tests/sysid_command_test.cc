@@ -12,6 +12,7 @@
 #include "stage/thesis_parameters.h"
 #include "sysid/fit_command.h"
 #include "sysid/step_command.h"
+#include "sysid/sysid_common.h"
 #include "tolerance.h"
 
 namespace valvemap {
@@ -191,6 +192,21 @@ TEST(SysidStepCommandTest, OnePressureStepsReportTheNonSeparablePairAndTheDeterm
   const double low = law["gain_ci95_Pa_per_V"][0], high = law["gain_ci95_Pa_per_V"][1];
   EXPECT_TRUE(testing::IsNearRelative(0.5 * (low + high), law["gain_Pa_per_V"].get<double>(), 1e-12, "CI centre"));
   EXPECT_GT(0.5 * (high - low), law["gain_se_Pa_per_V"].get<double>());
+}
+
+// What `sysid step` reports (exit 1, no document) when the shared check finds a weak direction.
+TEST(SysidStepCommandTest, UndeterminedParametersAreAFailedCheckNamingTheDirection) {
+  ResponseFit fit;
+  fit.identifiability.identifiable = false;
+  fit.identifiability.reciprocal_condition = 0.0;
+  fit.identifiability.unidentifiable = "+0.71 k1 -0.71 k2";
+  const std::optional<Error> error = sysid::Undetermined(fit);
+  ASSERT_TRUE(error.has_value());
+  EXPECT_EQ(error->kind, Error::Kind::kCheckFailed);
+  EXPECT_EQ(error->message,
+            "check failed: the data do not determine every parameter: singular value ratio 0 < 1e-07 along +0.71 k1 -0.71 k2");
+  fit.identifiability.identifiable = true;
+  EXPECT_FALSE(sysid::Undetermined(fit).has_value());
 }
 
 TEST(SysidStepCommandTest, UnknownStageIsAUsageError) {
