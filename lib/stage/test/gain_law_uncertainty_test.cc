@@ -32,7 +32,7 @@ constexpr std::size_t kStepSample = 20;
 constexpr double kStep_V = 2.0;
 constexpr double kSettleTolerance = 0.2;
 
-// Issue "Done when" bands: a 95 % interval covers the truth in 90-98 % of 200 realisations
+// The acceptance bands (README "sysid", uncertainty): a 95 % interval covers the truth in 90-98 % of 200 realisations
 // (binomial sd 1.5 points at 95 %), spread / mean SE within 0.8-1.25 (the sample sd of 200 is
 // itself known to 5 %).
 constexpr double kMinCoverage = 0.90, kMaxCoverage = 0.98;
@@ -149,7 +149,7 @@ TEST(GainLawUncertaintyTest, CorrelatedNoiseIsCorrectedByTheEffectiveSampleSize)
 }
 
 // One realisation of longer records: a and b recovered within 3 of their reported standard
-// errors and within the issue-6 2 % of the truth.
+// errors and within the 2 % of the simulated-rig acceptance (README "sysid": a, b within 2 %).
 TEST(GainLawUncertaintyTest, MultiPressureStepsRecoverAAndB) {
   std::mt19937 random(99);
   std::vector<StageRecord> records = Records(random, 0.0);
