@@ -8,9 +8,11 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "stage/stage_documents.h"
 #include "stage/thesis_parameters.h"
 #include "sysid/fit_command.h"
 #include "sysid/step_command.h"
+#include "sysid/sysid_common.h"
 #include "tolerance.h"
 
 namespace valvemap {
@@ -146,6 +148,65 @@ TEST(SysidStepCommandTest, ValidationRunsAreReported) {
   // The same first-order spool in a longer record: the model fitted on the first reproduces it.
   EXPECT_GT(doc["validation"][0]["fit_pct"].get<double>(), 99.0);
   EXPECT_EQ(doc["schema"], "valvemap/main-stage/1");
+}
+
+// The bundled primary-stage steps (data/sim-primary, the default rig) are all at the one
+// supply setting 4.48 MPa (record means 4.4796, 4.4801, 4.4798 MPa). A law through them used to
+// print a = 8.19 /V, b = -3.65e7 Pa/V; only K_p there is determined. The default rig's K_p(4.48
+// MPa) = 1.58e-2 x 4.48e6 + 1.23e5 = 1.938e5 Pa/V (eq 2.17); its command play lowers the
+// effective gain of small steps (sysid_sim_test.cc), 1.9 % on the mean of the three, so 3 %.
+constexpr double kBundledGainTolerance = 0.03;
+
+TEST(SysidStepCommandTest, OnePressureStepsReportTheNonSeparablePairAndTheDeterminedGain) {
+  const std::string folder = std::string(VALVEMAP_SOURCE_DIR) + "/data/sim-primary/";
+  StepCommandOptions options;
+  options.stage = "primary";
+  options.files = {folder + "primary-step_0.5V.csv", folder + "primary-step_1.5V.csv", folder + "primary-step_3V.csv"};
+  options.free_gain = true;
+  std::ostringstream table;
+  ASSERT_EQ(RunStep(options, table), 0);
+  EXPECT_NE(table.str().find("\n  a and b are not separable: every step is at Ps = 4.48 MPa; K_p(4.48 MPa) = 1.90e+05 "
+                             "Pa/V is determined\n"),
+            std::string::npos)
+      << table.str();
+  EXPECT_EQ(table.str().find("gain law: a ="), std::string::npos) << table.str();  // never a and b
+
+  options.output_options.json = true;
+  options.output_options.output_path = (std::filesystem::temp_directory_path() / "valvemap_sysid_one_setting.json").string();
+  std::ostringstream json;
+  ASSERT_EQ(RunStep(options, json), 0);
+  const nlohmann::json law = nlohmann::json::parse(json.str())["gain_law"];
+  // Read back (--gain-law, --primary): K_p valid at that pressure only.
+  const Expected<PrimaryStageModel> model = ReadPrimaryStage(options.output_options.output_path, true);
+  ASSERT_TRUE(model.has_value()) << model.error().message;
+  EXPECT_EQ(model->slope_per_V, 0.0);
+  EXPECT_EQ(model->offset_Pa_per_V, law["gain_Pa_per_V"].get<double>());
+  EXPECT_EQ(model->supply_min_Pa, model->supply_max_Pa);
+  EXPECT_EQ(law["separable"], false);
+  EXPECT_TRUE(law["slope_per_V"].is_null());
+  EXPECT_TRUE(law["offset_Pa_per_V"].is_null());
+  const double truth = thesis::kPrimaryGainSlope_per_V * 4.48e6 + thesis::kPrimaryGainOffset_Pa_per_V;
+  EXPECT_TRUE(testing::IsNearRelative(law["gain_Pa_per_V"].get<double>(), truth, kBundledGainTolerance, "K_p [Pa/V]"));
+  EXPECT_TRUE(testing::IsNearRelative(law["supply_Pa"].get<double>(), 4.48e6, 1e-3, "Ps [Pa]"));
+  // The interval is centred on K_p and wider than one standard error.
+  const double low = law["gain_ci95_Pa_per_V"][0], high = law["gain_ci95_Pa_per_V"][1];
+  EXPECT_TRUE(testing::IsNearRelative(0.5 * (low + high), law["gain_Pa_per_V"].get<double>(), 1e-12, "CI centre"));
+  EXPECT_GT(0.5 * (high - low), law["gain_se_Pa_per_V"].get<double>());
+}
+
+// What `sysid step` reports (exit 1, no document) when the shared check finds a weak direction.
+TEST(SysidStepCommandTest, UndeterminedParametersAreAFailedCheckNamingTheDirection) {
+  ResponseFit fit;
+  fit.identifiability.identifiable = false;
+  fit.identifiability.reciprocal_condition = 0.0;
+  fit.identifiability.unidentifiable = "+0.71 k1 -0.71 k2";
+  const std::optional<Error> error = sysid::Undetermined(fit);
+  ASSERT_TRUE(error.has_value());
+  EXPECT_EQ(error->kind, Error::Kind::kCheckFailed);
+  EXPECT_EQ(error->message,
+            "check failed: the data do not determine every parameter: singular value ratio 0 < 1e-07 along +0.71 k1 -0.71 k2");
+  fit.identifiability.identifiable = true;
+  EXPECT_FALSE(sysid::Undetermined(fit).has_value());
 }
 
 TEST(SysidStepCommandTest, UnknownStageIsAUsageError) {
