@@ -232,7 +232,9 @@ TEST(OrificeFitFixTest, AHeldValueOffTheTruthComesOutExactly) {
   ASSERT_TRUE(fit.has_value());
   EXPECT_EQ(fit->model.c[0], 1.25 * thesis::kOptimizedCoefficients[0]);
   for (const FitStart& start : fit->starts) {
-    if (start.available) EXPECT_EQ(start.refined_c[0], *options.fixed[0]) << start.name;
+    if (start.available) {
+      EXPECT_EQ(start.refined_c[0], *options.fixed[0]) << start.name;
+    }
   }
 }
 

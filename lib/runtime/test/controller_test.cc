@@ -246,7 +246,6 @@ TEST(FeedforwardControllerTest, RetractionIsCheckedAgainstTheMeterOutZone) {
 // Preview: the caller passes the desired velocity at t + preview_s; the kinematics (eq 4.21) are
 // evaluated at the angle the arm reaches by then, theta + preview_s w_d, kept inside the range.
 TEST(FeedforwardControllerTest, PreviewEvaluatesTheKinematicsAheadAndZeroIsTheThesisController) {
-  const ModifiedOrifice model = ThesisOrifice();
   const ArmGeometry g = TestArmGeometry();
   vm_feedforward_controller c = ThesisMapController();
   const double w = 0.2, theta = 0.1, preview = 0.06;
