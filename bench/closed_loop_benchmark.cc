@@ -1,4 +1,4 @@
-// valvesim lffc speed (issue 8: keep the whole matrix run fast): one constant-velocity case and
+// valvesim lffc speed (the closed-loop and regression acceptance: keep the whole matrix run fast): one constant-velocity case and
 // the whole Sec. 5.5 matrix, the runtime's LFFC in the loop on the cylinder circuit at 1 ms with
 // 10 hydraulic substeps, on the exact-map loop of lib/proof/test/loop_fixture.h.
 #include <benchmark/benchmark.h>

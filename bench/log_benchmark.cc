@@ -1,4 +1,4 @@
-// Ingestion speed (issue 2): a 1,000,000-row, 6-column rig recording must load in under 1 s.
+// Ingestion speed (the log-ingestion acceptance): a 1,000,000-row, 6-column rig recording must load in under 1 s.
 // The file is written once into a temporary folder by FormatRecording, in rig units (ms, mm,
 // bar, L/min, V, degC) with the digits a rig logger writes, so every cell goes through the
 // number parser and a unit conversion.

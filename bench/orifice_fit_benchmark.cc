@@ -1,4 +1,4 @@
-// valvemap fit --samples in-process (issue 4 performance table): 1e3..1e6 samples of the
+// valvemap fit --samples in-process (the performance table of the map fit): 1e3..1e6 samples of the
 // thesis large-flow law (orifice/test/synthetic_flow.h), 2 % multiplicative noise, full
 // x-by-dP grid, all six coefficients identifiable. One thread. The whole fit is timed: starts,
 // simplex, Ceres, identifiability, covariance, band and every baseline.
@@ -23,7 +23,7 @@ namespace {
 
 testing::SyntheticFlowOptions BenchmarkCase() {
   testing::SyntheticFlowOptions o;
-  o.noise_rel = 0.02;          // issue 4 benchmark case
+  o.noise_rel = 0.02;          // the map fit's benchmark case
   o.spike_probability = 0.0;
   return o;
 }

@@ -1,4 +1,4 @@
-// valvemap regress throughput (issue 8): the bundled manifest's seven pipeline cases (fit, zone,
+// valvemap regress throughput (the closed-loop and regression acceptance): the bundled manifest's seven pipeline cases (fit, zone,
 // sysid static / primary step / main step, valve plant + design, export + golden; 22 tool runs)
 // with --jobs 1 and --jobs 2. The tools run as child processes, so the figure is wall time
 // (UseRealTime): on 2 cores --jobs 2 should take clearly less than --jobs 1.

@@ -1,4 +1,4 @@
-// The C runtime's per-call costs (issue 7: inverse map < 100 ns, MRC step < 20 ns) and, beside
+// The C runtime's per-call costs (the controller-export acceptance: inverse map < 100 ns, MRC step < 20 ns) and, beside
 // them, the thesis's first-order inverse: how many control periods it needs.
 #include <benchmark/benchmark.h>
 

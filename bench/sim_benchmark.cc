@@ -1,4 +1,4 @@
-// valvesim speed: a 60 s main-stage step at the 1 kHz control rate (issue 3: well under 1 s),
+// valvesim speed: a 60 s main-stage step at the 1 kHz control rate (the virtual-rig acceptance: well under 1 s),
 // in-process (SimulateMainStep, recording at 1 kHz too), and the cylinder circuit for scale.
 #include <benchmark/benchmark.h>
 

@@ -1,4 +1,4 @@
-// Issue 6 speed goal: fitting a 100 s, 1 kHz main-stage step record (1e5 samples) takes under
+// The sysid speed goal: fitting a 100 s, 1 kHz main-stage step record (1e5 samples) takes under
 // 0.2 s. The record: the thesis's main stage (eq 2.35) driven by a 30 kPa step of measured
 // activation pressure, 2 um LVDT noise (fixed seed); m and k fixed, beta fitted, as in the
 // thesis. A second case fits through the primary stage (third-order plant, eq 2.36).

@@ -1,4 +1,4 @@
-// Zone mapping speed (issue 5): 1,000,000 samples must map in under 1 s. The samples are ten
+// Zone mapping speed (the zone acceptance): 1,000,000 samples must map in under 1 s. The samples are ten
 // static runs of 100,000 samples each (spool held, pressure drop swept 0.5..6 MPa) from a model
 // that is exact below 3 MPa and 25 % low above, 1 % seeded meter noise: every sample is binned,
 // every cell gets its mean and 95th percentile, the mask is cleaned, traced and boxed.

@@ -29,7 +29,7 @@ valvemap_add_test(NAME fit_command_test
   SOURCES fit_command_test.cc
   DEPS valvemap_valvemap_commands valvemap::sim)
 
-# valvemap regress (issue 8) runs the tools as child processes: they must be built, and the test
+# valvemap regress (the closed-loop and regression acceptance) runs the tools as child processes: they must be built, and the test
 # finds them in the build's apps directory.
 valvemap_add_test(NAME regress_command_test
   SOURCES regress_command_test.cc

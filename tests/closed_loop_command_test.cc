@@ -1,4 +1,4 @@
-// valvesim mrc-step and lffc through the tool's dispatch (issue 8): the JSON fields CI reads,
+// valvesim mrc-step and lffc through the tool's dispatch (the closed-loop and regression acceptance): the JSON fields CI reads,
 // determinism, the PNG and CSV outputs, and exit codes for bad input and bad usage.
 #include <gtest/gtest.h>
 
@@ -49,7 +49,7 @@ class ClosedLoopCommand : public ::testing::Test {
   proof::LoopDocuments documents_;
 };
 
-// The fields a CI check reads (issue 8): cases[] with name, mean_rsre_pct, in_zone, and
+// The fields a CI check reads (the closed-loop and regression acceptance): cases[] with name, mean_rsre_pct, in_zone, and
 // thesis_pct exactly where the thesis prints one.
 TEST_F(ClosedLoopCommand, LffcJsonFields) {
   std::string printed;

@@ -1,4 +1,4 @@
-// sysid design and valvemap export through their Run... functions (issue 7): the controller
+// sysid design and valvemap export through their Run... functions (the controller-export acceptance): the controller
 // document's fields for the thesis's corner plants, the header and golden vectors, exit codes
 // and pinned messages for bad input.
 #include <gtest/gtest.h>
@@ -26,7 +26,7 @@ namespace {
 
 using testing::IsNearRelative;
 
-constexpr double kThesisTolerance = 0.01;  // issue 7: the thesis's table to 1 %
+constexpr double kThesisTolerance = 0.01;  // the controller-export acceptance: the thesis's table to 1 %
 
 class TempDir {
  public:

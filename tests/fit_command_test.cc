@@ -1,4 +1,4 @@
-// valvemap fit / predict / invert through their Run... functions (issue 4): the fit on the rig
+// valvemap fit / predict / invert through their Run... functions (the map-fit acceptance): the fit on the rig
 // simulator's physical flow law beats the classical orifice by >= 3x and says so; byte-identical
 // outputs; exit codes and pinned messages for bad input; invert and predict agree with the model.
 #include <gtest/gtest.h>
@@ -86,11 +86,11 @@ TEST_F(FitCommandTest, BeatsTheClassicalOrificeOnTheSimulatorAndSaysSo) {
   ASSERT_TRUE(document.has_value()) << document.error().message;
   const double modified = (*document)["fit"]["mean_rsre_pct"].get<double>();
   const double classical = (*document)["baselines"]["turbulent_orifice"]["mean_rsre_pct"].get<double>();
-  // Issue 4: at least 3x lower mean %RSRE than the classical orifice, and the report says so.
+  // The map-fit acceptance: at least 3x lower mean %RSRE than the classical orifice, and the report says so.
   constexpr double kRequiredImprovement = 3.0;
   EXPECT_GE(classical, kRequiredImprovement * modified) << out.str();
   EXPECT_TRUE((*document)["comparison"]["modified_beats_turbulent_3x"].get<bool>());
-  EXPECT_NE(out.str().find("(meets the 3x of issue 4)"), std::string::npos) << out.str();
+  EXPECT_NE(out.str().find("(meets the 3x acceptance)"), std::string::npos) << out.str();
   EXPECT_EQ((*document)["fit"]["weighting"], "relative");
   EXPECT_TRUE((*document)["baselines"]["curve_fit"].contains("mean_rsre_pct"));
 }

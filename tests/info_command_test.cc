@@ -1,5 +1,5 @@
 // valvemap info through its Run... function and the tool's dispatch: exit codes, the JSON
-// fields, the table, -o, --help (issue 2).
+// fields, the table, -o, --help (the log-ingestion acceptance).
 #include <gtest/gtest.h>
 
 #include <algorithm>

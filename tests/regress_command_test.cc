@@ -1,4 +1,4 @@
-// valvemap regress through RunRegress, with the real tools as child processes (issue 8):
+// valvemap regress through RunRegress, with the real tools as child processes (the closed-loop and regression acceptance):
 // THE perturbation test (a flow meter with a 5 % gain error fails the fit case, naming the case
 // and the figure; the same recordings rewritten without the error pass), a bad manifest (exit 3,
 // file:line:column), a failed step (its stderr in the message), --jobs and --shard giving the
@@ -24,7 +24,7 @@ namespace fs = std::filesystem;
 using testing::CerrCapture;
 using testing::ReadAll;
 
-// The flow meter's gain error of the perturbation test (issue 8: "a flow meter with 5 % gain
+// The flow meter's gain error of the perturbation test (the closed-loop and regression acceptance: "a flow meter with 5 % gain
 // error").
 constexpr double kMeterGainError = 1.05;
 

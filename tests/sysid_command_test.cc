@@ -21,7 +21,7 @@ namespace {
 const std::string kActuator =
     std::string(VALVEMAP_SOURCE_DIR) + "/data/external/hydraulic-actuator-sjoberg/actuator.csv";
 
-// Issue 6 "Done when": the linear-model level on the Linköping actuator, validation half.
+// The sysid acceptance: the linear-model level on the Linköping actuator, validation half.
 constexpr double kMaxValidationRms = 1.0;
 constexpr double kMinValidationFitPct = 35.0;
 

@@ -1,5 +1,5 @@
 // sysid on the virtual rig's recordings (lib/sim procedures written as CSV, read back through
-// ingestion), against the rig's known parameters: issue 6 "Done when", simulated recordings.
+// ingestion), against the rig's known parameters: the sysid acceptance, simulated recordings.
 // The accuracy targets are checked on a rig whose valve is linear (no command play, no spool
 // friction): the models fitted are linear, and the default rig's friction and play bias an
 // effective gain by design. The default rig is used for what the nonlinearities cause
@@ -22,7 +22,7 @@ namespace {
 
 using testing::IsNearRelative;
 
-// Issue 6 "Done when".
+// The sysid acceptance.
 constexpr double kGainLawTolerance = 0.02;
 constexpr double kTimeConstantTolerance = 0.05;
 constexpr double kDampingTolerance = 0.03;

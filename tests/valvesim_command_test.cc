@@ -1,4 +1,4 @@
-// valvesim through its Run... functions and the tool's dispatch (issue 3): the procedures are
+// valvesim through its Run... functions and the tool's dispatch (the virtual-rig acceptance): the procedures are
 // listed by --help, a procedure writes its CSVs and lists them, bad input and usage exit codes.
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // valvemap zone through its Run... function: exit codes (0 zone, 1 empty zone, 2 bad flag,
 // 3 bad input), pinned messages, the zone.json fields checks rely on, byte-identical outputs
-// (issue 5).
+// (the zone acceptance).
 #include <gtest/gtest.h>
 
 #include <cmath>

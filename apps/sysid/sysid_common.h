@@ -27,7 +27,7 @@ Expected<nlohmann::ordered_json> MakeDocument(const std::string& kind, const std
                                               const std::vector<std::string>& inputs, const nlohmann::json& options,
                                               const nlohmann::ordered_json& body);
 
-// --json and -o FILE. The sysid commands name their output COLUMN --output (issue 6:
+// --json and -o FILE. The sysid commands name their output COLUMN --output (the sysid acceptance:
 // `sysid fit run.csv --input u --output p`), so the document file is -o/--document here instead
 // of cli::AddOutputOptions' -o/--output.
 void AddDocumentOptions(CLI::App& command, cli::OutputOptions& options);

@@ -1,5 +1,5 @@
 // valvemap fit RUN... : fit the modified orifice equation (thesis eq 3.8) to static-flow
-// recordings (issue 4).
+// recordings (the map-fit acceptance).
 //
 //   valvemap fit run.csv ... [--samples] [--branch positive|negative|mirrored] [--edge PA|AT|PB|BT]
 //                [--weighting relative|absolute] [--loss none|huber|cauchy] [--start model.json]

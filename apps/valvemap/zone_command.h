@@ -1,4 +1,4 @@
-// valvemap zone MODEL RUN... : the zone of confidence of a valve map (thesis Sec. 3.3, issue 5).
+// valvemap zone MODEL RUN... : the zone of confidence of a valve map (thesis Sec. 3.3, the zone acceptance).
 //
 //   valvemap zone model.json run.csv ... [--threshold 10] [--statistic mean|p95]
 //                 [--axes dp,q | x,dp] [--grid NxM] [--min-count K] [--max-delay S]

@@ -1,5 +1,5 @@
 # Model-reference spool controller design (thesis Sec. 2.3): reference model, reduction,
-# discretisation, spool-loop gain and the analysis at every corner plant (issue 7).
+# discretisation, spool-loop gain and the analysis at every corner plant (the controller-export acceptance).
 valvemap_add_library(NAME design
   SOURCES controller_design.cc controller_document.cc controller_document_reader.cc step_response.cc
   DEPS valvemap::base valvemap::stage)

@@ -1,4 +1,4 @@
-# The controller artefacts (issue 7): the generated C header for the runtime and its golden
+# The controller artefacts (the controller-export acceptance): the generated C header for the runtime and its golden
 # vectors, from the valve map, zone and controller documents.
 valvemap_add_library(NAME export
   SOURCES runtime_parameters.cc reference_model_lag.cc c_header.cc golden_vectors.cc export_artifacts.cc
@@ -6,7 +6,7 @@ valvemap_add_library(NAME export
        valvemap::runtime)
 
 if(VALVEMAP_BUILD_TESTS)
-  # The golden-vector test of issue 7: export a header from known inputs, compile it with the
+  # The golden-vector test of the controller-export acceptance: export a header from known inputs, compile it with the
   # runtime as C99 and as C++, double and float, and run the golden vectors on each.
   add_executable(write_golden_fixture test/write_golden_fixture.cc)
   target_link_libraries(write_golden_fixture PRIVATE valvemap::export valvemap::kinematics)

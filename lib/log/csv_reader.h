@@ -1,4 +1,4 @@
-// Reading rig CSV recordings (issue 2: Foundation, log ingestion).
+// Reading rig CSV recordings (log ingestion, the first pipeline stage).
 //
 // Format: optional '#' comment lines, among them "# key: value" metadata (recording.h; the unit
 // may follow the number, "650 psi" or "650 [psi]", or the key, "supply pressure [psi]: 650");

@@ -14,7 +14,7 @@ namespace {
 constexpr std::array<const char*, 6> kNames = {"C1", "C2", "C3", "C4", "C5", "C6"};
 constexpr std::array<const char*, 6> kUnits = {"m^2/(s Pa^1.5)", "m^2/(s Pa^1.5)", "1/m",
                                                "m^2/(s Pa^0.5)", "m^2/(s Pa^0.5)", "1/m"};
-// Issue 4: the modified equation must beat the classical orifice's mean %RSRE by this factor.
+// The map-fit acceptance: the modified equation must beat the classical orifice's mean %RSRE by this factor.
 constexpr double kRequiredImprovement = 3.0;
 
 std::string Format(const char* format, auto... values) {
@@ -274,7 +274,7 @@ std::string FitTable(const OrificeFit& fit, const std::vector<FlowPointSource>& 
   row("Nelder-Mead alone", fit.simplex);
   row("Nelder-Mead + Ceres (the fit)", fit.fit);
   const double improvement = Improvement(fit);
-  out << Format("Modified equation vs classical orifice: mean %%RSRE %.3f%% vs %.3f%%, %.1fx better (%s the 3x of issue 4)\n",
+  out << Format("Modified equation vs classical orifice: mean %%RSRE %.3f%% vs %.3f%%, %.1fx better (%s the 3x acceptance)\n",
                 fit.fit.mean_rsre_pct, fit.turbulent.mean_rsre_pct, improvement,
                 improvement >= kRequiredImprovement ? "meets" : "does NOT meet");
 

@@ -129,7 +129,7 @@ Expected<FlowPointSource> AppendFlowPoints(const Recording& recording,
     }
   }
 
-  // Sides (issue 4 item 6). Without --branch the data must be meter-in: the first fitted
+  // Sides (the map-fit acceptance, item 6). Without --branch the data must be meter-in: the first fitted
   // sample at x < 0 is the error. The meter may read signed flow (negative on the meter-out
   // side) or its magnitude, one or the other on each side; on the meter-in side Q > 0.
   const auto negative = [&](std::uint32_t i) { return x[i] < 0.0; };

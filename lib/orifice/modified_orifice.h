@@ -28,7 +28,7 @@ struct OrificeDomain {
   }
 };
 
-// Which side of the spool the model describes (issue 4, directional data).
+// Which side of the spool the model describes (the map-fit acceptance, directional data).
 //  kPositive: meter-in, x > 0 as recorded.
 //  kNegative: meter-out, fitted on |x| of the x < 0 samples (Flow takes |x|, returns Q >= 0).
 //  kMirrored: both sides in one fit, on |x| and |Q|.

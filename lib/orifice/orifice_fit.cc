@@ -339,7 +339,7 @@ OrificeFit FitOnce(const FlowPoints& points, const OrificeFitOptions& options,
   fit.groups = GroupSpoolPositions(points.x_m, options.spool_group_tolerance_m);
   fit.curve_route = FitCurveFitRoute(points, fit.groups);
 
-  // Starts (issue 4 item 2).
+  // Starts (the map-fit acceptance, item 2).
   auto add_start = [&](std::string name, bool available, std::string note,
                        const std::array<double, 6>& c) {
     FitStart start;
@@ -539,7 +539,7 @@ OrificeFit FitOnce(const FlowPoints& points, const OrificeFitOptions& options,
     }
   }
 
-  // Baselines on the same points (issue 4 item 5).
+  // Baselines on the same points (the map-fit acceptance, item 5).
   const std::span<const double> measured = points.q_m3_per_s;
   std::vector<double> predicted;
   auto metrics = [&](const std::array<double, 6>& c) {

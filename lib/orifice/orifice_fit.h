@@ -1,4 +1,4 @@
-// Fitting eq 3.8 to static-flow operating points (issue 4), returning the model plus the
+// Fitting eq 3.8 to static-flow operating points (the map-fit acceptance), returning the model plus the
 // statistics; nothing is modified in place.
 //
 // Route (each stage reported):

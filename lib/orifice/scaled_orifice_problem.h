@@ -1,5 +1,5 @@
 // The least-squares problem of fitting eq 3.8, scaled so every optimiser sees O(1) numbers
-// (issue 4: the SI coefficients span 1e-11 to 1e4).
+// (the map-fit acceptance: the SI coefficients span 1e-11 to 1e4).
 //
 // Scaling: xi = x / x_s, pi = dP / p_s, Q~ = Q / q_s with x_s, p_s, q_s the largest |x|, dP, Q
 // of the data. In these units eq 3.8 reads

@@ -1,4 +1,4 @@
-# Closed-loop proof (issue 8): the runtime's controllers, built from the exported documents, in
+# Closed-loop proof (the closed-loop and regression acceptance): the runtime's controllers, built from the exported documents, in
 # the loop on the virtual rig; the thesis's spool-step and LFFC test matrices, tables and figures.
 valvemap_add_library(NAME proof
   SOURCES step_metrics.cc loop_parameters.cc mrc_step.cc lffc_score.cc lffc_run.cc proof_report.cc

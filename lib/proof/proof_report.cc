@@ -26,7 +26,7 @@ Expected<void> MakeDirectory(const std::string& directory) {
   return {};
 }
 
-// Counts of the target (issue 8): in-zone constant-velocity cases at or under 10 %, sinusoids at
+// Counts of the target (the closed-loop and regression acceptance): in-zone constant-velocity cases at or under 10 %, sinusoids at
 // or under the thesis's figure.
 struct LffcSummary {
   int in_zone = 0, in_zone_ok = 0, sines = 0, sines_ok = 0;

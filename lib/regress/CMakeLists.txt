@@ -1,4 +1,4 @@
-# Batch regression (issue 8): a TOML manifest of cases over recorded data, run as child
+# Batch regression (the closed-loop and regression acceptance): a TOML manifest of cases over recorded data, run as child
 # processes of the tools in parallel, checked against expected figures with tolerances.
 valvemap_add_library(NAME regress
   SOURCES manifest.cc check.cc zone_overlap.cc shard.cc child_process.cc case_run.cc regression.cc

@@ -1,4 +1,4 @@
-// The regression manifest (`valvemap regress`, issue 8): a TOML file of cases, each what a user
+// The regression manifest (`valvemap regress`, the closed-loop and regression acceptance): a TOML file of cases, each what a user
 // would run on the command line (an ordered list of tool invocations in a fresh work directory)
 // followed by checks of the figures the steps wrote, each with its expected value and tolerance.
 //

@@ -1,4 +1,4 @@
-# The virtual rig (issue 3): valve stages, physical flow law, lines, cylinder and arm, supply,
+# The virtual rig (the virtual-rig acceptance): valve stages, physical flow law, lines, cylinder and arm, supply,
 # instruments, and the thesis's procedures. Never links the fitters (ARCHITECTURE.md); takes the
 # thesis's valve numbers from stage/thesis_parameters.h (header only, the one place they live).
 valvemap_add_library(NAME sim

@@ -1,5 +1,5 @@
 # Primary and main stage models of the two-stage valve, the combined plant and its corner
-# plants, LTI simulation by exact discretisation, and the fitters beside them (issue 6).
+# plants, LTI simulation by exact discretisation, and the fitters beside them (the sysid acceptance).
 valvemap_add_library(NAME stage
   SOURCES
     transfer_function.cc lti_simulation.cc fit_quality.cc response_fit.cc

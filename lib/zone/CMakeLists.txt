@@ -1,4 +1,4 @@
-# Zone of confidence (thesis Sec. 3.3, issue 5): %RSRE maps, the zone polygon and rectangle,
+# Zone of confidence (thesis Sec. 3.3, the zone acceptance): %RSRE maps, the zone polygon and rectangle,
 # per-run rectangles, the dynamic check with the line delay removed.
 valvemap_add_library(NAME zone
   SOURCES zone_options.cc bin_axis.cc zone_shape.cc zone_map.cc zone_run.cc zone_analysis.cc
@@ -11,7 +11,7 @@ valvemap_add_test(NAME zone_test
           test/zone_analysis_test.cc
   DEPS valvemap::zone)
 
-# Issue 5's acceptance on the virtual rig: its recordings, the real fitter, the truth columns.
+# The zone acceptance on the virtual rig: its recordings, the real fitter, the truth columns.
 valvemap_add_test(NAME zone_simulated_test
   SOURCES test/simulated_zone_test.cc
   DEPS valvemap::zone valvemap::sim)

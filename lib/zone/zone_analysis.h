@@ -1,4 +1,4 @@
-// The whole zone-of-confidence analysis of issue 5 over a set of recordings:
+// The whole zone-of-confidence analysis of the zone acceptance over a set of recordings:
 //  - the map and zone from the static runs (zone_map.h), on the chosen axes;
 //  - each static run's operating range as a rectangle, pass/fail (thesis Fig. 3.22);
 //  - the dynamic check of each time-varying run (Sec. 3.3.2): the delay between estimated and

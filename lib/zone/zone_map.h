@@ -1,4 +1,4 @@
-// The binned %RSRE map and the zone of confidence it gives (thesis Sec. 3.3.1, issue 5):
+// The binned %RSRE map and the zone of confidence it gives (thesis Sec. 3.3.1, the zone acceptance):
 // samples binned over two axes, per cell the count, mean and 95th percentile of %RSRE; cells
 // with fewer than min_count samples are "no data"; the zone is the cells whose statistic is
 // within the threshold, cleaned, with its boundary polygons and largest rectangle.

@@ -8,7 +8,7 @@
 
 namespace valvemap {
 
-// The plane the zone lives in (issue 5: --axes dp,q | x,dp). dp,q is the thesis's Fig. 3.23.
+// The plane the zone lives in (the zone acceptance: --axes dp,q | x,dp). dp,q is the thesis's Fig. 3.23.
 enum class ZoneAxes {
   kPressureFlow,   // "dp,q": pressure drop dp [Pa] across, flow q [m^3/s] up
   kSpoolPressure,  // "x,dp": spool opening x [m] across, pressure drop dp [Pa] up
@@ -17,7 +17,7 @@ std::string ToString(ZoneAxes axes);
 // kUsage error "expected --axes dp,q or x,dp, got \"...\"".
 Expected<ZoneAxes> ZoneAxesFromString(const std::string& text);
 
-// The per-cell statistic compared with the threshold (issue 5: mean, option 95th percentile).
+// The per-cell statistic compared with the threshold (the zone acceptance: mean, option 95th percentile).
 enum class ZoneStatistic { kMean, kP95 };
 std::string ToString(ZoneStatistic statistic);  // "mean" | "p95"
 Expected<ZoneStatistic> ZoneStatisticFromString(const std::string& text);

@@ -16,9 +16,9 @@
 namespace valvemap::testing {
 namespace {
 
-// Issue 7: the thesis's table to 1 %.
+// The controller-export acceptance: the thesis's table to 1 %.
 constexpr double kThesisTolerance = 0.01;
-// Issue 7: discretised step response equal to the continuous one at the sample instants.
+// The controller-export acceptance: discretised step response equal to the continuous one at the sample instants.
 constexpr double kDiscretisationTolerance = 1e-6;
 
 std::vector<DesignCorner> ThesisCorners() {

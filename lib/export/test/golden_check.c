@@ -2,7 +2,7 @@
  * build would: the same file is compiled as C99 (-std=c99 -pedantic -Werror) and as C++
  * (golden_check.cc), each with vm_real double and float.
  *   golden_check GOLDEN_FILE
- * Tolerances, relative to each record's scale (golden_vectors.h): 4 ulp in double (issue 7);
+ * Tolerances, relative to each record's scale (golden_vectors.h): 4 ulp in double (the controller-export acceptance);
  * 256 ulp in float, i.e. 3.1e-5: the float map's exponent arguments C x carry up to 51 ulp and
  * the reference model's state accumulates a few ulp per period. Exit 0 when every record
  * matches, 1 otherwise (each mismatch printed). */

@@ -1,4 +1,4 @@
-// Every bad-input and bad-option case of the CSV reader, with its exact message (issue 2).
+// Every bad-input and bad-option case of the CSV reader, with its exact message (the log-ingestion acceptance).
 #include <gtest/gtest.h>
 
 #include <string>

@@ -19,7 +19,7 @@ using testing::IsNearRelative;
 
 // Unit conversion is one multiply and one add in double: a few ulp.
 constexpr double kConversionTolerance = 1e-15;
-// Issue 2: a file written in psi / L/min / mm reads back to SI within 1e-12 relative.
+// The log-ingestion acceptance: a file written in psi / L/min / mm reads back to SI within 1e-12 relative.
 constexpr double kRoundTripTolerance = 1e-12;
 
 struct Parsed {

@@ -80,7 +80,7 @@ TEST(ParseUnit, ConvertsEveryDocumentedUnitToSi) {
 }
 
 TEST(ParseUnit, SupplyPressureOf650PsiIs4Point48MPa) {
-  // The metadata example of issue 2: 650 psi = 4.4816e6 Pa (to the 5 digits quoted there).
+  // The metadata example of the log-ingestion acceptance: 650 psi = 4.4816e6 Pa (to the 5 digits quoted there).
   constexpr double kQuotedDigits = 1e-5;
   const Expected<Unit> psi = ParseUnit("psi");
   ASSERT_TRUE(psi.has_value());

@@ -1,4 +1,4 @@
-// Bad input of the fit's ingestion (issue 4 "Done when": dP <= 0 rows, Q < 0, negative x
+// Bad input of the fit's ingestion (the map-fit acceptance: dP <= 0 rows, Q < 0, negative x
 // without --branch), with the messages pinned: file:line:column of the offending cell, counted
 // by hand from the texts below (lines and columns 1-based).
 #include "orifice/flow_points.h"
@@ -127,7 +127,7 @@ TEST(FlowPointsTest, SingleSamplesCarryNoSpreadUntilAWindowMeanArrives) {
   EXPECT_EQ(points.q_m3_per_s[2], 3e-4);
 }
 
-// Issue 4 item 6 as a user expects it (valvesim static-flow start-up): the spool at rest reads
+// The map-fit acceptance, item 6 as a user expects it (valvesim static-flow start-up): the spool at rest reads
 // within the LVDT noise of zero (closed, dropped with a warning) and a start-up transient at
 // x < 0 lies outside every steady window, so neither needs --branch; the two holds are found
 // and their means are the held values.

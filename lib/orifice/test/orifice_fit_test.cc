@@ -20,7 +20,7 @@ using testing::MakeSyntheticSamples;
 using testing::SyntheticFlowOptions;
 
 // RMS relative error of `model` against the noise-free truth on a 25 x 25 grid over the data
-// domain (issue 4: "predicts the noise-free flow over the data domain").
+// domain (the map-fit acceptance: "predicts the noise-free flow over the data domain").
 double RmsRelativeErrorOverDomain(const ModifiedOrifice& model, const std::array<double, 6>& truth) {
   constexpr int kGrid = 25;
   const OrificeDomain& d = model.domain;
@@ -37,7 +37,7 @@ double RmsRelativeErrorOverDomain(const ModifiedOrifice& model, const std::array
   return std::sqrt(sum / (kGrid * kGrid));
 }
 
-// Issue 4, first "Done when": within 1 % RMS relative of the noise-free law.
+// The map-fit acceptance, first "Done when": within 1 % RMS relative of the noise-free law.
 constexpr double kDomainRmsTolerance = 0.01;
 
 TEST(OrificeFitTest, RecoversTheSixCoefficientLawFromEveryStart) {

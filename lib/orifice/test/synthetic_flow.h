@@ -21,7 +21,7 @@ struct SyntheticFlowOptions {
   std::array<double, 6> truth = thesis::kOptimizedCoefficients;
   std::vector<double> x_m = GridX();
   std::vector<double> dp_Pa = GridDp();
-  double noise_rel = 0.015;          // 1.5 % of reading (issue 4, first "Done when")
+  double noise_rel = 0.015;          // 1.5 % of reading (the map-fit acceptance, first "Done when")
   double spike_probability = 1e-3;   // per sample
   double spike_factor = 1.5;         // a spike reads 50 % high
   std::uint64_t seed = 4;            // issue number

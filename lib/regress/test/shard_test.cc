@@ -1,4 +1,4 @@
-// --shard I/N: every case in exactly one shard for N = 1..7 (issue 8), the hash that decides
+// --shard I/N: every case in exactly one shard for N = 1..7 (the closed-loop and regression acceptance), the hash that decides
 // it (FNV-1a 64 reference values; a function of the name alone, so adding cases moves no other
 // case), and bad arguments.
 #include <gtest/gtest.h>

@@ -20,7 +20,7 @@ constexpr int kGrid = 300;  // dense grid: 300 x 300 operating points over the d
 // eq 3.8 in vm_real: the exponent's argument C x (up to |C6| x_max = 51) carries x's rounding
 // error times 51, plus ~8 roundings of the products and sums.
 const double kFlowTolerance = (8.0 + 2.0 * 51.0) * kRealEpsilon;
-// Issue 7: |flow(inverse(q, dp), dp) - q| <= 1e-9 q in double. In float the residual cannot be
+// The controller-export acceptance: |flow(inverse(q, dp), dp) - q| <= 1e-9 q in double. In float the residual cannot be
 // smaller than the rounding of the exponent's argument (51 eps, see above) amplified by the
 // flat slope dQ/dx near the top of the range: 1e-5 is 84 eps (measured 2.5e-7).
 const double kInverseTolerance = kRealIsDouble ? 1e-9 : 1e-5;

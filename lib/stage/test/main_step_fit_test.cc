@@ -16,7 +16,7 @@ namespace {
 
 using testing::IsNearRelative;
 
-// Issue 6 "Done when": damping within 3 % with m, k fixed; dominant pole within 3 %; K_T at the
+// The sysid acceptance: damping within 3 % with m, k fixed; dominant pole within 3 %; K_T at the
 // tested temperatures within 5 %.
 constexpr double kDampingTolerance = 0.03;
 constexpr double kPoleTolerance = 0.03;

@@ -20,7 +20,7 @@ namespace {
 using testing::IsNearAbsolute;
 using testing::IsNearRelative;
 
-// Issue 6 "Done when": a and b within 2 %, tau within 5 %.
+// The sysid acceptance: a and b within 2 %, tau within 5 %.
 constexpr double kGainLawTolerance = 0.02;
 constexpr double kTimeConstantTolerance = 0.05;
 // Thesis repeatability (Sec. 2.2.1): pressure spread about 0.034 MPa; 60 Hz hum (Sec. 2.2.2).

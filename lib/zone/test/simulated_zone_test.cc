@@ -1,4 +1,4 @@
-// Issue 5, done when, on the virtual rig (lib/sim): the zone computed from static-flow
+// The zone acceptance, on the virtual rig (lib/sim): the zone computed from static-flow
 // recordings agrees with the true zone (the recorded operating points where the fitted map is
 // within 10 % of the noise-free flow) with IoU >= 0.8, the per-test rectangles match, and the
 // dynamic check recovers the simulated line delay.
@@ -24,7 +24,7 @@ namespace {
 using valvemap::testing::IsNearAbsolute;
 using valvemap::testing::IsNearRelative;
 
-constexpr double kMinIou = 0.8;  // issue 5
+constexpr double kMinIou = 0.8;  // the zone acceptance
 
 // A simulated run through the real path: CSV text, then ingestion.
 Recording Ingest(const sim::SimulatedRun& run) {
@@ -142,7 +142,7 @@ TEST(SimulatedZoneTest, ZoneAndRunRectanglesMatchTheTruth) {
 // hose (length / wave speed) and the meter's first-order lag; there is no single delay to read
 // off the parameters, so the truth is the delay between the rig's noise-free valve flow
 // (q_valve_true) and the metered flow, and the check must find it, from the map's estimate
-// instead of the true valve flow, within one sample period (issue 5). Physically it lies
+// instead of the true valve flow, within one sample period (the zone acceptance). Physically it lies
 // between the hose delay and the hose delay plus the meter's time constant.
 TEST(SimulatedZoneTest, DynamicCheckFindsTheLineDelay) {
   const Simulated& s = StaticFlow();

@@ -18,7 +18,7 @@ using valvemap::testing::kBreakPressure;
 using valvemap::testing::kFlowNoise;
 using valvemap::testing::kSamplePeriod;
 
-// Issue 5, done when: intersection-over-union with the true zone >= 0.8.
+// The zone acceptance: intersection-over-union with the true zone >= 0.8.
 constexpr double kMinIou = 0.8;
 // A run's rectangle from noisy flows against the noise-free one: at the 1st / 99th percentile
 // 1 % Gaussian meter noise moves the value by about 2.3 sigma; allow 4 sigma = 4 %.
@@ -127,7 +127,7 @@ TEST(AnalyseZoneTest, DynamicCheckRemovesTheLineDelay) {
   ASSERT_TRUE(analysis) << analysis.error().message;
   ASSERT_EQ(analysis->dynamic.size(), 1u);
   const DynamicCheck& check = analysis->dynamic.front();
-  // Issue 5, done when: the delay within one sample period.
+  // The zone acceptance: the delay within one sample period.
   EXPECT_TRUE(IsNearAbsolute(check.delay.delay_s, delay, kSamplePeriod, "delay [s]"));
   EXPECT_TRUE(IsNearAbsolute(*analysis->MedianDelay(), delay, kSamplePeriod, "median delay [s]"));
   EXPECT_GT(check.samples_in_zone, 1000u);
