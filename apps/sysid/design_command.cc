@@ -4,6 +4,7 @@
 #include <memory>
 #include <sstream>
 
+#include "base/json_document.h"
 #include "design/controller_document.h"
 #include "sysid/commands.h"
 #include "sysid/sysid_common.h"
@@ -44,6 +45,10 @@ std::string Table(const ControllerDesign& d) {
     << (d.spool_gain_given ? "" : "  (largest without overshoot at every corner)");
   if (d.spool_integral_V_per_m_s > 0) t << ", I " << sysid::Format(d.spool_integral_V_per_m_s, "V/(m s)");
   t << ", output +-" << sysid::Format(d.options.voltage_limit_V, "V") << "\n";
+  if (d.slew_rate_m_per_s) {
+    t << "spool slew rate   " << sysid::Format(*d.slew_rate_m_per_s, "m/s")
+      << " at the output limit (lowest supply, full primary gain)\n";
+  }
   t << "corners (command -> spool through the whole controller)\n";
   for (const CornerAnalysis& c : d.corners) {
     t << "  " << c.name << ": dominant pole " << sysid::Format(c.dominant_pole_rad_s, "rad/s")
@@ -67,10 +72,16 @@ nlohmann::json ProvenanceOptions(const DesignCommandOptions& o) {
 }  // namespace
 
 int RunDesign(const DesignCommandOptions& options, std::ostream& out) {
-  Expected<std::vector<DesignCorner>> corners = ReadDesignCorners(options.plant_path);
+  Expected<nlohmann::ordered_json> plant = ReadDocument(options.plant_path, "valve-plant", 1);
+  if (!plant) return cli::ReportError(kTool, plant.error());
+  Expected<std::vector<DesignCorner>> corners = DesignCornersFromDocument(*plant, options.plant_path);
   if (!corners) return cli::ReportError(kTool, corners.error());
   Expected<ControllerDesign> design = DesignController(*corners, options.design);
   if (!design) return cli::ReportError(kTool, design.error());
+  Expected<std::optional<double>> slew =
+      SpoolSlewRate_m_per_s(*plant, options.plant_path, options.design.voltage_limit_V);
+  if (!slew) return cli::ReportError(kTool, slew.error());
+  design->slew_rate_m_per_s = *slew;
   Expected<nlohmann::ordered_json> document = sysid::MakeDocument(
       kControllerKind, kTool, {options.plant_path}, ProvenanceOptions(options), ControllerBody(*design));
   if (!document) return cli::ReportError(kTool, document.error());

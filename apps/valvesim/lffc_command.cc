@@ -27,6 +27,9 @@ cli::Runner SetupLffcCommand(CLI::App& tool) {
   command->add_flag("--no-preview{false}", options->loop.preview,
                     "Give the controller the desired velocity now, not the reference model's lag ahead (the "
                     "thesis's controller; default: preview, and each case also without it)");
+  command->add_flag("--no-reversal-lead{false}", options->loop.reversal_lead,
+                    "With preview, do not send the spool across the overlap ahead of a reversal (the "
+                    "controller's reversal_lead_s; default: it does)");
   command->add_option("--case", options->case_names, "Run only these cases (names as in the table). Repeatable");
   command->add_option("--plot", options->plot_directory,
                       "Write one PNG per case (desired vs measured angular velocity) into this folder");
@@ -72,6 +75,7 @@ int RunLffc(const LffcCommandOptions& options, std::ostream& out) {
       MakeProvenance(kTool, inputs->input_files,
                      {{"seed", options.loop.seed}, {"temperature_degC", options.loop.temperature_degC},
                       {"preview", options.loop.preview},
+                      {"reversal_lead", options.loop.reversal_lead},
                       {"meter_out_bias_m", options.documents.meter_out_bias_m},
                       {"rig", options.rig_path.empty() ? "default" : options.rig_path}, {"cases", options.case_names}});
   if (!provenance) return cli::ReportError(kTool, provenance.error());

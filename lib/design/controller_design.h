@@ -79,6 +79,10 @@ struct ControllerDesign {
   bool spool_gain_given = false;
   double spool_integral_V_per_m_s = 0.0;
   std::vector<CornerAnalysis> corners;
+  // The spool's speed at the voltage limit [m/s] (SpoolSlewRate_m_per_s of the plant document;
+  // the corners do not carry it): what bounds a reversal's crossing of the overlap. Absent when
+  // the plant document lacks the stage models.
+  std::optional<double> slew_rate_m_per_s;
 };
 
 // The design above. kBadInput when the corners are not usable (fewer than one, non-constant

@@ -58,6 +58,7 @@ nlohmann::ordered_json ControllerBody(const ControllerDesign& design) {
       {"integral_V_per_m_s", design.spool_integral_V_per_m_s},
       {"voltage_min_V", -options.voltage_limit_V},
       {"voltage_max_V", options.voltage_limit_V}};
+  if (design.slew_rate_m_per_s) body["spool_loop"]["slew_rate_m_per_s"] = *design.slew_rate_m_per_s;
   body["corners"] = nlohmann::ordered_json::array();
   for (const CornerAnalysis& corner : design.corners) body["corners"].push_back(Corner(corner));
   return body;

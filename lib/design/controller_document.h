@@ -14,13 +14,15 @@
 //                               reference model, x_ref = c z, z+ = a z + b r
 //   spool_loop                 {proportional_V_per_m, proportional_source "given" |
 //                               "largest without overshoot at every corner",
-//                               integral_V_per_m_s, voltage_min_V, voltage_max_V}
+//                               integral_V_per_m_s, voltage_min_V, voltage_max_V,
+//                               slew_rate_m_per_s (optional: SpoolSlewRate_m_per_s)}
 //   corners[]                  {name, numerator, denominator, spool_loop_poles_rad_s,
 //                               dominant_pole_rad_s, settling_time_s, steady_state_ratio}:
 //                               the whole controller, command -> spool, at that corner
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,6 +41,16 @@ Expected<std::vector<DesignCorner>> ReadDesignCorners(const std::string& path);
 Expected<std::vector<DesignCorner>> DesignCornersFromDocument(const nlohmann::ordered_json& document,
                                                               const std::string& path);
 
+// The spool's speed at the voltage limit from a valve-plant document's stage models [m/s]: the
+// pilot force at full primary gain (K_T = 1: the temperature eq 2.17 was measured at, Sec.
+// 2.2.2.1) over the main stage's damping, V_max K_p(Ps) A_p / beta* (eq 2.36 at rest: the mass,
+// the primary lag and the spring, 3720 N/m x 1.3 mm = 5 N against ~130 N, neglected), at the
+// lowest supply of its operating range, where the spool is slowest. nullopt when the document has
+// no primary, main or operating_range (stage fits of another origin); kBadInput "path: field:
+// expected ..." when they are malformed or give no positive speed.
+Expected<std::optional<double>> SpoolSlewRate_m_per_s(const nlohmann::ordered_json& plant_document,
+                                                      const std::string& path, double voltage_limit_V);
+
 // The document's fields after schema and provenance.
 nlohmann::ordered_json ControllerBody(const ControllerDesign& design);
 
@@ -52,6 +64,7 @@ struct ControllerParameters {
   double integral_V_per_m_s = 0.0;
   double voltage_min_V = 0.0;
   double voltage_max_V = 0.0;
+  std::optional<double> slew_rate_m_per_s;  // spool_loop/slew_rate_m_per_s, where the document has it
   std::vector<double> reference_numerator;
   std::vector<double> reference_denominator;
 };

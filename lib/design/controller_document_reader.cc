@@ -68,6 +68,32 @@ Expected<std::vector<DesignCorner>> DesignCornersFromDocument(const nlohmann::or
   return corners;
 }
 
+Expected<std::optional<double>> SpoolSlewRate_m_per_s(const nlohmann::ordered_json& plant_document,
+                                                      const std::string& path, double voltage_limit_V) {
+  const char* sections[] = {"primary", "main", "operating_range"};
+  for (const char* section : sections) {
+    if (!plant_document.contains(section)) return std::optional<double>{};
+  }
+  const auto& primary = plant_document["primary"];
+  const auto& main = plant_document["main"];
+  Expected<double> slope = Number(path, primary, "primary", "slope_per_V");
+  if (!slope) return std::unexpected(slope.error());
+  Expected<double> offset = Number(path, primary, "primary", "offset_Pa_per_V");
+  if (!offset) return std::unexpected(offset.error());
+  Expected<double> area = Number(path, main, "main", "pilot_area_m2");
+  if (!area) return std::unexpected(area.error());
+  Expected<double> damping = Number(path, main, "main", "beta_Ns_per_m");
+  if (!damping) return std::unexpected(damping.error());
+  Expected<double> supply = Number(path, plant_document["operating_range"], "operating_range", "supply_min_Pa");
+  if (!supply) return std::unexpected(supply.error());
+  // K_p(Ps) = a Ps + b [Pa/V] (eq 2.17), the pilot pressure per volt at full gain.
+  const double speed = voltage_limit_V * (*slope * *supply + *offset) * *area / *damping;
+  if (!(std::isfinite(speed) && speed > 0.0)) {
+    return BadInput(path + ": primary, main: expected a positive spool speed at the voltage limit (K_p(Ps) A_p / beta*)");
+  }
+  return std::optional<double>{speed};
+}
+
 Expected<ControllerParameters> ReadControllerParameters(const std::string& path) {
   Expected<nlohmann::ordered_json> document = ReadDocument(path, kControllerKind, kControllerVersion);
   if (!document) return std::unexpected(document.error());
@@ -116,6 +142,12 @@ Expected<ControllerParameters> ControllerParametersFromDocument(const nlohmann::
     Expected<double> value = Number(path, spool, "spool_loop", key);
     if (!value) return std::unexpected(value.error());
     *target = *value;
+  }
+  if (spool.is_object() && spool.contains("slew_rate_m_per_s")) {
+    Expected<double> slew = Number(path, spool, "spool_loop", "slew_rate_m_per_s");
+    if (!slew) return std::unexpected(slew.error());
+    if (!(*slew > 0.0)) return BadInput(path + ": spool_loop/slew_rate_m_per_s: expected a positive speed");
+    p.slew_rate_m_per_s = *slew;
   }
   Expected<std::vector<double>> numerator = NumberArray(path, model, "reference_model", "numerator");
   if (!numerator) return std::unexpected(numerator.error());

@@ -1,7 +1,7 @@
 # The controller artefacts (issue 7): the generated C header for the runtime and its golden
 # vectors, from the valve map, zone and controller documents.
 valvemap_add_library(NAME export
-  SOURCES runtime_parameters.cc reference_model_lag.cc c_header.cc golden_vectors.cc export_artifacts.cc
+  SOURCES runtime_parameters.cc reference_model_lag.cc reversal_lead.cc c_header.cc golden_vectors.cc export_artifacts.cc
   DEPS valvemap::base valvemap::orifice valvemap::zone valvemap::design valvemap::stage
        valvemap::runtime)
 

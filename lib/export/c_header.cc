@@ -144,7 +144,12 @@ std::string CHeaderText(const RuntimeParameters& p, const std::string& prefix,
       << "\n/* Preview for vm_feedforward_controller.preview_s [s]: the mean delay of the reference model\n"
       << " * above, T C (I - A)^-2 B / (C (I - A)^-1 B) (runtime/feedforward_controller.h). The caller\n"
       << " * passes the desired angular velocity at t + preview_s; 0 gives the thesis's controller. */\n"
-      << "static const vm_real " << prefix << "_preview_s = " << R(p.preview_s) << ";\n";
+      << "static const vm_real " << prefix << "_preview_s = " << R(p.preview_s) << ";\n"
+      << "\n/* Reversal lead for vm_feedforward_controller.reversal_lead_s [s]: half the time the spool\n"
+      << " * needs at its slew rate (the controller document's) to cross from one edge's opening start to\n"
+      << " * the other's. The caller also passes the desired angular velocity at t + reversal_lead_s;\n"
+      << " * 0: no lead (no slew rate in the controller document, or no overlap). */\n"
+      << "static const vm_real " << prefix << "_reversal_lead_s = " << R(p.reversal_lead_s) << ";\n";
   }
   h << "\n#endif /* " << macro << "_PARAMS_H */\n";
   return h.str();

@@ -3,6 +3,7 @@
 #include "base/provenance.h"
 #include "export/c_header.h"
 #include "export/golden_vectors.h"
+#include "export/reversal_lead.h"
 #include "orifice/orifice_model_file.h"
 
 namespace valvemap {
@@ -50,6 +51,10 @@ Expected<ExportDocuments> ReadExportDocuments(const ExportOptions& options) {
     if (!read) return std::unexpected(read.error());
     SetMeterOutZone(*read, &d.parameters);
     d.inputs.push_back(options.meter_out_zone_path);
+  }
+  // With both edges' maps in place: how far ahead a reversal starts across the overlap.
+  if (d.controller && d.controller->slew_rate_m_per_s) {
+    d.parameters.reversal_lead_s = ReversalLead_s(d.parameters.metering, *d.controller->slew_rate_m_per_s);
   }
   return d;
 }

@@ -40,6 +40,8 @@ struct RuntimeParameters {
                                           // serves both edges
   std::optional<vm_spool_controller> spool_controller;
   double preview_s = 0.0;  // the feedforward's preview: the reference model's lag (0 without a controller)
+  double reversal_lead_s = 0.0;  // the feedforward's reversal lead (reversal_lead.h; 0 without the
+                                 // controller's slew rate)
   bool monotone_branch_cut = false;  // [spool_min_m, spool_max_m] narrower than [0, x_max] (Q falls outside)
 };
 

@@ -192,7 +192,7 @@ Expected<RuntimeParameters> ParseExportedHeader(const std::string& text, const s
     if (!init) return std::unexpected(init.error());
     if (Expected<void> ok = p.Expect(";"); !ok) return std::unexpected(ok.error());
     for (const char* suffix : {"_map", "_metering", "_first_order_inverse", "_zone", "_zone_meter_out",
-                               "_spool_controller", "_preview_s"}) {
+                               "_spool_controller", "_preview_s", "_reversal_lead_s"}) {
       const std::string s = suffix;
       if (name.text.size() > s.size() && name.text.compare(name.text.size() - s.size(), s.size(), s) == 0) {
         declarations[s] = {type.text, *init};
@@ -252,6 +252,12 @@ Expected<RuntimeParameters> ParseExportedHeader(const std::string& text, const s
   if (*preview) {
     if (v = Numbers(p, **preview, 1); !v) return std::unexpected(v.error());
     r.preview_s = (*v)[0];
+  }
+  Expected<const Declaration*> lead = find("_reversal_lead_s", "vm_real");
+  if (!lead) return std::unexpected(lead.error());
+  if (*lead) {
+    if (v = Numbers(p, **lead, 1); !v) return std::unexpected(v.error());
+    r.reversal_lead_s = (*v)[0];
   }
   // {empty, rings, {starts x 8}, {counts x 8}, {dp...}, {q...}, rect x 4}
   const auto read_zone = [&](const Declaration& declaration) -> Expected<vm_zone> {

@@ -5,7 +5,8 @@
 // around them. Recognised: vm_valve_map <prefix>_map, vm_metering <prefix>_metering,
 // vm_first_order_inverse_params <prefix>_first_order_inverse, vm_zone <prefix>_zone (optional),
 // vm_spool_controller <prefix>_spool_controller (optional), vm_real <prefix>_preview_s (optional:
-// the feedforward's preview; 0 when absent, as in headers from before it).
+// the feedforward's preview; 0 when absent, as in headers from before it), vm_real
+// <prefix>_reversal_lead_s (optional, the same way).
 #pragma once
 
 #include <string>

@@ -157,8 +157,9 @@ void SimulateLffcCase(const sim::Rig& rig, const vm_feedforward_controller& para
     const sim::SensorReadings reading = simulator.Sense();
     // The trajectory is planned: its velocity preview_s ahead is known now.
     const double ahead = params.preview_s > 0.0 ? desired_velocity(t + params.preview_s) : desired_velocity(t);
-    const vm_feedforward_input input{ahead, reading.angle_rad, reading.supply_Pa,
-                                     reading.port_a_Pa, reading.tank_Pa, reading.spool_m};
+    const double reversal = params.reversal_lead_s > 0.0 ? desired_velocity(t + params.reversal_lead_s) : ahead;
+    const vm_feedforward_input input{ahead, reading.angle_rad, reading.supply_Pa, reading.port_a_Pa,
+                                     reading.tank_Pa, reading.spool_m, reversal};
     vm_feedforward_output output{};
     vm_feedforward_step(&params, &state, &input, &output);
     simulator.Advance(output.voltage_V);
@@ -199,14 +200,18 @@ LffcResult RunLffcCase(const sim::Rig& rig, const vm_feedforward_controller& con
     if (controller.preview_s > 0.0) params.preview_s = ReferenceModelLag_s(params.spool);
   }
   if (!options.preview) params.preview_s = 0.0;
+  // Reading ahead is the preview's part: without it, no reversal lead either.
+  if (!options.preview || !options.reversal_lead) params.reversal_lead_s = 0.0;
   const LffcScoringRules rules = ScoringRules(options, rig.arm.geometry);
   LffcResult r;
   r.spec = spec;
   r.preview_s = params.preview_s;
+  r.reversal_lead_s = params.reversal_lead_s;
   SimulateLffcCase(rig, params, spec, options, stream, r.trace);
   static_cast<LffcScore&>(r) = Score(r.trace, rules);
   if (params.preview_s > 0.0) {
     params.preview_s = 0.0;
+    params.reversal_lead_s = 0.0;
     LffcTrace without;
     SimulateLffcCase(rig, params, spec, options, stream, without);
     r.without_preview = Score(without, rules);

@@ -8,8 +8,10 @@
 //
 // Preview (runtime/feedforward_controller.h): the desired trajectory of every case is known
 // ahead, so the runner passes the controller the desired angular velocity at t + preview_s, the
-// lag of the reference model the case runs (export/reference_model_lag.h). With preview on, each
-// case also runs without it (same noise stream), and both sets of figures are reported.
+// lag of the reference model the case runs (export/reference_model_lag.h), and at t +
+// reversal_lead_s (export/reversal_lead.h), for the spool to cross the overlap ahead of a
+// reversal. With preview on, each case also runs without either (the thesis's controller, same
+// noise stream), and both sets of figures are reported.
 #pragma once
 
 #include <cstdint>
@@ -57,6 +59,8 @@ struct LffcOptions {
                                     // prints no length)
   std::uint64_t seed = 1;
   bool preview = true;  // command the flow for t + the reference model's lag; false: the thesis's controller
+  bool reversal_lead = true;  // with preview, also send the spool across the overlap the controller's
+                              // reversal_lead_s ahead of each reversal; false: preview alone
 
   Expected<void> Validate() const;
 };
@@ -75,6 +79,7 @@ struct LffcTrace {
 struct LffcResult : LffcScore {
   LffcCase spec;
   double preview_s = 0.0;                    // the preview the controller ran with [s]
+  double reversal_lead_s = 0.0;              // the reversal lead it ran with [s]
   std::optional<LffcScore> without_preview;  // the same case with preview_s = 0 (preview on only)
   LffcTrace trace;
 };

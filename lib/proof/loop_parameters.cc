@@ -69,6 +69,7 @@ vm_feedforward_controller MakeFeedforwardController(const RuntimeParameters& par
   c.zone_meter_out = parameters.zone_meter_out ? *parameters.zone_meter_out : c.zone;
   c.spool = *parameters.spool_controller;
   c.preview_s = parameters.preview_s;
+  c.reversal_lead_s = parameters.reversal_lead_s;
   return c;
 }
 

@@ -74,6 +74,13 @@ std::string LffcTable(const std::vector<LffcResult>& results, const LffcOptions&
            ? std::string("preview: none (the thesis's controller)\n")
            : Line("preview: the desired velocity %.1f ms ahead (the reference model's lag; eq 5.11 cases: %.1f ms)\n",
                   1e3 * PreviewOf(results, ReferenceModel::kDesigned), 1e3 * PreviewOf(results, ReferenceModel::kEq511));
+  if (!results.empty() && options.preview) {
+    t += results.front().reversal_lead_s > 0.0
+             ? Line("reversal: the spool sent across the overlap %.1f ms ahead of a reversal (half its crossing at "
+                    "the slew rate); \"no preview\": neither\n",
+                    1e3 * results.front().reversal_lead_s)
+             : std::string("reversal: no lead (--no-reversal-lead, or no slew rate in the controller document)\n");
+  }
   t += "velocity (measured and desired): centred least-squares slope of the angle over 0.2 s;\n"
        "%RSRE = 100 |w - w_d| / |w_d|; "
        "evaluated after the first " + Line("%.2f", options.transient_s) +
@@ -124,7 +131,9 @@ nlohmann::ordered_json LffcJson(const std::vector<LffcResult>& results, const Lf
       {"velocity_filter", "centred least-squares slope over 0.2 s (every 1 ms period) of the RVDT readings and of "
                           "the desired angle"},
       {"preview", options.preview ? "the controller is given the desired velocity preview_s ahead (the lag of the "
-                                    "reference model it runs); the *_no_preview fields: the same case without"
+                                    "reference model it runs) and reversal_lead_s ahead (the spool sent across "
+                                    "the overlap before a reversal; 0: none); the *_no_preview fields: the same "
+                                    "case without either"
                                   : "none"},
       {"rsre", "100 |w_measured - w_desired| / |w_desired| per period (eq 3.15, desired as reference)"},
       {"evaluated", Line("after the first %g s; where the filter's window lies inside the record (constant cases "
@@ -165,6 +174,7 @@ nlohmann::ordered_json LffcJson(const std::vector<LffcResult>& results, const Lf
       j["tip_error_m"] = r.tip_error_m;
     }
     j["preview_s"] = r.preview_s;
+    j["reversal_lead_s"] = r.reversal_lead_s;
     if (r.without_preview) {
       const LffcScore& w = *r.without_preview;
       j["mean_rsre_no_preview_pct"] = w.mean_rsre_pct;
@@ -240,7 +250,8 @@ Expected<std::vector<std::string>> WriteLffcRecordings(const std::vector<LffcRes
         {"rsre_pct", "", tr.rsre_pct, 6}};
     const std::string path = (std::filesystem::path(directory) / ("lffc_" + r.spec.name + ".csv")).string();
     const std::vector<std::pair<std::string, std::string>> metadata = {
-        {"case", r.spec.name}, {"group", ToString(r.spec.group)}, {"preview_s", Line("%.17g", r.preview_s)}};
+        {"case", r.spec.name}, {"group", ToString(r.spec.group)}, {"preview_s", Line("%.17g", r.preview_s)},
+        {"reversal_lead_s", Line("%.17g", r.reversal_lead_s)}};
     if (Expected<void> written = WriteRecording(path, metadata, columns);
         !written) {
       return std::unexpected(written.error());

@@ -184,7 +184,7 @@ TEST(FeedforwardControllerTest, OnePeriodComposesTheStages) {
   vm_feedforward_controller c = ThesisMapController();
   vm_feedforward_state state{};
   const vm_feedforward_input in = {static_cast<vm_real>(0.2), static_cast<vm_real>(0.1), 7e6, 3e6, 0,
-                                   static_cast<vm_real>(0.5e-3)};
+                                   static_cast<vm_real>(0.5e-3), static_cast<vm_real>(0.2)};
   vm_feedforward_output out{};
   const vm_status status = vm_feedforward_step(&c, &state, &in, &out);
   // Desired flow = piston area x l_AB' (Sec. 5.2, eq 4.21).
@@ -203,7 +203,7 @@ TEST(FeedforwardControllerTest, OnePeriodComposesTheStages) {
   EXPECT_EQ(status & ~VM_STATUS_OUT_OF_ZONE, VM_OK);  // the opening is below the map's data
   // Retracting at 0.1 MPa of blank pressure: ~1.2e-4 m^3/s at 0.1 MPa is outside the zone.
   const vm_feedforward_input down = {static_cast<vm_real>(-0.2), static_cast<vm_real>(0.1), 7e6,
-                                     static_cast<vm_real>(0.1e6), 0, 0};
+                                     static_cast<vm_real>(0.1e6), 0, 0, static_cast<vm_real>(-0.2)};
   EXPECT_EQ(vm_feedforward_step(&c, &state, &down, &out) & VM_STATUS_OUT_OF_ZONE,
             VM_STATUS_OUT_OF_ZONE);
   EXPECT_EQ(out.in_zone, 0);
@@ -229,16 +229,17 @@ TEST(FeedforwardControllerTest, RetractionIsCheckedAgainstTheMeterOutZone) {
   // Retracting at 0.1 MPa of blank pressure, ~1.2e-4 m^3/s: inside the meter-out zone only (the
   // status still says OUT_OF_ZONE: 0.1 MPa is below the map's data domain, valve_map.h).
   const vm_feedforward_input down = {static_cast<vm_real>(-0.2), static_cast<vm_real>(0.1), 7e6,
-                                     static_cast<vm_real>(0.1e6), 0, 0};
+                                     static_cast<vm_real>(0.1e6), 0, 0, static_cast<vm_real>(-0.2)};
   vm_feedforward_step(&c, &state, &down, &out);
   EXPECT_EQ(out.in_zone, 1);
   EXPECT_EQ(out.dp_Pa, static_cast<vm_real>(0.1e6));
   // Extending at 4 MPa (inside `zone`) still reads `zone`; at 6.9 MPa of drop neither zone holds it.
-  const vm_feedforward_input up = {static_cast<vm_real>(0.2), static_cast<vm_real>(0.1), 7e6, 3e6, 0, 0};
+  const vm_feedforward_input up = {static_cast<vm_real>(0.2), static_cast<vm_real>(0.1), 7e6, 3e6, 0, 0,
+                                   static_cast<vm_real>(0.2)};
   vm_feedforward_step(&c, &state, &up, &out);
   EXPECT_EQ(out.in_zone, 1);
   const vm_feedforward_input up_low = {static_cast<vm_real>(0.2), static_cast<vm_real>(0.1), 7e6,
-                                       static_cast<vm_real>(0.1e6), 0, 0};
+                                       static_cast<vm_real>(0.1e6), 0, 0, static_cast<vm_real>(0.2)};
   EXPECT_EQ(vm_feedforward_step(&c, &state, &up_low, &out) & VM_STATUS_OUT_OF_ZONE, VM_STATUS_OUT_OF_ZONE);
   EXPECT_EQ(out.in_zone, 0);
 }
@@ -250,7 +251,8 @@ TEST(FeedforwardControllerTest, PreviewEvaluatesTheKinematicsAheadAndZeroIsTheTh
   const ArmGeometry g = TestArmGeometry();
   vm_feedforward_controller c = ThesisMapController();
   const double w = 0.2, theta = 0.1, preview = 0.06;
-  const vm_feedforward_input in = {static_cast<vm_real>(w), static_cast<vm_real>(theta), 7e6, 3e6, 0, 0};
+  const vm_feedforward_input in = {static_cast<vm_real>(w), static_cast<vm_real>(theta), 7e6, 3e6, 0, 0,
+                                   static_cast<vm_real>(w)};
   vm_feedforward_state state{};
   vm_feedforward_output now{}, ahead{};
   const vm_status status_now = vm_feedforward_step(&c, &state, &in, &now);
@@ -268,7 +270,7 @@ TEST(FeedforwardControllerTest, PreviewEvaluatesTheKinematicsAheadAndZeroIsTheTh
   // Near the top stop the prediction stops at the stop, without a CLAMPED flag (the measured
   // angle is inside the range).
   const vm_feedforward_input top = {static_cast<vm_real>(w), static_cast<vm_real>(g.theta_max_rad - 1e-3), 7e6,
-                                    3e6, 0, 0};
+                                    3e6, 0, 0, static_cast<vm_real>(w)};
   vm_feedforward_state state_top{};
   EXPECT_EQ(vm_feedforward_step(&c, &state_top, &top, &ahead) & VM_STATUS_CLAMPED, 0);
   EXPECT_TRUE(IsNearRelative(ahead.flow_desired_m3_per_s,
@@ -280,6 +282,106 @@ TEST(FeedforwardControllerTest, PreviewEvaluatesTheKinematicsAheadAndZeroIsTheTh
     EXPECT_EQ(vm_feedforward_step(&c, &state, &in, &ahead), VM_STATUS_INVALID_ARGUMENT);
     EXPECT_EQ(ahead.voltage_V, 0);
     EXPECT_EQ(ahead.flow_desired_m3_per_s, 0);
+  }
+}
+
+// An overlapped edge in eq 3.8 form: m = 0, b(x) = C4 + C5 e^{C6 x} with C5 = -C4 e^{-C6 x0}, so
+// K = C4 (1 - e^{C6 (x - x0)}) is zero exactly at x0 = 1.3 mm and Q = K x sqrt(dP) rises on the
+// whole opening range 1..4 mm (dQ/dx ~ C4 - C5 e^{C6 x} (-1 - C6 x) > 0 for C6 x < -1).
+constexpr double kOverlap_m = 1.3e-3;
+constexpr double kOverlapC4 = 1e-4, kOverlapC6_per_m = -2000.0;
+vm_valve_map OverlappedMap() {
+  vm_valve_map map{};
+  map.c[3] = static_cast<vm_real>(kOverlapC4);
+  map.c[4] = static_cast<vm_real>(-kOverlapC4 * std::exp(-kOverlapC6_per_m * kOverlap_m));
+  map.c[5] = static_cast<vm_real>(kOverlapC6_per_m);
+  map.spool_min_m = static_cast<vm_real>(1e-3);
+  map.spool_max_m = static_cast<vm_real>(4e-3);
+  map.domain = {static_cast<vm_real>(1.4e-3), static_cast<vm_real>(4e-3), 1e6, 1e7, 0, static_cast<vm_real>(1e-3)};
+  return map;
+}
+
+// The opening start is where the map starts to pass flow: x0 on the meter-in side, -(x0 + bias)
+// on the meter-out side, the limit of the inverse as the flow tends to 0; none without a drop.
+TEST(MeteringTest, OpeningStartIsWhereTheMapStartsToPassFlow) {
+  vm_metering metering{};
+  metering.meter_in = OverlappedMap();
+  metering.meter_out = OverlappedMap();
+  metering.meter_out_bias_m = static_cast<vm_real>(0.1e-3);
+  const double tolerance = 64 * kRealEpsilon;
+  vm_real spool = -1;
+  EXPECT_EQ(vm_spool_opening_start(&metering, 1, 7e6, 3e6, 0, &spool), VM_OK);
+  EXPECT_TRUE(IsNearRelative(spool, kOverlap_m, tolerance, "meter-in opening start [m]"));
+  EXPECT_EQ(vm_spool_opening_start(&metering, 0, 7e6, 3e6, 0, &spool), VM_OK);
+  EXPECT_TRUE(IsNearRelative(spool, -(kOverlap_m + 0.1e-3), tolerance, "meter-out opening start [m]"));
+  // A flow of 1e-12 m^3/s needs dx = q / (sqrt(dP) x0 dK/dx) = q / (sqrt(dP) x0 (-C4 C6)) more.
+  vm_real tiny = 0;
+  vm_spool_from_blank_flow(&metering, static_cast<vm_real>(1e-12), 7e6, 3e6, 0, &tiny, 0);
+  const double extra = 1e-12 / (std::sqrt(4e6) * kOverlap_m * (-kOverlapC4 * kOverlapC6_per_m));
+  EXPECT_TRUE(IsNearRelative(tiny, kOverlap_m + extra, kRealIsDouble ? 1e-10 : 1e-5, "inverse of 1e-12 m^3/s [m]"));
+  // A map that passes flow from its lowest opening: that opening (0 for the thesis map).
+  metering.meter_in = RuntimeMap(ThesisOrifice());
+  EXPECT_EQ(vm_spool_opening_start(&metering, 1, 7e6, 3e6, 0, &spool), VM_OK);
+  EXPECT_EQ(spool, 0);
+  // No drop across the edge, or no usable input: 0.
+  EXPECT_EQ(vm_spool_opening_start(&metering, 0, 7e6, 0, 0, &spool), VM_STATUS_DP_NONPOSITIVE);
+  EXPECT_EQ(spool, 0);
+  EXPECT_EQ(vm_spool_opening_start(&metering, 1, std::numeric_limits<vm_real>::quiet_NaN(), 0, 0, &spool),
+            VM_STATUS_NONFINITE_INPUT);
+  EXPECT_EQ(vm_spool_opening_start(0, 1, 7e6, 3e6, 0, &spool), VM_STATUS_INVALID_ARGUMENT);
+  EXPECT_EQ(vm_spool_opening_start(&metering, 1, 7e6, 3e6, 0, 0), VM_STATUS_INVALID_ARGUMENT);
+}
+
+// Reversal lead: while the flow wanted reversal_lead_s ahead has the other sign, the spool is
+// commanded to the other edge's opening start (and only then); the flow reported is still the
+// one wanted now. A lead of 0 is the controller without it; a negative one is refused.
+TEST(FeedforwardControllerTest, ReversalAheadSendsTheSpoolToTheOtherEdgesOpeningStart) {
+  vm_feedforward_controller c = ThesisMapController();
+  c.metering.meter_in = OverlappedMap();
+  c.metering.meter_out = OverlappedMap();
+  c.metering.meter_out_bias_m = static_cast<vm_real>(0.1e-3);
+  c.reversal_lead_s = static_cast<vm_real>(0.2);
+  const double tolerance = 64 * kRealEpsilon;
+  vm_feedforward_state state{};
+  vm_feedforward_output out{};
+  const vm_real up = static_cast<vm_real>(0.2), down = static_cast<vm_real>(-0.1), theta = static_cast<vm_real>(0.1);
+  // Extending now, retracting ahead: to the meter-out edge's start, -(x0 + bias).
+  const vm_feedforward_input up_then_down = {up, theta, 7e6, 3e6, 0, 0, down};
+  vm_feedforward_step(&c, &state, &up_then_down, &out);
+  EXPECT_EQ(out.reversing, 1);
+  EXPECT_TRUE(IsNearRelative(out.spool_command_m, -(kOverlap_m + 0.1e-3), tolerance, "x_cmd [m]"));
+  EXPECT_GT(out.flow_desired_m3_per_s, 0);
+  EXPECT_EQ(out.dp_Pa, 4e6);  // the drop of the edge that meters the flow wanted now
+  // Retracting now, extending ahead: to the meter-in edge's start, +x0.
+  const vm_feedforward_input down_then_up = {down, theta, 7e6, 3e6, 0, 0, up};
+  vm_feedforward_step(&c, &state, &down_then_up, &out);
+  EXPECT_EQ(out.reversing, 1);
+  EXPECT_TRUE(IsNearRelative(out.spool_command_m, kOverlap_m, tolerance, "x_cmd [m]"));
+  EXPECT_LT(out.flow_desired_m3_per_s, 0);
+  // The same sign ahead: the inverse map of the flow wanted now, as without a lead.
+  const vm_feedforward_input steady = {up, theta, 7e6, 3e6, 0, 0, static_cast<vm_real>(0.05)};
+  vm_feedforward_step(&c, &state, &steady, &out);
+  vm_real expected = 0;
+  vm_spool_from_blank_flow(&c.metering, out.flow_desired_m3_per_s, 7e6, 3e6, 0, &expected, 0);
+  EXPECT_EQ(out.reversing, 0);
+  EXPECT_EQ(out.spool_command_m, expected);
+  // A stop now (no flow): spool at null, whatever lies ahead.
+  const vm_feedforward_input stop = {0, theta, 7e6, 3e6, 0, 0, down};
+  vm_feedforward_step(&c, &state, &stop, &out);
+  EXPECT_EQ(out.reversing, 0);
+  EXPECT_EQ(out.spool_command_m, 0);
+  // No lead: the reversal ahead is ignored.
+  c.reversal_lead_s = 0;
+  vm_feedforward_step(&c, &state, &up_then_down, &out);
+  EXPECT_EQ(out.reversing, 0);
+  EXPECT_GT(out.spool_command_m, kOverlap_m);
+  // A negative or non-finite lead: refused, zero outputs.
+  for (const vm_real bad : {static_cast<vm_real>(-0.1), std::numeric_limits<vm_real>::infinity()}) {
+    c.reversal_lead_s = bad;
+    EXPECT_EQ(vm_feedforward_step(&c, &state, &up_then_down, &out), VM_STATUS_INVALID_ARGUMENT);
+    EXPECT_EQ(out.spool_command_m, 0);
+    EXPECT_EQ(out.voltage_V, 0);
+    EXPECT_EQ(out.reversing, 0);
   }
 }
 

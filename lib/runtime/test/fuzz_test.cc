@@ -78,6 +78,7 @@ TEST(FuzzTest, ControllerZoneMeteringKinematics) {
   c.spool.voltage_min_V = -3;
   c.spool.voltage_max_V = 3;
   c.spool.command_limit_m = static_cast<vm_real>(4e-3);
+  c.reversal_lead_s = static_cast<vm_real>(0.2);  // the reversal path too
   const std::vector<vm_real> values = FuzzValues();
   std::mt19937_64 random(kSeed + 2);
   std::uniform_int_distribution<std::size_t> pick(0, values.size() - 1);
@@ -85,7 +86,8 @@ TEST(FuzzTest, ControllerZoneMeteringKinematics) {
   for (int i = 0; i < 2 * kRandomInputs; ++i) {
     const vm_feedforward_input in = {values[pick(random)], values[pick(random)],
                                      values[pick(random)], values[pick(random)],
-                                     values[pick(random)], values[pick(random)]};
+                                     values[pick(random)], values[pick(random)],
+                                     values[pick(random)]};
     vm_feedforward_output out{};
     vm_feedforward_step(&c, &state, &in, &out);
     ASSERT_TRUE(std::isfinite(out.voltage_V) && out.voltage_V >= -3 && out.voltage_V <= 3);

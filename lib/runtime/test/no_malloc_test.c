@@ -47,6 +47,7 @@ int main(void) {
   c.spool.voltage_min_V = -3;
   c.spool.voltage_max_V = 3;
   c.spool.command_limit_m = 4e-3;
+  c.reversal_lead_s = 0.2;
   allocations = 0;
   for (i = 0; i < n; ++i) {
     for (j = 0; j < n; ++j) {
@@ -58,6 +59,7 @@ int main(void) {
       vm_spool_from_flow(&map, inputs[i], inputs[j], &out, &iterations);
       vm_first_order_inverse_step(&map, &solver, &solver_state, inputs[i], inputs[j], &out);
       vm_spool_from_blank_flow(&c.metering, inputs[i], inputs[j], inputs[i], 0, &out, &out2);
+      vm_spool_opening_start(&c.metering, (int32_t)(i & 1), inputs[i], inputs[j], 0, &out);
       vm_in_zone(&c.zone, inputs[i], inputs[j]);
       vm_in_zone_rectangle(&c.zone, inputs[i], inputs[j]);
       vm_spool_controller_step(&c.spool, &state.spool, inputs[i], inputs[j], &out, &out2);
@@ -69,6 +71,7 @@ int main(void) {
       in.blank_Pa = inputs[j];
       in.tank_Pa = 0;
       in.spool_measured_m = inputs[i];
+      in.theta_dot_desired_reversal_rad_per_s = -inputs[i];
       vm_feedforward_step(&c, &state, &in, &result);
     }
   }

@@ -10,7 +10,15 @@
  * velocity at t + preview_s instead of at t, and the controller evaluates the kinematics (eq 4.21)
  * at the angle the arm is expected to have by then, theta + preview_s theta_d'(t + preview_s).
  * The controller cannot see the future itself: reading the trajectory ahead is the caller's part.
- * preview_s = 0 is the thesis's controller exactly (the desired velocity now, the angle now). */
+ * preview_s = 0 is the thesis's controller exactly (the desired velocity now, the angle now).
+ *
+ * Reversal lead (deadzone compensation, thesis future work 4): each edge's map passes flow only
+ * from its opening start (the fitted map's zero of K, eq 3.8: the overlap plus the notches the
+ * map does not describe), so a reversal moves the spool from one edge's opening start to the
+ * other's, across the overlap, at its slew limit. The caller also passes the desired angular
+ * velocity at t + reversal_lead_s; when the flow it asks for has the other sign than the flow
+ * commanded now, the spool is sent straight to the other edge's opening start, so that it passes
+ * null at the reversal instead of starting to cross there. reversal_lead_s = 0: no lead. */
 #ifndef VM_RUNTIME_FEEDFORWARD_CONTROLLER_H
 #define VM_RUNTIME_FEEDFORWARD_CONTROLLER_H
 
@@ -41,6 +49,10 @@ typedef struct vm_feedforward_controller {
    * retracts: each edge's map is trusted where that map was validated (<prefix>_zone_meter_out;
    * a copy of `zone` where the meter-out edge reuses the meter-in map, thesis Sec. 5.3). */
   vm_zone zone_meter_out;
+  /* Reversal lead (s), >= 0: half the time the spool needs to cross the overlap from one edge's
+   * opening start to the other's at its slew rate (<prefix>_reversal_lead_s, `valvemap export`),
+   * so the crossing is centred on the reversal. 0: the spool starts across at the reversal. */
+  vm_real reversal_lead_s;
 } vm_feedforward_controller;
 
 typedef struct vm_feedforward_state {
@@ -55,6 +67,8 @@ typedef struct vm_feedforward_input {
   vm_real blank_Pa;         /* blank (piston) side of the actuator */
   vm_real tank_Pa;
   vm_real spool_measured_m; /* LVDT on the spool */
+  vm_real theta_dot_desired_reversal_rad_per_s; /* desired at t + params->reversal_lead_s (rad/s);
+                                                   only its sign is used */
 } vm_feedforward_input;
 
 typedef struct vm_feedforward_output {
@@ -65,11 +79,14 @@ typedef struct vm_feedforward_output {
   vm_real dp_Pa;                   /* pressure drop across the active edge */
   int32_t in_zone;                 /* 1 when (dp, |flow|) is inside the active edge's zone, or no
                                       flow wanted */
+  int32_t reversing;               /* 1 when the spool is sent to the other edge's opening start
+                                      ahead of a reversal (spool_command_m is that opening) */
 } vm_feedforward_output;
 
 /* One control period. The status ORs those of the stages; VM_STATUS_OUT_OF_ZONE also when the
- * operating point is outside the zone. A preview_s that is negative or not finite:
- * VM_STATUS_INVALID_ARGUMENT and zero outputs. Outputs are always finite. */
+ * operating point is outside the zone (of the flow wanted now, also while reversing). A preview_s
+ * or reversal_lead_s that is negative or not finite: VM_STATUS_INVALID_ARGUMENT and zero outputs.
+ * Outputs are always finite. */
 vm_status vm_feedforward_step(const vm_feedforward_controller* params,
                               vm_feedforward_state* state, const vm_feedforward_input* input,
                               vm_feedforward_output* output);

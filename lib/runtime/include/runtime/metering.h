@@ -30,6 +30,17 @@ vm_status vm_spool_from_blank_flow(const vm_metering* metering, vm_real q_blank_
                                    vm_real supply_Pa, vm_real blank_Pa, vm_real tank_Pa,
                                    vm_real* spool_m, vm_real* dp_Pa);
 
+/* Signed spool position where one edge's map starts to pass flow at the measured pressures: the
+ * smallest opening of its monotone branch with Q(x, dP) >= 0 (where K(x, dP) of eq 3.8 crosses
+ * zero, or spool_min_m when the map passes flow there already), +x for meter-in (meter_in != 0),
+ * -(x + bias) limited to -meter_out.spool_max_m for meter-out. The limit of vm_spool_from_blank_flow
+ * as the flow tends to 0 on that side.
+ *   spool_m  out: as above; 0 for a pressure drop <= 0 (VM_STATUS_DP_NONPOSITIVE) and for any
+ *            invalid input
+ * Status: that of the inverse map, without VM_STATUS_OUT_OF_ZONE (no flow is asked for). */
+vm_status vm_spool_opening_start(const vm_metering* metering, int32_t meter_in, vm_real supply_Pa,
+                                 vm_real blank_Pa, vm_real tank_Pa, vm_real* spool_m);
+
 #ifdef __cplusplus
 }
 #endif

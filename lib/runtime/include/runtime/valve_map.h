@@ -57,7 +57,9 @@ vm_status vm_flow_from_spool(const vm_valve_map* map, vm_real x_m, vm_real dp_Pa
  * is replaced by bisection. Stops when the step is below 4 unit round-offs of x, or after
  * VM_INVERSE_MAX_ITERATIONS (VM_STATUS_NOT_CONVERGED, result still inside the bracket).
  *   map        parameters (not NULL)
- *   q_m3_per_s desired flow (m^3/s), >= 0; q <= 0 gives spool_min_m (q < 0: VM_STATUS_CLAMPED)
+ *   q_m3_per_s desired flow (m^3/s), >= 0; q < 0 gives spool_min_m and VM_STATUS_CLAMPED; q = 0
+ *              the opening start: spool_min_m where the map passes flow there, else the zero of
+ *              K(x, dP) in the branch (where the map starts to pass flow)
  *   dp_Pa      measured pressure drop (Pa); <= 0 gives spool_min_m and VM_STATUS_DP_NONPOSITIVE
  *   x_m        out: opening (m), always finite and inside [spool_min_m, spool_max_m];
  *              spool_max_m with VM_STATUS_CLAMPED when q exceeds Q(spool_max_m, dP)
