@@ -41,5 +41,5 @@ if(VALVEMAP_BUILD_TESTS)
 endif()
 
 valvemap_add_test(NAME export_test
-  SOURCES test/runtime_parameters_test.cc test/reference_model_lag_test.cc
+  SOURCES test/runtime_parameters_test.cc test/reference_model_lag_test.cc test/reversal_lead_test.cc
   DEPS valvemap::export)

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <vector>
 
+#include "design/controller_document.h"
 #include "design/step_response.h"
 #include "design/thesis_controller.h"
 #include "runtime/spool_controller.h"
@@ -159,6 +160,45 @@ TEST(ControllerDesignTest, BadOptions) {
   design = DesignController({}, ThesisOptions());
   ASSERT_FALSE(design);
   EXPECT_EQ(design.error().message, "expected at least one corner plant, got none");
+}
+
+// The spool's slew rate from the plant document's stage models: V_max (a Ps_min + b) A_p / beta*
+// (the README's ~8 mm/s at 5.17 MPa for the default valve), carried by the controller document.
+TEST(ControllerDocumentTest, SlewRateFromThePlantAndBackFromTheDocument) {
+  const nlohmann::ordered_json plant = {
+      {"primary", {{"slope_per_V", 0.0157}, {"offset_Pa_per_V", 122000.0}}},
+      {"main", {{"pilot_area_m2", 2.54e-4}, {"beta_Ns_per_m", 18165.0}}},
+      {"operating_range", {{"supply_min_Pa", 3.45e6}}}};
+  Expected<std::optional<double>> slew = SpoolSlewRate_m_per_s(plant, "plant.json", 3.0);
+  ASSERT_TRUE(slew.has_value() && slew->has_value());
+  EXPECT_TRUE(IsNearRelative(**slew, 3.0 * (0.0157 * 3.45e6 + 122000.0) * 2.54e-4 / 18165.0, 1e-15, "slew [m/s]"));
+  // Corner plants alone (no stage models): none.
+  Expected<std::optional<double>> none = SpoolSlewRate_m_per_s({{"corners", nlohmann::ordered_json::array()}}, "plant.json", 3.0);
+  ASSERT_TRUE(none.has_value());
+  EXPECT_FALSE(none->has_value());
+  nlohmann::ordered_json stalled = plant;
+  stalled["primary"]["offset_Pa_per_V"] = -1e6;
+  Expected<std::optional<double>> bad = SpoolSlewRate_m_per_s(stalled, "plant.json", 3.0);
+  ASSERT_FALSE(bad.has_value());
+  EXPECT_EQ(bad.error().message,
+            "plant.json: primary, main: expected a positive spool speed at the voltage limit (K_p(Ps) A_p / beta*)");
+  // Into the controller document and back.
+  Expected<ControllerDesign> design = DesignController(ThesisCorners(), ThesisOptions());
+  ASSERT_TRUE(design.has_value());
+  design->slew_rate_m_per_s = **slew;
+  nlohmann::ordered_json document = ControllerBody(*design);
+  Expected<ControllerParameters> read = ControllerParametersFromDocument(document, "controller.json");
+  ASSERT_TRUE(read.has_value()) << read.error().message;
+  ASSERT_TRUE(read->slew_rate_m_per_s.has_value());
+  EXPECT_EQ(*read->slew_rate_m_per_s, **slew);
+  document["spool_loop"]["slew_rate_m_per_s"] = 0.0;
+  read = ControllerParametersFromDocument(document, "controller.json");
+  ASSERT_FALSE(read.has_value());
+  EXPECT_EQ(read.error().message, "controller.json: spool_loop/slew_rate_m_per_s: expected a positive speed");
+  document["spool_loop"].erase("slew_rate_m_per_s");
+  read = ControllerParametersFromDocument(document, "controller.json");
+  ASSERT_TRUE(read.has_value());
+  EXPECT_FALSE(read->slew_rate_m_per_s.has_value());
 }
 
 }  // namespace

@@ -60,6 +60,7 @@ TEST(HeaderReader, ReadsBackExactlyWhatExportWrote) {
   meter_out.domain = {1.3e-3, 2.7e-3, 0.4e6, 5.9e6, 2.0 / 3.0 * 1e-5, 5.5e-4};
   ASSERT_TRUE(SetMeterOutMap(meter_out, &*written).has_value());
   ASSERT_NE(Values(written->metering.meter_out), Values(written->metering.meter_in));
+  written->reversal_lead_s = 0.17708322757986933;  // a lead of 17 significant digits
   const std::string header = CHeaderText(*written, "valve", {{"tool", "test"}});
   Expected<RuntimeParameters> read = ParseExportedHeader(header, "valve_params.h");
   ASSERT_TRUE(read.has_value()) << read.error().message;
@@ -75,6 +76,7 @@ TEST(HeaderReader, ReadsBackExactlyWhatExportWrote) {
   EXPECT_EQ(Values(*read->spool_controller), Values(*written->spool_controller));
   EXPECT_GT(written->preview_s, 0.0);
   EXPECT_EQ(read->preview_s, written->preview_s);
+  EXPECT_EQ(read->reversal_lead_s, written->reversal_lead_s);
   EXPECT_FALSE(read->zone_meter_out.has_value());  // none exported: the meter-in zone serves both
 }
 
