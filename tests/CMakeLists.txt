@@ -26,7 +26,7 @@ valvemap_add_test(NAME zone_command_test
   DEPS valvemap_valvemap_commands)
 
 valvemap_add_test(NAME fit_command_test
-  SOURCES fit_command_test.cc
+  SOURCES fit_command_test.cc edge_displacement_fit_test.cc
   DEPS valvemap_valvemap_commands valvemap::sim)
 
 # valvemap regress (issue 8) runs the tools as child processes: they must be built, and the test

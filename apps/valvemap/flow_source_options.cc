@@ -28,12 +28,14 @@ Expected<ReadOptions> FlowSourceOptions::ToReadOptions(const IngestOptions& inge
 }
 
 Expected<std::vector<DisplacementFlow>> FlowSourceOptions::Apply(
-    const std::string& tool, std::vector<Recording>* recordings, std::ostream& warnings) const {
+    const std::string& tool, std::vector<Recording>* recordings,
+    std::optional<CylinderSide> port_side, std::ostream& warnings) const {
   if (!from_displacement()) return std::vector<DisplacementFlow>{};
   DisplacementFlowOptions options;
   options.areas.piston_area_m2 = piston_area_m2;
   options.areas.rod_area_m2 = rod_area_m2;
   options.velocity_window_s = velocity_window_s;
+  options.port_side = port_side;
   std::vector<std::string> found;
   Expected<std::vector<DisplacementFlow>> flows = UseDisplacementFlow(recordings, options, &found);
   for (const std::string& warning : found) warnings << tool << ": warning: " << warning << "\n";
@@ -58,8 +60,9 @@ void AddFlowSourceOptions(CLI::App& command, FlowSourceOptions& options) {
                      "Blank-side piston area [m^2] (else metadata piston_area_m2 or 'piston "
                      "area: A UNIT')");
   command.add_option("--rod-area-m2", options.rod_area_m2,
-                     "Rod-side area [m^2], used while retracting (else metadata rod_area_m2 or "
-                     "'rod area'; without one the blank side's)");
+                     "Rod-side area [m^2] (else metadata rod_area_m2 or 'rod area'): for the B-port "
+                     "edges (--edge PB, BT), and without --edge while retracting; the A-port edges "
+                     "(PA, AT) use the blank side's");
   command.add_option("--velocity-window-s", options.velocity_window_s,
                      "Velocity window [s] (else chosen from the sample rate and the LVDT noise)");
 }

@@ -31,10 +31,12 @@ struct FlowSourceOptions {
   // and t, and a header other than "cyl" becomes --column cyl=HEADER (a usage error when
   // --column cyl= names another column).
   Expected<ReadOptions> ToReadOptions(const IngestOptions& ingest, std::vector<Role> required) const;
-  // Replaces the recordings' flow by the flow from displacement (nothing for the meter);
-  // warnings to `warnings` as "tool: warning: ...".
+  // Replaces the recordings' flow by the flow from displacement (nothing for the meter), with
+  // the area of `port_side` (a metering edge's work port, orifice/metering_edge.h) or, unset, of
+  // the filling side; warnings to `warnings` as "tool: warning: ...".
   Expected<std::vector<DisplacementFlow>> Apply(const std::string& tool,
                                                 std::vector<Recording>* recordings,
+                                                std::optional<CylinderSide> port_side,
                                                 std::ostream& warnings) const;
   // The flags as recorded in provenance.
   nlohmann::json ToJson() const;

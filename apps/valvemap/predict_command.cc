@@ -27,7 +27,7 @@ int RunPredict(const PredictCommandOptions& command, std::ostream& out) {
       cli::ReadRecordings(kTool, {command.run_path}, *read, std::cerr);
   if (!recordings) return cli::ReportError(kTool, recordings.error());
   Expected<std::vector<DisplacementFlow>> flows =
-      command.flow_source.Apply(kTool, &*recordings, std::cerr);
+      command.flow_source.Apply(kTool, &*recordings, std::nullopt, std::cerr);
   if (!flows) return cli::ReportError(kTool, flows.error());
   const Recording& recording = recordings->front();
   Expected<RecordingPrediction> prediction = PredictRecording(model->model, recording);

@@ -69,13 +69,13 @@ int RunZone(const ZoneCommandOptions& command, std::ostream& out) {
   Expected<std::vector<Recording>> recordings =
       cli::ReadRecordings(kTool, command.runs, *read, std::cerr);
   if (!recordings) return cli::ReportError(kTool, recordings.error());
-  Expected<std::vector<DisplacementFlow>> flows =
-      command.flow_source.Apply(kTool, &*recordings, std::cerr);
-  if (!flows) return cli::ReportError(kTool, flows.error());
   // A map of one metering edge (valvemap fit --edge) is checked on that edge's pressure drop and
-  // flow, as it was fitted.
+  // flow, as it was fitted (the flow from displacement with its work port's area).
   Expected<std::optional<MeteringEdge>> edge = ModelEdge(*model, command.model_path);
   if (!edge) return cli::ReportError(kTool, edge.error());
+  Expected<std::vector<DisplacementFlow>> flows = command.flow_source.Apply(
+      kTool, &*recordings, *edge ? std::optional(WorkPortSide(**edge)) : std::nullopt, std::cerr);
+  if (!flows) return cli::ReportError(kTool, flows.error());
   if (*edge) {
     for (Recording& recording : *recordings) {
       if (Expected<EdgeFlowSign> selected = SelectMeteringEdge(**edge, &recording); !selected) {

@@ -30,6 +30,12 @@ Expected<DisplacementFlow> DisplacementFlowOf(Recording* recording,
   }
   Expected<PistonAreas> areas = ResolvePistonAreas(*recording, options.areas);
   if (!areas) return std::unexpected(areas.error());
+  const bool rod_port = options.port_side == CylinderSide::kRod;
+  if (rod_port && !areas->rod_m2) {
+    return BadInput(file + ": no rod-side area for the flow at port B from displacement: give "
+                           "--rod-area-m2 A or the metadata line '# rod_area_m2: A' (or '# rod "
+                           "area: A UNIT', any area unit)");
+  }
   DisplacementFlow flow;
   flow.file = file;
   flow.column = cylinder->header;
@@ -57,7 +63,8 @@ Expected<DisplacementFlow> DisplacementFlowOf(Recording* recording,
         TrustedMotion(v, velocity->velocity_noise_m_per_s, velocity->half_window);
     for (std::size_t i = 0; i < q.size(); ++i) {
       if (!margins.keep[i]) continue;
-      const bool rod = v[i] < 0.0 && flow.areas.rod_m2;
+      // The port's side when the edge is known; else the side that fills (the meter-in edge).
+      const bool rod = options.port_side ? rod_port : v[i] < 0.0 && flow.areas.rod_m2;
       q[i] = (rod ? *flow.areas.rod_m2 : flow.areas.blank_m2) * v[i];
       ++(rod ? flow.rod_side : flow.blank_side);
       ++flow.kept;
@@ -113,9 +120,13 @@ std::string DisplacementFlow::side() const {
   return "none";
 }
 
+double DisplacementFlow::largest_area_m2() const {
+  if (rod_side == 0) return areas.blank_m2;
+  return blank_side == 0 ? *areas.rod_m2 : std::max(areas.blank_m2, *areas.rod_m2);
+}
+
 double DisplacementFlow::flow_noise_m3_per_s() const {
-  const double area = rod_side > 0 ? std::max(areas.blank_m2, *areas.rod_m2) : areas.blank_m2;
-  return area * velocity.velocity_noise_m_per_s;
+  return largest_area_m2() * velocity.velocity_noise_m_per_s;
 }
 
 Expected<std::vector<DisplacementFlow>> UseDisplacementFlow(std::vector<Recording>* recordings,

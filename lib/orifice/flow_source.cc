@@ -102,8 +102,9 @@ std::string FlowSourceTable(const std::vector<DisplacementFlow>& flows) {
       area = line;
     }
     if (flow.rod_side > 0) {
-      std::snprintf(line, sizeof line, "%srod side %.6g mm^2 (%s) while retracting",
-                    area.empty() ? "" : ", ", *flow.areas.rod_m2 * 1e6, flow.areas.rod_from.c_str());
+      std::snprintf(line, sizeof line, "%srod side %.6g mm^2 (%s)%s", area.empty() ? "" : ", ",
+                    *flow.areas.rod_m2 * 1e6, flow.areas.rod_from.c_str(),
+                    area.empty() ? "" : " while retracting");
       area += line;
     }
     std::snprintf(line, sizeof line,
@@ -113,7 +114,7 @@ std::string FlowSourceTable(const std::vector<DisplacementFlow>& flows) {
                   v.window_samples(), v.automatic ? "chosen from the data" : "--velocity-window-s",
                   v.position_noise_m * 1e6,
                   flow.flow_noise_m3_per_s() * kLitrePerMinutePerCubicMetrePerSecond,
-                  flow.areas.blank_m2 * v.velocity_bias_m_per_s *
+                  flow.largest_area_m2() * v.velocity_bias_m_per_s *
                       kLitrePerMinutePerCubicMetrePerSecond,
                   v.lag_s, flow.kept, flow.rows);
     table += line;

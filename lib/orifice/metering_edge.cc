@@ -12,13 +12,14 @@ struct EdgeSpec {
   Role high;  // dP = high - low
   Role low;
   OrificeBranch branch;
+  CylinderSide side;  // at the work port
 };
 
 constexpr std::array<EdgeSpec, 4> kEdges = {{
-    {MeteringEdge::kPA, "PA", "P->A", Role::kSupply, Role::kPressureA, OrificeBranch::kPositive},
-    {MeteringEdge::kAT, "AT", "A->T", Role::kPressureA, Role::kTank, OrificeBranch::kNegative},
-    {MeteringEdge::kPB, "PB", "P->B", Role::kSupply, Role::kPressureB, OrificeBranch::kNegative},
-    {MeteringEdge::kBT, "BT", "B->T", Role::kPressureB, Role::kTank, OrificeBranch::kPositive},
+    {MeteringEdge::kPA, "PA", "P->A", Role::kSupply, Role::kPressureA, OrificeBranch::kPositive, CylinderSide::kBlank},
+    {MeteringEdge::kAT, "AT", "A->T", Role::kPressureA, Role::kTank, OrificeBranch::kNegative, CylinderSide::kBlank},
+    {MeteringEdge::kPB, "PB", "P->B", Role::kSupply, Role::kPressureB, OrificeBranch::kNegative, CylinderSide::kRod},
+    {MeteringEdge::kBT, "BT", "B->T", Role::kPressureB, Role::kTank, OrificeBranch::kPositive, CylinderSide::kRod},
 }};
 
 const EdgeSpec& Spec(MeteringEdge edge) { return kEdges[static_cast<std::size_t>(edge)]; }
@@ -41,6 +42,8 @@ std::string PressureDropFormula(MeteringEdge edge) {
 }
 
 OrificeBranch OpeningBranch(MeteringEdge edge) { return Spec(edge).branch; }
+
+CylinderSide WorkPortSide(MeteringEdge edge) { return Spec(edge).side; }
 
 Expected<EdgeFlowSign> SelectMeteringEdge(MeteringEdge edge, Recording* recording) {
   const EdgeSpec& spec = Spec(edge);

@@ -19,6 +19,7 @@
 #include "base/error.h"
 #include "log/recording.h"
 #include "orifice/modified_orifice.h"
+#include "orifice/piston_areas.h"
 
 namespace valvemap {
 
@@ -34,6 +35,10 @@ std::string FlowPath(MeteringEdge edge);
 std::string PressureDropFormula(MeteringEdge edge);
 // The spool side that opens the edge: kPositive (PA, BT) or kNegative (AT, PB).
 OrificeBranch OpeningBranch(MeteringEdge edge);
+// The cylinder side at the edge's work port: kBlank for PA and AT (port A: the flow is the blank
+// side filling or emptying), kRod for PB and BT (port B). The flow from displacement uses that
+// side's area whichever way the cylinder moves (orifice/displacement_flow.h).
+CylinderSide WorkPortSide(MeteringEdge edge);
 
 // What SelectMeteringEdge did to the flow column.
 struct EdgeFlowSign {

@@ -14,6 +14,10 @@
 
 namespace valvemap {
 
+// The cylinder side whose port a flow passes: the blank (cap) side at valve port A, the rod side
+// (annulus) at port B (lib/sim/rig.h).
+enum class CylinderSide { kBlank, kRod };
+
 struct PistonAreaOptions {
   std::optional<double> piston_area_m2;  // blank side
   std::optional<double> rod_area_m2;     // rod side (annulus)

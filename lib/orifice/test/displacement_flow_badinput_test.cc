@@ -36,6 +36,17 @@ TEST(DisplacementFlowBadInput, MissingAreaNamesBothWaysToGiveIt) {
             "the metadata line '# piston_area_m2: A' (or '# piston area: A UNIT', any area unit)");
 }
 
+TEST(DisplacementFlowBadInput, PortBWithoutARodArea) {
+  DisplacementFlowOptions options;
+  options.port_side = CylinderSide::kRod;  // a B-port edge (fit --edge PB or BT)
+  const Error error = UseFlowError(Moving("# piston_area_m2: 0.001\n"), options);
+  EXPECT_EQ(error.exit_code(), ExitCode::kBadInput);
+  EXPECT_EQ(error.message,
+            "run.csv: no rod-side area for the flow at port B from displacement: give "
+            "--rod-area-m2 A or the metadata line '# rod_area_m2: A' (or '# rod area: A UNIT', "
+            "any area unit)");
+}
+
 TEST(DisplacementFlowBadInput, AreaInAUnitThatIsNoArea) {
   const Error error = UseFlowError(Moving("# piston area: 1.77 psi\n"));
   EXPECT_EQ(error.exit_code(), ExitCode::kBadInput);

@@ -12,6 +12,7 @@
 #include "log/csv_reader.h"
 #include "orifice/flow_points.h"
 #include "orifice/flow_source.h"
+#include "orifice/metering_edge.h"
 #include "orifice/orifice_fit.h"
 #include "orifice/thesis_coefficients.h"
 #include "tolerance.h"
@@ -127,6 +128,28 @@ TEST(DisplacementFlow, RodSideAreaWhileRetractingAndTheOptionOverMetadata) {
   EXPECT_DOUBLE_EQ(source["window_s"].get<double>(), flow.velocity.window_s());
   EXPECT_EQ(source["lag_s"], 0.0);
   EXPECT_EQ(FlowSourceJson({})["kind"], "meter");
+}
+
+// With a metering edge the area is its work port's side whichever way the cylinder moves
+// (orifice/metering_edge.h WorkPortSide): port A (PA, AT) the blank side, port B (PB, BT) the
+// rod side, though the metadata gives both.
+TEST(DisplacementFlow, AnEdgesWorkPortSetsTheAreaBothWays) {
+  for (const MeteringEdge edge : {MeteringEdge::kPA, MeteringEdge::kAT, MeteringEdge::kPB, MeteringEdge::kBT}) {
+    std::vector<Recording> runs = {Parse(SineStrokeRun({{"piston area", "1.77 in^2"},
+                                                        {"rod area", "8 cm^2"}}))};
+    std::vector<std::string> warnings;
+    DisplacementFlowOptions options;
+    options.port_side = WorkPortSide(edge);
+    auto flows = UseDisplacementFlow(&runs, options, &warnings);
+    ASSERT_TRUE(flows.has_value()) << flows.error().message;
+    const DisplacementFlow& flow = flows->front();
+    const bool port_a = edge == MeteringEdge::kPA || edge == MeteringEdge::kAT;
+    EXPECT_EQ(flow.side(), port_a ? "blank" : "rod") << ToString(edge);
+    const double area_m2 = port_a ? kPistonArea_m2 : 8e-4;
+    const FlowError e = AgainstAnalytic(runs.front(), area_m2, area_m2);
+    EXPECT_LT(e.rms_m3_per_s, 2e-3 * area_m2 * kAmplitude_m * kOmega_rad_per_s) << ToString(edge);
+    EXPECT_DOUBLE_EQ(flow.flow_noise_m3_per_s(), area_m2 * flow.velocity.velocity_noise_m_per_s);
+  }
 }
 
 // Eq 3.8 truth (the thesis's S_optimized set) in cylinder runs (cylinder_recording.h: 10 um-noise,
