@@ -2,16 +2,19 @@
 // low-flow recordings (lib/sim SimulateLowFlow, default rig and options), against the
 // simulator's true valve flow q_valve_true: the same fit done on q_valve_true itself is the
 // yardstick (the equation's own error on this valve), and the displacement route may add at
-// most half again (the acceptance figure).
+// most half again (the acceptance figure). Both edges of port A: the meter-in map (P->A) from
+// the extension runs, the meter-out map (A->T, valvemap fit --edge AT) from the retraction runs.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "log/csv_reader.h"
 #include "orifice/displacement_flow.h"
 #include "orifice/flow_metrics.h"
 #include "orifice/flow_points.h"
+#include "orifice/metering_edge.h"
 #include "orifice/orifice_fit.h"
 #include "sim/procedures.h"
 
@@ -24,37 +27,64 @@ struct LowFlowSet {
   std::vector<Recording> meter_truth;   // q = q_valve_true (the flow a perfect meter reads)
   std::vector<Recording> displacement;  // q from the cylinder LVDT; the meter column unused
   std::vector<DisplacementFlow> flows;
+  std::optional<MeteringEdge> edge;     // the retraction runs' A->T (valvemap fit --edge AT)
 };
 
-const LowFlowSet& Set() {
-  static const LowFlowSet set = [] {
-    LowFlowSet s;
-    sim::LowFlowOptions extension;  // the arm raised: the meter-in (P->A) runs
-    extension.retraction = false;
-    auto runs = sim::SimulateLowFlow(sim::SimulationSetup{}, extension);
-    EXPECT_TRUE(runs.has_value());
-    ReadOptions truth;
-    truth.column_overrides[Role::kFlow] = "q_valve_true";
-    for (const sim::SimulatedRun& run : *runs) {
-      const std::string text = FormatRecording(run.metadata, run.columns);
-      std::vector<std::string> warnings;
-      s.meter_truth.push_back(*ParseRecording(text, run.name + ".csv", truth, &warnings));
-      s.displacement.push_back(*ParseRecording(text, run.name + ".csv", ReadOptions{}, &warnings));
-    }
+// The extension runs (the arm raised: meter-in, P->A, on the dp column as a fit without --edge
+// takes it) or the retraction runs (the arm lowered: meter-out, A->T, as --edge AT takes it,
+// with the blank side's area: port A). The valvemap fit route, in-process.
+LowFlowSet MakeSet(bool retraction) {
+  LowFlowSet s;
+  sim::LowFlowOptions options;
+  options.extension = !retraction;
+  options.retraction = retraction;
+  if (retraction) s.edge = MeteringEdge::kAT;
+  auto runs = sim::SimulateLowFlow(sim::SimulationSetup{}, options);
+  EXPECT_TRUE(runs.has_value());
+  ReadOptions truth;
+  truth.column_overrides[Role::kFlow] = "q_valve_true";
+  for (const sim::SimulatedRun& run : *runs) {
+    const std::string text = FormatRecording(run.metadata, run.columns);
     std::vector<std::string> warnings;
-    auto flows = UseDisplacementFlow(&s.displacement, {}, &warnings);
-    EXPECT_TRUE(flows.has_value()) << flows.error().message;
-    s.flows = *flows;
-    return s;
-  }();
+    s.meter_truth.push_back(*ParseRecording(text, run.name + ".csv", truth, &warnings));
+    s.displacement.push_back(*ParseRecording(text, run.name + ".csv", ReadOptions{}, &warnings));
+  }
+  std::vector<std::string> warnings;
+  DisplacementFlowOptions flow_options;
+  if (s.edge) flow_options.port_side = WorkPortSide(*s.edge);
+  auto flows = UseDisplacementFlow(&s.displacement, flow_options, &warnings);
+  EXPECT_TRUE(flows.has_value()) << flows.error().message;
+  s.flows = *flows;
+  if (s.edge) {
+    for (std::vector<Recording>* set : {&s.meter_truth, &s.displacement}) {
+      for (Recording& r : *set) EXPECT_TRUE(SelectMeteringEdge(*s.edge, &r).has_value());
+    }
+  }
+  return s;
+}
+
+const LowFlowSet& MeterInSet() {
+  static const LowFlowSet set = MakeSet(false);
   return set;
 }
 
-FlowPoints Points(const std::vector<Recording>& recordings) {
+const LowFlowSet& MeterOutSet() {
+  static const LowFlowSet set = MakeSet(true);
+  return set;
+}
+
+std::optional<OrificeBranch> Branch(const LowFlowSet& set) {
+  if (!set.edge) return std::nullopt;
+  return OpeningBranch(*set.edge);
+}
+
+FlowPoints Points(const std::vector<Recording>& recordings, std::optional<OrificeBranch> branch) {
   FlowPoints points;
+  FlowPointOptions options;
+  options.branch = branch;
   std::vector<std::string> warnings;
   for (const Recording& r : recordings) {
-    auto source = AppendFlowPoints(r, FlowPointOptions{}, &points, &warnings);
+    auto source = AppendFlowPoints(r, options, &points, &warnings);
     EXPECT_TRUE(source.has_value()) << source.error().message;
   }
   return points;
@@ -83,26 +113,54 @@ Score Against(const ModifiedOrifice& model, const FlowPoints& truth) {
   return s;
 }
 
-TEST(DisplacementFlowSim, MeterInMapWithinHalfAgainOfTheFitOnTheTrueFlow) {
-  const LowFlowSet& set = Set();
-  const FlowPoints truth = Points(set.meter_truth);
-  const FlowPoints displaced = Points(set.displacement);
-  auto on_truth = FitModifiedOrifice(truth, OrificeFitOptions{});
-  auto on_displacement = FitModifiedOrifice(displaced, OrificeFitOptions{});
-  ASSERT_TRUE(on_truth.has_value() && on_displacement.has_value());
-  const Score yardstick = Against(on_truth->model, truth);
-  const Score route = Against(on_displacement->model, truth);
-  std::printf("points: true flow %zu, displacement %zu\n", truth.size(), displaced.size());
+// The map by displacement alone and the yardstick fit on the true flow, both scored against the
+// true flow at its recorded operating points; printed, and the ratio returned.
+struct Comparison {
+  Score yardstick, route;
+  FitStatus yardstick_status = FitStatus::kConverged, route_status = FitStatus::kConverged;
+};
+Comparison Compare(const LowFlowSet& set) {
+  const FlowPoints truth = Points(set.meter_truth, Branch(set));
+  const FlowPoints displaced = Points(set.displacement, Branch(set));
+  OrificeFitOptions options;
+  options.branch = Branch(set).value_or(OrificeBranch::kPositive);
+  auto on_truth = FitModifiedOrifice(truth, options);
+  auto on_displacement = FitModifiedOrifice(displaced, options);
+  EXPECT_TRUE(on_truth.has_value() && on_displacement.has_value());
+  Comparison c;
+  if (!on_truth || !on_displacement) return c;
+  c.yardstick = Against(on_truth->model, truth);
+  c.route = Against(on_displacement->model, truth);
+  c.yardstick_status = on_truth->status;
+  c.route_status = on_displacement->status;
+  std::printf("%s: points: true flow %zu, displacement %zu\n", set.edge ? "A->T" : "P->A", truth.size(),
+              displaced.size());
   std::printf("fit on q_valve_true: %s, mean %%RSRE %.3f %% (%zu points), 0.4-1.2 mm %.3f %% (%zu)\n",
-              ToString(on_truth->status).c_str(), yardstick.mean_pct, yardstick.points,
-              yardstick.low_mean_pct, yardstick.low_points);
+              ToString(on_truth->status).c_str(), c.yardstick.mean_pct, c.yardstick.points,
+              c.yardstick.low_mean_pct, c.yardstick.low_points);
   std::printf("fit on displacement: %s, mean %%RSRE %.3f %%, 0.4-1.2 mm %.3f %%\n",
-              ToString(on_displacement->status).c_str(), route.mean_pct, route.low_mean_pct);
-  std::printf("ratio %.3f (0.4-1.2 mm %.3f)\n", route.mean_pct / yardstick.mean_pct,
-              route.low_mean_pct / yardstick.low_mean_pct);
-  constexpr double kRouteFactor = 1.5;  // the acceptance figure
-  EXPECT_LE(route.mean_pct, kRouteFactor * yardstick.mean_pct);
-  EXPECT_GT(yardstick.low_points, 0u);
+              ToString(on_displacement->status).c_str(), c.route.mean_pct, c.route.low_mean_pct);
+  std::printf("ratio %.3f (0.4-1.2 mm %.3f)\n", c.route.mean_pct / c.yardstick.mean_pct,
+              c.route.low_mean_pct / c.yardstick.low_mean_pct);
+  return c;
+}
+
+constexpr double kRouteFactor = 1.5;  // the acceptance figure
+
+// Measured (deterministic: the default seed): meter-in 17.38 % against 15.68 % at 87 points,
+// 1.11x; meter-out 11.12 % against 10.56 % at 69 points, 1.05x (0.4-1.2 mm: 1.54 / 1.57 % and
+// 0.50 / 0.44 %).
+TEST(DisplacementFlowSim, MeterInMapWithinHalfAgainOfTheFitOnTheTrueFlow) {
+  const Comparison c = Compare(MeterInSet());
+  EXPECT_LE(c.route.mean_pct, kRouteFactor * c.yardstick.mean_pct);
+  EXPECT_GT(c.yardstick.low_points, 0u);
+}
+
+TEST(DisplacementFlowSim, MeterOutMapWithinHalfAgainOfTheFitOnTheTrueFlow) {
+  const Comparison c = Compare(MeterOutSet());
+  EXPECT_EQ(MeterOutSet().flows.front().side(), "blank");  // A->T empties the blank side
+  EXPECT_LE(c.route.mean_pct, kRouteFactor * c.yardstick.mean_pct);
+  EXPECT_GT(c.yardstick.low_points, 0u);
 }
 
 // The zone's reach (1.7-6 L/min, the flows of the default arm) is the pipeline's: the bundled

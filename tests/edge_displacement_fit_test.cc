@@ -23,6 +23,7 @@
 #include "orifice/thesis_coefficients.h"
 #include "stream_capture.h"
 #include "valvemap/fit_command.h"
+#include "valvemap/predict_command.h"
 
 namespace valvemap {
 namespace {
@@ -78,12 +79,16 @@ class EdgeDisplacementFitTest : public ::testing::Test {
     std::ostringstream out;
     CerrCapture cerr;
     EXPECT_EQ(RunMapFit(options, out), 0) << cerr.text() << out.str();
+    runs_ = options.runs;
+    model_path_ = options.output.output_path;
     Expected<OrificeModelFile> model = ReadOrificeModel(options.output.output_path);
     EXPECT_TRUE(model.has_value());
     return model ? *model : OrificeModelFile{};
   }
 
   std::filesystem::path directory_;
+  std::vector<std::string> runs_;  // of the last Fit
+  std::string model_path_;         // the model it wrote
 };
 
 constexpr double kLawTolerance = 0.03;  // the acceptance figure: 3 % RMS relative
@@ -114,6 +119,30 @@ TEST_F(EdgeDisplacementFitTest, MeterOutEdgeFromTheBlankSideEmptying) {
   const double error = RmsRelativeError(fitted.model, kMeterOutLaw);
   std::printf("A->T by displacement: RMS relative error %.3g %% against the true law\n", 100.0 * error);
   EXPECT_LE(error, kLawTolerance);
+}
+
+// valvemap predict reads a one-edge map's recordings on its edge, as the fit did: the A->T map
+// on a retraction run (no dp column; dP = p1 - pt) against its flow from displacement (blank
+// side), whose noise is the LVDT's through the window, well under 0.1 % of these flows (the
+// first run's, |x| = 0.04 mm: 6.5-14.3 L/min).
+TEST_F(EdgeDisplacementFitTest, PredictReadsTheMeterOutMapOnItsEdge) {
+  Fit(kMeterOutLaw, Eq38Edge::kAT, "AT");
+  PredictCommandOptions predict;
+  predict.model_path = model_path_;
+  predict.run_path = runs_.front();
+  predict.output_path = (directory_ / "predicted.csv").string();
+  predict.flow_source.displacement_column = "cyl";
+  std::ostringstream out;
+  CerrCapture cerr;
+  ASSERT_EQ(RunPredict(predict, out), 0) << cerr.text();
+  double mean_pct = 0.0, max_pct = 0.0;
+  ASSERT_EQ(std::sscanf(out.str().substr(out.str().find("mean %RSRE")).c_str(),
+                        "mean %%RSRE %lf %%, max %lf %%", &mean_pct, &max_pct), 2)
+      << out.str();
+  std::printf("predict A->T: mean %%RSRE %.3g %%, max %.3g %%\n", mean_pct, max_pct);
+  EXPECT_LT(mean_pct, 0.1);
+  EXPECT_NE(out.str().find("cyl [mm], blank side 1141.93 mm^2 (metadata); window "), std::string::npos)
+      << out.str();
 }
 
 }  // namespace

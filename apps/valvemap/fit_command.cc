@@ -139,8 +139,7 @@ int RunMapFit(const MapFitCommandOptions& command, std::ostream& out) {
       cli::ReadRecordings(kTool, command.runs, *read, std::cerr);
   if (!recordings) return cli::ReportError(kTool, recordings.error());
   Expected<std::vector<DisplacementFlow>> flows =
-      command.flow_source.Apply(kTool, &*recordings,
-                                *edge ? std::optional(WorkPortSide(**edge)) : std::nullopt, std::cerr);
+      command.flow_source.Apply(kTool, &*recordings, *edge, std::cerr);
   if (!flows) return cli::ReportError(kTool, flows.error());
   if (command.flow_source.from_displacement()) {
     point_options.zero_flow_reason = "dropped from the flow from displacement";

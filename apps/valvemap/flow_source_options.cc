@@ -29,13 +29,13 @@ Expected<ReadOptions> FlowSourceOptions::ToReadOptions(const IngestOptions& inge
 
 Expected<std::vector<DisplacementFlow>> FlowSourceOptions::Apply(
     const std::string& tool, std::vector<Recording>* recordings,
-    std::optional<CylinderSide> port_side, std::ostream& warnings) const {
+    std::optional<MeteringEdge> edge, std::ostream& warnings) const {
   if (!from_displacement()) return std::vector<DisplacementFlow>{};
   DisplacementFlowOptions options;
   options.areas.piston_area_m2 = piston_area_m2;
   options.areas.rod_area_m2 = rod_area_m2;
   options.velocity_window_s = velocity_window_s;
-  options.port_side = port_side;
+  if (edge) options.port_side = WorkPortSide(*edge);
   std::vector<std::string> found;
   Expected<std::vector<DisplacementFlow>> flows = UseDisplacementFlow(recordings, options, &found);
   for (const std::string& warning : found) warnings << tool << ": warning: " << warning << "\n";

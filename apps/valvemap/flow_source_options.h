@@ -17,6 +17,7 @@
 #include "common/ingest_options.h"
 #include "log/recording.h"
 #include "orifice/displacement_flow.h"
+#include "orifice/metering_edge.h"
 
 namespace valvemap::cli {
 
@@ -32,11 +33,11 @@ struct FlowSourceOptions {
   // --column cyl= names another column).
   Expected<ReadOptions> ToReadOptions(const IngestOptions& ingest, std::vector<Role> required) const;
   // Replaces the recordings' flow by the flow from displacement (nothing for the meter), with
-  // the area of `port_side` (a metering edge's work port, orifice/metering_edge.h) or, unset, of
-  // the filling side; warnings to `warnings` as "tool: warning: ...".
+  // the area of `edge`'s work port (orifice/metering_edge.h WorkPortSide) or, without an edge,
+  // of the filling side; warnings to `warnings` as "tool: warning: ...".
   Expected<std::vector<DisplacementFlow>> Apply(const std::string& tool,
                                                 std::vector<Recording>* recordings,
-                                                std::optional<CylinderSide> port_side,
+                                                std::optional<MeteringEdge> edge,
                                                 std::ostream& warnings) const;
   // The flags as recorded in provenance.
   nlohmann::json ToJson() const;

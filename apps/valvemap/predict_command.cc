@@ -26,9 +26,19 @@ int RunPredict(const PredictCommandOptions& command, std::ostream& out) {
   Expected<std::vector<Recording>> recordings =
       cli::ReadRecordings(kTool, {command.run_path}, *read, std::cerr);
   if (!recordings) return cli::ReportError(kTool, recordings.error());
+  // A map of one metering edge (valvemap fit --edge) is predicted on that edge's pressure drop
+  // and compared with its flow, as it was fitted (the flow from displacement with its work
+  // port's area).
+  Expected<std::optional<MeteringEdge>> edge = ModelEdge(*model, command.model_path);
+  if (!edge) return cli::ReportError(kTool, edge.error());
   Expected<std::vector<DisplacementFlow>> flows =
-      command.flow_source.Apply(kTool, &*recordings, std::nullopt, std::cerr);
+      command.flow_source.Apply(kTool, &*recordings, *edge, std::cerr);
   if (!flows) return cli::ReportError(kTool, flows.error());
+  if (*edge) {
+    if (Expected<EdgeFlowSign> selected = SelectMeteringEdge(**edge, &recordings->front()); !selected) {
+      return cli::ReportError(kTool, selected.error());
+    }
+  }
   const Recording& recording = recordings->front();
   Expected<RecordingPrediction> prediction = PredictRecording(model->model, recording);
   if (!prediction) return cli::ReportError(kTool, prediction.error());
@@ -72,7 +82,7 @@ cli::Runner SetupPredictCommand(CLI::App& tool) {
   CLI::App* command = tool.add_subcommand(
       "predict", "Valve-map flow (eq 3.8) and %RSRE (eq 3.15) for every row of a recording");
   command->add_option("MODEL", options->model_path, "Valve-map document (valvemap fit -o)")->required();
-  command->add_option("RUN", options->run_path, "Recording (CSV, MAT or HDF5) with x and dp (or p1, p2)")->required();
+  command->add_option("RUN", options->run_path, "Recording (CSV, MAT or HDF5) with x and dp (or p1, p2; for a map of one edge, fit --edge, that edge's port pressures)")->required();
   command->add_option("-o,--output", options->output_path, "Write the CSV here (atomically)");
   cli::AddFlowSourceOptions(*command, options->flow_source);
   cli::AddIngestOptions(*command, options->ingest);

@@ -46,17 +46,6 @@ nlohmann::json OptionsJson(const ZoneCommandOptions& command) {
           {"flow_source", command.flow_source.ToJson()}};
 }
 
-// The edge the model was fitted on (its document's edge.name), if any.
-Expected<std::optional<MeteringEdge>> ModelEdge(const OrificeModelFile& model, const std::string& path) {
-  const auto edge = model.document.find("edge");
-  if (edge == model.document.end() || !edge->is_object() || !edge->contains("name") || !(*edge)["name"].is_string()) {
-    return std::nullopt;
-  }
-  Expected<MeteringEdge> parsed = MeteringEdgeFromString((*edge)["name"].get<std::string>());
-  if (!parsed) return BadInput(path + ": edge: " + parsed.error().message);
-  return *parsed;
-}
-
 }  // namespace
 
 int RunZone(const ZoneCommandOptions& command, std::ostream& out) {
@@ -73,8 +62,8 @@ int RunZone(const ZoneCommandOptions& command, std::ostream& out) {
   // flow, as it was fitted (the flow from displacement with its work port's area).
   Expected<std::optional<MeteringEdge>> edge = ModelEdge(*model, command.model_path);
   if (!edge) return cli::ReportError(kTool, edge.error());
-  Expected<std::vector<DisplacementFlow>> flows = command.flow_source.Apply(
-      kTool, &*recordings, *edge ? std::optional(WorkPortSide(**edge)) : std::nullopt, std::cerr);
+  Expected<std::vector<DisplacementFlow>> flows =
+      command.flow_source.Apply(kTool, &*recordings, *edge, std::cerr);
   if (!flows) return cli::ReportError(kTool, flows.error());
   if (*edge) {
     for (Recording& recording : *recordings) {

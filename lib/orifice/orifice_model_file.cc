@@ -110,4 +110,14 @@ nlohmann::ordered_json OrificeModelDocument(const ModifiedOrifice& model) {
   return document;
 }
 
+Expected<std::optional<MeteringEdge>> ModelEdge(const OrificeModelFile& model, const std::string& path) {
+  const auto edge = model.document.find("edge");
+  if (edge == model.document.end() || !edge->is_object() || !edge->contains("name") || !(*edge)["name"].is_string()) {
+    return std::nullopt;
+  }
+  Expected<MeteringEdge> parsed = MeteringEdgeFromString((*edge)["name"].get<std::string>());
+  if (!parsed) return BadInput(path + ": edge: " + parsed.error().message);
+  return *parsed;
+}
+
 }  // namespace valvemap

@@ -17,9 +17,11 @@
 
 #include <array>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "base/error.h"
+#include "orifice/metering_edge.h"
 #include "orifice/modified_orifice.h"
 
 namespace valvemap {
@@ -39,6 +41,11 @@ struct OrificeModelFile {
 // Reads and validates a model document: schema, six finite coefficients, a known branch, a
 // finite domain with min <= max. kBadInput error "path: expected ..." otherwise.
 Expected<OrificeModelFile> ReadOrificeModel(const std::string& path);
+
+// The metering edge the map was fitted on (valvemap fit --edge: the document's "edge"."name"),
+// nothing for a map of the dp column. kBadInput "path: edge: expected edge PA, AT, PB or BT,
+// found ..." for an unknown name. Zone and predict read the recordings on that edge, as fitted.
+Expected<std::optional<MeteringEdge>> ModelEdge(const OrificeModelFile& model, const std::string& path);
 
 // The same checks on a parsed document (schema already checked: ParseDocument); `source` names
 // it in messages.
