@@ -111,10 +111,7 @@ Expected<FlowPointSource> AppendFlowPoints(const Recording& recording,
       dpk.push_back(dp[i]);
       qk.push_back(q[i]);
     }
-    SteadyWindowOptions spool = options.windows;
-    spool.min_duration_s = kHeldSpoolMinimum_s;
-    spool.min_samples = kHeldSpoolMinimumSamples;
-    const std::vector<bool> held = HeldSpoolSamples(tk, xk, dpk, qk, spool);
+    const std::vector<bool> held = HeldSpoolSamples(tk, xk, dpk, qk, options.windows);
     for (std::size_t k = 0; k < usable.size(); ++k) {
       if (held[k]) fitted.push_back(usable[k]);
     }

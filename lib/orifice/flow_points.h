@@ -33,14 +33,10 @@ struct FlowPoints {
   void AddSample(double x, double dp, double q);  // one sample: standard error 0, count 1
 };
 
-// A held spool for FlowPointOptions::held_spool: the LVDT within the window x tolerance for at
-// least this long [s] and this many samples (signal/steady_window.h HeldSpoolSamples).
-inline constexpr double kHeldSpoolMinimum_s = 0.5;
-inline constexpr std::size_t kHeldSpoolMinimumSamples = 3;
-
 struct FlowPointOptions {
   bool samples = false;                 // every sample instead of steady-window means
-  // With `samples`: only the samples while the spool is held (kHeldSpoolMinimum_s, any dP), so
+  // With `samples`: only the samples while the spool is held (signal/steady_window.h
+  // HeldSpoolSamples: the window x tolerance for kHeldSpoolMinimum_s, any dP), so
   // the spool's travel to its position, where the flow lags the opening, is left out.
   bool held_spool = false;
   std::optional<OrificeBranch> branch;  // required when the data has x < 0

@@ -111,6 +111,8 @@ std::vector<bool> HeldSpoolSamples(std::span<const double> t_s, std::span<const 
                                    SteadyWindowOptions spool) {
   spool.dp_tolerance_Pa = 1e12;  // a pressure drop no recording exceeds [Pa]: any load
   spool.settle_fraction = 0.0;
+  spool.min_duration_s = kHeldSpoolMinimum_s;
+  spool.min_samples = kHeldSpoolMinimumSamples;
   std::vector<bool> held(x_m.size(), false);
   for (const SteadyWindow& window : FindSteadyWindows(t_s, x_m, dp_Pa, q_m3_per_s, spool)) {
     std::fill(held.begin() + static_cast<std::ptrdiff_t>(window.begin),

@@ -52,10 +52,18 @@ std::vector<SteadyWindow> FindSteadyWindows(std::span<const double> t_s,
                                             std::span<const double> q_m3_per_s,
                                             const SteadyWindowOptions& options);
 
+// A held spool (HeldSpoolSamples): the LVDT within the x tolerance for at least this long [s]
+// and this many samples. Shorter than a steady window's 2 s: the low-flow test's larger openings
+// hold the spool for 1-2 s while the arm crosses its range, and those holds are operating points.
+inline constexpr double kHeldSpoolMinimum_s = 0.5;
+inline constexpr std::size_t kHeldSpoolMinimumSamples = 3;
+
 // The samples inside windows of held spool position at any pressure drop: the thesis's static
 // tests hold x while the load varies (Sec. 3.3.1, "fixed spool displacement and variable
-// pressure"). `spool` gives the spool tolerance, the shortest hold and the samples a hold needs;
-// its pressure-drop tolerance and settling fraction are not used.
+// pressure"). `spool` gives the spool tolerance and the confirmation count; the hold is
+// kHeldSpoolMinimum_s and kHeldSpoolMinimumSamples, and its pressure-drop tolerance and
+// settling fraction are not used. The one rule of valvemap fit --held-spool and of the zone's
+// static runs (zone/zone_run.h).
 std::vector<bool> HeldSpoolSamples(std::span<const double> t_s, std::span<const double> x_m,
                                    std::span<const double> dp_Pa, std::span<const double> q_m3_per_s,
                                    SteadyWindowOptions spool);

@@ -12,8 +12,9 @@
 
 namespace valvemap {
 
-// A recording is static when windows of held spool position (signal/steady_window.h, default
-// x tolerance, any pressure drop) cover at least this fraction of its samples: the thesis's
+// A recording is static when windows of held spool position (signal/steady_window.h
+// HeldSpoolSamples, default x tolerance, any pressure drop: the samples valvemap fit
+// --held-spool takes) cover at least this fraction of its samples: the thesis's
 // fixed-spool, variable-pressure tests (Sec. 3.3.1). Otherwise it is dynamic, like the
 // sinusoidal tracking tests (Sec. 3.3.2). A recording without time column is static.
 inline constexpr double kStaticWindowCoverage = 0.5;
