@@ -2,12 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <vector>
 
 #include "synthetic_runs.h"
 #include "tolerance.h"
 #include "orifice/flow_metrics.h"
 #include "zone/zone_document.h"
+#include "zone/zone_run.h"
 
 namespace valvemap {
 namespace {
@@ -161,6 +163,34 @@ TEST(AnalyseZoneTest, NeedsAStaticRun) {
   EXPECT_EQ(analysis.error().message,
             "expected at least one static recording (held spool and pressure) to map the zone; "
             "all 1 are time-varying");
+}
+
+// A short fixed-spool run like the low-flow test's retractions at the larger openings: the spool
+// travels to 1.7 mm in 0.3 s and is held 1.6 s while the load falls (the arm crossing its
+// range). The hold is shorter than a steady window (2 s) but it is the fit's held spool
+// (valvemap fit --held-spool, signal/steady_window.h HeldSpoolSamples): a static run whose
+// held samples, and only those, map the zone.
+TEST(ZoneRun, ShortHoldIsAStaticRunOfItsHeldSamples) {
+  constexpr int kTravel = 30, kHeld = 160;  // samples at 100 Hz
+  std::vector<double> t, x, dp, q;
+  for (int i = 0; i < kTravel + kHeld; ++i) {
+    t.push_back(i * kSamplePeriod);
+    x.push_back(1.7e-3 * std::min(1.0, static_cast<double>(i) / kTravel));
+    dp.push_back(4e6 - 1e6 * t.back());
+    q.push_back(valvemap::testing::TrueFlow(x.back(), dp.back()));
+  }
+  const Expected<ZoneRun> run =
+      MakeZoneRun(valvemap::testing::MakeRecording("short.csv", t, x, dp, q), valvemap::testing::SyntheticModel());
+  ASSERT_TRUE(run.has_value()) << run.error().message;
+  EXPECT_FALSE(run->dynamic);
+  EXPECT_EQ(run->unusable, 1u);  // x = 0 at the start
+  // The travel at x > 0 is not held; the hold's first sample is found to one sample (the one
+  // that ends the travel closes the travel's last segment, signal/steady_window.h).
+  EXPECT_GE(run->not_held, static_cast<std::size_t>(kTravel - 1));
+  EXPECT_LE(run->not_held, static_cast<std::size_t>(kTravel));
+  const auto held = std::count(run->usable.begin(), run->usable.end(), true);
+  EXPECT_GE(held, kHeld - 1);
+  EXPECT_LE(held, kHeld);
 }
 
 }  // namespace
