@@ -114,11 +114,15 @@ Score Against(const ModifiedOrifice& model, const FlowPoints& truth) {
 }
 
 // The map by displacement alone and the yardstick fit on the true flow, both scored against the
-// true flow at its recorded operating points; printed, and the ratio returned.
+// true flow at its recorded operating points, printed.
 struct Comparison {
   Score yardstick, route;
-  FitStatus yardstick_status = FitStatus::kConverged, route_status = FitStatus::kConverged;
+  FitStatus yardstick_status = FitStatus::kNotConverged, route_status = FitStatus::kNotConverged;
 };
+void ExpectBothConverged(const Comparison& c) {
+  EXPECT_EQ(c.yardstick_status, FitStatus::kConverged);
+  EXPECT_EQ(c.route_status, FitStatus::kConverged);
+}
 Comparison Compare(const LowFlowSet& set) {
   const FlowPoints truth = Points(set.meter_truth, Branch(set));
   const FlowPoints displaced = Points(set.displacement, Branch(set));
@@ -152,12 +156,14 @@ constexpr double kRouteFactor = 1.5;  // the acceptance figure
 // 0.50 / 0.44 %).
 TEST(DisplacementFlowSim, MeterInMapWithinHalfAgainOfTheFitOnTheTrueFlow) {
   const Comparison c = Compare(MeterInSet());
+  ExpectBothConverged(c);
   EXPECT_LE(c.route.mean_pct, kRouteFactor * c.yardstick.mean_pct);
   EXPECT_GT(c.yardstick.low_points, 0u);
 }
 
 TEST(DisplacementFlowSim, MeterOutMapWithinHalfAgainOfTheFitOnTheTrueFlow) {
   const Comparison c = Compare(MeterOutSet());
+  ExpectBothConverged(c);
   EXPECT_EQ(MeterOutSet().flows.front().side(), "blank");  // A->T empties the blank side
   EXPECT_LE(c.route.mean_pct, kRouteFactor * c.yardstick.mean_pct);
   EXPECT_GT(c.yardstick.low_points, 0u);
