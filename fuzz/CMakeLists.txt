@@ -38,10 +38,10 @@ valvemap_add_fuzzer(NAME rig
 # The documents the export reads: valve map (lib/orifice), zone (lib/export's reader of
 # valvemap/zone/1), controller and valve-plant corners (lib/design).
 valvemap_add_fuzzer(NAME documents
-  SOURCES ${lib}/orifice/orifice_model_file.cc ${lib}/export/runtime_parameters.cc
-          ${lib}/export/reference_model_lag.cc
+  SOURCES ${lib}/orifice/orifice_model_file.cc ${lib}/orifice/metering_edge.cc
+          ${lib}/export/runtime_parameters.cc ${lib}/export/reference_model_lag.cc
           ${lib}/design/controller_document_reader.cc ${lib}/stage/transfer_function.cc
-  DEPS valvemap::base valvemap::runtime Eigen3::Eigen)
+  DEPS valvemap::base valvemap::log valvemap::runtime Eigen3::Eigen)
 
 # The generated C header read back by the closed-loop proof (lib/proof).
 valvemap_add_fuzzer(NAME header_reader
