@@ -54,13 +54,14 @@ if(NOT VALVEMAP_RUNTIME_ONLY)
   find_package(Eigen3 3.4 REQUIRED NO_MODULE)
   find_package(Ceres 2.1 REQUIRED)
   find_package(NLopt REQUIRED)
-  find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+  find_package(OpenCV REQUIRED COMPONENTS core imgproc)
   find_package(CLI11 REQUIRED)
   find_package(nlohmann_json 3.10 REQUIRED)
   find_package(OpenSSL REQUIRED COMPONENTS Crypto)
   find_package(tomlplusplus 3 REQUIRED)  # lib/regress: the regression manifest (TOML)
   # lib/log: MATLAB MAT-files (matio, which reads v7.3 through HDF5) and HDF5 recordings.
   find_package(PkgConfig REQUIRED)
+  pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)  # lib/plot: PNG files
   pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
   find_package(HDF5 REQUIRED COMPONENTS C)
   find_package(ZLIB REQUIRED)  # lib/log: inflates MAT v5 compressed elements to check their layout

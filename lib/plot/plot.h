@@ -1,4 +1,4 @@
-// lib/plot: PNG figures for every stage (OpenCV core/imgproc/imgcodecs). Include this header.
+// lib/plot: PNG figures for every stage (drawn with OpenCV core/imgproc, written with libspng). Include this header.
 //
 // API summary (all data in SI; axes convert to the unit they print):
 //   plot::Axis{name, unit, unit_per_si, scale, min, max}   e.g. {"dp", "MPa", 1e-6,

@@ -1,4 +1,6 @@
-// PNG encoding with fixed settings, so the same image gives the same bytes, and atomic writing.
+// PNG encoding (libspng) with fixed settings, so the same image gives the same bytes, and atomic
+// writing. OpenCV draws; its imgcodecs, which loads some hundred libraries (gdal, gdcm, ...) at
+// every tool's start, is not used.
 #pragma once
 
 #include <cstdint>
@@ -10,7 +12,8 @@
 
 namespace valvemap::plot {
 
-// PNG bytes of a BGR 8-bit image; zlib level and strategy fixed (kPngCompression), no time stamp.
+// PNG bytes of a BGR 8-bit image (CV_8UC3), stored as 8-bit RGB; libspng's fixed defaults,
+// no time stamp or text.
 std::vector<std::uint8_t> EncodePng(const cv::Mat& image);
 
 // EncodePng written atomically to `path` (base/atomic_file.h); kBadInput error when the folder

@@ -3,7 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <spng.h>
 
 #include "plot/png_file.h"
 #include "tolerance.h"
@@ -95,7 +96,18 @@ TEST(PngTest, SameChartSameBytesAndLossless) {
   const std::vector<std::uint8_t> first = EncodePng(image);
   const std::vector<std::uint8_t> second = EncodePng(RenderChart(chart));
   EXPECT_EQ(first, second);
-  const cv::Mat decoded = cv::imdecode(first, cv::IMREAD_COLOR);
+  // Decoded by libspng: the same pixels, RGB for OpenCV's BGR.
+  spng_ctx* decoder = spng_ctx_new(0);
+  ASSERT_EQ(spng_set_png_buffer(decoder, first.data(), first.size()), 0);
+  spng_ihdr header{};
+  ASSERT_EQ(spng_get_ihdr(decoder, &header), 0);
+  std::size_t size = 0;
+  ASSERT_EQ(spng_decoded_image_size(decoder, SPNG_FMT_RGB8, &size), 0);
+  cv::Mat decoded(static_cast<int>(header.height), static_cast<int>(header.width), CV_8UC3);
+  ASSERT_EQ(size, decoded.total() * decoded.elemSize());
+  ASSERT_EQ(spng_decode_image(decoder, decoded.data, size, SPNG_FMT_RGB8, 0), 0);
+  spng_ctx_free(decoder);
+  cv::cvtColor(decoded, decoded, cv::COLOR_RGB2BGR);
   ASSERT_EQ(decoded.size(), image.size());
   EXPECT_EQ(cv::norm(decoded, image, cv::NORM_INF), 0.0);
 }
