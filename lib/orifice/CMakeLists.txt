@@ -13,3 +13,8 @@ valvemap_add_test(NAME orifice_test
           test/flow_points_test.cc test/displacement_flow_test.cc test/displacement_flow_badinput_test.cc
           test/metering_edge_test.cc
   DEPS valvemap::orifice valvemap::sim)
+
+# Monte Carlo calibration of the map's standard errors (200 fits).
+valvemap_add_test(NAME orifice_uncertainty_test
+  SOURCES test/orifice_fit_uncertainty_test.cc
+  DEPS valvemap::orifice)

@@ -503,6 +503,8 @@ OrificeFit FitOnce(const FlowPoints& points, const OrificeFitOptions& options,
     }
     fit.covariance = c;
     for (int i = 0; i < 6; ++i) fit.standard_error[i] = std::sqrt(c(i, i));
+    fit.dof = free.dof;
+    for (std::size_t i = 0; i < holding.free.size(); ++i) fit.half_width_95[holding.free[i]] = free.half_width_95[i];
     for (int i = 0; i < 6; ++i) {
       for (int k = 0; k < 6; ++k) {
         const double se = fit.standard_error[i] * fit.standard_error[k];

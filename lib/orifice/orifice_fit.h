@@ -128,6 +128,10 @@ struct OrificeFit {
   double residual_sigma = 0.0;      // sqrt(sum rho / (N - free)); relative weighting: a fraction
   std::optional<Matrix6> covariance;  // SI, whitened; absent when unidentifiable; held: 0
   std::array<double, 6> standard_error{};  // SI; 0 for a held or removed coefficient
+  // Student-t 95 % half widths t_{0.975}(dof) x standard_error (the interval is C_i +- this), SI,
+  // and their degrees of freedom N - free (signal/parameter_covariance.h); 0 where the SE is.
+  std::array<double, 6> half_width_95{};
+  double dof = 0.0;
   Matrix6 correlation = Matrix6::Zero();   // 0 in the rows of held or removed coefficients
   std::vector<BandPoint> band;
   SpoolGroups groups;

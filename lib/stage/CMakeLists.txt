@@ -16,5 +16,5 @@ valvemap_add_test(NAME stage_test
 
 # Monte Carlo calibration of the stage fits' standard errors (200 fits per case).
 valvemap_add_test(NAME stage_uncertainty_test
-  SOURCES test/gain_law_uncertainty_test.cc
+  SOURCES test/gain_law_uncertainty_test.cc test/main_step_uncertainty_test.cc test/process_fit_uncertainty_test.cc
   DEPS valvemap::stage)

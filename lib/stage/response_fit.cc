@@ -177,6 +177,10 @@ ResponseFit FitResponse(const std::vector<ResponseRecord>& records, const std::v
   solver_options.max_num_iterations = options.max_iterations;
   solver_options.function_tolerance = 1e-12;
   solver_options.parameter_tolerance = 1e-10;
+  // Ceres' gradient test is absolute (cost units per parameter unit): on a spool position in
+  // metres (cost ~1e-9 m^2) against a damping of ~1e4 N s/m it holds at the start and the
+  // solve stops there. The relative function and parameter tests alone end the solve.
+  solver_options.gradient_tolerance = 0.0;
   solver_options.num_threads = 1;  // deterministic
   ceres::Solver::Summary summary;
   ceres::Solve(solver_options, &problem, &summary);

@@ -13,30 +13,27 @@
 #include "stage/lti_simulation.h"
 #include "stage/primary_step_fit.h"
 #include "stage/thesis_parameters.h"
+#include "monte_carlo.h"
 #include "tolerance.h"
 
 namespace valvemap {
 namespace {
 
+using testing::CoverageRow;
+using testing::ExpectCalibrated;
 using testing::IsNearRelative;
 
 const PrimaryStageModel kTruth = ThesisPrimaryStage();
 constexpr double kSupplies_Pa[] = {3.45e6, 5.17e6, 6.89e6};  // the thesis's settings (Sec. 2.2.1)
 // Thesis repeatability (Sec. 2.2.1): pressure spread about 0.034 MPa.
 constexpr double kPressureNoise_Pa = 0.034e6 / 3.0;
-constexpr int kRealisations = 200;
+constexpr int kRealisations = testing::kMonteCarloRealisations;
 // Small records: a 2 V step at 5 ms into 100 ms at 4 kHz (400 samples, 19 time constants).
 constexpr double kSamplePeriod_s = 2.5e-4;
 constexpr std::size_t kSamples = 400;
 constexpr std::size_t kStepSample = 20;
 constexpr double kStep_V = 2.0;
 constexpr double kSettleTolerance = 0.2;
-
-// The acceptance bands (README "sysid", uncertainty): a 95 % interval covers the truth in 90-98 % of 200 realisations
-// (binomial sd 1.5 points at 95 %), spread / mean SE within 0.8-1.25 (the sample sd of 200 is
-// itself known to 5 %).
-constexpr double kMinCoverage = 0.90, kMaxCoverage = 0.98;
-constexpr double kMinSpreadRatio = 0.8, kMaxSpreadRatio = 1.25;
 
 // Noise: white Gaussian, or AR(1) e_k = rho e_{k-1} + w_k with the same marginal sd.
 std::vector<StageRecord> Records(std::mt19937& random, double ar_coefficient,
@@ -61,36 +58,11 @@ std::vector<StageRecord> Records(std::mt19937& random, double ar_coefficient,
   return records;
 }
 
-struct Row {
-  std::string name;
-  double truth = 0.0;
-  std::vector<double> estimates, errors;
-  int covered = 0;
-  double SpreadRatio() const {
-    double mean = 0.0, mean_se = 0.0;
-    for (std::size_t i = 0; i < estimates.size(); ++i) {
-      mean += estimates[i];
-      mean_se += errors[i];
-    }
-    mean /= static_cast<double>(estimates.size());
-    mean_se /= static_cast<double>(errors.size());
-    double squares = 0.0;
-    for (double x : estimates) squares += (x - mean) * (x - mean);
-    return std::sqrt(squares / static_cast<double>(estimates.size() - 1)) / mean_se;
-  }
-  double Coverage() const { return static_cast<double>(covered) / static_cast<double>(estimates.size()); }
-  void Add(double estimate, double se, double half_width) {
-    estimates.push_back(estimate);
-    errors.push_back(se);
-    if (std::abs(estimate - truth) <= half_width) ++covered;
-  }
-};
-
 // Fits over kRealisations: rows a, b, tau (the gain law fitted directly, or through free
 // per-run gains); with `one_setting`, every record at 4.48 MPa and rows K_p there, tau.
-std::vector<Row> MonteCarlo(unsigned seed, double ar_coefficient, bool free_gain, bool one_setting = false) {
+std::vector<CoverageRow> MonteCarlo(unsigned seed, double ar_coefficient, bool free_gain, bool one_setting = false) {
   constexpr double kOneSetting_Pa[] = {4.48e6, 4.48e6, 4.48e6};
-  std::vector<Row> rows{{"a [1/V]", kTruth.slope_per_V, {}, {}, 0},
+  std::vector<CoverageRow> rows{{"a [1/V]", kTruth.slope_per_V, {}, {}, 0},
                         {"b [Pa/V]", kTruth.offset_Pa_per_V, {}, {}, 0},
                         {"tau [s]", kTruth.tau_s, {}, {}, 0}};
   if (one_setting) rows = {{"K_p(4.48 MPa) [Pa/V]", kTruth.GainAt(4.48e6), {}, {}, 0}, rows[2]};
@@ -121,17 +93,6 @@ std::vector<Row> MonteCarlo(unsigned seed, double ar_coefficient, bool free_gain
   }
   std::cout << "mean variance inflation " << inflation << "\n";
   return rows;
-}
-
-void ExpectCalibrated(const std::vector<Row>& rows, const std::string& label) {
-  for (const Row& row : rows) {
-    std::cout << "| " << label << " | " << row.name << " | " << row.SpreadRatio() << " | " << 100.0 * row.Coverage()
-              << " % |\n";
-    EXPECT_GE(row.SpreadRatio(), kMinSpreadRatio) << label << " " << row.name;
-    EXPECT_LE(row.SpreadRatio(), kMaxSpreadRatio) << label << " " << row.name;
-    EXPECT_GE(row.Coverage(), kMinCoverage) << label << " " << row.name;
-    EXPECT_LE(row.Coverage(), kMaxCoverage) << label << " " << row.name;
-  }
 }
 
 TEST(GainLawUncertaintyTest, WhiteNoiseGainLawFit) { ExpectCalibrated(MonteCarlo(2026, 0.0, false), "gain law, white"); }

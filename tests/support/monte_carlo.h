@@ -1,0 +1,70 @@
+// Monte Carlo calibration of reported uncertainty, one helper for every fit family: over seeded
+// noise realisations of simulated data with a known truth, the spread of the estimates must match
+// the mean reported standard error and the reported 95 % intervals must cover the truth at their
+// nominal rate (docs/uncertainty.md holds the table these tests print).
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace valvemap::testing {
+
+// The acceptance bands (docs/uncertainty.md): a 95 % interval covers the truth in 90-98 % of
+// 200 realisations (binomial sd 1.5 points at 95 %), spread / mean SE within 0.8-1.25 (the
+// sample sd of 200 is itself known to 5 %).
+inline constexpr int kMonteCarloRealisations = 200;
+inline constexpr double kMinCoverage = 0.90, kMaxCoverage = 0.98;
+inline constexpr double kMinSpreadRatio = 0.8, kMaxSpreadRatio = 1.25;
+
+// One parameter over the realisations: its estimates, reported standard errors and how often
+// the reported 95 % interval (estimate +- half width) held the truth.
+struct CoverageRow {
+  std::string name;  // with its unit, as printed: "tau [s]"
+  double truth = 0.0;
+  std::vector<double> estimates, errors;
+  int covered = 0;
+
+  void Add(double estimate, double se, double half_width_95) {
+    estimates.push_back(estimate);
+    errors.push_back(se);
+    if (std::abs(estimate - truth) <= half_width_95) ++covered;
+  }
+  // Sample standard deviation of the estimates over the mean reported standard error.
+  double SpreadRatio() const {
+    const double n = static_cast<double>(estimates.size());
+    double mean = 0.0;
+    for (double x : estimates) mean += x / n;
+    double squares = 0.0;
+    for (double x : estimates) squares += (x - mean) * (x - mean);
+    return std::sqrt(squares / (n - 1.0)) / MeanError();
+  }
+  double MeanError() const {
+    double sum = 0.0;
+    for (double se : errors) sum += se;
+    return sum / static_cast<double>(errors.size());
+  }
+  double Coverage() const { return static_cast<double>(covered) / static_cast<double>(estimates.size()); }
+};
+
+// Prints one table row per parameter ("| label | name | ratio | coverage % | realisations |
+// mean SE |")
+// and checks every row against the bands; `realisations` is the number attempted, so a fit that
+// failed on some realisation fails the test here too.
+inline void ExpectCalibrated(const std::vector<CoverageRow>& rows, const std::string& label,
+                             int realisations = kMonteCarloRealisations) {
+  for (const CoverageRow& row : rows) {
+    std::cout << "| " << label << " | " << row.name << " | " << row.SpreadRatio() << " | " << 100.0 * row.Coverage()
+              << " % | " << row.estimates.size() << " | " << row.MeanError() << " |\n";
+    EXPECT_EQ(static_cast<int>(row.estimates.size()), realisations) << label << " " << row.name;
+    EXPECT_GE(row.SpreadRatio(), kMinSpreadRatio) << label << " " << row.name;
+    EXPECT_LE(row.SpreadRatio(), kMaxSpreadRatio) << label << " " << row.name;
+    EXPECT_GE(row.Coverage(), kMinCoverage) << label << " " << row.name;
+    EXPECT_LE(row.Coverage(), kMaxCoverage) << label << " " << row.name;
+  }
+}
+
+}  // namespace valvemap::testing
