@@ -13,6 +13,7 @@
 #include "sysid/fit_command.h"
 #include "sysid/step_command.h"
 #include "sysid/sysid_common.h"
+#include "stream_capture.h"
 #include "tolerance.h"
 
 namespace valvemap {
@@ -207,6 +208,37 @@ TEST(SysidStepCommandTest, UndeterminedParametersAreAFailedCheckNamingTheDirecti
             "check failed: the data do not determine every parameter: singular value ratio 0 < 1e-07 along +0.71 k1 -0.71 k2");
   fit.identifiability.identifiable = true;
   EXPECT_FALSE(sysid::Undetermined(fit).has_value());
+}
+
+// A record whose output follows its input within one sample: a p1 model's time constant
+// runs to its lower bound (Ts / 100, process_fit.h), where the response no longer depends on it.
+TEST(SysidFitCommandTest, UndeterminedTimeConstantIsAFailedCheckWithNoDocument) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "valvemap-sysid-fit-undetermined";
+  std::filesystem::create_directories(dir);
+  const std::string csv = (dir / "static.csv").string(), document = (dir / "model.json").string();
+  std::filesystem::remove(document);
+  {
+    std::ofstream out(csv);
+    out << "t [s],u [V],y [V]\n";
+    for (int k = 0; k < 200; ++k) {
+      const double u = (k / 20) % 2 == 0 ? 0.0 : 1.0 + 0.5 * ((k / 40) % 3);  // steps of three heights
+      out << 0.01 * k << "," << u << "," << 2.0 * u + 0.5 << "\n";
+    }
+  }
+  FitCommandOptions options;
+  options.file = csv;
+  options.input = "u";
+  options.output = "y";
+  options.model = "p1";
+  options.output_options.output_path = document;
+  std::ostringstream out;
+  testing::CerrCapture errors;
+  EXPECT_EQ(RunFit(options, out), 1);
+  EXPECT_EQ(errors.text(),
+            "sysid fit: check failed: the data do not determine every parameter: singular value ratio 0 < 1e-07 along "
+            "+1.00 tp1_s\n");
+  EXPECT_EQ(out.str(), "");
+  EXPECT_FALSE(std::filesystem::exists(document));
 }
 
 TEST(SysidStepCommandTest, UnknownStageIsAUsageError) {

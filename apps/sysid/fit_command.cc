@@ -74,6 +74,12 @@ int RunFit(const FitCommandOptions& options, std::ostream& out) {
   if (records->size() > 1) validation = records->back();
   Expected<InputOutputFit> fit = FitInputOutput(records->front(), validation, fit_options);
   if (!fit) return cli::ReportError(kTool, fit.error());
+  // As the step fits: a parameter the data do not determine is never printed as a result.
+  if (fit->process) {
+    if (const std::optional<Error> undetermined = sysid::Undetermined(fit->process->fit)) {
+      return cli::ReportError(kTool, *undetermined);
+    }
+  }
 
   if (!options.plot_dir.empty()) {
     std::vector<ResponseRecord> shown{fit->estimation_record};

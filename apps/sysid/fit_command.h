@@ -4,7 +4,10 @@
 // time) or the ARX baseline for any input/output record, fitted on the estimation part and
 // judged by SIMULATION (not one-step prediction) on the validation part. Document
 // valvemap/process-model/1 (lib/stage/stage_documents.h). Exit 1 when the validation fit %
-// (the estimation fit % without validation) is below --min-fit (default 0: worse than the mean).
+// (the estimation fit % without validation) is below --min-fit (default 0: worse than the mean),
+// and, with no document written, when the data do not determine a process model's parameters
+// (the shared singular-value check; the message names the weak direction in the parameters'
+// names, sysid_common.h Undetermined).
 #pragma once
 
 #include <iosfwd>
