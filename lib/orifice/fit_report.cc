@@ -114,6 +114,8 @@ nlohmann::ordered_json FitDocument(const OrificeFit& fit, const std::vector<Flow
   if (!fit.resolution.removed.empty()) document["removed"] = fit.resolution.removed;
   if (fit.covariance) {
     document["stderr"] = CoefficientsJson(fit.standard_error);
+    document["ci95_half_width"] = CoefficientsJson(fit.half_width_95);
+    document["dof"] = fit.dof;
     document["covariance"] = MatrixJson(*fit.covariance);
     document["correlation"] = MatrixJson(fit.correlation);
   }

@@ -3,6 +3,7 @@
 //   coefficients.C1..C6, branch, domain.*              (orifice_model_file.h)
 //   stderr.C1..C6, covariance[6][6], correlation[6][6]  only when every free coefficient is
 //                           identified; 0 in the entries of a held or removed coefficient
+//   ci95_half_width.C1..C6, dof  with stderr: the 95 % interval is C +- t(0.975, dof) stderr
 //   fixed                   {C3: ...}, the coefficients held by --fix (only when there are any)
 //   removed                 ["C2", "C3"], the coefficients of a term a reduction removed (held at
 //                           0; only after a reduction)

@@ -20,7 +20,8 @@ TEST(OrificeFitUncertaintyTest, CoefficientsUnderMeterNoise) {
   testing::SyntheticFlowOptions truth;
   truth.spike_probability = 0.0;  // Gaussian noise only: the covariance alone is tested
   const std::size_t samples = kReadingsPerPoint * truth.x_m.size() * truth.dp_Pa.size();
-  const char* names[] = {"C1 [m^2/Pa^0.5]", "C2 [m/Pa^0.5]", "C3 [1/m]", "C4 [m/Pa^0.5]", "C5 [m/Pa^0.5]", "C6 [1/m]"};
+  const char* names[] = {"C1 [m^2/(s Pa^1.5)]", "C2 [m^2/(s Pa^1.5)]", "C3 [1/m]",
+                         "C4 [m^2/(s Pa^0.5)]", "C5 [m^2/(s Pa^0.5)]", "C6 [1/m]"};
   std::vector<CoverageRow> rows;
   for (int i = 0; i < 6; ++i) rows.push_back({names[i], truth.truth[i], {}, {}, 0});
   for (int k = 0; k < testing::kMonteCarloRealisations; ++k) {
@@ -28,6 +29,7 @@ TEST(OrificeFitUncertaintyTest, CoefficientsUnderMeterNoise) {
     const Expected<OrificeFit> fit = FitModifiedOrifice(testing::MakeSyntheticSamples(truth, samples), OrificeFitOptions{});
     EXPECT_TRUE(fit.has_value() && fit->status == FitStatus::kConverged) << (fit ? fit->message : fit.error().message);
     if (!fit || !fit->covariance) continue;
+    EXPECT_EQ(fit->dof, static_cast<double>(samples) - 6.0);  // N less the six coefficients
     for (int i = 0; i < 6; ++i) rows[i].Add(fit->model.c[i], fit->standard_error[i], fit->half_width_95[i]);
   }
   ExpectCalibrated(rows, "map, 1.5 % noise");
