@@ -24,10 +24,14 @@ std::string Table(const InputOutputFit& fit, const FitCommandOptions& options, c
   if (fit.process) {
     const std::vector<std::string> names = fit.process->model.spec.ParameterNames();
     for (std::size_t i = 0; i < names.size(); ++i) {
-      table << "  " << names[i] << " = " << sysid::Format(fit.process->model.parameters[i], "");
-      if (fit.process->fit.standard_errors) table << " +- " << sysid::Format((*fit.process->fit.standard_errors)[i], "", 2);
-      table << "\n";
+      const double value = fit.process->model.parameters[i];
+      const std::optional<ParameterCovariance>& uncertainty = fit.process->fit.uncertainty;
+      table << "  " << names[i] << " = "
+            << (uncertainty ? sysid::WithInterval(value, uncertainty->standard_errors[i], uncertainty->half_width_95[i], "")
+                            : sysid::Format(value, ""))
+            << "\n";
     }
+    table << sysid::UncertaintyLine(fit.process->fit);
     table << "  poles:";
     for (const auto& p : fit.process->model.ToTransferFunction().Poles()) {
       table << " " << sysid::Format(p.real(), "") << (p.imag() != 0.0 ? (p.imag() > 0 ? "+" : "") + sysid::Format(p.imag(), "") + "j" : "");

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 
 #include "base/json_document.h"
 
@@ -42,6 +43,16 @@ nlohmann::ordered_json GainLawJson(const GainLaw& law) {
   json["offset_ci95_Pa_per_V"] = Interval(law.offset_Pa_per_V, law.offset_half_width_95_Pa_per_V);
   json["dof"] = law.dof;
   return json;
+}
+
+// {name: [low, high]}: the 95 % intervals of the fit's first names.size() parameters (the fit
+// has its covariance).
+nlohmann::ordered_json IntervalsJson(const ResponseFit& fit, std::span<const std::string> names) {
+  nlohmann::ordered_json intervals;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    intervals[names[i]] = Interval(fit.parameters[i], fit.uncertainty->half_width_95[i]);
+  }
+  return intervals;
 }
 
 // How the standard errors were made (signal/parameter_covariance.h).
@@ -167,13 +178,7 @@ nlohmann::ordered_json MainStageBody(const MainStepFit& fit, const MainStepOptio
     if (options.fixed.contains(fit.parameter_names[i])) fixed.push_back(fit.parameter_names[i]);
   }
   body["standard_errors"] = errors;
-  if (fit.fit.uncertainty) {
-    nlohmann::ordered_json intervals;
-    for (std::size_t i = 0; i < 3; ++i) {
-      intervals[fit.parameter_names[i]] = Interval(fit.fit.parameters[i], fit.fit.uncertainty->half_width_95[i]);
-    }
-    body["ci95"] = intervals;
-  }
+  if (fit.fit.uncertainty) body["ci95"] = IntervalsJson(fit.fit, std::span(fit.parameter_names).first(3));
   body["uncertainty"] = UncertaintyJson(fit.fit);
   body["fixed"] = fixed;
   body["input"] = options.primary ? "voltage" : "pressure";
@@ -252,6 +257,8 @@ nlohmann::ordered_json InputOutputBody(const InputOutputFit& fit, const InputOut
     }
     body["parameters"] = parameters;
     body["standard_errors"] = errors;
+    if (fit.process->fit.uncertainty) body["ci95"] = IntervalsJson(fit.process->fit, names);
+    body["uncertainty"] = UncertaintyJson(fit.process->fit);
     const TransferFunction g = model.ToTransferFunction();
     body["numerator"] = g.numerator;
     body["denominator"] = g.denominator;

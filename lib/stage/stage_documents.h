@@ -33,8 +33,10 @@
 // valvemap/process-model/1 (sysid fit)
 //   model "p2ud" | "arx:3,2,1", ts_s, method
 //   process models: parameters {gain, tp1_s | tw_s, zeta, ..., [tz_s], [delay_s], offset},
-//     standard_errors {same names}, numerator / denominator (descending powers of s), delay_s,
-//     poles_rad_s
+//     standard_errors {same names}, ci95 {same names: [low, high], when identified},
+//     uncertainty {method, identifiable, singular_values, weakest_direction, samples,
+//     variance_inflation, effective_samples, dof}, numerator / denominator (descending powers of
+//     s), delay_s, poles_rad_s
 //   ARX: a [a1..], b [b1..], constant, nk, standard_errors [...], poles_z (discrete), one_step_rms
 //   estimation {samples, fit_pct, rms}, validation {source, samples, fit_pct, rms} (rms in the
 //   output's unit)
