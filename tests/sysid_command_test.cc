@@ -52,6 +52,10 @@ TEST(SysidFitCommandTest, ActuatorBenchmarkReachesTheLinearModelLevel) {
     EXPECT_TRUE((*doc).contains("delay_s"));
   }
   EXPECT_EQ(arx["schema"], "valvemap/process-model/1");
+  // p2ud leaves the dead time on its lower bound, 0 s: no linear interval for it, the others have one.
+  EXPECT_EQ(process["delay_s"].get<double>(), 0.0);
+  EXPECT_TRUE(process["ci95"]["delay_s"].is_null());
+  EXPECT_EQ(process["ci95"]["gain"].size(), 2u);
   // For context (SOURCE.md; the published figures are recalled, not verified against the papers):
   std::cout << "Linköping hydraulic actuator, validation simulation RMS (samples 513..1024):\n"
             << "  ours ARX [3 2 1] + constant  " << arx["validation"]["rms"] << " (fit " << arx["validation"]["fit_pct"] << " %)\n"
@@ -239,6 +243,17 @@ TEST(SysidFitCommandTest, UndeterminedTimeConstantIsAFailedCheckWithNoDocument) 
             "+1.00 tp1_s\n");
   EXPECT_EQ(out.str(), "");
   EXPECT_FALSE(std::filesystem::exists(document));
+}
+
+TEST(SysidFitCommandTest, ParameterOnItsBoundHasNoInterval) {
+  ResponseFit fit;
+  fit.parameters = {0.0, 2.0};
+  fit.on_bound = {true, false};
+  fit.uncertainty = ParameterCovariance{};
+  fit.uncertainty->standard_errors = {3.0, 0.25};
+  fit.uncertainty->half_width_95 = {6.0, 0.5};
+  EXPECT_EQ(sysid::ParameterWithInterval(fit, 0, "s"), "0 s (on its bound: no linear interval)");
+  EXPECT_EQ(sysid::ParameterWithInterval(fit, 1, "s"), "2 s +- 0.25 s (95 % CI 1.5 .. 2.5 s)");
 }
 
 TEST(SysidStepCommandTest, UnknownStageIsAUsageError) {

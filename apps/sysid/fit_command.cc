@@ -24,12 +24,7 @@ std::string Table(const InputOutputFit& fit, const FitCommandOptions& options, c
   if (fit.process) {
     const std::vector<std::string> names = fit.process->model.spec.ParameterNames();
     for (std::size_t i = 0; i < names.size(); ++i) {
-      const double value = fit.process->model.parameters[i];
-      const std::optional<ParameterCovariance>& uncertainty = fit.process->fit.uncertainty;
-      table << "  " << names[i] << " = "
-            << (uncertainty ? sysid::WithInterval(value, uncertainty->standard_errors[i], uncertainty->half_width_95[i], "")
-                            : sysid::Format(value, ""))
-            << "\n";
+      table << "  " << names[i] << " = " << sysid::ParameterWithInterval(fit.process->fit, i, "") << "\n";
     }
     table << sysid::UncertaintyLine(fit.process->fit);
     table << "  poles:";

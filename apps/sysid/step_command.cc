@@ -158,10 +158,8 @@ int RunPrimary(const StepCommandOptions& options, std::ostream& out) {
     table << "  " << fit->parameter_names[i] << " = ";
     if (held && i <= 1) {
       table << Format(value, "") << " (held from --gain-law)";
-    } else if (fit->fit.uncertainty) {
-      table << sysid::WithInterval(value, fit->fit.uncertainty->standard_errors[i], fit->fit.uncertainty->half_width_95[i], "");
     } else {
-      table << Format(value, "");
+      table << sysid::ParameterWithInterval(fit->fit, i, "");
     }
     table << "\n";
   }
@@ -242,15 +240,12 @@ Expected<MainResult> FitMain(const StepCommandOptions& options, bool need_primar
         << result.fit.records.size() << " runs fitted\n";
   const char* units[] = {"kg", "N s/m", "N/m"};
   for (std::size_t i = 0; i < result.fit.parameter_names.size(); ++i) {
-    table << "  " << result.fit.parameter_names[i] << " = " << Format(result.fit.fit.parameters[i], i < 3 ? units[i] : "");
-    if (i < 3 && result.options.fixed.contains(result.fit.parameter_names[i])) {
-      table << " (fixed)";
-    } else if (result.fit.fit.uncertainty) {
-      table << " +- " << Format(result.fit.fit.uncertainty->standard_errors[i], "", 2) << " (95 % CI "
-            << Format(result.fit.fit.parameters[i] - result.fit.fit.uncertainty->half_width_95[i], "", 4) << " .. "
-            << Format(result.fit.fit.parameters[i] + result.fit.fit.uncertainty->half_width_95[i], "", 4) << ")";
-    }
-    table << "\n";
+    const std::string unit = i < 3 ? units[i] : "";
+    table << "  " << result.fit.parameter_names[i] << " = "
+          << (i < 3 && result.options.fixed.contains(result.fit.parameter_names[i])
+                  ? Format(result.fit.fit.parameters[i], unit) + " (fixed)"
+                  : sysid::ParameterWithInterval(result.fit.fit, i, unit))
+          << "\n";
   }
   table << sysid::UncertaintyLine(result.fit.fit);
   table << "  A_p = " << Format(m.pilot_area_m2, "m^2") << "; poles";

@@ -53,6 +53,13 @@ std::string WithInterval(double value, double se, double half_width_95, const st
          Format(value + half_width_95, unit, 4) + ")";
 }
 
+std::string ParameterWithInterval(const ResponseFit& fit, std::size_t i, const std::string& unit) {
+  const double value = fit.parameters[i];
+  if (fit.on_bound[i]) return Format(value, unit) + " (on its bound: no linear interval)";
+  if (!fit.uncertainty) return Format(value, unit);
+  return WithInterval(value, fit.uncertainty->standard_errors[i], fit.uncertainty->half_width_95[i], unit);
+}
+
 std::string GainLawLine(const GainLaw& law) {
   if (!law.separable) {
     return law.note + "\n  K_p = " + WithInterval(law.gain_Pa_per_V, law.gain_se_Pa_per_V, law.gain_half_width_95_Pa_per_V, "Pa/V") +

@@ -42,6 +42,11 @@ std::string Polynomial(const std::vector<double>& coefficients, const std::strin
 // "1.23 +- 0.04 s (95 % CI 1.15 .. 1.31 s)": a value, its standard error and 95 % interval.
 std::string WithInterval(double value, double se, double half_width_95, const std::string& unit);
 
+// Parameter i of a response fit as a table shows it: WithInterval when the fit has its
+// covariance, "0 s (on its bound: no linear interval)" for a parameter the solve left on a bound
+// (ResponseFit::on_bound), the value alone otherwise.
+std::string ParameterWithInterval(const ResponseFit& fit, std::size_t i, const std::string& unit);
+
 // The gain law's line of a table: "gain law: a = ... 1/V +- ... (95 % CI ...), b = ..., dof N",
 // or, not separable, its note (stage/gain_law.h) and K_p with its error and interval.
 std::string GainLawLine(const GainLaw& law);

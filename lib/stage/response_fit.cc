@@ -189,6 +189,12 @@ ResponseFit FitResponse(const std::vector<ResponseRecord>& records, const std::v
   fit.parameters = Clamped(values, parameters);
   fit.converged = summary.IsSolutionUsable() && summary.termination_type == ceres::CONVERGENCE;
   fit.report = summary.BriefReport();
+  for (std::size_t i = 0; i < parameters.size(); ++i) {
+    const FitParameter& p = parameters[i];
+    // Ceres projects onto an active bound exactly; the margin covers NLopt's stops beside it.
+    const double margin = 1e-9 * std::max({std::abs(p.scale), std::abs(p.initial), std::abs(fit.parameters[i])});
+    fit.on_bound.push_back(!p.fixed && (fit.parameters[i] - p.lower <= margin || p.upper - fit.parameters[i] <= margin));
+  }
 
   std::vector<double> all_measured, all_simulated;
   std::size_t total = 0;

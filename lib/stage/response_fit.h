@@ -74,6 +74,10 @@ struct ResponseFit {
   // 1-sigma errors and 95 % half widths (0 for fixed parameters).
   std::optional<ParameterCovariance> uncertainty;
   std::optional<std::vector<double>> standard_errors;
+  // Per parameter: free and left on a finite bound by the solve (a dead time of 0 s). Its
+  // estimate's distribution is one-sided there, so its linear interval does not hold and is not
+  // reported (the covariance still treats it as free).
+  std::vector<bool> on_bound;
   std::vector<FitQuality> per_run;
   FitQuality overall;  // over all records concatenated
   std::vector<std::vector<double>> simulated;  // y_sim per record

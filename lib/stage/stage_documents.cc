@@ -46,11 +46,11 @@ nlohmann::ordered_json GainLawJson(const GainLaw& law) {
 }
 
 // {name: [low, high]}: the 95 % intervals of the fit's first names.size() parameters (the fit
-// has its covariance).
+// has its covariance); null for a parameter left on its bound (ResponseFit::on_bound).
 nlohmann::ordered_json IntervalsJson(const ResponseFit& fit, std::span<const std::string> names) {
   nlohmann::ordered_json intervals;
   for (std::size_t i = 0; i < names.size(); ++i) {
-    intervals[names[i]] = Interval(fit.parameters[i], fit.uncertainty->half_width_95[i]);
+    intervals[names[i]] = fit.on_bound[i] ? nlohmann::ordered_json() : Interval(fit.parameters[i], fit.uncertainty->half_width_95[i]);
   }
   return intervals;
 }
