@@ -104,10 +104,7 @@ Expected<FlowPointSource> AppendFlowPoints(const Recording& recording,
       dpk.push_back(dp[i]);
       qk.push_back(q[i]);
     }
-    SteadyWindowOptions spool = options.windows;
-    spool.min_duration_s = kHeldSpoolMinimum_s;
-    spool.min_samples = kHeldSpoolMinimumSamples;
-    const std::vector<bool> held = HeldSpoolSamples(tk, xk, dpk, qk, spool);
+    const std::vector<bool> held = HeldSpoolSamples(tk, xk, dpk, qk, options.windows);
     for (std::size_t k = 0; k < usable.size(); ++k) {
       if (held[k]) fitted.push_back(usable[k]);
     }
@@ -129,7 +126,7 @@ Expected<FlowPointSource> AppendFlowPoints(const Recording& recording,
     }
   }
 
-  // Sides (issue 4 item 6). Without --branch the data must be meter-in: the first fitted
+  // Sides (the map-fit acceptance, item 6). Without --branch the data must be meter-in: the first fitted
   // sample at x < 0 is the error. The meter may read signed flow (negative on the meter-out
   // side) or its magnitude, one or the other on each side; on the meter-in side Q > 0.
   const auto negative = [&](std::uint32_t i) { return x[i] < 0.0; };
