@@ -24,10 +24,9 @@ std::string Table(const InputOutputFit& fit, const FitCommandOptions& options, c
   if (fit.process) {
     const std::vector<std::string> names = fit.process->model.spec.ParameterNames();
     for (std::size_t i = 0; i < names.size(); ++i) {
-      table << "  " << names[i] << " = " << sysid::Format(fit.process->model.parameters[i], "");
-      if (fit.process->fit.standard_errors) table << " +- " << sysid::Format((*fit.process->fit.standard_errors)[i], "", 2);
-      table << "\n";
+      table << "  " << names[i] << " = " << sysid::ParameterWithInterval(fit.process->fit, i, "") << "\n";
     }
+    table << sysid::UncertaintyLine(fit.process->fit);
     table << "  poles:";
     for (const auto& p : fit.process->model.ToTransferFunction().Poles()) {
       table << " " << sysid::Format(p.real(), "") << (p.imag() != 0.0 ? (p.imag() > 0 ? "+" : "") + sysid::Format(p.imag(), "") + "j" : "");
@@ -74,6 +73,12 @@ int RunFit(const FitCommandOptions& options, std::ostream& out) {
   if (records->size() > 1) validation = records->back();
   Expected<InputOutputFit> fit = FitInputOutput(records->front(), validation, fit_options);
   if (!fit) return cli::ReportError(kTool, fit.error());
+  // As the step fits: a parameter the data do not determine is never printed as a result.
+  if (fit->process) {
+    if (const std::optional<Error> undetermined = sysid::Undetermined(fit->process->fit)) {
+      return cli::ReportError(kTool, *undetermined);
+    }
+  }
 
   if (!options.plot_dir.empty()) {
     std::vector<ResponseRecord> shown{fit->estimation_record};
