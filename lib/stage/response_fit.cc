@@ -214,7 +214,10 @@ ResponseFit FitResponse(const std::vector<ResponseRecord>& records, const std::v
   std::vector<std::string> free_names;
   std::vector<double> scales;
   for (std::size_t i = 0; i < parameters.size(); ++i) {
-    if (parameters[i].fixed) continue;
+    // A parameter the solve left on its bound is held there (an active constraint): the data
+    // say only that its best value lies beyond the bound, so it is neither in the covariance
+    // nor in the identifiability check of the others.
+    if (parameters[i].fixed || fit.on_bound[i]) continue;
     free_blocks.push_back(&values[i]);
     free_index.push_back(i);
     free_names.push_back(parameters[i].name);

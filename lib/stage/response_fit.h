@@ -76,7 +76,7 @@ struct ResponseFit {
   std::optional<std::vector<double>> standard_errors;
   // Per parameter: free and left on a finite bound by the solve (a dead time of 0 s). Its
   // estimate's distribution is one-sided there, so its linear interval does not hold and is not
-  // reported (the covariance still treats it as free).
+  // reported; it is held there for the covariance and identifiability of the others.
   std::vector<bool> on_bound;
   std::vector<FitQuality> per_run;
   FitQuality overall;  // over all records concatenated
