@@ -63,9 +63,9 @@ TEST(DisplacementFlowBadInput, NonMonotonicTimeAtItsRow) {
   recording.rows = 6;
   recording.metadata.push_back({"piston_area_m2", "piston_area_m2", "0.00114", 0.00114, {}});
   recording.columns.push_back({"t [s]", "t", "s", SiUnit(Quantity::kTime), Role::kTime,
-                               {0.0, 0.01, 0.02, 0.015, 0.04, 0.05}, 0});
+                               {0.0, 0.01, 0.02, 0.015, 0.04, 0.05}, 0, ""});
   recording.columns.push_back({"cyl [mm]", "cyl", "mm", SiUnit(Quantity::kLength),
-                               Role::kCylinder, {0.0, 1e-4, 2e-4, 3e-4, 4e-4, 5e-4}, 1});
+                               Role::kCylinder, {0.0, 1e-4, 2e-4, 3e-4, 4e-4, 5e-4}, 1, ""});
   std::vector<Recording> runs = {recording};
   std::vector<std::string> warnings;
   auto flows = UseDisplacementFlow(&runs, {}, &warnings);
