@@ -15,7 +15,10 @@ endfunction()
 
 # valvemap_add_test(NAME name SOURCES ... DEPS ... [LABELS ...])
 # A GoogleTest executable registered with CTest. Tests run from the build directory with
-# VALVEMAP_SOURCE_DIR (the checkout) defined; every file a test reads is inside it.
+# VALVEMAP_SOURCE_DIR (the checkout) defined; every file a test reads is inside it. Labels: the
+# ones given (`slow`: over ~15 s in Release) plus `unit` for lib/<stage>/test and `command` for
+# tests/ (the tools through their commands), so `ctest -L unit` or `ctest -LE slow` selects.
+# Each test stops at 900 s (the slowest takes ~30 s in Release, a few times that under ASan).
 function(valvemap_add_test)
   if(NOT VALVEMAP_BUILD_TESTS)
     return()
@@ -27,7 +30,12 @@ function(valvemap_add_test)
   target_compile_options(${ARG_NAME} PRIVATE ${VALVEMAP_CXX_WARNINGS})
   target_compile_definitions(${ARG_NAME} PRIVATE VALVEMAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_test(NAME ${ARG_NAME} COMMAND ${ARG_NAME})
-  set_tests_properties(${ARG_NAME} PROPERTIES LABELS "${ARG_LABELS}")
+  if(CMAKE_CURRENT_SOURCE_DIR MATCHES "/tests$")
+    list(APPEND ARG_LABELS command)
+  else()
+    list(APPEND ARG_LABELS unit)
+  endif()
+  set_tests_properties(${ARG_NAME} PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT 900)
 endfunction()
 
 # valvemap_add_benchmark(NAME name SOURCES ... DEPS ...)

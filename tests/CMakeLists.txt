@@ -45,14 +45,17 @@ valvemap_add_test(NAME closed_loop_command_test
 
 valvemap_add_test(NAME displacement_flow_sim_test
   SOURCES displacement_flow_sim_test.cc
-  DEPS valvemap::orifice valvemap::sim)
+  DEPS valvemap::orifice valvemap::sim
+  LABELS slow)
 
 # One data set written as CSV, MAT v5, MAT v7.3 and HDF5 in every layout (tests/support
 # recording_files.h writes them with matio and the HDF5 C API).
 valvemap_add_test(NAME recording_formats_test
   SOURCES recording_formats_test.cc
-  DEPS valvemap_valvemap_commands valvemap_sysid_commands PkgConfig::MATIO hdf5::hdf5)
+  DEPS valvemap_valvemap_commands valvemap_sysid_commands PkgConfig::MATIO hdf5::hdf5
+  LABELS slow)
 
 valvemap_add_test(NAME meter_out_fit_test
   SOURCES meter_out_fit_test.cc
-  DEPS valvemap_valvemap_commands valvemap::sim)
+  DEPS valvemap_valvemap_commands valvemap::sim
+  LABELS slow)
