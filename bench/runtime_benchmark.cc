@@ -61,6 +61,26 @@ void BM_FlowMap(benchmark::State& state) {
 }
 BENCHMARK(BM_FlowMap);
 
+// One accepted recursive-least-squares update of C1, C2, C4, C5 (runtime/map_update.h),
+// monotonicity check included: the flows at the domain points, 1 % high or low in turn, with the
+// domain's flow bound opened so that every point is used.
+void BM_MapUpdateStep(benchmark::State& state) {
+  MapSetup setup;
+  setup.map.domain.q_max_m3_per_s = 1;
+  const vm_map_update_config config = {static_cast<vm_real>(0.999), static_cast<vm_real>(0.2), 10, 1000};
+  vm_map_update_state adapting;
+  if (vm_map_update_init(&adapting, &setup.map, &config) != VM_OK) state.SkipWithError("init");
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const OperatingPoint& p = setup.points[i % kPoints];
+    const vm_real q = p.q_m3_per_s * static_cast<vm_real>(i % 2 == 0 ? 1.01 : 0.99);
+    ++i;
+    benchmark::DoNotOptimize(vm_map_update_step(&adapting, nullptr, p.x_m, p.dp_Pa, q, 1));
+  }
+  state.counters["accepted"] = static_cast<double>(adapting.updates);
+}
+BENCHMARK(BM_MapUpdateStep);
+
 // The thesis's reference model (Sec. 2.3) and spool loop, designed as `sysid design` does.
 vm_spool_controller ThesisSpoolController() {
   const std::vector<double> denominator(std::begin(thesis::kCornerDenominator), std::end(thesis::kCornerDenominator));

@@ -6,6 +6,7 @@ set(VALVEMAP_RUNTIME_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/src/arm_kinematics.c
   ${CMAKE_CURRENT_SOURCE_DIR}/src/feedforward_controller.c
   ${CMAKE_CURRENT_SOURCE_DIR}/src/first_order_inverse.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/map_update.c
   ${CMAKE_CURRENT_SOURCE_DIR}/src/metering.c
   ${CMAKE_CURRENT_SOURCE_DIR}/src/spool_controller.c
   ${CMAKE_CURRENT_SOURCE_DIR}/src/valve_map.c

@@ -49,6 +49,15 @@ int main(void) {
   c.spool.command_limit_m = 4e-3;
   c.reversal_lead_s = 0.2;
   allocations = 0;
+  {
+    static vm_map_update_state adapting;
+    const vm_map_update_config adapt = {0.999, 0.2, 10, 1000};
+    vm_map_update_init(&adapting, &map, &adapt);
+    for (i = 0; i < n; ++i) {
+      for (j = 0; j < n; ++j) vm_map_update_step(&adapting, &c.zone, inputs[i], inputs[j], inputs[j] * 1e-10, 1);
+    }
+    vm_map_update_map(&adapting);
+  }
   for (i = 0; i < n; ++i) {
     for (j = 0; j < n; ++j) {
       vm_real out = 0, out2 = 0;

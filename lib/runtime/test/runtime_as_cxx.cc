@@ -3,6 +3,7 @@
 #include "../src/arm_kinematics.c"
 #include "../src/feedforward_controller.c"
 #include "../src/first_order_inverse.c"
+#include "../src/map_update.c"
 #include "../src/metering.c"
 #include "../src/spool_controller.c"
 #include "../src/valve_map.c"

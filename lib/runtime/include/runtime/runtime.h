@@ -5,6 +5,7 @@
 #include "runtime/arm_kinematics.h"
 #include "runtime/feedforward_controller.h"
 #include "runtime/first_order_inverse.h"
+#include "runtime/map_update.h"
 #include "runtime/metering.h"
 #include "runtime/spool_controller.h"
 #include "runtime/types.h"
