@@ -11,6 +11,7 @@
 #include "orifice/fit_report.h"
 #include "orifice/flow_source.h"
 #include "orifice/metering_edge.h"
+#include "orifice/orifice_bootstrap.h"
 #include "orifice/orifice_fit.h"
 #include "orifice/orifice_model_file.h"
 #include "valvemap/commands.h"
@@ -30,6 +31,10 @@ nlohmann::json OptionsJson(const MapFitCommandOptions& o) {
   if (!o.fix.empty()) options["fix"] = o.fix;  // absent when unused: earlier documents unchanged
   if (!o.edge.empty()) options["edge"] = o.edge;
   if (o.held_spool) options["held_spool"] = true;  // absent when unused: earlier documents unchanged
+  if (o.bootstrap) {  // absent when unused: earlier documents unchanged
+    options["bootstrap"] = *o.bootstrap;
+    options["seed"] = o.seed.value_or(kDefaultBootstrapSeed);
+  }
   return options;
 }
 
@@ -91,6 +96,10 @@ Expected<std::pair<FlowPointOptions, OrificeFitOptions>> ToOptions(const MapFitC
   OrificeFitOptions fit;
   points.samples = o.samples;
   if (o.held_spool && !o.samples) return UsageError("--held-spool: goes with --samples");
+  if (o.bootstrap && *o.bootstrap < 1) {
+    return UsageError("--bootstrap " + std::to_string(*o.bootstrap) + ": expected a number of replicates >= 1");
+  }
+  if (o.seed && !o.bootstrap) return UsageError("--seed: goes with --bootstrap");
   points.held_spool = o.held_spool;
   if (!o.branch.empty()) {
     auto branch = OrificeBranchFromString(o.branch);
@@ -178,6 +187,14 @@ int RunMapFit(const MapFitCommandOptions& command, std::ostream& out) {
               << ", " << fit->resolution.start << "): " << fit->resolution.reason << "\n";
   }
   const EdgeDeadzone deadzone = EstimateEdgeDeadzone(points, fit_options.spool_group_tolerance_m);
+  std::optional<OrificeBootstrap> bootstrap;
+  if (command.bootstrap && fit->status == FitStatus::kConverged) {
+    Expected<OrificeBootstrap> run = BootstrapModifiedOrifice(
+        points, fit_options, *fit,
+        {static_cast<std::size_t>(*command.bootstrap), command.seed.value_or(kDefaultBootstrapSeed)});
+    if (!run) return cli::ReportError(kTool, run.error());
+    bootstrap = *run;
+  }
 
   std::vector<std::string> inputs = command.runs;
   if (!command.start_path.empty()) inputs.push_back(command.start_path);
@@ -187,6 +204,7 @@ int RunMapFit(const MapFitCommandOptions& command, std::ostream& out) {
   document["flow_source"] = FlowSourceJson(*flows);
   if (*edge) document["edge"] = EdgeJson(**edge);
   document["deadzone"] = DeadzoneJson(deadzone);
+  if (bootstrap) document["bootstrap"] = BootstrapDocument(*bootstrap);
   document["provenance"] = *provenance;
   std::string table = FitTable(*fit, sources, command.samples);
   if (*edge) {
@@ -195,6 +213,7 @@ int RunMapFit(const MapFitCommandOptions& command, std::ostream& out) {
              (OpeningBranch(**edge) == OrificeBranch::kPositive ? "> 0" : "< 0") + " samples\n";
   }
   table += DeadzoneLine(deadzone);
+  if (bootstrap) table += BootstrapTable(*fit, *bootstrap);
 
   if (!command.plot_dir.empty()) {
     if (auto written = WriteFitFigures(*fit, points, command.plot_dir); !written) {
@@ -256,6 +275,12 @@ cli::Runner SetupMapFitCommand(CLI::App& tool) {
                       "Points closer in x are one spool position [mm]")->capture_default_str();
   command->add_option("--plot", options->plot_dir,
                       "Write fit_flow.png and fit_residuals.png into this folder");
+  command->add_option("--bootstrap", options->bootstrap,
+                      "Parametric bootstrap with N replicates: data simulated from the fitted model under its "
+                      "noise model, refitted; percentile 95 % intervals and SEs beside the linear ones");
+  command->add_option("--seed", options->seed,
+                      "Seed of the bootstrap's noise (default " + std::to_string(kDefaultBootstrapSeed) +
+                          "; recorded in the document)");
   cli::AddFlowSourceOptions(*command, options->flow_source);
   cli::AddIngestOptions(*command, options->ingest);
   cli::AddOutputOptions(*command, options->output);

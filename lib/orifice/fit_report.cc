@@ -296,4 +296,32 @@ std::string FitTable(const OrificeFit& fit, const std::vector<FlowPointSource>& 
   return out.str();
 }
 
+nlohmann::ordered_json BootstrapDocument(const OrificeBootstrap& bootstrap) {
+  nlohmann::ordered_json document = {{"replicates", bootstrap.replicates},
+                                     {"seed", bootstrap.seed},
+                                     {"failed_refits", bootstrap.failed_refits}};
+  if (bootstrap.valid) {
+    document["stderr"] = CoefficientsJson(bootstrap.standard_error);
+    document["ci95_low"] = CoefficientsJson(bootstrap.ci95_low);
+    document["ci95_high"] = CoefficientsJson(bootstrap.ci95_high);
+  }
+  return document;
+}
+
+std::string BootstrapTable(const OrificeFit& fit, const OrificeBootstrap& bootstrap) {
+  std::string out = Format("\nParametric bootstrap: %zu replicates (seed %llu), %zu failed refits",
+                           bootstrap.replicates, static_cast<unsigned long long>(bootstrap.seed),
+                           bootstrap.failed_refits);
+  if (!bootstrap.valid) return out + ": fewer than two refits converged, no bootstrap interval\n";
+  out += Format("\n  %-4s %27s %10s %27s %10s  %s\n", "", "linear 95 % interval", "linear SE",
+                "bootstrap 95 % interval", "boot SE", "unit");
+  for (int i = 0; i < 6; ++i) {
+    const double c = fit.model.c[i], h = fit.half_width_95[i];
+    out += Format("  %-4s [%12.4e, %12.4e] %10.2e [%12.4e, %12.4e] %10.2e  %s\n", kNames[i], c - h, c + h,
+                  fit.standard_error[i], bootstrap.ci95_low[i], bootstrap.ci95_high[i],
+                  bootstrap.standard_error[i], kUnits[i]);
+  }
+  return out;
+}
+
 }  // namespace valvemap

@@ -30,6 +30,9 @@
 //   baselines.turbulent_orifice.cd_w_m, .density_kg_per_m3; baselines.curve_fit.available
 //   comparison              {turbulent_over_modified_mean_rsre, modified_beats_turbulent_3x}
 //   flow_source             meter or displacement (orifice/flow_source.h; added by valvemap fit)
+//   bootstrap               {replicates, seed, failed_refits, stderr.C1..C6, ci95_low.C1..C6,
+//                           ci95_high.C1..C6} (orifice_bootstrap.h; only with --bootstrap; the
+//                           statistics only when at least two refits converged)
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -37,6 +40,7 @@
 #include <vector>
 
 #include "orifice/flow_points.h"
+#include "orifice/orifice_bootstrap.h"
 #include "orifice/orifice_fit.h"
 
 namespace valvemap {
@@ -47,5 +51,12 @@ nlohmann::ordered_json FitDocument(const OrificeFit& fit, const std::vector<Flow
 
 std::string FitTable(const OrificeFit& fit, const std::vector<FlowPointSource>& sources,
                      bool samples);
+
+// The document's `bootstrap` member.
+nlohmann::ordered_json BootstrapDocument(const OrificeBootstrap& bootstrap);
+
+// Per coefficient the linear 95 % interval (C +- t(0.975, dof) SE) beside the bootstrap's
+// percentile interval and SE, with units.
+std::string BootstrapTable(const OrificeFit& fit, const OrificeBootstrap& bootstrap);
 
 }  // namespace valvemap

@@ -190,8 +190,18 @@ std::string DegeneracyMessage(const Identifiability& id, const SpoolGroups& grou
   return text.str();
 }
 
-// Weights w_n (RMS 1): 1 / standard error of each window mean (in the residual's units), with
-// a floor at a tenth of the median error so one very quiet window cannot dominate.
+double RobustScale(std::vector<double> r) {
+  const std::size_t mid = r.size() / 2;
+  std::nth_element(r.begin(), r.begin() + mid, r.end());
+  const double median = r[mid];
+  for (double& v : r) v = std::abs(v - median);
+  std::nth_element(r.begin(), r.begin() + mid, r.end());
+  return kMadToSigma * r[mid];
+}
+
+}  // namespace
+
+// A floor at a tenth of the median error so one very quiet window cannot dominate.
 std::vector<double> PointWeights(const FlowPoints& points, Weighting weighting,
                                  double q_scale, bool use_spread) {
   const std::size_t n = points.size();
@@ -216,17 +226,6 @@ std::vector<double> PointWeights(const FlowPoints& points, Weighting weighting,
   for (double& v : w) v /= rms;
   return w;
 }
-
-double RobustScale(std::vector<double> r) {
-  const std::size_t mid = r.size() / 2;
-  std::nth_element(r.begin(), r.begin() + mid, r.end());
-  const double median = r[mid];
-  for (double& v : r) v = std::abs(v - median);
-  std::nth_element(r.begin(), r.begin() + mid, r.end());
-  return kMadToSigma * r[mid];
-}
-
-}  // namespace
 
 std::string ToString(Weighting weighting) {
   return weighting == Weighting::kRelative ? "relative" : "absolute";

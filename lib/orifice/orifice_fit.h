@@ -140,6 +140,11 @@ struct OrificeFit {
   TurbulentOrifice turbulent_model;  // Cd w fitted
 };
 
+// The residual weights w_n of the fit (scaled_orifice_problem.h), RMS 1: 1 / standard error of
+// each window mean in the residual's units when `use_spread`, else 1.
+std::vector<double> PointWeights(const FlowPoints& points, Weighting weighting, double q_scale,
+                                 bool use_spread);
+
 // Fits eq 3.8 to `points` (x > 0, dP > 0, Q > 0; at least 7 points, else kBadInput).
 // A numerical failure is data (status, message), not an error.
 Expected<OrificeFit> FitModifiedOrifice(const FlowPoints& points, const OrificeFitOptions& options);
