@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -238,6 +239,65 @@ TEST_F(FitCommandTest, BadFixValuesAreUsageErrors) {
     EXPECT_EQ(RunMapFit(options, out), 2) << fix.front();
     EXPECT_EQ(cerr.text(), message);
   }
+}
+
+TEST_F(FitCommandTest, BadBootstrapFlagsAreUsageErrors) {
+  const std::vector<std::pair<std::optional<long long>, std::string>> cases = {
+      {0, "valvemap fit: --bootstrap 0: expected a number of replicates >= 1\n"},
+      {-5, "valvemap fit: --bootstrap -5: expected a number of replicates >= 1\n"},
+      {std::nullopt, "valvemap fit: --seed: goes with --bootstrap\n"},
+  };
+  for (const auto& [replicates, message] : cases) {
+    MapFitCommandOptions options;
+    options.runs = *runs_;
+    options.bootstrap = replicates;
+    if (!replicates) options.seed = 3;
+    std::ostringstream out;
+    CerrCapture cerr;
+    EXPECT_EQ(RunMapFit(options, out), 2) << message;
+    EXPECT_EQ(cerr.text(), message);
+  }
+}
+
+// The bootstrap in the document and the table: its seed recorded (the default when none is
+// given), same seed the same document byte for byte, another seed other intervals.
+TEST_F(FitCommandTest, BootstrapIsRecordedAndFollowsItsSeed) {
+  auto fit = [&](std::optional<std::uint64_t> seed, const std::string& name, std::string* table) {
+    MapFitCommandOptions options;
+    options.runs = *runs_;
+    options.bootstrap = 20;
+    options.seed = seed;
+    options.output.output_path = Path(name);
+    std::ostringstream out;
+    CerrCapture cerr;
+    EXPECT_EQ(RunMapFit(options, out), 0) << cerr.text();
+    if (table != nullptr) *table = out.str();
+    return ReadAll(Path(name));
+  };
+  std::string table;
+  const std::string first = fit(std::nullopt, "boot_a.json", &table);
+  EXPECT_EQ(fit(kDefaultBootstrapSeed, "boot_b.json", nullptr), first);
+  const nlohmann::json document = nlohmann::json::parse(first);
+  const nlohmann::json other = nlohmann::json::parse(fit(2, "boot_c.json", nullptr));
+  EXPECT_EQ(document["bootstrap"]["replicates"], 20);
+  EXPECT_EQ(document["bootstrap"]["seed"], kDefaultBootstrapSeed);
+  EXPECT_EQ(document["provenance"]["options"]["bootstrap"], 20);
+  EXPECT_EQ(document["provenance"]["options"]["seed"], kDefaultBootstrapSeed);
+  EXPECT_EQ(other["bootstrap"]["seed"], 2);
+  EXPECT_NE(other["bootstrap"]["ci95_low"]["C6"], document["bootstrap"]["ci95_low"]["C6"]);
+  const int failed = document["bootstrap"]["failed_refits"].get<int>();
+  EXPECT_LT(failed, 20);
+  for (const char* c : {"C1", "C2", "C3", "C4", "C5", "C6"}) {
+    // The percentile interval holds the fitted value's neighbourhood: its ends straddle it.
+    const double value = document["coefficients"][c].get<double>();
+    EXPECT_LE(document["bootstrap"]["ci95_low"][c].get<double>(), value + 3.0 * document["stderr"][c].get<double>()) << c;
+    EXPECT_GE(document["bootstrap"]["ci95_high"][c].get<double>(), value - 3.0 * document["stderr"][c].get<double>()) << c;
+    EXPECT_GT(document["bootstrap"]["stderr"][c].get<double>(), 0.0) << c;
+  }
+  EXPECT_NE(table.find("Parametric bootstrap: 20 replicates (seed 1), " + std::to_string(failed) + " failed refits\n"),
+            std::string::npos) << table;
+  EXPECT_NE(table.find("linear 95 % interval  linear SE     bootstrap 95 % interval    boot SE  unit\n"),
+            std::string::npos) << table;
 }
 
 TEST_F(FitCommandTest, AHeldCoefficientIsRecordedInTheModelAndProvenance) {
