@@ -15,6 +15,7 @@
 
 #include "log/csv_reader.h"
 #include "log/csv_writer.h"
+#include "orifice/orifice_bootstrap.h"
 #include "orifice/orifice_fit.h"
 #include "orifice/test/synthetic_flow.h"
 
@@ -40,6 +41,25 @@ void BM_FitSamples(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * state.range(0));
 }
 BENCHMARK(BM_FitSamples)->RangeMultiplier(10)->Range(1000, 1000000)->Unit(benchmark::kMillisecond);
+
+// valvemap fit --bootstrap 200 on the synthetic grid read twice (252 samples, as
+// lib/orifice/test/orifice_bootstrap_test.cc): 200 simulated data sets, each refitted.
+void BM_Bootstrap200(benchmark::State& state) {
+  testing::SyntheticFlowOptions o = BenchmarkCase();
+  const FlowPoints points = testing::MakeSyntheticSamples(o, 2 * o.x_m.size() * o.dp_Pa.size());
+  const OrificeFitOptions options;
+  const auto fit = FitModifiedOrifice(points, options);
+  if (!fit || fit->status != FitStatus::kConverged) {
+    state.SkipWithError("fit did not converge");
+    return;
+  }
+  for (auto _ : state) {
+    auto bootstrap = BootstrapModifiedOrifice(points, options, *fit, {200, 1});
+    if (!bootstrap || !bootstrap->valid) state.SkipWithError("bootstrap failed");
+    benchmark::DoNotOptimize(bootstrap);
+  }
+}
+BENCHMARK(BM_Bootstrap200)->Unit(benchmark::kMillisecond);
 
 // The same through CSV text: parse (lib/log), points, fit. 1e6 rows = 10 s holds at 5 kHz.
 void BM_ParseAndFitSamples(benchmark::State& state) {
