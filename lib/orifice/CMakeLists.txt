@@ -6,7 +6,7 @@ valvemap_add_library(NAME orifice
           orifice_bootstrap.cc
           fit_report.cc fit_figures.cc spool_from_flow.cc recording_prediction.cc
           piston_areas.cc displacement_flow.cc flow_source.cc metering_edge.cc edge_deadzone.cc
-  DEPS valvemap::base valvemap::log valvemap::signal valvemap::plot valvemap::runtime valvemap::sim Ceres::ceres
+  DEPS valvemap::base valvemap::log valvemap::signal valvemap::plot valvemap::runtime Ceres::ceres
        NLopt::nlopt Eigen3::Eigen)
 
 valvemap_add_test(NAME orifice_test

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <vector>
 
-#include "sim/noise_source.h"
+#include "signal/noise_source.h"
 
 namespace valvemap {
 namespace {
@@ -51,7 +51,7 @@ Expected<OrificeBootstrap> BootstrapModifiedOrifice(const FlowPoints& points, co
   std::array<std::vector<double>, 6> estimates;
   FlowPoints replicate = points;
   for (std::size_t k = 0; k < bootstrap.replicates; ++k) {
-    sim::NoiseSource noise(bootstrap.seed, k);
+    NoiseSource noise(bootstrap.seed, k);
     bool positive = true;
     for (std::size_t n = 0; n < points.size() && positive; ++n) {
       // The residual, unweighted, and Q_n solved from its definition (scaled_orifice_problem.h).

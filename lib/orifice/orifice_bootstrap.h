@@ -9,7 +9,7 @@
 // refitted by FitModifiedOrifice with the fitted coefficients as an extra start and the
 // coefficients the fit held or removed held as they were. A refit that does not converge to an
 // identifiable optimum of the same model is counted in `failed_refits`, never averaged.
-// Replicate k draws from sim::NoiseSource(seed, k): the same seed gives the same numbers.
+// Replicate k draws from NoiseSource(seed, k): the same seed gives the same numbers.
 #pragma once
 
 #include <array>

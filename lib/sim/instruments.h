@@ -8,7 +8,7 @@
 
 #include <cstdint>
 
-#include "sim/noise_source.h"
+#include "signal/noise_source.h"
 #include "sim/plant_state.h"
 #include "sim/rig.h"
 

@@ -1,9 +1,9 @@
-#include "sim/noise_source.h"
+#include "signal/noise_source.h"
 
 #include <cmath>
 #include <numbers>
 
-namespace valvemap::sim {
+namespace valvemap {
 
 NoiseSource::NoiseSource(std::uint64_t seed, std::uint64_t stream) {
   // seed_seq takes 32-bit words: split both 64-bit values so that every bit counts.
@@ -29,4 +29,4 @@ double NoiseSource::Normal() {
   return radius * std::cos(angle);
 }
 
-}  // namespace valvemap::sim
+}  // namespace valvemap

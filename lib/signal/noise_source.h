@@ -1,4 +1,4 @@
-// Reproducible noise for the virtual rig's sensors.
+// Reproducible noise: the virtual rig's sensors and the parametric bootstrap of the map fit.
 //
 // std::mt19937_64 is specified bit for bit by the C++ standard, but std::normal_distribution is
 // not (libstdc++ and libc++ give different numbers), so the normal deviates come from our own
@@ -10,7 +10,7 @@
 #include <cstdint>
 #include <random>
 
-namespace valvemap::sim {
+namespace valvemap {
 
 class NoiseSource {
  public:
@@ -26,4 +26,4 @@ class NoiseSource {
   double spare_ = 0.0;
 };
 
-}  // namespace valvemap::sim
+}  // namespace valvemap

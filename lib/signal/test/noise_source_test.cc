@@ -1,4 +1,4 @@
-#include "sim/noise_source.h"
+#include "signal/noise_source.h"
 
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 
 #include "tolerance.h"
 
-namespace valvemap::sim {
+namespace valvemap {
 namespace {
 
 using testing::IsNearAbsolute;
@@ -40,4 +40,4 @@ TEST(NoiseSource, StreamsAreReproducibleAndDistinct) {
 }
 
 }  // namespace
-}  // namespace valvemap::sim
+}  // namespace valvemap
