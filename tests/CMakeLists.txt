@@ -25,6 +25,10 @@ valvemap_add_test(NAME zone_command_test
   SOURCES zone_command_test.cc
   DEPS valvemap_valvemap_commands)
 
+valvemap_add_test(NAME bundled_low_flow_map_test
+  SOURCES bundled_low_flow_map_test.cc
+  DEPS valvemap_valvemap_commands valvemap::regress valvemap::proof)
+
 valvemap_add_test(NAME fit_command_test
   SOURCES fit_command_test.cc edge_displacement_fit_test.cc
   DEPS valvemap_valvemap_commands valvemap::sim)
