@@ -48,11 +48,12 @@ TEST(BundledLowFlowMap, RecordedAtTheClosedLoopsOilTemperature) {
 
 // The pipeline's meter-in fit step (the one writing model.json), run in-process on the bundled
 // data, then the map's mean flow over each run's held samples (t >= 1.5 s, the spool settled)
-// against the mean of q_valve_true there. Measured: -3.9 / -3.2 / -1.3 / -0.2 % at 1.5-1.8 mm,
-// 4.82 MPa, -3.3 / -2.0 / +0.1 / +0.8 % at 5.51 MPa, mean |bias| 1.84 %. Tolerances: each point
-// within -4.2 % .. +1.2 %, mean |bias| <= 2.0 %. The map fitted to 2.6 mm on the same data
-// reads -4.5 % at 1.5 mm and mean 2.26 %, and on the 36 degC recordings against the loop's
-// 38 degC valve -6.3 % at 1.5 mm and mean 3.24 % (the map before): either fails.
+// against the mean of q_valve_true there. Measured: -2.8 / -2.5 / -1.1 / -0.4 % at 1.5-1.8 mm,
+// 4.82 MPa, -2.8 / -1.9 / -0.4 / +0.1 % at 5.51 MPa, mean |bias| 1.50 %. Tolerances: each point
+// within -3.3 % .. +1.0 %, mean |bias| <= 1.7 %. The maps before fail: on the same
+// data the map with relative residuals reads -3.9 % at 1.5 mm (fitted to 2 mm) or -4.5 % (to
+// 2.6 mm, mean 2.26 %); the map before, from the 36 degC recordings, reads -6.3 % against the
+// loop's 38 degC valve (mean 3.24 %).
 TEST(BundledLowFlowMap, MeterInMapBiasAtTheArmsOperatingPoints) {
   auto pipeline = regress::ReadPipeline((kData / "pipeline.toml").string());
   ASSERT_TRUE(pipeline.has_value()) << pipeline.error().message;
@@ -100,13 +101,13 @@ TEST(BundledLowFlowMap, MeterInMapBiasAtTheArmsOperatingPoints) {
       }
       ASSERT_GT(measured, 0.0) << file;
       const double bias = predicted / measured - 1.0;
-      EXPECT_GE(bias, -0.042) << file;
-      EXPECT_LE(bias, 0.012) << file;
+      EXPECT_GE(bias, -0.033) << file;
+      EXPECT_LE(bias, 0.010) << file;
       sum_abs_bias += std::abs(bias);
       ++points;
     }
   }
-  EXPECT_LE(sum_abs_bias / points, 0.020);
+  EXPECT_LE(sum_abs_bias / points, 0.017);
   fs::remove_all(work);
 }
 
