@@ -6,8 +6,10 @@
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <random>
 #include <sstream>
 
+#include "stage/response_fit.h"
 #include "stage/stage_documents.h"
 #include "stage/thesis_parameters.h"
 #include "sysid/fit_command.h"
@@ -28,7 +30,7 @@ constexpr double kMinValidationFitPct = 35.0;
 
 nlohmann::json FitActuator(const std::string& model, int* code) {
   FitCommandOptions options;
-  options.file = kActuator;
+  options.files = {kActuator};
   options.input = "u";
   options.output = "p";
   options.model = model;
@@ -67,7 +69,7 @@ TEST(SysidFitCommandTest, ActuatorBenchmarkReachesTheLinearModelLevel) {
 
 TEST(SysidFitCommandTest, LowFitBelowTheThresholdIsAFailedCheck) {
   FitCommandOptions options;
-  options.file = kActuator;
+  options.files = {kActuator};
   options.input = "u";
   options.output = "p";
   options.model = "arx:3,2,1";
@@ -79,7 +81,7 @@ TEST(SysidFitCommandTest, LowFitBelowTheThresholdIsAFailedCheck) {
 
 TEST(SysidFitCommandTest, MissingInputColumnIsBadInput) {
   FitCommandOptions options;
-  options.file = kActuator;
+  options.files = {kActuator};
   options.input = "valve";
   options.output = "p";
   std::ostringstream out;
@@ -88,7 +90,7 @@ TEST(SysidFitCommandTest, MissingInputColumnIsBadInput) {
 
 TEST(SysidFitCommandTest, BadModelIsAUsageError) {
   FitCommandOptions options;
-  options.file = kActuator;
+  options.files = {kActuator};
   options.input = "u";
   options.output = "p";
   options.model = "p4";
@@ -230,7 +232,7 @@ TEST(SysidFitCommandTest, UndeterminedTimeConstantIsAFailedCheckWithNoDocument) 
     }
   }
   FitCommandOptions options;
-  options.file = csv;
+  options.files = {csv};
   options.input = "u";
   options.output = "y";
   options.model = "p1";
@@ -254,6 +256,155 @@ TEST(SysidFitCommandTest, ParameterOnItsBoundHasNoInterval) {
   fit.uncertainty->half_width_95 = {6.0, 0.5};
   EXPECT_EQ(sysid::ParameterWithInterval(fit, 0, "s"), "0 s (on its bound: no linear interval)");
   EXPECT_EQ(sysid::ParameterWithInterval(fit, 1, "s"), "2 s +- 0.25 s (95 % CI 1.5 .. 2.5 s)");
+}
+
+// A CSV record (one header line) cut into four files of a quarter of its rows each.
+std::vector<std::string> Quarters(const std::string& csv, const std::string& tag) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("valvemap-sysid-fit-quarters-" + tag);
+  std::filesystem::create_directories(dir);
+  std::ifstream in(csv);
+  std::string header, line;
+  std::getline(in, header);
+  std::vector<std::string> rows;
+  while (std::getline(in, line)) rows.push_back(line);
+  std::vector<std::string> files;
+  for (std::size_t q = 0; q < 4; ++q) {
+    files.push_back((dir / ("quarter" + std::to_string(q + 1) + ".csv")).string());
+    std::ofstream out(files.back());
+    out << header << "\n";
+    for (std::size_t k = q * rows.size() / 4; k < (q + 1) * rows.size() / 4; ++k) out << rows[k] << "\n";
+  }
+  return files;
+}
+
+FitCommandOptions QuartersProtocol(const std::vector<std::string>& quarters, const std::string& output,
+                                   const std::string& model) {
+  FitCommandOptions options;
+  options.files = {quarters[0], quarters[2]};
+  options.validate = {quarters[1], quarters[3]};
+  options.input = "u";
+  options.output = output;
+  options.model = model;
+  options.output_options.json = true;
+  return options;
+}
+
+// The Linköping actuator record (1024 samples, no time column) in quarters: fitted on quarters
+// 1 and 3 (shared dynamics; an offset and an initial state each), validated on 2 and 4 (each from
+// its own estimated initial state and offset). The four records are kept apart throughout; the
+// figures beside the half/half protocol are printed (README, sysid section).
+TEST(SysidFitCommandTest, ActuatorQuartersAreFourRecords) {
+  int code = 0;
+  const nlohmann::json halves = FitActuator("p2ud", &code);
+  ASSERT_EQ(code, 0);
+  const std::vector<std::string> quarters = Quarters(kActuator, "actuator");
+  std::ostringstream out;
+  testing::CerrCapture warnings;  // no time column: --ts default, one warning per file
+  ASSERT_EQ(RunFit(QuartersProtocol(quarters, "p", "p2ud"), out), 0) << warnings.text();
+  const nlohmann::json doc = nlohmann::json::parse(out.str());
+  std::cout << "Linköping actuator p2ud validation fit: halves " << halves["validation"]["fit_pct"]
+            << " %, quarters 1+3 -> 2+4 " << doc["validation"]["fit_pct"] << " %\n";
+  ASSERT_EQ(doc["estimation"]["records"].size(), 2u);
+  ASSERT_EQ(doc["validation"]["records"].size(), 2u);
+  EXPECT_EQ(doc["estimation"]["samples"], 512);
+  EXPECT_EQ(doc["validation"]["samples"], 512);
+  EXPECT_EQ(doc["estimation"]["records"][1]["file"], quarters[2]);
+  EXPECT_EQ(doc["validation"]["records"][1]["file"], quarters[3]);
+  for (const nlohmann::json& record : doc["validation"]["records"]) {
+    EXPECT_EQ(record["samples"], 256);
+    EXPECT_TRUE(record["offset"].is_number());
+  }
+}
+
+// Two simulated records of one first-order-plus-dead-time system, y = K e^{-Td s}/(tau s + 1) u
+// + y0, with different offsets, lengths and sample rates, and a little noise (fixed seed).
+constexpr double kGain = 2.0, kTau_s = 0.5, kDelay_s = 0.1;
+constexpr double kSharedDynamicsTolerance = 0.02;
+
+std::string SimulatedRecord(const std::string& name, double ts_s, int samples, double offset, unsigned seed) {
+  const std::filesystem::path path = std::filesystem::temp_directory_path() / ("valvemap-sysid-fit-" + name + ".csv");
+  std::vector<double> u(static_cast<std::size_t>(samples));
+  for (int k = 0; k < samples; ++k) {
+    const int block = static_cast<int>(k * ts_s / 0.8);  // a new level every 0.8 s
+    u[static_cast<std::size_t>(k)] = std::sin(1.7 * block + seed) + 0.5 * std::cos(0.9 * block * block);
+  }
+  const std::vector<double> y = SimulateRecord({name, u, u, ts_s, std::nullopt},
+                                               {TransferFunction{{kGain}, {kTau_s, 1.0}}, kDelay_s, offset});
+  std::mt19937 noise(seed);
+  std::ofstream file(path);
+  file << "t [s],u [V],y [V]\n";
+  for (int k = 0; k < samples; ++k) {
+    const double e = 0.01 * (static_cast<double>(noise()) / 4294967296.0 - 0.5);
+    file << k * ts_s << "," << u[static_cast<std::size_t>(k)] << "," << y[static_cast<std::size_t>(k)] + e << "\n";
+  }
+  return path.string();
+}
+
+TEST(SysidFitCommandTest, TwoRecordsShareTheDynamicsAndKeepTheirOffsets) {
+  FitCommandOptions options;
+  options.files = {SimulatedRecord("fast", 0.01, 900, 1.5, 1), SimulatedRecord("slow", 0.025, 400, -0.8, 2)};
+  options.input = "u";
+  options.output = "y";
+  options.model = "p1d";
+  options.output_options.json = true;
+  std::ostringstream out;
+  ASSERT_EQ(RunFit(options, out), 0);
+  const nlohmann::json doc = nlohmann::json::parse(out.str());
+  const nlohmann::json& p = doc["parameters"];
+  EXPECT_TRUE(testing::IsNearRelative(p["gain"].get<double>(), kGain, kSharedDynamicsTolerance, "gain"));
+  EXPECT_TRUE(testing::IsNearRelative(p["tp1_s"].get<double>(), kTau_s, kSharedDynamicsTolerance, "tau [s]"));
+  EXPECT_TRUE(testing::IsNearRelative(p["delay_s"].get<double>(), kDelay_s, kSharedDynamicsTolerance, "delay [s]"));
+  const nlohmann::json& records = doc["estimation"]["records"];
+  ASSERT_EQ(records.size(), 2u);
+  EXPECT_TRUE(testing::IsNearRelative(records[0]["offset"].get<double>(), 1.5, kSharedDynamicsTolerance, "offset 1 [V]"));
+  EXPECT_TRUE(testing::IsNearRelative(records[1]["offset"].get<double>(), -0.8, kSharedDynamicsTolerance, "offset 2 [V]"));
+  EXPECT_EQ(records[0]["samples"], 900);
+  EXPECT_EQ(records[1]["samples"], 400);
+  EXPECT_NEAR(records[1]["ts_s"].get<double>(), 0.025, 1e-12);
+  EXPECT_EQ(p["offset"], records[0]["offset"]);
+  EXPECT_TRUE(records[1]["offset_se"].is_number());
+}
+
+// The quarters protocol on a simulated record (the first-order-plus-dead-time system above,
+// 1024 samples at 10 ms, offset 0.3) judges the model as the half/half protocol does: validation
+// fit within 1 percentage point.
+constexpr double kQuarterProtocolTolerancePct = 1.0;
+
+TEST(SysidFitCommandTest, QuartersProtocolValidatesAsTheHalves) {
+  const std::string whole = SimulatedRecord("whole", 0.01, 1024, 0.3, 4);
+  FitCommandOptions halves;
+  halves.files = {whole};
+  halves.input = "u";
+  halves.output = "y";
+  halves.split = 0.5;
+  halves.output_options.json = true;
+  std::ostringstream half_out, quarter_out;
+  ASSERT_EQ(RunFit(halves, half_out), 0);
+  ASSERT_EQ(RunFit(QuartersProtocol(Quarters(whole, "simulated"), "y", "p1d"), quarter_out), 0);
+  const double half_fit = nlohmann::json::parse(half_out.str())["validation"]["fit_pct"];
+  const double quarter_fit = nlohmann::json::parse(quarter_out.str())["validation"]["fit_pct"];
+  std::cout << "simulated p1d record, validation fit: halves " << half_fit << " %, quarters 1+3 -> 2+4 " << quarter_fit << " %\n";
+  EXPECT_NEAR(quarter_fit, half_fit, kQuarterProtocolTolerancePct);
+}
+
+TEST(SysidFitCommandTest, RecordsWithDifferentQuantitiesAreRefused) {
+  const std::string first = SimulatedRecord("volts", 0.01, 300, 0.0, 3);
+  const std::filesystem::path other = std::filesystem::temp_directory_path() / "valvemap-sysid-fit-millimetres.csv";
+  {
+    std::ofstream file(other);
+    file << "t [s],u [V],y [mm]\n";
+    for (int k = 0; k < 300; ++k) file << 0.01 * k << "," << (k / 50) % 2 << "," << 0.1 * k << "\n";
+  }
+  FitCommandOptions options;
+  options.files = {first};
+  options.validate = {other.string()};
+  options.input = "u";
+  options.output = "y";
+  std::ostringstream out;
+  testing::CerrCapture errors;
+  EXPECT_EQ(RunFit(options, out), 3);
+  EXPECT_EQ(errors.text(), "sysid fit: " + other.string() + ": input in V and output in m, but " + first +
+                               " has input in V and output in V: every record must carry the same quantities\n");
 }
 
 TEST(SysidStepCommandTest, UnknownStageIsAUsageError) {

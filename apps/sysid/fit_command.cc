@@ -16,13 +16,25 @@ namespace {
 
 constexpr const char* kTool = "sysid fit";
 
+// One line per record: file, samples, period, offset, fit % and RMS.
+void RecordLines(std::ostream& table, const std::vector<RecordFit>& records, const std::string& unit) {
+  for (const RecordFit& record : records) {
+    table << "    " << record.record.name << ": " << record.record.y.size() << " samples, Ts "
+          << sysid::Format(record.record.ts_s, "s");
+    if (record.offset) table << ", offset " << sysid::Format(*record.offset, unit);
+    table << ", fit " << sysid::Format(record.quality.fit_pct, "%", 4) << ", RMS " << sysid::Format(record.quality.rms, unit, 4) << "\n";
+  }
+}
+
 std::string Table(const InputOutputFit& fit, const FitCommandOptions& options, const StageRecord& record) {
   std::ostringstream table;
   const std::string& unit = record.output_unit;
-  table << kTool << ": " << record.name << ", " << options.input << " -> " << options.output << ", model "
-        << options.model << ", Ts " << sysid::Format(record.ts_s, "s") << "\n";
+  table << kTool << ": " << record.name << (fit.estimation_records.size() > 1 ? " and " + std::to_string(fit.estimation_records.size() - 1) + " more" : "")
+        << ", " << options.input << " -> " << options.output << ", model " << options.model << ", Ts "
+        << sysid::Format(record.ts_s, "s") << "\n";
   if (fit.process) {
-    const std::vector<std::string> names = fit.process->model.spec.ParameterNames();
+    std::vector<std::string> names = fit.process->model.spec.ParameterNames();
+    for (std::size_t run = 1; run < fit.estimation_records.size(); ++run) names.push_back(OffsetName(run));
     for (std::size_t i = 0; i < names.size(); ++i) {
       table << "  " << names[i] << " = " << sysid::ParameterWithInterval(fit.process->fit, i, "") << "\n";
     }
@@ -43,9 +55,11 @@ std::string Table(const InputOutputFit& fit, const FitCommandOptions& options, c
   }
   table << "  estimation (" << fit.estimation_samples << " samples): fit " << sysid::Format(fit.estimation.fit_pct, "%", 4)
         << ", RMS " << sysid::Format(fit.estimation.rms, unit, 4) << "\n";
+  if (fit.estimation_records.size() > 1) RecordLines(table, fit.estimation_records, unit);
   if (fit.validation) {
     table << "  validation, " << fit.validation_source << ": fit " << sysid::Format(fit.validation->fit_pct, "%", 4)
           << ", RMS " << sysid::Format(fit.validation->rms, unit, 4) << "\n";
+    if (fit.validation_records.size() > 1) RecordLines(table, fit.validation_records, unit);
   }
   table << "  fit % = 100 (1 - NRMSE) of the simulated response, not one-step prediction\n";
   return table.str();
@@ -60,18 +74,19 @@ int RunFit(const FitCommandOptions& options, std::ostream& out) {
     return cli::ReportError(kTool, {Error::Kind::kUsage, "give --split or --validate, not both"});
   }
   if (options.ts_s && !(*options.ts_s > 0.0)) return cli::ReportError(kTool, {Error::Kind::kUsage, "--ts must be positive"});
-  std::vector<std::string> files{options.file};
-  if (!options.validate.empty()) files.push_back(options.validate);
+  std::vector<std::string> files = options.files;
+  files.insert(files.end(), options.validate.begin(), options.validate.end());
   const RecordColumns columns{options.input, options.output, options.ts_s.value_or(1.0)};
   Expected<std::vector<StageRecord>> records = sysid::ReadStageRecords(kTool, files, options.ingest, columns, std::cerr);
   if (!records) return cli::ReportError(kTool, records.error());
-  if (!options.ts_s && !records->front().ts_from_time_column) {
-    std::cerr << kTool << ": warning: " << records->front().name
-              << " has no time column: the sample period is --ts, default 1 s (one sample)\n";
+  for (const StageRecord& record : *records) {
+    if (!options.ts_s && !record.ts_from_time_column) {
+      std::cerr << kTool << ": warning: " << record.name
+                << " has no time column: the sample period is --ts, default 1 s (one sample)\n";
+    }
   }
-  std::optional<StageRecord> validation;
-  if (records->size() > 1) validation = records->back();
-  Expected<InputOutputFit> fit = FitInputOutput(records->front(), validation, fit_options);
+  const auto fitted = records->begin() + static_cast<std::ptrdiff_t>(options.files.size());
+  Expected<InputOutputFit> fit = FitInputOutput({records->begin(), fitted}, {fitted, records->end()}, fit_options);
   if (!fit) return cli::ReportError(kTool, fit.error());
   // As the step fits: a parameter the data do not determine is never printed as a result.
   if (fit->process) {
@@ -81,12 +96,16 @@ int RunFit(const FitCommandOptions& options, std::ostream& out) {
   }
 
   if (!options.plot_dir.empty()) {
-    std::vector<ResponseRecord> shown{fit->estimation_record};
-    std::vector<std::vector<double>> simulated{fit->estimation_simulated};
-    if (fit->validation_record) {
-      shown.push_back(*fit->validation_record);
+    std::vector<ResponseRecord> shown;
+    std::vector<std::vector<double>> simulated;
+    for (const RecordFit& record : fit->estimation_records) {
+      shown.push_back(record.record);
+      simulated.push_back(record.simulated);
+    }
+    for (const RecordFit& record : fit->validation_records) {
+      shown.push_back(record.record);
       shown.back().name = std::filesystem::path(shown.back().name).stem().string() + "-validation";
-      simulated.push_back(fit->validation_simulated);
+      simulated.push_back(record.simulated);
     }
     Expected<std::vector<std::string>> paths = WriteFitFigures(
         options.plot_dir, "fit", shown, simulated, {options.output, records->front().output_unit, 1.0});
@@ -113,7 +132,10 @@ cli::Runner SetupFitCommand(CLI::App& tool) {
   auto options = std::make_shared<FitCommandOptions>();
   CLI::App* command = tool.add_subcommand(
       "fit", "Process model (p1d, p2ud, ...) or ARX for any input/output record; simulation fit on validation data");
-  command->add_option("file", options->file, "Recording (CSV, MAT or HDF5)")->required();
+  command->add_option("file", options->files,
+                      "Recordings (CSV, MAT or HDF5); several: shared dynamics, an output offset per record, "
+                      "each on its own time base")
+      ->required();
   command->add_option("--input", options->input, "Input column (header name or role, e.g. u, v)")->required();
   command->add_option("--output", options->output, "Output column (header name or role, e.g. p, x)")->required();
   command->add_option("--model", options->model,
@@ -122,7 +144,9 @@ cli::Runner SetupFitCommand(CLI::App& tool) {
       ->capture_default_str();
   command->add_option("--ts", options->ts_s, "Sample period [s] when the record has no time column (default 1)");
   command->add_option("--split", options->split, "Fraction of the record used for estimation (rest: validation)");
-  command->add_option("--validate", options->validate, "Separate validation recording");
+  command->add_option("--validate", options->validate,
+                      "Separate validation recordings; each simulated from its own start with its own offset "
+                      "(the least-squares constant, dynamics held)");
   command->add_flag("--no-offset", options->no_offset, "No output offset / ARX constant term");
   command->add_option("--min-fit", options->min_fit_pct, "Failed check (exit 1) below this fit % [%]")->capture_default_str();
   command->add_option("--plot", options->plot_dir, "Write measured vs model figures (PNG) to this folder");

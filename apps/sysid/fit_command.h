@@ -1,5 +1,8 @@
-// sysid fit FILE --input COLUMN --output COLUMN --model p1d|p2d|p2ud|p3d|arx:na,nb,nk
-//            [--ts S] [--split F | --validate OTHER.csv] [--no-offset] [--min-fit PCT] [--plot DIR]
+// sysid fit FILE... --input COLUMN --output COLUMN --model p1d|p2d|p2ud|p3d|arx:na,nb,nk
+//            [--ts S] [--split F | --validate OTHER.csv...] [--no-offset] [--min-fit PCT] [--plot DIR]
+// Several FILEs: one process model fitted to all (shared dynamics, an offset per record, each
+// on its own time base: stage/process_fit.h); each --validate record gets its own offset with
+// the dynamics held (stage/input_output_fit.h); fit % per record and overall.
 // A process model (gain, up to three real poles or an underdamped pair, optional zero, dead
 // time) or the ARX baseline for any input/output record, fitted on the estimation part and
 // judged by SIMULATION (not one-step prediction) on the validation part. Document
@@ -14,6 +17,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "common/cli.h"
 #include "common/ingest_options.h"
@@ -21,13 +25,13 @@
 namespace valvemap {
 
 struct FitCommandOptions {
-  std::string file;
+  std::vector<std::string> files;  // fitting records
   std::string input;
   std::string output;
   std::string model = "p1d";
   std::optional<double> ts_s;     // sample period when the record has no time column
   std::optional<double> split;    // estimation fraction
-  std::string validate;           // validation record
+  std::vector<std::string> validate;  // validation records
   bool no_offset = false;
   double min_fit_pct = 0.0;
   std::string plot_dir;

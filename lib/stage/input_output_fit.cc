@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+
 namespace valvemap {
 namespace {
 
@@ -27,56 +28,101 @@ Expected<void> InputOutputFitOptions::Validate() const {
   return {};
 }
 
-Expected<InputOutputFit> FitInputOutput(const StageRecord& record, const std::optional<StageRecord>& validation,
+Expected<InputOutputFit> FitInputOutput(const std::vector<StageRecord>& records, const std::vector<StageRecord>& validation,
                                         const InputOutputFitOptions& options) {
-  VALVEMAP_CHECK(options.Validate().has_value());
-  const std::size_t n = record.input.size();
+  VALVEMAP_CHECK(options.Validate().has_value() && !records.empty());
+  const StageRecord& first = records.front();
+  for (const std::vector<StageRecord>* group : {&records, &validation}) {
+    for (const StageRecord& other : *group) {
+      if (other.input_unit != first.input_unit || other.output_unit != first.output_unit) {
+        return BadInput(other.name + ": input in " + other.input_unit + " and output in " + other.output_unit + ", but " +
+                        first.name + " has input in " + first.input_unit + " and output in " + first.output_unit +
+                        ": every record must carry the same quantities");
+      }
+    }
+  }
+  if (options.split && records.size() > 1) {
+    return UsageError("--split cuts one record: give one fitting record, or the validation records with --validate");
+  }
+  const bool arx = options.model.starts_with("arx");
+  if (arx && records.size() > 1) return UsageError("an ARX model fits one record: give one, or a process model (p1d, ...)");
+
+  const std::size_t n = first.input.size();
   std::size_t estimation = n;
   if (options.split) {
     estimation = static_cast<std::size_t>(std::floor(*options.split * static_cast<double>(n)));
     if (estimation < 10 || n - estimation < 10) {
-      return BadInput(record.name + ": --split " + std::to_string(*options.split) + " leaves fewer than 10 samples on one side (" +
+      return BadInput(first.name + ": --split " + std::to_string(*options.split) + " leaves fewer than 10 samples on one side (" +
                       std::to_string(n) + " samples)");
     }
   }
+  std::vector<ResponseRecord> parts;
+  for (const StageRecord& record : records) {
+    const auto end = static_cast<std::ptrdiff_t>(options.split ? estimation : record.input.size());
+    parts.push_back({record.name, {record.input.begin(), record.input.begin() + end},
+                     {record.output.begin(), record.output.begin() + end}, record.ts_s, std::nullopt});
+  }
   InputOutputFit fit;
-  fit.estimation_samples = estimation;
-  fit.estimation_record = {record.name,
-                           {record.input.begin(), record.input.begin() + static_cast<std::ptrdiff_t>(estimation)},
-                           {record.output.begin(), record.output.begin() + static_cast<std::ptrdiff_t>(estimation)},
-                           record.ts_s, std::nullopt};
-  const ResponseRecord& part = fit.estimation_record;
-  if (options.model.starts_with("arx")) {
-    Expected<ArxModel> arx = FitArx(part.u, part.y, *ArxOrdersFromString(options.model), options.offset);
-    if (!arx) return std::unexpected(Error{arx.error().kind, record.name + ": " + arx.error().message});
-    fit.arx = std::move(*arx);
+  if (arx) {
+    Expected<ArxModel> model = FitArx(parts.front().u, parts.front().y, *ArxOrdersFromString(options.model), options.offset);
+    if (!model) return std::unexpected(Error{model.error().kind, first.name + ": " + model.error().message});
+    fit.arx = std::move(*model);
   } else {
     ProcessFitOptions process_options;
     process_options.offset = options.offset;
-    Expected<ProcessFit> process = FitProcessModel(part, *ProcessModelSpecFromString(options.model), process_options);
+    process_options.initial_state = records.size() > 1;
+    Expected<ProcessFit> process = FitProcessModel(parts, *ProcessModelSpecFromString(options.model), process_options);
     if (!process) return std::unexpected(process.error());
     fit.process = std::move(*process);
   }
-  fit.estimation_simulated = Simulate(fit, part.u, part.y, part.ts_s);
-  fit.estimation = EvaluateFit(part.y, fit.estimation_simulated);
-
-  if (validation) {
-    const std::vector<double> simulated = Simulate(fit, validation->input, validation->output, validation->ts_s);
-    fit.validation = EvaluateFit(validation->output, simulated);
-    fit.validation_source = validation->name;
-    fit.validation_samples = validation->output.size();
-    fit.validation_record = ResponseRecord{validation->name, validation->input, validation->output, validation->ts_s, std::nullopt};
-    fit.validation_simulated = simulated;
-  } else if (options.split) {
-    const std::vector<double> simulated = Simulate(fit, record.input, record.output, record.ts_s);
-    const std::vector<double> measured = Tail(record.output, estimation);
-    fit.validation_simulated = Tail(simulated, estimation);
-    fit.validation = EvaluateFit(measured, fit.validation_simulated);
-    fit.validation_source = "split " + std::to_string(*options.split).substr(0, 4) + " of " + record.name + " (samples " +
-                            std::to_string(estimation) + ".." + std::to_string(n - 1) + ", 0-based)";
-    fit.validation_samples = n - estimation;
-    fit.validation_record = ResponseRecord{record.name, Tail(record.input, estimation), measured, record.ts_s, std::nullopt};
+  std::vector<double> measured, simulated;
+  for (std::size_t run = 0; run < parts.size(); ++run) {
+    RecordFit part{parts[run], {}, {}, std::nullopt};
+    if (fit.arx) {
+      part.simulated = fit.arx->Simulate(part.record.u, part.record.y);
+    } else {
+      part.simulated = fit.process->fit.simulated[run];
+      part.offset = fit.process->offsets[run];
+    }
+    part.quality = EvaluateFit(part.record.y, part.simulated);
+    fit.estimation_samples += part.record.y.size();
+    measured.insert(measured.end(), part.record.y.begin(), part.record.y.end());
+    simulated.insert(simulated.end(), part.simulated.begin(), part.simulated.end());
+    fit.estimation_records.push_back(std::move(part));
   }
+  fit.estimation = EvaluateFit(measured, simulated);
+
+  measured.clear();
+  simulated.clear();
+  if (options.split) {
+    const std::vector<double> whole = Simulate(fit, first.input, first.output, first.ts_s);
+    RecordFit tail{{first.name, Tail(first.input, estimation), Tail(first.output, estimation), first.ts_s, std::nullopt},
+                   Tail(whole, estimation), {}, std::nullopt};
+    if (fit.process) tail.offset = fit.process->offsets.front();
+    tail.quality = EvaluateFit(tail.record.y, tail.simulated);
+    fit.validation_source = "split " + std::to_string(*options.split).substr(0, 4) + " of " + first.name + " (samples " +
+                            std::to_string(estimation) + ".." + std::to_string(n - 1) + ", 0-based)";
+    fit.validation_records.push_back(std::move(tail));
+  }
+  for (const StageRecord& record : validation) {
+    RecordFit check{{record.name, record.input, record.output, record.ts_s, std::nullopt}, {}, {}, std::nullopt};
+    if (fit.arx) {
+      check.simulated = fit.arx->Simulate(record.input, record.output);
+    } else {
+      check.simulated = SimulateRecord(check.record, fit.process->model.ToResponse());
+      check.offset = fit.process->model.offset() +
+                     FitInitialState(check.record, fit.process->model.ToResponse(), options.offset, check.simulated);
+    }
+    check.quality = EvaluateFit(check.record.y, check.simulated);
+    fit.validation_source += (fit.validation_source.empty() ? "" : ", ") + record.name;
+    fit.validation_records.push_back(std::move(check));
+  }
+  for (const RecordFit& check : fit.validation_records) {
+    fit.validation_samples += check.record.y.size();
+    measured.insert(measured.end(), check.record.y.begin(), check.record.y.end());
+    simulated.insert(simulated.end(), check.simulated.begin(), check.simulated.end());
+  }
+  if (!fit.validation_records.empty()) fit.validation = EvaluateFit(measured, simulated);
   return fit;
 }
 

@@ -2,7 +2,12 @@
 // for any input/output record (step, chirp, random), fitted on an estimation part and judged by
 // simulation on a validation part: the model runs from the record start (the estimation part
 // is its run-in, as in the Sjöberg et al. protocol) and fit % and RMS are taken on the
-// validation samples; or on a separate validation record, simulated from its own start.
+// validation samples; or on separate validation records, each simulated from its own start on
+// its own time base. A process model can be fitted to several records at once (shared dynamics,
+// an offset per record: stage/process_fit.h). A separate validation record's offset is
+// estimated on it with the dynamics held (the least-squares constant, the mean of measured less
+// simulated), as MATLAB's compare estimates a validation record's initial condition; with
+// offset off it is 0. ARX (stage/arx_model.h) fits one record.
 #pragma once
 
 #include <optional>
@@ -26,23 +31,30 @@ struct InputOutputFitOptions {
   Expected<void> Validate() const;
 };
 
+// One record as fitted or validated: its samples, the simulated response and the fit.
+struct RecordFit {
+  ResponseRecord record;
+  std::vector<double> simulated;
+  FitQuality quality;
+  std::optional<double> offset;  // process models: the record's output offset, unit of y
+};
+
 struct InputOutputFit {
   std::optional<ProcessFit> process;  // exactly one of these two
   std::optional<ArxModel> arx;
-  std::size_t estimation_samples = 0;
-  FitQuality estimation;              // simulation on the estimation samples
-  std::optional<FitQuality> validation;
-  std::string validation_source;      // "split 0.5 (samples 512..1023)" or the file
+  std::size_t estimation_samples = 0;  // over every fitting record
+  FitQuality estimation;               // simulation on the estimation samples, records concatenated
+  std::vector<RecordFit> estimation_records;
+  std::optional<FitQuality> validation;  // over every validation record concatenated
+  std::string validation_source;      // "split 0.5 (samples 512..1023)" or the files
   std::size_t validation_samples = 0;
-  ResponseRecord estimation_record;   // what was fitted, with its simulated response
-  std::vector<double> estimation_simulated;
-  std::optional<ResponseRecord> validation_record;  // the validation samples and the simulation
-  std::vector<double> validation_simulated;
+  std::vector<RecordFit> validation_records;  // the split's tail, or each validation record
 };
 
-// kBadInput from the fitters (flat, too short), or when a split leaves fewer than 10 samples on
-// either side.
-Expected<InputOutputFit> FitInputOutput(const StageRecord& record, const std::optional<StageRecord>& validation,
+// kBadInput from the fitters (flat, too short), when a split leaves fewer than 10 samples on
+// either side, or when a record's input or output unit differs from the first record's; kUsage
+// for a split of several records or ARX on several. Precondition: records not empty.
+Expected<InputOutputFit> FitInputOutput(const std::vector<StageRecord>& records, const std::vector<StageRecord>& validation,
                                         const InputOutputFitOptions& options);
 
 }  // namespace valvemap

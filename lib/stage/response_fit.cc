@@ -20,19 +20,26 @@ std::vector<double> Clamped(std::span<const double> values, const std::vector<Fi
   return clamped;
 }
 
+// The record's response, from rest or from its estimated initial state.
+std::vector<double> Simulated(const ResponseRecord& record, const LtiResponse& response, bool initial_state) {
+  std::vector<double> simulated = SimulateRecord(record, response);
+  if (initial_state) FitInitialState(record, response, false, simulated);
+  return simulated;
+}
+
 // Residuals y_sim - y of one record as a function of the parameters it depends on.
 class RecordResidual {
  public:
   RecordResidual(const ResponseRecord& record, std::size_t run, std::vector<int> indices,
                  const std::vector<FitParameter>& parameters, const ResponseModel& model,
-                 const std::vector<double>& full)
+                 const std::vector<double>& full, bool initial_state)
       : record_(record), run_(run), indices_(std::move(indices)), parameters_(parameters),
-        model_(model), full_(full) {}
+        model_(model), full_(full), initial_state_(initial_state) {}
 
   bool operator()(double const* const* blocks, double* residuals) const {
     std::vector<double> values = full_;
     for (std::size_t i = 0; i < indices_.size(); ++i) values[static_cast<std::size_t>(indices_[i])] = blocks[i][0];
-    const std::vector<double> simulated = SimulateRecord(record_, model_(Clamped(values, parameters_), run_));
+    const std::vector<double> simulated = Simulated(record_, model_(Clamped(values, parameters_), run_), initial_state_);
     for (std::size_t k = 0; k < simulated.size(); ++k) {
       residuals[k] = simulated[k] - record_.y[k];
       if (!std::isfinite(residuals[k])) return false;
@@ -47,6 +54,7 @@ class RecordResidual {
   const std::vector<FitParameter>& parameters_;
   const ResponseModel& model_;
   const std::vector<double>& full_;  // the solver's values of every parameter (fixed ones too)
+  bool initial_state_;
 };
 
 std::vector<int> IndicesFor(const ResponseFitOptions& options, std::size_t run, std::size_t count) {
@@ -57,10 +65,10 @@ std::vector<int> IndicesFor(const ResponseFitOptions& options, std::size_t run, 
 }
 
 double SumOfSquares(const std::vector<ResponseRecord>& records, const std::vector<FitParameter>& parameters,
-                    const ResponseModel& model, std::span<const double> values) {
+                    const ResponseModel& model, std::span<const double> values, bool initial_state) {
   double sum = 0.0;
   for (std::size_t run = 0; run < records.size(); ++run) {
-    const std::vector<double> simulated = SimulateRecord(records[run], model(Clamped(values, parameters), run));
+    const std::vector<double> simulated = Simulated(records[run], model(Clamped(values, parameters), run), initial_state);
     for (std::size_t k = 0; k < simulated.size(); ++k) {
       const double e = simulated[k] - records[run].y[k];
       sum += e * e;
@@ -71,7 +79,7 @@ double SumOfSquares(const std::vector<ResponseRecord>& records, const std::vecto
 
 // Bounded Nelder-Mead (NLopt) over the free parameters from their initial values.
 void InitialiseGlobally(const std::vector<ResponseRecord>& records, const std::vector<FitParameter>& parameters,
-                        const ResponseModel& model, int evaluations, std::vector<double>& values) {
+                        const ResponseModel& model, int evaluations, bool initial_state, std::vector<double>& values) {
   std::vector<std::size_t> free;
   for (std::size_t i = 0; i < parameters.size(); ++i) {
     if (!parameters[i].fixed) free.push_back(i);
@@ -96,12 +104,13 @@ void InitialiseGlobally(const std::vector<ResponseRecord>& records, const std::v
     const ResponseModel* model;
     const std::vector<std::size_t>* free;
     std::vector<double> values;
-  } context{&records, &parameters, &model, &free, values};
+    bool initial_state;
+  } context{&records, &parameters, &model, &free, values, initial_state};
   optimiser.set_min_objective(
       [](const std::vector<double>& z, std::vector<double>&, void* data) {
         auto* c = static_cast<Context*>(data);
         for (std::size_t j = 0; j < c->free->size(); ++j) c->values[(*c->free)[j]] = z[j];
-        return SumOfSquares(*c->records, *c->parameters, *c->model, c->values);
+        return SumOfSquares(*c->records, *c->parameters, *c->model, c->values, c->initial_state);
       },
       &context);
   double best = 0.0;
@@ -134,6 +143,25 @@ std::vector<double> SimulateRecord(const ResponseRecord& record, const LtiRespon
   return y;
 }
 
+double FitInitialState(const ResponseRecord& record, const LtiResponse& response, bool constant,
+                       std::vector<double>& simulated) {
+  const DiscreteSystem system = DiscretiseZoh(response.g, record.ts_s, std::max(response.delay_s, 0.0));
+  const auto n = static_cast<Eigen::Index>(record.y.size()), states = system.phi.rows();
+  Eigen::MatrixXd design(n, states + (constant ? 1 : 0));
+  Eigen::RowVectorXd free = system.c;
+  for (Eigen::Index k = 0; k < n; ++k) {
+    design.row(k).head(states) = free;
+    if (constant) design(k, states) = 1.0;
+    free = free * system.phi;
+  }
+  Eigen::VectorXd residual(n);
+  for (Eigen::Index k = 0; k < n; ++k) residual(k) = record.y[static_cast<std::size_t>(k)] - simulated[static_cast<std::size_t>(k)];
+  const Eigen::VectorXd coefficients = design.colPivHouseholderQr().solve(residual);
+  const Eigen::VectorXd correction = design * coefficients;
+  for (Eigen::Index k = 0; k < n; ++k) simulated[static_cast<std::size_t>(k)] += correction(k);
+  return constant ? coefficients(states) : 0.0;
+}
+
 ResponseFit FitResponse(const std::vector<ResponseRecord>& records, const std::vector<FitParameter>& parameters,
                         const ResponseModel& model, const ResponseFitOptions& options) {
   VALVEMAP_CHECK(!records.empty() && !parameters.empty());
@@ -147,7 +175,7 @@ ResponseFit FitResponse(const std::vector<ResponseRecord>& records, const std::v
     values.push_back(p.initial);
   }
   if (options.global_initialisation) {
-    InitialiseGlobally(records, parameters, model, options.initialisation_evaluations, values);
+    InitialiseGlobally(records, parameters, model, options.initialisation_evaluations, options.initial_state, values);
   }
 
   ceres::Problem::Options problem_options;
@@ -163,7 +191,7 @@ ResponseFit FitResponse(const std::vector<ResponseRecord>& records, const std::v
     std::vector<double*> blocks;
     for (int index : indices) blocks.push_back(&values[static_cast<std::size_t>(index)]);
     auto* cost = new ceres::DynamicNumericDiffCostFunction<RecordResidual, ceres::CENTRAL>(
-        new RecordResidual(records[run], run, indices, parameters, model, values));
+        new RecordResidual(records[run], run, indices, parameters, model, values, options.initial_state));
     for (std::size_t i = 0; i < indices.size(); ++i) cost->AddParameterBlock(1);
     cost->SetNumResiduals(static_cast<int>(records[run].y.size()));
     problem.AddResidualBlock(cost, nullptr, blocks);
@@ -199,7 +227,7 @@ ResponseFit FitResponse(const std::vector<ResponseRecord>& records, const std::v
   std::vector<double> all_measured, all_simulated;
   std::size_t total = 0;
   for (std::size_t run = 0; run < records.size(); ++run) {
-    fit.simulated.push_back(SimulateRecord(records[run], model(fit.parameters, run)));
+    fit.simulated.push_back(Simulated(records[run], model(fit.parameters, run), options.initial_state));
     fit.per_run.push_back(EvaluateFit(records[run].y, fit.simulated.back()));
     all_measured.insert(all_measured.end(), records[run].y.begin(), records[run].y.end());
     all_simulated.insert(all_simulated.end(), fit.simulated.back().begin(), fit.simulated.back().end());

@@ -58,6 +58,10 @@ struct ResponseFitOptions {
   // for starts that step-response features cannot give (random or chirp inputs).
   bool global_initialisation = false;
   int initialisation_evaluations = 400;
+  // Each record's initial state is not rest but estimated: after each simulation from rest the
+  // least-squares free response of an initial-state deviation is added (variable projection,
+  // FitInitialState), for records cut from a longer run.
+  bool initial_state = false;
 
   // kUsage error naming the problem (run_parameters sizes or indices, iterations).
   Expected<void> Validate(std::size_t parameters, std::size_t records) const;
@@ -93,5 +97,11 @@ ResponseFit FitResponse(const std::vector<ResponseRecord>& records,
 
 // The simulated response of `model` at `parameters` for record `run` (the same code path).
 std::vector<double> SimulateRecord(const ResponseRecord& record, const LtiResponse& response);
+
+// Adds to `simulated` (record's response from rest) the least-squares fit to the record's
+// measured minus simulated of the free response c phi^k dx0 of an initial-state deviation dx0
+// (stage/lti_simulation.h), and of a constant when `constant`; returns that constant, unit of y.
+double FitInitialState(const ResponseRecord& record, const LtiResponse& response, bool constant,
+                       std::vector<double>& simulated);
 
 }  // namespace valvemap

@@ -98,6 +98,25 @@ std::optional<double> Number(const nlohmann::ordered_json& object, const char* k
   return object[key].get<double>();
 }
 
+// Per record: file, samples, sample period, offset (process models; with its standard error
+// where it was fitted: the offsets follow the shared parameters in `fit`), fit % and RMS.
+nlohmann::ordered_json RecordFitsJson(const std::vector<RecordFit>& records, const ResponseFit* fit) {
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (std::size_t run = 0; run < records.size(); ++run) {
+    const RecordFit& record = records[run];
+    nlohmann::ordered_json entry{{"file", record.record.name}, {"samples", record.record.y.size()}, {"ts_s", record.record.ts_s}};
+    entry["offset"] = OptionalNumber(record.offset);
+    if (fit) {
+      const std::size_t index = fit->parameters.size() - records.size() + run;
+      entry["offset_se"] = OptionalNumber(ErrorOf(*fit, index));
+    }
+    entry["fit_pct"] = record.quality.fit_pct;
+    entry["rms"] = record.quality.rms;
+    list.push_back(std::move(entry));
+  }
+  return list;
+}
+
 }  // namespace
 
 nlohmann::ordered_json PolesJson(const std::vector<std::complex<double>>& poles) {
@@ -277,9 +296,11 @@ nlohmann::ordered_json InputOutputBody(const InputOutputFit& fit, const InputOut
   }
   body["estimation"] = {{"samples", fit.estimation_samples}, {"fit_pct", fit.estimation.fit_pct},
                         {"rms", fit.estimation.rms}, {"residual_white", fit.estimation.residual_white}};
+  body["estimation"]["records"] = RecordFitsJson(fit.estimation_records, fit.process ? &fit.process->fit : nullptr);
   if (fit.validation) {
     body["validation"] = {{"source", fit.validation_source}, {"samples", fit.validation_samples},
                           {"fit_pct", fit.validation->fit_pct}, {"rms", fit.validation->rms}};
+    body["validation"]["records"] = RecordFitsJson(fit.validation_records, nullptr);
   }
   return body;
 }

@@ -50,7 +50,7 @@ TEST(ProcessFitTest, FirstOrderPlusDeadTime) {
   ASSERT_TRUE(spec.has_value());
   const double gain = 2.0, tau = 0.3, delay = 0.135, offset = 0.4;
   const ResponseRecord record = Synthetic({{{gain}, {tau, 1.0}}, delay, offset}, 3);
-  const Expected<ProcessFit> fit = FitProcessModel(record, *spec);
+  const Expected<ProcessFit> fit = FitProcessModel({record}, *spec);
   ASSERT_TRUE(fit.has_value()) << fit.error().message;
   const std::vector<double>& p = fit->model.parameters;  // gain, tp1_s, delay_s, offset
   EXPECT_TRUE(IsNearRelative(p[0], gain, kProcessTolerance, "gain"));
@@ -64,7 +64,7 @@ TEST(ProcessFitTest, UnderdampedPair) {
   ASSERT_TRUE(spec.has_value());
   const double gain = -1.5, tw = 0.08, zeta = 0.3;
   const ResponseRecord record = Synthetic({{{gain}, {tw * tw, 2.0 * zeta * tw, 1.0}}, 0.0, 0.0}, 5);
-  const Expected<ProcessFit> fit = FitProcessModel(record, *spec);
+  const Expected<ProcessFit> fit = FitProcessModel({record}, *spec);
   ASSERT_TRUE(fit.has_value()) << fit.error().message;
   const std::vector<double>& p = fit->model.parameters;  // gain, tw_s, zeta, offset
   EXPECT_TRUE(IsNearRelative(p[0], gain, kProcessTolerance, "gain"));
@@ -76,7 +76,7 @@ TEST(ProcessFitTest, UnderdampedPair) {
 TEST(ProcessFitTest, FlatInputIsBadInput) {
   ResponseRecord record{"flat.csv", std::vector<double>(100, 1.0), std::vector<double>(100, 0.0), 0.01, std::nullopt};
   record.y[50] = 1.0;
-  const Expected<ProcessFit> fit = FitProcessModel(record, {});
+  const Expected<ProcessFit> fit = FitProcessModel({record}, {});
   ASSERT_FALSE(fit.has_value());
   EXPECT_EQ(fit.error().message, "flat.csv: the input is flat (no excitation), nothing to identify");
 }

@@ -44,7 +44,7 @@ std::vector<CoverageRow> MonteCarlo(unsigned seed, double ar_coefficient, double
   EXPECT_TRUE(spec.has_value());
   std::mt19937 random(seed);
   for (int k = 0; k < testing::kMonteCarloRealisations; ++k) {
-    const Expected<ProcessFit> fit = FitProcessModel(StepRecord(random, ar_coefficient, delay_s), *spec);
+    const Expected<ProcessFit> fit = FitProcessModel({StepRecord(random, ar_coefficient, delay_s)}, *spec);
     EXPECT_TRUE(fit.has_value() && fit->fit.converged && fit->fit.uncertainty) << (fit ? fit->fit.report : fit.error().message);
     if (!fit || !fit->fit.uncertainty) continue;
     for (std::size_t i = 0; i < rows.size(); ++i) {
