@@ -405,6 +405,26 @@ TEST(SysidFitCommandTest, RecordsWithDifferentQuantitiesAreRefused) {
   EXPECT_EQ(RunFit(options, out), 3);
   EXPECT_EQ(errors.text(), "sysid fit: " + other.string() + ": input in V and output in m, but " + first +
                                " has input in V and output in V: every record must carry the same quantities\n");
+
+  // A second fitting record without the output column.
+  const std::filesystem::path missing = std::filesystem::temp_directory_path() / "valvemap-sysid-fit-no-output.csv";
+  {
+    std::ofstream file(missing);
+    file << "t [s],u [V],z [V]\n";
+    for (int k = 0; k < 300; ++k) file << 0.01 * k << "," << (k / 50) % 2 << "," << 0.0 << "\n";
+  }
+  options.files = {first, missing.string()};
+  options.validate.clear();
+  testing::CerrCapture missing_errors;
+  EXPECT_EQ(RunFit(options, out), 3);
+  EXPECT_EQ(missing_errors.text(), "sysid fit: " + missing.string() + ": missing output column \"y\" (columns: t, u, z)\n");
+
+  // ARX and --split take one fitting record.
+  options.files = {first, first};
+  options.model = "arx:2,2,1";
+  testing::CerrCapture arx_errors;
+  EXPECT_EQ(RunFit(options, out), 2);
+  EXPECT_EQ(arx_errors.text(), "sysid fit: an ARX model fits one record: give one, or a process model (p1d, ...)\n");
 }
 
 TEST(SysidStepCommandTest, UnknownStageIsAUsageError) {
