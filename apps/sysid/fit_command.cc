@@ -29,8 +29,8 @@ void RecordLines(std::ostream& table, const std::vector<RecordFit>& records, con
 std::string Table(const InputOutputFit& fit, const FitCommandOptions& options, const StageRecord& record) {
   std::ostringstream table;
   const std::string& unit = record.output_unit;
-  table << kTool << ": " << record.name << (fit.estimation_records.size() > 1 ? " and " + std::to_string(fit.estimation_records.size() - 1) + " more" : "")
-        << ", " << options.input << " -> " << options.output << ", model " << options.model << ", Ts "
+  const std::size_t more = fit.estimation_records.size() - 1;
+  table << kTool << ": " << record.name << (more > 0 ? " and " + std::to_string(more) + " more" : "") << options.input << " -> " << options.output << ", model " << options.model << ", Ts "
         << sysid::Format(record.ts_s, "s") << "\n";
   if (fit.process) {
     std::vector<std::string> names = fit.process->model.spec.ParameterNames();
