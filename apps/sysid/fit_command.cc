@@ -30,7 +30,8 @@ std::string Table(const InputOutputFit& fit, const FitCommandOptions& options, c
   std::ostringstream table;
   const std::string& unit = record.output_unit;
   const std::size_t more = fit.estimation_records.size() - 1;
-  table << kTool << ": " << record.name << (more > 0 ? " and " + std::to_string(more) + " more" : "") << options.input << " -> " << options.output << ", model " << options.model << ", Ts "
+  table << kTool << ": " << record.name << (more > 0 ? " and " + std::to_string(more) + " more" : "") << ", "
+        << options.input << " -> " << options.output << ", model " << options.model << ", Ts "
         << sysid::Format(record.ts_s, "s") << "\n";
   if (fit.process) {
     std::vector<std::string> names = fit.process->model.spec.ParameterNames();
