@@ -67,6 +67,31 @@ TEST(SysidFitCommandTest, ActuatorBenchmarkReachesTheLinearModelLevel) {
             << "  SS-GP-SSM 0.696, PR-SSM 0.502\n";
 }
 
+// The residual analysis of the fit (signal/residual_analysis.h): 25 autocorrelation and 51
+// cross-correlation lags of the 512 estimation samples against the 99 % band 2.5758 / sqrt(512),
+// and the failing lags are exactly those outside it. The linear models leave the actuator's
+// residuals correlated at lag 1 (its simulation fit is 53 %, far from the noise floor).
+TEST(SysidFitCommandTest, ResidualsAreCheckedAgainstTheirWhiteNoiseBand) {
+  int code = 0;
+  const nlohmann::json doc = FitActuator("p2ud", &code);
+  ASSERT_EQ(code, 0);
+  const nlohmann::json& residuals = doc["residuals"];
+  EXPECT_EQ(residuals["samples"].get<double>(), 512.0);
+  for (const char* name : {"whiteness", "cross_correlation"}) {
+    const nlohmann::json& c = residuals[name];
+    const double bound = c["bound_99"].get<double>();
+    EXPECT_NEAR(bound, 2.5758293035489004 / std::sqrt(512.0), 1e-15) << name;
+    std::vector<int> outside;
+    for (std::size_t i = 0; i < c["lags"].size(); ++i) {
+      if (std::abs(c["values"][i].get<double>()) > bound) outside.push_back(c["lags"][i].get<int>());
+    }
+    EXPECT_EQ(c["failing_lags"].get<std::vector<int>>(), outside) << name;
+  }
+  EXPECT_EQ(residuals["whiteness"]["lags"].size(), 25u);
+  EXPECT_EQ(residuals["cross_correlation"]["lags"].size(), 51u);
+  EXPECT_EQ(residuals["whiteness"]["failing_lags"][0], 1);
+}
+
 TEST(SysidFitCommandTest, LowFitBelowTheThresholdIsAFailedCheck) {
   FitCommandOptions options;
   options.files = {kActuator};

@@ -62,6 +62,16 @@ std::string Table(const InputOutputFit& fit, const FitCommandOptions& options, c
           << ", RMS " << sysid::Format(fit.validation->rms, unit, 4) << "\n";
     if (fit.validation_records.size() > 1) RecordLines(table, fit.validation_records, unit);
   }
+  const auto lags = [](const Correlogram& c, const char* clean) {
+    if (c.failing_lags.empty()) return std::string(clean);
+    std::string text = "outside at lag";
+    text += c.failing_lags.size() > 1 ? "s" : "";
+    for (std::size_t i = 0; i < c.failing_lags.size(); ++i) text += (i == 0 ? " " : ", ") + std::to_string(c.failing_lags[i]);
+    return text;
+  };
+  table << "  residuals (estimation, 99 % band +-" << sysid::Format(fit.residuals.whiteness.bound_99, "", 3)
+        << "): autocorrelation, lags 1..25 samples: " << lags(fit.residuals.whiteness, "white")
+        << "; input cross-correlation, lags -25..25: " << lags(fit.residuals.cross_correlation, "none outside") << "\n";
   table << "  fit % = 100 (1 - NRMSE) of the simulated response, not one-step prediction\n";
   return table.str();
 }

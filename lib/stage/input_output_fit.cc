@@ -1,7 +1,7 @@
 #include "stage/input_output_fit.h"
 
 #include <cmath>
-
+#include <span>
 
 namespace valvemap {
 namespace {
@@ -91,6 +91,17 @@ Expected<InputOutputFit> FitInputOutput(const std::vector<StageRecord>& records,
     fit.estimation_records.push_back(std::move(part));
   }
   fit.estimation = EvaluateFit(measured, simulated);
+  std::vector<std::vector<double>> residuals;
+  std::vector<std::span<const double>> residual_views, input_views;
+  for (const RecordFit& part : fit.estimation_records) {
+    std::vector<double>& e = residuals.emplace_back(part.record.y.size());
+    for (std::size_t k = 0; k < e.size(); ++k) e[k] = part.record.y[k] - part.simulated[k];
+  }
+  for (std::size_t run = 0; run < residuals.size(); ++run) {
+    residual_views.emplace_back(residuals[run]);
+    input_views.emplace_back(fit.estimation_records[run].record.u);
+  }
+  fit.residuals = AnalyseResiduals(residual_views, input_views);
 
   measured.clear();
   simulated.clear();

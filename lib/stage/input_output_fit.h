@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "base/error.h"
+#include "signal/residual_analysis.h"
 #include "stage/arx_model.h"
 #include "stage/fit_quality.h"
 #include "stage/process_fit.h"
@@ -45,6 +46,7 @@ struct InputOutputFit {
   std::size_t estimation_samples = 0;  // over every fitting record
   FitQuality estimation;               // simulation on the estimation samples, records concatenated
   std::vector<RecordFit> estimation_records;
+  ResidualAnalysis residuals;          // of the estimation records: whiteness, input cross-correlation
   std::optional<FitQuality> validation;  // over every validation record concatenated
   std::string validation_source;      // "split 0.5 (samples 512..1023)" or the files
   std::size_t validation_samples = 0;

@@ -297,6 +297,13 @@ nlohmann::ordered_json InputOutputBody(const InputOutputFit& fit, const InputOut
   body["estimation"] = {{"samples", fit.estimation_samples}, {"fit_pct", fit.estimation.fit_pct},
                         {"rms", fit.estimation.rms}, {"residual_white", fit.estimation.residual_white}};
   body["estimation"]["records"] = RecordFitsJson(fit.estimation_records, fit.process ? &fit.process->fit : nullptr);
+  const auto correlogram = [](const Correlogram& c) {
+    return nlohmann::ordered_json{{"lags", c.lags}, {"values", c.values}, {"bound_99", c.bound_99},
+                                  {"failing_lags", c.failing_lags}};
+  };
+  body["residuals"] = {{"samples", fit.residuals.samples},
+                       {"whiteness", correlogram(fit.residuals.whiteness)},
+                       {"cross_correlation", correlogram(fit.residuals.cross_correlation)}};
   if (fit.validation) {
     body["validation"] = {{"source", fit.validation_source}, {"samples", fit.validation_samples},
                           {"fit_pct", fit.validation->fit_pct}, {"rms", fit.validation->rms}};
