@@ -9,6 +9,8 @@
 #include <random>
 #include <sstream>
 
+#include <unistd.h>
+
 #include "stage/response_fit.h"
 #include "stage/stage_documents.h"
 #include "stage/thesis_parameters.h"
@@ -28,13 +30,19 @@ const std::string kActuator =
 constexpr double kMaxValidationRms = 1.0;
 constexpr double kMinValidationFitPct = 35.0;
 
-nlohmann::json FitActuator(const std::string& model, int* code) {
+// The single-record protocol on the actuator: first half for fitting, second for validation.
+FitCommandOptions ActuatorOptions(const std::string& model) {
   FitCommandOptions options;
   options.files = {kActuator};
   options.input = "u";
   options.output = "p";
   options.model = model;
   options.split = 0.5;
+  return options;
+}
+
+nlohmann::json FitActuator(const std::string& model, int* code) {
+  FitCommandOptions options = ActuatorOptions(model);
   options.output_options.json = true;
   std::ostringstream out;
   *code = RunFit(options, out);
@@ -90,6 +98,14 @@ TEST(SysidFitCommandTest, ResidualsAreCheckedAgainstTheirWhiteNoiseBand) {
   EXPECT_EQ(residuals["whiteness"]["lags"].size(), 25u);
   EXPECT_EQ(residuals["cross_correlation"]["lags"].size(), 51u);
   EXPECT_EQ(residuals["whiteness"]["failing_lags"][0], 1);
+  // --plot adds the figure of both correlograms beside the fit's.
+  const std::filesystem::path folder = std::filesystem::temp_directory_path() / ("valvemap-resid-" + std::to_string(::getpid()));
+  FitCommandOptions options = ActuatorOptions("p2ud");
+  options.plot_dir = folder.string();
+  std::ostringstream out;
+  ASSERT_EQ(RunFit(options, out), 0);
+  EXPECT_GT(std::filesystem::file_size(folder / "fit-residuals.png"), 1000u);
+  std::filesystem::remove_all(folder);
 }
 
 TEST(SysidFitCommandTest, LowFitBelowTheThresholdIsAFailedCheck) {

@@ -121,6 +121,9 @@ int RunFit(const FitCommandOptions& options, std::ostream& out) {
     Expected<std::vector<std::string>> paths = WriteFitFigures(
         options.plot_dir, "fit", shown, simulated, {options.output, records->front().output_unit, 1.0});
     if (!paths) return cli::ReportError(kTool, paths.error());
+    if (Expected<std::string> residuals = WriteResidualFigure(options.plot_dir, "fit", fit->residuals); !residuals) {
+      return cli::ReportError(kTool, residuals.error());
+    }
   }
   const nlohmann::json provenance_options{{"input", options.input},   {"output", options.output},
                                           {"model", options.model},   {"ts_s", records->front().ts_s},
@@ -160,7 +163,7 @@ cli::Runner SetupFitCommand(CLI::App& tool) {
                       "(the least-squares constant, dynamics held)");
   command->add_flag("--no-offset", options->no_offset, "No output offset / ARX constant term");
   command->add_option("--min-fit", options->min_fit_pct, "Failed check (exit 1) below this fit % [%]")->capture_default_str();
-  command->add_option("--plot", options->plot_dir, "Write measured vs model figures (PNG) to this folder");
+  command->add_option("--plot", options->plot_dir, "Write measured vs model figures and the residual analysis (PNG) to this folder");
   cli::AddIngestOptions(*command, options->ingest);
   sysid::AddDocumentOptions(*command, options->output_options);
   return [options] { return RunFit(*options, std::cout); };

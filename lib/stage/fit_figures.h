@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "base/error.h"
+#include "signal/residual_analysis.h"
 #include "stage/response_fit.h"
 
 namespace valvemap {
@@ -23,5 +24,11 @@ Expected<std::vector<std::string>> WriteFitFigures(const std::string& directory,
                                                    const std::vector<ResponseRecord>& records,
                                                    const std::vector<std::vector<double>>& simulated,
                                                    const OutputAxis& axis);
+
+// Writes <directory>/<prefix>-residuals.png: the residuals' autocorrelation and the input-residual
+// cross-correlation against lag, with the 99 % band of white noise (signal/residual_analysis.h);
+// returns the path. The directory must exist (WriteFitFigures creates it).
+Expected<std::string> WriteResidualFigure(const std::string& directory, const std::string& prefix,
+                                          const ResidualAnalysis& residuals);
 
 }  // namespace valvemap
