@@ -357,6 +357,48 @@ TEST(SysidFitCommandTest, ActuatorQuartersAreFourRecords) {
   }
 }
 
+// The four ways to fit two quarters of the Linköping record and validate on the other two, p2u,
+// against an independent oracle (tests/oracles/actuator_quarters.py: scipy's zero-order-hold
+// discretisation, the gain, offsets and initial states by least squares, a dense (Tw, zeta) grid
+// for the global basin, then Nelder-Mead). Printed by the oracle: Tw [samples], zeta, K, fit % of
+// the estimation and of the validation records. The fit must find the oracle's global minimum
+// (a lightly damped resonance, zeta 0.02..0.06); the validation figures spread over 14 points
+// between the splits of this one record (README, several records in one sysid fit).
+struct QuarterSplit {
+  std::size_t fit[2];
+  std::size_t validate[2];
+  double tw, zeta, gain, estimation_pct, validation_pct;
+};
+constexpr QuarterSplit kOracleSplits[] = {
+    {{0, 2}, {1, 3}, 3.8796, 0.0387, -2.0222, 56.589, 34.746},
+    {{0, 1}, {2, 3}, 3.5592, 0.0613, -1.8401, 55.393, 43.501},
+    {{1, 3}, {0, 2}, 3.5775, 0.0488, -1.5722, 46.524, 48.992},
+    {{2, 3}, {0, 1}, 3.7300, 0.0224, -1.6616, 45.559, 48.370},
+};
+constexpr double kOracleRelative = 5e-4;  // the oracle prints 4-5 significant digits
+constexpr double kOracleZeta = 1e-4;      // printed to 4 decimals
+constexpr double kOracleFitPct = 0.01;    // [percentage points]
+
+TEST(SysidFitCommandTest, ActuatorQuarterSplitsMatchTheOracle) {
+  const std::vector<std::string> quarters = Quarters(kActuator, "oracle");
+  for (const QuarterSplit& split : kOracleSplits) {
+    FitCommandOptions options = QuartersProtocol(quarters, "p", "p2u");
+    options.files = {quarters[split.fit[0]], quarters[split.fit[1]]};
+    options.validate = {quarters[split.validate[0]], quarters[split.validate[1]]};
+    std::ostringstream out;
+    testing::CerrCapture warnings;  // no time column: --ts default, one warning per file
+    ASSERT_EQ(RunFit(options, out), 0) << warnings.text();
+    const nlohmann::json doc = nlohmann::json::parse(out.str());
+    const nlohmann::json& p = doc["parameters"];
+    const std::string name = "quarters " + std::to_string(split.fit[0] + 1) + "+" + std::to_string(split.fit[1] + 1);
+    EXPECT_TRUE(testing::IsNearRelative(p["tw_s"].get<double>(), split.tw, kOracleRelative, name + " Tw"));
+    EXPECT_NEAR(p["zeta"].get<double>(), split.zeta, kOracleZeta) << name;
+    EXPECT_TRUE(testing::IsNearRelative(p["gain"].get<double>(), split.gain, kOracleRelative, name + " K"));
+    EXPECT_NEAR(doc["estimation"]["fit_pct"].get<double>(), split.estimation_pct, kOracleFitPct) << name;
+    EXPECT_NEAR(doc["validation"]["fit_pct"].get<double>(), split.validation_pct, kOracleFitPct) << name;
+  }
+}
+
 // Two simulated records of one first-order-plus-dead-time system, y = K e^{-Td s}/(tau s + 1) u
 // + y0, with different offsets, lengths and sample rates, and a little noise (fixed seed).
 constexpr double kGain = 2.0, kTau_s = 0.5, kDelay_s = 0.1;

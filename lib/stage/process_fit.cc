@@ -16,23 +16,21 @@ bool IsFlat(const std::vector<double>& values) {
   return !(*high - *low > 1e-12 * std::max(1.0, std::abs(*high)));
 }
 
-struct FirstOrderStart {
+// The best of a grid of unit-gain candidate responses, over every record at once: one gain, an
+// offset per record (linear least squares).
+struct GridStart {
+  std::size_t candidate = 0;    // index into the candidates
   double gain = 0.0;
-  double tau_s = 0.0;
-  double delay_s = 0.0;
   std::vector<double> offsets;  // per record
   double cost = 0.0;            // sum of squared errors, unit of y squared
 };
 
-// Best first-order-plus-dead-time start on a log grid of time constants and a grid of delays,
-// over every record at once: one gain, an offset per record (linear least squares).
-FirstOrderStart GridStart(const std::vector<ResponseRecord>& records, bool offset) {
-  const ResponseRecord& first = records.front();
-  const double duration = first.ts_s * static_cast<double>(first.u.size());
-  const int taus = 24;
-  const int delays = 11;
-  const double tau_low = first.ts_s / 2.0, tau_high = duration / 2.0;
-  const double delay_high = std::min(duration / 10.0, 20.0 * first.ts_s);
+struct GridCandidate {
+  TransferFunction g;  // unit static gain
+  double delay_s = 0.0;
+};
+
+GridStart BestCandidate(const std::vector<ResponseRecord>& records, bool offset, const std::vector<GridCandidate>& candidates) {
   Eigen::Index n = 0;
   for (const ResponseRecord& record : records) n += static_cast<Eigen::Index>(record.y.size());
   const auto offsets = static_cast<Eigen::Index>(offset ? records.size() : 0);
@@ -45,25 +43,58 @@ FirstOrderStart GridStart(const std::vector<ResponseRecord>& records, bool offse
       ++row;
     }
   }
-  FirstOrderStart best;
+  GridStart best;
   best.cost = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < taus; ++i) {
-    const double tau = tau_low * std::pow(tau_high / tau_low, i / (taus - 1.0));
-    for (int j = 0; j < delays; ++j) {
-      const double delay = delay_high * j / (delays - 1.0);
-      Eigen::Index row = 0;
-      for (const ResponseRecord& record : records) {
-        for (double value : SimulateResponse({{1.0}, {tau, 1.0}}, record.u, record.ts_s, delay)) design(row++, 0) = value;
-      }
-      const Eigen::VectorXd coefficients = design.colPivHouseholderQr().solve(y);
-      const double cost = (design * coefficients - y).squaredNorm();
-      if (cost < best.cost) {
-        best = {coefficients(0), tau, delay, std::vector<double>(records.size(), 0.0), cost};
-        for (Eigen::Index r = 0; r < offsets; ++r) best.offsets[static_cast<std::size_t>(r)] = coefficients(1 + r);
-      }
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    Eigen::Index row = 0;
+    for (const ResponseRecord& record : records) {
+      for (double value : SimulateResponse(candidates[i].g, record.u, record.ts_s, candidates[i].delay_s)) design(row++, 0) = value;
+    }
+    const Eigen::VectorXd coefficients = design.colPivHouseholderQr().solve(y);
+    const double cost = (design * coefficients - y).squaredNorm();
+    if (cost < best.cost) {
+      best = {i, coefficients(0), std::vector<double>(records.size(), 0.0), cost};
+      for (Eigen::Index r = 0; r < offsets; ++r) best.offsets[static_cast<std::size_t>(r)] = coefficients(1 + r);
     }
   }
   return best;
+}
+
+// A log grid of 24 values from `low` to `high`.
+std::vector<double> LogGrid(double low, double high) {
+  const int points = 24;
+  std::vector<double> grid;
+  for (int i = 0; i < points; ++i) grid.push_back(low * std::pow(high / low, i / (points - 1.0)));
+  return grid;
+}
+
+// First-order-plus-dead-time candidates, 1 / (tau s + 1) e^{-Td s}: a log grid of time constants
+// from half a sample to half the first record, delays from 0 to the lesser of a tenth of the record
+// and 20 samples.
+std::vector<GridCandidate> FirstOrderCandidates(const ResponseRecord& first) {
+  const double duration = first.ts_s * static_cast<double>(first.u.size());
+  const int delays = 11;
+  const double delay_high = std::min(duration / 10.0, 20.0 * first.ts_s);
+  std::vector<GridCandidate> candidates;
+  for (double tau : LogGrid(first.ts_s / 2.0, duration / 2.0)) {
+    for (int j = 0; j < delays; ++j) candidates.push_back({{{1.0}, {tau, 1.0}}, delay_high * j / (delays - 1.0)});
+  }
+  return candidates;
+}
+
+// Underdamped-pair candidates, 1 / (Tw^2 s^2 + 2 zeta Tw s + 1) e^{-Td s} at the first-order
+// grid's delay: a lightly damped resonance has a basin narrow in zeta (the Linköping actuator
+// settles at zeta ~ 0.04), which a first-order start mapped onto zeta = 0.7 misses, leaving the
+// local search in a spurious minimum near the Nyquist frequency.
+const double kZetaGrid[] = {0.02, 0.05, 0.1, 0.2, 0.4, 0.7, 1.0};
+
+std::vector<GridCandidate> UnderdampedCandidates(const ResponseRecord& first, double delay_s) {
+  const double duration = first.ts_s * static_cast<double>(first.u.size());
+  std::vector<GridCandidate> candidates;
+  for (double tw : LogGrid(first.ts_s / 2.0, duration / 2.0)) {
+    for (double zeta : kZetaGrid) candidates.push_back({{{1.0}, {tw * tw, 2.0 * zeta * tw, 1.0}}, delay_s});
+  }
+  return candidates;
 }
 
 }  // namespace
@@ -87,7 +118,18 @@ Expected<ProcessFit> FitProcessModel(const std::vector<ResponseRecord>& records,
     shortest = std::min(shortest, duration);
   }
 
-  const FirstOrderStart start = GridStart(records, options.offset);
+  const std::vector<GridCandidate> first_order = FirstOrderCandidates(records.front());
+  GridStart start = BestCandidate(records, options.offset, first_order);
+  const double tau_s = first_order[start.candidate].g.denominator[0];
+  const double delay_s = first_order[start.candidate].delay_s;
+  double tw_s = tau_s / 2.0, zeta = 0.7;
+  if (spec.underdamped) {
+    const std::vector<GridCandidate> pair = UnderdampedCandidates(records.front(), delay_s);
+    start = BestCandidate(records, options.offset, pair);
+    const std::vector<double>& d = pair[start.candidate].g.denominator;  // Tw^2, 2 zeta Tw, 1
+    tw_s = std::sqrt(d[0]);
+    zeta = d[1] / (2.0 * tw_s);
+  }
   const double t_low = ts_low / 100.0, t_high = 100.0 * longest;
   const double inf = std::numeric_limits<double>::infinity();
   const auto time_constant = [&](double value) { return FitParameter{"", std::clamp(value, t_low, t_high), t_low, t_high}; };
@@ -113,16 +155,16 @@ Expected<ProcessFit> FitProcessModel(const std::vector<ResponseRecord>& records,
   // Named below from spec.ParameterNames(), the one list of names.
   std::vector<FitParameter> parameters{{"", start.gain, -inf, inf}};
   if (spec.underdamped) {
-    parameters.push_back(time_constant(start.tau_s / 2.0));
-    parameters.push_back({"", 0.7, 0.0, 1.0});
-    if (spec.poles == 3) parameters.push_back(time_constant(start.tau_s / 4.0));
+    parameters.push_back(time_constant(tw_s));
+    parameters.push_back({"", zeta, 0.0, 1.0});
+    if (spec.poles == 3) parameters.push_back(time_constant(tau_s / 4.0));
   } else {
     // Split the first-order time constant so the sum (the mean residence time) is kept.
     const double shares[3][3] = {{1.0, 0, 0}, {0.7, 0.3, 0}, {0.6, 0.3, 0.1}};
-    for (int i = 0; i < spec.poles; ++i) parameters.push_back(time_constant(start.tau_s * shares[spec.poles - 1][i]));
+    for (int i = 0; i < spec.poles; ++i) parameters.push_back(time_constant(tau_s * shares[spec.poles - 1][i]));
   }
   if (spec.zero) parameters.push_back({"", 0.0, -t_high, t_high});
-  if (spec.delay) parameters.push_back({"", std::min(start.delay_s, shortest / 2.0), 0.0, shortest / 2.0});
+  if (spec.delay) parameters.push_back({"", std::min(delay_s, shortest / 2.0), 0.0, shortest / 2.0});
   VALVEMAP_CHECK(parameters.size() == dynamics);
   for (std::size_t i = 0; i < dynamics; ++i) parameters[i].name = names[i];
   for (std::size_t run = 0; run < records.size(); ++run) {

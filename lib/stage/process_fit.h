@@ -4,7 +4,8 @@
 // time) and each has its own output offset, as MATLAB's merged iddata experiments; each record
 // starts at rest at its first input sample (ResponseRecord::rest_input), so its offset is its
 // initial level less the gain times that input.
-// Start: a grid over a first-order time constant and dead time with the gain and offset solved by
+// Start: a grid over a first-order time constant and dead time (and, for an underdamped pair, over
+// its Tw and zeta at that dead time) with the gain and offset solved by
 // linear least squares over every record (one gain, an offset each; the grid from the first
 // record's time base), mapped onto the requested structure, then NLopt (derivative-free) and Ceres. Bounds: time
 // constants in [shortest ts/100, 100 x longest record] (poles stay stable), 0 <= zeta <= 1 for
