@@ -53,7 +53,7 @@ TEST(SysidFitCommandTest, ActuatorBenchmarkReachesTheLinearModelLevel) {
   int code = 0;
   const nlohmann::json arx = FitActuator("arx:3,2,1", &code);
   ASSERT_EQ(code, 0);
-  const nlohmann::json process = FitActuator("p2ud", &code);  // the best process model here
+  const nlohmann::json process = FitActuator("p2ud", &code);  // the underdamped pair the record needs
   ASSERT_EQ(code, 0);
   for (const nlohmann::json* doc : {&arx, &process}) {
     EXPECT_LE((*doc)["validation"]["rms"].get<double>(), kMaxValidationRms) << (*doc)["model"];
