@@ -108,18 +108,20 @@ int RunFit(const FitCommandOptions& options, std::ostream& out) {
 
   if (!options.plot_dir.empty()) {
     std::vector<ResponseRecord> shown;
-    std::vector<std::vector<double>> simulated;
+    std::vector<std::vector<double>> simulated, bands;
     for (const RecordFit& record : fit->estimation_records) {
       shown.push_back(record.record);
       simulated.push_back(record.simulated);
+      bands.push_back(record.half_width_95);
     }
     for (const RecordFit& record : fit->validation_records) {
       shown.push_back(record.record);
       shown.back().name = std::filesystem::path(shown.back().name).stem().string() + "-validation";
       simulated.push_back(record.simulated);
+      bands.push_back(record.half_width_95);
     }
     Expected<std::vector<std::string>> paths = WriteFitFigures(
-        options.plot_dir, "fit", shown, simulated, {options.output, records->front().output_unit, 1.0});
+        options.plot_dir, "fit", shown, simulated, {options.output, records->front().output_unit, 1.0}, bands);
     if (!paths) return cli::ReportError(kTool, paths.error());
     if (Expected<std::string> residuals = WriteResidualFigure(options.plot_dir, "fit", fit->residuals); !residuals) {
       return cli::ReportError(kTool, residuals.error());

@@ -72,17 +72,17 @@ nlohmann::ordered_json ValidationJson(const std::vector<ValidationRun>& runs, co
 }
 
 Expected<void> Plot(const StepCommandOptions& options, const std::string& prefix, const std::vector<ResponseRecord>& records,
-                    const std::vector<std::vector<double>>& simulated, const std::vector<ValidationRun>& validation,
-                    const OutputAxis& axis) {
+                    const ResponseFit& fit, const std::vector<ValidationRun>& validation, const OutputAxis& axis) {
   if (options.plot_dir.empty()) return {};
   std::vector<ResponseRecord> shown = records;
-  std::vector<std::vector<double>> curves = simulated;
+  std::vector<std::vector<double>> curves = fit.simulated;
   for (const ValidationRun& run : validation) {
     shown.push_back(run.record);
     shown.back().name = std::filesystem::path(run.record.name).stem().string() + "-validation";
     curves.push_back(run.simulated);
   }
-  Expected<std::vector<std::string>> paths = WriteFitFigures(options.plot_dir, prefix, shown, curves, axis);
+  Expected<std::vector<std::string>> paths =
+      WriteFitFigures(options.plot_dir, prefix, shown, curves, axis, fit.simulated_half_width_95);
   if (!paths) return std::unexpected(paths.error());
   return {};
 }
@@ -142,7 +142,7 @@ int RunPrimary(const StepCommandOptions& options, std::ostream& out) {
   if (const std::optional<Error> undetermined = sysid::Undetermined(fit->fit)) return cli::ReportError(kTool, *undetermined);
   Expected<std::vector<ValidationRun>> validation = ValidatePrimaryStep(fit->model, *others, fit_options);
   if (!validation) return cli::ReportError(kTool, validation.error());
-  if (Expected<void> plotted = Plot(options, "primary-step", fit->records, fit->fit.simulated, *validation,
+  if (Expected<void> plotted = Plot(options, "primary-step", fit->records, fit->fit, *validation,
                                     {"primary-stage dP", "MPa", 1e-6});
       !plotted) {
     return cli::ReportError(kTool, plotted.error());
@@ -227,7 +227,7 @@ Expected<MainResult> FitMain(const StepCommandOptions& options, bool need_primar
   Expected<std::vector<ValidationRun>> validation = ValidateMainStep(result.fit.model, *others, result.options);
   if (!validation) return std::unexpected(validation.error());
   result.validation = std::move(*validation);
-  if (Expected<void> plotted = Plot(options, "main-step", result.fit.records, result.fit.fit.simulated, result.validation,
+  if (Expected<void> plotted = Plot(options, "main-step", result.fit.records, result.fit.fit, result.validation,
                                     {"spool position x", "mm", 1e3});
       !plotted) {
     return std::unexpected(plotted.error());

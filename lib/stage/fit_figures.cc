@@ -11,8 +11,9 @@ namespace valvemap {
 Expected<std::vector<std::string>> WriteFitFigures(const std::string& directory, const std::string& prefix,
                                                    const std::vector<ResponseRecord>& records,
                                                    const std::vector<std::vector<double>>& simulated,
-                                                   const OutputAxis& axis) {
-  VALVEMAP_CHECK(records.size() == simulated.size());
+                                                   const OutputAxis& axis,
+                                                   const std::vector<std::vector<double>>& half_width_95) {
+  VALVEMAP_CHECK(records.size() == simulated.size() && half_width_95.size() <= records.size());
   std::error_code error;
   std::filesystem::create_directories(directory, error);
   if (error) return BadInput("cannot create the figure folder " + directory + ": " + error.message());
@@ -26,6 +27,13 @@ Expected<std::vector<std::string>> WriteFitFigures(const std::string& directory,
     chart.x_axis = {"time t", "s"};
     chart.y_axis = {axis.name, axis.unit, axis.unit_per_si};
     chart.series.push_back({.label = "measured", .x = t, .y = records[r].y, .color = plot::kBlue});
+    if (r < half_width_95.size() && !half_width_95[r].empty()) {
+      VALVEMAP_CHECK(half_width_95[r].size() == simulated[r].size());
+      std::vector<double> upper = simulated[r], lower = simulated[r];
+      for (std::size_t k = 0; k < upper.size(); ++k) upper[k] += half_width_95[r][k], lower[k] -= half_width_95[r][k];
+      chart.series.push_back({.label = "model 95 % band", .x = t, .y = upper, .color = plot::kOrange, .line_width = 1});
+      chart.series.push_back({.label = "", .x = t, .y = lower, .color = plot::kOrange, .line_width = 1});
+    }
     chart.series.push_back({.label = "model (simulated)", .x = t, .y = simulated[r], .color = plot::kVermillion});
     const std::string path = (std::filesystem::path(directory) / (prefix + "-" + stem + ".png")).string();
     if (Expected<void> written = plot::WriteChartPng(chart, path); !written) return std::unexpected(written.error());

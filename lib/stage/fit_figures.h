@@ -18,12 +18,15 @@ struct OutputAxis {
 };
 
 // Writes <directory>/<prefix>-<record stem>.png for every record (creating the directory);
-// returns the paths. `simulated[i]` is the model response for records[i]. kBadInput when the
-// directory cannot be created or written.
+// returns the paths. `simulated[i]` is the model response for records[i], drawn between the
+// bounds of its 95 % confidence band where `half_width_95[i]` holds one (empty: no band; the
+// vector may be shorter than the records). kBadInput when the directory cannot be created or
+// written.
 Expected<std::vector<std::string>> WriteFitFigures(const std::string& directory, const std::string& prefix,
                                                    const std::vector<ResponseRecord>& records,
                                                    const std::vector<std::vector<double>>& simulated,
-                                                   const OutputAxis& axis);
+                                                   const OutputAxis& axis,
+                                                   const std::vector<std::vector<double>>& half_width_95 = {});
 
 // Writes <directory>/<prefix>-residuals.png: the residuals' autocorrelation and the input-residual
 // cross-correlation against lag, with the 99 % band of white noise (signal/residual_analysis.h);

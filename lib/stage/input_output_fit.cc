@@ -1,6 +1,7 @@
 #include "stage/input_output_fit.h"
 
 #include <cmath>
+#include <functional>
 #include <span>
 
 namespace valvemap {
@@ -14,6 +15,18 @@ std::vector<double> Simulate(const InputOutputFit& fit, const std::vector<double
 
 std::vector<double> Tail(const std::vector<double>& values, std::size_t first) {
   return {values.begin() + static_cast<std::ptrdiff_t>(first), values.end()};
+}
+
+// The 95 % band of a validation simulation `simulate` of the fitted process model, from the
+// covariance of its dynamics and first offset; empty when the fit has none.
+std::vector<double> ValidationBand(const ProcessFit& fit, const std::function<std::vector<double>(const ProcessModel&)>& simulate) {
+  if (!fit.fit.uncertainty) return {};
+  const std::size_t own = fit.model.parameters.size();  // the dynamics and the first offset
+  return SimulatedHalfWidth95(
+      [&](std::span<const double> parameters) {
+        return simulate(ProcessModel{fit.model.spec, {parameters.begin(), parameters.end()}});
+      },
+      std::span<const double>(fit.fit.parameters).first(own), *fit.fit.uncertainty);
 }
 
 }  // namespace
@@ -77,12 +90,13 @@ Expected<InputOutputFit> FitInputOutput(const std::vector<StageRecord>& records,
   }
   std::vector<double> measured, simulated;
   for (std::size_t run = 0; run < parts.size(); ++run) {
-    RecordFit part{parts[run], {}, {}, std::nullopt};
+    RecordFit part{parts[run], {}, {}, std::nullopt, {}};
     if (fit.arx) {
       part.simulated = fit.arx->Simulate(part.record.u, part.record.y);
     } else {
       part.simulated = fit.process->fit.simulated[run];
       part.offset = fit.process->offsets[run];
+      if (!fit.process->fit.simulated_half_width_95.empty()) part.half_width_95 = fit.process->fit.simulated_half_width_95[run];
     }
     part.quality = EvaluateFit(part.record.y, part.simulated);
     fit.estimation_samples += part.record.y.size();
@@ -108,21 +122,31 @@ Expected<InputOutputFit> FitInputOutput(const std::vector<StageRecord>& records,
   if (options.split) {
     const std::vector<double> whole = Simulate(fit, first.input, first.output, first.ts_s);
     RecordFit tail{{first.name, Tail(first.input, estimation), Tail(first.output, estimation), first.ts_s, std::nullopt},
-                   Tail(whole, estimation), {}, std::nullopt};
-    if (fit.process) tail.offset = fit.process->offsets.front();
+                   Tail(whole, estimation), {}, std::nullopt, {}};
+    if (fit.process) {
+      tail.offset = fit.process->offsets.front();
+      tail.half_width_95 = ValidationBand(*fit.process, [&](const ProcessModel& model) {
+        return Tail(SimulateRecord({first.name, first.input, first.output, first.ts_s, std::nullopt}, model.ToResponse()), estimation);
+      });
+    }
     tail.quality = EvaluateFit(tail.record.y, tail.simulated);
     fit.validation_source = "split " + std::to_string(*options.split).substr(0, 4) + " of " + first.name + " (samples " +
                             std::to_string(estimation) + ".." + std::to_string(n - 1) + ", 0-based)";
     fit.validation_records.push_back(std::move(tail));
   }
   for (const StageRecord& record : validation) {
-    RecordFit check{{record.name, record.input, record.output, record.ts_s, std::nullopt}, {}, {}, std::nullopt};
+    RecordFit check{{record.name, record.input, record.output, record.ts_s, std::nullopt}, {}, {}, std::nullopt, {}};
     if (fit.arx) {
       check.simulated = fit.arx->Simulate(record.input, record.output);
     } else {
       check.simulated = SimulateRecord(check.record, fit.process->model.ToResponse());
       check.offset = fit.process->model.offset() +
                      FitInitialState(check.record, fit.process->model.ToResponse(), options.offset, check.simulated);
+      check.half_width_95 = ValidationBand(*fit.process, [&](const ProcessModel& model) {
+        std::vector<double> response = SimulateRecord(check.record, model.ToResponse());
+        FitInitialState(check.record, model.ToResponse(), options.offset, response);
+        return response;
+      });
     }
     check.quality = EvaluateFit(check.record.y, check.simulated);
     fit.validation_source += (fit.validation_source.empty() ? "" : ", ") + record.name;

@@ -38,6 +38,9 @@ struct RecordFit {
   std::vector<double> simulated;
   FitQuality quality;
   std::optional<double> offset;  // process models: the record's output offset, unit of y
+  // Process models with an uncertainty: the 95 % band of `simulated` (half width per sample, unit
+  // of y; stage/response_fit.h). Empty for ARX and for undetermined fits.
+  std::vector<double> half_width_95;
 };
 
 struct InputOutputFit {

@@ -162,6 +162,43 @@ double FitInitialState(const ResponseRecord& record, const LtiResponse& response
   return constant ? coefficients(states) : 0.0;
 }
 
+std::vector<double> SimulatedHalfWidth95(const std::function<std::vector<double>(std::span<const double>)>& simulate,
+                                         std::span<const double> parameters, const ParameterCovariance& uncertainty) {
+  const auto p = static_cast<Eigen::Index>(parameters.size());
+  VALVEMAP_CHECK(uncertainty.covariance.rows() >= p);
+  std::vector<double> shifted(parameters.begin(), parameters.end());
+  std::vector<Eigen::VectorXd> sensitivity;  // per parameter, per sample
+  for (Eigen::Index i = 0; i < p; ++i) {
+    const double step = 1e-3 * uncertainty.standard_errors[static_cast<std::size_t>(i)];
+    if (!(step > 0.0)) {
+      sensitivity.emplace_back();
+      continue;
+    }
+    const double value = parameters[static_cast<std::size_t>(i)];
+    shifted[static_cast<std::size_t>(i)] = value + step;
+    const std::vector<double> up = simulate(shifted);
+    shifted[static_cast<std::size_t>(i)] = value - step;
+    const std::vector<double> down = simulate(shifted);
+    shifted[static_cast<std::size_t>(i)] = value;
+    sensitivity.push_back((Eigen::Map<const Eigen::VectorXd>(up.data(), static_cast<Eigen::Index>(up.size())) -
+                           Eigen::Map<const Eigen::VectorXd>(down.data(), static_cast<Eigen::Index>(down.size()))) /
+                          (2.0 * step));
+  }
+  const std::size_t n = simulate(parameters).size();
+  const double t975 = StudentT975(uncertainty.dof);
+  const Eigen::MatrixXd covariance = uncertainty.covariance.topLeftCorner(p, p);
+  std::vector<double> half_width(n, 0.0);
+  Eigen::VectorXd j_row(p);
+  for (std::size_t k = 0; k < n; ++k) {
+    for (Eigen::Index i = 0; i < p; ++i) {
+      const Eigen::VectorXd& column = sensitivity[static_cast<std::size_t>(i)];
+      j_row(i) = column.size() > 0 ? column(static_cast<Eigen::Index>(k)) : 0.0;
+    }
+    half_width[k] = t975 * std::sqrt(std::max(0.0, j_row.dot(covariance * j_row)));
+  }
+  return half_width;
+}
+
 ResponseFit FitResponse(const std::vector<ResponseRecord>& records, const std::vector<FitParameter>& parameters,
                         const ResponseModel& model, const ResponseFitOptions& options) {
   VALVEMAP_CHECK(!records.empty() && !parameters.empty());
@@ -264,14 +301,18 @@ ResponseFit FitResponse(const std::vector<ResponseRecord>& records, const std::v
   ceres::CRSMatrix jacobian;
   if (!problem.Evaluate(evaluate_options, &cost, nullptr, nullptr, &jacobian)) return fit;
   const auto p = static_cast<Eigen::Index>(free_blocks.size());
-  Eigen::MatrixXd scaled_jtj = Eigen::MatrixXd::Zero(p, p);
-  for (int row = 0; row < jacobian.num_rows; ++row) {
+  // Row `row` of the Jacobian (unit of y per parameter unit), dense.
+  const auto jacobian_row = [&jacobian, p](int row) {
     Eigen::VectorXd j_row = Eigen::VectorXd::Zero(p);
     for (int k = jacobian.rows[static_cast<std::size_t>(row)]; k < jacobian.rows[static_cast<std::size_t>(row) + 1]; ++k) {
-      const auto column = static_cast<std::size_t>(jacobian.cols[static_cast<std::size_t>(k)]);
-      j_row[static_cast<Eigen::Index>(column)] = jacobian.values[static_cast<std::size_t>(k)] * scales[column];
+      j_row[jacobian.cols[static_cast<std::size_t>(k)]] = jacobian.values[static_cast<std::size_t>(k)];
     }
-    scaled_jtj.selfadjointView<Eigen::Lower>().rankUpdate(j_row);
+    return j_row;
+  };
+  const Eigen::VectorXd scale_vector = Eigen::Map<const Eigen::VectorXd>(scales.data(), p);
+  Eigen::MatrixXd scaled_jtj = Eigen::MatrixXd::Zero(p, p);
+  for (int row = 0; row < jacobian.num_rows; ++row) {
+    scaled_jtj.selfadjointView<Eigen::Lower>().rankUpdate(jacobian_row(row).cwiseProduct(scale_vector));
   }
   scaled_jtj = scaled_jtj.selfadjointView<Eigen::Lower>();
   if (!scaled_jtj.allFinite()) return fit;
@@ -297,6 +338,17 @@ ResponseFit FitResponse(const std::vector<ResponseRecord>& records, const std::v
     for (std::size_t b = 0; b < free_index.size(); ++b) {
       all.covariance(static_cast<Eigen::Index>(free_index[a]), static_cast<Eigen::Index>(free_index[b])) =
           free.covariance(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b));
+    }
+  }
+  // The band of y_sim: each residual row's unscaled Jacobian against the free covariance; the rows
+  // follow the records in order (one residual block each).
+  const double t975 = StudentT975(free.dof);
+  int row = 0;
+  for (const ResponseRecord& record : records) {
+    std::vector<double>& band = fit.simulated_half_width_95.emplace_back(record.y.size(), 0.0);
+    for (double& half_width : band) {
+      const Eigen::VectorXd j_row = jacobian_row(row++);
+      half_width = t975 * std::sqrt(std::max(0.0, j_row.dot(free.covariance * j_row)));
     }
   }
   fit.standard_errors = all.standard_errors;

@@ -85,6 +85,10 @@ struct ResponseFit {
   std::vector<FitQuality> per_run;
   FitQuality overall;  // over all records concatenated
   std::vector<std::vector<double>> simulated;  // y_sim per record
+  // Present with `uncertainty`: per record and sample, the half width of the 95 % confidence band
+  // of y_sim (unit of y), t_{0.975}(dof) sqrt(j Cov j^T) with j the sample's row of the Jacobian
+  // at the optimum (the delta method, as MATLAB's showConfidence draws it).
+  std::vector<std::vector<double>> simulated_half_width_95;
   bool converged = false;
   std::string report;  // Ceres' one-line brief report
 };
@@ -94,6 +98,13 @@ struct ResponseFit {
 ResponseFit FitResponse(const std::vector<ResponseRecord>& records,
                         const std::vector<FitParameter>& parameters, const ResponseModel& model,
                         const ResponseFitOptions& options = {});
+
+// The half width of the 95 % confidence band of a simulated response (unit of y) that was not
+// part of the fit (a validation record): t_{0.975}(dof) sqrt(j Cov j^T), j the response's
+// sensitivity to the parameters by central differences of `simulate` (steps of a thousandth of
+// each standard error; parameters with none are held). `uncertainty` covers `parameters`.
+std::vector<double> SimulatedHalfWidth95(const std::function<std::vector<double>(std::span<const double>)>& simulate,
+                                         std::span<const double> parameters, const ParameterCovariance& uncertainty);
 
 // The simulated response of `model` at `parameters` for record `run` (the same code path).
 std::vector<double> SimulateRecord(const ResponseRecord& record, const LtiResponse& response);

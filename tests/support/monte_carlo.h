@@ -54,11 +54,15 @@ struct CoverageRow {
 // mean SE |")
 // and checks every row against the bands; `realisations` is the number attempted, so a fit that
 // failed on some realisation fails the test here too.
+inline void PrintCoverage(const CoverageRow& row, const std::string& label) {
+  std::cout << "| " << label << " | " << row.name << " | " << row.SpreadRatio() << " | " << 100.0 * row.Coverage()
+            << " % | " << row.estimates.size() << " | " << row.MeanError() << " |\n";
+}
+
 inline void ExpectCalibrated(const std::vector<CoverageRow>& rows, const std::string& label,
                              int realisations = kMonteCarloRealisations) {
   for (const CoverageRow& row : rows) {
-    std::cout << "| " << label << " | " << row.name << " | " << row.SpreadRatio() << " | " << 100.0 * row.Coverage()
-              << " % | " << row.estimates.size() << " | " << row.MeanError() << " |\n";
+    PrintCoverage(row, label);
     EXPECT_EQ(static_cast<int>(row.estimates.size()), realisations) << label << " " << row.name;
     EXPECT_GE(row.SpreadRatio(), kMinSpreadRatio) << label << " " << row.name;
     EXPECT_LE(row.SpreadRatio(), kMaxSpreadRatio) << label << " " << row.name;
