@@ -1,4 +1,4 @@
-# libFuzzer harnesses of the readers (README "Testing", scripts/test --fuzz SECONDS), built only
+# libFuzzer harnesses of the readers (docs/testing.md, scripts/test --fuzz SECONDS), built only
 # with -DVALVEMAP_FUZZ=ON and clang, in their own build directory (build-fuzz/). `cmake --build
 # build-fuzz --target fuzzers` builds them and nothing else. A harness compiles the reader's own
 # translation units rather than its stage library where that library would bring the fitters

@@ -63,3 +63,13 @@ valvemap_add_test(NAME meter_out_fit_test
   SOURCES meter_out_fit_test.cc
   DEPS valvemap_valvemap_commands valvemap::sim
   LABELS slow)
+
+# The README and docs/*.md: links resolve inside the checkout and every tool command line of a
+# ```sh block parses (the built tools run with --parse-only).
+valvemap_add_test(NAME docs_test
+  SOURCES docs_test.cc support/markdown_commands.cc
+  DEPS valvemap::regress)
+if(TARGET docs_test)
+  add_dependencies(docs_test valvemap sysid valvesim)
+  target_compile_definitions(docs_test PRIVATE VALVEMAP_TOOLS_DIR="$<TARGET_FILE_DIR:valvemap>")
+endif()

@@ -1,7 +1,7 @@
 // The closed loop's meter-in map as data/pipeline.toml fits it (valvemap fit on the bundled
 // low-flow recordings, flow from the cylinder LVDT), against the simulator's true valve flow
 // q_valve_true where the default arm's sinusoids run (1.5-1.8 mm at 4.82 and 5.51 MPa, either
-// side of their 5.17 MPa supply; README, closed-loop section). With no position feedback a map
+// side of their 5.17 MPa supply; docs/closed-loop.md). With no position feedback a map
 // that under-predicts there integrates into drift, so its bias is pinned; and the recordings
 // must be at the loop's oil temperature, since eq 3.8 has no temperature term.
 #include <gtest/gtest.h>

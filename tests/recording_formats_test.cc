@@ -1,5 +1,5 @@
 // One data set, four file formats, every layout: valvemap fit and zone, sysid step and fit give
-// the same numbers whichever file they read (lib/log/recording_reader.h, README "Recordings").
+// the same numbers whichever file they read (lib/log/recording_reader.h, docs/log-ingestion.md).
 #include <gtest/gtest.h>
 
 #include <algorithm>

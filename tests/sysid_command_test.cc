@@ -333,7 +333,7 @@ FitCommandOptions QuartersProtocol(const std::vector<std::string>& quarters, con
 // The Linköping actuator record (1024 samples, no time column) in quarters: fitted on quarters
 // 1 and 3 (shared dynamics; an offset and an initial state each), validated on 2 and 4 (each from
 // its own estimated initial state and offset). The four records are kept apart throughout; the
-// figures beside the half/half protocol are printed (README, sysid section).
+// figures beside the half/half protocol are printed (docs/sysid.md).
 TEST(SysidFitCommandTest, ActuatorQuartersAreFourRecords) {
   int code = 0;
   const nlohmann::json halves = FitActuator("p2ud", &code);

@@ -26,6 +26,26 @@ std::size_t EditDistance(const std::string& a, const std::string& b) {
   return row[b.size()];
 }
 
+// The validators that look at the file system: a command line shown in the docs may name files
+// that an earlier line of its block creates, so a parse-only run must not ask for them.
+void DeactivateFileSystemValidators(CLI::App& command) {
+  for (CLI::Option* option : command.get_options()) {
+    for (int index = 0;; ++index) {
+      CLI::Validator* validator = nullptr;
+      try {
+        validator = option->get_validator(index);
+      } catch (const CLI::OptionNotFound&) {
+        break;
+      }
+      const std::string& name = validator->get_name();
+      if (name == "FILE" || name == "DIR" || name == "PATH(existing)" || name == "PATH(non-existing)") {
+        validator->active(false);
+      }
+    }
+  }
+  for (CLI::App* subcommand : command.get_subcommands({})) DeactivateFileSystemValidators(*subcommand);
+}
+
 }  // namespace
 
 int ReportError(const std::string& tool, const Error& error) {
@@ -68,8 +88,16 @@ int RunTool(const Tool& tool, int argc, char** argv) {
   std::vector<std::string> names;
   for (const auto& [command, runner] : runners) names.push_back(command->get_name());
 
-  // "tool help [command]" is "tool [command] --help".
   std::vector<std::string> args(argv + 1, argv + argc);
+  // "tool --parse-only ARGS": parse ARGS as the tool would and exit 0 (2 on a usage error)
+  // without running the command; the docs test checks every command line shown that way.
+  const bool parse_only = !args.empty() && args[0] == kParseOnlyFlag;
+  if (parse_only) {
+    args.erase(args.begin());
+    DeactivateFileSystemValidators(app);
+  }
+
+  // "tool help [command]" is "tool [command] --help".
   if (!args.empty() && args[0] == "help") {
     args.erase(args.begin());
     args.push_back("--help");
@@ -100,6 +128,7 @@ int RunTool(const Tool& tool, int argc, char** argv) {
     app.exit(e);
     return static_cast<int>(ExitCode::kUsage);
   }
+  if (parse_only) return static_cast<int>(ExitCode::kOk);
   for (const auto& [command, runner] : runners) {
     if (command->parsed()) return runner();
   }

@@ -29,6 +29,13 @@ struct Tool {
   std::vector<Setup> commands;
 };
 
+// Hidden first argument of every tool: "valvemap --parse-only fit run.csv -o model.json" parses
+// the rest exactly as the tool would (subcommand, flags, values, required options) and exits 0,
+// or 2 with CLI11's message, without running the command. Validators that look at the file
+// system (CLI::ExistingFile and its kin) are switched off, because a command line in the docs
+// may name a file that an earlier line creates. Used by tests/docs_test.cc.
+inline constexpr const char* kParseOnlyFlag = "--parse-only";
+
 // Parses argv, dispatches, maps errors to exit codes. The whole main() of every tool.
 int RunTool(const Tool& tool, int argc, char** argv);
 

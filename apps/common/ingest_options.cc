@@ -29,7 +29,7 @@ void AddIngestOptions(CLI::App& command, IngestOptions& options) {
   command.add_option("--column", options.columns,
                      "ROLE=HEADER: the column that has ROLE (" + roles +
                          "); HEADER as written, with or without its unit. Without it roles come "
-                         "from the headers' aliases and words (README, log ingestion). Repeatable")
+                         "from the headers' aliases and words (docs/log-ingestion.md). Repeatable")
       ->allow_extra_args(false);
   command.add_option("--unit", options.units,
                      "ROLE=UNIT: the unit ROLE's column is written in, overriding its header. "

@@ -1,5 +1,5 @@
 // `--shard I/N`: a deterministic partition of a manifest's cases, so a batch engine can spread
-// them over machines (Slurm array jobs, Kubernetes indexed jobs, GNU parallel; README).
+// them over machines (Slurm array jobs, Kubernetes indexed jobs, GNU parallel; docs/fleet.md).
 // I is 0-based (0 <= I < N), as Kubernetes' JOB_COMPLETION_INDEX and `sbatch --array=0-(N-1)`.
 // A case belongs to shard FNV-1a-64(name) mod N: it depends on the case's name only, so adding,
 // removing or reordering other cases never moves it to another shard (a shard may be empty).

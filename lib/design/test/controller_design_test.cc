@@ -163,7 +163,7 @@ TEST(ControllerDesignTest, BadOptions) {
 }
 
 // The spool's slew rate from the plant document's stage models: V_max (a Ps_min + b) A_p / beta*
-// (the README's ~8 mm/s at 5.17 MPa for the default valve), carried by the controller document.
+// (docs/closed-loop.md's ~8 mm/s at 5.17 MPa for the default valve), carried by the controller document.
 TEST(ControllerDocumentTest, SlewRateFromThePlantAndBackFromTheDocument) {
   const nlohmann::ordered_json plant = {
       {"primary", {{"slope_per_V", 0.0157}, {"offset_Pa_per_V", 122000.0}}},

@@ -14,7 +14,7 @@
 namespace valvemap {
 namespace {
 
-// The thesis's eq 2.39 reduction of the reference loop (README: 3303 / (s^2 + 200.2 s + 3344)).
+// The thesis's eq 2.39 reduction of the reference loop (docs/runtime.md: 3303 / (s^2 + 200.2 s + 3344)).
 constexpr double kA1 = 200.2, kA0 = 3344.0, kNumerator = 3303.0;
 constexpr double kPeriod_s = 1e-3;
 

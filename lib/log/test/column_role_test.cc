@@ -84,7 +84,7 @@ TEST_P(MatchRolesOnRealHeaders, NamesExactlyItsRole) {
 }
 
 // One instance per header: spool, supply, oil temperature, port A, flow and cylinder, as
-// bench software writes them (README, log ingestion).
+// bench software writes them (docs/log-ingestion.md).
 INSTANTIATE_TEST_SUITE_P(
     Examples, MatchRolesOnRealHeaders,
     ::testing::Values(HeaderExample{"LVDT spool", Role::kSpool, "words \"lvdt\", \"spool\""},

@@ -67,7 +67,7 @@ TEST(OrificeFitResolutionTest, DegenerateBestOptimumOfASpoolLawGivesAReducedMode
   constexpr double kMeasuredMeanRsrePct = 8.64;
   constexpr double kRsreTolerancePct = 0.05;  // the figure's last printed digit
   EXPECT_NEAR(MeanRsreAgainstTruth(fit->model, bench), kMeasuredMeanRsrePct, kRsreTolerancePct);
-  constexpr double kRequiredImprovement = 3.0;  // the modified equation's acceptance (README)
+  constexpr double kRequiredImprovement = 3.0;  // the modified equation's acceptance (docs/valvemap.md)
   EXPECT_GT(fit->turbulent.mean_rsre_pct, kRequiredImprovement * fit->fit.mean_rsre_pct);
 }
 

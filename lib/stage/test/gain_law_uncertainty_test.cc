@@ -110,7 +110,7 @@ TEST(GainLawUncertaintyTest, CorrelatedNoiseIsCorrectedByTheEffectiveSampleSize)
 }
 
 // One realisation of longer records: a and b recovered within 3 of their reported standard
-// errors and within the 2 % of the simulated-rig acceptance (README "sysid": a, b within 2 %).
+// errors and within the 2 % of the simulated-rig acceptance (docs/sysid.md: a, b within 2 %).
 TEST(GainLawUncertaintyTest, MultiPressureStepsRecoverAAndB) {
   std::mt19937 random(99);
   std::vector<StageRecord> records = Records(random, 0.0);
