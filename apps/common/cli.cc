@@ -37,8 +37,9 @@ void DeactivateFileSystemValidators(CLI::App& command) {
       } catch (const CLI::OptionNotFound&) {
         break;
       }
-      const std::string& name = validator->get_name();
-      if (name == "FILE" || name == "DIR" || name == "PATH(existing)" || name == "PATH(non-existing)") {
+      // CLI11 names these validators only by their description.
+      const std::string kind = validator->get_description();
+      if (kind == "FILE" || kind == "DIR" || kind == "PATH(existing)" || kind == "PATH(non-existing)") {
         validator->active(false);
       }
     }
