@@ -64,7 +64,7 @@ valvemap_add_test(NAME meter_out_fit_test
   DEPS valvemap_valvemap_commands valvemap::sim
   LABELS slow)
 
-# The README and docs/*.md: links resolve inside the checkout and every tool command line of a
+# README.md, CONTRIBUTING.md and docs/*.md: links resolve inside the checkout and every tool command line of a
 # ```sh block parses (the built tools run with --parse-only).
 valvemap_add_test(NAME docs_test
   SOURCES docs_test.cc support/markdown_commands.cc

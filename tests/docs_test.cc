@@ -1,4 +1,4 @@
-// The README and docs/*.md show what runs: every relative link resolves to a file of the
+// README.md, CONTRIBUTING.md and docs/*.md show what runs: every relative link resolves to a file of the
 // checkout (and to a heading of it when it names an anchor), and every command line of a ```sh
 // block that runs one of the tools is accepted by that tool's parser (`TOOL --parse-only ARGS`,
 // apps/common/cli.h: the flags, values and required arguments, without running the command).
@@ -272,7 +272,8 @@ TEST(DocsTest, TheReadmeLinksEveryPage) {
     linked.insert(link.target.substr(0, link.target.find('#')));
   }
   for (const fs::path& page : Pages(root)) {
-    if (page.parent_path() == "docs") EXPECT_TRUE(linked.count(page.string())) << page << " is not linked from README.md";
+    if (page.parent_path() != "docs") continue;
+    EXPECT_TRUE(linked.count(page.string())) << page << " is not linked from README.md";
   }
 }
 

@@ -126,7 +126,7 @@ std::vector<std::vector<std::string>> SplitCommands(const std::string& line,
     } else if (c == '#' && !in_word) {
       break;
     } else if (c == ';' || c == '|' || c == '&') {
-      if (c == '&' && i > 0 && line[i - 1] == '>') continue;  // 2>&1, handled with the '>'
+      if (c == '&' && i > 0 && line[i - 1] == '>') continue;  // >&FILE: part of the redirection
       end_command();
       if (i + 1 < line.size() && (line[i + 1] == c)) ++i;
     } else if (c == '>' || c == '<') {
