@@ -82,7 +82,7 @@ std::vector<std::string> BrokenLinks(const fs::path& root, const fs::path& page)
 }
 
 // The commands of `page` that run one of the tools: by name, or by a path to it
-// (build/apps/valvemap/valvemap).
+// (build/apps/valvemap).
 std::vector<ShellCommand> ToolCommands(const fs::path& page_file) {
   std::vector<ShellCommand> tool_commands;
   for (ShellCommand& command : ShellCommands(ReadText(page_file))) {
@@ -161,7 +161,7 @@ TEST(MarkdownCommandsTest, ReadsBlocksAsTheShellWould) {
       "cat > rig.json <<'EOF'\n"
       "valvemap info not-a-command.csv\n"
       "EOF\n"
-      "cc -I<prefix>/include my.c && build/apps/valvesim/valvesim rig\n"
+      "cc -I<prefix>/include my.c && build/apps/valvesim rig\n"
       "```\n"
       "```\n"
       "valvemap transcript --not-checked\n"
@@ -174,7 +174,7 @@ TEST(MarkdownCommandsTest, ReadsBlocksAsTheShellWould) {
       {7, {"head", "-3"}},
       {8, {"cat"}},
       {11, {"cc", "-Iprefix/include", "my.c"}},
-      {11, {"build/apps/valvesim/valvesim", "rig"}},
+      {11, {"build/apps/valvesim", "rig"}},
   };
   ASSERT_EQ(commands.size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i) {
