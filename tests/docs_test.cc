@@ -206,13 +206,13 @@ TEST(MarkdownCommandsTest, LinksOutsideCodeOnly) {
 
 TEST_F(ScratchCheckout, BrokenLinksAreNamed) {
   Write("README.md", "[ok](docs/a.md#usage) [gone](docs/b.md) [anchor](docs/a.md#nowhere)\n"
-                     "[escape](../shared/ARCHITECTURE.md) [self](#valvemap)\n# valvemap\n");
+                     "[escape](../elsewhere/notes.md) [self](#valvemap)\n# valvemap\n");
   Write("docs/a.md", "## Usage\n");
   EXPECT_EQ(BrokenLinks(root_, "README.md"),
             (std::vector<std::string>{
                 "README.md:1: link \"docs/b.md\": no such file",
                 "README.md:1: link \"docs/a.md#nowhere\": no heading with anchor \"nowhere\" in docs/a.md",
-                "README.md:2: link \"../shared/ARCHITECTURE.md\": outside the repository"}));
+                "README.md:2: link \"../elsewhere/notes.md\": outside the repository"}));
 }
 
 // The check can fail: a misspelt flag (fit has --bootstrap) and a subcommand that does not exist
