@@ -363,7 +363,7 @@ TEST(SysidFitCommandTest, ActuatorQuartersAreFourRecords) {
 // for the global basin, then Nelder-Mead). Printed by the oracle: Tw [samples], zeta, K, fit % of
 // the estimation and of the validation records. The fit must find the oracle's global minimum
 // (a lightly damped resonance, zeta 0.02..0.06); the validation figures spread over 14 points
-// between the splits of this one record (README, several records in one sysid fit).
+// between the splits of this one record (docs/sysid.md, several records in one sysid fit).
 struct QuarterSplit {
   std::size_t fit[2];
   std::size_t validate[2];
