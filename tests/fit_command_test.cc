@@ -17,6 +17,7 @@
 
 #include "base/json_document.h"
 #include "cylinder_recording.h"
+#include "orifice/map_uncertainty.h"
 #include "orifice/orifice_model_file.h"
 #include "orifice/test/spool_law_recording.h"
 #include "orifice/thesis_coefficients.h"
@@ -386,6 +387,32 @@ TEST_F(FitCommandTest, InvertReturnsTheOpeningThatGivesTheFlow) {
   constexpr double kInverseTolerance = 1e-9;
   EXPECT_TRUE(testing::IsNearRelative(document["x_m"].get<double>(), kX_m, kInverseTolerance, "x_m"));
   EXPECT_EQ(document["solver"], "vm_spool_from_flow (lib/runtime)");
+  // The opening's 95 % band from the model's covariance (orifice/map_uncertainty.h), here at the
+  // inverted opening itself.
+  const Expected<std::optional<Matrix6>> covariance = ModelCovariance(*model, invert.model_path);
+  ASSERT_TRUE(covariance.has_value() && covariance->has_value());
+  const std::optional<double> band = SpoolHalfWidth95(model->model, **covariance, document["x_m"].get<double>(), kDp_Pa);
+  ASSERT_TRUE(band.has_value());
+  EXPECT_GT(*band, 0.0);
+  EXPECT_DOUBLE_EQ(document["x_half_width_95_m"].get<double>(), *band);
+}
+
+TEST_F(FitCommandTest, InvertRefusesAMalformedCovariance) {
+  FitModel("inv_bad_model.json");
+  nlohmann::json model = nlohmann::json::parse(ReadAll(Path("inv_bad_model.json")));
+  model["covariance"][0][1] = "x";
+  std::ofstream(Path("inv_bad_model.json")) << model.dump();
+  InvertCommandOptions invert;
+  invert.model_path = Path("inv_bad_model.json");
+  invert.q = 10.0;
+  invert.q_unit = "L/min";
+  invert.dp = 4.0;
+  invert.dp_unit = "MPa";
+  std::ostringstream out;
+  CerrCapture cerr;
+  EXPECT_EQ(RunInvert(invert, out), 3);
+  EXPECT_EQ(cerr.text(), "valvemap invert: " + invert.model_path +
+                             ": covariance: expected a symmetric 6 x 6 array of finite numbers (C1..C6, SI) or null\n");
 }
 
 TEST_F(FitCommandTest, PredictAddsModelFlowAndRsreColumns) {

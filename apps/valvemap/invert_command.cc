@@ -7,6 +7,7 @@
 #include "base/json_document.h"
 #include "base/provenance.h"
 #include "log/units.h"
+#include "orifice/map_uncertainty.h"
 #include "orifice/orifice_model_file.h"
 #include "orifice/spool_from_flow.h"
 #include "runtime/types.h"
@@ -49,6 +50,13 @@ int RunInvert(const InvertCommandOptions& command, std::ostream& out) {
   document["flags"] = x->flags;
   document["iterations"] = x->iterations;
   document["solver"] = "vm_spool_from_flow (lib/runtime)";
+  Expected<std::optional<Matrix6>> covariance = ModelCovariance(*model, command.model_path);
+  if (!covariance) return cli::ReportError(kTool, covariance.error());
+  std::optional<double> band;
+  if (*covariance) band = SpoolHalfWidth95(model->model, **covariance, x->x_m, *dp);
+  // The opening's 95 % confidence interval from the map's coefficient covariance
+  // (orifice/map_uncertainty.h); null without a covariance or a local inverse.
+  document["x_half_width_95_m"] = band ? nlohmann::json(*band) : nlohmann::json();
   Expected<nlohmann::json> provenance =
       MakeProvenance(kTool, {command.model_path},
                      {{"q", command.q}, {"q_unit", command.q_unit}, {"dp", command.dp},
@@ -56,11 +64,13 @@ int RunInvert(const InvertCommandOptions& command, std::ostream& out) {
   if (!provenance) return cli::ReportError(kTool, provenance.error());
   document["provenance"] = *provenance;
 
-  char table[512];
+  char band_text[96] = "no coefficient covariance in the model";
+  if (band) std::snprintf(band_text, sizeof band_text, "+- %.3g mm (95 %%, map coefficients)", *band * 1e3);
+  char table[640];
   std::snprintf(table, sizeof table,
-                "spool x = %.6g mm (%.6e m, %s branch) for Q = %.6g m^3/s at dP = %.6g MPa\n"
+                "spool x = %.6g mm (%.6e m, %s branch) for Q = %.6g m^3/s at dP = %.6g MPa, %s\n"
                 "check: eq 3.8 at x gives Q = %.6g m^3/s; %d iterations; flags: %s\n",
-                x->spool_m * 1e3, x->spool_m, ToString(model->model.branch).c_str(), *q, *dp * 1e-6,
+                x->spool_m * 1e3, x->spool_m, ToString(model->model.branch).c_str(), *q, *dp * 1e-6, band_text,
                 x->q_check_m3_per_s, static_cast<int>(x->iterations),
                 x->flags.empty() ? "none" : x->flags.c_str());
   if (const int delivered = cli::Deliver(kTool, command.output, document, table, out); delivered != 0) {

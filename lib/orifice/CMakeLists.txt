@@ -3,7 +3,7 @@
 valvemap_add_library(NAME orifice
   SOURCES orifice_model_file.cc nelder_mead.cc spool_groups.cc flow_points.cc
           scaled_orifice_problem.cc curve_fit_route.cc flow_metrics.cc orifice_fit.cc
-          orifice_bootstrap.cc
+          orifice_bootstrap.cc map_uncertainty.cc
           fit_report.cc fit_figures.cc spool_from_flow.cc recording_prediction.cc
           piston_areas.cc displacement_flow.cc flow_source.cc metering_edge.cc edge_deadzone.cc
   DEPS valvemap::base valvemap::log valvemap::signal valvemap::plot valvemap::runtime Ceres::ceres
@@ -11,6 +11,7 @@ valvemap_add_library(NAME orifice
 
 valvemap_add_test(NAME orifice_test
   SOURCES test/orifice_fit_test.cc test/orifice_fit_resolution_test.cc test/nelder_mead_test.cc
+          test/map_uncertainty_test.cc
           test/flow_points_test.cc test/displacement_flow_test.cc test/displacement_flow_badinput_test.cc
           test/metering_edge_test.cc test/orifice_bootstrap_test.cc
   DEPS valvemap::orifice valvemap::sim)

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <system_error>
 
+#include "orifice/map_uncertainty.h"
 #include "plot/plot.h"
 
 namespace valvemap {
@@ -60,16 +61,29 @@ Expected<std::vector<std::string>> WriteFitFigures(const OrificeFit& fit, const 
     plot::Series model{.label = legend ? "eq 3.8 fit" : "", .color = color};
     plot::Series turbulent{.label = legend ? "turbulent orifice" : "", .color = plot::kGrey,
                            .line_width = 1};
+    // The 95 % prediction band of a new reading (orifice/map_uncertainty.h), thin lines around the fit.
+    plot::Series upper{.label = legend && fit.covariance ? "95 % prediction band" : "", .color = color, .line_width = 1};
+    plot::Series lower{.color = color, .line_width = 1};
     for (int k = 0; k < kCurvePoints; ++k) {
       const double dp = dp_lo + (dp_hi - dp_lo) * k / (kCurvePoints - 1);
+      const double x = fit.groups.center_m[g], q = fit.model.Flow(x, dp);
       model.x.push_back(dp);
-      model.y.push_back(fit.model.Flow(fit.groups.center_m[g], dp));
+      model.y.push_back(q);
       turbulent.x.push_back(dp);
-      turbulent.y.push_back(fit.turbulent_model.Flow(fit.groups.center_m[g], dp));
+      turbulent.y.push_back(fit.turbulent_model.Flow(x, dp));
+      if (fit.covariance) {
+        const double half_width = PredictionHalfWidth95(fit.model, *fit.covariance, NewReadingNoise(fit, q), x, dp);
+        upper.x.push_back(dp);
+        upper.y.push_back(q + half_width);
+        lower.x.push_back(dp);
+        lower.y.push_back(q - half_width);
+      }
     }
     // One legend entry for the shared line styles.
-    if (g > 0) model.label = turbulent.label = "";
+    if (g > 0) model.label = turbulent.label = upper.label = "";
     flow.series.push_back(std::move(turbulent));
+    flow.series.push_back(std::move(upper));
+    flow.series.push_back(std::move(lower));
     flow.series.push_back(std::move(model));
     flow.series.push_back(std::move(measured));
     residuals.series.push_back(std::move(residual));

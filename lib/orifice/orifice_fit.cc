@@ -9,6 +9,7 @@
 #include <memory>
 #include <sstream>
 
+#include "orifice/map_uncertainty.h"
 #include "signal/parameter_covariance.h"
 
 namespace valvemap {
@@ -26,8 +27,6 @@ constexpr double kMinSimplexStep = 0.1;
 constexpr double kHuberEfficiency95 = 1.345;
 constexpr double kCauchyEfficiency95 = 2.385;
 constexpr double kMadToSigma = 1.4826;
-// Two-sided 95 % normal quantile for the prediction band (N >> 6: normal approximation).
-constexpr double kBand95 = 1.959964;
 constexpr int kBandGrid = 9;  // 9 x 9 grid over the data domain
 // Simplex results closer than this (scaled exponents) are one optimum, refined once.
 constexpr double kSameExponent = 1e-6;
@@ -529,13 +528,8 @@ OrificeFit FitOnce(const FlowPoints& points, const OrificeFitOptions& options,
       for (int k = 0; k < kBandGrid; ++k) {
         const double x = domain.x_min_m + (domain.x_max_m - domain.x_min_m) * i / (kBandGrid - 1);
         const double dp = domain.dp_min_Pa + (domain.dp_max_Pa - domain.dp_min_Pa) * k / (kBandGrid - 1);
-        std::array<ceres::Jet<double, 6>, 6> c;
-        for (int j = 0; j < 6; ++j) c[j] = ceres::Jet<double, 6>(fit.model.c[j], j);
-        const auto q = ModifiedOrificeFlow(c, x, dp);
-        const double variance_model = q.v.dot(*fit.covariance * q.v);
-        const double noise = fit.residual_sigma *
-                             (options.weighting == Weighting::kRelative ? q.a : fit.scales.q_m3_per_s);
-        fit.band.push_back({x, dp, q.a, kBand95 * std::sqrt(variance_model + noise * noise)});
+        const double q = fit.model.Flow(x, dp);
+        fit.band.push_back({x, dp, q, PredictionHalfWidth95(fit.model, *fit.covariance, NewReadingNoise(fit, q), x, dp)});
       }
     }
   }
@@ -586,6 +580,10 @@ std::vector<std::vector<int>> ReductionOrder(const std::vector<double>& weakest_
 }
 
 }  // namespace
+
+double NewReadingNoise(const OrificeFit& fit, double q_m3_per_s) {
+  return fit.residual_sigma * (fit.weighting == Weighting::kRelative ? q_m3_per_s : fit.scales.q_m3_per_s);
+}
 
 Expected<OrificeFit> FitModifiedOrifice(const FlowPoints& points, const OrificeFitOptions& options) {
   if (auto valid = options.Validate(); !valid) return std::unexpected(valid.error());

@@ -145,6 +145,10 @@ struct OrificeFit {
 std::vector<double> PointWeights(const FlowPoints& points, Weighting weighting, double q_scale,
                                  bool use_spread);
 
+// The residual scatter (1 sigma) of a new reading of typical weight at flow q_m3_per_s [m^3/s]:
+// residual_sigma x q for relative weighting, x the flow scale for absolute.
+double NewReadingNoise(const OrificeFit& fit, double q_m3_per_s);
+
 // Fits eq 3.8 to `points` (x > 0, dP > 0, Q > 0; at least 7 points, else kBadInput).
 // A numerical failure is data (status, message), not an error.
 Expected<OrificeFit> FitModifiedOrifice(const FlowPoints& points, const OrificeFitOptions& options);

@@ -120,4 +120,30 @@ Expected<std::optional<MeteringEdge>> ModelEdge(const OrificeModelFile& model, c
   return *parsed;
 }
 
+Expected<std::optional<Eigen::Matrix<double, 6, 6>>> ModelCovariance(const OrificeModelFile& model, const std::string& path) {
+  const auto found = model.document.find("covariance");
+  if (found == model.document.end() || found->is_null()) return std::nullopt;
+  const auto bad = [&path] {
+    return BadInput(path + ": covariance: expected a symmetric 6 x 6 array of finite numbers (C1..C6, SI) or null");
+  };
+  if (!found->is_array() || found->size() != 6) return bad();
+  Eigen::Matrix<double, 6, 6> covariance;
+  for (int i = 0; i < 6; ++i) {
+    const nlohmann::ordered_json& row = (*found)[static_cast<std::size_t>(i)];
+    if (!row.is_array() || row.size() != 6) return bad();
+    for (int k = 0; k < 6; ++k) {
+      const nlohmann::ordered_json& value = row[static_cast<std::size_t>(k)];
+      if (!value.is_number() || !std::isfinite(value.get<double>())) return bad();
+      covariance(i, k) = value.get<double>();
+    }
+  }
+  for (int i = 0; i < 6; ++i) {
+    if (covariance(i, i) < 0.0) return bad();
+    for (int k = 0; k < i; ++k) {
+      if (std::abs(covariance(i, k) - covariance(k, i)) > 1e-9 * std::sqrt(covariance(i, i) * covariance(k, k))) return bad();
+    }
+  }
+  return covariance;
+}
+
 }  // namespace valvemap

@@ -15,6 +15,7 @@
 // ReadOrificeModel needs only schema, coefficients, branch and domain.
 #pragma once
 
+#include <Eigen/Core>
 #include <array>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -46,6 +47,11 @@ Expected<OrificeModelFile> ReadOrificeModel(const std::string& path);
 // nothing for a map of the dp column. kBadInput "path: edge: expected edge PA, AT, PB or BT,
 // found ..." for an unknown name. Zone and predict read the recordings on that edge, as fitted.
 Expected<std::optional<MeteringEdge>> ModelEdge(const OrificeModelFile& model, const std::string& path);
+
+// The coefficients' covariance (the document's "covariance", C1..C6 order, SI), nothing when the
+// document has none (an undetermined fit writes null). kBadInput "path: covariance: expected ..."
+// when it is not a symmetric 6 x 6 array of finite numbers with a non-negative diagonal.
+Expected<std::optional<Eigen::Matrix<double, 6, 6>>> ModelCovariance(const OrificeModelFile& model, const std::string& path);
 
 // The same checks on a parsed document (schema already checked: ParseDocument); `source` names
 // it in messages.

@@ -1,0 +1,57 @@
+// The valve map's output uncertainty (orifice/map_uncertainty.h) against closed forms: with only
+// C4 in eq 3.8, Q = C4 x sqrt(dP), so var Q = (x sqrt(dP))^2 var C4, and the opening that passes
+// Q, x = Q / (C4 sqrt(dP)), moves by dx/dC4 = -x / C4.
+#include "orifice/map_uncertainty.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace valvemap {
+namespace {
+
+constexpr double kC4 = 2.5e-5;        // m^2/(s Pa^0.5)
+constexpr double kSigmaC4 = 5e-7;     // 2 % of C4
+constexpr double kX_m = 2e-3, kDp_Pa = 4e6;
+constexpr double kRelative = 1e-12;   // closed forms, exact derivatives (jets)
+
+ModifiedOrifice LinearMap() {
+  ModifiedOrifice model;
+  model.c = {0.0, 0.0, 0.0, kC4, 0.0, 0.0};
+  return model;
+}
+
+Matrix6 C4Covariance() {
+  Matrix6 covariance = Matrix6::Zero();
+  covariance(3, 3) = kSigmaC4 * kSigmaC4;
+  return covariance;
+}
+
+TEST(MapUncertaintyTest, FlowVarianceIsTheCoefficientsThroughTheRegressor) {
+  const double regressor = kX_m * std::sqrt(kDp_Pa);
+  const double expected = regressor * regressor * kSigmaC4 * kSigmaC4;
+  EXPECT_NEAR(FlowVariance(LinearMap(), C4Covariance(), kX_m, kDp_Pa), expected, kRelative * expected);
+}
+
+TEST(MapUncertaintyTest, PredictionBandAddsTheNewReadingsScatter) {
+  const double noise = 1e-6;  // m^3/s
+  const double regressor = kX_m * std::sqrt(kDp_Pa);
+  const double expected = kNormal975 * std::sqrt(regressor * regressor * kSigmaC4 * kSigmaC4 + noise * noise);
+  EXPECT_NEAR(PredictionHalfWidth95(LinearMap(), C4Covariance(), noise, kX_m, kDp_Pa), expected, kRelative * expected);
+}
+
+TEST(MapUncertaintyTest, SpoolBandIsTheInverseSensitivity) {
+  const std::optional<double> half_width = SpoolHalfWidth95(LinearMap(), C4Covariance(), kX_m, kDp_Pa);
+  ASSERT_TRUE(half_width.has_value());
+  const double expected = kNormal975 * kX_m * kSigmaC4 / kC4;  // 1.96 x 2 % of 2 mm
+  EXPECT_NEAR(*half_width, expected, kRelative * expected);
+}
+
+TEST(MapUncertaintyTest, NoSpoolBandWithoutALocalInverse) {
+  ModifiedOrifice closing = LinearMap();
+  closing.c[3] = -kC4;  // dQ/dx < 0
+  EXPECT_FALSE(SpoolHalfWidth95(closing, C4Covariance(), kX_m, kDp_Pa).has_value());
+}
+
+}  // namespace
+}  // namespace valvemap
