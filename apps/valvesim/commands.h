@@ -77,6 +77,23 @@ struct SinusoidCommandOptions {
 cli::Runner SetupSinusoidCommand(CLI::App& tool);
 int RunSinusoid(const SinusoidCommandOptions& options, std::ostream& out);
 
+// The valve tests of the datasheet (ISO 10770-1; valvemap datasheet reads them).
+struct FlowTriangleCommandOptions : valvesim::ValveTestCommandOptions {};
+cli::Runner SetupFlowTriangleCommand(CLI::App& tool);
+int RunFlowTriangle(FlowTriangleCommandOptions options, std::ostream& out);
+
+struct PressureGainCommandOptions : valvesim::ValveTestCommandOptions {
+  PressureGainCommandOptions() { triangle = sim::PressureGainOptions{}.triangle; }
+};
+cli::Runner SetupPressureGainCommand(CLI::App& tool);
+int RunPressureGain(PressureGainCommandOptions options, std::ostream& out);
+
+struct InternalLeakageCommandOptions : valvesim::ValveTestCommandOptions {
+  double meter_full_scale_lpm = sim::InternalLeakageOptions{}.meter_full_scale_m3_per_s * 60000.0;
+};
+cli::Runner SetupInternalLeakageCommand(CLI::App& tool);
+int RunInternalLeakage(InternalLeakageCommandOptions options, std::ostream& out);
+
 struct RigCommandOptions {
   std::string output_path;  // empty: print on stdout
 };

@@ -26,6 +26,17 @@ void AddScaledList(CLI::App& command, const std::string& name, ScaledList& list,
   command.add_option(name, list.display, description)->delimiter(',');
 }
 
+void AddValveTestOptions(CLI::App& command, ValveTestCommandOptions& options) {
+  AddCommonOptions(command, options.common);
+  command.add_option("--peak-V", options.triangle.peak_V, "Triangle peak command [V]")->capture_default_str();
+  command.add_option("--step-V", options.triangle.step_V, "Command step [V]")->capture_default_str();
+  command.add_option("--hold-s", options.triangle.hold_s, "Hold of each step [s]")->capture_default_str();
+  command.add_option("--valve-drop-MPa", options.valve_drop_MPa, "Valve pressure drop ps - pt held [MPa] (default 7)");
+  command.add_option("--temperature-degC", options.conditions.temperature_degC, "Oil temperature [degC]")
+      ->capture_default_str();
+  command.add_option("--rate-Hz", options.conditions.sample_rate_Hz, "Sample rate [Hz]")->capture_default_str();
+}
+
 int RunProcedure(const std::string& procedure, const CommonOptions& options,
                  const std::function<Expected<std::vector<sim::SimulatedRun>>(const sim::SimulationSetup&)>& simulate,
                  std::ostream& out) {

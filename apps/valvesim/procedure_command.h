@@ -33,6 +33,18 @@ struct ScaledList {
 void AddScaledList(CLI::App& command, const std::string& name, ScaledList& list, double scale,
                    const std::string& description);
 
+// The valve tests' command triangle and conditions (flow-triangle, pressure-gain,
+// internal-leakage): --peak-V, --step-V, --hold-s, --valve-drop-MPa, --temperature-degC,
+// --rate-Hz. `valve_drop_MPa` is applied by ApplyValveDrop (0: the default).
+struct ValveTestCommandOptions {
+  CommonOptions common;
+  sim::CommandTriangle triangle;
+  sim::ValveTestConditions conditions;
+  double valve_drop_MPa = 0.0;
+  void ApplyValveDrop() { if (valve_drop_MPa != 0.0) conditions.valve_drop_Pa = valve_drop_MPa * 1e6; }
+};
+void AddValveTestOptions(CLI::App& command, ValveTestCommandOptions& options);
+
 // Reads the rig, runs `simulate`, writes the runs to the output directory and prints one line
 // per file on `out` (path, rows, duration with units). Returns the exit code (2 for bad
 // options, 3 for a bad rig file or an unwritable directory).

@@ -21,6 +21,7 @@ struct PlantState {
   // blank side emptying). valve_flow = p_to_a - a_to_t.
   double p_to_a_m3_per_s = 0.0;
   double a_to_t_m3_per_s = 0.0;
+  double tank_return_m3_per_s = 0.0;   // into the tank through A->T and B->T
   double metered_flow_m3_per_s = 0.0;  // where the flow meter sits (see Circuit)
   double cylinder_m = 0.0;        // cylinder extension y (0 when the arm is down)
   double angle_rad = 0.0;         // arm angle theta

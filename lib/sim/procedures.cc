@@ -93,6 +93,29 @@ std::vector<ColumnSpec> ColumnsFor(Circuit circuit, const FlowTruth& valve_flow)
   return columns;
 }
 
+// The valve tests' instruments: port, supply and tank pressures and the circuit's meter.
+std::vector<ColumnSpec> ValveTestColumns() {
+  using R = const SensorReadings&;
+  using S = const PlantState&;
+  constexpr int kMeasured = 7, kTruth = 9, kTime = 10;
+  return {
+      {"t", "s", kTime, [](R r, S, double) { return r.t_s; }},
+      {"v", "V", kMeasured, [](R, S, double v) { return v; }},
+      {"x", "mm", kMeasured, [](R r, S, double) { return r.spool_m; }},
+      {"ps", "MPa", kMeasured, [](R r, S, double) { return r.supply_Pa; }},
+      {"pt", "MPa", kMeasured, [](R r, S, double) { return r.tank_Pa; }},
+      {"p1", "MPa", kMeasured, [](R r, S, double) { return r.port_a_Pa; }},
+      {"p2", "MPa", kMeasured, [](R r, S, double) { return r.port_b_Pa; }},
+      {"q", "L/min", kMeasured, [](R r, S, double) { return r.flow_m3_per_s; }},
+      {"temp", "degC", kMeasured, [](R r, S, double) { return r.temperature_degC; }},
+      {"dp_pilot", "MPa", kMeasured, [](R r, S, double) { return r.pilot_pressure_Pa; }},
+      {"x_true", "mm", kTruth, [](R, S s, double) { return s.spool_m; }},
+      {"p1_true", "MPa", kTruth, [](R, S s, double) { return s.port_a_Pa; }},
+      {"p2_true", "MPa", kTruth, [](R, S s, double) { return s.port_b_Pa; }},
+      {"q_true", "L/min", kTruth, [](R, S s, double) { return s.metered_flow_m3_per_s; }},
+  };
+}
+
 // One run to simulate.
 struct RunSpec {
   std::string name;
@@ -105,6 +128,7 @@ struct RunSpec {
   std::function<void(double t_s, RigSimulator&)> schedule;  // optional: set points over time
   std::function<bool(const PlantState&)> stop;              // optional: end the run early
   FlowTruth valve_flow = NetPortAFlow;                      // q_valve_true (kCylinder)
+  std::vector<ColumnSpec> columns;                          // empty: ColumnsFor(circuit)
   std::vector<std::pair<std::string, std::string>> metadata;
 };
 
@@ -123,7 +147,8 @@ SimulatedRun Simulate(const SimulationSetup& setup, const Rig& rig, const std::s
   const auto periods = static_cast<long long>(std::llround(spec.duration_s / period));
   const long long decimation = std::max(1LL, std::llround(1.0 / (spec.sample_rate_Hz * period)));
 
-  const std::vector<ColumnSpec> specs = ColumnsFor(spec.circuit, spec.valve_flow);
+  const std::vector<ColumnSpec> specs =
+      spec.columns.empty() ? ColumnsFor(spec.circuit, spec.valve_flow) : spec.columns;
   std::vector<std::vector<double>> values(specs.size());
   for (long long k = 0; k <= periods; ++k) {
     if (spec.schedule) spec.schedule(static_cast<double>(k) * period, sim);
@@ -202,7 +227,80 @@ std::vector<std::pair<std::string, std::string>> Conditions(double supply_Pa, do
           {"temperature", WithUnit(temperature_degC, 1.0, "degC")}};
 }
 
+// One valve test (flow-triangle, pressure-gain, internal-leakage): the command triangle open
+// loop at the regulated valve drop.
+RunSpec ValveTest(Circuit circuit, const CommandTriangle& triangle, const ValveTestConditions& c,
+                  double tank_Pa, double relief_override_Pa_s_per_m3) {
+  RunSpec spec;
+  spec.name = "dp" + Format(c.valve_drop_Pa / kMPa) + "MPa";
+  spec.circuit = circuit;
+  const double supply = tank_Pa + c.valve_drop_Pa;
+  spec.conditions = {supply, c.temperature_degC, 0.0, 0.0};
+  spec.duration_s = triangle.duration_s();
+  spec.sample_rate_Hz = c.sample_rate_Hz;
+  spec.make_controller = OpenLoop([triangle](double t) { return triangle.CommandAt(t); });
+  // The relief valve gives supply = set point - override x draw (rig_simulator.cc SolveSupply):
+  // raising the set point by override x draw holds the supply, one control period behind.
+  spec.schedule = [supply, relief_override_Pa_s_per_m3](double, RigSimulator& sim) {
+    sim.SetSupplyPressure(supply + relief_override_Pa_s_per_m3 * sim.truth().tank_return_m3_per_s);
+  };
+  spec.columns = ValveTestColumns();
+  spec.metadata = Conditions(supply, c.temperature_degC);
+  spec.metadata.push_back({"valve_drop", WithUnit(c.valve_drop_Pa, kMPa, "MPa")});
+  spec.metadata.push_back({"supply", "pressure-compensated: ps - pt held at the valve drop"});
+  spec.metadata.push_back({"command_triangle", "0 V to " + Format(triangle.peak_V) + " V to " +
+                                                   Format(-triangle.peak_V) + " V to 0 V by " +
+                                                   Format(triangle.step_V) + " V, " + Format(triangle.hold_s) +
+                                                   " s each"});
+  return spec;
+}
+
 }  // namespace
+
+int CommandTriangle::steps_per_peak() const { return static_cast<int>(std::lround(peak_V / step_V)); }
+
+double CommandTriangle::duration_s() const { return (4.0 * steps_per_peak() + 1.0) * hold_s; }
+
+double CommandTriangle::CommandAt(double t_s) const {
+  const int n = steps_per_peak();
+  const int k = std::min(static_cast<int>(std::floor(t_s / hold_s)), 4 * n);
+  const int level = k <= n ? k : k <= 3 * n ? 2 * n - k : k - 4 * n;  // in steps
+  return level * step_V;
+}
+
+Expected<void> CommandTriangle::Validate(const std::string& procedure) const {
+  if (auto ok = Require(std::isfinite(peak_V) && std::isfinite(step_V) && step_V > 0.0 && peak_V >= step_V,
+                        procedure + ": need 0 < step <= peak voltage");
+      !ok) {
+    return ok;
+  }
+  return Require(std::isfinite(hold_s) && hold_s > 0.0, procedure + ": the hold of each step must be positive");
+}
+
+Expected<void> ValveTestConditions::Validate(const std::string& procedure) const {
+  if (auto ok = Require(std::isfinite(valve_drop_Pa) && valve_drop_Pa > 0.0, procedure + ": valve drop must be positive");
+      !ok) {
+    return ok;
+  }
+  return Require(std::isfinite(sample_rate_Hz) && sample_rate_Hz > 0.0, procedure + ": sample rate must be positive");
+}
+
+Expected<void> FlowTriangleOptions::Validate() const {
+  if (auto ok = triangle.Validate("flow-triangle"); !ok) return ok;
+  return conditions.Validate("flow-triangle");
+}
+
+Expected<void> PressureGainOptions::Validate() const {
+  if (auto ok = triangle.Validate("pressure-gain"); !ok) return ok;
+  return conditions.Validate("pressure-gain");
+}
+
+Expected<void> InternalLeakageOptions::Validate() const {
+  if (auto ok = triangle.Validate("internal-leakage"); !ok) return ok;
+  if (auto ok = conditions.Validate("internal-leakage"); !ok) return ok;
+  return Require(std::isfinite(meter_full_scale_m3_per_s) && meter_full_scale_m3_per_s > 0.0,
+                 "internal-leakage: meter full scale must be positive");
+}
 
 const std::vector<double>& SimulatedRun::Values(const std::string& column_name) const {
   const auto found = std::find_if(columns.begin(), columns.end(),
@@ -453,6 +551,41 @@ Expected<std::vector<SimulatedRun>> SimulateSinusoid(const SimulationSetup& setu
     }
   }
   return SimulateAll(setup, setup.rig, "sinusoid", specs);
+}
+
+Expected<std::vector<SimulatedRun>> SimulateFlowTriangle(const SimulationSetup& setup, const FlowTriangleOptions& o) {
+  if (auto ok = o.Validate(); !ok) return std::unexpected(ok.error());
+  const SupplyParameters& supply = setup.rig.supply;
+  RunSpec spec = ValveTest(Circuit::kPortsConnected, o.triangle, o.conditions, supply.tank_pressure_Pa,
+                           supply.relief_override_Pa_s_per_m3);
+  spec.metadata.push_back({"circuit", "ports A and B joined through the flow meter (q: flow from A to B)"});
+  return SimulateAll(setup, setup.rig, "flow-triangle", {spec});
+}
+
+Expected<std::vector<SimulatedRun>> SimulatePressureGain(const SimulationSetup& setup, const PressureGainOptions& o) {
+  if (auto ok = o.Validate(); !ok) return std::unexpected(ok.error());
+  const SupplyParameters& supply = setup.rig.supply;
+  RunSpec spec = ValveTest(Circuit::kPortsBlocked, o.triangle, o.conditions, supply.tank_pressure_Pa,
+                           supply.relief_override_Pa_s_per_m3);
+  spec.metadata.push_back({"circuit", "ports A and B blocked (q: the tank return, the internal leakage)"});
+  return SimulateAll(setup, setup.rig, "pressure-gain", {spec});
+}
+
+Expected<std::vector<SimulatedRun>> SimulateInternalLeakage(const SimulationSetup& setup,
+                                                            const InternalLeakageOptions& o) {
+  if (auto ok = o.Validate(); !ok) return std::unexpected(ok.error());
+  // The low-range meter: the rig's meter scaled to its full scale (relative noise unchanged).
+  Rig rig = setup.rig;
+  SensorParameters& meter = rig.sensors;
+  const double scale = o.meter_full_scale_m3_per_s / meter.flow_full_scale_m3_per_s;
+  meter.flow_full_scale_m3_per_s = o.meter_full_scale_m3_per_s;
+  meter.flow_floor_m3_per_s *= scale;
+  meter.flow_quantum_m3_per_s *= scale;
+  RunSpec spec = ValveTest(Circuit::kPortsBlocked, o.triangle, o.conditions, rig.supply.tank_pressure_Pa,
+                           rig.supply.relief_override_Pa_s_per_m3);
+  spec.metadata.push_back({"circuit", "ports A and B blocked (q: the tank return, the internal leakage)"});
+  spec.metadata.push_back({"leakage_meter_full_scale", WithUnit(o.meter_full_scale_m3_per_s, 1.0 / 60000.0, "L/min")});
+  return SimulateAll(setup, rig, "internal-leakage", {spec});
 }
 
 Expected<std::vector<std::string>> WriteRuns(const std::vector<SimulatedRun>& runs, const std::string& directory) {

@@ -16,6 +16,9 @@
 //                   the net flow out of port A, except in low-flow runs, where it is the flow
 //                   through the edge the run meters, positive in that edge's direction: P->A
 //                   in the extension runs, A->T in the retraction runs)
+//   valve tests (flow-triangle, pressure-gain, internal-leakage): t, v, x, ps, pt, p1, p2,
+//                   q [L/min] (the circuit's meter), temp, dp_pilot, x_true, p1_true, p2_true,
+//                   q_true; no dp column (the reader derives p1 - p2, the load pressure)
 // The *_true columns are noise-free truth, named so that no role alias matches them.
 #pragma once
 
@@ -142,6 +145,63 @@ struct SinusoidOptions {
   Expected<void> Validate() const;
 };
 
+// A quasi-static command triangle (the ISO 10770-1 static tests' slow triangle, as a staircase):
+// the command climbs from 0 to +peak_V, falls to -peak_V and climbs back to 0 in steps of
+// step_V, each held hold_s. The main stage's time constant beta*/k is about 4.9 s (eqs 2.34-2.35),
+// so a continuous triangle would lag by 4.9 s of command rate on each branch and widen the
+// loop it measures; holding each step 3 time constants leaves 5 % of one step.
+struct CommandTriangle {
+  double peak_V = 0.2;
+  double step_V = 0.005;
+  double hold_s = 15.0;
+  int steps_per_peak() const;            // peak_V / step_V, rounded
+  double duration_s() const;             // (4 steps_per_peak + 1) hold_s
+  double CommandAt(double t_s) const;    // [V]
+  Expected<void> Validate(const std::string& procedure) const;
+};
+
+// What the three valve tests share. The supply is regulated (a pressure-compensated pump: the
+// relief's set point raised by its override times the valve's draw, each control period) so
+// that ps - pt stays at valve_drop_Pa whatever the valve draws.
+struct ValveTestConditions {
+  // ISO 10770-1 states servo-valve rated flow at a 7 MPa valve drop (3.5 MPa per metering
+  // edge); the supply, 7.1 MPa with the 0.1 MPa tank, is near the thesis's highest (6.89 MPa).
+  double valve_drop_Pa = 7e6;
+  double temperature_degC = 38.0;  // the cooler set point (Sec. 2.2.2.1): K_T = 1
+  // 30 samples per 15 s step. The 60 Hz pickup aliases to a constant at any whole rate, but it
+  // is common to every pressure channel and cancels in ps - pt and p1 - p2.
+  double sample_rate_Hz = 2.0;
+  Expected<void> Validate(const std::string& procedure) const;
+};
+
+// Flow versus command (ISO 10770-1): ports A and B joined through the flow meter
+// (Circuit::kPortsConnected), the triangle through both polarities: rated flow, flow gain,
+// linearity, symmetry, hysteresis, threshold and the flow deadband. One run.
+struct FlowTriangleOptions {
+  CommandTriangle triangle;
+  ValveTestConditions conditions;
+  Expected<void> Validate() const;
+};
+
+// Pressure gain (ISO 10770-1): ports blocked, a fine triangle through null: the load pressure
+// p1 - p2 against spool and command, where the covered edges' clearance leakage sets it
+// (spool_flow_law.h), and the threshold at the reversals. One run.
+struct PressureGainOptions {
+  CommandTriangle triangle{0.06, 0.002, 15.0};
+  ValveTestConditions conditions;
+  Expected<void> Validate() const;
+};
+
+// Internal leakage (ISO 10770-1): ports blocked, the triangle over the command range, the
+// tank return through a low-range meter: the rig's flow meter with its full scale (and floor,
+// quantum and spikes with it) scaled to meter_full_scale_m3_per_s. One run.
+struct InternalLeakageOptions {
+  CommandTriangle triangle;
+  ValveTestConditions conditions;
+  double meter_full_scale_m3_per_s = 0.1 / 60000.0;  // 0.1 L/min
+  Expected<void> Validate() const;
+};
+
 // Each returns its runs, or a kUsage error when the options are out of range.
 Expected<std::vector<SimulatedRun>> SimulateStaticFlow(const SimulationSetup& setup, const StaticFlowOptions& options);
 Expected<std::vector<SimulatedRun>> SimulateLowFlow(const SimulationSetup& setup, const LowFlowOptions& options);
@@ -150,6 +210,10 @@ Expected<std::vector<SimulatedRun>> SimulatePrimaryStep(const SimulationSetup& s
 Expected<std::vector<SimulatedRun>> SimulatePrimaryRamp(const SimulationSetup& setup, const PrimaryRampOptions& options);
 Expected<std::vector<SimulatedRun>> SimulateMainStep(const SimulationSetup& setup, const MainStepOptions& options);
 Expected<std::vector<SimulatedRun>> SimulateSinusoid(const SimulationSetup& setup, const SinusoidOptions& options);
+Expected<std::vector<SimulatedRun>> SimulateFlowTriangle(const SimulationSetup& setup, const FlowTriangleOptions& options);
+Expected<std::vector<SimulatedRun>> SimulatePressureGain(const SimulationSetup& setup, const PressureGainOptions& options);
+Expected<std::vector<SimulatedRun>> SimulateInternalLeakage(const SimulationSetup& setup,
+                                                            const InternalLeakageOptions& options);
 
 // Writes <directory>/<run.name>.csv for every run (creating the directory), each atomically.
 // Returns the paths written.

@@ -140,10 +140,24 @@ void RigSimulator::Substep(double command_V, double dt) {
       cylinder_flow_a_ = -q2_a;
       break;
     }
+    case Circuit::kPortsConnected: {
+      // One node: both ports at the meter's pressure; the flows in through P->A and P->B equal
+      // those out through A->T and B->T.
+      const auto residual = [&](double p) {
+        const EdgeFlow in_a = flow_law_.Edge(x, ps - p), in_b = flow_law_.Edge(-x, ps - p);
+        const EdgeFlow out_a = flow_law_.Edge(-x, p - tank), out_b = flow_law_.Edge(x, p - tank);
+        return Residual{in_a.q_m3_per_s + in_b.q_m3_per_s - out_a.q_m3_per_s - out_b.q_m3_per_s,
+                        -in_a.dq_ddp_m3_per_s_Pa - in_b.dq_ddp_m3_per_s_Pa - out_a.dq_ddp_m3_per_s_Pa -
+                            out_b.dq_ddp_m3_per_s_Pa};
+      };
+      port_a_Pa_ = port_b_Pa_ = SolveNode(residual, std::min(tank, ps), std::max(tank, ps), port_a_Pa_);
+      break;
+    }
   }
   p_to_a_ = flow_law_.Edge(x, ps - port_a_Pa_).q_m3_per_s;
   a_to_t_ = flow_law_.Edge(-x, port_a_Pa_ - tank).q_m3_per_s;
   valve_flow_a_ = p_to_a_ - a_to_t_;
+  tank_return_ = a_to_t_ + flow_law_.Edge(x, port_b_Pa_ - tank).q_m3_per_s;
   t_s_ += dt;
 }
 
@@ -170,7 +184,10 @@ void RigSimulator::UpdateTruth(double command_V) {
   s.valve_flow_m3_per_s = valve_flow_a_;
   s.p_to_a_m3_per_s = p_to_a_;
   s.a_to_t_m3_per_s = a_to_t_;
-  s.metered_flow_m3_per_s = circuit_ == Circuit::kCylinder ? cylinder_flow_a_ : valve_flow_a_;
+  s.tank_return_m3_per_s = tank_return_;
+  s.metered_flow_m3_per_s = circuit_ == Circuit::kCylinder       ? cylinder_flow_a_
+                            : circuit_ == Circuit::kPortsBlocked ? tank_return_
+                                                                 : valve_flow_a_;
   s.cylinder_m = arm_ ? arm_->extension_m() : 0.0;
   s.angle_rad = arm_ ? arm_->theta_rad() : 0.0;
   s.temperature_degC = conditions_.temperature_degC;

@@ -3,12 +3,17 @@
 // one control period at a time with the command a controller chose from the readings.
 //
 // Circuits (the thesis's apparatus):
-//  - kPortsBlocked: A and B plugged (primary-stage and main-stage tests, Ch. 2); no flow.
+//  - kPortsBlocked: A and B plugged (primary-stage and main-stage tests, Ch. 2; ISO 10770-1
+//    pressure-gain and internal-leakage tests); no load flow. The meter sits in the tank return:
+//    it measures the internal leakage through the spool clearance.
 //  - kLoadValve: A -> flow meter -> load (relief) valve set to the load pressure -> tank, B
 //    plugged (static flow test, Fig. 3.2). The meter measures the flow out of port A.
 //  - kCylinder: A and B through hoses (transmission_line.h) to the cylinder of the arm
 //    (cylinder_arm.h). The meter sits at the cylinder's cap port: it sees the flow after the
 //    line delay, as the thesis's cylinder-derived flow did (Sec. 3.3.2).
+//  - kPortsConnected: A joined to B through the flow meter, no load (ISO 10770-1 flow-versus-
+//    command test): the two metering edges P->A and B->T (or P->B and A->T) in series, each
+//    taking half the valve drop ps - pt. The meter measures the flow from A to B.
 // Supply: pump flow limit and relief valve (rig.h SupplyParameters); the set pressure may be
 // changed at any control period (pressure varying over time).
 // The valve ports' node pressures are algebraic each substep (flows in = flows out, solved by a
@@ -30,7 +35,7 @@
 
 namespace valvemap::sim {
 
-enum class Circuit { kPortsBlocked, kLoadValve, kCylinder };
+enum class Circuit { kPortsBlocked, kLoadValve, kCylinder, kPortsConnected };
 
 // A controller in the loop: called once per control period with the instruments' readings,
 // returns the valve command [V] held over the next period. Closed-loop procedures (and the
@@ -87,6 +92,7 @@ class RigSimulator {
   double p_to_a_ = 0.0;
   double a_to_t_ = 0.0;
   double cylinder_flow_a_ = 0.0;
+  double tank_return_ = 0.0;
 };
 
 }  // namespace valvemap::sim
