@@ -73,7 +73,7 @@ if(NOT VALVEMAP_RUNTIME_ONLY)
   endif()
 
   # Pipeline stages, in the direction data flows (ARCHITECTURE.md).
-  foreach(stage IN ITEMS base log signal plot orifice stage kinematics zone design export sim proof report regress pipeline)
+  foreach(stage IN ITEMS base log signal plot orifice stage datasheet kinematics zone design export sim proof report regress pipeline)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/lib/${stage}/CMakeLists.txt)
       add_subdirectory(lib/${stage})
     endif()

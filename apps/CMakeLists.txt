@@ -24,8 +24,9 @@ valvemap_add_tool(NAME valvemap
   COMMANDS valvemap/info_command.cc valvemap/zone_command.cc
            valvemap/fit_command.cc valvemap/predict_command.cc valvemap/invert_command.cc
            valvemap/export_command.cc valvemap/regress_command.cc valvemap/pipeline_command.cc
-           valvemap/flow_source_options.cc
-  DEPS valvemap::log valvemap::zone valvemap::orifice valvemap::export valvemap::regress valvemap::pipeline)
+           valvemap/flow_source_options.cc valvemap/datasheet_command.cc
+  DEPS valvemap::log valvemap::zone valvemap::orifice valvemap::export valvemap::regress valvemap::pipeline
+       valvemap::datasheet)
 
 valvemap_add_tool(NAME valvesim
   COMMANDS valvesim/procedure_command.cc valvesim/static_flow_command.cc valvesim/low_flow_command.cc

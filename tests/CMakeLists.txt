@@ -63,3 +63,7 @@ valvemap_add_test(NAME meter_out_fit_test
   SOURCES meter_out_fit_test.cc
   DEPS valvemap_valvemap_commands valvemap::sim
   LABELS slow)
+
+valvemap_add_test(NAME datasheet_command_test
+  SOURCES datasheet_command_test.cc
+  DEPS valvemap_valvemap_commands valvemap::sim)

@@ -14,5 +14,6 @@ cli::Runner SetupInvertCommand(CLI::App& tool);
 cli::Runner SetupExportCommand(CLI::App& tool);
 cli::Runner SetupRegressCommand(CLI::App& tool);
 cli::Runner SetupPipelineCommand(CLI::App& tool);
+cli::Runner SetupDatasheetCommand(CLI::App& tool);
 
 }  // namespace valvemap
