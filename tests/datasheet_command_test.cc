@@ -25,6 +25,10 @@ constexpr double kAcceptance = 0.10;
 // Rated flow against the orifice law: the meter's 0.5 % noise, and the spool's approach at the
 // settled median (under 8 % of one 80 um step left of 1.46 mm of full-edge opening: 0.4 %).
 constexpr double kRatedFlowTolerance = 0.01;
+// The primary stage's loop (0.04 V) from dp_pilot: 7 kPa pressure noise over about 60 steps of
+// 29 samples leaves a 4 % standard error (noise-free, the estimate is exact to 6 digits); 15 %
+// is over 3 of them.
+constexpr double kPilotTolerance = 0.15;
 
 std::filesystem::path Folder(const std::string& name) {
   const std::filesystem::path folder = std::filesystem::temp_directory_path() / ("valvemap_datasheet_" + name);
@@ -76,7 +80,7 @@ TEST(DatasheetCommandTest, RecoversTheSimulatorsHysteresisOverlapAndLeakage) {
   EXPECT_TRUE(IsNearRelative(doc["flow"]["hysteresis_V"], hysteresis_V, kAcceptance, "hysteresis [V]"));
   // The primary stage alone (dp_pilot): the play, 2 h.
   EXPECT_TRUE(IsNearRelative(doc["flow"]["pilot_hysteresis_V"], 2.0 * rig.primary_stage.hysteresis_half_width_V,
-                             kAcceptance, "primary-stage hysteresis [V]"));
+                             kPilotTolerance, "primary-stage hysteresis [V]"));
 
   // Overlap per edge, in spool and in command (the static spool gain A_p K_p / k).
   const double overlap = rig.metering_edge.overlap_m;
@@ -107,7 +111,12 @@ TEST(DatasheetCommandTest, RecoversTheSimulatorsHysteresisOverlapAndLeakage) {
   const double x = (force_per_V * (rated_V - rig.primary_stage.hysteresis_half_width_V) - rig.main_stage.coulomb_N) /
                    rig.main_stage.spring_N_per_m;
   const double area = e.notch_area_gradient_m * (e.notch_end_m - e.overlap_m) + e.full_area_gradient_m * (x - e.notch_end_m);
-  const double orifice = e.discharge_coefficient * area * std::sqrt(drop / rig.fluid.density_kg_per_m3);
+  // Besides the orifice, the clearance leaks along the open edge's shortest seal and back along
+  // the covered A->T edge (0.37 % of the flow here).
+  const double annulus = std::numbers::pi * e.spool_diameter_m * c * c * c * 0.5 * drop /
+                         (12.0 * rig.fluid.density_kg_per_m3 * viscosity);
+  const double orifice = e.discharge_coefficient * area * std::sqrt(drop / rig.fluid.density_kg_per_m3) +
+                         annulus / e.min_seal_length_m - annulus / (e.overlap_m + x);
   EXPECT_TRUE(IsNearRelative(doc["flow"]["rated_flow_m3_per_s"], orifice, kRatedFlowTolerance, "rated flow [m^3/s]"));
   EXPECT_TRUE(IsNearRelative(doc["flow"]["rated_flow_negative_m3_per_s"], orifice, kRatedFlowTolerance,
                              "rated flow, negative [m^3/s]"));

@@ -121,7 +121,14 @@ std::optional<double> PilotHysteresis(const Recording& r, const std::vector<Comm
                                       double rated_command_V) {
   const auto column = std::find_if(r.columns.begin(), r.columns.end(), [](const Column& c) { return c.name == "dp_pilot"; });
   if (column == r.columns.end()) return std::nullopt;
-  const std::vector<double> pilot = SettledMedians(column->values, plateaus);
+  // The primary stage settles within its 5 ms lag (eq 2.19), far under a sample: the mean of
+  // each step after its first sample (the pressure channels have no spikes).
+  std::vector<double> pilot;
+  for (const CommandPlateau& p : plateaus) {
+    pilot.push_back(std::accumulate(column->values.begin() + static_cast<std::ptrdiff_t>(p.begin + 1),
+                                    column->values.begin() + static_cast<std::ptrdiff_t>(p.end), 0.0) /
+                    static_cast<double>(p.end - p.begin - 1));
+  }
   std::vector<double> v[2], p[2];
   for (std::size_t i = FirstReversal(plateaus); i < plateaus.size(); ++i) {
     if (std::abs(plateaus[i].command_V) > kPilotCommandBand * rated_command_V) continue;

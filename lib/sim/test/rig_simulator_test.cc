@@ -104,5 +104,49 @@ TEST(RigSimulator, CylinderFlowIsAreaTimesVelocityInSteadyMotion) {
   EXPECT_TRUE(IsNearRelative(flow, sim.cylinder_cap_area_m2() * velocity, kCompressibility, "cap flow [m^3/s]"));
 }
 
+// Ports joined (the flow-versus-command test): the four alike edges split the drop in half, so
+// both ports sit midway between supply and tank, and the meter reads the flow through one
+// edge at half the drop, Q = Cd A sqrt(2 (drop / 2) / rho) on the full edge (eq 3.2).
+TEST(RigSimulator, JoinedPortsSplitTheDropInHalf) {
+  const Rig rig = DefaultRig();
+  const double ps = 7.1 * kMPa, x = 2.0 * kMm, temperature_degC = 38.0;
+  RigSimulator sim(rig, Circuit::kPortsConnected, {ps, temperature_degC, 0.0, 0.0}, 5, 0);
+  const Controller hold = MakeSpoolPositionController([x](double) { return x; }, SpoolLoopGains{}, 1e-3);
+  for (int k = 0; k < 3000; ++k) sim.Advance(hold(sim.Sense()));
+  const PlantState& s = sim.truth();
+  const double drop = s.supply_Pa - s.tank_Pa;
+  constexpr double kNodeTolerance_Pa = 1.0;  // the node solver's millipascal, and the supply's one-substep lag
+  EXPECT_TRUE(IsNearAbsolute(s.port_a_Pa, s.tank_Pa + 0.5 * drop, kNodeTolerance_Pa, "p_A [Pa]"));
+  EXPECT_TRUE(IsNearAbsolute(s.port_b_Pa, s.port_a_Pa, kNodeTolerance_Pa, "p_B [Pa]"));
+  const MeteringEdgeParameters& e = rig.metering_edge;
+  const double area = e.notch_area_gradient_m * (e.notch_end_m - e.overlap_m) + e.full_area_gradient_m * (s.spool_m - e.notch_end_m);
+  // Cd = Cd_inf: the flow number is far above critical. Besides the orifice, the clearance leaks
+  // along the open edge's shortest seal and back along the covered A->T edge (spool_flow_law.h).
+  const double viscosity = rig.fluid.viscosity_m2_per_s * std::exp(-rig.fluid.viscosity_slope_per_degC *
+                                                                      (temperature_degC - rig.fluid.reference_temperature_degC));
+  const double annulus = std::numbers::pi * e.spool_diameter_m * std::pow(e.radial_clearance_m, 3) * 0.5 * drop /
+                         (12.0 * rig.fluid.density_kg_per_m3 * viscosity);
+  const double flow = e.discharge_coefficient * area * std::sqrt(drop / rig.fluid.density_kg_per_m3) +
+                      annulus / e.min_seal_length_m - annulus / (e.overlap_m + s.spool_m);
+  constexpr double kOrificeTolerance = 1e-6;  // tanh(2 lambda / lambda_crit) is 1 - 1e-6 on the full edge
+  EXPECT_TRUE(IsNearRelative(s.metered_flow_m3_per_s, flow, kOrificeTolerance, "Q [m^3/s]"));
+}
+
+// Ports blocked: the meter in the tank return reads the internal leakage; at null each covered
+// edge is an annulus of the overlap's length, P->A and P->B each at half the drop:
+// Q = 2 pi D c^3 (drop / 2) / (12 mu overlap) (spool_flow_law.h).
+TEST(RigSimulator, BlockedPortsMeterTheLeakageAtNull) {
+  const Rig rig = DefaultRig();
+  RigSimulator sim(rig, Circuit::kPortsBlocked, {7.1 * kMPa, 40.0, 0.0, 0.0}, 5, 0);
+  sim.Advance(0.0);
+  const PlantState& s = sim.truth();
+  const double c = rig.metering_edge.radial_clearance_m;
+  const double mu = rig.fluid.density_kg_per_m3 * rig.fluid.viscosity_m2_per_s;  // at the 40 degC reference
+  const double leakage = std::numbers::pi * rig.metering_edge.spool_diameter_m * c * c * c * (s.supply_Pa - s.tank_Pa) /
+                         (12.0 * mu * rig.metering_edge.overlap_m);
+  constexpr double kLeakageTolerance = 1e-9;
+  EXPECT_TRUE(IsNearRelative(s.metered_flow_m3_per_s, leakage, kLeakageTolerance, "leakage [m^3/s]"));
+}
+
 }  // namespace
 }  // namespace valvemap::sim
