@@ -114,6 +114,54 @@ TEST(Procedures, SameSeedGivesByteIdenticalFiles) {
   EXPECT_NE(first, format(12));
 }
 
+// The valve tests' staircase: 0 -> +peak -> -peak -> 0 in whole steps, each held hold_s.
+TEST(Procedures, CommandTriangleClimbsFallsAndReturnsInHeldSteps) {
+  const CommandTriangle triangle{0.2, 0.005, 15.0};
+  EXPECT_EQ(triangle.steps_per_peak(), 40);
+  EXPECT_DOUBLE_EQ(triangle.duration_s(), 161 * 15.0);
+  EXPECT_DOUBLE_EQ(triangle.CommandAt(0.0), 0.0);
+  EXPECT_DOUBLE_EQ(triangle.CommandAt(14.9), 0.0);
+  EXPECT_DOUBLE_EQ(triangle.CommandAt(15.0), 0.005);
+  EXPECT_DOUBLE_EQ(triangle.CommandAt(40 * 15.0), 0.2);
+  EXPECT_DOUBLE_EQ(triangle.CommandAt(41 * 15.0), 0.195);
+  EXPECT_DOUBLE_EQ(triangle.CommandAt(120 * 15.0), -0.2);
+  EXPECT_DOUBLE_EQ(triangle.CommandAt(121 * 15.0), -0.195);
+  EXPECT_DOUBLE_EQ(triangle.CommandAt(160 * 15.0), 0.0);
+  EXPECT_DOUBLE_EQ(triangle.CommandAt(1e6), 0.0);
+  PressureGainOptions bad;
+  bad.triangle.step_V = 0.0;
+  EXPECT_EQ(SimulatePressureGain(SimulationSetup{}, bad).error().message, "pressure-gain: need 0 < step <= peak voltage");
+}
+
+// The valve tests hold ps - pt at the valve drop whatever the valve draws (the regulated supply),
+// and ingestion finds the roles the datasheet needs.
+TEST(Procedures, ValveTestsHoldTheValveDrop) {
+  FlowTriangleOptions o;
+  o.triangle = {0.2, 0.1, 10.0};  // 0, 0.1, 0.2, ... V: the full flow within 10 s steps
+  const Expected<std::vector<SimulatedRun>> runs = SimulateFlowTriangle(SimulationSetup{}, o);
+  ASSERT_TRUE(runs.has_value());
+  const SimulatedRun& run = runs->front();
+  const std::vector<double>& q = run.Values("q_true");
+  const std::vector<double>& t = run.Values("t");
+  std::vector<std::string> warnings;
+  const Expected<Recording> recording =
+      ParseRecording(FormatRecording(run.metadata, run.columns), "flow.csv", ReadOptions{}, &warnings);
+  ASSERT_TRUE(recording.has_value());
+  for (const Role role : {Role::kVoltage, Role::kSpool, Role::kFlow, Role::kSupply, Role::kTank, Role::kPressureA,
+                          Role::kPressureB}) {
+    EXPECT_TRUE(recording->Has(role)) << ToString(role);
+  }
+  // At the end of the +0.2 V step (t = 29.5 s) the valve draws over 20 L/min; the supply,
+  // unregulated, would fall by the relief's override times that (0.15 MPa).
+  const std::size_t end_of_peak = static_cast<std::size_t>(29.5 * o.conditions.sample_rate_Hz);
+  ASSERT_NEAR(t[end_of_peak], 29.5, 1e-9);
+  EXPECT_GT(q[end_of_peak], 20.0 / 60000.0);
+  const auto ps = recording->Values(Role::kSupply), pt = recording->Values(Role::kTank);
+  // The transducers' 7 kPa noise (each), 10 kPa mains common to both.
+  constexpr double kDropTolerance_Pa = 50e3;
+  EXPECT_NEAR(ps[end_of_peak] - pt[end_of_peak], o.conditions.valve_drop_Pa, kDropTolerance_Pa);
+}
+
 }  // namespace
 }  // namespace valvemap::sim
 
