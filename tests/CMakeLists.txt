@@ -73,3 +73,7 @@ if(TARGET docs_test)
   add_dependencies(docs_test valvemap sysid valvesim)
   target_compile_definitions(docs_test PRIVATE VALVEMAP_TOOLS_DIR="$<TARGET_FILE_DIR:valvemap>")
 endif()
+
+valvemap_add_test(NAME datasheet_command_test
+  SOURCES datasheet_command_test.cc
+  DEPS valvemap_valvemap_commands valvemap::sim)
