@@ -31,7 +31,7 @@ valvemap_add_tool(NAME valvesim
   COMMANDS valvesim/procedure_command.cc valvesim/static_flow_command.cc valvesim/low_flow_command.cc
            valvesim/primary_static_command.cc valvesim/primary_step_command.cc
            valvesim/primary_ramp_command.cc valvesim/main_step_command.cc valvesim/sinusoid_command.cc
-           valvesim/rig_command.cc valvesim/mrc_step_command.cc valvesim/lffc_command.cc
+           valvesim/fleet_command.cc valvesim/rig_command.cc valvesim/mrc_step_command.cc valvesim/lffc_command.cc
            valvesim/score_lffc_command.cc valvesim/score_step_command.cc
            valvesim/bundled_pipeline.cc
   DEPS valvemap::sim valvemap::proof valvemap::pipeline)

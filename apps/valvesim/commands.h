@@ -11,6 +11,7 @@
 #include "proof/lffc_run.h"
 #include "proof/loop_parameters.h"
 #include "proof/mrc_step.h"
+#include "sim/fleet_lot.h"
 #include "sim/procedures.h"
 #include "valvesim/bundled_pipeline.h"
 #include "valvesim/procedure_command.h"
@@ -76,6 +77,15 @@ struct SinusoidCommandOptions {
 };
 cli::Runner SetupSinusoidCommand(CLI::App& tool);
 int RunSinusoid(const SinusoidCommandOptions& options, std::ostream& out);
+
+// A production lot (lib/sim/fleet_lot.h): the lot's size and defects; the procedures are the
+// lot's short end-of-line ones.
+struct FleetCommandOptions {
+  valvesim::CommonOptions common;
+  sim::FleetOptions lot;
+};
+cli::Runner SetupFleetCommand(CLI::App& tool);
+int RunFleet(const FleetCommandOptions& options, std::ostream& out);
 
 struct RigCommandOptions {
   std::string output_path;  // empty: print on stdout
