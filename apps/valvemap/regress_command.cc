@@ -8,6 +8,7 @@
 #include "base/atomic_file.h"
 #include "base/provenance.h"
 #include "pipeline/tools_directory.h"
+#include "regress/manifest_template.h"
 #include "regress/manifest_update.h"
 #include "regress/regress_report.h"
 #include "valvemap/commands.h"
@@ -22,6 +23,11 @@ constexpr const char* kTool = "valvemap regress";
 int RunRegress(const RegressCommandOptions& options, std::ostream& out) {
   Expected<regress::Manifest> manifest = regress::ReadManifest(options.manifest_path);
   if (!manifest) return cli::ReportError(kTool, manifest.error());
+  const std::string data_dir =
+      std::filesystem::absolute(options.data_dir.empty() ? manifest->directory : options.data_dir).lexically_normal().string();
+  if (Expected<void> expanded = regress::ExpandTemplates(*manifest, data_dir); !expanded) {
+    return cli::ReportError(kTool, expanded.error());
+  }
   Expected<regress::Shard> shard = regress::ParseShard(options.shard);
   if (!shard) return cli::ReportError(kTool, shard.error());
   regress::RegressionOptions run_options;
@@ -31,6 +37,11 @@ int RunRegress(const RegressCommandOptions& options, std::ostream& out) {
   run_options.jobs = options.jobs != 0 ? options.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   run_options.shard = *shard;
   run_options.cases = options.cases;
+  if (options.list) {
+    if (Expected<void> valid = run_options.Validate(*manifest); !valid) return cli::ReportError(kTool, valid.error());
+    out << regress::CaseList(regress::SelectCases(*manifest, run_options));
+    return static_cast<int>(ExitCode::kOk);
+  }
   Expected<regress::RegressionResult> run = regress::RunRegression(*manifest, run_options, std::cerr);
   if (!run) return cli::ReportError(kTool, run.error());
 
@@ -81,6 +92,8 @@ cli::Runner SetupRegressCommand(CLI::App& tool) {
   command->add_flag("--update", options->update,
                     "Rewrite the manifest's expected values with the measured ones and print the diff");
   command->add_option("--case", options->cases, "Run only this case (repeatable)");
+  command->add_flag("--list", options->list,
+                    "Print the cases that would run (templates expanded, --shard and --case applied) and exit");
   command->add_option("--data", options->data_dir, "{data} directory (default: the manifest's directory)");
   command->add_option("--tools", options->tools_dir,
                       "Directory of valvemap, sysid, valvesim (default: this executable's)");

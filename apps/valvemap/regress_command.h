@@ -1,4 +1,4 @@
-// valvemap regress MANIFEST [--jobs N] [--shard I/N] [--junit FILE] [--update] [--case NAME]...
+// valvemap regress MANIFEST [--jobs N] [--shard I/N] [--junit FILE] [--update] [--case NAME]... [--list]
 //   [--data DIR] [--tools DIR] [--work DIR] [--json] [-o FILE]
 // Runs the regression manifest (lib/regress/manifest.h): each case's steps as child processes
 // of valvemap/sysid/valvesim (from --tools, default the directory of this executable), checks
@@ -22,6 +22,7 @@ struct RegressCommandOptions {
   std::string shard = "0/1";       // I/N, I 0-based
   std::string junit_path;          // JUnit XML for CI servers, written atomically
   bool update = false;
+  bool list = false;               // print the selected cases instead of running them
   std::vector<std::string> cases;  // --case: only these
   std::string data_dir;            // {data}; empty: the manifest's directory
   std::string tools_dir;           // empty: the directory of the running executable

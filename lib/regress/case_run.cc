@@ -1,7 +1,5 @@
 #include "regress/case_run.h"
 
-#include <glob.h>
-
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
@@ -9,6 +7,7 @@
 #include <sstream>
 
 #include "regress/child_process.h"
+#include "regress/glob_expansion.h"
 
 namespace valvemap::regress {
 namespace {
@@ -18,13 +17,6 @@ namespace fs = std::filesystem;
 // The last lines of a step's stderr kept in a failure message.
 constexpr std::size_t kStderrTailLines = 4;
 constexpr std::size_t kStderrTailLineChars = 300;
-
-std::string ReplaceAll(std::string text, const std::string& from, const std::string& to) {
-  for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) {
-    text.replace(at, from.size(), to);
-  }
-  return text;
-}
 
 std::optional<std::string> ReadText(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -66,16 +58,12 @@ std::expected<std::vector<std::string>, std::string> ExpandArguments(const std::
   std::vector<std::string> expanded;
   for (const std::string& arg : args) {
     const std::string text = ReplaceAll(ReplaceAll(arg, "{data}", data_dir), "{work}", work_dir);
-    if (text.find_first_of("*?[") == std::string::npos) {
+    if (!IsGlobPattern(text)) {
       expanded.push_back(text);
       continue;
     }
-    glob_t matches{};
-    const int status = glob(text.c_str(), 0, nullptr, &matches);
-    std::vector<std::string> files(matches.gl_pathv, matches.gl_pathv + (status == 0 ? matches.gl_pathc : 0));
-    globfree(&matches);
+    const std::vector<std::string> files = SortedGlob(text);
     if (files.empty()) return std::unexpected("no file matches \"" + text + "\"");
-    std::sort(files.begin(), files.end());  // byte order, whatever the locale's collation
     expanded.insert(expanded.end(), files.begin(), files.end());
   }
   return expanded;

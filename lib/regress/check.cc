@@ -171,6 +171,14 @@ void EvaluateScalar(const Check& check, const nlohmann::json& document, CheckOut
       outcome.pass = m >= check.tolerance;
       if (!outcome.pass) outcome.message = "below the bound " + FormatWithUnit(check.tolerance, check.unit);
       return;
+    case ToleranceKind::kLimits:
+      if (check.minimum && m < *check.minimum) {
+        outcome.message = "below the acceptance limit " + FormatWithUnit(*check.minimum, check.unit);
+      } else if (check.maximum && m > *check.maximum) {
+        outcome.message = "above the acceptance limit " + FormatWithUnit(*check.maximum, check.unit);
+      }
+      outcome.pass = outcome.message.empty();
+      return;
     default:
       VALVEMAP_CHECK(false);
   }
@@ -284,6 +292,7 @@ std::string FormatExpected(const Check& check) {
     }
     case ToleranceKind::kZoneIou: return "zone of " + check.expected_text;
     case ToleranceKind::kSha256: return check.expected_text.substr(0, 16);
+    case ToleranceKind::kLimits: return "-";
     default: return FormatWithUnit(check.expected, check.unit);
   }
 }
@@ -312,6 +321,10 @@ std::string FormatTolerance(const Check& check, const CheckOutcome& outcome) {
     case ToleranceKind::kPoles: return "+- " + FormatWithUnit(100.0 * check.tolerance, "%") + " each";
     case ToleranceKind::kZoneIou: return "IoU >= " + FormatWithUnit(check.tolerance, "");
     case ToleranceKind::kSha256: return "SHA-256 from " + Quoted(check.digest_from);
+    case ToleranceKind::kLimits:
+      if (!check.maximum) return ">= " + FormatWithUnit(*check.minimum, check.unit);
+      if (!check.minimum) return "<= " + FormatWithUnit(*check.maximum, check.unit);
+      return FormatWithUnit(*check.minimum, check.unit) + " .. " + FormatWithUnit(*check.maximum, check.unit);
   }
   return "";
 }

@@ -20,6 +20,13 @@ constexpr std::array<const char*, 6> kCaseKeys = {"name", "description", "timeou
 constexpr std::array<const char*, 3> kPipelineKeys = {"description", "timeout_s", "steps"};
 constexpr std::array<const char*, 6> kCheckKeys = {"figure", "document", "pointer", "unit",
                                                    "expected", "k"};
+constexpr std::array<const char*, 7> kTemplateKeys = {"name", "description", "for_each", "timeout_s",
+                                                      "pipeline", "steps", "check"};
+constexpr std::array<const char*, 6> kTemplateCheckKeys = {"figure", "document", "pointer", "unit", "min", "max"};
+
+// What a table of the manifest describes: a case, or a template of cases (whose words may hold
+// {name} and {path} and whose checks are acceptance limits).
+enum class CaseForm { kCase, kTemplate };
 
 SourcePosition Begin(const toml::node& node) {
   return {static_cast<long>(node.source().begin.line), static_cast<long>(node.source().begin.column)};
@@ -107,7 +114,7 @@ class ManifestReader {
     return ErrorAt(node, "expected a number for " + what);
   }
 
-  Expected<Step> ReadStep(const toml::node& node) const {
+  Expected<Step> ReadStep(const toml::node& node, CaseForm form) const {
     const toml::array* words = node.as_array();
     if (!words || words->empty()) {
       return ErrorAt(node, "expected a step as a non-empty array of strings, e.g. [\"valvemap\", \"fit\", ...]");
@@ -120,8 +127,11 @@ class ManifestReader {
       for (std::size_t open = text.find('{'); open != std::string::npos; open = text.find('{', open + 1)) {
         const std::size_t close = text.find('}', open);
         const std::string name = close == std::string::npos ? text.substr(open) : text.substr(open, close - open + 1);
-        if (name != "{data}" && name != "{work}") {
-          return ErrorAt(word, "unknown placeholder \"" + name + "\" (expected {data} or {work})");
+        const bool known = name == "{data}" || name == "{work}" ||
+                           (form == CaseForm::kTemplate && (name == "{name}" || name == "{path}"));
+        if (!known) {
+          return ErrorAt(word, "unknown placeholder \"" + name + "\" (expected " +
+                                   (form == CaseForm::kTemplate ? "{data}, {work}, {name} or {path})" : "{data} or {work})"));
         }
       }
       step.args.push_back(text);
@@ -145,7 +155,7 @@ class ManifestReader {
   // The `steps` array of a case or a pipeline description; absent or empty is an error only
   // when `required`.
   Expected<std::vector<Step>> ReadSteps(const toml::table& table, SourcePosition owner, const std::string& where,
-                                        bool required) const {
+                                        bool required, CaseForm form = CaseForm::kCase) const {
     std::vector<Step> steps;
     const toml::node* node = table.get("steps");
     if (!node && !required) return steps;
@@ -153,7 +163,7 @@ class ManifestReader {
       return ErrorAt(node ? Begin(*node) : owner, "expected steps = [[\"tool\", ...], ...] in " + where);
     }
     for (const toml::node& s : *node->as_array()) {
-      Expected<Step> step = ReadStep(s);
+      Expected<Step> step = ReadStep(s, form);
       if (!step) return std::unexpected(step.error());
       steps.push_back(std::move(*step));
     }
@@ -170,9 +180,44 @@ class ManifestReader {
     return *seconds;
   }
 
-  Expected<Check> ReadCheck(const toml::node& node) const {
+  // A template's check: figure, document, pointer, unit and the acceptance limits min, max.
+  Expected<Check> ReadLimitsCheck(const toml::table& table, Check check) const {
+    if (Expected<void> keys = CheckKeys(table, kTemplateCheckKeys, "a template check", false); !keys) {
+      return std::unexpected(keys.error());
+    }
+    check.kind = ToleranceKind::kLimits;
+    for (const char* key : {"figure", "document", "pointer", "unit"}) {
+      Expected<std::string> value = String(table, key, check.position, "a template check", true);
+      if (!value) return std::unexpected(value.error());
+      *(key == std::string("figure") ? &check.figure : key == std::string("document") ? &check.document
+        : key == std::string("pointer") ? &check.pointer : &check.unit) = *value;
+    }
+    if (check.pointer.front() != '/') {
+      return ErrorAt(*table.get("pointer"), "expected a JSON pointer starting with '/', got \"" + check.pointer + "\"");
+    }
+    for (const char* key : {"min", "max"}) {
+      const toml::node* limit = table.get(key);
+      if (!limit) continue;
+      Expected<double> value = Number(*limit, key);
+      if (!value) return std::unexpected(value.error());
+      if (!std::isfinite(*value)) return ErrorAt(*limit, "expected a finite number for " + std::string(key));
+      (key == std::string("min") ? check.minimum : check.maximum) = *value;
+    }
+    const std::string where = "check \"" + check.figure + "\"";
+    if (!check.minimum && !check.maximum) {
+      return ErrorAt(check.position, "expected min and/or max (acceptance limits) in " + where);
+    }
+    if (check.minimum && check.maximum && *check.minimum > *check.maximum) {
+      return ErrorAt(*table.get("max"), "expected max >= min in " + where);
+    }
+    return check;
+  }
+
+  Expected<Check> ReadCheck(const toml::node& node, CaseForm form) const {
     const toml::table* table = node.as_table();
-    if (!table) return ErrorAt(node, "expected a [[case.check]] table");
+    if (!table) {
+      return ErrorAt(node, form == CaseForm::kTemplate ? "expected a [[template.check]] table" : "expected a [[case.check]] table");
+    }
     Check check;
     // The check's first key in text order locates it (toml++ tables iterate by key name).
     for (const auto& [key, value] : *table) {
@@ -184,6 +229,7 @@ class ManifestReader {
       }
     }
     if (check.position.line == 0) check.position = Begin(node);
+    if (form == CaseForm::kTemplate) return ReadLimitsCheck(*table, std::move(check));
     if (Expected<void> keys = CheckKeys(*table, kCheckKeys, "a check", true); !keys) return std::unexpected(keys.error());
     Expected<std::string> figure = String(*table, "figure", check.position, "a check", true);
     if (!figure) return std::unexpected(figure.error());
@@ -297,25 +343,27 @@ class ManifestReader {
     return check;
   }
 
-  Expected<Case> ReadCase(const toml::node& node) const {
+  Expected<Case> ReadCase(const toml::node& node, CaseForm form) const {
+    const bool is_template = form == CaseForm::kTemplate;
+    const std::string kind = is_template ? "template" : "case";
     const toml::table* table = node.as_table();
-    if (!table) return ErrorAt(node, "expected a [[case]] table");
+    if (!table) return ErrorAt(node, "expected a [[" + kind + "]] table");
     Case c;
     c.position = Begin(node);
-    if (Expected<void> keys = CheckKeys(*table, kCaseKeys, "a case", false); !keys) return std::unexpected(keys.error());
-    Expected<std::string> name = String(*table, "name", c.position, "a case", true);
-    if (!name) return std::unexpected(name.error());
-    c.name = *name;
-    if (!std::all_of(c.name.begin(), c.name.end(), [](char ch) {
-          return std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '_' || ch == '.';
-        }) || c.name.front() == '.') {
-      return ErrorAt(*table->get("name"), "expected a case name of letters, digits, '-', '_' and '.' "
-                                          "(it names the work directory), got \"" + c.name + "\"");
+    if (Expected<void> keys = is_template ? CheckKeys(*table, kTemplateKeys, "a template", false)
+                                          : CheckKeys(*table, kCaseKeys, "a case", false);
+        !keys) {
+      return std::unexpected(keys.error());
     }
-    Expected<std::string> description = String(*table, "description", c.position, "a case", false);
+    Expected<std::string> name = String(*table, "name", c.position, "a " + kind, !is_template);
+    if (!name) return std::unexpected(name.error());
+    c.name = is_template && name->empty() ? "{name}" : *name;
+    // A template's name is checked once expanded (ExpandTemplates).
+    if (!is_template && !IsCaseName(c.name)) return ErrorAt(*table->get("name"), CaseNameExpected(c.name));
+    Expected<std::string> description = String(*table, "description", c.position, "a " + kind, false);
     if (!description) return std::unexpected(description.error());
     c.description = *description;
-    const std::string where = "case \"" + c.name + "\"";
+    const std::string where = kind + " \"" + c.name + "\"";
     Expected<double> timeout = ReadTimeout(*table, where, kDefaultStepTimeout_s);
     if (!timeout) return std::unexpected(timeout.error());
     c.step_timeout_s = *timeout;
@@ -330,16 +378,16 @@ class ManifestReader {
       c.steps = std::move(read->steps);
     }
     // With a pipeline the case's own steps are optional: they run after the pipeline's.
-    Expected<std::vector<Step>> steps = ReadSteps(*table, c.position, where, /*required=*/c.steps.empty());
+    Expected<std::vector<Step>> steps = ReadSteps(*table, c.position, where, /*required=*/c.steps.empty(), form);
     if (!steps) return std::unexpected(steps.error());
     c.steps.insert(c.steps.end(), steps->begin(), steps->end());
     const toml::node* checks = table->get("check");
     if (!checks || !checks->is_array_of_tables() || checks->as_array()->empty()) {
-      return ErrorAt(checks ? Begin(*checks) : c.position, "expected at least one [[case.check]] in " + where);
+      return ErrorAt(checks ? Begin(*checks) : c.position, "expected at least one [[" + kind + ".check]] in " + where);
     }
     std::set<std::string> figures;
     for (const toml::node& k : *checks->as_array()) {
-      Expected<Check> check = ReadCheck(k);
+      Expected<Check> check = ReadCheck(k, form);
       if (!check) return std::unexpected(check.error());
       if (!figures.insert(check->figure).second) {
         return ErrorAt(check->position, "figure \"" + check->figure + "\" appears twice in " + where);
@@ -356,7 +404,17 @@ class ManifestReader {
 }  // namespace
 
 std::string ToString(ToleranceKind kind) {
-  return kToleranceKeys[static_cast<std::size_t>(kind)];
+  return kind == ToleranceKind::kLimits ? "limits" : kToleranceKeys[static_cast<std::size_t>(kind)];
+}
+
+bool IsCaseName(const std::string& name) {
+  return !name.empty() && name.front() != '.' && std::all_of(name.begin(), name.end(), [](char ch) {
+    return std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '_' || ch == '.';
+  });
+}
+
+std::string CaseNameExpected(const std::string& name) {
+  return "expected a case name of letters, digits, '-', '_' and '.' (it names the work directory), got \"" + name + "\"";
 }
 
 Expected<ToleranceKind> ToleranceKindFromString(std::string_view key) {
@@ -376,21 +434,34 @@ Expected<Manifest> ParseManifest(std::string_view text, const std::string& path)
   manifest.directory = std::filesystem::absolute(std::filesystem::path(path)).parent_path().lexically_normal().string();
   manifest.text = std::string(text);
   for (const auto& [key, node] : root) {
-    if (key.str() != "case") {
+    if (key.str() != "case" && key.str() != "template") {
       return reader.ErrorAt(KeyPosition(key),
-                            "unknown key \"" + std::string(key.str()) + "\" (expected [[case]] tables)");
+                            "unknown key \"" + std::string(key.str()) + "\" (expected [[case]] or [[template]] tables)");
     }
   }
   const toml::node* cases = root.get("case");
-  if (!cases || !cases->is_array_of_tables() || cases->as_array()->empty()) {
-    return reader.ErrorAt(cases ? Begin(*cases) : SourcePosition{1, 1}, "expected at least one [[case]]");
+  const toml::node* templates = root.get("template");
+  for (const toml::node* tables : {cases, templates}) {
+    if (tables && (!tables->is_array_of_tables() || tables->as_array()->empty())) {
+      return reader.ErrorAt(*tables, std::string("expected [[") + (tables == cases ? "case" : "template") + "]] tables");
+    }
   }
+  if (!cases && !templates) return reader.ErrorAt(SourcePosition{1, 1}, "expected at least one [[case]] or [[template]]");
   std::set<std::string> names;
-  for (const toml::node& node : *cases->as_array()) {
-    Expected<Case> c = reader.ReadCase(node);
+  const toml::array no_tables;
+  for (const toml::node& node : cases ? *cases->as_array() : no_tables) {
+    Expected<Case> c = reader.ReadCase(node, CaseForm::kCase);
     if (!c) return std::unexpected(c.error());
     if (!names.insert(c->name).second) return reader.ErrorAt(c->position, "case \"" + c->name + "\" appears twice");
     manifest.cases.push_back(std::move(*c));
+  }
+  for (const toml::node& node : templates ? *templates->as_array() : no_tables) {
+    Expected<Case> pattern = reader.ReadCase(node, CaseForm::kTemplate);
+    if (!pattern) return std::unexpected(pattern.error());
+    Expected<std::string> for_each = reader.String(*node.as_table(), "for_each", pattern->position,
+                                                   "template \"" + pattern->name + "\"", true);
+    if (!for_each) return std::unexpected(for_each.error());
+    manifest.templates.push_back(Template{std::move(*pattern), *for_each, Begin(node)});
   }
   return manifest;
 }

@@ -26,6 +26,8 @@
 // work directory); an argument with * ? or [ is a glob, expanded in sorted (byte) order. Every
 // step's stderr goes to step<i>.stderr (i from 1), its stdout to step<i>.stdout unless "> FILE".
 //
+// Templates ([[template]], see Template below) give one case per match of a glob.
+//
 // Errors are bad input (exit 3) with the place in the manifest, e.g.
 //   data/regress.toml:12:3: unknown key "expectd" in a check (expected one of: figure, ...)
 //   data/regress.toml:4:13: expected a tool (valvemap, sysid or valvesim), got "rm"
@@ -70,8 +72,10 @@ enum class ToleranceKind {
               // expected zone (expected = a valvemap/zone/1 file relative to the manifest)
   kSha256,    // sha256_from = "#ifndef": SHA-256 of the document from its first line starting
               // with that text (a banner with paths, dates and input hashes is left out)
+  kLimits,    // a template's acceptance limits: min = a and/or max = b, a <= measured <= b;
+              // no expected value (an acceptance test, not a regression; --update leaves it)
 };
-std::string ToString(ToleranceKind kind);  // the TOML key: "sigma", "rel", ...
+std::string ToString(ToleranceKind kind);  // the TOML key: "sigma", "rel", ...; "limits"
 Expected<ToleranceKind> ToleranceKindFromString(std::string_view key);
 
 struct Check {
@@ -87,6 +91,7 @@ struct Check {
   // The expected value: a number (kSigma .. kMin), poles (kPoles), the expected zone's file
   // (kZoneIou) or a lower-case hex digest (kSha256).
   double expected = 0.0;
+  std::optional<double> minimum, maximum;  // kLimits, in `unit`; at least one is set
   std::vector<std::complex<double>> expected_poles;
   std::string expected_text;
   SourceRange expected_range;  // where the expected value is written
@@ -112,11 +117,26 @@ struct Case {
   SourcePosition position;
 };
 
+// A [[template]]: one case per match of a glob, for a lot of items alike (a fleet of valves,
+// docs/fleet.md). Keys as a case's, plus
+//   for_each = "{data}/valves/*/"   # a glob: a trailing '/' matches folders, else files
+//   name = "{name}"                 # optional, the default: the case's name
+// and checks that are acceptance limits (`min` and/or `max`, no `expected`). In the name, the
+// description, the steps and the checks' documents and pointers, {name} is the match's folder
+// name (a file's name without its extension) and {path} the match as globbed (a folder with
+// its trailing '/'). Expanded by ExpandTemplates (manifest_template.h).
+struct Template {
+  Case pattern;          // name, steps and checks with {name} and {path} unexpanded
+  std::string for_each;  // with {data} unexpanded
+  SourcePosition position;
+};
+
 struct Manifest {
   std::string path;       // as given (for messages)
   std::string directory;  // the manifest's directory (absolute): default {data}, expected files
   std::string text;       // the manifest as read (for --update)
-  std::vector<Case> cases;
+  std::vector<Case> cases;          // the [[case]]s, then (once expanded) the templates' cases
+  std::vector<Template> templates;  // in manifest order
 };
 
 // The tools a step may run.
@@ -137,6 +157,11 @@ struct Pipeline {
 };
 Expected<Pipeline> ParsePipeline(std::string_view text, const std::string& path);
 Expected<Pipeline> ReadPipeline(const std::string& path);  // "cannot open PATH: reason" when unreadable
+
+// True for a valid case name (letters, digits, '-', '_', '.', not starting with '.'), and the
+// message for one that is not.
+bool IsCaseName(const std::string& name);
+std::string CaseNameExpected(const std::string& name);
 
 // Parses manifest `text`; `path` names it in messages and gives the manifest's directory.
 Expected<Manifest> ParseManifest(std::string_view text, const std::string& path);

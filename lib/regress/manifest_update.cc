@@ -68,6 +68,7 @@ ManifestUpdate UpdateExpectations(const Manifest& manifest, const RegressionResu
     for (std::size_t k = 0; k < c.checks.size(); ++k) {
       const Check& check = c.checks[k];
       const CheckOutcome& o = r.outcomes[k];
+      if (check.kind == ToleranceKind::kLimits) continue;  // acceptance limits, no expected value
       const std::string label = c.name + " / " + check.figure + ": ";
       if (check.kind == ToleranceKind::kZoneIou && !o.measured_zone.is_null()) {
         const std::string path = (std::filesystem::path(manifest.directory) / check.expected_text).string();

@@ -104,7 +104,8 @@ Json RegressionDocument(const Manifest& manifest, const Shard& shard, const Regr
       const CheckOutcome& o = r.outcomes[k];
       Json entry{{"figure", check.figure}, {"document", check.document}, {"pointer", check.pointer},
                  {"unit", check.unit}, {"tolerance_kind", ToString(check.kind)}};
-      entry["tolerance"] = check.kind == ToleranceKind::kSha256 ? Json() : Json(check.tolerance);
+      const bool no_tolerance = check.kind == ToleranceKind::kSha256 || check.kind == ToleranceKind::kLimits;
+      entry["tolerance"] = no_tolerance ? Json() : Json(check.tolerance);
       switch (check.kind) {
         case ToleranceKind::kPoles:
           entry["expected"] = PolesJson(check.expected_poles);
@@ -117,6 +118,12 @@ Json RegressionDocument(const Manifest& manifest, const Shard& shard, const Regr
         case ToleranceKind::kSha256:
           entry["expected"] = check.expected_text;
           entry["measured"] = o.measured_available ? Json(o.measured_text) : Json();
+          break;
+        case ToleranceKind::kLimits:
+          entry["expected"] = Json();
+          entry["min"] = check.minimum ? Json(*check.minimum) : Json();
+          entry["max"] = check.maximum ? Json(*check.maximum) : Json();
+          entry["measured"] = o.measured_available ? Json(o.measured) : Json();
           break;
         default:
           entry["expected"] = check.expected;
@@ -132,6 +139,25 @@ Json RegressionDocument(const Manifest& manifest, const Shard& shard, const Regr
   }
   document["cases"] = std::move(cases);
   return document;
+}
+
+std::string CaseList(const std::vector<const Case*>& cases) {
+  std::string text;
+  for (const Case* c : cases) {
+    text += c->name + "\n";
+    for (const Step& step : c->steps) {
+      std::string line;
+      for (const std::string& arg : step.args) line += (line.empty() ? "" : " ") + arg;
+      if (!step.stdout_file.empty()) line += " > " + step.stdout_file;
+      text += "  " + line + "\n";
+    }
+    for (const Check& check : c->checks) {
+      const std::string where = check.pointer.empty() ? check.document : check.pointer + " in " + check.document;
+      const std::string expected = check.kind == ToleranceKind::kLimits ? "" : "expected " + FormatExpected(check) + ", ";
+      text += "  check " + check.figure + ": " + where + ", " + expected + FormatTolerance(check, CheckOutcome{}) + "\n";
+    }
+  }
+  return text;
 }
 
 std::string JUnitXml(const Manifest& manifest, const RegressionResult& run) {

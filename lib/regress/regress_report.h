@@ -34,6 +34,13 @@ std::string RegressionTable(const Manifest& manifest, const Shard& shard, const 
 nlohmann::ordered_json RegressionDocument(const Manifest& manifest, const Shard& shard,
                                           const RegressionResult& run);
 
+// `--list`: per case its name, then indented its steps (placeholders {data} and {work} kept,
+// templates' {name} and {path} expanded, "> FILE" last) and its checks, e.g.
+//   SN-0001
+//     valvemap fit /lot/valves/SN-0001/static-flow_*.csv -o map.json
+//     check deadband: /deadzone/opening_m in map.json, 0.00125 m .. 0.00135 m
+std::string CaseList(const std::vector<const Case*>& cases);
+
 // JUnit XML: one <testsuite> named after the manifest, one <testcase> per case run (classname
 // "regress"), a <failure> with the case's message (naming the step or the figures) for each
 // failed case; counts and times (s) on the suite.

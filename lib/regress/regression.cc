@@ -66,16 +66,22 @@ int RegressionResult::failed() const {
   return static_cast<int>(std::count_if(results.begin(), results.end(), [](const CaseResult& r) { return !r.pass(); }));
 }
 
+std::vector<const Case*> SelectCases(const Manifest& manifest, const RegressionOptions& options) {
+  std::vector<const Case*> selected;
+  for (const Case& c : manifest.cases) {
+    const bool chosen = options.cases.empty() ||
+                        std::find(options.cases.begin(), options.cases.end(), c.name) != options.cases.end();
+    if (chosen && InShard(c.name, options.shard)) selected.push_back(&c);
+  }
+  return selected;
+}
+
 Expected<RegressionResult> RunRegression(const Manifest& manifest, const RegressionOptions& options,
                                          std::ostream& progress) {
   if (Expected<void> valid = options.Validate(manifest); !valid) return std::unexpected(valid.error());
   const auto start = std::chrono::steady_clock::now();
   RegressionResult run;
-  for (const Case& c : manifest.cases) {
-    const bool chosen = options.cases.empty() ||
-                        std::find(options.cases.begin(), options.cases.end(), c.name) != options.cases.end();
-    if (chosen && InShard(c.name, options.shard)) run.cases.push_back(&c);
-  }
+  run.cases = SelectCases(manifest, options);
   run.results.resize(run.cases.size());
 
   std::optional<TemporaryDirectory> temporary;

@@ -38,6 +38,9 @@ struct RegressionResult {
   int failed() const;               // cases that did not pass
 };
 
+// The cases `options` selects (its --case names and its shard), in manifest order.
+std::vector<const Case*> SelectCases(const Manifest& manifest, const RegressionOptions& options);
+
 // Runs the selected cases, those with the most steps first. Progress lines on `progress` as cases finish, e.g.
 // "[3/9] fit pass 1.2 s" or "[4/9] zone FAIL 0.8 s: case "zone": figure ...".
 Expected<RegressionResult> RunRegression(const Manifest& manifest, const RegressionOptions& options,

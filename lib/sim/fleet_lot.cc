@@ -75,7 +75,7 @@ std::string ToString(FleetParameter parameter) {
 
 std::vector<FleetDistribution> DefaultFleetDistributions() {
   return {{FleetParameter::kOrificeGradient, 1.0, 0.02, 2.0, 0.15, "1"},
-          {FleetParameter::kOverlap, 0.0, 0.02e-3, 2.0, 0.15e-3, "m"},
+          {FleetParameter::kOverlap, 0.0, 0.02e-3, 2.0, 0.2e-3, "m"},
           {FleetParameter::kSpringRate, 1.0, 0.02, 2.0, 0.25, "1"},
           {FleetParameter::kDamping, 1.0, 0.03, 2.0, 0.40, "1"}};
 }

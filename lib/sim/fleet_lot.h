@@ -47,7 +47,7 @@ struct FleetDistribution {
   std::string unit;  // "1" for a factor, "m" for the shift
 };
 
-// Stated spread of a lot: gradients 2 % (a defect 15 %), overlap 0.02 mm (defect 0.15 mm),
+// Stated spread of a lot: gradients 2 % (a defect 15 %), overlap 0.02 mm (defect 0.2 mm),
 // spring 2 % (defect 25 %), damping 3 % (defect 40 %).
 std::vector<FleetDistribution> DefaultFleetDistributions();
 
