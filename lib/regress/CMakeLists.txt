@@ -1,7 +1,7 @@
 # Batch regression (the closed-loop and regression acceptance): a TOML manifest of cases over recorded data, run as child
 # processes of the tools in parallel, checked against expected figures with tolerances.
 valvemap_add_library(NAME regress
-  SOURCES glob_expansion.cc manifest.cc manifest_template.cc check.cc zone_overlap.cc shard.cc child_process.cc case_run.cc regression.cc
+  SOURCES glob_expansion.cc manifest.cc manifest_template.cc regress_record.cc shard_merge.cc fleet_summary.cc check.cc zone_overlap.cc shard.cc child_process.cc case_run.cc regression.cc
           regress_report.cc manifest_update.cc
   DEPS valvemap::base valvemap::zone tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 

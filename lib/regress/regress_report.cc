@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "base/json_document.h"
+#include "base/sha256.h"
 
 namespace valvemap::regress {
 namespace {
@@ -90,6 +91,10 @@ Json RegressionDocument(const Manifest& manifest, const Shard& shard, const Regr
   Json document;
   document["schema"] = SchemaName(kRegressKind, kRegressVersion);
   document["manifest"] = manifest.path;
+  document["manifest_sha256"] = Sha256Hex(manifest.text);
+  Json names = Json::array();
+  for (const Case& c : manifest.cases) names.push_back(c.name);
+  document["manifest_cases"] = std::move(names);
   document["shard"] = {{"index", shard.index}, {"count", shard.count}};
   document["cases_run"] = run.cases.size();
   document["passed"] = static_cast<int>(run.cases.size()) - run.failed();
@@ -118,6 +123,7 @@ Json RegressionDocument(const Manifest& manifest, const Shard& shard, const Regr
         case ToleranceKind::kSha256:
           entry["expected"] = check.expected_text;
           entry["measured"] = o.measured_available ? Json(o.measured_text) : Json();
+          entry["sha256_from"] = check.digest_from;
           break;
         case ToleranceKind::kLimits:
           entry["expected"] = Json();

@@ -2,14 +2,18 @@
 // (--json, -o) and JUnit XML for CI servers (--junit).
 //
 // The document, schema valvemap/regress/1 (provenance added by the command):
-//   "manifest": "data/regress.toml", "shard": {"index": 0, "count": 1},
+//   "manifest": "data/regress.toml", "manifest_sha256" (of the manifest's text),
+//   "manifest_cases": [every case of the manifest, templates expanded, in manifest order,
+//                      whatever the shard], "shard": {"index": 0, "count": 1},
 //   "cases_run": 8, "passed": 8, "failed": 0,
 //   "cases": [{"name", "description", "pass", "steps_ok", "message" ("" when it passed),
 //              "checks": [{"figure", "document", "pointer", "unit", "tolerance_kind" (the TOML
 //                          key: sigma, rel, abs, max, min, poles_rel, iou_min, sha256_from),
 //                          "tolerance" (k, fraction, bound in `unit`, IoU; null for sha256),
 //                          "expected" (number in `unit`, poles [[re, im]] in rad/s, the expected
-//                          zone's file, or the digest), "measured" (same form; the IoU for
+//                          zone's file, or the digest; null for limits, which give
+//                          "min" and "max" in `unit`, null when absent; sha256 checks give
+//                          "sha256_from"), "measured" (same form; the IoU for
 //                          iou_min; null when it could not be read), "sigma" (sigma checks: the
 //                          standard error in `unit`), "pass", "message"}]}]
 // No time is in the table or the document (they are byte-for-byte reproducible); the JUnit file
