@@ -24,8 +24,8 @@ TEST(ManifestBadInputTest, InvalidToml) {
 }
 
 TEST(ManifestBadInputTest, NoCase) {
-  EXPECT_EQ(ErrorOf("# nothing\n"), "r.toml:1:1: expected at least one [[case]]");
-  EXPECT_EQ(ErrorOf("title = \"x\"\n"), "r.toml:1:1: unknown key \"title\" (expected [[case]] tables)");
+  EXPECT_EQ(ErrorOf("# nothing\n"), "r.toml:1:1: expected at least one [[case]] or [[template]]");
+  EXPECT_EQ(ErrorOf("title = \"x\"\n"), "r.toml:1:1: unknown key \"title\" (expected [[case]] or [[template]] tables)");
 }
 
 TEST(ManifestBadInputTest, UnknownKeysAreNamedWithTheKnownOnes) {
