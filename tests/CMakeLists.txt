@@ -36,8 +36,8 @@ valvemap_add_test(NAME fit_command_test
 # valvemap regress (the closed-loop and regression acceptance) runs the tools as child processes: they must be built, and the test
 # finds them in the build's apps directory.
 valvemap_add_test(NAME regress_command_test
-  SOURCES regress_command_test.cc
-  DEPS valvemap_valvemap_commands valvemap::log)
+  SOURCES regress_command_test.cc fleet_command_test.cc
+  DEPS valvemap_valvemap_commands valvemap_valvesim_commands valvemap::log)
 if(TARGET regress_command_test)
   add_dependencies(regress_command_test valvemap sysid valvesim)
   target_compile_definitions(regress_command_test PRIVATE VALVEMAP_TOOLS_DIR="$<TARGET_FILE_DIR:valvemap>")
