@@ -1,6 +1,9 @@
 #include "regress/regress_record.h"
 
+#include <complex>
 #include <map>
+#include <type_traits>
+#include <utility>
 
 namespace valvemap::regress {
 namespace {

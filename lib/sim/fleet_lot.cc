@@ -1,5 +1,6 @@
 #include "sim/fleet_lot.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
