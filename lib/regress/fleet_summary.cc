@@ -63,7 +63,10 @@ FleetSummary SummarizeFleet(const RegressionResult& run) {
   }
   for (const auto& [figure, unit] : order) {
     std::vector<Sample>& s = samples[figure];
-    FigureSummary f{figure, unit, s.size()};
+    FigureSummary f;
+    f.figure = figure;
+    f.unit = unit;
+    f.cases = s.size();
     std::vector<double> values;
     for (const Sample& sample : s) values.push_back(sample.measured);
     std::sort(values.begin(), values.end());

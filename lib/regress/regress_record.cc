@@ -146,7 +146,9 @@ Expected<std::unique_ptr<RegressionRecord>> ReadRegressionRecord(const Json& doc
   for (const Json& name : document["manifest_cases"]) {
     if (!name.is_string()) return reader.Wrong("/manifest_cases", "the manifest's case names");
     at.emplace(name.get<std::string>(), record->manifest.cases.size());
-    record->manifest.cases.push_back(Case{.name = name.get<std::string>()});
+    Case c;
+    c.name = name.get<std::string>();
+    record->manifest.cases.push_back(std::move(c));
   }
   if (!document.contains("cases") || !document["cases"].is_array()) return reader.Wrong("/cases", "an array of cases");
   std::vector<std::size_t> run_indices;
