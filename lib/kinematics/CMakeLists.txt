@@ -4,5 +4,5 @@ valvemap_add_library(NAME kinematics
   DEPS valvemap::base)
 
 valvemap_add_test(NAME kinematics_test
-  SOURCES test/arm_kinematics_test.cc
+  SOURCES test/arm_kinematics_test.cc test/arm_document_test.cc
   DEPS valvemap::kinematics)
