@@ -63,6 +63,7 @@ if(NOT VALVEMAP_RUNTIME_ONLY)
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)  # lib/plot: PNG files
   pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
+  pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)  # lib/frf: the Welch spectra
   find_package(HDF5 REQUIRED COMPONENTS C)
   find_package(ZLIB REQUIRED)  # lib/log: inflates MAT v5 compressed elements to check their layout
   if(VALVEMAP_BUILD_TESTS)
@@ -73,7 +74,7 @@ if(NOT VALVEMAP_RUNTIME_ONLY)
   endif()
 
   # Pipeline stages, in the direction data flows (ARCHITECTURE.md).
-  foreach(stage IN ITEMS base log signal plot orifice stage kinematics zone design export sim proof report regress pipeline)
+  foreach(stage IN ITEMS base log signal plot orifice stage frf kinematics zone design export sim proof report regress pipeline)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/lib/${stage}/CMakeLists.txt)
       add_subdirectory(lib/${stage})
     endif()
