@@ -63,3 +63,9 @@ valvemap_add_test(NAME meter_out_fit_test
   SOURCES meter_out_fit_test.cc
   DEPS valvemap_valvemap_commands valvemap::sim
   LABELS slow)
+
+# sysid frf on the virtual rig's spool loop against its exact linearised response, and on the
+# Linköping actuator.
+valvemap_add_test(NAME frf_command_test
+  SOURCES frf_command_test.cc
+  DEPS valvemap_sysid_commands valvemap::sim valvemap::frf)

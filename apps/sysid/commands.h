@@ -8,6 +8,7 @@ namespace valvemap {
 cli::Runner SetupStaticCommand(CLI::App& tool);
 cli::Runner SetupStepCommand(CLI::App& tool);
 cli::Runner SetupFitCommand(CLI::App& tool);
+cli::Runner SetupFrfCommand(CLI::App& tool);
 cli::Runner SetupDesignCommand(CLI::App& tool);
 
 }  // namespace valvemap

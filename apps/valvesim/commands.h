@@ -77,6 +77,16 @@ struct SinusoidCommandOptions {
 cli::Runner SetupSinusoidCommand(CLI::App& tool);
 int RunSinusoid(const SinusoidCommandOptions& options, std::ostream& out);
 
+struct FreqResponseCommandOptions {
+  valvesim::CommonOptions common;
+  sim::FreqResponseOptions procedure;
+  double rated_mm = 0.0;    // 0: the procedure's default
+  double supply_MPa = 0.0;
+  double load_MPa = 0.0;
+};
+cli::Runner SetupFreqResponseCommand(CLI::App& tool);
+int RunFreqResponse(const FreqResponseCommandOptions& options, std::ostream& out);
+
 struct RigCommandOptions {
   std::string output_path;  // empty: print on stdout
 };

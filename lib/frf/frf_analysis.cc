@@ -66,14 +66,17 @@ Expected<FrfAnalysis> AnalyseFrequencyResponse(const std::vector<IoRecord>& reco
   FrfAnalysis analysis;
   analysis.estimate = std::move(*estimate);
   analysis.crossings = EstimateCrossings(analysis.estimate);
-  Expected<FrequencyFit> fit = FitFrequencyResponse(analysis.estimate, *spec);
-  if (!fit) return std::unexpected(fit.error());
-  analysis.fit = std::move(*fit);
   // The models' crossings are searched over the grid widened a decade each way.
   const double f_lo = 0.1 * analysis.estimate.points.front().f_hz, f_hi = 10.0 * analysis.estimate.points.back().f_hz;
-  const TransferFunction fitted = analysis.fit.model.ToTransferFunction();
-  if (std::isfinite(fitted.DcGain()) && fitted.DcGain() != 0.0) {
-    analysis.fit_crossings = ModelCrossings(fitted, analysis.fit.model.delay_s(), f_lo, f_hi);
+  Expected<FrequencyFit> fit = FitFrequencyResponse(analysis.estimate, *spec);
+  if (fit) {
+    analysis.fit = std::move(*fit);
+    const TransferFunction fitted = analysis.fit->model.ToTransferFunction();
+    if (std::isfinite(fitted.DcGain()) && fitted.DcGain() != 0.0) {
+      analysis.fit_crossings = ModelCrossings(fitted, analysis.fit->model.delay_s(), f_lo, f_hi);
+    }
+  } else {
+    analysis.fit_note = "no fit: " + fit.error().message;
   }
   std::vector<std::span<const double>> outputs;
   for (const IoRecord& record : records) outputs.push_back(record.y);
@@ -172,26 +175,32 @@ nlohmann::ordered_json FrfBody(const FrfAnalysis& a, const FrfOptions& options, 
                       {"phase_se_deg", p.random_error * kRadian_deg}});
   }
   body["points"] = points;
-  const ProcessModel& m = a.fit.model;
-  nlohmann::ordered_json parameters;
-  const std::vector<std::string> names = m.spec.ParameterNames();
-  for (std::size_t i = 0; i + 1 < names.size(); ++i) parameters[names[i]] = m.parameters[i];
-  const TransferFunction g = m.ToTransferFunction();
-  const std::complex<double> dominant = DominantPole(g);
-  body["fit"] = {{"model", m.spec.ToString()},
-                 {"parameters", parameters},
-                 {"numerator", g.numerator},
-                 {"denominator", g.denominator},
-                 {"delay_s", m.delay_s()},
-                 {"poles_rad_s", Poles(g)},
-                 {"dominant_pole_rad_s", {dominant.real(), dominant.imag()}},
-                 {"fit_pct", a.fit.fit_pct},
-                 {"converged", a.fit.converged},
-                 {"bandwidth_3db_hz", OrNull(a.fit_crossings.bandwidth_3db, false)},
-                 {"phase_90_hz", OrNull(a.fit_crossings.phase_90, false)},
-                 {"method", "weighted complex least squares on the reliable points, weight 1 / (eps |H|); "
-                            "fit % = 100 (1 - ||H - G|| / ||H - mean H||)"}};
-  body["fit_pct"] = a.fit.fit_pct;
+  if (!a.fit) {
+    body["fit"] = nullptr;
+    body["fit_note"] = a.fit_note;
+    body["fit_pct"] = nullptr;
+  } else {
+    const ProcessModel& m = a.fit->model;
+    nlohmann::ordered_json parameters;
+    const std::vector<std::string> names = m.spec.ParameterNames();
+    for (std::size_t i = 0; i + 1 < names.size(); ++i) parameters[names[i]] = m.parameters[i];
+    const TransferFunction g = m.ToTransferFunction();
+    const std::complex<double> dominant = DominantPole(g);
+    body["fit"] = {{"model", m.spec.ToString()},
+                   {"parameters", parameters},
+                   {"numerator", g.numerator},
+                   {"denominator", g.denominator},
+                   {"delay_s", m.delay_s()},
+                   {"poles_rad_s", Poles(g)},
+                   {"dominant_pole_rad_s", {dominant.real(), dominant.imag()}},
+                   {"fit_pct", a.fit->fit_pct},
+                   {"converged", a.fit->converged},
+                   {"bandwidth_3db_hz", OrNull(a.fit_crossings.bandwidth_3db, false)},
+                   {"phase_90_hz", OrNull(a.fit_crossings.phase_90, false)},
+                   {"method", "weighted complex least squares on the reliable points, weight 1 / (eps |H|); "
+                              "fit % = 100 (1 - ||H - G|| / ||H - mean H||)"}};
+    body["fit_pct"] = a.fit->fit_pct;
+  }
   if (a.time_domain) {
     body["time_domain_model"] = {{"source", a.time_domain->source},
                                  {"schema", a.time_domain->schema},
@@ -251,20 +260,20 @@ Expected<void> WriteBodeFigure(const FrfAnalysis& a, const FrfLabels& labels, co
     amplitude.series.push_back({.label = label, .x = curve_f, .y = db, .color = color});
     phase.series.push_back({.label = label, .x = curve_f, .y = deg, .color = color});
   };
-  add_model(a.fit.model.ToTransferFunction(), a.fit.model.delay_s(), "fit " + a.fit.model.spec.ToString(), plot::kVermillion);
+  const double reference_db = [&] {
+    for (const FrequencyPoint& p : e.points) if (p.reliable) return 20.0 * std::log10(p.magnitude);
+    return nan;
+  }();
+  if (a.fit) add_model(a.fit->model.ToTransferFunction(), a.fit->model.delay_s(), "fit " + a.fit->model.spec.ToString(), plot::kVermillion);
   if (a.time_domain) {
     // A time-domain model of unit DC gain is drawn at the estimate's low-frequency level.
     TransferFunction g = a.time_domain->g;
-    const double level = std::abs(a.fit.model.ToTransferFunction().DcGain()) / std::abs(g.DcGain());
+    const double level = std::pow(10.0, reference_db / 20.0) / std::abs(g.DcGain());
     for (double& c : g.numerator) c *= std::isfinite(level) ? level : 1.0;
     add_model(g, a.time_domain->delay_s, "time-domain model", plot::kGreen);
   }
   // The marks: the -3 dB level and the -90 degree lag as horizontal lines, each crossing as a
   // vertical line.
-  const double reference_db = [&] {
-    for (const FrequencyPoint& p : e.points) if (p.reliable) return 20.0 * std::log10(p.magnitude);
-    return nan;
-  }();
   const std::vector<double> ends{curve_f.front(), curve_f.back()};
   if (std::isfinite(reference_db)) {
     amplitude.series.push_back({.label = "-3 dB", .x = ends, .y = {reference_db - kBandwidthDrop_dB, reference_db - kBandwidthDrop_dB},

@@ -12,10 +12,10 @@
 //   reliable_points, points[] {f_hz, magnitude_db (20 log10 of output unit per input unit),
 //          phase_deg, coherence, reliable, magnitude_error (eps, 1 sigma, fraction of |H|),
 //          phase_se_deg}
-//   fit {model "p2d", parameters {gain, tp1_s, ..., delay_s}, numerator, denominator
+//   fit (null, with fit_note, when too few points are reliable for the model) {model "p2d", parameters {gain, tp1_s, ..., delay_s}, numerator, denominator
 //          (descending powers of s), delay_s, poles_rad_s, dominant_pole_rad_s, fit_pct,
 //          converged, bandwidth_3db_hz, phase_90_hz, method}
-//   fit_pct (the same as fit.fit_pct)
+//   fit_pct (the same as fit.fit_pct; null without a fit)
 //   time_domain_model {source, schema, bandwidth_3db_hz, phase_90_hz} (--model DOC)
 //   rate_limit {peak_rate_per_s (output unit per second), fraction_at_peak, rate_limited,
 //          note}
@@ -50,14 +50,16 @@ struct TimeDomainModel {
 struct FrfAnalysis {
   FrequencyResponseEstimate estimate;
   CrossingFigures crossings;
-  FrequencyFit fit;
+  // Absent when the estimate has too few reliable points for the model (fit_note says so).
+  std::optional<FrequencyFit> fit;
+  std::string fit_note;
   CrossingFigures fit_crossings;
   RateLimitCheck rate_limit;
   std::optional<TimeDomainModel> time_domain;
   std::optional<CrossingFigures> time_domain_crossings;
 };
 
-// kUsage for a bad model name or options, kBadInput from the estimate or the fit.
+// kUsage for a bad model name or options, kBadInput from the estimate.
 Expected<FrfAnalysis> AnalyseFrequencyResponse(const std::vector<IoRecord>& records, double ts_s, const FrfOptions& options,
                                                const std::optional<TimeDomainModel>& time_domain = std::nullopt);
 

@@ -18,7 +18,7 @@ namespace valvemap {
 inline constexpr double kRateWindow_s = 0.01;
 inline constexpr double kPeakQuantile = 0.999;
 inline constexpr double kNearPeak = 0.95;
-inline constexpr double kRateLimitedFraction = 0.2;
+inline constexpr double kRateLimitedFraction = 0.05;
 
 struct RateLimitCheck {
   double peak_rate = 0.0;         // output unit per second

@@ -105,6 +105,7 @@ struct RunSpec {
   std::function<void(double t_s, RigSimulator&)> schedule;  // optional: set points over time
   std::function<bool(const PlantState&)> stop;              // optional: end the run early
   FlowTruth valve_flow = NetPortAFlow;                      // q_valve_true (kCylinder)
+  std::function<double(double t_s)> spool_command;          // optional: recorded as x_cmd
   std::vector<std::pair<std::string, std::string>> metadata;
 };
 
@@ -123,7 +124,12 @@ SimulatedRun Simulate(const SimulationSetup& setup, const Rig& rig, const std::s
   const auto periods = static_cast<long long>(std::llround(spec.duration_s / period));
   const long long decimation = std::max(1LL, std::llround(1.0 / (spec.sample_rate_Hz * period)));
 
-  const std::vector<ColumnSpec> specs = ColumnsFor(spec.circuit, spec.valve_flow);
+  std::vector<ColumnSpec> specs = ColumnsFor(spec.circuit, spec.valve_flow);
+  if (spec.spool_command) {
+    specs.insert(specs.begin() + 2, ColumnSpec{"x_cmd", "mm", 9, [command = spec.spool_command](const SensorReadings& r, const PlantState&, double) {
+                                                 return command(r.t_s);
+                                               }});
+  }
   std::vector<std::vector<double>> values(specs.size());
   for (long long k = 0; k <= periods; ++k) {
     if (spec.schedule) spec.schedule(static_cast<double>(k) * period, sim);
@@ -453,6 +459,104 @@ Expected<std::vector<SimulatedRun>> SimulateSinusoid(const SimulationSetup& setu
     }
   }
   return SimulateAll(setup, setup.rig, "sinusoid", specs);
+}
+
+Expected<void> FreqResponseOptions::Validate() const {
+  if (auto ok = Require(rated_spool_m > 0.0, "freq-response: the rated command must be positive"); !ok) return ok;
+  if (auto ok = Require(AllPositive(amplitude_pct) && *std::max_element(amplitude_pct.begin(), amplitude_pct.end()) <= 100.0,
+                        "freq-response: amplitudes must be in (0, 100] % of the rated command");
+      !ok) {
+    return ok;
+  }
+  for (const std::string& signal : signals) {
+    if (auto ok = Require(signal == "chirp" || signal == "multisine", "freq-response: unknown signal \"" + signal +
+                                                                         "\" (expected chirp or multisine)");
+        !ok) {
+      return ok;
+    }
+  }
+  for (const std::string& circuit : circuits) {
+    if (auto ok = Require(circuit == "blocked" || circuit == "flow", "freq-response: unknown circuit \"" + circuit +
+                                                                         "\" (expected blocked or flow)");
+        !ok) {
+      return ok;
+    }
+  }
+  if (auto ok = Require(!signals.empty() && !circuits.empty(), "freq-response: give at least one signal and one circuit"); !ok) return ok;
+  if (auto ok = Require(sample_rate_Hz > 0.0 && duration_s > 0.0, "freq-response: sample rate and duration must be positive"); !ok) return ok;
+  if (auto ok = Require(f_low_Hz > 0.0 && f_high_Hz > f_low_Hz && f_high_Hz < 0.5 * sample_rate_Hz,
+                        "freq-response: need 0 < f_low < f_high < half the sample rate");
+      !ok) {
+    return ok;
+  }
+  if (auto ok = Require(multisine_lines >= 2, "freq-response: a multisine needs at least 2 lines"); !ok) return ok;
+  return Require(supply_Pa > load_Pa && load_Pa > 0.0, "freq-response: need 0 < load pressure < supply pressure");
+}
+
+std::function<double(double)> FreqResponseReference(const FreqResponseOptions& o, const std::string& signal, double amplitude_m) {
+  constexpr double kTwoPi = 2.0 * std::numbers::pi;
+  if (signal == "chirp") {
+    const double k = std::log(o.f_high_Hz / o.f_low_Hz) / o.duration_s;
+    const double f0 = o.f_low_Hz;
+    return [=](double t) { return amplitude_m * std::sin(kTwoPi * f0 * std::expm1(k * t) / k); };
+  }
+  // Lines on the 1/T grid, log-spaced (duplicates after rounding dropped).
+  std::vector<double> lines;
+  for (int i = 0; i < o.multisine_lines; ++i) {
+    const double f = o.f_low_Hz * std::pow(o.f_high_Hz / o.f_low_Hz, static_cast<double>(i) / (o.multisine_lines - 1));
+    const double on_grid = std::max(1.0, std::round(f * o.duration_s)) / o.duration_s;
+    if (lines.empty() || on_grid > lines.back()) lines.push_back(on_grid);
+  }
+  const auto count = static_cast<double>(lines.size());
+  const auto sum = [lines, count](double t) {
+    double value = 0.0;
+    for (std::size_t k = 0; k < lines.size(); ++k) {
+      const double kk = static_cast<double>(k + 1);
+      value += std::cos(kTwoPi * lines[k] * t - std::numbers::pi * kk * (kk - 1.0) / count);
+    }
+    return value;
+  };
+  // Peak over one record at the sample rate, so the reference never exceeds the amplitude.
+  double peak = 0.0;
+  const auto samples = static_cast<long long>(std::llround(o.duration_s * o.sample_rate_Hz));
+  for (long long i = 0; i <= samples; ++i) peak = std::max(peak, std::abs(sum(static_cast<double>(i) / o.sample_rate_Hz)));
+  return [sum, scale = amplitude_m / peak](double t) { return scale * sum(t); };
+}
+
+Expected<std::vector<SimulatedRun>> SimulateFreqResponse(const SimulationSetup& setup, const FreqResponseOptions& o) {
+  if (auto ok = o.Validate(); !ok) return std::unexpected(ok.error());
+  std::vector<RunSpec> specs;
+  for (const std::string& signal : o.signals) {
+    for (const double pct : o.amplitude_pct) {
+      const double amplitude = pct / 100.0 * o.rated_spool_m;
+      const std::function<double(double)> reference = FreqResponseReference(o, signal, amplitude);
+      for (const std::string& circuit : o.circuits) {
+        RunSpec spec;
+        spec.name = signal + "_" + Format(pct) + "pct_" + circuit;
+        spec.circuit = circuit == "blocked" ? Circuit::kPortsBlocked : Circuit::kLoadValve;
+        spec.conditions = {o.supply_Pa, o.temperature_degC, circuit == "blocked" ? 0.0 : o.load_Pa, 0.0};
+        spec.duration_s = o.duration_s;
+        spec.sample_rate_Hz = o.sample_rate_Hz;
+        spec.spool_command = reference;
+        spec.make_controller = [reference](const Rig& rig) {
+          return MakeSpoolPositionController(reference, SpoolLoopGains{}, rig.integration.control_period_s);
+        };
+        spec.metadata = Conditions(o.supply_Pa, o.temperature_degC);
+        if (circuit == "flow") spec.metadata.push_back({"load_pressure", WithUnit(o.load_Pa, kMPa, "MPa")});
+        spec.metadata.push_back({"excitation", signal == "chirp" ? "logarithmic chirp" : "Schroeder-phased multisine, " +
+                                                                                             std::to_string(o.multisine_lines) + " lines"});
+        spec.metadata.push_back({"band", Format(o.f_low_Hz) + " .. " + Format(o.f_high_Hz) + " Hz"});
+        spec.metadata.push_back({"amplitude", WithUnit(amplitude, kMm, "mm") + " (" + Format(pct) + " % of the rated " +
+                                                  WithUnit(o.rated_spool_m, kMm, "mm") + ")"});
+        const SpoolLoopGains gains;
+        spec.metadata.push_back({"spool_loop", "PI, P = " + Format(gains.proportional_V_per_m) + " V/m, I = " +
+                                                   Format(gains.integral_V_per_m_s) + " V/(m s), command limit " +
+                                                   WithUnit(gains.command_limit_V, 1.0, "V") + " (Sec. 2.3)"});
+        specs.push_back(std::move(spec));
+      }
+    }
+  }
+  return SimulateAll(setup, setup.rig, "freq-response", specs);
 }
 
 Expected<std::vector<std::string>> WriteRuns(const std::vector<SimulatedRun>& runs, const std::string& directory) {

@@ -5,6 +5,7 @@
 //
 // Columns (read by log/csv_reader.h with no overrides; units in brackets):
 //   all:            t [s], v [V] (command), x [mm] (spool LVDT), ps [MPa], temp [degC]
+//   spool loop:     x_cmd [mm] (the spool reference of the freq-response runs), after v
 //   ports blocked:  dp_pilot [MPa] (primary-stage dP, the main stage's drive; not "dp", which is
 //                   the orifice pressure drop), dp_pilot_true [MPa], x_true [mm]
 //   load valve and cylinder: p1 [MPa], p2 [MPa] (valve ports A, B), pt [MPa], dp [MPa] (meter-in
@@ -20,6 +21,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -142,6 +144,38 @@ struct SinusoidOptions {
   Expected<void> Validate() const;
 };
 
+// Frequency-response test of the spool loop (ISO 10770-1's dynamic test; the loop of Sec. 2.3,
+// P = 1e4 V/m with the PI of spool_controller.h): the spool reference x_cmd swept by a
+// logarithmic chirp (instantaneous frequency f_low (f_high / f_low)^(t / T)) or a multisine
+// (lines log-spaced between f_low and f_high on the record's 1/T grid, Schroeder phases
+// -pi k (k - 1) / K, scaled to the peak), at each amplitude given as a percentage of the rated
+// command, ports blocked and with flow through the load valve. The rated command
+// rated_spool_m (1 mm) is the reference amplitude called 100 %: at 25 % the loop's command
+// (P times the error, which nears the reference at high frequency) stays inside the primary
+// stage's 3 V linear range, so the small-amplitude test is linear; at 90 % the command clamps
+// at 3 V and the spool speed at A_p K_p 3 V / beta* (eq 2.34), the large-signal rate
+// saturation. One run per (signal, amplitude, circuit), named
+// "freq-response_<signal>_<pct>pct_<blocked|flow>"; run i draws noise stream i.
+struct FreqResponseOptions {
+  double rated_spool_m = 1.0e-3;
+  std::vector<double> amplitude_pct = {25.0, 90.0};
+  std::vector<std::string> signals = {"chirp", "multisine"};
+  std::vector<std::string> circuits = {"blocked", "flow"};
+  double f_low_Hz = 0.2;
+  double f_high_Hz = 40.0;
+  int multisine_lines = 40;
+  double duration_s = 60.0;
+  double supply_Pa = 6.89e6;
+  double load_Pa = 3.45e6;         // the load valve's setting (with flow)
+  double temperature_degC = 38.0;  // K_T = 1 (Sec. 2.2.2.1)
+  double sample_rate_Hz = 1000.0;  // the control rate (Sec. 2.3)
+  Expected<void> Validate() const;
+};
+
+// The reference x_cmd(t) [m] of one freq-response run (what the procedure records).
+std::function<double(double)> FreqResponseReference(const FreqResponseOptions& options, const std::string& signal,
+                                                    double amplitude_m);
+
 // Each returns its runs, or a kUsage error when the options are out of range.
 Expected<std::vector<SimulatedRun>> SimulateStaticFlow(const SimulationSetup& setup, const StaticFlowOptions& options);
 Expected<std::vector<SimulatedRun>> SimulateLowFlow(const SimulationSetup& setup, const LowFlowOptions& options);
@@ -150,6 +184,7 @@ Expected<std::vector<SimulatedRun>> SimulatePrimaryStep(const SimulationSetup& s
 Expected<std::vector<SimulatedRun>> SimulatePrimaryRamp(const SimulationSetup& setup, const PrimaryRampOptions& options);
 Expected<std::vector<SimulatedRun>> SimulateMainStep(const SimulationSetup& setup, const MainStepOptions& options);
 Expected<std::vector<SimulatedRun>> SimulateSinusoid(const SimulationSetup& setup, const SinusoidOptions& options);
+Expected<std::vector<SimulatedRun>> SimulateFreqResponse(const SimulationSetup& setup, const FreqResponseOptions& options);
 
 // Writes <directory>/<run.name>.csv for every run (creating the directory), each atomically.
 // Returns the paths written.

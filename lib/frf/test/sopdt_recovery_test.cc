@@ -78,11 +78,12 @@ TEST_F(SopdtRecovery, BandwidthAndPhaseCrossingWithinThreePercent) {
 }
 
 TEST_F(SopdtRecovery, FittedModelGivesTheAnalyticCrossings) {
-  EXPECT_GT(analysis_->fit.fit_pct, 95.0);  // 1 % noise: the model explains nearly all of H
+  ASSERT_TRUE(analysis_->fit.has_value()) << analysis_->fit_note;
+  EXPECT_GT(analysis_->fit->fit_pct, 95.0);  // 1 % noise: the model explains nearly all of H
   ASSERT_TRUE(analysis_->fit_crossings.bandwidth_3db.found && analysis_->fit_crossings.phase_90.found);
   EXPECT_TRUE(IsNearRelative(analysis_->fit_crossings.bandwidth_3db.f_hz, AnalyticBandwidth_hz(), kCrossingTolerance, "fit -3 dB [Hz]"));
   EXPECT_TRUE(IsNearRelative(analysis_->fit_crossings.phase_90.f_hz, AnalyticPhase90_hz(), kCrossingTolerance, "fit -90 deg [Hz]"));
-  EXPECT_TRUE(IsNearRelative(analysis_->fit.model.delay_s(), kDelay_s, 0.1, "fit delay [s]"));
+  EXPECT_TRUE(IsNearRelative(analysis_->fit->model.delay_s(), kDelay_s, 0.1, "fit delay [s]"));
 }
 
 TEST_F(SopdtRecovery, PointsOutsideTheChirpBandAreUnreliable) {
@@ -105,7 +106,8 @@ TEST_F(SopdtRecovery, FrequencyAndTimeDomainFitsAgreeOnTheDominantPole) {
   Expected<ProcessFit> time_domain = FitProcessModel({record}, *spec);
   ASSERT_TRUE(time_domain.has_value()) << time_domain.error().message;
   const std::complex<double> td = DominantPole(time_domain->model.ToTransferFunction());
-  const std::complex<double> fd = DominantPole(analysis_->fit.model.ToTransferFunction());
+  ASSERT_TRUE(analysis_->fit.has_value()) << analysis_->fit_note;
+  const std::complex<double> fd = DominantPole(analysis_->fit->model.ToTransferFunction());
   EXPECT_LE(std::abs(fd - td), kPoleTolerance * std::abs(td)) << "frequency domain " << fd << ", time domain " << td << " rad/s";
 }
 
