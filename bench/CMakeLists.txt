@@ -3,6 +3,10 @@
 valvemap_add_benchmark(NAME log_benchmark SOURCES log_benchmark.cc DEPS valvemap::log)
 valvemap_add_benchmark(NAME sim_benchmark SOURCES sim_benchmark.cc DEPS valvemap::sim)
 valvemap_add_benchmark(NAME sysid_benchmark SOURCES sysid_benchmark.cc DEPS valvemap::stage)
+valvemap_add_benchmark(NAME frf_benchmark SOURCES frf_benchmark.cc DEPS valvemap::frf)
+if(TARGET frf_benchmark)
+  target_include_directories(frf_benchmark PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)  # the tests' chirp record
+endif()
 valvemap_add_benchmark(NAME zone_benchmark SOURCES zone_benchmark.cc DEPS valvemap::zone)
 valvemap_add_benchmark(NAME runtime_benchmark SOURCES runtime_benchmark.cc
   DEPS valvemap::runtime valvemap::design valvemap::orifice valvemap::kinematics)
