@@ -25,7 +25,7 @@ const std::filesystem::path kDirectory =
 cli::Tool Valvesim() {
   return {"valvesim", "test", {SetupStaticFlowCommand, SetupLowFlowCommand, SetupPrimaryStaticCommand,
                                SetupPrimaryStepCommand, SetupPrimaryRampCommand, SetupMainStepCommand,
-                               SetupSinusoidCommand, SetupRigCommand}};
+                               SetupSinusoidCommand, SetupFreqResponseCommand, SetupRigCommand}};
 }
 
 // Runs the tool on `args`, returning the exit code and what it printed on stdout.
@@ -37,7 +37,7 @@ TEST(ValvesimCommand, HelpListsEveryProcedure) {
   std::string printed;
   ASSERT_EQ(RunValvesim({"--help"}, &printed), 0);
   for (const char* procedure : {"static-flow", "low-flow", "primary-static", "primary-step", "primary-ramp",
-                                "main-step", "sinusoid"}) {
+                                "main-step", "sinusoid", "freq-response"}) {
     EXPECT_NE(printed.find(procedure), std::string::npos) << procedure;
   }
 }

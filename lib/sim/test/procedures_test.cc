@@ -56,6 +56,13 @@ std::vector<std::pair<std::string, std::function<Expected<std::vector<SimulatedR
          o.duration_s = 3.0;
          return SimulateSinusoid(s, o);
        }},
+      {"freq-response", [](const SimulationSetup& s) {
+         FreqResponseOptions o;
+         o.signals = {"chirp", "multisine"};
+         o.amplitude_pct = {25.0};
+         o.duration_s = 2.0;
+         return SimulateFreqResponse(s, o);
+       }},
   };
 }
 
@@ -81,6 +88,7 @@ TEST(Procedures, EveryProcedureIsReadByIngestionWithoutOverrides) {
         EXPECT_EQ(recording->Has(role), ports) << (*paths)[i] << " role " << ToString(role);
       }
       EXPECT_EQ(recording->Has(Role::kAngle), name == "low-flow" || name == "sinusoid");
+      EXPECT_EQ(recording->Has(Role::kSpoolCommand), name == "freq-response");
       EXPECT_EQ(recording->MetadataValue("seed"), 1.0);
       // Values in SI survive the round trip to the printed digits (7 significant).
       const auto x = recording->Values(Role::kSpool);
