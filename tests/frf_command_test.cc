@@ -76,7 +76,7 @@ class ExactSpoolLoop {
     return 0.0;
   }
   double Bandwidth_hz(double reference_hz) const {
-    const double target = std::abs(Response(reference_hz)) * std::pow(10.0, -3.0 / 20.0);
+    const double target = std::abs(Response(reference_hz)) * std::pow(10.0, -kBandwidthDrop_dB / 20.0);
     return Crossing([&](double f) { return std::abs(Response(f)) - target; }, reference_hz, 100.0);
   }
   double Phase90_hz() const {

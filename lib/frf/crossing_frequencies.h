@@ -26,7 +26,8 @@ struct CrossingFigures {
   CrossingFrequency phase_90;       // phase lag 90 degrees
 };
 
-inline constexpr double kBandwidthDrop_dB = 3.0;
+// "-3 dB" is the half-power point, |H| = 1/sqrt(2) of the reference: 10 log10 2 dB.
+inline constexpr double kBandwidthDrop_dB = 3.0102999566398121;
 inline constexpr double kPhaseLag_deg = 90.0;
 
 // From the reliable points of `estimate`; not found when fewer than two are reliable or the

@@ -163,12 +163,17 @@ Expected<FrequencyResponseEstimate> EstimateFrequencyResponse(const std::vector<
     const auto lo = static_cast<std::size_t>(std::max(1.0, std::ceil(f / half_band / estimate.resolution_hz - 1e-9)));
     const auto hi = std::min(last_bin, static_cast<std::size_t>(std::floor(f * half_band / estimate.resolution_hz + 1e-9)));
     if (lo > hi) continue;
-    double uu = 0.0, yy = 0.0;
+    double uu = 0.0, yy = 0.0, f_uu = 0.0;
     std::complex<double> uy = 0.0;
-    for (std::size_t k = lo; k <= hi; ++k) uu += sums.uu[k], yy += sums.yy[k], uy += sums.uy[k];
+    for (std::size_t k = lo; k <= hi; ++k) {
+      uu += sums.uu[k], yy += sums.yy[k], uy += sums.uy[k];
+      f_uu += static_cast<double>(k) * estimate.resolution_hz * sums.uu[k];
+    }
     if (!(uu > 0.0) || !(yy > 0.0)) continue;  // no excitation or no response at all: no estimate
     FrequencyPoint point;
-    point.f_hz = f;
+    // The band's estimate belongs to where its input power is: a multisine's line can sit 6 %
+    // from the grid frequency, and a chirp's power falls as 1/f across the band.
+    point.f_hz = f_uu / uu;
     const std::complex<double> h = uy / uu;
     point.magnitude = std::abs(h);
     point.phase_rad = std::arg(h);

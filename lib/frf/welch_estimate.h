@@ -6,7 +6,8 @@
 //   H1(f) = G_uy(f) / G_uu(f),   gamma^2(f) = |G_uy|^2 / (G_uu G_yy)
 // The raw bins are then averaged in bands around a log-spaced grid (each grid frequency f takes
 // the bins in [f / r, f r], r = 10^(1 / (2 points_per_decade))); a grid point whose band holds
-// no bin is dropped. The number of averages behind a point is n_d = segments x bins in its band;
+// no bin is dropped. Each point is placed at its band's input-power-weighted mean frequency
+// (sum f G_uu / sum G_uu), where the estimate it holds was excited. The number of averages behind a point is n_d = segments x bins in its band;
 // adjacent Hann bins and half-overlapped segments are partly correlated, so n_d overstates the
 // independent averages and the errors below are somewhat optimistic.
 // Normalised random error of |H| (Bendat & Piersol eq 9.65): eps = sqrt(1 - gamma^2) /
@@ -41,7 +42,7 @@ struct WelchOptions {
 inline constexpr double kExcitationFloor = 1e-4;
 
 struct FrequencyPoint {
-  double f_hz = 0.0;
+  double f_hz = 0.0;             // the band's input-power-weighted mean frequency
   double magnitude = 0.0;        // |H1|, output unit per input unit
   double phase_rad = 0.0;        // unwrapped along the grid from the lowest point
   double coherence = 0.0;        // gamma^2 in [0, 1]

@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <numbers>
 
 #include "chirp_record.h"
@@ -91,7 +94,9 @@ TEST_F(SopdtRecovery, PointsOutsideTheChirpBandAreUnreliable) {
     if (p.f_hz > 200.0) {
       EXPECT_FALSE(p.reliable) << p.f_hz << " Hz";
     }
-    if (p.f_hz >= 1.0 && p.f_hz <= 50.0) {
+    // Inside the chirp where the response stands above the noise: |G(20 Hz)| = 1/15, and by
+    // 50 Hz the response is down to the 1 % noise (coherence 0.7 there).
+    if (p.f_hz >= 1.0 && p.f_hz <= 20.0) {
       EXPECT_TRUE(p.reliable) << p.f_hz << " Hz, coherence " << p.coherence;
     }
   }
@@ -109,6 +114,38 @@ TEST_F(SopdtRecovery, FrequencyAndTimeDomainFitsAgreeOnTheDominantPole) {
   ASSERT_TRUE(analysis_->fit.has_value()) << analysis_->fit_note;
   const std::complex<double> fd = DominantPole(analysis_->fit->model.ToTransferFunction());
   EXPECT_LE(std::abs(fd - td), kPoleTolerance * std::abs(td)) << "frequency domain " << fd << ", time domain " << td << " rad/s";
+}
+
+}  // namespace
+}  // namespace valvemap
+
+namespace valvemap {
+namespace {
+
+// `--model DOC`: a process-model document's dynamics give the analytic figures exactly.
+TEST(TimeDomainModel, ProcessModelDocumentGivesTheAnalyticCrossings) {
+  const std::string path = (std::filesystem::temp_directory_path() / "frf_test_process_model.json").string();
+  const TransferFunction g = Plant();
+  nlohmann::ordered_json document{{"schema", "valvemap/process-model/1"}, {"model", "p2ud"},
+                                  {"numerator", g.numerator}, {"denominator", g.denominator}, {"delay_s", kDelay_s}};
+  std::ofstream(path) << document.dump();
+  Expected<TimeDomainModel> model = ReadTimeDomainModel(path);
+  ASSERT_TRUE(model.has_value()) << model.error().message;
+  const CrossingFigures figures = ModelCrossings(model->g, model->delay_s, 0.01, 100.0);
+  constexpr double kSolved = 1e-6;  // bisection to double precision
+  EXPECT_TRUE(IsNearRelative(figures.bandwidth_3db.f_hz, AnalyticBandwidth_hz(), kSolved, "-3 dB [Hz]"));
+  EXPECT_TRUE(IsNearRelative(figures.phase_90.f_hz, AnalyticPhase90_hz(), kSolved, "-90 deg [Hz]"));
+  std::filesystem::remove(path);
+}
+
+TEST(TimeDomainModel, ArxDocumentIsRefused) {
+  const std::string path = (std::filesystem::temp_directory_path() / "frf_test_arx.json").string();
+  std::ofstream(path) << R"({"schema": "valvemap/process-model/1", "model": "arx:2,2,1", "a": [0.5, 0.1]})";
+  Expected<TimeDomainModel> model = ReadTimeDomainModel(path);
+  ASSERT_FALSE(model.has_value());
+  EXPECT_EQ(model.error().message, path + ": no \"numerator\" and \"denominator\" (an ARX model is discrete: refit a "
+                                          "process model, e.g. --model p2d)");
+  std::filesystem::remove(path);
 }
 
 }  // namespace
