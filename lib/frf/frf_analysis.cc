@@ -55,6 +55,9 @@ Expected<double> Number(const nlohmann::ordered_json& document, const std::strin
   return document[field].get<double>();
 }
 
+// ReadTimeDomainModel without the guard against fields of the wrong type.
+Expected<TimeDomainModel> ReadTimeDomainModelFields(const std::string& path);
+
 }  // namespace
 
 Expected<FrfAnalysis> AnalyseFrequencyResponse(const std::vector<IoRecord>& records, double ts_s, const FrfOptions& options,
@@ -89,6 +92,17 @@ Expected<FrfAnalysis> AnalyseFrequencyResponse(const std::vector<IoRecord>& reco
 }
 
 Expected<TimeDomainModel> ReadTimeDomainModel(const std::string& path) {
+  try {
+    return ReadTimeDomainModelFields(path);
+  } catch (const nlohmann::json::exception& error) {
+    // A field of the wrong type (a string for a coefficient, ...).
+    return BadInput(path + ": a model field is not of its type (" + error.what() + ")");
+  }
+}
+
+namespace {
+
+Expected<TimeDomainModel> ReadTimeDomainModelFields(const std::string& path) {
   std::ifstream file(path, std::ios::binary);
   if (!file) return BadInput("cannot open " + path);
   std::ostringstream text;
@@ -139,6 +153,8 @@ Expected<TimeDomainModel> ReadTimeDomainModel(const std::string& path) {
   }
   return model;
 }
+
+}  // namespace
 
 nlohmann::ordered_json FrfBody(const FrfAnalysis& a, const FrfOptions& options, const FrfLabels& labels,
                                std::size_t records) {

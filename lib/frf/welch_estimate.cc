@@ -169,7 +169,8 @@ Expected<FrequencyResponseEstimate> EstimateFrequencyResponse(const std::vector<
       uu += sums.uu[k], yy += sums.yy[k], uy += sums.uy[k];
       f_uu += static_cast<double>(k) * estimate.resolution_hz * sums.uu[k];
     }
-    if (!(uu > 0.0) || !(yy > 0.0)) continue;  // no excitation or no response at all: no estimate
+    // No excitation, no response or no correlation at all: no estimate (and no log of zero).
+    if (!(uu > 0.0) || !(yy > 0.0) || !(std::abs(uy) > 0.0)) continue;
     FrequencyPoint point;
     // The band's estimate belongs to where its input power is: a multisine's line can sit 6 %
     // from the grid frequency, and a chirp's power falls as 1/f across the band.

@@ -1,6 +1,8 @@
 // sysid frf's library on bad input: the exact messages.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <vector>
 
 #include "frf/frf_analysis.h"
@@ -38,6 +40,30 @@ TEST(FrfBadInput, FlatInputHasNoExcitation) {
   Expected<FrequencyResponseEstimate> estimate = EstimateFrequencyResponse({{"flat.csv", u, y}}, 1e-3);
   ASSERT_FALSE(estimate.has_value());
   EXPECT_EQ(estimate.error().message, "flat.csv: the input has no excitation above DC");
+}
+
+}  // namespace
+}  // namespace valvemap
+
+namespace valvemap {
+namespace {
+
+TEST(FrfBadInput, ModelDocumentWithAStringCoefficient) {
+  const std::string path = (std::filesystem::temp_directory_path() / "frf_badarg_model.json").string();
+  std::ofstream(path) << R"({"schema": "valvemap/process-model/1", "numerator": ["one"], "denominator": [1, 1], "delay_s": 0})";
+  Expected<TimeDomainModel> model = ReadTimeDomainModel(path);
+  ASSERT_FALSE(model.has_value());
+  EXPECT_EQ(model.error().message.rfind(path + ": a model field is not of its type (", 0), 0u) << model.error().message;
+  std::filesystem::remove(path);
+}
+
+TEST(FrfBadInput, ModelDocumentOfAnotherKind) {
+  const std::string path = (std::filesystem::temp_directory_path() / "frf_badarg_zone.json").string();
+  std::ofstream(path) << R"({"schema": "valvemap/zone/1"})";
+  Expected<TimeDomainModel> model = ReadTimeDomainModel(path);
+  ASSERT_FALSE(model.has_value());
+  EXPECT_NE(model.error().message.find("process-model"), std::string::npos) << model.error().message;
+  std::filesystem::remove(path);
 }
 
 }  // namespace
