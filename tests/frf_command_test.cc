@@ -183,6 +183,23 @@ TEST(FrfCommand, RealActuatorRecordReportsItsCoherenceHonestly) {
   EXPECT_LT(reliable, document["points"].size());  // the record's coherence is poor above ~0.02 cycles/sample
 }
 
+// The bundled 90 % chirp (data/sim-frf): the rate saturation is a warning and a field.
+TEST(FrfCommand, RateLimitedRecordIsReportedAsSuch) {
+  FrfCommandOptions options;
+  options.files = {std::string(VALVEMAP_SOURCE_DIR) + "/data/sim-frf/freq-response_chirp_90pct_blocked.csv"};
+  options.input = "x_cmd";
+  options.output = "x";
+  options.analysis.model = "p3uz";
+  options.output_options.json = true;
+  std::ostringstream out;
+  testing::CerrCapture warnings;
+  ASSERT_EQ(RunFrf(options, out), 0) << warnings.text();
+  EXPECT_NE(warnings.text().find("sysid frf: warning: the output is rate-limited ("), std::string::npos) << warnings.text();
+  const nlohmann::json document = nlohmann::json::parse(out.str());
+  EXPECT_TRUE(document["rate_limit"]["rate_limited"].get<bool>());
+  EXPECT_GE(document["rate_limit"]["fraction_at_peak"].get<double>(), kRateLimitedFraction);
+}
+
 TEST(FrfCommand, MissingColumnIsBadInput) {
   FrfCommandOptions options = ActuatorOptions();
   options.output = "q";
