@@ -94,9 +94,8 @@ CrossingFigures ModelCrossings(const TransferFunction& g, double delay_s, double
   // The phase is unwrapped along the grid from the DC phase (the grid is fine enough that no
   // step changes the phase by pi), then each crossing refined by bisection inside its step.
   CrossingFigures figures;
-  double phase = dc_phase;  // unwrapped at f
   double previous_arg = std::arg(ModelResponse(g, delay_s, f_min_hz));
-  phase = dc_phase + std::remainder(previous_arg - dc_phase, 2.0 * std::numbers::pi);
+  double phase = dc_phase + std::remainder(previous_arg - dc_phase, 2.0 * std::numbers::pi);  // unwrapped at f
   const double magnitude_target = std::abs(dc) * std::pow(10.0, -kBandwidthDrop_dB / 20.0);
   const double phase_target = dc_phase - kPhaseLag_deg / kRadian_deg;
   for (double f = f_min_hz; f < f_max_hz && !(figures.bandwidth_3db.found && figures.phase_90.found);) {
