@@ -77,3 +77,8 @@ endif()
 valvemap_add_test(NAME datasheet_command_test
   SOURCES datasheet_command_test.cc
   DEPS valvemap_valvemap_commands valvemap::sim)
+# sysid frf on the virtual rig's spool loop against its exact linearised response, and on the
+# Linköping actuator.
+valvemap_add_test(NAME frf_command_test
+  SOURCES frf_command_test.cc
+  DEPS valvemap_sysid_commands valvemap::sim valvemap::frf)
