@@ -30,7 +30,7 @@ valvemap_add_tool(NAME valvemap
 valvemap_add_tool(NAME valvesim
   COMMANDS valvesim/procedure_command.cc valvesim/static_flow_command.cc valvesim/low_flow_command.cc
            valvesim/primary_static_command.cc valvesim/primary_step_command.cc
-           valvesim/primary_ramp_command.cc valvesim/main_step_command.cc valvesim/sinusoid_command.cc
+           valvesim/primary_ramp_command.cc valvesim/main_step_command.cc valvesim/sinusoid_command.cc valvesim/kinematics_command.cc
            valvesim/rig_command.cc valvesim/mrc_step_command.cc valvesim/lffc_command.cc
            valvesim/score_lffc_command.cc valvesim/score_step_command.cc
            valvesim/bundled_pipeline.cc
@@ -40,5 +40,5 @@ target_compile_definitions(valvemap_valvesim_commands PRIVATE VALVEMAP_SOURCE_DI
 
 valvemap_add_tool(NAME sysid
   COMMANDS sysid/sysid_common.cc sysid/static_command.cc sysid/step_command.cc sysid/fit_command.cc
-           sysid/design_command.cc
-  DEPS valvemap::stage valvemap::plot valvemap::design)
+           sysid/design_command.cc sysid/kinematics_command.cc
+  DEPS valvemap::stage valvemap::plot valvemap::design valvemap::kinematics_fit valvemap::orifice)

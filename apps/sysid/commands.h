@@ -9,5 +9,6 @@ cli::Runner SetupStaticCommand(CLI::App& tool);
 cli::Runner SetupStepCommand(CLI::App& tool);
 cli::Runner SetupFitCommand(CLI::App& tool);
 cli::Runner SetupDesignCommand(CLI::App& tool);
+cli::Runner SetupKinematicsFitCommand(CLI::App& tool);
 
 }  // namespace valvemap

@@ -2,8 +2,8 @@
 #include "sysid/commands.h"
 
 int main(int argc, char** argv) {
-  const valvemap::cli::Tool tool{"sysid", "Identify the valve's primary and main stage from static and step tests",
+  const valvemap::cli::Tool tool{"sysid", "Identify the valve's primary and main stage from static and step tests, and the arm's kinematics",
                                  {valvemap::SetupStaticCommand, valvemap::SetupStepCommand, valvemap::SetupFitCommand,
-                                  valvemap::SetupDesignCommand}};
+                                  valvemap::SetupDesignCommand, valvemap::SetupKinematicsFitCommand}};
   return valvemap::cli::RunTool(tool, argc, argv);
 }

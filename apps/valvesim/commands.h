@@ -77,6 +77,16 @@ struct SinusoidCommandOptions {
 cli::Runner SetupSinusoidCommand(CLI::App& tool);
 int RunSinusoid(const SinusoidCommandOptions& options, std::ostream& out);
 
+struct KinematicsCommandOptions {
+  valvesim::CommonOptions common;
+  sim::KinematicsOptions procedure;
+  valvesim::ScaledList supply_MPa;
+  double min_spool_mm = 0.0, max_spool_mm = 0.0;  // 0: the procedure's default
+  double rvdt_noise_deg = -1.0, lvdt_noise_um = -1.0;  // negative: the procedure's default
+};
+cli::Runner SetupKinematicsCommand(CLI::App& tool);
+int RunKinematics(const KinematicsCommandOptions& options, std::ostream& out);
+
 struct RigCommandOptions {
   std::string output_path;  // empty: print on stdout
 };

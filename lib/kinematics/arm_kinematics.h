@@ -46,36 +46,32 @@ T ThetaStarFromTheta(const ArmGeometry& g, const T& theta_rad) {
   return theta_rad - T(atan(g.l_bd_m / g.l_dc_m));
 }
 
+// The triangle ABC of Fig. 4.4 in its own parameters, templated on the scalar throughout so
+// that a fit can differentiate with respect to the lengths (kinematics/arm_fit.h): l_BC, l_AC
+// [m] and theta* [rad].
+
 // alpha = atan((l_BC sin theta* + l_AC) / (l_BC cos theta*)) (eq 4.10). Precondition cos theta* > 0.
 template <typename T>
-T CylinderAngle(const ArmGeometry& g, const T& theta_star_rad) {
+T CylinderAngle(const T& l_bc_m, const T& l_ac_m, const T& theta_star_rad) {
   using std::atan;
   using std::cos;
   using std::sin;
-  const T l_bc = CombinedLinkLength<T>(g);
-  return atan((l_bc * sin(theta_star_rad) + T(g.l_ca_m)) / (l_bc * cos(theta_star_rad)));
+  return atan((l_bc_m * sin(theta_star_rad) + l_ac_m) / (l_bc_m * cos(theta_star_rad)));
 }
 
 // l_AB(theta*) = l_BC cos theta* / cos(alpha) (eq 4.11) [m].
 template <typename T>
-T CylinderLengthFromThetaStar(const ArmGeometry& g, const T& theta_star_rad) {
+T CylinderLength(const T& l_bc_m, const T& l_ac_m, const T& theta_star_rad) {
   using std::cos;
-  return CombinedLinkLength<T>(g) * cos(theta_star_rad) / cos(CylinderAngle(g, theta_star_rad));
-}
-
-// l_AB as a function of the arm angle theta (eqs 4.2 and 4.11) [m].
-template <typename T>
-T CylinderLengthFromAngle(const ArmGeometry& g, const T& theta_rad) {
-  return CylinderLengthFromThetaStar(g, ThetaStarFromTheta(g, theta_rad));
+  return l_bc_m * cos(theta_star_rad) / cos(CylinderAngle(l_bc_m, l_ac_m, theta_star_rad));
 }
 
 // d l_AB / d theta = l_BC sin(alpha - theta*) (eq 4.17) [m/rad]: the cylinder's moment arm
 // about C, so that l_AB' = theta' * this and the arm torque is the cylinder force times it.
 template <typename T>
-T CylinderLengthPerAngle(const ArmGeometry& g, const T& theta_rad) {
+T CylinderLengthPerAngle(const T& l_bc_m, const T& l_ac_m, const T& theta_star_rad) {
   using std::sin;
-  const T theta_star = ThetaStarFromTheta(g, theta_rad);
-  return CombinedLinkLength<T>(g) * sin(CylinderAngle(g, theta_star) - theta_star);
+  return l_bc_m * sin(CylinderAngle(l_bc_m, l_ac_m, theta_star_rad) - theta_star_rad);
 }
 
 // Actuator velocity from the arm's angular velocity, l_AB' = theta' l_BC sin(alpha - theta*)
@@ -83,29 +79,52 @@ T CylinderLengthPerAngle(const ArmGeometry& g, const T& theta_rad) {
 // it puts sin(pi/2 + theta*) in the denominator of the arcsine, a typo against eq 4.20, which is
 // what is used here: alpha = pi/2 - asin(l_BC sin(pi/2 + theta*) / l_AB) (eqs 4.18-4.20).
 template <typename T>
-T CylinderVelocityFromAngularVelocity(const ArmGeometry& g, const T& theta_rad,
-                                      const T& theta_dot_rad_per_s) {
+T CylinderVelocity(const T& l_bc_m, const T& l_ac_m, const T& theta_star_rad, const T& theta_dot_rad_per_s) {
   using std::asin;
   using std::sin;
-  const T theta_star = ThetaStarFromTheta(g, theta_rad);
-  const T l_bc = CombinedLinkLength<T>(g);
-  const T l_ab = CylinderLengthFromThetaStar(g, theta_star);
-  const T alpha_star = asin(l_bc / l_ab * sin(T(M_PI / 2) + theta_star));  // eq 4.20
-  const T alpha = T(M_PI / 2) - alpha_star;                                  // eq 4.18
-  return theta_dot_rad_per_s * l_bc * sin(alpha - theta_star);              // eq 4.17
+  const T l_ab = CylinderLength(l_bc_m, l_ac_m, theta_star_rad);
+  const T alpha_star = asin(l_bc_m / l_ab * sin(T(M_PI / 2) + theta_star_rad));  // eq 4.20
+  const T alpha = T(M_PI / 2) - alpha_star;                                      // eq 4.18
+  return theta_dot_rad_per_s * l_bc_m * sin(alpha - theta_star_rad);             // eq 4.17
 }
 
-// Inverse of eq 4.11: the arm angle theta [rad] at cylinder length l_AB [m], from the law of
-// cosines in triangle ABC (angle at C between r_CA and r_CB is pi/2 + theta*). Precondition:
-// l_AB between |l_BC - l_CA| and l_BC + l_CA.
+// The same for an ArmGeometry (l_BC from eq 4.1, l_AC = l_CA, theta* from eq 4.2).
+template <typename T>
+T CylinderAngle(const ArmGeometry& g, const T& theta_star_rad) {
+  return CylinderAngle(CombinedLinkLength<T>(g), T(g.l_ca_m), theta_star_rad);
+}
+template <typename T>
+T CylinderLengthFromThetaStar(const ArmGeometry& g, const T& theta_star_rad) {
+  return CylinderLength(CombinedLinkLength<T>(g), T(g.l_ca_m), theta_star_rad);
+}
+template <typename T>
+T CylinderLengthFromAngle(const ArmGeometry& g, const T& theta_rad) {
+  return CylinderLengthFromThetaStar(g, ThetaStarFromTheta(g, theta_rad));
+}
+template <typename T>
+T CylinderLengthPerAngle(const ArmGeometry& g, const T& theta_rad) {
+  return CylinderLengthPerAngle(CombinedLinkLength<T>(g), T(g.l_ca_m), ThetaStarFromTheta(g, theta_rad));
+}
+template <typename T>
+T CylinderVelocityFromAngularVelocity(const ArmGeometry& g, const T& theta_rad, const T& theta_dot_rad_per_s) {
+  return CylinderVelocity(CombinedLinkLength<T>(g), T(g.l_ca_m), ThetaStarFromTheta(g, theta_rad), theta_dot_rad_per_s);
+}
+
+// Inverse of eq 4.11: theta* [rad] at cylinder length l_AB [m], from the law of cosines in
+// triangle ABC (the angle at C between r_CA and r_CB is pi/2 + theta*). Precondition: l_AB
+// between |l_BC - l_AC| and l_BC + l_AC.
+template <typename T>
+T ThetaStarFromCylinderLength(const T& l_bc_m, const T& l_ac_m, const T& l_ab_m) {
+  using std::acos;
+  const T angle_at_c = acos((l_bc_m * l_bc_m + l_ac_m * l_ac_m - l_ab_m * l_ab_m) / (T(2) * l_bc_m * l_ac_m));
+  return angle_at_c - T(M_PI / 2);
+}
+
+// The arm angle theta [rad] at cylinder length l_AB [m] (eqs 4.2, 4.11 inverted).
 template <typename T>
 T AngleFromCylinderLength(const ArmGeometry& g, const T& l_ab_m) {
-  using std::acos;
   using std::atan;
-  const T l_bc = CombinedLinkLength<T>(g);
-  const T l_ca = T(g.l_ca_m);
-  const T angle_at_c = acos((l_bc * l_bc + l_ca * l_ca - l_ab_m * l_ab_m) / (T(2) * l_bc * l_ca));
-  return angle_at_c - T(M_PI / 2) + T(atan(g.l_bd_m / g.l_dc_m));
+  return ThetaStarFromCylinderLength(CombinedLinkLength<T>(g), T(g.l_ca_m), l_ab_m) + T(atan(g.l_bd_m / g.l_dc_m));
 }
 
 }  // namespace valvemap

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <functional>
 #include <iterator>
+#include <memory>
 #include <numbers>
 #include <sstream>
 
@@ -13,6 +14,7 @@
 #include "base/sha256.h"
 #include "kinematics/arm_kinematics.h"
 #include "sim/rig_simulator.h"
+#include "signal/noise_source.h"
 #include "sim/spool_controller.h"
 
 namespace valvemap::sim {
@@ -256,6 +258,15 @@ Expected<void> MainStepOptions::Validate() const {
   return Require(sample_rate_Hz > 0.0, "main-step: sample rate must be positive");
 }
 
+Expected<void> KinematicsOptions::Validate() const {
+  if (auto ok = Require(AllPositive(supply_Pa), "kinematics: supply pressures must be positive"); !ok) return ok;
+  if (auto ok = Require(duration_s > 0.0 && sample_rate_Hz > 0.0, "kinematics: duration and sample rate must be positive"); !ok) return ok;
+  if (auto ok = Require(min_spool_m > 0.0 && max_spool_m >= min_spool_m, "kinematics: need 0 < min spool <= max spool"); !ok) return ok;
+  if (auto ok = Require(min_hold_s > 0.0 && max_hold_s >= min_hold_s, "kinematics: need 0 < min hold <= max hold"); !ok) return ok;
+  if (auto ok = Require(turn_margin_rad >= 0.0, "kinematics: the turn margin must not be negative"); !ok) return ok;
+  return Require(rvdt_noise_rad >= 0.0 && cylinder_lvdt_noise_m >= 0.0, "kinematics: sensor noise must not be negative");
+}
+
 Expected<void> SinusoidOptions::Validate() const {
   if (auto ok = Require(AllPositive(frequency_Hz), "sinusoid: frequencies must be positive"); !ok) return ok;
   if (auto ok = Require(AllPositive(supply_Pa), "sinusoid: supply pressures must be positive"); !ok) return ok;
@@ -453,6 +464,76 @@ Expected<std::vector<SimulatedRun>> SimulateSinusoid(const SimulationSetup& setu
     }
   }
   return SimulateAll(setup, setup.rig, "sinusoid", specs);
+}
+
+namespace {
+
+// The operator of the kinematics run: a random spool opening held for a random time, its sign
+// turned at either end of the arm's range (KinematicsOptions).
+class RandomOperator {
+ public:
+  RandomOperator(const KinematicsOptions& o, const ArmGeometry& arm, NoiseSource noise)
+      : o_(o), top_(arm.theta_max_rad - o.turn_margin_rad), bottom_(arm.theta_min_rad + o.turn_margin_rad),
+        noise_(std::move(noise)) {}
+  // The spool reference [m] for the readings of this period.
+  double SpoolReference(const SensorReadings& r) {
+    if (direction_ > 0 && r.angle_rad >= top_) direction_ = -1.0;
+    if (direction_ < 0 && r.angle_rad <= bottom_) direction_ = 1.0;
+    if (r.t_s >= next_change_s_) {
+      opening_m_ = o_.min_spool_m + (o_.max_spool_m - o_.min_spool_m) * noise_.Uniform();
+      next_change_s_ = r.t_s + o_.min_hold_s + (o_.max_hold_s - o_.min_hold_s) * noise_.Uniform();
+    }
+    return direction_ * opening_m_;
+  }
+
+ private:
+  KinematicsOptions o_;
+  double top_, bottom_;
+  NoiseSource noise_;
+  double direction_ = 1.0;
+  double opening_m_ = 0.0;
+  double next_change_s_ = 0.0;
+};
+
+}  // namespace
+
+Expected<std::vector<SimulatedRun>> SimulateKinematics(const SimulationSetup& setup, const KinematicsOptions& o) {
+  if (auto ok = o.Validate(); !ok) return std::unexpected(ok.error());
+  Rig rig = setup.rig;
+  rig.sensors.rvdt_noise_rad = o.rvdt_noise_rad;
+  rig.sensors.cylinder_lvdt_noise_m = o.cylinder_lvdt_noise_m;
+  const ArmGeometry& arm = rig.arm.geometry;
+  std::vector<RunSpec> specs;
+  for (std::size_t i = 0; i < o.supply_Pa.size(); ++i) {
+    const double ps = o.supply_Pa[i];
+    RunSpec spec;
+    spec.name = "ps" + Format(ps / kMPa) + "MPa";
+    spec.circuit = Circuit::kCylinder;
+    spec.conditions = {ps, o.temperature_degC, 0.0, arm.theta_min_rad};
+    spec.duration_s = o.duration_s;
+    spec.sample_rate_Hz = o.sample_rate_Hz;
+    const std::uint64_t operator_stream = o.supply_Pa.size() + i;
+    spec.make_controller = [o, arm, seed = setup.seed, operator_stream](const Rig& r) {
+      auto person = std::make_shared<RandomOperator>(o, arm, NoiseSource(seed, operator_stream));
+      auto reading = std::make_shared<SensorReadings>();
+      Controller spool = MakeSpoolPositionController([reading, person](double) { return person->SpoolReference(*reading); },
+                                                     SpoolLoopGains{}, r.integration.control_period_s);
+      return Controller([reading, spool](const SensorReadings& now) {
+        *reading = now;
+        return spool(now);
+      });
+    };
+    spec.metadata = Conditions(ps, o.temperature_degC);
+    spec.metadata.push_back({"operator", "random spool opening " + WithUnit(o.min_spool_m, kMm, "mm") + " .. " +
+                                             WithUnit(o.max_spool_m, kMm, "mm") + " held " + WithUnit(o.min_hold_s, 1.0, "s") +
+                                             " .. " + WithUnit(o.max_hold_s, 1.0, "s") + ", turned " +
+                                             WithUnit(o.turn_margin_rad, kDegree_rad, "deg") + " inside the range"});
+    spec.metadata.push_back({"operator_stream", std::to_string(operator_stream)});
+    spec.metadata.push_back({"rvdt_noise", WithUnit(o.rvdt_noise_rad, kDegree_rad, "deg")});
+    spec.metadata.push_back({"cylinder_lvdt_noise", WithUnit(o.cylinder_lvdt_noise_m, 1e-6, "um")});
+    specs.push_back(std::move(spec));
+  }
+  return SimulateAll(setup, rig, "kinematics", specs);
 }
 
 Expected<std::vector<std::string>> WriteRuns(const std::vector<SimulatedRun>& runs, const std::string& directory) {

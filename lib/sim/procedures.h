@@ -20,6 +20,7 @@
 #pragma once
 
 #include <cstdint>
+#include <numbers>
 #include <string>
 #include <utility>
 #include <vector>
@@ -142,6 +143,29 @@ struct SinusoidOptions {
   Expected<void> Validate() const;
 };
 
+// Kinematics verification (thesis Sec. 4.1-4.2, Figs. 4.5-4.6): an RVDT on the boom pivot and an
+// LVDT on the actuator record the arm moving over its range under an operator's random valve
+// command. The operator holds a spool opening drawn uniformly from [min_spool_m, max_spool_m]
+// for a time drawn uniformly from [min_hold_s, max_hold_s], raising the arm until it is within
+// turn_margin_rad of the top of its range, then lowering it (negative opening) until it is that
+// close to the bottom, and so on. The two instruments' noise is set here (overriding the rig's
+// sensors; the run's rig_sha256 is of the rig as simulated). One run per entry of `supply_Pa`;
+// the operator of run i draws from stream runs + i of the seed (the sensors from stream i).
+struct KinematicsOptions {
+  std::vector<double> supply_Pa = {5.17e6};
+  double temperature_degC = 36.0;
+  double duration_s = 60.0;
+  double sample_rate_Hz = 100.0;
+  double min_spool_m = 1.4e-3;  // above the notches (Sec. 3.2.3): the arm moves briskly
+  double max_spool_m = 3.0e-3;
+  double min_hold_s = 0.5;
+  double max_hold_s = 2.0;
+  double turn_margin_rad = 0.5 * std::numbers::pi / 180.0;
+  double rvdt_noise_rad = 0.05 * std::numbers::pi / 180.0;  // 0.05 deg
+  double cylinder_lvdt_noise_m = 10e-6;
+  Expected<void> Validate() const;
+};
+
 // Each returns its runs, or a kUsage error when the options are out of range.
 Expected<std::vector<SimulatedRun>> SimulateStaticFlow(const SimulationSetup& setup, const StaticFlowOptions& options);
 Expected<std::vector<SimulatedRun>> SimulateLowFlow(const SimulationSetup& setup, const LowFlowOptions& options);
@@ -150,6 +174,7 @@ Expected<std::vector<SimulatedRun>> SimulatePrimaryStep(const SimulationSetup& s
 Expected<std::vector<SimulatedRun>> SimulatePrimaryRamp(const SimulationSetup& setup, const PrimaryRampOptions& options);
 Expected<std::vector<SimulatedRun>> SimulateMainStep(const SimulationSetup& setup, const MainStepOptions& options);
 Expected<std::vector<SimulatedRun>> SimulateSinusoid(const SimulationSetup& setup, const SinusoidOptions& options);
+Expected<std::vector<SimulatedRun>> SimulateKinematics(const SimulationSetup& setup, const KinematicsOptions& options);
 
 // Writes <directory>/<run.name>.csv for every run (creating the directory), each atomically.
 // Returns the paths written.

@@ -55,21 +55,8 @@ nlohmann::ordered_json IntervalsJson(const ResponseFit& fit, std::span<const std
   return intervals;
 }
 
-// How the standard errors were made (signal/parameter_covariance.h).
 nlohmann::ordered_json UncertaintyJson(const ResponseFit& fit) {
-  nlohmann::ordered_json json;
-  json["method"] = "whitened Gauss-Newton covariance of the scaled Jacobian; variance inflated for residual "
-                   "autocorrelation (effective sample size); 95 % intervals +- t(0.975, dof) SE";
-  json["identifiable"] = fit.identifiability.identifiable;
-  json["singular_values"] = fit.identifiability.singular_values;
-  json["weakest_direction"] = fit.identifiability.unidentifiable;
-  if (fit.uncertainty) {
-    json["samples"] = fit.uncertainty->samples;
-    json["variance_inflation"] = fit.uncertainty->variance_inflation;
-    json["effective_samples"] = fit.uncertainty->effective_samples;
-    json["dof"] = fit.uncertainty->dof;
-  }
-  return json;
+  return UncertaintyJson(fit.identifiability, fit.uncertainty);
 }
 
 void AddValidity(const PrimaryStageModel& model, nlohmann::ordered_json& body) {
@@ -367,6 +354,23 @@ Expected<PrimaryStageModel> ReadPrimaryStage(const std::string& path, bool need_
   }
   model.tau_s = tau.value_or(0.0);
   return model;
+}
+
+nlohmann::ordered_json UncertaintyJson(const Identifiability& identifiability,
+                                       const std::optional<ParameterCovariance>& uncertainty) {
+  nlohmann::ordered_json json;
+  json["method"] = "whitened Gauss-Newton covariance of the scaled Jacobian; variance inflated for residual "
+                   "autocorrelation (effective sample size); 95 % intervals +- t(0.975, dof) SE";
+  json["identifiable"] = identifiability.identifiable;
+  json["singular_values"] = identifiability.singular_values;
+  json["weakest_direction"] = identifiability.unidentifiable;
+  if (uncertainty) {
+    json["samples"] = uncertainty->samples;
+    json["variance_inflation"] = uncertainty->variance_inflation;
+    json["effective_samples"] = uncertainty->effective_samples;
+    json["dof"] = uncertainty->dof;
+  }
+  return json;
 }
 
 }  // namespace valvemap

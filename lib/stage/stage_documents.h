@@ -44,6 +44,7 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "base/error.h"
@@ -66,6 +67,12 @@ nlohmann::ordered_json ValvePlantBody(const ValvePlant& plant, const OperatingRa
                                       const std::vector<CornerPlant>& corners);
 
 nlohmann::ordered_json InputOutputBody(const InputOutputFit& fit, const InputOutputFitOptions& options, double ts_s);
+
+// The "uncertainty" block of a document: how the standard errors were made
+// (signal/parameter_covariance.h), the identifiability check and, when computed, the samples,
+// variance inflation, effective samples and degrees of freedom.
+nlohmann::ordered_json UncertaintyJson(const Identifiability& identifiability,
+                                       const std::optional<ParameterCovariance>& uncertainty);
 
 // Poles as [[re, im], ...].
 nlohmann::ordered_json PolesJson(const std::vector<std::complex<double>>& poles);
