@@ -72,6 +72,7 @@ int RunExport(const ExportCommandOptions& options, std::ostream& out) {
     document["meter_out_deadzone_m"] = result->meter_out_deadzone_m ? nlohmann::ordered_json(*result->meter_out_deadzone_m)
                                                                      : nlohmann::ordered_json();
     document["meter_out_own_zone"] = p.zone_meter_out.has_value();
+    document["has_arm"] = p.arm.has_value();
     Expected<std::string> text = SerializeDocument(document);
     if (!text) return cli::ReportError(kTool, text.error());
     out << *text;
@@ -102,6 +103,13 @@ int RunExport(const ExportCommandOptions& options, std::ostream& out) {
                            : std::string(p.zone ? "; serves the meter-out edge too" : ""))
       << "\n"
       << "spool controller  " << (p.spool_controller ? "yes" : "none") << "\n"
+      << "arm               "
+      << (p.arm ? "l_BC " + WithUnit(p.arm->l_bc_m, "m") + ", l_AC " + WithUnit(p.arm->l_ac_m, "m") + ", offset " +
+                      WithUnit(p.arm->theta_offset_rad, "rad") + ", range " + WithUnit(p.arm->theta_min_rad, "rad") +
+                      " .. " + WithUnit(p.arm->theta_max_rad, "rad") + ", piston area " +
+                      WithUnit(p.arm->piston_area_m2, "m^2") + " (" + options.export_options.arm_path + ")"
+                : std::string("none (the controller build supplies vm_arm)"))
+      << "\n"
       << "compile: cc -std=c99 -I<valvemap>/include/valvemap -I" << "<dir of the header> your_controller.c "
       << "-lvalvemap_runtime -lm (or find_package(valvemap) and link valvemap::runtime)\n";
   return 0;
@@ -128,6 +136,8 @@ cli::Runner SetupExportCommand(CLI::App& tool) {
                       "Meter-out deadzone bias added to the opening [m] (thesis Sec. 5.3); with the "
                       "meter-out edge's own map its deadzone is in the map, so 0 unless overridden")
       ->capture_default_str();
+  command->add_option("--arm", options->export_options.arm_path,
+                      "The arm (valvemap/arm/1, sysid kinematics): writes vm_arm (geometry, range, piston area)");
   command->add_option("-o,--output", options->header_path, "The header to write (atomically)")->required();
   command->add_option("--golden", options->golden_path, "Also write the golden vectors here");
   command->add_flag("--json", options->json, "Print the summary as JSON on stdout");

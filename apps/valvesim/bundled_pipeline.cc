@@ -43,12 +43,16 @@ void AddLoopOptions(CLI::App& command, proof::LoopDocuments& documents, std::str
                      "The meter-out edge's own map (valvemap fit --edge AT), as given to valvemap export");
   command.add_option("--meter-out-zone", documents.meter_out_zone_path,
                      "The meter-out map's zone of confidence, as given to valvemap export");
+  command.add_option("--arm", documents.arm_path,
+                     "The arm (valvemap/arm/1, sysid kinematics), as given to valvemap export: the controller's "
+                     "kinematics and piston area; without it (and without a header that has one) the rig's");
   command.add_option("--meter-out-bias", documents.meter_out_bias_m,
                      "Meter-out deadzone bias [m], as given to valvemap export")
       ->capture_default_str();
   command.add_option("--rig", rig_path,
-                     "Rig description (valvemap/rig/1); default: the thesis rig. Its arm geometry and piston "
-                     "area feed the controller's kinematics (the header carries none)")
+                     "Rig description (valvemap/rig/1) of the simulated plant; default: the thesis rig. Its arm "
+                     "geometry and piston area feed the controller's kinematics only when neither --arm nor the "
+                     "header gives them")
       ->check(CLI::ExistingFile);
   command.add_option("--seed", seed, "Noise seed (case i runs on noise stream i)")->capture_default_str();
   command.add_option("--temperature-degC", temperature_degC, "Oil temperature [degC]")->capture_default_str();
@@ -67,7 +71,7 @@ Expected<proof::LoopInputs> LoadLoop(const proof::LoopDocuments& documents, cons
                                      std::ostream& progress) {
   if (!documents.model_path.empty() || !documents.controller_path.empty() || !documents.zone_path.empty() ||
       !documents.header_path.empty() || !documents.meter_out_model_path.empty() ||
-      !documents.meter_out_zone_path.empty()) {
+      !documents.meter_out_zone_path.empty() || !documents.arm_path.empty()) {
     return proof::ReadLoopParameters(documents);
   }
   progress << "no documents given: running " << BundledPipelineDescription() << " on " << bundled.data_directory

@@ -3,7 +3,7 @@
 valvemap_add_library(NAME export
   SOURCES runtime_parameters.cc reference_model_lag.cc reversal_lead.cc c_header.cc golden_vectors.cc export_artifacts.cc
   DEPS valvemap::base valvemap::orifice valvemap::zone valvemap::design valvemap::stage
-       valvemap::runtime)
+       valvemap::kinematics valvemap::runtime)
 
 if(VALVEMAP_BUILD_TESTS)
   # The golden-vector test of the controller-export acceptance: export a header from known inputs, compile it with the

@@ -98,7 +98,8 @@ std::string CHeaderText(const RuntimeParameters& p, const std::string& prefix,
     << "#define " << macro << "_ZONE_RINGS " << rings << "\n"
     << "#define " << macro << "_ZONE_VERTICES " << vertices << "\n"
     << "#define " << macro << "_HAS_ZONE_METER_OUT " << (p.zone_meter_out ? 1 : 0) << "\n"
-    << "#define " << macro << "_HAS_SPOOL_CONTROLLER " << (p.spool_controller ? 1 : 0) << "\n\n";
+    << "#define " << macro << "_HAS_SPOOL_CONTROLLER " << (p.spool_controller ? 1 : 0) << "\n"
+    << "#define " << macro << "_HAS_ARM " << (p.arm ? 1 : 0) << "\n\n";
 
   h << "/* Valve map of the meter-in edge (eq 3.8); inverse openings in [spool_min_m, spool_max_m]"
     << (p.monotone_branch_cut ? ",\n * limited to the branch where the flow rises with the opening" : "") << ". */\n"
@@ -150,6 +151,17 @@ std::string CHeaderText(const RuntimeParameters& p, const std::string& prefix,
       << " * the other's. The caller also passes the desired angular velocity at t + reversal_lead_s;\n"
       << " * 0: no lead (no slew rate in the controller document, or no overlap). */\n"
       << "static const vm_real " << prefix << "_reversal_lead_s = " << R(p.reversal_lead_s) << ";\n";
+  }
+  if (p.arm) {
+    const vm_arm& a = *p.arm;
+    h << "\n/* The arm (Ch. 4, identified by sysid kinematics): l_AB' = theta' l_BC l_AC cos(theta*) / l_AB\n"
+      << " * (eqs 4.11, 4.17-4.21) with theta* = theta - offset (eq 4.2); flow = piston area x l_AB'. */\n"
+      << "static const vm_arm " << prefix << "_arm = {\n"
+      << "    " << R(a.l_bc_m) << ", /* l_BC [m] */\n"
+      << "    " << R(a.l_ac_m) << ", /* l_AC [m] */\n"
+      << "    " << R(a.theta_offset_rad) << ", /* theta - theta* [rad] */\n"
+      << "    " << R(a.theta_min_rad) << ", " << R(a.theta_max_rad) << ", /* range of motion [rad] */\n"
+      << "    " << R(a.piston_area_m2) << "}; /* blank-side piston area [m^2] */\n";
   }
   h << "\n#endif /* " << macro << "_PARAMS_H */\n";
   return h.str();

@@ -30,6 +30,12 @@ Expected<ExportDocuments> ReadExportDocuments(const ExportOptions& options) {
       MakeRuntimeParameters(d.model, d.zone, d.controller, options.meter_out_bias_m);
   if (!parameters) return std::unexpected(parameters.error());
   d.parameters = *parameters;
+  if (!options.arm_path.empty()) {
+    Expected<ArmDocument> arm = ReadArmDocument(options.arm_path);
+    if (!arm) return std::unexpected(arm.error());
+    d.parameters.arm = RuntimeArm(*arm);
+    d.inputs.push_back(options.arm_path);
+  }
   if (!options.meter_out_model_path.empty()) {
     Expected<OrificeModelFile> read = ReadOrificeModel(options.meter_out_model_path);
     if (!read) return std::unexpected(read.error());

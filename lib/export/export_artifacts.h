@@ -24,6 +24,9 @@ struct ExportOptions {
   // when the actuator retracts. Without it the meter-in map's zone serves both edges.
   std::string meter_out_zone_path;
   double meter_out_bias_m = 0.0;
+  // The arm (valvemap/arm/1, sysid kinematics; optional): its geometry, range and piston area
+  // into the header's vm_arm, so the controller needs no hand-typed machine numbers.
+  std::string arm_path;
 };
 
 // The documents an export (or the closed loop, lib/proof) reads, and the runtime structs made

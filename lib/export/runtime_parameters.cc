@@ -239,4 +239,15 @@ Expected<RuntimeParameters> MakeRuntimeParameters(const ModifiedOrifice& model,
   return p;
 }
 
+vm_arm RuntimeArm(const ArmDocument& a) {
+  vm_arm arm{};
+  arm.l_bc_m = a.l_bc_m;
+  arm.l_ac_m = a.l_ac_m;
+  arm.theta_offset_rad = a.angle_offset_rad;
+  arm.theta_min_rad = a.theta_min_rad;
+  arm.theta_max_rad = a.theta_max_rad;
+  arm.piston_area_m2 = a.piston_area_m2;
+  return arm;
+}
+
 }  // namespace valvemap

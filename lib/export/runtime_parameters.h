@@ -11,6 +11,7 @@
 
 #include "base/error.h"
 #include "design/controller_document.h"
+#include "kinematics/arm_document.h"
 #include "orifice/modified_orifice.h"
 #include "runtime/runtime.h"
 
@@ -39,6 +40,9 @@ struct RuntimeParameters {
   std::optional<vm_zone> zone_meter_out;  // of the meter-out map (SetMeterOutZone); absent: `zone`
                                           // serves both edges
   std::optional<vm_spool_controller> spool_controller;
+  // The machine's arm (geometry eqs 4.2, 4.11, 4.21, range of motion, blank-side piston area),
+  // from a valvemap/arm/1 document (ArmFromDocument); absent: the header carries no arm.
+  std::optional<vm_arm> arm;
   double preview_s = 0.0;  // the feedforward's preview: the reference model's lag (0 without a controller)
   double reversal_lead_s = 0.0;  // the feedforward's reversal lead (reversal_lead.h; 0 without the
                                  // controller's slew rate)
@@ -69,6 +73,10 @@ Expected<RuntimeParameters> MakeRuntimeParameters(const ModifiedOrifice& model,
 // range and data domain; the meter-in map, the first-order gain and the controller's command
 // limit stay the meter-in map's. kBadInput as MakeRuntimeParameters for an unusable map.
 Expected<void> SetMeterOutMap(const ModifiedOrifice& meter_out, RuntimeParameters* parameters);
+
+// The runtime's arm from an identified arm (kinematics/arm_document.h): l_BC, l_AC, the angle
+// offset theta - theta* (eq 4.2), the range of motion and the blank-side piston area.
+vm_arm RuntimeArm(const ArmDocument& arm);
 
 // The runtime's zone (polygons and rectangle in SI, as vm_in_zone checks them).
 vm_zone RuntimeZone(const ExportZone& zone);

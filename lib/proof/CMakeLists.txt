@@ -9,5 +9,5 @@ valvemap_add_library(NAME proof
 
 valvemap_add_test(NAME proof_test
   SOURCES test/step_metrics_test.cc test/mrc_step_test.cc test/lffc_score_test.cc test/lffc_run_test.cc
-          test/header_reader_test.cc
-  DEPS valvemap::proof)
+          test/header_reader_test.cc test/header_arm_test.cc
+  DEPS valvemap::proof valvemap::kinematics_fit)

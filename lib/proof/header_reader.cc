@@ -192,7 +192,7 @@ Expected<RuntimeParameters> ParseExportedHeader(const std::string& text, const s
     if (!init) return std::unexpected(init.error());
     if (Expected<void> ok = p.Expect(";"); !ok) return std::unexpected(ok.error());
     for (const char* suffix : {"_map", "_metering", "_first_order_inverse", "_zone", "_zone_meter_out",
-                               "_spool_controller", "_preview_s", "_reversal_lead_s"}) {
+                               "_spool_controller", "_preview_s", "_reversal_lead_s", "_arm"}) {
       const std::string s = suffix;
       if (name.text.size() > s.size() && name.text.compare(name.text.size() - s.size(), s.size(), s) == 0) {
         declarations[s] = {type.text, *init};
@@ -246,6 +246,12 @@ Expected<RuntimeParameters> ParseExportedHeader(const std::string& text, const s
     s.voltage_max_V = c[12];
     s.command_limit_m = c[13];
     r.spool_controller = s;
+  }
+  Expected<const Declaration*> arm = find("_arm", "vm_arm");
+  if (!arm) return std::unexpected(arm.error());
+  if (*arm) {
+    if (v = Numbers(p, **arm, 6); !v) return std::unexpected(v.error());
+    r.arm = vm_arm{(*v)[0], (*v)[1], (*v)[2], (*v)[3], (*v)[4], (*v)[5]};
   }
   Expected<const Declaration*> preview = find("_preview_s", "vm_real");
   if (!preview) return std::unexpected(preview.error());

@@ -6,7 +6,8 @@
 // vm_first_order_inverse_params <prefix>_first_order_inverse, vm_zone <prefix>_zone (optional),
 // vm_spool_controller <prefix>_spool_controller (optional), vm_real <prefix>_preview_s (optional:
 // the feedforward's preview; 0 when absent, as in headers from before it), vm_real
-// <prefix>_reversal_lead_s (optional, the same way).
+// <prefix>_reversal_lead_s (optional, the same way), vm_arm <prefix>_arm (optional: the machine's
+// arm; without it the closed loop takes the arm from the rig).
 #pragma once
 
 #include <string>

@@ -14,15 +14,17 @@ namespace valvemap::proof {
 Expected<LoopInputs> ReadLoopParameters(const LoopDocuments& documents) {
   if (!documents.header_path.empty()) {
     if (!documents.model_path.empty() || !documents.zone_path.empty() || !documents.controller_path.empty() ||
-        !documents.meter_out_model_path.empty()) {
-      return UsageError("--header: expected either the header or the documents (--model, --zone, --controller, --meter-out)");
+        !documents.meter_out_model_path.empty() || !documents.arm_path.empty()) {
+      return UsageError("--header: expected either the header or the documents (--model, --zone, --controller, --meter-out, --arm)");
     }
     Expected<RuntimeParameters> read = ReadExportedHeader(documents.header_path);
     if (!read) return std::unexpected(read.error());
     if (!read->spool_controller) {
       return BadInput(documents.header_path + ": expected a spool controller in the header (valvemap export --controller)");
     }
-    return LoopInputs{*read, {documents.header_path}, "header     " + documents.header_path + "\n\n"};
+    return LoopInputs{*read, {documents.header_path},
+                      "header     " + documents.header_path + "\n" +
+                          (read->arm ? "arm        the header's\n\n" : "arm        the rig's (the header has none)\n\n")};
   }
   if (documents.model_path.empty()) return UsageError("expected --model FILE (valvemap/orifice-model/1)");
   if (documents.controller_path.empty()) return UsageError("expected --controller FILE (valvemap/controller/1)");
@@ -33,6 +35,7 @@ Expected<LoopInputs> ReadLoopParameters(const LoopDocuments& documents) {
   options.meter_out_model_path = documents.meter_out_model_path;
   options.meter_out_zone_path = documents.meter_out_zone_path;
   options.meter_out_bias_m = documents.meter_out_bias_m;
+  options.arm_path = documents.arm_path;
   Expected<ExportDocuments> read = ReadExportDocuments(options);
   if (!read) return std::unexpected(read.error());
   LoopInputs inputs{read->parameters, read->inputs, "map        " + documents.model_path + "\n"};
@@ -40,7 +43,8 @@ Expected<LoopInputs> ReadLoopParameters(const LoopDocuments& documents) {
   inputs.banner += documents.zone_path.empty() ? "zone       none: every operating point counts as out of zone\n"
                                                : "zone       " + documents.zone_path + "\n";
   if (!documents.meter_out_zone_path.empty()) inputs.banner += "zone out   " + documents.meter_out_zone_path + "\n";
-  inputs.banner += "controller " + documents.controller_path + "\n\n";
+  inputs.banner += "controller " + documents.controller_path + "\n";
+  inputs.banner += documents.arm_path.empty() ? "arm        the rig's\n\n" : "arm        " + documents.arm_path + "\n\n";
   return inputs;
 }
 
@@ -59,7 +63,7 @@ vm_arm ArmFromRig(const sim::Rig& rig) {
 vm_feedforward_controller MakeFeedforwardController(const RuntimeParameters& parameters, const sim::Rig& rig) {
   VALVEMAP_CHECK(parameters.spool_controller.has_value());
   vm_feedforward_controller c{};
-  c.arm = ArmFromRig(rig);
+  c.arm = parameters.arm ? *parameters.arm : ArmFromRig(rig);
   c.metering = parameters.metering;
   if (parameters.zone) {
     c.zone = *parameters.zone;

@@ -1,8 +1,9 @@
 // What the closed loop runs: the runtime's parameter structs, built exactly as `valvemap export`
 // builds the header (export/runtime_parameters.h MakeRuntimeParameters) from the valve map, zone
-// and controller documents, plus the arm. The header carries no arm geometry (the link lengths
-// are the machine's, not the valve's): the arm comes from the rig description the simulator
-// runs (rig.h ArmParameters and CylinderParameters), the piston area is its cap-side area.
+// and controller documents, plus the arm. The controller's arm is the header's (or the arm
+// document's, valvemap export --arm) when it has one, so the controller side needs no rig file;
+// otherwise it comes from the rig description the simulator runs (rig.h ArmParameters and
+// CylinderParameters), the piston area its cap-side area. The plant is always the rig.
 #pragma once
 
 #include <string>
@@ -24,6 +25,7 @@ struct LoopDocuments {
   std::string header_path;        // instead of the three: a header `valvemap export` wrote
   std::string meter_out_model_path;  // the export's --meter-out (optional: the meter-out edge's own map)
   std::string meter_out_zone_path;   // the export's --meter-out-zone (optional: that map's zone)
+  std::string arm_path;              // the export's --arm (optional: without it the rig's arm)
 };
 
 // The loop's parameters and where they came from.
@@ -44,8 +46,8 @@ Expected<LoopInputs> ReadLoopParameters(const LoopDocuments& documents);
 // l_AC = l_CA, offset atan(l_BD / l_DC) (eq 4.2), the rig's range, cap-side piston area.
 vm_arm ArmFromRig(const sim::Rig& rig);
 
-// The LFFC of Fig. 5.8 (vm_feedforward_controller). Precondition: parameters carry a spool
-// controller. Without a zone the zone is empty (everything out of zone, flagged).
+// The LFFC of Fig. 5.8 (vm_feedforward_controller), its arm parameters.arm or else
+// ArmFromRig(rig). Precondition: parameters carry a spool controller. Without a zone the zone is empty (everything out of zone, flagged).
 vm_feedforward_controller MakeFeedforwardController(const RuntimeParameters& parameters, const sim::Rig& rig);
 
 // `controller` with its reference model replaced by `reference` (a second-order, strictly
