@@ -26,13 +26,15 @@ using sysid::Format;
 // Fig. 4.6: measured (differentiated LVDT) and computed (eq 4.21) actuator velocity over time.
 Expected<void> PlotVelocities(const std::string& directory, const ArmFit& fit) {
   plot::Chart chart;
-  chart.title = "Kinematic velocity check (Fig. 4.6): eq 4.21 from the RVDT against the differentiated LVDT";
+  chart.title = "Velocity check (Fig. 4.6): eq 4.21 against the differentiated LVDT";
   chart.x_axis = {"time", "s"};
-  chart.y_axis = {"actuator velocity", "mm/s", 1e-3};
+  chart.y_axis = {"actuator velocity", "mm/s", 1e3};
   double start_s = 0.0;
   for (const ArmVelocityTrace& trace : fit.traces) {
-    plot::Series measured{.label = fit.traces.size() == 1 ? "measured (LVDT)" : "", .color = plot::SeriesColor(0)};
-    plot::Series computed{.label = fit.traces.size() == 1 ? "computed (eq 4.21)" : "", .color = plot::SeriesColor(1)};
+    plot::Series measured{.label = fit.traces.size() == 1 ? "measured (LVDT)" : "", .color = plot::SeriesColor(0),
+                              .line_width = 3};
+    plot::Series computed{.label = fit.traces.size() == 1 ? "computed (eq 4.21)" : "", .color = plot::SeriesColor(1),
+                              .line_width = 1};
     for (std::size_t k = 0; k < trace.measured_m_per_s.size(); ++k) {
       const double t = start_s + static_cast<double>(k) * trace.ts_s;
       measured.x.push_back(t);
