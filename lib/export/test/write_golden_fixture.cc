@@ -1,8 +1,9 @@
 // Writes the inputs of the golden-vector test into a folder - the thesis's optimised valve map
 // (Sec. 3.2.3) for meter-in and a variant of it as the meter-out edge's own map, a zone in (dP, Q) with two parts and a rectangle, the controller designed for
-// the thesis's corner plants (Sec. 2.3) - and exports the header and golden vectors from them
+// the thesis's corner plants (Sec. 2.3), an arm (Ch. 4) - and exports the header and golden vectors from them
 // with the library behind `valvemap export`, exactly as the command does.
 //   write_golden_fixture OUT_DIR PREFIX
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -11,6 +12,8 @@
 #include "design/controller_design.h"
 #include "design/controller_document.h"
 #include "export/export_artifacts.h"
+#include "kinematics/arm_document.h"
+#include "kinematics/arm_kinematics.h"
 #include "orifice/orifice_model_file.h"
 #include "runtime/test/runtime_fixture.h"
 
@@ -70,6 +73,19 @@ int main(int argc, char** argv) {
   for (const auto& [key, value] : body.items()) controller[key] = value;
   if (!Write(dir + "/controller.json", controller)) return Fail("cannot write controller.json");
 
+  // The arm (valvemap/arm/1 as sysid kinematics writes it, its fitted fields): the header's
+  // vm_arm then compiles in every runtime build.
+  const ArmGeometry arm = testing::TestArmGeometry();
+  const nlohmann::ordered_json arm_document = {
+      {"schema", SchemaName(kArmKind, kArmVersion)},
+      {"l_bc_m", CombinedLinkLength<double>(arm)},
+      {"l_ac_m", arm.l_ca_m},
+      {"lvdt_zero_m", CylinderLengthFromAngle(arm, arm.theta_min_rad)},
+      {"angle_offset_rad", std::atan(arm.l_bd_m / arm.l_dc_m)},
+      {"range_rad", {arm.theta_min_rad, arm.theta_max_rad}},
+      {"piston_area_m2", testing::kTestPistonArea_m2}};
+  if (!Write(dir + "/arm.json", arm_document)) return Fail("cannot write arm.json");
+
   ExportOptions export_options;
   export_options.model_path = dir + "/model.json";
   export_options.zone_path = dir + "/zone.json";
@@ -77,6 +93,7 @@ int main(int argc, char** argv) {
   export_options.prefix = argv[2];
   export_options.meter_out_model_path = dir + "/model_at.json";
   export_options.meter_out_bias_m = 0.1e-3;
+  export_options.arm_path = dir + "/arm.json";
   const Expected<ExportResult> result = ExportController(export_options);
   if (!result) return Fail(result.error().message);
   if (!WriteFileAtomically(dir + "/" + export_options.prefix + "_params.h", result->header) ||
