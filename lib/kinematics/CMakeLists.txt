@@ -10,7 +10,7 @@ valvemap_add_library(NAME kinematics_fit
   DEPS valvemap::kinematics valvemap::signal valvemap::stage Eigen3::Eigen Ceres::ceres)
 
 valvemap_add_test(NAME kinematics_test
-  SOURCES test/arm_kinematics_test.cc
+  SOURCES test/arm_kinematics_test.cc test/arm_document_test.cc
   DEPS valvemap::kinematics)
 
 valvemap_add_test(NAME kinematics_fit_test
