@@ -15,7 +15,7 @@
 //    tell which is which; ArmFitOptions::longer_link says which is the longer.
 //  - The rest is the shared singular-value check of the scaled Jacobian (signal/identifiability.h)
 //    and the Gauss-Newton covariance (signal/parameter_covariance.h). Over the arm's 47 deg the
-//    four parameters' effects on l_AB(theta) are nearly collinear: a parameter is reported as
+//    four parameters' effects on the angle are nearly collinear: a parameter is reported as
 //    determined only when its 95 % interval lies within determined_fraction of its scale (lengths:
 //    their value; the angle offset: 1 rad). The weakest combination is named in the parameters'
 //    words with the RMS change of l_AB it makes.
