@@ -10,5 +10,6 @@ cli::Runner SetupStepCommand(CLI::App& tool);
 cli::Runner SetupFitCommand(CLI::App& tool);
 cli::Runner SetupFrfCommand(CLI::App& tool);
 cli::Runner SetupDesignCommand(CLI::App& tool);
+cli::Runner SetupKinematicsFitCommand(CLI::App& tool);
 
 }  // namespace valvemap
