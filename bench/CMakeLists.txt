@@ -2,7 +2,7 @@
 
 valvemap_add_benchmark(NAME log_benchmark SOURCES log_benchmark.cc DEPS valvemap::log)
 valvemap_add_benchmark(NAME sim_benchmark SOURCES sim_benchmark.cc DEPS valvemap::sim)
-valvemap_add_benchmark(NAME sysid_benchmark SOURCES sysid_benchmark.cc DEPS valvemap::stage)
+valvemap_add_benchmark(NAME sysid_benchmark SOURCES sysid_benchmark.cc DEPS valvemap::stage valvemap::log)
 valvemap_add_benchmark(NAME zone_benchmark SOURCES zone_benchmark.cc DEPS valvemap::zone)
 valvemap_add_benchmark(NAME runtime_benchmark SOURCES runtime_benchmark.cc
   DEPS valvemap::runtime valvemap::design valvemap::orifice valvemap::kinematics)

@@ -7,6 +7,8 @@
 // Q L/min, 6 significant digits; 1e6 rows = 16 MB):
 //   build/bench/orifice_fit_benchmark --write-samples-csv big.csv 1000000
 //   /usr/bin/time build/apps/valvemap fit big.csv --samples
+// and with the spool moving continuously (every x reading distinct, MakeContinuousSamples):
+//   build/bench/orifice_fit_benchmark --write-continuous-csv moving.csv 1000000
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -41,6 +43,20 @@ void BM_FitSamples(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * state.range(0));
 }
 BENCHMARK(BM_FitSamples)->RangeMultiplier(10)->Range(1000, 1000000)->Unit(benchmark::kMillisecond);
+
+// The same with every x reading distinct (the spool moving continuously), 1e6 samples.
+void BM_FitContinuousSamples(benchmark::State& state) {
+  const FlowPoints points =
+      testing::MakeContinuousSamples(BenchmarkCase(), static_cast<std::size_t>(state.range(0)));
+  const OrificeFitOptions options;
+  for (auto _ : state) {
+    auto fit = FitModifiedOrifice(points, options);
+    if (!fit || fit->status != FitStatus::kConverged) state.SkipWithError("fit did not converge");
+    benchmark::DoNotOptimize(fit);
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(BM_FitContinuousSamples)->Arg(1000000)->Unit(benchmark::kMillisecond);
 
 // valvemap fit --bootstrap 200 on the synthetic grid read twice (252 samples, as
 // lib/orifice/test/orifice_bootstrap_test.cc): 200 simulated data sets, each refitted.
@@ -84,9 +100,12 @@ BENCHMARK(BM_ParseAndFitSamples)->Arg(1000000)->Unit(benchmark::kMillisecond);
 }  // namespace valvemap
 
 int main(int argc, char** argv) {
-  if (argc == 4 && std::string_view(argv[1]) == "--write-samples-csv") {
-    const valvemap::FlowPoints points = valvemap::testing::MakeSyntheticSamples(
-        valvemap::BenchmarkCase(), static_cast<std::size_t>(std::stoull(argv[3])));
+  const std::string_view mode = argc == 4 ? argv[1] : "";
+  if (mode == "--write-samples-csv" || mode == "--write-continuous-csv") {
+    const std::size_t n = static_cast<std::size_t>(std::stoull(argv[3]));
+    const valvemap::FlowPoints points = mode == "--write-samples-csv"
+        ? valvemap::testing::MakeSyntheticSamples(valvemap::BenchmarkCase(), n)
+        : valvemap::testing::MakeContinuousSamples(valvemap::BenchmarkCase(), n);
     constexpr int kRigDigits = 6;
     const auto written = valvemap::WriteRecording(
         argv[2], {},

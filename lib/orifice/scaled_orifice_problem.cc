@@ -48,6 +48,7 @@ ScaledOrificeProblem::ScaledOrificeProblem(std::span<const double> x_m,
                  weight.size() == x_m.size());
   VALVEMAP_CHECK(x_m.size() < (std::size_t{1} << 32));
   const std::size_t n = (x_m.size() + stride - 1) / stride;
+  size_ = n;
   spool_.resize(n);
   // Distinct readings by value; consecutive equal readings (the common case) skip the lookup.
   // Past kMaxLookedUpReadings distinct values (x that wanders sample to sample) only
@@ -70,8 +71,16 @@ ScaledOrificeProblem::ScaledOrificeProblem(std::span<const double> x_m,
       spool_[k] = next;
     }
     spool_xi_.push_back(xi);
-    moments_.emplace_back();
   }
+  // Sums per reading cost 56 bytes a reading and as much per reading in a pass as a point
+  // costs: past 3/4 of the points they save nothing.
+  if (4 * spool_xi_.size() > 3 * n) {
+    per_point_ = true;
+    spool_ = {};
+    spool_xi_ = {};
+    return;
+  }
+  moments_.resize(spool_xi_.size());
   for (std::size_t k = 0; k < n; ++k) {
     const Terms p = PointTerms(k);
     SpoolMoments& m = moments_[spool_[k]];
@@ -84,7 +93,8 @@ ScaledOrificeProblem::ScaledOrificeProblem(std::span<const double> x_m,
   }
 }
 
-ScaledOrificeProblem::Terms ScaledOrificeProblem::PointTerms(std::size_t n) const {
+// Inlined: called once per point in every pass, where a call costs as much as its body.
+inline ScaledOrificeProblem::Terms ScaledOrificeProblem::PointTerms(std::size_t n) const {
   const std::size_t i = n * stride_;
   const double xi = x_m_[i] / scales_.x_m;
   const double pi = dp_Pa_[i] / scales_.dp_Pa;
@@ -144,38 +154,66 @@ struct LaneSums {
 }  // namespace
 
 template <typename Visit>
-void ScaledOrificeProblem::ForEachPoint(Visit&& visit) const {
+void ScaledOrificeProblem::ForEachPoint(double a3, double a6, Visit&& visit) const {
   const std::size_t n = size();
-  std::size_t i = 0;
-  for (; i + kLanes <= n; i += kLanes) {
-    for (int lane = 0; lane < kLanes; ++lane) visit(lane, i + static_cast<std::size_t>(lane));
+  if (!per_point_) {
+    Eigen::ArrayXd e3, e6;
+    Exponentials(a3, a6, &e3, &e6);
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::uint32_t k = spool_[i];
+      visit(static_cast<int>(i % kLanes), i, spool_xi_[k], e3[k], e6[k]);
+    }
+    return;
   }
-  for (int lane = 0; i < n; ++i, ++lane) visit(lane, i);
+  // A block of points small enough for the L1 cache; a multiple of kLanes so lanes stay n mod 4.
+  constexpr Eigen::Index kBlock = 256;
+  Eigen::Array<double, kBlock, 1> xi, e3, e6;
+  for (std::size_t begin = 0; begin < n; begin += kBlock) {
+    const auto count = static_cast<Eigen::Index>(std::min<std::size_t>(kBlock, n - begin));
+    for (Eigen::Index j = 0; j < count; ++j) xi[j] = x_m_[(begin + static_cast<std::size_t>(j)) * stride_] / scales_.x_m;
+    xi.tail(kBlock - count).setZero();
+    e3 = (a3 * xi).exp();
+    e6 = (a6 * xi).exp();
+    for (Eigen::Index j = 0; j < count; ++j) {
+      visit(static_cast<int>(j % kLanes), begin + static_cast<std::size_t>(j), xi[j], e3[j], e6[j]);
+    }
+  }
 }
 
 std::array<double, 6> ScaledOrificeProblem::ProjectLinear(
     double a3, double a6, double* cost, const std::array<std::optional<double>, 4>* held) const {
-  Eigen::ArrayXd e3, e6;
-  Exponentials(a3, a6, &e3, &e6);
-  // h = a u + b v per point with u = (1, e3) on (b1, b2) and v = (1, e6) on (b4, b5) per spool
-  // reading: H^T H is assembled from its three 2x2 blocks.
-  Eigen::Matrix2d uu = Eigen::Matrix2d::Zero(), uv = Eigen::Matrix2d::Zero(), vv = Eigen::Matrix2d::Zero();
-  Eigen::Vector2d ut = Eigen::Vector2d::Zero(), vt = Eigen::Vector2d::Zero();
-  double tt = 0.0;
-  for (std::size_t k = 0; k < moments_.size(); ++k) {
-    const SpoolMoments& m = moments_[k];
-    const Eigen::Vector2d u(1.0, e3[k]), v(1.0, e6[k]);
-    uu.noalias() += m.aa * u * u.transpose();
-    uv.noalias() += m.ab * u * v.transpose();
-    vv.noalias() += m.bb * v * v.transpose();
-    ut += m.at * u;
-    vt += m.bt * v;
-    tt += m.tt;
-  }
   Eigen::Matrix4d hth;
-  hth << uu, uv, uv.transpose(), vv;
   Eigen::Vector4d htt;
-  htt << ut, vt;
+  double tt = 0.0;
+  if (per_point_) {
+    // h_n = (a, a e3, b, b e6) of each point, t_n its target.
+    LaneSums<4> sums;
+    ForEachPoint(a3, a6, [&](int lane, std::size_t n, double, double e3, double e6) {
+      const Terms terms = PointTerms(n);
+      const double h[4] = {terms.a, terms.a * e3, terms.b, terms.b * e6};
+      sums.Add(lane, h, terms.t, 1.0, terms.t * terms.t);
+    });
+    sums.Finish(&hth, &htt, &tt);
+  } else {
+    Eigen::ArrayXd e3, e6;
+    Exponentials(a3, a6, &e3, &e6);
+    // h = a u + b v per point with u = (1, e3) on (b1, b2) and v = (1, e6) on (b4, b5) per
+    // spool reading: H^T H is assembled from its three 2x2 blocks.
+    Eigen::Matrix2d uu = Eigen::Matrix2d::Zero(), uv = Eigen::Matrix2d::Zero(), vv = Eigen::Matrix2d::Zero();
+    Eigen::Vector2d ut = Eigen::Vector2d::Zero(), vt = Eigen::Vector2d::Zero();
+    for (std::size_t k = 0; k < moments_.size(); ++k) {
+      const SpoolMoments& m = moments_[k];
+      const Eigen::Vector2d u(1.0, e3[k]), v(1.0, e6[k]);
+      uu.noalias() += m.aa * u * u.transpose();
+      uv.noalias() += m.ab * u * v.transpose();
+      vv.noalias() += m.bb * v * v.transpose();
+      ut += m.at * u;
+      vt += m.bt * v;
+      tt += m.tt;
+    }
+    hth << uu, uv, uv.transpose(), vv;
+    htt << ut, vt;
+  }
   Eigen::Vector4d beta;
   if (held == nullptr) {
     beta = hth.ldlt().solve(htt);
@@ -203,26 +241,25 @@ std::array<double, 6> ScaledOrificeProblem::ProjectLinear(
 
 NormalEquations ScaledOrificeProblem::Evaluate(const std::array<double, 6>& p,
                                                const ceres::LossFunction* loss) const {
-  Eigen::ArrayXd e3, e6;
-  Exponentials(p[2], p[5], &e3, &e6);
   LaneSums<6> sums;
-  auto point = [&](int lane, std::size_t n) {
-    const std::uint32_t k = spool_[n];
+  auto point = [&](int lane, std::size_t n, double xi, double e3, double e6) {
     const Terms terms = PointTerms(n);
-    const double a = terms.a, b = terms.b, xi = spool_xi_[k];
+    const double a = terms.a, b = terms.b;
     // Jacobian row dr/dp (see the header); r = s Q~_model - t, eq 3.8 scaled.
-    const double j[6] = {a, a * e3[k], p[1] * xi * a * e3[k], b, b * e6[k], p[4] * xi * b * e6[k]};
+    const double j[6] = {a, a * e3, p[1] * xi * a * e3, b, b * e6, p[4] * xi * b * e6};
     const double r = p[0] * j[0] + p[1] * j[1] + p[3] * j[3] + p[4] * j[4] - terms.t;
-    double rho[3];
-    loss->Evaluate(r * r, rho);
+    double rho[3] = {r * r, 1.0, 0.0};  // squared loss
+    if (loss != nullptr) loss->Evaluate(r * r, rho);
     sums.Add(lane, j, r, rho[1], rho[0]);
   };
   NormalEquations result;
-  if (loss != nullptr) {
-    ForEachPoint(point);
+  if (loss != nullptr || per_point_) {
+    ForEachPoint(p[2], p[5], point);
     sums.Finish(&result.jtj, &result.jtr, &result.cost);
     return result;
   }
+  Eigen::ArrayXd e3, e6;
+  Exponentials(p[2], p[5], &e3, &e6);
   // Squared loss: per spool reading, J_n = a_n u + b_n v and r_n = A a_n + B b_n - t_n (see
   // SpoolMoments), u = (1, e3, b2 xi e3) on (b1, b2, a3) and v = (1, e6, b5 xi e6) on
   // (b4, b5, a6): J^T J from its three 3x3 blocks.
@@ -248,30 +285,22 @@ NormalEquations ScaledOrificeProblem::Evaluate(const std::array<double, 6>& p,
 }
 
 std::vector<double> ScaledOrificeProblem::Residuals(const std::array<double, 6>& p) const {
-  Eigen::ArrayXd e3, e6;
-  Exponentials(p[2], p[5], &e3, &e6);
   std::vector<double> r(size());
-  for (std::size_t n = 0; n < r.size(); ++n) {
-    const std::uint32_t k = spool_[n];
+  ForEachPoint(p[2], p[5], [&](int, std::size_t n, double, double e3, double e6) {
     const Terms terms = PointTerms(n);
-    r[n] = (p[0] + p[1] * e3[k]) * terms.a + (p[3] + p[4] * e6[k]) * terms.b - terms.t;  // as Evaluate
-  }
+    r[n] = (p[0] + p[1] * e3) * terms.a + (p[3] + p[4] * e6) * terms.b - terms.t;  // as Evaluate
+  });
   return r;
 }
 
 void ScaledOrificeProblem::Predict(const std::array<double, 6>& p, std::vector<double>* q) const {
-  Eigen::ArrayXd e3, e6;
-  Exponentials(p[2], p[5], &e3, &e6);
   q->resize(size());
-  for (std::size_t n = 0; n < q->size(); ++n) {
-    const std::size_t i = n * stride_;
-    const std::uint32_t k = spool_[n];
-    const double xi = spool_xi_[k];
-    const double pi = dp_Pa_[i] / scales_.dp_Pa;
+  ForEachPoint(p[2], p[5], [&](int, std::size_t n, double xi, double e3, double e6) {
+    const double pi = dp_Pa_[n * stride_] / scales_.dp_Pa;
     // eq 3.8 in the scaled units of the file comment.
-    const double q_scaled = ((p[0] + p[1] * e3[k]) * pi + p[3] + p[4] * e6[k]) * xi * std::sqrt(pi);
+    const double q_scaled = ((p[0] + p[1] * e3) * pi + p[3] + p[4] * e6) * xi * std::sqrt(pi);
     (*q)[n] = scales_.q_m3_per_s * q_scaled;
-  }
+  });
 }
 
 }  // namespace valvemap

@@ -61,10 +61,12 @@ class ScaledOrificeProblem {
                        std::span<const double> q_m3_per_s, std::span<const double> weight,
                        Weighting weighting, const OrificeScales& scales, std::size_t stride = 1);
 
-  std::size_t size() const { return spool_.size(); }
+  std::size_t size() const { return size_; }
   // Spool readings with their own sums (the distinct readings; past 65536 of them, runs of
-  // equal consecutive readings): the cost of one squared-loss evaluation or projection.
-  std::size_t spool_readings() const { return spool_xi_.size(); }
+  // equal consecutive readings): the cost of one squared-loss evaluation or projection. Where
+  // that would leave more than 3/4 of the points (a spool that moves sample to sample), no
+  // sums are kept and every pass visits the points: size().
+  std::size_t spool_readings() const { return per_point_ ? size_ : spool_xi_.size(); }
 
   // Variable projection: for scaled exponents (a3, a6) the (b1, b2, b4, b5) minimising sum r^2
   // (4x4 normal equations, LDLT); returns the full parameter vector and writes the cost.
@@ -90,9 +92,12 @@ class ScaledOrificeProblem {
   // repeats its value; a grid has one per position), gathered per point: exact, and it spares
   // most of the exponentials on rig data.
   void Exponentials(double a3, double a6, Eigen::ArrayXd* e3, Eigen::ArrayXd* e6) const;
-  // visit(lane, n) for every point, in groups of kLanes consecutive points (lane = n mod 4).
+  // visit(lane, n, xi, e3, e6) for every point n in order (lane = n mod 4, for LaneSums) with
+  // its scaled spool reading xi and e3 = e^{a3 xi}, e6 = e^{a6 xi}: from the distinct
+  // readings, or (per_point_) computed a block of points at a time, vectorised, with no
+  // buffer the size of the data.
   template <typename Visit>
-  void ForEachPoint(Visit&& visit) const;
+  void ForEachPoint(double a3, double a6, Visit&& visit) const;
 
   // Point n's terms of the residual r_n = A a + B b - t: a = s u pi, b = s u (u = xi sqrt(pi)),
   // target t, factor s; computed from the viewed data when needed (storing them would cost
@@ -104,6 +109,8 @@ class ScaledOrificeProblem {
 
   std::span<const double> x_m_, dp_Pa_, q_m3_per_s_, weight_;
   std::size_t stride_ = 1;
+  std::size_t size_ = 0;
+  bool per_point_ = false;  // no sums per spool reading: spool_, spool_xi_, moments_ empty
   bool relative_ = true;
   OrificeScales scales_;
   std::vector<std::uint32_t> spool_;  // per point, the index of its distinct spool reading

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <random>
 #include <string>
@@ -58,6 +59,24 @@ inline FlowPoints MakeSyntheticSamples(const SyntheticFlowOptions& o, std::size_
   const std::size_t grid = o.x_m.size() * o.dp_Pa.size();
   for (std::size_t i = 0; i < n; ++i) {
     const double x = o.x_m[(i % grid) / o.dp_Pa.size()];
+    const double dp = o.dp_Pa[i % o.dp_Pa.size()];
+    points.AddSample(x, dp, NoisyFlow(o, x, dp, rng));
+  }
+  return points;
+}
+
+// n samples with the spool moving continuously, so no two x readings repeat: x sweeps the
+// grid's x range as a triangle wave of 1000 samples a period, stepped by an irrational fraction
+// of a sample so the sweeps interleave, and dP cycles over the grid's pressures.
+inline FlowPoints MakeContinuousSamples(const SyntheticFlowOptions& o, std::size_t n) {
+  std::mt19937_64 rng(o.seed);
+  FlowPoints points;
+  points.Reserve(n);
+  const double x_low = o.x_m.front(), x_high = o.x_m.back();
+  const double golden = 0.6180339887498949;  // sweep offset per period, in periods
+  for (std::size_t i = 0; i < n; ++i) {
+    const double phase = std::fmod(static_cast<double>(i) / 1000.0 * (1.0 + golden / 1000.0), 1.0);
+    const double x = x_low + (x_high - x_low) * (phase < 0.5 ? 2.0 * phase : 2.0 - 2.0 * phase);
     const double dp = o.dp_Pa[i % o.dp_Pa.size()];
     points.AddSample(x, dp, NoisyFlow(o, x, dp, rng));
   }
