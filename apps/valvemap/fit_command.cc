@@ -180,6 +180,10 @@ int RunMapFit(const MapFitCommandOptions& command, std::ostream& out) {
               << FlowPath(**edge) << " with it open (meter spikes through zero, or a reversed flow) dropped "
               << "(counted above as Q = 0)\n";
   }
+  // The points hold what the fit needs: the recordings' columns go before it (a third of the
+  // peak memory on 1e6 samples).
+  recordings->clear();
+  recordings->shrink_to_fit();
   Expected<OrificeFit> fit = FitModifiedOrifice(points, fit_options);
   if (!fit) return cli::ReportError(kTool, fit.error());
   if (fit->resolution.kind != ResolutionKind::kNone) {

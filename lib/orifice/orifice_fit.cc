@@ -330,10 +330,14 @@ OrificeFit FitOnce(const FlowPoints& points, const OrificeFitOptions& options,
   const ScaledOrificeProblem subsample(points.x_m, points.dp_Pa, points.q_m3_per_s, weight,
                                        options.weighting, fit.scales, stride);
   // Each simplex evaluation costs O(distinct spool readings) (sufficient statistics): on a grid
-  // or on window means that is every point; on data whose x wanders sample to sample, the
-  // subsample bounds it.
-  const ScaledOrificeProblem& simplex_problem =
-      problem.spool_readings() <= options.simplex_points ? problem : subsample;
+  // or on window means that is every point; on data whose x wanders sample to sample, every
+  // point binned finely in x bounds it, and Ceres then refines on the exact points.
+  std::optional<ScaledOrificeProblem> binned;
+  if (problem.spool_readings() > options.simplex_points) {
+    binned = ScaledOrificeProblem::Binned(points.x_m, points.dp_Pa, points.q_m3_per_s, weight, options.weighting,
+                                          fit.scales, options.simplex_points);
+  }
+  const ScaledOrificeProblem& simplex_problem = binned ? *binned : problem;
   fit.simplex_points = simplex_problem.size();
   fit.groups = GroupSpoolPositions(points.x_m, options.spool_group_tolerance_m);
   fit.curve_route = FitCurveFitRoute(points, fit.groups);

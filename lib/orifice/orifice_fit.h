@@ -8,8 +8,9 @@
 //  2. Downhill simplex (NLopt LN_NELDERMEAD, explicit xtol/ftol/maxeval) over the two scaled
 //     exponents (a3, a6), the four linear coefficients solved exactly for each trial (variable
 //     projection), on every point when they hold at most `simplex_points` distinct spool
-//     readings (an evaluation then costs O(readings), scaled_orifice_problem.h), else on a
-//     deterministic stride subsample of `simplex_points` points.
+//     readings (an evaluation then costs O(readings), scaled_orifice_problem.h), else on
+//     every point with x binned into `simplex_points` equal bins (ScaledOrificeProblem::Binned:
+//     an approximation for the start only; stage 3 works on the exact points).
 //  3. Ceres Levenberg-Marquardt over all six scaled parameters on every point, with the exact
 //     analytic Jacobian. The data enter Ceres through one fused pass per evaluation that forms
 //     J^T J, J^T r and the cost (an equivalent 7-residual problem with the same normal
@@ -71,7 +72,7 @@ struct OrificeFitOptions {
   OrificeBranch branch = OrificeBranch::kPositive;   // recorded in the model
   double spool_group_tolerance_m = 1e-5;             // spool positions closer are one position
   std::size_t simplex_points = 4096;  // simplex on all points up to this many distinct x, else
-                                      // on a subsample of this many points
+                                      // on all points binned into this many bins of x
   double density_kg_per_m3 = thesis::kOilDensity_kg_per_m3;  // turbulent baseline (eq 3.2)
   HeldCoefficients fixed;  // held coefficients (finite; at least one coefficient stays free)
 

@@ -80,8 +80,48 @@ ScaledOrificeProblem::ScaledOrificeProblem(std::span<const double> x_m,
     spool_xi_ = {};
     return;
   }
-  moments_.resize(spool_xi_.size());
-  for (std::size_t k = 0; k < n; ++k) {
+  AccumulateMoments();
+}
+
+ScaledOrificeProblem ScaledOrificeProblem::Binned(std::span<const double> x_m, std::span<const double> dp_Pa,
+                                                  std::span<const double> q_m3_per_s,
+                                                  std::span<const double> weight, Weighting weighting,
+                                                  const OrificeScales& scales, std::size_t bins) {
+  VALVEMAP_CHECK(bins >= 1 && !x_m.empty() && dp_Pa.size() == x_m.size() && q_m3_per_s.size() == x_m.size() &&
+                 weight.size() == x_m.size());
+  ScaledOrificeProblem problem;
+  problem.x_m_ = x_m;
+  problem.dp_Pa_ = dp_Pa;
+  problem.q_m3_per_s_ = q_m3_per_s;
+  problem.weight_ = weight;
+  problem.relative_ = weighting == Weighting::kRelative;
+  problem.scales_ = scales;
+  problem.size_ = x_m.size();
+  const auto [low, high] = std::minmax_element(x_m.begin(), x_m.end());
+  const double xi_low = *low / scales.x_m, width = (*high - *low) / scales.x_m / static_cast<double>(bins);
+  std::vector<double> xi_sum(bins, 0.0);
+  std::vector<std::size_t> count(bins, 0);
+  problem.spool_.resize(x_m.size());
+  for (std::size_t k = 0; k < x_m.size(); ++k) {
+    const double xi = x_m[k] / scales.x_m;
+    const double position = width > 0.0 ? (xi - xi_low) / width : 0.0;
+    const auto bin = std::min(bins - 1, static_cast<std::size_t>(position));
+    problem.spool_[k] = static_cast<std::uint32_t>(bin);
+    xi_sum[bin] += xi;
+    ++count[bin];
+  }
+  problem.spool_xi_.resize(bins);
+  for (std::size_t b = 0; b < bins; ++b) {
+    // An empty bin has zero sums: its xi only has to be finite.
+    problem.spool_xi_[b] = count[b] > 0 ? xi_sum[b] / static_cast<double>(count[b]) : xi_low + width * static_cast<double>(b);
+  }
+  problem.AccumulateMoments();
+  return problem;
+}
+
+void ScaledOrificeProblem::AccumulateMoments() {
+  moments_.assign(spool_xi_.size(), SpoolMoments{});
+  for (std::size_t k = 0; k < size_; ++k) {
     const Terms p = PointTerms(k);
     SpoolMoments& m = moments_[spool_[k]];
     m.aa += p.a * p.a;
@@ -180,6 +220,35 @@ void ScaledOrificeProblem::ForEachPoint(double a3, double a6, Visit&& visit) con
   }
 }
 
+template <typename Visit>
+void ScaledOrificeProblem::ForEachBlock(double a3, double a6, Visit&& visit) const {
+  const std::size_t n = size();
+  PointBlock block;
+  BlockArray pi, q, w;
+  for (std::size_t begin = 0; begin < n; begin += kBlock) {
+    const auto count = static_cast<Eigen::Index>(std::min<std::size_t>(kBlock, n - begin));
+    for (Eigen::Index j = 0; j < count; ++j) {
+      const std::size_t i = (begin + static_cast<std::size_t>(j)) * stride_;
+      block.xi[j] = x_m_[i] / scales_.x_m;
+      pi[j] = dp_Pa_[i] / scales_.dp_Pa;
+      q[j] = q_m3_per_s_[i] / scales_.q_m3_per_s;
+      w[j] = weight_[i];
+    }
+    block.xi.tail(kBlock - count).setZero();
+    pi.tail(kBlock - count).setZero();
+    q.tail(kBlock - count).setOnes();
+    w.tail(kBlock - count).setZero();
+    // As PointTerms.
+    const BlockArray s = relative_ ? BlockArray(w / q) : w;
+    block.b = s * block.xi * pi.sqrt();
+    block.a = block.b * pi;
+    block.t = relative_ ? w : BlockArray(w * q);
+    block.e3 = (a3 * block.xi).exp();
+    block.e6 = (a6 * block.xi).exp();
+    visit(count, block);
+  }
+}
+
 std::array<double, 6> ScaledOrificeProblem::ProjectLinear(
     double a3, double a6, double* cost, const std::array<std::optional<double>, 4>* held) const {
   Eigen::Matrix4d hth;
@@ -187,13 +256,18 @@ std::array<double, 6> ScaledOrificeProblem::ProjectLinear(
   double tt = 0.0;
   if (per_point_) {
     // h_n = (a, a e3, b, b e6) of each point, t_n its target.
-    LaneSums<4> sums;
-    ForEachPoint(a3, a6, [&](int lane, std::size_t n, double, double e3, double e6) {
-      const Terms terms = PointTerms(n);
-      const double h[4] = {terms.a, terms.a * e3, terms.b, terms.b * e6};
-      sums.Add(lane, h, terms.t, 1.0, terms.t * terms.t);
+    hth.setZero();
+    htt.setZero();
+    Eigen::Matrix<double, kBlock, 4> h;
+    ForEachBlock(a3, a6, [&](Eigen::Index, const PointBlock& k) {
+      h.col(0) = k.a.matrix();
+      h.col(1) = (k.a * k.e3).matrix();
+      h.col(2) = k.b.matrix();
+      h.col(3) = (k.b * k.e6).matrix();
+      hth.noalias() += h.transpose() * h;
+      htt.noalias() += h.transpose() * k.t.matrix();
+      tt += k.t.square().sum();
     });
-    sums.Finish(&hth, &htt, &tt);
   } else {
     Eigen::ArrayXd e3, e6;
     Exponentials(a3, a6, &e3, &e6);
@@ -253,7 +327,37 @@ NormalEquations ScaledOrificeProblem::Evaluate(const std::array<double, 6>& p,
     sums.Add(lane, j, r, rho[1], rho[0]);
   };
   NormalEquations result;
-  if (loss != nullptr || per_point_) {
+  if (per_point_) {
+    // The same rows a block at a time: J^T W J and J^T W r as matrix products.
+    Eigen::Matrix<double, kBlock, 6> j;
+    BlockArray r, w = BlockArray::Ones();
+    ForEachBlock(p[2], p[5], [&](Eigen::Index count, const PointBlock& k) {
+      j.col(0) = k.a.matrix();
+      j.col(1) = (k.a * k.e3).matrix();
+      j.col(2) = (p[1] * k.xi * k.a * k.e3).matrix();
+      j.col(3) = k.b.matrix();
+      j.col(4) = (k.b * k.e6).matrix();
+      j.col(5) = (p[4] * k.xi * k.b * k.e6).matrix();
+      r = p[0] * k.a + p[1] * k.a * k.e3 + p[3] * k.b + p[4] * k.b * k.e6 - k.t;
+      if (loss == nullptr) {
+        result.cost += r.square().sum();  // padding: r = 0
+        result.jtj.noalias() += j.transpose() * j;
+        result.jtr.noalias() += j.transpose() * r.matrix();
+        return;
+      }
+      w.setZero();
+      for (Eigen::Index i = 0; i < count; ++i) {
+        double rho[3];
+        loss->Evaluate(r[i] * r[i], rho);
+        result.cost += rho[0];
+        w[i] = rho[1];
+      }
+      result.jtj.noalias() += j.transpose() * w.matrix().asDiagonal() * j;
+      result.jtr.noalias() += j.transpose() * (w * r).matrix();
+    });
+    return result;
+  }
+  if (loss != nullptr) {
     ForEachPoint(p[2], p[5], point);
     sums.Finish(&result.jtj, &result.jtr, &result.cost);
     return result;

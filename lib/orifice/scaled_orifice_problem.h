@@ -61,6 +61,14 @@ class ScaledOrificeProblem {
                        std::span<const double> q_m3_per_s, std::span<const double> weight,
                        Weighting weighting, const OrificeScales& scales, std::size_t stride = 1);
 
+  // Every point, its spool reading rounded into one of `bins` equal bins of xi over the data's
+  // range, each bin's sums at the mean xi of its points: a squared-loss pass then costs
+  // O(bins) on any data. An approximation (e^{a xi} taken at the bin mean: relative error
+  // below (a h)^2 / 8 for bin width h), for the simplex's start only.
+  static ScaledOrificeProblem Binned(std::span<const double> x_m, std::span<const double> dp_Pa,
+                                     std::span<const double> q_m3_per_s, std::span<const double> weight,
+                                     Weighting weighting, const OrificeScales& scales, std::size_t bins);
+
   std::size_t size() const { return size_; }
   // Spool readings with their own sums (the distinct readings; past 65536 of them, runs of
   // equal consecutive readings): the cost of one squared-loss evaluation or projection. Where
@@ -98,6 +106,16 @@ class ScaledOrificeProblem {
   // buffer the size of the data.
   template <typename Visit>
   void ForEachPoint(double a3, double a6, Visit&& visit) const;
+  // Per point (per_point_), kBlock points at a time with their terms (PointTerms) and
+  // exponentials as arrays, so a pass is a few vectorised array operations and one small
+  // matrix product per block; the last block is padded with points of weight 0 (all terms 0).
+  static constexpr Eigen::Index kBlock = 256;
+  using BlockArray = Eigen::Array<double, kBlock, 1>;
+  struct PointBlock {
+    BlockArray xi, a, b, t, e3, e6;
+  };
+  template <typename Visit>
+  void ForEachBlock(double a3, double a6, Visit&& visit) const;  // visit(count, block)
 
   // Point n's terms of the residual r_n = A a + B b - t: a = s u pi, b = s u (u = xi sqrt(pi)),
   // target t, factor s; computed from the viewed data when needed (storing them would cost
@@ -110,6 +128,8 @@ class ScaledOrificeProblem {
   std::span<const double> x_m_, dp_Pa_, q_m3_per_s_, weight_;
   std::size_t stride_ = 1;
   std::size_t size_ = 0;
+  ScaledOrificeProblem() = default;
+  void AccumulateMoments();
   bool per_point_ = false;  // no sums per spool reading: spool_, spool_xi_, moments_ empty
   bool relative_ = true;
   OrificeScales scales_;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "base/error.h"
 
@@ -31,18 +32,26 @@ double ResidualVarianceInflation(const std::vector<std::span<const double>>& res
     shortest = shortest == 0 ? r.size() : std::min(shortest, r.size());
   }
   if (total < 4.0 || shortest < 4) return 1.0;
-  // Each record's autocorrelation about its own mean, pooled with weight N_record.
+  // Each record's autocorrelation about its own mean, pooled with weight N_record; the means
+  // and lag-0 sums once, as every lag needs them.
+  std::vector<double> means, c0s;
+  for (const auto& r : residuals) {
+    double mean = 0.0;
+    for (double e : r) mean += e;
+    mean /= static_cast<double>(r.size());
+    double c0 = 0.0;
+    for (double e : r) c0 += (e - mean) * (e - mean);
+    means.push_back(mean);
+    c0s.push_back(c0);
+  }
   auto pooled = [&](std::size_t lag) {
     double sum = 0.0;
-    for (const auto& r : residuals) {
-      const double n = static_cast<double>(r.size());
-      double mean = 0.0;
-      for (double e : r) mean += e;
-      mean /= n;
-      double c0 = 0.0, ck = 0.0;
-      for (std::size_t i = 0; i < r.size(); ++i) c0 += (r[i] - mean) * (r[i] - mean);
+    for (std::size_t run = 0; run < residuals.size(); ++run) {
+      const std::span<const double> r = residuals[run];
+      const double mean = means[run];
+      double ck = 0.0;
       for (std::size_t i = lag; i < r.size(); ++i) ck += (r[i] - mean) * (r[i - lag] - mean);
-      if (c0 > 0.0) sum += n * ck / c0;
+      if (c0s[run] > 0.0) sum += static_cast<double>(r.size()) * ck / c0s[run];
     }
     return sum / total;
   };

@@ -91,7 +91,7 @@ namespace {
 // The recursion with fixed-size matrices for the orders the stage models have (N > 0), or
 // dynamic ones (N = Eigen::Dynamic): fixed sizes make the 1e5-sample fits several times faster.
 template <int N>
-void Propagate(const DiscreteSystem& system, std::span<const double> u, double rest, std::vector<double>& y) {
+void Propagate(const DiscreteSystem& system, std::span<const double> u, double rest, std::span<double> y) {
   using Vector = Eigen::Matrix<double, N, 1>;
   const Eigen::Matrix<double, N, N> phi = system.phi;
   const Vector late = system.gamma_late, early = system.gamma_early;
@@ -113,7 +113,14 @@ void Propagate(const DiscreteSystem& system, std::span<const double> u, double r
 std::vector<double> SimulateResponse(const DiscreteSystem& system, std::span<const double> u,
                                      std::optional<double> rest_input) {
   std::vector<double> y(u.size());
-  if (u.empty()) return y;
+  SimulateResponse(system, u, y, rest_input);
+  return y;
+}
+
+void SimulateResponse(const DiscreteSystem& system, std::span<const double> u, std::span<double> y,
+                      std::optional<double> rest_input) {
+  VALVEMAP_CHECK(y.size() == u.size());
+  if (u.empty()) return;
   const double rest = rest_input.value_or(u[0]);
   switch (system.phi.rows()) {
     case 0: {  // static gain
@@ -129,7 +136,6 @@ std::vector<double> SimulateResponse(const DiscreteSystem& system, std::span<con
     case 4: Propagate<4>(system, u, rest, y); break;
     default: Propagate<Eigen::Dynamic>(system, u, rest, y); break;
   }
-  return y;
 }
 
 std::vector<double> SimulateResponse(const TransferFunction& g, std::span<const double> u,

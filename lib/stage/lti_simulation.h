@@ -41,5 +41,9 @@ std::vector<double> SimulateResponse(const TransferFunction& g, std::span<const 
                                      std::optional<double> rest_input = std::nullopt);
 std::vector<double> SimulateResponse(const DiscreteSystem& system, std::span<const double> u,
                                      std::optional<double> rest_input = std::nullopt);
+// The same written into `y` (caller-owned, y.size() == u.size()), for fits that simulate
+// thousands of times: no allocation per simulation.
+void SimulateResponse(const DiscreteSystem& system, std::span<const double> u, std::span<double> y,
+                      std::optional<double> rest_input = std::nullopt);
 
 }  // namespace valvemap

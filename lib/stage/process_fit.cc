@@ -1,6 +1,5 @@
 #include "stage/process_fit.h"
 
-#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -25,7 +24,11 @@ struct FirstOrderStart {
 };
 
 // Best first-order-plus-dead-time start on a log grid of time constants and a grid of delays,
-// over every record at once: one gain, an offset per record (linear least squares).
+// over every record at once: one gain, an offset per record (linear least squares). For a grid
+// point with unit-gain response s, that least-squares problem has a closed form: the gain is
+// sum (s - s_r)(y - y_r) / sum (s - s_r)^2 over all samples, s_r and y_r the means of record r,
+// its offset y_r - gain s_r, and the cost sum (y - y_r)^2 - gain sum (s - s_r)(y - y_r)
+// (without offsets the same with the means 0). Each response is simulated into one buffer.
 FirstOrderStart GridStart(const std::vector<ResponseRecord>& records, bool offset) {
   const ResponseRecord& first = records.front();
   const double duration = first.ts_s * static_cast<double>(first.u.size());
@@ -33,33 +36,40 @@ FirstOrderStart GridStart(const std::vector<ResponseRecord>& records, bool offse
   const int delays = 11;
   const double tau_low = first.ts_s / 2.0, tau_high = duration / 2.0;
   const double delay_high = std::min(duration / 10.0, 20.0 * first.ts_s);
-  Eigen::Index n = 0;
-  for (const ResponseRecord& record : records) n += static_cast<Eigen::Index>(record.y.size());
-  const auto offsets = static_cast<Eigen::Index>(offset ? records.size() : 0);
-  Eigen::VectorXd y(n);
-  Eigen::MatrixXd design = Eigen::MatrixXd::Zero(n, 1 + offsets);
-  for (Eigen::Index row = 0, run = 0; run < static_cast<Eigen::Index>(records.size()); ++run) {
-    for (double value : records[static_cast<std::size_t>(run)].y) {
-      y(row) = value;
-      if (offset) design(row, 1 + run) = 1.0;
-      ++row;
-    }
+  std::size_t longest = 0;
+  std::vector<double> y_mean(records.size(), 0.0);
+  double yy = 0.0;  // sum (y - y_r)^2 over every record
+  for (std::size_t run = 0; run < records.size(); ++run) {
+    const std::vector<double>& y = records[run].y;
+    longest = std::max(longest, y.size());
+    if (offset) y_mean[run] = std::accumulate(y.begin(), y.end(), 0.0) / static_cast<double>(y.size());
+    for (double value : y) yy += (value - y_mean[run]) * (value - y_mean[run]);
   }
+  std::vector<double> response(longest);
+  std::vector<double> s_mean(records.size(), 0.0);
   FirstOrderStart best;
   best.cost = std::numeric_limits<double>::infinity();
   for (int i = 0; i < taus; ++i) {
     const double tau = tau_low * std::pow(tau_high / tau_low, i / (taus - 1.0));
     for (int j = 0; j < delays; ++j) {
       const double delay = delay_high * j / (delays - 1.0);
-      Eigen::Index row = 0;
-      for (const ResponseRecord& record : records) {
-        for (double value : SimulateResponse({{1.0}, {tau, 1.0}}, record.u, record.ts_s, delay)) design(row++, 0) = value;
+      double ss = 0.0, sy = 0.0;
+      for (std::size_t run = 0; run < records.size(); ++run) {
+        const ResponseRecord& record = records[run];
+        const std::span<double> s(response.data(), record.u.size());
+        SimulateResponse(DiscretiseZoh({{1.0}, {tau, 1.0}}, record.ts_s, delay), record.u, s);
+        if (offset) s_mean[run] = std::accumulate(s.begin(), s.end(), 0.0) / static_cast<double>(s.size());
+        for (std::size_t k = 0; k < s.size(); ++k) {
+          const double centred = s[k] - s_mean[run];
+          ss += centred * centred;
+          sy += centred * (record.y[k] - y_mean[run]);
+        }
       }
-      const Eigen::VectorXd coefficients = design.colPivHouseholderQr().solve(y);
-      const double cost = (design * coefficients - y).squaredNorm();
+      const double gain = ss > 0.0 ? sy / ss : 0.0;
+      const double cost = yy - gain * sy;
       if (cost < best.cost) {
-        best = {coefficients(0), tau, delay, std::vector<double>(records.size(), 0.0), cost};
-        for (Eigen::Index r = 0; r < offsets; ++r) best.offsets[static_cast<std::size_t>(r)] = coefficients(1 + r);
+        best = {gain, tau, delay, std::vector<double>(records.size(), 0.0), cost};
+        for (std::size_t run = 0; run < records.size(); ++run) best.offsets[run] = y_mean[run] - gain * s_mean[run];
       }
     }
   }

@@ -27,6 +27,27 @@ std::vector<double> Simulated(const ResponseRecord& record, const LtiResponse& r
   return simulated;
 }
 
+// Simulated minus measured into `residuals` (record.y.size() values): every solver evaluation
+// simulates the whole record, so the response from rest is written in place, not allocated.
+// False when a residual is not finite.
+bool SimulatedResiduals(const ResponseRecord& record, const LtiResponse& response, bool initial_state,
+                        std::span<double> residuals) {
+  if (initial_state) {
+    const std::vector<double> simulated = Simulated(record, response, true);
+    std::copy(simulated.begin(), simulated.end(), residuals.begin());
+  } else {
+    SimulateResponse(DiscretiseZoh(response.g, record.ts_s, std::max(response.delay_s, 0.0)), record.u, residuals,
+                     record.rest_input);
+    for (double& value : residuals) value += response.offset;  // as SimulateRecord
+  }
+  bool finite = true;
+  for (std::size_t k = 0; k < residuals.size(); ++k) {
+    residuals[k] -= record.y[k];
+    finite = finite && std::isfinite(residuals[k]);
+  }
+  return finite;
+}
+
 // Residuals y_sim - y of one record as a function of the parameters it depends on.
 class RecordResidual {
  public:
@@ -39,12 +60,8 @@ class RecordResidual {
   bool operator()(double const* const* blocks, double* residuals) const {
     std::vector<double> values = full_;
     for (std::size_t i = 0; i < indices_.size(); ++i) values[static_cast<std::size_t>(indices_[i])] = blocks[i][0];
-    const std::vector<double> simulated = Simulated(record_, model_(Clamped(values, parameters_), run_), initial_state_);
-    for (std::size_t k = 0; k < simulated.size(); ++k) {
-      residuals[k] = simulated[k] - record_.y[k];
-      if (!std::isfinite(residuals[k])) return false;
-    }
-    return true;
+    return SimulatedResiduals(record_, model_(Clamped(values, parameters_), run_), initial_state_,
+                              {residuals, record_.y.size()});
   }
 
  private:
@@ -64,15 +81,16 @@ std::vector<int> IndicesFor(const ResponseFitOptions& options, std::size_t run, 
   return all;
 }
 
+// `scratch` holds the residuals of the longest record (reused across evaluations).
 double SumOfSquares(const std::vector<ResponseRecord>& records, const std::vector<FitParameter>& parameters,
-                    const ResponseModel& model, std::span<const double> values, bool initial_state) {
+                    const ResponseModel& model, std::span<const double> values, bool initial_state,
+                    std::vector<double>& scratch) {
   double sum = 0.0;
   for (std::size_t run = 0; run < records.size(); ++run) {
-    const std::vector<double> simulated = Simulated(records[run], model(Clamped(values, parameters), run), initial_state);
-    for (std::size_t k = 0; k < simulated.size(); ++k) {
-      const double e = simulated[k] - records[run].y[k];
-      sum += e * e;
-    }
+    scratch.resize(std::max(scratch.size(), records[run].y.size()));
+    const std::span<double> residuals(scratch.data(), records[run].y.size());
+    SimulatedResiduals(records[run], model(Clamped(values, parameters), run), initial_state, residuals);
+    for (double e : residuals) sum += e * e;
   }
   return std::isfinite(sum) ? sum : std::numeric_limits<double>::max();
 }
@@ -105,12 +123,13 @@ void InitialiseGlobally(const std::vector<ResponseRecord>& records, const std::v
     const std::vector<std::size_t>* free;
     std::vector<double> values;
     bool initial_state;
-  } context{&records, &parameters, &model, &free, values, initial_state};
+    std::vector<double> scratch;
+  } context{&records, &parameters, &model, &free, values, initial_state, {}};
   optimiser.set_min_objective(
       [](const std::vector<double>& z, std::vector<double>&, void* data) {
         auto* c = static_cast<Context*>(data);
         for (std::size_t j = 0; j < c->free->size(); ++j) c->values[(*c->free)[j]] = z[j];
-        return SumOfSquares(*c->records, *c->parameters, *c->model, c->values, c->initial_state);
+        return SumOfSquares(*c->records, *c->parameters, *c->model, c->values, c->initial_state, c->scratch);
       },
       &context);
   double best = 0.0;

@@ -169,6 +169,54 @@ TEST(ScaledOrificeProblemTest, SumsPerSpoolReadingEqualThePointByPointPass) {
               kClosedFormCancellation * static_cast<double>(points.size()));
 }
 
+// Binning x for the simplex merges nothing that was distinct on a grid: with far more bins
+// than readings each bin holds one reading, at which its sums are taken, so the binned pass
+// is the exact one.
+TEST(ScaledOrificeProblemTest, BinnedPassOnAGridIsTheExactPass) {
+  SyntheticFlowOptions truth;
+  const FlowPoints points = MakeSyntheticSamples(truth, 5000);  // 14 readings
+  const std::vector<double> w(points.size(), 1.0);
+  const OrificeScales scales{0.28e-3, 6.9e6, 7e-4};
+  const ScaledOrificeProblem exact(points.x_m, points.dp_Pa, points.q_m3_per_s, w, Weighting::kRelative, scales);
+  const ScaledOrificeProblem binned = ScaledOrificeProblem::Binned(points.x_m, points.dp_Pa, points.q_m3_per_s, w,
+                                                                   Weighting::kRelative, scales, 4096);
+  const auto p = scales.ScaledFromSi(thesis::kOptimizedCoefficients);
+  const NormalEquations a = exact.Evaluate(p, nullptr), b = binned.Evaluate(p, nullptr);
+  // A bin's mean of equal readings is the reading to a round-off; sums in another order.
+  constexpr double kSumOrder = 1e-11;
+  EXPECT_TRUE(testing::IsNearRelative(b.cost, a.cost, kSumOrder, "cost"));
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_TRUE(testing::IsNearRelative(b.jtj(i, i), a.jtj(i, i), kSumOrder, "J^T J"));
+    // J^T r cancels: relative to sum |j r| <= sqrt(cost (J^T J)_ii) (Cauchy-Schwarz).
+    EXPECT_NEAR(b.jtr[i], a.jtr[i], kSumOrder * std::sqrt(a.cost * a.jtj(i, i)));
+  }
+}
+
+// A spool that moves sample to sample (every x distinct): the simplex runs on x binned into
+// simplex_points bins, Ceres on the exact points. The optimum is the one of the exact route
+// (simplex on every point, simplex_points above the sample count): binning moves the start
+// only. 20,000 samples.
+TEST(OrificeFitTest, BinnedSimplexReachesTheExactOptimum) {
+  SyntheticFlowOptions truth;
+  truth.spike_probability = 0.0;
+  const FlowPoints points = testing::MakeContinuousSamples(truth, 20000);
+  OrificeFitOptions binned_options;
+  binned_options.simplex_points = 1024;
+  OrificeFitOptions exact_options;
+  exact_options.simplex_points = 40000;
+  const auto binned = FitModifiedOrifice(points, binned_options);
+  const auto exact = FitModifiedOrifice(points, exact_options);
+  ASSERT_TRUE(binned && exact);
+  ASSERT_EQ(binned->status, FitStatus::kConverged);
+  ASSERT_EQ(exact->status, FitStatus::kConverged);
+  // Both Ceres solves stop on a relative cost change of 1e-12 at one optimum: the coefficients
+  // agree far inside their standard errors (~1e-3 relative here).
+  constexpr double kSameOptimum = 1e-6;
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_TRUE(testing::IsNearRelative(binned->model.c[i], exact->model.c[i], kSameOptimum, "C"));
+  }
+}
+
 TEST(OrificeFitTest, IsDeterministic) {
   const SyntheticFlowOptions truth;
   const FlowPoints points = MakeSyntheticSamples(truth, 5000);
