@@ -281,9 +281,13 @@ TEST(SysidFitCommandTest, UndeterminedTimeConstantIsAFailedCheckWithNoDocument) 
   std::ostringstream out;
   testing::CerrCapture errors;
   EXPECT_EQ(RunFit(options, out), 1);
-  EXPECT_EQ(errors.text(),
-            "sysid fit: check failed: the data do not determine every parameter: singular value ratio 0 < 1e-07 along "
-            "+1.00 tp1_s\n");
+  // The ratio is round-off (the response does not depend on tp1_s there: 0 or ~1e-9 by the
+  // path the solve took); the message around it is exact.
+  const std::string text = errors.text();
+  const std::string head = "sysid fit: check failed: the data do not determine every parameter: singular value ratio ";
+  const std::string tail = " < 1e-07 along +1.00 tp1_s\n";
+  ASSERT_TRUE(text.starts_with(head) && text.ends_with(tail)) << text;
+  EXPECT_LT(std::stod(text.substr(head.size(), text.size() - head.size() - tail.size())), 1e-7);
   EXPECT_EQ(out.str(), "");
   EXPECT_FALSE(std::filesystem::exists(document));
 }

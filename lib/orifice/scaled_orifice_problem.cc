@@ -205,19 +205,12 @@ void ScaledOrificeProblem::ForEachPoint(double a3, double a6, Visit&& visit) con
     }
     return;
   }
-  // A block of points small enough for the L1 cache; a multiple of kLanes so lanes stay n mod 4.
-  constexpr Eigen::Index kBlock = 256;
-  Eigen::Array<double, kBlock, 1> xi, e3, e6;
-  for (std::size_t begin = 0; begin < n; begin += kBlock) {
-    const auto count = static_cast<Eigen::Index>(std::min<std::size_t>(kBlock, n - begin));
-    for (Eigen::Index j = 0; j < count; ++j) xi[j] = x_m_[(begin + static_cast<std::size_t>(j)) * stride_] / scales_.x_m;
-    xi.tail(kBlock - count).setZero();
-    e3 = (a3 * xi).exp();
-    e6 = (a6 * xi).exp();
+  ForEachBlock(a3, a6, [&](std::size_t begin, Eigen::Index count, const PointBlock& k) {
     for (Eigen::Index j = 0; j < count; ++j) {
-      visit(static_cast<int>(j % kLanes), begin + static_cast<std::size_t>(j), xi[j], e3[j], e6[j]);
+      const std::size_t i = begin + static_cast<std::size_t>(j);
+      visit(static_cast<int>(i % kLanes), i, k.xi[j], k.e3[j], k.e6[j]);
     }
-  }
+  });
 }
 
 template <typename Visit>
@@ -245,7 +238,7 @@ void ScaledOrificeProblem::ForEachBlock(double a3, double a6, Visit&& visit) con
     block.t = relative_ ? w : BlockArray(w * q);
     block.e3 = (a3 * block.xi).exp();
     block.e6 = (a6 * block.xi).exp();
-    visit(count, block);
+    visit(begin, count, block);
   }
 }
 
@@ -259,7 +252,7 @@ std::array<double, 6> ScaledOrificeProblem::ProjectLinear(
     hth.setZero();
     htt.setZero();
     Eigen::Matrix<double, kBlock, 4> h;
-    ForEachBlock(a3, a6, [&](Eigen::Index, const PointBlock& k) {
+    ForEachBlock(a3, a6, [&](std::size_t, Eigen::Index, const PointBlock& k) {
       h.col(0) = k.a.matrix();
       h.col(1) = (k.a * k.e3).matrix();
       h.col(2) = k.b.matrix();
@@ -331,7 +324,7 @@ NormalEquations ScaledOrificeProblem::Evaluate(const std::array<double, 6>& p,
     // The same rows a block at a time: J^T W J and J^T W r as matrix products.
     Eigen::Matrix<double, kBlock, 6> j;
     BlockArray r, w = BlockArray::Ones();
-    ForEachBlock(p[2], p[5], [&](Eigen::Index count, const PointBlock& k) {
+    ForEachBlock(p[2], p[5], [&](std::size_t, Eigen::Index count, const PointBlock& k) {
       j.col(0) = k.a.matrix();
       j.col(1) = (k.a * k.e3).matrix();
       j.col(2) = (p[1] * k.xi * k.a * k.e3).matrix();

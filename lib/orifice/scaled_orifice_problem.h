@@ -115,7 +115,7 @@ class ScaledOrificeProblem {
     BlockArray xi, a, b, t, e3, e6;
   };
   template <typename Visit>
-  void ForEachBlock(double a3, double a6, Visit&& visit) const;  // visit(count, block)
+  void ForEachBlock(double a3, double a6, Visit&& visit) const;  // visit(begin, count, block)
 
   // Point n's terms of the residual r_n = A a + B b - t: a = s u pi, b = s u (u = xi sqrt(pi)),
   // target t, factor s; computed from the viewed data when needed (storing them would cost
