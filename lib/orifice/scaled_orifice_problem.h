@@ -61,10 +61,20 @@ class ScaledOrificeProblem {
                        std::span<const double> q_m3_per_s, std::span<const double> weight,
                        Weighting weighting, const OrificeScales& scales, std::size_t stride = 1);
 
-  std::size_t size() const { return spool_.size(); }
+  // Every point, its spool reading rounded into one of `bins` equal bins of xi over the data's
+  // range, each bin's sums at the mean xi of its points: a squared-loss pass then costs
+  // O(bins) on any data. An approximation (e^{a xi} taken at the bin mean: relative error
+  // below (a h)^2 / 8 for bin width h), for the simplex's start only.
+  static ScaledOrificeProblem Binned(std::span<const double> x_m, std::span<const double> dp_Pa,
+                                     std::span<const double> q_m3_per_s, std::span<const double> weight,
+                                     Weighting weighting, const OrificeScales& scales, std::size_t bins);
+
+  std::size_t size() const { return size_; }
   // Spool readings with their own sums (the distinct readings; past 65536 of them, runs of
-  // equal consecutive readings): the cost of one squared-loss evaluation or projection.
-  std::size_t spool_readings() const { return spool_xi_.size(); }
+  // equal consecutive readings): the cost of one squared-loss evaluation or projection. Where
+  // that would leave more than 3/4 of the points (a spool that moves sample to sample), no
+  // sums are kept and every pass visits the points: size().
+  std::size_t spool_readings() const { return per_point_ ? size_ : spool_xi_.size(); }
 
   // Variable projection: for scaled exponents (a3, a6) the (b1, b2, b4, b5) minimising sum r^2
   // (4x4 normal equations, LDLT); returns the full parameter vector and writes the cost.
@@ -90,9 +100,22 @@ class ScaledOrificeProblem {
   // repeats its value; a grid has one per position), gathered per point: exact, and it spares
   // most of the exponentials on rig data.
   void Exponentials(double a3, double a6, Eigen::ArrayXd* e3, Eigen::ArrayXd* e6) const;
-  // visit(lane, n) for every point, in groups of kLanes consecutive points (lane = n mod 4).
+  // visit(lane, n, xi, e3, e6) for every point n in order (lane = n mod 4, for LaneSums) with
+  // its scaled spool reading xi and e3 = e^{a3 xi}, e6 = e^{a6 xi}: from the distinct
+  // readings, or (per_point_) computed a block of points at a time, vectorised, with no
+  // buffer the size of the data.
   template <typename Visit>
-  void ForEachPoint(Visit&& visit) const;
+  void ForEachPoint(double a3, double a6, Visit&& visit) const;
+  // Per point (per_point_), kBlock points at a time with their terms (PointTerms) and
+  // exponentials as arrays, so a pass is a few vectorised array operations and one small
+  // matrix product per block; the last block is padded with points of weight 0 (all terms 0).
+  static constexpr Eigen::Index kBlock = 256;
+  using BlockArray = Eigen::Array<double, kBlock, 1>;
+  struct PointBlock {
+    BlockArray xi, a, b, t, e3, e6;
+  };
+  template <typename Visit>
+  void ForEachBlock(double a3, double a6, Visit&& visit) const;  // visit(begin, count, block)
 
   // Point n's terms of the residual r_n = A a + B b - t: a = s u pi, b = s u (u = xi sqrt(pi)),
   // target t, factor s; computed from the viewed data when needed (storing them would cost
@@ -104,6 +127,10 @@ class ScaledOrificeProblem {
 
   std::span<const double> x_m_, dp_Pa_, q_m3_per_s_, weight_;
   std::size_t stride_ = 1;
+  std::size_t size_ = 0;
+  ScaledOrificeProblem() = default;
+  void AccumulateMoments();
+  bool per_point_ = false;  // no sums per spool reading: spool_, spool_xi_, moments_ empty
   bool relative_ = true;
   OrificeScales scales_;
   std::vector<std::uint32_t> spool_;  // per point, the index of its distinct spool reading
