@@ -1,0 +1,42 @@
+/* A firmware as a developer would write it around the generated header (scripts/test --cross):
+ * the feedforward controller of thesis Ch. 5 built from the header's structs, one control period
+ * through it, and one online map update (runtime/map_update.h) on the meter-in map. Linked for a
+ * Cortex-M4F with no start files: `main` is the entry point, and the result goes to a volatile
+ * sink so the linker keeps every call. The arm's geometry is a placeholder (the header holds the
+ * valve, not the machine). */
+#include "valve_params.h"
+
+volatile vm_real vm_firmware_sink;
+volatile vm_status vm_firmware_status;
+
+int main(void) {
+  static vm_feedforward_controller controller;
+  static vm_feedforward_state state;
+  static vm_map_update_state adaptation;
+  static const vm_map_update_config adapt_config = {0.999f, 0.2f, 1.0f, 100.0f};
+  vm_feedforward_input input = {0.1f, 0.2f, 20e6f, 5e6f, 0.1e6f, 1e-3f, 0.1f};
+  vm_feedforward_output output;
+  vm_status status;
+  controller.arm.l_bc_m = 0.6f;
+  controller.arm.l_ac_m = 0.35f;
+  controller.arm.theta_min_rad = -0.3f;
+  controller.arm.theta_max_rad = 0.5f;
+  controller.arm.piston_area_m2 = 2e-3f;
+  controller.metering = valve_metering;
+#if VALVE_HAS_ZONE
+  controller.zone = valve_zone;
+  controller.zone_meter_out = valve_zone;
+#endif
+#if VALVE_HAS_SPOOL_CONTROLLER
+  controller.spool = valve_spool_controller;
+  controller.preview_s = valve_preview_s;
+  controller.reversal_lead_s = valve_reversal_lead_s;
+#endif
+  status = vm_feedforward_step(&controller, &state, &input, &output);
+  status |= vm_map_update_init(&adaptation, &valve_map, &adapt_config);
+  status |= vm_map_update_step(&adaptation, 0, output.spool_command_m, output.dp_Pa,
+                               output.flow_desired_m3_per_s, 1);
+  vm_firmware_sink = output.voltage_V + vm_map_update_map(&adaptation)->c[0];
+  vm_firmware_status = status;
+  return 0;
+}
