@@ -179,6 +179,53 @@ TEST(ExportCommandTest, MeterOutOwnMapAndTheReuseWarning) {
   EXPECT_NE(golden.find("\nmeter_out_inverse "), std::string::npos);
 }
 
+// --adapt: the online map update's settings in the header and the summary; a map the update
+// cannot start from (C2 = 0) and a bound that is no fraction are refused with their messages.
+TEST(ExportCommandTest, AdaptWritesTheUpdateSettingsAndRefusesWhatTheRuntimeWould) {
+  TempDir dir;
+  ExportCommandOptions options;
+  options.export_options.model_path = dir.Write("model.json", OrificeModelDocument(testing::ThesisOrifice()).dump());
+  options.export_options.meter_out_model_path = options.export_options.model_path;
+  options.header_path = dir.Path("valve_params.h");
+  options.json = true;
+  options.adapt = true;
+  options.adapt_bound = "15%";
+  options.adaptation.forgetting = 0.999;
+  std::ostringstream out;
+  ASSERT_EQ(RunExport(options, out), 0);
+  const nlohmann::json doc = nlohmann::json::parse(out.str());
+  EXPECT_EQ(doc["map_update"]["bound"].get<double>(), 0.15);
+  EXPECT_EQ(doc["map_update"]["forgetting"].get<double>(), 0.999);
+  EXPECT_EQ(doc["map_update"]["steady_window_s"].get<double>(), 0.05);
+  EXPECT_EQ(doc["provenance"]["options"]["adapt"]["bound"].get<double>(), 0.15);
+  EXPECT_NE(ReadAll(options.header_path)
+                .find("static const vm_map_update_config valve_map_update_config = {0.999, 0.14999999999999999, "
+                      "1.0, 100.0};"),
+            std::string::npos);
+
+  options.adapt_bound = "15";
+  ::testing::internal::CaptureStderr();
+  EXPECT_EQ(RunExport(options, out), 2);
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(),
+            "valvemap export: --adapt-bound: expected a fraction in (0, 1), e.g. 20%\n");
+  options.adapt_bound = "a fifth";
+  ::testing::internal::CaptureStderr();
+  EXPECT_EQ(RunExport(options, out), 2);
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(),
+            "valvemap export: --adapt-bound: expected a fraction (0.2) or a percentage (20%), got \"a fifth\"\n");
+
+  options.adapt_bound = "20%";
+  ModifiedOrifice no_c2 = testing::ThesisOrifice();
+  no_c2.c[1] = 0.0;
+  options.export_options.meter_out_model_path = dir.Write("model_at.json", OrificeModelDocument(no_c2).dump());
+  ::testing::internal::CaptureStderr();
+  EXPECT_EQ(RunExport(options, out), 3);
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(),
+            "valvemap export: " + options.export_options.meter_out_model_path +
+                ": the online map update cannot start from this map (it needs C1, C2, C4, C5 nonzero, a domain "
+                "with dP_min > 0 and Q_max > 0, and the flow rising with the opening)\n");
+}
+
 TEST(ExportCommandTest, BadInputExitCodes) {
   TempDir dir;
   ExportCommandOptions options;

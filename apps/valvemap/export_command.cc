@@ -26,7 +26,14 @@ int RunExport(const ExportCommandOptions& options, std::ostream& out) {
   if (options.header_path.empty()) {
     return cli::ReportError(kTool, {Error::Kind::kUsage, "expected -o FILE for the header"});
   }
-  Expected<ExportResult> result = ExportController(options.export_options);
+  ExportOptions export_options = options.export_options;
+  if (options.adapt) {
+    Expected<double> bound = ParseFraction(options.adapt_bound, "--adapt-bound");
+    if (!bound) return cli::ReportError(kTool, bound.error());
+    export_options.adaptation = options.adaptation;
+    export_options.adaptation->bound = *bound;
+  }
+  Expected<ExportResult> result = ExportController(export_options);
   if (!result) return cli::ReportError(kTool, result.error());
   const RuntimeParameters& p = result->parameters;
   if (result->reused_meter_in_map) {
@@ -72,6 +79,13 @@ int RunExport(const ExportCommandOptions& options, std::ostream& out) {
     document["meter_out_deadzone_m"] = result->meter_out_deadzone_m ? nlohmann::ordered_json(*result->meter_out_deadzone_m)
                                                                      : nlohmann::ordered_json();
     document["meter_out_own_zone"] = p.zone_meter_out.has_value();
+    document["map_update"] = p.map_update ? nlohmann::ordered_json{{"bound", p.map_update->bound},
+                                                                  {"forgetting", p.map_update->forgetting},
+                                                                  {"covariance_initial", p.map_update->covariance_initial},
+                                                                  {"covariance_max", p.map_update->covariance_max},
+                                                                  {"steady_window_s", p.steady_flow->window_s},
+                                                                  {"steady_tolerance", p.steady_flow->tolerance}}
+                                          : nlohmann::ordered_json();
     Expected<std::string> text = SerializeDocument(document);
     if (!text) return cli::ReportError(kTool, text.error());
     out << *text;
@@ -102,6 +116,14 @@ int RunExport(const ExportCommandOptions& options, std::ostream& out) {
                            : std::string(p.zone ? "; serves the meter-out edge too" : ""))
       << "\n"
       << "spool controller  " << (p.spool_controller ? "yes" : "none") << "\n"
+      << "map update        "
+      << (p.map_update ? "bound " + WithUnit(100.0 * p.map_update->bound, "%") + ", forgetting " +
+                             WithUnit(p.map_update->forgetting, "") + "(memory " +
+                             WithUnit(1.0 / (1.0 - p.map_update->forgetting), "updates") + "), steady " +
+                             WithUnit(p.steady_flow->window_s, "s") + " within " +
+                             WithUnit(100.0 * p.steady_flow->tolerance, "%")
+                       : std::string("none (--adapt)"))
+      << "\n"
       << "compile: cc -std=c99 -I<valvemap>/include/valvemap -I" << "<dir of the header> your_controller.c "
       << "-lvalvemap_runtime -lm (or find_package(valvemap) and link valvemap::runtime)\n";
   return 0;
@@ -127,6 +149,28 @@ cli::Runner SetupExportCommand(CLI::App& tool) {
   command->add_option("--meter-out-bias", options->export_options.meter_out_bias_m,
                       "Meter-out deadzone bias added to the opening [m] (thesis Sec. 5.3); with the "
                       "meter-out edge's own map its deadzone is in the map, so 0 unless overridden")
+      ->capture_default_str();
+  command->add_flag("--adapt", options->adapt,
+                    "Write the online map update's settings (vm_map_update_config, vm_steady_flow_gate) into the "
+                    "header: recursive least squares on C1, C2, C4, C5 with the exponents held (thesis future work 3)");
+  command->add_option("--adapt-bound", options->adapt_bound,
+                      "With --adapt: largest excursion of each adapted coefficient from the exported map, as a "
+                      "percentage (20%) or a fraction (0.2)")
+      ->capture_default_str();
+  command->add_option("--forgetting", options->adaptation.forgetting,
+                      "With --adapt: forgetting factor lambda in (0, 1], a memory of 1 / (1 - lambda) updates")
+      ->capture_default_str();
+  command->add_option("--covariance-initial", options->adaptation.covariance_initial,
+                      "With --adapt: initial covariance of C_i / C_i(exported)")
+      ->capture_default_str();
+  command->add_option("--covariance-max", options->adaptation.covariance_max,
+                      "With --adapt: bound on the covariance's trace (no wind-up), >= 4 x the initial")
+      ->capture_default_str();
+  command->add_option("--steady-window-s", options->adaptation.steady_window_s,
+                      "With --adapt: opening and flow estimate must hold this long before a point is used [s]")
+      ->capture_default_str();
+  command->add_option("--steady-tolerance", options->adaptation.steady_tolerance,
+                      "With --adapt: ... within this fraction of their running means")
       ->capture_default_str();
   command->add_option("-o,--output", options->header_path, "The header to write (atomically)")->required();
   command->add_option("--golden", options->golden_path, "Also write the golden vectors here");

@@ -1,5 +1,7 @@
 // valvemap export model.json [--zone zone.json] [--controller controller.json] [--prefix NAME]
 //   [--meter-out model_at.json] [--meter-out-bias M] -o valve_params.h [--golden FILE] [--json]
+//   [--adapt [--adapt-bound 20%] [--forgetting L] [--covariance-initial P0] [--covariance-max P]
+//    [--steady-window-s S] [--steady-tolerance F]]
 // --meter-out writes that model (valvemap fit --edge AT) as the runtime's meter-out map; without
 // it a warning on stderr says that meter-out reuses the meter-in map.
 // The generated C header for the runtime (lib/export/c_header.h) and, with --golden, the golden
@@ -22,6 +24,9 @@ struct ExportCommandOptions {
   std::string header_path;
   std::string golden_path;
   bool json = false;
+  bool adapt = false;                   // --adapt: the online map update's settings into the header
+  std::string adapt_bound = "20%";      // --adapt-bound, a fraction or a percentage
+  MapAdaptationOptions adaptation;      // the rest of them (bound set from adapt_bound)
 };
 
 int RunExport(const ExportCommandOptions& options, std::ostream& out);

@@ -1,7 +1,7 @@
 # The controller artefacts (the controller-export acceptance): the generated C header for the runtime and its golden
 # vectors, from the valve map, zone and controller documents.
 valvemap_add_library(NAME export
-  SOURCES runtime_parameters.cc reference_model_lag.cc reversal_lead.cc c_header.cc golden_vectors.cc export_artifacts.cc
+  SOURCES map_adaptation.cc runtime_parameters.cc reference_model_lag.cc reversal_lead.cc c_header.cc golden_vectors.cc export_artifacts.cc
   DEPS valvemap::base valvemap::orifice valvemap::zone valvemap::design valvemap::stage
        valvemap::runtime)
 
@@ -42,4 +42,5 @@ endif()
 
 valvemap_add_test(NAME export_test
   SOURCES test/runtime_parameters_test.cc test/reference_model_lag_test.cc test/reversal_lead_test.cc
+          test/map_adaptation_test.cc
   DEPS valvemap::export)

@@ -98,7 +98,8 @@ std::string CHeaderText(const RuntimeParameters& p, const std::string& prefix,
     << "#define " << macro << "_ZONE_RINGS " << rings << "\n"
     << "#define " << macro << "_ZONE_VERTICES " << vertices << "\n"
     << "#define " << macro << "_HAS_ZONE_METER_OUT " << (p.zone_meter_out ? 1 : 0) << "\n"
-    << "#define " << macro << "_HAS_SPOOL_CONTROLLER " << (p.spool_controller ? 1 : 0) << "\n\n";
+    << "#define " << macro << "_HAS_SPOOL_CONTROLLER " << (p.spool_controller ? 1 : 0) << "\n"
+    << "#define " << macro << "_HAS_MAP_UPDATE " << (p.map_update && p.steady_flow ? 1 : 0) << "\n\n";
 
   h << "/* Valve map of the meter-in edge (eq 3.8); inverse openings in [spool_min_m, spool_max_m]"
     << (p.monotone_branch_cut ? ",\n * limited to the branch where the flow rises with the opening" : "") << ". */\n"
@@ -150,6 +151,21 @@ std::string CHeaderText(const RuntimeParameters& p, const std::string& prefix,
       << " * the other's. The caller also passes the desired angular velocity at t + reversal_lead_s;\n"
       << " * 0: no lead (no slew rate in the controller document, or no overlap). */\n"
       << "static const vm_real " << prefix << "_reversal_lead_s = " << R(p.reversal_lead_s) << ";\n";
+  }
+  if (p.map_update && p.steady_flow) {
+    const vm_map_update_config& u = *p.map_update;
+    h << "\n/* Online map update (thesis future work 3; runtime/map_update.h): recursive least squares on\n"
+      << " * C1, C2, C4, C5 of either edge's map, started with vm_map_update_init from the map above.\n"
+      << " * forgetting factor, bound on each coefficient's excursion from the exported map (fraction),\n"
+      << " * initial covariance and bound on its trace (of C_i / C_i(exported)). */\n"
+      << "static const vm_map_update_config " << prefix << "_map_update_config = {"
+      << R(u.forgetting) << ", " << R(u.bound) << ", " << R(u.covariance_initial) << ", "
+      << R(u.covariance_max) << "};\n"
+      << "\n/* Steadiness gate of the points the update takes (runtime/steady_flow.h): opening and flow\n"
+      << " * estimate (cylinder velocity x piston area) within tolerance of their running means for\n"
+      << " * window [s]; update only when vm_steady_flow_step says so and the point is in the zone. */\n"
+      << "static const vm_steady_flow_gate " << prefix << "_steady_flow_gate = {" << R(p.steady_flow->window_s)
+      << ", " << R(p.steady_flow->tolerance) << "}; /* window [s], tolerance */\n";
   }
   h << "\n#endif /* " << macro << "_PARAMS_H */\n";
   return h.str();

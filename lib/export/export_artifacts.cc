@@ -52,6 +52,22 @@ Expected<ExportDocuments> ReadExportDocuments(const ExportOptions& options) {
     SetMeterOutZone(*read, &d.parameters);
     d.inputs.push_back(options.meter_out_zone_path);
   }
+  if (options.adaptation) {
+    if (Expected<void> valid = options.adaptation->Validate(); !valid) return std::unexpected(valid.error());
+    // The runtime refuses to start from a map it could not hold to (a zero coefficient, a
+    // domain without pressure or flow range): say so now, not on the target.
+    const vm_map_update_config config = options.adaptation->Config();
+    for (const vm_valve_map* map : {&d.parameters.metering.meter_in, &d.parameters.metering.meter_out}) {
+      vm_map_update_state state;
+      if (vm_map_update_init(&state, map, &config) != VM_OK) {
+        return BadInput((map == &d.parameters.metering.meter_in ? options.model_path : options.meter_out_model_path) +
+                        ": the online map update cannot start from this map (it needs C1, C2, C4, C5 nonzero, "
+                        "a domain with dP_min > 0 and Q_max > 0, and the flow rising with the opening)");
+      }
+    }
+    d.parameters.map_update = config;
+    d.parameters.steady_flow = options.adaptation->Gate();
+  }
   // With both edges' maps in place: how far ahead a reversal starts across the overlap.
   if (d.controller && d.controller->slew_rate_m_per_s) {
     d.parameters.reversal_lead_s = ReversalLead_s(d.parameters.metering, *d.controller->slew_rate_m_per_s);
@@ -68,6 +84,12 @@ Expected<ExportResult> ExportController(const ExportOptions& options) {
   nlohmann::json provenance_options = {{"prefix", options.prefix}, {"meter_out_bias_m", options.meter_out_bias_m}};
   if (!options.meter_out_model_path.empty()) provenance_options["meter_out"] = options.meter_out_model_path;
   if (!options.meter_out_zone_path.empty()) provenance_options["meter_out_zone"] = options.meter_out_zone_path;
+  if (const std::optional<MapAdaptationOptions>& a = options.adaptation) {
+    provenance_options["adapt"] = {{"bound", a->bound}, {"forgetting", a->forgetting},
+                                   {"covariance_initial", a->covariance_initial},
+                                   {"covariance_max", a->covariance_max}, {"steady_window_s", a->steady_window_s},
+                                   {"steady_tolerance", a->steady_tolerance}};
+  }
   Expected<nlohmann::json> provenance = MakeProvenance("valvemap export", d->inputs, provenance_options);
   if (!provenance) return std::unexpected(provenance.error());
   ExportResult result;

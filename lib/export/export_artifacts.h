@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "base/error.h"
+#include "export/map_adaptation.h"
 #include "export/runtime_parameters.h"
 
 namespace valvemap {
@@ -24,6 +25,8 @@ struct ExportOptions {
   // when the actuator retracts. Without it the meter-in map's zone serves both edges.
   std::string meter_out_zone_path;
   double meter_out_bias_m = 0.0;
+  // The online map update's parameters (--adapt); absent: the header holds none.
+  std::optional<MapAdaptationOptions> adaptation;
 };
 
 // The documents an export (or the closed loop, lib/proof) reads, and the runtime structs made

@@ -159,6 +159,12 @@ std::string GoldenVectorsText(const ModifiedOrifice& model, const ModifiedOrific
   MapVectors(out, "", model, parameters.map);
   MapVectors(out, "meter_out_", meter_out, parameters.metering.meter_out);
   if (zone) ZoneVectors(out, *zone);
+  if (parameters.map_update && parameters.steady_flow) {
+    const vm_map_update_config& u = *parameters.map_update;
+    out << "map_update " << G(u.forgetting) << " " << G(u.bound) << " " << G(u.covariance_initial) << " "
+        << G(u.covariance_max) << " " << G(parameters.steady_flow->window_s) << " "
+        << G(parameters.steady_flow->tolerance) << "\n";
+  }
   if (controller && parameters.spool_controller) {
     SpoolVectors(out, *controller, parameters.spool_controller->command_limit_m);
   }

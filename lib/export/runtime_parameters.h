@@ -42,6 +42,10 @@ struct RuntimeParameters {
   double preview_s = 0.0;  // the feedforward's preview: the reference model's lag (0 without a controller)
   double reversal_lead_s = 0.0;  // the feedforward's reversal lead (reversal_lead.h; 0 without the
                                  // controller's slew rate)
+  // The online map update (valvemap export --adapt, export/map_adaptation.h): its RLS settings
+  // and the steadiness gate of the points it takes.
+  std::optional<vm_map_update_config> map_update;
+  std::optional<vm_steady_flow_gate> steady_flow;
   bool monotone_branch_cut = false;  // [spool_min_m, spool_max_m] narrower than [0, x_max] (Q falls outside)
 };
 

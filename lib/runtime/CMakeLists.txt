@@ -9,6 +9,7 @@ set(VALVEMAP_RUNTIME_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/src/map_update.c
   ${CMAKE_CURRENT_SOURCE_DIR}/src/metering.c
   ${CMAKE_CURRENT_SOURCE_DIR}/src/spool_controller.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/steady_flow.c
   ${CMAKE_CURRENT_SOURCE_DIR}/src/valve_map.c
   ${CMAKE_CURRENT_SOURCE_DIR}/src/zone.c)
 # Strict C99: the build itself is the first test (-Werror).

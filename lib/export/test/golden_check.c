@@ -73,6 +73,23 @@ int main(int argc, char** argv) {
         printf("line %ld: in_zone(%.17g, %.17g) != %d\n", line_number, a, b, inside);
       }
 #endif
+    } else if (sscanf(line, "map_update %lf %lf %lf %lf %lf %lf", &a, &b, &c, &d, &e, &f) == 6) {
+#if VALVE_HAS_MAP_UPDATE
+      /* The settings as exported, and accepted by the runtime for both edges' maps. */
+      static vm_map_update_state adaptation;
+      const vm_map_update_config* u = &valve_map_update_config;
+      if (!Near(u->forgetting, a, a) || !Near(u->bound, b, b) || !Near(u->covariance_initial, c, c) ||
+          !Near(u->covariance_max, d, d) || !Near(valve_steady_flow_gate.window_s, e, e) ||
+          !Near(valve_steady_flow_gate.tolerance, f, f) ||
+          vm_map_update_init(&adaptation, &valve_metering.meter_in, u) != VM_OK ||
+          vm_map_update_init(&adaptation, &valve_metering.meter_out, u) != VM_OK) {
+        ++failures;
+        printf("line %ld: map update settings differ from the header's or the runtime refuses them\n", line_number);
+      }
+#else
+      ++failures;
+      printf("line %ld: map update record but the header has no map update\n", line_number);
+#endif
     } else if (strncmp(line, "spool reset", 11) == 0) {
       memset(&state, 0, sizeof state);
     } else if (sscanf(line, "spool %lf %lf %lf %lf %lf %lf", &a, &b, &c, &d, &e, &f) == 6) {

@@ -77,6 +77,11 @@ int main(int argc, char** argv) {
   export_options.prefix = argv[2];
   export_options.meter_out_model_path = dir + "/model_at.json";
   export_options.meter_out_bias_m = 0.1e-3;
+  // The online map update, with settings other than the defaults so that the check sees them pass.
+  export_options.adaptation = MapAdaptationOptions{};
+  export_options.adaptation->bound = 0.15;
+  export_options.adaptation->forgetting = 0.999;
+  export_options.adaptation->steady_window_s = 0.08;
   const Expected<ExportResult> result = ExportController(export_options);
   if (!result) return Fail(result.error().message);
   if (!WriteFileAtomically(dir + "/" + export_options.prefix + "_params.h", result->header) ||

@@ -3,7 +3,7 @@
  * through it, and one online map update (runtime/map_update.h) on the meter-in map. Linked for a
  * Cortex-M4F with no start files: `main` is the entry point, and the result goes to a volatile
  * sink so the linker keeps every call. The arm's geometry is a placeholder (the header holds the
- * valve, not the machine). */
+ * valve, not the machine); the update's settings are the header's when it has them. */
 #include "valve_params.h"
 
 volatile vm_real vm_firmware_sink;
@@ -13,7 +13,14 @@ int main(void) {
   static vm_feedforward_controller controller;
   static vm_feedforward_state state;
   static vm_map_update_state adaptation;
-  static const vm_map_update_config adapt_config = {0.999f, 0.2f, 1.0f, 100.0f};
+#if VALVE_HAS_MAP_UPDATE
+  const vm_map_update_config adapt_config = valve_map_update_config;
+  const vm_steady_flow_gate gate = valve_steady_flow_gate;
+#else
+  const vm_map_update_config adapt_config = {0.9995f, 0.2f, 1.0f, 100.0f};
+  const vm_steady_flow_gate gate = {0.05f, 0.05f};
+#endif
+  static vm_steady_flow_state steady;
   vm_feedforward_input input = {0.1f, 0.2f, 20e6f, 5e6f, 0.1e6f, 1e-3f, 0.1f};
   vm_feedforward_output output;
   vm_status status;
@@ -35,7 +42,9 @@ int main(void) {
   status = vm_feedforward_step(&controller, &state, &input, &output);
   status |= vm_map_update_init(&adaptation, &valve_map, &adapt_config);
   status |= vm_map_update_step(&adaptation, 0, output.spool_command_m, output.dp_Pa,
-                               output.flow_desired_m3_per_s, 1);
+                               output.flow_desired_m3_per_s,
+                               vm_steady_flow_step(&gate, &steady, output.spool_command_m,
+                                                   output.flow_desired_m3_per_s, 1e-3f));
   vm_firmware_sink = output.voltage_V + vm_map_update_map(&adaptation)->c[0];
   vm_firmware_status = status;
   return 0;

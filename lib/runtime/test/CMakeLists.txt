@@ -5,7 +5,8 @@ set(VALVEMAP_RUNTIME_TEST_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/valve_map_test.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/controller_test.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_test.cc
-  ${CMAKE_CURRENT_SOURCE_DIR}/map_update_test.cc)
+  ${CMAKE_CURRENT_SOURCE_DIR}/map_update_test.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/steady_flow_test.cc)
 
 foreach(variant IN ITEMS runtime_cxx runtime_cxx_float)
   add_library(valvemap_${variant} STATIC runtime_as_cxx.cc)

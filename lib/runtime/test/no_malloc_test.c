@@ -58,6 +58,13 @@ int main(void) {
     }
     vm_map_update_map(&adapting);
   }
+  {
+    const vm_steady_flow_gate gate = {0.1, 0.05};
+    vm_steady_flow_state steady = {0, 0, 0};
+    for (i = 0; i < n; ++i) {
+      for (j = 0; j < n; ++j) vm_steady_flow_step(&gate, &steady, inputs[i], inputs[j], 1e-3);
+    }
+  }
   for (i = 0; i < n; ++i) {
     for (j = 0; j < n; ++j) {
       vm_real out = 0, out2 = 0;

@@ -6,5 +6,6 @@
 #include "../src/map_update.c"
 #include "../src/metering.c"
 #include "../src/spool_controller.c"
+#include "../src/steady_flow.c"
 #include "../src/valve_map.c"
 #include "../src/zone.c"

@@ -8,6 +8,7 @@
 #include "runtime/map_update.h"
 #include "runtime/metering.h"
 #include "runtime/spool_controller.h"
+#include "runtime/steady_flow.h"
 #include "runtime/types.h"
 #include "runtime/valve_map.h"
 #include "runtime/zone.h"
