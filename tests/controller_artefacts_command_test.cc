@@ -200,7 +200,7 @@ TEST(ExportCommandTest, AdaptWritesTheUpdateSettingsAndRefusesWhatTheRuntimeWoul
   EXPECT_EQ(doc["provenance"]["options"]["adapt"]["bound"].get<double>(), 0.15);
   EXPECT_NE(ReadAll(options.header_path)
                 .find("static const vm_map_update_config valve_map_update_config = {0.999, 0.14999999999999999, "
-                      "1.0, 100.0};"),
+                      "0.0001, 1.0, 0.0001};"),
             std::string::npos);
 
   options.adapt_bound = "15";

@@ -83,6 +83,7 @@ int RunExport(const ExportCommandOptions& options, std::ostream& out) {
                                                                   {"forgetting", p.map_update->forgetting},
                                                                   {"covariance_initial", p.map_update->covariance_initial},
                                                                   {"covariance_max", p.map_update->covariance_max},
+                                                                  {"common_drift", p.map_update->common_drift},
                                                                   {"steady_window_s", p.steady_flow->window_s},
                                                                   {"steady_tolerance", p.steady_flow->tolerance}}
                                           : nlohmann::ordered_json();
@@ -118,8 +119,8 @@ int RunExport(const ExportCommandOptions& options, std::ostream& out) {
       << "spool controller  " << (p.spool_controller ? "yes" : "none") << "\n"
       << "map update        "
       << (p.map_update ? "bound " + WithUnit(100.0 * p.map_update->bound, "%") + ", forgetting " +
-                             WithUnit(p.map_update->forgetting, "") + "(memory " +
-                             WithUnit(1.0 / (1.0 - p.map_update->forgetting), "updates") + "), steady " +
+                             WithUnit(p.map_update->forgetting, "(lambda)") + ", common drift " +
+                             WithUnit(p.map_update->common_drift, "per update") + ", steady " +
                              WithUnit(p.steady_flow->window_s, "s") + " within " +
                              WithUnit(100.0 * p.steady_flow->tolerance, "%")
                        : std::string("none (--adapt)"))
@@ -165,6 +166,9 @@ cli::Runner SetupExportCommand(CLI::App& tool) {
       ->capture_default_str();
   command->add_option("--covariance-max", options->adaptation.covariance_max,
                       "With --adapt: bound on the covariance's trace (no wind-up), >= 4 x the initial")
+      ->capture_default_str();
+  command->add_option("--common-drift", options->adaptation.common_drift,
+                      "With --adapt: the ratios' common random walk per update (P += q 1 1'): the flow gain's drift")
       ->capture_default_str();
   command->add_option("--steady-window-s", options->adaptation.steady_window_s,
                       "With --adapt: opening and flow estimate must hold this long before a point is used [s]")

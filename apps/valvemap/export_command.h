@@ -1,6 +1,6 @@
 // valvemap export model.json [--zone zone.json] [--controller controller.json] [--prefix NAME]
 //   [--meter-out model_at.json] [--meter-out-bias M] -o valve_params.h [--golden FILE] [--json]
-//   [--adapt [--adapt-bound 20%] [--forgetting L] [--covariance-initial P0] [--covariance-max P]
+//   [--adapt [--adapt-bound 20%] [--forgetting L] [--covariance-initial P0] [--covariance-max P] [--common-drift Q]
 //    [--steady-window-s S] [--steady-tolerance F]]
 // --meter-out writes that model (valvemap fit --edge AT) as the runtime's meter-out map; without
 // it a warning on stderr says that meter-out reuses the meter-in map.

@@ -8,6 +8,7 @@
 
 #include "common/cli.h"
 #include "common/ingest_options.h"
+#include "proof/lffc_drift.h"
 #include "proof/lffc_run.h"
 #include "proof/loop_parameters.h"
 #include "proof/mrc_step.h"
@@ -106,6 +107,9 @@ struct LffcCommandOptions {
   std::string plot_directory;
   std::string csv_directory;
   cli::OutputOptions output;
+  bool drift = false;                   // --drift: the constant-velocity matrix on a drifting valve
+  std::string adapt_bound = "20%";      // --adapt-bound of the online update
+  proof::LffcDriftOptions drift_options;
 };
 cli::Runner SetupLffcCommand(CLI::App& tool);
 int RunLffc(const LffcCommandOptions& options, std::ostream& out);

@@ -87,7 +87,8 @@ Expected<ExportResult> ExportController(const ExportOptions& options) {
   if (const std::optional<MapAdaptationOptions>& a = options.adaptation) {
     provenance_options["adapt"] = {{"bound", a->bound}, {"forgetting", a->forgetting},
                                    {"covariance_initial", a->covariance_initial},
-                                   {"covariance_max", a->covariance_max}, {"steady_window_s", a->steady_window_s},
+                                   {"covariance_max", a->covariance_max}, {"common_drift", a->common_drift},
+                                   {"steady_window_s", a->steady_window_s},
                                    {"steady_tolerance", a->steady_tolerance}};
   }
   Expected<nlohmann::json> provenance = MakeProvenance("valvemap export", d->inputs, provenance_options);

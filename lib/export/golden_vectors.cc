@@ -162,7 +162,7 @@ std::string GoldenVectorsText(const ModifiedOrifice& model, const ModifiedOrific
   if (parameters.map_update && parameters.steady_flow) {
     const vm_map_update_config& u = *parameters.map_update;
     out << "map_update " << G(u.forgetting) << " " << G(u.bound) << " " << G(u.covariance_initial) << " "
-        << G(u.covariance_max) << " " << G(parameters.steady_flow->window_s) << " "
+        << G(u.covariance_max) << " " << G(u.common_drift) << " " << G(parameters.steady_flow->window_s) << " "
         << G(parameters.steady_flow->tolerance) << "\n";
   }
   if (controller && parameters.spool_controller) {

@@ -7,7 +7,7 @@
 //   meter_out_inverse  Q_m3_per_s DP_Pa X_m          (metering.meter_out, x = |x|)
 //   zone     DP_Pa Q_m3_per_s INSIDE                 lib/zone PolygonsContain (or rectangle)
 //   spool    reset                                   controller state back to rest
-//   map_update LAMBDA BOUND P0 PMAX WINDOW_s TOL     the online update's settings (--adapt); the
+//   map_update LAMBDA BOUND P0 PMAX Q WINDOW_s TOL   the online update's settings (--adapt); the
 //                                                    runtime must start from both edges' maps
 //   spool    R_m X_m V_V XREF_m SCALE_V SCALE_m      one period of the spool controller
 // A record's result matches when |runtime - expected| <= tolerance x scale, the scale being

@@ -14,6 +14,9 @@ Expected<void> MapAdaptationOptions::Validate() const {
   if (!(covariance_max >= 4.0 * covariance_initial && std::isfinite(covariance_max))) {
     return UsageError("--covariance-max: expected at least 4 x --covariance-initial");
   }
+  if (!(common_drift >= 0.0 && std::isfinite(common_drift))) {
+    return UsageError("--common-drift: expected a variance >= 0");
+  }
   if (!(steady_window_s > 0.0 && std::isfinite(steady_window_s))) {
     return UsageError("--steady-window-s: expected a positive time");
   }
@@ -24,7 +27,7 @@ Expected<void> MapAdaptationOptions::Validate() const {
 }
 
 vm_map_update_config MapAdaptationOptions::Config() const {
-  return {forgetting, bound, covariance_initial, covariance_max};
+  return {forgetting, bound, covariance_initial, covariance_max, common_drift};
 }
 
 vm_steady_flow_gate MapAdaptationOptions::Gate() const { return {steady_window_s, steady_tolerance}; }

@@ -7,6 +7,7 @@
 
 #include "design/thesis_controller.h"
 #include "export/reference_model_lag.h"
+#include "proof/online_map_adaptation.h"
 #include "proof/loop_parameters.h"
 #include "sim/rig_simulator.h"
 
@@ -120,8 +121,14 @@ namespace {
 
 // One closed-loop run of `spec` with `params` (preview included) into `tr`; the figures are
 // scored afterwards.
-void SimulateLffcCase(const sim::Rig& rig, const vm_feedforward_controller& params, const LffcCase& spec,
-                      const LffcOptions& options, std::uint64_t stream, LffcTrace& tr) {
+void SimulateLffcCase(const sim::Rig& rig, const vm_feedforward_controller& exported, const LffcCase& spec,
+                      const LffcOptions& options, std::uint64_t stream, const LffcSession* session, LffcTrace& tr) {
+  vm_feedforward_controller params = exported;
+  OnlineMapAdaptation* adaptation = session != nullptr ? session->adaptation : nullptr;
+  if (adaptation != nullptr) {
+    adaptation->Restart();
+    adaptation->Apply(&params);
+  }
   const ArmGeometry& g = rig.arm.geometry;
   const double period = rig.integration.control_period_s;
   const bool sinusoid = spec.group == LffcGroup::kSinusoid;
@@ -154,6 +161,7 @@ void SimulateLffcCase(const sim::Rig& rig, const vm_feedforward_controller& para
   for (int k = 0; k < periods; ++k) {
     const double t = k * period;
     simulator.SetSupplyPressure(supply(t));
+    if (session != nullptr) simulator.SetFlowGain(session->drift.Factor(session->start_s + t));
     const sim::SensorReadings reading = simulator.Sense();
     // The trajectory is planned: its velocity preview_s ahead is known now.
     const double ahead = params.preview_s > 0.0 ? desired_velocity(t + params.preview_s) : desired_velocity(t);
@@ -162,6 +170,10 @@ void SimulateLffcCase(const sim::Rig& rig, const vm_feedforward_controller& para
                                      reading.tank_Pa, reading.spool_m, reversal};
     vm_feedforward_output output{};
     vm_feedforward_step(&params, &state, &input, &output);
+    if (adaptation != nullptr) {
+      adaptation->Step(reading);
+      adaptation->Apply(&params);  // the next period's inverse uses the adapted maps
+    }
     simulator.Advance(output.voltage_V);
     tr.t_s.push_back(t);
     tr.desired_angle_rad.push_back(desired_angle(t));
@@ -189,7 +201,7 @@ LffcScore Score(LffcTrace& tr, const LffcScoringRules& rules) {
 }  // namespace
 
 LffcResult RunLffcCase(const sim::Rig& rig, const vm_feedforward_controller& controller, const LffcCase& spec,
-                       const LffcOptions& options, std::uint64_t stream) {
+                       const LffcOptions& options, std::uint64_t stream, const LffcSession* session) {
   vm_feedforward_controller params = controller;
   if (spec.reference == ReferenceModel::kEq511) {
     const TransferFunction eq511{{thesis::kFastReferenceNumerator},
@@ -207,13 +219,13 @@ LffcResult RunLffcCase(const sim::Rig& rig, const vm_feedforward_controller& con
   r.spec = spec;
   r.preview_s = params.preview_s;
   r.reversal_lead_s = params.reversal_lead_s;
-  SimulateLffcCase(rig, params, spec, options, stream, r.trace);
+  SimulateLffcCase(rig, params, spec, options, stream, session, r.trace);
   static_cast<LffcScore&>(r) = Score(r.trace, rules);
-  if (params.preview_s > 0.0) {
+  if (params.preview_s > 0.0 && session == nullptr) {
     params.preview_s = 0.0;
     params.reversal_lead_s = 0.0;
     LffcTrace without;
-    SimulateLffcCase(rig, params, spec, options, stream, without);
+    SimulateLffcCase(rig, params, spec, options, stream, nullptr, without);
     r.without_preview = Score(without, rules);
   }
   return r;

@@ -23,9 +23,12 @@
 #include "proof/lffc_score.h"
 #include "proof/thesis_results.h"
 #include "runtime/runtime.h"
+#include "sim/flow_gain_drift.h"
 #include "sim/rig.h"
 
 namespace valvemap::proof {
+
+class OnlineMapAdaptation;
 
 enum class LffcGroup { kConstantVelocity, kSinusoid, kVaryingSupply };
 const char* ToString(LffcGroup group);
@@ -90,11 +93,21 @@ struct LffcResult : LffcScore {
 // each reference model.
 std::vector<LffcCase> ThesisLffcMatrix();
 
+// A case run as part of a session of cases back to back on a valve whose flow law drifts
+// (lffc_drift.h): the drift is read on the session's clock, and the online map update, when
+// given, carries over from case to case.
+struct LffcSession {
+  sim::FlowGainDrift drift;
+  double start_s = 0.0;                        // the case's start on the session's clock [s]
+  OnlineMapAdaptation* adaptation = nullptr;   // null: the exported maps throughout
+};
+
 // Runs one case, noise stream `stream`, with the controller's preview_s (the reference model's lag
 // when the case swaps it for eq 5.11) when options.preview holds, else with none; with preview
-// also without it. Precondition: the controller's structs are usable.
+// also without it (not in a session: the session's valve and maps have moved on). Precondition:
+// the controller's structs are usable.
 LffcResult RunLffcCase(const sim::Rig& rig, const vm_feedforward_controller& controller, const LffcCase& spec,
-                       const LffcOptions& options, std::uint64_t stream);
+                       const LffcOptions& options, std::uint64_t stream, const LffcSession* session = nullptr);
 
 // Runs every case (case i on stream i). kUsage when the options are out of range.
 Expected<std::vector<LffcResult>> RunLffcMatrix(const sim::Rig& rig, const vm_feedforward_controller& controller,

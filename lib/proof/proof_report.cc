@@ -123,6 +123,81 @@ std::string LffcTable(const std::vector<LffcResult>& results, const LffcOptions&
   return t;
 }
 
+std::string LffcDriftTable(const std::vector<LffcDriftCase>& cases, const LffcOptions& options,
+                           const LffcDriftOptions& drift) {
+  const MapAdaptationOptions& a = drift.adaptation;
+  std::string t;
+  t += Line("LFFC on a drifting valve (virtual rig, runtime vm_feedforward_step, 1 ms), oil %.1f degC, seed %llu\n",
+            options.temperature_degC, static_cast<unsigned long long>(options.seed));
+  t += Line("drift: flow gain %+.1f %% over %.0f s from the session's start, held after; the cases run back to "
+            "back\n",
+            100.0 * drift.drift.change, drift.drift.ramp_s);
+  t += Line("adapted: vm_map_update on C1, C2, C4, C5 of each edge (bound %.0f %%, forgetting %.4g, covariance %.3g, "
+            "trace <= %.3g, common drift %.3g),\n",
+            100.0 * a.bound, a.forgetting, a.covariance_initial, a.covariance_max, a.common_drift);
+  t += Line("  points in zone and steady (%.0f ms within %.0f %%), flow = cylinder LVDT slope over %.0f ms x piston "
+            "area; fixed: the exported maps\n\n",
+            1e3 * a.steady_window_s, 100.0 * a.steady_tolerance,
+            1e3 * (2 * drift.velocity_half_window + 1) * 1e-3);
+  t += Line("%-20s %-6s %-13s %-13s %10s %10s %5s %16s\n", "case", "Ps", "session", "flow gain", "fixed", "adapted",
+            "zone", "updates in/out");
+  t += Line("%-20s %-6s %-13s %-13s %10s %10s %5s %16s\n", "", "[MPa]", "[s]", "", "[%RSRE]", "[%RSRE]", "", "");
+  for (const LffcDriftCase& c : cases) {
+    t += Line("%-20s %-6.2f %5.1f-%-7.1f %5.3f-%-7.3f %10.2f %10.2f %5s %7u/%-8u\n", c.spec.name.c_str(),
+              c.spec.supply_Pa * 1e-6, c.start_s, c.end_s, c.flow_gain_start, c.flow_gain_end, c.fixed.mean_rsre_pct,
+              c.adapted.mean_rsre_pct, c.fixed.in_zone && c.adapted.in_zone ? "yes" : "OUT", c.updates[0],
+              c.updates[1]);
+  }
+  const LffcDriftSummary s = SummariseDrift(cases);
+  t += Line("\nin-zone constant-velocity cases: %d; at or under %.0f %% mean %%RSRE: %d adapted, %d fixed\n", s.in_zone,
+            thesis::kInZoneRsreBound_pct, s.adapted_within, s.fixed_within);
+  t += Line("fixed maps: worst %.2f %%RSRE (%+.2f points over %.0f %%), mean of the cases %.2f %%RSRE\n",
+            s.fixed_worst_pct, s.fixed_worst_pct - thesis::kInZoneRsreBound_pct, thesis::kInZoneRsreBound_pct,
+            s.fixed_mean_pct);
+  t += Line("adapted maps: worst %.2f %%RSRE, mean of the cases %.2f %%RSRE\n", s.adapted_worst_pct, s.adapted_mean_pct);
+  return t;
+}
+
+nlohmann::ordered_json LffcDriftJson(const std::vector<LffcDriftCase>& cases, const LffcDriftOptions& drift) {
+  const MapAdaptationOptions& a = drift.adaptation;
+  nlohmann::ordered_json d;
+  d["drift"] = {{"change", drift.drift.change}, {"ramp_s", drift.drift.ramp_s}};
+  d["adaptation"] = {{"bound", a.bound},
+                     {"forgetting", a.forgetting},
+                     {"covariance_initial", a.covariance_initial},
+                     {"covariance_max", a.covariance_max},
+                     {"common_drift", a.common_drift},
+                     {"steady_window_s", a.steady_window_s},
+                     {"steady_tolerance", a.steady_tolerance},
+                     {"velocity_window_s", (2 * drift.velocity_half_window + 1) * 1e-3}};
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (const LffcDriftCase& c : cases) {
+    list.push_back({{"name", c.spec.name},
+                    {"supply_Pa", c.spec.supply_Pa},
+                    {"velocity_rad_s", c.spec.velocity_rad_s},
+                    {"start_s", c.start_s},
+                    {"end_s", c.end_s},
+                    {"flow_gain_start", c.flow_gain_start},
+                    {"flow_gain_end", c.flow_gain_end},
+                    {"mean_rsre_fixed_pct", c.fixed.mean_rsre_pct},
+                    {"mean_rsre_adapted_pct", c.adapted.mean_rsre_pct},
+                    {"max_rsre_fixed_pct", c.fixed.max_rsre_pct},
+                    {"max_rsre_adapted_pct", c.adapted.max_rsre_pct},
+                    {"in_zone", c.fixed.in_zone && c.adapted.in_zone},
+                    {"updates_meter_in", c.updates[0]},
+                    {"updates_meter_out", c.updates[1]},
+                    {"ratios_meter_in", c.ratios_in},
+                    {"ratios_meter_out", c.ratios_out}});
+  }
+  d["cases"] = list;
+  const LffcDriftSummary s = SummariseDrift(cases);
+  d["summary"] = {{"in_zone_cases", s.in_zone},         {"adapted_within_10pct", s.adapted_within},
+                  {"fixed_within_10pct", s.fixed_within}, {"fixed_worst_pct", s.fixed_worst_pct},
+                  {"adapted_worst_pct", s.adapted_worst_pct}, {"fixed_mean_pct", s.fixed_mean_pct},
+                  {"adapted_mean_pct", s.adapted_mean_pct}};
+  return d;
+}
+
 nlohmann::ordered_json LffcJson(const std::vector<LffcResult>& results, const LffcOptions& options) {
   nlohmann::ordered_json d;
   d["temperature_degC"] = options.temperature_degC;

@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "base/error.h"
+#include "proof/lffc_drift.h"
 #include "proof/lffc_run.h"
 #include "proof/mrc_step.h"
 
@@ -51,6 +52,20 @@ Expected<std::vector<std::string>> WriteLffcPlots(const std::vector<LffcResult>&
 // in_zone, evaluated (0/1), rsre_pct (%RSRE of the period).
 Expected<std::vector<std::string>> WriteLffcRecordings(const std::vector<LffcResult>& results,
                                                        const std::string& directory);
+
+// valvesim lffc --drift: one line per case (session time, flow gain, mean %RSRE with the
+// exported maps and with the online update, updates taken), then the summary against 10 %.
+std::string LffcDriftTable(const std::vector<LffcDriftCase>& cases, const LffcOptions& options,
+                           const LffcDriftOptions& drift);
+// `valvesim lffc --drift --json`, schema valvemap/lffc-drift/1, after schema and provenance:
+//   drift {change, ramp_s}, adaptation {bound, forgetting, covariance_initial, covariance_max, common_drift,
+//   steady_window_s, steady_tolerance, velocity_window_s}, cases[] {name, supply_Pa,
+//   velocity_rad_s, start_s, end_s, flow_gain_start, flow_gain_end, mean_rsre_fixed_pct,
+//   mean_rsre_adapted_pct, max_rsre_fixed_pct, max_rsre_adapted_pct, in_zone, updates_meter_in,
+//   updates_meter_out, ratios_meter_in[4], ratios_meter_out[4] (C1, C2, C4, C5 over exported)},
+//   summary {in_zone_cases, adapted_within_10pct, fixed_within_10pct, fixed_worst_pct,
+//   adapted_worst_pct, fixed_mean_pct, adapted_mean_pct}
+nlohmann::ordered_json LffcDriftJson(const std::vector<LffcDriftCase>& cases, const LffcDriftOptions& drift);
 
 std::string MrcStepTable(const MrcStepSummary& summary, const MrcStepOptions& options);
 nlohmann::ordered_json MrcStepJson(const MrcStepSummary& summary, const MrcStepOptions& options);

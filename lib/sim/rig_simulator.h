@@ -52,6 +52,8 @@ class RigSimulator {
 
   void SetSupplyPressure(double supply_Pa) { conditions_.supply_Pa = supply_Pa; }
   void SetLoadPressure(double load_Pa) { conditions_.load_Pa = load_Pa; }
+  // The valve's flow-gain factor from now on (sim/flow_gain_drift.h; 1 unless set).
+  void SetFlowGain(double factor) { flow_law_.SetFlowGain(factor); }
 
   // The instruments' readings now (draws noise: call once per control period).
   SensorReadings Sense();

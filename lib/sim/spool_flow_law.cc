@@ -29,7 +29,7 @@ EdgeFlow SpoolFlowLaw::Orifice(double area_m2, double hydraulic_diameter_m, doub
   const double t = std::tanh(ks);
   // tanh(k sigma) / sigma -> k as sigma -> 0 (the laminar limit): finite slope at dp = 0.
   const double t_over_sigma = ks < 1e-8 ? k : t / sigma;
-  const double cd_a = edge_.discharge_coefficient * area_m2;
+  const double cd_a = flow_gain_ * edge_.discharge_coefficient * area_m2;
   return {cd_a * t * sigma, cd_a * (k * (1.0 - t * t) + t_over_sigma) / rho};
 }
 

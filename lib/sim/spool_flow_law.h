@@ -15,6 +15,9 @@
 //  - leakage through the radial clearance c along the covered length L = max(overlap - s, L_min):
 //    Q = pi D c^3 dp / (12 mu L) (laminar annulus), so there is flow at null.
 // Viscosity nu(T) = nu_ref exp(-slope (T - T_ref)).
+// A flow-gain factor g (SetFlowGain, 1 unless set) scales the orifice flows (not the leakage):
+// the drift of a valve's flow law in service, as erosion of the edges or a hot-oil change of the
+// discharge coefficient would give (thesis future work 3; sim/flow_gain_drift.h).
 #pragma once
 
 #include "sim/rig.h"
@@ -42,6 +45,9 @@ class SpoolFlowLaw {
   // Sets the oil temperature [degC] (viscosity); the constructor starts at the reference.
   void SetTemperature(double temperature_degC);
 
+  // Sets the flow-gain factor g > 0 of the orifice flows (1: the law as built).
+  void SetFlowGain(double factor) { flow_gain_ = factor; }
+
   // Flow from the high side to the low side of one edge at edge position s [m] with pressure
   // drop dp [Pa] (negative dp gives negative flow).
   EdgeFlow Edge(double edge_position_m, double dp_Pa) const;
@@ -59,6 +65,7 @@ class SpoolFlowLaw {
   MeteringEdgeParameters edge_;
   FluidParameters fluid_;
   double viscosity_m2_per_s_ = 0.0;
+  double flow_gain_ = 1.0;
   double leakage_coefficient_ = 0.0;  // pi D c^3 / (12 mu) [m^4/(Pa s)], divided by L
 };
 

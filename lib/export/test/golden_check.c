@@ -33,7 +33,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   while (fgets(line, sizeof line, file) != NULL) {
-    double a, b, c, d, e, f;
+    double a, b, c, d, e, f, g;
     int inside;
     ++line_number;
     if (line[0] == '#' || line[0] == '\n') continue;
@@ -73,13 +73,14 @@ int main(int argc, char** argv) {
         printf("line %ld: in_zone(%.17g, %.17g) != %d\n", line_number, a, b, inside);
       }
 #endif
-    } else if (sscanf(line, "map_update %lf %lf %lf %lf %lf %lf", &a, &b, &c, &d, &e, &f) == 6) {
+    } else if (sscanf(line, "map_update %lf %lf %lf %lf %lf %lf %lf", &a, &b, &c, &d, &g, &e, &f) == 7) {
 #if VALVE_HAS_MAP_UPDATE
       /* The settings as exported, and accepted by the runtime for both edges' maps. */
       static vm_map_update_state adaptation;
       const vm_map_update_config* u = &valve_map_update_config;
       if (!Near(u->forgetting, a, a) || !Near(u->bound, b, b) || !Near(u->covariance_initial, c, c) ||
-          !Near(u->covariance_max, d, d) || !Near(valve_steady_flow_gate.window_s, e, e) ||
+          !Near(u->covariance_max, d, d) || !Near(u->common_drift, g, g) ||
+          !Near(valve_steady_flow_gate.window_s, e, e) ||
           !Near(valve_steady_flow_gate.tolerance, f, f) ||
           vm_map_update_init(&adaptation, &valve_metering.meter_in, u) != VM_OK ||
           vm_map_update_init(&adaptation, &valve_metering.meter_out, u) != VM_OK) {

@@ -16,9 +16,10 @@ TEST(MapAdaptationOptions, DefaultsAreTheDocumentedOnesAndValid) {
   EXPECT_TRUE(o.Validate().has_value());
   const vm_map_update_config c = o.Config();
   EXPECT_EQ(c.bound, 0.2);
-  EXPECT_EQ(c.forgetting, 0.9995);
-  EXPECT_EQ(c.covariance_initial, 1.0);
-  EXPECT_EQ(c.covariance_max, 100.0);
+  EXPECT_EQ(c.forgetting, 1.0);
+  EXPECT_EQ(c.covariance_initial, 1e-4);
+  EXPECT_EQ(c.covariance_max, 1.0);
+  EXPECT_EQ(c.common_drift, 1e-4);
   const vm_steady_flow_gate g = o.Gate();
   EXPECT_EQ(g.window_s, 0.05);
   EXPECT_EQ(g.tolerance, 0.05);
@@ -39,8 +40,10 @@ TEST(MapAdaptationOptions, EachValueOutOfRangeNamesItsFlag) {
             "--forgetting: expected a factor in (0, 1]");
   EXPECT_EQ(message([](MapAdaptationOptions& o) { o.covariance_initial = -1.0; }),
             "--covariance-initial: expected a positive number");
-  EXPECT_EQ(message([](MapAdaptationOptions& o) { o.covariance_max = 3.0; }),
+  EXPECT_EQ(message([](MapAdaptationOptions& o) { o.covariance_max = 3e-4; }),
             "--covariance-max: expected at least 4 x --covariance-initial");
+  EXPECT_EQ(message([](MapAdaptationOptions& o) { o.common_drift = -1e-9; }),
+            "--common-drift: expected a variance >= 0");
   EXPECT_EQ(message([](MapAdaptationOptions& o) { o.steady_window_s = 0.0; }),
             "--steady-window-s: expected a positive time");
   EXPECT_EQ(message([](MapAdaptationOptions& o) { o.steady_tolerance = 1.0; }),
@@ -75,8 +78,8 @@ TEST(MapAdaptationHeader, HoldsTheSettingsOnlyWhenAsked) {
   p->steady_flow = o.Gate();
   const std::string with = CHeaderText(*p, "valve", provenance);
   EXPECT_NE(with.find("#define VALVE_HAS_MAP_UPDATE 1\n"), std::string::npos);
-  EXPECT_NE(with.find("static const vm_map_update_config valve_map_update_config = {0.99950000000000006, "
-                      "0.14999999999999999, 1.0, 100.0};\n"),
+  EXPECT_NE(with.find("static const vm_map_update_config valve_map_update_config = {1.0, "
+                      "0.14999999999999999, 0.0001, 1.0, 0.0001};\n"),
             std::string::npos);
   EXPECT_NE(with.find("static const vm_steady_flow_gate valve_steady_flow_gate = {0.080000000000000002, "
                       "0.050000000000000003}; /* window [s], tolerance */\n"),

@@ -17,7 +17,7 @@ int main(void) {
   const vm_map_update_config adapt_config = valve_map_update_config;
   const vm_steady_flow_gate gate = valve_steady_flow_gate;
 #else
-  const vm_map_update_config adapt_config = {0.9995f, 0.2f, 1.0f, 100.0f};
+  const vm_map_update_config adapt_config = {1.0f, 0.2f, 1e-4f, 1.0f, 1e-4f};
   const vm_steady_flow_gate gate = {0.05f, 0.05f};
 #endif
   static vm_steady_flow_state steady;

@@ -50,7 +50,8 @@ vm_status vm_map_update_init(vm_map_update_state* state, const vm_valve_map* map
       !vm_is_finite(config->bound) || !(config->bound > 0) || !(config->bound < 1) ||
       !vm_is_finite(config->covariance_initial) || !(config->covariance_initial > 0) ||
       !vm_is_finite(config->covariance_max) ||
-      !(config->covariance_max >= 4 * config->covariance_initial)) {
+      !(config->covariance_max >= 4 * config->covariance_initial) ||
+      !vm_is_finite(config->common_drift) || !(config->common_drift >= 0)) {
     return VM_STATUS_INVALID_ARGUMENT;
   }
   state->exported = *map;
@@ -128,7 +129,8 @@ vm_status vm_map_update_step(vm_map_update_state* state, const vm_zone* zone, vm
     }
     for (j = 0; j <= i; ++j) {
       /* Symmetric by construction: (P phi)(P phi)' is, so the lower half is mirrored. */
-      p[i][j] = (state->p[i][j] - p_phi[i] * p_phi[j] / denominator) / lambda;
+      p[i][j] = (state->p[i][j] - p_phi[i] * p_phi[j] / denominator) / lambda +
+                state->config.common_drift;
       p[j][i] = p[i][j];
     }
     trace += p[i][i];

@@ -17,7 +17,7 @@ constexpr std::uint64_t kSeed = 20261217;  // fixed: the same stream every run
 constexpr int kAdapted[4] = {0, 1, 3, 4};
 
 vm_map_update_config Config(double forgetting, double bound) {
-  return {static_cast<vm_real>(forgetting), static_cast<vm_real>(bound), 10, 1000};
+  return {static_cast<vm_real>(forgetting), static_cast<vm_real>(bound), 10, 1000, 0};
 }
 
 // The law the stream comes from: the thesis's coefficients with exponents of -3000 /m, so that
@@ -82,6 +82,37 @@ TEST(MapUpdateTest, ConvergesToTheTrueCoefficientsFromATenPercentOffset) {
   }
   EXPECT_EQ(adapted->c[2], exported.c[2]);  // the exponents stay as exported
   EXPECT_EQ(adapted->c[5], exported.c[5]);
+}
+
+// The common drift (config.common_drift): a flow law 10 % weaker seen at ONE operating point
+// (1 mm, 5 MPa, noise-free) is learnt as a common gain, so the adapted map holds at every other
+// point of the domain: each ratio within 1 % of 0.9 and the flow on a 6 x 6 grid within 1 % of
+// 0.9 x the truth, after 3000 points (the common gain's time constant there is about
+// 1 / (sqrt(1e-4) Q / q_scale) = 500 updates for Q / q_scale = 0.2).
+TEST(MapUpdateTest, ACommonDriftLearntAtOnePointHoldsEverywhere) {
+  const double one[4] = {1.0, 1.0, 1.0, 1.0};
+  const vm_valve_map exported = ScaledMap(one);
+  const vm_map_update_config config = {1, static_cast<vm_real>(0.2), static_cast<vm_real>(1e-4), 1,
+                                       static_cast<vm_real>(1e-4)};
+  vm_map_update_state state;
+  ASSERT_EQ(vm_map_update_init(&state, &exported, &config), VM_OK);
+  const ModifiedOrifice truth = Truth();
+  constexpr double kGain = 0.9;
+  for (int n = 0; n < 3000; ++n) {
+    vm_map_update_step(&state, nullptr, static_cast<vm_real>(1e-3), static_cast<vm_real>(5e6),
+                       static_cast<vm_real>(kGain * truth.Flow(1e-3, 5e6)), 1);
+  }
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(state.theta[i], kGain, 0.01) << "ratio " << i;
+  const vm_valve_map* adapted = vm_map_update_map(&state);
+  for (int i = 0; i < 6; ++i) {
+    for (int j = 0; j < 6; ++j) {
+      const double x = truth.domain.x_min_m + (truth.domain.x_max_m - truth.domain.x_min_m) * i / 5.0;
+      const double dp = truth.domain.dp_min_Pa + (truth.domain.dp_max_Pa - truth.domain.dp_min_Pa) * j / 5.0;
+      vm_real q = 0;
+      vm_flow_from_spool(adapted, static_cast<vm_real>(x), static_cast<vm_real>(dp), &q);
+      EXPECT_NEAR(static_cast<double>(q) / (kGain * truth.Flow(x, dp)), 1.0, 0.01) << x << " m, " << dp << " Pa";
+    }
+  }
 }
 
 // Without forgetting and inside the bounds, RLS is exactly the regularised batch solution
@@ -196,6 +227,9 @@ TEST(MapUpdateTest, GatesAndInvalidArguments) {
   EXPECT_EQ(vm_map_update_init(&state, &exported, &config), VM_STATUS_INVALID_ARGUMENT);
   config = Config(0.999, 0.2);
   config.covariance_max = 3 * config.covariance_initial;
+  EXPECT_EQ(vm_map_update_init(&state, &exported, &config), VM_STATUS_INVALID_ARGUMENT);
+  config = Config(0.999, 0.2);
+  config.common_drift = -1e-6;
   EXPECT_EQ(vm_map_update_init(&state, &exported, &config), VM_STATUS_INVALID_ARGUMENT);
   EXPECT_EQ(vm_map_update_step(nullptr, nullptr, 0, 0, 0, 1), VM_STATUS_INVALID_ARGUMENT);
   EXPECT_EQ(vm_map_update_map(nullptr), nullptr);

@@ -51,7 +51,7 @@ int main(void) {
   allocations = 0;
   {
     static vm_map_update_state adapting;
-    const vm_map_update_config adapt = {0.999, 0.2, 10, 1000};
+    const vm_map_update_config adapt = {0.999, 0.2, 10, 1000, 1e-6};
     vm_map_update_init(&adapting, &map, &adapt);
     for (i = 0; i < n; ++i) {
       for (j = 0; j < n; ++j) vm_map_update_step(&adapting, &c.zone, inputs[i], inputs[j], inputs[j] * 1e-10, 1);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "sim/flow_gain_drift.h"
 #include "tolerance.h"
 
 namespace valvemap::sim {
@@ -38,6 +39,30 @@ TEST_F(SpoolFlowLawTest, PhysicalInvariants) {
 
 // Fully open, high dp: the discharge coefficient has reached Cd_inf and the law is the
 // classical turbulent orifice (eq 3.2) on the notch and full-edge areas.
+// The flow-gain factor scales the orifice flows and leaves the leakage (the covered edge's
+// flow at null) alone; the drift ramps it linearly and holds it.
+TEST_F(SpoolFlowLawTest, FlowGainScalesTheOrificesNotTheLeakage) {
+  constexpr double kRoundOff = 1e-14;
+  constexpr double kDp = 5.0 * kMPa;
+  const double closed = law_.MeterInFlow(0.0, kDp);
+  const double open = law_.MeterInFlow(2.0 * kMm, kDp);
+  SpoolFlowLaw drifted = law_;
+  drifted.SetFlowGain(0.9);
+  EXPECT_EQ(drifted.MeterInFlow(0.0, kDp), closed);
+  // Open, Q(g) = g Q_orifice + Q_leak with the leakage through the shortest seal (laminar annulus).
+  const MeteringEdgeParameters& e = rig_.metering_edge;
+  const double mu = rig_.fluid.density_kg_per_m3 * rig_.fluid.viscosity_m2_per_s;
+  const double leakage = std::numbers::pi * e.spool_diameter_m * std::pow(e.radial_clearance_m, 3) * kDp /
+                         (12.0 * mu * e.min_seal_length_m);
+  EXPECT_TRUE(IsNearRelative(drifted.MeterInFlow(2.0 * kMm, kDp), 0.9 * (open - leakage) + leakage, kRoundOff,
+                             "drifted flow [m^3/s]"));
+  const FlowGainDrift drift{-0.1, 60.0};
+  EXPECT_EQ(drift.Factor(-1.0), 1.0);
+  EXPECT_TRUE(IsNearRelative(drift.Factor(30.0), 0.95, kRoundOff, "half way"));
+  EXPECT_TRUE(IsNearRelative(drift.Factor(120.0), 0.9, kRoundOff, "held"));
+  EXPECT_EQ(FlowGainDrift{}.Factor(30.0), 1.0);
+}
+
 TEST_F(SpoolFlowLawTest, TurbulentLimitIsEq32) {
   const MeteringEdgeParameters& e = rig_.metering_edge;
   const double x = 4.0 * kMm, dp = 7.0 * kMPa;

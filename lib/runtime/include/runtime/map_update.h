@@ -14,6 +14,13 @@
  *     estimate steady (`steady`, e.g. the velocity window's residual below its noise);
  *   - the covariance P is kept symmetric and its trace at most config.covariance_max (no wind-up
  *     while the data do not excite every direction: forgetting would grow P without bound);
+ *   - a common drift (config.common_drift, a random walk of all four ratios together, Kalman
+ *     process noise q 1 1'): a flow law that drifts with erosion or oil temperature scales every
+ *     term of eq 3.8 alike, and along 1 the regressor is the map's own flow, phi . 1 = Q / q_scale,
+ *     well determined at every operating point. The individual directions are not: a fitted map's
+ *     terms can nearly cancel (C4 > 0 > C5, b = C4 + C5 e^{C6 x} small), and one operating point
+ *     moves them far apart. So with forgetting 1, a small covariance_initial and common_drift > 0
+ *     the update tracks the flow gain at any operating point and the shape only slowly;
  *   - each theta_i stays within 1 +- config.bound (the adapted map never strays further than
  *     that from the exported one);
  *   - the adapted map must be increasing in x over [spool_min_m, spool_max_m] at both ends of
@@ -47,6 +54,7 @@ typedef struct vm_map_update_config {
   vm_real bound;              /* largest relative excursion of C1, C2, C4, C5, in (0, 1) (0.2: 20 %) */
   vm_real covariance_initial; /* P0 = this x I (scaled parameters), > 0 */
   vm_real covariance_max;     /* bound on trace(P), >= 4 covariance_initial */
+  vm_real common_drift;       /* >= 0: P += common_drift 1 1' per accepted update (below); 0: none */
 } vm_map_update_config;
 
 /* Caller-owned state; vm_map_update_init fills every field. */
