@@ -135,6 +135,20 @@ TEST_F(ClosedLoopCommand, BadInputAndUsage) {
     EXPECT_EQ(RunValvesim({"mrc-step", "--model", documents_.model_path, "--controller", broken}, &printed), 3);
   }
   {
+    // --drift: the update's settings are checked before anything runs; the exact map lacks the
+    // terms the update scales (C1 = C2 = C5 = 0), which is bad input.
+    testing::CerrCapture cerr;
+    EXPECT_EQ(RunValvesim(Lffc({"--drift", "--adapt-bound", "15"}), &printed), 2);
+    EXPECT_EQ(cerr.text(), "valvesim lffc: --adapt-bound: expected a fraction in (0, 1), e.g. 20%\n");
+  }
+  {
+    testing::CerrCapture cerr;
+    EXPECT_EQ(RunValvesim(Lffc({"--drift"}), &printed), 3);
+    EXPECT_EQ(cerr.text(),
+              "valvesim lffc: the online map update cannot start from the controller's maps (it needs C1, C2, C4, "
+              "C5 nonzero, a domain with dP_min > 0 and Q_max > 0, and the flow rising with the opening)\n");
+  }
+  {
     testing::CerrCapture cerr;
     EXPECT_EQ(RunValvesim({"mrc-step", "--model", documents_.model_path}, &printed), 2);
     EXPECT_NE(cerr.text().find("--controller"), std::string::npos) << cerr.text();
