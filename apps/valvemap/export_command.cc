@@ -26,7 +26,14 @@ int RunExport(const ExportCommandOptions& options, std::ostream& out) {
   if (options.header_path.empty()) {
     return cli::ReportError(kTool, {Error::Kind::kUsage, "expected -o FILE for the header"});
   }
-  Expected<ExportResult> result = ExportController(options.export_options);
+  ExportOptions export_options = options.export_options;
+  if (options.adapt) {
+    Expected<double> bound = ParseFraction(options.adapt_bound, "--adapt-bound");
+    if (!bound) return cli::ReportError(kTool, bound.error());
+    export_options.adaptation = options.adaptation;
+    export_options.adaptation->bound = *bound;
+  }
+  Expected<ExportResult> result = ExportController(export_options);
   if (!result) return cli::ReportError(kTool, result.error());
   const RuntimeParameters& p = result->parameters;
   if (result->reused_meter_in_map) {
@@ -73,6 +80,14 @@ int RunExport(const ExportCommandOptions& options, std::ostream& out) {
                                                                      : nlohmann::ordered_json();
     document["meter_out_own_zone"] = p.zone_meter_out.has_value();
     document["has_arm"] = p.arm.has_value();
+    document["map_update"] = p.map_update ? nlohmann::ordered_json{{"bound", p.map_update->bound},
+                                                                  {"forgetting", p.map_update->forgetting},
+                                                                  {"covariance_initial", p.map_update->covariance_initial},
+                                                                  {"covariance_max", p.map_update->covariance_max},
+                                                                  {"common_drift", p.map_update->common_drift},
+                                                                  {"steady_window_s", p.steady_flow->window_s},
+                                                                  {"steady_tolerance", p.steady_flow->tolerance}}
+                                          : nlohmann::ordered_json();
     Expected<std::string> text = SerializeDocument(document);
     if (!text) return cli::ReportError(kTool, text.error());
     out << *text;
@@ -109,6 +124,13 @@ int RunExport(const ExportCommandOptions& options, std::ostream& out) {
                       " .. " + WithUnit(p.arm->theta_max_rad, "rad") + ", piston area " +
                       WithUnit(p.arm->piston_area_m2, "m^2") + " (" + options.export_options.arm_path + ")"
                 : std::string("none (the controller build supplies vm_arm)"))
+      << "map update        "
+      << (p.map_update ? "bound " + WithUnit(100.0 * p.map_update->bound, "%") + ", forgetting " +
+                             WithUnit(p.map_update->forgetting, "(lambda)") + ", common drift " +
+                             WithUnit(p.map_update->common_drift, "per update") + ", steady " +
+                             WithUnit(p.steady_flow->window_s, "s") + " within " +
+                             WithUnit(100.0 * p.steady_flow->tolerance, "%")
+                       : std::string("none (--adapt)"))
       << "\n"
       << "compile: cc -std=c99 -I<valvemap>/include/valvemap -I" << "<dir of the header> your_controller.c "
       << "-lvalvemap_runtime -lm (or find_package(valvemap) and link valvemap::runtime)\n";
@@ -138,6 +160,31 @@ cli::Runner SetupExportCommand(CLI::App& tool) {
       ->capture_default_str();
   command->add_option("--arm", options->export_options.arm_path,
                       "The arm (valvemap/arm/1, sysid kinematics): writes vm_arm (geometry, range, piston area)");
+  command->add_flag("--adapt", options->adapt,
+                    "Write the online map update's settings (vm_map_update_config, vm_steady_flow_gate) into the "
+                    "header: recursive least squares on C1, C2, C4, C5 with the exponents held (thesis future work 3)");
+  command->add_option("--adapt-bound", options->adapt_bound,
+                      "With --adapt: largest excursion of each adapted coefficient from the exported map, as a "
+                      "percentage (20%) or a fraction (0.2)")
+      ->capture_default_str();
+  command->add_option("--forgetting", options->adaptation.forgetting,
+                      "With --adapt: forgetting factor lambda in (0, 1], a memory of 1 / (1 - lambda) updates")
+      ->capture_default_str();
+  command->add_option("--covariance-initial", options->adaptation.covariance_initial,
+                      "With --adapt: initial covariance of C_i / C_i(exported)")
+      ->capture_default_str();
+  command->add_option("--covariance-max", options->adaptation.covariance_max,
+                      "With --adapt: bound on the covariance's trace (no wind-up), >= 4 x the initial")
+      ->capture_default_str();
+  command->add_option("--common-drift", options->adaptation.common_drift,
+                      "With --adapt: the ratios' common random walk per update (P += q 1 1'): the flow gain's drift")
+      ->capture_default_str();
+  command->add_option("--steady-window-s", options->adaptation.steady_window_s,
+                      "With --adapt: opening and flow estimate must hold this long before a point is used [s]")
+      ->capture_default_str();
+  command->add_option("--steady-tolerance", options->adaptation.steady_tolerance,
+                      "With --adapt: ... within this fraction of their running means")
+      ->capture_default_str();
   command->add_option("-o,--output", options->header_path, "The header to write (atomically)")->required();
   command->add_option("--golden", options->golden_path, "Also write the golden vectors here");
   command->add_flag("--json", options->json, "Print the summary as JSON on stdout");

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "base/error.h"
+#include "export/map_adaptation.h"
 #include "export/runtime_parameters.h"
 
 namespace valvemap {
@@ -27,6 +28,8 @@ struct ExportOptions {
   // The arm (valvemap/arm/1, sysid kinematics; optional): its geometry, range and piston area
   // into the header's vm_arm, so the controller needs no hand-typed machine numbers.
   std::string arm_path;
+  // The online map update's parameters (--adapt); absent: the header holds none.
+  std::optional<MapAdaptationOptions> adaptation;
 };
 
 // The documents an export (or the closed loop, lib/proof) reads, and the runtime structs made

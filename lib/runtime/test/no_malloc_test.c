@@ -51,12 +51,19 @@ int main(void) {
   allocations = 0;
   {
     static vm_map_update_state adapting;
-    const vm_map_update_config adapt = {0.999, 0.2, 10, 1000};
+    const vm_map_update_config adapt = {0.999, 0.2, 10, 1000, 1e-6};
     vm_map_update_init(&adapting, &map, &adapt);
     for (i = 0; i < n; ++i) {
       for (j = 0; j < n; ++j) vm_map_update_step(&adapting, &c.zone, inputs[i], inputs[j], inputs[j] * 1e-10, 1);
     }
     vm_map_update_map(&adapting);
+  }
+  {
+    const vm_steady_flow_gate gate = {0.1, 0.05};
+    vm_steady_flow_state steady = {0, 0, 0};
+    for (i = 0; i < n; ++i) {
+      for (j = 0; j < n; ++j) vm_steady_flow_step(&gate, &steady, inputs[i], inputs[j], 1e-3);
+    }
   }
   for (i = 0; i < n; ++i) {
     for (j = 0; j < n; ++j) {
