@@ -124,6 +124,7 @@ int RunExport(const ExportCommandOptions& options, std::ostream& out) {
                       " .. " + WithUnit(p.arm->theta_max_rad, "rad") + ", piston area " +
                       WithUnit(p.arm->piston_area_m2, "m^2") + " (" + options.export_options.arm_path + ")"
                 : std::string("none (the controller build supplies vm_arm)"))
+      << "\n"
       << "map update        "
       << (p.map_update ? "bound " + WithUnit(100.0 * p.map_update->bound, "%") + ", forgetting " +
                              WithUnit(p.map_update->forgetting, "(lambda)") + ", common drift " +

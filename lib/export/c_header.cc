@@ -99,7 +99,7 @@ std::string CHeaderText(const RuntimeParameters& p, const std::string& prefix,
     << "#define " << macro << "_ZONE_VERTICES " << vertices << "\n"
     << "#define " << macro << "_HAS_ZONE_METER_OUT " << (p.zone_meter_out ? 1 : 0) << "\n"
     << "#define " << macro << "_HAS_SPOOL_CONTROLLER " << (p.spool_controller ? 1 : 0) << "\n"
-    << "#define " << macro << "_HAS_ARM " << (p.arm ? 1 : 0) << "\n\n";
+    << "#define " << macro << "_HAS_ARM " << (p.arm ? 1 : 0) << "\n"
     << "#define " << macro << "_HAS_MAP_UPDATE " << (p.map_update && p.steady_flow ? 1 : 0) << "\n\n";
 
   h << "/* Valve map of the meter-in edge (eq 3.8); inverse openings in [spool_min_m, spool_max_m]"
@@ -163,6 +163,7 @@ std::string CHeaderText(const RuntimeParameters& p, const std::string& prefix,
       << "    " << R(a.theta_offset_rad) << ", /* theta - theta* [rad] */\n"
       << "    " << R(a.theta_min_rad) << ", " << R(a.theta_max_rad) << ", /* range of motion [rad] */\n"
       << "    " << R(a.piston_area_m2) << "}; /* blank-side piston area [m^2] */\n";
+  }
   if (p.map_update && p.steady_flow) {
     const vm_map_update_config& u = *p.map_update;
     h << "\n/* Online map update (thesis future work 3; runtime/map_update.h): recursive least squares on\n"

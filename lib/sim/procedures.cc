@@ -700,6 +700,7 @@ Expected<std::vector<SimulatedRun>> SimulateFreqResponse(const SimulationSetup& 
     }
   }
   return SimulateAll(setup, setup.rig, "freq-response", specs);
+}
 
 namespace {
 
