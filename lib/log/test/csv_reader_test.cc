@@ -357,9 +357,10 @@ std::vector<std::filesystem::path> BundledRecordings() {
 
 TEST(ReadRecording, BundledRecordingsKeepTheRolesTheAliasesGave) {
   const std::vector<std::filesystem::path> files = BundledRecordings();
-  // 282 valvesim runs (7 static-flow, 126 + 126 low-flow, 11 primary, 3 main-stage, 9 sinusoid),
-  // data/example/static_test.csv and the Linköping actuator (data/README.md).
-  ASSERT_EQ(files.size(), 284u);
+  // 287 valvesim runs (7 static-flow, 126 + 126 low-flow, 11 primary, 3 main-stage, 9 sinusoid,
+  // 3 datasheet valve tests, 2 frequency-response chirps), data/example/static_test.csv and the
+  // Linköping actuator (data/README.md).
+  ASSERT_EQ(files.size(), 289u);
   for (const std::filesystem::path& file : files) {
     std::vector<std::string> warnings;
     const Expected<Recording> r = ReadRecording(file.string(), {}, &warnings);
