@@ -5,6 +5,7 @@
 #include <memory>
 #include <sstream>
 
+#include "frf/model_figures.h"
 #include "stage/fit_figures.h"
 #include "stage/input_output_fit.h"
 #include "stage/stage_documents.h"
@@ -45,6 +46,14 @@ std::string Table(const InputOutputFit& fit, const FitCommandOptions& options, c
       table << " " << sysid::Format(p.real(), "") << (p.imag() != 0.0 ? (p.imag() > 0 ? "+" : "") + sysid::Format(p.imag(), "") + "j" : "");
     }
     table << " rad/s\n";
+    for (const DerivedFigure& figure : ProcessModelFigures(*fit.process, record.ts_s)) {
+      table << "  " << figure.label << " = " << sysid::Format(figure.value, figure.unit);
+      if (figure.half_width_95) {
+        table << " (95 % CI " << sysid::Format(figure.value - *figure.half_width_95, "") << " .. "
+              << sysid::Format(figure.value + *figure.half_width_95, figure.unit) << ", delta method)";
+      }
+      table << "\n";
+    }
   } else {
     const ArxModel& arx = *fit.arx;
     table << "  A(q) = 1";
@@ -135,6 +144,7 @@ int RunFit(const FitCommandOptions& options, std::ostream& out) {
   nlohmann::ordered_json body = InputOutputBody(*fit, fit_options, records->front().ts_s);
   body["input"] = options.input;
   body["output"] = options.output;
+  if (fit->process) body["derived"] = DerivedFiguresJson(ProcessModelFigures(*fit->process, records->front().ts_s));
   Expected<nlohmann::ordered_json> document =
       sysid::MakeDocument("process-model", kTool, files, provenance_options, body);
   if (!document) return cli::ReportError(kTool, document.error());

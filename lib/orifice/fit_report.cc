@@ -1,11 +1,14 @@
 #include "orifice/fit_report.h"
 
+#include "orifice/map_uncertainty.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 
 #include "base/json_document.h"
+#include "orifice/map_uncertainty.h"
 #include "orifice/orifice_model_file.h"
 
 namespace valvemap {
@@ -119,6 +122,15 @@ nlohmann::ordered_json FitDocument(const OrificeFit& fit, const std::vector<Flow
     document["covariance"] = MatrixJson(*fit.covariance);
     document["correlation"] = MatrixJson(fit.correlation);
   }
+  nlohmann::ordered_json derived = nlohmann::ordered_json::object();
+  for (const MapFigure& figure : MapFigures(fit.model, fit.covariance)) {
+    derived[figure.name] = {{"x_m", figure.x_m},
+                            {"dp_Pa", figure.dp_Pa},
+                            {"value", figure.value},
+                            {"half_width_95", std::isfinite(figure.half_width_95) ? nlohmann::json(figure.half_width_95)
+                                                                                   : nlohmann::json()}};
+  }
+  document["derived"] = derived;
   nlohmann::ordered_json f;
   f["status"] = ToString(fit.status);
   f["message"] = fit.message;
@@ -293,6 +305,16 @@ std::string FitTable(const OrificeFit& fit, const std::vector<FlowPointSource>& 
                   "at x = %.4g mm, dP = %.4g MPa (residual sigma %.4g)\n",
                   worst_pct, worst->x_m * 1e3, worst->dp_Pa * 1e-6, fit.residual_sigma);
   }
+  const std::vector<MapFigure> figures = MapFigures(fit.model, fit.covariance);
+  out << Format("Rated flow at x = %.4g mm, dP = %.4g MPa: %.4g L/min", figures[0].x_m * 1e3, figures[0].dp_Pa * 1e-6,
+                figures[0].value * 6e4);
+  if (std::isfinite(figures[0].half_width_95)) out << Format(" +- %.2g L/min (95 %%, coefficients)", figures[0].half_width_95 * 6e4);
+  out << Format("\nFlow gain dQ/dx at x = %.4g mm, dP = %.4g MPa: %.4g (L/min)/mm", figures[1].x_m * 1e3,
+                figures[1].dp_Pa * 1e-6, figures[1].value * 6e4 * 1e-3);
+  if (std::isfinite(figures[1].half_width_95)) {
+    out << Format(" +- %.2g (L/min)/mm (95 %%, coefficients)", figures[1].half_width_95 * 6e4 * 1e-3);
+  }
+  out << "\n";
   return out.str();
 }
 

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <optional>
+#include <vector>
 
 #include "orifice/modified_orifice.h"
 #include "orifice/scaled_orifice_problem.h"
@@ -28,5 +29,17 @@ double PredictionHalfWidth95(const ModifiedOrifice& model, const Matrix6& covari
 // The half width [m] of the 95 % confidence interval of the opening x_m the map inverts a flow
 // to at dp_Pa; empty where dQ/dx is not positive (no local inverse).
 std::optional<double> SpoolHalfWidth95(const ModifiedOrifice& model, const Matrix6& covariance, double x_m, double dp_Pa);
+
+// Two datasheet figures of the map with their 95 % confidence half widths from the coefficients
+// (1.96 sigma; NaN without a covariance): the rated flow, Q at the largest fitted opening and
+// pressure drop [m^3/s], and the flow gain dQ/dx at the centre of the fitted domain [m^2/s].
+struct MapFigure {
+  const char* name;   // the document's, with its unit
+  const char* label;  // as printed
+  double x_m = 0.0, dp_Pa = 0.0;
+  double value = 0.0;
+  double half_width_95 = 0.0;
+};
+std::vector<MapFigure> MapFigures(const ModifiedOrifice& model, const std::optional<Matrix6>& covariance);
 
 }  // namespace valvemap

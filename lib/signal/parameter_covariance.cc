@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <vector>
 
@@ -22,6 +23,41 @@ double StudentT975(double dof) {
   return z + (z3 + z) / (4.0 * v) + (5.0 * z5 + 16.0 * z3 + 3.0 * z) / (96.0 * v * v) +
          (3.0 * z7 + 19.0 * z5 + 17.0 * z3 - 15.0 * z) / (384.0 * v * v * v) +
          (79.0 * z9 + 776.0 * z7 + 1482.0 * z5 - 1920.0 * z3 - 945.0 * z) / (92160.0 * v * v * v * v);
+}
+
+std::vector<double> PropagatedStandardErrors(
+    const std::function<std::vector<double>(std::span<const double>)>& figures, std::span<const double> parameters,
+    const ParameterCovariance& uncertainty) {
+  const auto p = static_cast<Eigen::Index>(parameters.size());
+  VALVEMAP_CHECK(uncertainty.covariance.rows() >= p && uncertainty.standard_errors.size() >= parameters.size());
+  const std::vector<double> at = figures(parameters);
+  const auto n = static_cast<Eigen::Index>(at.size());
+  Eigen::MatrixXd gradient = Eigen::MatrixXd::Zero(n, p);  // d figure / d parameter
+  std::vector<double> shifted(parameters.begin(), parameters.end());
+  for (Eigen::Index i = 0; i < p; ++i) {
+    const std::size_t index = static_cast<std::size_t>(i);
+    const double step = 1e-3 * uncertainty.standard_errors[index];
+    if (!(step > 0.0)) continue;
+    shifted[index] = parameters[index] + step;
+    const std::vector<double> up = figures(shifted);
+    shifted[index] = parameters[index] - step;
+    const std::vector<double> down = figures(shifted);
+    shifted[index] = parameters[index];
+    VALVEMAP_CHECK(up.size() == at.size() && down.size() == at.size());
+    for (Eigen::Index k = 0; k < n; ++k) {
+      gradient(k, i) = (up[static_cast<std::size_t>(k)] - down[static_cast<std::size_t>(k)]) / (2.0 * step);
+    }
+  }
+  const Eigen::MatrixXd covariance = uncertainty.covariance.topLeftCorner(p, p);
+  std::vector<double> errors(at.size());
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const Eigen::VectorXd g = gradient.row(k).transpose();
+    const double variance = g.dot(covariance * g);
+    errors[static_cast<std::size_t>(k)] = std::isfinite(at[static_cast<std::size_t>(k)]) && std::isfinite(variance)
+                                              ? std::sqrt(std::max(0.0, variance))
+                                              : std::numeric_limits<double>::quiet_NaN();
+  }
+  return errors;
 }
 
 double ResidualVarianceInflation(const std::vector<std::span<const double>>& residuals) {

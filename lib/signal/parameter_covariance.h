@@ -9,6 +9,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -37,6 +38,15 @@ ParameterCovariance CovarianceFromScaledJacobian(const Eigen::MatrixXd& scaled_j
 // white noise (2.58 / sqrt(N)). For regressors smooth over the correlation length (step
 // responses) this is the ratio N / N_eff of the effective sample size; white residuals give 1.
 double ResidualVarianceInflation(const std::vector<std::span<const double>>& residuals);
+
+// Standard errors of figures derived from the parameters, by the delta method: sqrt(g Cov g^T)
+// per output of `figures`, g its gradient by central differences with steps of a thousandth of
+// each parameter's standard error (parameters with none are held). `uncertainty` covers the
+// parameters (its covariance at least parameters.size() square). An output that is not finite
+// at the parameters or at a step gets a non-finite error: the caller reports it as undetermined.
+std::vector<double> PropagatedStandardErrors(
+    const std::function<std::vector<double>(std::span<const double>)>& figures, std::span<const double> parameters,
+    const ParameterCovariance& uncertainty);
 
 // The 0.975 quantile of Student's t with `dof` >= 1 degrees of freedom (exact for 1 and 2, the
 // Cornish-Fisher expansion beyond, within 0.1 % from 3 on).

@@ -183,38 +183,9 @@ double FitInitialState(const ResponseRecord& record, const LtiResponse& response
 
 std::vector<double> SimulatedHalfWidth95(const std::function<std::vector<double>(std::span<const double>)>& simulate,
                                          std::span<const double> parameters, const ParameterCovariance& uncertainty) {
-  const auto p = static_cast<Eigen::Index>(parameters.size());
-  VALVEMAP_CHECK(uncertainty.covariance.rows() >= p);
-  std::vector<double> shifted(parameters.begin(), parameters.end());
-  std::vector<Eigen::VectorXd> sensitivity;  // per parameter, per sample
-  for (Eigen::Index i = 0; i < p; ++i) {
-    const double step = 1e-3 * uncertainty.standard_errors[static_cast<std::size_t>(i)];
-    if (!(step > 0.0)) {
-      sensitivity.emplace_back();
-      continue;
-    }
-    const double value = parameters[static_cast<std::size_t>(i)];
-    shifted[static_cast<std::size_t>(i)] = value + step;
-    const std::vector<double> up = simulate(shifted);
-    shifted[static_cast<std::size_t>(i)] = value - step;
-    const std::vector<double> down = simulate(shifted);
-    shifted[static_cast<std::size_t>(i)] = value;
-    sensitivity.push_back((Eigen::Map<const Eigen::VectorXd>(up.data(), static_cast<Eigen::Index>(up.size())) -
-                           Eigen::Map<const Eigen::VectorXd>(down.data(), static_cast<Eigen::Index>(down.size()))) /
-                          (2.0 * step));
-  }
-  const std::size_t n = simulate(parameters).size();
+  std::vector<double> half_width = PropagatedStandardErrors(simulate, parameters, uncertainty);
   const double t975 = StudentT975(uncertainty.dof);
-  const Eigen::MatrixXd covariance = uncertainty.covariance.topLeftCorner(p, p);
-  std::vector<double> half_width(n, 0.0);
-  Eigen::VectorXd j_row(p);
-  for (std::size_t k = 0; k < n; ++k) {
-    for (Eigen::Index i = 0; i < p; ++i) {
-      const Eigen::VectorXd& column = sensitivity[static_cast<std::size_t>(i)];
-      j_row(i) = column.size() > 0 ? column(static_cast<Eigen::Index>(k)) : 0.0;
-    }
-    half_width[k] = t975 * std::sqrt(std::max(0.0, j_row.dot(covariance * j_row)));
-  }
+  for (double& value : half_width) value *= t975;
   return half_width;
 }
 

@@ -101,8 +101,8 @@ ResponseFit FitResponse(const std::vector<ResponseRecord>& records,
 
 // The half width of the 95 % confidence band of a simulated response (unit of y) that was not
 // part of the fit (a validation record): t_{0.975}(dof) sqrt(j Cov j^T), j the response's
-// sensitivity to the parameters by central differences of `simulate` (steps of a thousandth of
-// each standard error; parameters with none are held). `uncertainty` covers `parameters`.
+// sensitivity to the parameters by central differences of `simulate`
+// (PropagatedStandardErrors). `uncertainty` covers `parameters`.
 std::vector<double> SimulatedHalfWidth95(const std::function<std::vector<double>(std::span<const double>)>& simulate,
                                          std::span<const double> parameters, const ParameterCovariance& uncertainty);
 

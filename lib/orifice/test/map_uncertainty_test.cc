@@ -53,5 +53,21 @@ TEST(MapUncertaintyTest, NoSpoolBandWithoutALocalInverse) {
   EXPECT_FALSE(SpoolHalfWidth95(closing, C4Covariance(), kX_m, kDp_Pa).has_value());
 }
 
+// Rated flow C4 x_max sqrt(dP_max) and flow gain C4 sqrt(dP_mid), their bands 1.96 sigma_C4 times
+// the same regressors; the gain's through central differences of the jet's dQ/dx (1e-6).
+TEST(MapUncertaintyTest, RatedFlowAndFlowGainAreTheClosedForms) {
+  ModifiedOrifice model = LinearMap();
+  model.domain = {1e-3, 3e-3, 1e6, 5e6, 0.0, 0.0};
+  const std::vector<MapFigure> figures = MapFigures(model, C4Covariance());
+  ASSERT_EQ(figures.size(), 2u);
+  const double rated_regressor = 3e-3 * std::sqrt(5e6), gain_regressor = std::sqrt(3e6);
+  EXPECT_NEAR(figures[0].value, kC4 * rated_regressor, kRelative * kC4 * rated_regressor);
+  EXPECT_NEAR(figures[0].half_width_95, kNormal975 * kSigmaC4 * rated_regressor, kRelative * kSigmaC4 * rated_regressor);
+  EXPECT_EQ(figures[1].x_m, 2e-3);
+  EXPECT_NEAR(figures[1].value, kC4 * gain_regressor, kRelative * kC4 * gain_regressor);
+  EXPECT_NEAR(figures[1].half_width_95, kNormal975 * kSigmaC4 * gain_regressor, 1e-6 * kSigmaC4 * gain_regressor);
+  EXPECT_TRUE(std::isnan(MapFigures(model, std::nullopt)[1].half_width_95));
+}
+
 }  // namespace
 }  // namespace valvemap
