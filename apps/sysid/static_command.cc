@@ -78,6 +78,9 @@ int RunStatic(const StaticCommandOptions& options, std::ostream& out) {
   if (fit->gain_law.separable) table << "  R^2 of the law " << Format(fit->gain_law.r_squared, "", 5) << "\n";
   table << "  linear range |V| <= " << Format(fit->model.linear_range_V, "V") << ", supply "
         << Format(fit->model.supply_min_Pa * 1e-6, "MPa") << " .. " << Format(fit->model.supply_max_Pa * 1e-6, "MPa") << "\n";
+  table << "  command saturation: " << (fit->saturation.value ? "|V| <= " + Format(*fit->saturation.value, "V", 4) + " +- " +
+                                              Format(*fit->saturation.standard_error, "V", 2) + " (flat beyond, from the ramps)"
+                                        : fit->saturation.note) << "\n";
   if (fit->hysteresis_pct) table << "  hysteresis " << Format(*fit->hysteresis_pct, "% of span", 3) << "\n";
 
   std::vector<std::string> inputs = options.files;
@@ -102,7 +105,7 @@ cli::Runner SetupStaticCommand(CLI::App& tool) {
   auto options = std::make_shared<StaticCommandOptions>();
   CLI::App* command = tool.add_subcommand("static", "Primary-stage gain law from staircase tests (eq 2.17), hysteresis from ramps");
   command->add_option("files", options->files, "Staircase recordings (CSV, MAT or HDF5), at two or more supply pressures");
-  command->add_option("--ramp", options->ramps, "Ramp recordings for the hysteresis. Repeatable")->allow_extra_args(false);
+  command->add_option("--ramp", options->ramps, "Ramp recordings for the hysteresis and, past the linear range, the command saturation. Repeatable")->allow_extra_args(false);
   command->add_option("--stage", options->stage, "primary")->capture_default_str();
   command->add_option("--input", options->input, "Command column")->capture_default_str();
   command->add_option("--output", options->output, "Primary-stage dP column")->capture_default_str();

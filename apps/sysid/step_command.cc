@@ -95,13 +95,14 @@ nlohmann::json ProvenanceOptions(const StepCommandOptions& options) {
           {"main", options.main_path},       {"fix", options.fix},
           {"pilot_area_m2", options.pilot_area_m2}, {"motion_threshold_m", options.motion_threshold_m},
           {"supply_range_pa", options.supply_range_Pa}, {"temperature_range_degc", options.temperature_range_degC},
-          {"corner_kt", options.corner_k_t}, {"validate", options.validate},
+          {"corner_kt", options.corner_k_t}, {"validate", options.validate}, {"travel", options.travel},
           {"min_fit_pct", options.min_fit_pct}, {"ingest", options.ingest.ToJson()}};
 }
 
 std::vector<std::string> Inputs(const StepCommandOptions& options) {
   std::vector<std::string> inputs = options.files;
   inputs.insert(inputs.end(), options.validate.begin(), options.validate.end());
+  inputs.insert(inputs.end(), options.travel.begin(), options.travel.end());
   for (const std::string* path : {&options.gain_law_path, &options.primary_path, &options.main_path}) {
     if (!path->empty()) inputs.push_back(*path);
   }
@@ -227,6 +228,12 @@ Expected<MainResult> FitMain(const StepCommandOptions& options, bool need_primar
   Expected<std::vector<ValidationRun>> validation = ValidateMainStep(result.fit.model, *others, result.options);
   if (!validation) return std::unexpected(validation.error());
   result.validation = std::move(*validation);
+  // The travel limit from every run (the fitted ones settle inside the travel and are passed over).
+  Expected<std::vector<StageRecord>> travel = sysid::ReadStageRecords(kTool, options.travel, options.ingest, columns, std::cerr);
+  if (!travel) return std::unexpected(travel.error());
+  travel->insert(travel->end(), runs->begin(), runs->end());
+  result.fit.spool_travel = EstimateSpoolTravel(*travel);
+  result.fit.model.spool_limit_m = result.fit.spool_travel.value.value_or(0.0);
   if (Expected<void> plotted = Plot(options, "main-step", result.fit.records, result.fit.fit, result.validation,
                                     {"spool position x", "mm", 1e3});
       !plotted) {
@@ -260,6 +267,9 @@ Expected<MainResult> FitMain(const StepCommandOptions& options, bool need_primar
   for (const NoMotionRun& run : result.fit.no_motion) {
     table << "  no motion: " << run.name << " (command force " << Format(run.command_force_N, "N", 3) << ")\n";
   }
+  table << "  spool travel: " << (result.fit.spool_travel.value ? "|x| <= " + Format(*result.fit.spool_travel.value * 1e3, "mm", 4) + " +- " +
+                                         Format(*result.fit.spool_travel.standard_error * 1e3, "mm", 2) + " (end stop held)"
+                                   : result.fit.spool_travel.note) << "\n";
   if (m.stiction_force_N) table << "  stiction: no motion up to a command force of " << Format(*m.stiction_force_N, "N", 3) << "\n";
   for (std::size_t r = 0; r < result.fit.records.size(); ++r) {
     table << "  run " << result.fit.records[r].name;
@@ -392,6 +402,8 @@ cli::Runner SetupStepCommand(CLI::App& tool) {
   command->add_option("--supply-range-pa", options->supply_range_Pa, "Valve corners: MIN,MAX supply pressure [Pa]")->delimiter(',');
   command->add_option("--temperature-range-degc", options->temperature_range_degC, "Valve corners: MIN,MAX [degC]")->delimiter(',');
   command->add_option("--corner-kt", options->corner_k_t, "Valve corners: K_T at HIGH,LOW (overrides the fitted K_T)")->delimiter(',');
+  command->add_option("--travel", options->travel, "Main: runs driven into the spool end stop, for the travel limit only. Repeatable")
+      ->allow_extra_args(false);
   command->add_option("--validate", options->validate, "Recordings not used for fitting: report their fit %")->allow_extra_args(false);
   command->add_option("--min-fit", options->min_fit_pct, "Failed check (exit 1) below this overall fit % [%]")->capture_default_str();
   command->add_option("--plot", options->plot_dir, "Write measured vs model figures (PNG) to this folder");

@@ -42,6 +42,7 @@ struct StepCommandOptions {
   std::vector<double> temperature_range_degC;
   std::vector<double> corner_k_t;   // HIGH,LOW: K_T at the corners, overriding the fitted factor
   std::vector<std::string> validate;
+  std::vector<std::string> travel;  // main: runs driven into the spool end stop (travel limit only)
   double min_fit_pct = 80.0;
   std::string plot_dir;
   cli::IngestOptions ingest;

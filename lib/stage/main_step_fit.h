@@ -19,6 +19,7 @@
 #include "stage/primary_stage.h"
 #include "stage/primary_step_fit.h"
 #include "stage/response_fit.h"
+#include "stage/saturation_estimate.h"
 #include "stage/stage_record.h"
 
 namespace valvemap {
@@ -49,6 +50,7 @@ struct MainStepFit {
   std::vector<double> temperatures_degC;     // per fitted run, when known
   std::vector<double> temperature_factors;   // K_T per fitted run (1 when not fitted)
   std::vector<NoMotionRun> no_motion;
+  SaturationEstimate spool_travel;           // from the end-stop runs, when given (model.spool_limit_m)
 };
 
 // kBadInput when no run moves, a fitted run fails the step checks (flat, never settles, shorter

@@ -171,6 +171,9 @@ Expected<PrimaryStaticFit> FitPrimaryStatic(const std::vector<StageRecord>& stai
     if (!hysteresis) return std::unexpected(hysteresis.error());
     fit.hysteresis_pct = std::max(fit.hysteresis_pct.value_or(0.0), *hysteresis);
   }
+  Expected<SaturationEstimate> saturation = EstimateCommandSaturation(ramps);
+  if (!saturation) return std::unexpected(saturation.error());
+  fit.saturation = *saturation;
   return fit;
 }
 

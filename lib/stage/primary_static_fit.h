@@ -17,6 +17,7 @@
 #include "base/error.h"
 #include "stage/gain_law.h"
 #include "stage/primary_stage.h"
+#include "stage/saturation_estimate.h"
 #include "stage/stage_record.h"
 
 namespace valvemap {
@@ -54,10 +55,11 @@ struct PrimaryStaticFit {
   GainLaw gain_law;
   std::vector<StaticRun> runs;
   std::optional<double> hysteresis_pct;  // from the ramps, when given
+  SaturationEstimate saturation;         // the command saturation V_s, from the ramps
 };
 
 // kBadInput when a run has no supply pressure or fewer than 3 levels; when a ramp has no rising
-// and falling branch.
+// and falling branch or too few samples for the saturation (stage/saturation_estimate.h).
 Expected<PrimaryStaticFit> FitPrimaryStatic(const std::vector<StageRecord>& staircases,
                                             const std::vector<StageRecord>& ramps,
                                             const PrimaryStaticOptions& options = {});

@@ -112,12 +112,21 @@ nlohmann::ordered_json PolesJson(const std::vector<std::complex<double>>& poles)
   return list;
 }
 
+// A saturation limit and its standard error, null with the note when the data did not reach it.
+void AddSaturation(const SaturationEstimate& estimate, const char* name, const char* se_name, const char* note_name,
+                   nlohmann::ordered_json& body) {
+  body[name] = OptionalNumber(estimate.value);
+  body[se_name] = OptionalNumber(estimate.standard_error);
+  if (!estimate.value) body[note_name] = estimate.note;
+}
+
 nlohmann::ordered_json PrimaryStaticBody(const PrimaryStaticFit& fit) {
   nlohmann::ordered_json body;
   body["gain_law"] = GainLawJson(fit.gain_law);
   if (fit.gain_law.separable) body["gain_law"]["r_squared"] = fit.gain_law.r_squared;
   AddValidity(fit.model, body);
   if (fit.hysteresis_pct) body["hysteresis_pct"] = *fit.hysteresis_pct;
+  AddSaturation(fit.saturation, "saturation_V", "saturation_se_V", "saturation_note", body);
   body["static_runs"] = nlohmann::ordered_json::array();
   for (const StaticRun& run : fit.runs) {
     nlohmann::ordered_json levels = nlohmann::ordered_json::array();
@@ -209,6 +218,7 @@ nlohmann::ordered_json MainStageBody(const MainStepFit& fit, const MainStepOptio
   }
   nlohmann::ordered_json still = nlohmann::ordered_json::array();
   for (const NoMotionRun& run : fit.no_motion) still.push_back({{"file", run.name}, {"command_force_N", run.command_force_N}});
+  AddSaturation(fit.spool_travel, "spool_limit_m", "spool_limit_se_m", "spool_limit_note", body);
   body["stiction"] = {{"force_N", OptionalNumber(model.stiction_force_N)}, {"runs", still}};
   body["runs"] = nlohmann::ordered_json::array();
   for (std::size_t r = 0; r < fit.records.size(); ++r) {
@@ -322,6 +332,7 @@ Expected<MainStageModel> ReadMainStage(const std::string& path) {
     }
     model.temperature_factor = TemperatureFactor{*c2, *c1, *c0, *low, *high};
   }
+  model.spool_limit_m = Number(*document, "spool_limit_m").value_or(0.0);  // null or absent: unknown
   return model;
 }
 

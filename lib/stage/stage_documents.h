@@ -10,6 +10,8 @@
 //   uncertainty       {method, identifiable, singular_values, weakest_direction, samples,
 //                      variance_inflation, effective_samples, dof}             (step)
 //   linear_range_V, supply_range_Pa [min, max], [hysteresis_pct]   validity
+//   saturation_V, saturation_se_V (null, with saturation_note, when the ramps stay linear)
+//                                                                  (static; saturation_estimate.h)
 //   fit               {method, fit_pct, rms_Pa, residual_white, max_autocorrelation,
 //                      runs[] {file, supply_Pa, fit_pct, rms_Pa, [gain_Pa_per_V], [mains_Hz,
 //                      mains_amplitude_Pa]}}                         (step)
@@ -21,6 +23,7 @@
 //   null when unidentifiable); ci95 {same names: [low, high]}; uncertainty (as above); fixed [names]; input "pressure" | "voltage"
 //   poles_rad_s [[re, im]...], time_constants_s [...], dominant_pole_rad_s, fit_pct, rms_m
 //   temperature_factor {c2_per_degC2, c1_per_degC, c0, valid_min_degC, valid_max_degC, note}
+//   spool_limit_m, spool_limit_se_m (null, with spool_limit_note, when no run reaches an end stop)
 //   stiction {force_N (largest command force with no motion), runs [{file, command_force_N}]}
 //   runs[] {file, [temperature_degC], k_t, fit_pct, rms_m}
 // valvemap/valve-plant/1 (sysid step --stage valve): X/V = K_T K_p(Ps) A_p / ((tau_p s + 1)
