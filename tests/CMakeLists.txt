@@ -17,6 +17,10 @@ valvemap_add_test(NAME sysid_sim_test
   SOURCES sysid_sim_test.cc
   DEPS valvemap_sysid_commands valvemap::sim)
 
+valvemap_add_test(NAME sysid_saturation_sim_test
+  SOURCES sysid_saturation_sim_test.cc
+  DEPS valvemap_sysid_commands valvemap::sim)
+
 valvemap_add_test(NAME sysid_kinematics_sim_test
   SOURCES sysid_kinematics_sim_test.cc
   DEPS valvemap_sysid_commands valvemap::sim)

@@ -1,0 +1,106 @@
+// The two saturations (stage/saturation_estimate.h) identified by sysid static and sysid step from
+// the virtual rig's recordings past them, against the default rig's command saturation (+-3 V)
+// and spool travel (+-4 mm); recordings that stay inside report no limit.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <sstream>
+
+#include "sim/procedures.h"
+#include "sysid/static_command.h"
+#include "sysid/step_command.h"
+#include "tolerance.h"
+
+namespace valvemap {
+namespace {
+
+using testing::IsNearRelative;
+
+constexpr double kLimitTolerance = 0.05;  // the acceptance: within 5 % of the rig's limits
+
+std::filesystem::path Folder(const std::string& name) {
+  const std::filesystem::path folder = std::filesystem::temp_directory_path() / ("valvemap_saturation_sim_" + name);
+  std::filesystem::remove_all(folder);
+  return folder;
+}
+
+std::vector<std::string> Write(const Expected<std::vector<sim::SimulatedRun>>& runs, const std::filesystem::path& folder) {
+  EXPECT_TRUE(runs.has_value());
+  const Expected<std::vector<std::string>> paths = sim::WriteRuns(*runs, folder.string());
+  EXPECT_TRUE(paths.has_value());
+  return *paths;
+}
+
+// The primary-stage document of the default staircases with ramps to +-peak_V.
+nlohmann::json StaticDocument(const std::string& name, double peak_V) {
+  const sim::SimulationSetup setup;
+  const std::filesystem::path folder = Folder(name);
+  StaticCommandOptions statics;
+  statics.files = Write(sim::SimulatePrimaryStatic(setup, {}), folder / "static");
+  sim::PrimaryRampOptions ramp;
+  ramp.peak_V = peak_V;
+  statics.ramps = Write(sim::SimulatePrimaryRamp(setup, ramp), folder / "ramp");
+  statics.output_options.json = true;
+  statics.output_options.output_path = (folder / "primary.json").string();
+  std::ostringstream out;
+  EXPECT_EQ(RunStatic(statics, out), 0);
+  return nlohmann::json::parse(out.str());
+}
+
+TEST(SaturationSimTest, RampsPastTheLinearRangeGiveTheCommandSaturation) {
+  const nlohmann::json document = StaticDocument("ramp5", 5.0);
+  ASSERT_TRUE(document["saturation_V"].is_number());
+  EXPECT_TRUE(IsNearRelative(document["saturation_V"], sim::SimulationSetup{}.rig.primary_stage.saturation_V,
+                             kLimitTolerance, "V_s [V]"));
+  EXPECT_GT(document["saturation_se_V"].get<double>(), 0.0);
+  EXPECT_FALSE(document.contains("saturation_note"));
+}
+
+TEST(SaturationSimTest, RampsInsideTheLinearRangeReportNoSaturation) {
+  const nlohmann::json document = StaticDocument("ramp25", 2.5);
+  EXPECT_TRUE(document["saturation_V"].is_null());
+  EXPECT_TRUE(document["saturation_se_V"].is_null());
+  EXPECT_EQ(document["saturation_note"], "the ramps stay within the linear range (|V| up to 2.5 V): no command saturation identified");
+}
+
+// The main-stage document of the default (Fig. 2.23) steps, with `travel` runs beside them.
+nlohmann::json MainDocument(const std::string& name, const std::optional<sim::MainStepOptions>& travel) {
+  const sim::SimulationSetup setup;
+  const std::filesystem::path folder = Folder(name);
+  StepCommandOptions main;
+  main.stage = "main";
+  main.files = Write(sim::SimulateMainStep(setup, {}), folder / "main-step");
+  if (travel) main.travel = Write(sim::SimulateMainStep(setup, *travel), folder / "travel");
+  main.output_options.json = true;
+  main.output_options.output_path = (folder / "main.json").string();
+  std::ostringstream out;
+  EXPECT_EQ(RunStep(main, out), 0);
+  return nlohmann::json::parse(out.str());
+}
+
+TEST(SaturationSimTest, StepsIntoTheEndStopGiveTheSpoolTravel) {
+  // 3 V at 38 degC drives the spool toward ~40 mm: it hits the stop within half a second.
+  for (const double volts : {3.0, -3.0, 0.65}) {  // 0.65 V: a target only ~2 times the travel
+    sim::MainStepOptions travel;
+    travel.command_V = volts;
+    travel.temperature_degC = {38.0};
+    travel.duration_s = 10.0;
+    const nlohmann::json document = MainDocument("travel", travel);
+    ASSERT_TRUE(document["spool_limit_m"].is_number()) << volts << " V";
+    EXPECT_TRUE(IsNearRelative(document["spool_limit_m"], sim::SimulationSetup{}.rig.main_stage.travel_limit_m, kLimitTolerance,
+                               "travel [m] at " + std::to_string(volts) + " V"));
+    EXPECT_GT(document["spool_limit_se_m"].get<double>(), 0.0);
+  }
+}
+
+TEST(SaturationSimTest, StepsThatSettleInsideTheTravelReportNoLimit) {
+  const nlohmann::json document = MainDocument("settled", std::nullopt);
+  EXPECT_TRUE(document["spool_limit_m"].is_null());
+  EXPECT_TRUE(document["spool_limit_se_m"].is_null());
+  const std::string note = document["spool_limit_note"];
+  EXPECT_TRUE(note.starts_with("no step drives the spool into an end stop (|x| up to ")) << note;
+  EXPECT_TRUE(note.ends_with(" mm): no spool travel limit identified")) << note;
+}
+
+}  // namespace
+}  // namespace valvemap
