@@ -18,6 +18,7 @@
 #include "stage/thesis_parameters.h"
 #include "sysid/design_command.h"
 #include "stream_capture.h"
+#include "thesis_plant_document.h"
 #include "tolerance.h"
 #include "valvemap/export_command.h"
 
@@ -48,19 +49,7 @@ class TempDir {
 };
 
 using testing::ReadAll;
-
-// The thesis's corner plants (eqs 2.37-2.38) as a valve-plant document.
-std::string ThesisPlantDocument() {
-  const nlohmann::json denominator(std::vector<double>(std::begin(thesis::kCornerDenominator),
-                                                       std::end(thesis::kCornerDenominator)));
-  nlohmann::json document = {{"schema", "valvemap/valve-plant/1"},
-                             {"corners",
-                              {{{"name", "high"}, {"numerator", {thesis::kHighCornerGain_m_per_V_s3}},
-                                {"denominator", denominator}},
-                               {{"name", "low"}, {"numerator", {thesis::kLowCornerGain_m_per_V_s3}},
-                                {"denominator", denominator}}}}};
-  return document.dump();
-}
+using testing::ThesisPlantDocument;
 
 TEST(DesignCommandTest, ThesisCornerPlantsReproduceTheTable) {
   TempDir dir;

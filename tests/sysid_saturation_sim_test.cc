@@ -1,14 +1,20 @@
 // The two saturations (stage/saturation_estimate.h) identified by sysid static and sysid step from
-// the virtual rig's recordings past them, against the default rig's command saturation (+-3 V)
+// the virtual rig's recordings past them, and sysid design taking the saturation as its output
+// limit,, against the default rig's command saturation (+-3 V)
 // and spool travel (+-4 mm); recordings that stay inside report no limit.
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "sim/procedures.h"
+#include "sysid/design_command.h"
 #include "sysid/static_command.h"
 #include "sysid/step_command.h"
+#include "stream_capture.h"
+#include "thesis_plant_document.h"
 #include "tolerance.h"
 
 namespace valvemap {
@@ -31,9 +37,12 @@ std::vector<std::string> Write(const Expected<std::vector<sim::SimulatedRun>>& r
   return *paths;
 }
 
-// The primary-stage document of the default staircases with ramps to +-peak_V.
-nlohmann::json StaticDocument(const std::string& name, double peak_V) {
-  const sim::SimulationSetup setup;
+// The primary-stage document of the default staircases with ramps to +-peak_V (written to
+// `path` when given), on the default rig or one whose command saturates at `saturation_V`.
+nlohmann::json StaticDocument(const std::string& name, double peak_V, std::string* path = nullptr,
+                              std::optional<double> saturation_V = std::nullopt) {
+  sim::SimulationSetup setup;
+  if (saturation_V) setup.rig.primary_stage.saturation_V = *saturation_V;
   const std::filesystem::path folder = Folder(name);
   StaticCommandOptions statics;
   statics.files = Write(sim::SimulatePrimaryStatic(setup, {}), folder / "static");
@@ -44,6 +53,7 @@ nlohmann::json StaticDocument(const std::string& name, double peak_V) {
   statics.output_options.output_path = (folder / "primary.json").string();
   std::ostringstream out;
   EXPECT_EQ(RunStatic(statics, out), 0);
+  if (path) *path = statics.output_options.output_path;
   return nlohmann::json::parse(out.str());
 }
 
@@ -61,6 +71,40 @@ TEST(SaturationSimTest, RampsInsideTheLinearRangeReportNoSaturation) {
   EXPECT_TRUE(document["saturation_V"].is_null());
   EXPECT_TRUE(document["saturation_se_V"].is_null());
   EXPECT_EQ(document["saturation_note"], "the ramps stay within the linear range (|V| up to 2.5 V): no command saturation identified");
+}
+
+// The controller document designed for the thesis's corner plants with --primary `primary`.
+nlohmann::json DesignWith(const std::string& primary) {
+  const std::filesystem::path plant = std::filesystem::path(primary).parent_path() / "plant.json";
+  std::ofstream(plant) << testing::ThesisPlantDocument();
+  DesignCommandOptions design;
+  design.plant_path = plant.string();
+  design.primary_path = primary;
+  design.output.json = true;
+  std::ostringstream out;
+  EXPECT_EQ(RunDesign(design, out), 0);
+  return nlohmann::json::parse(out.str());
+}
+
+TEST(SaturationSimTest, DesignTakesTheIdentifiedSaturationAsItsOutputLimit) {
+  // A rig saturating at 2.2 V: apart from the design's default +-3 V.
+  constexpr double kRigSaturation_V = 2.2;
+  std::string primary;
+  StaticDocument("design5", 5.0, &primary, kRigSaturation_V);
+  const nlohmann::json controller = DesignWith(primary);
+  EXPECT_TRUE(IsNearRelative(controller["spool_loop"]["voltage_max_V"], kRigSaturation_V, kLimitTolerance, "voltage_max [V]"));
+  EXPECT_EQ(controller["spool_loop"]["voltage_min_V"].get<double>(), -controller["spool_loop"]["voltage_max_V"].get<double>());
+}
+
+TEST(SaturationSimTest, DesignKeepsItsDefaultLimitWithoutAnIdentifiedSaturation) {
+  std::string primary;
+  StaticDocument("design25", 2.5, &primary);
+  testing::CerrCapture errors;
+  const nlohmann::json controller = DesignWith(primary);
+  EXPECT_EQ(controller["spool_loop"]["voltage_max_V"].get<double>(), ControllerDesignOptions{}.voltage_limit_V);
+  EXPECT_EQ(errors.text(), "sysid design: warning: " + primary +
+                               ": the ramps stay within the linear range (|V| up to 2.5 V): no command saturation identified; "
+                               "output limit +-3 V kept\n");
 }
 
 // The main-stage document of the default (Fig. 2.23) steps, with `travel` runs beside them.

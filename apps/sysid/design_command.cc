@@ -6,6 +6,7 @@
 
 #include "base/json_document.h"
 #include "design/controller_document.h"
+#include "stage/stage_documents.h"
 #include "sysid/commands.h"
 #include "sysid/sysid_common.h"
 
@@ -66,12 +67,25 @@ nlohmann::json ProvenanceOptions(const DesignCommandOptions& o) {
   if (o.design.reference_plant_gain) options["reference_plant_gain"] = *o.design.reference_plant_gain;
   if (o.design.loop_gain_V_per_m) options["loop_gain_V_per_m"] = *o.design.loop_gain_V_per_m;
   if (o.design.spool_gain_V_per_m) options["spool_gain_V_per_m"] = *o.design.spool_gain_V_per_m;
+  if (!o.primary_path.empty()) options["primary"] = o.primary_path;
   return options;
 }
 
 }  // namespace
 
-int RunDesign(const DesignCommandOptions& options, std::ostream& out) {
+int RunDesign(const DesignCommandOptions& given, std::ostream& out) {
+  DesignCommandOptions options = given;
+  if (!options.primary_path.empty()) {
+    std::string note;
+    Expected<std::optional<double>> saturation = ReadCommandSaturation(options.primary_path, note);
+    if (!saturation) return cli::ReportError(kTool, saturation.error());
+    if (*saturation) {
+      options.design.voltage_limit_V = **saturation;  // linear up to V_s, clamped beyond (Sec. 2.2.1.5)
+    } else {
+      std::cerr << kTool << ": warning: " << options.primary_path << ": " << note << "; output limit +-"
+                << sysid::Format(options.design.voltage_limit_V, "V") << " kept\n";
+    }
+  }
   Expected<nlohmann::ordered_json> plant = ReadDocument(options.plant_path, "valve-plant", 1);
   if (!plant) return cli::ReportError(kTool, plant.error());
   Expected<std::vector<DesignCorner>> corners = DesignCornersFromDocument(*plant, options.plant_path);
@@ -83,7 +97,8 @@ int RunDesign(const DesignCommandOptions& options, std::ostream& out) {
   if (!slew) return cli::ReportError(kTool, slew.error());
   design->slew_rate_m_per_s = *slew;
   Expected<nlohmann::ordered_json> document = sysid::MakeDocument(
-      kControllerKind, kTool, {options.plant_path}, ProvenanceOptions(options), ControllerBody(*design));
+      kControllerKind, kTool, options.primary_path.empty() ? std::vector<std::string>{options.plant_path}
+                                                          : std::vector<std::string>{options.plant_path, options.primary_path}, ProvenanceOptions(options), ControllerBody(*design));
   if (!document) return cli::ReportError(kTool, document.error());
   return cli::Deliver(kTool, options.output, *document, Table(*design), out);
 }
@@ -106,6 +121,8 @@ cli::Runner SetupDesignCommand(CLI::App& tool) {
                       "P of the reference loop [V/m] (default: from --pole)");
   command->add_option("--spool-gain", options->design.spool_gain_V_per_m,
                       "P of the spool loop [V/m] (default: largest without overshoot at every corner)");
+  command->add_option("--primary", options->primary_path,
+                      "Primary-stage document (sysid static with ramps): its identified command saturation is the +- output limit");
   cli::AddOutputOptions(*command, options->output);
   return [options] { return RunDesign(*options, std::cout); };
 }

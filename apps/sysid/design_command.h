@@ -16,6 +16,7 @@ namespace valvemap {
 
 struct DesignCommandOptions {
   std::string plant_path;
+  std::string primary_path;  // primary-stage document: its identified saturation is the output limit
   ControllerDesignOptions design;
   cli::OutputOptions output;
 };

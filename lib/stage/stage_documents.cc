@@ -336,6 +336,17 @@ Expected<MainStageModel> ReadMainStage(const std::string& path) {
   return model;
 }
 
+Expected<std::optional<double>> ReadCommandSaturation(const std::string& path, std::string& note) {
+  Expected<nlohmann::ordered_json> document = ReadDocument(path, "primary-stage", 1);
+  if (!document) return std::unexpected(document.error());
+  const std::optional<double> saturation = Number(*document, "saturation_V");
+  if (saturation && !(*saturation > 0.0)) return BadInput(path + ": saturation_V: expected a positive voltage");
+  note = document->contains("saturation_note") && (*document)["saturation_note"].is_string()
+             ? (*document)["saturation_note"].get<std::string>()
+             : "no saturation_V";
+  return saturation;
+}
+
 Expected<PrimaryStageModel> ReadPrimaryStage(const std::string& path, bool need_dynamics) {
   Expected<nlohmann::ordered_json> document = ReadDocument(path, "primary-stage", 1);
   if (!document) return std::unexpected(document.error());

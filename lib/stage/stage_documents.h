@@ -88,4 +88,8 @@ Expected<PrimaryStageModel> ReadPrimaryStage(const std::string& path, bool need_
 // kBadInput naming the file and the missing field.
 Expected<MainStageModel> ReadMainStage(const std::string& path);
 
+// The command saturation V_s [V] of a primary-stage document (saturation_V), nullopt when it was
+// not identified (null or absent: the note says why, returned in `note`).
+Expected<std::optional<double>> ReadCommandSaturation(const std::string& path, std::string& note);
+
 }  // namespace valvemap
