@@ -120,6 +120,43 @@ TEST(ExportCommandTest, HeaderGoldenAndSummary) {
   EXPECT_NE(ReadAll(options.golden_path).find("\ninverse "), std::string::npos);
 }
 
+// The command limit [m] written in the header's spool controller.
+double HeaderCommandLimit_m(const std::string& header) {
+  const std::size_t end = header.find("}; /* command limit [m] */");
+  const std::size_t begin = header.rfind(' ', end);
+  return std::stod(header.substr(begin + 1, end - begin - 1));
+}
+
+// --main-stage: an identified spool travel (3.5 mm) under the map's monotone range (the thesis map
+// rises over its whole 0..4 mm) caps the controller's command limit; a document without one
+// leaves the map's range.
+TEST(ExportCommandTest, MainStageSpoolTravelCapsTheCommandLimit) {
+  TempDir dir;
+  DesignCommandOptions design;
+  design.plant_path = dir.Write("plant.json", ThesisPlantDocument());
+  design.output.output_path = dir.Path("controller.json");
+  std::ostringstream designed;
+  ASSERT_EQ(RunDesign(design, designed), 0);
+  constexpr double kTravel_m = 3.5e-3;
+  const nlohmann::json main = {{"schema", "valvemap/main-stage/1"}, {"m_kg", 0.2174}, {"beta_Ns_per_m", 18165.0},
+                               {"k_N_per_m", 3720.0}, {"pilot_area_m2", 2.54e-4}, {"spool_limit_m", kTravel_m}};
+  ExportCommandOptions options;
+  options.export_options.model_path = dir.Write("model.json", OrificeModelDocument(testing::ThesisOrifice()).dump());
+  options.export_options.controller_path = design.output.output_path;
+  options.header_path = dir.Path("valve_params.h");
+  std::ostringstream out;
+  ASSERT_EQ(RunExport(options, out), 0);
+  EXPECT_TRUE(IsNearRelative(HeaderCommandLimit_m(ReadAll(options.header_path)), thesis::kSpoolSaturation_m, 1e-6, "map range [m]"));
+  options.export_options.main_stage_path = dir.Write("main.json", main.dump());
+  ASSERT_EQ(RunExport(options, out), 0);
+  EXPECT_TRUE(IsNearRelative(HeaderCommandLimit_m(ReadAll(options.header_path)), kTravel_m, 1e-6, "travel [m]"));
+  nlohmann::json unidentified = main;
+  unidentified["spool_limit_m"] = nullptr;
+  options.export_options.main_stage_path = dir.Write("main-unidentified.json", unidentified.dump());
+  ASSERT_EQ(RunExport(options, out), 0);
+  EXPECT_TRUE(IsNearRelative(HeaderCommandLimit_m(ReadAll(options.header_path)), thesis::kSpoolSaturation_m, 1e-6, "map range [m]"));
+}
+
 // --meter-out: the meter-out edge's own map goes into vm_metering.meter_out (its own opening
 // range: the thesis map rises over its whole domain, so up to that domain's x_max) and into the
 // golden vectors; without it a warning says that meter-out reuses the meter-in map.

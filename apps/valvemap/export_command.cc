@@ -147,6 +147,9 @@ cli::Runner SetupExportCommand(CLI::App& tool) {
   command->add_option("--zone", options->export_options.zone_path, "Zone of confidence (valvemap/zone/1)");
   command->add_option("--controller", options->export_options.controller_path,
                       "Spool controller (valvemap/controller/1, from sysid design)");
+  command->add_option("--main-stage", options->export_options.main_stage_path,
+                      "Main-stage document (sysid step --stage main --travel): its identified spool travel caps the "
+                      "controller's command limit");
   command->add_option("--prefix", options->export_options.prefix, "Symbol prefix (a C identifier)")
       ->capture_default_str();
   command->add_option("--meter-out", options->export_options.meter_out_model_path,

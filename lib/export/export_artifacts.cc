@@ -1,10 +1,13 @@
 #include "export/export_artifacts.h"
 
+#include <algorithm>
+
 #include "base/provenance.h"
 #include "export/c_header.h"
 #include "export/golden_vectors.h"
 #include "export/reversal_lead.h"
 #include "orifice/orifice_model_file.h"
+#include "stage/stage_documents.h"
 
 namespace valvemap {
 
@@ -30,6 +33,15 @@ Expected<ExportDocuments> ReadExportDocuments(const ExportOptions& options) {
       MakeRuntimeParameters(d.model, d.zone, d.controller, options.meter_out_bias_m);
   if (!parameters) return std::unexpected(parameters.error());
   d.parameters = *parameters;
+  if (!options.main_stage_path.empty()) {
+    Expected<MainStageModel> main = ReadMainStage(options.main_stage_path);
+    if (!main) return std::unexpected(main.error());
+    d.inputs.push_back(options.main_stage_path);
+    if (d.parameters.spool_controller && main->spool_limit_m > 0.0) {  // 0: the travel was not identified
+      vm_real& limit = d.parameters.spool_controller->command_limit_m;
+      limit = std::min(limit, static_cast<vm_real>(main->spool_limit_m));
+    }
+  }
   if (!options.arm_path.empty()) {
     Expected<ArmDocument> arm = ReadArmDocument(options.arm_path);
     if (!arm) return std::unexpected(arm.error());

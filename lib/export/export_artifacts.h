@@ -17,6 +17,9 @@ struct ExportOptions {
   std::string model_path;       // valvemap/orifice-model/1 (required)
   std::string zone_path;        // valvemap/zone/1 (optional)
   std::string controller_path;  // valvemap/controller/1 (optional)
+  // valvemap/main-stage/1 (optional): its identified spool travel (spool_limit_m) caps the
+  // controller's command limit below the map's monotone opening range.
+  std::string main_stage_path;
   std::string prefix = "valve"; // symbol prefix, a C identifier
   // The meter-out edge's own map (valvemap fit --edge AT; optional): without it the meter-out
   // edge reuses the meter-in map (thesis Sec. 5.3), and reused_meter_in_map says so.
