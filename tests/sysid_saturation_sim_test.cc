@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "sim/procedures.h"
+#include "stage/saturation_estimate.h"
 #include "sysid/design_command.h"
 #include "sysid/static_command.h"
 #include "sysid/step_command.h"
@@ -144,6 +145,17 @@ TEST(SaturationSimTest, StepsThatSettleInsideTheTravelReportNoLimit) {
   const std::string note = document["spool_limit_note"];
   EXPECT_TRUE(note.starts_with("no step drives the spool into an end stop (|x| up to ")) << note;
   EXPECT_TRUE(note.ends_with(" mm): no spool travel limit identified")) << note;
+}
+
+TEST(SaturationSimTest, ARampTooShortForTheKneeIsRefused) {
+  StageRecord ramp;
+  ramp.name = "short.csv";
+  ramp.ts_s = 0.01;
+  ramp.input = {0.0, 1.0, 2.0, 3.0, 4.0, 5.0};
+  ramp.output = {0.0, 1e5, 2e5, 3e5, 3e5, 3e5};
+  const Expected<SaturationEstimate> estimate = EstimateCommandSaturation({ramp});
+  ASSERT_FALSE(estimate.has_value());
+  EXPECT_EQ(estimate.error().message, "short.csv: a ramp needs at least 10 samples moving away from 0 V, found 5");
 }
 
 }  // namespace
