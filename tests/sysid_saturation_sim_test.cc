@@ -14,6 +14,7 @@
 #include "sysid/design_command.h"
 #include "sysid/static_command.h"
 #include "sysid/step_command.h"
+#include "simulated_runs.h"
 #include "stream_capture.h"
 #include "thesis_plant_document.h"
 #include "tolerance.h"
@@ -25,31 +26,18 @@ using testing::IsNearRelative;
 
 constexpr double kLimitTolerance = 0.05;  // the acceptance: within 5 % of the rig's limits
 
-std::filesystem::path Folder(const std::string& name) {
-  const std::filesystem::path folder = std::filesystem::temp_directory_path() / ("valvemap_saturation_sim_" + name);
-  std::filesystem::remove_all(folder);
-  return folder;
-}
-
-std::vector<std::string> Write(const Expected<std::vector<sim::SimulatedRun>>& runs, const std::filesystem::path& folder) {
-  EXPECT_TRUE(runs.has_value());
-  const Expected<std::vector<std::string>> paths = sim::WriteRuns(*runs, folder.string());
-  EXPECT_TRUE(paths.has_value());
-  return *paths;
-}
-
 // The primary-stage document of the default staircases with ramps to +-peak_V (written to
 // `path` when given), on the default rig or one whose command saturates at `saturation_V`.
 nlohmann::json StaticDocument(const std::string& name, double peak_V, std::string* path = nullptr,
                               std::optional<double> saturation_V = std::nullopt) {
   sim::SimulationSetup setup;
   if (saturation_V) setup.rig.primary_stage.saturation_V = *saturation_V;
-  const std::filesystem::path folder = Folder(name);
+  const std::filesystem::path folder = testing::FreshFolder("valvemap_saturation_sim_", name);
   StaticCommandOptions statics;
-  statics.files = Write(sim::SimulatePrimaryStatic(setup, {}), folder / "static");
+  statics.files = testing::WriteSimulatedRuns(sim::SimulatePrimaryStatic(setup, {}), folder / "static");
   sim::PrimaryRampOptions ramp;
   ramp.peak_V = peak_V;
-  statics.ramps = Write(sim::SimulatePrimaryRamp(setup, ramp), folder / "ramp");
+  statics.ramps = testing::WriteSimulatedRuns(sim::SimulatePrimaryRamp(setup, ramp), folder / "ramp");
   statics.output_options.json = true;
   statics.output_options.output_path = (folder / "primary.json").string();
   std::ostringstream out;
@@ -111,11 +99,11 @@ TEST(SaturationSimTest, DesignKeepsItsDefaultLimitWithoutAnIdentifiedSaturation)
 // The main-stage document of the default (Fig. 2.23) steps, with `travel` runs beside them.
 nlohmann::json MainDocument(const std::string& name, const std::optional<sim::MainStepOptions>& travel) {
   const sim::SimulationSetup setup;
-  const std::filesystem::path folder = Folder(name);
+  const std::filesystem::path folder = testing::FreshFolder("valvemap_saturation_sim_", name);
   StepCommandOptions main;
   main.stage = "main";
-  main.files = Write(sim::SimulateMainStep(setup, {}), folder / "main-step");
-  if (travel) main.travel = Write(sim::SimulateMainStep(setup, *travel), folder / "travel");
+  main.files = testing::WriteSimulatedRuns(sim::SimulateMainStep(setup, {}), folder / "main-step");
+  if (travel) main.travel = testing::WriteSimulatedRuns(sim::SimulateMainStep(setup, *travel), folder / "travel");
   main.output_options.json = true;
   main.output_options.output_path = (folder / "main.json").string();
   std::ostringstream out;

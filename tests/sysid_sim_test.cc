@@ -13,6 +13,7 @@
 #include "sim/valve_stages.h"
 #include "stage/thesis_parameters.h"
 #include "sysid/static_command.h"
+#include "simulated_runs.h"
 #include "stream_capture.h"
 #include "sysid/step_command.h"
 #include "tolerance.h"
@@ -29,19 +30,6 @@ constexpr double kDampingTolerance = 0.03;
 constexpr double kPoleTolerance = 0.03;
 constexpr double kTemperatureFactorTolerance = 0.05;
 
-std::filesystem::path Folder(const std::string& name) {
-  const std::filesystem::path folder = std::filesystem::temp_directory_path() / ("valvemap_sysid_sim_" + name);
-  std::filesystem::remove_all(folder);
-  return folder;
-}
-
-std::vector<std::string> Write(const Expected<std::vector<sim::SimulatedRun>>& runs, const std::filesystem::path& folder) {
-  EXPECT_TRUE(runs.has_value());
-  const Expected<std::vector<std::string>> paths = sim::WriteRuns(*runs, folder.string());
-  EXPECT_TRUE(paths.has_value());
-  return *paths;
-}
-
 sim::SimulationSetup LinearRig() {
   sim::SimulationSetup setup;
   setup.rig.primary_stage.hysteresis_half_width_V = 0.0;
@@ -54,12 +42,12 @@ nlohmann::json Json(const std::string& text) { return nlohmann::json::parse(text
 
 TEST(SysidSimTest, PrimaryGainLawTimeConstantAndMainStageFromTheRig) {
   const sim::SimulationSetup setup = LinearRig();
-  const std::filesystem::path folder = Folder("linear");
+  const std::filesystem::path folder = testing::FreshFolder("valvemap_sysid_sim_", "linear");
   const sim::Rig& rig = setup.rig;
 
   // Static: staircases at 3.45, 5.17, 6.89 MPa (the procedure's defaults).
   StaticCommandOptions statics;
-  statics.files = Write(sim::SimulatePrimaryStatic(setup, {}), folder / "static");
+  statics.files = testing::WriteSimulatedRuns(sim::SimulatePrimaryStatic(setup, {}), folder / "static");
   statics.output_options.json = true;
   statics.output_options.output_path = (folder / "primary-static.json").string();
   std::ostringstream static_out;
@@ -70,7 +58,7 @@ TEST(SysidSimTest, PrimaryGainLawTimeConstantAndMainStageFromTheRig) {
 
   // Steps at one supply pressure (4.48 MPa): a, b held from the static fit, tau identified.
   StepCommandOptions primary;
-  primary.files = Write(sim::SimulatePrimaryStep(setup, {}), folder / "primary-step");
+  primary.files = testing::WriteSimulatedRuns(sim::SimulatePrimaryStep(setup, {}), folder / "primary-step");
   primary.gain_law_path = statics.output_options.output_path;
   primary.output_options.json = true;
   primary.output_options.output_path = (folder / "primary.json").string();
@@ -83,7 +71,7 @@ TEST(SysidSimTest, PrimaryGainLawTimeConstantAndMainStageFromTheRig) {
   // m and k fixed at the measured values (as the thesis does).
   StepCommandOptions main;
   main.stage = "main";
-  main.files = Write(sim::SimulateMainStep(setup, {}), folder / "main-step");
+  main.files = testing::WriteSimulatedRuns(sim::SimulateMainStep(setup, {}), folder / "main-step");
   main.primary_path = primary.output_options.output_path;
   main.fix = {"m=" + std::to_string(rig.main_stage.mass_kg), "k=" + std::to_string(rig.main_stage.spring_N_per_m)};
   main.output_options.json = true;
@@ -137,13 +125,13 @@ TEST(SysidSimTest, PrimaryGainLawTimeConstantAndMainStageFromTheRig) {
 
 TEST(SysidSimTest, DefaultRigColdRunDoesNotMoveAndBoundsStiction) {
   sim::SimulationSetup setup;  // thesis rig: stiction 0.8 N, K_T = 0 below ~28.45 degC
-  const std::filesystem::path folder = Folder("cold");
+  const std::filesystem::path folder = testing::FreshFolder("valvemap_sysid_sim_", "cold");
   sim::MainStepOptions procedure;
   procedure.temperature_degC = {28.0, 29.4, 30.2};
   procedure.duration_s = 30.0;
   StepCommandOptions main;
   main.stage = "main";
-  main.files = Write(sim::SimulateMainStep(setup, procedure), folder);
+  main.files = testing::WriteSimulatedRuns(sim::SimulateMainStep(setup, procedure), folder);
   main.input = "dp_pilot";  // measured activation pressure as the input
   main.fix = {"m=" + std::to_string(thesis::kSpoolMass_kg), "k=" + std::to_string(thesis::kSpringRate_N_per_m)};
   main.min_fit_pct = 0.0;
@@ -177,7 +165,7 @@ nlohmann::json FitPrimarySteps(const std::vector<std::string>& files, std::strin
 
 TEST(SysidSimTest, PrimaryStepWithPortPressuresInsteadOfPilotDpFitsTheSame) {
   const sim::SimulationSetup setup = LinearRig();
-  const std::filesystem::path folder = Folder("ports");
+  const std::filesystem::path folder = testing::FreshFolder("valvemap_sysid_sim_", "ports");
   Expected<std::vector<sim::SimulatedRun>> runs = sim::SimulatePrimaryStep(setup, {});
   ASSERT_TRUE(runs.has_value());
   std::vector<sim::SimulatedRun> ported = *runs;
@@ -196,8 +184,8 @@ TEST(SysidSimTest, PrimaryStepWithPortPressuresInsteadOfPilotDpFitsTheSame) {
     for (OutputColumn& column : run.columns) column.significant_digits = 17;
   }
   std::string pilot_warnings, port_warnings;
-  const nlohmann::json pilot = FitPrimarySteps(Write(*runs, folder / "pilot"), &pilot_warnings);
-  const std::vector<std::string> port_files = Write(ported, folder / "ports");
+  const nlohmann::json pilot = FitPrimarySteps(testing::WriteSimulatedRuns(*runs, folder / "pilot"), &pilot_warnings);
+  const std::vector<std::string> port_files = testing::WriteSimulatedRuns(ported, folder / "ports");
   const nlohmann::json port = FitPrimarySteps(port_files, &port_warnings);
 
   EXPECT_EQ(pilot_warnings.find("dp = p1 - p2"), std::string::npos) << pilot_warnings;

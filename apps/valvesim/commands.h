@@ -46,27 +46,23 @@ struct PrimaryStaticCommandOptions {
 cli::Runner SetupPrimaryStaticCommand(CLI::App& tool);
 int RunPrimaryStatic(const PrimaryStaticCommandOptions& options, std::ostream& out);
 
-struct PrimaryStepCommandOptions {
+// The procedures run at one supply pressure.
+template <class Procedure>
+struct OneSupplyCommandOptions {
   valvesim::CommonOptions common;
-  sim::PrimaryStepOptions procedure;
-  double supply_MPa = 0.0;
+  Procedure procedure;
+  double supply_MPa = 0.0;  // 0: the procedure's default
 };
+
+using PrimaryStepCommandOptions = OneSupplyCommandOptions<sim::PrimaryStepOptions>;
 cli::Runner SetupPrimaryStepCommand(CLI::App& tool);
 int RunPrimaryStep(const PrimaryStepCommandOptions& options, std::ostream& out);
 
-struct PrimaryRampCommandOptions {
-  valvesim::CommonOptions common;
-  sim::PrimaryRampOptions procedure;
-  double supply_MPa = 0.0;
-};
+using PrimaryRampCommandOptions = OneSupplyCommandOptions<sim::PrimaryRampOptions>;
 cli::Runner SetupPrimaryRampCommand(CLI::App& tool);
 int RunPrimaryRamp(const PrimaryRampCommandOptions& options, std::ostream& out);
 
-struct MainStepCommandOptions {
-  valvesim::CommonOptions common;
-  sim::MainStepOptions procedure;
-  double supply_MPa = 0.0;
-};
+using MainStepCommandOptions = OneSupplyCommandOptions<sim::MainStepOptions>;
 cli::Runner SetupMainStepCommand(CLI::App& tool);
 int RunMainStep(const MainStepCommandOptions& options, std::ostream& out);
 

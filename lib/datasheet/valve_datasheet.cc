@@ -24,14 +24,16 @@ constexpr double kPilotCommandBand = 0.5;
 // fraction of the record's spool range (0.5 %: 14 um on the flow test, 5x the LVDT noise).
 constexpr double kThresholdDetectionFraction = 0.005;
 
-Expected<void> RequireRoles(const Recording& r, const std::string& test, std::initializer_list<Role> roles) {
+// The held command steps of one valve test's record, once it has every column the test needs.
+Expected<std::vector<CommandPlateau>> TestPlateaus(const Recording& r, const std::string& test,
+                                                   std::initializer_list<Role> roles) {
   for (const Role role : roles) {
     if (!r.Has(role)) {
       return BadInput(r.source + ": the " + test + " record needs a column with role '" + std::string(ToString(role)) +
                       "'");
     }
   }
-  return {};
+  return FindCommandPlateaus(r);
 }
 
 // value = a argument + b by least squares; Line{a, -b / a}.
@@ -153,11 +155,7 @@ std::optional<double> PilotHysteresis(const Recording& r, const std::vector<Comm
 }
 
 Expected<FlowFigures> FlowFromRecord(const Recording& r, const DatasheetOptions& options, double& rated_command_V) {
-  if (auto ok = RequireRoles(r, "flow-triangle", {Role::kVoltage, Role::kSpool, Role::kFlow, Role::kSupply, Role::kTank});
-      !ok) {
-    return std::unexpected(ok.error());
-  }
-  Expected<std::vector<CommandPlateau>> found = FindCommandPlateaus(r);
+  Expected<std::vector<CommandPlateau>> found = TestPlateaus(r, "flow-triangle", {Role::kVoltage, Role::kSpool, Role::kFlow, Role::kSupply, Role::kTank});
   if (!found) return std::unexpected(found.error());
   const std::vector<CommandPlateau>& plateaus = *found;
   const std::vector<double> spool = SettledMedians(r.Values(Role::kSpool), plateaus);
@@ -238,12 +236,7 @@ Expected<FlowFigures> FlowFromRecord(const Recording& r, const DatasheetOptions&
 }
 
 Expected<PressureGainFigures> PressureGainFromRecord(const Recording& r, std::optional<ThresholdFigures>& threshold) {
-  if (auto ok = RequireRoles(r, "pressure-gain", {Role::kVoltage, Role::kSpool, Role::kPressureA, Role::kPressureB,
-                                                  Role::kSupply, Role::kTank});
-      !ok) {
-    return std::unexpected(ok.error());
-  }
-  Expected<std::vector<CommandPlateau>> found = FindCommandPlateaus(r);
+  Expected<std::vector<CommandPlateau>> found = TestPlateaus(r, "pressure-gain", {Role::kVoltage, Role::kSpool, Role::kPressureA, Role::kPressureB, Role::kSupply, Role::kTank});
   if (!found) return std::unexpected(found.error());
   const std::vector<CommandPlateau>& plateaus = *found;
   const std::vector<double> load = Difference(r.Values(Role::kPressureA), r.Values(Role::kPressureB));
@@ -300,12 +293,7 @@ Expected<PressureGainFigures> PressureGainFromRecord(const Recording& r, std::op
 }
 
 Expected<LeakageFigures> LeakageFromRecord(const Recording& r, const DatasheetOptions& options) {
-  if (auto ok = RequireRoles(r, "internal-leakage", {Role::kVoltage, Role::kFlow, Role::kPressureA, Role::kPressureB,
-                                                     Role::kSupply, Role::kTank});
-      !ok) {
-    return std::unexpected(ok.error());
-  }
-  Expected<std::vector<CommandPlateau>> found = FindCommandPlateaus(r);
+  Expected<std::vector<CommandPlateau>> found = TestPlateaus(r, "internal-leakage", {Role::kVoltage, Role::kFlow, Role::kPressureA, Role::kPressureB, Role::kSupply, Role::kTank});
   if (!found) return std::unexpected(found.error());
   const std::vector<CommandPlateau>& plateaus = *found;
   const std::vector<double> flow = SettledMedians(r.Values(Role::kFlow), plateaus);

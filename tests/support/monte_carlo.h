@@ -8,6 +8,8 @@
 
 #include <cmath>
 #include <iostream>
+#include <random>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -19,6 +21,18 @@ namespace valvemap::testing {
 inline constexpr int kMonteCarloRealisations = 200;
 inline constexpr double kMinCoverage = 0.90, kMaxCoverage = 0.98;
 inline constexpr double kMinSpreadRatio = 0.8, kMaxSpreadRatio = 1.25;
+
+// Adds stationary noise of standard deviation `sd` to `signal`: white Gaussian for
+// ar_coefficient 0, else AR(1) e_k = rho e_{k-1} + w_k, its innovations w scaled by
+// sqrt(1 - rho^2) so that the marginal sd stays `sd`, the first sample drawn from that marginal.
+inline void AddAr1Noise(std::span<double> signal, double sd, double ar_coefficient, std::mt19937& random) {
+  std::normal_distribution<double> white(0.0, sd * std::sqrt(1.0 - ar_coefficient * ar_coefficient));
+  double e = std::normal_distribution<double>(0.0, sd)(random);
+  for (double& value : signal) {
+    value += e;
+    e = ar_coefficient * e + white(random);
+  }
+}
 
 // One parameter over the realisations: its estimates, reported standard errors and how often
 // the reported 95 % interval (estimate +- half width) held the truth.

@@ -37,7 +37,7 @@ double RmsRelativeErrorOverDomain(const ModifiedOrifice& model, const std::array
   return std::sqrt(sum / (kGrid * kGrid));
 }
 
-// The map-fit acceptance, first "Done when": within 1 % RMS relative of the noise-free law.
+// The map-fit acceptance figure: within 1 % RMS relative of the noise-free law.
 constexpr double kDomainRmsTolerance = 0.01;
 
 TEST(OrificeFitTest, RecoversTheSixCoefficientLawFromEveryStart) {

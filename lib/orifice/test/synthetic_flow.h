@@ -22,10 +22,10 @@ struct SyntheticFlowOptions {
   std::array<double, 6> truth = thesis::kOptimizedCoefficients;
   std::vector<double> x_m = GridX();
   std::vector<double> dp_Pa = GridDp();
-  double noise_rel = 0.015;          // 1.5 % of reading (the map-fit acceptance, first "Done when")
+  double noise_rel = 0.015;          // 1.5 % of reading (the map-fit acceptance figure)
   double spike_probability = 1e-3;   // per sample
   double spike_factor = 1.5;         // a spike reads 50 % high
-  std::uint64_t seed = 4;            // issue number
+  std::uint64_t seed = 4;            // recorded noise seed (any fixed value)
 
   static std::vector<double> GridX() {
     std::vector<double> x;

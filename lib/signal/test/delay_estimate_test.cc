@@ -17,7 +17,8 @@ using valvemap::testing::IsNearAbsolute;
 constexpr double kPeriod = 0.005;  // 200 Hz sampling [s]
 // Sub-sample accuracy: with 2 % white noise on both signals, the Cramer-Rao bound of a delay
 // estimate, sigma^2 = noise variance / sum of the squared per-sample slopes, is 0.08 samples
-// for these 6000 samples; allow 3 sigma (0.25 sample), a quarter of the one-sample limit.
+// for these 6000 samples; allow 3 sigma (0.25 sample), a quarter of the
+// one-sample accuracy a delay estimate must reach to place the lag within a sample.
 constexpr double kSubSampleTolerance = 0.25 * kPeriod;
 
 // Two sines (0.16 Hz as in the thesis's dynamic test, plus 0.41 Hz so the correlation has one

@@ -66,7 +66,7 @@ std::vector<std::pair<std::string, std::function<Expected<std::vector<SimulatedR
   };
 }
 
-// Done when: every procedure writes logs that ingestion reads with no --column/--unit flags.
+// Checked: every procedure writes logs that ingestion reads with no --column/--unit flags.
 TEST(Procedures, EveryProcedureIsReadByIngestionWithoutOverrides) {
   const std::filesystem::path directory = std::filesystem::temp_directory_path() / "valvemap_sim_procedures_test";
   std::filesystem::remove_all(directory);
@@ -105,7 +105,7 @@ TEST(Procedures, EveryProcedureIsReadByIngestionWithoutOverrides) {
   std::filesystem::remove_all(directory);
 }
 
-// Done when: a run with the same seed is byte-identical; another seed changes the noise.
+// Checked: a run with the same seed is byte-identical; another seed changes the noise.
 TEST(Procedures, SameSeedGivesByteIdenticalFiles) {
   const auto format = [](std::uint64_t seed) {
     SimulationSetup setup;
@@ -176,7 +176,7 @@ TEST(Procedures, ValveTestsHoldTheValveDrop) {
 namespace valvemap::sim {
 namespace {
 
-// Done when: a retraction run lowers the arm with the spool negative and its q_valve_true is
+// Checked: a retraction run lowers the arm with the spool negative and its q_valve_true is
 // the A->T edge's flow (spool_flow_law.h Edge at s = -x, dP = p1 - pt), positive; the meter at
 // the cap port reads the same flow with the opposite sign once the arm moves steadily; the
 // extension run's is the P->A edge's. Both edges' flows are recomputed from the recorded truth

@@ -20,7 +20,7 @@ constexpr double kMm = 1e-3;
 constexpr double kMPa = 1e6;
 constexpr double kDegree_rad = std::numbers::pi / 180.0;
 
-// Done when: eq 4.11 (lib/kinematics) gives the simulated geometry's cylinder length to 1e-9 m.
+// Checked: eq 4.11 (lib/kinematics) gives the simulated geometry's cylinder length to 1e-9 m.
 TEST(ArmGeometry, Eq411MatchesTheSimulatedPivotsTo1nm) {
   const ArmGeometry g = DefaultRig().arm.geometry;
   constexpr double kGeometryAgreement_m = 1e-9;
@@ -30,7 +30,7 @@ TEST(ArmGeometry, Eq411MatchesTheSimulatedPivotsTo1nm) {
   }
 }
 
-// Done when: the flow at a steady operating point equals the orifice law. In the static-flow
+// Checked: the flow at a steady operating point equals the orifice law. In the static-flow
 // circuit the port node balances the valve's flow against the load valve's; at the end of every
 // load step the load valve's flow, (p1 - p_load) / R, must equal the law at the recorded
 // (x, dp): meter-in edge minus the A->T edge's clearance leakage at (p1 - pt).

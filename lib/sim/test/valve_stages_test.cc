@@ -39,7 +39,7 @@ TEST(TemperatureGainFactor, FollowsEq228OnItsRisingBranchAndIsOneAtThePrimaryTes
   EXPECT_LT(TemperatureGainFactor(p, 33.0), TemperatureGainFactor(p, 36.0));
 }
 
-// Done when: primary static gain equals a Ps + b (eq 2.17), from the simulated staircase.
+// Checked: primary static gain equals a Ps + b (eq 2.17), from the simulated staircase.
 TEST(PrimaryStage, StaticGainEqualsAPsPlusB) {
   PrimaryStaticOptions options;
   options.repeats = 1;
@@ -101,7 +101,7 @@ TEST(PrimaryStage, SaturatesBeyondThreeVoltsAndItsHysteresisIsUnderTwoPercent) {
   EXPECT_LT(width, 0.02);
 }
 
-// Done when: the main-stage step settles with the dominant pole of m s^2 + beta s + k to 1 %.
+// Checked: the main-stage step settles with the dominant pole of m s^2 + beta s + k to 1 %.
 TEST(MainStage, StepSettlesWithTheDominantPole) {
   const Rig rig = FrictionlessRig();
   const MainStageParameters& m = rig.main_stage;

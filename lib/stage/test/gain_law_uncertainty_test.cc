@@ -38,7 +38,6 @@ constexpr double kSettleTolerance = 0.2;
 // Noise: white Gaussian, or AR(1) e_k = rho e_{k-1} + w_k with the same marginal sd.
 std::vector<StageRecord> Records(std::mt19937& random, double ar_coefficient,
                                  std::span<const double> supplies = kSupplies_Pa) {
-  std::normal_distribution<double> white(0.0, kPressureNoise_Pa * std::sqrt(1.0 - ar_coefficient * ar_coefficient));
   std::vector<StageRecord> records;
   for (double supply : supplies) {
     StageRecord record;
@@ -47,11 +46,7 @@ std::vector<StageRecord> Records(std::mt19937& random, double ar_coefficient,
     record.input.assign(kSamples, 0.0);
     std::fill(record.input.begin() + kStepSample, record.input.end(), kStep_V);
     record.output = SimulateResponse(kTruth.TransferFunctionAt(supply), record.input, kSamplePeriod_s);
-    double e = std::normal_distribution<double>(0.0, kPressureNoise_Pa)(random);
-    for (double& y : record.output) {
-      y += e;
-      e = ar_coefficient * e + white(random);
-    }
+    testing::AddAr1Noise(record.output, kPressureNoise_Pa, ar_coefficient, random);
     record.supply_Pa = supply;
     records.push_back(std::move(record));
   }

@@ -31,12 +31,7 @@ StageRecord StepRecord(std::mt19937& random, double ar_coefficient) {
   record.input.assign(kSamples, 0.0);
   std::fill(record.input.begin() + kStepSample, record.input.end(), kStep_Pa);
   record.output = SimulateResponse(kTruth.PositionFromPressure(), record.input, kSamplePeriod_s);
-  std::normal_distribution<double> white(0.0, kLvdtNoise_m * std::sqrt(1.0 - ar_coefficient * ar_coefficient));
-  double e = std::normal_distribution<double>(0.0, kLvdtNoise_m)(random);
-  for (double& x : record.output) {
-    x += e;
-    e = ar_coefficient * e + white(random);
-  }
+  testing::AddAr1Noise(record.output, kLvdtNoise_m, ar_coefficient, random);
   return record;
 }
 

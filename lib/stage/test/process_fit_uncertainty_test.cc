@@ -32,12 +32,7 @@ ResponseRecord NoiseFreeStep(double delay_s) {
 
 ResponseRecord StepRecord(std::mt19937& random, double ar_coefficient, double delay_s) {
   ResponseRecord record = NoiseFreeStep(delay_s);
-  std::normal_distribution<double> white(0.0, kNoise * std::sqrt(1.0 - ar_coefficient * ar_coefficient));
-  double e = std::normal_distribution<double>(0.0, kNoise)(random);
-  for (double& y : record.y) {
-    y += e;
-    e = ar_coefficient * e + white(random);
-  }
+  testing::AddAr1Noise(record.y, kNoise, ar_coefficient, random);
   return record;
 }
 
