@@ -31,7 +31,6 @@ struct Row {
   std::string figure, value, thesis;
 };
 
-std::string WithUnit(double value, double scale, const std::string& unit) { return SixDigits(value / scale) + " " + unit; }
 
 }  // namespace
 
@@ -108,52 +107,52 @@ std::string DatasheetTable(const Datasheet& d) {
   const double vr = d.rated_command_V;
   const auto pct = [vr](double volts) { return vr > 0.0 ? " (" + SixDigits(Percent(volts, vr)) + " % of rated)" : std::string(); };
   std::vector<Row> rows;
-  rows.push_back({"rated pressure drop", WithUnit(d.rated_drop_Pa, kMPa, "MPa"), ""});
-  rows.push_back({"rated command", WithUnit(vr, 1.0, "V"), ""});
+  rows.push_back({"rated pressure drop", WithUnit(d.rated_drop_Pa / kMPa, "MPa"), ""});
+  rows.push_back({"rated command", WithUnit(vr, "V"), ""});
   if (d.flow) {
     const FlowFigures& f = *d.flow;
-    rows.push_back({"valve drop recorded (ps - pt)", WithUnit(f.valve_drop_Pa, kMPa, "MPa"), ""});
-    rows.push_back({"rated flow (+)", WithUnit(f.rated_flow_m3_per_s, kLpm, "L/min"), ""});
-    rows.push_back({"rated flow (-)", WithUnit(f.rated_flow_negative_m3_per_s, kLpm, "L/min"), ""});
-    rows.push_back({"flow gain (+)", WithUnit(f.command_line_positive.slope, kLpm, "L/min/V"), ""});
-    rows.push_back({"flow gain (-)", WithUnit(f.command_line_negative.slope, kLpm, "L/min/V"), ""});
+    rows.push_back({"valve drop recorded (ps - pt)", WithUnit(f.valve_drop_Pa / kMPa, "MPa"), ""});
+    rows.push_back({"rated flow (+)", WithUnit(f.rated_flow_m3_per_s / kLpm, "L/min"), ""});
+    rows.push_back({"rated flow (-)", WithUnit(f.rated_flow_negative_m3_per_s / kLpm, "L/min"), ""});
+    rows.push_back({"flow gain (+)", WithUnit(f.command_line_positive.slope / kLpm, "L/min/V"), ""});
+    rows.push_back({"flow gain (-)", WithUnit(f.command_line_negative.slope / kLpm, "L/min/V"), ""});
     rows.push_back({"linearity", SixDigits(f.linearity_pct) + " % of rated flow", ""});
     rows.push_back({"symmetry", SixDigits(f.symmetry_pct) + " %", ""});
-    rows.push_back({"hysteresis", WithUnit(f.hysteresis_V, 1.0, "V") + pct(f.hysteresis_V), ""});
+    rows.push_back({"hysteresis", WithUnit(f.hysteresis_V, "V") + pct(f.hysteresis_V), ""});
     if (f.pilot_hysteresis_V) {
       rows.push_back({"primary-stage hysteresis", SixDigits(Percent(*f.pilot_hysteresis_V, valvemap::thesis::kPrimaryLinearRange_V)) +
                                                       " % of " + SixDigits(valvemap::thesis::kPrimaryLinearRange_V) + " V",
                       "< " + SixDigits(thesis_valve::kPrimaryHysteresisBound_pct) + " % (Sec. 2.2.1.5)"});
     }
-    rows.push_back({"flow deadband (command)", WithUnit(f.deadband_command_V, 1.0, "V") + pct(f.deadband_command_V), ""});
-    rows.push_back({"flow edge (spool, per side)", WithUnit(f.flow_edge_spool_m, kMm, "mm"),
+    rows.push_back({"flow deadband (command)", WithUnit(f.deadband_command_V, "V") + pct(f.deadband_command_V), ""});
+    rows.push_back({"flow edge (spool, per side)", WithUnit(f.flow_edge_spool_m / kMm, "mm"),
                     SixDigits(thesis_valve::kNotchToEdgeLow_m / kMm) + "-" + SixDigits(thesis_valve::kNotchToEdgeHigh_m / kMm) +
                         " mm notch-to-edge change (Sec. 3.2.3)"});
   }
   if (d.pressure_gain) {
     const PressureGainFigures& g = *d.pressure_gain;
-    rows.push_back({"pressure gain (spool)", WithUnit(g.gain_Pa_per_m, kMPa / kMm, "MPa/mm"), ""});
-    rows.push_back({"pressure gain (command)", WithUnit(g.gain_Pa_per_V, kMPa, "MPa/V"), ""});
-    rows.push_back({"overlap (spool, per edge)", WithUnit(g.overlap_m, kMm, "mm"), ""});
-    rows.push_back({"overlap (command)", WithUnit(g.overlap_V, 1.0, "V") + pct(g.overlap_V), ""});
-    rows.push_back({"hydraulic null (spool)", WithUnit(g.null_spool_m, kMm, "mm"), ""});
+    rows.push_back({"pressure gain (spool)", WithUnit(g.gain_Pa_per_m / kMPa / kMm, "MPa/mm"), ""});
+    rows.push_back({"pressure gain (command)", WithUnit(g.gain_Pa_per_V / kMPa, "MPa/V"), ""});
+    rows.push_back({"overlap (spool, per edge)", WithUnit(g.overlap_m / kMm, "mm"), ""});
+    rows.push_back({"overlap (command)", WithUnit(g.overlap_V, "V") + pct(g.overlap_V), ""});
+    rows.push_back({"hydraulic null (spool)", WithUnit(g.null_spool_m / kMm, "mm"), ""});
   }
   if (d.threshold) {
     const ThresholdFigures& t = *d.threshold;
-    rows.push_back({"threshold", WithUnit(t.threshold_V, 1.0, "V") + pct(t.threshold_V) + " +- " +
-                                     WithUnit(t.resolution_V, 1.0, "V"),
+    rows.push_back({"threshold", WithUnit(t.threshold_V, "V") + pct(t.threshold_V) + " +- " +
+                                     WithUnit(t.resolution_V, "V"),
                     ""});
   }
   if (d.leakage) {
     const LeakageFigures& l = *d.leakage;
-    rows.push_back({"internal leakage at null", WithUnit(l.null_leakage_m3_per_s, kLpm, "L/min"), ""});
-    rows.push_back({"internal leakage, largest", WithUnit(l.max_leakage_m3_per_s, kLpm, "L/min") + " at " +
-                                                     WithUnit(l.max_leakage_command_V, 1.0, "V"),
+    rows.push_back({"internal leakage at null", WithUnit(l.null_leakage_m3_per_s / kLpm, "L/min"), ""});
+    rows.push_back({"internal leakage, largest", WithUnit(l.max_leakage_m3_per_s / kLpm, "L/min") + " at " +
+                                                     WithUnit(l.max_leakage_command_V, "V"),
                     ""});
   }
   if (d.frequency) {
-    rows.push_back({"-3 dB frequency", WithUnit(d.frequency->bandwidth_3db_hz, 1.0, "Hz"), ""});
-    rows.push_back({"-90 deg frequency", WithUnit(d.frequency->phase_90_hz, 1.0, "Hz"), ""});
+    rows.push_back({"-3 dB frequency", WithUnit(d.frequency->bandwidth_3db_hz, "Hz"), ""});
+    rows.push_back({"-90 deg frequency", WithUnit(d.frequency->phase_90_hz, "Hz"), ""});
   }
   std::size_t w0 = 6, w1 = 5;
   for (const Row& r : rows) {

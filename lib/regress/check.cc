@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "base/number_text.h"
 #include "base/sha256.h"
 #include "regress/zone_overlap.h"
 
@@ -120,8 +121,8 @@ void EvaluatePoles(const Check& check, const nlohmann::json& value, CheckOutcome
   outcome.pass = worst <= check.tolerance;
   if (!outcome.pass) {
     outcome.message = "pole " + FormatPole(outcome.measured_poles[worst_index]) + " rad/s is " +
-                      FormatWithUnit(100.0 * worst, "%") + " from the expected " + FormatPole(expected[worst_index]) +
-                      " rad/s (tolerance " + FormatWithUnit(100.0 * check.tolerance, "%") + ")";
+                      WithUnit(100.0 * worst, "%") + " from the expected " + FormatPole(expected[worst_index]) +
+                      " rad/s (tolerance " + WithUnit(100.0 * check.tolerance, "%") + ")";
   }
 }
 
@@ -145,37 +146,37 @@ void EvaluateScalar(const Check& check, const nlohmann::json& document, CheckOut
       outcome.sigma = std::abs(*sigma);
       outcome.pass = std::abs(m - e) <= check.tolerance * outcome.sigma;
       if (!outcome.pass) {
-        char drift[64];
-        std::snprintf(drift, sizeof drift, "%.3g", outcome.sigma > 0.0 ? std::abs(m - e) / outcome.sigma : INFINITY);
-        outcome.message = "drifted " + std::string(drift) + " standard errors (allowed " +
-                          FormatWithUnit(check.tolerance, "") + ")";
+        outcome.message = "drifted " +
+                          SignificantDigits(outcome.sigma > 0.0 ? std::abs(m - e) / outcome.sigma : INFINITY, 3) +
+                          " standard errors (allowed " +
+                          WithUnit(check.tolerance, "") + ")";
       }
       return;
     }
     case ToleranceKind::kRelative:
       outcome.pass = std::abs(m - e) <= check.tolerance * std::abs(e);
       if (!outcome.pass) {
-        outcome.message = "off by " + FormatWithUnit(e != 0.0 ? 100.0 * (m - e) / std::abs(e) : INFINITY, "%") +
-                          " (allowed " + FormatWithUnit(100.0 * check.tolerance, "%") + ")";
+        outcome.message = "off by " + WithUnit(e != 0.0 ? 100.0 * (m - e) / std::abs(e) : INFINITY, "%") +
+                          " (allowed " + WithUnit(100.0 * check.tolerance, "%") + ")";
       }
       return;
     case ToleranceKind::kAbsolute:
       outcome.pass = std::abs(m - e) <= check.tolerance;
-      if (!outcome.pass) outcome.message = "off by " + FormatWithUnit(m - e, check.unit);
+      if (!outcome.pass) outcome.message = "off by " + WithUnit(m - e, check.unit);
       return;
     case ToleranceKind::kMax:
       outcome.pass = m <= check.tolerance;
-      if (!outcome.pass) outcome.message = "above the bound " + FormatWithUnit(check.tolerance, check.unit);
+      if (!outcome.pass) outcome.message = "above the bound " + WithUnit(check.tolerance, check.unit);
       return;
     case ToleranceKind::kMin:
       outcome.pass = m >= check.tolerance;
-      if (!outcome.pass) outcome.message = "below the bound " + FormatWithUnit(check.tolerance, check.unit);
+      if (!outcome.pass) outcome.message = "below the bound " + WithUnit(check.tolerance, check.unit);
       return;
     case ToleranceKind::kLimits:
       if (check.minimum && m < *check.minimum) {
-        outcome.message = "below the acceptance limit " + FormatWithUnit(*check.minimum, check.unit);
+        outcome.message = "below the acceptance limit " + WithUnit(*check.minimum, check.unit);
       } else if (check.maximum && m > *check.maximum) {
-        outcome.message = "above the acceptance limit " + FormatWithUnit(*check.maximum, check.unit);
+        outcome.message = "above the acceptance limit " + WithUnit(*check.maximum, check.unit);
       }
       outcome.pass = outcome.message.empty();
       return;
@@ -200,12 +201,6 @@ std::optional<std::string_view> TextFrom(std::string_view text, const std::strin
 void SortPolesByMagnitude(std::vector<std::complex<double>>& poles) {
   std::stable_sort(poles.begin(), poles.end(),
                    [](const auto& a, const auto& b) { return std::abs(a) < std::abs(b); });
-}
-
-std::string FormatWithUnit(double value, const std::string& unit) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.6g", value);
-  return unit.empty() || unit == "1" ? std::string(text) : std::string(text) + " " + unit;
 }
 
 std::string RoundTripNumber(double value) {
@@ -274,7 +269,7 @@ CheckOutcome EvaluateCheck(const Check& check, std::string_view document_text,
       outcome.measured = ZoneIntersectionOverUnion(expected->polygons, measured->polygons, expected->scales);
       outcome.measured_available = true;
       outcome.pass = outcome.measured >= check.tolerance;
-      if (!outcome.pass) outcome.message = "the zone moved: IoU with " + check.expected_text + " below " + FormatWithUnit(check.tolerance, "");
+      if (!outcome.pass) outcome.message = "the zone moved: IoU with " + check.expected_text + " below " + WithUnit(check.tolerance, "");
       return finish();
     }
     default:
@@ -293,7 +288,7 @@ std::string FormatExpected(const Check& check) {
     case ToleranceKind::kZoneIou: return "zone of " + check.expected_text;
     case ToleranceKind::kSha256: return check.expected_text.substr(0, 16);
     case ToleranceKind::kLimits: return "-";
-    default: return FormatWithUnit(check.expected, check.unit);
+    default: return WithUnit(check.expected, check.unit);
   }
 }
 
@@ -301,30 +296,30 @@ std::string FormatMeasured(const Check& check, const CheckOutcome& outcome) {
   if (!outcome.measured_available) return "-";
   switch (check.kind) {
     case ToleranceKind::kPoles: return FormatPoles(outcome.measured_poles);
-    case ToleranceKind::kZoneIou: return "IoU " + FormatWithUnit(outcome.measured, "");
+    case ToleranceKind::kZoneIou: return "IoU " + WithUnit(outcome.measured, "");
     case ToleranceKind::kSha256: return outcome.measured_text.substr(0, 16);
-    default: return FormatWithUnit(outcome.measured, check.unit);
+    default: return WithUnit(outcome.measured, check.unit);
   }
 }
 
 std::string FormatTolerance(const Check& check, const CheckOutcome& outcome) {
   switch (check.kind) {
     case ToleranceKind::kSigma: {
-      std::string text = "+- " + FormatWithUnit(check.tolerance, "") + " sigma";
-      if (outcome.measured_available) text += " (" + FormatWithUnit(check.tolerance * outcome.sigma, check.unit) + ")";
+      std::string text = "+- " + WithUnit(check.tolerance, "") + " sigma";
+      if (outcome.measured_available) text += " (" + WithUnit(check.tolerance * outcome.sigma, check.unit) + ")";
       return text;
     }
-    case ToleranceKind::kRelative: return "+- " + FormatWithUnit(100.0 * check.tolerance, "%");
-    case ToleranceKind::kAbsolute: return "+- " + FormatWithUnit(check.tolerance, check.unit);
-    case ToleranceKind::kMax: return "<= " + FormatWithUnit(check.tolerance, check.unit);
-    case ToleranceKind::kMin: return ">= " + FormatWithUnit(check.tolerance, check.unit);
-    case ToleranceKind::kPoles: return "+- " + FormatWithUnit(100.0 * check.tolerance, "%") + " each";
-    case ToleranceKind::kZoneIou: return "IoU >= " + FormatWithUnit(check.tolerance, "");
+    case ToleranceKind::kRelative: return "+- " + WithUnit(100.0 * check.tolerance, "%");
+    case ToleranceKind::kAbsolute: return "+- " + WithUnit(check.tolerance, check.unit);
+    case ToleranceKind::kMax: return "<= " + WithUnit(check.tolerance, check.unit);
+    case ToleranceKind::kMin: return ">= " + WithUnit(check.tolerance, check.unit);
+    case ToleranceKind::kPoles: return "+- " + WithUnit(100.0 * check.tolerance, "%") + " each";
+    case ToleranceKind::kZoneIou: return "IoU >= " + WithUnit(check.tolerance, "");
     case ToleranceKind::kSha256: return "SHA-256 from " + Quoted(check.digest_from);
     case ToleranceKind::kLimits:
-      if (!check.maximum) return ">= " + FormatWithUnit(*check.minimum, check.unit);
-      if (!check.minimum) return "<= " + FormatWithUnit(*check.maximum, check.unit);
-      return FormatWithUnit(*check.minimum, check.unit) + " .. " + FormatWithUnit(*check.maximum, check.unit);
+      if (!check.maximum) return ">= " + WithUnit(*check.minimum, check.unit);
+      if (!check.minimum) return "<= " + WithUnit(*check.maximum, check.unit);
+      return WithUnit(*check.minimum, check.unit) + " .. " + WithUnit(*check.maximum, check.unit);
   }
   return "";
 }

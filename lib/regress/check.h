@@ -45,8 +45,6 @@ CheckOutcome EvaluateCheck(const Check& check, std::string_view document_text,
 // are matched).
 void SortPolesByMagnitude(std::vector<std::complex<double>>& poles);
 
-// "9.57164e-05 m^2/(s Pa^0.5)": a number with its unit as the table prints it (%.6g).
-std::string FormatWithUnit(double value, const std::string& unit);
 // The expected value, the measured value and the tolerance as the table prints them.
 std::string FormatExpected(const Check& check);
 std::string FormatMeasured(const Check& check, const CheckOutcome& outcome);

@@ -6,6 +6,8 @@
 #include <map>
 #include <optional>
 
+#include "base/number_text.h"
+
 namespace valvemap::regress {
 namespace {
 
@@ -86,8 +88,8 @@ std::string FleetSummaryText(const FleetSummary& summary) {
   std::vector<Row> rows{{"figure", "min", "median", "max", "worst " + std::to_string(kWorstCases)}};
   for (const FigureSummary& f : summary.figures) {
     std::string worst;
-    for (const auto& [name, value] : f.worst) worst += (worst.empty() ? "" : ", ") + name + " " + FormatWithUnit(value, f.unit);
-    rows.push_back({f.figure, FormatWithUnit(f.min, f.unit), FormatWithUnit(f.median, f.unit), FormatWithUnit(f.max, f.unit), worst});
+    for (const auto& [name, value] : f.worst) worst += (worst.empty() ? "" : ", ") + name + " " + WithUnit(value, f.unit);
+    rows.push_back({f.figure, WithUnit(f.min, f.unit), WithUnit(f.median, f.unit), WithUnit(f.max, f.unit), worst});
   }
   std::array<std::size_t, 5> width{};
   for (const Row& row : rows) {

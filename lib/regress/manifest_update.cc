@@ -6,6 +6,7 @@
 #include <sstream>
 #include <tuple>
 
+#include "base/number_text.h"
 #include "base/json_document.h"
 
 namespace valvemap::regress {
@@ -78,7 +79,7 @@ ManifestUpdate UpdateExpectations(const Manifest& manifest, const RegressionResu
         } else if (*text != FileText(path)) {
           update.files.emplace_back(path, *text);
           update.changes.push_back(label + check.expected_text + " rewritten (IoU was " +
-                                   (o.measured_available ? FormatWithUnit(o.measured, "") : std::string("-")) + ")");
+                                   (o.measured_available ? WithUnit(o.measured, "") : std::string("-")) + ")");
         }
         continue;
       }
@@ -101,7 +102,7 @@ ManifestUpdate UpdateExpectations(const Manifest& manifest, const RegressionResu
           break;
         default:
           replacement = RoundTripNumber(o.measured);
-          change = FormatWithUnit(check.expected, check.unit) + " -> " + FormatWithUnit(o.measured, check.unit) +
+          change = WithUnit(check.expected, check.unit) + " -> " + WithUnit(o.measured, check.unit) +
                    " (" + RoundTripNumber(check.expected) + " -> " + replacement + ")";
       }
       const std::size_t begin = ByteOffset(manifest.text, check.expected_range.begin);

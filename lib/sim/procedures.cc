@@ -7,8 +7,8 @@
 #include <iterator>
 #include <memory>
 #include <numbers>
-#include <sstream>
 
+#include "base/number_text.h"
 #include "base/json_document.h"
 #include "base/provenance.h"
 #include "base/sha256.h"
@@ -30,19 +30,9 @@ constexpr double kLowFlowStopMargin_rad = 0.5 * kDegree_rad;
 // the overlap and most of the notches.
 constexpr CylinderLoopGains kSinusoidLoop{0.08, 0.2, 3.5e-3, 1.0e-3};
 
-// "%g" of a value in a unit, for names and metadata.
-std::string Format(double value, int digits = 6) {
-  std::ostringstream text;
-  text.precision(digits);
-  text << value;
-  return text.str();
-}
-std::string WithUnit(double si, double scale, const std::string& unit) {
-  return Format(si / scale) + " " + unit;
-}
 std::string ListWithUnit(const std::vector<double>& si, double scale, const std::string& unit) {
   std::string text;
-  for (std::size_t i = 0; i < si.size(); ++i) text += (i ? ", " : "") + Format(si[i] / scale);
+  for (std::size_t i = 0; i < si.size(); ++i) text += (i ? ", " : "") + SixDigits(si[i] / scale);
   return text + " " + unit;
 }
 
@@ -178,13 +168,13 @@ SimulatedRun Simulate(const SimulationSetup& setup, const Rig& rig, const std::s
       {"noise_stream", std::to_string(stream)},
       {"rig", setup.rig_source},
       {"rig_sha256", "sha256:" + RigHash(rig)},
-      {"control_period", WithUnit(period, 1.0, "s")},
-      {"sample_period", WithUnit(static_cast<double>(decimation) * period, 1.0, "s")},
+      {"control_period", WithUnit(period, "s")},
+      {"sample_period", WithUnit(static_cast<double>(decimation) * period, "s")},
   };
   run.metadata.insert(run.metadata.end(), spec.metadata.begin(), spec.metadata.end());
   if (spec.circuit == Circuit::kCylinder) {
-    run.metadata.push_back({"piston_area_m2", Format(sim.cylinder_cap_area_m2(), 9)});
-    run.metadata.push_back({"line_delay", WithUnit(sim.line_delay_s(), 1.0, "s")});
+    run.metadata.push_back({"piston_area_m2", SignificantDigits(sim.cylinder_cap_area_m2(), 9)});
+    run.metadata.push_back({"line_delay", WithUnit(sim.line_delay_s(), "s")});
   }
   if (spec.circuit == Circuit::kPortsBlocked) {
     run.metadata.push_back({"dp_pilot", "primary-stage differential pressure (spool ends), the main stage's drive"});
@@ -230,8 +220,8 @@ bool AllPositive(const std::vector<double>& values) {
 }
 
 std::vector<std::pair<std::string, std::string>> Conditions(double supply_Pa, double temperature_degC) {
-  return {{"supply_pressure", WithUnit(supply_Pa, kMPa, "MPa")},
-          {"temperature", WithUnit(temperature_degC, 1.0, "degC")}};
+  return {{"supply_pressure", WithUnit(supply_Pa / kMPa, "MPa")},
+          {"temperature", WithUnit(temperature_degC, "degC")}};
 }
 
 // One valve test (flow-triangle, pressure-gain, internal-leakage): the command triangle open
@@ -239,7 +229,7 @@ std::vector<std::pair<std::string, std::string>> Conditions(double supply_Pa, do
 RunSpec ValveTest(Circuit circuit, const CommandTriangle& triangle, const ValveTestConditions& c,
                   double tank_Pa, double relief_override_Pa_s_per_m3) {
   RunSpec spec;
-  spec.name = "dp" + Format(c.valve_drop_Pa / kMPa) + "MPa";
+  spec.name = "dp" + SixDigits(c.valve_drop_Pa / kMPa) + "MPa";
   spec.circuit = circuit;
   const double supply = tank_Pa + c.valve_drop_Pa;
   spec.conditions = {supply, c.temperature_degC, 0.0, 0.0};
@@ -253,11 +243,11 @@ RunSpec ValveTest(Circuit circuit, const CommandTriangle& triangle, const ValveT
   };
   spec.columns = ValveTestColumns();
   spec.metadata = Conditions(supply, c.temperature_degC);
-  spec.metadata.push_back({"valve_drop", WithUnit(c.valve_drop_Pa, kMPa, "MPa")});
+  spec.metadata.push_back({"valve_drop", WithUnit(c.valve_drop_Pa / kMPa, "MPa")});
   spec.metadata.push_back({"supply", "pressure-compensated: ps - pt held at the valve drop"});
-  spec.metadata.push_back({"command_triangle", "0 V to " + Format(triangle.peak_V) + " V to " +
-                                                   Format(-triangle.peak_V) + " V to 0 V by " +
-                                                   Format(triangle.step_V) + " V, " + Format(triangle.hold_s) +
+  spec.metadata.push_back({"command_triangle", "0 V to " + SixDigits(triangle.peak_V) + " V to " +
+                                                   SixDigits(-triangle.peak_V) + " V to 0 V by " +
+                                                   SixDigits(triangle.step_V) + " V, " + SixDigits(triangle.hold_s) +
                                                    " s each"});
   return spec;
 }
@@ -382,7 +372,7 @@ Expected<std::vector<SimulatedRun>> SimulateStaticFlow(const SimulationSetup& se
   std::vector<RunSpec> specs;
   for (const double x : o.spool_m) {
     RunSpec spec;
-    spec.name = "x" + Format(x / kMm) + "mm";
+    spec.name = "x" + SixDigits(x / kMm) + "mm";
     spec.circuit = Circuit::kLoadValve;
     spec.conditions = {o.supply_Pa, o.temperature_degC, o.load_Pa.front(), 0.0};
     spec.duration_s = o.step_duration_s * static_cast<double>(o.load_Pa.size());
@@ -393,9 +383,9 @@ Expected<std::vector<SimulatedRun>> SimulateStaticFlow(const SimulationSetup& se
       sim.SetLoadPressure(o.load_Pa[step]);
     };
     spec.metadata = Conditions(o.supply_Pa, o.temperature_degC);
-    spec.metadata.push_back({"spool_setpoint", WithUnit(x, kMm, "mm")});
+    spec.metadata.push_back({"spool_setpoint", WithUnit(x / kMm, "mm")});
     spec.metadata.push_back({"load_pressures", ListWithUnit(o.load_Pa, kMPa, "MPa")});
-    spec.metadata.push_back({"load_step_duration", WithUnit(o.step_duration_s, 1.0, "s")});
+    spec.metadata.push_back({"load_step_duration", WithUnit(o.step_duration_s, "s")});
     specs.push_back(std::move(spec));
   }
   return SimulateAll(setup, setup.rig, "static-flow", specs);
@@ -412,14 +402,14 @@ Expected<std::vector<SimulatedRun>> SimulateLowFlow(const SimulationSetup& setup
     for (const double x : o.spool_m) {
       for (const double ps : o.supply_Pa) {
         RunSpec spec;
-        spec.name = "x" + Format(x / kMm) + "mm_ps" + Format(ps / kMPa) + "MPa";
+        spec.name = "x" + SixDigits(x / kMm) + "mm_ps" + SixDigits(ps / kMPa) + "MPa";
         spec.circuit = Circuit::kCylinder;
         spec.conditions = {ps, o.temperature_degC, 0.0, sign > 0 ? arm.theta_min_rad : arm.theta_max_rad};
         spec.duration_s = o.max_duration_s;
         spec.sample_rate_Hz = o.sample_rate_Hz;
         spec.make_controller = HoldSpool(sign * x);
         spec.metadata = Conditions(ps, o.temperature_degC);
-        spec.metadata.push_back({"spool_setpoint", WithUnit(sign * x, kMm, "mm")});
+        spec.metadata.push_back({"spool_setpoint", WithUnit(sign * x / kMm, "mm")});
         if (sign > 0) {
           spec.stop = [top](const PlantState& s) { return s.angle_rad >= top; };
           spec.valve_flow = [](const PlantState& s) { return s.p_to_a_m3_per_s; };
@@ -455,7 +445,7 @@ Expected<std::vector<SimulatedRun>> SimulatePrimaryStatic(const SimulationSetup&
   for (const double ps : o.supply_Pa) {
     for (int repeat = 1; repeat <= o.repeats; ++repeat) {
       RunSpec spec;
-      spec.name = "ps" + Format(ps / kMPa) + "MPa_r" + std::to_string(repeat);
+      spec.name = "ps" + SixDigits(ps / kMPa) + "MPa_r" + std::to_string(repeat);
       spec.conditions = {ps, o.temperature_degC, 0.0, 0.0};
       spec.duration_s = o.step_duration_s * (steps + 1);
       spec.sample_rate_Hz = o.sample_rate_Hz;
@@ -463,8 +453,8 @@ Expected<std::vector<SimulatedRun>> SimulatePrimaryStatic(const SimulationSetup&
         return o.step_V * std::min(std::floor(t / o.step_duration_s), static_cast<double>(steps));
       });
       spec.metadata = Conditions(ps, o.temperature_degC);
-      spec.metadata.push_back({"staircase", "0 V to " + Format(steps * o.step_V) + " V by " + Format(o.step_V) +
-                                                " V, " + Format(o.step_duration_s) + " s each"});
+      spec.metadata.push_back({"staircase", "0 V to " + SixDigits(steps * o.step_V) + " V by " + SixDigits(o.step_V) +
+                                                " V, " + SixDigits(o.step_duration_s) + " s each"});
       specs.push_back(std::move(spec));
     }
   }
@@ -480,14 +470,14 @@ Expected<std::vector<SimulatedRun>> SimulatePrimaryStep(const SimulationSetup& s
   std::vector<RunSpec> specs;
   for (const double v : o.command_V) {
     RunSpec spec;
-    spec.name = Format(v) + "V";
+    spec.name = SixDigits(v) + "V";
     spec.conditions = {o.supply_Pa, o.temperature_degC, 0.0, 0.0};
     spec.duration_s = o.duration_s;
     spec.sample_rate_Hz = o.sample_rate_Hz;
     spec.make_controller = OpenLoop([v, step = o.step_time_s](double t) { return t >= step ? v : 0.0; });
     spec.metadata = Conditions(o.supply_Pa, o.temperature_degC);
-    spec.metadata.push_back({"step", WithUnit(v, 1.0, "V")});
-    spec.metadata.push_back({"step_time", WithUnit(o.step_time_s, 1.0, "s")});
+    spec.metadata.push_back({"step", WithUnit(v, "V")});
+    spec.metadata.push_back({"step_time", WithUnit(o.step_time_s, "s")});
     specs.push_back(std::move(spec));
   }
   return SimulateAll(setup, rig, "primary-step", specs);
@@ -507,8 +497,8 @@ Expected<std::vector<SimulatedRun>> SimulatePrimaryRamp(const SimulationSetup& s
       return sign * o.ramp_rate_V_per_s * (t <= rise_s ? t : std::max(2.0 * rise_s - t, 0.0));
     });
     spec.metadata = Conditions(o.supply_Pa, o.temperature_degC);
-    spec.metadata.push_back({"ramp", "0 V to " + Format(sign * o.peak_V) + " V and back at " +
-                                         Format(o.ramp_rate_V_per_s) + " V/s"});
+    spec.metadata.push_back({"ramp", "0 V to " + SixDigits(sign * o.peak_V) + " V and back at " +
+                                         SixDigits(o.ramp_rate_V_per_s) + " V/s"});
     specs.push_back(std::move(spec));
   }
   return SimulateAll(setup, setup.rig, "primary-ramp", specs);
@@ -519,14 +509,14 @@ Expected<std::vector<SimulatedRun>> SimulateMainStep(const SimulationSetup& setu
   std::vector<RunSpec> specs;
   for (const double temperature : o.temperature_degC) {
     RunSpec spec;
-    spec.name = Format(temperature) + "degC";
+    spec.name = SixDigits(temperature) + "degC";
     spec.conditions = {o.supply_Pa, temperature, 0.0, 0.0};
     spec.duration_s = o.duration_s;
     spec.sample_rate_Hz = o.sample_rate_Hz;
     spec.make_controller = OpenLoop([v = o.command_V, step = o.step_time_s](double t) { return t >= step ? v : 0.0; });
     spec.metadata = Conditions(o.supply_Pa, temperature);
-    spec.metadata.push_back({"step", WithUnit(o.command_V, 1.0, "V")});
-    spec.metadata.push_back({"step_time", WithUnit(o.step_time_s, 1.0, "s")});
+    spec.metadata.push_back({"step", WithUnit(o.command_V, "V")});
+    spec.metadata.push_back({"step_time", WithUnit(o.step_time_s, "s")});
     specs.push_back(std::move(spec));
   }
   return SimulateAll(setup, setup.rig, "main-step", specs);
@@ -538,7 +528,7 @@ Expected<std::vector<SimulatedRun>> SimulateSinusoid(const SimulationSetup& setu
   const double retracted = CylinderLengthFromAngle(arm, arm.theta_min_rad);
   const double stroke = CylinderLengthFromAngle(arm, arm.theta_max_rad) - retracted;
   if (auto ok = Require(2.0 * o.amplitude_m < stroke, "sinusoid: the amplitude must fit in the stroke of " +
-                                                          WithUnit(stroke, kMm, "mm"));
+                                                          WithUnit(stroke / kMm, "mm"));
       !ok) {
     return std::unexpected(ok.error());
   }
@@ -548,7 +538,7 @@ Expected<std::vector<SimulatedRun>> SimulateSinusoid(const SimulationSetup& setu
   for (const double f : o.frequency_Hz) {
     for (const double ps : o.supply_Pa) {
       RunSpec spec;
-      spec.name = Format(f) + "Hz_ps" + Format(ps / kMPa) + "MPa";
+      spec.name = SixDigits(f) + "Hz_ps" + SixDigits(ps / kMPa) + "MPa";
       spec.circuit = Circuit::kCylinder;
       spec.conditions = {ps, o.temperature_degC, 0.0, start_angle};
       spec.duration_s = o.duration_s;
@@ -560,9 +550,9 @@ Expected<std::vector<SimulatedRun>> SimulateSinusoid(const SimulationSetup& setu
             kSinusoidLoop, SpoolLoopGains{}, rig.integration.control_period_s);
       };
       spec.metadata = Conditions(ps, o.temperature_degC);
-      spec.metadata.push_back({"frequency_Hz", Format(f)});
-      spec.metadata.push_back({"cylinder_reference", WithUnit(middle, kMm, "mm") + " + " +
-                                                         WithUnit(amplitude, kMm, "mm") + " sin(2 pi f t)"});
+      spec.metadata.push_back({"frequency_Hz", SixDigits(f)});
+      spec.metadata.push_back({"cylinder_reference", WithUnit(middle / kMm, "mm") + " + " +
+                                                         WithUnit(amplitude / kMm, "mm") + " sin(2 pi f t)"});
       specs.push_back(std::move(spec));
     }
   }
@@ -600,7 +590,7 @@ Expected<std::vector<SimulatedRun>> SimulateInternalLeakage(const SimulationSetu
   RunSpec spec = ValveTest(Circuit::kPortsBlocked, o.triangle, o.conditions, rig.supply.tank_pressure_Pa,
                            rig.supply.relief_override_Pa_s_per_m3);
   spec.metadata.push_back({"circuit", "ports A and B blocked (q: the tank return, the internal leakage)"});
-  spec.metadata.push_back({"leakage_meter_full_scale", WithUnit(o.meter_full_scale_m3_per_s, 1.0 / 60000.0, "L/min")});
+  spec.metadata.push_back({"leakage_meter_full_scale", WithUnit(o.meter_full_scale_m3_per_s / 1.0 / 60000.0, "L/min")});
   return SimulateAll(setup, rig, "internal-leakage", {spec});
 }
 
@@ -675,7 +665,7 @@ Expected<std::vector<SimulatedRun>> SimulateFreqResponse(const SimulationSetup& 
       const std::function<double(double)> reference = FreqResponseReference(o, signal, amplitude);
       for (const std::string& circuit : o.circuits) {
         RunSpec spec;
-        spec.name = signal + "_" + Format(pct) + "pct_" + circuit;
+        spec.name = signal + "_" + SixDigits(pct) + "pct_" + circuit;
         spec.circuit = circuit == "blocked" ? Circuit::kPortsBlocked : Circuit::kLoadValve;
         spec.conditions = {o.supply_Pa, o.temperature_degC, circuit == "blocked" ? 0.0 : o.load_Pa, 0.0};
         spec.duration_s = o.duration_s;
@@ -685,16 +675,16 @@ Expected<std::vector<SimulatedRun>> SimulateFreqResponse(const SimulationSetup& 
           return MakeSpoolPositionController(reference, SpoolLoopGains{}, rig.integration.control_period_s);
         };
         spec.metadata = Conditions(o.supply_Pa, o.temperature_degC);
-        if (circuit == "flow") spec.metadata.push_back({"load_pressure", WithUnit(o.load_Pa, kMPa, "MPa")});
+        if (circuit == "flow") spec.metadata.push_back({"load_pressure", WithUnit(o.load_Pa / kMPa, "MPa")});
         spec.metadata.push_back({"excitation", signal == "chirp" ? "logarithmic chirp" : "Schroeder-phased multisine, " +
                                                                                              std::to_string(o.multisine_lines) + " lines"});
-        spec.metadata.push_back({"band", Format(o.f_low_Hz) + " .. " + Format(o.f_high_Hz) + " Hz"});
-        spec.metadata.push_back({"amplitude", WithUnit(amplitude, kMm, "mm") + " (" + Format(pct) + " % of the rated " +
-                                                  WithUnit(o.rated_spool_m, kMm, "mm") + ")"});
+        spec.metadata.push_back({"band", SixDigits(o.f_low_Hz) + " .. " + SixDigits(o.f_high_Hz) + " Hz"});
+        spec.metadata.push_back({"amplitude", WithUnit(amplitude / kMm, "mm") + " (" + SixDigits(pct) + " % of the rated " +
+                                                  WithUnit(o.rated_spool_m / kMm, "mm") + ")"});
         const SpoolLoopGains gains;
-        spec.metadata.push_back({"spool_loop", "PI, P = " + Format(gains.proportional_V_per_m) + " V/m, I = " +
-                                                   Format(gains.integral_V_per_m_s) + " V/(m s), command limit " +
-                                                   WithUnit(gains.command_limit_V, 1.0, "V") + " (Sec. 2.3)"});
+        spec.metadata.push_back({"spool_loop", "PI, P = " + SixDigits(gains.proportional_V_per_m) + " V/m, I = " +
+                                                   SixDigits(gains.integral_V_per_m_s) + " V/(m s), command limit " +
+                                                   WithUnit(gains.command_limit_V, "V") + " (Sec. 2.3)"});
         specs.push_back(std::move(spec));
       }
     }
@@ -743,7 +733,7 @@ Expected<std::vector<SimulatedRun>> SimulateKinematics(const SimulationSetup& se
   for (std::size_t i = 0; i < o.supply_Pa.size(); ++i) {
     const double ps = o.supply_Pa[i];
     RunSpec spec;
-    spec.name = "ps" + Format(ps / kMPa) + "MPa";
+    spec.name = "ps" + SixDigits(ps / kMPa) + "MPa";
     spec.circuit = Circuit::kCylinder;
     spec.conditions = {ps, o.temperature_degC, 0.0, arm.theta_min_rad};
     spec.duration_s = o.duration_s;
@@ -760,13 +750,13 @@ Expected<std::vector<SimulatedRun>> SimulateKinematics(const SimulationSetup& se
       });
     };
     spec.metadata = Conditions(ps, o.temperature_degC);
-    spec.metadata.push_back({"operator", "random spool opening " + WithUnit(o.min_spool_m, kMm, "mm") + " .. " +
-                                             WithUnit(o.max_spool_m, kMm, "mm") + " held " + WithUnit(o.min_hold_s, 1.0, "s") +
-                                             " .. " + WithUnit(o.max_hold_s, 1.0, "s") + ", turned " +
-                                             WithUnit(o.turn_margin_rad, kDegree_rad, "deg") + " inside the range"});
+    spec.metadata.push_back({"operator", "random spool opening " + WithUnit(o.min_spool_m / kMm, "mm") + " .. " +
+                                             WithUnit(o.max_spool_m / kMm, "mm") + " held " + WithUnit(o.min_hold_s, "s") +
+                                             " .. " + WithUnit(o.max_hold_s, "s") + ", turned " +
+                                             WithUnit(o.turn_margin_rad / kDegree_rad, "deg") + " inside the range"});
     spec.metadata.push_back({"operator_stream", std::to_string(operator_stream)});
-    spec.metadata.push_back({"rvdt_noise", WithUnit(o.rvdt_noise_rad, kDegree_rad, "deg")});
-    spec.metadata.push_back({"cylinder_lvdt_noise", WithUnit(o.cylinder_lvdt_noise_m, 1e-6, "um")});
+    spec.metadata.push_back({"rvdt_noise", WithUnit(o.rvdt_noise_rad / kDegree_rad, "deg")});
+    spec.metadata.push_back({"cylinder_lvdt_noise", WithUnit(o.cylinder_lvdt_noise_m / 1e-6, "um")});
     specs.push_back(std::move(spec));
   }
   return SimulateAll(setup, rig, "kinematics", specs);

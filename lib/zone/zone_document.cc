@@ -1,9 +1,9 @@
 #include "zone/zone_document.h"
 
 #include <cmath>
-#include <cstdio>
 #include <sstream>
 
+#include "base/number_text.h"
 #include "base/json_document.h"
 
 namespace valvemap {
@@ -38,15 +38,9 @@ Json PolygonJson(const ZonePolygon& polygon) {
   return points;
 }
 
-std::string Format(const char* format, double value) {
-  char text[64];
-  std::snprintf(text, sizeof text, format, value);
-  return text;
-}
-
 // "3.5 MPa" style printing of a pair's component in its printed unit.
 std::string Printed(const plot::Axis& axis, double si) {
-  return Format("%.4g", si * axis.unit_per_si) + " " + axis.unit;
+  return SignificantDigits(si * axis.unit_per_si, 4) + " " + axis.unit;
 }
 
 std::string RangeText(const std::array<AxisNames, 2>& names, const std::array<double, 2>& min,
@@ -132,9 +126,9 @@ std::string EmptyZoneMessage(const ZoneAnalysis& analysis) {
   const ZoneOptions& options = analysis.options;
   std::string message = "empty zone: no cell with at least " + std::to_string(options.min_count) +
                         " samples has " + ToString(options.statistic) + " %RSRE <= " +
-                        Format("%g", options.threshold_percent) + " %";
+                        SixDigits(options.threshold_percent) + " %";
   if (const auto best = analysis.map.BestStatistic(options.statistic)) {
-    message += " (best cell " + Format("%.3g", *best) + " %)";
+    message += " (best cell " + SignificantDigits(*best, 3) + " %)";
   } else {
     message += " (no cell has enough samples: lower --min-count or coarsen --grid)";
   }
@@ -153,7 +147,7 @@ std::string ZoneTable(const ZoneAnalysis& analysis) {
     no_data += cell.state == CellState::kNoData;
   }
   out << "zone of confidence: " << ToString(options.statistic) << " %RSRE <= "
-      << Format("%g", options.threshold_percent) << " % on " << ToString(options.axes) << ", "
+      << SixDigits(options.threshold_percent) << " % on " << ToString(options.axes) << ", "
       << map.x.cells() << " x " << map.y.cells() << " cells ("
       << (map.x.scale == BinScale::kLog ? "log" : "linear") << " x "
       << (map.y.scale == BinScale::kLog ? "log" : "linear") << "), " << map.samples
@@ -170,16 +164,16 @@ std::string ZoneTable(const ZoneAnalysis& analysis) {
   }
   for (const RunCheck& run : analysis.runs) {
     out << "  run " << run.source << ": " << RangeText(names, run.min, run.max) << ", mean "
-        << Format("%.3g", run.mean_percent) << " %, p95 " << Format("%.3g", run.p95_percent)
+        << SignificantDigits(run.mean_percent, 3) << " %, p95 " << SignificantDigits(run.p95_percent, 3)
         << " %: " << (run.pass ? "pass" : "fail") << "\n";
   }
   for (const DynamicCheck& check : analysis.dynamic) {
-    out << "  dynamic " << check.source << ": delay " << Format("%.4g", check.delay.delay_s) << " s"
+    out << "  dynamic " << check.source << ": delay " << SignificantDigits(check.delay.delay_s, 4) << " s"
         << (check.delay.at_search_limit ? " (at the search limit)" : "") << ", "
         << check.samples_in_zone << " samples in the zone";
     if (check.mean_percent) {
-      out << ", mean " << Format("%.3g", *check.mean_percent) << " %";
-      if (check.std_percent) out << " +- " << Format("%.3g", *check.std_percent) << " %";
+      out << ", mean " << SignificantDigits(*check.mean_percent, 3) << " %";
+      if (check.std_percent) out << " +- " << SignificantDigits(*check.std_percent, 3) << " %";
       out << ": " << (check.pass ? "pass" : "fail");
     }
     out << "\n";
@@ -193,7 +187,7 @@ plot::HeatMap ZoneHeatMap(const ZoneAnalysis& analysis) {
   const auto names = ZoneAxisNames(options.axes);
   plot::HeatMap heat;
   heat.title = "Zone of confidence: mean %RSRE per cell (eq 3.15), zone <= " +
-               Format("%g", options.threshold_percent) + " %";
+               SixDigits(options.threshold_percent) + " %";
   heat.x_axis = names[0].printed;
   heat.y_axis = names[1].printed;
   heat.x_axis.scale = map.x.scale == BinScale::kLog ? plot::AxisScale::kLog : plot::AxisScale::kLinear;
