@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <numbers>
 
+#include "base/number_text.h"
 #include "design/thesis_controller.h"
 #include "export/reference_model_lag.h"
 #include "proof/online_map_adaptation.h"
@@ -20,13 +20,6 @@ namespace {
 constexpr double kVaryingSupplyLow_Pa = thesis::kConstantVelocitySupplies_Pa[0];
 constexpr double kVaryingSupplyHigh_Pa = thesis::kConstantVelocitySupplies_Pa[3];
 constexpr double kVaryingSupplyPeriod_s = 4.0;
-
-template <typename... Values>
-std::string Format(const char* format, Values... values) {
-  char text[64];
-  std::snprintf(text, sizeof text, format, values...);
-  return text;
-}
 
 // Triangle wave of period T starting at +1 (t = 0), reaching -1 at T/2.
 double Triangle(double t, double period) {
@@ -65,7 +58,7 @@ std::vector<LffcCase> ThesisLffcMatrix() {
     for (const double speed : thesis::kConstantVelocities_rad_s) {
       for (const double sign : {1.0, -1.0}) {
         LffcCase c;
-        c.name = Format("const%+.1f_%.2fMPa", sign * speed, supply * 1e-6);
+        c.name = Printf("const%+.1f_%.2fMPa", sign * speed, supply * 1e-6);
         c.group = LffcGroup::kConstantVelocity;
         c.velocity_rad_s = sign * speed;
         c.supply_Pa = supply;
@@ -78,7 +71,7 @@ std::vector<LffcCase> ThesisLffcMatrix() {
   for (const ReferenceModel reference : {ReferenceModel::kDesigned, ReferenceModel::kEq511}) {
     for (std::size_t i = 0; i < std::size(thesis::kSinusoidFrequencies_Hz); ++i) {
       LffcCase c;
-      c.name = Format("sine%.1fHz_%.2fMPa", thesis::kSinusoidFrequencies_Hz[i], thesis::kSinusoidSupply_Pa * 1e-6) +
+      c.name = Printf("sine%.1fHz_%.2fMPa", thesis::kSinusoidFrequencies_Hz[i], thesis::kSinusoidSupply_Pa * 1e-6) +
                (reference == ReferenceModel::kDesigned ? "" : "_eq5.11");
       c.group = LffcGroup::kSinusoid;
       c.amplitude_rad = thesis::kSinusoidAmplitude_rad;
@@ -92,7 +85,7 @@ std::vector<LffcCase> ThesisLffcMatrix() {
   for (const ReferenceModel reference : {ReferenceModel::kDesigned, ReferenceModel::kEq511}) {
     for (const double speed : thesis::kVaryingSupplyVelocities_rad_s) {
       LffcCase c;
-      c.name = Format("varying%+.1f", speed) + (reference == ReferenceModel::kDesigned ? "_designed" : "_eq5.11");
+      c.name = Printf("varying%+.1f", speed) + (reference == ReferenceModel::kDesigned ? "_designed" : "_eq5.11");
       c.group = LffcGroup::kVaryingSupply;
       c.velocity_rad_s = speed;
       c.supply_Pa = 0.5 * (kVaryingSupplyLow_Pa + kVaryingSupplyHigh_Pa);

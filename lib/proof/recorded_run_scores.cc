@@ -1,8 +1,8 @@
 #include "proof/recorded_run_scores.h"
 
 #include <cmath>
-#include <cstdio>
 
+#include "base/number_text.h"
 #include "proof/thesis_results.h"
 
 namespace valvemap::proof {
@@ -11,13 +11,6 @@ namespace {
 // Relative deviation of a sampling interval from the first one still called uniform (a log's
 // printed times round their last digit).
 constexpr double kUniformSampling = 1e-6;
-
-template <typename... Values>
-std::string Line(const char* format, Values... values) {
-  std::string text(static_cast<std::size_t>(std::snprintf(nullptr, 0, format, values...)), '\0');
-  std::snprintf(text.data(), text.size() + 1, format, values...);
-  return text;
-}
 
 }  // namespace
 
@@ -31,14 +24,14 @@ Expected<RecordedLffcScore> ScoreRecordedLffcRun(const Recording& recording, con
   r.rows = t.size();
   const std::size_t window = 2 * static_cast<std::size_t>(std::lround(rules.half_window_s / (t.size() > 1 ? t[1] - t[0] : 1.0))) + 1;
   if (t.size() < 2 || t.size() < window) {
-    return BadInput(recording.source + ": expected at least " + Line("%.1f", 2 * rules.half_window_s) +
+    return BadInput(recording.source + ": expected at least " + Printf("%.1f", 2 * rules.half_window_s) +
                     " s of samples (the velocity filter's window), got " + std::to_string(t.size()) + " rows");
   }
   r.period_s = t[1] - t[0];
   for (std::size_t k = 2; k < t.size(); ++k) {
     if (std::abs((t[k] - t[k - 1]) - r.period_s) > kUniformSampling * r.period_s) {
       return BadInput(recording.CellLocation(k, Role::kTime) + ": expected uniform sampling every " +
-                      Line("%g", r.period_s) + " s, got a step of " + Line("%g", t[k] - t[k - 1]) + " s");
+                      Printf("%g", r.period_s) + " s, got a step of " + Printf("%g", t[k] - t[k - 1]) + " s");
     }
   }
   std::vector<char> in_zone;
@@ -68,17 +61,13 @@ Expected<RecordedStepScore> ScoreRecordedStep(const Recording& recording) {
 
 std::string RecordedLffcTable(const std::vector<RecordedLffcScore>& runs, const LffcScoringRules& rules) {
   std::string t = "LFFC figures of recorded runs (the rules of valvesim lffc: velocity = centred slope over " +
-                  Line("%.1f", 2 * rules.half_window_s) + " s of theta and theta_d,\n%RSRE = 100 |w - w_d| / |w_d| " +
-                  Line("after the first %.2f s, off the stops, where |w_d| >= %.0f %% of its peak; tip link %.2f m)\n\n",
-                       rules.transient_s, 100.0 * rules.near_null_fraction, rules.tip_link_length_m);
-  t += Line("%-40s %10s %10s %8s %5s %10s %10s\n", "run", "mean", "max", "in zone", "zone", "drift", "tip error");
-  t += Line("%-40s %10s %10s %8s %5s %10s %10s\n", "", "[%RSRE]", "[%RSRE]", "[%]", "", "[deg]", "[cm]");
+                  Printf("%.1f", 2 * rules.half_window_s) + " s of theta and theta_d,\n%RSRE = 100 |w - w_d| / |w_d| " +
+                  Printf("after the first %.2f s, off the stops, where |w_d| >= %.0f %% of its peak; tip link %.2f m)\n\n", rules.transient_s, 100.0 * rules.near_null_fraction, rules.tip_link_length_m);
+  t += Printf("%-40s %10s %10s %8s %5s %10s %10s\n", "run", "mean", "max", "in zone", "zone", "drift", "tip error");
+  t += Printf("%-40s %10s %10s %8s %5s %10s %10s\n", "", "[%RSRE]", "[%RSRE]", "[%]", "", "[deg]", "[cm]");
   for (const RecordedLffcScore& r : runs) {
     const LffcScore& s = r.score;
-    t += Line("%-40s %10.2f %10.2f %8s %5s %+10.2f %10.1f\n", r.source.c_str(), s.mean_rsre_pct, s.max_rsre_pct,
-              r.zone_recorded ? Line("%.1f", 100.0 * s.in_zone_fraction).c_str() : "-",
-              r.zone_recorded ? (s.in_zone ? "yes" : "OUT") : "-", s.drift_rad / thesis::kDegree_rad,
-              100.0 * s.tip_error_m);
+    t += Printf("%-40s %10.2f %10.2f %8s %5s %+10.2f %10.1f\n", r.source.c_str(), s.mean_rsre_pct, s.max_rsre_pct, r.zone_recorded ? Printf("%.1f", 100.0 * s.in_zone_fraction).c_str() : "-", r.zone_recorded ? (s.in_zone ? "yes" : "OUT") : "-", s.drift_rad / thesis::kDegree_rad, 100.0 * s.tip_error_m);
   }
   return t;
 }
@@ -109,13 +98,11 @@ nlohmann::ordered_json RecordedLffcJson(const std::vector<RecordedLffcScore>& ru
 
 std::string RecordedStepTable(const std::vector<RecordedStepScore>& runs) {
   std::string t = "spool-step figures of recorded runs: rise 10-90 % of the final value, settling to +-2 %\n\n";
-  t += Line("%-40s %9s %9s %10s %10s %10s %10s\n", "run", "step", "at", "rise", "overshoot", "ss error", "settling");
-  t += Line("%-40s %9s %9s %10s %10s %10s %10s\n", "", "[mm]", "[s]", "[s]", "[%]", "[%]", "[s]");
+  t += Printf("%-40s %9s %9s %10s %10s %10s %10s\n", "run", "step", "at", "rise", "overshoot", "ss error", "settling");
+  t += Printf("%-40s %9s %9s %10s %10s %10s %10s\n", "", "[mm]", "[s]", "[s]", "[%]", "[%]", "[s]");
   for (const RecordedStepScore& r : runs) {
     const StepMetrics& m = r.metrics;
-    t += Line("%-40s %9.3f %9.3f %10s %10.2f %10.2f %10.3f\n", r.source.c_str(), r.step_m * 1e3, r.step_time_s,
-              m.rose ? Line("%.3f", m.rise_time_s).c_str() : "never", m.overshoot_pct, m.steady_state_error_pct,
-              m.settling_time_s);
+    t += Printf("%-40s %9.3f %9.3f %10s %10.2f %10.2f %10.3f\n", r.source.c_str(), r.step_m * 1e3, r.step_time_s, m.rose ? Printf("%.3f", m.rise_time_s).c_str() : "never", m.overshoot_pct, m.steady_state_error_pct, m.settling_time_s);
   }
   return t;
 }

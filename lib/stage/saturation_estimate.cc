@@ -2,19 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <numeric>
 
+#include "base/number_text.h"
 #include "signal/parameter_covariance.h"
 
 namespace valvemap {
 namespace {
-
-std::string ThreeDigits(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.3g", value);
-  return text;
-}
 
 struct Knee {
   double value_V = 0.0, se_V = 0.0;
@@ -96,7 +90,7 @@ Expected<SaturationEstimate> EstimateCommandSaturation(const std::vector<StageRe
     estimate.value = weighted / weights;
     estimate.standard_error = std::sqrt(1.0 / weights);
   } else {
-    estimate.note = "the ramps stay within the linear range (|V| up to " + ThreeDigits(largest_V) +
+    estimate.note = "the ramps stay within the linear range (|V| up to " + SignificantDigits(largest_V, 3) +
                     " V): no command saturation identified";
   }
   return estimate;
@@ -146,7 +140,7 @@ SaturationEstimate EstimateSpoolTravel(const std::vector<StageRecord>& steps) {
     estimate.value = weighted / weights;
     estimate.standard_error = std::sqrt(1.0 / weights);
   } else {
-    estimate.note = "no step drives the spool into an end stop (|x| up to " + ThreeDigits(largest_m * 1e3) +
+    estimate.note = "no step drives the spool into an end stop (|x| up to " + SignificantDigits(largest_m * 1e3, 3) +
                     " mm): no spool travel limit identified";
   }
   return estimate;
