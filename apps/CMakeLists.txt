@@ -25,7 +25,7 @@ valvemap_add_tool(NAME valvemap
            valvemap/fit_command.cc valvemap/predict_command.cc valvemap/invert_command.cc
            valvemap/export_command.cc valvemap/regress_command.cc valvemap/pipeline_command.cc
            valvemap/flow_source_options.cc valvemap/datasheet_command.cc
-  DEPS valvemap::log valvemap::zone valvemap::orifice valvemap::export valvemap::regress valvemap::pipeline
+  DEPS valvemap::log valvemap::zone valvemap::orifice valvemap::orifice_figures valvemap::export valvemap::regress valvemap::pipeline
        valvemap::datasheet)
 
 valvemap_add_tool(NAME valvesim
@@ -44,4 +44,4 @@ target_compile_definitions(valvemap_valvesim_commands PRIVATE VALVEMAP_SOURCE_DI
 valvemap_add_tool(NAME sysid
   COMMANDS sysid/sysid_common.cc sysid/static_command.cc sysid/step_command.cc sysid/fit_command.cc
            sysid/frf_command.cc sysid/design_command.cc sysid/kinematics_command.cc
-  DEPS valvemap::stage valvemap::plot valvemap::design valvemap::frf valvemap::kinematics_fit valvemap::orifice)
+  DEPS valvemap::stage valvemap::stage_figures valvemap::design valvemap::frf valvemap::kinematics_fit valvemap::orifice)

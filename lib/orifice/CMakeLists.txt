@@ -4,10 +4,14 @@ valvemap_add_library(NAME orifice
   SOURCES orifice_model_file.cc nelder_mead.cc spool_groups.cc flow_points.cc
           scaled_orifice_problem.cc curve_fit_route.cc flow_metrics.cc orifice_fit.cc
           orifice_bootstrap.cc map_uncertainty.cc
-          fit_report.cc fit_figures.cc spool_from_flow.cc recording_prediction.cc
+          fit_report.cc spool_from_flow.cc recording_prediction.cc
           piston_areas.cc displacement_flow.cc flow_source.cc metering_edge.cc edge_deadzone.cc
-  DEPS valvemap::base valvemap::log valvemap::signal valvemap::plot valvemap::runtime Ceres::ceres
-       NLopt::nlopt Eigen3::Eigen)
+  DEPS valvemap::base valvemap::log valvemap::signal valvemap::runtime Ceres::ceres NLopt::nlopt Eigen3::Eigen)
+
+# The fit's figures (fit_flow.png and the residual plots): drawing stays off the fitter's link line.
+valvemap_add_library(NAME orifice_figures
+  SOURCES fit_figures.cc
+  DEPS valvemap::orifice valvemap::plot)
 
 valvemap_add_test(NAME orifice_test
   SOURCES test/orifice_fit_test.cc test/orifice_fit_resolution_test.cc test/nelder_mead_test.cc

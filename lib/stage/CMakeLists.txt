@@ -5,10 +5,15 @@ valvemap_add_library(NAME stage
     transfer_function.cc lti_simulation.cc fit_quality.cc response_fit.cc
     primary_stage.cc temperature_factor.cc main_stage.cc valve_plant.cc
     process_model.cc process_fit.cc arx_model.cc stage_record.cc
-    gain_law.cc primary_static_fit.cc primary_step_fit.cc main_step_fit.cc stage_documents.cc fit_figures.cc
+    gain_law.cc primary_static_fit.cc primary_step_fit.cc main_step_fit.cc stage_documents.cc
     saturation_estimate.cc
     input_output_fit.cc
-  DEPS valvemap::base valvemap::log valvemap::signal valvemap::plot Eigen3::Eigen Ceres::ceres NLopt::nlopt)
+  DEPS valvemap::base valvemap::log valvemap::signal Eigen3::Eigen Ceres::ceres NLopt::nlopt)
+
+# The fits' figures (response, residuals and their 95 % band): drawing stays off the fitters' link line.
+valvemap_add_library(NAME stage_figures
+  SOURCES fit_figures.cc
+  DEPS valvemap::stage valvemap::plot)
 
 valvemap_add_test(NAME stage_test
   SOURCES test/lti_simulation_test.cc test/thesis_figures_test.cc test/primary_fit_test.cc
