@@ -9,5 +9,5 @@ valvemap_add_library(NAME regress
 valvemap_add_test(NAME regress_test
   SOURCES test/manifest_test.cc test/manifest_badinput_test.cc test/check_test.cc test/shard_test.cc
           test/manifest_update_test.cc test/regress_report_test.cc test/child_process_test.cc
-          test/manifest_template_test.cc test/shard_merge_test.cc test/fleet_summary_test.cc
+          test/manifest_template_test.cc test/manifest_values_test.cc test/shard_merge_test.cc test/fleet_summary_test.cc
   DEPS valvemap::regress LibXml2::LibXml2)

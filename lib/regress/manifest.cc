@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -17,7 +18,7 @@ namespace {
 constexpr std::array<const char*, 8> kToleranceKeys = {"sigma", "rel", "abs", "max",
                                                        "min", "poles_rel", "iou_min", "sha256_from"};
 constexpr std::array<const char*, 6> kCaseKeys = {"name", "description", "timeout_s", "pipeline", "steps", "check"};
-constexpr std::array<const char*, 3> kPipelineKeys = {"description", "timeout_s", "steps"};
+constexpr std::array<const char*, 4> kPipelineKeys = {"description", "timeout_s", "values", "steps"};
 constexpr std::array<const char*, 6> kCheckKeys = {"figure", "document", "pointer", "unit",
                                                    "expected", "k"};
 constexpr std::array<const char*, 7> kTemplateKeys = {"name", "description", "for_each", "timeout_s",
@@ -48,6 +49,32 @@ std::string JoinKeys(const std::array<const char*, N>& keys) {
   return text;
 }
 
+// "a, b or c".
+std::string JoinAlternatives(const std::vector<std::string>& words) {
+  std::string text;
+  for (std::size_t i = 0; i < words.size(); ++i) {
+    text += (i == 0 ? "" : i + 1 == words.size() ? " or " : ", ") + words[i];
+  }
+  return text;
+}
+
+// The placeholders {data}, {work} and (templates) {name}, {path}, which no value may take.
+constexpr std::array<const char*, 4> kPlaceholderNames = {"data", "work", "name", "path"};
+
+bool IsValueName(const std::string& name) {
+  return !name.empty() &&
+         std::find(kPlaceholderNames.begin(), kPlaceholderNames.end(), name) == kPlaceholderNames.end() &&
+         std::all_of(name.begin(), name.end(), [](char ch) { return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_'; });
+}
+
+// A number as a step's word: the shortest text that reads back as the same double (0.2174,
+// 3720, 3.45e+06), so a tool parses exactly the value written in [values].
+std::string NumberWord(double value) {
+  char text[32];
+  const std::to_chars_result written = std::to_chars(std::begin(text), std::end(text), value);
+  return std::string(text, written.ptr);
+}
+
 // The TOML tree of `text`; a syntax error is bad input at its place.
 Expected<toml::table> ParseToml(std::string_view text, const std::string& path) {
   try {
@@ -71,6 +98,9 @@ Expected<std::string> ReadText(const std::string& path) {
 class ManifestReader {
  public:
   explicit ManifestReader(std::string path) : path_(std::move(path)) {}
+
+  // The named values the steps' {name} placeholders are replaced with (ReadStep).
+  void SetValues(NamedValues values) { values_ = std::move(values); }
 
   std::unexpected<Error> ErrorAt(SourcePosition at, const std::string& message) const {
     return BadInputAt(path_, at.line, at.column, message);
@@ -123,18 +153,9 @@ class ManifestReader {
     step.position = Begin(node);
     for (const toml::node& word : *words) {
       if (!word.is_string()) return ErrorAt(word, "expected a string (a word of the command line)");
-      const std::string text = word.as_string()->get();
-      for (std::size_t open = text.find('{'); open != std::string::npos; open = text.find('{', open + 1)) {
-        const std::size_t close = text.find('}', open);
-        const std::string name = close == std::string::npos ? text.substr(open) : text.substr(open, close - open + 1);
-        const bool known = name == "{data}" || name == "{work}" ||
-                           (form == CaseForm::kTemplate && (name == "{name}" || name == "{path}"));
-        if (!known) {
-          return ErrorAt(word, "unknown placeholder \"" + name + "\" (expected " +
-                                   (form == CaseForm::kTemplate ? "{data}, {work}, {name} or {path})" : "{data} or {work})"));
-        }
-      }
-      step.args.push_back(text);
+      Expected<std::string> text = SubstituteValues(word, form);
+      if (!text) return std::unexpected(text.error());
+      step.args.push_back(std::move(*text));
     }
     const std::string& tool = step.args.front();
     if (std::find(std::begin(kManifestTools), std::end(kManifestTools), tool) == std::end(kManifestTools)) {
@@ -150,6 +171,59 @@ class ManifestReader {
       step.args.resize(at);
     }
     return step;
+  }
+
+  // The word with every {value} of [values] replaced by its text; {data}, {work} and, in a
+  // template, {name} and {path} are left for the run (case_run.h, manifest_template.h).
+  Expected<std::string> SubstituteValues(const toml::node& word, CaseForm form) const {
+    const std::string& text = word.as_string()->get();
+    std::string substituted;
+    std::size_t copied = 0;
+    for (std::size_t open = text.find('{'); open != std::string::npos; open = text.find('{', open + 1)) {
+      const std::size_t close = text.find('}', open);
+      const std::string name = close == std::string::npos ? text.substr(open + 1) : text.substr(open + 1, close - open - 1);
+      const bool placeholder = name == "data" || name == "work" ||
+                               (form == CaseForm::kTemplate && (name == "name" || name == "path"));
+      const auto value = close == std::string::npos ? values_.end() : values_.find(name);
+      if (!placeholder && value == values_.end()) {
+        std::vector<std::string> expected = {"{data}", "{work}"};
+        if (form == CaseForm::kTemplate) expected.insert(expected.end(), {"{name}", "{path}"});
+        for (const auto& [known, unused] : values_) expected.push_back("{" + known + "}");
+        return ErrorAt(word, "unknown placeholder \"" + text.substr(open, close == std::string::npos ? close : close - open + 1) +
+                                 "\" (expected " + JoinAlternatives(expected) + ")");
+      }
+      if (value == values_.end()) continue;
+      substituted += text.substr(copied, open - copied) + value->second;
+      copied = close + 1;
+    }
+    return substituted + text.substr(copied);
+  }
+
+  // [values] of a pipeline description: name = number or string; a number becomes the
+  // shortest text that reads back as it (NumberWord), a string is used as written.
+  Expected<NamedValues> ReadValues(const toml::table& root) const {
+    NamedValues values;
+    const toml::node* node = root.get("values");
+    if (!node) return values;
+    const toml::table* table = node->as_table();
+    if (!table) return ErrorAt(*node, "expected a [values] table of name = number or \"text\"");
+    for (const auto& [key, value] : *table) {
+      const std::string name(key.str());
+      if (!IsValueName(name)) {
+        return ErrorAt(KeyPosition(key), "expected a value name of letters, digits and '_' other than data, work, name "
+                                         "and path, got \"" + name + "\"");
+      }
+      if (const auto* text = value.as_string()) {
+        values[name] = text->get();
+      } else if (const auto* integer = value.as_integer()) {
+        values[name] = std::to_string(integer->get());
+      } else if (const auto* number = value.as_floating_point(); number && std::isfinite(number->get())) {
+        values[name] = NumberWord(number->get());
+      } else {
+        return ErrorAt(value, "expected a finite number or a string for value \"" + name + "\"");
+      }
+    }
+    return values;
   }
 
   // The `steps` array of a case or a pipeline description; absent or empty is an error only
@@ -399,6 +473,7 @@ class ManifestReader {
 
  private:
   std::string path_;
+  NamedValues values_;
 };
 
 }  // namespace
@@ -428,16 +503,25 @@ Expected<Manifest> ParseManifest(std::string_view text, const std::string& path)
   Expected<toml::table> parsed = ParseToml(text, path);
   if (!parsed) return std::unexpected(parsed.error());
   const toml::table& root = *parsed;
-  const ManifestReader reader(path);
+  ManifestReader reader(path);
   Manifest manifest;
   manifest.path = path;
   manifest.directory = std::filesystem::absolute(std::filesystem::path(path)).parent_path().lexically_normal().string();
   manifest.text = std::string(text);
   for (const auto& [key, node] : root) {
-    if (key.str() != "case" && key.str() != "template") {
-      return reader.ErrorAt(KeyPosition(key),
-                            "unknown key \"" + std::string(key.str()) + "\" (expected [[case]] or [[template]] tables)");
+    if (key.str() != "case" && key.str() != "template" && key.str() != "values") {
+      return reader.ErrorAt(KeyPosition(key), "unknown key \"" + std::string(key.str()) +
+                                                  "\" (expected values = \"FILE\", [[case]] or [[template]] tables)");
     }
+  }
+  if (const toml::node* values = root.get("values")) {
+    if (!values->is_string() || values->as_string()->get().empty()) {
+      return reader.ErrorAt(*values, "expected values = \"FILE\" (a pipeline description, relative to the manifest)");
+    }
+    Expected<Pipeline> named = ReadPipeline(
+        (std::filesystem::path(manifest.directory) / values->as_string()->get()).lexically_normal().string());
+    if (!named) return std::unexpected(named.error());
+    reader.SetValues(std::move(named->values));
   }
   const toml::node* cases = root.get("case");
   const toml::node* templates = root.get("template");
@@ -470,12 +554,16 @@ Expected<Pipeline> ParsePipeline(std::string_view text, const std::string& path)
   Expected<toml::table> parsed = ParseToml(text, path);
   if (!parsed) return std::unexpected(parsed.error());
   const toml::table& root = *parsed;
-  const ManifestReader reader(path);
+  ManifestReader reader(path);
   if (Expected<void> keys = reader.CheckKeys(root, kPipelineKeys, "a pipeline description", false); !keys) {
     return std::unexpected(keys.error());
   }
   Pipeline pipeline;
   pipeline.path = path;
+  Expected<NamedValues> values = reader.ReadValues(root);
+  if (!values) return std::unexpected(values.error());
+  pipeline.values = *values;
+  reader.SetValues(std::move(*values));
   Expected<std::string> description = reader.String(root, "description", {1, 1}, "a pipeline description", false);
   if (!description) return std::unexpected(description.error());
   pipeline.description = *description;

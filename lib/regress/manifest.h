@@ -26,6 +26,10 @@
 // work directory); an argument with * ? or [ is a glob, expanded in sorted (byte) order. Every
 // step's stderr goes to step<i>.stderr (i from 1), its stdout to step<i>.stdout unless "> FILE".
 //
+// Named values: a top-level `values = "pipeline.toml"` takes the [values] of that pipeline
+// description (see Pipeline), so a case writes "m={spool_mass_kg}" where the description holds
+// the number once; they are replaced when the manifest is read. Any other {name} is an error.
+//
 // Templates ([[template]], see Template below) give one case per match of a glob.
 //
 // Errors are bad input (exit 3) with the place in the manifest, e.g.
@@ -37,6 +41,7 @@
 #pragma once
 
 #include <complex>
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -99,7 +104,8 @@ struct Check {
 };
 
 struct Step {
-  std::vector<std::string> args;  // args[0] is the tool; placeholders not yet substituted
+  std::vector<std::string> args;  // args[0] is the tool; {data}, {work} (and a template's {name},
+                                  // {path}) not yet substituted, named values already
   std::string stdout_file;        // from "> FILE"; empty: step<i>.stdout
   SourcePosition position;
 };
@@ -142,18 +148,29 @@ struct Manifest {
 // The tools a step may run.
 inline constexpr const char* kManifestTools[] = {"valvemap", "sysid", "valvesim"};
 
+// Named values of a pipeline description, name -> the text that replaces {name} in a step.
+using NamedValues = std::map<std::string, std::string>;
+
 // A pipeline description (data/pipeline.toml, run by `valvemap pipeline`, by valvesim's
 // no-argument mode and, through a case's `pipeline` key, by regression cases): the steps of a
 // case without checks, in the same words.
 //   description = "..."                   # optional
 //   timeout_s = 120                       # optional: each step is killed after this [s]
+//   values.spool_mass_kg = 0.2174         # optional: named values (a [values] table), each a
+//                                         # number or a string; {spool_mass_kg} in a step is
+//                                         # replaced by it (a number by the shortest text that
+//                                         # reads back as it). Names: letters, digits, '_',
+//                                         # other than data, work, name and path.
 //   steps = [["valvemap", "fit", "{data}/sim-static/*.csv", "-o", "model.json"], ...]
-// Errors are bad input with the place in the description, as for a manifest.
+// Errors are bad input with the place in the description, as for a manifest, e.g.
+//   data/pipeline.toml:9:40: unknown placeholder "{spool_mass}" (expected {data}, {work},
+//     {corner_supply_range_Pa}, {spool_mass_kg} or {spring_rate_N_per_m})
 struct Pipeline {
   std::string path;         // as given (for messages)
   std::string description;
   double step_timeout_s = kDefaultStepTimeout_s;
-  std::vector<Step> steps;
+  NamedValues values;       // [values], as substituted into `steps`
+  std::vector<Step> steps;  // with the values substituted; {data} and {work} not yet
 };
 Expected<Pipeline> ParsePipeline(std::string_view text, const std::string& path);
 Expected<Pipeline> ReadPipeline(const std::string& path);  // "cannot open PATH: reason" when unreadable

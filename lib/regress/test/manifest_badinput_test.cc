@@ -25,7 +25,7 @@ TEST(ManifestBadInputTest, InvalidToml) {
 
 TEST(ManifestBadInputTest, NoCase) {
   EXPECT_EQ(ErrorOf("# nothing\n"), "r.toml:1:1: expected at least one [[case]] or [[template]]");
-  EXPECT_EQ(ErrorOf("title = \"x\"\n"), "r.toml:1:1: unknown key \"title\" (expected [[case]] or [[template]] tables)");
+  EXPECT_EQ(ErrorOf("title = \"x\"\n"), "r.toml:1:1: unknown key \"title\" (expected values = \"FILE\", [[case]] or [[template]] tables)");
 }
 
 TEST(ManifestBadInputTest, UnknownKeysAreNamedWithTheKnownOnes) {

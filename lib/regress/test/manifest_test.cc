@@ -142,7 +142,7 @@ TEST(ManifestTest, APipelineKeyPutsTheDescriptionsStepsFirst) {
   ASSERT_FALSE(m.has_value());
   EXPECT_EQ(m.error().message, (dir / "bad.toml").string() +
                                    ":2:1: unknown key \"name\" in a pipeline description (expected one of: "
-                                   "description, timeout_s, steps)");
+                                   "description, timeout_s, values, steps)");
   m = ParseManifest(head + "missing.toml\"\n" + check, (dir / "r.toml").string());
   ASSERT_FALSE(m.has_value());
   EXPECT_EQ(m.error().message, "cannot open " + (dir / "missing.toml").string() + ": No such file or directory");
