@@ -1,6 +1,5 @@
 #include "sysid/step_command.h"
 
-#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -11,6 +10,7 @@
 #include "stage/main_step_fit.h"
 #include "stage/primary_step_fit.h"
 #include "stage/stage_documents.h"
+#include "stage/step_report.h"
 #include "stage/thesis_parameters.h"
 #include "stage/valve_plant.h"
 #include "sysid/commands.h"
@@ -32,35 +32,6 @@ Expected<MainsRemovalOptions> ParseMains(const std::string& text, bool& remove) 
     return mains;
   }
   return UsageError("--mains " + text + ": expected auto, 50, 60 or off");
-}
-
-Expected<std::map<std::string, double>> ParseFixed(const std::vector<std::string>& items) {
-  std::map<std::string, double> fixed;
-  for (const std::string& item : items) {
-    const std::size_t equals = item.find('=');
-    if (equals == std::string::npos) return UsageError("--fix " + item + ": expected NAME=VALUE, e.g. m=0.2174");
-    std::string name = item.substr(0, equals);
-    if (name == "m") name = "m_kg";
-    if (name == "beta") name = "beta_Ns_per_m";
-    if (name == "k") name = "k_N_per_m";
-    try {
-      std::size_t used = 0;
-      fixed[name] = std::stod(item.substr(equals + 1), &used);
-      if (used != item.size() - equals - 1) throw std::invalid_argument("trailing");
-    } catch (const std::exception&) {
-      return UsageError("--fix " + item + ": the value is not a number");
-    }
-  }
-  return fixed;
-}
-
-std::string ValidationTable(const std::vector<ValidationRun>& runs, const std::string& unit) {
-  std::ostringstream table;
-  for (const ValidationRun& run : runs) {
-    table << "  validation " << run.record.name << ": fit " << Format(run.quality.fit_pct, "%", 4) << ", RMS "
-          << Format(run.quality.rms, unit, 3) << "\n";
-  }
-  return table.str();
 }
 
 nlohmann::ordered_json ValidationJson(const std::vector<ValidationRun>& runs, const char* rms_name) {
@@ -149,48 +120,13 @@ int RunPrimary(const StepCommandOptions& options, std::ostream& out) {
     return cli::ReportError(kTool, plotted.error());
   }
 
-  std::ostringstream table;
-  const PrimaryStageModel& m = fit->model;
-  table << kTool << " --stage primary: dP/V = K_p / (tau s + 1), K_p = a Ps + b (eqs 2.17, 2.19), " << runs->size()
-        << " runs\n";
-  const bool held = !options.gain_law_path.empty();
-  for (std::size_t i = 0; i < fit->parameter_names.size(); ++i) {
-    const double value = fit->fit.parameters[i];
-    table << "  " << fit->parameter_names[i] << " = ";
-    if (held && i <= 1) {
-      table << Format(value, "") << " (held from --gain-law)";
-    } else {
-      table << sysid::ParameterWithInterval(fit->fit, i, "");
-    }
-    table << "\n";
-  }
-  if (held) {
-    table << "  gain law (held): a = " << Format(m.slope_per_V, "1/V") << ", b = " << Format(m.offset_Pa_per_V, "Pa/V") << "\n";
-  } else {
-    table << "  " << sysid::GainLawLine(fit->gain_law);
-  }
-  table << sysid::UncertaintyLine(fit->fit);
-  table << "  tau = " << Format(m.tau_s, "s") << " (pole " << Format(-1.0 / m.tau_s, "rad/s") << "), dead time "
-        << Format(m.delay_s, "s") << "\n";
-  for (std::size_t r = 0; r < fit->records.size(); ++r) {
-    table << "  run " << fit->records[r].name << ": Ps " << Format(fit->supply_Pa[r] * 1e-6, "MPa") << ", fit "
-          << Format(fit->fit.per_run[r].fit_pct, "%", 4) << ", RMS " << Format(fit->fit.per_run[r].rms, "Pa", 3);
-    if (r < fit->mains.size()) {
-      table << ", mains " << Format(fit->mains[r].frequency_Hz, "Hz") << " "
-            << Format(fit->mains[r].amplitudes.empty() ? 0.0 : fit->mains[r].amplitudes[0], "Pa", 3) << " removed";
-    }
-    table << "\n";
-  }
-  table << "  overall fit " << Format(fit->fit.overall.fit_pct, "%", 4) << " (simulation, not one-step prediction), "
-        << "residual " << (fit->fit.overall.residual_white ? "white" : "not white") << " (max |r_k| "
-        << Format(fit->fit.overall.max_autocorrelation, "", 2) << ")\n";
-  table << ValidationTable(*validation, "Pa");
+  const std::string table = stage::PrimaryStepTable(kTool, *fit, runs->size(), !options.gain_law_path.empty(), *validation);
   nlohmann::ordered_json body = PrimaryStepBody(*fit);
   if (!validation->empty()) body["validation"] = ValidationJson(*validation, "rms_Pa");
   Expected<nlohmann::ordered_json> document =
       sysid::MakeDocument("primary-stage", kTool, Inputs(options), ProvenanceOptions(options), body);
   if (!document) return cli::ReportError(kTool, document.error());
-  return sysid::DeliverChecked(kTool, options.output_options, *document, table.str(), out, fit->fit.overall.fit_pct,
+  return sysid::DeliverChecked(kTool, options.output_options, *document, table, out, fit->fit.overall.fit_pct,
                                options.min_fit_pct, fit->fit.converged);
 }
 
@@ -203,7 +139,7 @@ struct MainResult {
 
 Expected<MainResult> FitMain(const StepCommandOptions& options, bool need_primary) {
   MainResult result;
-  Expected<std::map<std::string, double>> fixed = ParseFixed(options.fix);
+  Expected<std::map<std::string, double>> fixed = ParseFixedParameters(options.fix);
   if (!fixed) return std::unexpected(fixed.error());
   result.options.fixed = *fixed;
   result.options.pilot_area_m2 = options.pilot_area_m2 > 0.0 ? options.pilot_area_m2 : thesis::kPilotArea_m2;
@@ -240,47 +176,7 @@ Expected<MainResult> FitMain(const StepCommandOptions& options, bool need_primar
     return std::unexpected(plotted.error());
   }
 
-  std::ostringstream table;
-  const MainStageModel& m = result.fit.model;
-  table << kTool << ": m x'' + beta x' + k x = A_p dP (eq 2.34), input "
-        << (result.options.primary ? "command voltage through the primary stage" : "measured dP") << ", "
-        << result.fit.records.size() << " runs fitted\n";
-  const char* units[] = {"kg", "N s/m", "N/m"};
-  for (std::size_t i = 0; i < result.fit.parameter_names.size(); ++i) {
-    const std::string unit = i < 3 ? units[i] : "";
-    table << "  " << result.fit.parameter_names[i] << " = "
-          << (i < 3 && result.options.fixed.contains(result.fit.parameter_names[i])
-                  ? Format(result.fit.fit.parameters[i], unit) + " (fixed)"
-                  : sysid::ParameterWithInterval(result.fit.fit, i, unit))
-          << "\n";
-  }
-  table << sysid::UncertaintyLine(result.fit.fit);
-  table << "  A_p = " << Format(m.pilot_area_m2, "m^2") << "; poles";
-  for (const auto& p : m.Poles()) table << " " << Format(p.real(), "") << (p.imag() != 0.0 ? "(complex)" : "");
-  table << " rad/s; dominant " << Format(m.DominantPole_rad_s(), "rad/s") << " (tau " << Format(-1.0 / m.DominantPole_rad_s(), "s") << ")\n";
-  if (m.temperature_factor) {
-    const TemperatureFactor& f = *m.temperature_factor;
-    table << "  K_T(T) = " << sysid::Polynomial({f.c2_per_degC2, f.c1_per_degC, f.c0}, "T")
-          << " (T in degC, eq 2.28 form), valid only for " << Format(f.min_degC, "degC") << " .. "
-          << Format(f.max_degC, "degC") << "\n";
-  }
-  for (const NoMotionRun& run : result.fit.no_motion) {
-    table << "  no motion: " << run.name << " (command force " << Format(run.command_force_N, "N", 3) << ")\n";
-  }
-  table << "  spool travel: " << (result.fit.spool_travel.value ? "|x| <= " + Format(*result.fit.spool_travel.value * 1e3, "mm", 4) + " +- " +
-                                         Format(*result.fit.spool_travel.standard_error * 1e3, "mm", 2) + " (end stop held)"
-                                   : result.fit.spool_travel.note) << "\n";
-  if (m.stiction_force_N) table << "  stiction: no motion up to a command force of " << Format(*m.stiction_force_N, "N", 3) << "\n";
-  for (std::size_t r = 0; r < result.fit.records.size(); ++r) {
-    table << "  run " << result.fit.records[r].name;
-    if (r < result.fit.temperatures_degC.size()) table << " at " << Format(result.fit.temperatures_degC[r], "degC", 4);
-    table << ": fit " << Format(result.fit.fit.per_run[r].fit_pct, "%", 4) << ", RMS "
-          << Format(result.fit.fit.per_run[r].rms * 1e6, "um", 3) << "\n";
-  }
-  table << "  overall fit " << Format(result.fit.fit.overall.fit_pct, "%", 4) << " (simulation, not one-step prediction), residual "
-        << (result.fit.fit.overall.residual_white ? "white" : "not white") << "\n";
-  table << ValidationTable(result.validation, "m");
-  result.table = table.str();
+  result.table = stage::MainStepTable(kTool, result.fit, result.options, result.validation);
   return result;
 }
 
@@ -294,11 +190,6 @@ int RunMain(const StepCommandOptions& options, std::ostream& out) {
   if (!document) return cli::ReportError(kTool, document.error());
   return sysid::DeliverChecked(kTool, options.output_options, *document, result->table, out,
                                result->fit.fit.overall.fit_pct, options.min_fit_pct, result->fit.fit.converged);
-}
-
-Expected<std::pair<double, double>> Range(const std::vector<double>& values, const char* flag) {
-  if (values.size() != 2 || values[0] > values[1]) return UsageError(std::string(flag) + ": expected MIN,MAX with MIN <= MAX");
-  return std::pair{values[0], values[1]};
 }
 
 int RunValve(const StepCommandOptions& options, std::ostream& out) {
@@ -322,42 +213,16 @@ int RunValve(const StepCommandOptions& options, std::ostream& out) {
     plant = {*fitted->options.primary, fitted->fit.model};
     run_temperatures = fitted->fit.temperatures_degC;
   }
-  // Default range: the tested supply pressures of the primary stage and the tested temperatures.
-  OperatingRange range{plant.primary.supply_min_Pa, plant.primary.supply_max_Pa, 0.0, 0.0, {}, {}};
-  if (plant.main.temperature_factor) {
-    range.temperature_min_degC = plant.main.temperature_factor->min_degC;
-    range.temperature_max_degC = plant.main.temperature_factor->max_degC;
-  } else if (!run_temperatures.empty()) {
-    range.temperature_min_degC = *std::min_element(run_temperatures.begin(), run_temperatures.end());
-    range.temperature_max_degC = *std::max_element(run_temperatures.begin(), run_temperatures.end());
-  }
-  if (!options.supply_range_Pa.empty()) {
-    Expected<std::pair<double, double>> supply = Range(options.supply_range_Pa, "--supply-range-pa");
-    if (!supply) return cli::ReportError(kTool, supply.error());
-    std::tie(range.supply_min_Pa, range.supply_max_Pa) = *supply;
-  }
-  if (!options.temperature_range_degC.empty()) {
-    Expected<std::pair<double, double>> temperature = Range(options.temperature_range_degC, "--temperature-range-degc");
-    if (!temperature) return cli::ReportError(kTool, temperature.error());
-    std::tie(range.temperature_min_degC, range.temperature_max_degC) = *temperature;
-  }
-  if (!options.corner_k_t.empty()) {
-    if (options.corner_k_t.size() != 2) return cli::ReportError(kTool, {Error::Kind::kUsage, "--corner-kt: expected HIGH,LOW"});
-    range.high_temperature_factor = options.corner_k_t[0];
-    range.low_temperature_factor = options.corner_k_t[1];
-  }
-  Expected<std::vector<CornerPlant>> corners = CornerPlants(plant, range);
+  Expected<OperatingRange> range = CornerOperatingRange(
+      plant, run_temperatures, {options.supply_range_Pa, options.temperature_range_degC, options.corner_k_t});
+  if (!range) return cli::ReportError(kTool, range.error());
+  Expected<std::vector<CornerPlant>> corners = CornerPlants(plant, *range);
   if (!corners) return cli::ReportError(kTool, corners.error());
 
   std::ostringstream table;
   if (fitted) table << fitted->table;
-  table << kTool << " --stage valve: X/V = K_T K_p(Ps) A_p / ((tau_p s + 1)(m s^2 + beta s + k)) (eq 2.36)\n";
-  for (const CornerPlant& corner : *corners) {
-    table << "  " << corner.name << " corner (Ps " << Format(corner.supply_Pa * 1e-6, "MPa") << ", "
-          << Format(corner.temperature_degC, "degC") << ", K_T " << Format(corner.temperature_factor, "", 4) << "): G = "
-          << Format(corner.g.numerator[0], "") << " / (" << sysid::Polynomial(corner.g.denominator, "s") << ") m/V\n";
-  }
-  nlohmann::ordered_json body = ValvePlantBody(plant, range, *corners);
+  table << stage::CornerPlantTable(kTool, *corners);
+  nlohmann::ordered_json body = ValvePlantBody(plant, *range, *corners);
   if (fitted) {
     body["main_stage_fit"] = MainStageBody(fitted->fit, fitted->options);
     if (!fitted->validation.empty()) body["validation"] = ValidationJson(fitted->validation, "rms_m");

@@ -6,13 +6,14 @@ valvemap_add_library(NAME stage
     primary_stage.cc temperature_factor.cc main_stage.cc valve_plant.cc
     process_model.cc process_fit.cc arx_model.cc stage_record.cc
     gain_law.cc primary_static_fit.cc primary_step_fit.cc main_step_fit.cc stage_documents.cc fit_figures.cc
-    saturation_estimate.cc
+    saturation_estimate.cc stage_table_format.cc step_report.cc
     input_output_fit.cc
   DEPS valvemap::base valvemap::log valvemap::signal valvemap::plot Eigen3::Eigen Ceres::ceres NLopt::nlopt)
 
 valvemap_add_test(NAME stage_test
   SOURCES test/lti_simulation_test.cc test/thesis_figures_test.cc test/primary_fit_test.cc
           test/main_step_fit_test.cc test/process_fit_test.cc test/response_fit_identifiability_test.cc
+          test/step_options_test.cc
   DEPS valvemap::stage)
 
 # Monte Carlo calibration of the stage fits' standard errors (200 fits per case).

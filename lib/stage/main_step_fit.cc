@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <set>
+#include <stdexcept>
 
 #include "signal/step_features.h"
 #include "stage/temperature_factor.h"
@@ -173,6 +174,26 @@ Expected<MainStepFit> FitMainStep(const std::vector<StageRecord>& runs, const Ma
                                                      })->command_force_N;
   }
   return result;
+}
+
+Expected<std::map<std::string, double>> ParseFixedParameters(const std::vector<std::string>& items) {
+  std::map<std::string, double> fixed;
+  for (const std::string& item : items) {
+    const std::size_t equals = item.find('=');
+    if (equals == std::string::npos) return UsageError("--fix " + item + ": expected NAME=VALUE, e.g. m=0.2174");
+    std::string name = item.substr(0, equals);
+    if (name == "m") name = "m_kg";
+    if (name == "beta") name = "beta_Ns_per_m";
+    if (name == "k") name = "k_N_per_m";
+    try {
+      std::size_t used = 0;
+      fixed[name] = std::stod(item.substr(equals + 1), &used);
+      if (used != item.size() - equals - 1) throw std::invalid_argument("trailing");
+    } catch (const std::exception&) {
+      return UsageError("--fix " + item + ": the value is not a number");
+    }
+  }
+  return fixed;
 }
 
 }  // namespace valvemap

@@ -53,6 +53,12 @@ struct MainStepFit {
   SaturationEstimate spool_travel;           // from the end-stop runs, when given (model.spool_limit_m)
 };
 
+// The held parameters of `sysid step --fix NAME=VALUE` items (SI): m, beta and k stand for
+// m_kg, beta_Ns_per_m and k_N_per_m (eq 2.34); any other name is kept for
+// MainStepOptions::Validate to refuse. kUsage when an item has no '=' or its value is not a
+// number ("--fix k=3.7e: the value is not a number").
+Expected<std::map<std::string, double>> ParseFixedParameters(const std::vector<std::string>& items);
+
 // kBadInput when no run moves, a fitted run fails the step checks (flat, never settles, shorter
 // than the time constant), a voltage run has no supply pressure, or runs at several
 // temperatures lack a temperature where K_T is fitted.

@@ -1,5 +1,6 @@
 #include "stage/valve_plant.h"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace valvemap {
@@ -45,6 +46,35 @@ Expected<std::vector<CornerPlant>> CornerPlants(const ValvePlant& plant, const O
     corners.push_back({point.name, point.supply_Pa, point.temperature_degC, factor, std::move(g)});
   }
   return corners;
+}
+
+Expected<OperatingRange> CornerOperatingRange(const ValvePlant& plant, const std::vector<double>& run_temperatures_degC,
+                                              const OperatingRangeChoice& choice) {
+  OperatingRange range{plant.primary.supply_min_Pa, plant.primary.supply_max_Pa, 0.0, 0.0, {}, {}};
+  if (plant.main.temperature_factor) {
+    range.temperature_min_degC = plant.main.temperature_factor->min_degC;
+    range.temperature_max_degC = plant.main.temperature_factor->max_degC;
+  } else if (!run_temperatures_degC.empty()) {
+    range.temperature_min_degC = *std::min_element(run_temperatures_degC.begin(), run_temperatures_degC.end());
+    range.temperature_max_degC = *std::max_element(run_temperatures_degC.begin(), run_temperatures_degC.end());
+  }
+  const auto ordered = [](const std::vector<double>& values) { return values.size() == 2 && values[0] <= values[1]; };
+  if (!choice.supply_Pa.empty()) {
+    if (!ordered(choice.supply_Pa)) return UsageError("--supply-range-pa: expected MIN,MAX with MIN <= MAX");
+    range.supply_min_Pa = choice.supply_Pa[0];
+    range.supply_max_Pa = choice.supply_Pa[1];
+  }
+  if (!choice.temperature_degC.empty()) {
+    if (!ordered(choice.temperature_degC)) return UsageError("--temperature-range-degc: expected MIN,MAX with MIN <= MAX");
+    range.temperature_min_degC = choice.temperature_degC[0];
+    range.temperature_max_degC = choice.temperature_degC[1];
+  }
+  if (!choice.temperature_factors.empty()) {
+    if (choice.temperature_factors.size() != 2) return UsageError("--corner-kt: expected HIGH,LOW");
+    range.high_temperature_factor = choice.temperature_factors[0];
+    range.low_temperature_factor = choice.temperature_factors[1];
+  }
+  return range;
 }
 
 }  // namespace valvemap

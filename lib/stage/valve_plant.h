@@ -50,4 +50,19 @@ struct OperatingRange {
 // kBadInput when a corner temperature is outside the range K_T was fitted on (never extrapolated).
 Expected<std::vector<CornerPlant>> CornerPlants(const ValvePlant& plant, const OperatingRange& range);
 
+// What a user gives instead of the tested range (`sysid step --stage valve`); each empty when
+// not given.
+struct OperatingRangeChoice {
+  std::vector<double> supply_Pa;         // MIN,MAX [Pa]
+  std::vector<double> temperature_degC;  // MIN,MAX [degC]
+  std::vector<double> temperature_factors;  // K_T at HIGH,LOW (overrides the fitted factor)
+};
+
+// The corners' operating range: by default the supply pressures the primary stage was tested
+// at and the temperatures the main stage was (its K_T's validity range, else the fitted runs'
+// `run_temperatures_degC`, else 0 degC), each replaced by `choice` where given. kUsage naming
+// the flag for a range that is not MIN,MAX with MIN <= MAX or K_T not HIGH,LOW.
+Expected<OperatingRange> CornerOperatingRange(const ValvePlant& plant, const std::vector<double>& run_temperatures_degC,
+                                              const OperatingRangeChoice& choice);
+
 }  // namespace valvemap

@@ -1,0 +1,60 @@
+#include "stage/stage_table_format.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace valvemap::stage {
+
+std::string Format(double value, const std::string& unit, int digits) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.*g", digits, value);
+  return unit.empty() || unit == "1" ? std::string(text) : std::string(text) + " " + unit;
+}
+
+std::string WithInterval(double value, double se, double half_width_95, const std::string& unit) {
+  return Format(value, unit) + " +- " + Format(se, unit, 2) + " (95 % CI " + Format(value - half_width_95, "", 4) + " .. " +
+         Format(value + half_width_95, unit, 4) + ")";
+}
+
+std::string ParameterWithInterval(const ResponseFit& fit, std::size_t i, const std::string& unit) {
+  const double value = fit.parameters[i];
+  if (fit.on_bound[i]) return Format(value, unit) + " (on its bound: no linear interval)";
+  if (!fit.uncertainty) return Format(value, unit);
+  return WithInterval(value, fit.uncertainty->standard_errors[i], fit.uncertainty->half_width_95[i], unit);
+}
+
+std::string GainLawLine(const GainLaw& law) {
+  if (!law.separable) {
+    return law.note + "\n  K_p = " + WithInterval(law.gain_Pa_per_V, law.gain_se_Pa_per_V, law.gain_half_width_95_Pa_per_V, "Pa/V") +
+           ", dof " + Format(law.dof, "", 4) + "\n";
+  }
+  return "gain law: a = " + WithInterval(law.slope_per_V, law.slope_se_per_V, law.slope_half_width_95_per_V, "1/V") +
+         ", b = " + WithInterval(law.offset_Pa_per_V, law.offset_se_Pa_per_V, law.offset_half_width_95_Pa_per_V, "Pa/V") +
+         ", dof " + Format(law.dof, "", 4) + "\n";
+}
+
+std::string UncertaintyLine(const ResponseFit& fit) {
+  if (!fit.uncertainty) return "  standard errors: none (the covariance could not be formed)\n";
+  const ParameterCovariance& u = *fit.uncertainty;
+  std::string line = "  standard errors: whitened Gauss-Newton covariance, " + Format(u.samples, "samples", 6) + ", dof " +
+                     Format(u.dof, "", 5);
+  if (u.variance_inflation > 1.0) {
+    line += "; residuals correlated: variance x " + Format(u.variance_inflation, "", 3) + " (effective sample size " +
+            Format(u.effective_samples, "", 5) + ")";
+  }
+  return line + "\n";
+}
+
+std::string Polynomial(const std::vector<double>& coefficients, const std::string& variable, int digits) {
+  std::string text;
+  for (std::size_t i = 0; i < coefficients.size(); ++i) {
+    const double c = coefficients[i];
+    const std::size_t power = coefficients.size() - 1 - i;
+    text += i == 0 ? (c < 0 ? "-" : "") : (c < 0 ? " - " : " + ");
+    text += Format(std::abs(c), "", digits);
+    if (power > 0) text += " " + variable + (power > 1 ? "^" + std::to_string(power) : "");
+  }
+  return text;
+}
+
+}  // namespace valvemap::stage
