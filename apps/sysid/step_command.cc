@@ -1,6 +1,5 @@
 #include "sysid/step_command.h"
 
-#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -32,30 +31,6 @@ Expected<MainsRemovalOptions> ParseMains(const std::string& text, bool& remove) 
     return mains;
   }
   return UsageError("--mains " + text + ": expected auto, 50, 60 or off");
-}
-
-nlohmann::ordered_json ValidationJson(const std::vector<ValidationRun>& runs, const char* rms_name) {
-  nlohmann::ordered_json list = nlohmann::ordered_json::array();
-  for (const ValidationRun& run : runs) {
-    list.push_back({{"file", run.record.name}, {"fit_pct", run.quality.fit_pct}, {rms_name, run.quality.rms}});
-  }
-  return list;
-}
-
-Expected<void> Plot(const StepCommandOptions& options, const std::string& prefix, const std::vector<ResponseRecord>& records,
-                    const ResponseFit& fit, const std::vector<ValidationRun>& validation, const OutputAxis& axis) {
-  if (options.plot_dir.empty()) return {};
-  std::vector<ResponseRecord> shown = records;
-  std::vector<std::vector<double>> curves = fit.simulated;
-  for (const ValidationRun& run : validation) {
-    shown.push_back(run.record);
-    shown.back().name = std::filesystem::path(run.record.name).stem().string() + "-validation";
-    curves.push_back(run.simulated);
-  }
-  Expected<std::vector<std::string>> paths =
-      WriteFitFigures(options.plot_dir, prefix, shown, curves, axis, fit.simulated_half_width_95);
-  if (!paths) return std::unexpected(paths.error());
-  return {};
 }
 
 nlohmann::json ProvenanceOptions(const StepCommandOptions& options) {
@@ -114,8 +89,8 @@ int RunPrimary(const StepCommandOptions& options, std::ostream& out) {
   if (const std::optional<Error> undetermined = sysid::Undetermined(fit->fit)) return cli::ReportError(kTool, *undetermined);
   Expected<std::vector<ValidationRun>> validation = ValidatePrimaryStep(fit->model, *others, fit_options);
   if (!validation) return cli::ReportError(kTool, validation.error());
-  if (Expected<void> plotted = Plot(options, "primary-step", fit->records, fit->fit, *validation,
-                                    {"primary-stage dP", "MPa", 1e-6});
+  if (Expected<void> plotted = WriteStepFitFigures(options.plot_dir, "primary-step", fit->records, fit->fit, *validation,
+                                                   {"primary-stage dP", "MPa", 1e-6});
       !plotted) {
     return cli::ReportError(kTool, plotted.error());
   }
@@ -170,8 +145,8 @@ Expected<MainResult> FitMain(const StepCommandOptions& options, bool need_primar
   travel->insert(travel->end(), runs->begin(), runs->end());
   result.fit.spool_travel = EstimateSpoolTravel(*travel);
   result.fit.model.spool_limit_m = result.fit.spool_travel.value.value_or(0.0);
-  if (Expected<void> plotted = Plot(options, "main-step", result.fit.records, result.fit.fit, result.validation,
-                                    {"spool position x", "mm", 1e3});
+  if (Expected<void> plotted = WriteStepFitFigures(options.plot_dir, "main-step", result.fit.records, result.fit.fit,
+                                                   result.validation, {"spool position x", "mm", 1e3});
       !plotted) {
     return std::unexpected(plotted.error());
   }

@@ -63,4 +63,20 @@ Expected<std::string> WriteResidualFigure(const std::string& directory, const st
   return path;
 }
 
+Expected<void> WriteStepFitFigures(const std::string& directory, const std::string& prefix,
+                                   const std::vector<ResponseRecord>& records, const ResponseFit& fit,
+                                   const std::vector<ValidationRun>& validation, const OutputAxis& axis) {
+  if (directory.empty()) return {};
+  std::vector<ResponseRecord> shown = records;
+  std::vector<std::vector<double>> curves = fit.simulated;
+  for (const ValidationRun& run : validation) {
+    shown.push_back(run.record);
+    shown.back().name = std::filesystem::path(run.record.name).stem().string() + "-validation";
+    curves.push_back(run.simulated);
+  }
+  Expected<std::vector<std::string>> paths = WriteFitFigures(directory, prefix, shown, curves, axis, fit.simulated_half_width_95);
+  if (!paths) return std::unexpected(paths.error());
+  return {};
+}
+
 }  // namespace valvemap

@@ -7,6 +7,7 @@
 
 #include "base/error.h"
 #include "signal/residual_analysis.h"
+#include "stage/primary_step_fit.h"
 #include "stage/response_fit.h"
 
 namespace valvemap {
@@ -27,6 +28,12 @@ Expected<std::vector<std::string>> WriteFitFigures(const std::string& directory,
                                                    const std::vector<std::vector<double>>& simulated,
                                                    const OutputAxis& axis,
                                                    const std::vector<std::vector<double>>& half_width_95 = {});
+
+// A step fit's figures (WriteFitFigures, with the fit's 95 % bands) followed by those of the
+// runs not used for fitting, each named <stem>-validation; nothing when `directory` is empty.
+Expected<void> WriteStepFitFigures(const std::string& directory, const std::string& prefix,
+                                   const std::vector<ResponseRecord>& records, const ResponseFit& fit,
+                                   const std::vector<ValidationRun>& validation, const OutputAxis& axis);
 
 // Writes <directory>/<prefix>-residuals.png: the residuals' autocorrelation and the input-residual
 // cross-correlation against lag, with the 99 % band of white noise (signal/residual_analysis.h);

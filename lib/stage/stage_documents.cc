@@ -395,4 +395,12 @@ nlohmann::ordered_json UncertaintyJson(const Identifiability& identifiability,
   return json;
 }
 
+nlohmann::ordered_json ValidationJson(const std::vector<ValidationRun>& runs, const char* rms_name) {
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (const ValidationRun& run : runs) {
+    list.push_back({{"file", run.record.name}, {"fit_pct", run.quality.fit_pct}, {rms_name, run.quality.rms}});
+  }
+  return list;
+}
+
 }  // namespace valvemap

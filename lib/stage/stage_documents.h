@@ -69,6 +69,10 @@ nlohmann::ordered_json MainStageBody(const MainStepFit& fit, const MainStepOptio
 nlohmann::ordered_json ValvePlantBody(const ValvePlant& plant, const OperatingRange& range,
                                       const std::vector<CornerPlant>& corners);
 
+// The "validation" list: {file, fit_pct, <rms_name>} per run not used for fitting; rms_name
+// carries the unit (rms_Pa for the primary stage, rms_m for the main stage).
+nlohmann::ordered_json ValidationJson(const std::vector<ValidationRun>& runs, const char* rms_name);
+
 nlohmann::ordered_json InputOutputBody(const InputOutputFit& fit, const InputOutputFitOptions& options, double ts_s);
 
 // The "uncertainty" block of a document: how the standard errors were made
