@@ -1,5 +1,5 @@
 // What the sysid subcommands share: reading the recordings into stage records, assembling the
-// result document, the fit-quality check and number formatting for the tables.
+// result document and the fit-quality check; the tables' number formatting is lib/stage's (stage_table_format.h).
 #pragma once
 
 #include <iosfwd>

@@ -52,7 +52,8 @@ std::string Polynomial(const std::vector<double>& coefficients, const std::strin
     const std::size_t power = coefficients.size() - 1 - i;
     text += i == 0 ? (c < 0 ? "-" : "") : (c < 0 ? " - " : " + ");
     text += Format(std::abs(c), "", digits);
-    if (power > 0) text += " " + variable + (power > 1 ? "^" + std::to_string(power) : "");
+    if (power > 0) text.append(" ").append(variable);
+    if (power > 1) text.append("^").append(std::to_string(power));
   }
   return text;
 }
