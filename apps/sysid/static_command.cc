@@ -3,11 +3,11 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <sstream>
 
 #include "plot/plot.h"
 #include "stage/primary_static_fit.h"
 #include "stage/stage_documents.h"
+#include "stage/stage_report.h"
 #include "sysid/commands.h"
 #include "sysid/sysid_common.h"
 
@@ -66,22 +66,7 @@ int RunStatic(const StaticCommandOptions& options, std::ostream& out) {
     if (Expected<void> plotted = PlotLevels(options.plot_dir, *fit); !plotted) return cli::ReportError(kTool, plotted.error());
   }
 
-  std::ostringstream table;
-  table << kTool << " --stage primary: K_p = a Ps + b (eq 2.17) from " << fit->runs.size() << " staircases\n";
-  for (const StaticRun& run : fit->runs) {
-    table << "  " << run.name << ": Ps " << Format(run.supply_Pa * 1e-6, "MPa") << ", " << run.levels.size()
-          << " levels, K_p " << Format(run.gain_Pa_per_V, "Pa/V") << " +- " << Format(run.gain_se_Pa_per_V, "Pa/V", 2)
-          << ", bias " << Format(run.bias_Pa, "Pa", 3) << ", R^2 " << Format(run.r_squared, "", 5) << ", linear to "
-          << Format(run.linear_range_V, "V") << (run.saturation_seen ? " (saturates beyond)" : " (no saturation seen)") << "\n";
-  }
-  table << "  " << sysid::GainLawLine(fit->gain_law);
-  if (fit->gain_law.separable) table << "  R^2 of the law " << Format(fit->gain_law.r_squared, "", 5) << "\n";
-  table << "  linear range |V| <= " << Format(fit->model.linear_range_V, "V") << ", supply "
-        << Format(fit->model.supply_min_Pa * 1e-6, "MPa") << " .. " << Format(fit->model.supply_max_Pa * 1e-6, "MPa") << "\n";
-  table << "  command saturation: " << (fit->saturation.value ? "|V| <= " + Format(*fit->saturation.value, "V", 4) + " +- " +
-                                              Format(*fit->saturation.standard_error, "V", 2) + " (flat beyond, from the ramps)"
-                                        : fit->saturation.note) << "\n";
-  if (fit->hysteresis_pct) table << "  hysteresis " << Format(*fit->hysteresis_pct, "% of span", 3) << "\n";
+  const std::string table = stage::PrimaryStaticTable(kTool, *fit);
 
   std::vector<std::string> inputs = options.files;
   inputs.insert(inputs.end(), options.ramps.begin(), options.ramps.end());
@@ -92,7 +77,7 @@ int RunStatic(const StaticCommandOptions& options, std::ostream& out) {
   Expected<nlohmann::ordered_json> document =
       sysid::MakeDocument("primary-stage", kTool, inputs, provenance_options, PrimaryStaticBody(*fit));
   if (!document) return cli::ReportError(kTool, document.error());
-  if (const int code = cli::Deliver(kTool, options.output_options, *document, table.str(), out); code != 0) return code;
+  if (const int code = cli::Deliver(kTool, options.output_options, *document, table, out); code != 0) return code;
   const GainLaw& law = fit->gain_law;
   if (law.separable && law.r_squared < options.min_r_squared) {  // one setting: no line, no R^2
     return cli::ReportError(kTool, {Error::Kind::kCheckFailed, "check failed: gain law R^2 " + Format(law.r_squared, "", 4) +

@@ -9,7 +9,7 @@
 #include "stage/main_step_fit.h"
 #include "stage/primary_step_fit.h"
 #include "stage/stage_documents.h"
-#include "stage/step_report.h"
+#include "stage/stage_report.h"
 #include "stage/thesis_parameters.h"
 #include "stage/valve_plant.h"
 #include "sysid/commands.h"

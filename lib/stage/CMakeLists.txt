@@ -6,7 +6,7 @@ valvemap_add_library(NAME stage
     primary_stage.cc temperature_factor.cc main_stage.cc valve_plant.cc
     process_model.cc process_fit.cc arx_model.cc stage_record.cc
     gain_law.cc primary_static_fit.cc primary_step_fit.cc main_step_fit.cc stage_documents.cc fit_figures.cc
-    saturation_estimate.cc stage_table_format.cc step_report.cc
+    saturation_estimate.cc stage_table_format.cc stage_report.cc
     input_output_fit.cc
   DEPS valvemap::base valvemap::log valvemap::signal valvemap::plot Eigen3::Eigen Ceres::ceres NLopt::nlopt)
 

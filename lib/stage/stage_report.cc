@@ -1,4 +1,4 @@
-#include "stage/step_report.h"
+#include "stage/stage_report.h"
 
 #include <sstream>
 
@@ -12,6 +12,26 @@ std::string ValidationTable(const std::vector<ValidationRun>& runs, const std::s
     table << "  validation " << run.record.name << ": fit " << Format(run.quality.fit_pct, "%", 4) << ", RMS "
           << Format(run.quality.rms, unit, 3) << "\n";
   }
+  return table.str();
+}
+
+std::string PrimaryStaticTable(const std::string& tool, const PrimaryStaticFit& fit) {
+  std::ostringstream table;
+  table << tool << " --stage primary: K_p = a Ps + b (eq 2.17) from " << fit.runs.size() << " staircases\n";
+  for (const StaticRun& run : fit.runs) {
+    table << "  " << run.name << ": Ps " << Format(run.supply_Pa * 1e-6, "MPa") << ", " << run.levels.size()
+          << " levels, K_p " << Format(run.gain_Pa_per_V, "Pa/V") << " +- " << Format(run.gain_se_Pa_per_V, "Pa/V", 2)
+          << ", bias " << Format(run.bias_Pa, "Pa", 3) << ", R^2 " << Format(run.r_squared, "", 5) << ", linear to "
+          << Format(run.linear_range_V, "V") << (run.saturation_seen ? " (saturates beyond)" : " (no saturation seen)") << "\n";
+  }
+  table << "  " << GainLawLine(fit.gain_law);
+  if (fit.gain_law.separable) table << "  R^2 of the law " << Format(fit.gain_law.r_squared, "", 5) << "\n";
+  table << "  linear range |V| <= " << Format(fit.model.linear_range_V, "V") << ", supply "
+        << Format(fit.model.supply_min_Pa * 1e-6, "MPa") << " .. " << Format(fit.model.supply_max_Pa * 1e-6, "MPa") << "\n";
+  table << "  command saturation: " << (fit.saturation.value ? "|V| <= " + Format(*fit.saturation.value, "V", 4) + " +- " +
+                                              Format(*fit.saturation.standard_error, "V", 2) + " (flat beyond, from the ramps)"
+                                        : fit.saturation.note) << "\n";
+  if (fit.hysteresis_pct) table << "  hysteresis " << Format(*fit.hysteresis_pct, "% of span", 3) << "\n";
   return table.str();
 }
 
