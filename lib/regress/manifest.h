@@ -163,7 +163,7 @@ using NamedValues = std::map<std::string, std::string>;
 //                                         # other than data, work, name and path.
 //   steps = [["valvemap", "fit", "{data}/sim-static/*.csv", "-o", "model.json"], ...]
 // Errors are bad input with the place in the description, as for a manifest, e.g.
-//   data/pipeline.toml:9:40: unknown placeholder "{spool_mass}" (expected {data}, {work},
+//   data/pipeline.toml:53:13: unknown placeholder "{spool_mass}" (expected {data}, {work},
 //     {corner_supply_range_Pa}, {spool_mass_kg} or {spring_rate_N_per_m})
 struct Pipeline {
   std::string path;         // as given (for messages)
