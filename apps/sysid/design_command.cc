@@ -19,42 +19,42 @@ std::string PolesText(const Poles& poles) {
   std::string text;
   for (const auto& p : poles) {
     if (!text.empty()) text += ", ";
-    text += sysid::Format(p.real(), "", 5);
-    if (p.imag() != 0.0) text += (p.imag() > 0 ? " + " : " - ") + sysid::Format(std::abs(p.imag()), "", 5) + "j";
+    text += WithUnit(p.real(), "", 5);
+    if (p.imag() != 0.0) text += (p.imag() > 0 ? " + " : " - ") + WithUnit(std::abs(p.imag()), "", 5) + "j";
   }
   return text + " rad/s";
 }
 
 std::string Table(const ControllerDesign& d) {
   std::ostringstream t;
-  t << "reference plant   " << sysid::Format(d.reference_plant_gain, "", 5) << " / ("
+  t << "reference plant   " << WithUnit(d.reference_plant_gain, "", 5) << " / ("
     << sysid::Polynomial(d.reference_plant.denominator, "s", 6) << ")  [m/V]"
     << (d.reference_plant_gain_given ? "" : "  (geometric mean of the corners)") << "\n";
-  t << "loop gain P       " << sysid::Format(d.loop_gain_V_per_m, "V/m")
+  t << "loop gain P       " << WithUnit(d.loop_gain_V_per_m, "V/m", 5)
     << (d.loop_gain_given ? "" : "  (placing the dominant pole)") << "\n";
   t << "reference loop    poles " << PolesText(d.reference_loop_poles) << "\n";
-  t << "                  dominant pole " << sysid::Format(d.reference_loop_poles.front().real(), "rad/s")
-    << ", settling time (2 %) " << sysid::Format(d.reference_loop_settling_time_s, "s") << ", DC gain "
-    << sysid::Format(d.reference_loop.DcGain(), "") << "\n";
-  t << "reference model   " << sysid::Format(d.reference_model.numerator[0], "", 6) << " / ("
+  t << "                  dominant pole " << WithUnit(d.reference_loop_poles.front().real(), "rad/s", 5)
+    << ", settling time (2 %) " << WithUnit(d.reference_loop_settling_time_s, "s", 5) << ", DC gain "
+    << WithUnit(d.reference_loop.DcGain(), "", 5) << "\n";
+  t << "reference model   " << WithUnit(d.reference_model.numerator[0], "", 6) << " / ("
     << sysid::Polynomial(d.reference_model.denominator, "s", 6) << ")"
     << (d.options.integrator ? "  (integrator: unit DC gain)" : "") << "\n";
-  t << "                  dropped pole " << sysid::Format(d.dropped_pole.real(), "rad/s") << ", settling time "
-    << sysid::Format(d.reference_model_settling_time_s, "s") << ", discretised (ZOH) at "
-    << sysid::Format(d.options.period_s, "s") << "\n";
-  t << "spool loop        P " << sysid::Format(d.spool_gain_V_per_m, "V/m")
+  t << "                  dropped pole " << WithUnit(d.dropped_pole.real(), "rad/s", 5) << ", settling time "
+    << WithUnit(d.reference_model_settling_time_s, "s", 5) << ", discretised (ZOH) at "
+    << WithUnit(d.options.period_s, "s", 5) << "\n";
+  t << "spool loop        P " << WithUnit(d.spool_gain_V_per_m, "V/m", 5)
     << (d.spool_gain_given ? "" : "  (largest without overshoot at every corner)");
-  if (d.spool_integral_V_per_m_s > 0) t << ", I " << sysid::Format(d.spool_integral_V_per_m_s, "V/(m s)");
-  t << ", output +-" << sysid::Format(d.options.voltage_limit_V, "V") << "\n";
+  if (d.spool_integral_V_per_m_s > 0) t << ", I " << WithUnit(d.spool_integral_V_per_m_s, "V/(m s)", 5);
+  t << ", output +-" << WithUnit(d.options.voltage_limit_V, "V", 5) << "\n";
   if (d.slew_rate_m_per_s) {
-    t << "spool slew rate   " << sysid::Format(*d.slew_rate_m_per_s, "m/s")
+    t << "spool slew rate   " << WithUnit(*d.slew_rate_m_per_s, "m/s", 5)
       << " at the output limit (lowest supply, full primary gain)\n";
   }
   t << "corners (command -> spool through the whole controller)\n";
   for (const CornerAnalysis& c : d.corners) {
-    t << "  " << c.name << ": dominant pole " << sysid::Format(c.dominant_pole_rad_s, "rad/s")
-      << ", settling time " << sysid::Format(c.settling_time_s, "s") << ", steady state "
-      << sysid::Format(100.0 * c.steady_state_ratio, "%", 4) << " of the command\n"
+    t << "  " << c.name << ": dominant pole " << WithUnit(c.dominant_pole_rad_s, "rad/s", 5)
+      << ", settling time " << WithUnit(c.settling_time_s, "s", 5) << ", steady state "
+      << WithUnit(100.0 * c.steady_state_ratio, "%", 4) << " of the command\n"
       << "    spool-loop poles " << PolesText(c.spool_loop_poles) << "\n";
   }
   return t.str();
@@ -83,7 +83,7 @@ int RunDesign(const DesignCommandOptions& given, std::ostream& out) {
       options.design.voltage_limit_V = **saturation;  // linear up to V_s, clamped beyond (Sec. 2.2.1.5)
     } else {
       std::cerr << kTool << ": warning: " << options.primary_path << ": " << note << "; output limit +-"
-                << sysid::Format(options.design.voltage_limit_V, "V") << " kept\n";
+                << WithUnit(options.design.voltage_limit_V, "V", 5) << " kept\n";
     }
   }
   Expected<nlohmann::ordered_json> plant = ReadDocument(options.plant_path, "valve-plant", 1);

@@ -21,9 +21,9 @@ constexpr const char* kTool = "sysid fit";
 void RecordLines(std::ostream& table, const std::vector<RecordFit>& records, const std::string& unit) {
   for (const RecordFit& record : records) {
     table << "    " << record.record.name << ": " << record.record.y.size() << " samples, Ts "
-          << sysid::Format(record.record.ts_s, "s");
-    if (record.offset) table << ", offset " << sysid::Format(*record.offset, unit);
-    table << ", fit " << sysid::Format(record.quality.fit_pct, "%", 4) << ", RMS " << sysid::Format(record.quality.rms, unit, 4) << "\n";
+          << WithUnit(record.record.ts_s, "s", 5);
+    if (record.offset) table << ", offset " << WithUnit(*record.offset, unit, 5);
+    table << ", fit " << WithUnit(record.quality.fit_pct, "%", 4) << ", RMS " << WithUnit(record.quality.rms, unit, 4) << "\n";
   }
 }
 
@@ -33,7 +33,7 @@ std::string Table(const InputOutputFit& fit, const FitCommandOptions& options, c
   const std::size_t more = fit.estimation_records.size() - 1;
   table << kTool << ": " << record.name << (more > 0 ? " and " + std::to_string(more) + " more" : "") << ", "
         << options.input << " -> " << options.output << ", model " << options.model << ", Ts "
-        << sysid::Format(record.ts_s, "s") << "\n";
+        << WithUnit(record.ts_s, "s", 5) << "\n";
   if (fit.process) {
     std::vector<std::string> names = fit.process->model.spec.ParameterNames();
     for (std::size_t run = 1; run < fit.estimation_records.size(); ++run) names.push_back(OffsetName(run));
@@ -43,32 +43,32 @@ std::string Table(const InputOutputFit& fit, const FitCommandOptions& options, c
     table << sysid::UncertaintyLine(fit.process->fit);
     table << "  poles:";
     for (const auto& p : fit.process->model.ToTransferFunction().Poles()) {
-      table << " " << sysid::Format(p.real(), "") << (p.imag() != 0.0 ? (p.imag() > 0 ? "+" : "") + sysid::Format(p.imag(), "") + "j" : "");
+      table << " " << WithUnit(p.real(), "", 5) << (p.imag() != 0.0 ? (p.imag() > 0 ? "+" : "") + WithUnit(p.imag(), "", 5) + "j" : "");
     }
     table << " rad/s\n";
     for (const DerivedFigure& figure : ProcessModelFigures(*fit.process, record.ts_s)) {
-      table << "  " << figure.label << " = " << sysid::Format(figure.value, figure.unit);
+      table << "  " << figure.label << " = " << WithUnit(figure.value, figure.unit, 5);
       if (figure.half_width_95) {
-        table << " (95 % CI " << sysid::Format(figure.value - *figure.half_width_95, "") << " .. "
-              << sysid::Format(figure.value + *figure.half_width_95, figure.unit) << ", delta method)";
+        table << " (95 % CI " << WithUnit(figure.value - *figure.half_width_95, "", 5) << " .. "
+              << WithUnit(figure.value + *figure.half_width_95, figure.unit, 5) << ", delta method)";
       }
       table << "\n";
     }
   } else {
     const ArxModel& arx = *fit.arx;
     table << "  A(q) = 1";
-    for (std::size_t i = 0; i < arx.a.size(); ++i) table << " " << (arx.a[i] < 0 ? "- " : "+ ") << sysid::Format(std::abs(arx.a[i]), "") << " q^-" << i + 1;
+    for (std::size_t i = 0; i < arx.a.size(); ++i) table << " " << (arx.a[i] < 0 ? "- " : "+ ") << WithUnit(std::abs(arx.a[i]), "", 5) << " q^-" << i + 1;
     table << "\n  B(q) q^-" << arx.orders.nk << ", B(q) =";
-    for (std::size_t i = 0; i < arx.b.size(); ++i) table << " " << (arx.b[i] < 0 ? "- " : "+ ") << sysid::Format(std::abs(arx.b[i]), "") << " q^-" << i;
-    table << "\n  constant = " << sysid::Format(arx.constant, unit) << ", one-step prediction RMS (estimation) "
-          << sysid::Format(arx.one_step_rms, unit, 4) << "\n";
+    for (std::size_t i = 0; i < arx.b.size(); ++i) table << " " << (arx.b[i] < 0 ? "- " : "+ ") << WithUnit(std::abs(arx.b[i]), "", 5) << " q^-" << i;
+    table << "\n  constant = " << WithUnit(arx.constant, unit, 5) << ", one-step prediction RMS (estimation) "
+          << WithUnit(arx.one_step_rms, unit, 4) << "\n";
   }
-  table << "  estimation (" << fit.estimation_samples << " samples): fit " << sysid::Format(fit.estimation.fit_pct, "%", 4)
-        << ", RMS " << sysid::Format(fit.estimation.rms, unit, 4) << "\n";
+  table << "  estimation (" << fit.estimation_samples << " samples): fit " << WithUnit(fit.estimation.fit_pct, "%", 4)
+        << ", RMS " << WithUnit(fit.estimation.rms, unit, 4) << "\n";
   if (fit.estimation_records.size() > 1) RecordLines(table, fit.estimation_records, unit);
   if (fit.validation) {
-    table << "  validation, " << fit.validation_source << ": fit " << sysid::Format(fit.validation->fit_pct, "%", 4)
-          << ", RMS " << sysid::Format(fit.validation->rms, unit, 4) << "\n";
+    table << "  validation, " << fit.validation_source << ": fit " << WithUnit(fit.validation->fit_pct, "%", 4)
+          << ", RMS " << WithUnit(fit.validation->rms, unit, 4) << "\n";
     if (fit.validation_records.size() > 1) RecordLines(table, fit.validation_records, unit);
   }
   const auto lags = [](const Correlogram& c, const char* clean) {
@@ -78,7 +78,7 @@ std::string Table(const InputOutputFit& fit, const FitCommandOptions& options, c
     for (std::size_t i = 0; i < c.failing_lags.size(); ++i) text += (i == 0 ? " " : ", ") + std::to_string(c.failing_lags[i]);
     return text;
   };
-  table << "  residuals (estimation, 99 % band +-" << sysid::Format(fit.residuals.whiteness.bound_99, "", 3)
+  table << "  residuals (estimation, 99 % band +-" << WithUnit(fit.residuals.whiteness.bound_99, "", 3)
         << "): autocorrelation, lags 1..25 samples: " << lags(fit.residuals.whiteness, "white")
         << "; input cross-correlation, lags -25..25: " << lags(fit.residuals.cross_correlation, "none outside") << "\n";
   table << "  fit % = 100 (1 - NRMSE) of the simulated response, not one-step prediction\n";

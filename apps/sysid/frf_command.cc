@@ -16,20 +16,20 @@ constexpr const char* kTool = "sysid frf";
 
 std::string Crossing(const CrossingFrequency& c, bool with_error) {
   if (!c.found) return "not crossed between reliable points";
-  return sysid::Format(c.f_hz, "Hz", 4) + (with_error ? " +- " + sysid::Format(c.se_hz, "Hz", 2) + " (1 sigma)" : "");
+  return WithUnit(c.f_hz, "Hz", 4) + (with_error ? " +- " + WithUnit(c.se_hz, "Hz", 2) + " (1 sigma)" : "");
 }
 
 std::string Table(const FrfAnalysis& a, const FrfCommandOptions& options, const StageRecord& record) {
   const FrequencyResponseEstimate& e = a.estimate;
   std::ostringstream table;
   table << kTool << ": " << record.name << (options.files.size() > 1 ? " and " + std::to_string(options.files.size() - 1) + " more" : "")
-        << ", " << options.input << " -> " << options.output << ", Ts " << sysid::Format(e.ts_s, "s") << "\n";
+        << ", " << options.input << " -> " << options.output << ", Ts " << WithUnit(e.ts_s, "s", 5) << "\n";
   table << "  H1 by Welch: Hann window, " << e.segment_samples << " samples per segment ("
-        << sysid::Format(e.resolution_hz, "Hz", 4) << " resolution), overlap " << sysid::Format(100.0 * e.overlap, "%", 3) << ", "
+        << WithUnit(e.resolution_hz, "Hz", 4) << " resolution), overlap " << WithUnit(100.0 * e.overlap, "%", 3) << ", "
         << e.segments << " segments\n";
-  table << "  excitation band " << sysid::Format(e.band_low_hz, "", 4) << " .. " << sysid::Format(e.band_high_hz, "Hz", 4) << "; "
+  table << "  excitation band " << WithUnit(e.band_low_hz, "", 4) << " .. " << WithUnit(e.band_high_hz, "Hz", 4) << "; "
         << e.reliable_points() << " of " << e.points.size() << " points reliable (coherence >= "
-        << sysid::Format(options.analysis.welch.min_coherence, "", 3) << ")\n";
+        << WithUnit(options.analysis.welch.min_coherence, "", 3) << ")\n";
   double lowest = 1.0, sum = 0.0;
   std::size_t excited = 0;
   for (const FrequencyPoint& p : e.points) {
@@ -37,8 +37,8 @@ std::string Table(const FrfAnalysis& a, const FrfCommandOptions& options, const 
     lowest = std::min(lowest, p.coherence), sum += p.coherence, ++excited;
   }
   if (excited > 0) {
-    table << "  coherence in the band: mean " << sysid::Format(sum / static_cast<double>(excited), "", 3) << ", lowest "
-          << sysid::Format(lowest, "", 3) << "\n";
+    table << "  coherence in the band: mean " << WithUnit(sum / static_cast<double>(excited), "", 3) << ", lowest "
+          << WithUnit(lowest, "", 3) << "\n";
   }
   const std::string fit_name = a.fit ? "fit " + a.fit->model.spec.ToString() : "(no fit)";
   table << "                 estimate                          " << fit_name
@@ -58,15 +58,15 @@ std::string Table(const FrfAnalysis& a, const FrfCommandOptions& options, const 
   if (a.fit) {
     const std::vector<std::string> names = a.fit->model.spec.ParameterNames();
     table << "  " << fit_name << ":";
-    for (std::size_t i = 0; i + 1 < names.size(); ++i) table << " " << names[i] << " = " << sysid::Format(a.fit->model.parameters[i], "", 5);
-    table << "\n  fit " << sysid::Format(a.fit->fit_pct, "%", 4) << " (frequency domain, reliable points)"
+    for (std::size_t i = 0; i + 1 < names.size(); ++i) table << " " << names[i] << " = " << WithUnit(a.fit->model.parameters[i], "", 5);
+    table << "\n  fit " << WithUnit(a.fit->fit_pct, "%", 4) << " (frequency domain, reliable points)"
           << (a.fit->converged ? "" : "; the solver did not converge") << "\n";
   } else {
     table << "  " << a.fit_note << "\n";
   }
   if (a.time_domain) table << "  time-domain model: " << a.time_domain->source << " (" << a.time_domain->schema << ")\n";
-  table << "  output rate: peak " << sysid::Format(a.rate_limit.peak_rate, record.output_unit + "/s", 4) << ", "
-        << sysid::Format(100.0 * a.rate_limit.fraction_at_peak, "%", 3) << " of samples near it"
+  table << "  output rate: peak " << WithUnit(a.rate_limit.peak_rate, record.output_unit + "/s", 4) << ", "
+        << WithUnit(100.0 * a.rate_limit.fraction_at_peak, "%", 3) << " of samples near it"
         << (a.rate_limit.rate_limited ? ": RATE-LIMITED (large-signal response)" : "") << "\n";
   return table.str();
 }
@@ -102,17 +102,17 @@ int RunFrf(const FrfCommandOptions& options, std::ostream& out) {
                 << " has no time column: the sample period is --ts, default 1 s (frequencies in cycles per sample)\n";
     }
     if (std::abs(record.ts_s - ts_s) > 1e-9 * ts_s) {
-      return cli::ReportError(kTool, {Error::Kind::kBadInput, record.name + ": sample period " + sysid::Format(record.ts_s, "s") +
+      return cli::ReportError(kTool, {Error::Kind::kBadInput, record.name + ": sample period " + WithUnit(record.ts_s, "s", 5) +
                                                                   " differs from " + records->front().name + "'s " +
-                                                                  sysid::Format(ts_s, "s") + " (the spectra are averaged together)"});
+                                                                  WithUnit(ts_s, "s", 5) + " (the spectra are averaged together)"});
     }
     pairs.push_back({record.name, record.input, record.output});
   }
   Expected<FrfAnalysis> analysis = AnalyseFrequencyResponse(pairs, ts_s, analysis_options, time_domain);
   if (!analysis) return cli::ReportError(kTool, analysis.error());
   if (analysis->rate_limit.rate_limited) {
-    std::cerr << kTool << ": warning: the output is rate-limited (" << sysid::Format(100.0 * analysis->rate_limit.fraction_at_peak, "%", 3)
-              << " of samples at its peak rate " << sysid::Format(analysis->rate_limit.peak_rate, records->front().output_unit + "/s", 4)
+    std::cerr << kTool << ": warning: the output is rate-limited (" << WithUnit(100.0 * analysis->rate_limit.fraction_at_peak, "%", 3)
+              << " of samples at its peak rate " << WithUnit(analysis->rate_limit.peak_rate, records->front().output_unit + "/s", 4)
               << "): the -3 dB and -90 deg figures are large-signal, not the linear response\n";
   }
   const FrfLabels labels{options.input, options.output, records->front().input_unit, records->front().output_unit};

@@ -21,7 +21,6 @@ namespace {
 constexpr const char* kTool = "sysid kinematics";
 constexpr double kDegree_rad = std::numbers::pi / 180.0;
 
-using sysid::Format;
 
 // Fig. 4.6: measured (differentiated LVDT) and computed (eq 4.21) actuator velocity over time.
 Expected<void> PlotVelocities(const std::string& directory, const ArmFit& fit) {
@@ -62,8 +61,8 @@ std::string ParameterLine(const ArmParameterEstimate& p) {
   }
   line += "not determined by these recordings";
   if (p.relative_half_width_95 > 0.0) {
-    line += " (95 % interval +- " + Format(100.0 * p.relative_half_width_95, "%", 2) + " of its scale " +
-            Format(p.scale * shown, unit, 3) + ")";
+    line += " (95 % interval +- " + WithUnit(100.0 * p.relative_half_width_95, "%", 2) + " of its scale " +
+            WithUnit(p.scale * shown, unit, 3) + ")";
   }
   return line + "\n";
 }
@@ -107,24 +106,24 @@ int RunKinematicsFit(const KinematicsFitCommandOptions& options, std::ostream& o
 
   std::ostringstream table;
   table << kTool << ": single-link geometry (eqs 4.1-4.21) from " << fit->traces.size() << " recording(s), "
-        << fit->samples << " samples over " << Format(fit->recorded_min_rad / kDegree_rad, "deg", 4) << " .. "
-        << Format(fit->recorded_max_rad / kDegree_rad, "deg", 4) << "\n";
+        << fit->samples << " samples over " << WithUnit(fit->recorded_min_rad / kDegree_rad, "deg", 4) << " .. "
+        << WithUnit(fit->recorded_max_rad / kDegree_rad, "deg", 4) << "\n";
   for (const ArmParameterEstimate& p : fit->parameters) table << ParameterLine(p);
   table << "  " << LinkOrderText(fit_options.longer_link) << "\n";
   if (!fit->identifiability.identifiable) {
     table << "  the data do not determine the direction " << fit->identifiability.unidentifiable << " (singular value ratio "
-          << Format(fit->identifiability.reciprocal_condition, "", 3) << " < " << Format(kMinReciprocalCondition, "", 3) << ")\n";
+          << WithUnit(fit->identifiability.reciprocal_condition, "", 3) << " < " << WithUnit(kMinReciprocalCondition, "", 3) << ")\n";
   }
   table << "  weakest combination: " << fit->weakest_combination << " (scaled): moving along it by "
-        << Format(options.determined_pct, "%", 3) << " of the scales changes the angle by "
-        << Format(fit->weakest_rms_change_rad / kDegree_rad, "deg", 2) << " RMS\n";
-  table << "  eq 4.11 inverted at the LVDT's lengths reproduces the RVDT to " << Format(fit->angle_rms_rad / kDegree_rad, "deg", 3)
+        << WithUnit(options.determined_pct, "%", 3) << " of the scales changes the angle by "
+        << WithUnit(fit->weakest_rms_change_rad / kDegree_rad, "deg", 2) << " RMS\n";
+  table << "  eq 4.11 inverted at the LVDT's lengths reproduces the RVDT to " << WithUnit(fit->angle_rms_rad / kDegree_rad, "deg", 3)
         << " RMS\n";
   table << "  actuator velocity from the angular velocity (eq 4.21) against the differentiated LVDT: fit "
-        << Format(fit->velocity.fit_pct, "%", 4) << ", RMS " << Format(fit->velocity.rms * 1e3, "mm/s", 3) << "\n";
-  table << "  range " << Format(fit->theta_min_rad / kDegree_rad, "deg", 4) << " .. "
-        << Format(fit->theta_max_rad / kDegree_rad, "deg", 4) << (fit->range_from_recordings ? " (recorded)" : " (--range-deg)")
-        << ", piston area " << Format(areas->blank_m2 * 1e6, "mm^2", 5) << " (" << areas->blank_from << ")\n";
+        << WithUnit(fit->velocity.fit_pct, "%", 4) << ", RMS " << WithUnit(fit->velocity.rms * 1e3, "mm/s", 3) << "\n";
+  table << "  range " << WithUnit(fit->theta_min_rad / kDegree_rad, "deg", 4) << " .. "
+        << WithUnit(fit->theta_max_rad / kDegree_rad, "deg", 4) << (fit->range_from_recordings ? " (recorded)" : " (--range-deg)")
+        << ", piston area " << WithUnit(areas->blank_m2 * 1e6, "mm^2", 5) << " (" << areas->blank_from << ")\n";
 
   const ArmAreas arm_areas{areas->blank_m2, areas->rod_m2, areas->blank_from};
   const nlohmann::json provenance_options{{"theta", options.theta}, {"cyl", options.cylinder},
