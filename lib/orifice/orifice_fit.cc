@@ -73,23 +73,30 @@ class NormalEquationCost final : public ceres::SizedCostFunction<7, 6> {
     return true;
   }
 
-  // The sums at p, from the last evaluation when p is the same point (Ceres evaluates the
-  // final point, the covariance and the identifiability check need it again).
+  // The sums at p, from one of the last two evaluations when p is the same point: Ceres
+  // evaluates the accepted point again for its Jacobian, and after a last rejected or
+  // converged trial step it evaluates the final point once more; the covariance and the
+  // identifiability check need it again too. Each data pass saved is O(N) on a moving spool.
   const NormalEquations& Sums(const std::array<double, 6>& p) const {
-    if (!cached_ || p != cached_p_) {
-      cached_sums_ = problem_.Evaluate(p, loss_);
-      cached_p_ = p;
-      cached_ = true;
+    for (const Cached& entry : cache_) {
+      if (entry.valid && entry.p == p) return entry.sums;
     }
-    return cached_sums_;
+    Cached& oldest = cache_[next_];
+    next_ = 1 - next_;
+    oldest = {true, p, problem_.Evaluate(p, loss_)};
+    return oldest.sums;
   }
 
  private:
+  struct Cached {
+    bool valid = false;
+    std::array<double, 6> p{};
+    NormalEquations sums;
+  };
   const ScaledOrificeProblem& problem_;
   const ceres::LossFunction* loss_;
-  mutable bool cached_ = false;
-  mutable std::array<double, 6> cached_p_{};
-  mutable NormalEquations cached_sums_;
+  mutable std::array<Cached, 2> cache_;
+  mutable std::size_t next_ = 0;  // the entry the next evaluation replaces
 };
 
 struct Refinement {
@@ -321,8 +328,11 @@ OrificeFit FitOnce(const FlowPoints& points, const OrificeFitOptions& options,
   fit.spread_weights = options.spread_weights &&
                        std::any_of(points.q_sem_m3_per_s.begin(), points.q_sem_m3_per_s.end(),
                                    [](double s) { return s > 0.0; });  // empty: single samples
+  // Uniform weights (single samples) go to the problems as an empty span: w_n = 1 without a
+  // buffer the size of the data.
   const std::vector<double> weight =
-      PointWeights(points, options.weighting, fit.scales.q_m3_per_s, fit.spread_weights);
+      fit.spread_weights ? PointWeights(points, options.weighting, fit.scales.q_m3_per_s, true) : std::vector<double>{};
+  auto weight_of = [&](std::size_t i) { return weight.empty() ? 1.0 : weight[i]; };
   const ScaledOrificeProblem problem(points.x_m, points.dp_Pa, points.q_m3_per_s, weight,
                                      options.weighting, fit.scales);
   const std::size_t stride = (points.size() + options.simplex_points - 1) / options.simplex_points;
@@ -407,6 +417,8 @@ OrificeFit FitOnce(const FlowPoints& points, const OrificeFitOptions& options,
       start.simplex_c = fit.scales.SiFromScaled(p);
     }
   }
+
+  binned.reset();  // the simplex is done: its 4 bytes a point go before the exact passes
 
   // Robust loss scale from the best simplex result's residuals on the subsample.
   std::size_t best_simplex = fit.starts.size();
@@ -557,8 +569,8 @@ OrificeFit FitOnce(const FlowPoints& points, const OrificeFitOptions& options,
   h.resize(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) {
     h[i] = fit.turbulent_model.Flow(points.x_m[i], points.dp_Pa[i]);
-    const double s = weight[i] / (options.weighting == Weighting::kRelative ? points.q_m3_per_s[i] : 1.0);
-    const double target = options.weighting == Weighting::kRelative ? weight[i] : weight[i] * points.q_m3_per_s[i];
+    const double s = weight_of(i) / (options.weighting == Weighting::kRelative ? points.q_m3_per_s[i] : 1.0);
+    const double target = options.weighting == Weighting::kRelative ? weight_of(i) : weight_of(i) * points.q_m3_per_s[i];
     num += s * h[i] * target;
     den += s * h[i] * s * h[i];
   }

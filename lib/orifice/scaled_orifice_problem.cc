@@ -45,7 +45,7 @@ ScaledOrificeProblem::ScaledOrificeProblem(std::span<const double> x_m,
       relative_(weighting == Weighting::kRelative),
       scales_(scales) {
   VALVEMAP_CHECK(stride >= 1 && dp_Pa.size() == x_m.size() && q_m3_per_s.size() == x_m.size() &&
-                 weight.size() == x_m.size());
+                 (weight.empty() || weight.size() == x_m.size()));
   VALVEMAP_CHECK(x_m.size() < (std::size_t{1} << 32));
   const std::size_t n = (x_m.size() + stride - 1) / stride;
   size_ = n;
@@ -76,8 +76,9 @@ ScaledOrificeProblem::ScaledOrificeProblem(std::span<const double> x_m,
   // costs: past 3/4 of the points they save nothing.
   if (4 * spool_xi_.size() > 3 * n) {
     per_point_ = true;
-    spool_ = {};
-    spool_xi_ = {};
+    // Released, not just emptied (12 bytes a point of the peak memory on a moving spool).
+    std::vector<std::uint32_t>().swap(spool_);
+    std::vector<double>().swap(spool_xi_);
     return;
   }
   AccumulateMoments();
@@ -88,7 +89,7 @@ ScaledOrificeProblem ScaledOrificeProblem::Binned(std::span<const double> x_m, s
                                                   std::span<const double> weight, Weighting weighting,
                                                   const OrificeScales& scales, std::size_t bins) {
   VALVEMAP_CHECK(bins >= 1 && !x_m.empty() && dp_Pa.size() == x_m.size() && q_m3_per_s.size() == x_m.size() &&
-                 weight.size() == x_m.size());
+                 (weight.empty() || weight.size() == x_m.size()));
   ScaledOrificeProblem problem;
   problem.x_m_ = x_m;
   problem.dp_Pa_ = dp_Pa;
@@ -139,9 +140,10 @@ inline ScaledOrificeProblem::Terms ScaledOrificeProblem::PointTerms(std::size_t 
   const double xi = x_m_[i] / scales_.x_m;
   const double pi = dp_Pa_[i] / scales_.dp_Pa;
   const double q = q_m3_per_s_[i] / scales_.q_m3_per_s;
-  const double s = relative_ ? weight_[i] / q : weight_[i];
+  const double w = Weight(i);
+  const double s = relative_ ? w / q : w;
   const double u = s * xi * std::sqrt(pi);
-  return {u * pi, u, relative_ ? weight_[i] : weight_[i] * q, s};
+  return {u * pi, u, relative_ ? w : w * q, s};
 }
 
 void ScaledOrificeProblem::Exponentials(double a3, double a6, Eigen::ArrayXd* e3,
@@ -225,7 +227,11 @@ void ScaledOrificeProblem::ForEachBlock(double a3, double a6, Visit&& visit) con
       block.xi[j] = x_m_[i] / scales_.x_m;
       pi[j] = dp_Pa_[i] / scales_.dp_Pa;
       q[j] = q_m3_per_s_[i] / scales_.q_m3_per_s;
-      w[j] = weight_[i];
+    }
+    if (weight_.empty()) {
+      w.head(count).setOnes();
+    } else {
+      for (Eigen::Index j = 0; j < count; ++j) w[j] = weight_[(begin + static_cast<std::size_t>(j)) * stride_];
     }
     block.xi.tail(kBlock - count).setZero();
     pi.tail(kBlock - count).setZero();

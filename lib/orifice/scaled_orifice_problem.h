@@ -54,7 +54,8 @@ struct NormalEquations {
 
 class ScaledOrificeProblem {
  public:
-  // Points (SI) with their weights w_n (any positive scale); `stride` > 1 keeps every
+  // Points (SI) with their weights w_n (any positive scale; empty: every w_n = 1, without a
+  // buffer the size of the data); `stride` > 1 keeps every
   // stride-th point (a deterministic subsample for the simplex). The spans are viewed, not
   // copied: they must outlive the problem.
   ScaledOrificeProblem(std::span<const double> x_m, std::span<const double> dp_Pa,
@@ -124,6 +125,7 @@ class ScaledOrificeProblem {
     double a, b, t, s;
   };
   Terms PointTerms(std::size_t n) const;
+  double Weight(std::size_t i) const { return weight_.empty() ? 1.0 : weight_[i]; }  // data index i
 
   std::span<const double> x_m_, dp_Pa_, q_m3_per_s_, weight_;
   std::size_t stride_ = 1;
