@@ -56,30 +56,39 @@ ScaledOrificeProblem::ScaledOrificeProblem(std::span<const double> x_m,
   // add up to the same normal equations, so this bounds the table without changing the result.
   constexpr std::size_t kMaxLookedUpReadings = 65536;
   std::unordered_map<double, std::uint32_t> index_of;
-  for (std::size_t k = 0; k < n; ++k) {
-    const double xi = x_m[k * stride] / scales.x_m;
+  auto xi_of = [&](std::size_t k) { return x_m[k * stride] / scales.x_m; };
+  std::size_t k = 0;
+  for (; k < n && index_of.size() < kMaxLookedUpReadings; ++k) {
+    const double xi = xi_of(k);
     if (k > 0 && xi == spool_xi_[spool_[k - 1]]) {
       spool_[k] = spool_[k - 1];
       continue;
     }
-    const auto next = static_cast<std::uint32_t>(spool_xi_.size());
-    if (index_of.size() < kMaxLookedUpReadings) {
-      const auto [it, inserted] = index_of.try_emplace(xi, next);
-      spool_[k] = it->second;
-      if (!inserted) continue;
-    } else {
-      spool_[k] = next;
-    }
-    spool_xi_.push_back(xi);
+    const auto [it, inserted] = index_of.try_emplace(xi, static_cast<std::uint32_t>(spool_xi_.size()));
+    spool_[k] = it->second;
+    if (inserted) spool_xi_.push_back(xi);
   }
+  // Past the table every change of reading is an entry of its own: counted before they are
+  // stored, so a spool that moves sample to sample costs one comparison a point here.
+  std::size_t entries = spool_xi_.size();
+  for (std::size_t m = std::max<std::size_t>(k, 1); m < n; ++m) entries += xi_of(m) != xi_of(m - 1);
   // Sums per reading cost 56 bytes a reading and as much per reading in a pass as a point
   // costs: past 3/4 of the points they save nothing.
-  if (4 * spool_xi_.size() > 3 * n) {
+  if (4 * entries > 3 * n) {
     per_point_ = true;
     // Released, not just emptied (12 bytes a point of the peak memory on a moving spool).
     std::vector<std::uint32_t>().swap(spool_);
     std::vector<double>().swap(spool_xi_);
     return;
+  }
+  for (; k < n; ++k) {
+    const double xi = xi_of(k);
+    if (xi == spool_xi_[spool_[k - 1]]) {
+      spool_[k] = spool_[k - 1];
+      continue;
+    }
+    spool_[k] = static_cast<std::uint32_t>(spool_xi_.size());
+    spool_xi_.push_back(xi);
   }
   AccumulateMoments();
 }
@@ -229,26 +238,33 @@ void ScaledOrificeProblem::ForEachPoint(double a3, double a6, Visit&& visit) con
   });
 }
 
+Eigen::Index ScaledOrificeProblem::LoadBlock(std::size_t begin, BlockArray* xi, BlockArray* pi) const {
+  const auto count = static_cast<Eigen::Index>(std::min<std::size_t>(kBlock, size() - begin));
+  for (Eigen::Index j = 0; j < count; ++j) {
+    const std::size_t i = (begin + static_cast<std::size_t>(j)) * stride_;
+    (*xi)[j] = x_m_[i] / scales_.x_m;
+    (*pi)[j] = dp_Pa_[i] / scales_.dp_Pa;
+  }
+  xi->tail(kBlock - count).setZero();
+  pi->tail(kBlock - count).setZero();
+  return count;
+}
+
 template <typename Visit>
 void ScaledOrificeProblem::ForEachBlock(double a3, double a6, Visit&& visit) const {
   const std::size_t n = size();
   PointBlock block;
   BlockArray pi, q, w;
   for (std::size_t begin = 0; begin < n; begin += kBlock) {
-    const auto count = static_cast<Eigen::Index>(std::min<std::size_t>(kBlock, n - begin));
+    const Eigen::Index count = LoadBlock(begin, &block.xi, &pi);
     for (Eigen::Index j = 0; j < count; ++j) {
-      const std::size_t i = (begin + static_cast<std::size_t>(j)) * stride_;
-      block.xi[j] = x_m_[i] / scales_.x_m;
-      pi[j] = dp_Pa_[i] / scales_.dp_Pa;
-      q[j] = q_m3_per_s_[i] / scales_.q_m3_per_s;
+      q[j] = q_m3_per_s_[(begin + static_cast<std::size_t>(j)) * stride_] / scales_.q_m3_per_s;
     }
     if (weight_.empty()) {
       w.head(count).setOnes();
     } else {
       for (Eigen::Index j = 0; j < count; ++j) w[j] = weight_[(begin + static_cast<std::size_t>(j)) * stride_];
     }
-    block.xi.tail(kBlock - count).setZero();
-    pi.tail(kBlock - count).setZero();
     q.tail(kBlock - count).setOnes();
     w.tail(kBlock - count).setZero();
     // As PointTerms.
@@ -421,6 +437,18 @@ std::vector<double> ScaledOrificeProblem::Residuals(const std::array<double, 6>&
 
 void ScaledOrificeProblem::Predict(const std::array<double, 6>& p, std::vector<double>* q) const {
   q->resize(size());
+  if (per_point_) {
+    // The expression below a block at a time, vectorised: element by element the same operations
+    // in the same order, so the same predictions, without the residual terms of ForEachBlock.
+    BlockArray xi, pi, predicted;
+    for (std::size_t begin = 0; begin < size(); begin += kBlock) {
+      const Eigen::Index count = LoadBlock(begin, &xi, &pi);
+      const BlockArray e3 = (p[2] * xi).exp(), e6 = (p[5] * xi).exp();
+      predicted = scales_.q_m3_per_s * (((p[0] + p[1] * e3) * pi + p[3] + p[4] * e6) * xi * pi.sqrt());
+      std::copy(predicted.data(), predicted.data() + count, q->begin() + static_cast<std::ptrdiff_t>(begin));
+    }
+    return;
+  }
   ForEachPoint(p[2], p[5], [&](int, std::size_t n, double xi, double e3, double e6) {
     const double pi = dp_Pa_[n * stride_] / scales_.dp_Pa;
     // eq 3.8 in the scaled units of the file comment.

@@ -117,6 +117,9 @@ class ScaledOrificeProblem {
   };
   template <typename Visit>
   void ForEachBlock(double a3, double a6, Visit&& visit) const;  // visit(begin, count, block)
+  // The scaled xi and pi of the block of points from `begin`, padded with zeros; returns the
+  // number of points in it.
+  Eigen::Index LoadBlock(std::size_t begin, BlockArray* xi, BlockArray* pi) const;
 
   // Point n's terms of the residual r_n = A a + B b - t: a = s u pi, b = s u (u = xi sqrt(pi)),
   // target t, factor s; computed from the viewed data when needed (storing them would cost
