@@ -190,7 +190,7 @@ int RunMapFit(const MapFitCommandOptions& command, std::ostream& out) {
     std::cerr << kTool << ": warning: degenerate best optimum resolved (" << ToString(fit->resolution.kind)
               << ", " << fit->resolution.start << "): " << fit->resolution.reason << "\n";
   }
-  const EdgeDeadzone deadzone = EstimateEdgeDeadzone(points, fit_options.spool_group_tolerance_m);
+  const EdgeDeadzone deadzone = EstimateEdgeDeadzone(points, fit->groups);
   std::optional<OrificeBootstrap> bootstrap;
   if (command.bootstrap && fit->status == FitStatus::kConverged) {
     Expected<OrificeBootstrap> run = BootstrapModifiedOrifice(

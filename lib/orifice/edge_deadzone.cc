@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "base/error.h"
 #include "orifice/spool_groups.h"
 
 namespace valvemap {
@@ -21,13 +22,13 @@ std::string Mm(double m) {
 
 }  // namespace
 
-EdgeDeadzone EstimateEdgeDeadzone(const FlowPoints& points, double spool_tolerance_m) {
+EdgeDeadzone EstimateEdgeDeadzone(const FlowPoints& points, const SpoolGroups& groups) {
   EdgeDeadzone d;
   if (points.size() == 0) {
     d.note = "no operating points";
     return d;
   }
-  const SpoolGroups groups = GroupSpoolPositions(points.x_m, spool_tolerance_m);
+  VALVEMAP_CHECK(groups.id.size() == points.size());
   const std::size_t n = groups.center_m.size();
   std::vector<std::size_t> samples(n, 0);
   std::vector<double> k_sum(n, 0.0);

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "orifice/flow_points.h"
+#include "orifice/spool_groups.h"
 
 namespace valvemap {
 
@@ -35,10 +36,11 @@ struct EdgeDeadzone {
   std::vector<double> k_m3_per_s_Pa05;  // mean Q / sqrt(dP) at each
 };
 
-// From `points` (|x| > 0, dP > 0, Q > 0), positions closer than `spool_tolerance_m` being one.
+// From `points` (|x| > 0, dP > 0, Q > 0) grouped into spool positions by `groups`
+// (GroupSpoolPositions of points.x_m; the fit's own, OrificeFit::groups, where there is one).
 // Not available (with a note) with fewer than kDeadzonePositions such positions or a k that does
 // not rise with x over them.
-EdgeDeadzone EstimateEdgeDeadzone(const FlowPoints& points, double spool_tolerance_m);
+EdgeDeadzone EstimateEdgeDeadzone(const FlowPoints& points, const SpoolGroups& groups);
 
 // {"opening_m", "stderr_m", "method", "spool_positions_m", "flow_per_root_pressure_m3_per_s_Pa05"}
 // or {"opening_m": null, "note"} when not available.

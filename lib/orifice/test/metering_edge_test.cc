@@ -160,7 +160,7 @@ TEST(EdgeDeadzone, ZeroCrossingOfAnExactOrificeLaw) {
       points.Add(x, dp, kCdW * (x - kX0) * std::sqrt(2.0 * dp / kRho), 0.0, 2);
     }
   }
-  const EdgeDeadzone d = EstimateEdgeDeadzone(points, 1e-5);
+  const EdgeDeadzone d = EstimateEdgeDeadzone(points, GroupSpoolPositions(points.x_m, 1e-5));
   ASSERT_TRUE(d.available) << d.note;
   constexpr double kLineExact_m = 1e-15;  // the three lowest positions lie on one line
   EXPECT_TRUE(IsNearAbsolute(d.opening_m, kX0, kLineExact_m, "x0 [m]"));
@@ -171,7 +171,7 @@ TEST(EdgeDeadzone, ZeroCrossingOfAnExactOrificeLaw) {
   two.Add(1e-3, 1e6, 1e-5, 0.0, 10);
   two.Add(2e-3, 1e6, 2e-5, 0.0, 10);
   two.Add(3e-3, 1e6, 3e-5, 0.0, 9);
-  const EdgeDeadzone none = EstimateEdgeDeadzone(two, 1e-5);
+  const EdgeDeadzone none = EstimateEdgeDeadzone(two, GroupSpoolPositions(two.x_m, 1e-5));
   EXPECT_FALSE(none.available);
   const std::string note = "needs at least 3 spool positions held for 10 samples or more, found 2";
   EXPECT_EQ(none.note, note);
@@ -185,7 +185,7 @@ TEST(EdgeDeadzone, StandardErrorByTheDeltaMethod) {
   FlowPoints points;
   const double k[] = {1e-6, 2e-6, 4e-6};
   for (int i = 0; i < 3; ++i) points.Add((i + 1) * 1e-3, 1e6, k[i] * 1e3, 0.0, 10);  // Q = k sqrt(1e6)
-  const EdgeDeadzone d = EstimateEdgeDeadzone(points, 1e-5);
+  const EdgeDeadzone d = EstimateEdgeDeadzone(points, GroupSpoolPositions(points.x_m, 1e-5));
   ASSERT_TRUE(d.available);
   const double b = 1.5e-3, a = 7.0e-6 / 3.0 - b * 2e-3, x0 = -a / b;
   const double s2 = (1.0 / 36 + 1.0 / 9 + 1.0 / 36) * 1e-12 / 1.0, sxx = 2e-6;
