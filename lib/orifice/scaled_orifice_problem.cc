@@ -202,20 +202,6 @@ struct LaneSums {
   }
 };
 
-// m^T m of one block of rows, added to `gram`, as column dot products (the lower triangle,
-// mirrored): for K <= 7 columns and a few hundred rows Eigen's general matrix product spends more
-// on packing its operands than on the arithmetic (about 140 instructions a point against 50).
-template <int Rows, int K>
-void AddGram(const Eigen::Matrix<double, Rows, K>& m, Eigen::Matrix<double, K, K>* gram) {
-  for (int i = 0; i < K; ++i) {
-    for (int k = 0; k <= i; ++k) {
-      const double dot = m.col(i).dot(m.col(k));
-      (*gram)(i, k) += dot;
-      if (k != i) (*gram)(k, i) += dot;
-    }
-  }
-}
-
 }  // namespace
 
 template <typename Visit>
@@ -284,21 +270,19 @@ std::array<double, 6> ScaledOrificeProblem::ProjectLinear(
   Eigen::Vector4d htt;
   double tt = 0.0;
   if (per_point_) {
-    // h_n = (a, a e3, b, b e6) of each point, t_n its target: [H t]^T [H t] holds H^T H, H^T t
-    // and t^T t.
-    Eigen::Matrix<double, kBlock, 5> ht;
-    Eigen::Matrix<double, 5, 5> gram = Eigen::Matrix<double, 5, 5>::Zero();
+    // h_n = (a, a e3, b, b e6) of each point, t_n its target.
+    hth.setZero();
+    htt.setZero();
+    Eigen::Matrix<double, kBlock, 4> h;
     ForEachBlock(a3, a6, [&](std::size_t, Eigen::Index, const PointBlock& k) {
-      ht.col(0) = k.a.matrix();
-      ht.col(1) = (k.a * k.e3).matrix();
-      ht.col(2) = k.b.matrix();
-      ht.col(3) = (k.b * k.e6).matrix();
-      ht.col(4) = k.t.matrix();
-      AddGram(ht, &gram);
+      h.col(0) = k.a.matrix();
+      h.col(1) = (k.a * k.e3).matrix();
+      h.col(2) = k.b.matrix();
+      h.col(3) = (k.b * k.e6).matrix();
+      hth.noalias() += h.transpose() * h;
+      htt.noalias() += h.transpose() * k.t.matrix();
+      tt += k.t.square().sum();
     });
-    hth = gram.topLeftCorner<4, 4>();
-    htt = gram.col(4).head<4>();
-    tt = gram(4, 4);
   } else {
     Eigen::ArrayXd e3, e6;
     Exponentials(a3, a6, &e3, &e6);
@@ -359,13 +343,9 @@ NormalEquations ScaledOrificeProblem::Evaluate(const std::array<double, 6>& p,
   };
   NormalEquations result;
   if (per_point_) {
-    // The same rows a block at a time: without a loss, [J r]^T [J r] holds J^T J, J^T r and
-    // r^T r (padding: r = 0); with one, J^T W J and J^T W r as matrix products.
-    Eigen::Matrix<double, kBlock, 7> jr;
-    auto j = jr.leftCols<6>();
-    auto r = jr.col(6).array();
-    Eigen::Matrix<double, 7, 7> gram = Eigen::Matrix<double, 7, 7>::Zero();
-    BlockArray w = BlockArray::Ones();
+    // The same rows a block at a time: J^T W J and J^T W r as matrix products.
+    Eigen::Matrix<double, kBlock, 6> j;
+    BlockArray r, w = BlockArray::Ones();
     ForEachBlock(p[2], p[5], [&](std::size_t, Eigen::Index count, const PointBlock& k) {
       j.col(0) = k.a.matrix();
       j.col(1) = (k.a * k.e3).matrix();
@@ -375,7 +355,9 @@ NormalEquations ScaledOrificeProblem::Evaluate(const std::array<double, 6>& p,
       j.col(5) = (p[4] * k.xi * k.b * k.e6).matrix();
       r = p[0] * k.a + p[1] * k.a * k.e3 + p[3] * k.b + p[4] * k.b * k.e6 - k.t;
       if (loss == nullptr) {
-        AddGram(jr, &gram);
+        result.cost += r.square().sum();  // padding: r = 0
+        result.jtj.noalias() += j.transpose() * j;
+        result.jtr.noalias() += j.transpose() * r.matrix();
         return;
       }
       w.setZero();
@@ -388,11 +370,6 @@ NormalEquations ScaledOrificeProblem::Evaluate(const std::array<double, 6>& p,
       result.jtj.noalias() += j.transpose() * w.matrix().asDiagonal() * j;
       result.jtr.noalias() += j.transpose() * (w * r).matrix();
     });
-    if (loss == nullptr) {
-      result.jtj = gram.topLeftCorner<6, 6>();
-      result.jtr = gram.col(6).head<6>();
-      result.cost = gram(6, 6);
-    }
     return result;
   }
   if (loss != nullptr) {
