@@ -145,6 +145,12 @@ TEST(ScaledOrificeProblemTest, SumsPerSpoolReadingEqualThePointByPointPass) {
   const ScaledOrificeProblem problem(points.x_m, points.dp_Pa, points.q_m3_per_s, w,
                                      Weighting::kRelative, scales);
   EXPECT_LT(problem.spool_readings(), points.size());  // the grid's repeats were merged
+  // The first 65536 points are distinct readings, each looked up; past them one entry per run
+  // of equal consecutive readings.
+  constexpr std::size_t kLookedUp = 65536;
+  std::size_t runs = 0;
+  for (std::size_t i = kLookedUp; i < points.size(); ++i) runs += points.x_m[i] != points.x_m[i - 1];
+  EXPECT_EQ(problem.spool_readings(), kLookedUp + runs);
   const auto p = scales.ScaledFromSi(thesis::kOptimizedCoefficients);
   const ceres::TrivialLoss trivial;
   const NormalEquations merged = problem.Evaluate(p, nullptr);
