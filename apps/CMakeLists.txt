@@ -16,8 +16,16 @@ function(valvemap_add_tool)
   target_compile_options(valvemap_${ARG_NAME}_commands PRIVATE ${VALVEMAP_CXX_WARNINGS})
   add_executable(${ARG_NAME} ${ARG_NAME}/main.cc)
   target_link_libraries(${ARG_NAME} PRIVATE valvemap_${ARG_NAME}_commands)
+  add_dependencies(${ARG_NAME} valvemap-read)
   install(TARGETS ${ARG_NAME} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endfunction()
+
+# The tools' MAT and HDF5 reading process (lib/log/isolated_reader.h), installed beside them; the
+# only executable that links matio and libhdf5. Building a tool builds it.
+add_executable(valvemap-read valvemap-read/main.cc)
+target_link_libraries(valvemap-read PRIVATE valvemap::log_formats)
+target_compile_options(valvemap-read PRIVATE ${VALVEMAP_CXX_WARNINGS})
+install(TARGETS valvemap-read RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # Tools and their subcommand files (one subcommand per file).
 valvemap_add_tool(NAME valvemap

@@ -36,6 +36,12 @@ function(valvemap_add_test)
     list(APPEND ARG_LABELS unit)
   endif()
   set_tests_properties(${ARG_NAME} PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT 900)
+  # MAT and HDF5 recordings are read by valvemap-read (lib/log/isolated_reader.h), which a test
+  # executable does not have beside it: VALVEMAP_READ names the built one.
+  if(NOT VALVEMAP_RUNTIME_ONLY)
+    add_dependencies(${ARG_NAME} valvemap-read)
+    set_tests_properties(${ARG_NAME} PROPERTIES ENVIRONMENT "VALVEMAP_READ=$<TARGET_FILE:valvemap-read>")
+  endif()
 endfunction()
 
 # valvemap_add_benchmark(NAME name SOURCES ... DEPS ...)

@@ -22,8 +22,11 @@ set(lib ${PROJECT_SOURCE_DIR}/lib)
 # Rig CSV recordings (lib/log).
 valvemap_add_fuzzer(NAME csv_reader DEPS valvemap::log)
 
-# Recordings by content: CSV, MAT v4/v5/v7.3 (matio) and HDF5 (lib/log/recording_reader.h).
-valvemap_add_fuzzer(NAME recording_bytes DEPS valvemap::log)
+# Recordings by content: CSV, MAT v4/v5/v7.3 (matio) and HDF5 (lib/log/recording_reader.h);
+# MAT v4/v5 in-process, HDF5 and MAT v7.3 through this build's valvemap-read.
+valvemap_add_fuzzer(NAME recording_bytes DEPS valvemap::log valvemap::log_formats)
+add_dependencies(fuzz_recording_bytes valvemap-read)
+target_compile_definitions(fuzz_recording_bytes PRIVATE VALVEMAP_READ_PROGRAM="$<TARGET_FILE:valvemap-read>")
 
 # The regression manifest (lib/regress, TOML).
 valvemap_add_fuzzer(NAME regress_manifest

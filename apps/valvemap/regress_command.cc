@@ -8,7 +8,7 @@
 #include "base/atomic_file.h"
 #include "base/json_document.h"
 #include "base/provenance.h"
-#include "pipeline/tools_directory.h"
+#include "base/tools_directory.h"
 #include "regress/fleet_summary.h"
 #include "regress/manifest_template.h"
 #include "regress/manifest_update.h"
@@ -80,7 +80,7 @@ int RunRegress(const RegressCommandOptions& options, std::ostream& out) {
   Expected<regress::Shard> shard = regress::ParseShard(options.shard);
   if (!shard) return cli::ReportError(kTool, shard.error());
   regress::RegressionOptions run_options;
-  run_options.tools_dir = options.tools_dir.empty() ? pipeline::ToolsDirectory() : options.tools_dir;
+  run_options.tools_dir = options.tools_dir.empty() ? ToolsDirectory() : options.tools_dir;
   run_options.data_dir = options.data_dir;
   run_options.work_dir = options.work_dir;
   run_options.jobs = options.jobs != 0 ? options.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));

@@ -1,6 +1,6 @@
 # Foundation shared by every stage: errors, atomic output files, hashes, provenance, JSON documents.
 valvemap_add_library(NAME base
-  SOURCES atomic_file.cc sha256.cc provenance.cc json_document.cc number_text.cc
+  SOURCES atomic_file.cc sha256.cc provenance.cc json_document.cc number_text.cc tools_directory.cc
   DEPS nlohmann_json::nlohmann_json OpenSSL::Crypto)
 target_compile_definitions(valvemap_base PRIVATE VALVEMAP_VERSION="${PROJECT_VERSION}")
 

@@ -9,6 +9,7 @@
 #include <optional>
 #include <string_view>
 
+#include <fcntl.h>
 #include <poll.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -20,12 +21,6 @@
 #if __has_feature(address_sanitizer)
 #define VALVEMAP_SANITIZED 1
 #endif
-#endif
-
-#ifdef VALVEMAP_SANITIZED
-// A sanitizer build's child reports its library's failure and exits, without the death
-// callback a fuzzer installed (which would keep the input as a finding of the parent's).
-extern "C" void __sanitizer_set_death_callback(void (*callback)(void)) __attribute__((weak));
 #endif
 
 namespace valvemap {
@@ -161,48 +156,40 @@ long CpuSeconds(std::size_t file_bytes) {
   return kIsolatedCpuSeconds + static_cast<long>(file_bytes / 10'000'000);
 }
 
-[[noreturn]] void RunChild(int fd, const std::function<Expected<SignalTable>(std::vector<std::string>*)>& read,
-                           std::size_t file_bytes, const std::string& failure_prefix) {
-#ifdef VALVEMAP_SANITIZED
-  if (__sanitizer_set_death_callback != nullptr) __sanitizer_set_death_callback(nullptr);
-#else
-  const rlimit memory{kIsolatedMemoryBytes + 16 * file_bytes, kIsolatedMemoryBytes + 16 * file_bytes};
+std::size_t MemoryBytes(std::size_t file_bytes) { return kIsolatedMemoryBytes + 16 * file_bytes; }
+
+// In the forked child, before exec: only async-signal-safe calls (the parent may have threads).
+[[noreturn]] void ExecChild(int reply_fd, char* const argv[], std::size_t file_bytes) {
+#ifndef VALVEMAP_SANITIZED
+  const rlimit memory{MemoryBytes(file_bytes), MemoryBytes(file_bytes)};
   ::setrlimit(RLIMIT_AS, &memory);
 #endif
   const auto seconds = static_cast<rlim_t>(CpuSeconds(file_bytes));
   const rlimit cpu{seconds, seconds + 1};  // SIGXCPU at the soft limit, SIGKILL a second later
   ::setrlimit(RLIMIT_CPU, &cpu);
-  std::vector<std::string> warnings;
-  std::string reply;
-  try {
-    reply = Encode(read(&warnings), warnings);
-  } catch (const std::bad_alloc&) {
-    reply = Encode(BadInput(failure_prefix + ": it needs more memory than the reader allows (" +
-                            std::to_string((kIsolatedMemoryBytes + 16 * file_bytes) >> 20) + " MiB)"),
-                   {});
-  }
-  WriteAll(fd, reply);
-  ::close(fd);
-  ::_exit(0);
+  if (::dup2(reply_fd, STDOUT_FILENO) < 0) ::_exit(126);
+  ::execv(argv[0], argv);
+  ::_exit(127);
 }
 
 }  // namespace
 
-Expected<SignalTable> ReadIsolated(
-    const std::function<Expected<SignalTable>(std::vector<std::string>*)>& read,
-    std::size_t file_bytes, const std::string& failure_prefix, std::vector<std::string>* warnings) {
+Expected<SignalTable> ReadIsolated(const std::vector<std::string>& command, std::size_t file_bytes,
+                                   const std::string& failure_prefix, const std::string& library,
+                                   std::vector<std::string>* warnings) {
+  std::vector<char*> argv;
+  for (const std::string& word : command) argv.push_back(const_cast<char*>(word.c_str()));
+  argv.push_back(nullptr);
   int pipe_ends[2];
-  if (::pipe(pipe_ends) != 0) return BadInput(failure_prefix + ": no pipe: " + std::strerror(errno));
+  // Close-on-exec: no other child started meanwhile holds the pipe open.
+  if (::pipe2(pipe_ends, O_CLOEXEC) != 0) return BadInput(failure_prefix + ": no pipe: " + std::strerror(errno));
   const pid_t child = ::fork();
   if (child < 0) {
     ::close(pipe_ends[0]);
     ::close(pipe_ends[1]);
     return BadInput(failure_prefix + ": cannot start the reading process: " + std::strerror(errno));
   }
-  if (child == 0) {
-    ::close(pipe_ends[0]);
-    RunChild(pipe_ends[1], read, file_bytes, failure_prefix);
-  }
+  if (child == 0) ExecChild(pipe_ends[1], argv.data(), file_bytes);
   ::close(pipe_ends[1]);
   // The CPU limit again as wall time: a child that waits or is starved of CPU is stopped too.
   const long seconds = CpuSeconds(file_bytes);
@@ -229,7 +216,7 @@ Expected<SignalTable> ReadIsolated(
   int status = 0;
   while (::waitpid(child, &status, 0) < 0 && errno == EINTR) {
   }
-  const std::string failed = failure_prefix + ": the HDF5 library failed on it (";
+  const std::string failed = failure_prefix + ": the " + library + " failed on it (";
   if (late) return BadInput(failed + "still reading after " + std::to_string(seconds) + " s)");
   if (WIFSIGNALED(status)) {
     return BadInput(failed + "killed by signal " + std::to_string(WTERMSIG(status)) + ", " +
@@ -241,6 +228,24 @@ Expected<SignalTable> ReadIsolated(
   std::optional<Expected<SignalTable>> result = Decode(reply, warnings);
   if (!result) return BadInput(failed + "an incomplete reply)");
   return std::move(*result);
+}
+
+int ReplyToParent(const std::function<Expected<SignalTable>(std::vector<std::string>*)>& read,
+                  std::size_t file_bytes, const std::string& failure_prefix) {
+  const int reply_fd = ::dup(STDOUT_FILENO);
+  ::dup2(STDERR_FILENO, STDOUT_FILENO);
+  std::vector<std::string> warnings;
+  std::string reply;
+  try {
+    reply = Encode(read(&warnings), warnings);
+  } catch (const std::bad_alloc&) {
+    reply = Encode(BadInput(failure_prefix + ": it needs more memory than the reader allows (" +
+                            std::to_string(MemoryBytes(file_bytes) >> 20) + " MiB)"),
+                   {});
+  }
+  WriteAll(reply_fd, reply);
+  ::close(reply_fd);
+  return 0;
 }
 
 }  // namespace valvemap

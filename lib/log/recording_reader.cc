@@ -8,9 +8,8 @@
 
 #include <unistd.h>
 
-#include "log/hdf5_reader.h"
 #include "log/isolated_reader.h"
-#include "log/matlab_reader.h"
+#include "log/reader_program.h"
 #include "log/recording_format.h"
 #include "log/signal_table.h"
 
@@ -25,19 +24,17 @@ Expected<Recording> ReadBinary(const std::string& path, const std::string& sourc
     return BadInput(source +
                     ": not a recording: binary, with no MAT-file header, HDF5 signature or MAT v4 record");
   }
-  // HDF5 and MAT v7.3 (HDF5 underneath) in a child process: libhdf5 is not safe on corrupt
-  // files (log/isolated_reader.h). MAT v4 and v5 in this one: log/matlab_layout.h bounds them.
-  const auto read = [&](std::vector<std::string>* said) {
-    return format == RecordingFormat::kHdf5 ? ReadHdf5Signals(path, source, said)
-                                            : ReadMatlabSignals(path, source, format, said);
-  };
+  // Every MAT and HDF5 file in a child process, valvemap-read: libhdf5 is not safe on corrupt
+  // files, and matio and libhdf5 with what they load would slow every command's start-up if
+  // the tools linked them (log/isolated_reader.h). MAT v4 and v5 are bounded in it too.
+  const std::string failure_prefix = ReadFailurePrefix(source, format);
+  Expected<std::string> program = ReaderProgram(failure_prefix);
+  if (!program) return std::unexpected(program.error());
   std::error_code size_error;
   const std::uintmax_t file_bytes = std::filesystem::file_size(path, size_error);
   Expected<SignalTable> table =
-      format == RecordingFormat::kHdf5 || format == RecordingFormat::kMat73
-          ? ReadIsolated(read, size_error ? 0 : static_cast<std::size_t>(file_bytes),
-                         source + ": cannot be read as " + std::string(ToString(format)), warnings)
-          : read(warnings);
+      ReadIsolated({*program, path, source}, size_error ? 0 : static_cast<std::size_t>(file_bytes),
+                   failure_prefix, ParsingLibrary(format), warnings);
   if (!table) return std::unexpected(table.error());
   return RecordingFromSignals(source, std::move(*table), options, warnings);
 }

@@ -14,7 +14,8 @@ namespace valvemap {
 
 // Reads the recording at `path` with `options` (roles, units, required roles as for CSV).
 // Formats: CSV (log/csv_reader.h), MAT (log/matlab_reader.h), HDF5 (log/hdf5_reader.h).
-// Errors name `path`; a file that is none of them:
+// MAT and HDF5 files are parsed by valvemap-read in a child process (log/isolated_reader.h,
+// log/reader_program.h). Errors name `path`; a file that is none of them:
 //   file: not a recording: binary, with no MAT-file header, HDF5 signature or MAT v4 record
 // Either the whole recording or an error: nothing partial.
 Expected<Recording> ReadRecordingFile(const std::string& path, const ReadOptions& options,

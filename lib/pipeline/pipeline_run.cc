@@ -4,7 +4,7 @@
 #include <fstream>
 #include <ostream>
 
-#include "pipeline/tools_directory.h"
+#include "base/tools_directory.h"
 #include "regress/case_run.h"
 
 namespace valvemap::pipeline {

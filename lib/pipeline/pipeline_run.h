@@ -17,7 +17,7 @@ struct PipelineRunOptions {
   std::string description_path;  // the pipeline description (TOML)
   std::string data_dir;          // {data}; empty: the description's directory
   std::string work_dir;          // {work}: created if missing; the steps' documents stay there
-  std::string tools_dir;         // valvemap, sysid, valvesim; empty: tools_directory.h
+  std::string tools_dir;         // valvemap, sysid, valvesim; empty: base/tools_directory.h
   bool show_output = true;       // print each step's stdout after its command line
 
   // kUsage naming the field: an empty description or work directory, a tools directory that

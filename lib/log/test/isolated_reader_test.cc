@@ -1,8 +1,9 @@
 // The child-process reader (log/isolated_reader.h): what the child returns arrives whole, and a
-// child that dies is bad input naming how it died.
+// child that dies is bad input naming how it died. The children are isolated_child (their
+// behaviours) and valvemap-read (the fuzz findings).
 #include <gtest/gtest.h>
 
-#include <csignal>
+#include <cstdlib>
 #include <filesystem>
 
 #include <unistd.h>
@@ -25,31 +26,27 @@ constexpr bool kSanitized = false;
 constexpr bool kSanitized = false;
 #endif
 
-SignalTable TwoSignals() {
-  SignalTable table;
-  table.signals = {{"spool [mm]", "", "log.signals(1).values", {0.0, 0.125, -1e-300, 1e300}},
-                   {"q", "L/min", "q", {1.0, 2.0, 3.0, 4.0}}};
-  table.texts = {{"supply_pressure", "6.89 MPa"}, {"rig", ""}};
-  return table;
+// isolated_child (lib/log/test/isolated_child.cc) run as the reading process, behaving as `what`.
+Expected<SignalTable> ReadFromChild(const std::string& what, std::size_t file_bytes,
+                                    const std::string& failure_prefix, std::vector<std::string>* warnings) {
+  return ReadIsolated({VALVEMAP_ISOLATED_CHILD, what, std::to_string(file_bytes)}, file_bytes, failure_prefix,
+                      "HDF5 library", warnings);
 }
 
 // Every byte of every field and value crosses the pipe: the same doubles bit for bit.
 TEST(IsolatedReader, TableAndWarningsArriveWhole) {
   std::vector<std::string> warnings{"before"};
-  Expected<SignalTable> table = ReadIsolated(
-      [](std::vector<std::string>* said) -> Expected<SignalTable> {
-        said->push_back("file: variable 'c' (a 1x2 cell array) not used");
-        return TwoSignals();
-      },
-      1000, "file: cannot be read as HDF5", &warnings);
+  Expected<SignalTable> table = ReadFromChild("table", 1000, "file: cannot be read as HDF5", &warnings);
   ASSERT_TRUE(table.has_value()) << table.error().message;
-  const SignalTable expected = TwoSignals();
+  const std::vector<NamedSignal> expected = {
+      {"spool [mm]", "", "log.signals(1).values", {0.0, 0.125, -1e-300, 1e300}},
+      {"q", "L/min", "q", {1.0, 2.0, 3.0, 4.0}}};
   ASSERT_EQ(table->signals.size(), 2u);
   for (std::size_t s = 0; s < 2; ++s) {
-    EXPECT_EQ(table->signals[s].header, expected.signals[s].header);
-    EXPECT_EQ(table->signals[s].unit, expected.signals[s].unit);
-    EXPECT_EQ(table->signals[s].variable, expected.signals[s].variable);
-    EXPECT_EQ(table->signals[s].values, expected.signals[s].values);
+    EXPECT_EQ(table->signals[s].header, expected[s].header);
+    EXPECT_EQ(table->signals[s].unit, expected[s].unit);
+    EXPECT_EQ(table->signals[s].variable, expected[s].variable);
+    EXPECT_EQ(table->signals[s].values, expected[s].values);
   }
   ASSERT_EQ(table->texts.size(), 2u);
   EXPECT_EQ(table->texts[0].key, "supply_pressure");
@@ -60,9 +57,7 @@ TEST(IsolatedReader, TableAndWarningsArriveWhole) {
 
 TEST(IsolatedReader, TheReadersOwnErrorPassesThrough) {
   std::vector<std::string> warnings;
-  Expected<SignalTable> table = ReadIsolated(
-      [](std::vector<std::string>*) -> Expected<SignalTable> { return UsageError("bad --unit"); }, 1000,
-      "file: cannot be read as HDF5", &warnings);
+  Expected<SignalTable> table = ReadFromChild("usage-error", 1000, "file: cannot be read as HDF5", &warnings);
   ASSERT_FALSE(table.has_value());
   EXPECT_EQ(table.error().exit_code(), ExitCode::kUsage);
   EXPECT_EQ(table.error().message, "bad --unit");
@@ -70,12 +65,7 @@ TEST(IsolatedReader, TheReadersOwnErrorPassesThrough) {
 
 TEST(IsolatedReader, AChildThatDiesIsBadInput) {
   std::vector<std::string> warnings;
-  Expected<SignalTable> table = ReadIsolated(
-      [](std::vector<std::string>*) -> Expected<SignalTable> {
-        std::raise(SIGKILL);
-        return SignalTable{};
-      },
-      1000, "file: cannot be read as MAT v7.3", &warnings);
+  Expected<SignalTable> table = ReadFromChild("kill", 1000, "file: cannot be read as MAT v7.3", &warnings);
   ASSERT_FALSE(table.has_value());
   EXPECT_EQ(table.error().exit_code(), ExitCode::kBadInput);
   EXPECT_EQ(table.error().message,
@@ -85,12 +75,7 @@ TEST(IsolatedReader, AChildThatDiesIsBadInput) {
 // A child that never answers is stopped at the wall-time limit (20 s for a small file).
 TEST(IsolatedReader, AChildThatHangsIsStopped) {
   std::vector<std::string> warnings;
-  Expected<SignalTable> table = ReadIsolated(
-      [](std::vector<std::string>*) -> Expected<SignalTable> {
-        ::pause();
-        return SignalTable{};
-      },
-      1000, "file: cannot be read as HDF5", &warnings);
+  Expected<SignalTable> table = ReadFromChild("hang", 1000, "file: cannot be read as HDF5", &warnings);
   ASSERT_FALSE(table.has_value());
   EXPECT_EQ(table.error().message, "file: cannot be read as HDF5: the HDF5 library failed on it (still reading after 20 s)");
 }
@@ -100,17 +85,32 @@ TEST(IsolatedReader, AChildThatHangsIsStopped) {
 TEST(IsolatedReader, MemoryBeyondTheLimitIsBadInput) {
   if (kSanitized) GTEST_SKIP() << "no address-space limit under the sanitizers";
   std::vector<std::string> warnings;
-  Expected<SignalTable> table = ReadIsolated(
-      [](std::vector<std::string>*) -> Expected<SignalTable> {
-        std::vector<double> huge(std::size_t{1} << 30);  // 8 GiB
-        SignalTable out;
-        out.signals.push_back({"x", "", "x", {huge[1]}});
-        return out;
-      },
-      1 << 20, "file: cannot be read as HDF5", &warnings);
+  Expected<SignalTable> table = ReadFromChild("huge", 1 << 20, "file: cannot be read as HDF5", &warnings);
   ASSERT_FALSE(table.has_value());
   EXPECT_EQ(table.error().message,
             "file: cannot be read as HDF5: it needs more memory than the reader allows (4112 MiB)");
+}
+
+// The reading process is found through VALVEMAP_READ (set for every test by CTest) or beside
+// the running executable; where it is not, the recording is bad input saying so.
+TEST(IsolatedReader, AMissingReadingProcessIsNamed) {
+  const std::filesystem::path data = std::filesystem::path(VALVEMAP_SOURCE_DIR) / "lib/log/test/data";
+  const std::string file = (data / "fuzz-mat73-promise-11GB.mat").string();
+  const char* const was = std::getenv("VALVEMAP_READ");
+  const std::string saved = was == nullptr ? "" : was;
+  ::setenv("VALVEMAP_READ", "/nonexistent/valvemap-read", 1);
+  std::vector<std::string> warnings;
+  Expected<Recording> read = ReadRecordingFile(file, {}, &warnings);
+  ::unsetenv("VALVEMAP_READ");
+  Expected<Recording> beside = ReadRecordingFile(file, {}, &warnings);
+  if (was != nullptr) ::setenv("VALVEMAP_READ", saved.c_str(), 1);
+  ASSERT_FALSE(read.has_value());
+  EXPECT_EQ(read.error().exit_code(), ExitCode::kBadInput);
+  EXPECT_EQ(read.error().message,
+            file + ": cannot be read as MAT v7.3: valvemap-read not found at /nonexistent/valvemap-read (VALVEMAP_READ)");
+  ASSERT_FALSE(beside.has_value());
+  EXPECT_EQ(beside.error().message, file + ": cannot be read as MAT v7.3: valvemap-read not found beside " +
+                                        std::filesystem::read_symlink("/proc/self/exe").parent_path().string());
 }
 
 // Fuzz findings in the MAT v7.3 path (fuzz/recording_bytes_fuzzer.cc), kept as found. The

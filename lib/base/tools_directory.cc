@@ -1,8 +1,8 @@
-#include "pipeline/tools_directory.h"
+#include "base/tools_directory.h"
 
 #include <filesystem>
 
-namespace valvemap::pipeline {
+namespace valvemap {
 
 std::string ToolsDirectory() {
   std::error_code error;
@@ -10,4 +10,4 @@ std::string ToolsDirectory() {
   return error ? std::string() : self.parent_path().string();
 }
 
-}  // namespace valvemap::pipeline
+}  // namespace valvemap
