@@ -11,5 +11,5 @@ int main(int argc, char** argv) {
                  "in a binary protocol on stdout)\n");
     return 2;
   }
-  return valvemap::ReplyWithBinarySignals(argv[1], argv[2]);
+  valvemap::ReplyWithBinarySignals(argv[1], argv[2]);
 }

@@ -11,7 +11,7 @@
 
 namespace valvemap {
 
-int ReplyWithBinarySignals(const std::string& path, const std::string& source) {
+void ReplyWithBinarySignals(const std::string& path, const std::string& source) {
   std::ifstream in(path, std::ios::binary);
   std::string head(kFormatProbeBytes, '\0');
   in.read(head.data(), static_cast<std::streamsize>(head.size()));
@@ -19,7 +19,7 @@ int ReplyWithBinarySignals(const std::string& path, const std::string& source) {
   const RecordingFormat format = DetectRecordingFormat(head);
   std::error_code size_error;
   const std::uintmax_t file_bytes = std::filesystem::file_size(path, size_error);
-  return ReplyToParent(
+  ReplyToParent(
       [&](std::vector<std::string>* warnings) -> Expected<SignalTable> {
         switch (format) {
           case RecordingFormat::kHdf5: return ReadHdf5Signals(path, source, warnings);

@@ -9,7 +9,7 @@ namespace valvemap {
 
 // Reads the MAT or HDF5 file at `path` (its format told by its bytes, log/recording_format.h),
 // naming it `source` in messages (log/matlab_reader.h, log/hdf5_reader.h), and replies with
-// ReplyToParent (log/isolated_reader.h). Returns the process's exit status.
-int ReplyWithBinarySignals(const std::string& path, const std::string& source);
+// ReplyToParent (log/isolated_reader.h), which ends the process.
+[[noreturn]] void ReplyWithBinarySignals(const std::string& path, const std::string& source);
 
 }  // namespace valvemap

@@ -230,7 +230,7 @@ Expected<SignalTable> ReadIsolated(const std::vector<std::string>& command, std:
   return std::move(*result);
 }
 
-int ReplyToParent(const std::function<Expected<SignalTable>(std::vector<std::string>*)>& read,
+[[noreturn]] void ReplyToParent(const std::function<Expected<SignalTable>(std::vector<std::string>*)>& read,
                   std::size_t file_bytes, const std::string& failure_prefix) {
   const int reply_fd = ::dup(STDOUT_FILENO);
   ::dup2(STDERR_FILENO, STDOUT_FILENO);
@@ -245,7 +245,7 @@ int ReplyToParent(const std::function<Expected<SignalTable>(std::vector<std::str
   }
   WriteAll(reply_fd, reply);
   ::close(reply_fd);
-  return 0;
+  ::_exit(0);
 }
 
 }  // namespace valvemap

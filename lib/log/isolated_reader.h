@@ -46,8 +46,10 @@ Expected<SignalTable> ReadIsolated(const std::vector<std::string>& command, std:
 // The child's side: runs `read` and writes its result and warnings to standard output for
 // ReadIsolated; anything a library prints there goes to standard error instead. A read that
 // runs out of memory (the limit `file_bytes` sized) replies with `failure_prefix` and "it needs
-// more memory than the reader allows (4112 MiB)". Returns the process's exit status, 0.
-int ReplyToParent(const std::function<Expected<SignalTable>(std::vector<std::string>*)>& read,
+// more memory than the reader allows (4112 MiB)". Then ends the process at once (_exit(0)):
+// a library's state left by a corrupt file is not torn down, nor reported as a leak by a
+// sanitizer build, which would turn a reply into a failure.
+[[noreturn]] void ReplyToParent(const std::function<Expected<SignalTable>(std::vector<std::string>*)>& read,
                   std::size_t file_bytes, const std::string& failure_prefix);
 
 }  // namespace valvemap

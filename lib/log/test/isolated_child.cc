@@ -39,7 +39,7 @@ Expected<SignalTable> Behave(const std::string& what, std::vector<std::string>* 
 int main(int argc, char** argv) {
   if (argc != 3) return 2;
   const std::string what = argv[1];
-  return valvemap::ReplyToParent(
+  valvemap::ReplyToParent(
       [&](std::vector<std::string>* warnings) { return valvemap::Behave(what, warnings); },
       std::stoul(argv[2]), "file: cannot be read as HDF5");
 }
