@@ -10,8 +10,9 @@
 //
 // The child is a program of its own, valvemap-read (apps/valvemap-read), installed beside the
 // tools (base/tools_directory.h): fork and exec, so the tools themselves load neither matio nor
-// libhdf5 (and the 33 shared libraries they bring: curl, TLS, Kerberos, LDAP), which every
-// command would otherwise pay for at start-up. It reads, and sends the table (or the reader's
+// libhdf5 (and the 32 shared libraries they bring: curl, TLS, Kerberos, LDAP), which every
+// command would otherwise pay for at start-up; MAT v4 and v5 files (matio, bounded by
+// log/matlab_layout.h) take the same way for that reason. It reads, and sends the table (or the reader's
 // own error) back through its standard output, a pipe. It runs with its address space bounded
 // (kIsolatedMemoryBytes plus 16 times the file, outside sanitizer builds, whose shadow memory an
 // address-space limit would forbid) and its CPU time bounded (kIsolatedCpuSeconds plus one
