@@ -1,6 +1,14 @@
 # Warnings every C++ target of the toolkit builds with.
 set(VALVEMAP_CXX_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
+# Linking: each of the ~50 test executables and the tools links the stage libraries with Ceres,
+# OpenCV and HDF5; lld (Debian's lld, scripts/setup) links them several times faster than GNU ld.
+include(CheckLinkerFlag)
+check_linker_flag(CXX -fuse-ld=lld VALVEMAP_HAVE_LLD)
+if(VALVEMAP_HAVE_LLD)
+  add_link_options(-fuse-ld=lld)
+endif()
+
 # valvemap_add_library(NAME stage SOURCES ... DEPS ...)
 # One static library per pipeline stage, aliased valvemap::<stage>, headers included as
 # "<stage>/<file>.h" from lib/.
@@ -24,6 +32,13 @@ function(valvemap_add_test)
     return()
   endif()
   cmake_parse_arguments(ARG "" "NAME" "SOURCES;DEPS;LABELS" ${ARGN})
+  # The sanitizer build (VALVEMAP_SANITIZE, .ci/run's second pass) leaves the `slow` tests out:
+  # whole-command runs of the virtual rig and of every recording format, 2-3 min of CPU under
+  # ASan, whose library code the unit tests, the command tests and the readers' fuzzers already
+  # run there. The Release pass runs them.
+  if(VALVEMAP_SANITIZE AND "slow" IN_LIST ARG_LABELS)
+    return()
+  endif()
   add_executable(${ARG_NAME} ${ARG_SOURCES})
   target_link_libraries(${ARG_NAME} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
   target_include_directories(${ARG_NAME} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)

@@ -37,6 +37,7 @@ if(VALVEMAP_BUILD_TESTS)
       set_target_properties(${name} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
     endif()
     add_test(NAME ${name} COMMAND ${name} ${golden_dir}/golden.txt)
+    set_tests_properties(${name} PROPERTIES LABELS unit TIMEOUT 900)
   endforeach()
 endif()
 

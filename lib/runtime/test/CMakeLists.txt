@@ -33,9 +33,11 @@ target_compile_options(runtime_no_malloc_test PRIVATE -Wall -Wextra -Werror -ped
 target_link_libraries(runtime_no_malloc_test PRIVATE valvemap_runtime
   -Wl,--wrap=malloc -Wl,--wrap=calloc -Wl,--wrap=realloc -Wl,--wrap=free)
 add_test(NAME runtime_no_malloc_test COMMAND runtime_no_malloc_test)
+set_tests_properties(runtime_no_malloc_test PROPERTIES LABELS unit TIMEOUT 900)
 
 foreach(variant IN ITEMS runtime runtime_float)
   add_test(NAME ${variant}_symbols_test
     COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DARCHIVE=$<TARGET_FILE:valvemap_${variant}>
             -P ${CMAKE_CURRENT_SOURCE_DIR}/check_symbols.cmake)
+  set_tests_properties(${variant}_symbols_test PROPERTIES LABELS unit TIMEOUT 900)
 endforeach()
