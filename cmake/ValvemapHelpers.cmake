@@ -33,7 +33,7 @@ function(valvemap_add_test)
   endif()
   cmake_parse_arguments(ARG "" "NAME" "SOURCES;DEPS;LABELS" ${ARGN})
   # The sanitizer build (VALVEMAP_SANITIZE, .ci/run's second pass) leaves the `slow` tests out:
-  # whole-command runs of the virtual rig and of every recording format, 2-3 min of CPU under
+  # whole-command runs of the virtual rig and of every recording format, 138.7 s of test time under
   # ASan, whose library code the unit tests, the command tests and the readers' fuzzers already
   # run there. The Release pass runs them.
   if(VALVEMAP_SANITIZE AND "slow" IN_LIST ARG_LABELS)
