@@ -7,8 +7,8 @@ JOBS=${VALVEMAP_JOBS:-2}
 build_targets=()
 
 # A build cache when ccache is installed (its own directory, ~/.cache/ccache, unless CCACHE_DIR
-# says otherwise; CCACHE_DISABLE=1 switches it off). The base directory makes the cache serve
-# two checkouts at different paths.
+# says otherwise; CCACHE_DISABLE=1 switches it off). The base directory lets checkouts at
+# different paths share the libraries' entries.
 compiler_launcher=()
 if command -v ccache >/dev/null; then
   export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$VALVEMAP_ROOT}
