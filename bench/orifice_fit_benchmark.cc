@@ -37,7 +37,7 @@ void BM_FitSamples(benchmark::State& state) {
   const OrificeFitOptions options;
   for (auto _ : state) {
     auto fit = FitModifiedOrifice(points, options);
-    if (!fit || fit->status != FitStatus::kConverged) state.SkipWithError("fit did not converge");
+    if (!fit || !fit->summary.IsSolutionUsable()) state.SkipWithError("fit did not converge");
     benchmark::DoNotOptimize(fit);
   }
   state.SetItemsProcessed(state.iterations() * state.range(0));
@@ -51,7 +51,7 @@ void BM_FitContinuousSamples(benchmark::State& state) {
   const OrificeFitOptions options;
   for (auto _ : state) {
     auto fit = FitModifiedOrifice(points, options);
-    if (!fit || fit->status != FitStatus::kConverged) state.SkipWithError("fit did not converge");
+    if (!fit || !fit->summary.IsSolutionUsable()) state.SkipWithError("fit did not converge");
     benchmark::DoNotOptimize(fit);
   }
   state.SetItemsProcessed(state.iterations() * state.range(0));
@@ -65,7 +65,7 @@ void BM_Bootstrap200(benchmark::State& state) {
   const FlowPoints points = testing::MakeSyntheticSamples(o, 2 * o.x_m.size() * o.dp_Pa.size());
   const OrificeFitOptions options;
   const auto fit = FitModifiedOrifice(points, options);
-  if (!fit || fit->status != FitStatus::kConverged) {
+  if (!fit || !fit->summary.IsSolutionUsable()) {
     state.SkipWithError("fit did not converge");
     return;
   }
@@ -89,7 +89,7 @@ void BM_ParseAndFitSamples(benchmark::State& state) {
     FlowPoints points;
     auto source = AppendFlowPoints(*recording, point_options, &points, &warnings);
     auto fit = FitModifiedOrifice(points, OrificeFitOptions{});
-    if (!source || !fit || fit->status != FitStatus::kConverged) state.SkipWithError("fit failed");
+    if (!source || !fit || !fit->summary.IsSolutionUsable()) state.SkipWithError("fit failed");
     benchmark::DoNotOptimize(fit);
   }
   state.SetItemsProcessed(state.iterations() * state.range(0));

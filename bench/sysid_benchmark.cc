@@ -53,7 +53,7 @@ void BM_FitMainStepPressureInput(benchmark::State& state) {
   for (auto _ : state) {
     Expected<MainStepFit> fit = FitMainStep(runs, options);
     benchmark::DoNotOptimize(fit);
-    if (!fit || !fit->fit.converged) state.SkipWithError("fit failed");
+    if (!fit || !fit->fit.summary.IsSolutionUsable()) state.SkipWithError("fit failed");
   }
 }
 BENCHMARK(BM_FitMainStepPressureInput)->Unit(benchmark::kMillisecond);
@@ -66,7 +66,7 @@ void BM_FitMainStepVoltageInput(benchmark::State& state) {
   for (auto _ : state) {
     Expected<MainStepFit> fit = FitMainStep(runs, options);
     benchmark::DoNotOptimize(fit);
-    if (!fit || !fit->fit.converged) state.SkipWithError("fit failed");
+    if (!fit || !fit->fit.summary.IsSolutionUsable()) state.SkipWithError("fit failed");
   }
 }
 BENCHMARK(BM_FitMainStepVoltageInput)->Unit(benchmark::kMillisecond);
@@ -104,7 +104,7 @@ void BM_FitProcessP1dActuator(benchmark::State& state) {
   for (auto _ : state) {
     Expected<ProcessFit> fit = FitProcessModel({record}, spec);
     benchmark::DoNotOptimize(fit);
-    if (!fit || !fit->fit.converged) state.SkipWithError("fit failed");
+    if (!fit || !fit->fit.summary.IsSolutionUsable()) state.SkipWithError("fit failed");
   }
 }
 BENCHMARK(BM_FitProcessP1dActuator)->Unit(benchmark::kMillisecond);

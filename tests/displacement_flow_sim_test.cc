@@ -117,11 +117,11 @@ Score Against(const ModifiedOrifice& model, const FlowPoints& truth) {
 // true flow at its recorded operating points, printed.
 struct Comparison {
   Score yardstick, route;
-  FitStatus yardstick_status = FitStatus::kNotConverged, route_status = FitStatus::kNotConverged;
+  Termination yardstick_status = Termination::kNoConvergence, route_status = Termination::kNoConvergence;
 };
 void ExpectBothConverged(const Comparison& c) {
-  EXPECT_EQ(c.yardstick_status, FitStatus::kConverged);
-  EXPECT_EQ(c.route_status, FitStatus::kConverged);
+  EXPECT_EQ(c.yardstick_status, Termination::kConverged);
+  EXPECT_EQ(c.route_status, Termination::kConverged);
 }
 Comparison Compare(const LowFlowSet& set) {
   const FlowPoints truth = Points(set.meter_truth, Branch(set));
@@ -135,15 +135,15 @@ Comparison Compare(const LowFlowSet& set) {
   if (!on_truth || !on_displacement) return c;
   c.yardstick = Against(on_truth->model, truth);
   c.route = Against(on_displacement->model, truth);
-  c.yardstick_status = on_truth->status;
-  c.route_status = on_displacement->status;
+  c.yardstick_status = on_truth->summary.termination;
+  c.route_status = on_displacement->summary.termination;
   std::printf("%s: points: true flow %zu, displacement %zu\n", set.edge ? "A->T" : "P->A", truth.size(),
               displaced.size());
   std::printf("fit on q_valve_true: %s, mean %%RSRE %.3f %% (%zu points), 0.4-1.2 mm %.3f %% (%zu)\n",
-              ToString(on_truth->status).c_str(), c.yardstick.mean_pct, c.yardstick.points,
+              ToString(on_truth->summary.termination).c_str(), c.yardstick.mean_pct, c.yardstick.points,
               c.yardstick.low_mean_pct, c.yardstick.low_points);
   std::printf("fit on displacement: %s, mean %%RSRE %.3f %%, 0.4-1.2 mm %.3f %%\n",
-              ToString(on_displacement->status).c_str(), c.route.mean_pct, c.route.low_mean_pct);
+              ToString(on_displacement->summary.termination).c_str(), c.route.mean_pct, c.route.low_mean_pct);
   std::printf("ratio %.3f (0.4-1.2 mm %.3f)\n", c.route.mean_pct / c.yardstick.mean_pct,
               c.route.low_mean_pct / c.yardstick.low_mean_pct);
   return c;

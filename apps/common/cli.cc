@@ -7,6 +7,19 @@
 #include "base/json_document.h"
 #include "base/provenance.h"
 
+namespace valvemap {
+
+ExitCode ExitCodeFor(Error::Kind kind) {
+  switch (kind) {
+    case Error::Kind::kUsage: return ExitCode::kUsage;
+    case Error::Kind::kCheckFailed: return ExitCode::kCheckFailed;
+    case Error::Kind::kBadInput: break;
+  }
+  return ExitCode::kBadInput;
+}
+
+}  // namespace valvemap
+
 namespace valvemap::cli {
 namespace {
 
@@ -51,7 +64,7 @@ void DeactivateFileSystemValidators(CLI::App& command) {
 
 int ReportError(const std::string& tool, const Error& error) {
   std::cerr << tool << ": " << error.message << "\n";
-  return static_cast<int>(error.exit_code());
+  return static_cast<int>(ExitCodeFor(error.kind));
 }
 
 void AddOutputOptions(CLI::App& command, OutputOptions& options) {

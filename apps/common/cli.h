@@ -3,7 +3,7 @@
 //    struct, a Setup... that registers it and a Run... that tests can call;
 //  - help, --help, --version everywhere; an unknown subcommand suggests the real ones;
 //  - results on stdout, warnings on stderr; --json for machines; -o FILE written atomically;
-//  - exit codes 0 ok, 1 check failed, 2 usage, 3 bad input (base/error.h).
+//  - exit codes 0 ok, 1 check failed, 2 usage, 3 bad input (ExitCode below).
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -14,6 +14,21 @@
 #include <vector>
 
 #include "base/error.h"
+
+namespace valvemap {
+
+// Exit codes shared by every tool (STYLE.md, command-line tools). The library describes an error
+// by its Error::Kind; only the tools turn that into a number.
+enum class ExitCode : int {
+  kOk = 0,
+  kCheckFailed = 1,  // the job ran but failed its own check (fit did not converge, ...)
+  kUsage = 2,        // bad arguments
+  kBadInput = 3,     // bad input data
+};
+
+ExitCode ExitCodeFor(Error::Kind kind);
+
+}  // namespace valvemap
 
 namespace valvemap::cli {
 

@@ -92,6 +92,9 @@ int RunDesign(const DesignCommandOptions& given, std::ostream& out) {
   if (!corners) return cli::ReportError(kTool, corners.error());
   Expected<ControllerDesign> design = DesignController(*corners, options.design);
   if (!design) return cli::ReportError(kTool, design.error());
+  if (!design->summary.IsSolutionUsable()) {  // the job ran but its design cannot be right
+    return cli::ReportError(kTool, Error{Error::Kind::kCheckFailed, design->summary.message});
+  }
   Expected<std::optional<double>> slew =
       SpoolSlewRate_m_per_s(*plant, options.plant_path, options.design.voltage_limit_V);
   if (!slew) return cli::ReportError(kTool, slew.error());

@@ -149,7 +149,7 @@ int RunFit(const FitCommandOptions& options, std::ostream& out) {
       sysid::MakeDocument("process-model", kTool, files, provenance_options, body);
   if (!document) return cli::ReportError(kTool, document.error());
   const double judged = fit->validation ? fit->validation->fit_pct : fit->estimation.fit_pct;
-  const bool converged = !fit->process || fit->process->fit.converged;
+  const bool converged = !fit->process || fit->process->fit.summary.IsSolutionUsable();
   return sysid::DeliverChecked(kTool, options.output_options, *document, Table(*fit, options, records->front()), out,
                                judged, options.min_fit_pct, converged);
 }

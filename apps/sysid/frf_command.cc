@@ -60,7 +60,7 @@ std::string Table(const FrfAnalysis& a, const FrfCommandOptions& options, const 
     table << "  " << fit_name << ":";
     for (std::size_t i = 0; i + 1 < names.size(); ++i) table << " " << names[i] << " = " << sysid::Format(a.fit->model.parameters[i], "", 5);
     table << "\n  fit " << sysid::Format(a.fit->fit_pct, "%", 4) << " (frequency domain, reliable points)"
-          << (a.fit->converged ? "" : "; the solver did not converge") << "\n";
+          << (a.fit->summary.IsSolutionUsable() ? "" : "; the solver did not converge") << "\n";
   } else {
     table << "  " << a.fit_note << "\n";
   }

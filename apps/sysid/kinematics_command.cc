@@ -135,7 +135,7 @@ int RunKinematicsFit(const KinematicsFitCommandOptions& options, std::ostream& o
       sysid::MakeDocument(kArmKind, kTool, options.files, provenance_options, ArmFitBody(*fit, fit_options, arm_areas));
   if (!document) return cli::ReportError(kTool, document.error());
   return sysid::DeliverChecked(kTool, options.output_options, *document, table.str(), out, fit->velocity.fit_pct,
-                               options.min_fit_pct, fit->converged);
+                               options.min_fit_pct, fit->summary.IsSolutionUsable());
 }
 
 cli::Runner SetupKinematicsFitCommand(CLI::App& tool) {

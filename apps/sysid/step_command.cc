@@ -191,7 +191,7 @@ int RunPrimary(const StepCommandOptions& options, std::ostream& out) {
       sysid::MakeDocument("primary-stage", kTool, Inputs(options), ProvenanceOptions(options), body);
   if (!document) return cli::ReportError(kTool, document.error());
   return sysid::DeliverChecked(kTool, options.output_options, *document, table.str(), out, fit->fit.overall.fit_pct,
-                               options.min_fit_pct, fit->fit.converged);
+                               options.min_fit_pct, fit->fit.summary.IsSolutionUsable());
 }
 
 struct MainResult {
@@ -293,7 +293,7 @@ int RunMain(const StepCommandOptions& options, std::ostream& out) {
       sysid::MakeDocument("main-stage", kTool, Inputs(options), ProvenanceOptions(options), body);
   if (!document) return cli::ReportError(kTool, document.error());
   return sysid::DeliverChecked(kTool, options.output_options, *document, result->table, out,
-                               result->fit.fit.overall.fit_pct, options.min_fit_pct, result->fit.fit.converged);
+                               result->fit.fit.overall.fit_pct, options.min_fit_pct, result->fit.fit.summary.IsSolutionUsable());
 }
 
 Expected<std::pair<double, double>> Range(const std::vector<double>& values, const char* flag) {
@@ -367,7 +367,7 @@ int RunValve(const StepCommandOptions& options, std::ostream& out) {
   if (!document) return cli::ReportError(kTool, document.error());
   return sysid::DeliverChecked(kTool, options.output_options, *document, table.str(), out,
                                fitted ? fitted->fit.fit.overall.fit_pct : 100.0, fitted ? options.min_fit_pct : 0.0,
-                               fitted ? fitted->fit.fit.converged : true);
+                               fitted ? fitted->fit.fit.summary.IsSolutionUsable() : true);
 }
 
 }  // namespace

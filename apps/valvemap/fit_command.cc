@@ -192,7 +192,7 @@ int RunMapFit(const MapFitCommandOptions& command, std::ostream& out) {
   }
   const EdgeDeadzone deadzone = EstimateEdgeDeadzone(points, fit_options.spool_group_tolerance_m);
   std::optional<OrificeBootstrap> bootstrap;
-  if (command.bootstrap && fit->status == FitStatus::kConverged) {
+  if (command.bootstrap && fit->summary.IsSolutionUsable()) {
     Expected<OrificeBootstrap> run = BootstrapModifiedOrifice(
         points, fit_options, *fit,
         {static_cast<std::size_t>(*command.bootstrap), command.seed.value_or(kDefaultBootstrapSeed)});
@@ -224,7 +224,7 @@ int RunMapFit(const MapFitCommandOptions& command, std::ostream& out) {
       return cli::ReportError(kTool, written.error());
     }
   }
-  const bool converged = fit->status == FitStatus::kConverged;
+  const bool converged = fit->summary.IsSolutionUsable();
   cli::OutputOptions output = command.output;
   if (!converged) output.output_path.clear();  // never hand on a model that failed its check
   if (const int delivered =
@@ -233,7 +233,7 @@ int RunMapFit(const MapFitCommandOptions& command, std::ostream& out) {
     return delivered;
   }
   if (!converged) {
-    std::string message = ToString(fit->status) + ": " + fit->message;
+    std::string message = ToString(fit->summary.termination) + ": " + fit->summary.message;
     if (!command.output.output_path.empty()) message += "; " + command.output.output_path + " not written";
     return cli::ReportError(kTool, CheckFailed(message).error());
   }

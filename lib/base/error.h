@@ -1,8 +1,9 @@
 // Errors in three tiers (STYLE.md):
 //  - programmer error: VALVEMAP_CHECK aborts with file and line, always on;
 //  - bad data or configuration: a returned Error inside Expected<T>, message with
-//    file:line:column and what was expected; apps map Error::Kind to an exit code;
-//  - numerical outcome: data (a fit summary with a termination reason), not an Error.
+//    file:line:column and what was expected; apps map Error::Kind to an exit code
+//    (apps/common/cli.h);
+//  - numerical outcome: data (base/summary.h, a termination reason), not an Error.
 #pragma once
 
 #include <cstdio>
@@ -13,27 +14,12 @@
 
 namespace valvemap {
 
-// Exit codes shared by every tool (STYLE.md, command-line tools).
-enum class ExitCode : int {
-  kOk = 0,
-  kCheckFailed = 1,  // the job ran but failed its own check (fit did not converge, ...)
-  kUsage = 2,        // bad arguments
-  kBadInput = 3,     // bad input data
-};
-
 struct Error {
+  // kUsage: bad arguments or options; kBadInput: bad input data; kCheckFailed: the job ran but
+  // its result failed a check the caller asked for (e.g. a document that would hold a NaN).
   enum class Kind { kUsage, kBadInput, kCheckFailed };
   Kind kind = Kind::kBadInput;
   std::string message;
-
-  ExitCode exit_code() const {
-    switch (kind) {
-      case Kind::kUsage: return ExitCode::kUsage;
-      case Kind::kCheckFailed: return ExitCode::kCheckFailed;
-      case Kind::kBadInput: break;
-    }
-    return ExitCode::kBadInput;
-  }
 };
 
 template <typename T>

@@ -358,11 +358,14 @@ Expected<void> AssignRecord(const Recording& recording, DatasheetRecords& record
   return {};
 }
 
+Expected<void> DatasheetOptions::Validate() const {
+  if (!(rated_drop_Pa > 0.0)) return UsageError("the rated pressure drop must be positive");
+  if (rated_command_V && !(*rated_command_V > 0.0)) return UsageError("the rated command must be positive");
+  return {};
+}
+
 Expected<Datasheet> ComputeDatasheet(const DatasheetRecords& records, const DatasheetOptions& options) {
-  if (!(options.rated_drop_Pa > 0.0)) return UsageError("the rated pressure drop must be positive");
-  if (options.rated_command_V && !(*options.rated_command_V > 0.0)) {
-    return UsageError("the rated command must be positive");
-  }
+  if (Expected<void> valid = options.Validate(); !valid) return std::unexpected(valid.error());
   if (records.flow == nullptr && !options.rated_command_V) {
     return UsageError("give a flow-triangle record or the rated command");
   }

@@ -80,6 +80,8 @@ struct FrequencyFigures {
 struct DatasheetOptions {
   double rated_drop_Pa = 7e6;                 // the flow and leakage are stated at this drop
   std::optional<double> rated_command_V;      // default: the flow record's largest |command|
+  // kUsage error naming the bad field.
+  Expected<void> Validate() const;
 };
 
 struct Datasheet {

@@ -77,7 +77,15 @@ TransferFunction SpoolLoop(const TransferFunction& plant, double p, double i) {
   return {numerator, AddScaled(s_den, numerator, 1.0)};
 }
 
+// The design as far as it got, marked numerically impossible for `reason`.
+ControllerDesign Impossible(ControllerDesign design, std::string reason) {
+  design.summary.termination = Termination::kNumericallyImpossible;
+  design.summary.message = std::move(reason);
+  return design;
+}
+
 }  // namespace
+
 
 Expected<void> ControllerDesignOptions::Validate() const {
   if (!(std::isfinite(pole_rad_s) && pole_rad_s < 0.0)) {
@@ -151,8 +159,8 @@ Expected<ControllerDesign> DesignController(const std::vector<DesignCorner>& cor
   design.reference_loop = {{pk}, AddScaled(mean_denominator, {1.0}, pk)};
   design.reference_loop_poles = design.reference_loop.Poles();
   if (!AllStable(design.reference_loop_poles)) {
-    return CheckFailed("the reference loop with P = " + SixDigits(design.loop_gain_V_per_m) +
-                       " V/m is unstable");
+    return Impossible(std::move(design), "the reference loop with P = " + SixDigits(design.loop_gain_V_per_m) +
+                                             " V/m is unstable");
   }
   if (!design.loop_gain_given &&
       std::abs(design.reference_loop_poles.front() - options.pole_rad_s) > 1e-6 * std::abs(options.pole_rad_s)) {
@@ -168,7 +176,7 @@ Expected<ControllerDesign> DesignController(const std::vector<DesignCorner>& cor
   // 3. Reduction (eq 2.39): drop the fastest pole, keep the DC gain.
   design.dropped_pole = design.reference_loop_poles.back();
   if (std::abs(design.dropped_pole.imag()) > kRealRootTolerance * std::abs(design.dropped_pole)) {
-    return CheckFailed("the fastest pole of the reference loop is complex: cannot drop it alone");
+    return Impossible(std::move(design), "the fastest pole of the reference loop is complex: cannot drop it alone");
   }
   design.reference_model_poles.assign(design.reference_loop_poles.begin(),
                                       design.reference_loop_poles.end() - 1);
@@ -198,7 +206,7 @@ Expected<ControllerDesign> DesignController(const std::vector<DesignCorner>& cor
       lo = hi;
       hi *= 2.0;
     }
-    if (lo == 0.0) return CheckFailed("no spool-loop gain keeps the corner loops free of overshoot");
+    if (lo == 0.0) return Impossible(std::move(design), "no spool-loop gain keeps the corner loops free of overshoot");
     for (int i = 0; i < 200 && hi - lo > 1e-12 * hi; ++i) {
       const double mid = 0.5 * (lo + hi);
       (all_corners_real(mid) ? lo : hi) = mid;
@@ -219,8 +227,10 @@ Expected<ControllerDesign> DesignController(const std::vector<DesignCorner>& cor
         SpoolLoop(plants[i], design.spool_gain_V_per_m, design.spool_integral_V_per_m_s);
     analysis.spool_loop_poles = loop.Poles();
     if (!AllStable(analysis.spool_loop_poles)) {
-      return CheckFailed("corner '" + analysis.name + "': the spool loop with P = " +
-                         SixDigits(design.spool_gain_V_per_m) + " V/m is unstable");
+      std::string reason = "corner '" + analysis.name + "': the spool loop with P = " +
+                           SixDigits(design.spool_gain_V_per_m) + " V/m is unstable";
+      design.corners.push_back(std::move(analysis));  // its poles, for inspection
+      return Impossible(std::move(design), std::move(reason));
     }
     analysis.overall = Multiply(design.reference_model, loop);
     analysis.dominant_pole_rad_s =
@@ -230,6 +240,7 @@ Expected<ControllerDesign> DesignController(const std::vector<DesignCorner>& cor
     analysis.steady_state_ratio = analysis.overall.DcGain();
     design.corners.push_back(std::move(analysis));
   }
+  design.summary.termination = Termination::kConverged;
   return design;
 }
 

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "base/error.h"
+#include "base/summary.h"
 #include "design/thesis_controller.h"
 #include "stage/lti_simulation.h"
 #include "stage/thesis_parameters.h"
@@ -83,11 +84,16 @@ struct ControllerDesign {
   // the corners do not carry it): what bounds a reversal's crossing of the overlap. Absent when
   // the plant document lacks the stage models.
   std::optional<double> slew_rate_m_per_s;
+  // converged: every loop stable and the design complete; numerically_impossible: the reason
+  // (an unstable reference or corner loop, a complex fastest pole, no overshoot-free spool
+  // gain), the fields above filled as far as the design got (for inspection). No iterations.
+  Summary summary;
 };
 
-// The design above. kBadInput when the corners are not usable (fewer than one, non-constant
-// numerators, improper, unstable open loop) or the target pole cannot be reached with P > 0;
-// kCheckFailed when the reference loop or a corner loop comes out unstable.
+// The design above. kBadInput when the options or the corners are not usable (fewer than one,
+// non-constant numerators, improper, unstable open loop) or the target pole cannot be reached
+// with P > 0. A design that comes out numerically impossible (see `summary`) is returned, not
+// an error.
 Expected<ControllerDesign> DesignController(const std::vector<DesignCorner>& corners,
                                             const ControllerDesignOptions& options);
 

@@ -11,7 +11,16 @@
 
 namespace valvemap {
 
+Expected<void> ExportOptions::Validate() const {
+  if (!IsCIdentifier(prefix)) {
+    return UsageError("--prefix: expected a C identifier (letters, digits, _), got \"" + prefix + "\"");
+  }
+  if (adaptation) return adaptation->Validate();
+  return {};
+}
+
 Expected<ExportDocuments> ReadExportDocuments(const ExportOptions& options) {
+  if (Expected<void> valid = options.Validate(); !valid) return std::unexpected(valid.error());
   ExportDocuments d;
   Expected<OrificeModelFile> model = ReadOrificeModel(options.model_path);
   if (!model) return std::unexpected(model.error());
@@ -71,7 +80,6 @@ Expected<ExportDocuments> ReadExportDocuments(const ExportOptions& options) {
     d.inputs.push_back(options.meter_out_zone_path);
   }
   if (options.adaptation) {
-    if (Expected<void> valid = options.adaptation->Validate(); !valid) return std::unexpected(valid.error());
     // The runtime refuses to start from a map it could not hold to (a zero coefficient, a
     // domain without pressure or flow range): say so now, not on the target.
     const vm_map_update_config config = options.adaptation->Config();
@@ -94,9 +102,7 @@ Expected<ExportDocuments> ReadExportDocuments(const ExportOptions& options) {
 }
 
 Expected<ExportResult> ExportController(const ExportOptions& options) {
-  if (!IsCIdentifier(options.prefix)) {
-    return UsageError("--prefix: expected a C identifier (letters, digits, _), got \"" + options.prefix + "\"");
-  }
+  if (Expected<void> valid = options.Validate(); !valid) return std::unexpected(valid.error());
   Expected<ExportDocuments> d = ReadExportDocuments(options);
   if (!d) return std::unexpected(d.error());
   nlohmann::json provenance_options = {{"prefix", options.prefix}, {"meter_out_bias_m", options.meter_out_bias_m}};

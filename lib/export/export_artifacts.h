@@ -33,6 +33,9 @@ struct ExportOptions {
   std::string arm_path;
   // The online map update's parameters (--adapt); absent: the header holds none.
   std::optional<MapAdaptationOptions> adaptation;
+
+  // kUsage error naming the bad field (prefix, adaptation).
+  Expected<void> Validate() const;
 };
 
 // The documents an export (or the closed loop, lib/proof) reads, and the runtime structs made

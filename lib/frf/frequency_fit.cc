@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "frf/crossing_frequencies.h"
+#include "signal/ceres_summary.h"
 
 namespace valvemap {
 namespace {
@@ -130,8 +131,7 @@ Expected<FrequencyFit> FitFrequencyResponse(const FrequencyResponseEstimate& est
       ceres::Solve(options, &problem, &summary);
       if (!summary.IsSolutionUsable() || !(summary.final_cost < best.cost)) continue;
       best.cost = summary.final_cost;
-      best.converged = summary.termination_type == ceres::CONVERGENCE;
-      best.report = summary.BriefReport();
+      best.summary = SummaryFromCeres(summary);
       best.model = {spec, FullParameters(values.data(), count)};
     }
   }

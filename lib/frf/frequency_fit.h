@@ -13,6 +13,7 @@
 #include <string>
 
 #include "base/error.h"
+#include "base/summary.h"
 #include "frf/welch_estimate.h"
 #include "stage/process_model.h"
 
@@ -24,8 +25,8 @@ struct FrequencyFit {
   ProcessModel model;   // offset 0
   double fit_pct = 0.0;
   double cost = 0.0;    // half the weighted sum of squares at the solution
-  bool converged = false;
-  std::string report;   // Ceres' brief report of the winning start
+  // Ceres' outcome for the winning start (signal/ceres_summary.h); costs as `cost`.
+  Summary summary;
 };
 
 // kBadInput when fewer reliable points than twice the free parameters (each point gives two

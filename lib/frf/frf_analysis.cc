@@ -60,6 +60,11 @@ Expected<TimeDomainModel> ReadTimeDomainModelFields(const std::string& path);
 
 }  // namespace
 
+Expected<void> FrfOptions::Validate() const {
+  if (Expected<ProcessModelSpec> spec = ProcessModelSpecFromString(model); !spec) return std::unexpected(spec.error());
+  return welch.Validate();
+}
+
 Expected<FrfAnalysis> AnalyseFrequencyResponse(const std::vector<IoRecord>& records, double ts_s, const FrfOptions& options,
                                                const std::optional<TimeDomainModel>& time_domain) {
   Expected<ProcessModelSpec> spec = ProcessModelSpecFromString(options.model);
@@ -210,7 +215,7 @@ nlohmann::ordered_json FrfBody(const FrfAnalysis& a, const FrfOptions& options, 
                    {"poles_rad_s", Poles(g)},
                    {"dominant_pole_rad_s", {dominant.real(), dominant.imag()}},
                    {"fit_pct", a.fit->fit_pct},
-                   {"converged", a.fit->converged},
+                   {"converged", a.fit->summary.IsSolutionUsable()},
                    {"bandwidth_3db_hz", OrNull(a.fit_crossings.bandwidth_3db, false)},
                    {"phase_90_hz", OrNull(a.fit_crossings.phase_90, false)},
                    {"method", "weighted complex least squares on the reliable points, weight 1 / (eps |H|); "

@@ -37,6 +37,8 @@ namespace valvemap {
 struct FrfOptions {
   WelchOptions welch;
   std::string model = "p2d";  // process model fitted to the estimate (ProcessModelSpecFromString)
+  // kUsage error naming the bad field.
+  Expected<void> Validate() const;
 };
 
 // A time-domain model read from a sysid document, reduced to its dynamics.

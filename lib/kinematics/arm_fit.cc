@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "kinematics/arm_kinematics.h"
+#include "signal/ceres_summary.h"
 #include "signal/centred_slope.h"
 
 namespace valvemap {
@@ -166,8 +167,7 @@ Expected<ArmFit> FitArmKinematics(const std::vector<ArmRecording>& recordings, c
       summary = this_summary;
     }
   }
-  fit.converged = summary.IsSolutionUsable() && summary.termination_type == ceres::CONVERGENCE;
-  fit.report = summary.BriefReport();
+  fit.summary = SummaryFromCeres(summary);
 
   const std::array<const char*, kParameters> names = {"l_bc_m", "l_ac_m", "lvdt_zero_m", "angle_offset_rad"};
   const std::array<const char*, kParameters> labels = {"l_BC", "l_AC", "LVDT zero", "angle offset theta - theta*"};

@@ -31,6 +31,7 @@
 #include <vector>
 
 #include "base/error.h"
+#include "base/summary.h"
 #include "signal/identifiability.h"
 #include "signal/parameter_covariance.h"
 #include "stage/fit_quality.h"
@@ -104,8 +105,9 @@ struct ArmFit {
   std::size_t samples = 0;
   FitQuality velocity;  // pooled over the recordings
   std::vector<ArmVelocityTrace> traces;
-  bool converged = false;
-  std::string report;  // Ceres' brief report
+  // Ceres' outcome for the best start (signal/ceres_summary.h); costs half the sum of squared
+  // angle residuals [rad^2].
+  Summary summary;
   // The parameters the data do not determine, by label, "l_AC, LVDT zero"; empty when none.
   std::string Undetermined() const;
 };

@@ -45,7 +45,7 @@ nlohmann::ordered_json ArmFitBody(const ArmFit& fit, const ArmFitOptions& option
                  {"velocity_fit_pct", fit.velocity.fit_pct},
                  {"velocity_rms_m_per_s", fit.velocity.rms},
                  {"samples", fit.samples},
-                 {"converged", fit.converged},
+                 {"converged", fit.summary.IsSolutionUsable()},
                  {"runs", runs}};
   return body;
 }

@@ -51,11 +51,12 @@ OffsetExponential FitOffsetExponential(const std::vector<double>& x_m,
   options.initial_step = {kExponentGridStep / 2.0};
   options.lower = {-kMaxScaledExponent};
   options.upper = {kMaxScaledExponent};
-  const auto refined = MinimizeNelderMead(
+  const Expected<NelderMeadResult> refined = MinimizeNelderMead(
       [&](const std::vector<double>& a) { return SolveLinear(xi, y, a[0], &c); }, {best_a},
       options);
-  SolveLinear(xi, y, refined.x[0], &c);
-  return {c[0], c[1], refined.x[0] / x_scale_m};
+  VALVEMAP_CHECK(refined.has_value());  // the options above are valid for one coordinate
+  SolveLinear(xi, y, refined->x[0], &c);
+  return {c[0], c[1], refined->x[0] / x_scale_m};
 }
 
 }  // namespace

@@ -50,6 +50,7 @@ Expected<DisplacementFlow> DisplacementFlowOf(Recording* recording,
     switch (error.kind) {
       case VelocityError::Kind::kTimeNotIncreasing:
         return BadInput(recording->CellLocation(error.sample, Role::kTime) + ": " + error.message);
+      case VelocityError::Kind::kBadOptions: return UsageError(error.message);
       case VelocityError::Kind::kTooFewSamples:
         return BadInput(file + ": column '" + flow.column + "': " + error.message);
       case VelocityError::Kind::kNoMotion:

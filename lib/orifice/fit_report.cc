@@ -132,8 +132,8 @@ nlohmann::ordered_json FitDocument(const OrificeFit& fit, const std::vector<Flow
   }
   document["derived"] = derived;
   nlohmann::ordered_json f;
-  f["status"] = ToString(fit.status);
-  f["message"] = fit.message;
+  f["status"] = ToString(fit.summary.termination);
+  f["message"] = fit.summary.message;
   if (fit.resolution.kind != ResolutionKind::kNone) {
     f["resolution"] = {{"kind", ToString(fit.resolution.kind)},
                        {"start", fit.resolution.start},
@@ -182,8 +182,8 @@ nlohmann::ordered_json FitDocument(const OrificeFit& fit, const std::vector<Flow
     nlohmann::ordered_json start = {{"name", s.name}, {"available", s.available}, {"note", s.note}};
     if (s.available) {
       start["start"] = CoefficientsJson(s.start);
-      start["simplex"] = {{"termination", s.simplex.termination},
-                          {"evaluations", s.simplex.evaluations},
+      start["simplex"] = {{"termination", s.simplex.summary.message},
+                          {"evaluations", s.simplex.summary.iterations.value_or(0)},
                           {"cost", s.simplex_cost}};
       start["ceres"] = {{"termination", s.ceres_termination},
                         {"iterations", s.ceres_iterations},
@@ -244,7 +244,7 @@ std::string FitTable(const OrificeFit& fit, const std::vector<FlowPointSource>& 
   out << "Loss: " << ToString(fit.loss);
   if (fit.loss != RobustLoss::kNone) out << Format(" (scale %.3g, residual units)", fit.loss_scale);
   out << "\nScaling: " << ScalingDescription(fit) << "\n";
-  out << "Status: " << ToString(fit.status) << (fit.message.empty() ? "" : " - " + fit.message) << "\n";
+  out << "Status: " << ToString(fit.summary.termination) << (fit.summary.message.empty() ? "" : " - " + fit.summary.message) << "\n";
   out << ResolutionLine(fit) << "\n";
 
   out << Format("  %-4s %16s %12s  %s\n", "", "value", "std error", "unit");
@@ -262,7 +262,7 @@ std::string FitTable(const OrificeFit& fit, const std::vector<FlowPointSource>& 
       continue;
     }
     out << Format("  %s: simplex %s (%d evaluations, cost %.6g) -> Ceres %s (%d iterations, cost %.6g)\n",
-                  s.name.c_str(), s.simplex.termination.c_str(), s.simplex.evaluations, s.simplex_cost,
+                  s.name.c_str(), s.simplex.summary.message.c_str(), s.simplex.summary.iterations.value_or(0), s.simplex_cost,
                   s.ceres_termination.c_str(), s.ceres_iterations, s.refined_cost);
   }
   out << "  best: " << fit.starts[fit.best_start].name << "\n";

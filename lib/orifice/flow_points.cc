@@ -52,6 +52,7 @@ void FlowPoints::AddSample(double x, double dp, double q) {
 Expected<FlowPointSource> AppendFlowPoints(const Recording& recording,
                                            const FlowPointOptions& options, FlowPoints* points,
                                            std::vector<std::string>* warnings) {
+  if (Expected<void> valid = options.Validate(); !valid) return std::unexpected(valid.error());
   const std::string& file = recording.source;
   const auto x = recording.Values(Role::kSpool);
   const auto dp = recording.Values(Role::kPressureDrop);

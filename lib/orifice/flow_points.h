@@ -44,6 +44,9 @@ struct FlowPointOptions {
   // Why a row can read Q = 0, for the warning: a meter below its resolution (thesis Fig. 3.3
   // note), or a sample the flow from displacement dropped (orifice/displacement_flow.h).
   std::string zero_flow_reason = "at or below the meter's resolution";
+
+  // kUsage error naming the bad field (of windows).
+  Expected<void> Validate() const { return windows.Validate(); }
 };
 
 // What was taken from one file, for the report.

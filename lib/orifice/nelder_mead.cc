@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "base/error.h"
 
@@ -13,6 +14,7 @@ namespace {
 struct Callback {
   const std::function<double(const std::vector<double>&)>* objective;
   std::vector<double> point;
+  std::optional<double> first_value;  // the objective at the start (NLopt evaluates it first)
 };
 
 double Evaluate(unsigned n, const double* x, double* gradient, void* data) {
@@ -20,15 +22,28 @@ double Evaluate(unsigned n, const double* x, double* gradient, void* data) {
   auto* callback = static_cast<Callback*>(data);
   callback->point.assign(x, x + n);
   const double value = (*callback->objective)(callback->point);
+  if (!callback->first_value) callback->first_value = value;
   return std::isfinite(value) ? value : std::numeric_limits<double>::max();
 }
 
 }  // namespace
 
-NelderMeadResult MinimizeNelderMead(const std::function<double(const std::vector<double>&)>& objective,
-                                    std::vector<double> start, const NelderMeadOptions& options) {
+Expected<void> NelderMeadOptions::Validate(std::size_t dimension) const {
+  if (initial_step.size() != dimension) return UsageError("initial_step: expected one step per coordinate");
+  for (const double step : initial_step) {
+    if (!(step > 0.0)) return UsageError("initial_step: expected positive steps");
+  }
+  if (!lower.empty() && lower.size() != dimension) return UsageError("lower: expected one bound per coordinate or none");
+  if (!upper.empty() && upper.size() != dimension) return UsageError("upper: expected one bound per coordinate or none");
+  if (!(xtol_abs >= 0.0) || !(ftol_rel >= 0.0)) return UsageError("xtol_abs, ftol_rel: expected tolerances >= 0");
+  if (max_evaluations < 1) return UsageError("max_evaluations: expected at least 1");
+  return {};
+}
+
+Expected<NelderMeadResult> MinimizeNelderMead(const std::function<double(const std::vector<double>&)>& objective,
+                                              std::vector<double> start, const NelderMeadOptions& options) {
+  if (Expected<void> valid = options.Validate(start.size()); !valid) return std::unexpected(valid.error());
   const unsigned n = static_cast<unsigned>(start.size());
-  VALVEMAP_CHECK(options.initial_step.size() == n);
   nlopt_opt opt = nlopt_create(NLOPT_LN_NELDERMEAD, n);
   Callback callback{&objective, {}};
   nlopt_set_min_objective(opt, Evaluate, &callback);
@@ -39,13 +54,22 @@ NelderMeadResult MinimizeNelderMead(const std::function<double(const std::vector
   nlopt_set_ftol_rel(opt, options.ftol_rel);
   nlopt_set_maxeval(opt, options.max_evaluations);
   NelderMeadResult result;
-  const nlopt_result status = nlopt_optimize(opt, start.data(), &result.value);
-  result.evaluations = nlopt_get_numevals(opt);
+  double value = 0.0;
+  const nlopt_result status = nlopt_optimize(opt, start.data(), &value);
+  result.summary.iterations = nlopt_get_numevals(opt);
   nlopt_destroy(opt);
   result.x = std::move(start);
-  result.termination = nlopt_result_to_string(status);
-  result.converged = status == NLOPT_XTOL_REACHED || status == NLOPT_FTOL_REACHED ||
-                     status == NLOPT_STOPVAL_REACHED;
+  result.summary.message = nlopt_result_to_string(status);
+  if (status == NLOPT_XTOL_REACHED || status == NLOPT_FTOL_REACHED || status == NLOPT_STOPVAL_REACHED) {
+    result.summary.termination = Termination::kConverged;
+  } else if (status == NLOPT_MAXEVAL_REACHED || status == NLOPT_MAXTIME_REACHED) {
+    result.summary.termination = Termination::kNoConvergence;
+  } else {
+    result.summary.termination = Termination::kFailed;
+  }
+  // Costs only where finite: a non-finite objective is never written.
+  if (callback.first_value && std::isfinite(*callback.first_value)) result.summary.initial_cost = callback.first_value;
+  if (std::isfinite(value) && value < std::numeric_limits<double>::max()) result.summary.final_cost = value;
   return result;
 }
 

@@ -7,6 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "base/error.h"
+#include "base/summary.h"
+
 namespace valvemap {
 
 struct NelderMeadOptions {
@@ -15,19 +18,23 @@ struct NelderMeadOptions {
   double xtol_abs = 1e-10;           // stop when every coordinate moves less than this
   double ftol_rel = 1e-15;           // stop when the value changes by less than this fraction
   int max_evaluations = 4000;        // hard limit
+
+  // kUsage error naming the bad field, for a search over `dimension` coordinates.
+  Expected<void> Validate(std::size_t dimension) const;
 };
 
 struct NelderMeadResult {
-  std::vector<double> x;    // best point found
-  double value = 0.0;       // objective there
-  int evaluations = 0;
-  std::string termination;  // NLopt's result, e.g. "XTOL_REACHED", "MAXEVAL_REACHED"
-  bool converged = false;   // stopped by a tolerance (not the evaluation limit or a failure)
+  std::vector<double> x;  // best point found
+  // Converged: stopped by a tolerance; not_converged: by the evaluation limit; failed: NLopt
+  // failed. Message: NLopt's result, e.g. "XTOL_REACHED", "MAXEVAL_REACHED"; iterations: the
+  // objective evaluations; costs: the objective at the start and at x.
+  Summary summary;
 };
 
-// Minimises `objective` from `start`. A non-finite objective value is treated as +infinity
-// (the simplex moves away from it). Deterministic.
-NelderMeadResult MinimizeNelderMead(const std::function<double(const std::vector<double>&)>& objective,
+// Minimises `objective` from `start`; the kUsage error of options.Validate(start.size()) for
+// invalid options. A non-finite objective value is treated as +infinity (the simplex moves away
+// from it). Deterministic.
+Expected<NelderMeadResult> MinimizeNelderMead(const std::function<double(const std::vector<double>&)>& objective,
                                     std::vector<double> start, const NelderMeadOptions& options);
 
 }  // namespace valvemap

@@ -24,13 +24,18 @@ double Percentile(const std::vector<double>& sorted, double p) {
 
 }  // namespace
 
+Expected<void> OrificeBootstrapOptions::Validate() const {
+  if (replicates == 0) return UsageError("bootstrap: expected at least one replicate");
+  return {};
+}
+
 Expected<OrificeBootstrap> BootstrapModifiedOrifice(const FlowPoints& points, const OrificeFitOptions& options,
                                                     const OrificeFit& fit,
                                                     const OrificeBootstrapOptions& bootstrap) {
-  if (fit.status != FitStatus::kConverged || fit.points != points.size()) {
+  if (!fit.summary.IsSolutionUsable() || fit.points != points.size()) {
     return BadInput("the bootstrap needs a converged fit of the same points");
   }
-  if (bootstrap.replicates == 0) return UsageError("bootstrap: expected at least one replicate");
+  if (Expected<void> valid = bootstrap.Validate(); !valid) return std::unexpected(valid.error());
   OrificeBootstrap result;
   result.replicates = bootstrap.replicates;
   result.seed = bootstrap.seed;
@@ -71,7 +76,7 @@ Expected<OrificeBootstrap> BootstrapModifiedOrifice(const FlowPoints& points, co
       continue;
     }
     const Expected<OrificeFit> refitted = FitModifiedOrifice(replicate, refit);
-    if (!refitted || refitted->status != FitStatus::kConverged ||
+    if (!refitted || !refitted->summary.IsSolutionUsable() ||
         refitted->resolution.kind == ResolutionKind::kReduced) {
       ++result.failed_refits;
       continue;

@@ -25,6 +25,8 @@ namespace valvemap {
 struct OrificeBootstrapOptions {
   std::size_t replicates = 200;
   std::uint64_t seed = 1;
+  // kUsage error naming the bad field.
+  Expected<void> Validate() const;
 };
 
 struct OrificeBootstrap {

@@ -94,7 +94,7 @@ class NormalEquationCost final : public ceres::SizedCostFunction<7, 6> {
 
 struct Refinement {
   std::array<double, 6> p{};
-  double cost = 0.0;
+  double initial_cost = 0.0, cost = 0.0;  // sum of squares (scaled units), at the start and the end
   std::string termination;
   int iterations = 0;
   bool usable = false;
@@ -123,7 +123,8 @@ Refinement RefineWithCeres(const ScaledOrificeProblem& problem, const ceres::Los
   options.logging_type = ceres::SILENT;
   ceres::Solver::Summary summary;
   ceres::Solve(options, &ceres_problem, &summary);
-  result.cost = 2.0 * summary.final_cost;  // Ceres' cost is half the sum of squares
+  result.initial_cost = 2.0 * summary.initial_cost;  // Ceres' cost is half the sum of squares
+  result.cost = 2.0 * summary.final_cost;
   result.termination = ceres::TerminationTypeToString(summary.termination_type);
   result.iterations = static_cast<int>(summary.iterations.size()) - 1;
   result.usable = summary.IsSolutionUsable() && summary.termination_type == ceres::CONVERGENCE;
@@ -253,15 +254,6 @@ Expected<RobustLoss> RobustLossFromString(const std::string& text) {
   return UsageError("expected --loss none, huber or cauchy, got \"" + text + "\"");
 }
 
-std::string ToString(FitStatus status) {
-  switch (status) {
-    case FitStatus::kConverged: return "converged";
-    case FitStatus::kNotConverged: return "not_converged";
-    case FitStatus::kUnidentifiable: return "unidentifiable";
-  }
-  VALVEMAP_CHECK(false);
-  return {};
-}
 
 std::string ToString(ResolutionKind kind) {
   switch (kind) {
@@ -387,9 +379,12 @@ OrificeFit FitOnce(const FlowPoints& points, const OrificeFitOptions& options,
       nm.upper.push_back(kMaxScaledExponent);
     }
     if (a.empty()) {  // both exponents held: the projection alone
-      start.simplex = {exponents({}), simplex_objective({}), 1, "EXPONENTS_HELD", true};
+      const double cost = simplex_objective({});
+      start.simplex = {exponents({}), {Termination::kConverged, "EXPONENTS_HELD", 1, cost, cost}};
     } else {
-      start.simplex = MinimizeNelderMead(simplex_objective, a, nm);
+      Expected<NelderMeadResult> simplex = MinimizeNelderMead(simplex_objective, a, nm);
+      VALVEMAP_CHECK(simplex.has_value());  // nm is built above, one positive step per exponent
+      start.simplex = std::move(*simplex);
       start.simplex.x = exponents(start.simplex.x);
     }
     // The linear coefficients on all points: one data pass per distinct simplex optimum.
@@ -418,8 +413,8 @@ OrificeFit FitOnce(const FlowPoints& points, const OrificeFitOptions& options,
     }
   }
   if (best_simplex == fit.starts.size()) {
-    fit.status = FitStatus::kNotConverged;
-    fit.message = "no start gave a finite cost";
+    fit.summary.termination = Termination::kNoConvergence;  // "not_converged" in the document
+    fit.summary.message = "no start gave a finite cost";
     return fit;
   }
   std::unique_ptr<ceres::LossFunction> loss;
@@ -515,14 +510,17 @@ OrificeFit FitOnce(const FlowPoints& points, const OrificeFitOptions& options,
     }
   }
 
+  fit.summary.iterations = refined.iterations;
+  fit.summary.initial_cost = refined.initial_cost;
+  fit.summary.final_cost = refined.cost;
   if (!fit.identifiability.identifiable) {
-    fit.status = FitStatus::kUnidentifiable;
-    fit.message = DegeneracyMessage(fit.identifiability, fit.groups);
+    fit.summary.termination = Termination::kUnidentifiable;
+    fit.summary.message = DegeneracyMessage(fit.identifiability, fit.groups);
   } else if (!refined.usable || !fit.covariance) {
-    fit.status = FitStatus::kNotConverged;
-    fit.message = "Ceres did not converge (" + refined.termination + ")";
+    fit.summary.termination = Termination::kNoConvergence;  // a Ceres failure too
+    fit.summary.message = "Ceres did not converge (" + refined.termination + ")";
   } else {
-    fit.status = FitStatus::kConverged;
+    fit.summary.termination = Termination::kConverged;
   }
 
   // 95 % prediction band over the data domain: parameter uncertainty (first order) plus the
@@ -597,11 +595,11 @@ Expected<OrificeFit> FitModifiedOrifice(const FlowPoints& points, const OrificeF
                     std::to_string(points.size()));
   }
   OrificeFit fit = FitOnce(points, options, options.fixed);
-  if (fit.status != FitStatus::kUnidentifiable) return fit;
+  if (fit.summary.termination != Termination::kUnidentifiable) return fit;
 
   // Every start degenerate: the huber loss (meter spikes can pull an optimum onto a vanishing
   // term), then the reduced models; the first converged, identifiable one is the model.
-  const std::string reason = fit.message + " at the optimum of " + fit.starts[fit.best_start].name;
+  const std::string reason = fit.summary.message + " at the optimum of " + fit.starts[fit.best_start].name;
   auto resolved = [&](OrificeFit candidate, ResolutionKind kind, std::vector<std::string> removed) {
     candidate.resolution = {kind, candidate.starts[candidate.best_start].name, std::move(removed), reason};
     return candidate;
@@ -610,7 +608,7 @@ Expected<OrificeFit> FitModifiedOrifice(const FlowPoints& points, const OrificeF
     OrificeFitOptions robust = options;
     robust.loss = RobustLoss::kHuber;
     OrificeFit candidate = FitOnce(points, robust, options.fixed);
-    if (candidate.status == FitStatus::kConverged) {
+    if (candidate.summary.IsSolutionUsable()) {
       return resolved(std::move(candidate), ResolutionKind::kRobustLoss, {});
     }
   }
@@ -625,7 +623,7 @@ Expected<OrificeFit> FitModifiedOrifice(const FlowPoints& points, const OrificeF
       }
       reduced_tried = true;
       OrificeFit candidate = FitOnce(points, options, held);
-      if (candidate.status != FitStatus::kConverged) continue;
+      if (!candidate.summary.IsSolutionUsable()) continue;
       std::vector<std::string> removed;
       for (int i : term) {
         candidate.fixed[i] = false;
@@ -638,7 +636,7 @@ Expected<OrificeFit> FitModifiedOrifice(const FlowPoints& points, const OrificeF
   std::string tried = "the other starts";
   if (options.loss != RobustLoss::kHuber) tried += reduced_tried ? ", the huber loss" : " and the huber loss";
   if (reduced_tried) tried += " and every reduced model";
-  fit.message += " - unresolved: " + tried + " are degenerate too";
+  fit.summary.message += " - unresolved: " + tried + " are degenerate too";
   return fit;
 }
 

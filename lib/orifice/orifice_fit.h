@@ -35,6 +35,7 @@
 #include <vector>
 
 #include "base/error.h"
+#include "base/summary.h"
 #include "orifice/curve_fit_route.h"
 #include "orifice/flow_metrics.h"
 #include "orifice/flow_points.h"
@@ -49,7 +50,6 @@
 namespace valvemap {
 
 enum class RobustLoss { kNone, kHuber, kCauchy };
-enum class FitStatus { kConverged, kNotConverged, kUnidentifiable };
 // How a degenerate best optimum was resolved (item 5 of the route above).
 enum class ResolutionKind { kNone, kOtherStart, kRobustLoss, kReduced };
 
@@ -57,7 +57,6 @@ std::string ToString(Weighting weighting);  // "relative" | "absolute"
 Expected<Weighting> WeightingFromString(const std::string& text);
 std::string ToString(RobustLoss loss);  // "none" | "huber" | "cauchy"
 Expected<RobustLoss> RobustLossFromString(const std::string& text);
-std::string ToString(FitStatus status);  // "converged" | "not_converged" | "unidentifiable"
 std::string ToString(ResolutionKind kind);  // "none" | "other_start" | "robust_loss" | "reduced"
 
 // C1..C6, SI; an entry with a value is held there (--fix), the others are fitted.
@@ -110,8 +109,10 @@ struct BandPoint {
 };
 
 struct OrificeFit {
-  FitStatus status = FitStatus::kNotConverged;
-  std::string message;              // one line: why, for a status other than converged
+  // converged, not_converged (Ceres did not converge, or no start gave a finite cost) or
+  // unidentifiable, with the reason; iterations and costs (sum of squared scaled residuals,
+  // dimensionless) of the best start's Levenberg-Marquardt refinement.
+  Summary summary;
   ModifiedOrifice model;            // coefficients (best start), domain, branch
   OrificeScales scales;
   Weighting weighting = Weighting::kRelative;
@@ -151,7 +152,7 @@ std::vector<double> PointWeights(const FlowPoints& points, Weighting weighting, 
 double NewReadingNoise(const OrificeFit& fit, double q_m3_per_s);
 
 // Fits eq 3.8 to `points` (x > 0, dP > 0, Q > 0; at least 7 points, else kBadInput).
-// A numerical failure is data (status, message), not an error.
+// A numerical failure is data (the summary), not an error.
 Expected<OrificeFit> FitModifiedOrifice(const FlowPoints& points, const OrificeFitOptions& options);
 
 }  // namespace valvemap

@@ -55,7 +55,8 @@ Expected<void> MainsRemovalOptions::Validate() const {
 Expected<MainsEstimate> RemoveMains(std::span<double> signal, double ts_s,
                                     const std::vector<std::vector<double>>& nuisance,
                                     const MainsRemovalOptions& options) {
-  VALVEMAP_CHECK(ts_s > 0.0 && options.Validate().has_value());
+  if (Expected<void> valid = options.Validate(); !valid) return std::unexpected(valid.error());
+  VALVEMAP_CHECK(ts_s > 0.0);
   for (const auto& column : nuisance) VALVEMAP_CHECK(column.size() == signal.size());
   std::vector<double> candidates;
   if (options.frequency_Hz) {

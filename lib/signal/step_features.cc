@@ -36,7 +36,8 @@ Expected<void> StepFeatureOptions::Validate() const {
 
 Expected<StepFeatures> ExtractStepFeatures(std::span<const double> u, std::span<const double> y, double ts_s,
                                            const std::string& source, const StepFeatureOptions& options) {
-  VALVEMAP_CHECK(u.size() == y.size() && ts_s > 0.0 && options.Validate().has_value());
+  if (Expected<void> valid = options.Validate(); !valid) return std::unexpected(valid.error());
+  VALVEMAP_CHECK(u.size() == y.size() && ts_s > 0.0);
   if (u.size() < 10) return BadInput(source + ": record too short for a step response (" + std::to_string(u.size()) + " samples)");
   // The step: the split that best separates the input into two means (the single change-point
   // estimator, weight sqrt(i (n - i)) / n), robust to noise on a measured input, unlike the

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "base/error.h"
+#include "base/number_text.h"
 #include "signal/centred_slope.h"
 #include "signal/position_noise.h"
 #include "signal/velocity_window.h"
@@ -48,11 +49,18 @@ double CurvatureQuantile(const std::vector<double>& velocity, double period_s, i
 
 }  // namespace
 
+Expected<void> VelocityOptions::Validate() const {
+  if (window_s && !(std::isfinite(*window_s) && *window_s > 0.0)) {
+    return UsageError("velocity window: expected a positive length in s, got " + SixDigits(*window_s));
+  }
+  return {};
+}
+
 std::expected<VelocityEstimate, VelocityError> EstimateVelocity(std::span<const double> time_s,
                                                                 std::span<const double> position_m,
                                                                 const VelocityOptions& options) {
   VALVEMAP_CHECK(time_s.size() == position_m.size());
-  VALVEMAP_CHECK(!options.window_s || *options.window_s > 0.0);
+  if (Expected<void> valid = options.Validate(); !valid) return Fail(VelocityError::Kind::kBadOptions, 0, valid.error().message);
   const std::size_t n = time_s.size();
   for (std::size_t k = 1; k < n; ++k) {
     if (!(time_s[k] > time_s[k - 1])) {

@@ -21,10 +21,15 @@
 #include <string>
 #include <vector>
 
+#include "base/error.h"
+
 namespace valvemap {
 
 struct VelocityOptions {
   std::optional<double> window_s;  // a fixed window length [s] (N dt), else chosen from the data
+
+  // kUsage error naming the bad field.
+  Expected<void> Validate() const;
 };
 
 struct VelocityEstimate {
@@ -44,7 +49,7 @@ struct VelocityEstimate {
 
 // Why a record has no velocity. `sample` is the offending sample (kTimeNotIncreasing) or 0.
 struct VelocityError {
-  enum class Kind { kTimeNotIncreasing, kNoMotion, kTooFewSamples };
+  enum class Kind { kTimeNotIncreasing, kNoMotion, kTooFewSamples, kBadOptions };
   Kind kind = Kind::kTooFewSamples;
   std::size_t sample = 0;
   std::string message;  // "expected ...": the caller adds where

@@ -13,6 +13,7 @@ valvemap_add_library(NAME stage
 valvemap_add_test(NAME stage_test
   SOURCES test/lti_simulation_test.cc test/thesis_figures_test.cc test/primary_fit_test.cc
           test/main_step_fit_test.cc test/process_fit_test.cc test/response_fit_identifiability_test.cc
+          test/response_fit_summary_test.cc
   DEPS valvemap::stage)
 
 # Monte Carlo calibration of the stage fits' standard errors (200 fits per case).

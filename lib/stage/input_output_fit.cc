@@ -43,7 +43,8 @@ Expected<void> InputOutputFitOptions::Validate() const {
 
 Expected<InputOutputFit> FitInputOutput(const std::vector<StageRecord>& records, const std::vector<StageRecord>& validation,
                                         const InputOutputFitOptions& options) {
-  VALVEMAP_CHECK(options.Validate().has_value() && !records.empty());
+  if (Expected<void> valid = options.Validate(); !valid) return std::unexpected(valid.error());
+  VALVEMAP_CHECK(!records.empty());
   const StageRecord& first = records.front();
   for (const std::vector<StageRecord>* group : {&records, &validation}) {
     for (const StageRecord& other : *group) {

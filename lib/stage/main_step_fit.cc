@@ -152,7 +152,9 @@ Expected<MainStepFit> FitMainStep(const std::vector<StageRecord>& runs, const Ma
   if (fit_k_t) {
     for (std::size_t r = 0; r < result.records.size(); ++r) fit_options.run_parameters.push_back({0, 1, 2, run_factor[r]});
   }
-  result.fit = FitResponse(result.records, parameters, model, fit_options);
+  Expected<ResponseFit> fitted = FitResponse(result.records, parameters, model, fit_options);
+  if (!fitted) return std::unexpected(fitted.error());
+  result.fit = std::move(*fitted);
   for (const FitParameter& p : parameters) result.parameter_names.push_back(p.name);
 
   const std::vector<double>& p = result.fit.parameters;

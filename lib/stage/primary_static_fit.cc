@@ -75,7 +75,7 @@ Expected<void> PrimaryStaticOptions::Validate() const {
 Expected<PrimaryStaticFit> FitPrimaryStatic(const std::vector<StageRecord>& staircases,
                                             const std::vector<StageRecord>& ramps,
                                             const PrimaryStaticOptions& options) {
-  VALVEMAP_CHECK(options.Validate().has_value());
+  if (Expected<void> valid = options.Validate(); !valid) return std::unexpected(valid.error());
   PrimaryStaticFit fit;
   std::vector<double> supplies, gains;
   for (const StageRecord& record : staircases) {

@@ -68,7 +68,15 @@ Expected<std::vector<ValidationRun>> ValidatePrimaryStep(const PrimaryStageModel
   return validation;
 }
 
+Expected<void> PrimaryStepOptions::Validate() const {
+  if (remove_mains) {
+    if (Expected<void> valid = mains.Validate(); !valid) return valid;
+  }
+  return features.Validate();
+}
+
 Expected<PrimaryStepFit> FitPrimaryStep(const std::vector<StageRecord>& runs, const PrimaryStepOptions& options) {
+  if (Expected<void> valid = options.Validate(); !valid) return std::unexpected(valid.error());
   VALVEMAP_CHECK(!runs.empty());
   PrimaryStepFit result;
   std::vector<double> gains, t63s;
@@ -146,7 +154,9 @@ Expected<PrimaryStepFit> FitPrimaryStep(const std::vector<StageRecord>& runs, co
       fit_options.run_parameters.push_back(indices);
     }
   }
-  result.fit = FitResponse(result.records, parameters, model, fit_options);
+  Expected<ResponseFit> fitted = FitResponse(result.records, parameters, model, fit_options);
+  if (!fitted) return std::unexpected(fitted.error());
+  result.fit = std::move(*fitted);
   for (const FitParameter& p : parameters) result.parameter_names.push_back(p.name);
 
   const std::vector<double>& p = result.fit.parameters;

@@ -30,6 +30,9 @@ struct PrimaryStepOptions {
   // pressure and the gain is not free).
   std::optional<PrimaryStageModel> gain_law;
   StepFeatureOptions features;
+
+  // kUsage error naming the bad field (of mains or features).
+  Expected<void> Validate() const;
 };
 
 struct PrimaryStepFit {

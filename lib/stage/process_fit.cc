@@ -111,8 +111,14 @@ std::vector<GridCandidate> UnderdampedCandidates(const ResponseRecord& first, do
 
 std::string OffsetName(std::size_t run) { return run == 0 ? "offset" : "offset_" + std::to_string(run + 1); }
 
+Expected<void> ProcessFitOptions::Validate() const {
+  if (max_iterations < 1) return UsageError("max_iterations must be positive");
+  return {};
+}
+
 Expected<ProcessFit> FitProcessModel(const std::vector<ResponseRecord>& records, const ProcessModelSpec& spec,
                                      const ProcessFitOptions& options) {
+  if (Expected<void> valid = options.Validate(); !valid) return std::unexpected(valid.error());
   VALVEMAP_CHECK(!records.empty());
   double ts_low = std::numeric_limits<double>::infinity(), longest = 0.0, shortest = ts_low;
   for (const ResponseRecord& record : records) {
@@ -181,7 +187,9 @@ Expected<ProcessFit> FitProcessModel(const std::vector<ResponseRecord>& records,
     parameters.push_back({OffsetName(run), start.offsets[run], -inf, inf, !options.offset});
   }
   ProcessFit result;
-  result.fit = FitResponse(records, parameters, model, fit_options);
+  Expected<ResponseFit> fitted = FitResponse(records, parameters, model, fit_options);
+  if (!fitted) return std::unexpected(fitted.error());
+  result.fit = std::move(*fitted);
   result.offsets.assign(result.fit.parameters.begin() + static_cast<std::ptrdiff_t>(dynamics), result.fit.parameters.end());
   result.model = {spec, {result.fit.parameters.begin(), result.fit.parameters.begin() + static_cast<std::ptrdiff_t>(dynamics + 1)}};
   return result;

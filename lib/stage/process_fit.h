@@ -22,6 +22,8 @@ struct ProcessFitOptions {
   bool offset = true;  // fit the output offset y0 (otherwise fixed at 0)
   int max_iterations = 200;
   bool initial_state = false;  // estimate each record's initial state (ResponseFitOptions)
+  // kUsage error naming the bad field.
+  Expected<void> Validate() const;
 };
 
 struct ProcessFit {
@@ -36,7 +38,7 @@ struct ProcessFit {
 std::string OffsetName(std::size_t run);
 
 // kBadInput when a record is shorter than 10 samples, or its input or output is flat; the
-// message names the record. Precondition: records not empty.
+// message names the record; kUsage for invalid options. Precondition: records not empty.
 Expected<ProcessFit> FitProcessModel(const std::vector<ResponseRecord>& records, const ProcessModelSpec& spec,
                                      const ProcessFitOptions& options = {});
 

@@ -7,6 +7,7 @@
 #include <nlopt.hpp>
 
 #include "base/error.h"
+#include "signal/ceres_summary.h"
 #include "stage/lti_simulation.h"
 
 namespace valvemap {
@@ -189,10 +190,12 @@ std::vector<double> SimulatedHalfWidth95(const std::function<std::vector<double>
   return half_width;
 }
 
-ResponseFit FitResponse(const std::vector<ResponseRecord>& records, const std::vector<FitParameter>& parameters,
-                        const ResponseModel& model, const ResponseFitOptions& options) {
+Expected<ResponseFit> FitResponse(const std::vector<ResponseRecord>& records, const std::vector<FitParameter>& parameters,
+                                  const ResponseModel& model, const ResponseFitOptions& options) {
   VALVEMAP_CHECK(!records.empty() && !parameters.empty());
-  VALVEMAP_CHECK(options.Validate(parameters.size(), records.size()).has_value());
+  if (Expected<void> valid = options.Validate(parameters.size(), records.size()); !valid) {
+    return std::unexpected(valid.error());
+  }
   for (const ResponseRecord& record : records) {
     VALVEMAP_CHECK(record.u.size() == record.y.size() && record.u.size() >= 2 && record.ts_s > 0.0);
   }
@@ -242,8 +245,8 @@ ResponseFit FitResponse(const std::vector<ResponseRecord>& records, const std::v
 
   ResponseFit fit;
   fit.parameters = Clamped(values, parameters);
-  fit.converged = summary.IsSolutionUsable() && summary.termination_type == ceres::CONVERGENCE;
-  fit.report = summary.BriefReport();
+  fit.summary = SummaryFromCeres(summary);
+  fit.solver_report = summary.BriefReport();
   for (std::size_t i = 0; i < parameters.size(); ++i) {
     const FitParameter& p = parameters[i];
     // Ceres projects onto an active bound exactly; the margin covers NLopt's stops beside it.

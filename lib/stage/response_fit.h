@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "base/error.h"
+#include "base/summary.h"
 #include "signal/identifiability.h"
 #include "signal/parameter_covariance.h"
 #include "stage/fit_quality.h"
@@ -89,13 +90,17 @@ struct ResponseFit {
   // of y_sim (unit of y), t_{0.975}(dof) sqrt(j Cov j^T) with j the sample's row of the Jacobian
   // at the optimum (the delta method, as MATLAB's showConfidence draws it).
   std::vector<std::vector<double>> simulated_half_width_95;
-  bool converged = false;
-  std::string report;  // Ceres' one-line brief report
+  // Ceres' outcome (signal/ceres_summary.h): converged, not_converged (max_iterations) or
+  // failed, with Ceres' message, iterations and costs (half the sum of squared output errors,
+  // unit of y squared). Identifiability is reported above, not here.
+  Summary summary;
+  std::string solver_report;  // Ceres' own one-line brief report, as documents write it
 };
 
-// Fits `parameters` to `records`. Preconditions (programmer errors): non-empty records with
-// u.size() == y.size() >= 2, ts_s > 0, initial values inside bounds.
-ResponseFit FitResponse(const std::vector<ResponseRecord>& records,
+// Fits `parameters` to `records`; the kUsage error of options.Validate for invalid options.
+// Preconditions (programmer errors): non-empty records with u.size() == y.size() >= 2, ts_s > 0,
+// initial values inside bounds. A fit that does not converge is a summary, not an error.
+Expected<ResponseFit> FitResponse(const std::vector<ResponseRecord>& records,
                         const std::vector<FitParameter>& parameters, const ResponseModel& model,
                         const ResponseFitOptions& options = {});
 

@@ -159,8 +159,8 @@ nlohmann::ordered_json PrimaryStepBody(const PrimaryStepFit& fit) {
   AddValidity(fit.model, body);
   nlohmann::ordered_json quality = QualityJson(fit.fit.overall, "rms_Pa");
   quality["method"] = kFitMethod;
-  quality["converged"] = fit.fit.converged;
-  quality["solver"] = fit.fit.report;
+  quality["converged"] = fit.fit.summary.IsSolutionUsable();
+  quality["solver"] = fit.fit.solver_report;
   quality["runs"] = nlohmann::ordered_json::array();
   for (std::size_t r = 0; r < fit.records.size(); ++r) {
     nlohmann::ordered_json run{{"file", fit.records[r].name}, {"supply_Pa", fit.supply_Pa[r]},
@@ -207,8 +207,8 @@ nlohmann::ordered_json MainStageBody(const MainStepFit& fit, const MainStepOptio
   body["rms_m"] = fit.fit.overall.rms;
   body["fit"] = QualityJson(fit.fit.overall, "rms_m");
   body["fit"]["method"] = kFitMethod;
-  body["fit"]["converged"] = fit.fit.converged;
-  body["fit"]["solver"] = fit.fit.report;
+  body["fit"]["converged"] = fit.fit.summary.IsSolutionUsable();
+  body["fit"]["solver"] = fit.fit.solver_report;
   if (model.temperature_factor) {
     const TemperatureFactor& f = *model.temperature_factor;
     body["temperature_factor"] = {{"c2_per_degC2", f.c2_per_degC2}, {"c1_per_degC", f.c1_per_degC}, {"c0", f.c0},
@@ -280,7 +280,7 @@ nlohmann::ordered_json InputOutputBody(const InputOutputFit& fit, const InputOut
     body["denominator"] = g.denominator;
     body["delay_s"] = model.delay_s();
     body["poles_rad_s"] = PolesJson(g.Poles());
-    body["converged"] = fit.process->fit.converged;
+    body["converged"] = fit.process->fit.summary.IsSolutionUsable();
   } else {
     body["a"] = fit.arx->a;
     body["b"] = fit.arx->b;

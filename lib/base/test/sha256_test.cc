@@ -22,7 +22,7 @@ TEST(Sha256, OfBundledDataFileMatchesItsSourceRecord) {
 TEST(Sha256, MissingFileIsBadInput) {
   const Expected<std::string> hash = Sha256HexOfFile("/nonexistent/file.csv");
   ASSERT_FALSE(hash.has_value());
-  EXPECT_EQ(hash.error().exit_code(), ExitCode::kBadInput);
+  EXPECT_EQ(hash.error().kind, Error::Kind::kBadInput);
   EXPECT_EQ(hash.error().message, "cannot open /nonexistent/file.csv: No such file or directory");
 }
 

@@ -4,9 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
+#include "base/number_text.h"
 #include "design/controller_document.h"
 #include "design/step_response.h"
 #include "design/thesis_controller.h"
@@ -144,6 +146,40 @@ TEST(ControllerDesignTest, CornersAndSpoolLoop) {
   for (const CornerAnalysis& corner : integral->corners) {
     EXPECT_TRUE(IsNearRelative(corner.steady_state_ratio, 1.0, 1e-12, corner.name + " steady state"));
   }
+}
+
+// The outcome as the shared summary: the thesis design is complete; a reference-loop gain past
+// the Routh limit of the cubic a3 s^3 + a2 s^2 + a1 s + (a0 + P K) (stable only while
+// a2 a1 > a3 (a0 + P K): P < (a2 a1 / a3 - a0) / K ~ 5.08e7 V/m for the thesis's corners and
+// K = 6000) is a numerically impossible design, returned for inspection, not an error.
+TEST(ControllerDesignTest, SummarySaysWhetherTheDesignCanBeRight) {
+  const Expected<ControllerDesign> thesis = DesignController(ThesisCorners(), ThesisOptions());
+  ASSERT_TRUE(thesis.has_value()) << thesis.error().message;
+  EXPECT_TRUE(thesis->summary.IsSolutionUsable());
+  EXPECT_EQ(thesis->summary.BriefReport(), "converged");
+
+  const double* d = thesis::kCornerDenominator;
+  const double routh_limit_V_per_m = (d[1] * d[2] / d[0] - d[3]) / thesis::kReferencePlantGain;
+  ControllerDesignOptions options = ThesisOptions();
+  options.loop_gain_V_per_m = 0.99 * routh_limit_V_per_m;
+  const Expected<ControllerDesign> stable = DesignController(ThesisCorners(), options);
+  ASSERT_TRUE(stable.has_value()) << stable.error().message;
+  EXPECT_TRUE(stable->summary.IsSolutionUsable()) << stable->summary.BriefReport();
+  EXPECT_TRUE(std::all_of(stable->reference_loop_poles.begin(), stable->reference_loop_poles.end(),
+                          [](const auto& p) { return p.real() < 0.0; }));
+
+  options.loop_gain_V_per_m = 2.0 * routh_limit_V_per_m;  // 1.01562e+08 V/m
+  const Expected<ControllerDesign> unstable = DesignController(ThesisCorners(), options);
+  ASSERT_TRUE(unstable.has_value()) << unstable.error().message;
+  EXPECT_EQ(unstable->summary.termination, Termination::kNumericallyImpossible);
+  EXPECT_FALSE(unstable->summary.IsSolutionUsable());
+  EXPECT_EQ(unstable->summary.BriefReport(),
+            "numerically impossible: the reference loop with P = " + SixDigits(2.0 * routh_limit_V_per_m) +
+                " V/m is unstable");
+  // The design as far as it got: the loop's poles, a complex pair in the right half plane.
+  ASSERT_EQ(unstable->reference_loop_poles.size(), 3u);
+  EXPECT_GT(unstable->reference_loop_poles.front().real(), 0.0);
+  EXPECT_TRUE(unstable->corners.empty());
 }
 
 TEST(ControllerDesignTest, BadOptions) {

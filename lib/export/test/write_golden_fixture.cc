@@ -67,6 +67,7 @@ int main(int argc, char** argv) {
   options.integrator = true;  // exercises the integral path of the runtime
   const Expected<ControllerDesign> design = DesignController(corners, options);
   if (!design) return Fail(design.error().message);
+  if (!design->summary.IsSolutionUsable()) return Fail(design->summary.message);
   nlohmann::ordered_json controller;
   controller["schema"] = SchemaName(kControllerKind, kControllerVersion);
   const nlohmann::ordered_json body = ControllerBody(*design);

@@ -87,7 +87,7 @@ TEST(ArmFit, RecordingCoversTheRangeOfMotion) {
 TEST(ArmFit, PredictsTheActuatorVelocityWithinOnePercentOverTheRange) {
   const ArmGeometry g = sim::DefaultRig().arm.geometry;
   const ArmFit& fit = DefaultRigFit();
-  ASSERT_TRUE(fit.converged) << fit.report;
+  ASSERT_TRUE(fit.summary.IsSolutionUsable()) << fit.summary.BriefReport();
   const auto& p = fit.parameters;
   for (double theta = g.theta_min_rad; theta <= g.theta_max_rad; theta += 0.25 * kDeg) {
     constexpr double kRate_rad_per_s = 0.2;
@@ -114,7 +114,7 @@ TEST(ArmFit, OverTheRangeTheLengthsArePoorlyDeterminedAndNamed) {
 
 TEST(ArmFit, DenserSamplingDeterminesEveryParameterWithinOnePercent) {
   const ArmFit& fit = DenseFit();
-  ASSERT_TRUE(fit.converged) << fit.report;
+  ASSERT_TRUE(fit.summary.IsSolutionUsable()) << fit.summary.BriefReport();
   EXPECT_EQ(fit.Undetermined(), "");
   ExpectDeterminedWithinTolerance(fit);
 }

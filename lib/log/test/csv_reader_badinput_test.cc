@@ -18,13 +18,13 @@ Error ParseError(std::string_view text, const ReadOptions& options = {}) {
 
 void ExpectBadInput(std::string_view text, const std::string& message, const ReadOptions& options = {}) {
   const Error error = ParseError(text, options);
-  EXPECT_EQ(error.exit_code(), ExitCode::kBadInput) << message;
+  EXPECT_EQ(error.kind, Error::Kind::kBadInput) << message;
   EXPECT_EQ(error.message, message);
 }
 
 void ExpectUsage(std::string_view text, const std::string& message, const ReadOptions& options) {
   const Error error = ParseError(text, options);
-  EXPECT_EQ(error.exit_code(), ExitCode::kUsage) << message;
+  EXPECT_EQ(error.kind, Error::Kind::kUsage) << message;
   EXPECT_EQ(error.message, message);
 }
 
@@ -140,7 +140,7 @@ TEST(CsvReaderBadInput, UnitOverrideUnknownOrOfTheWrongQuantity) {
   ReadOptions unknown;
   unknown.unit_overrides[Role::kFlow] = "furlong";
   const Error error = ParseError("q\n1\n", unknown);
-  EXPECT_EQ(error.exit_code(), ExitCode::kUsage);
+  EXPECT_EQ(error.kind, Error::Kind::kUsage);
   EXPECT_TRUE(error.message.starts_with("--unit q=furlong: unknown unit \"furlong\" (known: s,"))
       << error.message;
 
@@ -153,7 +153,7 @@ TEST(CsvReaderBadInput, UnreadableFile) {
   std::vector<std::string> warnings;
   const Expected<Recording> r = ReadRecording("/nonexistent/run.csv", {}, &warnings);
   ASSERT_FALSE(r.has_value());
-  EXPECT_EQ(r.error().exit_code(), ExitCode::kBadInput);
+  EXPECT_EQ(r.error().kind, Error::Kind::kBadInput);
   EXPECT_EQ(r.error().message, "cannot open /nonexistent/run.csv: No such file or directory");
 }
 
@@ -161,7 +161,7 @@ TEST(ParseRoleAssignmentsBadArg, MalformedUnknownOrRepeatedRole) {
   const auto expect_usage = [](const std::vector<std::string>& items, const std::string& message) {
     const auto parsed = ParseRoleAssignments(items);
     ASSERT_FALSE(parsed.has_value());
-    EXPECT_EQ(parsed.error().exit_code(), ExitCode::kUsage);
+    EXPECT_EQ(parsed.error().kind, Error::Kind::kUsage);
     EXPECT_EQ(parsed.error().message, message);
   };
   expect_usage({"x"}, "expected ROLE=VALUE, got \"x\"");

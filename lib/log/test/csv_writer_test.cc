@@ -55,7 +55,7 @@ TEST(WriteRecording, UnwritableFolderIsAnError) {
   const Expected<void> written =
       WriteRecording("/nonexistent/folder/out.csv", {}, {{"t", "s", {0.0}, 9}});
   ASSERT_FALSE(written.has_value());
-  EXPECT_EQ(written.error().exit_code(), ExitCode::kBadInput);
+  EXPECT_EQ(written.error().kind, Error::Kind::kBadInput);
 }
 
 }  // namespace

@@ -64,7 +64,7 @@ TEST(IsolatedReader, TheReadersOwnErrorPassesThrough) {
       [](std::vector<std::string>*) -> Expected<SignalTable> { return UsageError("bad --unit"); }, 1000,
       "file: cannot be read as HDF5", &warnings);
   ASSERT_FALSE(table.has_value());
-  EXPECT_EQ(table.error().exit_code(), ExitCode::kUsage);
+  EXPECT_EQ(table.error().kind, Error::Kind::kUsage);
   EXPECT_EQ(table.error().message, "bad --unit");
 }
 
@@ -77,7 +77,7 @@ TEST(IsolatedReader, AChildThatDiesIsBadInput) {
       },
       1000, "file: cannot be read as MAT v7.3", &warnings);
   ASSERT_FALSE(table.has_value());
-  EXPECT_EQ(table.error().exit_code(), ExitCode::kBadInput);
+  EXPECT_EQ(table.error().kind, Error::Kind::kBadInput);
   EXPECT_EQ(table.error().message,
             "file: cannot be read as MAT v7.3: the HDF5 library failed on it (killed by signal 9, Killed)");
 }
@@ -124,7 +124,7 @@ TEST(IsolatedReader, FuzzFindingsInsideLibhdf5AreBadInput) {
   const std::string overflow = (data / "fuzz-mat73-hdf5-heap-overflow.mat").string();
   Expected<Recording> read = ReadRecordingFile(overflow, {}, &warnings);
   ASSERT_FALSE(read.has_value());
-  EXPECT_EQ(read.error().exit_code(), ExitCode::kBadInput);
+  EXPECT_EQ(read.error().kind, Error::Kind::kBadInput);
   if (kSanitized) {
     EXPECT_EQ(read.error().message,
               overflow + ": cannot be read as MAT v7.3: the HDF5 library failed on it (exit status 1)");

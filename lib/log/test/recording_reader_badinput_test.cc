@@ -37,7 +37,7 @@ std::string ErrorOf(const fs::path& path, const ReadOptions& options = {}) {
   Expected<Recording> recording = ReadRecordingFile(path.string(), options, &warnings);
   EXPECT_FALSE(recording.has_value()) << path;
   if (recording) return "";
-  EXPECT_EQ(recording.error().exit_code(), ExitCode::kBadInput);
+  EXPECT_EQ(recording.error().kind, Error::Kind::kBadInput);
   return recording.error().message;
 }
 

@@ -96,7 +96,7 @@ TEST(ParseUnit, IgnoresSurroundingSpaces) {
 TEST(ParseUnit, UnknownUnitIsBadInputNamingIt) {
   const Expected<Unit> unit = ParseUnit("furlong");
   ASSERT_FALSE(unit.has_value());
-  EXPECT_EQ(unit.error().exit_code(), ExitCode::kBadInput);
+  EXPECT_EQ(unit.error().kind, Error::Kind::kBadInput);
   EXPECT_EQ(unit.error().message,
             "unknown unit \"furlong\" (known: s, ms, m, mm, um, µm, in, Pa, kPa, MPa, bar, psi, "
             "m^3/s, m3/s, L/min, l/min, lpm, gpm, V, mV, A, mA, degC, °C, C, K, degF, °F, rad, "

@@ -30,7 +30,7 @@ std::string Moving(const std::string& metadata) {
 
 TEST(DisplacementFlowBadInput, MissingAreaNamesBothWaysToGiveIt) {
   const Error error = UseFlowError(Moving(""));
-  EXPECT_EQ(error.exit_code(), ExitCode::kBadInput);
+  EXPECT_EQ(error.kind, Error::Kind::kBadInput);
   EXPECT_EQ(error.message,
             "run.csv: no piston area for the flow from displacement: give --piston-area-m2 A or "
             "the metadata line '# piston_area_m2: A' (or '# piston area: A UNIT', any area unit)");
@@ -40,7 +40,7 @@ TEST(DisplacementFlowBadInput, PortBWithoutARodArea) {
   DisplacementFlowOptions options;
   options.port_side = CylinderSide::kRod;  // a B-port edge (fit --edge PB or BT)
   const Error error = UseFlowError(Moving("# piston_area_m2: 0.001\n"), options);
-  EXPECT_EQ(error.exit_code(), ExitCode::kBadInput);
+  EXPECT_EQ(error.kind, Error::Kind::kBadInput);
   EXPECT_EQ(error.message,
             "run.csv: no rod-side area for the flow at port B from displacement: give "
             "--rod-area-m2 A or the metadata line '# rod_area_m2: A' (or '# rod area: A UNIT', "
@@ -49,7 +49,7 @@ TEST(DisplacementFlowBadInput, PortBWithoutARodArea) {
 
 TEST(DisplacementFlowBadInput, AreaInAUnitThatIsNoArea) {
   const Error error = UseFlowError(Moving("# piston area: 1.77 psi\n"));
-  EXPECT_EQ(error.exit_code(), ExitCode::kBadInput);
+  EXPECT_EQ(error.kind, Error::Kind::kBadInput);
   EXPECT_EQ(error.message,
             "run.csv: metadata 'piston area': expected an area > 0 with an area unit (m^2, cm^2, "
             "mm^2, in^2), got '1.77 psi'");
@@ -70,7 +70,7 @@ TEST(DisplacementFlowBadInput, NonMonotonicTimeAtItsRow) {
   std::vector<std::string> warnings;
   auto flows = UseDisplacementFlow(&runs, {}, &warnings);
   ASSERT_FALSE(flows.has_value());
-  EXPECT_EQ(flows.error().exit_code(), ExitCode::kBadInput);
+  EXPECT_EQ(flows.error().kind, Error::Kind::kBadInput);
   EXPECT_EQ(flows.error().message,
             "run.csv: data row 4: expected increasing time, got t = 0.015 s after t = 0.02 s");
 }
@@ -79,7 +79,7 @@ TEST(DisplacementFlowBadInput, FlatPosition) {
   std::string text = "# piston_area_m2: 0.00114\nt [s],x [mm],dp [MPa],cyl [mm]\n";
   for (int k = 0; k < 20; ++k) text += std::to_string(0.01 * k) + ",1,3,12.5\n";
   const Error error = UseFlowError(text);
-  EXPECT_EQ(error.exit_code(), ExitCode::kBadInput);
+  EXPECT_EQ(error.kind, Error::Kind::kBadInput);
   EXPECT_EQ(error.message,
             "run.csv: column 'cyl [mm]': expected the position to move, it spans 0 mm, within 10 x "
             "its noise 0 mm");
@@ -89,7 +89,7 @@ TEST(DisplacementFlowBadInput, TooFewSamplesForTheWindow) {
   DisplacementFlowOptions options;
   options.velocity_window_s = 0.5;
   const Error error = UseFlowError(Moving("# piston_area_m2: 0.00114\n"), options);
-  EXPECT_EQ(error.exit_code(), ExitCode::kBadInput);
+  EXPECT_EQ(error.kind, Error::Kind::kBadInput);
   EXPECT_EQ(error.message,
             "run.csv: column 'cyl [mm]': expected at least 51 samples for a 0.5 s velocity "
             "window, got 10");
@@ -106,7 +106,7 @@ TEST(DisplacementFlowBadInput, NegativeAreaOption) {
   DisplacementFlowOptions options;
   options.areas.piston_area_m2 = -1.0;
   const Error error = UseFlowError(Moving(""), options);
-  EXPECT_EQ(error.exit_code(), ExitCode::kUsage);
+  EXPECT_EQ(error.kind, Error::Kind::kUsage);
   EXPECT_EQ(error.message, "--piston-area-m2: expected an area > 0 m^2, got -1");
 }
 

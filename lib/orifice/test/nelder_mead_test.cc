@@ -37,25 +37,48 @@ TEST(NelderMeadTest, ReproducesTheThesisToyProblem) {
   NelderMeadOptions options;
   options.initial_step = {thesis::kSimplexMutation * start[0], thesis::kSimplexMutation * start[1]};
   options.xtol_abs = 1e-12;
-  const NelderMeadResult result = MinimizeNelderMead(loss, start, options);
-  EXPECT_TRUE(result.converged) << result.termination;
+  const Expected<NelderMeadResult> result = MinimizeNelderMead(loss, start, options);
+  ASSERT_TRUE(result.has_value());
+  EXPECT_TRUE(result->summary.IsSolutionUsable()) << result->summary.BriefReport();
   // The thesis reports the optimum "exact within double precision" after ~60 iterations; the
   // stopping rule here (xtol 1e-12) leaves C2 within 1e-9 relative.
   constexpr double kToyTolerance = 1e-9;
-  EXPECT_TRUE(IsNearRelative(result.x[0], thesis::kToyOptimum[0], kToyTolerance, "C1"));
-  EXPECT_TRUE(IsNearRelative(result.x[1], thesis::kToyOptimum[1], kToyTolerance, "C2"));
+  EXPECT_TRUE(IsNearRelative(result->x[0], thesis::kToyOptimum[0], kToyTolerance, "C1"));
+  EXPECT_TRUE(IsNearRelative(result->x[1], thesis::kToyOptimum[1], kToyTolerance, "C2"));
 }
 
 TEST(NelderMeadTest, StopsAtTheEvaluationLimitAndSaysSo) {
   NelderMeadOptions options;
   options.initial_step = {1.0};
   options.max_evaluations = 5;
-  const auto result =
+  const Expected<NelderMeadResult> result =
       MinimizeNelderMead([](const std::vector<double>& c) { return (c[0] - 3.0) * (c[0] - 3.0); },
                          {0.0}, options);
-  EXPECT_FALSE(result.converged);
-  EXPECT_EQ(result.termination, "MAXEVAL_REACHED");
-  EXPECT_EQ(result.evaluations, 5);
+  EXPECT_EQ(result->summary.termination, Termination::kNoConvergence);
+  EXPECT_EQ(result->summary.message, "MAXEVAL_REACHED");
+  EXPECT_EQ(result->summary.iterations, 5);
+}
+
+// The brief report at an evaluation limit of 1: the start only, (0 - 3)^2 = 9 at both ends.
+TEST(NelderMeadTest, BriefReportAtAnEvaluationLimitOfOne) {
+  NelderMeadOptions options;
+  options.initial_step = {1.0};
+  options.max_evaluations = 1;
+  const Expected<NelderMeadResult> result =
+      MinimizeNelderMead([](const std::vector<double>& c) { return (c[0] - 3.0) * (c[0] - 3.0); },
+                         {0.0}, options);
+  ASSERT_TRUE(result.has_value());
+  EXPECT_EQ(result->summary.BriefReport(),
+            "not converged after 1 iteration, cost 9.0e+00 -> 9.0e+00: MAXEVAL_REACHED");
+}
+
+TEST(NelderMeadTest, InvalidOptionsAreAnErrorNotAnAbort) {
+  NelderMeadOptions options;  // no initial step for the one coordinate
+  const Expected<NelderMeadResult> result =
+      MinimizeNelderMead([](const std::vector<double>& c) { return c[0] * c[0]; }, {0.0}, options);
+  ASSERT_FALSE(result.has_value());
+  EXPECT_EQ(result.error().kind, Error::Kind::kUsage);
+  EXPECT_EQ(result.error().message, "initial_step: expected one step per coordinate");
 }
 
 }  // namespace

@@ -21,7 +21,7 @@ class OrificeBootstrapTest : public ::testing::Test {
     points_ = testing::MakeSyntheticSamples(truth_, 2 * truth_.x_m.size() * truth_.dp_Pa.size());
     Expected<OrificeFit> fit = FitModifiedOrifice(points_, options_);
     ASSERT_TRUE(fit.has_value()) << fit.error().message;
-    ASSERT_EQ(fit->status, FitStatus::kConverged) << fit->message;
+    ASSERT_EQ(fit->summary.termination, Termination::kConverged) << fit->summary.message;
     fit_ = *fit;
   }
 
@@ -52,7 +52,7 @@ TEST(OrificeBootstrapCoverageTest, AgreesWithTheLinearErrorsAndCoversTheTruth) {
     truth.seed = 2033 + static_cast<std::uint64_t>(k);
     const FlowPoints points = testing::MakeSyntheticSamples(truth, 2 * truth.x_m.size() * truth.dp_Pa.size());
     const Expected<OrificeFit> fit = FitModifiedOrifice(points, OrificeFitOptions{});
-    ASSERT_TRUE(fit.has_value() && fit->status == FitStatus::kConverged);
+    ASSERT_TRUE(fit.has_value() && fit->summary.IsSolutionUsable());
     const Expected<OrificeBootstrap> bootstrap =
         BootstrapModifiedOrifice(points, OrificeFitOptions{}, *fit, {kCoverageReplicates, 1});
     ASSERT_TRUE(bootstrap.has_value() && bootstrap->valid);
@@ -84,7 +84,7 @@ TEST_F(OrificeBootstrapTest, AHeldCoefficientStaysAtItsValue) {
   OrificeFitOptions held = options_;
   held.fixed[2] = truth_.truth[2];
   Expected<OrificeFit> fit = FitModifiedOrifice(points_, held);
-  ASSERT_TRUE(fit.has_value() && fit->status == FitStatus::kConverged);
+  ASSERT_TRUE(fit.has_value() && fit->summary.IsSolutionUsable());
   Expected<OrificeBootstrap> run = BootstrapModifiedOrifice(points_, held, *fit, {20, 1});
   ASSERT_TRUE(run.has_value()) << run.error().message;
   EXPECT_EQ(run->standard_error[2], 0.0);

@@ -44,7 +44,7 @@ TEST(OrificeFitResolutionTest, DegenerateBestOptimumOfASpoolLawGivesAReducedMode
   ASSERT_EQ(points.size(), 104u);
   const auto fit = FitModifiedOrifice(points, OrificeFitOptions{});
   ASSERT_TRUE(fit.has_value()) << fit.error().message;
-  EXPECT_EQ(fit->status, FitStatus::kConverged) << fit->message;
+  EXPECT_EQ(fit->summary.termination, Termination::kConverged) << fit->summary.message;
   EXPECT_EQ(fit->resolution.kind, ResolutionKind::kReduced);
   EXPECT_EQ(fit->resolution.reason,
             "the data do not determine every coefficient: singular value ratio 1.48e-08 < 1e-07 "
@@ -80,7 +80,7 @@ TEST(OrificeFitResolutionTest, TheReductionFollowsTheWeakDirection) {
   for (double& x : bench.grid.x_m) x -= 0.05e-3;  // 0.25..2.65 mm
   const auto fit = FitModifiedOrifice(SteadyWindowPoints(bench.Recording()), OrificeFitOptions{});
   ASSERT_TRUE(fit.has_value());
-  EXPECT_EQ(fit->status, FitStatus::kConverged) << fit->message;
+  EXPECT_EQ(fit->summary.termination, Termination::kConverged) << fit->summary.message;
   EXPECT_EQ(fit->resolution.kind, ResolutionKind::kReduced);
   EXPECT_NE(fit->resolution.reason.find("along +1.00 C5 at the optimum of"), std::string::npos)
       << fit->resolution.reason;
@@ -102,7 +102,7 @@ TEST(OrificeFitResolutionTest, AnIdentifiableOtherStartIsUsedFirst) {
   for (double& x : bench.grid.x_m) x -= 0.05e-3;  // 0.25..2.65 mm
   const auto fit = FitModifiedOrifice(SteadyWindowPoints(bench.Recording()), OrificeFitOptions{});
   ASSERT_TRUE(fit.has_value());
-  EXPECT_EQ(fit->status, FitStatus::kConverged) << fit->message;
+  EXPECT_EQ(fit->summary.termination, Termination::kConverged) << fit->summary.message;
   EXPECT_EQ(fit->resolution.kind, ResolutionKind::kOtherStart);
   EXPECT_EQ(fit->resolution.start, "curve-fit route (eqs 3.5-3.7)");
   EXPECT_EQ(fit->starts[fit->best_start].name, fit->resolution.start);
@@ -119,7 +119,7 @@ TEST(OrificeFitResolutionTest, TheHuberLossIsTriedBeforeAReduction) {
   for (int i = 0; i < 8; ++i) bench.grid.dp_Pa.push_back(1e6 + 1e6 * i);  // 1..8 MPa
   const auto fit = FitModifiedOrifice(SteadyWindowPoints(bench.Recording()), OrificeFitOptions{});
   ASSERT_TRUE(fit.has_value());
-  EXPECT_EQ(fit->status, FitStatus::kConverged) << fit->message;
+  EXPECT_EQ(fit->summary.termination, Termination::kConverged) << fit->summary.message;
   EXPECT_EQ(fit->resolution.kind, ResolutionKind::kRobustLoss);
   EXPECT_EQ(fit->loss, RobustLoss::kHuber);
   EXPECT_GT(fit->loss_scale, 0.0);
@@ -135,10 +135,10 @@ TEST(OrificeFitResolutionTest, NoIdentifiableMapAtAllStaysUnidentifiable) {
   truth.spike_probability = 0.0;
   const auto fit = FitModifiedOrifice(testing::MakeSyntheticSamples(truth, 1400), OrificeFitOptions{});
   ASSERT_TRUE(fit.has_value());
-  EXPECT_EQ(fit->status, FitStatus::kUnidentifiable);
+  EXPECT_EQ(fit->summary.termination, Termination::kUnidentifiable);
   EXPECT_EQ(fit->resolution.kind, ResolutionKind::kNone);
   EXPECT_FALSE(fit->covariance.has_value());
-  EXPECT_EQ(fit->message,
+  EXPECT_EQ(fit->summary.message,
             "the data do not determine every coefficient: singular value ratio 3.42e-12 < 1e-07 "
             "along -0.71 C1 +0.71 C4; +1.00 C3 - unresolved: the other starts, the huber loss and "
             "every reduced model are degenerate too");
@@ -185,7 +185,7 @@ void ExpectHeldFitRecoversTheRest(const HeldCoefficients& held, std::size_t free
   options.fixed = held;
   const auto fit = FitModifiedOrifice(points, options);
   ASSERT_TRUE(fit.has_value()) << fit.error().message;
-  ASSERT_EQ(fit->status, FitStatus::kConverged) << fit->message;
+  ASSERT_EQ(fit->summary.termination, Termination::kConverged) << fit->summary.message;
   EXPECT_EQ(fit->resolution.kind, ResolutionKind::kNone);
   EXPECT_EQ(fit->identifiability.singular_values.size(), free);
   ASSERT_TRUE(fit->covariance.has_value());

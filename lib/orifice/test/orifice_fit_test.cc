@@ -49,7 +49,10 @@ TEST(OrificeFitTest, RecoversTheSixCoefficientLawFromEveryStart) {
   options.user_start = thesis::kCurveFitCoefficients;
   const auto fit = FitModifiedOrifice(points, options);
   ASSERT_TRUE(fit.has_value()) << fit.error().message;
-  EXPECT_EQ(fit->status, FitStatus::kConverged) << fit->message;
+  EXPECT_EQ(fit->summary.termination, Termination::kConverged) << fit->summary.message;
+  // Levenberg-Marquardt from the simplex's optimum: the cost (squared scaled residuals) moves
+  // below the report's two digits.
+  EXPECT_EQ(fit->summary.BriefReport(), "converged after 5 iterations, cost 4.4e+00 -> 4.4e+00");
   ASSERT_EQ(fit->starts.size(), 3u);
   for (const FitStart& start : fit->starts) {
     ASSERT_TRUE(start.available) << start.name << ": " << start.note;
@@ -80,7 +83,7 @@ TEST(OrificeFitTest, RecoversTheLawFromSteadyWindowsOfARecording) {
   EXPECT_EQ(source->windows, truth.x_m.size() * truth.dp_Pa.size());  // every hold found
   const auto fit = FitModifiedOrifice(points, OrificeFitOptions{});
   ASSERT_TRUE(fit.has_value());
-  EXPECT_EQ(fit->status, FitStatus::kConverged) << fit->message;
+  EXPECT_EQ(fit->summary.termination, Termination::kConverged) << fit->summary.message;
   EXPECT_TRUE(fit->spread_weights);
   for (const FitStart& start : fit->starts) {
     if (!start.available) continue;
@@ -207,8 +210,8 @@ TEST(OrificeFitTest, BinnedSimplexReachesTheExactOptimum) {
   const auto binned = FitModifiedOrifice(points, binned_options);
   const auto exact = FitModifiedOrifice(points, exact_options);
   ASSERT_TRUE(binned && exact);
-  ASSERT_EQ(binned->status, FitStatus::kConverged);
-  ASSERT_EQ(exact->status, FitStatus::kConverged);
+  ASSERT_EQ(binned->summary.termination, Termination::kConverged);
+  ASSERT_EQ(exact->summary.termination, Termination::kConverged);
   // Both Ceres solves stop on a relative cost change of 1e-12 at one optimum: the coefficients
   // agree far inside their standard errors (~1e-3 relative here).
   constexpr double kSameOptimum = 1e-6;
@@ -234,11 +237,16 @@ TEST(OrificeFitTest, OneSpoolPositionIsReportedUnidentifiableAfterEveryResolutio
   const FlowPoints points = MakeSyntheticSamples(truth, 900);
   const auto fit = FitModifiedOrifice(points, OrificeFitOptions{});
   ASSERT_TRUE(fit.has_value());
-  EXPECT_EQ(fit->status, FitStatus::kUnidentifiable);
+  EXPECT_EQ(fit->summary.termination, Termination::kUnidentifiable);
+  EXPECT_EQ(fit->summary.BriefReport(),
+            "unidentifiable after 3 iterations, cost 2.0e-01 -> 2.0e-01: the data do not determine every "
+            "coefficient: singular value ratio 0 < 1e-07 along -0.29 C1 +0.96 C2; -0.30 C4 +0.95 C5; +1.00 C3; "
+            "+1.00 C6 (1 spool position(s): the exponents C3, C6 need at least 3) - unresolved: the other "
+            "starts and the huber loss are degenerate too");
   EXPECT_LT(fit->identifiability.reciprocal_condition, 1e-7);
   EXPECT_FALSE(fit->covariance.has_value());
   // Fewer than three positions: no reduced model is tried (the exponents need three).
-  EXPECT_EQ(fit->message,
+  EXPECT_EQ(fit->summary.message,
             "the data do not determine every coefficient: singular value ratio 0 < 1e-07 along "
             "-0.29 C1 +0.96 C2; -0.30 C4 +0.95 C5; +1.00 C3; +1.00 C6 (1 spool position(s): the "
             "exponents C3, C6 need at least 3) - unresolved: the other starts and the huber loss are "
@@ -255,7 +263,7 @@ TEST(OrificeFitTest, NegligibleExponentialTermsAtTheBestStartAreResolved) {
   const FlowPoints points = MakeSyntheticSamples(truth, 2000);
   const auto fit = FitModifiedOrifice(points, OrificeFitOptions{});
   ASSERT_TRUE(fit.has_value());
-  EXPECT_EQ(fit->status, FitStatus::kConverged) << fit->message;
+  EXPECT_EQ(fit->summary.termination, Termination::kConverged) << fit->summary.message;
   EXPECT_EQ(fit->resolution.kind, ResolutionKind::kOtherStart);
   EXPECT_EQ(fit->resolution.start, "thesis S0 (Sec. 3.2.3), scaled");
   EXPECT_NE(fit->resolution.reason.find("C3"), std::string::npos) << fit->resolution.reason;

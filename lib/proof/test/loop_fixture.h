@@ -76,7 +76,7 @@ inline ControllerDesign ThesisCornerDesign(bool integrator = false) {
   ControllerDesignOptions options;
   options.integrator = integrator;
   Expected<ControllerDesign> design = DesignController(corners, options);
-  VALVEMAP_CHECK(design.has_value());
+  VALVEMAP_CHECK(design.has_value() && design->summary.IsSolutionUsable());
   return *design;
 }
 

@@ -94,7 +94,7 @@ TEST(ManifestBadInputTest, UnreadableFile) {
   Expected<Manifest> m = ReadManifest("/nonexistent/regress.toml");
   ASSERT_FALSE(m.has_value());
   EXPECT_EQ(m.error().message, "cannot open /nonexistent/regress.toml: No such file or directory");
-  EXPECT_EQ(m.error().exit_code(), ExitCode::kBadInput);
+  EXPECT_EQ(m.error().kind, Error::Kind::kBadInput);
 }
 
 }  // namespace

@@ -81,7 +81,7 @@ TEST(ManifestTemplateTest, ExpansionErrorsNameTheTemplate) {
   Expected<void> none = ExpandTemplates(*manifest, empty.directory());
   ASSERT_FALSE(none.has_value());
   EXPECT_EQ(none.error().message, "t.toml:1:1: for_each \"{data}/valves/*/\" matches nothing in " + empty.directory());
-  EXPECT_EQ(none.error().exit_code(), ExitCode::kBadInput);
+  EXPECT_EQ(none.error().kind, Error::Kind::kBadInput);
 
   const FleetLotFixture lot({"a", "b"});
   std::string fixed = FleetLotFixture::TemplateText();

@@ -72,7 +72,7 @@ TEST_F(ShardMergeTest, AMissingShardIsNamed) {
   Expected<nlohmann::ordered_json> merged = MergeShardDocuments(shards);
   ASSERT_FALSE(merged.has_value());
   EXPECT_EQ(merged.error().message, "missing shard 1/3 of fleet.toml");
-  EXPECT_EQ(merged.error().exit_code(), ExitCode::kBadInput);
+  EXPECT_EQ(merged.error().kind, Error::Kind::kBadInput);
   shards.pop_back();
   EXPECT_EQ(MergeShardDocuments(shards).error().message, "missing shards 1/3, 2/3 of fleet.toml");
 }

@@ -43,7 +43,7 @@ TEST(ShardTest, ParsesIOverN) {
   for (const char* bad : {"5/5", "-1/3", "1/0", "1", "a/3", "1/3x", "/3", ""}) {
     Expected<Shard> s = ParseShard(bad);
     ASSERT_FALSE(s.has_value()) << bad;
-    EXPECT_EQ(s.error().exit_code(), ExitCode::kUsage);
+    EXPECT_EQ(s.error().kind, Error::Kind::kUsage);
   }
   EXPECT_EQ(ParseShard("5/5").error().message, "--shard: expected I/N with 0 <= I < N (I 0-based), got \"5/5\"");
 }

@@ -22,7 +22,7 @@ TEST(RigBadInput, UnknownParameterIsNamed) {
   const Expected<Rig> rig = RigFromJson(document, "rig.json");
   ASSERT_FALSE(rig.has_value());
   EXPECT_EQ(rig.error().message, "rig.json: unknown rig parameter \"main_stage.mass_lb\"");
-  EXPECT_EQ(rig.error().exit_code(), ExitCode::kBadInput);
+  EXPECT_EQ(rig.error().kind, Error::Kind::kBadInput);
 }
 
 TEST(RigBadInput, OutOfRangeParameterIsNamed) {
@@ -46,7 +46,7 @@ TEST(ProcedureBadArguments, OptionsOutOfRangeAreUsageErrors) {
   const auto result = SimulateStaticFlow(SimulationSetup{}, static_flow);
   ASSERT_FALSE(result.has_value());
   EXPECT_EQ(result.error().message, "static-flow: each load step lasts >= 10 s (Sec. 3.2.1)");
-  EXPECT_EQ(result.error().exit_code(), ExitCode::kUsage);
+  EXPECT_EQ(result.error().kind, Error::Kind::kUsage);
 
   SinusoidOptions sinusoid;
   sinusoid.amplitude_m = 0.2;

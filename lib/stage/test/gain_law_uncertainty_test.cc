@@ -77,8 +77,8 @@ std::vector<CoverageRow> MonteCarlo(unsigned seed, double ar_coefficient, bool f
   for (int k = 0; k < kRealisations; ++k) {
     const Expected<PrimaryStepFit> fit =
         FitPrimaryStep(one_setting ? Records(random, ar_coefficient, kOneSetting_Pa) : Records(random, ar_coefficient), options);
-    EXPECT_TRUE(fit.has_value() && fit->fit.converged && fit->fit.uncertainty && fit->gain_law.separable != one_setting)
-        << (fit ? fit->fit.report : fit.error().message);
+    EXPECT_TRUE(fit.has_value() && fit->fit.summary.IsSolutionUsable() && fit->fit.uncertainty && fit->gain_law.separable != one_setting)
+        << (fit ? fit->fit.summary.BriefReport() : fit.error().message);
     if (!fit || !fit->fit.uncertainty) continue;
     const GainLaw& law = fit->gain_law;
     const std::size_t tau = fit->parameter_names.size() - 1;

@@ -66,7 +66,7 @@ TEST(MainStepFitTest, VoltageStepsGiveDampingAndTemperatureFactor) {
   options.primary = ThesisPrimaryStage();
   const Expected<MainStepFit> fit = FitMainStep(runs, options);
   ASSERT_TRUE(fit.has_value()) << fit.error().message;
-  EXPECT_TRUE(fit->fit.converged) << fit->fit.report;
+  EXPECT_TRUE(fit->fit.summary.IsSolutionUsable()) << fit->fit.summary.BriefReport();
   EXPECT_TRUE(IsNearRelative(fit->model.beta_Ns_per_m, thesis::kEffectiveDamping_Ns_per_m, kDampingTolerance, "beta [N s/m]"));
   EXPECT_TRUE(IsNearRelative(fit->model.DominantPole_rad_s(), truth.main.DominantPole_rad_s(), kPoleTolerance,
                              "dominant pole [rad/s]"));

@@ -48,7 +48,7 @@ std::vector<CoverageRow> MonteCarlo(unsigned seed, double ar_coefficient) {
   std::mt19937 random(seed);
   for (int k = 0; k < testing::kMonteCarloRealisations; ++k) {
     const Expected<MainStepFit> fit = FitMainStep({StepRecord(random, ar_coefficient)}, options);
-    EXPECT_TRUE(fit.has_value() && fit->fit.converged && fit->fit.uncertainty) << (fit ? fit->fit.report : fit.error().message);
+    EXPECT_TRUE(fit.has_value() && fit->fit.summary.IsSolutionUsable() && fit->fit.uncertainty) << (fit ? fit->fit.summary.BriefReport() : fit.error().message);
     if (!fit || !fit->fit.uncertainty) continue;
     constexpr std::size_t kBeta = 1;  // m_kg, beta_Ns_per_m, k_N_per_m
     rows[0].Add(fit->model.beta_Ns_per_m, fit->fit.uncertainty->standard_errors[kBeta], fit->fit.uncertainty->half_width_95[kBeta]);

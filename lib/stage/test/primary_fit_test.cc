@@ -60,7 +60,7 @@ TEST(PrimaryStepFitTest, RecoversGainLawAndTimeConstantThroughHum) {
   PrimaryStepOptions options;
   const Expected<PrimaryStepFit> fit = FitPrimaryStep(runs, options);
   ASSERT_TRUE(fit.has_value()) << fit.error().message;
-  EXPECT_TRUE(fit->fit.converged) << fit->fit.report;
+  EXPECT_TRUE(fit->fit.summary.IsSolutionUsable()) << fit->fit.summary.BriefReport();
   EXPECT_TRUE(IsNearRelative(fit->model.slope_per_V, kTruth.slope_per_V, kGainLawTolerance, "a [1/V]"));
   EXPECT_TRUE(IsNearRelative(fit->model.offset_Pa_per_V, kTruth.offset_Pa_per_V, kGainLawTolerance, "b [Pa/V]"));
   EXPECT_TRUE(IsNearRelative(fit->model.tau_s, kTruth.tau_s, kTimeConstantTolerance, "tau [s]"));

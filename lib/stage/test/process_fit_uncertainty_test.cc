@@ -59,7 +59,7 @@ std::vector<CoverageRow> MonteCarlo(unsigned seed, double ar_coefficient, double
   std::mt19937 random(seed);
   for (int k = 0; k < testing::kMonteCarloRealisations; ++k) {
     const Expected<ProcessFit> fit = FitProcessModel({StepRecord(random, ar_coefficient, delay_s)}, *spec);
-    EXPECT_TRUE(fit.has_value() && fit->fit.converged && fit->fit.uncertainty) << (fit ? fit->fit.report : fit.error().message);
+    EXPECT_TRUE(fit.has_value() && fit->fit.summary.IsSolutionUsable() && fit->fit.uncertainty) << (fit ? fit->fit.summary.BriefReport() : fit.error().message);
     if (!fit || !fit->fit.uncertainty) continue;
     const std::size_t parameters = fit->model.parameters.size();
     for (std::size_t i = 0; i < parameters; ++i) {

@@ -1,0 +1,63 @@
+#include "base/summary.h"
+
+#include <array>
+#include <cstdio>
+#include <utility>
+
+namespace valvemap {
+namespace {
+
+constexpr std::array<std::pair<Termination, std::string_view>, 5> kNames{{
+    {Termination::kConverged, "converged"},
+    {Termination::kNoConvergence, "not_converged"},
+    {Termination::kUnidentifiable, "unidentifiable"},
+    {Termination::kNumericallyImpossible, "numerically_impossible"},
+    {Termination::kFailed, "failed"},
+}};
+
+// The termination in words, for the brief report: "not_converged" reads "not converged".
+std::string Words(Termination termination) {
+  std::string text = ToString(termination);
+  for (char& c : text) {
+    if (c == '_') c = ' ';
+  }
+  return text;
+}
+
+std::string TwoDigits(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1e", value);
+  return text;
+}
+
+}  // namespace
+
+std::string ToString(Termination termination) {
+  for (const auto& [value, name] : kNames) {
+    if (value == termination) return std::string(name);
+  }
+  return "failed";  // unreachable: every enumerator is in kNames
+}
+
+std::optional<Termination> TerminationFromString(std::string_view text) {
+  for (const auto& [value, name] : kNames) {
+    if (name == text) return value;
+  }
+  return std::nullopt;
+}
+
+std::string Summary::BriefReport() const {
+  std::string report = Words(termination);
+  if (iterations) {
+    report += " after " + std::to_string(*iterations) + (*iterations == 1 ? " iteration" : " iterations");
+  }
+  if (initial_cost && final_cost) {
+    report += std::string(iterations ? "," : "") + " cost " + TwoDigits(*initial_cost) + " -> " + TwoDigits(*final_cost);
+  } else if (final_cost) {
+    report += std::string(iterations ? "," : "") + " cost " + TwoDigits(*final_cost);
+  }
+  if (!message.empty()) report += ": " + message;
+  return report;
+}
+
+}  // namespace valvemap
