@@ -17,7 +17,6 @@ namespace {
 constexpr double kTimeScales[] = {0.3, 1.0, 3.0};
 constexpr double kDelayFractions[] = {0.0, 0.3};
 constexpr double kMinTimeConstant_s = 1e-7;
-constexpr int kMaxIterations = 200;
 
 struct Target {
   double f_hz;
@@ -78,7 +77,14 @@ void Start(const ProcessModelSpec& spec, double gain, double t0, double td, std:
 
 }  // namespace
 
-Expected<FrequencyFit> FitFrequencyResponse(const FrequencyResponseEstimate& estimate, const ProcessModelSpec& spec) {
+Expected<void> FrequencyFitOptions::Validate() const {
+  if (max_iterations < 1) return UsageError("max_iterations: expected at least 1 iteration");
+  return {};
+}
+
+Expected<FrequencyFit> FitFrequencyResponse(const FrequencyResponseEstimate& estimate, const ProcessModelSpec& spec,
+                                            const FrequencyFitOptions& fit_options) {
+  if (Expected<void> valid = fit_options.Validate(); !valid) return std::unexpected(valid.error());
   std::vector<Target> targets;
   std::complex<double> mean = 0.0;
   for (const FrequencyPoint& p : estimate.points) {
@@ -123,7 +129,7 @@ Expected<FrequencyFit> FitFrequencyResponse(const FrequencyResponseEstimate& est
       }
       ceres::Solver::Options options;
       options.linear_solver_type = ceres::DENSE_QR;
-      options.max_num_iterations = kMaxIterations;
+      options.max_num_iterations = fit_options.max_iterations;
       options.function_tolerance = 1e-12;
       options.parameter_tolerance = 1e-10;
       options.num_threads = 1;  // deterministic

@@ -29,8 +29,16 @@ struct FrequencyFit {
   Summary summary;
 };
 
+struct FrequencyFitOptions {
+  int max_iterations = 200;  // Ceres trust-region iterations per start
+
+  // kUsage error naming the option.
+  Expected<void> Validate() const;
+};
+
 // kBadInput when fewer reliable points than twice the free parameters (each point gives two
 // residuals, but a fit needs some to spare).
-Expected<FrequencyFit> FitFrequencyResponse(const FrequencyResponseEstimate& estimate, const ProcessModelSpec& spec);
+Expected<FrequencyFit> FitFrequencyResponse(const FrequencyResponseEstimate& estimate, const ProcessModelSpec& spec,
+                                            const FrequencyFitOptions& options = {});
 
 }  // namespace valvemap

@@ -104,6 +104,7 @@ Expected<void> ArmFitOptions::Validate() const {
     return UsageError("--determined-pct: expected a percentage above 0 and below 100");
   }
   if (slope_half_window < 1) return UsageError("--slope-half-window: expected at least 1 sample");
+  if (max_iterations < 1) return UsageError("max_iterations: expected at least 1 iteration");
   if (range_rad && !((*range_rad)[0] < (*range_rad)[1] && std::isfinite((*range_rad)[0]) && std::isfinite((*range_rad)[1]))) {
     return UsageError("--range-deg: expected MIN,MAX with MIN < MAX");
   }
@@ -154,7 +155,7 @@ Expected<ArmFit> FitArmKinematics(const std::vector<ArmRecording>& recordings, c
     for (const int i : {kLbc, kLac}) problem.SetParameterLowerBound(q.data(), i, 1e-6);
     ceres::Solver::Options solver;
     solver.linear_solver_type = ceres::DENSE_QR;
-    solver.max_num_iterations = 100;
+    solver.max_num_iterations = options.max_iterations;
     solver.function_tolerance = 1e-14;
     solver.parameter_tolerance = 1e-12;
     solver.gradient_tolerance = 0.0;  // relative tests end the solve (see stage/response_fit.cc)

@@ -57,6 +57,7 @@ struct ArmFitOptions {
   int slope_half_window = 10;
   // The range of motion written with the geometry [rad]; absent: the recorded extremes.
   std::optional<std::array<double, 2>> range_rad;
+  int max_iterations = 100;  // Ceres trust-region iterations per start
 
   // kUsage error naming the option.
   Expected<void> Validate() const;

@@ -104,6 +104,36 @@ TEST_F(SopdtRecovery, PointsOutsideTheChirpBandAreUnreliable) {
   EXPECT_FALSE(analysis_->rate_limit.rate_limited);  // linear plant
 }
 
+// The fit's outcome as the shared summary (base/summary.h): Ceres' own words and counts, the
+// costs half the weighted sum of squares of the winning start.
+TEST_F(SopdtRecovery, SummaryOfTheConvergedAndOfAnIterationLimitedFit) {
+  Expected<ProcessModelSpec> spec = ProcessModelSpecFromString("p2ud");
+  ASSERT_TRUE(spec.has_value());
+  const Expected<FrequencyFit> converged = FitFrequencyResponse(analysis_->estimate, *spec);
+  ASSERT_TRUE(converged.has_value()) << converged.error().message;
+  EXPECT_TRUE(converged->summary.IsSolutionUsable());
+  EXPECT_EQ(converged->summary.final_cost, converged->cost);
+  // Pinned as Ceres 2.1 words it; the costs to two digits (the start's and the solution's).
+  EXPECT_EQ(converged->summary.BriefReport(),
+            "converged after 9 iterations, cost 5.3e+06 -> 7.2e+01: Function tolerance reached. "
+            "|cost_change|/cost: 7.860564e-16 <= 1.000000e-12");
+  FrequencyFitOptions one_iteration;
+  one_iteration.max_iterations = 1;
+  const Expected<FrequencyFit> limited = FitFrequencyResponse(analysis_->estimate, *spec, one_iteration);
+  ASSERT_TRUE(limited.has_value()) << limited.error().message;
+  EXPECT_EQ(limited->summary.termination, Termination::kNoConvergence);
+  EXPECT_FALSE(limited->summary.IsSolutionUsable());
+  EXPECT_GT(limited->cost, converged->cost);
+  EXPECT_EQ(limited->summary.BriefReport(),
+            "not converged after 1 iteration, cost 1.9e+04 -> 3.3e+03: Maximum number of iterations reached. "
+            "Number of iterations: 1.");
+  one_iteration.max_iterations = 0;
+  const Expected<FrequencyFit> refused = FitFrequencyResponse(analysis_->estimate, *spec, one_iteration);
+  ASSERT_FALSE(refused.has_value());
+  EXPECT_EQ(refused.error().kind, Error::Kind::kUsage);
+  EXPECT_EQ(refused.error().message, "max_iterations: expected at least 1 iteration");
+}
+
 TEST_F(SopdtRecovery, FrequencyAndTimeDomainFitsAgreeOnTheDominantPole) {
   ResponseRecord record{"chirp", record_->u, record_->y, kTs_s, 0.0};
   Expected<ProcessModelSpec> spec = ProcessModelSpecFromString("p2ud");

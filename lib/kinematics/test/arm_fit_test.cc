@@ -136,6 +136,31 @@ TEST(ArmFit, EqualLinksLeaveTheirDifferenceUndetermined) {
   EXPECT_EQ(fit->Undetermined(), "l_BC, l_AC, LVDT zero, angle offset theta - theta*");
 }
 
+// The fit's outcome as the shared summary (base/summary.h): Ceres' own words and counts.
+TEST(ArmFit, SummaryOfTheConvergedAndOfAnIterationLimitedFit) {
+  EXPECT_TRUE(DefaultRigFit().summary.IsSolutionUsable());
+  // Pinned as Ceres 2.1 words it; the costs to two digits (the start's and the solution's).
+  EXPECT_EQ(DefaultRigFit().summary.BriefReport(),
+            "converged after 54 iterations, cost 1.2e+02 -> 2.3e-03: Function tolerance reached. "
+            "|cost_change|/cost: 3.810436e-16 <= 1.000000e-14");
+  sim::KinematicsOptions procedure;
+  Expected<std::vector<sim::SimulatedRun>> runs = sim::SimulateKinematics(sim::SimulationSetup{}, procedure);
+  ASSERT_TRUE(runs.has_value());
+  ArmFitOptions one_iteration;
+  one_iteration.max_iterations = 1;
+  const Expected<ArmFit> limited = FitArmKinematics({FromRun(runs->front(), procedure.sample_rate_Hz)}, one_iteration);
+  ASSERT_TRUE(limited.has_value()) << limited.error().message;
+  EXPECT_EQ(limited->summary.termination, Termination::kNoConvergence);
+  EXPECT_FALSE(limited->summary.IsSolutionUsable());
+  EXPECT_EQ(limited->summary.BriefReport(),
+            "not converged after 1 iteration, cost 5.5e+00 -> 2.8e-02: Maximum number of iterations reached. "
+            "Number of iterations: 1.");
+  one_iteration.max_iterations = 0;
+  const Expected<ArmFit> refused = FitArmKinematics({FromRun(runs->front(), procedure.sample_rate_Hz)}, one_iteration);
+  ASSERT_FALSE(refused.has_value());
+  EXPECT_EQ(refused.error().message, "max_iterations: expected at least 1 iteration");
+}
+
 TEST(ArmFit, FlatRecordingIsBadInput) {
   ArmRecording r{"still.csv", 0.01, std::vector<double>(50, 0.1), std::vector<double>(50, 0.02)};
   Expected<ArmFit> fit = FitArmKinematics({r});
