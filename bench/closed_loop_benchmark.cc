@@ -1,6 +1,6 @@
-// valvesim lffc speed (the closed-loop and regression acceptance: keep the whole matrix run fast): one constant-velocity case and
-// the whole Sec. 5.5 matrix, the runtime's LFFC in the loop on the cylinder circuit at 1 ms with
-// 10 hydraulic substeps, on the exact-map loop of lib/proof/test/loop_fixture.h.
+// valvesim lffc speed (the closed-loop and regression acceptance: keep the whole matrix run fast): one
+// constant-velocity case and the whole Sec. 5.5 matrix, the runtime's LFFC in the loop on the cylinder circuit at 1 ms
+// with 10 hydraulic substeps, on the exact-map loop of lib/proof/test/loop_fixture.h.
 #include <benchmark/benchmark.h>
 
 #include "proof/lffc_run.h"
@@ -16,8 +16,8 @@ struct Loop {
   vm_feedforward_controller controller{};
   Loop() {
     const proof::testing::ScratchDir dir("valvemap_closed_loop_benchmark");
-    const Expected<proof::LoopInputs> inputs = proof::ReadLoopParameters(proof::testing::WriteLoopDocuments(
-        dir, proof::testing::ExactMap(rig), proof::testing::ThesisCornerDesign()));
+    const Expected<proof::LoopInputs> inputs = proof::ReadLoopParameters(
+        proof::testing::WriteLoopDocuments(dir, proof::testing::ExactMap(rig), proof::testing::ThesisCornerDesign()));
     controller = proof::MakeFeedforwardController(inputs->parameters, rig);
   }
 };

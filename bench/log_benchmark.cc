@@ -3,14 +3,13 @@
 // bar, L/min, V, degC) with the digits a rig logger writes, so every cell goes through the
 // number parser and a unit conversion.
 #include <benchmark/benchmark.h>
+#include <unistd.h>
 
 #include <cmath>
-#include <numbers>
 #include <filesystem>
+#include <numbers>
 #include <string>
 #include <vector>
-
-#include <unistd.h>
 
 #include "base/atomic_file.h"
 #include "base/error.h"
@@ -31,17 +30,19 @@ class RecordingFixture {
       const double time = static_cast<double>(i) * 1e-3;  // 1 kHz
       t[i] = time;
       const double sweep = std::sin(2.0 * std::numbers::pi * 0.2 * time);  // 0.2 Hz
-      x[i] = 2e-3 * sweep;                       // +-2 mm
-      p1[i] = 4.5e6 + 1e4 * std::sin(time);      // ~45 bar
-      p2[i] = 1e6 + 5e5 * std::cos(0.3 * time);  // 5..15 bar
-      q[i] = 3e-4 * sweep;                       // +-18 L/min
-      v[i] = 5.0 * sweep;                        // +-5 V
+      x[i] = 2e-3 * sweep;                                                 // +-2 mm
+      p1[i] = 4.5e6 + 1e4 * std::sin(time);                                // ~45 bar
+      p2[i] = 1e6 + 5e5 * std::cos(0.3 * time);                            // 5..15 bar
+      q[i] = 3e-4 * sweep;                                                 // +-18 L/min
+      v[i] = 5.0 * sweep;                                                  // +-5 V
     }
-    text_ = FormatRecording({{"supply pressure", "650 psi"}},
-                            {{"t", "ms", t, 9}, {"x", "mm", x, 6}, {"p1", "bar", p1, 6},
-                             {"p2", "bar", p2, 6}, {"q", "L/min", q, 6}, {"v", "V", v, 5}});
-    path_ = std::filesystem::temp_directory_path() /
-            ("valvemap_log_benchmark_" + std::to_string(::getpid()) + ".csv");
+    text_ = FormatRecording({{"supply pressure", "650 psi"}}, {{"t", "ms", t, 9},
+                                                               {"x", "mm", x, 6},
+                                                               {"p1", "bar", p1, 6},
+                                                               {"p2", "bar", p2, 6},
+                                                               {"q", "L/min", q, 6},
+                                                               {"v", "V", v, 5}});
+    path_ = std::filesystem::temp_directory_path() / ("valvemap_log_benchmark_" + std::to_string(::getpid()) + ".csv");
     VALVEMAP_CHECK(WriteFileAtomically(path_.string(), text_).has_value());
   }
   ~RecordingFixture() { std::filesystem::remove(path_); }
@@ -69,8 +70,8 @@ void BM_ReadRecording_1M_Rows_6_Columns(benchmark::State& state) {
     benchmark::DoNotOptimize(recording->columns.back().values.data());
   }
   state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * fixture.text().size()));
-  state.counters["rows_per_s"] = benchmark::Counter(static_cast<double>(kRows * state.iterations()),
-                                                    benchmark::Counter::kIsRate);
+  state.counters["rows_per_s"] =
+      benchmark::Counter(static_cast<double>(kRows * state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_ReadRecording_1M_Rows_6_Columns)->Unit(benchmark::kMillisecond);
 

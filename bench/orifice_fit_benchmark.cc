@@ -26,14 +26,13 @@ namespace {
 
 testing::SyntheticFlowOptions BenchmarkCase() {
   testing::SyntheticFlowOptions o;
-  o.noise_rel = 0.02;          // the map fit's benchmark case
+  o.noise_rel = 0.02;  // the map fit's benchmark case
   o.spike_probability = 0.0;
   return o;
 }
 
 void BM_FitSamples(benchmark::State& state) {
-  const FlowPoints points =
-      testing::MakeSyntheticSamples(BenchmarkCase(), static_cast<std::size_t>(state.range(0)));
+  const FlowPoints points = testing::MakeSyntheticSamples(BenchmarkCase(), static_cast<std::size_t>(state.range(0)));
   const OrificeFitOptions options;
   for (auto _ : state) {
     auto fit = FitModifiedOrifice(points, options);
@@ -46,8 +45,7 @@ BENCHMARK(BM_FitSamples)->RangeMultiplier(10)->Range(1000, 1000000)->Unit(benchm
 
 // The same with every x reading distinct (the spool moving continuously), 1e6 samples.
 void BM_FitContinuousSamples(benchmark::State& state) {
-  const FlowPoints points =
-      testing::MakeContinuousSamples(BenchmarkCase(), static_cast<std::size_t>(state.range(0)));
+  const FlowPoints points = testing::MakeContinuousSamples(BenchmarkCase(), static_cast<std::size_t>(state.range(0)));
   const OrificeFitOptions options;
   for (auto _ : state) {
     auto fit = FitModifiedOrifice(points, options);
@@ -104,14 +102,13 @@ int main(int argc, char** argv) {
   if (mode == "--write-samples-csv" || mode == "--write-continuous-csv") {
     const std::size_t n = static_cast<std::size_t>(std::stoull(argv[3]));
     const valvemap::FlowPoints points = mode == "--write-samples-csv"
-        ? valvemap::testing::MakeSyntheticSamples(valvemap::BenchmarkCase(), n)
-        : valvemap::testing::MakeContinuousSamples(valvemap::BenchmarkCase(), n);
+                                            ? valvemap::testing::MakeSyntheticSamples(valvemap::BenchmarkCase(), n)
+                                            : valvemap::testing::MakeContinuousSamples(valvemap::BenchmarkCase(), n);
     constexpr int kRigDigits = 6;
-    const auto written = valvemap::WriteRecording(
-        argv[2], {},
-        {{"x", "mm", points.x_m, kRigDigits},
-         {"dp", "MPa", points.dp_Pa, kRigDigits},
-         {"q", "L/min", points.q_m3_per_s, kRigDigits}});
+    const auto written = valvemap::WriteRecording(argv[2], {},
+                                                  {{"x", "mm", points.x_m, kRigDigits},
+                                                   {"dp", "MPa", points.dp_Pa, kRigDigits},
+                                                   {"q", "L/min", points.q_m3_per_s, kRigDigits}});
     if (!written) std::fprintf(stderr, "%s\n", written.error().message.c_str());
     return written ? 0 : 3;
   }

@@ -88,10 +88,9 @@ vm_spool_controller ThesisSpoolController() {
   options.reference_plant_gain = thesis::kReferencePlantGain;
   options.loop_gain_V_per_m = thesis::kReferenceLoopGain_V_per_m;
   options.integrator = true;
-  const ControllerDesign design =
-      *DesignController({{"high", {{thesis::kHighCornerGain_m_per_V_s3}, denominator}},
-                         {"low", {{thesis::kLowCornerGain_m_per_V_s3}, denominator}}},
-                        options);
+  const ControllerDesign design = *DesignController({{"high", {{thesis::kHighCornerGain_m_per_V_s3}, denominator}},
+                                                     {"low", {{thesis::kLowCornerGain_m_per_V_s3}, denominator}}},
+                                                    options);
   vm_spool_controller c{};
   for (int i = 0; i < 2; ++i) {
     for (int j = 0; j < 2; ++j) c.a[i][j] = design.discrete.phi(i, j);

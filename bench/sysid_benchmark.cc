@@ -14,7 +14,6 @@
 #include <string_view>
 
 #include "log/csv_writer.h"
-
 #include "stage/lti_simulation.h"
 #include "stage/main_step_fit.h"
 #include "stage/process_fit.h"

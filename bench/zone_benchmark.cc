@@ -31,7 +31,7 @@ const Samples& MillionSamples() {
       const double x = 0.8e-3 + 0.2e-3 * static_cast<double>(run);  // [m]
       for (std::size_t i = 0; i < per_run; ++i) {
         const double dp = 0.5e6 + 5.5e6 * static_cast<double>(i) / static_cast<double>(per_run - 1);
-        const double model = 1e-4 * x * std::sqrt(dp);                // Q = C4 x sqrt(dp)
+        const double model = 1e-4 * x * std::sqrt(dp);  // Q = C4 x sqrt(dp)
         const double law = dp < 3e6 ? model : 1.25 * model;
         const double measured = law * (1.0 + noise(rng));
         s.dp.push_back(dp);

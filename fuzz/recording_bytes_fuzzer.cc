@@ -7,6 +7,8 @@
 // MAT v4 and v5 bytes are parsed in this process instead (matio, bounded first by
 // log/matlab_layout.h), so libFuzzer sees their coverage and a sanitizer report is a finding.
 // Either way through a temporary file (both libraries read by path), removed before returning.
+#include <unistd.h>
+
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -14,8 +16,6 @@
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <unistd.h>
 
 #include "fuzz/no_nan.h"
 #include "log/matlab_reader.h"
@@ -49,7 +49,8 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view bytes(reinterpret_cast<const char*>(data), size);
   std::vector<std::string> warnings;
-  const valvemap::RecordingFormat format = valvemap::DetectRecordingFormat(bytes.substr(0, valvemap::kFormatProbeBytes));
+  const valvemap::RecordingFormat format =
+      valvemap::DetectRecordingFormat(bytes.substr(0, valvemap::kFormatProbeBytes));
   if (format == valvemap::RecordingFormat::kMat4 || format == valvemap::RecordingFormat::kMat5) {
     TrapOnNan(ParseMatlabInProcess(bytes, format, &warnings));
   } else {

@@ -5,13 +5,12 @@
 // that under-predicts there integrates into drift, so its bias is pinned; and the recordings
 // must be at the loop's oil temperature, since eq 3.8 has no temperature term.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
 #include <string>
 #include <vector>
-
-#include <unistd.h>
 
 #include "log/csv_reader.h"
 #include "orifice/orifice_model_file.h"

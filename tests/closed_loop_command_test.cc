@@ -1,5 +1,5 @@
-// valvesim mrc-step and lffc through the tool's dispatch (the closed-loop and regression acceptance): the JSON fields CI reads,
-// determinism, the PNG and CSV outputs, and exit codes for bad input and bad usage.
+// valvesim mrc-step and lffc through the tool's dispatch (the closed-loop and regression acceptance): the JSON fields
+// CI reads, determinism, the PNG and CSV outputs, and exit codes for bad input and bad usage.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -36,8 +36,8 @@ class ClosedLoopCommand : public ::testing::Test {
                                                     proof::testing::ThesisCornerDesign());
   }
   std::vector<std::string> Documents() const {
-    return {"--model", documents_.model_path, "--zone", documents_.zone_path, "--controller",
-            documents_.controller_path};
+    return {"--model",      documents_.model_path,     "--zone", documents_.zone_path,
+            "--controller", documents_.controller_path};
   }
   std::vector<std::string> Lffc(std::vector<std::string> extra) const {
     std::vector<std::string> args = {"lffc"};
@@ -49,8 +49,8 @@ class ClosedLoopCommand : public ::testing::Test {
   proof::LoopDocuments documents_;
 };
 
-// The fields a CI check reads (the closed-loop and regression acceptance): cases[] with name, mean_rsre_pct, in_zone, and
-// thesis_pct exactly where the thesis prints one.
+// The fields a CI check reads (the closed-loop and regression acceptance): cases[] with name, mean_rsre_pct, in_zone,
+// and thesis_pct exactly where the thesis prints one.
 TEST_F(ClosedLoopCommand, LffcJsonFields) {
   std::string printed;
   ASSERT_EQ(RunValvesim(Lffc({"--case", "const+0.3_6.21MPa", "--case", "sine0.3Hz_5.17MPa", "--json"}), &printed), 0);
@@ -77,8 +77,8 @@ TEST_F(ClosedLoopCommand, LffcDeterministicAndWritesItsFiles) {
   ASSERT_EQ(RunValvesim(Lffc({"--case", "const-0.3_4.83MPa", "--json"}), &second), 0);
   EXPECT_EQ(first, second);
   ASSERT_EQ(RunValvesim(Lffc({"--case", "const-0.3_4.83MPa", "-o", json_path, "--plot", dir_.Path("png"), "--csv",
-                      dir_.Path("csv")}),
-                &table),
+                              dir_.Path("csv")}),
+                        &table),
             0);
   EXPECT_EQ(testing::ReadAll(json_path), first);
   EXPECT_NE(table.find("const-0.3_4.83MPa"), std::string::npos) << table;
@@ -108,8 +108,8 @@ TEST_F(ClosedLoopCommand, HeaderGivesTheSameRunAsItsDocuments) {
 TEST_F(ClosedLoopCommand, MrcStepJsonFields) {
   std::string printed;
   ASSERT_EQ(RunValvesim({"mrc-step", "--model", documents_.model_path, "--controller", documents_.controller_path,
-                 "--steps-mm", "1", "--supply-MPa", "3.45,6.89", "--duration-s", "1", "--json"},
-                &printed),
+                         "--steps-mm", "1", "--supply-MPa", "3.45,6.89", "--duration-s", "1", "--json"},
+                        &printed),
             0);
   const nlohmann::json d = nlohmann::json::parse(printed);
   EXPECT_EQ(d["schema"], "valvemap/mrc-step/1");
@@ -170,8 +170,8 @@ TEST_F(ClosedLoopCommand, BadInputAndUsage) {
   {
     testing::CerrCapture cerr;
     EXPECT_EQ(RunValvesim({"mrc-step", "--model", documents_.model_path, "--controller", documents_.controller_path,
-                   "--steps-mm", "5"},
-                  &printed),
+                           "--steps-mm", "5"},
+                          &printed),
               2);
   }
 }
@@ -181,8 +181,13 @@ TEST_F(ClosedLoopCommand, BadInputAndUsage) {
 // written round-trip exact. With preview (the default) and without it.
 TEST_F(ClosedLoopCommand, ScoreLffcReproducesTheLiveFiguresExactly) {
   for (const bool preview : {true, false}) {
-    std::vector<std::string> args = {"--case", "const-0.2_4.14MPa", "--case", "sine0.2Hz_5.17MPa", "--json",
-                                     "--csv", dir_.Path(preview ? "with" : "without")};
+    std::vector<std::string> args = {"--case",
+                                     "const-0.2_4.14MPa",
+                                     "--case",
+                                     "sine0.2Hz_5.17MPa",
+                                     "--json",
+                                     "--csv",
+                                     dir_.Path(preview ? "with" : "without")};
     if (!preview) args.push_back("--no-preview");
     std::string live_text, scored_text;
     ASSERT_EQ(RunValvesim(Lffc(args), &live_text), 0);
@@ -214,16 +219,16 @@ TEST_F(ClosedLoopCommand, ScoreLffcReproducesTheLiveFiguresExactly) {
 // error and settling time, bit for bit.
 TEST_F(ClosedLoopCommand, ScoreStepReproducesTheLiveFiguresExactly) {
   std::string live_text, scored_text;
-  ASSERT_EQ(RunValvesim({"mrc-step", "--model", documents_.model_path, "--controller", documents_.controller_path,
-                         "--steps-mm", "1.5", "--supply-MPa", "5.17", "--duration-s", "1", "--json", "--csv",
-                         dir_.Path("steps")},
-                        &live_text),
+  ASSERT_EQ(RunValvesim(
+                {"mrc-step", "--model", documents_.model_path, "--controller", documents_.controller_path, "--steps-mm",
+                 "1.5", "--supply-MPa", "5.17", "--duration-s", "1", "--json", "--csv", dir_.Path("steps")},
+                &live_text),
             0);
   const nlohmann::json live = nlohmann::json::parse(live_text)["cases"][0];
   ASSERT_EQ(RunValvesim({"score-step", dir_.Path("steps/mrc_step_1.50mm@5.17MPa.csv"), "--json"}, &scored_text), 0);
   const nlohmann::json scored = nlohmann::json::parse(scored_text)["runs"][0];
-  for (const char* field : {"rise_time_s", "rose", "overshoot_pct", "steady_state_error_pct", "settling_time_s",
-                            "step_m"}) {
+  for (const char* field :
+       {"rise_time_s", "rose", "overshoot_pct", "steady_state_error_pct", "settling_time_s", "step_m"}) {
     EXPECT_EQ(scored[field], live[field]) << field;
   }
   EXPECT_TRUE(scored["rose"].get<bool>());

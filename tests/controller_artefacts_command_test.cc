@@ -2,6 +2,7 @@
 // document's fields for the thesis's corner plants, the header and golden vectors, exit codes
 // and pinned messages for bad input.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -10,14 +11,12 @@
 #include <sstream>
 #include <string>
 
-#include <unistd.h>
-
 #include "design/thesis_controller.h"
 #include "orifice/orifice_model_file.h"
 #include "runtime/test/runtime_fixture.h"
 #include "stage/thesis_parameters.h"
-#include "sysid/design_command.h"
 #include "stream_capture.h"
+#include "sysid/design_command.h"
 #include "thesis_plant_document.h"
 #include "tolerance.h"
 #include "valvemap/export_command.h"
@@ -32,8 +31,7 @@ constexpr double kThesisTolerance = 0.01;  // the controller-export acceptance: 
 class TempDir {
  public:
   TempDir()
-      : path_(std::filesystem::temp_directory_path() /
-              ("valvemap_artefacts_test_" + std::to_string(::getpid()))) {
+      : path_(std::filesystem::temp_directory_path() / ("valvemap_artefacts_test_" + std::to_string(::getpid()))) {
     std::filesystem::create_directories(path_);
   }
   ~TempDir() { std::filesystem::remove_all(path_); }
@@ -64,7 +62,8 @@ TEST(DesignCommandTest, ThesisCornerPlantsReproduceTheTable) {
   const nlohmann::json doc = nlohmann::json::parse(out.str());
   EXPECT_EQ(doc["schema"], "valvemap/controller/1");
   EXPECT_EQ(doc["loop_gain"].get<double>(), thesis::kReferenceLoopGain_V_per_m);
-  EXPECT_TRUE(IsNearRelative(doc["dominant_pole_rad_s"], thesis::kReferenceDominantPole_rad_s, kThesisTolerance, "pole"));
+  EXPECT_TRUE(
+      IsNearRelative(doc["dominant_pole_rad_s"], thesis::kReferenceDominantPole_rad_s, kThesisTolerance, "pole"));
   EXPECT_TRUE(IsNearRelative(doc["settling_time_s"], thesis::kReferenceSettlingTime_s, kThesisTolerance, "settling"));
   const auto& model = doc["reference_model"];
   EXPECT_TRUE(IsNearRelative(model["numerator"][0], 3303.0, kThesisTolerance, "numerator"));
@@ -82,7 +81,8 @@ TEST(DesignCommandTest, ThesisCornerPlantsReproduceTheTable) {
 TEST(DesignCommandTest, BadInputExitCodes) {
   TempDir dir;
   DesignCommandOptions options;
-  options.plant_path = dir.Write("plant.json", R"({"schema": "valvemap/valve-plant/1", "corners": [{"numerator": [1]}]})");
+  options.plant_path =
+      dir.Write("plant.json", R"({"schema": "valvemap/valve-plant/1", "corners": [{"numerator": [1]}]})");
   std::ostringstream out;
   ::testing::internal::CaptureStderr();
   EXPECT_EQ(RunDesign(options, out), 3);
@@ -138,15 +138,17 @@ TEST(ExportCommandTest, MainStageSpoolTravelCapsTheCommandLimit) {
   std::ostringstream designed;
   ASSERT_EQ(RunDesign(design, designed), 0);
   constexpr double kTravel_m = 3.5e-3;
-  const nlohmann::json main = {{"schema", "valvemap/main-stage/1"}, {"m_kg", 0.2174}, {"beta_Ns_per_m", 18165.0},
-                               {"k_N_per_m", 3720.0}, {"pilot_area_m2", 2.54e-4}, {"spool_limit_m", kTravel_m}};
+  const nlohmann::json main = {{"schema", "valvemap/main-stage/1"}, {"m_kg", 0.2174},
+                               {"beta_Ns_per_m", 18165.0},          {"k_N_per_m", 3720.0},
+                               {"pilot_area_m2", 2.54e-4},          {"spool_limit_m", kTravel_m}};
   ExportCommandOptions options;
   options.export_options.model_path = dir.Write("model.json", OrificeModelDocument(testing::ThesisOrifice()).dump());
   options.export_options.controller_path = design.output.output_path;
   options.header_path = dir.Path("valve_params.h");
   std::ostringstream out;
   ASSERT_EQ(RunExport(options, out), 0);
-  EXPECT_TRUE(IsNearRelative(HeaderCommandLimit_m(ReadAll(options.header_path)), thesis::kSpoolSaturation_m, 1e-6, "map range [m]"));
+  EXPECT_TRUE(IsNearRelative(HeaderCommandLimit_m(ReadAll(options.header_path)), thesis::kSpoolSaturation_m, 1e-6,
+                             "map range [m]"));
   options.export_options.main_stage_path = dir.Write("main.json", main.dump());
   ASSERT_EQ(RunExport(options, out), 0);
   EXPECT_TRUE(IsNearRelative(HeaderCommandLimit_m(ReadAll(options.header_path)), kTravel_m, 1e-6, "travel [m]"));
@@ -154,7 +156,8 @@ TEST(ExportCommandTest, MainStageSpoolTravelCapsTheCommandLimit) {
   unidentified["spool_limit_m"] = nullptr;
   options.export_options.main_stage_path = dir.Write("main-unidentified.json", unidentified.dump());
   ASSERT_EQ(RunExport(options, out), 0);
-  EXPECT_TRUE(IsNearRelative(HeaderCommandLimit_m(ReadAll(options.header_path)), thesis::kSpoolSaturation_m, 1e-6, "map range [m]"));
+  EXPECT_TRUE(IsNearRelative(HeaderCommandLimit_m(ReadAll(options.header_path)), thesis::kSpoolSaturation_m, 1e-6,
+                             "map range [m]"));
 }
 
 // --meter-out: the meter-out edge's own map goes into vm_metering.meter_out (its own opening

@@ -2,6 +2,8 @@
 // written as CSV and read back through ingestion), against the simulator's parameters: the
 // hysteresis, overlap and leakage the rig was built with, and the analytic orifice flow at the
 // rated command. Then the command's errors, pinned.
+#include "valvemap/datasheet_command.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,7 +15,6 @@
 #include "sim/procedures.h"
 #include "stream_capture.h"
 #include "tolerance.h"
-#include "valvemap/datasheet_command.h"
 
 namespace valvemap {
 namespace {
@@ -76,7 +77,8 @@ TEST(DatasheetCommandTest, RecoversTheSimulatorsHysteresisOverlapAndLeakage) {
   // (2 F_c) over the pilot force per volt A_p K_p(ps) (eq 2.17, K_T = 1 at 38 degC; valve_stages.h).
   const double force_per_V = rig.main_stage.pilot_area_m2 *
                              (rig.primary_stage.gain_slope_per_V * supply + rig.primary_stage.gain_offset_Pa_per_V);
-  const double hysteresis_V = 2.0 * rig.primary_stage.hysteresis_half_width_V + 2.0 * rig.main_stage.coulomb_N / force_per_V;
+  const double hysteresis_V =
+      2.0 * rig.primary_stage.hysteresis_half_width_V + 2.0 * rig.main_stage.coulomb_N / force_per_V;
   EXPECT_TRUE(IsNearRelative(doc["flow"]["hysteresis_V"], hysteresis_V, kAcceptance, "hysteresis [V]"));
   // The primary stage alone (dp_pilot): the play, 2 h.
   EXPECT_TRUE(IsNearRelative(doc["flow"]["pilot_hysteresis_V"], 2.0 * rig.primary_stage.hysteresis_half_width_V,
@@ -90,9 +92,9 @@ TEST(DatasheetCommandTest, RecoversTheSimulatorsHysteresisOverlapAndLeakage) {
 
   // Internal leakage at null: P->A and P->B each through an annulus of length `overlap` at half
   // the drop, Q = 2 pi D c^3 (drop / 2) / (12 mu overlap) (spool_flow_law.h), mu at 38 degC.
-  const double viscosity = rig.fluid.viscosity_m2_per_s *
-                           std::exp(-rig.fluid.viscosity_slope_per_degC *
-                                    (conditions.temperature_degC - rig.fluid.reference_temperature_degC));
+  const double viscosity =
+      rig.fluid.viscosity_m2_per_s * std::exp(-rig.fluid.viscosity_slope_per_degC *
+                                              (conditions.temperature_degC - rig.fluid.reference_temperature_degC));
   const double c = rig.metering_edge.radial_clearance_m;
   const double leakage = std::numbers::pi * rig.metering_edge.spool_diameter_m * c * c * c * drop /
                          (12.0 * rig.fluid.density_kg_per_m3 * viscosity * overlap);
@@ -110,11 +112,12 @@ TEST(DatasheetCommandTest, RecoversTheSimulatorsHysteresisOverlapAndLeakage) {
   const double rated_V = sim::FlowTriangleOptions{}.triangle.peak_V;
   const double x = (force_per_V * (rated_V - rig.primary_stage.hysteresis_half_width_V) - rig.main_stage.coulomb_N) /
                    rig.main_stage.spring_N_per_m;
-  const double area = e.notch_area_gradient_m * (e.notch_end_m - e.overlap_m) + e.full_area_gradient_m * (x - e.notch_end_m);
+  const double area =
+      e.notch_area_gradient_m * (e.notch_end_m - e.overlap_m) + e.full_area_gradient_m * (x - e.notch_end_m);
   // Besides the orifice, the clearance leaks along the open edge's shortest seal and back along
   // the covered A->T edge (0.37 % of the flow here).
-  const double annulus = std::numbers::pi * e.spool_diameter_m * c * c * c * 0.5 * drop /
-                         (12.0 * rig.fluid.density_kg_per_m3 * viscosity);
+  const double annulus =
+      std::numbers::pi * e.spool_diameter_m * c * c * c * 0.5 * drop / (12.0 * rig.fluid.density_kg_per_m3 * viscosity);
   const double orifice = e.discharge_coefficient * area * std::sqrt(drop / rig.fluid.density_kg_per_m3) +
                          annulus / e.min_seal_length_m - annulus / (e.overlap_m + x);
   EXPECT_TRUE(IsNearRelative(doc["flow"]["rated_flow_m3_per_s"], orifice, kRatedFlowTolerance, "rated flow [m^3/s]"));
@@ -122,9 +125,10 @@ TEST(DatasheetCommandTest, RecoversTheSimulatorsHysteresisOverlapAndLeakage) {
                              "rated flow, negative [m^3/s]"));
   // The flow edge: where the full-edge line meets zero flow, notch_end less the notches' flow
   // over the full edge's gradient.
-  EXPECT_TRUE(IsNearRelative(doc["flow"]["flow_edge_spool_m"],
-                             e.notch_end_m - e.notch_area_gradient_m * (e.notch_end_m - e.overlap_m) / e.full_area_gradient_m,
-                             kAcceptance, "flow edge [m]"));
+  EXPECT_TRUE(
+      IsNearRelative(doc["flow"]["flow_edge_spool_m"],
+                     e.notch_end_m - e.notch_area_gradient_m * (e.notch_end_m - e.overlap_m) / e.full_area_gradient_m,
+                     kAcceptance, "flow edge [m]"));
 }
 
 TEST(DatasheetCommandTest, CarriesTheFrequencyFiguresOfAnFrfDocument) {

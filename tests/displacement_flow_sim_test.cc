@@ -27,7 +27,7 @@ struct LowFlowSet {
   std::vector<Recording> meter_truth;   // q = q_valve_true (the flow a perfect meter reads)
   std::vector<Recording> displacement;  // q from the cylinder LVDT; the meter column unused
   std::vector<DisplacementFlow> flows;
-  std::optional<MeteringEdge> edge;     // the retraction runs' A->T (valvemap fit --edge AT)
+  std::optional<MeteringEdge> edge;  // the retraction runs' A->T (valvemap fit --edge AT)
 };
 
 // The extension runs (the arm raised: meter-in, P->A, on the dp column as a fit without --edge
@@ -99,8 +99,7 @@ struct Score {
 Score Against(const ModifiedOrifice& model, const FlowPoints& truth) {
   Score s;
   for (std::size_t i = 0; i < truth.size(); ++i) {
-    const double e = RootSquaredRelativeError_pct(truth.q_m3_per_s[i],
-                                                  model.Flow(truth.x_m[i], truth.dp_Pa[i]));
+    const double e = RootSquaredRelativeError_pct(truth.q_m3_per_s[i], model.Flow(truth.x_m[i], truth.dp_Pa[i]));
     s.mean_pct += e;
     ++s.points;
     if (truth.x_m[i] >= 0.39e-3 && truth.x_m[i] <= 1.21e-3) {

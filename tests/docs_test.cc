@@ -74,8 +74,7 @@ std::vector<std::string> BrokenLinks(const fs::path& root, const fs::path& page)
     } else if (!fs::exists(target)) {
       broken.push_back(where + "no such file");
     } else if (!anchor.empty() && !HeadingAnchors(ReadText(target)).count(anchor)) {
-      broken.push_back(where + "no heading with anchor \"" + anchor + "\" in " +
-                       fs::relative(target, root).string());
+      broken.push_back(where + "no heading with anchor \"" + anchor + "\" in " + fs::relative(target, root).string());
     }
   }
   return broken;
@@ -108,8 +107,8 @@ std::string ParseFailure(const fs::path& root, const fs::path& page, const Shell
   fs::create_directories(scratch);
   std::vector<std::string> argv = {std::string(VALVEMAP_TOOLS_DIR) + "/" + command.words[0], "--parse-only"};
   argv.insert(argv.end(), command.words.begin() + 1, command.words.end());
-  const Expected<regress::ChildExit> exit = regress::RunChildProcess(
-      argv, root.string(), (scratch / "stdout").string(), (scratch / "stderr").string(), {}, kParseTimeoutS);
+  const Expected<regress::ChildExit> exit = regress::RunChildProcess(argv, root.string(), (scratch / "stdout").string(),
+                                                                     (scratch / "stderr").string(), {}, kParseTimeoutS);
   const std::string where = page.string() + ":" + std::to_string(command.line) + ": " + Joined(command.words) + ": ";
   if (!exit) return where + exit.error().message;
   if (exit->ok()) return "";
@@ -205,8 +204,9 @@ TEST(MarkdownCommandsTest, LinksOutsideCodeOnly) {
 }
 
 TEST_F(ScratchCheckout, BrokenLinksAreNamed) {
-  Write("README.md", "[ok](docs/a.md#usage) [gone](docs/b.md) [anchor](docs/a.md#nowhere)\n"
-                     "[escape](../elsewhere/notes.md) [self](#valvemap)\n# valvemap\n");
+  Write("README.md",
+        "[ok](docs/a.md#usage) [gone](docs/b.md) [anchor](docs/a.md#nowhere)\n"
+        "[escape](../elsewhere/notes.md) [self](#valvemap)\n# valvemap\n");
   Write("docs/a.md", "## Usage\n");
   EXPECT_EQ(BrokenLinks(root_, "README.md"),
             (std::vector<std::string>{

@@ -5,6 +5,7 @@
 // meter-out edge A->T from it emptying. Both take the blank side's area, though the metadata
 // also gives the rod side's: port A is the blank side whichever way the cylinder moves.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <array>
 #include <cmath>
@@ -14,8 +15,6 @@
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <unistd.h>
 
 #include "cylinder_recording.h"
 #include "orifice/modified_orifice.h"
@@ -57,8 +56,8 @@ double RmsRelativeError(const ModifiedOrifice& map, const std::array<double, 6>&
 class EdgeDisplacementFitTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    directory_ = std::filesystem::temp_directory_path() /
-                 ("valvemap_edge_displacement_fit_test_" + std::to_string(::getpid()));
+    directory_ =
+        std::filesystem::temp_directory_path() / ("valvemap_edge_displacement_fit_test_" + std::to_string(::getpid()));
     std::filesystem::create_directories(directory_);
     ::setenv("SOURCE_DATE_EPOCH", "1765540800", 1);
   }
@@ -136,13 +135,13 @@ TEST_F(EdgeDisplacementFitTest, PredictReadsTheMeterOutMapOnItsEdge) {
   CerrCapture cerr;
   ASSERT_EQ(RunPredict(predict, out), 0) << cerr.text();
   double mean_pct = 0.0, max_pct = 0.0;
-  ASSERT_EQ(std::sscanf(out.str().substr(out.str().find("mean %RSRE")).c_str(),
-                        "mean %%RSRE %lf %%, max %lf %%", &mean_pct, &max_pct), 2)
+  ASSERT_EQ(std::sscanf(out.str().substr(out.str().find("mean %RSRE")).c_str(), "mean %%RSRE %lf %%, max %lf %%",
+                        &mean_pct, &max_pct),
+            2)
       << out.str();
   std::printf("predict A->T: mean %%RSRE %.3g %%, max %.3g %%\n", mean_pct, max_pct);
   EXPECT_LT(mean_pct, 0.1);
-  EXPECT_NE(out.str().find("cyl [mm], blank side 1141.93 mm^2 (metadata); window "), std::string::npos)
-      << out.str();
+  EXPECT_NE(out.str().find("cyl [mm], blank side 1141.93 mm^2 (metadata); window "), std::string::npos) << out.str();
 }
 
 }  // namespace

@@ -1,7 +1,10 @@
 // valvemap fit / predict / invert through their Run... functions (the map-fit acceptance): the fit on the rig
 // simulator's physical flow law beats the classical orifice by >= 3x and says so; byte-identical
 // outputs; exit codes and pinned messages for bad input; invert and predict agree with the model.
+#include "valvemap/fit_command.h"
+
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -13,8 +16,6 @@
 #include <string>
 #include <vector>
 
-#include <unistd.h>
-
 #include "base/json_document.h"
 #include "cylinder_recording.h"
 #include "orifice/map_uncertainty.h"
@@ -24,7 +25,6 @@
 #include "sim/procedures.h"
 #include "stream_capture.h"
 #include "tolerance.h"
-#include "valvemap/fit_command.h"
 #include "valvemap/invert_command.h"
 #include "valvemap/predict_command.h"
 
@@ -125,11 +125,9 @@ TEST_F(FitCommandTest, OneSpoolPositionIsUnidentifiableExitOneNoModel) {
             std::string::npos)
       << cerr.text();
   // (The samples of the spool's travel to its set point form a second, short group.)
-  EXPECT_NE(cerr.text().find("spool position(s): the exponents C3, C6 need at least 3"),
-            std::string::npos)
+  EXPECT_NE(cerr.text().find("spool position(s): the exponents C3, C6 need at least 3"), std::string::npos)
       << cerr.text();
-  EXPECT_NE(out.str().find("Identifiability: singular values of the scaled Jacobian"),
-            std::string::npos);
+  EXPECT_NE(out.str().find("Identifiability: singular values of the scaled Jacobian"), std::string::npos);
   // No identifiable map at all: the other start and the huber loss were tried, no reduction
   // (fewer than 3 spool positions); the exact last line.
   const std::string text = cerr.text();
@@ -138,7 +136,8 @@ TEST_F(FitCommandTest, OneSpoolPositionIsUnidentifiableExitOneNoModel) {
             "valvemap fit: unidentifiable: the data do not determine every coefficient: singular "
             "value ratio 0 < 1e-07 along +1.00 C2; +1.00 C6; +0.85 C3 -0.52 C4; +0.52 C3 +0.85 C4; "
             "+1.00 C1 (2 spool position(s): the exponents C3, C6 need at least 3) - unresolved: the "
-            "other starts and the huber loss are degenerate too; " + Path("one.json") + " not written\n");
+            "other starts and the huber loss are degenerate too; " +
+                Path("one.json") + " not written\n");
 }
 
 TEST_F(FitCommandTest, NegativeSpoolWithoutBranchIsBadInput) {
@@ -173,9 +172,7 @@ TEST_F(FitCommandTest, FlowFromDisplacementWritesItsSourceIntoTheModel) {
   EXPECT_NE(out.str().find("Flow from displacement (piston area x centred least-squares "
                            "velocity):"),
             std::string::npos);
-  EXPECT_NE(out.str().find("lvdt 2 [mm], blank side 1141.93 mm^2 (metadata); window "),
-            std::string::npos)
-      << out.str();
+  EXPECT_NE(out.str().find("lvdt 2 [mm], blank side 1141.93 mm^2 (metadata); window "), std::string::npos) << out.str();
   const nlohmann::json document = nlohmann::json::parse(ReadAll(options.output.output_path));
   const nlohmann::json& source = document["flow_source"];
   EXPECT_EQ(source["kind"], "displacement");
@@ -291,14 +288,18 @@ TEST_F(FitCommandTest, BootstrapIsRecordedAndFollowsItsSeed) {
   for (const char* c : {"C1", "C2", "C3", "C4", "C5", "C6"}) {
     // The percentile interval holds the fitted value's neighbourhood: its ends straddle it.
     const double value = document["coefficients"][c].get<double>();
-    EXPECT_LE(document["bootstrap"]["ci95_low"][c].get<double>(), value + 3.0 * document["stderr"][c].get<double>()) << c;
-    EXPECT_GE(document["bootstrap"]["ci95_high"][c].get<double>(), value - 3.0 * document["stderr"][c].get<double>()) << c;
+    EXPECT_LE(document["bootstrap"]["ci95_low"][c].get<double>(), value + 3.0 * document["stderr"][c].get<double>())
+        << c;
+    EXPECT_GE(document["bootstrap"]["ci95_high"][c].get<double>(), value - 3.0 * document["stderr"][c].get<double>())
+        << c;
     EXPECT_GT(document["bootstrap"]["stderr"][c].get<double>(), 0.0) << c;
   }
   EXPECT_NE(table.find("Parametric bootstrap: 20 replicates (seed 1), " + std::to_string(failed) + " failed refits\n"),
-            std::string::npos) << table;
+            std::string::npos)
+      << table;
   EXPECT_NE(table.find("linear 95 % interval  linear SE     bootstrap 95 % interval    boot SE  unit\n"),
-            std::string::npos) << table;
+            std::string::npos)
+      << table;
 }
 
 TEST_F(FitCommandTest, AHeldCoefficientIsRecordedInTheModelAndProvenance) {
@@ -335,8 +336,10 @@ TEST_F(FitCommandTest, ADegenerateBestOptimumWritesAReducedModelAndSaysSo) {
   const std::string reason =
       "the data do not determine every coefficient: singular value ratio 1.48e-08 < 1e-07 along "
       "+1.00 C2 at the optimum of thesis S0 (Sec. 3.2.3), scaled";
-  EXPECT_EQ(cerr.text(), "valvemap fit: warning: degenerate best optimum resolved (reduced, curve-fit "
-                         "route (eqs 3.5-3.7)): " + reason + "\n");
+  EXPECT_EQ(cerr.text(),
+            "valvemap fit: warning: degenerate best optimum resolved (reduced, curve-fit "
+            "route (eqs 3.5-3.7)): " +
+                reason + "\n");
   EXPECT_NE(out.str().find("Resolution: every start's optimum is degenerate (" + reason +
                            "); reduced model with C2, C3 removed (held at 0), from curve-fit route "
                            "(eqs 3.5-3.7)\n"),
@@ -391,7 +394,8 @@ TEST_F(FitCommandTest, InvertReturnsTheOpeningThatGivesTheFlow) {
   // inverted opening itself.
   const Expected<std::optional<Matrix6>> covariance = ModelCovariance(*model, invert.model_path);
   ASSERT_TRUE(covariance.has_value() && covariance->has_value());
-  const std::optional<double> band = SpoolHalfWidth95(model->model, **covariance, document["x_m"].get<double>(), kDp_Pa);
+  const std::optional<double> band =
+      SpoolHalfWidth95(model->model, **covariance, document["x_m"].get<double>(), kDp_Pa);
   ASSERT_TRUE(band.has_value());
   EXPECT_GT(*band, 0.0);
   EXPECT_DOUBLE_EQ(document["x_half_width_95_m"].get<double>(), *band);
@@ -451,8 +455,9 @@ TEST_F(FitCommandTest, PredictAgainstTheFlowFromDisplacement) {
   EXPECT_NE(csv.find("# flow_source: {\"kind\":\"displacement\""), std::string::npos);
   EXPECT_NE(csv.find(",q_displacement [m^3/s],q_model [L/min],rsre_pct\n"), std::string::npos);
   double mean_pct = 0.0, max_pct = 0.0;
-  ASSERT_EQ(std::sscanf(out.str().substr(out.str().find("mean %RSRE")).c_str(),
-                        "mean %%RSRE %lf %%, max %lf %%", &mean_pct, &max_pct), 2)
+  ASSERT_EQ(std::sscanf(out.str().substr(out.str().find("mean %RSRE")).c_str(), "mean %%RSRE %lf %%, max %lf %%",
+                        &mean_pct, &max_pct),
+            2)
       << out.str();
   EXPECT_LT(mean_pct, 0.1);
   EXPECT_LT(max_pct, 0.5);

@@ -1,6 +1,8 @@
 // sysid frf on the simulated valve's spool loop (valvesim freq-response) against the exact
 // frequency response of lib/sim's linearised stages, the large-signal drop, and the real
 // Linköping actuator record; the command's exit codes and messages.
+#include "sysid/frf_command.h"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -17,7 +19,6 @@
 #include "sim/spool_controller.h"
 #include "sim/valve_stages.h"
 #include "stream_capture.h"
-#include "sysid/frf_command.h"
 #include "tolerance.h"
 
 namespace valvemap {
@@ -33,7 +34,8 @@ constexpr double kExactTolerance = 0.03;
 // gives the spool).
 constexpr double kLargeSignalRatio = 0.6;
 
-const std::string kActuator = std::string(VALVEMAP_SOURCE_DIR) + "/data/external/hydraulic-actuator-sjoberg/actuator.csv";
+const std::string kActuator =
+    std::string(VALVEMAP_SOURCE_DIR) + "/data/external/hydraulic-actuator-sjoberg/actuator.csv";
 
 // The exact closed-loop response x / x_cmd of the spool loop as the rig runs it, at z = e^{jwT}:
 // the stages' linear part (valve_stages.h: tau_p dP' + dP = K_p K_T V, m x'' + beta x' + k x =
@@ -42,12 +44,14 @@ const std::string kActuator = std::string(VALVEMAP_SOURCE_DIR) + "/data/external
 // V_k = P e_k + I T sum_{i <= k} e_i, i.e. C(z) = P + I T z / (z - 1). T(z) = C G / (1 + C G).
 class ExactSpoolLoop {
  public:
-  ExactSpoolLoop(const sim::Rig& rig, double supply_Pa, double temperature_degC) : period_s_(rig.integration.control_period_s) {
+  ExactSpoolLoop(const sim::Rig& rig, double supply_Pa, double temperature_degC)
+      : period_s_(rig.integration.control_period_s) {
     const sim::PrimaryStageParameters& p = rig.primary_stage;
     const sim::MainStageParameters& m = rig.main_stage;
     Eigen::Matrix4d augmented = Eigen::Matrix4d::Zero();
     augmented(0, 0) = -1.0 / p.time_constant_s;
-    augmented(0, 3) = sim::PrimaryGain(p, supply_Pa) * sim::TemperatureGainFactor(p, temperature_degC) / p.time_constant_s;
+    augmented(0, 3) =
+        sim::PrimaryGain(p, supply_Pa) * sim::TemperatureGainFactor(p, temperature_degC) / p.time_constant_s;
     augmented(1, 2) = 1.0;
     augmented(2, 0) = m.pilot_area_m2 / m.mass_kg;
     augmented(2, 1) = -m.spring_N_per_m / m.mass_kg;
@@ -61,7 +65,8 @@ class ExactSpoolLoop {
     const Eigen::Matrix3cd resolvent = (z * Eigen::Matrix3cd::Identity() - phi_.cast<std::complex<double>>()).inverse();
     const std::complex<double> plant = (resolvent * gamma_.cast<std::complex<double>>())(1);
     const sim::SpoolLoopGains gains;
-    const std::complex<double> controller = gains.proportional_V_per_m + gains.integral_V_per_m_s * period_s_ * z / (z - 1.0);
+    const std::complex<double> controller =
+        gains.proportional_V_per_m + gains.integral_V_per_m_s * period_s_ * z / (z - 1.0);
     return controller * plant / (1.0 + controller * plant);
   }
   // First frequency above f_lo where `level(f)` changes sign, by a scan and bisection.
@@ -131,7 +136,8 @@ TEST_F(SpoolLoop, SmallAmplitudeMatchesTheExactLinearisedResponse) {
   const FrequencyPoint& reference = *std::find_if(small_->estimate.points.begin(), small_->estimate.points.end(),
                                                   [](const FrequencyPoint& p) { return p.reliable; });
   ASSERT_TRUE(small_->crossings.bandwidth_3db.found && small_->crossings.phase_90.found);
-  EXPECT_TRUE(IsNearRelative(small_->crossings.bandwidth_3db.f_hz, exact.Bandwidth_hz(reference.f_hz), kExactTolerance, "-3 dB [Hz]"));
+  EXPECT_TRUE(IsNearRelative(small_->crossings.bandwidth_3db.f_hz, exact.Bandwidth_hz(reference.f_hz), kExactTolerance,
+                             "-3 dB [Hz]"));
   EXPECT_TRUE(IsNearRelative(small_->crossings.phase_90.f_hz, exact.Phase90_hz(), kExactTolerance, "-90 deg [Hz]"));
   EXPECT_FALSE(small_->rate_limit.rate_limited) << small_->rate_limit.fraction_at_peak;
 }
@@ -194,7 +200,8 @@ TEST(FrfCommand, RateLimitedRecordIsReportedAsSuch) {
   std::ostringstream out;
   testing::CerrCapture warnings;
   ASSERT_EQ(RunFrf(options, out), 0) << warnings.text();
-  EXPECT_NE(warnings.text().find("sysid frf: warning: the output is rate-limited ("), std::string::npos) << warnings.text();
+  EXPECT_NE(warnings.text().find("sysid frf: warning: the output is rate-limited ("), std::string::npos)
+      << warnings.text();
   const nlohmann::json document = nlohmann::json::parse(out.str());
   EXPECT_TRUE(document["rate_limit"]["rate_limited"].get<bool>());
   EXPECT_GE(document["rate_limit"]["fraction_at_peak"].get<double>(), kRateLimitedFraction);

@@ -1,6 +1,9 @@
 // valvemap info through its Run... function and the tool's dispatch: exit codes, the JSON
 // fields, the table, -o, --help (the log-ingestion acceptance).
+#include "valvemap/info_command.h"
+
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -11,12 +14,9 @@
 #include <string>
 #include <vector>
 
-#include <unistd.h>
-
 #include "tolerance.h"
 #include "tool_run.h"
 #include "valvemap/commands.h"
-#include "valvemap/info_command.h"
 
 namespace valvemap {
 namespace {
@@ -30,9 +30,7 @@ const std::string kExample = std::string(VALVEMAP_SOURCE_DIR) + "/data/example/s
 
 class TempDir {
  public:
-  TempDir()
-      : path_(std::filesystem::temp_directory_path() /
-              ("valvemap_info_test_" + std::to_string(::getpid()))) {
+  TempDir() : path_(std::filesystem::temp_directory_path() / ("valvemap_info_test_" + std::to_string(::getpid()))) {
     std::filesystem::create_directories(path_);
   }
   ~TempDir() { std::filesystem::remove_all(path_); }
@@ -69,8 +67,8 @@ TEST(InfoCommand, JsonReportsTheCertifiedValuesOfTheExample) {
   EXPECT_TRUE(IsNearRelative(file["duration_s"], 3.99, kDecimalTolerance, "duration [s]"));
   EXPECT_TRUE(IsNearRelative(file["sample_rate_hz"], 100.0, kDecimalTolerance, "rate [Hz]"));
   EXPECT_EQ(file["metadata"][0]["key"], "supply_pressure");
-  EXPECT_TRUE(IsNearRelative(file["metadata"][0]["value_si"], 650 * 6894.757293168361,
-                             kDecimalTolerance, "supply [Pa]"));
+  EXPECT_TRUE(
+      IsNearRelative(file["metadata"][0]["value_si"], 650 * 6894.757293168361, kDecimalTolerance, "supply [Pa]"));
   EXPECT_EQ(file["metadata"][0]["si_unit"], "Pa");
 
   const nlohmann::json& columns = file["columns"];
@@ -100,10 +98,8 @@ TEST(InfoCommand, TablePrintsEveryNumberWithItsUnit) {
   ASSERT_EQ(RunInfo(options, out), 0);
   const std::string table = out.str();
   EXPECT_NE(table.find("  rows         400 (0 dropped)\n"), std::string::npos) << table;
-  EXPECT_NE(table.find("  time         0 s to 3.99 s (3.99 s), sample rate 100 Hz\n"), std::string::npos)
-      << table;
-  EXPECT_NE(table.find("  # supply pressure: 650 psi  (= 4.48159e+06 Pa)\n"), std::string::npos)
-      << table;
+  EXPECT_NE(table.find("  time         0 s to 3.99 s (3.99 s), sample rate 100 Hz\n"), std::string::npos) << table;
+  EXPECT_NE(table.find("  # supply pressure: 650 psi  (= 4.48159e+06 Pa)\n"), std::string::npos) << table;
   EXPECT_NE(table.find("spool [mm]    x     mm     0.0014 m"), std::string::npos) << table;
   EXPECT_NE(table.find("T [°C]        temp  °C     36 degC"), std::string::npos) << table;
 }
@@ -164,15 +160,17 @@ TEST(InfoCommand, BadInputIsExitThreeAndWritesNothing) {
 TEST(InfoCommand, ShowsTheAliasOrWordsThatGaveEachRole) {
   TempDir dir;
   const std::string rig = dir.Write(
-      "rig.csv", "Time [s],LVDT spool [mm],Cyl LVDT [mm],Oil temp [degC],Pilot pressure [bar]\n0,1,2,40,3\n1,1,2,40,3\n");
+      "rig.csv",
+      "Time [s],LVDT spool [mm],Cyl LVDT [mm],Oil temp [degC],Pilot pressure [bar]\n0,1,2,40,3\n1,1,2,40,3\n");
   std::ostringstream json;
   ASSERT_EQ(RunInfo(JsonInfo({rig}), json), 0);
   const nlohmann::json document = nlohmann::json::parse(json.str());
   const nlohmann::json& columns = document["files"][0]["columns"];
   ASSERT_EQ(columns.size(), 5u);
-  const std::vector<std::pair<std::string, std::string>> expected = {
-      {"t", "alias \"Time\""}, {"x", "words \"lvdt\", \"spool\""}, {"cyl", "words \"cyl\", \"lvdt\""},
-      {"temp", "words \"oil\", \"temp\""}};
+  const std::vector<std::pair<std::string, std::string>> expected = {{"t", "alias \"Time\""},
+                                                                     {"x", "words \"lvdt\", \"spool\""},
+                                                                     {"cyl", "words \"cyl\", \"lvdt\""},
+                                                                     {"temp", "words \"oil\", \"temp\""}};
   for (std::size_t c = 0; c < expected.size(); ++c) {
     EXPECT_EQ(columns[c]["role"], expected[c].first) << c;
     EXPECT_EQ(columns[c]["role_from"], expected[c].second) << c;
@@ -189,10 +187,12 @@ TEST(InfoCommand, ShowsTheAliasOrWordsThatGaveEachRole) {
   EXPECT_NE(table.str().find("  header                role  unit  min        max        mean       role from\n"),
             std::string::npos)
       << table.str();
-  EXPECT_NE(table.str().find("  Cyl LVDT [mm]         cyl   mm    0.002 m    0.002 m    0.002 m    words \"cyl\", \"lvdt\"\n"),
+  EXPECT_NE(table.str().find(
+                "  Cyl LVDT [mm]         cyl   mm    0.002 m    0.002 m    0.002 m    words \"cyl\", \"lvdt\"\n"),
             std::string::npos)
       << table.str();
-  EXPECT_NE(table.str().find("  Pilot pressure [bar]  -     bar   300000 Pa  300000 Pa  300000 Pa  -\n"), std::string::npos)
+  EXPECT_NE(table.str().find("  Pilot pressure [bar]  -     bar   300000 Pa  300000 Pa  300000 Pa  -\n"),
+            std::string::npos)
       << table.str();
 }
 
@@ -219,8 +219,7 @@ TEST(InfoCommand, WarningsGoToStderr) {
   ASSERT_EQ(RunInfo(options, out), 0);
   EXPECT_EQ(::testing::internal::GetCapturedStderr(),
             "valvemap info: warning: " + file + ": column \"x\" has no unit; assuming m (SI)\n" +
-                "valvemap info: warning: " + file +
-                ": dropped 1 row with an empty or NaN cell (first at line 3)\n");
+                "valvemap info: warning: " + file + ": dropped 1 row with an empty or NaN cell (first at line 3)\n");
   EXPECT_EQ(nlohmann::json::parse(out.str())["files"][0]["rows"], 2);
 }
 
@@ -252,8 +251,8 @@ TEST(InfoCommand, HelpWorksAndFlagsParse) {
 
   // Repeated --column / --unit each take one value; the file after them is still the FILE.
   ::testing::internal::CaptureStdout();
-  EXPECT_EQ(RunValvemap({"info", "--unit", "q=lpm", "--unit", "x=mm", "--column", "v=cmd [V]",
-                         "--strict", "--json", kExample}),
+  EXPECT_EQ(RunValvemap(
+                {"info", "--unit", "q=lpm", "--unit", "x=mm", "--column", "v=cmd [V]", "--strict", "--json", kExample}),
             0);
   const nlohmann::json document = nlohmann::json::parse(::testing::internal::GetCapturedStdout());
   EXPECT_EQ(document["provenance"]["options"]["unit"].size(), 2u);
@@ -262,9 +261,9 @@ TEST(InfoCommand, HelpWorksAndFlagsParse) {
 
 TEST(InfoCommand, UsageErrorsAreExitTwo) {
   ::testing::internal::CaptureStderr();
-  EXPECT_EQ(RunValvemap({"info"}), 2);                                 // FILE is required
+  EXPECT_EQ(RunValvemap({"info"}), 2);  // FILE is required
   EXPECT_EQ(RunValvemap({"info", "--no-such-flag", kExample}), 2);
-  EXPECT_EQ(RunValvemap({"inof", kExample}), 2);                       // did you mean 'info'?
+  EXPECT_EQ(RunValvemap({"inof", kExample}), 2);  // did you mean 'info'?
   EXPECT_NE(::testing::internal::GetCapturedStderr().find("did you mean 'info'?"), std::string::npos);
 }
 

@@ -5,6 +5,7 @@
 // the same fit on the true flow itself (--column q=q_valve_true). And the --edge errors of the
 // command line, with their exact texts.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -12,8 +13,6 @@
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <unistd.h>
 
 #include "base/json_document.h"
 #include "log/csv_reader.h"
@@ -120,13 +119,13 @@ TEST_F(MeterOutFitTest, MapFromTheMeterMatchesTheTrueAtoTLaw) {
   const double meter_all = MeanRsreAgainstTruth("at_meter.json", false);
   const double truth_all = MeanRsreAgainstTruth("at_truth.json", false);
   std::cout << "mean %RSRE against q_valve_true, where the meter reads a flow: meter fit " << meter_metered
-            << " %, truth fit " << truth_metered << " %; at every open sample: " << meter_all << " %, "
-            << truth_all << " %\n";
+            << " %, truth fit " << truth_metered << " %; at every open sample: " << meter_all << " %, " << truth_all
+            << " %\n";
   // Measured (seed 102): 22.1 % and 54.8 % where the meter reads a flow (x >= 1.2 mm; the truth
   // fit also spans 0.2-1.2 mm, where the absolute weighting lets it trade those points away);
   // at every open sample 5958 % and 154 %: below 1.2 mm the meter reads 0 and its map
   // extrapolates, which only a flow from the cylinder's displacement can fix.
-  constexpr double kRouteFactor = 1.5;      // the Done-when: within 1.5x of the fit on the truth
+  constexpr double kRouteFactor = 1.5;        // the Done-when: within 1.5x of the fit on the truth
   constexpr double kMeteredBound_pct = 25.0;  // 22.1 % measured, deterministic (seeded)
   EXPECT_LE(meter_metered, kRouteFactor * truth_metered);
   EXPECT_LE(meter_metered, kMeteredBound_pct);
@@ -160,8 +159,9 @@ TEST_F(MeterOutFitTest, EdgeErrorsHaveExactTexts) {
     options.branch = "positive";
     CerrCapture cerr;
     EXPECT_EQ(RunMapFit(options, out), 2);
-    EXPECT_EQ(cerr.text(), "valvemap fit: --branch positive contradicts --edge AT, which opens at x < 0 "
-                           "(branch negative); give one of them\n");
+    EXPECT_EQ(cerr.text(),
+              "valvemap fit: --branch positive contradicts --edge AT, which opens at x < 0 "
+              "(branch negative); give one of them\n");
   }
 }
 

@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <functional>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -60,10 +60,11 @@ std::vector<Variant> Variants() {
   using testing::Hdf5Layout;
   using testing::MatLayout;
   std::vector<Variant> variants = {{"csv", ".csv", testing::WriteCsv}};
-  const std::pair<std::string, MatLayout> mat_layouts[] = {
-      {"vectors", MatLayout::kVectors},       {"matrix-cell", MatLayout::kMatrixCellNames},
-      {"matrix-char", MatLayout::kMatrixCharNames}, {"struct", MatLayout::kStruct},
-      {"simulink", MatLayout::kSimulink}};
+  const std::pair<std::string, MatLayout> mat_layouts[] = {{"vectors", MatLayout::kVectors},
+                                                           {"matrix-cell", MatLayout::kMatrixCellNames},
+                                                           {"matrix-char", MatLayout::kMatrixCharNames},
+                                                           {"struct", MatLayout::kStruct},
+                                                           {"simulink", MatLayout::kSimulink}};
   for (const auto& [version_name, version] : {std::pair{"mat5", MAT_FT_MAT5}, std::pair{"mat73", MAT_FT_MAT73}}) {
     for (const auto& [layout_name, layout] : mat_layouts) {
       variants.push_back({std::string(version_name) + "-" + layout_name, ".mat",
@@ -83,8 +84,7 @@ std::vector<Variant> Variants() {
 
 // Every number of `actual` against `expected`, provenance aside; strings (file names apart,
 // made the same by the caller) and the document's shape must match exactly.
-void ExpectSameNumbers(const nlohmann::json& actual, const nlohmann::json& expected,
-                       const std::string& where) {
+void ExpectSameNumbers(const nlohmann::json& actual, const nlohmann::json& expected, const std::string& where) {
   ASSERT_EQ(actual.type(), expected.type()) << where;
   if (expected.is_object()) {
     ASSERT_EQ(actual.size(), expected.size()) << where;
@@ -99,8 +99,7 @@ void ExpectSameNumbers(const nlohmann::json& actual, const nlohmann::json& expec
       ExpectSameNumbers(actual[i], expected[i], where + "/" + std::to_string(i));
     }
   } else if (expected.is_number()) {
-    EXPECT_TRUE(testing::IsNearRelative(actual.get<double>(), expected.get<double>(),
-                                        kSameNumbersRelative, where));
+    EXPECT_TRUE(testing::IsNearRelative(actual.get<double>(), expected.get<double>(), kSameNumbersRelative, where));
   } else {
     EXPECT_EQ(actual, expected) << where;
   }
@@ -135,12 +134,14 @@ Outputs RunVariant(const Variant& variant, const fs::path& dir) {
   const std::string model = (dir / "model.json").string();
 
   const std::vector<std::pair<const cli::Tool*, std::vector<std::string>>> runs = {
-      {&kValvemap, [&] {
+      {&kValvemap,
+       [&] {
          std::vector<std::string> args = {"fit", "-o", model, "--json"};
          args.insert(args.end(), map_runs.begin(), map_runs.end());
          return args;
        }()},
-      {&kValvemap, [&] {
+      {&kValvemap,
+       [&] {
          std::vector<std::string> args = {"zone", model, "--json"};
          args.insert(args.end(), static_runs.begin(), static_runs.end());
          return args;
@@ -206,7 +207,8 @@ TEST(RecordingFormats, ATruncatedFileStopsTheFitAndWritesNothing) {
   ::testing::internal::CaptureStderr();
   EXPECT_EQ(testing::RunToolOn(kValvemap, args), 3);
   const std::string err = ::testing::internal::GetCapturedStderr();
-  EXPECT_NE(err.find("valvemap fit: " + last + ": truncated: element 1 at byte 128 declares "), std::string::npos) << err;
+  EXPECT_NE(err.find("valvemap fit: " + last + ": truncated: element 1 at byte 128 declares "), std::string::npos)
+      << err;
   EXPECT_FALSE(fs::exists(dir / "model.json"));
   fs::remove_all(dir);
 }

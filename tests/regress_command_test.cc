@@ -1,8 +1,10 @@
-// valvemap regress through RunRegress, with the real tools as child processes (the closed-loop and regression acceptance):
-// THE perturbation test (a flow meter with a 5 % gain error fails the fit case, naming the case
-// and the figure; the same recordings rewritten without the error pass), a bad manifest (exit 3,
-// file:line:column), a failed step (its stderr in the message), --jobs and --shard giving the
-// same results as one job, and --update writing the manifest so the next run passes.
+// valvemap regress through RunRegress, with the real tools as child processes (the closed-loop and regression
+// acceptance): THE perturbation test (a flow meter with a 5 % gain error fails the fit case, naming the case and the
+// figure; the same recordings rewritten without the error pass), a bad manifest (exit 3, file:line:column), a failed
+// step (its stderr in the message), --jobs and --shard giving the same results as one job, and --update writing the
+// manifest so the next run passes.
+#include "valvemap/regress_command.h"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -15,7 +17,6 @@
 #include "log/csv_reader.h"
 #include "log/csv_writer.h"
 #include "stream_capture.h"
-#include "valvemap/regress_command.h"
 
 namespace valvemap {
 namespace {
@@ -24,8 +25,8 @@ namespace fs = std::filesystem;
 using testing::CerrCapture;
 using testing::ReadAll;
 
-// The flow meter's gain error of the perturbation test (the closed-loop and regression acceptance: "a flow meter with 5 % gain
-// error").
+// The flow meter's gain error of the perturbation test (the closed-loop and regression acceptance: "a flow meter with 5
+// % gain error").
 constexpr double kMeterGainError = 1.05;
 
 fs::path TempDir(const std::string& name) {
@@ -35,9 +36,7 @@ fs::path TempDir(const std::string& name) {
   return dir;
 }
 
-void WriteText(const fs::path& path, const std::string& text) {
-  std::ofstream(path, std::ios::binary) << text;
-}
+void WriteText(const fs::path& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
 
 // Copies every recording of data/<folder> into `to`/<folder> through lib/log (read to SI, written
 // back in each column's own unit) with the flow column multiplied by `gain`.
@@ -95,7 +94,8 @@ TEST(RegressCommandTest, FlowMeterGainErrorFailsTheFitCaseNamingTheFigure) {
       // The gain error scales C1, C2, C4, C5 by 1.05 (within their wide standard errors) and
       // leaves the relative %RSRE alone; the rated flow and the orifice's Cd w move by 5 %.
       EXPECT_NE(out.str().find("FAILED case \"fit\": figure \"rated flow\": off by 5 % (allowed 2 %)"),
-                std::string::npos) << out.str();
+                std::string::npos)
+          << out.str();
       EXPECT_NE(out.str().find("figure \"orifice Cd w\": off by 5 %"), std::string::npos) << out.str();
       EXPECT_NE(progress.text().find("[1/1] fit FAIL"), std::string::npos) << progress.text();
     }
@@ -135,7 +135,9 @@ TEST(RegressCommandTest, JobsShardsAndUpdate) {
     EXPECT_EQ(RunRegress(options, two_jobs), 1);
   }
   EXPECT_EQ(one_job.str(), two_jobs.str());  // results in manifest order, whatever ran first
-  EXPECT_NE(two_jobs.str().find("FAILED case \"a\": figure \"mean spool\": off by -33.3333 % (allowed 1 %)"), std::string::npos) << two_jobs.str();
+  EXPECT_NE(two_jobs.str().find("FAILED case \"a\": figure \"mean spool\": off by -33.3333 % (allowed 1 %)"),
+            std::string::npos)
+      << two_jobs.str();
   const std::string junit = ReadAll(options.junit_path);
   EXPECT_NE(junit.find("tests=\"4\" failures=\"4\""), std::string::npos) << junit;
 
@@ -181,8 +183,8 @@ TEST(RegressCommandTest, BadManifestIsExitThreeWithItsPlace) {
   std::ostringstream out;
   CerrCapture errors;
   EXPECT_EQ(RunRegress(Options(manifest), out), 3);
-  EXPECT_EQ(errors.text(), "valvemap regress: " + manifest +
-                               ":3:11: expected a tool (valvemap, sysid or valvesim), got \"bash\"\n");
+  EXPECT_EQ(errors.text(),
+            "valvemap regress: " + manifest + ":3:11: expected a tool (valvemap, sysid or valvesim), got \"bash\"\n");
   RegressCommandOptions options = Options(manifest);
   options.shard = "3/3";
   EXPECT_EQ(RunRegress(options, out), 3);  // the manifest is read first
@@ -191,16 +193,19 @@ TEST(RegressCommandTest, BadManifestIsExitThreeWithItsPlace) {
 TEST(RegressCommandTest, FailedStepReportsItsStderr) {
   const fs::path dir = TempDir("step");
   const std::string manifest = (dir / "regress.toml").string();
-  WriteText(manifest,
-            "[[case]]\nname = \"broken\"\nsteps = [[\"valvemap\", \"fit\", \"{data}/missing.csv\", \"-o\", \"m.json\"]]\n"
-            "[[case.check]]\nfigure = \"C1\"\ndocument = \"m.json\"\npointer = \"/coefficients/C1\"\nunit = \"1\"\n"
-            "expected = 1\nrel = 0.1\n");
+  WriteText(
+      manifest,
+      "[[case]]\nname = \"broken\"\nsteps = [[\"valvemap\", \"fit\", \"{data}/missing.csv\", \"-o\", \"m.json\"]]\n"
+      "[[case.check]]\nfigure = \"C1\"\ndocument = \"m.json\"\npointer = \"/coefficients/C1\"\nunit = \"1\"\n"
+      "expected = 1\nrel = 0.1\n");
   std::ostringstream out;
   CerrCapture progress;
   EXPECT_EQ(RunRegress(Options(manifest), out), 1);
   EXPECT_NE(out.str().find("FAILED case \"broken\": step 1 (valvemap fit) failed with exit code 3: valvemap fit: "
-                           "cannot open " + (dir / "missing.csv").string()),
-            std::string::npos) << out.str();
+                           "cannot open " +
+                           (dir / "missing.csv").string()),
+            std::string::npos)
+      << out.str();
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 // The sysid tool's Run... functions: the real-data benchmark, exit codes and pinned messages.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -9,15 +10,13 @@
 #include <random>
 #include <sstream>
 
-#include <unistd.h>
-
 #include "stage/response_fit.h"
 #include "stage/stage_documents.h"
 #include "stage/thesis_parameters.h"
+#include "stream_capture.h"
 #include "sysid/fit_command.h"
 #include "sysid/step_command.h"
 #include "sysid/sysid_common.h"
-#include "stream_capture.h"
 #include "tolerance.h"
 
 namespace valvemap {
@@ -68,8 +67,10 @@ TEST(SysidFitCommandTest, ActuatorBenchmarkReachesTheLinearModelLevel) {
   EXPECT_EQ(process["ci95"]["gain"].size(), 2u);
   // For context (SOURCE.md; the published figures are recalled, not verified against the papers):
   std::cout << "Linköping hydraulic actuator, validation simulation RMS (samples 513..1024):\n"
-            << "  ours ARX [3 2 1] + constant  " << arx["validation"]["rms"] << " (fit " << arx["validation"]["fit_pct"] << " %)\n"
-            << "  ours p2ud process model      " << process["validation"]["rms"] << " (fit " << process["validation"]["fit_pct"] << " %)\n"
+            << "  ours ARX [3 2 1] + constant  " << arx["validation"]["rms"] << " (fit " << arx["validation"]["fit_pct"]
+            << " %)\n"
+            << "  ours p2ud process model      " << process["validation"]["rms"] << " (fit "
+            << process["validation"]["fit_pct"] << " %)\n"
             << "  recalled, NOT verified: Sjoberg et al. 1995 linear ARX 0.925, sigmoid network 0.328;\n"
             << "  Doerr et al. 2018: GP-NARX 0.627, NIGP 0.599, REVARB-1 0.438, REVARB-2 0.613, MSGP 0.771,\n"
             << "  SS-GP-SSM 0.696, PR-SSM 0.502\n";
@@ -99,7 +100,8 @@ TEST(SysidFitCommandTest, ResidualsAreCheckedAgainstTheirWhiteNoiseBand) {
   EXPECT_EQ(residuals["cross_correlation"]["lags"].size(), 51u);
   EXPECT_EQ(residuals["whiteness"]["failing_lags"][0], 1);
   // --plot adds the figure of both correlograms beside the fit's.
-  const std::filesystem::path folder = std::filesystem::temp_directory_path() / ("valvemap-resid-" + std::to_string(::getpid()));
+  const std::filesystem::path folder =
+      std::filesystem::temp_directory_path() / ("valvemap-resid-" + std::to_string(::getpid()));
   FitCommandOptions options = ActuatorOptions("p2ud");
   options.plot_dir = folder.string();
   std::ostringstream out;
@@ -220,7 +222,8 @@ TEST(SysidStepCommandTest, OnePressureStepsReportTheNonSeparablePairAndTheDeterm
   EXPECT_EQ(table.str().find("gain law: a ="), std::string::npos) << table.str();  // never a and b
 
   options.output_options.json = true;
-  options.output_options.output_path = (std::filesystem::temp_directory_path() / "valvemap_sysid_one_setting.json").string();
+  options.output_options.output_path =
+      (std::filesystem::temp_directory_path() / "valvemap_sysid_one_setting.json").string();
   std::ostringstream json;
   ASSERT_EQ(RunStep(options, json), 0);
   const nlohmann::json law = nlohmann::json::parse(json.str())["gain_law"];
@@ -252,7 +255,8 @@ TEST(SysidStepCommandTest, UndeterminedParametersAreAFailedCheckNamingTheDirecti
   ASSERT_TRUE(error.has_value());
   EXPECT_EQ(error->kind, Error::Kind::kCheckFailed);
   EXPECT_EQ(error->message,
-            "check failed: the data do not determine every parameter: singular value ratio 0 < 1e-07 along +0.71 k1 -0.71 k2");
+            "check failed: the data do not determine every parameter: singular value ratio 0 < 1e-07 along +0.71 k1 "
+            "-0.71 k2");
   fit.identifiability.identifiable = true;
   EXPECT_FALSE(sysid::Undetermined(fit).has_value());
 }
@@ -415,8 +419,8 @@ std::string SimulatedRecord(const std::string& name, double ts_s, int samples, d
     const int block = static_cast<int>(k * ts_s / 0.8);  // a new level every 0.8 s
     u[static_cast<std::size_t>(k)] = std::sin(1.7 * block + seed) + 0.5 * std::cos(0.9 * block * block);
   }
-  const std::vector<double> y = SimulateRecord({name, u, u, ts_s, std::nullopt},
-                                               {TransferFunction{{kGain}, {kTau_s, 1.0}}, kDelay_s, offset});
+  const std::vector<double> y =
+      SimulateRecord({name, u, u, ts_s, std::nullopt}, {TransferFunction{{kGain}, {kTau_s, 1.0}}, kDelay_s, offset});
   std::mt19937 noise(seed);
   std::ofstream file(path);
   file << "t [s],u [V],y [V]\n";
@@ -443,8 +447,10 @@ TEST(SysidFitCommandTest, TwoRecordsShareTheDynamicsAndKeepTheirOffsets) {
   EXPECT_TRUE(testing::IsNearRelative(p["delay_s"].get<double>(), kDelay_s, kSharedDynamicsTolerance, "delay [s]"));
   const nlohmann::json& records = doc["estimation"]["records"];
   ASSERT_EQ(records.size(), 2u);
-  EXPECT_TRUE(testing::IsNearRelative(records[0]["offset"].get<double>(), 1.5, kSharedDynamicsTolerance, "offset 1 [V]"));
-  EXPECT_TRUE(testing::IsNearRelative(records[1]["offset"].get<double>(), -0.8, kSharedDynamicsTolerance, "offset 2 [V]"));
+  EXPECT_TRUE(
+      testing::IsNearRelative(records[0]["offset"].get<double>(), 1.5, kSharedDynamicsTolerance, "offset 1 [V]"));
+  EXPECT_TRUE(
+      testing::IsNearRelative(records[1]["offset"].get<double>(), -0.8, kSharedDynamicsTolerance, "offset 2 [V]"));
   EXPECT_EQ(records[0]["samples"], 900);
   EXPECT_EQ(records[1]["samples"], 400);
   EXPECT_NEAR(records[1]["ts_s"].get<double>(), 0.025, 1e-12);
@@ -470,7 +476,8 @@ TEST(SysidFitCommandTest, QuartersProtocolValidatesAsTheHalves) {
   ASSERT_EQ(RunFit(QuartersProtocol(Quarters(whole, "simulated"), "y", "p1d"), quarter_out), 0);
   const double half_fit = nlohmann::json::parse(half_out.str())["validation"]["fit_pct"];
   const double quarter_fit = nlohmann::json::parse(quarter_out.str())["validation"]["fit_pct"];
-  std::cout << "simulated p1d record, validation fit: halves " << half_fit << " %, quarters 1+3 -> 2+4 " << quarter_fit << " %\n";
+  std::cout << "simulated p1d record, validation fit: halves " << half_fit << " %, quarters 1+3 -> 2+4 " << quarter_fit
+            << " %\n";
   EXPECT_NEAR(quarter_fit, half_fit, kQuarterProtocolTolerancePct);
 }
 
@@ -504,7 +511,8 @@ TEST(SysidFitCommandTest, RecordsWithDifferentQuantitiesAreRefused) {
   options.validate.clear();
   testing::CerrCapture missing_errors;
   EXPECT_EQ(RunFit(options, out), 3);
-  EXPECT_EQ(missing_errors.text(), "sysid fit: " + missing.string() + ": missing output column \"y\" (columns: t, u, z)\n");
+  EXPECT_EQ(missing_errors.text(),
+            "sysid fit: " + missing.string() + ": missing output column \"y\" (columns: t, u, z)\n");
 
   // ARX and --split take one fitting record.
   options.files = {first, first};

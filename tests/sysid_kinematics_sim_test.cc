@@ -16,7 +16,8 @@ namespace {
 TEST(SysidKinematicsSimTest, ReportNamesThePoorlyDeterminedLengths) {
   const std::filesystem::path folder = std::filesystem::temp_directory_path() / "valvemap_sysid_kinematics_sim";
   std::filesystem::remove_all(folder);
-  Expected<std::vector<sim::SimulatedRun>> runs = sim::SimulateKinematics(sim::SimulationSetup{}, sim::KinematicsOptions{});
+  Expected<std::vector<sim::SimulatedRun>> runs =
+      sim::SimulateKinematics(sim::SimulationSetup{}, sim::KinematicsOptions{});
   ASSERT_TRUE(runs.has_value());
   Expected<std::vector<std::string>> paths = sim::WriteRuns(*runs, folder.string());
   ASSERT_TRUE(paths.has_value());

@@ -10,12 +10,12 @@
 #include <sstream>
 
 #include "sim/procedures.h"
+#include "simulated_runs.h"
 #include "stage/saturation_estimate.h"
+#include "stream_capture.h"
 #include "sysid/design_command.h"
 #include "sysid/static_command.h"
 #include "sysid/step_command.h"
-#include "simulated_runs.h"
-#include "stream_capture.h"
 #include "thesis_plant_document.h"
 #include "tolerance.h"
 
@@ -59,7 +59,8 @@ TEST(SaturationSimTest, RampsInsideTheLinearRangeReportNoSaturation) {
   const nlohmann::json document = StaticDocument("ramp25", 2.5);
   EXPECT_TRUE(document["saturation_V"].is_null());
   EXPECT_TRUE(document["saturation_se_V"].is_null());
-  EXPECT_EQ(document["saturation_note"], "the ramps stay within the linear range (|V| up to 2.5 V): no command saturation identified");
+  EXPECT_EQ(document["saturation_note"],
+            "the ramps stay within the linear range (|V| up to 2.5 V): no command saturation identified");
 }
 
 // The controller document designed for the thesis's corner plants with --primary `primary`.
@@ -81,8 +82,10 @@ TEST(SaturationSimTest, DesignTakesTheIdentifiedSaturationAsItsOutputLimit) {
   std::string primary;
   StaticDocument("design5", 5.0, &primary, kRigSaturation_V);
   const nlohmann::json controller = DesignWith(primary);
-  EXPECT_TRUE(IsNearRelative(controller["spool_loop"]["voltage_max_V"], kRigSaturation_V, kLimitTolerance, "voltage_max [V]"));
-  EXPECT_EQ(controller["spool_loop"]["voltage_min_V"].get<double>(), -controller["spool_loop"]["voltage_max_V"].get<double>());
+  EXPECT_TRUE(
+      IsNearRelative(controller["spool_loop"]["voltage_max_V"], kRigSaturation_V, kLimitTolerance, "voltage_max [V]"));
+  EXPECT_EQ(controller["spool_loop"]["voltage_min_V"].get<double>(),
+            -controller["spool_loop"]["voltage_max_V"].get<double>());
 }
 
 TEST(SaturationSimTest, DesignKeepsItsDefaultLimitWithoutAnIdentifiedSaturation) {
@@ -91,9 +94,10 @@ TEST(SaturationSimTest, DesignKeepsItsDefaultLimitWithoutAnIdentifiedSaturation)
   testing::CerrCapture errors;
   const nlohmann::json controller = DesignWith(primary);
   EXPECT_EQ(controller["spool_loop"]["voltage_max_V"].get<double>(), ControllerDesignOptions{}.voltage_limit_V);
-  EXPECT_EQ(errors.text(), "sysid design: warning: " + primary +
-                               ": the ramps stay within the linear range (|V| up to 2.5 V): no command saturation identified; "
-                               "output limit +-3 V kept\n");
+  EXPECT_EQ(errors.text(),
+            "sysid design: warning: " + primary +
+                ": the ramps stay within the linear range (|V| up to 2.5 V): no command saturation identified; "
+                "output limit +-3 V kept\n");
 }
 
 // The main-stage document of the default (Fig. 2.23) steps, with `travel` runs beside them.
@@ -120,8 +124,8 @@ TEST(SaturationSimTest, StepsIntoTheEndStopGiveTheSpoolTravel) {
     travel.duration_s = 10.0;
     const nlohmann::json document = MainDocument("travel", travel);
     ASSERT_TRUE(document["spool_limit_m"].is_number()) << volts << " V";
-    EXPECT_TRUE(IsNearRelative(document["spool_limit_m"], sim::SimulationSetup{}.rig.main_stage.travel_limit_m, kLimitTolerance,
-                               "travel [m] at " + std::to_string(volts) + " V"));
+    EXPECT_TRUE(IsNearRelative(document["spool_limit_m"], sim::SimulationSetup{}.rig.main_stage.travel_limit_m,
+                               kLimitTolerance, "travel [m] at " + std::to_string(volts) + " V"));
     EXPECT_GT(document["spool_limit_se_m"].get<double>(), 0.0);
   }
 }

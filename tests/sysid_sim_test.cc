@@ -11,10 +11,10 @@
 
 #include "sim/procedures.h"
 #include "sim/valve_stages.h"
-#include "stage/thesis_parameters.h"
-#include "sysid/static_command.h"
 #include "simulated_runs.h"
+#include "stage/thesis_parameters.h"
 #include "stream_capture.h"
+#include "sysid/static_command.h"
 #include "sysid/step_command.h"
 #include "tolerance.h"
 
@@ -54,7 +54,8 @@ TEST(SysidSimTest, PrimaryGainLawTimeConstantAndMainStageFromTheRig) {
   ASSERT_EQ(RunStatic(statics, static_out), 0);
   const nlohmann::json law = Json(static_out.str())["gain_law"];
   EXPECT_TRUE(IsNearRelative(law["slope_per_V"], rig.primary_stage.gain_slope_per_V, kGainLawTolerance, "a [1/V]"));
-  EXPECT_TRUE(IsNearRelative(law["offset_Pa_per_V"], rig.primary_stage.gain_offset_Pa_per_V, kGainLawTolerance, "b [Pa/V]"));
+  EXPECT_TRUE(
+      IsNearRelative(law["offset_Pa_per_V"], rig.primary_stage.gain_offset_Pa_per_V, kGainLawTolerance, "b [Pa/V]"));
 
   // Steps at one supply pressure (4.48 MPa): a, b held from the static fit, tau identified.
   StepCommandOptions primary;
@@ -65,7 +66,8 @@ TEST(SysidSimTest, PrimaryGainLawTimeConstantAndMainStageFromTheRig) {
   std::ostringstream primary_out;
   ASSERT_EQ(RunStep(primary, primary_out), 0) << primary_out.str();
   const nlohmann::json primary_doc = Json(primary_out.str());
-  EXPECT_TRUE(IsNearRelative(primary_doc["tau_s"], rig.primary_stage.time_constant_s, kTimeConstantTolerance, "tau [s]"));
+  EXPECT_TRUE(
+      IsNearRelative(primary_doc["tau_s"], rig.primary_stage.time_constant_s, kTimeConstantTolerance, "tau [s]"));
 
   // Main stage: 0.5 V steps at 28.6, 29.4, 30.2 degC through the identified primary stage,
   // m and k fixed at the measured values (as the thesis does).
@@ -79,7 +81,8 @@ TEST(SysidSimTest, PrimaryGainLawTimeConstantAndMainStageFromTheRig) {
   std::ostringstream main_out;
   ASSERT_EQ(RunStep(main, main_out), 0) << main_out.str();
   const nlohmann::json main_doc = Json(main_out.str());
-  EXPECT_TRUE(IsNearRelative(main_doc["beta_Ns_per_m"], rig.main_stage.damping_Ns_per_m, kDampingTolerance, "beta [N s/m]"));
+  EXPECT_TRUE(
+      IsNearRelative(main_doc["beta_Ns_per_m"], rig.main_stage.damping_Ns_per_m, kDampingTolerance, "beta [N s/m]"));
   const double m = rig.main_stage.mass_kg, beta = rig.main_stage.damping_Ns_per_m, k = rig.main_stage.spring_N_per_m;
   const double dominant = (-beta + std::sqrt(beta * beta - 4.0 * m * k)) / (2.0 * m);
   EXPECT_TRUE(IsNearRelative(main_doc["dominant_pole_rad_s"], dominant, kPoleTolerance, "dominant pole [rad/s]"));
@@ -120,7 +123,8 @@ TEST(SysidSimTest, PrimaryGainLawTimeConstantAndMainStageFromTheRig) {
   // DC gain K_T K_p(Ps) A_p / k at the high corner (6.89 MPa, 30.2 degC).
   const double expected_gain = sim::TemperatureGainFactor(rig.primary_stage, 30.2) *
                                sim::PrimaryGain(rig.primary_stage, 6.89e6) * rig.main_stage.pilot_area_m2 / k;
-  EXPECT_TRUE(IsNearRelative(high["dc_gain_m_per_V"], expected_gain, kTemperatureFactorTolerance, "high corner DC gain [m/V]"));
+  EXPECT_TRUE(
+      IsNearRelative(high["dc_gain_m_per_V"], expected_gain, kTemperatureFactorTolerance, "high corner DC gain [m/V]"));
 }
 
 TEST(SysidSimTest, DefaultRigColdRunDoesNotMoveAndBoundsStiction) {

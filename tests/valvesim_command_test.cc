@@ -1,6 +1,7 @@
 // valvesim through its Run... functions and the tool's dispatch (the virtual-rig acceptance): the procedures are
 // listed by --help, a procedure writes its CSVs and lists them, bad input and usage exit codes.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -8,8 +9,6 @@
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <unistd.h>
 
 #include "common/cli.h"
 #include "tool_run.h"
@@ -23,9 +22,11 @@ const std::filesystem::path kDirectory =
 
 // The tool as main.cc builds it.
 cli::Tool Valvesim() {
-  return {"valvesim", "test", {SetupStaticFlowCommand, SetupLowFlowCommand, SetupPrimaryStaticCommand,
-                               SetupPrimaryStepCommand, SetupPrimaryRampCommand, SetupMainStepCommand,
-                               SetupSinusoidCommand, SetupFreqResponseCommand, SetupRigCommand}};
+  return {
+      "valvesim",
+      "test",
+      {SetupStaticFlowCommand, SetupLowFlowCommand, SetupPrimaryStaticCommand, SetupPrimaryStepCommand,
+       SetupPrimaryRampCommand, SetupMainStepCommand, SetupSinusoidCommand, SetupFreqResponseCommand, SetupRigCommand}};
 }
 
 // Runs the tool on `args`, returning the exit code and what it printed on stdout.

@@ -1,7 +1,10 @@
 // valvemap zone through its Run... function: exit codes (0 zone, 1 empty zone, 2 bad flag,
 // 3 bad input), pinned messages, the zone.json fields checks rely on, byte-identical outputs
 // (the zone acceptance).
+#include "valvemap/zone_command.h"
+
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -14,8 +17,6 @@
 #include <string>
 #include <vector>
 
-#include <unistd.h>
-
 #include "base/atomic_file.h"
 #include "base/json_document.h"
 #include "cylinder_recording.h"
@@ -23,7 +24,6 @@
 #include "orifice/orifice_model_file.h"
 #include "orifice/thesis_coefficients.h"
 #include "stream_capture.h"
-#include "valvemap/zone_command.h"
 
 namespace valvemap {
 namespace {
@@ -40,8 +40,7 @@ using testing::ReadAll;
 class ZoneCommandTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    directory_ = std::filesystem::temp_directory_path() /
-                 ("valvemap_zone_command_test_" + std::to_string(::getpid()));
+    directory_ = std::filesystem::temp_directory_path() / ("valvemap_zone_command_test_" + std::to_string(::getpid()));
     std::filesystem::create_directories(directory_);
     for (int k = 0; k < 4; ++k) {
       const double x = 1.0e-3 + 0.4e-3 * k;
@@ -127,8 +126,7 @@ TEST_F(ZoneCommandTest, WritesTheZoneDocumentAndFigure) {
   options.png_path = Path("zone.png");
   std::ostringstream out;
   ASSERT_EQ(RunZone(options, out), 0);
-  EXPECT_NE(out.str().find("zone of confidence: mean %RSRE <= 10 % on dp,q, 10 x 10 cells"),
-            std::string::npos)
+  EXPECT_NE(out.str().find("zone of confidence: mean %RSRE <= 10 % on dp,q, 10 x 10 cells"), std::string::npos)
       << out.str();
   const nlohmann::json document = nlohmann::json::parse(ReadAll(Path("zone.json")));
   EXPECT_EQ(document["schema"], "valvemap/zone/1");
@@ -207,13 +205,13 @@ TEST_F(ZoneCommandTest, BadFlagsAreUsageErrors) {
 TEST_F(ZoneCommandTest, BadInputIsExitThree) {
   std::ostringstream out;
   ZoneCommandOptions options = Options("model.json");
-  ASSERT_TRUE(WriteRecording(Path("noflow.csv"), {}, {{"t", "s", {0.0, 1.0}}, {"x", "mm", {1e-3, 1e-3}},
-                                                      {"dp", "MPa", {1e6, 1e6}}}));
+  ASSERT_TRUE(WriteRecording(Path("noflow.csv"), {},
+                             {{"t", "s", {0.0, 1.0}}, {"x", "mm", {1e-3, 1e-3}}, {"dp", "MPa", {1e6, 1e6}}}));
   options.runs = {Path("noflow.csv")};
   CerrCapture cerr;
   EXPECT_EQ(RunZone(options, out), 3);
-  EXPECT_EQ(cerr.text(), "valvemap zone: " + Path("noflow.csv") +
-                             ": expected columns for roles x, dp (or p1 and p2) and q\n");
+  EXPECT_EQ(cerr.text(),
+            "valvemap zone: " + Path("noflow.csv") + ": expected columns for roles x, dp (or p1 and p2) and q\n");
 }
 
 }  // namespace

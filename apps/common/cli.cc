@@ -11,9 +11,12 @@ namespace valvemap {
 
 ExitCode ExitCodeFor(Error::Kind kind) {
   switch (kind) {
-    case Error::Kind::kUsage: return ExitCode::kUsage;
-    case Error::Kind::kCheckFailed: return ExitCode::kCheckFailed;
-    case Error::Kind::kBadInput: break;
+    case Error::Kind::kUsage:
+      return ExitCode::kUsage;
+    case Error::Kind::kCheckFailed:
+      return ExitCode::kCheckFailed;
+    case Error::Kind::kBadInput:
+      break;
   }
   return ExitCode::kBadInput;
 }
@@ -69,12 +72,11 @@ int ReportError(const std::string& tool, const Error& error) {
 
 void AddOutputOptions(CLI::App& command, OutputOptions& options) {
   command.add_flag("--json", options.json, "Print the result as JSON on stdout");
-  command.add_option("-o,--output", options.output_path,
-                     "Write the result document (JSON) to this file, atomically");
+  command.add_option("-o,--output", options.output_path, "Write the result document (JSON) to this file, atomically");
 }
 
-int Deliver(const std::string& tool, const OutputOptions& options,
-            const nlohmann::ordered_json& document, const std::string& table, std::ostream& out) {
+int Deliver(const std::string& tool, const OutputOptions& options, const nlohmann::ordered_json& document,
+            const std::string& table, std::ostream& out) {
   const Expected<std::string> text = SerializeDocument(document);
   if (!text) return ReportError(tool, text.error());
   if (!options.output_path.empty()) {
@@ -116,8 +118,7 @@ int RunTool(const Tool& tool, int argc, char** argv) {
     args.erase(args.begin());
     args.push_back("--help");
   }
-  if (!args.empty() && args[0].front() != '-' &&
-      std::find(names.begin(), names.end(), args[0]) == names.end()) {
+  if (!args.empty() && args[0].front() != '-' && std::find(names.begin(), names.end(), args[0]) == names.end()) {
     const auto nearest = std::min_element(names.begin(), names.end(), [&](const auto& a, const auto& b) {
       return EditDistance(args[0], a) < EditDistance(args[0], b);
     });

@@ -67,7 +67,7 @@ int ReportError(const std::string& tool, const Error& error);
 // Delivers a finished document: writes it to options.output_path when given (atomically) and
 // prints it on `out` when options.json, otherwise prints `table` (the human-readable result).
 // A document with a NaN is refused (exit 1) and nothing is written.
-int Deliver(const std::string& tool, const OutputOptions& options,
-            const nlohmann::ordered_json& document, const std::string& table, std::ostream& out);
+int Deliver(const std::string& tool, const OutputOptions& options, const nlohmann::ordered_json& document,
+            const std::string& table, std::ostream& out);
 
 }  // namespace valvemap::cli

@@ -19,30 +19,28 @@ Expected<ReadOptions> IngestOptions::ToReadOptions(const std::vector<Role>& requ
   return read;
 }
 
-nlohmann::json IngestOptions::ToJson() const {
-  return {{"column", columns}, {"unit", units}, {"strict", strict}};
-}
+nlohmann::json IngestOptions::ToJson() const { return {{"column", columns}, {"unit", units}, {"strict", strict}}; }
 
 void AddIngestOptions(CLI::App& command, IngestOptions& options) {
   std::string roles;
   for (const Role role : AllRoles()) roles += (roles.empty() ? "" : " ") + std::string(ToString(role));
-  command.add_option("--column", options.columns,
-                     "ROLE=HEADER: the column that has ROLE (" + roles +
-                         "); HEADER as written, with or without its unit. Without it roles come "
-                         "from the headers' aliases and words (docs/log-ingestion.md). Repeatable")
+  command
+      .add_option("--column", options.columns,
+                  "ROLE=HEADER: the column that has ROLE (" + roles +
+                      "); HEADER as written, with or without its unit. Without it roles come "
+                      "from the headers' aliases and words (docs/log-ingestion.md). Repeatable")
       ->allow_extra_args(false);
-  command.add_option("--unit", options.units,
-                     "ROLE=UNIT: the unit ROLE's column is written in, overriding its header. "
-                     "Repeatable")
+  command
+      .add_option("--unit", options.units,
+                  "ROLE=UNIT: the unit ROLE's column is written in, overriding its header. "
+                  "Repeatable")
       ->allow_extra_args(false);
   command.add_flag("--strict", options.strict,
                    "Treat a row with an empty or NaN cell as an error instead of dropping it");
 }
 
-Expected<std::vector<Recording>> ReadRecordings(const std::string& tool,
-                                                const std::vector<std::string>& paths,
-                                                const ReadOptions& options,
-                                                std::ostream& warnings) {
+Expected<std::vector<Recording>> ReadRecordings(const std::string& tool, const std::vector<std::string>& paths,
+                                                const ReadOptions& options, std::ostream& warnings) {
   std::vector<Recording> recordings;
   for (const std::string& path : paths) {
     std::vector<std::string> messages;

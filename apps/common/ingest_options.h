@@ -33,9 +33,7 @@ void AddIngestOptions(CLI::App& command, IngestOptions& options);
 
 // Reads every file in `paths` with `options` (CSV, MAT or HDF5: log/recording_reader.h); each
 // warning is printed on `warnings` as "tool: warning: ...". Stops at the first file that fails (its Error is returned).
-Expected<std::vector<Recording>> ReadRecordings(const std::string& tool,
-                                                const std::vector<std::string>& paths,
-                                                const ReadOptions& options,
-                                                std::ostream& warnings);
+Expected<std::vector<Recording>> ReadRecordings(const std::string& tool, const std::vector<std::string>& paths,
+                                                const ReadOptions& options, std::ostream& warnings);
 
 }  // namespace valvemap::cli

@@ -52,18 +52,17 @@ std::string Table(const ControllerDesign& d) {
   }
   t << "corners (command -> spool through the whole controller)\n";
   for (const CornerAnalysis& c : d.corners) {
-    t << "  " << c.name << ": dominant pole " << WithUnit(c.dominant_pole_rad_s, "rad/s", 5)
-      << ", settling time " << WithUnit(c.settling_time_s, "s", 5) << ", steady state "
-      << WithUnit(100.0 * c.steady_state_ratio, "%", 4) << " of the command\n"
+    t << "  " << c.name << ": dominant pole " << WithUnit(c.dominant_pole_rad_s, "rad/s", 5) << ", settling time "
+      << WithUnit(c.settling_time_s, "s", 5) << ", steady state " << WithUnit(100.0 * c.steady_state_ratio, "%", 4)
+      << " of the command\n"
       << "    spool-loop poles " << PolesText(c.spool_loop_poles) << "\n";
   }
   return t.str();
 }
 
 nlohmann::json ProvenanceOptions(const DesignCommandOptions& o) {
-  nlohmann::json options = {{"pole_rad_s", o.design.pole_rad_s},
-                            {"ts_s", o.design.period_s},
-                            {"integrator", o.design.integrator}};
+  nlohmann::json options = {
+      {"pole_rad_s", o.design.pole_rad_s}, {"ts_s", o.design.period_s}, {"integrator", o.design.integrator}};
   if (o.design.reference_plant_gain) options["reference_plant_gain"] = *o.design.reference_plant_gain;
   if (o.design.loop_gain_V_per_m) options["loop_gain_V_per_m"] = *o.design.loop_gain_V_per_m;
   if (o.design.spool_gain_V_per_m) options["spool_gain_V_per_m"] = *o.design.spool_gain_V_per_m;
@@ -100,20 +99,20 @@ int RunDesign(const DesignCommandOptions& given, std::ostream& out) {
   if (!slew) return cli::ReportError(kTool, slew.error());
   design->slew_rate_m_per_s = *slew;
   Expected<nlohmann::ordered_json> document = sysid::MakeDocument(
-      kControllerKind, kTool, options.primary_path.empty() ? std::vector<std::string>{options.plant_path}
-                                                          : std::vector<std::string>{options.plant_path, options.primary_path}, ProvenanceOptions(options), ControllerBody(*design));
+      kControllerKind, kTool,
+      options.primary_path.empty() ? std::vector<std::string>{options.plant_path}
+                                   : std::vector<std::string>{options.plant_path, options.primary_path},
+      ProvenanceOptions(options), ControllerBody(*design));
   if (!document) return cli::ReportError(kTool, document.error());
   return cli::Deliver(kTool, options.output, *document, Table(*design), out);
 }
 
 cli::Runner SetupDesignCommand(CLI::App& tool) {
   auto options = std::make_shared<DesignCommandOptions>();
-  CLI::App* command = tool.add_subcommand(
-      "design", "Model-reference spool controller from the corner plants (thesis Sec. 2.3)");
-  command->add_option("PLANT", options->plant_path, "Valve plant document (valvemap/valve-plant/1)")
-      ->required();
-  command->add_option("--pole", options->design.pole_rad_s,
-                      "Dominant closed-loop pole of the reference loop [rad/s]")
+  CLI::App* command =
+      tool.add_subcommand("design", "Model-reference spool controller from the corner plants (thesis Sec. 2.3)");
+  command->add_option("PLANT", options->plant_path, "Valve plant document (valvemap/valve-plant/1)")->required();
+  command->add_option("--pole", options->design.pole_rad_s, "Dominant closed-loop pole of the reference loop [rad/s]")
       ->capture_default_str();
   command->add_option("--ts", options->design.period_s, "Control period [s]")->capture_default_str();
   command->add_flag("--integrator", options->design.integrator,
@@ -124,8 +123,9 @@ cli::Runner SetupDesignCommand(CLI::App& tool) {
                       "P of the reference loop [V/m] (default: from --pole)");
   command->add_option("--spool-gain", options->design.spool_gain_V_per_m,
                       "P of the spool loop [V/m] (default: largest without overshoot at every corner)");
-  command->add_option("--primary", options->primary_path,
-                      "Primary-stage document (sysid static with ramps): its identified command saturation is the +- output limit");
+  command->add_option(
+      "--primary", options->primary_path,
+      "Primary-stage document (sysid static with ramps): its identified command saturation is the +- output limit");
   cli::AddOutputOptions(*command, options->output);
   return [options] { return RunDesign(*options, std::cout); };
 }

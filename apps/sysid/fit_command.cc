@@ -23,7 +23,8 @@ void RecordLines(std::ostream& table, const std::vector<RecordFit>& records, con
     table << "    " << record.record.name << ": " << record.record.y.size() << " samples, Ts "
           << WithUnit(record.record.ts_s, "s", 5);
     if (record.offset) table << ", offset " << WithUnit(*record.offset, unit, 5);
-    table << ", fit " << WithUnit(record.quality.fit_pct, "%", 4) << ", RMS " << WithUnit(record.quality.rms, unit, 4) << "\n";
+    table << ", fit " << WithUnit(record.quality.fit_pct, "%", 4) << ", RMS " << WithUnit(record.quality.rms, unit, 4)
+          << "\n";
   }
 }
 
@@ -43,7 +44,8 @@ std::string Table(const InputOutputFit& fit, const FitCommandOptions& options, c
     table << sysid::UncertaintyLine(fit.process->fit);
     table << "  poles:";
     for (const auto& p : fit.process->model.ToTransferFunction().Poles()) {
-      table << " " << WithUnit(p.real(), "", 5) << (p.imag() != 0.0 ? (p.imag() > 0 ? "+" : "") + WithUnit(p.imag(), "", 5) + "j" : "");
+      table << " " << WithUnit(p.real(), "", 5)
+            << (p.imag() != 0.0 ? (p.imag() > 0 ? "+" : "") + WithUnit(p.imag(), "", 5) + "j" : "");
     }
     table << " rad/s\n";
     for (const DerivedFigure& figure : ProcessModelFigures(*fit.process, record.ts_s)) {
@@ -57,9 +59,11 @@ std::string Table(const InputOutputFit& fit, const FitCommandOptions& options, c
   } else {
     const ArxModel& arx = *fit.arx;
     table << "  A(q) = 1";
-    for (std::size_t i = 0; i < arx.a.size(); ++i) table << " " << (arx.a[i] < 0 ? "- " : "+ ") << WithUnit(std::abs(arx.a[i]), "", 5) << " q^-" << i + 1;
+    for (std::size_t i = 0; i < arx.a.size(); ++i)
+      table << " " << (arx.a[i] < 0 ? "- " : "+ ") << WithUnit(std::abs(arx.a[i]), "", 5) << " q^-" << i + 1;
     table << "\n  B(q) q^-" << arx.orders.nk << ", B(q) =";
-    for (std::size_t i = 0; i < arx.b.size(); ++i) table << " " << (arx.b[i] < 0 ? "- " : "+ ") << WithUnit(std::abs(arx.b[i]), "", 5) << " q^-" << i;
+    for (std::size_t i = 0; i < arx.b.size(); ++i)
+      table << " " << (arx.b[i] < 0 ? "- " : "+ ") << WithUnit(std::abs(arx.b[i]), "", 5) << " q^-" << i;
     table << "\n  constant = " << WithUnit(arx.constant, unit, 5) << ", one-step prediction RMS (estimation) "
           << WithUnit(arx.one_step_rms, unit, 4) << "\n";
   }
@@ -75,7 +79,8 @@ std::string Table(const InputOutputFit& fit, const FitCommandOptions& options, c
     if (c.failing_lags.empty()) return std::string(clean);
     std::string text = "outside at lag";
     text += c.failing_lags.size() > 1 ? "s" : "";
-    for (std::size_t i = 0; i < c.failing_lags.size(); ++i) text += (i == 0 ? " " : ", ") + std::to_string(c.failing_lags[i]);
+    for (std::size_t i = 0; i < c.failing_lags.size(); ++i)
+      text += (i == 0 ? " " : ", ") + std::to_string(c.failing_lags[i]);
     return text;
   };
   table << "  residuals (estimation, 99 % band +-" << WithUnit(fit.residuals.whiteness.bound_99, "", 3)
@@ -93,11 +98,13 @@ int RunFit(const FitCommandOptions& options, std::ostream& out) {
   if (options.split && !options.validate.empty()) {
     return cli::ReportError(kTool, {Error::Kind::kUsage, "give --split or --validate, not both"});
   }
-  if (options.ts_s && !(*options.ts_s > 0.0)) return cli::ReportError(kTool, {Error::Kind::kUsage, "--ts must be positive"});
+  if (options.ts_s && !(*options.ts_s > 0.0))
+    return cli::ReportError(kTool, {Error::Kind::kUsage, "--ts must be positive"});
   std::vector<std::string> files = options.files;
   files.insert(files.end(), options.validate.begin(), options.validate.end());
   const RecordColumns columns{options.input, options.output, options.ts_s.value_or(1.0)};
-  Expected<std::vector<StageRecord>> records = sysid::ReadStageRecords(kTool, files, options.ingest, columns, std::cerr);
+  Expected<std::vector<StageRecord>> records =
+      sysid::ReadStageRecords(kTool, files, options.ingest, columns, std::cerr);
   if (!records) return cli::ReportError(kTool, records.error());
   for (const StageRecord& record : *records) {
     if (!options.ts_s && !record.ts_from_time_column) {
@@ -136,10 +143,13 @@ int RunFit(const FitCommandOptions& options, std::ostream& out) {
       return cli::ReportError(kTool, residuals.error());
     }
   }
-  const nlohmann::json provenance_options{{"input", options.input},   {"output", options.output},
-                                          {"model", options.model},   {"ts_s", records->front().ts_s},
+  const nlohmann::json provenance_options{{"input", options.input},
+                                          {"output", options.output},
+                                          {"model", options.model},
+                                          {"ts_s", records->front().ts_s},
                                           {"split", options.split ? nlohmann::json(*options.split) : nlohmann::json()},
-                                          {"offset", !options.no_offset}, {"min_fit_pct", options.min_fit_pct},
+                                          {"offset", !options.no_offset},
+                                          {"min_fit_pct", options.min_fit_pct},
                                           {"ingest", options.ingest.ToJson()}};
   nlohmann::ordered_json body = InputOutputBody(*fit, fit_options, records->front().ts_s);
   body["input"] = options.input;
@@ -158,15 +168,17 @@ cli::Runner SetupFitCommand(CLI::App& tool) {
   auto options = std::make_shared<FitCommandOptions>();
   CLI::App* command = tool.add_subcommand(
       "fit", "Process model (p1d, p2ud, ...) or ARX for any input/output record; simulation fit on validation data");
-  command->add_option("file", options->files,
-                      "Recordings (CSV, MAT or HDF5); several: shared dynamics, an output offset per record, "
-                      "each on its own time base")
+  command
+      ->add_option("file", options->files,
+                   "Recordings (CSV, MAT or HDF5); several: shared dynamics, an output offset per record, "
+                   "each on its own time base")
       ->required();
   command->add_option("--input", options->input, "Input column (header name or role, e.g. u, v)")->required();
   command->add_option("--output", options->output, "Output column (header name or role, e.g. p, x)")->required();
-  command->add_option("--model", options->model,
-                      "p1, p2, p3 with optional u (underdamped pair), z (zero), d (dead time), e.g. p1d, p2ud; "
-                      "or arx:na,nb,nk")
+  command
+      ->add_option("--model", options->model,
+                   "p1, p2, p3 with optional u (underdamped pair), z (zero), d (dead time), e.g. p1d, p2ud; "
+                   "or arx:na,nb,nk")
       ->capture_default_str();
   command->add_option("--ts", options->ts_s, "Sample period [s] when the record has no time column (default 1)");
   command->add_option("--split", options->split, "Fraction of the record used for estimation (rest: validation)");
@@ -174,8 +186,10 @@ cli::Runner SetupFitCommand(CLI::App& tool) {
                       "Separate validation recordings; each simulated from its own start with its own offset "
                       "(the least-squares constant, dynamics held)");
   command->add_flag("--no-offset", options->no_offset, "No output offset / ARX constant term");
-  command->add_option("--min-fit", options->min_fit_pct, "Failed check (exit 1) below this fit % [%]")->capture_default_str();
-  command->add_option("--plot", options->plot_dir, "Write measured vs model figures and the residual analysis (PNG) to this folder");
+  command->add_option("--min-fit", options->min_fit_pct, "Failed check (exit 1) below this fit % [%]")
+      ->capture_default_str();
+  command->add_option("--plot", options->plot_dir,
+                      "Write measured vs model figures and the residual analysis (PNG) to this folder");
   cli::AddIngestOptions(*command, options->ingest);
   sysid::AddDocumentOptions(*command, options->output_options);
   return [options] { return RunFit(*options, std::cout); };

@@ -29,8 +29,8 @@ struct FitCommandOptions {
   std::string input;
   std::string output;
   std::string model = "p1d";
-  std::optional<double> ts_s;     // sample period when the record has no time column
-  std::optional<double> split;    // estimation fraction
+  std::optional<double> ts_s;         // sample period when the record has no time column
+  std::optional<double> split;        // estimation fraction
   std::vector<std::string> validate;  // validation records
   bool no_offset = false;
   double min_fit_pct = 0.0;

@@ -22,14 +22,15 @@ std::string Crossing(const CrossingFrequency& c, bool with_error) {
 std::string Table(const FrfAnalysis& a, const FrfCommandOptions& options, const StageRecord& record) {
   const FrequencyResponseEstimate& e = a.estimate;
   std::ostringstream table;
-  table << kTool << ": " << record.name << (options.files.size() > 1 ? " and " + std::to_string(options.files.size() - 1) + " more" : "")
-        << ", " << options.input << " -> " << options.output << ", Ts " << WithUnit(e.ts_s, "s", 5) << "\n";
+  table << kTool << ": " << record.name
+        << (options.files.size() > 1 ? " and " + std::to_string(options.files.size() - 1) + " more" : "") << ", "
+        << options.input << " -> " << options.output << ", Ts " << WithUnit(e.ts_s, "s", 5) << "\n";
   table << "  H1 by Welch: Hann window, " << e.segment_samples << " samples per segment ("
         << WithUnit(e.resolution_hz, "Hz", 4) << " resolution), overlap " << WithUnit(100.0 * e.overlap, "%", 3) << ", "
         << e.segments << " segments\n";
   table << "  excitation band " << WithUnit(e.band_low_hz, "", 4) << " .. " << WithUnit(e.band_high_hz, "Hz", 4) << "; "
-        << e.reliable_points() << " of " << e.points.size() << " points reliable (coherence >= "
-        << WithUnit(options.analysis.welch.min_coherence, "", 3) << ")\n";
+        << e.reliable_points() << " of " << e.points.size()
+        << " points reliable (coherence >= " << WithUnit(options.analysis.welch.min_coherence, "", 3) << ")\n";
   double lowest = 1.0, sum = 0.0;
   std::size_t excited = 0;
   for (const FrequencyPoint& p : e.points) {
@@ -58,13 +59,15 @@ std::string Table(const FrfAnalysis& a, const FrfCommandOptions& options, const 
   if (a.fit) {
     const std::vector<std::string> names = a.fit->model.spec.ParameterNames();
     table << "  " << fit_name << ":";
-    for (std::size_t i = 0; i + 1 < names.size(); ++i) table << " " << names[i] << " = " << WithUnit(a.fit->model.parameters[i], "", 5);
+    for (std::size_t i = 0; i + 1 < names.size(); ++i)
+      table << " " << names[i] << " = " << WithUnit(a.fit->model.parameters[i], "", 5);
     table << "\n  fit " << WithUnit(a.fit->fit_pct, "%", 4) << " (frequency domain, reliable points)"
           << (a.fit->summary.IsSolutionUsable() ? "" : "; the solver did not converge") << "\n";
   } else {
     table << "  " << a.fit_note << "\n";
   }
-  if (a.time_domain) table << "  time-domain model: " << a.time_domain->source << " (" << a.time_domain->schema << ")\n";
+  if (a.time_domain)
+    table << "  time-domain model: " << a.time_domain->source << " (" << a.time_domain->schema << ")\n";
   table << "  output rate: peak " << WithUnit(a.rate_limit.peak_rate, record.output_unit + "/s", 4) << ", "
         << WithUnit(100.0 * a.rate_limit.fraction_at_peak, "%", 3) << " of samples near it"
         << (a.rate_limit.rate_limited ? ": RATE-LIMITED (large-signal response)" : "") << "\n";
@@ -84,7 +87,8 @@ int RunFrf(const FrfCommandOptions& options, std::ostream& out) {
   if (Expected<ProcessModelSpec> spec = ProcessModelSpecFromString(analysis_options.model); !spec) {
     return cli::ReportError(kTool, spec.error());
   }
-  if (options.ts_s && !(*options.ts_s > 0.0)) return cli::ReportError(kTool, {Error::Kind::kUsage, "--ts must be positive"});
+  if (options.ts_s && !(*options.ts_s > 0.0))
+    return cli::ReportError(kTool, {Error::Kind::kUsage, "--ts must be positive"});
   std::optional<TimeDomainModel> time_domain;
   if (!options.model_document.empty()) {
     Expected<TimeDomainModel> model = ReadTimeDomainModel(options.model_document);
@@ -92,7 +96,8 @@ int RunFrf(const FrfCommandOptions& options, std::ostream& out) {
     time_domain = std::move(*model);
   }
   const RecordColumns columns{options.input, options.output, options.ts_s.value_or(1.0)};
-  Expected<std::vector<StageRecord>> records = sysid::ReadStageRecords(kTool, options.files, options.ingest, columns, std::cerr);
+  Expected<std::vector<StageRecord>> records =
+      sysid::ReadStageRecords(kTool, options.files, options.ingest, columns, std::cerr);
   if (!records) return cli::ReportError(kTool, records.error());
   const double ts_s = records->front().ts_s;
   std::vector<IoRecord> pairs;
@@ -102,26 +107,31 @@ int RunFrf(const FrfCommandOptions& options, std::ostream& out) {
                 << " has no time column: the sample period is --ts, default 1 s (frequencies in cycles per sample)\n";
     }
     if (std::abs(record.ts_s - ts_s) > 1e-9 * ts_s) {
-      return cli::ReportError(kTool, {Error::Kind::kBadInput, record.name + ": sample period " + WithUnit(record.ts_s, "s", 5) +
-                                                                  " differs from " + records->front().name + "'s " +
-                                                                  WithUnit(ts_s, "s", 5) + " (the spectra are averaged together)"});
+      return cli::ReportError(
+          kTool, {Error::Kind::kBadInput, record.name + ": sample period " + WithUnit(record.ts_s, "s", 5) +
+                                              " differs from " + records->front().name + "'s " +
+                                              WithUnit(ts_s, "s", 5) + " (the spectra are averaged together)"});
     }
     pairs.push_back({record.name, record.input, record.output});
   }
   Expected<FrfAnalysis> analysis = AnalyseFrequencyResponse(pairs, ts_s, analysis_options, time_domain);
   if (!analysis) return cli::ReportError(kTool, analysis.error());
   if (analysis->rate_limit.rate_limited) {
-    std::cerr << kTool << ": warning: the output is rate-limited (" << WithUnit(100.0 * analysis->rate_limit.fraction_at_peak, "%", 3)
-              << " of samples at its peak rate " << WithUnit(analysis->rate_limit.peak_rate, records->front().output_unit + "/s", 4)
+    std::cerr << kTool << ": warning: the output is rate-limited ("
+              << WithUnit(100.0 * analysis->rate_limit.fraction_at_peak, "%", 3) << " of samples at its peak rate "
+              << WithUnit(analysis->rate_limit.peak_rate, records->front().output_unit + "/s", 4)
               << "): the -3 dB and -90 deg figures are large-signal, not the linear response\n";
   }
   const FrfLabels labels{options.input, options.output, records->front().input_unit, records->front().output_unit};
   if (!options.plot_dir.empty()) {
     std::error_code error;
     std::filesystem::create_directories(options.plot_dir, error);
-    if (error) return cli::ReportError(kTool, {Error::Kind::kBadInput, "cannot create directory " + options.plot_dir + ": " + error.message()});
+    if (error)
+      return cli::ReportError(
+          kTool, {Error::Kind::kBadInput, "cannot create directory " + options.plot_dir + ": " + error.message()});
     const std::string path = (std::filesystem::path(options.plot_dir) / "frf-bode.png").string();
-    if (Expected<void> written = WriteBodeFigure(*analysis, labels, path); !written) return cli::ReportError(kTool, written.error());
+    if (Expected<void> written = WriteBodeFigure(*analysis, labels, path); !written)
+      return cli::ReportError(kTool, written.error());
   }
   const nlohmann::json provenance_options{
       {"input", options.input},
@@ -147,26 +157,36 @@ cli::Runner SetupFrfCommand(CLI::App& tool) {
   auto options = std::make_shared<FrfCommandOptions>();
   CLI::App* command = tool.add_subcommand(
       "frf", "Frequency response (H1, Welch) with coherence, -3 dB and -90 deg frequencies and a fitted process model");
-  command->add_option("file", options->files, "Recordings (CSV, MAT or HDF5), same sample period; their spectra are averaged")
+  command
+      ->add_option("file", options->files,
+                   "Recordings (CSV, MAT or HDF5), same sample period; their spectra are averaged")
       ->required();
   command->add_option("--input", options->input, "Input column (header name or role, e.g. v, u)")->required();
   command->add_option("--output", options->output, "Output column (header name or role, e.g. x, p)")->required();
-  command->add_option("--fit", options->analysis.model,
-                      "Process model fitted to the estimate, as sysid fit --model names them: p1, p2, p3 with optional "
-                      "u, z, d (e.g. p2ud)")
+  command
+      ->add_option("--fit", options->analysis.model,
+                   "Process model fitted to the estimate, as sysid fit --model names them: p1, p2, p3 with optional "
+                   "u, z, d (e.g. p2ud)")
       ->capture_default_str();
-  command->add_option("--model", options->model_document,
-                      "Time-domain model document to compare (sysid fit process-model, sysid step primary-stage or main-stage)");
+  command->add_option(
+      "--model", options->model_document,
+      "Time-domain model document to compare (sysid fit process-model, sysid step primary-stage or main-stage)");
   command->add_option("--ts", options->ts_s, "Sample period [s] when the record has no time column (default 1)");
-  command->add_option("--segment", options->analysis.welch.segment_samples,
-                      "Welch segment length [samples]; 0: the largest power of two giving >= 8 segments")
+  command
+      ->add_option("--segment", options->analysis.welch.segment_samples,
+                   "Welch segment length [samples]; 0: the largest power of two giving >= 8 segments")
       ->capture_default_str();
-  command->add_option("--overlap", options->analysis.welch.overlap, "Overlap of consecutive segments [fraction]")->capture_default_str();
-  command->add_option("--points-per-decade", options->analysis.welch.points_per_decade, "Log frequency grid density")->capture_default_str();
-  command->add_option("--min-coherence", options->analysis.welch.min_coherence, "Points below this coherence are unreliable")
+  command->add_option("--overlap", options->analysis.welch.overlap, "Overlap of consecutive segments [fraction]")
       ->capture_default_str();
-  command->add_option("--band-hz", options->band_hz,
-                      "Excitation band LOW,HIGH [Hz]; points outside are unreliable (default: from the input's spectrum)")
+  command->add_option("--points-per-decade", options->analysis.welch.points_per_decade, "Log frequency grid density")
+      ->capture_default_str();
+  command
+      ->add_option("--min-coherence", options->analysis.welch.min_coherence,
+                   "Points below this coherence are unreliable")
+      ->capture_default_str();
+  command
+      ->add_option("--band-hz", options->band_hz,
+                   "Excitation band LOW,HIGH [Hz]; points outside are unreliable (default: from the input's spectrum)")
       ->delimiter(',');
   command->add_option("--plot", options->plot_dir, "Write the Bode figure (frf-bode.png) to this folder");
   cli::AddIngestOptions(*command, options->ingest);

@@ -26,8 +26,8 @@ struct FrfCommandOptions {
   std::string input;
   std::string output;
   FrfOptions analysis;
-  std::string model_document;  // --model: a time-domain model to compare
-  std::optional<double> ts_s;  // sample period when the record has no time column
+  std::string model_document;   // --model: a time-domain model to compare
+  std::optional<double> ts_s;   // sample period when the record has no time column
   std::vector<double> band_hz;  // --band-hz LOW,HIGH
   std::string plot_dir;
   cli::IngestOptions ingest;

@@ -23,7 +23,7 @@ struct KinematicsFitCommandOptions {
   std::string cylinder = "cyl";
   std::string longer_link = "ac";  // ac | bc
   double determined_pct = 1.0;
-  std::vector<double> range_deg;   // empty: the recorded extremes
+  std::vector<double> range_deg;  // empty: the recorded extremes
   int slope_half_window = 10;
   double min_fit_pct = 80.0;
   std::optional<double> piston_area_m2, rod_area_m2;

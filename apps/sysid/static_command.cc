@@ -16,7 +16,6 @@ namespace {
 
 constexpr const char* kTool = "sysid static";
 
-
 // dP against command per supply pressure: the held levels and the fitted lines.
 Expected<void> PlotLevels(const std::string& directory, const PrimaryStaticFit& fit) {
   plot::Chart chart;
@@ -25,7 +24,8 @@ Expected<void> PlotLevels(const std::string& directory, const PrimaryStaticFit& 
   chart.y_axis = {"primary-stage dP", "MPa", 1e-6};
   for (std::size_t r = 0; r < fit.runs.size(); ++r) {
     const StaticRun& run = fit.runs[r];
-    plot::Series levels{.label = "Ps " + WithUnit(run.supply_Pa * 1e-6, "MPa", 3), .color = plot::SeriesColor(static_cast<int>(r)),
+    plot::Series levels{.label = "Ps " + WithUnit(run.supply_Pa * 1e-6, "MPa", 3),
+                        .color = plot::SeriesColor(static_cast<int>(r)),
                         .style = plot::SeriesStyle::kMarkers};
     plot::Series line{.color = plot::SeriesColor(static_cast<int>(r))};
     for (const StaticLevel& level : run.levels) {
@@ -47,7 +47,8 @@ Expected<void> PlotLevels(const std::string& directory, const PrimaryStaticFit& 
 
 int RunStatic(const StaticCommandOptions& options, std::ostream& out) {
   if (options.stage != "primary") {
-    return cli::ReportError(kTool, {Error::Kind::kUsage, "--stage " + options.stage + ": static tests exist for the primary stage only"});
+    return cli::ReportError(
+        kTool, {Error::Kind::kUsage, "--stage " + options.stage + ": static tests exist for the primary stage only"});
   }
   if (options.files.empty()) return cli::ReportError(kTool, {Error::Kind::kUsage, "no staircase recordings given"});
   PrimaryStaticOptions fit_options;
@@ -55,47 +56,63 @@ int RunStatic(const StaticCommandOptions& options, std::ostream& out) {
   fit_options.saturation_tolerance = options.saturation_tolerance;
   if (Expected<void> valid = fit_options.Validate(); !valid) return cli::ReportError(kTool, valid.error());
   const RecordColumns columns{options.input, options.output, std::nullopt};
-  Expected<std::vector<StageRecord>> staircases = sysid::ReadStageRecords(kTool, options.files, options.ingest, columns, std::cerr);
+  Expected<std::vector<StageRecord>> staircases =
+      sysid::ReadStageRecords(kTool, options.files, options.ingest, columns, std::cerr);
   if (!staircases) return cli::ReportError(kTool, staircases.error());
-  Expected<std::vector<StageRecord>> ramps = sysid::ReadStageRecords(kTool, options.ramps, options.ingest, columns, std::cerr);
+  Expected<std::vector<StageRecord>> ramps =
+      sysid::ReadStageRecords(kTool, options.ramps, options.ingest, columns, std::cerr);
   if (!ramps) return cli::ReportError(kTool, ramps.error());
   Expected<PrimaryStaticFit> fit = FitPrimaryStatic(*staircases, *ramps, fit_options);
   if (!fit) return cli::ReportError(kTool, fit.error());
   if (!options.plot_dir.empty()) {
-    if (Expected<void> plotted = PlotLevels(options.plot_dir, *fit); !plotted) return cli::ReportError(kTool, plotted.error());
+    if (Expected<void> plotted = PlotLevels(options.plot_dir, *fit); !plotted)
+      return cli::ReportError(kTool, plotted.error());
   }
 
   const std::string table = stage::PrimaryStaticTable(kTool, *fit);
 
   std::vector<std::string> inputs = options.files;
   inputs.insert(inputs.end(), options.ramps.begin(), options.ramps.end());
-  const nlohmann::json provenance_options{{"stage", options.stage}, {"input", options.input}, {"output", options.output},
-                                          {"ramps", options.ramps}, {"settled_fraction", options.settled_fraction},
+  const nlohmann::json provenance_options{{"stage", options.stage},
+                                          {"input", options.input},
+                                          {"output", options.output},
+                                          {"ramps", options.ramps},
+                                          {"settled_fraction", options.settled_fraction},
                                           {"saturation_tolerance", options.saturation_tolerance},
-                                          {"min_r2", options.min_r_squared}, {"ingest", options.ingest.ToJson()}};
+                                          {"min_r2", options.min_r_squared},
+                                          {"ingest", options.ingest.ToJson()}};
   Expected<nlohmann::ordered_json> document =
       sysid::MakeDocument("primary-stage", kTool, inputs, provenance_options, PrimaryStaticBody(*fit));
   if (!document) return cli::ReportError(kTool, document.error());
   if (const int code = cli::Deliver(kTool, options.output_options, *document, table, out); code != 0) return code;
   const GainLaw& law = fit->gain_law;
   if (law.separable && law.r_squared < options.min_r_squared) {  // one setting: no line, no R^2
-    return cli::ReportError(kTool, {Error::Kind::kCheckFailed, "check failed: gain law R^2 " + WithUnit(law.r_squared, "", 4) +
-                                                                   " is below --min-r2 " + WithUnit(options.min_r_squared, "", 4)});
+    return cli::ReportError(
+        kTool, {Error::Kind::kCheckFailed, "check failed: gain law R^2 " + WithUnit(law.r_squared, "", 4) +
+                                               " is below --min-r2 " + WithUnit(options.min_r_squared, "", 4)});
   }
   return 0;
 }
 
 cli::Runner SetupStaticCommand(CLI::App& tool) {
   auto options = std::make_shared<StaticCommandOptions>();
-  CLI::App* command = tool.add_subcommand("static", "Primary-stage gain law from staircase tests (eq 2.17), hysteresis from ramps");
-  command->add_option("files", options->files, "Staircase recordings (CSV, MAT or HDF5), at two or more supply pressures");
-  command->add_option("--ramp", options->ramps, "Ramp recordings for the hysteresis and, past the linear range, the command saturation. Repeatable")->allow_extra_args(false);
+  CLI::App* command =
+      tool.add_subcommand("static", "Primary-stage gain law from staircase tests (eq 2.17), hysteresis from ramps");
+  command->add_option("files", options->files,
+                      "Staircase recordings (CSV, MAT or HDF5), at two or more supply pressures");
+  command
+      ->add_option("--ramp", options->ramps,
+                   "Ramp recordings for the hysteresis and, past the linear range, the command saturation. Repeatable")
+      ->allow_extra_args(false);
   command->add_option("--stage", options->stage, "primary")->capture_default_str();
   command->add_option("--input", options->input, "Command column")->capture_default_str();
   command->add_option("--output", options->output, "Primary-stage dP column")->capture_default_str();
-  command->add_option("--settled-fraction", options->settled_fraction, "Last part of each level averaged")->capture_default_str();
-  command->add_option("--saturation-tolerance", options->saturation_tolerance,
-                      "Relative shortfall from the line that marks saturation")->capture_default_str();
+  command->add_option("--settled-fraction", options->settled_fraction, "Last part of each level averaged")
+      ->capture_default_str();
+  command
+      ->add_option("--saturation-tolerance", options->saturation_tolerance,
+                   "Relative shortfall from the line that marks saturation")
+      ->capture_default_str();
   command->add_option("--min-r2", options->min_r_squared, "Failed check (exit 1) when the gain law's R^2 is below this")
       ->capture_default_str();
   command->add_option("--plot", options->plot_dir, "Write the levels and lines (PNG) to this folder");

@@ -20,7 +20,6 @@ namespace {
 
 constexpr const char* kTool = "sysid step";
 
-
 Expected<MainsRemovalOptions> ParseMains(const std::string& text, bool& remove) {
   MainsRemovalOptions mains;
   remove = text != "off";
@@ -33,15 +32,25 @@ Expected<MainsRemovalOptions> ParseMains(const std::string& text, bool& remove) 
 }
 
 nlohmann::json ProvenanceOptions(const StepCommandOptions& options) {
-  return {{"stage", options.stage},          {"input", options.input},
-          {"output", options.output},        {"free_gain", options.free_gain},
-          {"delay", options.delay},          {"mains", options.mains},
-          {"gain_law", options.gain_law_path}, {"primary", options.primary_path},
-          {"main", options.main_path},       {"fix", options.fix},
-          {"pilot_area_m2", options.pilot_area_m2}, {"motion_threshold_m", options.motion_threshold_m},
-          {"supply_range_pa", options.supply_range_Pa}, {"temperature_range_degc", options.temperature_range_degC},
-          {"corner_kt", options.corner_k_t}, {"validate", options.validate}, {"travel", options.travel},
-          {"min_fit_pct", options.min_fit_pct}, {"ingest", options.ingest.ToJson()}};
+  return {{"stage", options.stage},
+          {"input", options.input},
+          {"output", options.output},
+          {"free_gain", options.free_gain},
+          {"delay", options.delay},
+          {"mains", options.mains},
+          {"gain_law", options.gain_law_path},
+          {"primary", options.primary_path},
+          {"main", options.main_path},
+          {"fix", options.fix},
+          {"pilot_area_m2", options.pilot_area_m2},
+          {"motion_threshold_m", options.motion_threshold_m},
+          {"supply_range_pa", options.supply_range_Pa},
+          {"temperature_range_degc", options.temperature_range_degC},
+          {"corner_kt", options.corner_k_t},
+          {"validate", options.validate},
+          {"travel", options.travel},
+          {"min_fit_pct", options.min_fit_pct},
+          {"ingest", options.ingest.ToJson()}};
 }
 
 std::vector<std::string> Inputs(const StepCommandOptions& options) {
@@ -58,7 +67,8 @@ int RunPrimary(const StepCommandOptions& options, std::ostream& out) {
   PrimaryStepOptions fit_options;
   fit_options.free_gain = options.free_gain;
   fit_options.delay = options.delay;
-  Expected<MainsRemovalOptions> mains = ParseMains(options.mains.empty() ? "auto" : options.mains, fit_options.remove_mains);
+  Expected<MainsRemovalOptions> mains =
+      ParseMains(options.mains.empty() ? "auto" : options.mains, fit_options.remove_mains);
   if (!mains) return cli::ReportError(kTool, mains.error());
   fit_options.mains = *mains;
   if (!options.gain_law_path.empty()) {
@@ -71,9 +81,11 @@ int RunPrimary(const StepCommandOptions& options, std::ostream& out) {
   RecordColumns columns{options.input.empty() ? "v" : options.input,
                         options.output.empty() ? "dp_pilot" : options.output, std::nullopt};
   if (options.output.empty()) columns.output_fallback = std::string(kDerivedDpHeader);
-  Expected<std::vector<StageRecord>> runs = sysid::ReadStageRecords(kTool, options.files, options.ingest, columns, std::cerr);
+  Expected<std::vector<StageRecord>> runs =
+      sysid::ReadStageRecords(kTool, options.files, options.ingest, columns, std::cerr);
   if (!runs) return cli::ReportError(kTool, runs.error());
-  Expected<std::vector<StageRecord>> others = sysid::ReadStageRecords(kTool, options.validate, options.ingest, columns, std::cerr);
+  Expected<std::vector<StageRecord>> others =
+      sysid::ReadStageRecords(kTool, options.validate, options.ingest, columns, std::cerr);
   if (!others) return cli::ReportError(kTool, others.error());
   for (const std::vector<StageRecord>* records : {&*runs, &*others}) {
     for (const StageRecord& record : *records) {
@@ -85,16 +97,18 @@ int RunPrimary(const StepCommandOptions& options, std::ostream& out) {
   }
   Expected<PrimaryStepFit> fit = FitPrimaryStep(*runs, fit_options);
   if (!fit) return cli::ReportError(kTool, fit.error());
-  if (const std::optional<Error> undetermined = sysid::Undetermined(fit->fit)) return cli::ReportError(kTool, *undetermined);
+  if (const std::optional<Error> undetermined = sysid::Undetermined(fit->fit))
+    return cli::ReportError(kTool, *undetermined);
   Expected<std::vector<ValidationRun>> validation = ValidatePrimaryStep(fit->model, *others, fit_options);
   if (!validation) return cli::ReportError(kTool, validation.error());
-  if (Expected<void> plotted = WriteStepFitFigures(options.plot_dir, "primary-step", fit->records, fit->fit, *validation,
-                                                   {"primary-stage dP", "MPa", 1e-6});
+  if (Expected<void> plotted = WriteStepFitFigures(options.plot_dir, "primary-step", fit->records, fit->fit,
+                                                   *validation, {"primary-stage dP", "MPa", 1e-6});
       !plotted) {
     return cli::ReportError(kTool, plotted.error());
   }
 
-  const std::string table = stage::PrimaryStepTable(kTool, *fit, runs->size(), !options.gain_law_path.empty(), *validation);
+  const std::string table =
+      stage::PrimaryStepTable(kTool, *fit, runs->size(), !options.gain_law_path.empty(), *validation);
   nlohmann::ordered_json body = PrimaryStepBody(*fit);
   if (!validation->empty()) body["validation"] = ValidationJson(*validation, "rms_Pa");
   Expected<nlohmann::ordered_json> document =
@@ -127,9 +141,11 @@ Expected<MainResult> FitMain(const StepCommandOptions& options, bool need_primar
   }
   const RecordColumns columns{options.input.empty() ? (result.options.primary ? "v" : "dp_pilot") : options.input,
                               options.output.empty() ? "x" : options.output, std::nullopt};
-  Expected<std::vector<StageRecord>> runs = sysid::ReadStageRecords(kTool, options.files, options.ingest, columns, std::cerr);
+  Expected<std::vector<StageRecord>> runs =
+      sysid::ReadStageRecords(kTool, options.files, options.ingest, columns, std::cerr);
   if (!runs) return std::unexpected(runs.error());
-  Expected<std::vector<StageRecord>> others = sysid::ReadStageRecords(kTool, options.validate, options.ingest, columns, std::cerr);
+  Expected<std::vector<StageRecord>> others =
+      sysid::ReadStageRecords(kTool, options.validate, options.ingest, columns, std::cerr);
   if (!others) return std::unexpected(others.error());
   Expected<MainStepFit> fit = FitMainStep(*runs, result.options);
   if (!fit) return std::unexpected(fit.error());
@@ -139,7 +155,8 @@ Expected<MainResult> FitMain(const StepCommandOptions& options, bool need_primar
   if (!validation) return std::unexpected(validation.error());
   result.validation = std::move(*validation);
   // The travel limit from every run (the fitted ones settle inside the travel and are passed over).
-  Expected<std::vector<StageRecord>> travel = sysid::ReadStageRecords(kTool, options.travel, options.ingest, columns, std::cerr);
+  Expected<std::vector<StageRecord>> travel =
+      sysid::ReadStageRecords(kTool, options.travel, options.ingest, columns, std::cerr);
   if (!travel) return std::unexpected(travel.error());
   travel->insert(travel->end(), runs->begin(), runs->end());
   result.fit.spool_travel = EstimateSpoolTravel(*travel);
@@ -163,7 +180,8 @@ int RunMain(const StepCommandOptions& options, std::ostream& out) {
       sysid::MakeDocument("main-stage", kTool, Inputs(options), ProvenanceOptions(options), body);
   if (!document) return cli::ReportError(kTool, document.error());
   return sysid::DeliverChecked(kTool, options.output_options, *document, result->table, out,
-                               result->fit.fit.overall.fit_pct, options.min_fit_pct, result->fit.fit.summary.IsSolutionUsable());
+                               result->fit.fit.overall.fit_pct, options.min_fit_pct,
+                               result->fit.fit.summary.IsSolutionUsable());
 }
 
 int RunValve(const StepCommandOptions& options, std::ostream& out) {
@@ -172,8 +190,9 @@ int RunValve(const StepCommandOptions& options, std::ostream& out) {
   std::vector<double> run_supplies, run_temperatures;
   if (options.files.empty()) {
     if (options.primary_path.empty() || options.main_path.empty()) {
-      return cli::ReportError(kTool, {Error::Kind::kUsage, "--stage valve needs step recordings and --primary, "
-                                                           "or --primary and --main documents"});
+      return cli::ReportError(kTool, {Error::Kind::kUsage,
+                                      "--stage valve needs step recordings and --primary, "
+                                      "or --primary and --main documents"});
     }
     Expected<PrimaryStageModel> primary = ReadPrimaryStage(options.primary_path, true);
     if (!primary) return cli::ReportError(kTool, primary.error());
@@ -217,34 +236,54 @@ int RunStep(const StepCommandOptions& options, std::ostream& out) {
     return options.stage == "primary" ? RunPrimary(options, out) : RunMain(options, out);
   }
   if (options.stage == "valve") return RunValve(options, out);
-  return cli::ReportError(kTool, {Error::Kind::kUsage, "--stage " + options.stage + ": expected primary, main or valve"});
+  return cli::ReportError(kTool,
+                          {Error::Kind::kUsage, "--stage " + options.stage + ": expected primary, main or valve"});
 }
 
 cli::Runner SetupStepCommand(CLI::App& tool) {
   auto options = std::make_shared<StepCommandOptions>();
-  CLI::App* command = tool.add_subcommand("step", "Fit stage dynamics to step tests (primary eq 2.19, main eq 2.34, valve eq 2.36)");
+  CLI::App* command =
+      tool.add_subcommand("step", "Fit stage dynamics to step tests (primary eq 2.19, main eq 2.34, valve eq 2.36)");
   command->add_option("files", options->files, "Step recordings (CSV, MAT or HDF5)");
   command->add_option("--stage", options->stage, "primary, main or valve")->capture_default_str();
-  command->add_option("--input", options->input, "Input column (default: v for primary and voltage input, dp_pilot for main)");
-  command->add_option("--output", options->output, "Output column (default: dp_pilot for primary, or dp = p1 - p2 where it has no dp_pilot but p1 and p2; x for main and valve)");
-  command->add_flag("--free-gain", options->free_gain, "Primary: K_p free per run instead of a Ps + b (a, b through the gains when the runs span two supply settings)");
+  command->add_option("--input", options->input,
+                      "Input column (default: v for primary and voltage input, dp_pilot for main)");
+  command->add_option("--output", options->output,
+                      "Output column (default: dp_pilot for primary, or dp = p1 - p2 where it has no dp_pilot but p1 "
+                      "and p2; x for main and valve)");
+  command->add_flag(
+      "--free-gain", options->free_gain,
+      "Primary: K_p free per run instead of a Ps + b (a, b through the gains when the runs span two supply settings)");
   command->add_flag("--delay", options->delay, "Primary: fit a dead time");
-  command->add_option("--mains", options->mains, "Mains removal: auto, 50, 60 or off (default auto for primary, off otherwise)");
-  command->add_option("--gain-law", options->gain_law_path, "Primary: hold a, b from this primary-stage document (static fit)");
-  command->add_option("--primary", options->primary_path, "Primary-stage document (step fit): main/valve input is the voltage");
+  command->add_option("--mains", options->mains,
+                      "Mains removal: auto, 50, 60 or off (default auto for primary, off otherwise)");
+  command->add_option("--gain-law", options->gain_law_path,
+                      "Primary: hold a, b from this primary-stage document (static fit)");
+  command->add_option("--primary", options->primary_path,
+                      "Primary-stage document (step fit): main/valve input is the voltage");
   command->add_option("--main", options->main_path, "Valve without recordings: main-stage document");
   command->add_option("--fix", options->fix, "Hold a main-stage parameter, NAME=VALUE in SI (m, beta, k). Repeatable")
       ->allow_extra_args(false);
-  command->add_option("--pilot-area-m2", options->pilot_area_m2, "Pilot area A_p [m^2] (default: the thesis's A_p, stage/thesis_parameters.h)");
-  command->add_option("--motion-threshold-m", options->motion_threshold_m, "Spool range below which a run did not move [m]")
+  command->add_option("--pilot-area-m2", options->pilot_area_m2,
+                      "Pilot area A_p [m^2] (default: the thesis's A_p, stage/thesis_parameters.h)");
+  command
+      ->add_option("--motion-threshold-m", options->motion_threshold_m,
+                   "Spool range below which a run did not move [m]")
       ->capture_default_str();
-  command->add_option("--supply-range-pa", options->supply_range_Pa, "Valve corners: MIN,MAX supply pressure [Pa]")->delimiter(',');
-  command->add_option("--temperature-range-degc", options->temperature_range_degC, "Valve corners: MIN,MAX [degC]")->delimiter(',');
-  command->add_option("--corner-kt", options->corner_k_t, "Valve corners: K_T at HIGH,LOW (overrides the fitted K_T)")->delimiter(',');
-  command->add_option("--travel", options->travel, "Main: runs driven into the spool end stop, for the travel limit only. Repeatable")
+  command->add_option("--supply-range-pa", options->supply_range_Pa, "Valve corners: MIN,MAX supply pressure [Pa]")
+      ->delimiter(',');
+  command->add_option("--temperature-range-degc", options->temperature_range_degC, "Valve corners: MIN,MAX [degC]")
+      ->delimiter(',');
+  command->add_option("--corner-kt", options->corner_k_t, "Valve corners: K_T at HIGH,LOW (overrides the fitted K_T)")
+      ->delimiter(',');
+  command
+      ->add_option("--travel", options->travel,
+                   "Main: runs driven into the spool end stop, for the travel limit only. Repeatable")
       ->allow_extra_args(false);
-  command->add_option("--validate", options->validate, "Recordings not used for fitting: report their fit %")->allow_extra_args(false);
-  command->add_option("--min-fit", options->min_fit_pct, "Failed check (exit 1) below this overall fit % [%]")->capture_default_str();
+  command->add_option("--validate", options->validate, "Recordings not used for fitting: report their fit %")
+      ->allow_extra_args(false);
+  command->add_option("--min-fit", options->min_fit_pct, "Failed check (exit 1) below this overall fit % [%]")
+      ->capture_default_str();
   command->add_option("--plot", options->plot_dir, "Write measured vs model figures (PNG) to this folder");
   cli::AddIngestOptions(*command, options->ingest);
   sysid::AddDocumentOptions(*command, options->output_options);

@@ -27,20 +27,20 @@ namespace valvemap {
 struct StepCommandOptions {
   std::vector<std::string> files;
   std::string stage = "primary";
-  std::string input;                // default by stage
+  std::string input;  // default by stage
   std::string output;
   bool free_gain = false;
   bool delay = false;
-  std::string mains;                // auto | 50 | 60 | off; default auto (primary), off (main)
-  std::string gain_law_path;        // primary-stage document whose a, b are held (primary)
-  std::string primary_path;         // primary-stage document (main with voltage input, valve)
-  std::string main_path;            // main-stage document (valve without FILE)
-  std::vector<std::string> fix;     // NAME=VALUE (SI)
-  double pilot_area_m2 = 0.0;       // 0: the thesis's A_p
+  std::string mains;             // auto | 50 | 60 | off; default auto (primary), off (main)
+  std::string gain_law_path;     // primary-stage document whose a, b are held (primary)
+  std::string primary_path;      // primary-stage document (main with voltage input, valve)
+  std::string main_path;         // main-stage document (valve without FILE)
+  std::vector<std::string> fix;  // NAME=VALUE (SI)
+  double pilot_area_m2 = 0.0;    // 0: the thesis's A_p
   double motion_threshold_m = 2e-5;
-  std::vector<double> supply_range_Pa;       // MIN,MAX
+  std::vector<double> supply_range_Pa;  // MIN,MAX
   std::vector<double> temperature_range_degC;
-  std::vector<double> corner_k_t;   // HIGH,LOW: K_T at the corners, overriding the fitted factor
+  std::vector<double> corner_k_t;  // HIGH,LOW: K_T at the corners, overriding the fitted factor
   std::vector<std::string> validate;
   std::vector<std::string> travel;  // main: runs driven into the spool end stop (travel limit only)
   double min_fit_pct = 80.0;

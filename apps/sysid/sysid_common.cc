@@ -46,19 +46,22 @@ std::optional<Error> Undetermined(const ResponseFit& fit) {
   if (fit.identifiability.identifiable) return std::nullopt;
   char ratio[32];
   std::snprintf(ratio, sizeof ratio, "%.3g < %.3g", fit.identifiability.reciprocal_condition, kMinReciprocalCondition);
-  return Error{Error::Kind::kCheckFailed, std::string("check failed: the data do not determine every parameter: singular value ratio ") +
-                                              ratio + " along " + fit.identifiability.unidentifiable};
+  return Error{Error::Kind::kCheckFailed,
+               std::string("check failed: the data do not determine every parameter: singular value ratio ") + ratio +
+                   " along " + fit.identifiability.unidentifiable};
 }
 
 int DeliverChecked(const std::string& tool, const cli::OutputOptions& output, const nlohmann::ordered_json& document,
                    const std::string& table, std::ostream& out, double fit_pct, double min_fit_pct, bool converged) {
   if (const int code = cli::Deliver(tool, output, document, table, out); code != 0) return code;
   if (!converged) {
-    return cli::ReportError(tool, {Error::Kind::kCheckFailed, "check failed: the solver did not converge (see fit.solver)"});
+    return cli::ReportError(tool,
+                            {Error::Kind::kCheckFailed, "check failed: the solver did not converge (see fit.solver)"});
   }
   if (fit_pct < min_fit_pct) {
-    return cli::ReportError(tool, {Error::Kind::kCheckFailed, "check failed: fit " + WithUnit(fit_pct, "%", 4) +
-                                                                  " is below --min-fit " + WithUnit(min_fit_pct, "%", 4)});
+    return cli::ReportError(
+        tool, {Error::Kind::kCheckFailed, "check failed: fit " + WithUnit(fit_pct, "%", 4) + " is below --min-fit " +
+                                              WithUnit(min_fit_pct, "%", 4)});
   }
   return 0;
 }

@@ -3,8 +3,8 @@
 #pragma once
 
 #include <iosfwd>
-#include <optional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,8 +12,8 @@
 #include "common/cli.h"
 #include "common/ingest_options.h"
 #include "stage/response_fit.h"
-#include "stage/stage_table_format.h"
 #include "stage/stage_record.h"
+#include "stage/stage_table_format.h"
 
 namespace valvemap::sysid {
 

@@ -60,17 +60,18 @@ int RunDatasheet(const DatasheetCommandOptions& command, std::ostream& out) {
 
 cli::Runner SetupDatasheetCommand(CLI::App& tool) {
   auto options = std::make_shared<DatasheetCommandOptions>();
-  CLI::App* command = tool.add_subcommand(
-      "datasheet", "Valve datasheet (ISO 10770-1): rated flow, flow gain, linearity, symmetry, hysteresis, "
-                   "threshold, overlap, pressure gain, internal leakage, from valvesim's valve tests");
-  command->add_option("RUN", options->runs,
-                      "Valve-test recordings, each with a '# procedure: flow-triangle | pressure-gain | "
-                      "internal-leakage' line")
+  CLI::App* command =
+      tool.add_subcommand("datasheet",
+                          "Valve datasheet (ISO 10770-1): rated flow, flow gain, linearity, symmetry, hysteresis, "
+                          "threshold, overlap, pressure gain, internal leakage, from valvesim's valve tests");
+  command
+      ->add_option("RUN", options->runs,
+                   "Valve-test recordings, each with a '# procedure: flow-triangle | pressure-gain | "
+                   "internal-leakage' line")
       ->required();
   command->add_option("--frf", options->frf_path,
                       "valvemap/frf/1 document (sysid frf): its -3 dB and -90 deg frequencies");
-  command->add_option("--rated-drop-MPa", options->rated_drop_MPa,
-                      "Valve pressure drop the flows are stated at [MPa]")
+  command->add_option("--rated-drop-MPa", options->rated_drop_MPa, "Valve pressure drop the flows are stated at [MPa]")
       ->capture_default_str();
   command->add_option("--rated-command-V", options->rated_command_V,
                       "Rated command [V] (default: the flow test's largest command)");

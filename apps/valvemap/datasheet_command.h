@@ -23,7 +23,7 @@ namespace valvemap {
 
 struct DatasheetCommandOptions {
   std::vector<std::string> runs;
-  std::string frf_path;   // optional valvemap/frf/1 document
+  std::string frf_path;  // optional valvemap/frf/1 document
   double rated_drop_MPa = 7.0;
   std::optional<double> rated_command_V;
   std::string plot_path;  // one-page PNG, written atomically when given

@@ -24,9 +24,9 @@ struct ExportCommandOptions {
   std::string header_path;
   std::string golden_path;
   bool json = false;
-  bool adapt = false;                   // --adapt: the online map update's settings into the header
-  std::string adapt_bound = "20%";      // --adapt-bound, a fraction or a percentage
-  MapAdaptationOptions adaptation;      // the rest of them (bound set from adapt_bound)
+  bool adapt = false;               // --adapt: the online map update's settings into the header
+  std::string adapt_bound = "20%";  // --adapt-bound, a fraction or a percentage
+  MapAdaptationOptions adaptation;  // the rest of them (bound set from adapt_bound)
 };
 
 int RunExport(const ExportCommandOptions& options, std::ostream& out);

@@ -2,8 +2,8 @@
 
 #include <cmath>
 #include <iostream>
-#include <optional>
 #include <memory>
+#include <optional>
 
 #include "base/provenance.h"
 #include "orifice/edge_deadzone.h"
@@ -22,16 +22,22 @@ namespace {
 constexpr const char* kTool = "valvemap fit";
 
 nlohmann::json OptionsJson(const MapFitCommandOptions& o) {
-  nlohmann::json options = {{"samples", o.samples},         {"branch", o.branch},
-          {"weighting", o.weighting},     {"loss", o.loss},
-          {"start", o.start_path},        {"uniform_weights", o.uniform_weights},
-          {"window_x_tol_mm", o.window_x_tol_mm}, {"window_dp_tol_mpa", o.window_dp_tol_mpa},
-          {"window_min_s", o.window_min_s}, {"spool_tol_mm", o.spool_tol_mm},
-          {"ingest", o.ingest.ToJson()}, {"flow_source", o.flow_source.ToJson()}};
+  nlohmann::json options = {{"samples", o.samples},
+                            {"branch", o.branch},
+                            {"weighting", o.weighting},
+                            {"loss", o.loss},
+                            {"start", o.start_path},
+                            {"uniform_weights", o.uniform_weights},
+                            {"window_x_tol_mm", o.window_x_tol_mm},
+                            {"window_dp_tol_mpa", o.window_dp_tol_mpa},
+                            {"window_min_s", o.window_min_s},
+                            {"spool_tol_mm", o.spool_tol_mm},
+                            {"ingest", o.ingest.ToJson()},
+                            {"flow_source", o.flow_source.ToJson()}};
   if (!o.fix.empty()) options["fix"] = o.fix;  // absent when unused: earlier documents unchanged
   if (!o.edge.empty()) options["edge"] = o.edge;
   if (o.held_spool) options["held_spool"] = true;  // absent when unused: earlier documents unchanged
-  if (o.bootstrap) {  // absent when unused: earlier documents unchanged
+  if (o.bootstrap) {                               // absent when unused: earlier documents unchanged
     options["bootstrap"] = *o.bootstrap;
     options["seed"] = o.seed.value_or(kDefaultBootstrapSeed);
   }
@@ -44,8 +50,7 @@ Expected<HeldCoefficients> ParseFix(const std::vector<std::string>& fixes) {
   for (const std::string& fix : fixes) {
     const std::size_t equals = fix.find('=');
     const std::string name = fix.substr(0, equals);
-    if (equals == std::string::npos || name.size() != 2 || name[0] != 'C' || name[1] < '1' ||
-        name[1] > '6') {
+    if (equals == std::string::npos || name.size() != 2 || name[0] != 'C' || name[1] < '1' || name[1] > '6') {
       return UsageError("--fix \"" + fix + "\": expected Ck=VALUE with k in 1..6, e.g. C2=0");
     }
     const std::string text = fix.substr(equals + 1);
@@ -144,11 +149,9 @@ int RunMapFit(const MapFitCommandOptions& command, std::ostream& out) {
   if (!command.samples) required.push_back(Role::kTime);
   Expected<ReadOptions> read = command.flow_source.ToReadOptions(command.ingest, required);
   if (!read) return cli::ReportError(kTool, read.error());
-  Expected<std::vector<Recording>> recordings =
-      cli::ReadRecordings(kTool, command.runs, *read, std::cerr);
+  Expected<std::vector<Recording>> recordings = cli::ReadRecordings(kTool, command.runs, *read, std::cerr);
   if (!recordings) return cli::ReportError(kTool, recordings.error());
-  Expected<std::vector<DisplacementFlow>> flows =
-      command.flow_source.Apply(kTool, &*recordings, *edge, std::cerr);
+  Expected<std::vector<DisplacementFlow>> flows = command.flow_source.Apply(kTool, &*recordings, *edge, std::cerr);
   if (!flows) return cli::ReportError(kTool, flows.error());
   if (command.flow_source.from_displacement()) {
     point_options.zero_flow_reason = "dropped from the flow from displacement";
@@ -187,8 +190,8 @@ int RunMapFit(const MapFitCommandOptions& command, std::ostream& out) {
   Expected<OrificeFit> fit = FitModifiedOrifice(points, fit_options);
   if (!fit) return cli::ReportError(kTool, fit.error());
   if (fit->resolution.kind != ResolutionKind::kNone) {
-    std::cerr << kTool << ": warning: degenerate best optimum resolved (" << ToString(fit->resolution.kind)
-              << ", " << fit->resolution.start << "): " << fit->resolution.reason << "\n";
+    std::cerr << kTool << ": warning: degenerate best optimum resolved (" << ToString(fit->resolution.kind) << ", "
+              << fit->resolution.start << "): " << fit->resolution.reason << "\n";
   }
   const EdgeDeadzone deadzone = EstimateEdgeDeadzone(points, fit->groups);
   std::optional<OrificeBootstrap> bootstrap;
@@ -212,8 +215,8 @@ int RunMapFit(const MapFitCommandOptions& command, std::ostream& out) {
   document["provenance"] = *provenance;
   std::string table = FitTable(*fit, sources, command.samples);
   if (*edge) {
-    table += "edge              " + FlowPath(**edge) + " (--edge " + ToString(**edge) + "): dP = " +
-             PressureDropFormula(**edge) + ", fitted on |x| of the x " +
+    table += "edge              " + FlowPath(**edge) + " (--edge " + ToString(**edge) +
+             "): dP = " + PressureDropFormula(**edge) + ", fitted on |x| of the x " +
              (OpeningBranch(**edge) == OrificeBranch::kPositive ? "> 0" : "< 0") + " samples\n";
   }
   table += DeadzoneLine(deadzone);
@@ -227,8 +230,7 @@ int RunMapFit(const MapFitCommandOptions& command, std::ostream& out) {
   const bool converged = fit->summary.IsSolutionUsable();
   cli::OutputOptions output = command.output;
   if (!converged) output.output_path.clear();  // never hand on a model that failed its check
-  if (const int delivered =
-          cli::Deliver(kTool, output, document, table + FlowSourceTable(*flows), out);
+  if (const int delivered = cli::Deliver(kTool, output, document, table + FlowSourceTable(*flows), out);
       delivered != 0) {
     return delivered;
   }
@@ -242,12 +244,12 @@ int RunMapFit(const MapFitCommandOptions& command, std::ostream& out) {
 
 cli::Runner SetupMapFitCommand(CLI::App& tool) {
   auto options = std::make_shared<MapFitCommandOptions>();
-  CLI::App* command = tool.add_subcommand(
-      "fit", "Fit the modified orifice equation (thesis eq 3.8) to static-flow recordings: "
-             "Nelder-Mead then Ceres, uncertainty, baselines");
+  CLI::App* command =
+      tool.add_subcommand("fit",
+                          "Fit the modified orifice equation (thesis eq 3.8) to static-flow recordings: "
+                          "Nelder-Mead then Ceres, uncertainty, baselines");
   command->add_option("RUN", options->runs, "Static-flow recordings (CSV, MAT or HDF5)")->required();
-  command->add_flag("--samples", options->samples,
-                    "Fit every sample instead of the steady-window means");
+  command->add_flag("--samples", options->samples, "Fit every sample instead of the steady-window means");
   command->add_flag("--held-spool", options->held_spool,
                     "With --samples: only the samples while the spool is held (0.5 s or more within the "
                     "window x tolerance, any dP), leaving out its travel to each position");
@@ -264,21 +266,22 @@ cli::Runner SetupMapFitCommand(CLI::App& tool) {
   command->add_option("--start", options->start_path, "Also start from this model document");
   command->add_flag("--uniform-weights", options->uniform_weights,
                     "Weight window means equally instead of by 1/(standard error)");
-  command->add_option("--fix", options->fix,
-                      "Hold a coefficient of eq 3.8 at a value, Ck=VALUE (repeatable), SI: C1, C2 in "
-                      "m^2/(s Pa^1.5), C3, C6 in 1/m, C4, C5 in m^2/(s Pa^0.5)")
+  command
+      ->add_option("--fix", options->fix,
+                   "Hold a coefficient of eq 3.8 at a value, Ck=VALUE (repeatable), SI: C1, C2 in "
+                   "m^2/(s Pa^1.5), C3, C6 in 1/m, C4, C5 in m^2/(s Pa^0.5)")
       ->allow_extra_args(false);
-  command->add_option("--window-x-tol-mm", options->window_x_tol_mm,
-                      "Steady window: spool tolerance [mm]")->capture_default_str();
-  command->add_option("--window-dp-tol-mpa", options->window_dp_tol_mpa,
-                      "Steady window: absolute dP tolerance [MPa] (also 3 % of dP)")
+  command->add_option("--window-x-tol-mm", options->window_x_tol_mm, "Steady window: spool tolerance [mm]")
       ->capture_default_str();
-  command->add_option("--window-min-s", options->window_min_s,
-                      "Steady window: shortest hold averaged [s]")->capture_default_str();
-  command->add_option("--spool-tol-mm", options->spool_tol_mm,
-                      "Points closer in x are one spool position [mm]")->capture_default_str();
-  command->add_option("--plot", options->plot_dir,
-                      "Write fit_flow.png and fit_residuals.png into this folder");
+  command
+      ->add_option("--window-dp-tol-mpa", options->window_dp_tol_mpa,
+                   "Steady window: absolute dP tolerance [MPa] (also 3 % of dP)")
+      ->capture_default_str();
+  command->add_option("--window-min-s", options->window_min_s, "Steady window: shortest hold averaged [s]")
+      ->capture_default_str();
+  command->add_option("--spool-tol-mm", options->spool_tol_mm, "Points closer in x are one spool position [mm]")
+      ->capture_default_str();
+  command->add_option("--plot", options->plot_dir, "Write fit_flow.png and fit_residuals.png into this folder");
   command->add_option("--bootstrap", options->bootstrap,
                       "Parametric bootstrap with N replicates: data simulated from the fitted model under its "
                       "noise model, refitted; percentile 95 % intervals and SEs beside the linear ones");

@@ -4,8 +4,7 @@
 
 namespace valvemap::cli {
 
-Expected<ReadOptions> FlowSourceOptions::ToReadOptions(const IngestOptions& ingest,
-                                                       std::vector<Role> required) const {
+Expected<ReadOptions> FlowSourceOptions::ToReadOptions(const IngestOptions& ingest, std::vector<Role> required) const {
   if (from_displacement()) {
     std::erase(required, Role::kFlow);
     for (const Role role : {Role::kCylinder, Role::kTime}) {
@@ -20,16 +19,17 @@ Expected<ReadOptions> FlowSourceOptions::ToReadOptions(const IngestOptions& inge
   }
   const auto given = read->column_overrides.find(Role::kCylinder);
   if (given != read->column_overrides.end() && given->second != displacement_column) {
-    return UsageError("--flow-from-displacement " + displacement_column + ": --column cyl=" +
-                      given->second + " names another column");
+    return UsageError("--flow-from-displacement " + displacement_column + ": --column cyl=" + given->second +
+                      " names another column");
   }
   read->column_overrides[Role::kCylinder] = displacement_column;
   return read;
 }
 
-Expected<std::vector<DisplacementFlow>> FlowSourceOptions::Apply(
-    const std::string& tool, std::vector<Recording>* recordings,
-    std::optional<MeteringEdge> edge, std::ostream& warnings) const {
+Expected<std::vector<DisplacementFlow>> FlowSourceOptions::Apply(const std::string& tool,
+                                                                 std::vector<Recording>* recordings,
+                                                                 std::optional<MeteringEdge> edge,
+                                                                 std::ostream& warnings) const {
   if (!from_displacement()) return std::vector<DisplacementFlow>{};
   DisplacementFlowOptions options;
   options.areas.piston_area_m2 = piston_area_m2;

@@ -35,10 +35,8 @@ struct FlowSourceOptions {
   // Replaces the recordings' flow by the flow from displacement (nothing for the meter), with
   // the area of `edge`'s work port (orifice/metering_edge.h WorkPortSide) or, without an edge,
   // of the filling side; warnings to `warnings` as "tool: warning: ...".
-  Expected<std::vector<DisplacementFlow>> Apply(const std::string& tool,
-                                                std::vector<Recording>* recordings,
-                                                std::optional<MeteringEdge> edge,
-                                                std::ostream& warnings) const;
+  Expected<std::vector<DisplacementFlow>> Apply(const std::string& tool, std::vector<Recording>* recordings,
+                                                std::optional<MeteringEdge> edge, std::ostream& warnings) const;
   // The flags as recorded in provenance.
   nlohmann::json ToJson() const;
 };

@@ -25,8 +25,8 @@ std::string WithUnit(double value, std::string_view unit) {
 
 // Characters, not bytes, so "°C" pads like "mm".
 std::size_t DisplayWidth(std::string_view text) {
-  return static_cast<std::size_t>(std::count_if(
-      text.begin(), text.end(), [](char c) { return (static_cast<unsigned char>(c) & 0xC0) != 0x80; }));
+  return static_cast<std::size_t>(
+      std::count_if(text.begin(), text.end(), [](char c) { return (static_cast<unsigned char>(c) & 0xC0) != 0x80; }));
 }
 
 // Rows of cells, each column padded to its widest cell plus two spaces, indented by two.
@@ -48,9 +48,7 @@ std::string AlignedTable(const std::vector<std::vector<std::string>>& rows) {
   return table;
 }
 
-std::string_view RoleName(const Column& column) {
-  return column.role ? ToString(*column.role) : std::string_view("-");
-}
+std::string_view RoleName(const Column& column) { return column.role ? ToString(*column.role) : std::string_view("-"); }
 
 nlohmann::ordered_json FileDocument(const Recording& r, const RecordingSummary& s) {
   nlohmann::ordered_json file;
@@ -94,8 +92,8 @@ std::string FileTable(const Recording& r, const RecordingSummary& s) {
   table << "  rows         " << s.rows << " (" << s.dropped_rows << " dropped)\n";
   if (s.duration_s) {
     const std::span<const double> t = r.Values(Role::kTime);
-    table << "  time         " << WithUnit(t.front(), "s") << " to " << WithUnit(t.back(), "s")
-          << " (" << WithUnit(*s.duration_s, "s") << ")";
+    table << "  time         " << WithUnit(t.front(), "s") << " to " << WithUnit(t.back(), "s") << " ("
+          << WithUnit(*s.duration_s, "s") << ")";
     if (s.sample_rate_hz) table << ", sample rate " << WithUnit(*s.sample_rate_hz, "Hz");
     table << "\n";
   } else {
@@ -108,8 +106,8 @@ std::string FileTable(const Recording& r, const RecordingSummary& s) {
     table << "\n";
   }
   // MAT and HDF5 files: which variable each column came from, last so the rest reads as for CSV.
-  const bool variables = std::any_of(r.columns.begin(), r.columns.end(),
-                                     [](const Column& column) { return !column.variable.empty(); });
+  const bool variables =
+      std::any_of(r.columns.begin(), r.columns.end(), [](const Column& column) { return !column.variable.empty(); });
   std::vector<std::vector<std::string>> rows = {{"header", "role", "unit", "min", "max", "mean", "role from"}};
   if (variables) rows.front().push_back("variable");
   for (std::size_t c = 0; c < r.columns.size(); ++c) {
@@ -118,9 +116,9 @@ std::string FileTable(const Recording& r, const RecordingSummary& s) {
     // The unit as written; in parentheses the one used when it was assumed or overridden.
     std::string unit = column.unit_text;
     if (column.unit.symbol != column.unit_text) unit += (unit.empty() ? "(" : " (") + column.unit.symbol + ")";
-    rows.push_back({column.header, std::string(RoleName(column)), unit,
-                    WithUnit(s.columns[c].min, si), WithUnit(s.columns[c].max, si),
-                    WithUnit(s.columns[c].mean, si), column.role_match.empty() ? "-" : column.role_match});
+    rows.push_back({column.header, std::string(RoleName(column)), unit, WithUnit(s.columns[c].min, si),
+                    WithUnit(s.columns[c].max, si), WithUnit(s.columns[c].mean, si),
+                    column.role_match.empty() ? "-" : column.role_match});
     if (variables) rows.back().push_back(column.variable.empty() ? "-" : column.variable);
   }
   table << AlignedTable(rows);
@@ -132,8 +130,7 @@ std::string FileTable(const Recording& r, const RecordingSummary& s) {
 int RunInfo(const InfoOptions& options, std::ostream& out) {
   Expected<ReadOptions> read = options.ingest.ToReadOptions();
   if (!read) return cli::ReportError(kTool, read.error());
-  Expected<std::vector<Recording>> recordings =
-      cli::ReadRecordings(kTool, options.files, *read, std::cerr);
+  Expected<std::vector<Recording>> recordings = cli::ReadRecordings(kTool, options.files, *read, std::cerr);
   if (!recordings) return cli::ReportError(kTool, recordings.error());
   Expected<nlohmann::json> provenance = MakeProvenance(kTool, options.files, options.ingest.ToJson());
   if (!provenance) return cli::ReportError(kTool, provenance.error());
@@ -154,8 +151,8 @@ int RunInfo(const InfoOptions& options, std::ostream& out) {
 
 cli::Runner SetupInfoCommand(CLI::App& tool) {
   auto options = std::make_shared<InfoOptions>();
-  CLI::App* command = tool.add_subcommand(
-      "info", "Show what ingestion makes of recordings: rows, time span, metadata, columns in SI");
+  CLI::App* command =
+      tool.add_subcommand("info", "Show what ingestion makes of recordings: rows, time span, metadata, columns in SI");
   command->add_option("FILE", options->files, "Rig recordings (CSV, MAT or HDF5)")->required();
   cli::AddIngestOptions(*command, options->ingest);
   cli::AddOutputOptions(*command, options->output);

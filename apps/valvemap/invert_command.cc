@@ -18,8 +18,7 @@ namespace {
 
 constexpr const char* kTool = "valvemap invert";
 
-Expected<double> ToSi(double value, const std::string& unit_text, Quantity quantity,
-                      const std::string& flag) {
+Expected<double> ToSi(double value, const std::string& unit_text, Quantity quantity, const std::string& flag) {
   Expected<Unit> unit = ParseUnit(unit_text);
   if (!unit) return UsageError(flag + ": " + unit.error().message);
   if (unit->quantity != quantity) return UsageError(flag + ": \"" + unit_text + "\" is not a unit of this quantity");
@@ -59,8 +58,7 @@ int RunInvert(const InvertCommandOptions& command, std::ostream& out) {
   document["x_half_width_95_m"] = band ? nlohmann::json(*band) : nlohmann::json();
   Expected<nlohmann::json> provenance =
       MakeProvenance(kTool, {command.model_path},
-                     {{"q", command.q}, {"q_unit", command.q_unit}, {"dp", command.dp},
-                      {"dp_unit", command.dp_unit}});
+                     {{"q", command.q}, {"q_unit", command.q_unit}, {"dp", command.dp}, {"dp_unit", command.dp_unit}});
   if (!provenance) return cli::ReportError(kTool, provenance.error());
   document["provenance"] = *provenance;
 
@@ -71,24 +69,22 @@ int RunInvert(const InvertCommandOptions& command, std::ostream& out) {
                 "spool x = %.6g mm (%.6e m, %s branch) for Q = %.6g m^3/s at dP = %.6g MPa, %s\n"
                 "check: eq 3.8 at x gives Q = %.6g m^3/s; %d iterations; flags: %s\n",
                 x->spool_m * 1e3, x->spool_m, ToString(model->model.branch).c_str(), *q, *dp * 1e-6, band_text,
-                x->q_check_m3_per_s, static_cast<int>(x->iterations),
-                x->flags.empty() ? "none" : x->flags.c_str());
+                x->q_check_m3_per_s, static_cast<int>(x->iterations), x->flags.empty() ? "none" : x->flags.c_str());
   if (const int delivered = cli::Deliver(kTool, command.output, document, table, out); delivered != 0) {
     return delivered;
   }
   if (x->status & VM_STATUS_CLAMPED) {
-    return cli::ReportError(
-        kTool, CheckFailed("the desired flow needs more than the largest fitted opening " +
-                           std::to_string(model->model.domain.x_max_m * 1e3) + " mm (clamped)")
-                   .error());
+    return cli::ReportError(kTool, CheckFailed("the desired flow needs more than the largest fitted opening " +
+                                               std::to_string(model->model.domain.x_max_m * 1e3) + " mm (clamped)")
+                                       .error());
   }
   return static_cast<int>(ExitCode::kOk);
 }
 
 cli::Runner SetupInvertCommand(CLI::App& tool) {
   auto options = std::make_shared<InvertCommandOptions>();
-  CLI::App* command = tool.add_subcommand(
-      "invert", "Spool position for a desired flow at a pressure drop (inverse map, eq 5.4)");
+  CLI::App* command =
+      tool.add_subcommand("invert", "Spool position for a desired flow at a pressure drop (inverse map, eq 5.4)");
   command->add_option("MODEL", options->model_path, "Valve-map document (valvemap fit -o)")->required();
   command->add_option("--q", options->q, "Desired flow (in --q-unit)")->required();
   command->add_option("--dp", options->dp, "Pressure drop (in --dp-unit)")->required();

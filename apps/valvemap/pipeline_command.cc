@@ -19,9 +19,10 @@ constexpr const char* kTool = "valvemap pipeline";
 cli::Runner SetupPipelineCommand(CLI::App& tool) {
   auto options = std::make_shared<pipeline::PipelineRunOptions>();
   auto quiet = std::make_shared<bool>(false);
-  CLI::App* command = tool.add_subcommand(
-      "pipeline", "Run a pipeline description (e.g. data/pipeline.toml): recordings to models, zone, "
-                  "controller and header in one work directory");
+  CLI::App* command =
+      tool.add_subcommand("pipeline",
+                          "Run a pipeline description (e.g. data/pipeline.toml): recordings to models, zone, "
+                          "controller and header in one work directory");
   command->add_option("DESCRIPTION", options->description_path, "Pipeline description (TOML)")
       ->required()
       ->check(CLI::ExistingFile);

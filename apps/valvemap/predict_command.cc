@@ -23,16 +23,14 @@ int RunPredict(const PredictCommandOptions& command, std::ostream& out) {
   if (!model) return cli::ReportError(kTool, model.error());
   Expected<ReadOptions> read = command.flow_source.ToReadOptions(command.ingest, {Role::kSpool});
   if (!read) return cli::ReportError(kTool, read.error());
-  Expected<std::vector<Recording>> recordings =
-      cli::ReadRecordings(kTool, {command.run_path}, *read, std::cerr);
+  Expected<std::vector<Recording>> recordings = cli::ReadRecordings(kTool, {command.run_path}, *read, std::cerr);
   if (!recordings) return cli::ReportError(kTool, recordings.error());
   // A map of one metering edge (valvemap fit --edge) is predicted on that edge's pressure drop
   // and compared with its flow, as it was fitted (the flow from displacement with its work
   // port's area).
   Expected<std::optional<MeteringEdge>> edge = ModelEdge(*model, command.model_path);
   if (!edge) return cli::ReportError(kTool, edge.error());
-  Expected<std::vector<DisplacementFlow>> flows =
-      command.flow_source.Apply(kTool, &*recordings, *edge, std::cerr);
+  Expected<std::vector<DisplacementFlow>> flows = command.flow_source.Apply(kTool, &*recordings, *edge, std::cerr);
   if (!flows) return cli::ReportError(kTool, flows.error());
   if (*edge) {
     if (Expected<EdgeFlowSign> selected = SelectMeteringEdge(**edge, &recordings->front()); !selected) {
@@ -59,8 +57,7 @@ int RunPredict(const PredictCommandOptions& command, std::ostream& out) {
   columns.push_back({"q_model", "L/min", prediction->q_model_m3_per_s});
   if (!prediction->rsre_pct.empty()) columns.push_back({"rsre_pct", "", prediction->rsre_pct});
   std::vector<std::pair<std::string, std::string>> metadata = {
-      {"predicted_by", "valvemap predict " + command.model_path},
-      {"source", recording.source}};
+      {"predicted_by", "valvemap predict " + command.model_path}, {"source", recording.source}};
   if (!flows->empty()) metadata.push_back({"flow_source", FlowSourceJson(*flows).dump()});
   if (command.output_path.empty()) {
     out << FormatRecording(metadata, columns);
@@ -70,19 +67,22 @@ int RunPredict(const PredictCommandOptions& command, std::ostream& out) {
     return cli::ReportError(kTool, written.error());
   }
   char line[256];
-  std::snprintf(line, sizeof line, "%s: %zu rows -> %s; mean %%RSRE %.3f %%, max %.3f %%\n",
-                recording.source.c_str(), recording.rows, command.output_path.c_str(),
-                prediction->mean_rsre_pct, prediction->max_rsre_pct);
+  std::snprintf(line, sizeof line, "%s: %zu rows -> %s; mean %%RSRE %.3f %%, max %.3f %%\n", recording.source.c_str(),
+                recording.rows, command.output_path.c_str(), prediction->mean_rsre_pct, prediction->max_rsre_pct);
   out << line << FlowSourceTable(*flows);
   return static_cast<int>(ExitCode::kOk);
 }
 
 cli::Runner SetupPredictCommand(CLI::App& tool) {
   auto options = std::make_shared<PredictCommandOptions>();
-  CLI::App* command = tool.add_subcommand(
-      "predict", "Valve-map flow (eq 3.8) and %RSRE (eq 3.15) for every row of a recording");
+  CLI::App* command =
+      tool.add_subcommand("predict", "Valve-map flow (eq 3.8) and %RSRE (eq 3.15) for every row of a recording");
   command->add_option("MODEL", options->model_path, "Valve-map document (valvemap fit -o)")->required();
-  command->add_option("RUN", options->run_path, "Recording (CSV, MAT or HDF5) with x and dp (or p1, p2; for a map of one edge, fit --edge, that edge's port pressures)")->required();
+  command
+      ->add_option("RUN", options->run_path,
+                   "Recording (CSV, MAT or HDF5) with x and dp (or p1, p2; for a map of one edge, fit --edge, that "
+                   "edge's port pressures)")
+      ->required();
   command->add_option("-o,--output", options->output_path, "Write the CSV here (atomically)");
   cli::AddFlowSourceOptions(*command, options->flow_source);
   cli::AddIngestOptions(*command, options->ingest);

@@ -44,7 +44,8 @@ int DeliverResult(const RegressCommandOptions& options, const regress::Manifest&
 
 int RunMerge(const RegressCommandOptions& options, std::ostream& out) {
   if (!options.manifest_path.empty() || options.update || options.list || !options.cases.empty()) {
-    return cli::ReportError(kTool, UsageError("--merge takes shard documents only (no MANIFEST, --update, --list or --case)").error());
+    return cli::ReportError(
+        kTool, UsageError("--merge takes shard documents only (no MANIFEST, --update, --list or --case)").error());
   }
   std::vector<regress::ShardDocument> shards;
   for (const std::string& path : options.merge) {
@@ -73,7 +74,9 @@ int RunRegress(const RegressCommandOptions& options, std::ostream& out) {
   Expected<regress::Manifest> manifest = regress::ReadManifest(options.manifest_path);
   if (!manifest) return cli::ReportError(kTool, manifest.error());
   const std::string data_dir =
-      std::filesystem::absolute(options.data_dir.empty() ? manifest->directory : options.data_dir).lexically_normal().string();
+      std::filesystem::absolute(options.data_dir.empty() ? manifest->directory : options.data_dir)
+          .lexically_normal()
+          .string();
   if (Expected<void> expanded = regress::ExpandTemplates(*manifest, data_dir); !expanded) {
     return cli::ReportError(kTool, expanded.error());
   }
@@ -83,7 +86,8 @@ int RunRegress(const RegressCommandOptions& options, std::ostream& out) {
   run_options.tools_dir = options.tools_dir.empty() ? ToolsDirectory() : options.tools_dir;
   run_options.data_dir = options.data_dir;
   run_options.work_dir = options.work_dir;
-  run_options.jobs = options.jobs != 0 ? options.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  run_options.jobs =
+      options.jobs != 0 ? options.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   run_options.shard = *shard;
   run_options.cases = options.cases;
   if (options.list) {
@@ -96,13 +100,15 @@ int RunRegress(const RegressCommandOptions& options, std::ostream& out) {
 
   if (options.update) {
     if (!options.junit_path.empty()) {
-      if (Expected<void> written = WriteFileAtomically(options.junit_path, regress::JUnitXml(*manifest, *run)); !written) {
+      if (Expected<void> written = WriteFileAtomically(options.junit_path, regress::JUnitXml(*manifest, *run));
+          !written) {
         return cli::ReportError(kTool, written.error());
       }
     }
     const regress::ManifestUpdate update = regress::UpdateExpectations(*manifest, *run);
     for (const auto& [path, text] : update.files) {
-      if (Expected<void> written = WriteFileAtomically(path, text); !written) return cli::ReportError(kTool, written.error());
+      if (Expected<void> written = WriteFileAtomically(path, text); !written)
+        return cli::ReportError(kTool, written.error());
     }
     if (update.text != manifest->text) {
       if (Expected<void> written = WriteFileAtomically(options.manifest_path, update.text); !written) {
@@ -116,9 +122,8 @@ int RunRegress(const RegressCommandOptions& options, std::ostream& out) {
   }
 
   nlohmann::ordered_json document = regress::RegressionDocument(*manifest, *shard, *run);
-  Expected<nlohmann::json> provenance =
-      MakeProvenance(kTool, {options.manifest_path},
-                     {{"shard", options.shard}, {"cases", options.cases}, {"data", options.data_dir}});
+  Expected<nlohmann::json> provenance = MakeProvenance(
+      kTool, {options.manifest_path}, {{"shard", options.shard}, {"cases", options.cases}, {"data", options.data_dir}});
   if (!provenance) return cli::ReportError(kTool, provenance.error());
   document["provenance"] = *provenance;
   return DeliverResult(options, *manifest, *shard, *run, std::move(document), out);
@@ -126,8 +131,8 @@ int RunRegress(const RegressCommandOptions& options, std::ostream& out) {
 
 cli::Runner SetupRegressCommand(CLI::App& tool) {
   auto options = std::make_shared<RegressCommandOptions>();
-  CLI::App* command = tool.add_subcommand(
-      "regress", "Batch regression: run a manifest of cases, check figures against expectations");
+  CLI::App* command =
+      tool.add_subcommand("regress", "Batch regression: run a manifest of cases, check figures against expectations");
   command->add_option("MANIFEST", options->manifest_path, "Regression manifest (TOML, e.g. data/regress.toml)");
   command->add_option("-j,--jobs", options->jobs, "Cases run at once (default: one per hardware thread)")
       ->check(CLI::Range(0, 1024));

@@ -20,9 +20,9 @@ namespace valvemap {
 
 struct RegressCommandOptions {
   std::string manifest_path;
-  int jobs = 0;                    // 0: one per hardware thread
-  std::string shard = "0/1";       // I/N, I 0-based
-  std::string junit_path;          // JUnit XML for CI servers, written atomically
+  int jobs = 0;               // 0: one per hardware thread
+  std::string shard = "0/1";  // I/N, I 0-based
+  std::string junit_path;     // JUnit XML for CI servers, written atomically
   bool update = false;
   bool list = false;               // print the selected cases instead of running them
   std::vector<std::string> merge;  // --merge: shard documents to combine (no manifest)

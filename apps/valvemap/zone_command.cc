@@ -55,15 +55,13 @@ int RunZone(const ZoneCommandOptions& command, std::ostream& out) {
   if (!read) return cli::ReportError(kTool, read.error());
   Expected<OrificeModelFile> model = ReadOrificeModel(command.model_path);
   if (!model) return cli::ReportError(kTool, model.error());
-  Expected<std::vector<Recording>> recordings =
-      cli::ReadRecordings(kTool, command.runs, *read, std::cerr);
+  Expected<std::vector<Recording>> recordings = cli::ReadRecordings(kTool, command.runs, *read, std::cerr);
   if (!recordings) return cli::ReportError(kTool, recordings.error());
   // A map of one metering edge (valvemap fit --edge) is checked on that edge's pressure drop and
   // flow, as it was fitted (the flow from displacement with its work port's area).
   Expected<std::optional<MeteringEdge>> edge = ModelEdge(*model, command.model_path);
   if (!edge) return cli::ReportError(kTool, edge.error());
-  Expected<std::vector<DisplacementFlow>> flows =
-      command.flow_source.Apply(kTool, &*recordings, *edge, std::cerr);
+  Expected<std::vector<DisplacementFlow>> flows = command.flow_source.Apply(kTool, &*recordings, *edge, std::cerr);
   if (!flows) return cli::ReportError(kTool, flows.error());
   if (*edge) {
     for (Recording& recording : *recordings) {
@@ -102,8 +100,8 @@ int RunZone(const ZoneCommandOptions& command, std::ostream& out) {
   }
   for (const DynamicCheck& check : analysis->dynamic) {
     if (check.delay.at_search_limit) {
-      std::cerr << kTool << ": warning: " << check.source << ": delay at the search limit "
-                << command.max_delay_s << " s; raise --max-delay\n";
+      std::cerr << kTool << ": warning: " << check.source << ": delay at the search limit " << command.max_delay_s
+                << " s; raise --max-delay\n";
     }
   }
 
@@ -116,13 +114,12 @@ int RunZone(const ZoneCommandOptions& command, std::ostream& out) {
   document["provenance"] = *provenance;
 
   if (!command.png_path.empty()) {
-    if (Expected<void> written = plot::WriteHeatMapPng(ZoneHeatMap(*analysis), command.png_path);
-        !written) {
+    if (Expected<void> written = plot::WriteHeatMapPng(ZoneHeatMap(*analysis), command.png_path); !written) {
       return cli::ReportError(kTool, written.error());
     }
   }
-  if (const int delivered = cli::Deliver(kTool, command.output, document,
-                                         ZoneTable(*analysis) + FlowSourceTable(*flows), out);
+  if (const int delivered =
+          cli::Deliver(kTool, command.output, document, ZoneTable(*analysis) + FlowSourceTable(*flows), out);
       delivered != 0) {
     return delivered;
   }
@@ -134,23 +131,21 @@ int RunZone(const ZoneCommandOptions& command, std::ostream& out) {
 
 cli::Runner SetupZoneCommand(CLI::App& tool) {
   auto options = std::make_shared<ZoneCommandOptions>();
-  CLI::App* command = tool.add_subcommand(
-      "zone", "Zone of confidence of a valve map: %RSRE map, zone polygon and rectangle, per-run "
-              "and dynamic checks (thesis Sec. 3.3)");
-  command->add_option("MODEL", options->model_path, "Valve-map document (valvemap fit -o)")
-      ->required();
+  CLI::App* command =
+      tool.add_subcommand("zone",
+                          "Zone of confidence of a valve map: %RSRE map, zone polygon and rectangle, per-run "
+                          "and dynamic checks (thesis Sec. 3.3)");
+  command->add_option("MODEL", options->model_path, "Valve-map document (valvemap fit -o)")->required();
   command->add_option("RUN", options->runs, "Rig recordings (CSV, MAT or HDF5): static and time-varying tests")
       ->required();
   command->add_option("--threshold", options->threshold_percent,
                       "Largest %RSRE (eq 3.15) inside the zone [%] (thesis: 10)");
-  command->add_option("--statistic", options->statistic,
-                      "Per-cell statistic compared with the threshold: mean or p95");
+  command->add_option("--statistic", options->statistic, "Per-cell statistic compared with the threshold: mean or p95");
   command->add_option("--axes", options->axes, "The zone's plane: dp,q or x,dp");
   command->add_option("--grid", options->grid, "Cells NxM (across x up), e.g. 20x20");
   command->add_option("--min-count", options->min_count,
                       "Samples a cell needs; fewer is \"no data\", never in the zone");
-  command->add_option("--max-delay", options->max_delay_s,
-                      "Largest line delay searched in the dynamic check [s]");
+  command->add_option("--max-delay", options->max_delay_s, "Largest line delay searched in the dynamic check [s]");
   command->add_option("--png", options->png_path, "Write the heat map (PNG) here");
   cli::AddFlowSourceOptions(*command, options->flow_source);
   cli::AddIngestOptions(*command, options->ingest);

@@ -31,8 +31,8 @@ Expected<proof::LoopDocuments> RunBundledPipeline(const std::string& data, const
   return documents;
 }
 
-void AddLoopOptions(CLI::App& command, proof::LoopDocuments& documents, std::string& rig_path,
-                    std::uint64_t& seed, double& temperature_degC, BundledOptions& options) {
+void AddLoopOptions(CLI::App& command, proof::LoopDocuments& documents, std::string& rig_path, std::uint64_t& seed,
+                    double& temperature_degC, BundledOptions& options) {
   command.add_option("--model", documents.model_path, "Valve map (valvemap/orifice-model/1)");
   command.add_option("--zone", documents.zone_path, "Zone of confidence (valvemap/zone/1)");
   command.add_option("--controller", documents.controller_path,
@@ -46,21 +46,24 @@ void AddLoopOptions(CLI::App& command, proof::LoopDocuments& documents, std::str
   command.add_option("--arm", documents.arm_path,
                      "The arm (valvemap/arm/1, sysid kinematics), as given to valvemap export: the controller's "
                      "kinematics and piston area; without it (and without a header that has one) the rig's");
-  command.add_option("--meter-out-bias", documents.meter_out_bias_m,
-                     "Meter-out deadzone bias [m], as given to valvemap export")
+  command
+      .add_option("--meter-out-bias", documents.meter_out_bias_m,
+                  "Meter-out deadzone bias [m], as given to valvemap export")
       ->capture_default_str();
-  command.add_option("--rig", rig_path,
-                     "Rig description (valvemap/rig/1) of the simulated plant; default: the thesis rig. Its arm "
-                     "geometry and piston area feed the controller's kinematics only when neither --arm nor the "
-                     "header gives them")
+  command
+      .add_option("--rig", rig_path,
+                  "Rig description (valvemap/rig/1) of the simulated plant; default: the thesis rig. Its arm "
+                  "geometry and piston area feed the controller's kinematics only when neither --arm nor the "
+                  "header gives them")
       ->check(CLI::ExistingFile);
   command.add_option("--seed", seed, "Noise seed (case i runs on noise stream i)")->capture_default_str();
   command.add_option("--temperature-degC", temperature_degC, "Oil temperature [degC]")->capture_default_str();
-  command.add_option("--data", options.data_directory,
-                     "Without --model/--controller: the bundled recordings to fit from")
+  command
+      .add_option("--data", options.data_directory, "Without --model/--controller: the bundled recordings to fit from")
       ->capture_default_str();
-  command.add_option("--work", options.work_directory,
-                     "Without --model/--controller: where the fitted documents are written")
+  command
+      .add_option("--work", options.work_directory,
+                  "Without --model/--controller: where the fitted documents are written")
       ->capture_default_str();
   command.add_flag("--integrator,!--no-integrator", options.integrator,
                    "Without --model/--controller: design the MRC with (default) or without an integrator "

@@ -26,9 +26,8 @@ std::string BundledPipelineDescription();
 // Runs the bundled pipeline on `data_directory` into `work_directory`, one line per step on
 // `progress` (the step's command line); the loop's documents. kBadInput naming the step when one
 // fails (its exit status and the tail of its stderr).
-Expected<proof::LoopDocuments> RunBundledPipeline(const std::string& data_directory,
-                                                  const std::string& work_directory, bool integrator,
-                                                  std::ostream& progress);
+Expected<proof::LoopDocuments> RunBundledPipeline(const std::string& data_directory, const std::string& work_directory,
+                                                  bool integrator, std::ostream& progress);
 
 // What the closed-loop commands add for the no-argument mode.
 struct BundledOptions {
@@ -41,8 +40,8 @@ struct BundledOptions {
 // Registers what both closed-loop commands take: --model, --zone, --controller, --meter-out-bias
 // (the documents) or --header, --rig, --seed, --temperature-degC, and the no-argument mode's --data, --work,
 // --[no-]integrator.
-void AddLoopOptions(CLI::App& command, proof::LoopDocuments& documents, std::string& rig_path,
-                    std::uint64_t& seed, double& temperature_degC, BundledOptions& bundled);
+void AddLoopOptions(CLI::App& command, proof::LoopDocuments& documents, std::string& rig_path, std::uint64_t& seed,
+                    double& temperature_degC, BundledOptions& bundled);
 
 // The loop's parameters: from the documents or header when any is given (proof::ReadLoopParameters), else
 // from RunBundledPipeline (progress on `progress`).

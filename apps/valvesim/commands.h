@@ -102,7 +102,7 @@ int RunFleet(const FleetCommandOptions& options, std::ostream& out);
 struct FreqResponseCommandOptions {
   valvesim::CommonOptions common;
   sim::FreqResponseOptions procedure;
-  double rated_mm = 0.0;    // 0: the procedure's default
+  double rated_mm = 0.0;  // 0: the procedure's default
   double supply_MPa = 0.0;
   double load_MPa = 0.0;
 };
@@ -112,7 +112,7 @@ struct KinematicsCommandOptions {
   valvesim::CommonOptions common;
   sim::KinematicsOptions procedure;
   valvesim::ScaledList supply_MPa;
-  double min_spool_mm = 0.0, max_spool_mm = 0.0;  // 0: the procedure's default
+  double min_spool_mm = 0.0, max_spool_mm = 0.0;       // 0: the procedure's default
   double rvdt_noise_deg = -1.0, lvdt_noise_um = -1.0;  // negative: the procedure's default
 };
 cli::Runner SetupKinematicsCommand(CLI::App& tool);
@@ -141,14 +141,14 @@ int RunMrcStep(const MrcStepCommandOptions& options, std::ostream& out);
 struct LffcCommandOptions {
   proof::LoopDocuments documents;
   proof::LffcOptions loop;
-  valvesim::BundledOptions bundled;  // without documents: fit them from data/ first
+  valvesim::BundledOptions bundled;     // without documents: fit them from data/ first
   std::vector<std::string> case_names;  // empty: the whole matrix
   std::string rig_path;
   std::string plot_directory;
   std::string csv_directory;
   cli::OutputOptions output;
-  bool drift = false;                   // --drift: the constant-velocity matrix on a drifting valve
-  std::string adapt_bound = "20%";      // --adapt-bound of the online update
+  bool drift = false;               // --drift: the constant-velocity matrix on a drifting valve
+  std::string adapt_bound = "20%";  // --adapt-bound of the online update
   proof::LffcDriftOptions drift_options;
 };
 cli::Runner SetupLffcCommand(CLI::App& tool);

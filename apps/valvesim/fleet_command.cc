@@ -18,8 +18,9 @@ constexpr const char* kTool = "valvesim fleet";
 cli::Runner SetupFleetCommand(CLI::App& tool) {
   auto options = std::make_shared<FleetCommandOptions>();
   CLI::App* command = tool.add_subcommand(
-      "fleet", "A production lot: per valve (serial-numbered folder) a static-flow test and a main-stage step, "
-               "with manufacturing spread; the out-of-tolerance valves in DIR/truth.json");
+      "fleet",
+      "A production lot: per valve (serial-numbered folder) a static-flow test and a main-stage step, "
+      "with manufacturing spread; the out-of-tolerance valves in DIR/truth.json");
   valvesim::AddCommonOptions(*command, options->common);
   command->add_option("--valves", options->lot.valves, "Valves in the lot (1 to 9999)")->capture_default_str();
   command->add_option("--out-of-tolerance", options->lot.out_of_tolerance,
@@ -33,14 +34,16 @@ int RunFleet(const FleetCommandOptions& options, std::ostream& out) {
   const Expected<std::vector<sim::FleetValve>> lot = sim::DrawFleet(*rig, options.common.seed, options.lot);
   if (!lot) return cli::ReportError(kTool, lot.error());
   const std::string rig_source = options.common.rig_path.empty() ? "default" : options.common.rig_path;
-  if (auto written = sim::WriteFleetRecordings(*lot, rig_source, options.lot, options.common.output_directory); !written) {
+  if (auto written = sim::WriteFleetRecordings(*lot, rig_source, options.lot, options.common.output_directory);
+      !written) {
     return cli::ReportError(kTool, written.error());
   }
   nlohmann::ordered_json truth = sim::FleetTruthDocument(options.common.seed, options.lot, *lot);
-  Expected<nlohmann::json> provenance =
-      MakeProvenance(kTool, options.common.rig_path.empty() ? std::vector<std::string>{} : std::vector{options.common.rig_path},
-                     {{"seed", options.common.seed}, {"valves", options.lot.valves},
-                      {"out_of_tolerance", options.lot.out_of_tolerance}});
+  Expected<nlohmann::json> provenance = MakeProvenance(
+      kTool, options.common.rig_path.empty() ? std::vector<std::string>{} : std::vector{options.common.rig_path},
+      {{"seed", options.common.seed},
+       {"valves", options.lot.valves},
+       {"out_of_tolerance", options.lot.out_of_tolerance}});
   if (!provenance) return cli::ReportError(kTool, provenance.error());
   truth["provenance"] = *provenance;
   const Expected<std::string> text = SerializeDocument(truth);

@@ -19,12 +19,14 @@ namespace valvemap {
 cli::Runner SetupLffcCommand(CLI::App& tool) {
   auto options = std::make_shared<LffcCommandOptions>();
   CLI::App* command = tool.add_subcommand(
-      "lffc", "Runtime LFFC on the simulated valve + hoses + cylinder + arm: the thesis's Sec. 5.5 matrix "
-              "(24 constant velocities, 3 sinusoids (+3 with eq 5.11), varying supply), mean %RSRE beside the thesis");
+      "lffc",
+      "Runtime LFFC on the simulated valve + hoses + cylinder + arm: the thesis's Sec. 5.5 matrix "
+      "(24 constant velocities, 3 sinusoids (+3 with eq 5.11), varying supply), mean %RSRE beside the thesis");
   valvesim::AddLoopOptions(*command, options->documents, options->rig_path, options->loop.seed,
                            options->loop.temperature_degC, options->bundled);
-  command->add_option("--tip-length-m", options->loop.tip_link_length_m,
-                      "Pivot-to-tip length for the tip's vertical error [m]")
+  command
+      ->add_option("--tip-length-m", options->loop.tip_link_length_m,
+                   "Pivot-to-tip length for the tip's vertical error [m]")
       ->capture_default_str();
   command->add_flag("--no-preview{false}", options->loop.preview,
                     "Give the controller the desired velocity now, not the reference model's lag ahead (the "
@@ -41,32 +43,41 @@ cli::Runner SetupLffcCommand(CLI::App& tool) {
                     "Run the constant-velocity cases back to back on a valve whose flow gain drifts (--drift-change "
                     "over --drift-ramp-s), each with the exported maps and with the online map update "
                     "(vm_map_update, thesis future work 3)");
-  command->add_option("--drift-change", options->drift_options.drift.change,
-                      "With --drift: the flow gain's relative change at the end of the ramp (-0.1: -10 %)")
+  command
+      ->add_option("--drift-change", options->drift_options.drift.change,
+                   "With --drift: the flow gain's relative change at the end of the ramp (-0.1: -10 %)")
       ->capture_default_str();
-  command->add_option("--drift-ramp-s", options->drift_options.drift.ramp_s,
-                      "With --drift: how long the ramp takes from the session's start [s]")
+  command
+      ->add_option("--drift-ramp-s", options->drift_options.drift.ramp_s,
+                   "With --drift: how long the ramp takes from the session's start [s]")
       ->capture_default_str();
-  command->add_option("--adapt-bound", options->adapt_bound,
-                      "With --drift: the update's bound on each coefficient's excursion (20% or 0.2)")
+  command
+      ->add_option("--adapt-bound", options->adapt_bound,
+                   "With --drift: the update's bound on each coefficient's excursion (20% or 0.2)")
       ->capture_default_str();
-  command->add_option("--forgetting", options->drift_options.adaptation.forgetting,
-                      "With --drift: the update's forgetting factor (valvemap export --adapt)")
+  command
+      ->add_option("--forgetting", options->drift_options.adaptation.forgetting,
+                   "With --drift: the update's forgetting factor (valvemap export --adapt)")
       ->capture_default_str();
-  command->add_option("--covariance-initial", options->drift_options.adaptation.covariance_initial,
-                      "With --drift: the update's initial covariance (valvemap export --adapt)")
+  command
+      ->add_option("--covariance-initial", options->drift_options.adaptation.covariance_initial,
+                   "With --drift: the update's initial covariance (valvemap export --adapt)")
       ->capture_default_str();
-  command->add_option("--covariance-max", options->drift_options.adaptation.covariance_max,
-                      "With --drift: the update's bound on the covariance's trace")
+  command
+      ->add_option("--covariance-max", options->drift_options.adaptation.covariance_max,
+                   "With --drift: the update's bound on the covariance's trace")
       ->capture_default_str();
-  command->add_option("--common-drift", options->drift_options.adaptation.common_drift,
-                      "With --drift: the update's random walk of the common flow gain per update")
+  command
+      ->add_option("--common-drift", options->drift_options.adaptation.common_drift,
+                   "With --drift: the update's random walk of the common flow gain per update")
       ->capture_default_str();
-  command->add_option("--steady-window-s", options->drift_options.adaptation.steady_window_s,
-                      "With --drift: the steadiness gate's window [s]")
+  command
+      ->add_option("--steady-window-s", options->drift_options.adaptation.steady_window_s,
+                   "With --drift: the steadiness gate's window [s]")
       ->capture_default_str();
-  command->add_option("--steady-tolerance", options->drift_options.adaptation.steady_tolerance,
-                      "With --drift: the steadiness gate's tolerance (fraction of the running means)")
+  command
+      ->add_option("--steady-tolerance", options->drift_options.adaptation.steady_tolerance,
+                   "With --drift: the steadiness gate's tolerance (fraction of the running means)")
       ->capture_default_str();
   cli::AddOutputOptions(*command, options->output);
   return [options] { return RunLffc(*options, std::cout); };
@@ -87,12 +98,17 @@ int RunLffcDrift(const LffcCommandOptions& options, const sim::Rig& rig, const v
   if (!results) return cli::ReportError(kTool, results.error());
   Expected<nlohmann::json> provenance =
       MakeProvenance(kTool, inputs.input_files,
-                     {{"seed", options.loop.seed}, {"temperature_degC", options.loop.temperature_degC},
-                      {"preview", options.loop.preview}, {"reversal_lead", options.loop.reversal_lead},
+                     {{"seed", options.loop.seed},
+                      {"temperature_degC", options.loop.temperature_degC},
+                      {"preview", options.loop.preview},
+                      {"reversal_lead", options.loop.reversal_lead},
                       {"meter_out_bias_m", options.documents.meter_out_bias_m},
-                      {"rig", options.rig_path.empty() ? "default" : options.rig_path}, {"cases", options.case_names},
-                      {"drift_change", drift.drift.change}, {"drift_ramp_s", drift.drift.ramp_s},
-                      {"adapt_bound", drift.adaptation.bound}, {"forgetting", drift.adaptation.forgetting},
+                      {"rig", options.rig_path.empty() ? "default" : options.rig_path},
+                      {"cases", options.case_names},
+                      {"drift_change", drift.drift.change},
+                      {"drift_ramp_s", drift.drift.ramp_s},
+                      {"adapt_bound", drift.adaptation.bound},
+                      {"forgetting", drift.adaptation.forgetting},
                       {"covariance_initial", drift.adaptation.covariance_initial},
                       {"covariance_max", drift.adaptation.covariance_max},
                       {"common_drift", drift.adaptation.common_drift},
@@ -103,8 +119,8 @@ int RunLffcDrift(const LffcCommandOptions& options, const sim::Rig& rig, const v
   document["schema"] = SchemaName("lffc-drift", 1);
   document["provenance"] = *provenance;
   document.update(proof::LffcDriftJson(*results, drift));
-  return cli::Deliver(kTool, options.output, document, inputs.banner + proof::LffcDriftTable(*results, options.loop, drift),
-                      out);
+  return cli::Deliver(kTool, options.output, document,
+                      inputs.banner + proof::LffcDriftTable(*results, options.loop, drift), out);
 }
 
 }  // namespace
@@ -138,17 +154,20 @@ int RunLffc(const LffcCommandOptions& options, std::ostream& out) {
     }
   }
   if (!options.csv_directory.empty()) {
-    if (Expected<std::vector<std::string>> files = proof::WriteLffcRecordings(*results, options.csv_directory); !files) {
+    if (Expected<std::vector<std::string>> files = proof::WriteLffcRecordings(*results, options.csv_directory);
+        !files) {
       return cli::ReportError(kTool, files.error());
     }
   }
   Expected<nlohmann::json> provenance =
       MakeProvenance(kTool, inputs->input_files,
-                     {{"seed", options.loop.seed}, {"temperature_degC", options.loop.temperature_degC},
+                     {{"seed", options.loop.seed},
+                      {"temperature_degC", options.loop.temperature_degC},
                       {"preview", options.loop.preview},
                       {"reversal_lead", options.loop.reversal_lead},
                       {"meter_out_bias_m", options.documents.meter_out_bias_m},
-                      {"rig", options.rig_path.empty() ? "default" : options.rig_path}, {"cases", options.case_names}});
+                      {"rig", options.rig_path.empty() ? "default" : options.rig_path},
+                      {"cases", options.case_names}});
   if (!provenance) return cli::ReportError(kTool, provenance.error());
   nlohmann::ordered_json document;
   document["schema"] = SchemaName("lffc", 1);

@@ -15,9 +15,10 @@ namespace valvemap {
 
 cli::Runner SetupMrcStepCommand(CLI::App& tool) {
   auto options = std::make_shared<MrcStepCommandOptions>();
-  CLI::App* command = tool.add_subcommand(
-      "mrc-step", "Runtime MRC spool controller on the simulated valve, ports blocked: 1/1.5/2 mm steps at "
-                  "3.45/5.17/6.89 MPa (Sec. 2.3); rise time, overshoot, steady-state error, settling");
+  CLI::App* command =
+      tool.add_subcommand("mrc-step",
+                          "Runtime MRC spool controller on the simulated valve, ports blocked: 1/1.5/2 mm steps at "
+                          "3.45/5.17/6.89 MPa (Sec. 2.3); rise time, overshoot, steady-state error, settling");
   valvesim::AddLoopOptions(*command, options->documents, options->rig_path, options->procedure.seed,
                            options->procedure.temperature_degC, options->bundled);
   valvesim::AddScaledList(*command, "--steps-mm", options->steps_mm, 1e-3, "Spool steps [mm] (default 1,1.5,2)");
@@ -26,9 +27,10 @@ cli::Runner SetupMrcStepCommand(CLI::App& tool) {
   command->add_option("--duration-s", options->procedure.duration_s, "Record length per step [s]")
       ->capture_default_str();
   command->add_option("--plot", options->plot_directory, "Write one PNG per case into this folder");
-  command->add_option("--csv", options->csv_directory,
-                      "Write each case's record (control-period rows, rig-log CSV: t, x_cmd, x_ref, x, lvdt_reading, v) "
-                      "into this folder");
+  command->add_option(
+      "--csv", options->csv_directory,
+      "Write each case's record (control-period rows, rig-log CSV: t, x_cmd, x_ref, x, lvdt_reading, v) "
+      "into this folder");
   cli::AddOutputOptions(*command, options->output);
   return [options] { return RunMrcStep(*options, std::cout); };
 }
@@ -59,7 +61,8 @@ int RunMrcStep(const MrcStepCommandOptions& options, std::ostream& out) {
   }
   Expected<nlohmann::json> provenance =
       MakeProvenance(kTool, inputs->input_files,
-                     {{"seed", procedure.seed}, {"temperature_degC", procedure.temperature_degC},
+                     {{"seed", procedure.seed},
+                      {"temperature_degC", procedure.temperature_degC},
                       {"rig", options.rig_path.empty() ? "default" : options.rig_path}});
   if (!provenance) return cli::ReportError(kTool, provenance.error());
   nlohmann::ordered_json document;

@@ -16,9 +16,9 @@ cli::Runner SetupPressureGainCommand(CLI::App& tool) {
 int RunPressureGain(PressureGainCommandOptions options, std::ostream& out) {
   options.ApplyValveDrop();
   const sim::PressureGainOptions procedure{options.triangle, options.conditions};
-  return valvesim::RunProcedure("pressure-gain", options.common, [&](const sim::SimulationSetup& setup) {
-    return sim::SimulatePressureGain(setup, procedure);
-  }, out);
+  return valvesim::RunProcedure(
+      "pressure-gain", options.common,
+      [&](const sim::SimulationSetup& setup) { return sim::SimulatePressureGain(setup, procedure); }, out);
 }
 
 }  // namespace valvemap

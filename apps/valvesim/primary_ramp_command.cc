@@ -13,7 +13,8 @@ cli::Runner SetupPrimaryRampCommand(CLI::App& tool) {
   command->add_option("--peak-V", options->procedure.peak_V, "Ramp peak [V]")->capture_default_str();
   command->add_option("--ramp-V-per-s", options->procedure.ramp_rate_V_per_s, "Ramp rate [V/s]")->capture_default_str();
   command->add_option("--supply-MPa", options->supply_MPa, "Supply pressure [MPa] (default 5.17)");
-  command->add_option("--temperature-degC", options->procedure.temperature_degC, "Oil temperature [degC]")->capture_default_str();
+  command->add_option("--temperature-degC", options->procedure.temperature_degC, "Oil temperature [degC]")
+      ->capture_default_str();
   command->add_option("--rate-Hz", options->procedure.sample_rate_Hz, "Sample rate [Hz]")->capture_default_str();
   return [options] { return RunPrimaryRamp(*options, std::cout); };
 }
@@ -21,9 +22,9 @@ cli::Runner SetupPrimaryRampCommand(CLI::App& tool) {
 int RunPrimaryRamp(const PrimaryRampCommandOptions& options, std::ostream& out) {
   sim::PrimaryRampOptions procedure = options.procedure;
   if (options.supply_MPa != 0.0) procedure.supply_Pa = options.supply_MPa * 1e6;
-  return valvesim::RunProcedure("primary-ramp", options.common, [&](const sim::SimulationSetup& setup) {
-    return sim::SimulatePrimaryRamp(setup, procedure);
-  }, out);
+  return valvesim::RunProcedure(
+      "primary-ramp", options.common,
+      [&](const sim::SimulationSetup& setup) { return sim::SimulatePrimaryRamp(setup, procedure); }, out);
 }
 
 }  // namespace valvemap

@@ -41,7 +41,9 @@ struct ValveTestCommandOptions {
   sim::CommandTriangle triangle;
   sim::ValveTestConditions conditions;
   double valve_drop_MPa = 0.0;
-  void ApplyValveDrop() { if (valve_drop_MPa != 0.0) conditions.valve_drop_Pa = valve_drop_MPa * 1e6; }
+  void ApplyValveDrop() {
+    if (valve_drop_MPa != 0.0) conditions.valve_drop_Pa = valve_drop_MPa * 1e6;
+  }
 };
 void AddValveTestOptions(CLI::App& command, ValveTestCommandOptions& options);
 

@@ -13,13 +13,15 @@ namespace valvemap {
 cli::Runner SetupScoreLffcCommand(CLI::App& tool) {
   auto options = std::make_shared<ScoreLffcCommandOptions>();
   CLI::App* command = tool.add_subcommand(
-      "score-lffc", "LFFC figures of recorded closed-loop runs (t, theta, theta_d, optional in_zone; the "
-                    "`valvesim lffc --csv` records as they are): mean/max %RSRE, in-zone fraction, drift, tip error");
+      "score-lffc",
+      "LFFC figures of recorded closed-loop runs (t, theta, theta_d, optional in_zone; the "
+      "`valvesim lffc --csv` records as they are): mean/max %RSRE, in-zone fraction, drift, tip error");
   command->add_option("RUN", options->runs, "Recorded runs (CSV)")->required();
   command->add_option("--rig", options->rig_path,
                       "Rig description whose range of motion (end stops) the rules use (default: the thesis rig)");
-  command->add_option("--tip-length-m", options->loop.tip_link_length_m,
-                      "Pivot-to-tip length for the tip's vertical error [m]")
+  command
+      ->add_option("--tip-length-m", options->loop.tip_link_length_m,
+                   "Pivot-to-tip length for the tip's vertical error [m]")
       ->capture_default_str();
   cli::AddIngestOptions(*command, options->ingest);
   cli::AddOutputOptions(*command, options->output);

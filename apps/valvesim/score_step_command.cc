@@ -12,9 +12,10 @@ namespace valvemap {
 
 cli::Runner SetupScoreStepCommand(CLI::App& tool) {
   auto options = std::make_shared<ScoreStepCommandOptions>();
-  CLI::App* command = tool.add_subcommand(
-      "score-step", "Spool-step figures of recorded runs (t, x_cmd, x; the `valvesim mrc-step --csv` records as "
-                    "they are): rise time, overshoot, steady-state error, settling");
+  CLI::App* command =
+      tool.add_subcommand("score-step",
+                          "Spool-step figures of recorded runs (t, x_cmd, x; the `valvesim mrc-step --csv` records as "
+                          "they are): rise time, overshoot, steady-state error, settling");
   command->add_option("RUN", options->runs, "Recorded runs (CSV)")->required();
   cli::AddIngestOptions(*command, options->ingest);
   cli::AddOutputOptions(*command, options->output);

@@ -31,10 +31,8 @@ inline std::unexpected<Error> BadInput(std::string message) {
 }
 
 // Bad input at a place in a text file: "file:line:column: message" (1-based line and column).
-inline std::unexpected<Error> BadInputAt(const std::string& file, long line, long column,
-                                         const std::string& message) {
-  return BadInput(file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " +
-                  message);
+inline std::unexpected<Error> BadInputAt(const std::string& file, long line, long column, const std::string& message) {
+  return BadInput(file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " + message);
 }
 
 inline std::unexpected<Error> UsageError(std::string message) {
@@ -53,5 +51,4 @@ inline std::unexpected<Error> CheckFailed(std::string message) {
 }  // namespace valvemap
 
 // Always-on assertion for programmer errors (never for bad data).
-#define VALVEMAP_CHECK(condition) \
-  ((condition) ? (void)0 : ::valvemap::CheckFailure(#condition, __FILE__, __LINE__))
+#define VALVEMAP_CHECK(condition) ((condition) ? (void)0 : ::valvemap::CheckFailure(#condition, __FILE__, __LINE__))

@@ -10,8 +10,7 @@ namespace valvemap {
 namespace {
 
 // JSON pointer of the first non-finite number in `node`, if any.
-std::optional<std::string> FindNonFinite(const nlohmann::ordered_json& node,
-                                         const std::string& pointer) {
+std::optional<std::string> FindNonFinite(const nlohmann::ordered_json& node, const std::string& pointer) {
   if (node.is_number_float()) {
     if (!std::isfinite(node.get<double>())) return pointer.empty() ? "/" : pointer;
   } else if (node.is_object()) {
@@ -117,14 +116,13 @@ Expected<nlohmann::ordered_json> ParseDocument(std::string_view text, const std:
                  (version.size() < newest.size() || (version.size() == newest.size() && version <= newest));
   }
   if (!version_ok) {
-    return BadInput(source + ": expected a document with schema \"" + SchemaName(kind, max_version) +
-                    "\", found " + (schema.empty() ? "no schema" : "\"" + schema + "\""));
+    return BadInput(source + ": expected a document with schema \"" + SchemaName(kind, max_version) + "\", found " +
+                    (schema.empty() ? "no schema" : "\"" + schema + "\""));
   }
   return document;
 }
 
-Expected<nlohmann::ordered_json> ReadDocument(const std::string& path, const std::string& kind,
-                                              int max_version) {
+Expected<nlohmann::ordered_json> ReadDocument(const std::string& path, const std::string& kind, int max_version) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return BadInput("cannot open " + path);
   std::stringstream text;

@@ -27,7 +27,6 @@ Expected<nlohmann::ordered_json> ParseDocument(std::string_view text, const std:
                                                const std::string& kind, int max_version);
 
 // Reads the file at `path` ("cannot open PATH" when unreadable) and parses it as ParseDocument.
-Expected<nlohmann::ordered_json> ReadDocument(const std::string& path, const std::string& kind,
-                                              int max_version);
+Expected<nlohmann::ordered_json> ReadDocument(const std::string& path, const std::string& kind, int max_version);
 
 }  // namespace valvemap

@@ -23,8 +23,7 @@ std::string ProvenanceDate() {
   return text;
 }
 
-Expected<nlohmann::json> MakeProvenance(const std::string& tool,
-                                        const std::vector<std::string>& input_files,
+Expected<nlohmann::json> MakeProvenance(const std::string& tool, const std::vector<std::string>& input_files,
                                         const nlohmann::json& options) {
   nlohmann::json inputs = nlohmann::json::array();
   for (const std::string& file : input_files) {

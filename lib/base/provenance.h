@@ -22,8 +22,7 @@ std::string ProvenanceDate();
 
 // Builds the provenance block. `tool` is e.g. "valvemap fit"; `input_files` are hashed (an
 // unreadable file is a kBadInput error); `options` is recorded as given.
-Expected<nlohmann::json> MakeProvenance(const std::string& tool,
-                                        const std::vector<std::string>& input_files,
+Expected<nlohmann::json> MakeProvenance(const std::string& tool, const std::vector<std::string>& input_files,
                                         const nlohmann::json& options);
 
 }  // namespace valvemap

@@ -20,9 +20,7 @@ class Sha256 {
   Sha256(const Sha256&) = delete;
   Sha256& operator=(const Sha256&) = delete;
 
-  void Update(const void* data, std::size_t size) {
-    VALVEMAP_CHECK(EVP_DigestUpdate(ctx_, data, size) == 1);
-  }
+  void Update(const void* data, std::size_t size) { VALVEMAP_CHECK(EVP_DigestUpdate(ctx_, data, size) == 1); }
 
   std::string FinalHex() {
     std::array<unsigned char, EVP_MAX_MD_SIZE> digest{};

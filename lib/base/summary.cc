@@ -52,7 +52,8 @@ std::string Summary::BriefReport() const {
     report += " after " + std::to_string(*iterations) + (*iterations == 1 ? " iteration" : " iterations");
   }
   if (initial_cost && final_cost) {
-    report += std::string(iterations ? "," : "") + " cost " + TwoDigits(*initial_cost) + " -> " + TwoDigits(*final_cost);
+    report +=
+        std::string(iterations ? "," : "") + " cost " + TwoDigits(*initial_cost) + " -> " + TwoDigits(*final_cost);
   } else if (final_cost) {
     report += std::string(iterations ? "," : "") + " cost " + TwoDigits(*final_cost);
   }

@@ -21,14 +21,16 @@ Expected<std::vector<CommandPlateau>> FindCommandPlateaus(const Recording& recor
     if (i < v.size() && SameCommand(v[i], v[begin])) continue;
     if (i - begin < kMinPlateauSamples) {
       std::ostringstream message;
-      message << recording.CellLocation(begin, Role::kVoltage) << ": expected a command staircase, each step held for at least "
-              << kMinPlateauSamples << " samples, got " << (i - begin) << " at v = " << v[begin] << " V";
+      message << recording.CellLocation(begin, Role::kVoltage)
+              << ": expected a command staircase, each step held for at least " << kMinPlateauSamples
+              << " samples, got " << (i - begin) << " at v = " << v[begin] << " V";
       return BadInput(message.str());
     }
     CommandPlateau p;
     p.begin = begin;
     p.end = i;
-    p.settled = i - std::max<std::size_t>(1, static_cast<std::size_t>(std::floor(kSettledFraction * static_cast<double>(i - begin))));
+    p.settled = i - std::max<std::size_t>(
+                        1, static_cast<std::size_t>(std::floor(kSettledFraction * static_cast<double>(i - begin))));
     p.command_V = v[begin];
     p.direction = plateaus.empty() ? 0 : (v[begin] > plateaus.back().command_V ? 1 : -1);
     plateaus.push_back(p);

@@ -30,8 +30,12 @@ void AddBranches(plot::Chart& chart, const std::vector<CurvePoint>& curve, bool 
 
 // A fitted flow line value = slope (argument - intercept) from its intercept to `end`.
 plot::Series LineSeries(const Line& line, double end, const std::string& label) {
-  return {.label = label, .x = {line.intercept, end}, .y = {0.0, line.slope * (end - line.intercept)},
-          .color = plot::kBlack, .style = plot::SeriesStyle::kLine, .line_width = 1};
+  return {.label = label,
+          .x = {line.intercept, end},
+          .y = {0.0, line.slope * (end - line.intercept)},
+          .color = plot::kBlack,
+          .style = plot::SeriesStyle::kLine,
+          .line_width = 1};
 }
 
 }  // namespace
@@ -47,7 +51,8 @@ Expected<void> WriteDatasheetFigure(const Datasheet& d, const std::string& path)
     command.series.push_back(LineSeries(f.command_line_positive, d.rated_command_V, "flow-gain lines"));
     command.series.push_back(LineSeries(f.command_line_negative, -d.rated_command_V, ""));
     charts.push_back(std::move(command));
-    plot::Chart spool{.title = "Flow vs spool", .x_axis = {"spool x", "mm", 1e3}, .y_axis = {"flow q", "L/min", kLpmPerSi}};
+    plot::Chart spool{
+        .title = "Flow vs spool", .x_axis = {"spool x", "mm", 1e3}, .y_axis = {"flow q", "L/min", kLpmPerSi}};
     AddBranches(spool, f.curve, true);
     double x_max = 0.0, x_min = 0.0;
     for (const CurvePoint& p : f.curve) {

@@ -21,7 +21,8 @@ double Percent(double value, double of) { return 100.0 * value / of; }
 nlohmann::ordered_json CurveToJson(const std::vector<CurvePoint>& curve, const char* value_name) {
   nlohmann::ordered_json points = nlohmann::ordered_json::array();
   for (const CurvePoint& p : curve) {
-    points.push_back({{"command_V", p.command_V}, {"spool_m", p.spool_m}, {value_name, p.value}, {"direction", p.direction}});
+    points.push_back(
+        {{"command_V", p.command_V}, {"spool_m", p.spool_m}, {value_name, p.value}, {"direction", p.direction}});
   }
   return points;
 }
@@ -31,7 +32,6 @@ struct Row {
   std::string figure, value, thesis;
 };
 
-
 }  // namespace
 
 nlohmann::ordered_json DatasheetToJson(const Datasheet& d) {
@@ -40,34 +40,31 @@ nlohmann::ordered_json DatasheetToJson(const Datasheet& d) {
   doc["rated"] = {{"pressure_drop_Pa", d.rated_drop_Pa}, {"command_V", d.rated_command_V}};
   if (d.flow) {
     const FlowFigures& f = *d.flow;
-    nlohmann::ordered_json flow = {
-        {"valve_drop_Pa", f.valve_drop_Pa},
-        {"rated_flow_m3_per_s", f.rated_flow_m3_per_s},
-        {"rated_flow_negative_m3_per_s", f.rated_flow_negative_m3_per_s},
-        {"flow_gain_positive_m3_per_s_V", f.command_line_positive.slope},
-        {"flow_gain_negative_m3_per_s_V", f.command_line_negative.slope},
-        {"linearity_pct", f.linearity_pct},
-        {"symmetry_pct", f.symmetry_pct},
-        {"hysteresis_V", f.hysteresis_V},
-        {"hysteresis_pct", Percent(f.hysteresis_V, d.rated_command_V)},
-        {"deadband_command_V", f.deadband_command_V},
-        {"deadband_command_pct", Percent(f.deadband_command_V, d.rated_command_V)},
-        {"flow_edge_spool_m", f.flow_edge_spool_m}};
+    nlohmann::ordered_json flow = {{"valve_drop_Pa", f.valve_drop_Pa},
+                                   {"rated_flow_m3_per_s", f.rated_flow_m3_per_s},
+                                   {"rated_flow_negative_m3_per_s", f.rated_flow_negative_m3_per_s},
+                                   {"flow_gain_positive_m3_per_s_V", f.command_line_positive.slope},
+                                   {"flow_gain_negative_m3_per_s_V", f.command_line_negative.slope},
+                                   {"linearity_pct", f.linearity_pct},
+                                   {"symmetry_pct", f.symmetry_pct},
+                                   {"hysteresis_V", f.hysteresis_V},
+                                   {"hysteresis_pct", Percent(f.hysteresis_V, d.rated_command_V)},
+                                   {"deadband_command_V", f.deadband_command_V},
+                                   {"deadband_command_pct", Percent(f.deadband_command_V, d.rated_command_V)},
+                                   {"flow_edge_spool_m", f.flow_edge_spool_m}};
     if (f.pilot_hysteresis_V) {
       flow["pilot_hysteresis_V"] = *f.pilot_hysteresis_V;
-      flow["pilot_hysteresis_pct_of_linear_range"] = Percent(*f.pilot_hysteresis_V, valvemap::thesis::kPrimaryLinearRange_V);
+      flow["pilot_hysteresis_pct_of_linear_range"] =
+          Percent(*f.pilot_hysteresis_V, valvemap::thesis::kPrimaryLinearRange_V);
     }
     flow["curve"] = CurveToJson(f.curve, "flow_m3_per_s");
     doc["flow"] = flow;
   }
   if (d.pressure_gain) {
     const PressureGainFigures& g = *d.pressure_gain;
-    nlohmann::ordered_json gain = {{"valve_drop_Pa", g.valve_drop_Pa},
-                                   {"gain_Pa_per_m", g.gain_Pa_per_m},
-                                   {"gain_Pa_per_V", g.gain_Pa_per_V},
-                                   {"overlap_m", g.overlap_m},
-                                   {"overlap_V", g.overlap_V},
-                                   {"null_spool_m", g.null_spool_m}};
+    nlohmann::ordered_json gain = {{"valve_drop_Pa", g.valve_drop_Pa}, {"gain_Pa_per_m", g.gain_Pa_per_m},
+                                   {"gain_Pa_per_V", g.gain_Pa_per_V}, {"overlap_m", g.overlap_m},
+                                   {"overlap_V", g.overlap_V},         {"null_spool_m", g.null_spool_m}};
     if (d.rated_command_V > 0.0) {
       // % of the drop per % of the rated command.
       gain["gain_pct_per_pct"] = g.gain_Pa_per_V * d.rated_command_V / g.valve_drop_Pa;
@@ -105,7 +102,9 @@ nlohmann::ordered_json DatasheetToJson(const Datasheet& d) {
 
 std::string DatasheetTable(const Datasheet& d) {
   const double vr = d.rated_command_V;
-  const auto pct = [vr](double volts) { return vr > 0.0 ? " (" + SixDigits(Percent(volts, vr)) + " % of rated)" : std::string(); };
+  const auto pct = [vr](double volts) {
+    return vr > 0.0 ? " (" + SixDigits(Percent(volts, vr)) + " % of rated)" : std::string();
+  };
   std::vector<Row> rows;
   rows.push_back({"rated pressure drop", WithUnit(d.rated_drop_Pa / kMPa, "MPa"), ""});
   rows.push_back({"rated command", WithUnit(vr, "V"), ""});
@@ -120,14 +119,15 @@ std::string DatasheetTable(const Datasheet& d) {
     rows.push_back({"symmetry", SixDigits(f.symmetry_pct) + " %", ""});
     rows.push_back({"hysteresis", WithUnit(f.hysteresis_V, "V") + pct(f.hysteresis_V), ""});
     if (f.pilot_hysteresis_V) {
-      rows.push_back({"primary-stage hysteresis", SixDigits(Percent(*f.pilot_hysteresis_V, valvemap::thesis::kPrimaryLinearRange_V)) +
-                                                      " % of " + SixDigits(valvemap::thesis::kPrimaryLinearRange_V) + " V",
+      rows.push_back({"primary-stage hysteresis",
+                      SixDigits(Percent(*f.pilot_hysteresis_V, valvemap::thesis::kPrimaryLinearRange_V)) + " % of " +
+                          SixDigits(valvemap::thesis::kPrimaryLinearRange_V) + " V",
                       "< " + SixDigits(thesis_valve::kPrimaryHysteresisBound_pct) + " % (Sec. 2.2.1.5)"});
     }
     rows.push_back({"flow deadband (command)", WithUnit(f.deadband_command_V, "V") + pct(f.deadband_command_V), ""});
     rows.push_back({"flow edge (spool, per side)", WithUnit(f.flow_edge_spool_m / kMm, "mm"),
-                    SixDigits(thesis_valve::kNotchToEdgeLow_m / kMm) + "-" + SixDigits(thesis_valve::kNotchToEdgeHigh_m / kMm) +
-                        " mm notch-to-edge change (Sec. 3.2.3)"});
+                    SixDigits(thesis_valve::kNotchToEdgeLow_m / kMm) + "-" +
+                        SixDigits(thesis_valve::kNotchToEdgeHigh_m / kMm) + " mm notch-to-edge change (Sec. 3.2.3)"});
   }
   if (d.pressure_gain) {
     const PressureGainFigures& g = *d.pressure_gain;
@@ -139,15 +139,14 @@ std::string DatasheetTable(const Datasheet& d) {
   }
   if (d.threshold) {
     const ThresholdFigures& t = *d.threshold;
-    rows.push_back({"threshold", WithUnit(t.threshold_V, "V") + pct(t.threshold_V) + " +- " +
-                                     WithUnit(t.resolution_V, "V"),
-                    ""});
+    rows.push_back(
+        {"threshold", WithUnit(t.threshold_V, "V") + pct(t.threshold_V) + " +- " + WithUnit(t.resolution_V, "V"), ""});
   }
   if (d.leakage) {
     const LeakageFigures& l = *d.leakage;
     rows.push_back({"internal leakage at null", WithUnit(l.null_leakage_m3_per_s / kLpm, "L/min"), ""});
-    rows.push_back({"internal leakage, largest", WithUnit(l.max_leakage_m3_per_s / kLpm, "L/min") + " at " +
-                                                     WithUnit(l.max_leakage_command_V, "V"),
+    rows.push_back({"internal leakage, largest",
+                    WithUnit(l.max_leakage_m3_per_s / kLpm, "L/min") + " at " + WithUnit(l.max_leakage_command_V, "V"),
                     ""});
   }
   if (d.frequency) {
@@ -161,8 +160,9 @@ std::string DatasheetTable(const Datasheet& d) {
   }
   std::ostringstream out;
   out << "valve datasheet (ISO 10770-1 terms, docs/datasheet.md)\n";
-  out << "  " << std::left << std::setw(static_cast<int>(w0)) << "figure" << "  " << std::setw(static_cast<int>(w1))
-      << "value" << "  thesis's valve\n";
+  out << "  " << std::left << std::setw(static_cast<int>(w0)) << "figure"
+      << "  " << std::setw(static_cast<int>(w1)) << "value"
+      << "  thesis's valve\n";
   for (const Row& r : rows) {
     out << "  " << std::setw(static_cast<int>(w0)) << r.figure << "  " << std::setw(static_cast<int>(w1)) << r.value;
     if (!r.thesis.empty()) out << "  " << r.thesis;

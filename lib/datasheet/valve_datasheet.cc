@@ -12,9 +12,9 @@ namespace valvemap::datasheet {
 namespace {
 
 // ISO 10770-1 figures over part of the range (docs/datasheet.md):
-constexpr double kFlowBandLow = 0.1;   // hysteresis, gain and linearity over 10-90 % of rated flow:
-constexpr double kFlowBandHigh = 0.9;  // off the deadband and the reversal at the rated command
-constexpr int kFlowLevels = 81;        // flow levels the branches are compared at
+constexpr double kFlowBandLow = 0.1;       // hysteresis, gain and linearity over 10-90 % of rated flow:
+constexpr double kFlowBandHigh = 0.9;      // off the deadband and the reversal at the rated command
+constexpr int kFlowLevels = 81;            // flow levels the branches are compared at
 constexpr double kPressureGainBand = 0.4;  // pressure gain within +-40 % of the valve drop
 constexpr double kNullLeakageBand = 0.5;   // null leakage: steps with |p1 - p2| <= 50 % of the drop
 // The primary stage's loop is measured on the middle half of the command range, away from the
@@ -121,7 +121,8 @@ std::vector<CurvePoint> Curve(const std::vector<CommandPlateau>& plateaus, const
 // their horizontal distance.
 std::optional<double> PilotHysteresis(const Recording& r, const std::vector<CommandPlateau>& plateaus,
                                       double rated_command_V) {
-  const auto column = std::find_if(r.columns.begin(), r.columns.end(), [](const Column& c) { return c.name == "dp_pilot"; });
+  const auto column =
+      std::find_if(r.columns.begin(), r.columns.end(), [](const Column& c) { return c.name == "dp_pilot"; });
   if (column == r.columns.end()) return std::nullopt;
   // The primary stage settles within its 5 ms lag (eq 2.19), far under a sample: the mean of
   // each step after its first sample (the pressure channels have no spikes).
@@ -155,7 +156,8 @@ std::optional<double> PilotHysteresis(const Recording& r, const std::vector<Comm
 }
 
 Expected<FlowFigures> FlowFromRecord(const Recording& r, const DatasheetOptions& options, double& rated_command_V) {
-  Expected<std::vector<CommandPlateau>> found = TestPlateaus(r, "flow-triangle", {Role::kVoltage, Role::kSpool, Role::kFlow, Role::kSupply, Role::kTank});
+  Expected<std::vector<CommandPlateau>> found =
+      TestPlateaus(r, "flow-triangle", {Role::kVoltage, Role::kSpool, Role::kFlow, Role::kSupply, Role::kTank});
   if (!found) return std::unexpected(found.error());
   const std::vector<CommandPlateau>& plateaus = *found;
   const std::vector<double> spool = SettledMedians(r.Values(Role::kSpool), plateaus);
@@ -218,10 +220,11 @@ Expected<FlowFigures> FlowFromRecord(const Recording& r, const DatasheetOptions&
     }
     const Line command_line = FitLine(mean_command, levels);
     for (std::size_t k = 0; k < levels.size(); ++k) {
-      linearity = std::max(linearity,
-                           std::abs(levels[k] - command_line.slope * (mean_command[k] - command_line.intercept)) / rated_s);
+      linearity = std::max(
+          linearity, std::abs(levels[k] - command_line.slope * (mean_command[k] - command_line.intercept)) / rated_s);
     }
-    if (spool_s.size() < 2) return BadInput(r.source + ": expected at least two steps within 10-90 % of the rated flow");
+    if (spool_s.size() < 2)
+      return BadInput(r.source + ": expected at least two steps within 10-90 % of the rated flow");
     const Line spool_line = FitLine(spool_s, flow_s);
     (s > 0 ? f.command_line_positive : f.command_line_negative) = command_line;
     (s > 0 ? f.spool_line_positive : f.spool_line_negative) = spool_line;
@@ -236,7 +239,9 @@ Expected<FlowFigures> FlowFromRecord(const Recording& r, const DatasheetOptions&
 }
 
 Expected<PressureGainFigures> PressureGainFromRecord(const Recording& r, std::optional<ThresholdFigures>& threshold) {
-  Expected<std::vector<CommandPlateau>> found = TestPlateaus(r, "pressure-gain", {Role::kVoltage, Role::kSpool, Role::kPressureA, Role::kPressureB, Role::kSupply, Role::kTank});
+  Expected<std::vector<CommandPlateau>> found =
+      TestPlateaus(r, "pressure-gain",
+                   {Role::kVoltage, Role::kSpool, Role::kPressureA, Role::kPressureB, Role::kSupply, Role::kTank});
   if (!found) return std::unexpected(found.error());
   const std::vector<CommandPlateau>& plateaus = *found;
   const std::vector<double> load = Difference(r.Values(Role::kPressureA), r.Values(Role::kPressureB));
@@ -293,12 +298,16 @@ Expected<PressureGainFigures> PressureGainFromRecord(const Recording& r, std::op
 }
 
 Expected<LeakageFigures> LeakageFromRecord(const Recording& r, const DatasheetOptions& options) {
-  Expected<std::vector<CommandPlateau>> found = TestPlateaus(r, "internal-leakage", {Role::kVoltage, Role::kFlow, Role::kPressureA, Role::kPressureB, Role::kSupply, Role::kTank});
+  Expected<std::vector<CommandPlateau>> found =
+      TestPlateaus(r, "internal-leakage",
+                   {Role::kVoltage, Role::kFlow, Role::kPressureA, Role::kPressureB, Role::kSupply, Role::kTank});
   if (!found) return std::unexpected(found.error());
   const std::vector<CommandPlateau>& plateaus = *found;
   const std::vector<double> flow = SettledMedians(r.Values(Role::kFlow), plateaus);
-  const std::vector<double> load = SettledMedians(Difference(r.Values(Role::kPressureA), r.Values(Role::kPressureB)), plateaus);
-  const std::vector<double> spool = r.Has(Role::kSpool) ? SettledMedians(r.Values(Role::kSpool), plateaus) : std::vector<double>{};
+  const std::vector<double> load =
+      SettledMedians(Difference(r.Values(Role::kPressureA), r.Values(Role::kPressureB)), plateaus);
+  const std::vector<double> spool =
+      r.Has(Role::kSpool) ? SettledMedians(r.Values(Role::kSpool), plateaus) : std::vector<double>{};
   LeakageFigures l;
   l.valve_drop_Pa = Median(SettledMedians(Difference(r.Values(Role::kSupply), r.Values(Role::kTank)), plateaus));
   if (!(l.valve_drop_Pa > 0.0)) return BadInput(r.source + ": expected ps - pt > 0 in the internal-leakage record");
@@ -336,8 +345,10 @@ Expected<void> AssignRecord(const Recording& recording, DatasheetRecords& record
                            : name == "internal-leakage" ? &records.leakage
                                                         : nullptr;
   if (slot == nullptr) {
-    return BadInput(recording.source + ": expected a '# procedure: flow-triangle', 'pressure-gain' or "
-                    "'internal-leakage' line naming the valve test" + (procedure ? ", got '" + name + "'" : ""));
+    return BadInput(recording.source +
+                    ": expected a '# procedure: flow-triangle', 'pressure-gain' or "
+                    "'internal-leakage' line naming the valve test" +
+                    (procedure ? ", got '" + name + "'" : ""));
   }
   if (*slot != nullptr) {
     return BadInput(recording.source + ": a second " + name + " record (the first: " + (*slot)->source + ")");
@@ -390,7 +401,8 @@ Expected<FrequencyFigures> ReadFrequencyFigures(const std::string& path) {
   if (!document) return std::unexpected(document.error());
   FrequencyFigures f;
   f.source = path;
-  for (const auto& [key, value] : {std::pair{"bandwidth_3db_hz", &f.bandwidth_3db_hz}, std::pair{"phase_90_hz", &f.phase_90_hz}}) {
+  for (const auto& [key, value] :
+       {std::pair{"bandwidth_3db_hz", &f.bandwidth_3db_hz}, std::pair{"phase_90_hz", &f.phase_90_hz}}) {
     const auto field = document->find(key);
     if (field == document->end() || !field->is_number() || !(field->get<double>() > 0.0) ||
         !std::isfinite(field->get<double>())) {

@@ -20,8 +20,8 @@ namespace valvemap::datasheet {
 struct CurvePoint {
   double command_V = 0.0;
   double spool_m = 0.0;
-  double value = 0.0;   // flow [m^3/s] or load pressure [Pa], as the curve says
-  int direction = 0;    // the step's branch: +1 rising, -1 falling, 0 the first step
+  double value = 0.0;  // flow [m^3/s] or load pressure [Pa], as the curve says
+  int direction = 0;   // the step's branch: +1 rising, -1 falling, 0 the first step
 };
 
 // A straight line value = slope (argument - intercept), fitted by least squares.
@@ -31,28 +31,28 @@ struct Line {
 };
 
 struct FlowFigures {
-  double valve_drop_Pa = 0.0;             // median ps - pt of the record
-  double rated_flow_m3_per_s = 0.0;       // at +rated command, at the rated drop
-  double rated_flow_negative_m3_per_s = 0.0;  // at -rated command (magnitude)
+  double valve_drop_Pa = 0.0;                         // median ps - pt of the record
+  double rated_flow_m3_per_s = 0.0;                   // at +rated command, at the rated drop
+  double rated_flow_negative_m3_per_s = 0.0;          // at -rated command (magnitude)
   Line command_line_positive, command_line_negative;  // flow [m^3/s] vs mean command [V]
   Line spool_line_positive, spool_line_negative;      // flow [m^3/s] vs spool [m]
-  double linearity_pct = 0.0;             // max deviation from the lines, % of rated flow
-  double symmetry_pct = 0.0;              // (larger - smaller flow gain) / larger, %
-  double hysteresis_V = 0.0;              // largest rising/falling command difference at equal flow
-  double deadband_command_V = 0.0;        // between the two lines' zero-flow commands
-  double flow_edge_spool_m = 0.0;         // mean of the spool lines' zero-flow positions (per edge)
-  std::optional<double> pilot_hysteresis_V;  // primary stage, from dp_pilot when recorded
-  std::vector<CurvePoint> curve;          // flow at the rated drop
+  double linearity_pct = 0.0;                         // max deviation from the lines, % of rated flow
+  double symmetry_pct = 0.0;                          // (larger - smaller flow gain) / larger, %
+  double hysteresis_V = 0.0;                          // largest rising/falling command difference at equal flow
+  double deadband_command_V = 0.0;                    // between the two lines' zero-flow commands
+  double flow_edge_spool_m = 0.0;                     // mean of the spool lines' zero-flow positions (per edge)
+  std::optional<double> pilot_hysteresis_V;           // primary stage, from dp_pilot when recorded
+  std::vector<CurvePoint> curve;                      // flow at the rated drop
 };
 
 struct PressureGainFigures {
   double valve_drop_Pa = 0.0;
-  double gain_Pa_per_m = 0.0;       // d(p1 - p2)/dx within +-40 % of the drop
-  double gain_Pa_per_V = 0.0;       // d(p1 - p2)/dV, mean of the branches crossing null after the first reversal
-  double overlap_m = 0.0;           // drop / gain_Pa_per_m (per edge)
-  double overlap_V = 0.0;           // drop / gain_Pa_per_V
-  double null_spool_m = 0.0;        // where p1 - p2 = 0
-  std::vector<CurvePoint> curve;    // load pressure p1 - p2
+  double gain_Pa_per_m = 0.0;     // d(p1 - p2)/dx within +-40 % of the drop
+  double gain_Pa_per_V = 0.0;     // d(p1 - p2)/dV, mean of the branches crossing null after the first reversal
+  double overlap_m = 0.0;         // drop / gain_Pa_per_m (per edge)
+  double overlap_V = 0.0;         // drop / gain_Pa_per_V
+  double null_spool_m = 0.0;      // where p1 - p2 = 0
+  std::vector<CurvePoint> curve;  // load pressure p1 - p2
 };
 
 struct LeakageFigures {
@@ -60,14 +60,14 @@ struct LeakageFigures {
   double null_leakage_m3_per_s = 0.0;  // mean over the steps with |p1 - p2| <= 50 % of the drop, at the rated drop
   double max_leakage_m3_per_s = 0.0;
   double max_leakage_command_V = 0.0;
-  std::vector<CurvePoint> curve;       // tank return at the rated drop
+  std::vector<CurvePoint> curve;  // tank return at the rated drop
 };
 
 struct ThresholdFigures {
   double threshold_V = 0.0;   // the reversals' mean command change before the spool moves
   double resolution_V = 0.0;  // half the record's command step
   int reversals = 0;
-  std::string source;         // the record it was measured on
+  std::string source;  // the record it was measured on
 };
 
 // The -3 dB and -90 deg frequencies of a "valvemap/frf/1" document (sysid frf).
@@ -78,8 +78,8 @@ struct FrequencyFigures {
 };
 
 struct DatasheetOptions {
-  double rated_drop_Pa = 7e6;                 // the flow and leakage are stated at this drop
-  std::optional<double> rated_command_V;      // default: the flow record's largest |command|
+  double rated_drop_Pa = 7e6;             // the flow and leakage are stated at this drop
+  std::optional<double> rated_command_V;  // default: the flow record's largest |command|
   // kUsage error naming the bad field.
   Expected<void> Validate() const;
 };

@@ -37,9 +37,8 @@ std::vector<double> AddScaled(std::vector<double> p, const std::vector<double>& 
 }
 
 bool AllReal(const Poles& poles) {
-  return std::all_of(poles.begin(), poles.end(), [](const auto& p) {
-    return std::abs(p.imag()) <= kRealRootTolerance * std::abs(p);
-  });
+  return std::all_of(poles.begin(), poles.end(),
+                     [](const auto& p) { return std::abs(p.imag()) <= kRealRootTolerance * std::abs(p); });
 }
 
 bool AllStable(const Poles& poles) {
@@ -86,7 +85,6 @@ ControllerDesign Impossible(ControllerDesign design, std::string reason) {
 
 }  // namespace
 
-
 Expected<void> ControllerDesignOptions::Validate() const {
   if (!(std::isfinite(pole_rad_s) && pole_rad_s < 0.0)) {
     return BadInput("--pole: expected a negative pole in rad/s, got " + SixDigits(pole_rad_s));
@@ -94,10 +92,9 @@ Expected<void> ControllerDesignOptions::Validate() const {
   if (!(std::isfinite(period_s) && period_s > 0.0)) {
     return BadInput("--ts: expected a positive control period in s, got " + SixDigits(period_s));
   }
-  const std::pair<const char*, std::optional<double>> gains[] = {
-      {"--reference-plant-gain", reference_plant_gain},
-      {"--loop-gain", loop_gain_V_per_m},
-      {"--spool-gain", spool_gain_V_per_m}};
+  const std::pair<const char*, std::optional<double>> gains[] = {{"--reference-plant-gain", reference_plant_gain},
+                                                                 {"--loop-gain", loop_gain_V_per_m},
+                                                                 {"--spool-gain", spool_gain_V_per_m}};
   for (const auto& [name, value] : gains) {
     if (value && !(std::isfinite(*value) && *value > 0.0)) {
       return BadInput(std::string(name) + ": expected a positive gain, got " + SixDigits(*value));
@@ -125,9 +122,10 @@ Expected<ControllerDesign> DesignController(const std::vector<DesignCorner>& cor
   std::vector<TransferFunction> plants;
   for (const DesignCorner& corner : corners) {
     const TransferFunction& g = corner.plant;
-    if (g.numerator.size() != 1 || !(g.numerator[0] > 0.0) || g.denominator.size() != order ||
-        order < 2 || g.denominator.front() == 0.0) {
-      return BadInput("corner '" + corner.name + "': expected a plant K / D(s) with K > 0 and a "
+    if (g.numerator.size() != 1 || !(g.numerator[0] > 0.0) || g.denominator.size() != order || order < 2 ||
+        g.denominator.front() == 0.0) {
+      return BadInput("corner '" + corner.name +
+                      "': expected a plant K / D(s) with K > 0 and a "
                       "denominator of the same degree (>= 1) as the first corner's");
     }
     if (!g.IsStable()) return BadInput("corner '" + corner.name + "': the open-loop plant is unstable");
@@ -135,7 +133,8 @@ Expected<ControllerDesign> DesignController(const std::vector<DesignCorner>& cor
     TransferFunction scaled = g;
     for (double& c : scaled.denominator) c *= scale;
     scaled.numerator[0] *= scale;
-    for (std::size_t i = 0; i < order; ++i) mean_denominator[i] += scaled.denominator[i] / static_cast<double>(corners.size());
+    for (std::size_t i = 0; i < order; ++i)
+      mean_denominator[i] += scaled.denominator[i] / static_cast<double>(corners.size());
     log_gain_sum += std::log(scaled.numerator[0]);
     plants.push_back(std::move(scaled));
   }
@@ -159,14 +158,15 @@ Expected<ControllerDesign> DesignController(const std::vector<DesignCorner>& cor
   design.reference_loop = {{pk}, AddScaled(mean_denominator, {1.0}, pk)};
   design.reference_loop_poles = design.reference_loop.Poles();
   if (!AllStable(design.reference_loop_poles)) {
-    return Impossible(std::move(design), "the reference loop with P = " + SixDigits(design.loop_gain_V_per_m) +
-                                             " V/m is unstable");
+    return Impossible(std::move(design),
+                      "the reference loop with P = " + SixDigits(design.loop_gain_V_per_m) + " V/m is unstable");
   }
   if (!design.loop_gain_given &&
       std::abs(design.reference_loop_poles.front() - options.pole_rad_s) > 1e-6 * std::abs(options.pole_rad_s)) {
-    return BadInput("--pole " + SixDigits(options.pole_rad_s) + " rad/s: the loop gain placing a pole "
-                    "there leaves a slower one at " + SixDigits(design.reference_loop_poles.front().real()) +
-                    " rad/s");
+    return BadInput("--pole " + SixDigits(options.pole_rad_s) +
+                    " rad/s: the loop gain placing a pole "
+                    "there leaves a slower one at " +
+                    SixDigits(design.reference_loop_poles.front().real()) + " rad/s");
   }
   const double fine_step = options.period_s / kSettlingSamplesPerPeriod;
   const double reference_dominant = design.reference_loop_poles.front().real();
@@ -178,8 +178,7 @@ Expected<ControllerDesign> DesignController(const std::vector<DesignCorner>& cor
   if (std::abs(design.dropped_pole.imag()) > kRealRootTolerance * std::abs(design.dropped_pole)) {
     return Impossible(std::move(design), "the fastest pole of the reference loop is complex: cannot drop it alone");
   }
-  design.reference_model_poles.assign(design.reference_loop_poles.begin(),
-                                      design.reference_loop_poles.end() - 1);
+  design.reference_model_poles.assign(design.reference_loop_poles.begin(), design.reference_loop_poles.end() - 1);
   std::vector<double> reduced = MonicFromRoots(design.reference_model_poles);
   // 4. With the integrator the reference loop is type 1: unit DC gain, same poles.
   const double dc_gain = options.integrator ? 1.0 : design.reference_loop.DcGain();
@@ -223,20 +222,18 @@ Expected<ControllerDesign> DesignController(const std::vector<DesignCorner>& cor
     CornerAnalysis analysis;
     analysis.name = corners[i].name;
     analysis.plant = corners[i].plant;
-    const TransferFunction loop =
-        SpoolLoop(plants[i], design.spool_gain_V_per_m, design.spool_integral_V_per_m_s);
+    const TransferFunction loop = SpoolLoop(plants[i], design.spool_gain_V_per_m, design.spool_integral_V_per_m_s);
     analysis.spool_loop_poles = loop.Poles();
     if (!AllStable(analysis.spool_loop_poles)) {
-      std::string reason = "corner '" + analysis.name + "': the spool loop with P = " +
-                           SixDigits(design.spool_gain_V_per_m) + " V/m is unstable";
+      std::string reason = "corner '" + analysis.name +
+                           "': the spool loop with P = " + SixDigits(design.spool_gain_V_per_m) + " V/m is unstable";
       design.corners.push_back(std::move(analysis));  // its poles, for inspection
       return Impossible(std::move(design), std::move(reason));
     }
     analysis.overall = Multiply(design.reference_model, loop);
     analysis.dominant_pole_rad_s =
         std::max(design.reference_model_poles.front().real(), analysis.spool_loop_poles.front().real());
-    analysis.settling_time_s =
-        SettlingTime(analysis.overall, fine_step, SettlingHorizon(analysis.dominant_pole_rad_s));
+    analysis.settling_time_s = SettlingTime(analysis.overall, fine_step, SettlingHorizon(analysis.dominant_pole_rad_s));
     analysis.steady_state_ratio = analysis.overall.DcGain();
     design.corners.push_back(std::move(analysis));
   }

@@ -39,9 +39,9 @@ struct ControllerDesignOptions {
   double pole_rad_s = thesis::kReferenceDominantPole_rad_s;  // target dominant pole (< 0)
   double period_s = thesis::kControlPeriod_s;                // control period (> 0)
   bool integrator = false;
-  std::optional<double> reference_plant_gain;  // numerator of the reference plant
-  std::optional<double> loop_gain_V_per_m;     // P of the reference loop
-  std::optional<double> spool_gain_V_per_m;    // P of the spool loop
+  std::optional<double> reference_plant_gain;              // numerator of the reference plant
+  std::optional<double> loop_gain_V_per_m;                 // P of the reference loop
+  std::optional<double> spool_gain_V_per_m;                // P of the spool loop
   double voltage_limit_V = thesis::kPrimaryLinearRange_V;  // +- output limit
 
   // kBadInput error naming the option when a value is out of range.
@@ -54,8 +54,8 @@ using Poles = std::vector<std::complex<double>>;
 struct CornerAnalysis {
   std::string name;
   TransferFunction plant;
-  Poles spool_loop_poles;       // closed spool loop around this plant
-  TransferFunction overall;     // command -> spool, through the reference model
+  Poles spool_loop_poles;            // closed spool loop around this plant
+  TransferFunction overall;          // command -> spool, through the reference model
   double dominant_pole_rad_s = 0.0;  // real part of the slowest pole of `overall`
   double settling_time_s = 0.0;      // 2 % settling of `overall`'s step response
   double steady_state_ratio = 0.0;   // overall DC gain: spool / command at rest
@@ -68,14 +68,14 @@ struct ControllerDesign {
   TransferFunction reference_plant;
   double loop_gain_V_per_m = 0.0;
   bool loop_gain_given = false;
-  TransferFunction reference_loop;    // full closed loop, P G_ref / (1 + P G_ref)
+  TransferFunction reference_loop;  // full closed loop, P G_ref / (1 + P G_ref)
   Poles reference_loop_poles;
   double reference_loop_settling_time_s = 0.0;
-  TransferFunction reference_model;   // reduced (eq 2.39 form), monic denominator
+  TransferFunction reference_model;  // reduced (eq 2.39 form), monic denominator
   Poles reference_model_poles;
   std::complex<double> dropped_pole;
   double reference_model_settling_time_s = 0.0;
-  DiscreteSystem discrete;            // reference model, ZOH at options.period_s
+  DiscreteSystem discrete;  // reference model, ZOH at options.period_s
   double spool_gain_V_per_m = 0.0;
   bool spool_gain_given = false;
   double spool_integral_V_per_m_s = 0.0;

@@ -53,8 +53,7 @@ nlohmann::ordered_json ControllerBody(const ControllerDesign& design) {
                       {"realisation", "controllable canonical form (lib/stage/lti_simulation.cc)"}};
   body["spool_loop"] = {
       {"proportional_V_per_m", design.spool_gain_V_per_m},
-      {"proportional_source",
-       design.spool_gain_given ? "given" : "largest without overshoot at every corner"},
+      {"proportional_source", design.spool_gain_given ? "given" : "largest without overshoot at every corner"},
       {"integral_V_per_m_s", design.spool_integral_V_per_m_s},
       {"voltage_min_V", -options.voltage_limit_V},
       {"voltage_max_V", options.voltage_limit_V}};

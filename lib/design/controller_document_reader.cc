@@ -26,11 +26,10 @@ Expected<std::vector<double>> NumberArray(const std::string& path, const nlohman
   return values;
 }
 
-Expected<double> Number(const std::string& path, const nlohmann::ordered_json& node,
-                        const std::string& where, const std::string& key) {
+Expected<double> Number(const std::string& path, const nlohmann::ordered_json& node, const std::string& where,
+                        const std::string& key) {
   const std::string field = where.empty() ? key : where + "/" + key;
-  if (!node.is_object() || !node.contains(key) || !node[key].is_number() ||
-      !std::isfinite(node[key].get<double>())) {
+  if (!node.is_object() || !node.contains(key) || !node[key].is_number() || !std::isfinite(node[key].get<double>())) {
     return BadInput(path + ": " + field + ": expected a finite number");
   }
   return node[key].get<double>();
@@ -46,8 +45,7 @@ Expected<std::vector<DesignCorner>> ReadDesignCorners(const std::string& path) {
 
 Expected<std::vector<DesignCorner>> DesignCornersFromDocument(const nlohmann::ordered_json& document,
                                                               const std::string& path) {
-  if (!document.contains("corners") || !document["corners"].is_array() ||
-      document["corners"].empty()) {
+  if (!document.contains("corners") || !document["corners"].is_array() || document["corners"].empty()) {
     return BadInput(path + ": corners: expected a non-empty array of corner plants");
   }
   std::vector<DesignCorner> corners;
@@ -55,9 +53,8 @@ Expected<std::vector<DesignCorner>> DesignCornersFromDocument(const nlohmann::or
   for (std::size_t i = 0; i < items.size(); ++i) {
     const std::string where = "corners/" + std::to_string(i);
     DesignCorner corner;
-    corner.name = items[i].contains("name") && items[i]["name"].is_string()
-                      ? items[i]["name"].get<std::string>()
-                      : "corner " + std::to_string(i);
+    corner.name = items[i].contains("name") && items[i]["name"].is_string() ? items[i]["name"].get<std::string>()
+                                                                            : "corner " + std::to_string(i);
     Expected<std::vector<double>> numerator = NumberArray(path, items[i], where, "numerator");
     if (!numerator) return std::unexpected(numerator.error());
     Expected<std::vector<double>> denominator = NumberArray(path, items[i], where, "denominator");
@@ -89,7 +86,8 @@ Expected<std::optional<double>> SpoolSlewRate_m_per_s(const nlohmann::ordered_js
   // K_p(Ps) = a Ps + b [Pa/V] (eq 2.17), the pilot pressure per volt at full gain.
   const double speed = voltage_limit_V * (*slope * *supply + *offset) * *area / *damping;
   if (!(std::isfinite(speed) && speed > 0.0)) {
-    return BadInput(path + ": primary, main: expected a positive spool speed at the voltage limit (K_p(Ps) A_p / beta*)");
+    return BadInput(path +
+                    ": primary, main: expected a positive spool speed at the voltage limit (K_p(Ps) A_p / beta*)");
   }
   return std::optional<double>{speed};
 }
@@ -133,11 +131,10 @@ Expected<ControllerParameters> ControllerParametersFromDocument(const nlohmann::
     p.b[i] = (*b)[i];
     p.c[i] = (*c)[i];
   }
-  const std::pair<const char*, double*> spool_fields[] = {
-      {"proportional_V_per_m", &p.proportional_V_per_m},
-      {"integral_V_per_m_s", &p.integral_V_per_m_s},
-      {"voltage_min_V", &p.voltage_min_V},
-      {"voltage_max_V", &p.voltage_max_V}};
+  const std::pair<const char*, double*> spool_fields[] = {{"proportional_V_per_m", &p.proportional_V_per_m},
+                                                          {"integral_V_per_m_s", &p.integral_V_per_m_s},
+                                                          {"voltage_min_V", &p.voltage_min_V},
+                                                          {"voltage_max_V", &p.voltage_max_V}};
   for (const auto& [key, target] : spool_fields) {
     Expected<double> value = Number(path, spool, "spool_loop", key);
     if (!value) return std::unexpected(value.error());

@@ -30,23 +30,31 @@ void WriteMap(std::ostringstream& h, const vm_valve_map& m, const std::string& i
   h << indent << "{{" << R(m.c[0]) << ", " << R(m.c[1]) << ", " << R(m.c[2]) << ",\n"
     << indent << "  " << R(m.c[3]) << ", " << R(m.c[4]) << ", " << R(m.c[5]) << "},\n"
     << indent << " /* C1, C2 [m^2/(s Pa^1.5)], C3 [1/m], C4, C5 [m^2/(s Pa^0.5)], C6 [1/m] (eq 3.8) */\n"
-    << indent << " " << R(m.spool_min_m) << ", " << R(m.spool_max_m)
-    << ", /* opening range of the inverse [m] */\n"
+    << indent << " " << R(m.spool_min_m) << ", " << R(m.spool_max_m) << ", /* opening range of the inverse [m] */\n"
     << indent << " {" << R(m.domain.x_min_m) << ", " << R(m.domain.x_max_m) << ", /* data: x [m] */\n"
     << indent << "  " << R(m.domain.dp_min_Pa) << ", " << R(m.domain.dp_max_Pa) << ", /* dP [Pa] */\n"
-    << indent << "  " << R(m.domain.q_min_m3_per_s) << ", " << R(m.domain.q_max_m3_per_s)
-    << "}} /* Q [m^3/s] */";
+    << indent << "  " << R(m.domain.q_min_m3_per_s) << ", " << R(m.domain.q_max_m3_per_s) << "}} /* Q [m^3/s] */";
 }
 
 bool SameMap(const vm_valve_map& a, const vm_valve_map& b) {
   const auto values = [](const vm_valve_map& m) {
-    return std::array<double, 14>{m.c[0], m.c[1], m.c[2], m.c[3], m.c[4], m.c[5], m.spool_min_m, m.spool_max_m,
-                                  m.domain.x_min_m, m.domain.x_max_m, m.domain.dp_min_Pa, m.domain.dp_max_Pa,
-                                  m.domain.q_min_m3_per_s, m.domain.q_max_m3_per_s};
+    return std::array<double, 14>{m.c[0],
+                                  m.c[1],
+                                  m.c[2],
+                                  m.c[3],
+                                  m.c[4],
+                                  m.c[5],
+                                  m.spool_min_m,
+                                  m.spool_max_m,
+                                  m.domain.x_min_m,
+                                  m.domain.x_max_m,
+                                  m.domain.dp_min_Pa,
+                                  m.domain.dp_max_Pa,
+                                  m.domain.q_min_m3_per_s,
+                                  m.domain.q_max_m3_per_s};
   };
   return values(a) == values(b);
 }
-
 
 // A vm_zone initializer: `name`, with `comment` above it.
 void WriteZone(std::ostringstream& h, const vm_zone& z, const std::string& name, const std::string& comment) {
@@ -63,19 +71,17 @@ void WriteZone(std::ostringstream& h, const vm_zone& z, const std::string& name,
   h << "}, /* dP [Pa] */\n    {";
   for (int i = 0; i < std::max(vertices, 1); ++i) h << (i ? ",\n     " : "") << R(z.q_m3_per_s[i]);
   h << "}, /* Q [m^3/s] */\n    " << R(z.rect_dp_min_Pa) << ", " << R(z.rect_dp_max_Pa)
-    << ", /* rectangle dP [Pa] */\n    " << R(z.rect_q_min_m3_per_s) << ", "
-    << R(z.rect_q_max_m3_per_s) << "}; /* rectangle Q [m^3/s] */\n";
+    << ", /* rectangle dP [Pa] */\n    " << R(z.rect_q_min_m3_per_s) << ", " << R(z.rect_q_max_m3_per_s)
+    << "}; /* rectangle Q [m^3/s] */\n";
 }
 }  // namespace
 
 bool IsCIdentifier(const std::string& prefix) {
   if (prefix.empty() || std::isdigit(static_cast<unsigned char>(prefix[0]))) return false;
-  return std::all_of(prefix.begin(), prefix.end(),
-                     [](unsigned char c) { return std::isalnum(c) || c == '_'; });
+  return std::all_of(prefix.begin(), prefix.end(), [](unsigned char c) { return std::isalnum(c) || c == '_'; });
 }
 
-std::string CHeaderText(const RuntimeParameters& p, const std::string& prefix,
-                        const nlohmann::json& provenance) {
+std::string CHeaderText(const RuntimeParameters& p, const std::string& prefix, const nlohmann::json& provenance) {
   VALVEMAP_CHECK(IsCIdentifier(prefix));
   const std::string macro = Upper(prefix);
   std::ostringstream h;
@@ -134,8 +140,8 @@ std::string CHeaderText(const RuntimeParameters& p, const std::string& prefix,
     h << "\n/* Model-reference spool controller (Sec. 2.3, Fig. 2.30): discrete reference model\n"
       << " * z+ = A z + B r, x_ref = C z (ZOH at the control period), spool-loop gains, limits. */\n"
       << "static const vm_spool_controller " << prefix << "_spool_controller = {\n"
-      << "    {{" << R(s.a[0][0]) << ", " << R(s.a[0][1]) << "},\n     {" << R(s.a[1][0]) << ", "
-      << R(s.a[1][1]) << "}}, /* A */\n"
+      << "    {{" << R(s.a[0][0]) << ", " << R(s.a[0][1]) << "},\n     {" << R(s.a[1][0]) << ", " << R(s.a[1][1])
+      << "}}, /* A */\n"
       << "    {" << R(s.b[0]) << ", " << R(s.b[1]) << "}, /* B [per m of command] */\n"
       << "    {" << R(s.c[0]) << ", " << R(s.c[1]) << "}, /* C [m per state unit] */\n"
       << "    " << R(s.proportional_V_per_m) << ", /* proportional [V/m] */\n"
@@ -170,14 +176,14 @@ std::string CHeaderText(const RuntimeParameters& p, const std::string& prefix,
       << " * C1, C2, C4, C5 of either edge's map, started with vm_map_update_init from the map above.\n"
       << " * forgetting factor, bound on each coefficient's excursion from the exported map (fraction),\n"
       << " * initial covariance and bound on its trace (of C_i / C_i(exported)), common drift per update. */\n"
-      << "static const vm_map_update_config " << prefix << "_map_update_config = {"
-      << R(u.forgetting) << ", " << R(u.bound) << ", " << R(u.covariance_initial) << ", "
-      << R(u.covariance_max) << ", " << R(u.common_drift) << "};\n"
+      << "static const vm_map_update_config " << prefix << "_map_update_config = {" << R(u.forgetting) << ", "
+      << R(u.bound) << ", " << R(u.covariance_initial) << ", " << R(u.covariance_max) << ", " << R(u.common_drift)
+      << "};\n"
       << "\n/* Steadiness gate of the points the update takes (runtime/steady_flow.h): opening and flow\n"
       << " * estimate (cylinder velocity x piston area) within tolerance of their running means for\n"
       << " * window [s]; update only when vm_steady_flow_step says so and the point is in the zone. */\n"
-      << "static const vm_steady_flow_gate " << prefix << "_steady_flow_gate = {" << R(p.steady_flow->window_s)
-      << ", " << R(p.steady_flow->tolerance) << "}; /* window [s], tolerance */\n";
+      << "static const vm_steady_flow_gate " << prefix << "_steady_flow_gate = {" << R(p.steady_flow->window_s) << ", "
+      << R(p.steady_flow->tolerance) << "}; /* window [s], tolerance */\n";
   }
   h << "\n#endif /* " << macro << "_PARAMS_H */\n";
   return h.str();

@@ -109,9 +109,11 @@ Expected<ExportResult> ExportController(const ExportOptions& options) {
   if (!options.meter_out_model_path.empty()) provenance_options["meter_out"] = options.meter_out_model_path;
   if (!options.meter_out_zone_path.empty()) provenance_options["meter_out_zone"] = options.meter_out_zone_path;
   if (const std::optional<MapAdaptationOptions>& a = options.adaptation) {
-    provenance_options["adapt"] = {{"bound", a->bound}, {"forgetting", a->forgetting},
+    provenance_options["adapt"] = {{"bound", a->bound},
+                                   {"forgetting", a->forgetting},
                                    {"covariance_initial", a->covariance_initial},
-                                   {"covariance_max", a->covariance_max}, {"common_drift", a->common_drift},
+                                   {"covariance_max", a->covariance_max},
+                                   {"common_drift", a->common_drift},
                                    {"steady_window_s", a->steady_window_s},
                                    {"steady_tolerance", a->steady_tolerance}};
   }
@@ -124,7 +126,8 @@ Expected<ExportResult> ExportController(const ExportOptions& options) {
   result.meter_out_deadzone_m = d->meter_out_deadzone_m;
   result.meter_out_deadzone_stderr_m = d->meter_out_deadzone_stderr_m;
   result.header = CHeaderText(result.parameters, options.prefix, result.provenance);
-  result.golden = GoldenVectorsText(d->model, d->meter_out, result.parameters, d->zone, d->controller, result.provenance);
+  result.golden =
+      GoldenVectorsText(d->model, d->meter_out, result.parameters, d->zone, d->controller, result.provenance);
   return result;
 }
 

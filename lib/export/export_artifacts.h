@@ -20,7 +20,7 @@ struct ExportOptions {
   // valvemap/main-stage/1 (optional): its identified spool travel (spool_limit_m) caps the
   // controller's command limit below the map's monotone opening range.
   std::string main_stage_path;
-  std::string prefix = "valve"; // symbol prefix, a C identifier
+  std::string prefix = "valve";  // symbol prefix, a C identifier
   // The meter-out edge's own map (valvemap fit --edge AT; optional): without it the meter-out
   // edge reuses the meter-in map (thesis Sec. 5.3), and reused_meter_in_map says so.
   std::string meter_out_model_path;
@@ -41,13 +41,13 @@ struct ExportOptions {
 // The documents an export (or the closed loop, lib/proof) reads, and the runtime structs made
 // from them: the header's contents.
 struct ExportDocuments {
-  ModifiedOrifice model;                        // meter-in map
-  ModifiedOrifice meter_out;                    // the meter-out map: its own, or `model`
+  ModifiedOrifice model;      // meter-in map
+  ModifiedOrifice meter_out;  // the meter-out map: its own, or `model`
   std::optional<ExportZone> zone;
   std::optional<ControllerParameters> controller;
   RuntimeParameters parameters;
-  std::vector<std::string> inputs;              // the files read, in order
-  bool reused_meter_in_map = true;              // meter-out without a map of its own
+  std::vector<std::string> inputs;  // the files read, in order
+  bool reused_meter_in_map = true;  // meter-out without a map of its own
   // The meter-out model's deadzone (its document's deadzone.opening_m / stderr_m), when it has one.
   std::optional<double> meter_out_deadzone_m, meter_out_deadzone_stderr_m;
 };
@@ -60,7 +60,7 @@ struct ExportResult {
   RuntimeParameters parameters;
   std::string header;
   std::string golden;
-  nlohmann::json provenance;  // tool, version, inputs with SHA-256, options, date
+  nlohmann::json provenance;        // tool, version, inputs with SHA-256, options, date
   bool reused_meter_in_map = true;  // meter-out without a map of its own
   // The meter-out model's deadzone (its document's deadzone.opening_m / stderr_m, when
   // estimated): inside its map, reported, not added as a bias.

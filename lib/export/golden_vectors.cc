@@ -13,8 +13,8 @@
 namespace valvemap {
 namespace {
 
-constexpr int kMapGrid = 12;         // 12 x 12 operating points for flow and inverse
-constexpr int kZoneGrid = 16;        // 16 x 16 points over the zone's bounding box (+10 %)
+constexpr int kMapGrid = 12;              // 12 x 12 operating points for flow and inverse
+constexpr int kZoneGrid = 16;             // 16 x 16 points over the zone's bounding box (+10 %)
 constexpr double kZoneEdgeMargin = 1e-4;  // points this close to an edge (box-normalised) are skipped
 constexpr int kSpoolPeriods = 400;
 
@@ -70,7 +70,8 @@ void ZoneVectors(std::ostringstream& out, const ExportZone& zone) {
   for (const auto& ring : zone.polygons) {
     for (const auto& v : ring) extend(v[0], v[1]);
   }
-  if (zone.rectangle) extend((*zone.rectangle)[0], (*zone.rectangle)[1]), extend((*zone.rectangle)[2], (*zone.rectangle)[3]);
+  if (zone.rectangle)
+    extend((*zone.rectangle)[0], (*zone.rectangle)[1]), extend((*zone.rectangle)[2], (*zone.rectangle)[3]);
   const double dp_span = dp_max - dp_min, q_span = q_max - q_min;
   for (int i = 0; i < kZoneGrid; ++i) {
     for (int j = 0; j < kZoneGrid; ++j) {
@@ -119,15 +120,15 @@ void SpoolVectors(std::ostringstream& out, const ControllerParameters& c, double
     if (!((u >= c.voltage_max_V && error > 0) || (u <= c.voltage_min_V && error < 0))) {
       integral = std::clamp(integral + c.integral_V_per_m_s * c.period_s * error, c.voltage_min_V, c.voltage_max_V);
     }
-    out << "spool " << G(command[i]) << " " << G(measured) << " "
-        << G(std::clamp(u, c.voltage_min_V, c.voltage_max_V)) << " " << G(x_ref) << " " << G(scale) << " "
-        << G(std::abs(x_ref) + std::abs(limited[i])) << "\n";
+    out << "spool " << G(command[i]) << " " << G(measured) << " " << G(std::clamp(u, c.voltage_min_V, c.voltage_max_V))
+        << " " << G(x_ref) << " " << G(scale) << " " << G(std::abs(x_ref) + std::abs(limited[i])) << "\n";
   }
 }
 
 // Flow and inverse records (`tag` "" or "meter_out_") on a 12 x 12 grid over the map's data
 // domain, openings inside the runtime map's inverse range.
-void MapVectors(std::ostringstream& out, const std::string& tag, const ModifiedOrifice& model, const vm_valve_map& map) {
+void MapVectors(std::ostringstream& out, const std::string& tag, const ModifiedOrifice& model,
+                const vm_valve_map& map) {
   const OrificeDomain& d = model.domain;
   const double x_hi = map.spool_max_m;
   const double x_lo = std::min(d.x_min_m, x_hi);
@@ -145,15 +146,14 @@ void MapVectors(std::ostringstream& out, const std::string& tag, const ModifiedO
 }  // namespace
 
 std::string GoldenVectorsText(const ModifiedOrifice& model, const ModifiedOrifice& meter_out,
-                              const RuntimeParameters& parameters,
-                              const std::optional<ExportZone>& zone,
-                              const std::optional<ControllerParameters>& controller,
-                              const nlohmann::json& provenance) {
+                              const RuntimeParameters& parameters, const std::optional<ExportZone>& zone,
+                              const std::optional<ControllerParameters>& controller, const nlohmann::json& provenance) {
   std::ostringstream out;
   out << "# valvemap golden vectors: " << provenance.value("tool", std::string()) << " "
       << provenance.value("version", std::string()) << ", " << provenance.value("date", std::string()) << "\n";
   for (const auto& input : provenance.value("inputs", nlohmann::json::array())) {
-    out << "# input " << input.value("file", std::string()) << " sha256 " << input.value("sha256", std::string()) << "\n";
+    out << "# input " << input.value("file", std::string()) << " sha256 " << input.value("sha256", std::string())
+        << "\n";
   }
   out << "# format: lib/export/golden_vectors.h\n";
   MapVectors(out, "", model, parameters.map);

@@ -28,9 +28,7 @@ namespace valvemap {
 // `model` is the meter-in map (the header's map and metering.meter_in), `meter_out` the map
 // exported as metering.meter_out (the same model when the meter-out edge reuses it).
 std::string GoldenVectorsText(const ModifiedOrifice& model, const ModifiedOrifice& meter_out,
-                              const RuntimeParameters& parameters,
-                              const std::optional<ExportZone>& zone,
-                              const std::optional<ControllerParameters>& controller,
-                              const nlohmann::json& provenance);
+                              const RuntimeParameters& parameters, const std::optional<ExportZone>& zone,
+                              const std::optional<ControllerParameters>& controller, const nlohmann::json& provenance);
 
 }  // namespace valvemap

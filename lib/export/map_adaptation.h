@@ -23,13 +23,13 @@
 namespace valvemap {
 
 struct MapAdaptationOptions {
-  double bound = 0.2;               // largest relative excursion of C1, C2, C4, C5, (0, 1)
-  double forgetting = 1.0;            // lambda, (0, 1]
-  double covariance_initial = 1e-4;   // P0 = this x I, > 0
-  double covariance_max = 1.0;        // bound on trace(P), >= 4 covariance_initial
-  double common_drift = 1e-4;         // P += this 1 1' per update (common flow-gain random walk), >= 0
-  double steady_window_s = 0.05;    // the steadiness gate's window [s], > 0
-  double steady_tolerance = 0.05;   // ... and tolerance (fraction of the running means), (0, 1)
+  double bound = 0.2;                // largest relative excursion of C1, C2, C4, C5, (0, 1)
+  double forgetting = 1.0;           // lambda, (0, 1]
+  double covariance_initial = 1e-4;  // P0 = this x I, > 0
+  double covariance_max = 1.0;       // bound on trace(P), >= 4 covariance_initial
+  double common_drift = 1e-4;        // P += this 1 1' per update (common flow-gain random walk), >= 0
+  double steady_window_s = 0.05;     // the steadiness gate's window [s], > 0
+  double steady_tolerance = 0.05;    // ... and tolerance (fraction of the running means), (0, 1)
 
   // kUsage naming the flag of the first value out of its range.
   Expected<void> Validate() const;

@@ -46,7 +46,8 @@ Expected<ExportZone> ReadExportZone(const std::string& path) {
 
 Expected<ExportZone> ExportZoneFromDocument(const nlohmann::ordered_json& d, const std::string& path) {
   if (!d.contains("axes") || d["axes"] != nlohmann::ordered_json::array({"dp_Pa", "q_m3_per_s"})) {
-    return BadInput(path + ": axes: expected [\"dp_Pa\", \"q_m3_per_s\"] (the runtime checks (dP, Q); "
+    return BadInput(path +
+                    ": axes: expected [\"dp_Pa\", \"q_m3_per_s\"] (the runtime checks (dP, Q); "
                     "make the zone with --axes dp,q)");
   }
   if (!d.contains("empty") || !d["empty"].is_boolean()) return BadInput(path + ": empty: expected true or false");
@@ -76,8 +77,8 @@ Expected<ExportZone> ExportZoneFromDocument(const nlohmann::ordered_json& d, con
     zone.polygons.push_back(std::move(ring));
   }
   if (zone.polygons.size() > VM_ZONE_MAX_RINGS || vertices > VM_ZONE_MAX_VERTICES) {
-    return BadInput(path + ": polygons: expected at most " + std::to_string(VM_ZONE_MAX_RINGS) +
-                    " polygons and " + std::to_string(VM_ZONE_MAX_VERTICES) + " vertices (runtime limits), found " +
+    return BadInput(path + ": polygons: expected at most " + std::to_string(VM_ZONE_MAX_RINGS) + " polygons and " +
+                    std::to_string(VM_ZONE_MAX_VERTICES) + " vertices (runtime limits), found " +
                     std::to_string(zone.polygons.size()) + " and " + std::to_string(vertices));
   }
   if (d.contains("rectangle") && !d["rectangle"].is_null()) {
@@ -150,8 +151,8 @@ Expected<vm_valve_map> RuntimeMap(const ModifiedOrifice& model, const std::strin
   if (!(limit > lower)) return BadInput(what + ": the flow does not rise with the opening anywhere in the domain");
   map.spool_min_m = Real(lower);
   map.spool_max_m = Real(limit);
-  map.domain = {Real(d.x_min_m), Real(d.x_max_m), Real(d.dp_min_Pa), Real(d.dp_max_Pa),
-                Real(d.q_min_m3_per_s), Real(d.q_max_m3_per_s)};
+  map.domain = {Real(d.x_min_m),   Real(d.x_max_m),        Real(d.dp_min_Pa),
+                Real(d.dp_max_Pa), Real(d.q_min_m3_per_s), Real(d.q_max_m3_per_s)};
   return map;
 }
 
@@ -191,8 +192,7 @@ void SetMeterOutZone(const ExportZone& zone, RuntimeParameters* parameters) {
   parameters->zone_meter_out = RuntimeZone(zone);
 }
 
-Expected<RuntimeParameters> MakeRuntimeParameters(const ModifiedOrifice& model,
-                                                  const std::optional<ExportZone>& zone,
+Expected<RuntimeParameters> MakeRuntimeParameters(const ModifiedOrifice& model, const std::optional<ExportZone>& zone,
                                                   const std::optional<ControllerParameters>& controller,
                                                   double meter_out_bias_m) {
   const OrificeDomain& d = model.domain;

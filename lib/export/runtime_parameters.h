@@ -43,7 +43,7 @@ struct RuntimeParameters {
   // The machine's arm (geometry eqs 4.2, 4.11, 4.21, range of motion, blank-side piston area),
   // from a valvemap/arm/1 document (ArmFromDocument); absent: the header carries no arm.
   std::optional<vm_arm> arm;
-  double preview_s = 0.0;  // the feedforward's preview: the reference model's lag (0 without a controller)
+  double preview_s = 0.0;        // the feedforward's preview: the reference model's lag (0 without a controller)
   double reversal_lead_s = 0.0;  // the feedforward's reversal lead (reversal_lead.h; 0 without the
                                  // controller's slew rate)
   // The online map update (valvemap export --adapt, export/map_adaptation.h): its RLS settings
@@ -65,10 +65,9 @@ std::array<double, 2> MonotoneSpoolRange(const ModifiedOrifice& model);
 // meter-out edge its own) with the meter-out deadzone bias;
 // the first-order solver's gain is deadbeat at the largest K of the domain (stable everywhere:
 // K_s dT K <= 1); the controller's reference model, gains and limits as designed, commands
-// limited to the map's opening range, the preview its lag (reference_model_lag.h). kBadInput when the model's domain is unusable (x_max <= 0,
-// dp_max <= 0) or the bias is negative.
-Expected<RuntimeParameters> MakeRuntimeParameters(const ModifiedOrifice& model,
-                                                  const std::optional<ExportZone>& zone,
+// limited to the map's opening range, the preview its lag (reference_model_lag.h). kBadInput when the model's domain is
+// unusable (x_max <= 0, dp_max <= 0) or the bias is negative.
+Expected<RuntimeParameters> MakeRuntimeParameters(const ModifiedOrifice& model, const std::optional<ExportZone>& zone,
                                                   const std::optional<ControllerParameters>& controller,
                                                   double meter_out_bias_m);
 

@@ -31,8 +31,8 @@ CrossingFrequency Interpolate(const std::vector<Level>& levels, double target, d
     const double dx = b.log_f - a.log_f;
     const double log_f = a.log_f + t * dx;
     const double per_level = dx / (b.value - a.value);  // d log_f / d target
-    const double sigma_log_f = std::abs(per_level) * std::sqrt(std::pow((1.0 - t) * a.sigma, 2) + std::pow(t * b.sigma, 2) +
-                                                               std::pow(target_sigma, 2));
+    const double sigma_log_f = std::abs(per_level) * std::sqrt(std::pow((1.0 - t) * a.sigma, 2) +
+                                                               std::pow(t * b.sigma, 2) + std::pow(target_sigma, 2));
     const double f = std::pow(10.0, log_f);
     return {true, f, f * std::numbers::ln10 * sigma_log_f};
   }
@@ -45,8 +45,10 @@ double Bisect(const std::function<double(double)>& fn, double lo, double hi) {
   for (int i = 0; i < kBisections; ++i) {
     const double mid = std::sqrt(lo * hi);
     const double f_mid = fn(mid);
-    if ((f_mid > 0.0) == (f_lo > 0.0)) lo = mid, f_lo = f_mid;
-    else hi = mid;
+    if ((f_mid > 0.0) == (f_lo > 0.0))
+      lo = mid, f_lo = f_mid;
+    else
+      hi = mid;
   }
   return std::sqrt(lo * hi);
 }
@@ -104,15 +106,21 @@ CrossingFigures ModelCrossings(const TransferFunction& g, double delay_s, double
     const double next_phase = phase + std::remainder(std::arg(h_next) - previous_arg, 2.0 * std::numbers::pi);
     if (!figures.bandwidth_3db.found && std::abs(ModelResponse(g, delay_s, f)) >= magnitude_target &&
         std::abs(h_next) < magnitude_target) {
-      figures.bandwidth_3db = {true, Bisect([&](double x) { return std::abs(ModelResponse(g, delay_s, x)) - magnitude_target; }, f, next), 0.0};
+      figures.bandwidth_3db = {
+          true, Bisect([&](double x) { return std::abs(ModelResponse(g, delay_s, x)) - magnitude_target; }, f, next),
+          0.0};
     }
     if (!figures.phase_90.found && phase >= phase_target && next_phase < phase_target) {
       const double start_arg = previous_arg, start_phase = phase;
       figures.phase_90 = {true,
-                          Bisect([&](double x) {
-                            return start_phase + std::remainder(std::arg(ModelResponse(g, delay_s, x)) - start_arg,
-                                                                2.0 * std::numbers::pi) - phase_target;
-                          }, f, next),
+                          Bisect(
+                              [&](double x) {
+                                return start_phase +
+                                       std::remainder(std::arg(ModelResponse(g, delay_s, x)) - start_arg,
+                                                      2.0 * std::numbers::pi) -
+                                       phase_target;
+                              },
+                              f, next),
                           0.0};
     }
     phase = next_phase;

@@ -103,7 +103,7 @@ Expected<FrequencyFit> FitFrequencyResponse(const FrequencyResponseEstimate& est
   // The time scale of the starts: the estimate's phase or bandwidth crossing, else the band's
   // geometric middle.
   const CrossingFigures crossings = EstimateCrossings(estimate);
-  const double f_scale = crossings.phase_90.found       ? crossings.phase_90.f_hz
+  const double f_scale = crossings.phase_90.found        ? crossings.phase_90.f_hz
                          : crossings.bandwidth_3db.found ? crossings.bandwidth_3db.f_hz
                                                          : std::sqrt(targets.front().f_hz * targets.back().f_hz);
   const double t_scale = 1.0 / (2.0 * std::numbers::pi * f_scale);
@@ -141,7 +141,8 @@ Expected<FrequencyFit> FitFrequencyResponse(const FrequencyResponseEstimate& est
       best.model = {spec, FullParameters(values.data(), count)};
     }
   }
-  if (!std::isfinite(best.cost)) return BadInput("the frequency-domain fit of " + spec.ToString() + " found no usable solution");
+  if (!std::isfinite(best.cost))
+    return BadInput("the frequency-domain fit of " + spec.ToString() + " found no usable solution");
   double error = 0.0, spread = 0.0;
   for (const Target& t : targets) {
     error += std::norm(Response(spec, best.model.parameters, t.f_hz) - t.h);

@@ -22,9 +22,9 @@ namespace valvemap {
 inline constexpr double kMinRandomError = 1e-3;
 
 struct FrequencyFit {
-  ProcessModel model;   // offset 0
+  ProcessModel model;  // offset 0
   double fit_pct = 0.0;
-  double cost = 0.0;    // half the weighted sum of squares at the solution
+  double cost = 0.0;  // half the weighted sum of squares at the solution
   // Ceres' outcome for the winning start (signal/ceres_summary.h); costs as `cost`.
   Summary summary;
 };

@@ -51,7 +51,8 @@ std::vector<double> ModelPhase_deg(const TransferFunction& g, double delay_s, co
 }
 
 Expected<double> Number(const nlohmann::ordered_json& document, const std::string& field, const std::string& path) {
-  if (!document.contains(field) || !document[field].is_number()) return BadInput(path + ": missing number \"" + field + "\"");
+  if (!document.contains(field) || !document[field].is_number())
+    return BadInput(path + ": missing number \"" + field + "\"");
   return document[field].get<double>();
 }
 
@@ -65,7 +66,8 @@ Expected<void> FrfOptions::Validate() const {
   return welch.Validate();
 }
 
-Expected<FrfAnalysis> AnalyseFrequencyResponse(const std::vector<IoRecord>& records, double ts_s, const FrfOptions& options,
+Expected<FrfAnalysis> AnalyseFrequencyResponse(const std::vector<IoRecord>& records, double ts_s,
+                                               const FrfOptions& options,
                                                const std::optional<TimeDomainModel>& time_domain) {
   Expected<ProcessModelSpec> spec = ProcessModelSpecFromString(options.model);
   if (!spec) return std::unexpected(spec.error());
@@ -123,10 +125,12 @@ Expected<TimeDomainModel> ReadTimeDomainModelFields(const std::string& path) {
   TimeDomainModel model{path, (*document)["schema"].get<std::string>(), {}, 0.0};
   if (kind == "process-model") {
     if (!document->contains("numerator") || !document->contains("denominator")) {
-      return BadInput(path + ": no \"numerator\" and \"denominator\" (an ARX model is discrete: refit a process model, "
-                             "e.g. --model p2d)");
+      return BadInput(path +
+                      ": no \"numerator\" and \"denominator\" (an ARX model is discrete: refit a process model, "
+                      "e.g. --model p2d)");
     }
-    model.g = {(*document)["numerator"].get<std::vector<double>>(), (*document)["denominator"].get<std::vector<double>>()};
+    model.g = {(*document)["numerator"].get<std::vector<double>>(),
+               (*document)["denominator"].get<std::vector<double>>()};
     Expected<double> delay = Number(*document, "delay_s", path);
     if (!delay) return std::unexpected(delay.error());
     model.delay_s = *delay;
@@ -218,8 +222,9 @@ nlohmann::ordered_json FrfBody(const FrfAnalysis& a, const FrfOptions& options, 
                    {"converged", a.fit->summary.IsSolutionUsable()},
                    {"bandwidth_3db_hz", OrNull(a.fit_crossings.bandwidth_3db, false)},
                    {"phase_90_hz", OrNull(a.fit_crossings.phase_90, false)},
-                   {"method", "weighted complex least squares on the reliable points, weight 1 / (eps |H|); "
-                              "fit % = 100 (1 - ||H - G|| / ||H - mean H||)"}};
+                   {"method",
+                    "weighted complex least squares on the reliable points, weight 1 / (eps |H|); "
+                    "fit % = 100 (1 - ||H - G|| / ||H - mean H||)"}};
     body["fit_pct"] = a.fit->fit_pct;
   }
   if (a.time_domain) {
@@ -228,13 +233,13 @@ nlohmann::ordered_json FrfBody(const FrfAnalysis& a, const FrfOptions& options, 
                                  {"bandwidth_3db_hz", OrNull(a.time_domain_crossings->bandwidth_3db, false)},
                                  {"phase_90_hz", OrNull(a.time_domain_crossings->phase_90, false)}};
   }
-  body["rate_limit"] = {{"peak_rate_per_s", a.rate_limit.peak_rate},
-                        {"fraction_at_peak", a.rate_limit.fraction_at_peak},
-                        {"rate_limited", a.rate_limit.rate_limited},
-                        {"note", a.rate_limit.rate_limited
-                                     ? "the output sat at its peak rate for much of the record (rate saturation): "
-                                       "the figures are large-signal, not the linear response"
-                                     : "no rate saturation seen"}};
+  body["rate_limit"] = {
+      {"peak_rate_per_s", a.rate_limit.peak_rate},
+      {"fraction_at_peak", a.rate_limit.fraction_at_peak},
+      {"rate_limited", a.rate_limit.rate_limited},
+      {"note", a.rate_limit.rate_limited ? "the output sat at its peak rate for much of the record (rate saturation): "
+                                           "the figures are large-signal, not the linear response"
+                                         : "no rate saturation seen"}};
   return body;
 }
 
@@ -248,27 +253,40 @@ Expected<void> WriteBodeFigure(const FrfAnalysis& a, const FrfLabels& labels, co
     const double db_sigma = kBandSigmas * 20.0 / std::numbers::ln10 * p.random_error;
     const double deg_sigma = kBandSigmas * p.random_error * kRadian_deg;
     f.push_back(p.f_hz);
-    mag.push_back(p.reliable ? db : nan), mag_hi.push_back(p.reliable ? db + db_sigma : nan), mag_lo.push_back(p.reliable ? db - db_sigma : nan);
-    ph.push_back(p.reliable ? deg : nan), ph_hi.push_back(p.reliable ? deg + deg_sigma : nan), ph_lo.push_back(p.reliable ? deg - deg_sigma : nan);
+    mag.push_back(p.reliable ? db : nan), mag_hi.push_back(p.reliable ? db + db_sigma : nan),
+        mag_lo.push_back(p.reliable ? db - db_sigma : nan);
+    ph.push_back(p.reliable ? deg : nan), ph_hi.push_back(p.reliable ? deg + deg_sigma : nan),
+        ph_lo.push_back(p.reliable ? deg - deg_sigma : nan);
     if (!p.reliable) f_bad.push_back(p.f_hz), mag_bad.push_back(db), ph_bad.push_back(deg);
   }
   const plot::Axis frequency{"frequency f", "Hz", 1.0, plot::AxisScale::kLog};
   const std::string ratio_unit = labels.output_unit + "/" + labels.input_unit;
-  plot::Chart amplitude{.title = "Bode: " + labels.input + " -> " + labels.output + " (amplitude, 20 log10 " + ratio_unit + ")",
-                        .x_axis = frequency,
-                        .y_axis = {"amplitude", "dB"},
-                        .width = 900,
-                        .height = 420};
+  plot::Chart amplitude{
+      .title = "Bode: " + labels.input + " -> " + labels.output + " (amplitude, 20 log10 " + ratio_unit + ")",
+      .x_axis = frequency,
+      .y_axis = {"amplitude", "dB"},
+      .width = 900,
+      .height = 420};
   plot::Chart phase{.title = "phase", .x_axis = frequency, .y_axis = {"phase", "deg"}, .width = 900, .height = 420};
   amplitude.series.push_back({.label = "H1 +- 2 sigma", .x = f, .y = mag_hi, .color = plot::kSkyBlue, .line_width = 1});
   amplitude.series.push_back({.x = f, .y = mag_lo, .color = plot::kSkyBlue, .line_width = 1});
-  amplitude.series.push_back({.label = "H1 estimate (reliable)", .x = f, .y = mag, .color = plot::kBlue, .style = plot::SeriesStyle::kLineAndMarkers});
+  amplitude.series.push_back({.label = "H1 estimate (reliable)",
+                              .x = f,
+                              .y = mag,
+                              .color = plot::kBlue,
+                              .style = plot::SeriesStyle::kLineAndMarkers});
   phase.series.push_back({.label = "H1 +- 2 sigma", .x = f, .y = ph_hi, .color = plot::kSkyBlue, .line_width = 1});
   phase.series.push_back({.x = f, .y = ph_lo, .color = plot::kSkyBlue, .line_width = 1});
-  phase.series.push_back({.label = "H1 estimate (reliable)", .x = f, .y = ph, .color = plot::kBlue, .style = plot::SeriesStyle::kLineAndMarkers});
+  phase.series.push_back({.label = "H1 estimate (reliable)",
+                          .x = f,
+                          .y = ph,
+                          .color = plot::kBlue,
+                          .style = plot::SeriesStyle::kLineAndMarkers});
   if (!f_bad.empty()) {
-    amplitude.series.push_back({.label = "unreliable", .x = f_bad, .y = mag_bad, .color = plot::kGrey, .style = plot::SeriesStyle::kMarkers});
-    phase.series.push_back({.label = "unreliable", .x = f_bad, .y = ph_bad, .color = plot::kGrey, .style = plot::SeriesStyle::kMarkers});
+    amplitude.series.push_back(
+        {.label = "unreliable", .x = f_bad, .y = mag_bad, .color = plot::kGrey, .style = plot::SeriesStyle::kMarkers});
+    phase.series.push_back(
+        {.label = "unreliable", .x = f_bad, .y = ph_bad, .color = plot::kGrey, .style = plot::SeriesStyle::kMarkers});
   }
   const std::vector<double> curve_f = CurveFrequencies(e);
   const auto add_model = [&](const TransferFunction& g, double delay_s, const std::string& label, plot::Color color) {
@@ -282,10 +300,13 @@ Expected<void> WriteBodeFigure(const FrfAnalysis& a, const FrfLabels& labels, co
     phase.series.push_back({.label = label, .x = curve_f, .y = deg, .color = color});
   };
   const double reference_db = [&] {
-    for (const FrequencyPoint& p : e.points) if (p.reliable) return 20.0 * std::log10(p.magnitude);
+    for (const FrequencyPoint& p : e.points)
+      if (p.reliable) return 20.0 * std::log10(p.magnitude);
     return nan;
   }();
-  if (a.fit) add_model(a.fit->model.ToTransferFunction(), a.fit->model.delay_s(), "fit " + a.fit->model.spec.ToString(), plot::kVermillion);
+  if (a.fit)
+    add_model(a.fit->model.ToTransferFunction(), a.fit->model.delay_s(), "fit " + a.fit->model.spec.ToString(),
+              plot::kVermillion);
   if (a.time_domain) {
     // A time-domain model of unit DC gain is drawn at the estimate's low-frequency level.
     TransferFunction g = a.time_domain->g;
@@ -297,16 +318,25 @@ Expected<void> WriteBodeFigure(const FrfAnalysis& a, const FrfLabels& labels, co
   // vertical line.
   const std::vector<double> ends{curve_f.front(), curve_f.back()};
   if (std::isfinite(reference_db)) {
-    amplitude.series.push_back({.label = "-3 dB", .x = ends, .y = {reference_db - kBandwidthDrop_dB, reference_db - kBandwidthDrop_dB},
-                                .color = plot::kOrange, .line_width = 1});
+    amplitude.series.push_back({.label = "-3 dB",
+                                .x = ends,
+                                .y = {reference_db - kBandwidthDrop_dB, reference_db - kBandwidthDrop_dB},
+                                .color = plot::kOrange,
+                                .line_width = 1});
   }
-  phase.series.push_back({.label = "-90 deg", .x = ends, .y = {phase_reference_deg - kPhaseLag_deg, phase_reference_deg - kPhaseLag_deg},
-                          .color = plot::kPurple, .line_width = 1});
-  const auto vertical = [](plot::Chart& chart, const CrossingFrequency& c, plot::Color color, const std::vector<double>& y) {
+  phase.series.push_back({.label = "-90 deg",
+                          .x = ends,
+                          .y = {phase_reference_deg - kPhaseLag_deg, phase_reference_deg - kPhaseLag_deg},
+                          .color = plot::kPurple,
+                          .line_width = 1});
+  const auto vertical = [](plot::Chart& chart, const CrossingFrequency& c, plot::Color color,
+                           const std::vector<double>& y) {
     if (!c.found) return;
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-    for (const double v : y) if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
-    if (std::isfinite(lo)) chart.series.push_back({.x = {c.f_hz, c.f_hz}, .y = {lo, hi}, .color = color, .line_width = 1});
+    for (const double v : y)
+      if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
+    if (std::isfinite(lo))
+      chart.series.push_back({.x = {c.f_hz, c.f_hz}, .y = {lo, hi}, .color = color, .line_width = 1});
   };
   vertical(amplitude, a.crossings.bandwidth_3db, plot::kOrange, mag);
   vertical(phase, a.crossings.phase_90, plot::kPurple, ph);

@@ -12,7 +12,8 @@
 //   reliable_points, points[] {f_hz, magnitude_db (20 log10 of output unit per input unit),
 //          phase_deg, coherence, reliable, magnitude_error (eps, 1 sigma, fraction of |H|),
 //          phase_se_deg}
-//   fit (null, with fit_note, when too few points are reliable for the model) {model "p2d", parameters {gain, tp1_s, ..., delay_s}, numerator, denominator
+//   fit (null, with fit_note, when too few points are reliable for the model) {model "p2d", parameters {gain, tp1_s,
+//   ..., delay_s}, numerator, denominator
 //          (descending powers of s), delay_s, poles_rad_s, dominant_pole_rad_s, fit_pct,
 //          converged, bandwidth_3db_hz, phase_90_hz, method}
 //   fit_pct (the same as fit.fit_pct; null without a fit)
@@ -62,7 +63,8 @@ struct FrfAnalysis {
 };
 
 // kUsage for a bad model name or options, kBadInput from the estimate.
-Expected<FrfAnalysis> AnalyseFrequencyResponse(const std::vector<IoRecord>& records, double ts_s, const FrfOptions& options,
+Expected<FrfAnalysis> AnalyseFrequencyResponse(const std::vector<IoRecord>& records, double ts_s,
+                                               const FrfOptions& options,
                                                const std::optional<TimeDomainModel>& time_domain = std::nullopt);
 
 // The dynamics of a valvemap/process-model/1 (numerator, denominator, delay_s),

@@ -59,7 +59,8 @@ nlohmann::ordered_json DerivedFiguresJson(const std::vector<DerivedFigure>& figu
     json[figure.name] = {
         {"value", figure.value},
         {"standard_error", figure.standard_error ? nlohmann::json(*figure.standard_error) : nlohmann::json()},
-        {"ci95", figure.half_width_95 ? nlohmann::json::array({figure.value - *figure.half_width_95, figure.value + *figure.half_width_95})
+        {"ci95", figure.half_width_95 ? nlohmann::json::array({figure.value - *figure.half_width_95,
+                                                               figure.value + *figure.half_width_95})
                                       : nlohmann::json()}};
   }
   return json;

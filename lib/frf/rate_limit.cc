@@ -19,7 +19,8 @@ RateLimitCheck CheckRateLimit(const std::vector<std::span<const double>>& output
   const auto quantile = static_cast<std::size_t>(kPeakQuantile * static_cast<double>(sorted.size() - 1));
   std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(quantile), sorted.end());
   check.peak_rate = sorted[quantile];
-  const auto near = std::count_if(rates.begin(), rates.end(), [&](double r) { return r >= kNearPeak * check.peak_rate; });
+  const auto near =
+      std::count_if(rates.begin(), rates.end(), [&](double r) { return r >= kNearPeak * check.peak_rate; });
   check.fraction_at_peak = static_cast<double>(near) / static_cast<double>(rates.size());
   check.rate_limited = check.peak_rate > 0.0 && check.fraction_at_peak >= kRateLimitedFraction;
   return check;

@@ -11,7 +11,7 @@
 namespace valvemap {
 namespace {
 
-constexpr int kMinSegments = 8;          // the automatic segment length keeps at least this many
+constexpr int kMinSegments = 8;  // the automatic segment length keeps at least this many
 constexpr std::size_t kMinSegmentSamples = 16;
 
 // Segments of L samples every `hop` in n samples.
@@ -23,7 +23,8 @@ std::size_t AutomaticSegmentLength(std::size_t shortest, double overlap) {
   std::size_t length = kMinSegmentSamples;
   while (true) {
     const std::size_t next = 2 * length;
-    const auto hop = std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(static_cast<double>(next) * (1.0 - overlap))));
+    const auto hop =
+        std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(static_cast<double>(next) * (1.0 - overlap))));
     if (SegmentCount(shortest, next, hop) < kMinSegments) return length;
     length = next;
   }
@@ -106,7 +107,8 @@ double FrequencyPoint::real() const { return magnitude * std::cos(phase_rad); }
 double FrequencyPoint::imag() const { return magnitude * std::sin(phase_rad); }
 
 std::size_t FrequencyResponseEstimate::reliable_points() const {
-  return static_cast<std::size_t>(std::count_if(points.begin(), points.end(), [](const FrequencyPoint& p) { return p.reliable; }));
+  return static_cast<std::size_t>(
+      std::count_if(points.begin(), points.end(), [](const FrequencyPoint& p) { return p.reliable; }));
 }
 
 Expected<void> WelchOptions::Validate() const {
@@ -133,7 +135,8 @@ Expected<FrequencyResponseEstimate> EstimateFrequencyResponse(const std::vector<
   }
   const std::size_t length =
       options.segment_samples != 0 ? options.segment_samples : AutomaticSegmentLength(shortest, options.overlap);
-  const auto hop = std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(static_cast<double>(length) * (1.0 - options.overlap))));
+  const auto hop = std::max<std::size_t>(
+      1, static_cast<std::size_t>(std::llround(static_cast<double>(length) * (1.0 - options.overlap))));
   for (const IoRecord& record : records) {
     if (record.u.size() < length) {
       return BadInput(record.name + ": " + std::to_string(record.u.size()) + " samples, shorter than one segment of " +
@@ -156,12 +159,14 @@ Expected<FrequencyResponseEstimate> EstimateFrequencyResponse(const std::vector<
   const double half_band = std::sqrt(ratio);
   const std::size_t last_bin = sums.uu.size() - 1;
   const double nyquist = static_cast<double>(last_bin) * estimate.resolution_hz;
-  const int first_exponent = static_cast<int>(std::ceil(std::log10(estimate.resolution_hz) * options.points_per_decade - 1e-9));
+  const int first_exponent =
+      static_cast<int>(std::ceil(std::log10(estimate.resolution_hz) * options.points_per_decade - 1e-9));
   for (int e = first_exponent;; ++e) {
     const double f = std::pow(10.0, static_cast<double>(e) / options.points_per_decade);
     if (f > nyquist * (1.0 + 1e-12)) break;
     const auto lo = static_cast<std::size_t>(std::max(1.0, std::ceil(f / half_band / estimate.resolution_hz - 1e-9)));
-    const auto hi = std::min(last_bin, static_cast<std::size_t>(std::floor(f * half_band / estimate.resolution_hz + 1e-9)));
+    const auto hi =
+        std::min(last_bin, static_cast<std::size_t>(std::floor(f * half_band / estimate.resolution_hz + 1e-9)));
     if (lo > hi) continue;
     double uu = 0.0, yy = 0.0, f_uu = 0.0;
     std::complex<double> uy = 0.0;
@@ -193,7 +198,8 @@ Expected<FrequencyResponseEstimate> EstimateFrequencyResponse(const std::vector<
   for (const FrequencyPoint& p : estimate.points) peak_power = std::max(peak_power, p.input_power);
   double found_low = nyquist, found_high = 0.0;
   for (const FrequencyPoint& p : estimate.points) {
-    if (p.input_power >= kExcitationFloor * peak_power) found_low = std::min(found_low, p.f_hz), found_high = std::max(found_high, p.f_hz);
+    if (p.input_power >= kExcitationFloor * peak_power)
+      found_low = std::min(found_low, p.f_hz), found_high = std::max(found_high, p.f_hz);
   }
   estimate.band_low_hz = options.band_low_hz > 0.0 ? options.band_low_hz : found_low;
   estimate.band_high_hz = options.band_high_hz > 0.0 ? options.band_high_hz : found_high;
@@ -205,14 +211,17 @@ Expected<FrequencyResponseEstimate> EstimateFrequencyResponse(const std::vector<
 
   // Unwrap the phase outward from the first reliable point (its principal value), so that a
   // noisy, unreliable point below the band cannot shift the whole curve by 360 degrees.
-  const auto anchor = std::find_if(estimate.points.begin(), estimate.points.end(), [](const FrequencyPoint& p) { return p.reliable; });
-  const std::size_t a = anchor == estimate.points.end() ? 0 : static_cast<std::size_t>(anchor - estimate.points.begin());
+  const auto anchor =
+      std::find_if(estimate.points.begin(), estimate.points.end(), [](const FrequencyPoint& p) { return p.reliable; });
+  const std::size_t a =
+      anchor == estimate.points.end() ? 0 : static_cast<std::size_t>(anchor - estimate.points.begin());
   std::vector<double> raw;
   for (const FrequencyPoint& p : estimate.points) raw.push_back(p.phase_rad);
   for (std::size_t i = a + 1; i < raw.size(); ++i) {
     estimate.points[i].phase_rad = estimate.points[i - 1].phase_rad + Wrap(raw[i] - raw[i - 1]);
   }
-  for (std::size_t i = a; i-- > 0;) estimate.points[i].phase_rad = estimate.points[i + 1].phase_rad + Wrap(raw[i] - raw[i + 1]);
+  for (std::size_t i = a; i-- > 0;)
+    estimate.points[i].phase_rad = estimate.points[i + 1].phase_rad + Wrap(raw[i] - raw[i + 1]);
   return estimate;
 }
 

@@ -7,10 +7,10 @@
 // The raw bins are then averaged in bands around a log-spaced grid (each grid frequency f takes
 // the bins in [f / r, f r], r = 10^(1 / (2 points_per_decade))); a grid point whose band holds
 // no bin is dropped. Each point is placed at its band's input-power-weighted mean frequency
-// (sum f G_uu / sum G_uu), where the estimate it holds was excited. The number of averages behind a point is n_d = segments x bins in its band;
-// adjacent Hann bins and half-overlapped segments are partly correlated, so n_d overstates the
-// independent averages and the errors below are somewhat optimistic.
-// Normalised random error of |H| (Bendat & Piersol eq 9.65): eps = sqrt(1 - gamma^2) /
+// (sum f G_uu / sum G_uu), where the estimate it holds was excited. The number of averages behind a point is n_d =
+// segments x bins in its band; adjacent Hann bins and half-overlapped segments are partly correlated, so n_d overstates
+// the independent averages and the errors below are somewhat optimistic. Normalised random error of |H| (Bendat &
+// Piersol eq 9.65): eps = sqrt(1 - gamma^2) /
 // (|gamma| sqrt(2 n_d)); the standard deviation of the phase is eps radians (eq 9.66).
 // Units: the frequency in Hz, H in output unit per input unit (SI).
 #pragma once
@@ -42,15 +42,15 @@ struct WelchOptions {
 inline constexpr double kExcitationFloor = 1e-4;
 
 struct FrequencyPoint {
-  double f_hz = 0.0;             // the band's input-power-weighted mean frequency
-  double magnitude = 0.0;        // |H1|, output unit per input unit
-  double phase_rad = 0.0;        // unwrapped along the grid from the lowest point
-  double coherence = 0.0;        // gamma^2 in [0, 1]
-  double random_error = 0.0;     // eps: normalised random error of |H| (1 sigma)
-  double averages = 0.0;         // n_d
-  double input_power = 0.0;      // G_uu averaged over the band (input unit^2 / Hz)
-  bool excited = false;          // inside the excitation band
-  bool reliable = false;         // excited and coherence >= min_coherence
+  double f_hz = 0.0;          // the band's input-power-weighted mean frequency
+  double magnitude = 0.0;     // |H1|, output unit per input unit
+  double phase_rad = 0.0;     // unwrapped along the grid from the lowest point
+  double coherence = 0.0;     // gamma^2 in [0, 1]
+  double random_error = 0.0;  // eps: normalised random error of |H| (1 sigma)
+  double averages = 0.0;      // n_d
+  double input_power = 0.0;   // G_uu averaged over the band (input unit^2 / Hz)
+  bool excited = false;       // inside the excitation band
+  bool reliable = false;      // excited and coherence >= min_coherence
   double real() const;
   double imag() const;
 };

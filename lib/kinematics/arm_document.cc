@@ -26,8 +26,10 @@ Expected<ArmDocument> ReadArmDocument(const std::string& path) {
 
 Expected<ArmDocument> ArmFromDocument(const nlohmann::ordered_json& document, const std::string& path) {
   ArmDocument arm;
-  const std::pair<const char*, double*> positive[] = {
-      {"l_bc_m", &arm.l_bc_m}, {"l_ac_m", &arm.l_ac_m}, {"lvdt_zero_m", &arm.lvdt_zero_m}, {"piston_area_m2", &arm.piston_area_m2}};
+  const std::pair<const char*, double*> positive[] = {{"l_bc_m", &arm.l_bc_m},
+                                                      {"l_ac_m", &arm.l_ac_m},
+                                                      {"lvdt_zero_m", &arm.lvdt_zero_m},
+                                                      {"piston_area_m2", &arm.piston_area_m2}};
   for (const auto& [key, value] : positive) {
     Expected<double> read = Number(document, path, key, true);
     if (!read) return std::unexpected(read.error());

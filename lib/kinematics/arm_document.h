@@ -32,7 +32,7 @@ struct ArmDocument {
   double angle_offset_rad = 0.0;  // theta - theta* (eq 4.2)
   double theta_min_rad = 0.0;
   double theta_max_rad = 0.0;
-  double piston_area_m2 = 0.0;    // blank side: the flow the controller meters (Sec. 5.2)
+  double piston_area_m2 = 0.0;  // blank side: the flow the controller meters (Sec. 5.2)
   std::optional<double> rod_area_m2;
 };
 

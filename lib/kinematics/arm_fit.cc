@@ -11,8 +11,8 @@
 #include <sstream>
 
 #include "kinematics/arm_kinematics.h"
-#include "signal/ceres_summary.h"
 #include "signal/centred_slope.h"
+#include "signal/ceres_summary.h"
 
 namespace valvemap {
 namespace {
@@ -105,7 +105,8 @@ Expected<void> ArmFitOptions::Validate() const {
   }
   if (slope_half_window < 1) return UsageError("--slope-half-window: expected at least 1 sample");
   if (max_iterations < 1) return UsageError("max_iterations: expected at least 1 iteration");
-  if (range_rad && !((*range_rad)[0] < (*range_rad)[1] && std::isfinite((*range_rad)[0]) && std::isfinite((*range_rad)[1]))) {
+  if (range_rad &&
+      !((*range_rad)[0] < (*range_rad)[1] && std::isfinite((*range_rad)[0]) && std::isfinite((*range_rad)[1]))) {
     return UsageError("--range-deg: expected MIN,MAX with MIN < MAX");
   }
   return {};
@@ -213,18 +214,20 @@ Expected<ArmFit> FitArmKinematics(const std::vector<ArmRecording>& recordings, c
   weakest.cwiseAbs().maxCoeff(&lead);
   if (weakest(lead) < 0.0) weakest = -weakest;
   std::vector<int> order = {0, 1, 2, 3};
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return std::abs(weakest(a)) > std::abs(weakest(b)); });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return std::abs(weakest(a)) > std::abs(weakest(b)); });
   std::ostringstream combination;
   combination.precision(2);
   for (const int i : order) {
     constexpr double kShownComponent = 0.1;  // as signal/identifiability.h shows directions
     if (std::abs(weakest(i)) < kShownComponent) continue;
     if (combination.tellp() > 0) combination << " ";
-    combination << std::showpos << std::fixed << weakest(i) << std::noshowpos << " " << labels[static_cast<std::size_t>(i)];
+    combination << std::showpos << std::fixed << weakest(i) << std::noshowpos << " "
+                << labels[static_cast<std::size_t>(i)];
   }
   fit.weakest_combination = combination.str();
-  fit.weakest_rms_change_rad = options.determined_fraction * std::sqrt(std::max(eigen.eigenvalues()(0), 0.0) /
-                                                                     static_cast<double>(fit.samples));
+  fit.weakest_rms_change_rad =
+      options.determined_fraction * std::sqrt(std::max(eigen.eigenvalues()(0), 0.0) / static_cast<double>(fit.samples));
 
   if (fit.identifiability.identifiable && fit.samples > static_cast<std::size_t>(kParameters)) {
     const std::vector<std::span<const double>> views(residuals.begin(), residuals.end());
@@ -247,7 +250,8 @@ Expected<ArmFit> FitArmKinematics(const std::vector<ArmRecording>& recordings, c
     ArmVelocityTrace trace{r.name, r.ts_s, CentredSlope(r.cylinder_m, r.ts_s, options.slope_half_window), {}};
     const std::vector<double> theta_dot = CentredSlope(r.theta_rad, r.ts_s, options.slope_half_window);
     for (std::size_t k = 0; k < theta_dot.size(); ++k) {
-      trace.predicted_m_per_s.push_back(CylinderVelocity(p[kLbc], p[kLac], r.theta_rad[k] - p[kAngleOffset], theta_dot[k]));
+      trace.predicted_m_per_s.push_back(
+          CylinderVelocity(p[kLbc], p[kLac], r.theta_rad[k] - p[kAngleOffset], theta_dot[k]));
     }
     trace.quality = EvaluateFit(trace.measured_m_per_s, trace.predicted_m_per_s);
     measured.insert(measured.end(), trace.measured_m_per_s.begin(), trace.measured_m_per_s.end());

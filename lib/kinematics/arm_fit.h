@@ -5,9 +5,9 @@
 // Model: the LVDT reads l_AB(theta - offset) - lvdt_zero, with l_AB of eq 4.11 in l_BC and l_AC,
 // offset = theta - theta* (eq 4.2) and lvdt_zero the actuator's pin-to-pin length at zero
 // extension. Four parameters, fitted by least squares (Ceres, autodiff) on the angle residual of
-// eq 4.11 inverted (the LVDT, the quieter instrument, as the regressor), from an algebraic start: with l_AB^2 = l_BC^2 + l_AC^2 + 2 l_BC l_AC sin theta* (law of cosines
-// in triangle ABC, the square of eq 4.11), (cyl + zero)^2 is linear in zero, a constant, sin theta
-// and cos theta, solved as a linear least-squares problem.
+// eq 4.11 inverted (the LVDT, the quieter instrument, as the regressor), from an algebraic start: with l_AB^2 = l_BC^2
+// + l_AC^2 + 2 l_BC l_AC sin theta* (law of cosines in triangle ABC, the square of eq 4.11), (cyl + zero)^2 is linear
+// in zero, a constant, sin theta and cos theta, solved as a linear least-squares problem.
 //
 // What the data determine:
 //  - l_BC and l_AC enter eq 4.11 (and eqs 4.17-4.21) only through l_BC^2 + l_AC^2 and

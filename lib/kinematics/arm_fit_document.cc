@@ -12,8 +12,9 @@ std::string LinkOrderText(LongerLink longer) {
 
 nlohmann::ordered_json ArmFitBody(const ArmFit& fit, const ArmFitOptions& options, const ArmAreas& areas) {
   nlohmann::ordered_json body;
-  body["model"] = "cyl = l_AB(theta - angle_offset) - lvdt_zero (eqs 4.2, 4.11); l_AB' = theta' l_BC sin(alpha - theta*) "
-                  "(eqs 4.17-4.21)";
+  body["model"] =
+      "cyl = l_AB(theta - angle_offset) - lvdt_zero (eqs 4.2, 4.11); l_AB' = theta' l_BC sin(alpha - theta*) "
+      "(eqs 4.17-4.21)";
   nlohmann::ordered_json errors = nlohmann::ordered_json::object(), ci95 = nlohmann::ordered_json::object();
   nlohmann::ordered_json undetermined = nlohmann::ordered_json::array();
   for (const ArmParameterEstimate& p : fit.parameters) {
@@ -28,7 +29,8 @@ nlohmann::ordered_json ArmFitBody(const ArmFit& fit, const ArmFitOptions& option
   body["undetermined"] = undetermined;
   body["determined_fraction"] = options.determined_fraction;
   body["link_order"] = LinkOrderText(options.longer_link);
-  body["weakest_combination"] = {{"direction", fit.weakest_combination}, {"rms_change_rad", fit.weakest_rms_change_rad}};
+  body["weakest_combination"] = {{"direction", fit.weakest_combination},
+                                 {"rms_change_rad", fit.weakest_rms_change_rad}};
   body["uncertainty"] = UncertaintyJson(fit.identifiability, fit.uncertainty);
   body["range_rad"] = {fit.theta_min_rad, fit.theta_max_rad};
   body["range_from"] = fit.range_from_recordings ? "recordings" : "--range-deg";
@@ -41,12 +43,9 @@ nlohmann::ordered_json ArmFitBody(const ArmFit& fit, const ArmFitOptions& option
                     {"samples", trace.measured_m_per_s.size()},
                     {"velocity_fit_pct", trace.quality.fit_pct}});
   }
-  body["fit"] = {{"angle_rms_rad", fit.angle_rms_rad},
-                 {"velocity_fit_pct", fit.velocity.fit_pct},
-                 {"velocity_rms_m_per_s", fit.velocity.rms},
-                 {"samples", fit.samples},
-                 {"converged", fit.summary.IsSolutionUsable()},
-                 {"runs", runs}};
+  body["fit"] = {{"angle_rms_rad", fit.angle_rms_rad},          {"velocity_fit_pct", fit.velocity.fit_pct},
+                 {"velocity_rms_m_per_s", fit.velocity.rms},    {"samples", fit.samples},
+                 {"converged", fit.summary.IsSolutionUsable()}, {"runs", runs}};
   return body;
 }
 

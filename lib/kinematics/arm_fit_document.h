@@ -13,7 +13,7 @@ namespace valvemap {
 struct ArmAreas {
   double piston_area_m2 = 0.0;  // blank side
   std::optional<double> rod_area_m2;
-  std::string from;             // "--piston-area-m2" or "metadata"
+  std::string from;  // "--piston-area-m2" or "metadata"
 };
 
 nlohmann::ordered_json ArmFitBody(const ArmFit& fit, const ArmFitOptions& options, const ArmAreas& areas);

@@ -22,12 +22,15 @@ void ReplyWithBinarySignals(const std::string& path, const std::string& source) 
   ReplyToParent(
       [&](std::vector<std::string>* warnings) -> Expected<SignalTable> {
         switch (format) {
-          case RecordingFormat::kHdf5: return ReadHdf5Signals(path, source, warnings);
+          case RecordingFormat::kHdf5:
+            return ReadHdf5Signals(path, source, warnings);
           case RecordingFormat::kMat4:
           case RecordingFormat::kMat5:
-          case RecordingFormat::kMat73: return ReadMatlabSignals(path, source, format, warnings);
+          case RecordingFormat::kMat73:
+            return ReadMatlabSignals(path, source, format, warnings);
           case RecordingFormat::kCsv:
-          case RecordingFormat::kBinary: break;
+          case RecordingFormat::kBinary:
+            break;
         }
         return BadInput(source + ": not a MAT or HDF5 file (" + std::string(ToString(format)) + ")");
       },

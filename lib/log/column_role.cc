@@ -29,8 +29,8 @@ constexpr std::array kRoles{
     RoleDefinition{Role::kVoltage, "v", Quantity::kVoltage, {"v", "u", "cmd", "voltage", "input"}},
     RoleDefinition{Role::kTemperature, "temp", Quantity::kTemperature, {"temp", "temperature"}},
     RoleDefinition{Role::kAngle, "theta", Quantity::kAngle, {"theta", "angle"}},
-    RoleDefinition{Role::kCylinder, "cyl", Quantity::kLength,
-                   {"cyl", "cylinder", "stroke", "actuator", "piston", "rod_position"}},
+    RoleDefinition{
+        Role::kCylinder, "cyl", Quantity::kLength, {"cyl", "cylinder", "stroke", "actuator", "piston", "rod_position"}},
     RoleDefinition{Role::kDesiredAngle, "theta_d", Quantity::kAngle, {"theta_d", "desired_angle", "theta_ref"}},
     RoleDefinition{Role::kSpoolCommand, "x_cmd", Quantity::kLength, {"x_cmd", "spool_command", "x_d"}},
 };
@@ -91,8 +91,8 @@ std::vector<std::string> SplitWords(std::string_view name) {
 }
 
 const RoleDefinition& Definition(Role role) {
-  const auto found = std::find_if(kRoles.begin(), kRoles.end(),
-                                  [role](const RoleDefinition& d) { return d.role == role; });
+  const auto found =
+      std::find_if(kRoles.begin(), kRoles.end(), [role](const RoleDefinition& d) { return d.role == role; });
   VALVEMAP_CHECK(found != kRoles.end());
   return *found;
 }

@@ -49,7 +49,7 @@ std::optional<Role> RoleFromAlias(std::string_view column_name);
 // do (MatchRoles).
 struct RoleMatch {
   Role role;
-  bool alias = false;              // the whole header is one of the role's aliases
+  bool alias = false;  // the whole header is one of the role's aliases
   // The name as written when it is an alias; else the words that named the role (lower case,
   // in header order).
   std::vector<std::string> words;

@@ -1,5 +1,10 @@
 #include "log/csv_reader.h"
 
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cerrno>
 #include <charconv>
@@ -7,11 +12,6 @@
 #include <cstring>
 #include <fstream>
 #include <optional>
-
-#include <fcntl.h>
-#include <sys/mman.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include "base/number_text.h"
 #include "log/text.h"
@@ -73,8 +73,8 @@ class LineCursor {
     if (position_ >= text_.size()) return false;
     const char* begin = text_.data() + position_;
     const void* newline = std::memchr(begin, '\n', text_.size() - position_);
-    const std::size_t length = newline == nullptr ? text_.size() - position_
-                                                  : static_cast<const char*>(newline) - begin;
+    const std::size_t length =
+        newline == nullptr ? text_.size() - position_ : static_cast<const char*>(newline) - begin;
     position_ += length + 1;
     *line = std::string_view(begin, length);
     if (!line->empty() && line->back() == '\r') line->remove_suffix(1);
@@ -194,8 +194,8 @@ bool ParseNumber(std::string_view text, double* value) {
 // "# key: value" metadata (see recording.h). The key may carry its unit, "# ps [bar]: 210"; the
 // value may, "# ps: 210 bar" or "# ps: 210 [bar]". A value that is a number followed by one
 // word that is no known unit stays text, with a warning.
-MetadataEntry ParseMetadata(std::string_view raw_key, std::string_view value_text,
-                            const std::string& where, std::vector<std::string>* warnings) {
+MetadataEntry ParseMetadata(std::string_view raw_key, std::string_view value_text, const std::string& where,
+                            std::vector<std::string>* warnings) {
   MetadataEntry entry;
   entry.raw_key = std::string(raw_key);
   const NameAndUnit key = SplitNameAndUnit(raw_key);
@@ -205,15 +205,14 @@ MetadataEntry ParseMetadata(std::string_view raw_key, std::string_view value_tex
   double number = 0.0;
   const char* number_end = ParseLeadingNumber(value_text, &number);
   if (number_end == nullptr || !std::isfinite(number)) return entry;
-  std::string_view rest =
-      TrimSpaces(value_text.substr(static_cast<std::size_t>(number_end - value_text.data())));
+  std::string_view rest = TrimSpaces(value_text.substr(static_cast<std::size_t>(number_end - value_text.data())));
   if (!rest.empty() && rest.front() != '[' && rest.front() != '(' &&
       (rest.front() == '-' || rest.front() == ':' || rest.front() == '.' ||
        (rest.front() >= '0' && rest.front() <= '9'))) {
     return entry;  // a date, a time of day, a version: text
   }
-  if (rest.size() >= 2 && ((rest.front() == '[' && rest.back() == ']') ||
-                           (rest.front() == '(' && rest.back() == ')'))) {
+  if (rest.size() >= 2 &&
+      ((rest.front() == '[' && rest.back() == ']') || (rest.front() == '(' && rest.back() == ')'))) {
     rest = TrimSpaces(rest.substr(1, rest.size() - 2));
   }
   const std::string_view unit_text = rest.empty() ? key.unit : rest;
@@ -225,8 +224,7 @@ MetadataEntry ParseMetadata(std::string_view raw_key, std::string_view value_tex
   Expected<Unit> unit = ParseUnit(unit_text);
   if (!unit) {
     warnings->push_back(where + ": metadata \"" + std::string(raw_key) + "\": " +
-                        unit.error().message.substr(0, unit.error().message.find(" (known")) +
-                        "; kept as text");
+                        unit.error().message.substr(0, unit.error().message.find(" (known")) + "; kept as text");
     return entry;
   }
   entry.value = unit->ToSi(number);
@@ -236,8 +234,8 @@ MetadataEntry ParseMetadata(std::string_view raw_key, std::string_view value_tex
 
 // Assigns roles to `columns`: --column overrides first, then what the headers name
 // (MatchRoles; roles given by --column are not looked for). Errors name the header.
-Expected<void> AssignRoles(const std::string& source, const HeaderLocation& where,
-                           const ReadOptions& options, std::vector<Column>* columns) {
+Expected<void> AssignRoles(const std::string& source, const HeaderLocation& where, const ReadOptions& options,
+                           std::vector<Column>* columns) {
   std::vector<bool> overridden(columns->size(), false);
   for (const auto& [role, wanted] : options.column_overrides) {
     std::vector<std::size_t> matches;
@@ -247,13 +245,11 @@ Expected<void> AssignRoles(const std::string& source, const HeaderLocation& wher
     }
     const std::string flag = "--column " + std::string(ToString(role)) + "=" + Quoted(wanted);
     if (matches.empty()) {
-      return UsageError(source + ": " + flag + " matches no header (headers found: " +
-                        HeaderList(*columns) + ")");
+      return UsageError(source + ": " + flag + " matches no header (headers found: " + HeaderList(*columns) + ")");
     }
     if (matches.size() > 1) {
       return UsageError(source + ": " + flag + " matches more than one header (columns " +
-                        std::to_string(matches[0] + 1) + " and " + std::to_string(matches[1] + 1) +
-                        ")");
+                        std::to_string(matches[0] + 1) + " and " + std::to_string(matches[1] + 1) + ")");
     }
     Column& column = (*columns)[matches.front()];
     if (overridden[matches.front()]) {
@@ -297,9 +293,8 @@ Expected<void> AssignRoles(const std::string& source, const HeaderLocation& wher
         list += Quoted((*columns)[c].header) + " (column " + std::to_string(c + 1) + ")";
       }
       const std::size_t second = candidates[1];
-      return BadInput(where(second, false) + ": ambiguous columns for role '" +
-                      std::string(ToString(role)) + "': " + list + "; choose one with --column " +
-                      std::string(ToString(role)) + "=HEADER");
+      return BadInput(where(second, false) + ": ambiguous columns for role '" + std::string(ToString(role)) +
+                      "': " + list + "; choose one with --column " + std::string(ToString(role)) + "=HEADER");
     }
     if (candidates.size() == 1) {
       Column& column = (*columns)[candidates.front()];
@@ -310,13 +305,11 @@ Expected<void> AssignRoles(const std::string& source, const HeaderLocation& wher
   return {};
 }
 
-Expected<void> AssignUnits(const std::string& source, const HeaderLocation& where,
-                           const ReadOptions& options, std::vector<Column>* columns,
-                           std::vector<std::string>* warnings) {
+Expected<void> AssignUnits(const std::string& source, const HeaderLocation& where, const ReadOptions& options,
+                           std::vector<Column>* columns, std::vector<std::string>* warnings) {
   for (std::size_t c = 0; c < columns->size(); ++c) {
     Column& column = (*columns)[c];
-    const auto unit_override =
-        column.role ? options.unit_overrides.find(*column.role) : options.unit_overrides.end();
+    const auto unit_override = column.role ? options.unit_overrides.find(*column.role) : options.unit_overrides.end();
     if (unit_override != options.unit_overrides.end()) {
       Expected<Unit> unit = ParseUnit(unit_override->second);
       VALVEMAP_CHECK(unit.has_value());  // ReadOptions::Validate() has checked it
@@ -343,7 +336,6 @@ Expected<void> AssignUnits(const std::string& source, const HeaderLocation& wher
   return {};
 }
 
-
 Expected<void> ReadOptions::Validate() const {
   for (const auto& [role, symbol] : unit_overrides) {
     const std::string flag = "--unit " + std::string(ToString(role)) + "=" + symbol;
@@ -364,12 +356,12 @@ Expected<std::map<Role, std::string>> ParseRoleAssignments(const std::vector<std
     const std::string name = item.substr(0, equals);
     const std::optional<Role> role = RoleFromString(name);
     if (!role) {
-      return UsageError("unknown role " + Quoted(name) + " in " + Quoted(item) +
-                        " (roles: " + RoleList(AllRoles()) + ")");
+      return UsageError("unknown role " + Quoted(name) + " in " + Quoted(item) + " (roles: " + RoleList(AllRoles()) +
+                        ")");
     }
     if (const auto [it, inserted] = assignments.emplace(*role, item.substr(equals + 1)); !inserted) {
-      return UsageError("role '" + name + "' given twice (" + Quoted(name + "=" + it->second) +
-                        ", " + Quoted(item) + ")");
+      return UsageError("role '" + name + "' given twice (" + Quoted(name + "=" + it->second) + ", " + Quoted(item) +
+                        ")");
     }
   }
   return assignments;
@@ -377,8 +369,7 @@ Expected<std::map<Role, std::string>> ParseRoleAssignments(const std::vector<std
 
 Expected<void> CompleteRecording(const ReadOptions& options, Recording* recording) {
   // dp = p1 - p2 where the rig logged the two port pressures only.
-  if (!recording->Has(Role::kPressureDrop) && recording->Has(Role::kPressureA) &&
-      recording->Has(Role::kPressureB)) {
+  if (!recording->Has(Role::kPressureDrop) && recording->Has(Role::kPressureA) && recording->Has(Role::kPressureB)) {
     Column dp;
     dp.header = std::string(kDerivedDpHeader);
     dp.name = "dp";
@@ -398,16 +389,15 @@ Expected<void> CompleteRecording(const ReadOptions& options, Recording* recordin
     if (!recording->Has(role)) missing_roles.push_back(role);
   }
   if (!missing_roles.empty()) {
-    return BadInput(recording->source + ": missing column" + (missing_roles.size() == 1 ? "" : "s") +
-                    " for role" + (missing_roles.size() == 1 ? " " : "s ") +
-                    RoleList(missing_roles, "'") + " (needed: " + RoleList(options.required_roles) +
-                    "; headers found: " + HeaderList(recording->columns) + ")");
+    return BadInput(recording->source + ": missing column" + (missing_roles.size() == 1 ? "" : "s") + " for role" +
+                    (missing_roles.size() == 1 ? " " : "s ") + RoleList(missing_roles, "'") + " (needed: " +
+                    RoleList(options.required_roles) + "; headers found: " + HeaderList(recording->columns) + ")");
   }
   return {};
 }
 
-Expected<Recording> ParseRecording(std::string_view text, const std::string& source,
-                                   const ReadOptions& options, std::vector<std::string>* warnings) {
+Expected<Recording> ParseRecording(std::string_view text, const std::string& source, const ReadOptions& options,
+                                   std::vector<std::string>* warnings) {
   if (Expected<void> valid = options.Validate(); !valid) return std::unexpected(valid.error());
   if (text.starts_with(kUtf8ByteOrderMark)) text.remove_prefix(kUtf8ByteOrderMark.size());
 
@@ -431,8 +421,7 @@ Expected<Recording> ParseRecording(std::string_view text, const std::string& sou
       recording.comments.emplace_back(body);
       continue;
     }
-    recording.metadata.push_back(ParseMetadata(TrimSpaces(body.substr(0, colon)),
-                                               TrimSpaces(body.substr(colon + 1)),
+    recording.metadata.push_back(ParseMetadata(TrimSpaces(body.substr(0, colon)), TrimSpaces(body.substr(colon + 1)),
                                                source + ":" + std::to_string(line_number), warnings));
   }
   if (!have_header) return BadInput(source + ": empty file (no header row)");
@@ -460,14 +449,12 @@ Expected<Recording> ParseRecording(std::string_view text, const std::string& sou
   }
   const HeaderLocation where = [&](std::size_t c, bool at_unit) {
     const std::size_t offset = header_offsets[c] + (at_unit ? unit_offsets[c] : 0);
-    return source + ":" + std::to_string(header_line) + ":" +
-           std::to_string(CharacterColumn(header, offset));
+    return source + ":" + std::to_string(header_line) + ":" + std::to_string(CharacterColumn(header, offset));
   };
   if (Expected<void> roles = AssignRoles(source, where, options, &recording.columns); !roles) {
     return std::unexpected(roles.error());
   }
-  if (Expected<void> units = AssignUnits(source, where, options, &recording.columns, warnings);
-      !units) {
+  if (Expected<void> units = AssignUnits(source, where, options, &recording.columns, warnings); !units) {
     return std::unexpected(units.error());
   }
 
@@ -491,19 +478,16 @@ Expected<Recording> ParseRecording(std::string_view text, const std::string& sou
   std::size_t first_dropped_line = 0;
   while (cursor.Next(&line, &line_number)) {
     // A line starting with a number's character is neither blank nor a comment (fast path).
-    const bool plain = !line.empty() && line.front() != ' ' && line.front() != '\t' &&
-                       line.front() != '#';
+    const bool plain = !line.empty() && line.front() != ' ' && line.front() != '\t' && line.front() != '#';
     if (!plain && (IsBlank(line) || IsComment(line))) continue;
     bool missing = false;
     std::size_t start = 0;
     for (std::size_t c = 0; c < width; ++c) {
       const std::size_t end = line.find(delimiter, start);
       if ((end == std::string_view::npos) != (c + 1 == width)) {
-        const std::size_t cell_count =
-            static_cast<std::size_t>(std::count(line.begin(), line.end(), delimiter)) + 1;
-        return BadInput(source + ":" + std::to_string(line_number) + ": expected " +
-                        std::to_string(width) + " cells as in the header, got " +
-                        std::to_string(cell_count));
+        const std::size_t cell_count = static_cast<std::size_t>(std::count(line.begin(), line.end(), delimiter)) + 1;
+        return BadInput(source + ":" + std::to_string(line_number) + ": expected " + std::to_string(width) +
+                        " cells as in the header, got " + std::to_string(cell_count));
       }
       const std::string_view raw = line.substr(start, end - start);
       const std::string_view cell = StripQuotes(TrimCell(raw));
@@ -530,9 +514,8 @@ Expected<Recording> ParseRecording(std::string_view text, const std::string& sou
     if (time_column && recording.rows > 0) {
       const double previous = recording.columns[*time_column].values.back();
       if (!(row[*time_column] > previous)) {
-        return BadInput(source + ":" + std::to_string(line_number) +
-                        ": time not strictly increasing (t = " + SixDigits(row[*time_column]) +
-                        " s after " + SixDigits(previous) + " s)");
+        return BadInput(source + ":" + std::to_string(line_number) + ": time not strictly increasing (t = " +
+                        SixDigits(row[*time_column]) + " s after " + SixDigits(previous) + " s)");
       }
     }
     for (std::size_t c = 0; c < width; ++c) recording.columns[c].values.push_back(row[c]);
@@ -549,20 +532,17 @@ Expected<Recording> ParseRecording(std::string_view text, const std::string& sou
       if (step >= Recording::kLongStep) {
         recording.long_steps.emplace_back(recording.cell_steps.size(), static_cast<long>(step));
       }
-      recording.cell_steps.push_back(
-          static_cast<std::uint8_t>(std::min<std::size_t>(step, Recording::kLongStep)));
+      recording.cell_steps.push_back(static_cast<std::uint8_t>(std::min<std::size_t>(step, Recording::kLongStep)));
     }
     ++recording.rows;
   }
   if (recording.dropped_rows > 0) {
     warnings->push_back(source + ": dropped " + std::to_string(recording.dropped_rows) + " row" +
-                        (recording.dropped_rows == 1 ? "" : "s") +
-                        " with an empty or NaN cell (first at line " +
+                        (recording.dropped_rows == 1 ? "" : "s") + " with an empty or NaN cell (first at line " +
                         std::to_string(first_dropped_line) + ")");
   }
   if (recording.rows == 0) {
-    return BadInput(source + ": no data rows after the header (line " +
-                    std::to_string(header_line) + ")");
+    return BadInput(source + ": no data rows after the header (line " + std::to_string(header_line) + ")");
   }
 
   if (Expected<void> complete = CompleteRecording(options, &recording); !complete) {

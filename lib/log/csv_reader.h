@@ -66,8 +66,8 @@ Expected<Recording> ReadRecording(const std::string& path, const ReadOptions& op
                                   std::vector<std::string>* warnings);
 
 // The same from text in memory; `source` names it in messages.
-Expected<Recording> ParseRecording(std::string_view text, const std::string& source,
-                                   const ReadOptions& options, std::vector<std::string>* warnings);
+Expected<Recording> ParseRecording(std::string_view text, const std::string& source, const ReadOptions& options,
+                                   std::vector<std::string>* warnings);
 
 // The steps every reader shares once it has named columns (the MAT and HDF5 readers,
 // log/signal_table.h, call them too, so roles, units and metadata mean the same in every format).
@@ -79,19 +79,18 @@ using HeaderLocation = std::function<std::string(std::size_t index, bool at_unit
 // Gives roles to `columns` (their `name` and `header` set): --column overrides first, then
 // aliases (column_role.h). Unmatched override: kUsage; two columns for one role: kBadInput at
 // the second one's header.
-Expected<void> AssignRoles(const std::string& source, const HeaderLocation& where,
-                           const ReadOptions& options, std::vector<Column>* columns);
+Expected<void> AssignRoles(const std::string& source, const HeaderLocation& where, const ReadOptions& options,
+                           std::vector<Column>* columns);
 
 // Sets each column's `unit`: the --unit override, else its `unit_text`, else SI with a warning.
 // An unknown unit or one of the wrong quantity for the role: kBadInput at the unit.
-Expected<void> AssignUnits(const std::string& source, const HeaderLocation& where,
-                           const ReadOptions& options, std::vector<Column>* columns,
-                           std::vector<std::string>* warnings);
+Expected<void> AssignUnits(const std::string& source, const HeaderLocation& where, const ReadOptions& options,
+                           std::vector<Column>* columns, std::vector<std::string>* warnings);
 
 // A metadata entry from its key and value as written (recording.h: "650 psi", "ps [bar]" and
 // "210"); `where` prefixes the warning for a unit it does not know (the value is kept as text).
-MetadataEntry ParseMetadata(std::string_view raw_key, std::string_view value_text,
-                            const std::string& where, std::vector<std::string>* warnings);
+MetadataEntry ParseMetadata(std::string_view raw_key, std::string_view value_text, const std::string& where,
+                            std::vector<std::string>* warnings);
 
 // After the values are in SI: appends dp = p1 - p2 where the rig logged only the port
 // pressures, then checks `options.required_roles` ("file: missing column for role 'q' ...").

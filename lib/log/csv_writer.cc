@@ -37,8 +37,8 @@ std::string FormatRecording(const std::vector<std::pair<std::string, std::string
     for (std::size_t c = 0; c < columns.size(); ++c) {
       if (c > 0) text += ',';
       const double value = units[c].FromSi(columns[c].values[r]);
-      const auto result = std::to_chars(buffer, buffer + sizeof buffer, value,
-                                        std::chars_format::general, columns[c].significant_digits);
+      const auto result = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::general,
+                                        columns[c].significant_digits);
       text.append(buffer, result.ptr);
     }
     text += '\n';
@@ -46,8 +46,7 @@ std::string FormatRecording(const std::vector<std::pair<std::string, std::string
   return text;
 }
 
-Expected<void> WriteRecording(const std::string& path,
-                              const std::vector<std::pair<std::string, std::string>>& metadata,
+Expected<void> WriteRecording(const std::string& path, const std::vector<std::pair<std::string, std::string>>& metadata,
                               const std::vector<OutputColumn>& columns) {
   return WriteFileAtomically(path, FormatRecording(metadata, columns));
 }

@@ -24,8 +24,7 @@ std::string FormatRecording(const std::vector<std::pair<std::string, std::string
                             const std::vector<OutputColumn>& columns);
 
 // FormatRecording written atomically to `path`.
-Expected<void> WriteRecording(const std::string& path,
-                              const std::vector<std::pair<std::string, std::string>>& metadata,
+Expected<void> WriteRecording(const std::string& path, const std::vector<std::pair<std::string, std::string>>& metadata,
                               const std::vector<OutputColumn>& columns);
 
 }  // namespace valvemap

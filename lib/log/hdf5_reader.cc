@@ -1,9 +1,9 @@
 #include "log/hdf5_reader.h"
 
+#include <hdf5.h>
+
 #include <mutex>
 #include <optional>
-
-#include <hdf5.h>
 
 namespace valvemap {
 namespace {
@@ -48,8 +48,7 @@ std::optional<std::vector<std::string>> Strings(hid_t object, bool attribute) {
   if (count < 0) return std::nullopt;
   std::vector<std::string> strings(static_cast<std::size_t>(count));
   const auto read = [&](hid_t memory, void* buffer) {
-    return attribute ? H5Aread(object, memory, buffer)
-                     : H5Dread(object, memory, H5S_ALL, H5S_ALL, H5P_DEFAULT, buffer);
+    return attribute ? H5Aread(object, memory, buffer) : H5Dread(object, memory, H5S_ALL, H5S_ALL, H5P_DEFAULT, buffer);
   };
   if (H5Tis_variable_str(type.get()) > 0) {
     Handle memory(H5Tcopy(H5T_C_S1), H5Tclose);
@@ -85,8 +84,7 @@ void GatherTextAttributes(hid_t object, std::vector<NamedText>* texts) {
   H5O_info_t info;
   if (H5Oget_info2(object, &info, H5O_INFO_NUM_ATTRS) < 0) return;
   for (hsize_t a = 0; a < info.num_attrs; ++a) {
-    Handle attribute(H5Aopen_by_idx(object, ".", H5_INDEX_NAME, H5_ITER_INC, a, H5P_DEFAULT, H5P_DEFAULT),
-                     H5Aclose);
+    Handle attribute(H5Aopen_by_idx(object, ".", H5_INDEX_NAME, H5_ITER_INC, a, H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
     if (!attribute.valid()) continue;
     char name[256] = {};
     H5Aget_name(attribute.get(), sizeof name, name);
@@ -125,8 +123,8 @@ H5O_type_t ObjectType(hid_t group, const std::string& name) {
 }
 
 // The members of a compound dataset, one signal each.
-Expected<void> GatherCompound(const std::string& source, hid_t dataset, const std::string& where,
-                              hid_t type, std::vector<SignalCandidate>* candidates) {
+Expected<void> GatherCompound(const std::string& source, hid_t dataset, const std::string& where, hid_t type,
+                              std::vector<SignalCandidate>* candidates) {
   Handle space(H5Dget_space(dataset), H5Sclose);
   const std::vector<std::size_t> dims = Dimensions(space.get());
   const std::size_t rows = dims.size() == 1 ? dims[0] : 0;
@@ -146,8 +144,8 @@ Expected<void> GatherCompound(const std::string& source, hid_t dataset, const st
     if (static_cast<std::size_t>(m) < units.size()) candidate.signal.unit = units[static_cast<std::size_t>(m)];
     const H5T_class_t member_class = H5Tget_member_class(type, static_cast<unsigned>(m));
     if (dims.size() != 1 || (member_class != H5T_INTEGER && member_class != H5T_FLOAT)) {
-      candidate.got = dims.size() != 1 ? "a compound dataset of rank " + std::to_string(dims.size())
-                                       : "a non-numeric member";
+      candidate.got =
+          dims.size() != 1 ? "a compound dataset of rank " + std::to_string(dims.size()) : "a non-numeric member";
       candidates->push_back(std::move(candidate));
       continue;
     }
@@ -155,8 +153,7 @@ Expected<void> GatherCompound(const std::string& source, hid_t dataset, const st
     Handle memory(H5Tcreate(H5T_COMPOUND, sizeof(double)), H5Tclose);
     H5Tinsert(memory.get(), member.c_str(), 0, H5T_NATIVE_DOUBLE);
     candidate.signal.values.resize(rows);
-    if (rows > 0 && H5Dread(dataset, memory.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT,
-                            candidate.signal.values.data()) < 0) {
+    if (rows > 0 && H5Dread(dataset, memory.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, candidate.signal.values.data()) < 0) {
       return BadInput(source + ": variable '" + candidate.signal.variable + "': cannot be read: " + LastError());
     }
     candidates->push_back(std::move(candidate));
@@ -206,8 +203,8 @@ Expected<SignalTable> TableOfGroup(const std::string& source, hid_t root) {
     SignalCandidate candidate;
     candidate.signal.header = link;
     candidate.signal.variable = where;
-    candidate.signal.unit = StringAttribute(dataset.get(), "units")
-                                .value_or(StringAttribute(dataset.get(), "unit").value_or(""));
+    candidate.signal.unit =
+        StringAttribute(dataset.get(), "units").value_or(StringAttribute(dataset.get(), "unit").value_or(""));
     std::size_t count = 1, long_dimensions = 0;
     for (const std::size_t d : dims) {
       count *= d;
@@ -217,12 +214,11 @@ Expected<SignalTable> TableOfGroup(const std::string& source, hid_t root) {
     found.push_back("'" + where + "' (a " + shape + " dataset)");
     if ((type_class != H5T_INTEGER && type_class != H5T_FLOAT) || long_dimensions > 1 || count == 0) {
       candidate.got = "a " + (shape.empty() ? std::string("scalar") : shape) +
-                      (type_class == H5T_INTEGER || type_class == H5T_FLOAT ? "" : " non-numeric") +
-                      " dataset";
+                      (type_class == H5T_INTEGER || type_class == H5T_FLOAT ? "" : " non-numeric") + " dataset";
     } else {
       candidate.signal.values.resize(count);
-      if (H5Dread(dataset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT,
-                  candidate.signal.values.data()) < 0) {
+      if (H5Dread(dataset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, candidate.signal.values.data()) <
+          0) {
         return BadInput(source + ": variable '" + where + "': cannot be read: " + LastError());
       }
     }
@@ -254,8 +250,7 @@ std::size_t Hdf5RootObjectCount(const std::string& path) {
   return count;
 }
 
-Expected<SignalTable> ReadHdf5Signals(const std::string& path, const std::string& source,
-                                      std::vector<std::string>*) {
+Expected<SignalTable> ReadHdf5Signals(const std::string& path, const std::string& source, std::vector<std::string>*) {
   if (std::optional<std::string> failure = Hdf5OpenFailure(path)) {
     return BadInput(source + ": cannot be read as HDF5: " + *failure);
   }

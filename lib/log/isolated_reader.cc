@@ -1,5 +1,11 @@
 #include "log/isolated_reader.h"
 
+#include <fcntl.h>
+#include <poll.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cerrno>
 #include <chrono>
 #include <csignal>
@@ -8,12 +14,6 @@
 #include <new>
 #include <optional>
 #include <string_view>
-
-#include <fcntl.h>
-#include <poll.h>
-#include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #if defined(__SANITIZE_ADDRESS__)
 #define VALVEMAP_SANITIZED 1
@@ -114,8 +114,7 @@ std::optional<Expected<SignalTable>> Decode(std::string_view bytes, std::vector<
   if (ok == 0) {
     std::uint64_t kind = 0;
     Error error;
-    if (!in.Count(&kind) || kind > static_cast<std::uint64_t>(Error::Kind::kCheckFailed) ||
-        !in.Text(&error.message)) {
+    if (!in.Count(&kind) || kind > static_cast<std::uint64_t>(Error::Kind::kCheckFailed) || !in.Text(&error.message)) {
       return std::nullopt;
     }
     error.kind = static_cast<Error::Kind>(kind);
@@ -152,9 +151,7 @@ void WriteAll(int fd, const std::string& bytes) {
   }
 }
 
-long CpuSeconds(std::size_t file_bytes) {
-  return kIsolatedCpuSeconds + static_cast<long>(file_bytes / 10'000'000);
-}
+long CpuSeconds(std::size_t file_bytes) { return kIsolatedCpuSeconds + static_cast<long>(file_bytes / 10'000'000); }
 
 std::size_t MemoryBytes(std::size_t file_bytes) { return kIsolatedMemoryBytes + 16 * file_bytes; }
 
@@ -198,7 +195,8 @@ Expected<SignalTable> ReadIsolated(const std::vector<std::string>& command, std:
   bool late = false;
   char chunk[65536];
   for (;;) {
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    const auto left =
+        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     pollfd ready{pipe_ends[0], POLLIN, 0};
     const int polled = left.count() > 0 ? ::poll(&ready, 1, static_cast<int>(left.count())) : 0;
     if (polled < 0 && errno == EINTR) continue;
@@ -231,7 +229,7 @@ Expected<SignalTable> ReadIsolated(const std::vector<std::string>& command, std:
 }
 
 [[noreturn]] void ReplyToParent(const std::function<Expected<SignalTable>(std::vector<std::string>*)>& read,
-                  std::size_t file_bytes, const std::string& failure_prefix) {
+                                std::size_t file_bytes, const std::string& failure_prefix) {
   const int reply_fd = ::dup(STDOUT_FILENO);
   ::dup2(STDERR_FILENO, STDOUT_FILENO);
   std::vector<std::string> warnings;

@@ -51,6 +51,6 @@ Expected<SignalTable> ReadIsolated(const std::vector<std::string>& command, std:
 // a library's state left by a corrupt file is not torn down, nor reported as a leak by a
 // sanitizer build, which would turn a reply into a failure.
 [[noreturn]] void ReplyToParent(const std::function<Expected<SignalTable>(std::vector<std::string>*)>& read,
-                  std::size_t file_bytes, const std::string& failure_prefix);
+                                std::size_t file_bytes, const std::string& failure_prefix);
 
 }  // namespace valvemap

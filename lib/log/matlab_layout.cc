@@ -1,9 +1,9 @@
 #include "log/matlab_layout.h"
 
+#include <zlib.h>
+
 #include <cstdint>
 #include <cstdio>
-
-#include <zlib.h>
 
 namespace valvemap {
 namespace {
@@ -19,7 +19,12 @@ std::uint32_t Uint32(std::string_view bytes, std::size_t at, bool big_endian) {
 // MAT v5 data types and array classes (MATLAB's "MAT-File Format", Tables 1-1 and 1-3).
 constexpr std::uint32_t kMiMatrix = 14, kMiCompressed = 15;
 enum MatClass : std::uint32_t {
-  kCell = 1, kStruct = 2, kObject = 3, kSparse = 5, kFunction = 16, kOpaque = 17,
+  kCell = 1,
+  kStruct = 2,
+  kObject = 3,
+  kSparse = 5,
+  kFunction = 16,
+  kOpaque = 17,
 };
 
 // One data element: a tag (type, byte count) and its bytes, or, in the small-element format,
@@ -39,8 +44,8 @@ class Mat5Walk {
 
   // Checks the matrix whose payload (after its tag) is `payload`, inside top-level element
   // `element` at file byte `at`; `prefix` names its parent ("s." for a field of struct s).
-  Expected<void> Matrix(std::string_view payload, std::size_t element, std::size_t at,
-                        const std::string& prefix, int depth) const {
+  Expected<void> Matrix(std::string_view payload, std::size_t element, std::size_t at, const std::string& prefix,
+                        int depth) const {
     if (payload.empty()) return {};  // an empty miMATRIX: a [] field or cell
     const std::string where = source_ + ": element " + std::to_string(element) + " at byte " + std::to_string(at);
     const auto fail = [&](const std::string& variable, const std::string& what) -> Expected<void> {
@@ -49,8 +54,8 @@ class Mat5Walk {
     const Subelement flags = Read(payload, 0);
     const Subelement dims = Read(payload, flags.next);
     const Subelement name = Read(payload, dims.next);
-    if (!flags.valid || flags.data.size() < 8 || !dims.valid || dims.data.size() < 8 ||
-        dims.data.size() % 4 != 0 || !name.valid) {
+    if (!flags.valid || flags.data.size() < 8 || !dims.valid || dims.data.size() < 8 || dims.data.size() % 4 != 0 ||
+        !name.valid) {
       if (prefix.empty()) return BadInput(where + ": a malformed matrix header");
       return fail(prefix, ": a malformed matrix header");
     }
@@ -96,8 +101,7 @@ class Mat5Walk {
       const std::uint32_t width = Uint32(length.data, 0, big_endian_);
       const std::size_t field_count = width == 0 ? 0 : names.data.size() / width;
       if (field_count != 0 && count > bytes / field_count) {
-        return fail(variable, " declares " + shape + " structs of " + std::to_string(field_count) +
-                                  " fields" + hold);
+        return fail(variable, " declares " + shape + " structs of " + std::to_string(field_count) + " fields" + hold);
       }
       fields.clear();
       for (std::size_t f = 0; f < field_count; ++f) {
@@ -122,8 +126,7 @@ class Mat5Walk {
       for (const std::string& field : fields) {
         const std::string child = matrix_class == kCell || matrix_class == kFunction
                                       ? variable + "{" + std::to_string(i + 1) + "}"
-                                      : variable + (count > 1 ? "(" + std::to_string(i + 1) + ")" : "") +
-                                            "." + field;
+                                      : variable + (count > 1 ? "(" + std::to_string(i + 1) + ")" : "") + "." + field;
         const Subelement element_of = Read(payload, at_children);
         if (!element_of.valid || element_of.type != kMiMatrix) {
           return fail(child, ": missing (the element ends, or holds no matrix there)");
@@ -202,9 +205,8 @@ Expected<std::vector<std::size_t>> Mat4Records(const std::string& source, std::s
     const std::uint64_t data = header.DataBytes();
     const std::size_t left = bytes.size() - name_at - name_length;
     if (data > left) {
-      return BadInput(source + ": truncated: variable '" + name + "' at byte " + std::to_string(at) +
-                      " needs " + std::to_string(data) + " bytes of data, " + std::to_string(left) +
-                      " follow");
+      return BadInput(source + ": truncated: variable '" + name + "' at byte " + std::to_string(at) + " needs " +
+                      std::to_string(data) + " bytes of data, " + std::to_string(left) + " follow");
     }
     offsets.push_back(at);
     at = name_at + name_length + static_cast<std::size_t>(data);
@@ -224,10 +226,9 @@ Expected<std::vector<std::size_t>> Mat5Elements(const std::string& source, std::
                     "\" at byte 126, expected \"IM\" or \"MI\"");
   }
   const bool big_endian = endian == "MI";
-  const unsigned version = big_endian ? (static_cast<unsigned char>(bytes[124]) << 8) |
-                                            static_cast<unsigned char>(bytes[125])
-                                      : (static_cast<unsigned char>(bytes[125]) << 8) |
-                                            static_cast<unsigned char>(bytes[124]);
+  const unsigned version = big_endian
+                               ? (static_cast<unsigned char>(bytes[124]) << 8) | static_cast<unsigned char>(bytes[125])
+                               : (static_cast<unsigned char>(bytes[125]) << 8) | static_cast<unsigned char>(bytes[124]);
   if (version != 0x0100) {
     char text[16];
     std::snprintf(text, sizeof text, "0x%04x", version);
@@ -250,9 +251,8 @@ Expected<std::vector<std::size_t>> Mat5Elements(const std::string& source, std::
     }
     const std::size_t left = bytes.size() - at - 8;
     if (size > left) {
-      return BadInput(source + ": truncated: element " + std::to_string(element) + " at byte " +
-                      std::to_string(at) + " declares " + std::to_string(size) + " bytes, " +
-                      std::to_string(left) + " follow");
+      return BadInput(source + ": truncated: element " + std::to_string(element) + " at byte " + std::to_string(at) +
+                      " declares " + std::to_string(size) + " bytes, " + std::to_string(left) + " follow");
     }
     const std::string_view payload = bytes.substr(at + 8, size);
     if (type == kMiCompressed) {

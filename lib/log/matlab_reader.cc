@@ -1,8 +1,6 @@
 #include "log/matlab_reader.h"
 
-#include "log/hdf5_reader.h"
-#include "log/matlab_layout.h"
-#include "log/text.h"
+#include <matio.h>
 
 #include <cstdint>
 #include <cstring>
@@ -12,7 +10,9 @@
 #include <mutex>
 #include <optional>
 
-#include <matio.h>
+#include "log/hdf5_reader.h"
+#include "log/matlab_layout.h"
+#include "log/text.h"
 
 namespace valvemap {
 namespace {
@@ -30,9 +30,7 @@ struct FileCloser {
 // reader returns says what went wrong). HDF5's error stack is silenced by log/hdf5_reader.cc.
 void SilenceLibraries() {
   static std::once_flag once;
-  std::call_once(once, [] {
-    Mat_LogInitFunc("valvemap", [](int, char*) {});
-  });
+  std::call_once(once, [] { Mat_LogInitFunc("valvemap", [](int, char*) {}); });
 }
 
 // A corrupt element can leave matio's variable without dimensions: it has none, and no values.
@@ -59,8 +57,7 @@ bool HasElements(const matvar_t* variable, matio_classes kind, std::size_t index
       index >= ElementCount(*variable)) {
     return false;
   }
-  const std::size_t per_element =
-      kind == MAT_C_STRUCT ? Mat_VarGetNumberOfFields(const_cast<matvar_t*>(variable)) : 1;
+  const std::size_t per_element = kind == MAT_C_STRUCT ? Mat_VarGetNumberOfFields(const_cast<matvar_t*>(variable)) : 1;
   if (variable->nbytes < ElementCount(*variable) * per_element * sizeof(matvar_t*)) return false;
   if (kind != MAT_C_STRUCT) return true;
   char* const* names = Mat_VarGetStructFieldnames(variable);
@@ -87,13 +84,17 @@ bool IsNumeric(const matvar_t& variable) {
 std::string Describe(const matvar_t& variable) {
   if (IsNumeric(variable)) return DescribeNumeric(Dimensions(variable), variable.isComplex != 0);
   switch (variable.class_type) {
-    case MAT_C_CHAR: return "a " + Shape(variable) + " char array";
-    case MAT_C_CELL: return "a " + Shape(variable) + " cell array";
+    case MAT_C_CHAR:
+      return "a " + Shape(variable) + " char array";
+    case MAT_C_CELL:
+      return "a " + Shape(variable) + " cell array";
     case MAT_C_STRUCT:
       return "a " + Shape(variable) + " struct" +
              (Mat_VarGetNumberOfFields(const_cast<matvar_t*>(&variable)) == 0 ? " with no fields" : "");
-    case MAT_C_SPARSE: return "a " + Shape(variable) + " sparse matrix";
-    default: return "a " + Shape(variable) + " object";
+    case MAT_C_SPARSE:
+      return "a " + Shape(variable) + " sparse matrix";
+    default:
+      return "a " + Shape(variable) + " object";
   }
 }
 
@@ -112,31 +113,51 @@ std::optional<std::vector<double>> RealValues(const matvar_t& variable) {
     for (std::size_t i = 0; i < count; ++i) values[i] = static_cast<double>(data[i]);
   };
   switch (variable.data_type) {
-    case MAT_T_DOUBLE: convert(double{}); break;
-    case MAT_T_SINGLE: convert(float{}); break;
-    case MAT_T_INT8: convert(std::int8_t{}); break;
-    case MAT_T_UINT8: convert(std::uint8_t{}); break;
-    case MAT_T_INT16: convert(std::int16_t{}); break;
-    case MAT_T_UINT16: convert(std::uint16_t{}); break;
-    case MAT_T_INT32: convert(std::int32_t{}); break;
-    case MAT_T_UINT32: convert(std::uint32_t{}); break;
-    case MAT_T_INT64: convert(std::int64_t{}); break;
-    case MAT_T_UINT64: convert(std::uint64_t{}); break;
-    default: return std::nullopt;
+    case MAT_T_DOUBLE:
+      convert(double{});
+      break;
+    case MAT_T_SINGLE:
+      convert(float{});
+      break;
+    case MAT_T_INT8:
+      convert(std::int8_t{});
+      break;
+    case MAT_T_UINT8:
+      convert(std::uint8_t{});
+      break;
+    case MAT_T_INT16:
+      convert(std::int16_t{});
+      break;
+    case MAT_T_UINT16:
+      convert(std::uint16_t{});
+      break;
+    case MAT_T_INT32:
+      convert(std::int32_t{});
+      break;
+    case MAT_T_UINT32:
+      convert(std::uint32_t{});
+      break;
+    case MAT_T_INT64:
+      convert(std::int64_t{});
+      break;
+    case MAT_T_UINT64:
+      convert(std::uint64_t{});
+      break;
+    default:
+      return std::nullopt;
   }
   return values;
 }
 
 // The rows of a char variable, trailing padding removed; 16-bit characters (v7.3) as UTF-8.
 std::optional<std::vector<std::string>> CharRows(const matvar_t* variable) {
-  if (variable == nullptr || variable->class_type != MAT_C_CHAR || variable->rank != 2 ||
-      !HasDimensions(*variable)) {
+  if (variable == nullptr || variable->class_type != MAT_C_CHAR || variable->rank != 2 || !HasDimensions(*variable)) {
     return std::nullopt;
   }
   const std::size_t rows = variable->dims[0], columns = variable->dims[1];
   const std::size_t width = Mat_SizeOf(variable->data_type);
-  if (rows * columns > 0 && (variable->data == nullptr || width == 0 || width > 2 ||
-                             variable->nbytes < rows * columns * width)) {
+  if (rows * columns > 0 &&
+      (variable->data == nullptr || width == 0 || width > 2 || variable->nbytes < rows * columns * width)) {
     return std::nullopt;  // a corrupt file's dimensions promise more than its data holds
   }
   std::vector<std::string> text(rows);
@@ -181,8 +202,7 @@ std::optional<std::vector<std::string>> NameList(matvar_t* variable) {
 }
 
 // The signal of one numeric variable (or field) named `header`, found at `where`.
-SignalCandidate Candidate(const matvar_t* variable, std::string header, std::string where,
-                          std::string unit = "") {
+SignalCandidate Candidate(const matvar_t* variable, std::string header, std::string where, std::string unit = "") {
   SignalCandidate candidate;
   candidate.signal.header = std::move(header);
   candidate.signal.variable = std::move(where);
@@ -245,7 +265,8 @@ Expected<void> GatherSimulink(const std::string& source, matvar_t* log, Gathered
     if (label.empty()) label = "signal " + std::to_string(i + 1);
     const std::string unit = CharText(FieldByName(signals, "units", i)).value_or("");
     // An n x m values matrix is m signals, one per column.
-    if (values != nullptr && values->rank == 2 && HasDimensions(*values) && values->dims[0] > 1 && values->dims[1] > 1) {
+    if (values != nullptr && values->rank == 2 && HasDimensions(*values) && values->dims[0] > 1 &&
+        values->dims[1] > 1) {
       std::optional<std::vector<double>> all = RealValues(*values);
       if (all) {
         const std::size_t rows = values->dims[0];
@@ -273,12 +294,11 @@ Expected<void> GatherStruct(const std::string& source, matvar_t* group, Gathered
   const std::string name = group->name != nullptr ? group->name : "";
   const unsigned fields = Mat_VarGetNumberOfFields(group);
   if (fields == 0 || ElementCount(*group) != 1) {
-    return BadInput(source + ": variable '" + name +
-                    "': expected a struct of equal-length vectors, got " + Describe(*group));
+    return BadInput(source + ": variable '" + name + "': expected a struct of equal-length vectors, got " +
+                    Describe(*group));
   }
   matvar_t* units = FieldByName(group, "units", 0);
-  const std::optional<std::vector<std::string>> unit_list =
-      units != nullptr ? NameList(units) : std::nullopt;
+  const std::optional<std::vector<std::string>> unit_list = units != nullptr ? NameList(units) : std::nullopt;
   std::size_t numeric_index = 0;
   for (unsigned f = 0; f < fields; ++f) {
     const std::string field = FieldName(*group, f);
@@ -301,8 +321,8 @@ Expected<void> GatherStruct(const std::string& source, matvar_t* group, Gathered
 }
 
 // A numeric matrix whose columns `names` name; `units` in the same order when given.
-void GatherTable(const matvar_t& table, const std::vector<std::string>& names,
-                 const std::vector<std::string>* units, Gathered* out) {
+void GatherTable(const matvar_t& table, const std::vector<std::string>& names, const std::vector<std::string>* units,
+                 Gathered* out) {
   const std::string name = table.name != nullptr ? table.name : "";
   std::optional<std::vector<double>> values = RealValues(table);
   const std::size_t rows = table.dims[0];
@@ -361,10 +381,9 @@ Expected<SignalTable> TableOfVariables(const std::string& source, std::vector<Va
       unit_struct = &variable;
     } else if (variable.class_type == MAT_C_STRUCT) {
       used[v] = true;
-      const bool simulink = ElementCount(variable) == 1 &&
-                            FieldByName(&variable, "signals", 0) != nullptr;
-      Expected<void> gathered_struct = simulink ? GatherSimulink(source, &variable, &gathered)
-                                                : GatherStruct(source, &variable, &gathered);
+      const bool simulink = ElementCount(variable) == 1 && FieldByName(&variable, "signals", 0) != nullptr;
+      Expected<void> gathered_struct =
+          simulink ? GatherSimulink(source, &variable, &gathered) : GatherStruct(source, &variable, &gathered);
       if (!gathered_struct) return std::unexpected(gathered_struct.error());
     } else if (IsNumeric(variable) || variable.class_type == MAT_C_SPARSE) {
       used[v] = true;
@@ -383,20 +402,18 @@ Expected<SignalTable> TableOfVariables(const std::string& source, std::vector<Va
   if (unit_struct != nullptr) {
     for (SignalCandidate& candidate : gathered.candidates) {
       if (candidate.signal.unit.empty() && candidate.signal.variable == candidate.signal.header) {
-        candidate.signal.unit =
-            CharText(FieldByName(unit_struct, candidate.signal.header.c_str(), 0))
-                .value_or("");
+        candidate.signal.unit = CharText(FieldByName(unit_struct, candidate.signal.header.c_str(), 0)).value_or("");
       }
     }
   }
   for (std::size_t v = 0; v < variables.size(); ++v) {
     if (!used[v]) {
-      warnings->push_back(source + ": variable '" + std::string(variables[v]->name != nullptr ? variables[v]->name : "") + "' (" +
+      warnings->push_back(source + ": variable '" +
+                          std::string(variables[v]->name != nullptr ? variables[v]->name : "") + "' (" +
                           Describe(*variables[v]) + ") not used");
     }
   }
-  return TableFromCandidates(source, std::move(gathered.candidates), std::move(gathered.texts),
-                             gathered.found);
+  return TableFromCandidates(source, std::move(gathered.candidates), std::move(gathered.texts), gathered.found);
 }
 
 Expected<std::string> FileBytes(const std::string& path) {
@@ -407,8 +424,8 @@ Expected<std::string> FileBytes(const std::string& path) {
 
 }  // namespace
 
-Expected<SignalTable> ReadMatlabSignals(const std::string& path, const std::string& source,
-                                        RecordingFormat format, std::vector<std::string>* warnings) {
+Expected<SignalTable> ReadMatlabSignals(const std::string& path, const std::string& source, RecordingFormat format,
+                                        std::vector<std::string>* warnings) {
   SilenceLibraries();
   std::optional<std::vector<std::size_t>> offsets;
   if (format == RecordingFormat::kMat73) {
@@ -425,8 +442,7 @@ Expected<SignalTable> ReadMatlabSignals(const std::string& path, const std::stri
   }
   std::unique_ptr<mat_t, FileCloser> file(Mat_Open(path.c_str(), MAT_ACC_RDONLY));
   if (file == nullptr) {
-    return BadInput(source + ": cannot be read as " + std::string(ToString(format)) +
-                    " (a corrupt or truncated file)");
+    return BadInput(source + ": cannot be read as " + std::string(ToString(format)) + " (a corrupt or truncated file)");
   }
   std::vector<Variable> variables;
   // v4 and v5: every allocation matio makes is bounded by CheckMatLayout above.

@@ -35,7 +35,7 @@ namespace valvemap {
 // Reads the MAT-file at `path` (its format, kMat4, kMat5 or kMat73, from DetectRecordingFormat),
 // naming it `source` in messages. Nothing is returned but the whole table or an error.
 // Variables not used (a cell array that names nothing) are listed in `warnings`.
-Expected<SignalTable> ReadMatlabSignals(const std::string& path, const std::string& source,
-                                        RecordingFormat format, std::vector<std::string>* warnings);
+Expected<SignalTable> ReadMatlabSignals(const std::string& path, const std::string& source, RecordingFormat format,
+                                        std::vector<std::string>* warnings);
 
 }  // namespace valvemap

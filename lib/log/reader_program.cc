@@ -1,8 +1,8 @@
 #include "log/reader_program.h"
 
-#include <cstdlib>
-
 #include <unistd.h>
+
+#include <cstdlib>
 
 #include "base/tools_directory.h"
 

@@ -1,5 +1,6 @@
 // A rig recording after ingestion: columns of samples in SI with their roles, plus metadata.
-// Produced by log/recording_reader.h (CSV: log/csv_reader.h; MAT, HDF5: log/signal_table.h); written by log/csv_writer.h (valvesim writes this format).
+// Produced by log/recording_reader.h (CSV: log/csv_reader.h; MAT, HDF5: log/signal_table.h); written by
+// log/csv_writer.h (valvesim writes this format).
 #pragma once
 
 #include <cstddef>
@@ -17,15 +18,15 @@
 namespace valvemap {
 
 struct Column {
-  std::string header;          // as written, e.g. "dP (psi)"
-  std::string name;            // header without the unit, trimmed: "dP"
-  std::string unit_text;       // unit as written ("psi"), empty when none was given
-  Unit unit;                   // the parsed unit (SI assumed when none was given)
-  std::optional<Role> role;    // role assigned by alias, header words or --column override
-  std::vector<double> values;  // samples in SI (degC for temperature)
-  std::size_t field = 0;       // 0-based cell index in the data lines (dp = p1 - p2: p1's cell)
-  std::string variable;        // MAT/HDF5: where it was read ("log.signals(2).values",
-                               // "/run/q"); empty in a CSV recording
+  std::string header;           // as written, e.g. "dP (psi)"
+  std::string name;             // header without the unit, trimmed: "dP"
+  std::string unit_text;        // unit as written ("psi"), empty when none was given
+  Unit unit;                    // the parsed unit (SI assumed when none was given)
+  std::optional<Role> role;     // role assigned by alias, header words or --column override
+  std::vector<double> values;   // samples in SI (degC for temperature)
+  std::size_t field = 0;        // 0-based cell index in the data lines (dp = p1 - p2: p1's cell)
+  std::string variable;         // MAT/HDF5: where it was read ("log.signals(2).values",
+                                // "/run/q"); empty in a CSV recording
   std::string role_match = {};  // how the role was found: RoleMatch::Describe(), "--column", "p1 - p2"
 };
 
@@ -39,20 +40,20 @@ struct SourcePosition {
 // "# key: value" lines before the header. Keys are normalised: lower case, runs of spaces,
 // '-' and '_' folded to one '_' ("Supply pressure" -> "supply_pressure").
 struct MetadataEntry {
-  std::string key;                  // normalised key
-  std::string raw_key;              // as written
-  std::string text;                 // the value as written ("650 psi")
-  std::optional<double> value;      // numeric value in SI when the text is "<number> [unit]"
-  std::optional<Unit> unit;         // the unit when one was given and known
+  std::string key;              // normalised key
+  std::string raw_key;          // as written
+  std::string text;             // the value as written ("650 psi")
+  std::optional<double> value;  // numeric value in SI when the text is "<number> [unit]"
+  std::optional<Unit> unit;     // the unit when one was given and known
 };
 
 struct Recording {
-  std::string source;               // file name as given (for messages)
-  std::vector<Column> columns;      // in file order
+  std::string source;           // file name as given (for messages)
+  std::vector<Column> columns;  // in file order
   std::vector<MetadataEntry> metadata;
   std::vector<std::string> comments;  // other '#' lines, without the '#'
-  std::size_t rows = 0;             // rows kept (every column has this many values)
-  std::size_t dropped_rows = 0;     // rows dropped for an empty or NaN cell
+  std::size_t rows = 0;               // rows kept (every column has this many values)
+  std::size_t dropped_rows = 0;       // rows dropped for an empty or NaN cell
 
   // Source positions of the rows as read, for file:line:column messages downstream; empty in
   // a recording not made by the reader. Compact (about 1 byte per cell, against 8 for the

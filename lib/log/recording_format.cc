@@ -23,12 +23,18 @@ std::int32_t Int32(std::string_view bytes, std::size_t at, bool big_endian) {
 
 std::string_view ToString(RecordingFormat format) {
   switch (format) {
-    case RecordingFormat::kCsv: return "CSV";
-    case RecordingFormat::kMat4: return "MAT v4";
-    case RecordingFormat::kMat5: return "MAT v5";
-    case RecordingFormat::kMat73: return "MAT v7.3";
-    case RecordingFormat::kHdf5: return "HDF5";
-    case RecordingFormat::kBinary: return "binary";
+    case RecordingFormat::kCsv:
+      return "CSV";
+    case RecordingFormat::kMat4:
+      return "MAT v4";
+    case RecordingFormat::kMat5:
+      return "MAT v5";
+    case RecordingFormat::kMat73:
+      return "MAT v7.3";
+    case RecordingFormat::kHdf5:
+      return "HDF5";
+    case RecordingFormat::kBinary:
+      return "binary";
   }
   return "binary";
 }
@@ -53,11 +59,9 @@ Mat4RecordHeader DecodeMat4RecordHeader(std::string_view bytes) {
     header.columns = Int32(bytes, 8, big_endian);
     header.imaginary = Int32(bytes, 12, big_endian);
     header.name_length = Int32(bytes, 16, big_endian);
-    const int m = header.type / 1000, o = (header.type / 100) % 10, p = (header.type / 10) % 10,
-              t = header.type % 10;
-    header.valid = header.type >= 0 && m == (big_endian ? 1 : 0) && o == 0 && p <= 5 && t <= 2 &&
-                   header.rows >= 0 && header.columns >= 0 &&
-                   (header.imaginary == 0 || header.imaginary == 1) && header.name_length >= 2 &&
+    const int m = header.type / 1000, o = (header.type / 100) % 10, p = (header.type / 10) % 10, t = header.type % 10;
+    header.valid = header.type >= 0 && m == (big_endian ? 1 : 0) && o == 0 && p <= 5 && t <= 2 && header.rows >= 0 &&
+                   header.columns >= 0 && (header.imaginary == 0 || header.imaginary == 1) && header.name_length >= 2 &&
                    header.name_length <= 4096;
     if (header.valid) return header;
   }

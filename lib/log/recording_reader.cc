@@ -1,12 +1,12 @@
 #include "log/recording_reader.h"
 
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-
-#include <unistd.h>
 
 #include "log/isolated_reader.h"
 #include "log/reader_program.h"
@@ -16,13 +16,11 @@
 namespace valvemap {
 namespace {
 
-Expected<Recording> ReadBinary(const std::string& path, const std::string& source,
-                               RecordingFormat format, const ReadOptions& options,
-                               std::vector<std::string>* warnings) {
+Expected<Recording> ReadBinary(const std::string& path, const std::string& source, RecordingFormat format,
+                               const ReadOptions& options, std::vector<std::string>* warnings) {
   if (Expected<void> valid = options.Validate(); !valid) return std::unexpected(valid.error());
   if (format == RecordingFormat::kBinary) {
-    return BadInput(source +
-                    ": not a recording: binary, with no MAT-file header, HDF5 signature or MAT v4 record");
+    return BadInput(source + ": not a recording: binary, with no MAT-file header, HDF5 signature or MAT v4 record");
   }
   // Every MAT and HDF5 file in a child process, valvemap-read: libhdf5 is not safe on corrupt
   // files, and matio and libhdf5 with what they load would slow every command's start-up if
@@ -33,8 +31,8 @@ Expected<Recording> ReadBinary(const std::string& path, const std::string& sourc
   std::error_code size_error;
   const std::uintmax_t file_bytes = std::filesystem::file_size(path, size_error);
   Expected<SignalTable> table =
-      ReadIsolated({*program, path, source}, size_error ? 0 : static_cast<std::size_t>(file_bytes),
-                   failure_prefix, ParsingLibrary(format), warnings);
+      ReadIsolated({*program, path, source}, size_error ? 0 : static_cast<std::size_t>(file_bytes), failure_prefix,
+                   ParsingLibrary(format), warnings);
   if (!table) return std::unexpected(table.error());
   return RecordingFromSignals(source, std::move(*table), options, warnings);
 }
@@ -53,8 +51,7 @@ Expected<Recording> ReadRecordingFile(const std::string& path, const ReadOptions
   return ReadBinary(path, path, format, options, warnings);
 }
 
-Expected<Recording> ParseRecordingBytes(std::string_view bytes, const std::string& source,
-                                        const ReadOptions& options,
+Expected<Recording> ParseRecordingBytes(std::string_view bytes, const std::string& source, const ReadOptions& options,
                                         std::vector<std::string>* warnings) {
   const RecordingFormat format = DetectRecordingFormat(bytes.substr(0, kFormatProbeBytes));
   if (format == RecordingFormat::kCsv) return ParseRecording(bytes, source, options, warnings);
@@ -70,10 +67,9 @@ Expected<Recording> ParseRecordingBytes(std::string_view bytes, const std::strin
     written += static_cast<std::size_t>(n);
   }
   ::close(fd);
-  Expected<Recording> recording =
-      written == bytes.size()
-          ? ReadBinary(path, source, format, options, warnings)
-          : BadInput(source + ": cannot fill a temporary file: " + std::strerror(errno));
+  Expected<Recording> recording = written == bytes.size()
+                                      ? ReadBinary(path, source, format, options, warnings)
+                                      : BadInput(source + ": cannot fill a temporary file: " + std::strerror(errno));
   ::unlink(path.c_str());
   return recording;
 }

@@ -24,8 +24,7 @@ Expected<Recording> ReadRecordingFile(const std::string& path, const ReadOptions
 // The same from bytes in memory (`source` names them in messages); MAT and HDF5 bytes are read
 // through a temporary file (matio and HDF5 read by path), removed before it returns. The entry
 // point of the readers' fuzz harness.
-Expected<Recording> ParseRecordingBytes(std::string_view bytes, const std::string& source,
-                                        const ReadOptions& options,
+Expected<Recording> ParseRecordingBytes(std::string_view bytes, const std::string& source, const ReadOptions& options,
                                         std::vector<std::string>* warnings);
 
 }  // namespace valvemap

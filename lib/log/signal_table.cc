@@ -39,15 +39,12 @@ std::string DescribeNumeric(const std::vector<std::size_t>& dims, bool complex) 
   return "a " + shape + " " + kind + (dims.size() > 2 ? " array" : " matrix");
 }
 
-Expected<SignalTable> TableFromCandidates(const std::string& source,
-                                          std::vector<SignalCandidate> candidates,
-                                          std::vector<NamedText> texts,
-                                          const std::vector<std::string>& found) {
+Expected<SignalTable> TableFromCandidates(const std::string& source, std::vector<SignalCandidate> candidates,
+                                          std::vector<NamedText> texts, const std::vector<std::string>& found) {
   if (candidates.empty()) {
     std::string list;
     for (const std::string& item : found) list += list.empty() ? item : ", " + item;
-    return BadInput(source + ": no numeric variables (found: " + (list.empty() ? "nothing" : list) +
-                    ")");
+    return BadInput(source + ": no numeric variables (found: " + (list.empty() ? "nothing" : list) + ")");
   }
   // The length most real vectors share: the odd one out is the one reported.
   std::map<std::size_t, std::size_t> votes;
@@ -60,13 +57,11 @@ Expected<SignalTable> TableFromCandidates(const std::string& source,
   }
   SignalTable table;
   for (SignalCandidate& candidate : candidates) {
-    const std::string got = candidate.got.empty()
-                                ? DescribeNumeric({candidate.signal.values.size()}, false)
-                                : candidate.got;
+    const std::string got =
+        candidate.got.empty() ? DescribeNumeric({candidate.signal.values.size()}, false) : candidate.got;
     if (!candidate.got.empty() || candidate.signal.values.size() != *length) {
       return BadInput(VariablePrefix(source, candidate.signal.variable) + ": expected a real " +
-                      (length ? "vector of " + std::to_string(*length) + " values" : "vector") +
-                      ", got " + got);
+                      (length ? "vector of " + std::to_string(*length) + " values" : "vector") + ", got " + got);
     }
     table.signals.push_back(std::move(candidate.signal));
   }
@@ -74,16 +69,14 @@ Expected<SignalTable> TableFromCandidates(const std::string& source,
   return table;
 }
 
-Expected<Recording> RecordingFromSignals(const std::string& source, SignalTable table,
-                                         const ReadOptions& options,
+Expected<Recording> RecordingFromSignals(const std::string& source, SignalTable table, const ReadOptions& options,
                                          std::vector<std::string>* warnings) {
   VALVEMAP_CHECK(!table.signals.empty());
   if (Expected<void> valid = options.Validate(); !valid) return std::unexpected(valid.error());
   Recording recording;
   recording.source = source;
   for (const NamedText& text : table.texts) {
-    recording.metadata.push_back(ParseMetadata(text.key, text.text,
-                                               VariablePrefix(source, text.key), warnings));
+    recording.metadata.push_back(ParseMetadata(text.key, text.text, VariablePrefix(source, text.key), warnings));
   }
 
   const std::size_t length = table.signals.front().values.size();
@@ -99,14 +92,11 @@ Expected<Recording> RecordingFromSignals(const std::string& source, SignalTable 
     column.variable = signal.variable;
     recording.columns.push_back(std::move(column));
   }
-  const HeaderLocation where = [&](std::size_t c, bool) {
-    return VariablePrefix(source, table.signals[c].variable);
-  };
+  const HeaderLocation where = [&](std::size_t c, bool) { return VariablePrefix(source, table.signals[c].variable); };
   if (Expected<void> roles = AssignRoles(source, where, options, &recording.columns); !roles) {
     return std::unexpected(roles.error());
   }
-  if (Expected<void> units = AssignUnits(source, where, options, &recording.columns, warnings);
-      !units) {
+  if (Expected<void> units = AssignUnits(source, where, options, &recording.columns, warnings); !units) {
     return std::unexpected(units.error());
   }
 
@@ -122,8 +112,7 @@ Expected<Recording> RecordingFromSignals(const std::string& source, SignalTable 
     for (std::size_t c = 0; c < table.signals.size(); ++c) {
       if (!std::isnan(table.signals[c].values[row])) continue;
       if (options.strict) {
-        return BadInput(where(c, false) + ": NaN at sample " + std::to_string(row + 1) +
-                        " (--strict)");
+        return BadInput(where(c, false) + ": NaN at sample " + std::to_string(row + 1) + " (--strict)");
       }
       missing = true;
     }
@@ -136,9 +125,8 @@ Expected<Recording> RecordingFromSignals(const std::string& source, SignalTable 
       Column& column = recording.columns[c];
       const double si = column.unit.ToSi(table.signals[c].values[row]);
       if (time_column == c && !column.values.empty() && !(si > column.values.back())) {
-        return BadInput(where(c, false) + ": time not strictly increasing (t = " + SixDigits(si) +
-                        " s after " + SixDigits(column.values.back()) + " s, sample " +
-                        std::to_string(row + 1) + ")");
+        return BadInput(where(c, false) + ": time not strictly increasing (t = " + SixDigits(si) + " s after " +
+                        SixDigits(column.values.back()) + " s, sample " + std::to_string(row + 1) + ")");
       }
       column.values.push_back(si);
     }
@@ -146,14 +134,12 @@ Expected<Recording> RecordingFromSignals(const std::string& source, SignalTable 
   }
   if (recording.dropped_rows > 0) {
     warnings->push_back(source + ": dropped " + std::to_string(recording.dropped_rows) + " row" +
-                        (recording.dropped_rows == 1 ? "" : "s") +
-                        " with a NaN value (first at sample " + std::to_string(*first_dropped + 1) +
-                        ")");
+                        (recording.dropped_rows == 1 ? "" : "s") + " with a NaN value (first at sample " +
+                        std::to_string(*first_dropped + 1) + ")");
   }
   if (recording.rows == 0) {
     return BadInput(source + ": no samples (" +
-                    (length == 0 ? std::string("the signals are empty") : "every row has a NaN") +
-                    ")");
+                    (length == 0 ? std::string("the signals are empty") : "every row has a NaN") + ")");
   }
   if (Expected<void> complete = CompleteRecording(options, &recording); !complete) {
     return std::unexpected(complete.error());

@@ -42,10 +42,8 @@ struct SignalCandidate {
 //   file: variable 'q': expected a real vector of 1441 values, got a real vector of 1440 values
 // and there must be one: "file: no numeric variables (found: 'name' (a 1x4 char array))", the
 // list from `found` (every variable seen, with what it is).
-Expected<SignalTable> TableFromCandidates(const std::string& source,
-                                          std::vector<SignalCandidate> candidates,
-                                          std::vector<NamedText> texts,
-                                          const std::vector<std::string>& found);
+Expected<SignalTable> TableFromCandidates(const std::string& source, std::vector<SignalCandidate> candidates,
+                                          std::vector<NamedText> texts, const std::vector<std::string>& found);
 
 // "3x2": dimensions as MATLAB prints them.
 std::string ShapeText(const std::vector<std::size_t>& dims);
@@ -63,8 +61,7 @@ std::string DescribeNumeric(const std::vector<std::size_t>& dims, bool complex);
 //   file: variable 'q': NaN at sample 17 (--strict)
 //   file: no samples (every row has a NaN)
 // Preconditions: `table.signals` is not empty and its signals have equal lengths.
-Expected<Recording> RecordingFromSignals(const std::string& source, SignalTable table,
-                                         const ReadOptions& options,
+Expected<Recording> RecordingFromSignals(const std::string& source, SignalTable table, const ReadOptions& options,
                                          std::vector<std::string>* warnings);
 
 }  // namespace valvemap

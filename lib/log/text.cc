@@ -30,8 +30,8 @@ NameAndUnit SplitNameAndUnit(std::string_view text) {
     if (start != std::string_view::npos) {
       const std::string_view inside = trimmed.substr(start + 1, trimmed.size() - start - 2);
       const std::string_view unit = TrimSpaces(inside);
-      const std::size_t offset = static_cast<std::size_t>(trimmed.data() - text.data()) + start +
-                                 1 + (unit.empty() ? 0 : static_cast<std::size_t>(unit.data() - inside.data()));
+      const std::size_t offset = static_cast<std::size_t>(trimmed.data() - text.data()) + start + 1 +
+                                 (unit.empty() ? 0 : static_cast<std::size_t>(unit.data() - inside.data()));
       return {TrimSpaces(trimmed.substr(0, start)), unit, offset};
     }
   }

@@ -65,7 +65,7 @@ constexpr std::array kUnits{
     UnitDefinition{"m^2", Quantity::kArea, 1.0, 0.0},
     UnitDefinition{"cm^2", Quantity::kArea, 1e-4, 0.0},
     UnitDefinition{"mm^2", Quantity::kArea, 1e-6, 0.0},
-    UnitDefinition{"in^2", Quantity::kArea, kInch_m * kInch_m, 0.0},
+    UnitDefinition{"in^2", Quantity::kArea, kInch_m* kInch_m, 0.0},
     UnitDefinition{"1", Quantity::kDimensionless, 1.0, 0.0},
     UnitDefinition{"-", Quantity::kDimensionless, 1.0, 0.0},
 };
@@ -74,43 +74,65 @@ constexpr std::array kUnits{
 
 std::string_view SiUnitName(Quantity quantity) {
   switch (quantity) {
-    case Quantity::kDimensionless: return "1";
-    case Quantity::kTime: return "s";
-    case Quantity::kLength: return "m";
-    case Quantity::kPressure: return "Pa";
-    case Quantity::kFlow: return "m^3/s";
-    case Quantity::kVoltage: return "V";
-    case Quantity::kCurrent: return "A";
-    case Quantity::kTemperature: return "degC";
-    case Quantity::kAngle: return "rad";
-    case Quantity::kVelocity: return "m/s";
-    case Quantity::kAngularVelocity: return "rad/s";
-    case Quantity::kArea: return "m^2";
+    case Quantity::kDimensionless:
+      return "1";
+    case Quantity::kTime:
+      return "s";
+    case Quantity::kLength:
+      return "m";
+    case Quantity::kPressure:
+      return "Pa";
+    case Quantity::kFlow:
+      return "m^3/s";
+    case Quantity::kVoltage:
+      return "V";
+    case Quantity::kCurrent:
+      return "A";
+    case Quantity::kTemperature:
+      return "degC";
+    case Quantity::kAngle:
+      return "rad";
+    case Quantity::kVelocity:
+      return "m/s";
+    case Quantity::kAngularVelocity:
+      return "rad/s";
+    case Quantity::kArea:
+      return "m^2";
   }
   return "1";
 }
 
 std::string_view ToString(Quantity quantity) {
   switch (quantity) {
-    case Quantity::kDimensionless: return "dimensionless";
-    case Quantity::kTime: return "time";
-    case Quantity::kLength: return "length";
-    case Quantity::kPressure: return "pressure";
-    case Quantity::kFlow: return "flow";
-    case Quantity::kVoltage: return "voltage";
-    case Quantity::kCurrent: return "current";
-    case Quantity::kTemperature: return "temperature";
-    case Quantity::kAngle: return "angle";
-    case Quantity::kVelocity: return "velocity";
-    case Quantity::kAngularVelocity: return "angular velocity";
-    case Quantity::kArea: return "area";
+    case Quantity::kDimensionless:
+      return "dimensionless";
+    case Quantity::kTime:
+      return "time";
+    case Quantity::kLength:
+      return "length";
+    case Quantity::kPressure:
+      return "pressure";
+    case Quantity::kFlow:
+      return "flow";
+    case Quantity::kVoltage:
+      return "voltage";
+    case Quantity::kCurrent:
+      return "current";
+    case Quantity::kTemperature:
+      return "temperature";
+    case Quantity::kAngle:
+      return "angle";
+    case Quantity::kVelocity:
+      return "velocity";
+    case Quantity::kAngularVelocity:
+      return "angular velocity";
+    case Quantity::kArea:
+      return "area";
   }
   return "dimensionless";
 }
 
-Unit SiUnit(Quantity quantity) {
-  return Unit{std::string(SiUnitName(quantity)), quantity, 1.0, 0.0};
-}
+Unit SiUnit(Quantity quantity) { return Unit{std::string(SiUnitName(quantity)), quantity, 1.0, 0.0}; }
 
 Expected<Unit> ParseUnit(std::string_view symbol) {
   const std::string_view trimmed = TrimSpaces(symbol);

@@ -20,8 +20,7 @@ struct OffsetExponential {
 };
 
 // Least squares y = c0 + c1 e^{a xi} for fixed scaled exponent a; returns the sum of squares.
-double SolveLinear(const std::vector<double>& xi, const std::vector<double>& y, double a,
-                   Eigen::Vector2d* c) {
+double SolveLinear(const std::vector<double>& xi, const std::vector<double>& y, double a, Eigen::Vector2d* c) {
   Eigen::MatrixXd h(xi.size(), 2);
   Eigen::VectorXd rhs(xi.size());
   for (std::size_t i = 0; i < xi.size(); ++i) {
@@ -33,8 +32,7 @@ double SolveLinear(const std::vector<double>& xi, const std::vector<double>& y, 
   return (h * *c - rhs).squaredNorm();
 }
 
-OffsetExponential FitOffsetExponential(const std::vector<double>& x_m,
-                                       const std::vector<double>& y, double x_scale_m) {
+OffsetExponential FitOffsetExponential(const std::vector<double>& x_m, const std::vector<double>& y, double x_scale_m) {
   std::vector<double> xi(x_m.size());
   for (std::size_t i = 0; i < x_m.size(); ++i) xi[i] = x_m[i] / x_scale_m;
   Eigen::Vector2d c;
@@ -51,9 +49,8 @@ OffsetExponential FitOffsetExponential(const std::vector<double>& x_m,
   options.initial_step = {kExponentGridStep / 2.0};
   options.lower = {-kMaxScaledExponent};
   options.upper = {kMaxScaledExponent};
-  const Expected<NelderMeadResult> refined = MinimizeNelderMead(
-      [&](const std::vector<double>& a) { return SolveLinear(xi, y, a[0], &c); }, {best_a},
-      options);
+  const Expected<NelderMeadResult> refined =
+      MinimizeNelderMead([&](const std::vector<double>& a) { return SolveLinear(xi, y, a[0], &c); }, {best_a}, options);
   VALVEMAP_CHECK(refined.has_value());  // the options above are valid for one coordinate
   SolveLinear(xi, y, refined->x[0], &c);
   return {c[0], c[1], refined->x[0] / x_scale_m};
@@ -94,8 +91,7 @@ CurveFitRoute FitCurveFitRoute(const FlowPoints& points, const SpoolGroups& grou
   }
   constexpr std::size_t kMinPositions = 3;  // three coefficients per exponential fit
   if (route.x_m.size() < kMinPositions) {
-    route.note = "needs >= 3 spool positions with >= 2 distinct dP each, found " +
-                 std::to_string(route.x_m.size());
+    route.note = "needs >= 3 spool positions with >= 2 distinct dP each, found " + std::to_string(route.x_m.size());
     return route;
   }
   const auto m = FitOffsetExponential(route.x_m, route.slope, x_max);      // eq 3.6

@@ -16,10 +16,10 @@ namespace valvemap {
 
 struct CurveFitRoute {
   bool available = false;
-  std::string note;             // why the route is unavailable
-  std::array<double, 6> c{};    // C1..C6, SI
-  std::vector<double> x_m;      // spool positions with a line (>= 2 distinct dP)
-  std::vector<double> slope;    // m per position, m^2/(s Pa^1.5)
+  std::string note;               // why the route is unavailable
+  std::array<double, 6> c{};      // C1..C6, SI
+  std::vector<double> x_m;        // spool positions with a line (>= 2 distinct dP)
+  std::vector<double> slope;      // m per position, m^2/(s Pa^1.5)
   std::vector<double> intercept;  // b per position, m^2/(s Pa^0.5)
 };
 

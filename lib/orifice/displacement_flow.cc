@@ -18,23 +18,24 @@ std::string Number(double v) {
 
 // The flow of one recording, or its error. A position that does not move is not an error here
 // (flow.no_motion says why); the caller decides.
-Expected<DisplacementFlow> DisplacementFlowOf(Recording* recording,
-                                              const DisplacementFlowOptions& options,
+Expected<DisplacementFlow> DisplacementFlowOf(Recording* recording, const DisplacementFlowOptions& options,
                                               std::vector<std::string>* warnings) {
   const std::string& file = recording->source;
   const Column* cylinder = recording->Find(Role::kCylinder);
   const auto t = recording->Values(Role::kTime);
   if (cylinder == nullptr || t.empty()) {
-    return BadInput(file + ": expected a cylinder position column (role cyl) and a time column "
-                           "(role t) for the flow from displacement");
+    return BadInput(file +
+                    ": expected a cylinder position column (role cyl) and a time column "
+                    "(role t) for the flow from displacement");
   }
   Expected<PistonAreas> areas = ResolvePistonAreas(*recording, options.areas);
   if (!areas) return std::unexpected(areas.error());
   const bool rod_port = options.port_side == CylinderSide::kRod;
   if (rod_port && !areas->rod_m2) {
-    return BadInput(file + ": no rod-side area for the flow at port B from displacement: give "
-                           "--rod-area-m2 A or the metadata line '# rod_area_m2: A' (or '# rod "
-                           "area: A UNIT', any area unit)");
+    return BadInput(file +
+                    ": no rod-side area for the flow at port B from displacement: give "
+                    "--rod-area-m2 A or the metadata line '# rod_area_m2: A' (or '# rod "
+                    "area: A UNIT', any area unit)");
   }
   DisplacementFlow flow;
   flow.file = file;
@@ -50,7 +51,8 @@ Expected<DisplacementFlow> DisplacementFlowOf(Recording* recording,
     switch (error.kind) {
       case VelocityError::Kind::kTimeNotIncreasing:
         return BadInput(recording->CellLocation(error.sample, Role::kTime) + ": " + error.message);
-      case VelocityError::Kind::kBadOptions: return UsageError(error.message);
+      case VelocityError::Kind::kBadOptions:
+        return UsageError(error.message);
       case VelocityError::Kind::kTooFewSamples:
         return BadInput(file + ": column '" + flow.column + "': " + error.message);
       case VelocityError::Kind::kNoMotion:
@@ -60,8 +62,7 @@ Expected<DisplacementFlow> DisplacementFlowOf(Recording* recording,
     }
   } else {
     const std::vector<double>& v = velocity->velocity_m_per_s;
-    const MotionMargins margins =
-        TrustedMotion(v, velocity->velocity_noise_m_per_s, velocity->half_window);
+    const MotionMargins margins = TrustedMotion(v, velocity->velocity_noise_m_per_s, velocity->half_window);
     for (std::size_t i = 0; i < q.size(); ++i) {
       if (!margins.keep[i]) continue;
       // The port's side when the edge is known; else the side that fills (the meter-in edge).
@@ -75,15 +76,13 @@ Expected<DisplacementFlow> DisplacementFlowOf(Recording* recording,
     flow.velocity = std::move(*velocity);
     flow.velocity.velocity_m_per_s.clear();
     if (flow.dropped_ends + flow.dropped_events > 0) {
-      warnings->push_back(
-          file + ": flow from displacement: dropped " +
-          std::to_string(flow.dropped_ends + flow.dropped_events) + " of " +
-          std::to_string(flow.rows) + " samples: " + std::to_string(flow.dropped_ends) +
-          " within half a velocity window (" + Number(0.5 * flow.velocity.window_s()) +
-          " s) of the record's ends, " + std::to_string(flow.dropped_events) +
-          " still (|v| <= " + Number(kStillVelocitySigmas) +
-          " x the velocity noise) or within one window (" + Number(flow.velocity.window_s()) +
-          " s) of a stop, stroke end or reversal");
+      warnings->push_back(file + ": flow from displacement: dropped " +
+                          std::to_string(flow.dropped_ends + flow.dropped_events) + " of " + std::to_string(flow.rows) +
+                          " samples: " + std::to_string(flow.dropped_ends) + " within half a velocity window (" +
+                          Number(0.5 * flow.velocity.window_s()) + " s) of the record's ends, " +
+                          std::to_string(flow.dropped_events) + " still (|v| <= " + Number(kStillVelocitySigmas) +
+                          " x the velocity noise) or within one window (" + Number(flow.velocity.window_s()) +
+                          " s) of a stop, stroke end or reversal");
     }
   }
 
@@ -108,8 +107,7 @@ Expected<DisplacementFlow> DisplacementFlowOf(Recording* recording,
 Expected<void> DisplacementFlowOptions::Validate() const {
   if (auto valid = areas.Validate(); !valid) return valid;
   if (velocity_window_s && !(std::isfinite(*velocity_window_s) && *velocity_window_s > 0.0)) {
-    return UsageError("--velocity-window-s: expected a window > 0 s, got " +
-                      Number(*velocity_window_s));
+    return UsageError("--velocity-window-s: expected a window > 0 s, got " + Number(*velocity_window_s));
   }
   return {};
 }
@@ -126,9 +124,7 @@ double DisplacementFlow::largest_area_m2() const {
   return blank_side == 0 ? *areas.rod_m2 : std::max(areas.blank_m2, *areas.rod_m2);
 }
 
-double DisplacementFlow::flow_noise_m3_per_s() const {
-  return largest_area_m2() * velocity.velocity_noise_m_per_s;
-}
+double DisplacementFlow::flow_noise_m3_per_s() const { return largest_area_m2() * velocity.velocity_noise_m_per_s; }
 
 Expected<std::vector<DisplacementFlow>> UseDisplacementFlow(std::vector<Recording>* recordings,
                                                             const DisplacementFlowOptions& options,
@@ -141,8 +137,8 @@ Expected<std::vector<DisplacementFlow>> UseDisplacementFlow(std::vector<Recordin
     if (!flow) return std::unexpected(flow.error());
     flows.push_back(std::move(*flow));
   }
-  const bool any_moved = std::any_of(flows.begin(), flows.end(),
-                                     [](const DisplacementFlow& f) { return f.no_motion.empty(); });
+  const bool any_moved =
+      std::any_of(flows.begin(), flows.end(), [](const DisplacementFlow& f) { return f.no_motion.empty(); });
   if (!flows.empty() && !any_moved) return BadInput(flows.front().no_motion);
   warnings->insert(warnings->end(), found.begin(), found.end());
   return flows;

@@ -40,16 +40,16 @@ struct DisplacementFlowOptions {
 // What the flow of one recording was made of, for the report and the model document.
 struct DisplacementFlow {
   std::string file;
-  std::string column;             // the cylinder position column's header
+  std::string column;  // the cylinder position column's header
   PistonAreas areas;
-  std::string no_motion;          // the position did not move: why (no flow, warned); else empty
-  VelocityEstimate velocity;      // window, noise, lag (its samples are not kept here)
+  std::string no_motion;      // the position did not move: why (no flow, warned); else empty
+  VelocityEstimate velocity;  // window, noise, lag (its samples are not kept here)
   std::size_t rows = 0;
-  std::size_t kept = 0;           // samples with a flow
-  std::size_t blank_side = 0;     // kept samples with the blank side's area
-  std::size_t rod_side = 0;       // kept samples with the rod side's area
-  std::size_t dropped_ends = 0;   // within half a window of the record's ends
-  std::size_t dropped_events = 0; // still, or within a window of a stop or reversal
+  std::size_t kept = 0;            // samples with a flow
+  std::size_t blank_side = 0;      // kept samples with the blank side's area
+  std::size_t rod_side = 0;        // kept samples with the rod side's area
+  std::size_t dropped_ends = 0;    // within half a window of the record's ends
+  std::size_t dropped_events = 0;  // still, or within a window of a stop or reversal
 
   // "blank", "rod", "blank and rod" or "none": the areas the kept samples used.
   std::string side() const;

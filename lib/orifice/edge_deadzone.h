@@ -7,8 +7,8 @@
 // Per spool position (points grouped as the fit groups them) k is the mean of Q / sqrt(dP); a
 // straight line by ordinary least squares through the kDeadzonePositions lowest positions held
 // for at least kDeadzoneMinSamples samples (fewer are the spool passing through, or a meter
-// spike at an opening whose flow reads 0) gives a and b, and x0 its zero crossing. Standard error by the delta method on the line's covariance
-// s^2 (X^T X)^-1 with s^2 = sum of squared residuals / (n - 2):
+// spike at an opening whose flow reads 0) gives a and b, and x0 its zero crossing. Standard error by the delta method
+// on the line's covariance s^2 (X^T X)^-1 with s^2 = sum of squared residuals / (n - 2):
 //   var(x0) = (var(a) + x0^2 var(b) + 2 x0 cov(a, b)) / b^2.
 // It measures the opening where the flow the data can see starts: with a flow meter whose
 // resolution hides the first openings (thesis Fig. 3.3 note) that is the first opening the meter
@@ -29,10 +29,10 @@ inline constexpr std::size_t kDeadzoneMinSamples = 10;
 
 struct EdgeDeadzone {
   bool available = false;
-  std::string note;            // why not available
-  double opening_m = 0.0;      // x0, in the points' |x|
-  double stderr_m = 0.0;       // standard error of x0
-  std::vector<double> x_m;     // the spool positions used (group means), ascending
+  std::string note;                     // why not available
+  double opening_m = 0.0;               // x0, in the points' |x|
+  double stderr_m = 0.0;                // standard error of x0
+  std::vector<double> x_m;              // the spool positions used (group means), ascending
   std::vector<double> k_m3_per_s_Pa05;  // mean Q / sqrt(dP) at each
 };
 

@@ -10,8 +10,8 @@
 namespace valvemap {
 namespace {
 
-constexpr int kCurvePoints = 60;             // samples along each fitted curve
-constexpr std::size_t kMaxMarkers = 400;     // markers per spool position (subsampled beyond)
+constexpr int kCurvePoints = 60;                // samples along each fitted curve
+constexpr std::size_t kMaxMarkers = 400;        // markers per spool position (subsampled beyond)
 constexpr std::size_t kMaxLegendPositions = 8;  // legend entries before labels are left out
 
 std::string PositionLabel(double x_m) {
@@ -43,9 +43,11 @@ Expected<std::vector<std::string>> WriteFitFigures(const OrificeFit& fit, const 
     const plot::Color color = plot::SeriesColor(static_cast<int>(g));
     const std::size_t stride = std::max<std::size_t>(1, members[g].size() / kMaxMarkers);
     plot::Series measured{.label = legend ? PositionLabel(fit.groups.center_m[g]) + " measured" : "",
-                          .color = color, .style = plot::SeriesStyle::kMarkers};
+                          .color = color,
+                          .style = plot::SeriesStyle::kMarkers};
     plot::Series residual{.label = legend ? PositionLabel(fit.groups.center_m[g]) : "",
-                          .color = color, .style = plot::SeriesStyle::kMarkers};
+                          .color = color,
+                          .style = plot::SeriesStyle::kMarkers};
     double dp_lo = fit.model.domain.dp_max_Pa, dp_hi = fit.model.domain.dp_min_Pa;
     for (std::size_t k = 0; k < members[g].size(); k += stride) {
       const std::size_t i = members[g][k];
@@ -59,10 +61,10 @@ Expected<std::vector<std::string>> WriteFitFigures(const OrificeFit& fit, const 
       dp_hi = std::max(dp_hi, points.dp_Pa[i]);
     }
     plot::Series model{.label = legend ? "eq 3.8 fit" : "", .color = color};
-    plot::Series turbulent{.label = legend ? "turbulent orifice" : "", .color = plot::kGrey,
-                           .line_width = 1};
+    plot::Series turbulent{.label = legend ? "turbulent orifice" : "", .color = plot::kGrey, .line_width = 1};
     // The 95 % prediction band of a new reading (orifice/map_uncertainty.h), thin lines around the fit.
-    plot::Series upper{.label = legend && fit.covariance ? "95 % prediction band" : "", .color = color, .line_width = 1};
+    plot::Series upper{
+        .label = legend && fit.covariance ? "95 % prediction band" : "", .color = color, .line_width = 1};
     plot::Series lower{.color = color, .line_width = 1};
     for (int k = 0; k < kCurvePoints; ++k) {
       const double dp = dp_lo + (dp_hi - dp_lo) * k / (kCurvePoints - 1);
@@ -88,9 +90,8 @@ Expected<std::vector<std::string>> WriteFitFigures(const OrificeFit& fit, const 
     flow.series.push_back(std::move(measured));
     residuals.series.push_back(std::move(residual));
   }
-  const std::vector<std::string> paths = {
-      (std::filesystem::path(directory) / "fit_flow.png").string(),
-      (std::filesystem::path(directory) / "fit_residuals.png").string()};
+  const std::vector<std::string> paths = {(std::filesystem::path(directory) / "fit_flow.png").string(),
+                                          (std::filesystem::path(directory) / "fit_residuals.png").string()};
   if (auto written = plot::WriteChartPng(flow, paths[0]); !written) {
     return std::unexpected(written.error());
   }

@@ -46,11 +46,9 @@
 namespace valvemap {
 
 // `samples`: the points are single samples (--samples), else steady-window means.
-nlohmann::ordered_json FitDocument(const OrificeFit& fit, const std::vector<FlowPointSource>& sources,
-                                   bool samples);
+nlohmann::ordered_json FitDocument(const OrificeFit& fit, const std::vector<FlowPointSource>& sources, bool samples);
 
-std::string FitTable(const OrificeFit& fit, const std::vector<FlowPointSource>& sources,
-                     bool samples);
+std::string FitTable(const OrificeFit& fit, const std::vector<FlowPointSource>& sources, bool samples);
 
 // The document's `bootstrap` member.
 nlohmann::ordered_json BootstrapDocument(const OrificeBootstrap& bootstrap);

@@ -8,8 +8,7 @@ namespace valvemap {
 
 FlowMetrics ComputeFlowMetrics(std::span<const double> measured, std::span<const double> predicted,
                                const SpoolGroups& groups) {
-  VALVEMAP_CHECK(measured.size() == predicted.size() && groups.id.size() == measured.size() &&
-                 !measured.empty());
+  VALVEMAP_CHECK(measured.size() == predicted.size() && groups.id.size() == measured.size() && !measured.empty());
   FlowMetrics m;
   const double n = static_cast<double>(measured.size());
   double mean_q = 0.0;

@@ -19,7 +19,7 @@ struct FlowMetrics {
   double rmse_m3_per_s = 0.0;  // sqrt(mean (Q - Qhat)^2)
   double mean_rsre_pct = 0.0;  // mean of eq 3.15 over the points
   double max_rsre_pct = 0.0;
-  double r_squared = 0.0;      // 1 - SS_res / SS_tot (absolute flows)
+  double r_squared = 0.0;                       // 1 - SS_res / SS_tot (absolute flows)
   std::vector<double> per_spool_mean_rsre_pct;  // mean %RSRE per spool group
 };
 

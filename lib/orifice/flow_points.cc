@@ -49,9 +49,8 @@ void FlowPoints::AddSample(double x, double dp, double q) {
   }
 }
 
-Expected<FlowPointSource> AppendFlowPoints(const Recording& recording,
-                                           const FlowPointOptions& options, FlowPoints* points,
-                                           std::vector<std::string>* warnings) {
+Expected<FlowPointSource> AppendFlowPoints(const Recording& recording, const FlowPointOptions& options,
+                                           FlowPoints* points, std::vector<std::string>* warnings) {
   if (Expected<void> valid = options.Validate(); !valid) return std::unexpected(valid.error());
   const std::string& file = recording.source;
   const auto x = recording.Values(Role::kSpool);
@@ -62,7 +61,8 @@ Expected<FlowPointSource> AppendFlowPoints(const Recording& recording,
     return BadInput(file + ": expected columns for roles x, dp (or p1 and p2) and q");
   }
   if (!options.samples && t.empty()) {
-    return BadInput(file + ": expected a time column (role t) to find steady windows; "
+    return BadInput(file +
+                    ": expected a time column (role t) to find steady windows; "
                     "or fit every sample with --samples");
   }
   FlowPointSource source;
@@ -131,12 +131,10 @@ Expected<FlowPointSource> AppendFlowPoints(const Recording& recording,
   // sample at x < 0 is the error. The meter may read signed flow (negative on the meter-out
   // side) or its magnitude, one or the other on each side; on the meter-in side Q > 0.
   const auto negative = [&](std::uint32_t i) { return x[i] < 0.0; };
-  const std::size_t fitted_negative =
-      static_cast<std::size_t>(std::count_if(fitted.begin(), fitted.end(), negative));
+  const std::size_t fitted_negative = static_cast<std::size_t>(std::count_if(fitted.begin(), fitted.end(), negative));
   if (fitted_negative > 0 && !options.branch) {
     const std::uint32_t i = *std::find_if(fitted.begin(), fitted.end(), negative);
-    return BadInput(recording.CellLocation(i, Role::kSpool) +
-                    ": expected x > 0 (meter-in) without --branch, got x = " +
+    return BadInput(recording.CellLocation(i, Role::kSpool) + ": expected x > 0 (meter-in) without --branch, got x = " +
                     SixDigits(x[i] * 1e3) + " mm (" + Count(fitted_negative, "fitted sample") +
                     " on the x < 0 side); choose --branch positive, negative (fit the x < 0 "
                     "side on |x|) or mirrored (both sides on |x|)");
@@ -150,8 +148,7 @@ Expected<FlowPointSource> AppendFlowPoints(const Recording& recording,
     if (!negative(i)) {
       if (use_positive && q[i] < 0.0) {
         return BadInput(recording.CellLocation(i, Role::kFlow) +
-                        ": expected Q > 0 at x > 0 (meter-in), got Q = " + SixDigits(q[i] * 6e4) +
-                        " L/min");
+                        ": expected Q > 0 at x > 0 (meter-in), got Q = " + SixDigits(q[i] * 6e4) + " L/min");
       }
       continue;
     }
@@ -160,20 +157,17 @@ Expected<FlowPointSource> AppendFlowPoints(const Recording& recording,
       first_negative_side = i;
       negative_sign = q[i] < 0.0 ? -1.0 : 1.0;
     } else if ((q[i] < 0.0) != (negative_sign < 0.0)) {
-      return BadInput(recording.CellLocation(i, Role::kFlow) +
-                      ": expected one flow sign on the x < 0 side (signed or magnitude), got Q = " +
-                      SixDigits(q[i] * 6e4) + " L/min after Q = " +
-                      SixDigits(q[*first_negative_side] * 6e4) + " L/min at line " +
-                      std::to_string(recording.Locate(*first_negative_side,
-                                                      *recording.Find(Role::kFlow)).line));
+      return BadInput(
+          recording.CellLocation(i, Role::kFlow) +
+          ": expected one flow sign on the x < 0 side (signed or magnitude), got Q = " + SixDigits(q[i] * 6e4) +
+          " L/min after Q = " + SixDigits(q[*first_negative_side] * 6e4) + " L/min at line " +
+          std::to_string(recording.Locate(*first_negative_side, *recording.Find(Role::kFlow)).line));
     }
   }
 
   // The points, in branch coordinates (x > 0, Q > 0).
   const auto on_branch = [&](double x_m) { return x_m < 0.0 ? use_negative : use_positive; };
-  const auto flow = [&](double x_m, double q_m3_per_s) {
-    return x_m < 0.0 ? negative_sign * q_m3_per_s : q_m3_per_s;
-  };
+  const auto flow = [&](double x_m, double q_m3_per_s) { return x_m < 0.0 ? negative_sign * q_m3_per_s : q_m3_per_s; };
   std::size_t other_branch = 0;
   if (options.samples) {
     points->Reserve(points->size() + fitted.size());
@@ -206,8 +200,8 @@ Expected<FlowPointSource> AppendFlowPoints(const Recording& recording,
               " mm (closed spool: LVDT noise, within the window x tolerance)";
     }
     if (no_flow > 0) {
-      text += std::string(closed > 0 ? ", " : "") + Count(no_flow, "row") +
-              " with Q = 0 (" + options.zero_flow_reason + ")";
+      text += std::string(closed > 0 ? ", " : "") + Count(no_flow, "row") + " with Q = 0 (" + options.zero_flow_reason +
+              ")";
     }
     warnings->push_back(text);
   }
@@ -222,19 +216,16 @@ Expected<FlowPointSource> AppendFlowPoints(const Recording& recording,
   }
   if (other_branch > 0) {
     warnings->push_back(file + ": " + Count(other_branch, "fitted sample") +
-                        " on the other side of the spool (--branch " + ToString(branch) +
-                        ") dropped");
+                        " on the other side of the spool (--branch " + ToString(branch) + ") dropped");
   }
   if (source.points == 0) {
     // A file can hold nothing usable (e.g. flows below the meter's resolution, thesis
     // Fig. 3.3): the fit goes on with the other files; too few points overall is the fit's error.
     if (usable_rows == 0) {
-      warnings->push_back(file + ": no usable rows (|x| > " + SixDigits(closed_m * 1e3) +
-                          " mm, dP > 0, Q != 0)");
+      warnings->push_back(file + ": no usable rows (|x| > " + SixDigits(closed_m * 1e3) + " mm, dP > 0, Q != 0)");
     } else if (!options.samples && windows.empty()) {
       warnings->push_back(file + ": no steady window found (x and dP held for at least " +
-                          SixDigits(options.windows.min_duration_s) +
-                          " s); fit every sample with --samples");
+                          SixDigits(options.windows.min_duration_s) + " s); fit every sample with --samples");
     }
   }
   return source;

@@ -34,7 +34,7 @@ struct FlowPoints {
 };
 
 struct FlowPointOptions {
-  bool samples = false;                 // every sample instead of steady-window means
+  bool samples = false;  // every sample instead of steady-window means
   // With `samples`: only the samples while the spool is held (signal/steady_window.h
   // HeldSpoolSamples: the window x tolerance for kHeldSpoolMinimum_s, any dP), so
   // the spool's travel to its position, where the flow lags the opening, is left out.
@@ -52,13 +52,13 @@ struct FlowPointOptions {
 // What was taken from one file, for the report.
 struct FlowPointSource {
   std::string file;
-  std::size_t rows = 0;             // samples read
-  std::size_t windows = 0;          // steady windows found (0 with --samples)
-  std::size_t points = 0;           // points contributed
-  std::size_t dropped_dp = 0;       // rows with dP <= 0 (dropped, warned)
-  std::size_t dropped_branch = 0;   // rows with a closed spool or Q = 0, plus fitted samples on
-                                    // the other branch, plus (held_spool) samples while the
-                                    // spool moved (dropped)
+  std::size_t rows = 0;            // samples read
+  std::size_t windows = 0;         // steady windows found (0 with --samples)
+  std::size_t points = 0;          // points contributed
+  std::size_t dropped_dp = 0;      // rows with dP <= 0 (dropped, warned)
+  std::size_t dropped_branch = 0;  // rows with a closed spool or Q = 0, plus fitted samples on
+                                   // the other branch, plus (held_spool) samples while the
+                                   // spool moved (dropped)
 };
 
 // Appends the points of `recording` (needs roles x, q and dp, the reader derives dp from p1/p2;
@@ -69,8 +69,7 @@ struct FlowPointSource {
 // "file:line:column: expected ...", at the offending cell): a fitted sample at x < 0 without
 // a branch, Q < 0 at x > 0, both flow signs on the x < 0 side. Warnings (dropped rows, a file
 // with no usable point) are appended to `warnings`.
-Expected<FlowPointSource> AppendFlowPoints(const Recording& recording,
-                                           const FlowPointOptions& options, FlowPoints* points,
-                                           std::vector<std::string>* warnings);
+Expected<FlowPointSource> AppendFlowPoints(const Recording& recording, const FlowPointOptions& options,
+                                           FlowPoints* points, std::vector<std::string>* warnings);
 
 }  // namespace valvemap

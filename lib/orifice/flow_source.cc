@@ -71,9 +71,7 @@ nlohmann::ordered_json FlowSourceJson(const std::vector<DisplacementFlow>& flows
   }
   source["kind"] = "displacement";
   source["column"] = flows.front().column;
-  source["area_m2"] = Shared(flows, [](const DisplacementFlow& f) {
-    return std::optional<double>(f.areas.blank_m2);
-  });
+  source["area_m2"] = Shared(flows, [](const DisplacementFlow& f) { return std::optional<double>(f.areas.blank_m2); });
   source["rod_area_m2"] = Shared(flows, [](const DisplacementFlow& f) { return f.areas.rod_m2; });
   source["side"] = SideUnion(flows);
   source["window_s"] = window_s;
@@ -89,8 +87,7 @@ std::string FlowSourceTable(const std::vector<DisplacementFlow>& flows) {
   char line[512];
   for (const DisplacementFlow& flow : flows) {
     if (!flow.no_motion.empty()) {
-      std::snprintf(line, sizeof line, "  %s: %s did not move: no flow\n", flow.file.c_str(),
-                    flow.column.c_str());
+      std::snprintf(line, sizeof line, "  %s: %s did not move: no flow\n", flow.file.c_str(), flow.column.c_str());
       table += line;
       continue;
     }
@@ -103,20 +100,17 @@ std::string FlowSourceTable(const std::vector<DisplacementFlow>& flows) {
     }
     if (flow.rod_side > 0) {
       std::snprintf(line, sizeof line, "%srod side %.6g mm^2 (%s)%s", area.empty() ? "" : ", ",
-                    *flow.areas.rod_m2 * 1e6, flow.areas.rod_from.c_str(),
-                    area.empty() ? "" : " while retracting");
+                    *flow.areas.rod_m2 * 1e6, flow.areas.rod_from.c_str(), area.empty() ? "" : " while retracting");
       area += line;
     }
     std::snprintf(line, sizeof line,
                   "  %s: %s, %s; window %.4g s (%d samples, %s), LVDT noise %.3g um, flow noise "
                   "%.3g L/min, curvature bias %.3g L/min, lag %.3g s; %zu of %zu samples kept\n",
-                  flow.file.c_str(), flow.column.c_str(), area.c_str(), v.window_s(),
-                  v.window_samples(), v.automatic ? "chosen from the data" : "--velocity-window-s",
-                  v.position_noise_m * 1e6,
+                  flow.file.c_str(), flow.column.c_str(), area.c_str(), v.window_s(), v.window_samples(),
+                  v.automatic ? "chosen from the data" : "--velocity-window-s", v.position_noise_m * 1e6,
                   flow.flow_noise_m3_per_s() * kLitrePerMinutePerCubicMetrePerSecond,
-                  flow.largest_area_m2() * v.velocity_bias_m_per_s *
-                      kLitrePerMinutePerCubicMetrePerSecond,
-                  v.lag_s, flow.kept, flow.rows);
+                  flow.largest_area_m2() * v.velocity_bias_m_per_s * kLitrePerMinutePerCubicMetrePerSecond, v.lag_s,
+                  flow.kept, flow.rows);
     table += line;
   }
   return table;

@@ -31,12 +31,13 @@ double FlowVariance(const ModifiedOrifice& model, const Matrix6& covariance, dou
   return CoefficientVariance(FlowJet(model, x_m, dp_Pa), covariance);
 }
 
-double PredictionHalfWidth95(const ModifiedOrifice& model, const Matrix6& covariance, double noise_m3_per_s,
-                             double x_m, double dp_Pa) {
+double PredictionHalfWidth95(const ModifiedOrifice& model, const Matrix6& covariance, double noise_m3_per_s, double x_m,
+                             double dp_Pa) {
   return kNormal975 * std::sqrt(FlowVariance(model, covariance, x_m, dp_Pa) + noise_m3_per_s * noise_m3_per_s);
 }
 
-std::optional<double> SpoolHalfWidth95(const ModifiedOrifice& model, const Matrix6& covariance, double x_m, double dp_Pa) {
+std::optional<double> SpoolHalfWidth95(const ModifiedOrifice& model, const Matrix6& covariance, double x_m,
+                                       double dp_Pa) {
   const ceres::Jet<double, 7> q = FlowJet(model, x_m, dp_Pa);
   const double gain = q.v[6];  // dQ/dx [m^2/s]
   if (!(gain > 0.0)) return std::nullopt;

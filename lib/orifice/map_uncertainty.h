@@ -23,12 +23,13 @@ double FlowVariance(const ModifiedOrifice& model, const Matrix6& covariance, dou
 
 // The half width [m^3/s] of the 95 % prediction band of a new reading at (x_m, dp_Pa), with
 // residual scatter `noise_m3_per_s` (1 sigma) added to the coefficients' part.
-double PredictionHalfWidth95(const ModifiedOrifice& model, const Matrix6& covariance, double noise_m3_per_s,
-                             double x_m, double dp_Pa);
+double PredictionHalfWidth95(const ModifiedOrifice& model, const Matrix6& covariance, double noise_m3_per_s, double x_m,
+                             double dp_Pa);
 
 // The half width [m] of the 95 % confidence interval of the opening x_m the map inverts a flow
 // to at dp_Pa; empty where dQ/dx is not positive (no local inverse).
-std::optional<double> SpoolHalfWidth95(const ModifiedOrifice& model, const Matrix6& covariance, double x_m, double dp_Pa);
+std::optional<double> SpoolHalfWidth95(const ModifiedOrifice& model, const Matrix6& covariance, double x_m,
+                                       double dp_Pa);
 
 // Two datasheet figures of the map with their 95 % confidence half widths from the coefficients
 // (1.96 sigma; NaN without a covariance): the rated flow, Q at the largest fitted opening and

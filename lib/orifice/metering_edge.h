@@ -42,8 +42,8 @@ CylinderSide WorkPortSide(MeteringEdge edge);
 
 // What SelectMeteringEdge did to the flow column.
 struct EdgeFlowSign {
-  bool negated = false;         // the edge's flow read negative (a signed meter): taken as -q
-  std::size_t against_edge = 0; // readings of the minority sign with the edge open, set to 0
+  bool negated = false;          // the edge's flow read negative (a signed meter): taken as -q
+  std::size_t against_edge = 0;  // readings of the minority sign with the edge open, set to 0
 };
 
 // Makes `recording` give the edge's operating points to AppendFlowPoints with

@@ -41,8 +41,8 @@ template <typename Coefficients, typename X, typename P>
 auto ModifiedOrificeFlow(const Coefficients& c, const X& x_m, const P& dp_Pa) {
   using std::exp;
   using std::sqrt;
-  const auto slope = c[0] + c[1] * exp(c[2] * x_m);      // m(x), eq 3.6 form
-  const auto intercept = c[3] + c[4] * exp(c[5] * x_m);  // b(x), eq 3.7 form
+  const auto slope = c[0] + c[1] * exp(c[2] * x_m);        // m(x), eq 3.6 form
+  const auto intercept = c[3] + c[4] * exp(c[5] * x_m);    // b(x), eq 3.7 form
   return (slope * dp_Pa + intercept) * x_m * sqrt(dp_Pa);  // eqs 3.4-3.5, 3.8
 }
 

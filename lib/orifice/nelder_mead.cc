@@ -33,8 +33,10 @@ Expected<void> NelderMeadOptions::Validate(std::size_t dimension) const {
   for (const double step : initial_step) {
     if (!(step > 0.0)) return UsageError("initial_step: expected positive steps");
   }
-  if (!lower.empty() && lower.size() != dimension) return UsageError("lower: expected one bound per coordinate or none");
-  if (!upper.empty() && upper.size() != dimension) return UsageError("upper: expected one bound per coordinate or none");
+  if (!lower.empty() && lower.size() != dimension)
+    return UsageError("lower: expected one bound per coordinate or none");
+  if (!upper.empty() && upper.size() != dimension)
+    return UsageError("upper: expected one bound per coordinate or none");
   if (!(xtol_abs >= 0.0) || !(ftol_rel >= 0.0)) return UsageError("xtol_abs, ftol_rel: expected tolerances >= 0");
   if (max_evaluations < 1) return UsageError("max_evaluations: expected at least 1");
   return {};

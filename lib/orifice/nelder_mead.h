@@ -35,6 +35,6 @@ struct NelderMeadResult {
 // invalid options. A non-finite objective value is treated as +infinity (the simplex moves away
 // from it). Deterministic.
 Expected<NelderMeadResult> MinimizeNelderMead(const std::function<double(const std::vector<double>&)>& objective,
-                                    std::vector<double> start, const NelderMeadOptions& options);
+                                              std::vector<double> start, const NelderMeadOptions& options);
 
 }  // namespace valvemap

@@ -30,8 +30,7 @@ Expected<void> OrificeBootstrapOptions::Validate() const {
 }
 
 Expected<OrificeBootstrap> BootstrapModifiedOrifice(const FlowPoints& points, const OrificeFitOptions& options,
-                                                    const OrificeFit& fit,
-                                                    const OrificeBootstrapOptions& bootstrap) {
+                                                    const OrificeFit& fit, const OrificeBootstrapOptions& bootstrap) {
   if (!fit.summary.IsSolutionUsable() || fit.points != points.size()) {
     return BadInput("the bootstrap needs a converged fit of the same points");
   }
@@ -76,8 +75,7 @@ Expected<OrificeBootstrap> BootstrapModifiedOrifice(const FlowPoints& points, co
       continue;
     }
     const Expected<OrificeFit> refitted = FitModifiedOrifice(replicate, refit);
-    if (!refitted || !refitted->summary.IsSolutionUsable() ||
-        refitted->resolution.kind == ResolutionKind::kReduced) {
+    if (!refitted || !refitted->summary.IsSolutionUsable() || refitted->resolution.kind == ResolutionKind::kReduced) {
       ++result.failed_refits;
       continue;
     }

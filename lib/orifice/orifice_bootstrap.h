@@ -36,13 +36,12 @@ struct OrificeBootstrap {
   // Over the converged refits, SI; a held or removed coefficient: SE 0, interval its value.
   // Meaningful when at least two refits converged (`valid`).
   bool valid = false;
-  std::array<double, 6> standard_error{};  // sample standard deviation (N - 1)
+  std::array<double, 6> standard_error{};         // sample standard deviation (N - 1)
   std::array<double, 6> ci95_low{}, ci95_high{};  // 2.5 % and 97.5 % percentiles (linear interpolation)
 };
 
 // The bootstrap of `fit`, a converged fit of `points` under `options` (else kBadInput).
 Expected<OrificeBootstrap> BootstrapModifiedOrifice(const FlowPoints& points, const OrificeFitOptions& options,
-                                                    const OrificeFit& fit,
-                                                    const OrificeBootstrapOptions& bootstrap);
+                                                    const OrificeFit& fit, const OrificeBootstrapOptions& bootstrap);
 
 }  // namespace valvemap

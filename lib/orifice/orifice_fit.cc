@@ -45,8 +45,7 @@ class NormalEquationCost final : public ceres::SizedCostFunction<7, 6> {
   NormalEquationCost(const ScaledOrificeProblem& problem, const ceres::LossFunction* loss)
       : problem_(problem), loss_(loss) {}
 
-  bool Evaluate(double const* const* parameters, double* residuals,
-                double** jacobians) const override {
+  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
     std::array<double, 6> p;
     std::copy(parameters[0], parameters[0] + 6, p.begin());
     const NormalEquations& sums = Sums(p);
@@ -187,12 +186,10 @@ Holding MakeHolding(const HeldCoefficients& values, const OrificeScales& scales)
 std::string DegeneracyMessage(const Identifiability& id, const SpoolGroups& groups) {
   std::ostringstream text;
   text.precision(3);
-  text << "the data do not determine every coefficient: singular value ratio "
-       << id.reciprocal_condition << " < " << kMinReciprocalCondition << " along "
-       << id.unidentifiable;
+  text << "the data do not determine every coefficient: singular value ratio " << id.reciprocal_condition << " < "
+       << kMinReciprocalCondition << " along " << id.unidentifiable;
   if (groups.center_m.size() < kMinSpoolPositions) {
-    text << " (" << groups.center_m.size()
-         << " spool position(s): the exponents C3, C6 need at least 3)";
+    text << " (" << groups.center_m.size() << " spool position(s): the exponents C3, C6 need at least 3)";
   }
   return text.str();
 }
@@ -209,15 +206,13 @@ double RobustScale(std::vector<double> r) {
 }  // namespace
 
 // A floor at a tenth of the median error so one very quiet window cannot dominate.
-std::vector<double> PointWeights(const FlowPoints& points, Weighting weighting,
-                                 double q_scale, bool use_spread) {
+std::vector<double> PointWeights(const FlowPoints& points, Weighting weighting, double q_scale, bool use_spread) {
   const std::size_t n = points.size();
   std::vector<double> w(n, 1.0);
   if (!use_spread) return w;
   std::vector<double> sigma(n);
   for (std::size_t i = 0; i < n; ++i) {
-    sigma[i] = points.q_sem(i) /
-               (weighting == Weighting::kRelative ? points.q_m3_per_s[i] : q_scale);
+    sigma[i] = points.q_sem(i) / (weighting == Weighting::kRelative ? points.q_m3_per_s[i] : q_scale);
   }
   std::vector<double> sorted = sigma;
   std::nth_element(sorted.begin(), sorted.begin() + n / 2, sorted.end());
@@ -234,9 +229,7 @@ std::vector<double> PointWeights(const FlowPoints& points, Weighting weighting,
   return w;
 }
 
-std::string ToString(Weighting weighting) {
-  return weighting == Weighting::kRelative ? "relative" : "absolute";
-}
+std::string ToString(Weighting weighting) { return weighting == Weighting::kRelative ? "relative" : "absolute"; }
 
 Expected<Weighting> WeightingFromString(const std::string& text) {
   if (text == "relative") return Weighting::kRelative;
@@ -246,9 +239,12 @@ Expected<Weighting> WeightingFromString(const std::string& text) {
 
 std::string ToString(RobustLoss loss) {
   switch (loss) {
-    case RobustLoss::kNone: return "none";
-    case RobustLoss::kHuber: return "huber";
-    case RobustLoss::kCauchy: return "cauchy";
+    case RobustLoss::kNone:
+      return "none";
+    case RobustLoss::kHuber:
+      return "huber";
+    case RobustLoss::kCauchy:
+      return "cauchy";
   }
   VALVEMAP_CHECK(false);
   return {};
@@ -261,13 +257,16 @@ Expected<RobustLoss> RobustLossFromString(const std::string& text) {
   return UsageError("expected --loss none, huber or cauchy, got \"" + text + "\"");
 }
 
-
 std::string ToString(ResolutionKind kind) {
   switch (kind) {
-    case ResolutionKind::kNone: return "none";
-    case ResolutionKind::kOtherStart: return "other_start";
-    case ResolutionKind::kRobustLoss: return "robust_loss";
-    case ResolutionKind::kReduced: return "reduced";
+    case ResolutionKind::kNone:
+      return "none";
+    case ResolutionKind::kOtherStart:
+      return "other_start";
+    case ResolutionKind::kRobustLoss:
+      return "robust_loss";
+    case ResolutionKind::kReduced:
+      return "reduced";
   }
   VALVEMAP_CHECK(false);
   return {};
@@ -297,8 +296,7 @@ namespace {
 
 // Route stages 1-4 (the file comment of orifice_fit.h) with the coefficients `held_values`
 // held; a degenerate best optimum gives way to the best identifiable one of the other starts.
-OrificeFit FitOnce(const FlowPoints& points, const OrificeFitOptions& options,
-                   const HeldCoefficients& held_values) {
+OrificeFit FitOnce(const FlowPoints& points, const OrificeFitOptions& options, const HeldCoefficients& held_values) {
   OrificeFit fit;
   fit.points = points.size();
   fit.weighting = options.weighting;
@@ -317,19 +315,19 @@ OrificeFit FitOnce(const FlowPoints& points, const OrificeFitOptions& options,
   for (int i = 0; i < 6; ++i) fit.fixed[i] = held_values[i].has_value();
   const auto* held_linear = holding.held.empty() ? nullptr : &holding.linear;
 
-  fit.spread_weights = options.spread_weights &&
-                       std::any_of(points.q_sem_m3_per_s.begin(), points.q_sem_m3_per_s.end(),
-                                   [](double s) { return s > 0.0; });  // empty: single samples
+  fit.spread_weights =
+      options.spread_weights && std::any_of(points.q_sem_m3_per_s.begin(), points.q_sem_m3_per_s.end(),
+                                            [](double s) { return s > 0.0; });  // empty: single samples
   // Uniform weights (single samples) go to the problems as an empty span: w_n = 1 without a
   // buffer the size of the data.
   const std::vector<double> weight =
       fit.spread_weights ? PointWeights(points, options.weighting, fit.scales.q_m3_per_s, true) : std::vector<double>{};
   auto weight_of = [&](std::size_t i) { return weight.empty() ? 1.0 : weight[i]; };
-  const ScaledOrificeProblem problem(points.x_m, points.dp_Pa, points.q_m3_per_s, weight,
-                                     options.weighting, fit.scales);
+  const ScaledOrificeProblem problem(points.x_m, points.dp_Pa, points.q_m3_per_s, weight, options.weighting,
+                                     fit.scales);
   const std::size_t stride = (points.size() + options.simplex_points - 1) / options.simplex_points;
-  const ScaledOrificeProblem subsample(points.x_m, points.dp_Pa, points.q_m3_per_s, weight,
-                                       options.weighting, fit.scales, stride);
+  const ScaledOrificeProblem subsample(points.x_m, points.dp_Pa, points.q_m3_per_s, weight, options.weighting,
+                                       fit.scales, stride);
   // Each simplex evaluation costs O(distinct spool readings) (sufficient statistics): on a grid
   // or on window means that is every point; on data whose x wanders sample to sample, every
   // point binned finely in x bounds it, and Ceres then refines on the exact points.
@@ -344,8 +342,7 @@ OrificeFit FitOnce(const FlowPoints& points, const OrificeFitOptions& options,
   fit.curve_route = FitCurveFitRoute(points, fit.groups);
 
   // Starts (the map-fit acceptance, item 2).
-  auto add_start = [&](std::string name, bool available, std::string note,
-                       const std::array<double, 6>& c) {
+  auto add_start = [&](std::string name, bool available, std::string note, const std::array<double, 6>& c) {
     FitStart start;
     start.name = std::move(name);
     start.available = available;
@@ -354,8 +351,7 @@ OrificeFit FitOnce(const FlowPoints& points, const OrificeFitOptions& options,
     for (int i : holding.held) start.start[i] = *held_values[i];
     fit.starts.push_back(std::move(start));
   };
-  add_start("curve-fit route (eqs 3.5-3.7)", fit.curve_route.available, fit.curve_route.note,
-            fit.curve_route.c);
+  add_start("curve-fit route (eqs 3.5-3.7)", fit.curve_route.available, fit.curve_route.note, fit.curve_route.c);
   add_start("thesis S0 (Sec. 3.2.3), scaled", true, "", thesis::kSimplexStart);
   if (options.user_start) add_start(options.user_start_name, true, "", *options.user_start);
 
@@ -407,8 +403,7 @@ OrificeFit FitOnce(const FlowPoints& points, const OrificeFitOptions& options,
       start.simplex_c = same->simplex_c;
       start.simplex_cost = same->simplex_cost;
     } else {
-      const auto p = problem.ProjectLinear(start.simplex.x[0], start.simplex.x[1], &start.simplex_cost,
-                                           held_linear);
+      const auto p = problem.ProjectLinear(start.simplex.x[0], start.simplex.x[1], &start.simplex_cost, held_linear);
       start.simplex_c = fit.scales.SiFromScaled(p);
     }
   }
@@ -419,8 +414,7 @@ OrificeFit FitOnce(const FlowPoints& points, const OrificeFitOptions& options,
   std::size_t best_simplex = fit.starts.size();
   for (std::size_t i = 0; i < fit.starts.size(); ++i) {
     if (!fit.starts[i].available || !std::isfinite(fit.starts[i].simplex_cost)) continue;
-    if (best_simplex == fit.starts.size() ||
-        fit.starts[i].simplex_cost < fit.starts[best_simplex].simplex_cost) {
+    if (best_simplex == fit.starts.size() || fit.starts[i].simplex_cost < fit.starts[best_simplex].simplex_cost) {
       best_simplex = i;
     }
   }
@@ -431,11 +425,10 @@ OrificeFit FitOnce(const FlowPoints& points, const OrificeFitOptions& options,
   }
   std::unique_ptr<ceres::LossFunction> loss;
   if (options.loss != RobustLoss::kNone) {
-    const double sigma = std::max(
-        RobustScale(subsample.Residuals(fit.scales.ScaledFromSi(fit.starts[best_simplex].simplex_c))),
-        std::numeric_limits<double>::min());
-    fit.loss_scale = (options.loss == RobustLoss::kHuber ? kHuberEfficiency95 : kCauchyEfficiency95) *
-                     sigma;
+    const double sigma =
+        std::max(RobustScale(subsample.Residuals(fit.scales.ScaledFromSi(fit.starts[best_simplex].simplex_c))),
+                 std::numeric_limits<double>::min());
+    fit.loss_scale = (options.loss == RobustLoss::kHuber ? kHuberEfficiency95 : kCauchyEfficiency95) * sigma;
     if (options.loss == RobustLoss::kHuber) {
       loss = std::make_unique<ceres::HuberLoss>(fit.loss_scale);
     } else {
@@ -453,9 +446,9 @@ OrificeFit FitOnce(const FlowPoints& points, const OrificeFitOptions& options,
     for (std::size_t k = 0; k < i; ++k) {
       if (fit.starts[k].available && SameExponents(fit.starts[k].simplex.x, start.simplex.x)) same = k;
     }
-    refinements[i] = same ? refinements[*same]
-                          : RefineWithCeres(problem, loss.get(),
-                                            fit.scales.ScaledFromSi(start.simplex_c), holding.held);
+    refinements[i] = same
+                         ? refinements[*same]
+                         : RefineWithCeres(problem, loss.get(), fit.scales.ScaledFromSi(start.simplex_c), holding.held);
     start.refined_c = fit.scales.SiFromScaled(refinements[i].p);
     for (int k : holding.held) start.refined_c[k] = *held_values[k];  // exact, not via the scale
     start.identifiable = CheckIdentifiability(refinements[i].at_optimum.jtj, holding.free).identifiable;
@@ -479,11 +472,13 @@ OrificeFit FitOnce(const FlowPoints& points, const OrificeFitOptions& options,
       if (!other || s.refined_cost < fit.starts[*other].refined_cost) other = i;
     }
     if (other) {
-      fit.resolution = {ResolutionKind::kOtherStart, fit.starts[*other].name, {},
-                        DegeneracyMessage(CheckIdentifiability(refinements[fit.best_start].at_optimum.jtj,
-                                                               holding.free),
-                                          fit.groups) +
-                            " at the optimum of " + fit.starts[fit.best_start].name};
+      fit.resolution = {
+          ResolutionKind::kOtherStart,
+          fit.starts[*other].name,
+          {},
+          DegeneracyMessage(CheckIdentifiability(refinements[fit.best_start].at_optimum.jtj, holding.free),
+                            fit.groups) +
+              " at the optimum of " + fit.starts[fit.best_start].name};
       fit.best_start = *other;
     }
   }
@@ -501,13 +496,14 @@ OrificeFit FitOnce(const FlowPoints& points, const OrificeFitOptions& options,
     const auto f = fit.scales.Factors();
     std::vector<double> scales;
     for (int i : holding.free) scales.push_back(1.0 / f[i]);
-    const ParameterCovariance free = CovarianceFromScaledJacobian(
-        Restricted(refined.at_optimum.jtj, holding.free), scales, refined.at_optimum.cost,
-        static_cast<double>(points.size()));
+    const ParameterCovariance free =
+        CovarianceFromScaledJacobian(Restricted(refined.at_optimum.jtj, holding.free), scales, refined.at_optimum.cost,
+                                     static_cast<double>(points.size()));
     Matrix6 c = Matrix6::Zero();  // held: 0
     for (std::size_t i = 0; i < holding.free.size(); ++i) {
       for (std::size_t k = 0; k < holding.free.size(); ++k) {
-        c(holding.free[i], holding.free[k]) = free.covariance(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k));
+        c(holding.free[i], holding.free[k]) =
+            free.covariance(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k));
       }
     }
     fit.covariance = c;
@@ -543,7 +539,8 @@ OrificeFit FitOnce(const FlowPoints& points, const OrificeFitOptions& options,
         const double x = domain.x_min_m + (domain.x_max_m - domain.x_min_m) * i / (kBandGrid - 1);
         const double dp = domain.dp_min_Pa + (domain.dp_max_Pa - domain.dp_min_Pa) * k / (kBandGrid - 1);
         const double q = fit.model.Flow(x, dp);
-        fit.band.push_back({x, dp, q, PredictionHalfWidth95(fit.model, *fit.covariance, NewReadingNoise(fit, q), x, dp)});
+        fit.band.push_back(
+            {x, dp, q, PredictionHalfWidth95(fit.model, *fit.covariance, NewReadingNoise(fit, q), x, dp)});
       }
     }
   }
@@ -568,7 +565,8 @@ OrificeFit FitOnce(const FlowPoints& points, const OrificeFitOptions& options,
   for (std::size_t i = 0; i < points.size(); ++i) {
     h[i] = fit.turbulent_model.Flow(points.x_m[i], points.dp_Pa[i]);
     const double s = weight_of(i) / (options.weighting == Weighting::kRelative ? points.q_m3_per_s[i] : 1.0);
-    const double target = options.weighting == Weighting::kRelative ? weight_of(i) : weight_of(i) * points.q_m3_per_s[i];
+    const double target =
+        options.weighting == Weighting::kRelative ? weight_of(i) : weight_of(i) * points.q_m3_per_s[i];
     num += s * h[i] * target;
     den += s * h[i] * s * h[i];
   }
@@ -579,8 +577,8 @@ OrificeFit FitOnce(const FlowPoints& points, const OrificeFitOptions& options,
 }
 
 // The exponential terms a reduction can remove, the one the weak direction `weakest` (over the
-// free coefficients `free`, indices into C1..C6) leans on most first, then the other, then both: (C2, C3) is m(x)'s term, (C5, C6)
-// b(x)'s (eq 3.8).
+// free coefficients `free`, indices into C1..C6) leans on most first, then the other, then both: (C2, C3) is m(x)'s
+// term, (C5, C6) b(x)'s (eq 3.8).
 std::vector<std::vector<int>> ReductionOrder(const std::vector<double>& weakest_free, const std::vector<int>& free) {
   std::array<double, 6> weakest{};
   for (std::size_t k = 0; k < free.size(); ++k) weakest[free[k]] = weakest_free[k];
@@ -603,8 +601,7 @@ Expected<OrificeFit> FitModifiedOrifice(const FlowPoints& points, const OrificeF
   if (auto valid = options.Validate(); !valid) return std::unexpected(valid.error());
   constexpr std::size_t kMinPoints = 7;  // six coefficients and one degree of freedom
   if (points.size() < kMinPoints) {
-    return BadInput("expected at least 7 operating points for six coefficients, got " +
-                    std::to_string(points.size()));
+    return BadInput("expected at least 7 operating points for six coefficients, got " + std::to_string(points.size()));
   }
   OrificeFit fit = FitOnce(points, options, options.fixed);
   if (fit.summary.termination != Termination::kUnidentifiable) return fit;
@@ -626,7 +623,8 @@ Expected<OrificeFit> FitModifiedOrifice(const FlowPoints& points, const OrificeF
   }
   bool reduced_tried = false;
   if (fit.groups.center_m.size() >= kMinSpoolPositions) {
-    for (const std::vector<int>& term : ReductionOrder(fit.identifiability.weakest, MakeHolding(options.fixed, fit.scales).free)) {
+    for (const std::vector<int>& term :
+         ReductionOrder(fit.identifiability.weakest, MakeHolding(options.fixed, fit.scales).free)) {
       HeldCoefficients held = options.fixed;
       const bool user_held = std::any_of(term.begin(), term.end(), [&](int i) { return held[i].has_value(); });
       for (int i : term) held[i] = 0.0;

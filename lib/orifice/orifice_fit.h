@@ -16,8 +16,8 @@
 //     J^T J, J^T r and the cost (an equivalent 7-residual problem with the same normal
 //     equations, see orifice_fit.cc), so Ceres' steps are those of the full problem.
 //  4. Identifiability from the singular values of the scaled Jacobian (signal/identifiability.h);
-//     covariance (signal/parameter_covariance.h, whitened by the residual variance), standard errors, correlations, a 95 % prediction
-//     band; baselines on the same points.
+//     covariance (signal/parameter_covariance.h, whitened by the residual variance), standard errors, correlations, a
+//     95 % prediction band; baselines on the same points.
 //  5. When the best start's optimum is degenerate (a negligible singular value), the fit does
 //     not dead-end: it takes the best identifiable optimum of the other starts, else refits with
 //     the huber loss, else fits eq 3.8 with the exponential term the weak singular direction
@@ -65,13 +65,13 @@ using HeldCoefficients = std::array<std::optional<double>, 6>;
 struct OrificeFitOptions {
   Weighting weighting = Weighting::kRelative;
   RobustLoss loss = RobustLoss::kNone;
-  bool spread_weights = true;  // window points weighted by 1 / (standard error of their mean)
+  bool spread_weights = true;                       // window points weighted by 1 / (standard error of their mean)
   std::optional<std::array<double, 6>> user_start;  // C1..C6 SI, e.g. from --start model.json
   std::string user_start_name = "file";
-  OrificeBranch branch = OrificeBranch::kPositive;   // recorded in the model
-  double spool_group_tolerance_m = 1e-5;             // spool positions closer are one position
-  std::size_t simplex_points = 4096;  // simplex on all points up to this many distinct x, else
-                                      // on all points binned into this many bins of x
+  OrificeBranch branch = OrificeBranch::kPositive;           // recorded in the model
+  double spool_group_tolerance_m = 1e-5;                     // spool positions closer are one position
+  std::size_t simplex_points = 4096;                         // simplex on all points up to this many distinct x, else
+                                                             // on all points binned into this many bins of x
   double density_kg_per_m3 = thesis::kOilDensity_kg_per_m3;  // turbulent baseline (eq 3.2)
   HeldCoefficients fixed;  // held coefficients (finite; at least one coefficient stays free)
 
@@ -82,18 +82,17 @@ struct OrificeFitOptions {
 struct FitStart {
   std::string name;
   bool available = false;
-  std::string note;                // why unavailable
-  std::array<double, 6> start{};   // SI
-  NelderMeadResult simplex;        // over the scaled exponents (a3, a6)
+  std::string note;                   // why unavailable
+  std::array<double, 6> start{};      // SI
+  NelderMeadResult simplex;           // over the scaled exponents (a3, a6)
   std::array<double, 6> simplex_c{};  // simplex + linear solve on all points, SI
-  double simplex_cost = 0.0;       // sum of squared residuals (scaled units)
+  double simplex_cost = 0.0;          // sum of squared residuals (scaled units)
   std::array<double, 6> refined_c{};  // after Ceres, SI
-  double refined_cost = 0.0;       // sum rho(r^2) after Ceres
-  std::string ceres_termination;   // "CONVERGENCE", "NO_CONVERGENCE", "FAILURE", ...
+  double refined_cost = 0.0;          // sum rho(r^2) after Ceres
+  std::string ceres_termination;      // "CONVERGENCE", "NO_CONVERGENCE", "FAILURE", ...
   int ceres_iterations = 0;
-  bool identifiable = false;       // at this start's optimum (over the free coefficients)
+  bool identifiable = false;  // at this start's optimum (over the free coefficients)
 };
-
 
 // What was done about a degenerate best optimum (kind kNone: nothing was needed).
 struct Resolution {
@@ -113,28 +112,28 @@ struct OrificeFit {
   // unidentifiable, with the reason; iterations and costs (sum of squared scaled residuals,
   // dimensionless) of the best start's Levenberg-Marquardt refinement.
   Summary summary;
-  ModifiedOrifice model;            // coefficients (best start), domain, branch
+  ModifiedOrifice model;  // coefficients (best start), domain, branch
   OrificeScales scales;
   Weighting weighting = Weighting::kRelative;
   RobustLoss loss = RobustLoss::kNone;
-  double loss_scale = 0.0;          // Huber/Cauchy parameter a (residual units)
-  bool spread_weights = false;      // whether window spreads set the weights
+  double loss_scale = 0.0;      // Huber/Cauchy parameter a (residual units)
+  bool spread_weights = false;  // whether window spreads set the weights
   std::size_t points = 0;
   std::size_t simplex_points = 0;
   std::vector<FitStart> starts;
   std::size_t best_start = 0;
   Identifiability identifiability;  // at the optimum the model is (over the free coefficients)
   Resolution resolution;
-  std::array<bool, 6> fixed{};      // held by the user (--fix)
-  std::array<bool, 6> removed{};    // held at 0 by a reduction (the term is not in the model)
-  double residual_sigma = 0.0;      // sqrt(sum rho / (N - free)); relative weighting: a fraction
-  std::optional<Matrix6> covariance;  // SI, whitened; absent when unidentifiable; held: 0
+  std::array<bool, 6> fixed{};             // held by the user (--fix)
+  std::array<bool, 6> removed{};           // held at 0 by a reduction (the term is not in the model)
+  double residual_sigma = 0.0;             // sqrt(sum rho / (N - free)); relative weighting: a fraction
+  std::optional<Matrix6> covariance;       // SI, whitened; absent when unidentifiable; held: 0
   std::array<double, 6> standard_error{};  // SI; 0 for a held or removed coefficient
   // Student-t 95 % half widths t_{0.975}(dof) x standard_error (the interval is C_i +- this), SI,
   // and their degrees of freedom N - free (signal/parameter_covariance.h); 0 where the SE is.
   std::array<double, 6> half_width_95{};
   double dof = 0.0;
-  Matrix6 correlation = Matrix6::Zero();   // 0 in the rows of held or removed coefficients
+  Matrix6 correlation = Matrix6::Zero();  // 0 in the rows of held or removed coefficients
   std::vector<BandPoint> band;
   SpoolGroups groups;
   FlowMetrics fit, simplex, curve_fit, turbulent;  // on the fitted points
@@ -144,8 +143,7 @@ struct OrificeFit {
 
 // The residual weights w_n of the fit (scaled_orifice_problem.h), RMS 1: 1 / standard error of
 // each window mean in the residual's units when `use_spread`, else 1.
-std::vector<double> PointWeights(const FlowPoints& points, Weighting weighting, double q_scale,
-                                 bool use_spread);
+std::vector<double> PointWeights(const FlowPoints& points, Weighting weighting, double q_scale, bool use_spread);
 
 // The residual scatter (1 sigma) of a new reading of typical weight at flow q_m3_per_s [m^3/s]:
 // residual_sigma x q for relative weighting, x the flow scale for absolute.

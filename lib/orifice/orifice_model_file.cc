@@ -12,8 +12,8 @@ namespace {
 constexpr std::array<const char*, 6> kCoefficientNames = {"C1", "C2", "C3", "C4", "C5", "C6"};
 
 // A finite number at document[object][key], or a kBadInput error naming both.
-Expected<double> ReadNumber(const nlohmann::ordered_json& document, const std::string& path,
-                            const char* object, const char* key) {
+Expected<double> ReadNumber(const nlohmann::ordered_json& document, const std::string& path, const char* object,
+                            const char* key) {
   const auto parent = document.find(object);
   if (parent == document.end() || !parent->is_object()) {
     return BadInput(path + ": expected an object \"" + object + "\"");
@@ -29,17 +29,19 @@ Expected<double> ReadNumber(const nlohmann::ordered_json& document, const std::s
 
 std::string ToString(OrificeBranch branch) {
   switch (branch) {
-    case OrificeBranch::kPositive: return "positive";
-    case OrificeBranch::kNegative: return "negative";
-    case OrificeBranch::kMirrored: return "mirrored";
+    case OrificeBranch::kPositive:
+      return "positive";
+    case OrificeBranch::kNegative:
+      return "negative";
+    case OrificeBranch::kMirrored:
+      return "mirrored";
   }
   VALVEMAP_CHECK(false);
   return {};
 }
 
 Expected<OrificeBranch> OrificeBranchFromString(const std::string& text) {
-  for (const auto branch : {OrificeBranch::kPositive, OrificeBranch::kNegative,
-                            OrificeBranch::kMirrored}) {
+  for (const auto branch : {OrificeBranch::kPositive, OrificeBranch::kNegative, OrificeBranch::kMirrored}) {
     if (text == ToString(branch)) return branch;
   }
   return BadInput("expected branch positive, negative or mirrored, found \"" + text + "\"");
@@ -51,8 +53,7 @@ Expected<OrificeModelFile> ReadOrificeModel(const std::string& path) {
   return OrificeModelFromDocument(std::move(*document), path);
 }
 
-Expected<OrificeModelFile> OrificeModelFromDocument(nlohmann::ordered_json document,
-                                                    const std::string& path) {
+Expected<OrificeModelFile> OrificeModelFromDocument(nlohmann::ordered_json document, const std::string& path) {
   OrificeModelFile file;
   for (std::size_t i = 0; i < kCoefficientNames.size(); ++i) {
     auto value = ReadNumber(document, path, "coefficients", kCoefficientNames[i]);
@@ -120,7 +121,8 @@ Expected<std::optional<MeteringEdge>> ModelEdge(const OrificeModelFile& model, c
   return *parsed;
 }
 
-Expected<std::optional<Eigen::Matrix<double, 6, 6>>> ModelCovariance(const OrificeModelFile& model, const std::string& path) {
+Expected<std::optional<Eigen::Matrix<double, 6, 6>>> ModelCovariance(const OrificeModelFile& model,
+                                                                     const std::string& path) {
   const auto found = model.document.find("covariance");
   if (found == model.document.end() || found->is_null()) return std::nullopt;
   const auto bad = [&path] {
@@ -140,7 +142,8 @@ Expected<std::optional<Eigen::Matrix<double, 6, 6>>> ModelCovariance(const Orifi
   for (int i = 0; i < 6; ++i) {
     if (covariance(i, i) < 0.0) return bad();
     for (int k = 0; k < i; ++k) {
-      if (std::abs(covariance(i, k) - covariance(k, i)) > 1e-9 * std::sqrt(covariance(i, i) * covariance(k, k))) return bad();
+      if (std::abs(covariance(i, k) - covariance(k, i)) > 1e-9 * std::sqrt(covariance(i, i) * covariance(k, k)))
+        return bad();
     }
   }
   return covariance;

@@ -51,12 +51,12 @@ Expected<std::optional<MeteringEdge>> ModelEdge(const OrificeModelFile& model, c
 // The coefficients' covariance (the document's "covariance", C1..C6 order, SI), nothing when the
 // document has none (an undetermined fit writes null). kBadInput "path: covariance: expected ..."
 // when it is not a symmetric 6 x 6 array of finite numbers with a non-negative diagonal.
-Expected<std::optional<Eigen::Matrix<double, 6, 6>>> ModelCovariance(const OrificeModelFile& model, const std::string& path);
+Expected<std::optional<Eigen::Matrix<double, 6, 6>>> ModelCovariance(const OrificeModelFile& model,
+                                                                     const std::string& path);
 
 // The same checks on a parsed document (schema already checked: ParseDocument); `source` names
 // it in messages.
-Expected<OrificeModelFile> OrificeModelFromDocument(nlohmann::ordered_json document,
-                                                    const std::string& source);
+Expected<OrificeModelFile> OrificeModelFromDocument(nlohmann::ordered_json document, const std::string& source);
 
 // Six coefficients as {"C1": ..., "C6": ...} (SI).
 nlohmann::ordered_json CoefficientsJson(const std::array<double, 6>& c);

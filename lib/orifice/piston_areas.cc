@@ -19,8 +19,7 @@ Expected<std::optional<double>> MetadataArea(const Recording& recording, std::st
     const bool unit_ok = entry->unit ? entry->unit->quantity == Quantity::kArea : key == si_key;
     if (!entry->value || !unit_ok || !IsArea(*entry->value)) {
       return BadInput(recording.source + ": metadata '" + entry->raw_key +
-                      "': expected an area > 0 with an area unit (m^2, cm^2, mm^2, in^2), got '" +
-                      entry->text + "'");
+                      "': expected an area > 0 with an area unit (m^2, cm^2, mm^2, in^2), got '" + entry->text + "'");
     }
     return std::optional<double>(*entry->value);
   }
@@ -30,8 +29,8 @@ Expected<std::optional<double>> MetadataArea(const Recording& recording, std::st
 }  // namespace
 
 Expected<void> PistonAreaOptions::Validate() const {
-  for (const auto& [flag, area] : {std::pair{"--piston-area-m2", piston_area_m2},
-                                   std::pair{"--rod-area-m2", rod_area_m2}}) {
+  for (const auto& [flag, area] :
+       {std::pair{"--piston-area-m2", piston_area_m2}, std::pair{"--rod-area-m2", rod_area_m2}}) {
     if (area && !IsArea(*area)) {
       return UsageError(std::string(flag) + ": expected an area > 0 m^2, got " + SixDigits(*area));
     }
@@ -39,15 +38,13 @@ Expected<void> PistonAreaOptions::Validate() const {
   return {};
 }
 
-Expected<PistonAreas> ResolvePistonAreas(const Recording& recording,
-                                         const PistonAreaOptions& options) {
+Expected<PistonAreas> ResolvePistonAreas(const Recording& recording, const PistonAreaOptions& options) {
   PistonAreas areas;
   if (options.piston_area_m2) {
     areas.blank_m2 = *options.piston_area_m2;
     areas.blank_from = "--piston-area-m2";
   } else {
-    Expected<std::optional<double>> blank =
-        MetadataArea(recording, "piston_area_m2", "piston_area");
+    Expected<std::optional<double>> blank = MetadataArea(recording, "piston_area_m2", "piston_area");
     if (!blank) return std::unexpected(blank.error());
     if (!*blank) {
       return BadInput(recording.source +

@@ -27,9 +27,9 @@ struct PistonAreaOptions {
 
 struct PistonAreas {
   double blank_m2 = 0.0;
-  std::string blank_from;          // "--piston-area-m2" or "metadata"
+  std::string blank_from;  // "--piston-area-m2" or "metadata"
   std::optional<double> rod_m2;
-  std::string rod_from;            // empty without a rod area
+  std::string rod_from;  // empty without a rod area
 };
 
 // The areas for `recording`. kBadInput errors, exact texts:
@@ -37,7 +37,6 @@ struct PistonAreas {
 //    metadata line '# piston_area_m2: A' (or '# piston area: A UNIT', any area unit)"
 //   "<file>: metadata 'piston area': expected an area > 0 with an area unit (m^2, cm^2, mm^2,
 //    in^2), got '1.77 psi'"
-Expected<PistonAreas> ResolvePistonAreas(const Recording& recording,
-                                         const PistonAreaOptions& options);
+Expected<PistonAreas> ResolvePistonAreas(const Recording& recording, const PistonAreaOptions& options);
 
 }  // namespace valvemap

@@ -13,8 +13,8 @@
 namespace valvemap {
 
 std::array<double, 6> OrificeScales::Factors() const {
-  const double slope = std::pow(dp_Pa, 1.5) * x_m / q_m3_per_s;   // C1, C2
-  const double intercept = std::sqrt(dp_Pa) * x_m / q_m3_per_s;   // C4, C5
+  const double slope = std::pow(dp_Pa, 1.5) * x_m / q_m3_per_s;  // C1, C2
+  const double intercept = std::sqrt(dp_Pa) * x_m / q_m3_per_s;  // C4, C5
   return {slope, slope, x_m, intercept, intercept, x_m};
 }
 
@@ -32,11 +32,9 @@ std::array<double, 6> OrificeScales::SiFromScaled(const std::array<double, 6>& p
   return c;
 }
 
-ScaledOrificeProblem::ScaledOrificeProblem(std::span<const double> x_m,
-                                           std::span<const double> dp_Pa,
-                                           std::span<const double> q_m3_per_s,
-                                           std::span<const double> weight, Weighting weighting,
-                                           const OrificeScales& scales, std::size_t stride)
+ScaledOrificeProblem::ScaledOrificeProblem(std::span<const double> x_m, std::span<const double> dp_Pa,
+                                           std::span<const double> q_m3_per_s, std::span<const double> weight,
+                                           Weighting weighting, const OrificeScales& scales, std::size_t stride)
     : x_m_(x_m),
       dp_Pa_(dp_Pa),
       q_m3_per_s_(q_m3_per_s),
@@ -94,9 +92,8 @@ ScaledOrificeProblem::ScaledOrificeProblem(std::span<const double> x_m,
 }
 
 ScaledOrificeProblem ScaledOrificeProblem::Binned(std::span<const double> x_m, std::span<const double> dp_Pa,
-                                                  std::span<const double> q_m3_per_s,
-                                                  std::span<const double> weight, Weighting weighting,
-                                                  const OrificeScales& scales, std::size_t bins) {
+                                                  std::span<const double> q_m3_per_s, std::span<const double> weight,
+                                                  Weighting weighting, const OrificeScales& scales, std::size_t bins) {
   VALVEMAP_CHECK(bins >= 1 && !x_m.empty() && dp_Pa.size() == x_m.size() && q_m3_per_s.size() == x_m.size() &&
                  (weight.empty() || weight.size() == x_m.size()));
   ScaledOrificeProblem problem;
@@ -123,7 +120,8 @@ ScaledOrificeProblem ScaledOrificeProblem::Binned(std::span<const double> x_m, s
   problem.spool_xi_.resize(bins);
   for (std::size_t b = 0; b < bins; ++b) {
     // An empty bin has zero sums: its xi only has to be finite.
-    problem.spool_xi_[b] = count[b] > 0 ? xi_sum[b] / static_cast<double>(count[b]) : xi_low + width * static_cast<double>(b);
+    problem.spool_xi_[b] =
+        count[b] > 0 ? xi_sum[b] / static_cast<double>(count[b]) : xi_low + width * static_cast<double>(b);
   }
   problem.AccumulateMoments();
   return problem;
@@ -155,8 +153,7 @@ inline ScaledOrificeProblem::Terms ScaledOrificeProblem::PointTerms(std::size_t 
   return {u * pi, u, relative_ ? w : w * q, s};
 }
 
-void ScaledOrificeProblem::Exponentials(double a3, double a6, Eigen::ArrayXd* e3,
-                                        Eigen::ArrayXd* e6) const {
+void ScaledOrificeProblem::Exponentials(double a3, double a6, Eigen::ArrayXd* e3, Eigen::ArrayXd* e6) const {
   const Eigen::Map<const Eigen::ArrayXd> xi(spool_xi_.data(), static_cast<Eigen::Index>(spool_xi_.size()));
   *e3 = (a3 * xi).exp();
   *e6 = (a6 * xi).exp();
@@ -185,8 +182,7 @@ struct LaneSums {
     cost[lane] += cost_term;
   }
 
-  void Finish(Eigen::Matrix<double, K, K>* jtj, Eigen::Matrix<double, K, 1>* jtr,
-              double* total_cost) const {
+  void Finish(Eigen::Matrix<double, K, K>* jtj, Eigen::Matrix<double, K, 1>* jtr, double* total_cost) const {
     auto lanes = [&](int term) {
       double sum = 0.0;
       for (int l = 0; l < kLanes; ++l) sum += acc[term][l];
@@ -264,8 +260,8 @@ void ScaledOrificeProblem::ForEachBlock(double a3, double a6, Visit&& visit) con
   }
 }
 
-std::array<double, 6> ScaledOrificeProblem::ProjectLinear(
-    double a3, double a6, double* cost, const std::array<std::optional<double>, 4>* held) const {
+std::array<double, 6> ScaledOrificeProblem::ProjectLinear(double a3, double a6, double* cost,
+                                                          const std::array<std::optional<double>, 4>* held) const {
   Eigen::Matrix4d hth;
   Eigen::Vector4d htt;
   double tt = 0.0;
@@ -328,8 +324,7 @@ std::array<double, 6> ScaledOrificeProblem::ProjectLinear(
   return {beta[0], beta[1], a3, beta[2], beta[3], a6};
 }
 
-NormalEquations ScaledOrificeProblem::Evaluate(const std::array<double, 6>& p,
-                                               const ceres::LossFunction* loss) const {
+NormalEquations ScaledOrificeProblem::Evaluate(const std::array<double, 6>& p, const ceres::LossFunction* loss) const {
   LaneSums<6> sums;
   auto point = [&](int lane, std::size_t n, double xi, double e3, double e6) {
     const Terms terms = PointTerms(n);
@@ -395,8 +390,8 @@ NormalEquations ScaledOrificeProblem::Evaluate(const std::array<double, 6>& p,
     vv.noalias() += m.bb * v * v.transpose();
     ur += (big_a * m.aa + big_b * m.ab - m.at) * u;
     vr += (big_a * m.ab + big_b * m.bb - m.bt) * v;
-    result.cost += big_a * big_a * m.aa + 2.0 * big_a * big_b * m.ab + big_b * big_b * m.bb -
-                   2.0 * big_a * m.at - 2.0 * big_b * m.bt + m.tt;
+    result.cost += big_a * big_a * m.aa + 2.0 * big_a * big_b * m.ab + big_b * big_b * m.bb - 2.0 * big_a * m.at -
+                   2.0 * big_b * m.bt + m.tt;
   }
   result.jtj << uu, uv, uv.transpose(), vv;
   result.jtr << ur, vr;

@@ -47,7 +47,7 @@ using Vector6 = Eigen::Matrix<double, 6, 1>;
 
 // Sums over the data of one fused residual + Jacobian pass.
 struct NormalEquations {
-  double cost = 0.0;  // sum rho(r_n^2) (rho(s) = s without a robust loss)
+  double cost = 0.0;              // sum rho(r_n^2) (rho(s) = s without a robust loss)
   Matrix6 jtj = Matrix6::Zero();  // sum w'_n J_n^T J_n, w'_n = rho'(r_n^2) (IRLS)
   Vector6 jtr = Vector6::Zero();  // sum w'_n J_n^T r_n (the exact half gradient of the cost)
 };
@@ -58,9 +58,9 @@ class ScaledOrificeProblem {
   // buffer the size of the data); `stride` > 1 keeps every
   // stride-th point (a deterministic subsample for the simplex). The spans are viewed, not
   // copied: they must outlive the problem.
-  ScaledOrificeProblem(std::span<const double> x_m, std::span<const double> dp_Pa,
-                       std::span<const double> q_m3_per_s, std::span<const double> weight,
-                       Weighting weighting, const OrificeScales& scales, std::size_t stride = 1);
+  ScaledOrificeProblem(std::span<const double> x_m, std::span<const double> dp_Pa, std::span<const double> q_m3_per_s,
+                       std::span<const double> weight, Weighting weighting, const OrificeScales& scales,
+                       std::size_t stride = 1);
 
   // Every point, its spool reading rounded into one of `bins` equal bins of xi over the data's
   // range, each bin's sums at the mean xi of its points: a squared-loss pass then costs
@@ -139,7 +139,7 @@ class ScaledOrificeProblem {
   bool relative_ = true;
   OrificeScales scales_;
   std::vector<std::uint32_t> spool_;  // per point, the index of its distinct spool reading
-  std::vector<double> spool_xi_;  // xi of each distinct spool reading, in order of appearance
+  std::vector<double> spool_xi_;      // xi of each distinct spool reading, in order of appearance
   // Per distinct spool reading, sums over its points of a a, a b, b b, a t, b t, t t: there the
   // residual is r = A a + B b - t with A = b1 + b2 e3, B = b4 + b5 e6 the same for every point,
   // so the normal equations of the squared loss follow from these six sums exactly: each

@@ -8,8 +8,7 @@
 
 namespace valvemap {
 
-Expected<SpoolFromFlow> SolveSpoolFromFlow(const ModifiedOrifice& model, double q_m3_per_s,
-                                           double dp_Pa) {
+Expected<SpoolFromFlow> SolveSpoolFromFlow(const ModifiedOrifice& model, double q_m3_per_s, double dp_Pa) {
   if (!std::isfinite(q_m3_per_s) || q_m3_per_s < 0.0) {
     return BadInput("expected a desired flow >= 0 m^3/s, got " + std::to_string(q_m3_per_s));
   }
@@ -31,10 +30,12 @@ Expected<SpoolFromFlow> SolveSpoolFromFlow(const ModifiedOrifice& model, double 
   result.x_m = x;
   result.spool_m = model.branch == OrificeBranch::kNegative ? -x : x;
   result.q_check_m3_per_s = model.Flow(result.x_m, dp_Pa);
-  const std::vector<std::pair<std::int32_t, const char*>> names = {
-      {VM_STATUS_NONFINITE_INPUT, "nonfinite_input"}, {VM_STATUS_DP_NONPOSITIVE, "dp_nonpositive"},
-      {VM_STATUS_OUT_OF_ZONE, "out_of_zone"},         {VM_STATUS_CLAMPED, "clamped"},
-      {VM_STATUS_SATURATED, "saturated"},             {VM_STATUS_NOT_CONVERGED, "not_converged"}};
+  const std::vector<std::pair<std::int32_t, const char*>> names = {{VM_STATUS_NONFINITE_INPUT, "nonfinite_input"},
+                                                                   {VM_STATUS_DP_NONPOSITIVE, "dp_nonpositive"},
+                                                                   {VM_STATUS_OUT_OF_ZONE, "out_of_zone"},
+                                                                   {VM_STATUS_CLAMPED, "clamped"},
+                                                                   {VM_STATUS_SATURATED, "saturated"},
+                                                                   {VM_STATUS_NOT_CONVERGED, "not_converged"}};
   for (const auto& [flag, name] : names) {
     if (result.status & flag) result.flags += (result.flags.empty() ? "" : ", ") + std::string(name);
   }

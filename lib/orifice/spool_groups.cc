@@ -15,9 +15,7 @@ SpoolGroups GroupSpoolPositions(std::span<const double> x_m, double tolerance_m)
   constexpr double kMaxBins = 4194304.0;  // 2^22: 32 MB of bin labels at most
   const double width = std::max(tolerance_m / 2.0, (*hi - *lo) / kMaxBins);
   const std::size_t bins = static_cast<std::size_t>((*hi - *lo) / width) + 1;
-  auto bin_of = [&](double x) {
-    return std::min(bins - 1, static_cast<std::size_t>((x - *lo) / width));
-  };
+  auto bin_of = [&](double x) { return std::min(bins - 1, static_cast<std::size_t>((x - *lo) / width)); };
   std::vector<std::size_t> label(bins, 0);  // 0 = empty, else group + 1
   for (double x : x_m) label[bin_of(x)] = 1;
   std::size_t next = 0;

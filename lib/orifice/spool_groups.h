@@ -9,9 +9,9 @@
 namespace valvemap {
 
 struct SpoolGroups {
-  std::vector<std::size_t> id;       // per point, index into center_m
-  std::vector<double> center_m;      // mean x of each group, ascending
-  std::vector<std::size_t> size;     // points per group
+  std::vector<std::size_t> id;    // per point, index into center_m
+  std::vector<double> center_m;   // mean x of each group, ascending
+  std::vector<std::size_t> size;  // points per group
 };
 
 // x is binned at tolerance/2; runs of occupied bins are one group, so a gap wider than

@@ -9,8 +9,7 @@ namespace valvemap::thesis {
 
 // Curve-fit route, eqs 3.6-3.7: m(x) = 4e-11 e^{-10762 x} + 2.14e-11,
 // b(x) = 0.0023 e^{-8500 x} + 0.00061, as C1..C6 of eq 3.8 (thesis "S_curvefit", Sec. 3.2.3).
-inline constexpr std::array<double, 6> kCurveFitCoefficients = {2.14e-11, 4e-11,  -10762.0,
-                                                                6.1e-4,   2.3e-3, -8500.0};
+inline constexpr std::array<double, 6> kCurveFitCoefficients = {2.14e-11, 4e-11, -10762.0, 6.1e-4, 2.3e-3, -8500.0};
 
 // Downhill-simplex result on the large-flow data, 0..6e-4 m^3/s ("S_optimized", Sec. 3.2.3).
 inline constexpr std::array<double, 6> kOptimizedCoefficients = {2.0661e-11, 6.7309e-11, -11598.0,

@@ -8,7 +8,7 @@
 namespace valvemap {
 
 struct TurbulentOrifice {
-  double cd_w_m = 0.0;            // discharge coefficient times orifice gradient, m
+  double cd_w_m = 0.0;             // discharge coefficient times orifice gradient, m
   double density_kg_per_m3 = 0.0;  // fluid density rho
 
   // Q in m^3/s (eq 3.2 with A = w x, eq 3.1). Preconditions x_m >= 0, dp_Pa >= 0.

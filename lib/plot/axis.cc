@@ -29,13 +29,19 @@ double NiceNumber(double value, bool round) {
   const double fraction = value / power;  // in [1, 10)
   double nice = 10.0;
   if (round) {
-    if (fraction < 1.5) nice = 1.0;
-    else if (fraction < 3.0) nice = 2.0;
-    else if (fraction < 7.0) nice = 5.0;
+    if (fraction < 1.5)
+      nice = 1.0;
+    else if (fraction < 3.0)
+      nice = 2.0;
+    else if (fraction < 7.0)
+      nice = 5.0;
   } else {
-    if (fraction <= 1.0) nice = 1.0;
-    else if (fraction <= 2.0) nice = 2.0;
-    else if (fraction <= 5.0) nice = 5.0;
+    if (fraction <= 1.0)
+      nice = 1.0;
+    else if (fraction <= 2.0)
+      nice = 2.0;
+    else if (fraction <= 5.0)
+      nice = 5.0;
   }
   return nice * power;
 }
@@ -55,8 +61,8 @@ std::vector<double> LinearTicks(double lo, double hi, int target_count) {
   const double exponent = Log10Floor(step);
   const double mantissa = std::round(step / std::pow(10.0, exponent));
   for (double k = first; k <= last; k += 1.0) {
-    const double value = exponent < 0 ? k * mantissa / std::pow(10.0, -exponent)
-                                      : k * mantissa * std::pow(10.0, exponent);
+    const double value =
+        exponent < 0 ? k * mantissa / std::pow(10.0, -exponent) : k * mantissa * std::pow(10.0, exponent);
     ticks.push_back(value == 0.0 ? 0.0 : value);
   }
   return ticks;

@@ -15,9 +15,9 @@ namespace valvemap::plot {
 enum class AxisScale { kLinear, kLog };
 
 struct Axis {
-  std::string name = {};       // "pressure drop dp"
-  std::string unit = {};       // printed unit: "MPa" (required; "1" or "%" for pure numbers)
-  double unit_per_si = 1.0;    // printed value = SI value * unit_per_si (1e-6 for Pa -> MPa)
+  std::string name = {};     // "pressure drop dp"
+  std::string unit = {};     // printed unit: "MPa" (required; "1" or "%" for pure numbers)
+  double unit_per_si = 1.0;  // printed value = SI value * unit_per_si (1e-6 for Pa -> MPa)
   AxisScale scale = AxisScale::kLinear;
   std::optional<double> min = std::nullopt;  // SI; from the data when absent (widened to nice ticks)
   std::optional<double> max = std::nullopt;  // SI

@@ -15,9 +15,8 @@ Frame ChartFrame(const Chart& chart) {
     xs.insert(xs.end(), series.x.begin(), series.x.end());
     ys.insert(ys.end(), series.y.begin(), series.y.end());
   }
-  return MakeFrame(chart.width, chart.height, 0, chart.x_axis,
-                   ChooseRange(chart.x_axis, xs, kTargetTicks), chart.y_axis,
-                   ChooseRange(chart.y_axis, ys, kTargetTicks));
+  return MakeFrame(chart.width, chart.height, 0, chart.x_axis, ChooseRange(chart.x_axis, xs, kTargetTicks),
+                   chart.y_axis, ChooseRange(chart.y_axis, ys, kTargetTicks));
 }
 
 cv::Mat RenderChart(const Chart& chart) {
@@ -47,8 +46,7 @@ cv::Mat RenderChart(const Chart& chart) {
         cv::line(box, previous, point, color, series.line_width, cv::LINE_AA, kShift);
       }
       if (markers) {
-        cv::circle(box, point, series.marker_radius << kShift, color, cv::FILLED, cv::LINE_AA,
-                   kShift);
+        cv::circle(box, point, series.marker_radius << kShift, color, cv::FILLED, cv::LINE_AA, kShift);
       }
       previous = point;
       have_previous = true;
@@ -59,8 +57,6 @@ cv::Mat RenderChart(const Chart& chart) {
   return image;
 }
 
-Expected<void> WriteChartPng(const Chart& chart, const std::string& path) {
-  return WritePng(RenderChart(chart), path);
-}
+Expected<void> WriteChartPng(const Chart& chart, const std::string& path) { return WritePng(RenderChart(chart), path); }
 
 }  // namespace valvemap::plot

@@ -15,21 +15,21 @@ namespace valvemap::plot {
 enum class SeriesStyle { kLine, kMarkers, kLineAndMarkers };
 
 struct Series {
-  std::string label = {};       // legend text; no legend entry when empty
-  std::vector<double> x = {};   // SI, same length as y
-  std::vector<double> y = {};   // SI; a non-finite point breaks the line and draws no marker
+  std::string label = {};      // legend text; no legend entry when empty
+  std::vector<double> x = {};  // SI, same length as y
+  std::vector<double> y = {};  // SI; a non-finite point breaks the line and draws no marker
   Color color = kBlue;
   SeriesStyle style = SeriesStyle::kLine;
-  int line_width = 2;      // [px]
-  int marker_radius = 3;   // [px]
+  int line_width = 2;     // [px]
+  int marker_radius = 3;  // [px]
 };
 
 struct Chart {
   std::string title = {};
-  Axis x_axis = {};             // name and unit are printed: give both
+  Axis x_axis = {};  // name and unit are printed: give both
   Axis y_axis = {};
   std::vector<Series> series = {};  // drawn in order (later on top)
-  int width = 800;         // image size [px]
+  int width = 800;                  // image size [px]
   int height = 500;
   bool grid = true;
   bool legend = true;

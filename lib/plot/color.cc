@@ -9,8 +9,7 @@
 namespace valvemap::plot {
 
 Color SeriesColor(int index) {
-  static constexpr std::array<Color, 6> kPalette{kBlue, kVermillion, kGreen,
-                                                 kOrange, kSkyBlue, kPurple};
+  static constexpr std::array<Color, 6> kPalette{kBlue, kVermillion, kGreen, kOrange, kSkyBlue, kPurple};
   const int n = static_cast<int>(kPalette.size());
   return kPalette[static_cast<std::size_t>(((index % n) + n) % n)];
 }

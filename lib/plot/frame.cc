@@ -24,16 +24,13 @@ constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
 }  // namespace
 
 PixelPoint Frame::ToPixel(double x_si, double y_si) const {
-  return PixelPoint{x_map.ToPixel(x_si * x_axis.unit_per_si),
-                    y_map.ToPixel(y_si * y_axis.unit_per_si)};
+  return PixelPoint{x_map.ToPixel(x_si * x_axis.unit_per_si), y_map.ToPixel(y_si * y_axis.unit_per_si)};
 }
 
-cv::Rect Frame::Box() const {
-  return cv::Rect(box_left, box_top, box_right - box_left + 1, box_bottom - box_top + 1);
-}
+cv::Rect Frame::Box() const { return cv::Rect(box_left, box_top, box_right - box_left + 1, box_bottom - box_top + 1); }
 
-Frame MakeFrame(int width, int height, int right_extra, const Axis& x_axis, PrintedRange x_range,
-                const Axis& y_axis, PrintedRange y_range) {
+Frame MakeFrame(int width, int height, int right_extra, const Axis& x_axis, PrintedRange x_range, const Axis& y_axis,
+                PrintedRange y_range) {
   Frame frame;
   frame.width = width;
   frame.height = height;
@@ -49,24 +46,20 @@ Frame MakeFrame(int width, int height, int right_extra, const Axis& x_axis, Prin
   frame.y_map = AxisMap{y_range.lo, y_range.hi, y_axis.scale, static_cast<double>(frame.box_bottom),
                         static_cast<double>(frame.box_top)};
   const auto ticks = [](const Axis& axis, PrintedRange range) {
-    return axis.scale == AxisScale::kLog ? LogTicks(range.lo, range.hi)
-                                         : LinearTicks(range.lo, range.hi, kTargetTicks);
+    return axis.scale == AxisScale::kLog ? LogTicks(range.lo, range.hi) : LinearTicks(range.lo, range.hi, kTargetTicks);
   };
   frame.x_ticks = ticks(x_axis, x_range);
   frame.y_ticks = ticks(y_axis, y_range);
   return frame;
 }
 
-cv::Mat BlankImage(const Frame& frame) {
-  return cv::Mat(frame.height, frame.width, CV_8UC3, ToScalar(kWhite));
-}
+cv::Mat BlankImage(const Frame& frame) { return cv::Mat(frame.height, frame.width, CV_8UC3, ToScalar(kWhite)); }
 
 cv::Scalar ToScalar(Color color) { return cv::Scalar(color.b, color.g, color.r); }
 
 cv::Point ToShifted(PixelPoint point) {
   constexpr double kScale = 1 << kShift;
-  return cv::Point(static_cast<int>(std::lround(point.x * kScale)),
-                   static_cast<int>(std::lround(point.y * kScale)));
+  return cv::Point(static_cast<int>(std::lround(point.x * kScale)), static_cast<int>(std::lround(point.y * kScale)));
 }
 
 cv::Size TextSize(const std::string& text, double scale) {
@@ -74,21 +67,18 @@ cv::Size TextSize(const std::string& text, double scale) {
   return cv::getTextSize(text, kFont, scale, 1, &baseline);
 }
 
-void DrawText(cv::Mat& image, const std::string& text, cv::Point origin, double scale,
-              Color color) {
+void DrawText(cv::Mat& image, const std::string& text, cv::Point origin, double scale, Color color) {
   cv::putText(image, text, origin, kFont, scale, ToScalar(color), 1, cv::LINE_AA);
 }
 
-void DrawVerticalText(cv::Mat& image, const std::string& text, int left, int center_y,
-                      double scale, Color color) {
+void DrawVerticalText(cv::Mat& image, const std::string& text, int left, int center_y, double scale, Color color) {
   const cv::Size size = TextSize(text, scale);
   cv::Mat strip(size.height + 8, size.width + 4, CV_8UC3, ToScalar(kWhite));
   DrawText(strip, text, cv::Point(2, size.height + 3), scale, color);
   cv::Mat rotated;
   cv::rotate(strip, rotated, cv::ROTATE_90_COUNTERCLOCKWISE);
   const int top = std::clamp(center_y - rotated.rows / 2, 0, std::max(0, image.rows - rotated.rows));
-  const cv::Rect target(left, top, std::min(rotated.cols, image.cols - left),
-                        std::min(rotated.rows, image.rows - top));
+  const cv::Rect target(left, top, std::min(rotated.cols, image.cols - left), std::min(rotated.rows, image.rows - top));
   rotated(cv::Rect(0, 0, target.width, target.height)).copyTo(image(target));
 }
 
@@ -100,8 +90,7 @@ void DrawAxes(const Frame& frame, const std::string& title, bool grid, cv::Mat& 
     if (grid) {
       cv::line(image, {column, frame.box_top}, {column, frame.box_bottom}, ToScalar(kGridColor));
     }
-    cv::line(image, {column, frame.box_bottom}, {column, frame.box_bottom + kTickLength},
-             ToScalar(kBlack));
+    cv::line(image, {column, frame.box_bottom}, {column, frame.box_bottom + kTickLength}, ToScalar(kBlack));
     const cv::Size size = TextSize(x_labels[i], kTickTextScale);
     DrawText(image, x_labels[i], {column - size.width / 2, frame.box_bottom + kTickLength + 4 + size.height},
              kTickTextScale, kBlack);
@@ -115,25 +104,24 @@ void DrawAxes(const Frame& frame, const std::string& title, bool grid, cv::Mat& 
     cv::line(image, {frame.box_left - kTickLength, row}, {frame.box_left, row}, ToScalar(kBlack));
     const cv::Size size = TextSize(y_labels[i], kTickTextScale);
     widest_y_label = std::max(widest_y_label, size.width);
-    DrawText(image, y_labels[i], {frame.box_left - kTickLength - 4 - size.width, row + size.height / 2},
-             kTickTextScale, kBlack);
+    DrawText(image, y_labels[i], {frame.box_left - kTickLength - 4 - size.width, row + size.height / 2}, kTickTextScale,
+             kBlack);
   }
   cv::rectangle(image, frame.Box(), ToScalar(kBlack));
 
   const std::string x_label = frame.x_axis.Label();
   const cv::Size x_size = TextSize(x_label, kLabelTextScale);
-  DrawText(image, x_label, {(frame.box_left + frame.box_right - x_size.width) / 2, frame.height - 14},
-           kLabelTextScale, kBlack);
-  const int y_label_left = std::max(2, frame.box_left - kTickLength - 8 - widest_y_label - 22);
-  DrawVerticalText(image, frame.y_axis.Label(), y_label_left, (frame.box_top + frame.box_bottom) / 2,
-                   kLabelTextScale, kBlack);
-  const cv::Size title_size = TextSize(title, kTitleTextScale);
-  DrawText(image, title, {(frame.width - title_size.width) / 2, frame.box_top - 16}, kTitleTextScale,
+  DrawText(image, x_label, {(frame.box_left + frame.box_right - x_size.width) / 2, frame.height - 14}, kLabelTextScale,
            kBlack);
+  const int y_label_left = std::max(2, frame.box_left - kTickLength - 8 - widest_y_label - 22);
+  DrawVerticalText(image, frame.y_axis.Label(), y_label_left, (frame.box_top + frame.box_bottom) / 2, kLabelTextScale,
+                   kBlack);
+  const cv::Size title_size = TextSize(title, kTitleTextScale);
+  DrawText(image, title, {(frame.width - title_size.width) / 2, frame.box_top - 16}, kTitleTextScale, kBlack);
 }
 
-void DrawLegend(const Frame& frame, const std::vector<LegendEntry>& entries,
-                LegendPlacement placement, const std::vector<Color>& background, cv::Mat& image) {
+void DrawLegend(const Frame& frame, const std::vector<LegendEntry>& entries, LegendPlacement placement,
+                const std::vector<Color>& background, cv::Mat& image) {
   if (entries.empty()) return;
   constexpr int kRow = 18;
   constexpr int kSwatch = 24;
@@ -148,10 +136,8 @@ void DrawLegend(const Frame& frame, const std::vector<LegendEntry>& entries,
   const int right = frame.box_right - width - kInset;
   const int top = frame.box_top + kInset;
   const int bottom = frame.box_bottom - height - kInset;
-  const std::array<cv::Rect, 4> corners{cv::Rect(right, top, width, height),
-                                        cv::Rect(left, top, width, height),
-                                        cv::Rect(right, bottom, width, height),
-                                        cv::Rect(left, bottom, width, height)};
+  const std::array<cv::Rect, 4> corners{cv::Rect(right, top, width, height), cv::Rect(left, top, width, height),
+                                        cv::Rect(right, bottom, width, height), cv::Rect(left, bottom, width, height)};
   cv::Rect box = corners[0];
   if (placement == LegendPlacement::kAuto) {
     const auto hidden = [&](const cv::Rect& corner) {
@@ -183,12 +169,10 @@ void DrawLegend(const Frame& frame, const std::vector<LegendEntry>& entries,
     const int row = box.y + 4 + kRow * static_cast<int>(i) + kRow / 2;
     const int swatch_left = box.x + 6;
     if (entry.line) {
-      cv::line(image, {swatch_left, row}, {swatch_left + kSwatch - 6, row}, ToScalar(entry.color), 2,
-               cv::LINE_AA);
+      cv::line(image, {swatch_left, row}, {swatch_left + kSwatch - 6, row}, ToScalar(entry.color), 2, cv::LINE_AA);
     }
     if (entry.marker) {
-      cv::circle(image, {swatch_left + (kSwatch - 6) / 2, row}, 3, ToScalar(entry.color),
-                 cv::FILLED, cv::LINE_AA);
+      cv::circle(image, {swatch_left + (kSwatch - 6) / 2, row}, 3, ToScalar(entry.color), cv::FILLED, cv::LINE_AA);
     }
     DrawText(image, entry.label, {swatch_left + kSwatch, row + 5}, kTickTextScale, kBlack);
   }

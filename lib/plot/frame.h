@@ -19,7 +19,7 @@ struct PixelPoint {
 };
 
 struct Frame {
-  int width = 0;   // image size [px]
+  int width = 0;  // image size [px]
   int height = 0;
   int box_left = 0;  // plot box [px], inclusive edges
   int box_top = 0;
@@ -27,8 +27,8 @@ struct Frame {
   int box_bottom = 0;
   Axis x_axis = {};
   Axis y_axis = {};
-  AxisMap x_map;  // printed units -> pixel column
-  AxisMap y_map;  // printed units -> pixel row (hi at the top)
+  AxisMap x_map;                     // printed units -> pixel column
+  AxisMap y_map;                     // printed units -> pixel row (hi at the top)
   std::vector<double> x_ticks = {};  // printed units
   std::vector<double> y_ticks = {};
 
@@ -43,8 +43,8 @@ inline constexpr int kTargetTicks = 6;
 
 // Lays out a frame of `width` x `height` pixels with room on the right for `right_extra` pixels
 // (a colour bar), axes ranged over the printed ranges given.
-Frame MakeFrame(int width, int height, int right_extra, const Axis& x_axis, PrintedRange x_range,
-                const Axis& y_axis, PrintedRange y_range);
+Frame MakeFrame(int width, int height, int right_extra, const Axis& x_axis, PrintedRange x_range, const Axis& y_axis,
+                PrintedRange y_range);
 
 // A white image of the frame's size.
 cv::Mat BlankImage(const Frame& frame);
@@ -66,8 +66,8 @@ struct LegendEntry {
 enum class LegendPlacement { kAuto, kTopRight, kTopLeft, kBottomRight, kBottomLeft };
 
 // Draws a legend box in a corner of the plot box (nothing for no entries).
-void DrawLegend(const Frame& frame, const std::vector<LegendEntry>& entries,
-                LegendPlacement placement, const std::vector<Color>& background, cv::Mat& image);
+void DrawLegend(const Frame& frame, const std::vector<LegendEntry>& entries, LegendPlacement placement,
+                const std::vector<Color>& background, cv::Mat& image);
 
 // The light grey of grid lines.
 inline constexpr Color kGridColor{225, 225, 225};
@@ -77,8 +77,7 @@ void DrawText(cv::Mat& image, const std::string& text, cv::Point origin, double 
 cv::Size TextSize(const std::string& text, double scale);
 // Text rotated by 90 degrees counter-clockwise, centred vertically on `center_y`, its left edge
 // at column `left`.
-void DrawVerticalText(cv::Mat& image, const std::string& text, int left, int center_y,
-                      double scale, Color color);
+void DrawVerticalText(cv::Mat& image, const std::string& text, int left, int center_y, double scale, Color color);
 
 // BGR OpenCV scalar of a colour.
 cv::Scalar ToScalar(Color color);

@@ -9,9 +9,9 @@
 namespace valvemap::plot {
 namespace {
 
-constexpr int kBarWidth = 18;       // colour bar [px]
-constexpr int kBarGap = 16;         // between plot box and bar [px]
-constexpr int kHatchSpacing = 6;    // between hatch lines of no-data cells [px]
+constexpr int kBarWidth = 18;     // colour bar [px]
+constexpr int kBarGap = 16;       // between plot box and bar [px]
+constexpr int kHatchSpacing = 6;  // between hatch lines of no-data cells [px]
 constexpr double kBarTextScale = 0.45;
 
 void DrawNoDataCell(cv::Mat& image, const cv::Rect& cell) {
@@ -24,8 +24,8 @@ void DrawNoDataCell(cv::Mat& image, const cv::Rect& cell) {
 
 void DrawColorBar(const HeatMap& map, const Frame& frame, cv::Mat& image) {
   const int left = frame.box_right + kBarGap;
-  const AxisMap bar{map.color_min, map.color_max, AxisScale::kLinear,
-                    static_cast<double>(frame.box_bottom), static_cast<double>(frame.box_top)};
+  const AxisMap bar{map.color_min, map.color_max, AxisScale::kLinear, static_cast<double>(frame.box_bottom),
+                    static_cast<double>(frame.box_top)};
   for (int row = frame.box_top; row <= frame.box_bottom; ++row) {
     const Color color = HeatMapColor(map, bar.FromPixel(row));
     cv::line(image, {left, row}, {left + kBarWidth - 1, row}, ToScalar(color));
@@ -54,8 +54,8 @@ Frame HeatMapFrame(const HeatMap& map) {
     return PrintedRange{axis.min.value_or(edges.front()) * axis.unit_per_si,
                         axis.max.value_or(edges.back()) * axis.unit_per_si};
   };
-  return MakeFrame(map.width, map.height, kColorBarColumn, map.x_axis, range(map.x_axis, map.x_edges),
-                   map.y_axis, range(map.y_axis, map.y_edges));
+  return MakeFrame(map.width, map.height, kColorBarColumn, map.x_axis, range(map.x_axis, map.x_edges), map.y_axis,
+                   range(map.y_axis, map.y_edges));
 }
 
 Color HeatMapColor(const HeatMap& map, double value) {
@@ -98,10 +98,9 @@ cv::Mat RenderHeatMap(const HeatMap& map) {
       pixel.y -= frame.box_top;
       points.push_back(ToShifted(pixel));
     }
-    cv::polylines(box, points, overlay.closed, ToScalar(overlay.color), overlay.thickness,
-                  cv::LINE_AA, kShift);
-    const bool listed = std::any_of(legend.begin(), legend.end(),
-                                    [&](const LegendEntry& e) { return e.label == overlay.label; });
+    cv::polylines(box, points, overlay.closed, ToScalar(overlay.color), overlay.thickness, cv::LINE_AA, kShift);
+    const bool listed =
+        std::any_of(legend.begin(), legend.end(), [&](const LegendEntry& e) { return e.label == overlay.label; });
     if (!overlay.label.empty() && !listed) legend.push_back({overlay.label, overlay.color, true, false});
   }
   DrawLegend(frame, legend, map.legend_placement, {kWhite, kNoDataFill, kNoDataHatch}, image);

@@ -18,24 +18,24 @@ namespace valvemap::plot {
 struct Overlay {
   std::vector<std::array<double, 2>> points = {};  // [x_si, y_si]
   Color color = kWhite;
-  int thickness = 2;                          // [px]
+  int thickness = 2;  // [px]
   bool closed = true;
-  std::string label = {};                          // legend text; none when empty (one entry per label)
+  std::string label = {};  // legend text; none when empty (one entry per label)
 };
 
 struct HeatMap {
   std::string title = {};
-  Axis x_axis = {};                     // the axes' scales say how the cell edges are spaced
+  Axis x_axis = {};  // the axes' scales say how the cell edges are spaced
   Axis y_axis = {};
-  Axis color_axis = {};                 // name and unit of the value ("mean %RSRE", "%")
-  std::vector<double> x_edges = {};     // SI, increasing, nx + 1 values
-  std::vector<double> y_edges = {};     // SI, increasing, ny + 1 values
-  std::vector<double> values = {};      // ny * nx, row-major (values[iy * nx + ix]); NaN = no data
-  double color_min = 0.0;          // value at the dark end of the map (colour-axis units)
-  double color_max = 1.0;          // value at the bright end; values beyond are clamped
+  Axis color_axis = {};              // name and unit of the value ("mean %RSRE", "%")
+  std::vector<double> x_edges = {};  // SI, increasing, nx + 1 values
+  std::vector<double> y_edges = {};  // SI, increasing, ny + 1 values
+  std::vector<double> values = {};   // ny * nx, row-major (values[iy * nx + ix]); NaN = no data
+  double color_min = 0.0;            // value at the dark end of the map (colour-axis units)
+  double color_max = 1.0;            // value at the bright end; values beyond are clamped
   std::vector<Overlay> overlays = {};
   LegendPlacement legend_placement = LegendPlacement::kAuto;  // the overlays' labels
-  int width = 860;                 // image size [px]
+  int width = 860;                                            // image size [px]
   int height = 560;
 };
 

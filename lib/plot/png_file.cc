@@ -1,10 +1,10 @@
 #include "plot/png_file.h"
 
-#include <memory>
-#include <string_view>
-
-#include <opencv2/imgproc.hpp>
 #include <spng.h>
+
+#include <memory>
+#include <opencv2/imgproc.hpp>
+#include <string_view>
 
 #include "base/atomic_file.h"
 
@@ -36,8 +36,7 @@ std::vector<std::uint8_t> EncodePng(const cv::Mat& image) {
                                    SPNG_ENCODE_FINALIZE) == 0);
   std::size_t size = 0;
   int error = 0;
-  std::unique_ptr<void, decltype(&std::free)> buffer(spng_get_png_buffer(context.get(), &size, &error),
-                                                     &std::free);
+  std::unique_ptr<void, decltype(&std::free)> buffer(spng_get_png_buffer(context.get(), &size, &error), &std::free);
   VALVEMAP_CHECK(error == 0 && buffer != nullptr);
   const auto* bytes = static_cast<const std::uint8_t*>(buffer.get());
   return std::vector<std::uint8_t>(bytes, bytes + size);
@@ -45,8 +44,7 @@ std::vector<std::uint8_t> EncodePng(const cv::Mat& image) {
 
 Expected<void> WritePng(const cv::Mat& image, const std::string& path) {
   const std::vector<std::uint8_t> bytes = EncodePng(image);
-  return WriteFileAtomically(
-      path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+  return WriteFileAtomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 }  // namespace valvemap::plot

@@ -58,7 +58,8 @@ std::vector<Token> Tokenize(const std::string& s) {
       while (i < s.size()) {
         const char ch = s[i];
         // A sign continues a number only right after its exponent mark (1e-05).
-        const bool exponent_sign = numeric && (ch == '-' || ch == '+') && (t.text.back() == 'e' || t.text.back() == 'E');
+        const bool exponent_sign =
+            numeric && (ch == '-' || ch == '+') && (t.text.back() == 'e' || t.text.back() == 'E');
         if (!word(ch) && !exponent_sign) break;
         t.text += ch;
         advance(i);
@@ -91,7 +92,8 @@ class Parser {
   Token take() { return next_ < tokens_.size() ? tokens_[next_++] : end_; }
 
   std::unexpected<Error> Fail(const Token& at, const std::string& expected) const {
-    return BadInputAt(source_, at.line, at.column, "expected " + expected + (at.text.empty() ? ", found the end" : ", found \"" + at.text + "\""));
+    return BadInputAt(source_, at.line, at.column,
+                      "expected " + expected + (at.text.empty() ? ", found the end" : ", found \"" + at.text + "\""));
   }
 
   // A message about a whole initializer starting at `at`.
@@ -203,7 +205,8 @@ Expected<RuntimeParameters> ParseExportedHeader(const std::string& text, const s
     const auto it = declarations.find(suffix);
     if (it == declarations.end()) return nullptr;
     if (it->second.type != type) {
-      return p.FailAt(it->second.init.at, "expected type " + type + " for <prefix>" + suffix + ", found " + it->second.type);
+      return p.FailAt(it->second.init.at,
+                      "expected type " + type + " for <prefix>" + suffix + ", found " + it->second.type);
     }
     return &it->second;
   };
@@ -213,7 +216,8 @@ Expected<RuntimeParameters> ParseExportedHeader(const std::string& text, const s
   Expected<const Declaration*> metering = find("_metering", "vm_metering");
   if (!metering) return std::unexpected(metering.error());
   const auto missing = [&] {
-    return BadInput(source + ": expected the declarations <prefix>_map and <prefix>_metering (a valvemap export header)");
+    return BadInput(source +
+                    ": expected the declarations <prefix>_map and <prefix>_metering (a valvemap export header)");
   };
   if (!*map) return missing();
   Expected<std::vector<double>> v = Numbers(p, **map, 14);
@@ -268,11 +272,15 @@ Expected<RuntimeParameters> ParseExportedHeader(const std::string& text, const s
   // {empty, rings, {starts x 8}, {counts x 8}, {dp...}, {q...}, rect x 4}
   const auto read_zone = [&](const Declaration& declaration) -> Expected<vm_zone> {
     const Node& z = declaration.init;
-    const auto bad = [&](const std::string& what) { return p.FailAt(z.at, "expected " + what + " in the vm_zone initializer"); };
+    const auto bad = [&](const std::string& what) {
+      return p.FailAt(z.at, "expected " + what + " in the vm_zone initializer");
+    };
     if (!z.list || z.items.size() != 10) return bad("10 members");
     // A whole number in [0, max] as the int32_t member it fills (a double beyond int32_t's range
     // would make the conversion undefined).
-    const auto whole = [](const Node& n, double max) { return !n.list && n.value >= 0.0 && n.value <= max && n.value == std::floor(n.value); };
+    const auto whole = [](const Node& n, double max) {
+      return !n.list && n.value >= 0.0 && n.value <= max && n.value == std::floor(n.value);
+    };
     if (!whole(z.items[0], 1.0)) return bad("empty 0 or 1");
     if (!whole(z.items[1], VM_ZONE_MAX_RINGS)) return bad("0.." + std::to_string(VM_ZONE_MAX_RINGS) + " rings");
     vm_zone out{};
@@ -280,7 +288,8 @@ Expected<RuntimeParameters> ParseExportedHeader(const std::string& text, const s
     out.ring_total = static_cast<int32_t>(z.items[1].value);
     for (int k = 2; k <= 5; ++k) {
       const std::size_t limit = k < 4 ? VM_ZONE_MAX_RINGS : VM_ZONE_MAX_VERTICES;
-      if (!z.items[k].list || z.items[k].items.size() > limit) return bad("an array of at most " + std::to_string(limit));
+      if (!z.items[k].list || z.items[k].items.size() > limit)
+        return bad("an array of at most " + std::to_string(limit));
     }
     for (int k = 6; k <= 9; ++k) {
       if (z.items[k].list) return bad("4 rectangle numbers");
@@ -292,11 +301,14 @@ Expected<RuntimeParameters> ParseExportedHeader(const std::string& text, const s
     }
     for (int k = 2; k <= 3; ++k) {
       for (const Node& n : z.items[k].items) {
-        if (!whole(n, VM_ZONE_MAX_VERTICES)) return bad("ring starts and counts 0.." + std::to_string(VM_ZONE_MAX_VERTICES));
+        if (!whole(n, VM_ZONE_MAX_VERTICES))
+          return bad("ring starts and counts 0.." + std::to_string(VM_ZONE_MAX_VERTICES));
       }
     }
-    for (std::size_t i = 0; i < z.items[2].items.size(); ++i) out.ring_start[i] = static_cast<int32_t>(z.items[2].items[i].value);
-    for (std::size_t i = 0; i < z.items[3].items.size(); ++i) out.ring_count[i] = static_cast<int32_t>(z.items[3].items[i].value);
+    for (std::size_t i = 0; i < z.items[2].items.size(); ++i)
+      out.ring_start[i] = static_cast<int32_t>(z.items[2].items[i].value);
+    for (std::size_t i = 0; i < z.items[3].items.size(); ++i)
+      out.ring_count[i] = static_cast<int32_t>(z.items[3].items[i].value);
     for (std::size_t i = 0; i < z.items[4].items.size(); ++i) out.dp_Pa[i] = z.items[4].items[i].value;
     for (std::size_t i = 0; i < z.items[5].items.size(); ++i) out.q_m3_per_s[i] = z.items[5].items[i].value;
     out.rect_dp_min_Pa = z.items[6].value;

@@ -32,13 +32,14 @@ LffcDriftSummary SummariseDrift(const std::vector<LffcDriftCase>& cases) {
   return s;
 }
 
-Expected<std::vector<LffcDriftCase>> RunLffcDriftMatrix(const sim::Rig& rig, const vm_feedforward_controller& controller,
+Expected<std::vector<LffcDriftCase>> RunLffcDriftMatrix(const sim::Rig& rig,
+                                                        const vm_feedforward_controller& controller,
                                                         const std::vector<LffcCase>& cases, const LffcOptions& options,
                                                         const LffcDriftOptions& drift) {
   if (Expected<void> valid = options.Validate(); !valid) return std::unexpected(valid.error());
   if (Expected<void> valid = drift.Validate(); !valid) return std::unexpected(valid.error());
-  Expected<OnlineMapAdaptation> adaptation =
-      OnlineMapAdaptation::Make(controller, drift.adaptation, rig.integration.control_period_s, drift.velocity_half_window);
+  Expected<OnlineMapAdaptation> adaptation = OnlineMapAdaptation::Make(
+      controller, drift.adaptation, rig.integration.control_period_s, drift.velocity_half_window);
   if (!adaptation) return std::unexpected(adaptation.error());
   std::vector<LffcDriftCase> results;
   LffcSession fixed{drift.drift, 0.0, nullptr};

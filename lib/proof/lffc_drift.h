@@ -21,17 +21,17 @@ namespace valvemap::proof {
 struct LffcDriftOptions {
   sim::FlowGainDrift drift{-0.10, 60.0};  // -10 % over 60 s (erosion or hot oil)
   MapAdaptationOptions adaptation;
-  int velocity_half_window = 25;          // the flow estimate's LVDT slope: 51 readings, 50 ms
+  int velocity_half_window = 25;  // the flow estimate's LVDT slope: 51 readings, 50 ms
 
   Expected<void> Validate() const;
 };
 
 struct LffcDriftCase {
   LffcCase spec;
-  double start_s = 0.0, end_s = 0.0;              // on the session's clock [s]
+  double start_s = 0.0, end_s = 0.0;  // on the session's clock [s]
   double flow_gain_start = 1.0, flow_gain_end = 1.0;
   LffcScore fixed, adapted;
-  std::array<std::uint32_t, 2> updates{};         // accepted updates during the case (meter-in, -out)
+  std::array<std::uint32_t, 2> updates{};           // accepted updates during the case (meter-in, -out)
   std::array<double, 4> ratios_in{}, ratios_out{};  // C1, C2, C4, C5 over exported, at the case's end
 };
 
@@ -47,7 +47,8 @@ LffcDriftSummary SummariseDrift(const std::vector<LffcDriftCase>& cases);
 
 // The constant-velocity cases of `cases` (others are skipped) as a drift session. kUsage for
 // options out of range; kBadInput when the update cannot start from the controller's maps.
-Expected<std::vector<LffcDriftCase>> RunLffcDriftMatrix(const sim::Rig& rig, const vm_feedforward_controller& controller,
+Expected<std::vector<LffcDriftCase>> RunLffcDriftMatrix(const sim::Rig& rig,
+                                                        const vm_feedforward_controller& controller,
                                                         const std::vector<LffcCase>& cases, const LffcOptions& options,
                                                         const LffcDriftOptions& drift);
 

@@ -7,8 +7,8 @@
 #include "base/number_text.h"
 #include "design/thesis_controller.h"
 #include "export/reference_model_lag.h"
-#include "proof/online_map_adaptation.h"
 #include "proof/loop_parameters.h"
+#include "proof/online_map_adaptation.h"
 #include "sim/rig_simulator.h"
 
 namespace valvemap::proof {
@@ -31,9 +31,12 @@ double Triangle(double t, double period) {
 
 const char* ToString(LffcGroup group) {
   switch (group) {
-    case LffcGroup::kConstantVelocity: return "constant velocity";
-    case LffcGroup::kSinusoid: return "sinusoid";
-    case LffcGroup::kVaryingSupply: return "varying supply";
+    case LffcGroup::kConstantVelocity:
+      return "constant velocity";
+    case LffcGroup::kSinusoid:
+      return "sinusoid";
+    case LffcGroup::kVaryingSupply:
+      return "varying supply";
   }
   return "";
 }
@@ -44,7 +47,8 @@ const char* ToString(ReferenceModel reference) {
 
 Expected<void> LffcOptions::Validate() const {
   if (!(transient_s >= 0.0)) return UsageError("--transient-s: expected >= 0 s");
-  if (!(near_null_fraction >= 0.0 && near_null_fraction < 1.0)) return UsageError("near-null fraction: expected [0, 1)");
+  if (!(near_null_fraction >= 0.0 && near_null_fraction < 1.0))
+    return UsageError("near-null fraction: expected [0, 1)");
   if (!(in_zone_fraction > 0.0 && in_zone_fraction <= 1.0)) return UsageError("--in-zone-fraction: expected (0, 1]");
   if (!(tip_link_length_m > 0.0)) return UsageError("--tip-length-m: expected a positive length");
   if (!(end_margin_rad >= 0.0)) return UsageError("end margin: expected >= 0 rad");
@@ -147,8 +151,8 @@ void SimulateLffcCase(const sim::Rig& rig, const vm_feedforward_controller& expo
                                        : spec.supply_Pa + spec.supply_swing_Pa * Triangle(t, spec.supply_period_s);
   };
   sim::RigSimulator simulator(rig, sim::Circuit::kCylinder,
-                              sim::OperatingConditions{supply(0.0), options.temperature_degC, 0.0, start},
-                              options.seed, stream);
+                              sim::OperatingConditions{supply(0.0), options.temperature_degC, 0.0, start}, options.seed,
+                              stream);
   vm_feedforward_state state{};
   const int periods = static_cast<int>(std::floor(duration / period)) + 1;
   for (int k = 0; k < periods; ++k) {
@@ -159,8 +163,8 @@ void SimulateLffcCase(const sim::Rig& rig, const vm_feedforward_controller& expo
     // The trajectory is planned: its velocity preview_s ahead is known now.
     const double ahead = params.preview_s > 0.0 ? desired_velocity(t + params.preview_s) : desired_velocity(t);
     const double reversal = params.reversal_lead_s > 0.0 ? desired_velocity(t + params.reversal_lead_s) : ahead;
-    const vm_feedforward_input input{ahead, reading.angle_rad, reading.supply_Pa, reading.port_a_Pa,
-                                     reading.tank_Pa, reading.spool_m, reversal};
+    const vm_feedforward_input input{ahead,           reading.angle_rad, reading.supply_Pa, reading.port_a_Pa,
+                                     reading.tank_Pa, reading.spool_m,   reversal};
     vm_feedforward_output output{};
     vm_feedforward_step(&params, &state, &input, &output);
     if (adaptation != nullptr) {
@@ -183,7 +187,8 @@ void SimulateLffcCase(const sim::Rig& rig, const vm_feedforward_controller& expo
 
 LffcScore Score(LffcTrace& tr, const LffcScoringRules& rules) {
   LffcScoreTrace scored;
-  const LffcScore score = ScoreLffcRecord(tr.t_s, tr.desired_angle_rad, tr.measured_angle_rad, tr.in_zone, rules, &scored);
+  const LffcScore score =
+      ScoreLffcRecord(tr.t_s, tr.desired_angle_rad, tr.measured_angle_rad, tr.in_zone, rules, &scored);
   tr.desired_rad_s = std::move(scored.desired_rad_s);
   tr.measured_rad_s = std::move(scored.measured_rad_s);
   tr.rsre_pct = std::move(scored.rsre_pct);
@@ -197,9 +202,9 @@ LffcResult RunLffcCase(const sim::Rig& rig, const vm_feedforward_controller& con
                        const LffcOptions& options, std::uint64_t stream, const LffcSession* session) {
   vm_feedforward_controller params = controller;
   if (spec.reference == ReferenceModel::kEq511) {
-    const TransferFunction eq511{{thesis::kFastReferenceNumerator},
-                                 {std::begin(thesis::kFastReferenceDenominator),
-                                  std::end(thesis::kFastReferenceDenominator)}};
+    const TransferFunction eq511{
+        {thesis::kFastReferenceNumerator},
+        {std::begin(thesis::kFastReferenceDenominator), std::end(thesis::kFastReferenceDenominator)}};
     params.spool = WithReferenceModel(controller.spool, eq511);
     // The preview is the lag of the reference model the loop runs.
     if (controller.preview_s > 0.0) params.preview_s = ReferenceModelLag_s(params.spool);

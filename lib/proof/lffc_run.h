@@ -41,8 +41,8 @@ const char* ToString(ReferenceModel reference);
 struct LffcCase {
   std::string name;  // file-name safe, e.g. "const+0.1_4.14MPa"
   LffcGroup group = LffcGroup::kConstantVelocity;
-  double velocity_rad_s = 0.0;   // constant and varying-supply cases: desired theta'
-  double amplitude_rad = 0.0;    // sinusoid: theta_d = centre - amplitude cos(2 pi f t)
+  double velocity_rad_s = 0.0;  // constant and varying-supply cases: desired theta'
+  double amplitude_rad = 0.0;   // sinusoid: theta_d = centre - amplitude cos(2 pi f t)
   double frequency_Hz = 0.0;
   double supply_Pa = 0.0;        // fixed supply, or the mean of the varying one
   double supply_swing_Pa = 0.0;  // varying: triangle wave +-swing about supply_Pa ...
@@ -53,7 +53,7 @@ struct LffcCase {
 
 struct LffcOptions {
   double temperature_degC = thesis::kClosedLoopOil_degC;
-  double transient_s = 0.5;        // start transient left out of the figures
+  double transient_s = 0.5;                           // start transient left out of the figures
   double end_margin_rad = 0.5 * thesis::kDegree_rad;  // constant cases stop this short of the far stop
   double near_null_fraction = 0.2;  // sinusoids: |w_d| below this fraction of the peak is not evaluated
   double in_zone_fraction = 0.9;    // in_zone rule
@@ -61,7 +61,7 @@ struct LffcOptions {
                                     // the rig's 0.6 m centre of mass (a uniform link; the thesis
                                     // prints no length)
   std::uint64_t seed = 1;
-  bool preview = true;  // command the flow for t + the reference model's lag; false: the thesis's controller
+  bool preview = true;        // command the flow for t + the reference model's lag; false: the thesis's controller
   bool reversal_lead = true;  // with preview, also send the spool across the overlap the controller's
                               // reversal_lead_s ahead of each reversal; false: preview alone
 
@@ -98,8 +98,8 @@ std::vector<LffcCase> ThesisLffcMatrix();
 // given, carries over from case to case.
 struct LffcSession {
   sim::FlowGainDrift drift;
-  double start_s = 0.0;                        // the case's start on the session's clock [s]
-  OnlineMapAdaptation* adaptation = nullptr;   // null: the exported maps throughout
+  double start_s = 0.0;                       // the case's start on the session's clock [s]
+  OnlineMapAdaptation* adaptation = nullptr;  // null: the exported maps throughout
 };
 
 // Runs one case, noise stream `stream`, with the controller's preview_s (the reference model's lag

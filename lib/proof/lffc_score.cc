@@ -34,8 +34,8 @@ LffcScore ScoreLffcRecord(std::span<const double> t, std::span<const double> des
     // An arm that reached an end stop early (it ran fast) is not tracking anything any more.
     const bool off_stops = measured_angle[k] > rules.theta_min_rad + rules.end_margin_rad &&
                            measured_angle[k] < rules.theta_max_rad - rules.end_margin_rad;
-    const bool evaluated = t[k] - t[0] >= rules.transient_s && off_stops &&
-                           std::abs(wd) >= rules.near_null_fraction * peak && wd != 0.0;
+    const bool evaluated =
+        t[k] - t[0] >= rules.transient_s && off_stops && std::abs(wd) >= rules.near_null_fraction * peak && wd != 0.0;
     if (!evaluated) continue;
     const double rsre = 100.0 * std::abs(tr.measured_rad_s[k] - wd) / std::abs(wd);
     tr.rsre_pct[k] = rsre;
@@ -51,14 +51,14 @@ LffcScore ScoreLffcRecord(std::span<const double> t, std::span<const double> des
   }
   s.in_zone = s.evaluated_periods > 0 && s.in_zone_fraction >= rules.in_zone_fraction;
   // Drift: mean angle error over the last drift window (the RVDT's noise averaged out).
-  const std::size_t tail = std::clamp<std::size_t>(static_cast<std::size_t>(std::lround(rules.drift_window_s / period)),
-                                                   1, n);
+  const std::size_t tail =
+      std::clamp<std::size_t>(static_cast<std::size_t>(std::lround(rules.drift_window_s / period)), 1, n);
   for (std::size_t k = n - tail; k < n; ++k) {
     s.drift_rad += (measured_angle[k] - desired_angle[k]) / static_cast<double>(tail);
   }
   for (std::size_t k = 0; k < n; ++k) {
-    s.tip_error_m = std::max(s.tip_error_m, rules.tip_link_length_m * std::abs(std::sin(measured_angle[k]) -
-                                                                                std::sin(desired_angle[k])));
+    s.tip_error_m = std::max(
+        s.tip_error_m, rules.tip_link_length_m * std::abs(std::sin(measured_angle[k]) - std::sin(desired_angle[k])));
   }
   return s;
 }

@@ -24,8 +24,8 @@ namespace valvemap::proof {
 
 struct LffcScoringRules {
   double transient_s = 0.5;
-  double end_margin_rad = 0.0;       // distance from either stop below which nothing is evaluated
-  double theta_min_rad = 0.0;        // the arm's range of motion (its end stops)
+  double end_margin_rad = 0.0;  // distance from either stop below which nothing is evaluated
+  double theta_min_rad = 0.0;   // the arm's range of motion (its end stops)
   double theta_max_rad = 0.0;
   double near_null_fraction = 0.2;
   double in_zone_fraction = 0.9;
@@ -36,13 +36,13 @@ struct LffcScoringRules {
 
 // The figures of one run.
 struct LffcScore {
-  double mean_rsre_pct = 0.0;      // over the evaluated periods
+  double mean_rsre_pct = 0.0;  // over the evaluated periods
   double max_rsre_pct = 0.0;
   int evaluated_periods = 0;
-  double in_zone_fraction = 0.0;   // of the evaluated periods (0 when no flags were recorded)
-  bool in_zone = false;            // in_zone_fraction >= rules.in_zone_fraction
-  double drift_rad = 0.0;          // measured - desired angle at the end of the run
-  double tip_error_m = 0.0;        // max |L (sin theta - sin theta_d)| over the run
+  double in_zone_fraction = 0.0;  // of the evaluated periods (0 when no flags were recorded)
+  bool in_zone = false;           // in_zone_fraction >= rules.in_zone_fraction
+  double drift_rad = 0.0;         // measured - desired angle at the end of the run
+  double tip_error_m = 0.0;       // max |L (sin theta - sin theta_d)| over the run
 };
 
 // Per-period values behind the figures.

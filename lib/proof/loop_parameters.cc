@@ -15,16 +15,20 @@ Expected<LoopInputs> ReadLoopParameters(const LoopDocuments& documents) {
   if (!documents.header_path.empty()) {
     if (!documents.model_path.empty() || !documents.zone_path.empty() || !documents.controller_path.empty() ||
         !documents.meter_out_model_path.empty() || !documents.arm_path.empty()) {
-      return UsageError("--header: expected either the header or the documents (--model, --zone, --controller, --meter-out, --arm)");
+      return UsageError(
+          "--header: expected either the header or the documents (--model, --zone, --controller, --meter-out, --arm)");
     }
     Expected<RuntimeParameters> read = ReadExportedHeader(documents.header_path);
     if (!read) return std::unexpected(read.error());
     if (!read->spool_controller) {
-      return BadInput(documents.header_path + ": expected a spool controller in the header (valvemap export --controller)");
+      return BadInput(documents.header_path +
+                      ": expected a spool controller in the header (valvemap export --controller)");
     }
-    return LoopInputs{*read, {documents.header_path},
-                      "header     " + documents.header_path + "\n" +
-                          (read->arm ? "arm        the header's\n\n" : "arm        the rig's (the header has none)\n\n")};
+    return LoopInputs{
+        *read,
+        {documents.header_path},
+        "header     " + documents.header_path + "\n" +
+            (read->arm ? "arm        the header's\n\n" : "arm        the rig's (the header has none)\n\n")};
   }
   if (documents.model_path.empty()) return UsageError("expected --model FILE (valvemap/orifice-model/1)");
   if (documents.controller_path.empty()) return UsageError("expected --controller FILE (valvemap/controller/1)");
@@ -44,7 +48,8 @@ Expected<LoopInputs> ReadLoopParameters(const LoopDocuments& documents) {
                                                : "zone       " + documents.zone_path + "\n";
   if (!documents.meter_out_zone_path.empty()) inputs.banner += "zone out   " + documents.meter_out_zone_path + "\n";
   inputs.banner += "controller " + documents.controller_path + "\n";
-  inputs.banner += documents.arm_path.empty() ? "arm        the rig's\n\n" : "arm        " + documents.arm_path + "\n\n";
+  inputs.banner +=
+      documents.arm_path.empty() ? "arm        the rig's\n\n" : "arm        " + documents.arm_path + "\n\n";
   return inputs;
 }
 

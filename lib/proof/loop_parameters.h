@@ -18,11 +18,11 @@
 namespace valvemap::proof {
 
 struct LoopDocuments {
-  std::string model_path;       // valvemap/orifice-model/1 (required)
-  std::string zone_path;        // valvemap/zone/1 (optional; without it every point is out of zone)
-  std::string controller_path;  // valvemap/controller/1 (required)
-  double meter_out_bias_m = 0.0;  // the export's --meter-out-bias
-  std::string header_path;        // instead of the three: a header `valvemap export` wrote
+  std::string model_path;            // valvemap/orifice-model/1 (required)
+  std::string zone_path;             // valvemap/zone/1 (optional; without it every point is out of zone)
+  std::string controller_path;       // valvemap/controller/1 (required)
+  double meter_out_bias_m = 0.0;     // the export's --meter-out-bias
+  std::string header_path;           // instead of the three: a header `valvemap export` wrote
   std::string meter_out_model_path;  // the export's --meter-out (optional: the meter-out edge's own map)
   std::string meter_out_zone_path;   // the export's --meter-out-zone (optional: that map's zone)
   std::string arm_path;              // the export's --arm (optional: without it the rig's arm)
@@ -30,7 +30,7 @@ struct LoopDocuments {
 
 // The loop's parameters and where they came from.
 struct LoopInputs {
-  RuntimeParameters parameters;         // with a spool controller
+  RuntimeParameters parameters;          // with a spool controller
   std::vector<std::string> input_files;  // the documents read, for the provenance
   std::string banner;                    // one line per document for the table's head
 };
@@ -47,7 +47,8 @@ Expected<LoopInputs> ReadLoopParameters(const LoopDocuments& documents);
 vm_arm ArmFromRig(const sim::Rig& rig);
 
 // The LFFC of Fig. 5.8 (vm_feedforward_controller), its arm parameters.arm or else
-// ArmFromRig(rig). Precondition: parameters carry a spool controller. Without a zone the zone is empty (everything out of zone, flagged).
+// ArmFromRig(rig). Precondition: parameters carry a spool controller. Without a zone the zone is empty (everything out
+// of zone, flagged).
 vm_feedforward_controller MakeFeedforwardController(const RuntimeParameters& parameters, const sim::Rig& rig);
 
 // `controller` with its reference model replaced by `reference` (a second-order, strictly

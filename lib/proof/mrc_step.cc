@@ -56,8 +56,7 @@ SpoolPlant TransferFunctionPlant(const TransferFunction& plant, double period_s)
 SpoolPlant PortsBlockedRig(const sim::Rig& rig, double supply_Pa, double temperature_degC, std::uint64_t seed,
                            std::uint64_t stream) {
   auto simulator = std::make_shared<sim::RigSimulator>(
-      rig, sim::Circuit::kPortsBlocked, sim::OperatingConditions{supply_Pa, temperature_degC, 0.0, 0.0}, seed,
-      stream);
+      rig, sim::Circuit::kPortsBlocked, sim::OperatingConditions{supply_Pa, temperature_degC, 0.0, 0.0}, seed, stream);
   return [simulator](double voltage_V) {
     simulator->Advance(voltage_V);
     const sim::SensorReadings readings = simulator->Sense();
@@ -93,8 +92,9 @@ Expected<MrcStepSummary> RunMrcSteps(const sim::Rig& rig, const vm_spool_control
       c.name = name;
       c.step_m = step;
       c.supply_Pa = supply;
-      c.result = RunSpoolStep(controller, PortsBlockedRig(rig, supply, options.temperature_degC, options.seed, stream++),
-                              step, options.step_time_s, options.duration_s);
+      c.result =
+          RunSpoolStep(controller, PortsBlockedRig(rig, supply, options.temperature_degC, options.seed, stream++), step,
+                       options.step_time_s, options.duration_s);
       // A response that never reached 90 % has no rise time: it counts as the whole record.
       rise_times.push_back(c.result.spool.rose ? c.result.spool.rise_time_s : options.duration_s - options.step_time_s);
       summary.cases.push_back(std::move(c));

@@ -34,9 +34,9 @@ struct SpoolStepTrace {
 
 struct SpoolStepResult {
   SpoolStepTrace trace;
-  StepMetrics spool;      // of the true spool position (noise-free: the LVDT's noise is no
-                          // property of the controller)
-  StepMetrics reference;  // of the reference model's own output x_ref
+  StepMetrics spool;          // of the true spool position (noise-free: the LVDT's noise is no
+                              // property of the controller)
+  StepMetrics reference;      // of the reference model's own output x_ref
   int saturated_periods = 0;  // periods with the voltage at a limit
 };
 
@@ -59,7 +59,7 @@ struct MrcStepOptions {
   std::vector<double> supplies_Pa = {std::begin(thesis::kMrcStepSupplies_Pa), std::end(thesis::kMrcStepSupplies_Pa)};
   double temperature_degC = thesis::kClosedLoopOil_degC;
   double step_time_s = 0.1;
-  double duration_s = 3.0;         // the designed low corner settles in ~1.5 s
+  double duration_s = 3.0;  // the designed low corner settles in ~1.5 s
   std::uint64_t seed = 1;
 
   // kUsage naming the field when a value is out of range (steps beyond the 4 mm travel, ...).

@@ -16,8 +16,9 @@ Expected<OnlineMapAdaptation> OnlineMapAdaptation::Make(const vm_feedforward_con
   const vm_map_update_config config = options.Config();
   if (vm_map_update_init(&a.edges_[0].update, &controller.metering.meter_in, &config) != VM_OK ||
       vm_map_update_init(&a.edges_[1].update, &controller.metering.meter_out, &config) != VM_OK) {
-    return BadInput("the online map update cannot start from the controller's maps (it needs C1, C2, C4, C5 "
-                    "nonzero, a domain with dP_min > 0 and Q_max > 0, and the flow rising with the opening)");
+    return BadInput(
+        "the online map update cannot start from the controller's maps (it needs C1, C2, C4, C5 "
+        "nonzero, a domain with dP_min > 0 and Q_max > 0, and the flow rising with the opening)");
   }
   a.zone_in_ = controller.zone;
   a.zone_out_ = controller.zone_meter_out;
@@ -43,7 +44,7 @@ void OnlineMapAdaptation::Step(const sim::SensorReadings& reading) {
   for (const sim::SensorReadings& r : window_) lvdt.push_back(r.cylinder_m);
   const double velocity = CentredSlope(lvdt, period_s_, half_window_)[static_cast<std::size_t>(half_window_)];
   const sim::SensorReadings& at = window_[static_cast<std::size_t>(half_window_)];  // the slope's instant
-  const double flow = piston_area_m2_ * velocity;  // + into the cap side
+  const double flow = piston_area_m2_ * velocity;                                   // + into the cap side
   // Meter-in when the spool opens P -> A and oil flows in; meter-out when it opens A -> T and
   // oil flows out. Anything else (the spool in the overlap, a flow against the opening) says
   // nothing about either edge: both gates close.

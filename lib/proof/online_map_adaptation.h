@@ -29,8 +29,7 @@ class OnlineMapAdaptation {
   // window's half width `half_window` (periods). kUsage for options out of range; kBadInput when
   // the runtime refuses to start from one of the maps (vm_map_update_init).
   static Expected<OnlineMapAdaptation> Make(const vm_feedforward_controller& controller,
-                                            const MapAdaptationOptions& options, double period_s,
-                                            int half_window);
+                                            const MapAdaptationOptions& options, double period_s, int half_window);
 
   // One control period: the readings now. Updates the active edge's map when the gates let it.
   void Step(const sim::SensorReadings& reading);

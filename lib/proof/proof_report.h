@@ -41,8 +41,7 @@ std::string LffcTable(const std::vector<LffcResult>& results, const LffcOptions&
 nlohmann::ordered_json LffcJson(const std::vector<LffcResult>& results, const LffcOptions& options);
 // <directory>/lffc_<name>.png per case: desired and measured angular velocity [rad/s] against
 // time [s], the evaluated window shaded by markers. Creates the directory. Returns the paths.
-Expected<std::vector<std::string>> WriteLffcPlots(const std::vector<LffcResult>& results,
-                                                  const std::string& directory);
+Expected<std::vector<std::string>> WriteLffcPlots(const std::vector<LffcResult>& results, const std::string& directory);
 
 // <directory>/lffc_<name>.csv per case, one row per control period in the rig-log format
 // (log/csv_writer.h), metadata case, group, preview_s: t [s], theta_d, theta [rad] (desired, measured;

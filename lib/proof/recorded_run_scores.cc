@@ -22,7 +22,8 @@ Expected<RecordedLffcScore> ScoreRecordedLffcRun(const Recording& recording, con
   RecordedLffcScore r;
   r.source = recording.source;
   r.rows = t.size();
-  const std::size_t window = 2 * static_cast<std::size_t>(std::lround(rules.half_window_s / (t.size() > 1 ? t[1] - t[0] : 1.0))) + 1;
+  const std::size_t window =
+      2 * static_cast<std::size_t>(std::lround(rules.half_window_s / (t.size() > 1 ? t[1] - t[0] : 1.0))) + 1;
   if (t.size() < 2 || t.size() < window) {
     return BadInput(recording.source + ": expected at least " + Printf("%.1f", 2 * rules.half_window_s) +
                     " s of samples (the velocity filter's window), got " + std::to_string(t.size()) + " rows");
@@ -60,14 +61,19 @@ Expected<RecordedStepScore> ScoreRecordedStep(const Recording& recording) {
 }
 
 std::string RecordedLffcTable(const std::vector<RecordedLffcScore>& runs, const LffcScoringRules& rules) {
-  std::string t = "LFFC figures of recorded runs (the rules of valvesim lffc: velocity = centred slope over " +
-                  Printf("%.1f", 2 * rules.half_window_s) + " s of theta and theta_d,\n%RSRE = 100 |w - w_d| / |w_d| " +
-                  Printf("after the first %.2f s, off the stops, where |w_d| >= %.0f %% of its peak; tip link %.2f m)\n\n", rules.transient_s, 100.0 * rules.near_null_fraction, rules.tip_link_length_m);
+  std::string t =
+      "LFFC figures of recorded runs (the rules of valvesim lffc: velocity = centred slope over " +
+      Printf("%.1f", 2 * rules.half_window_s) + " s of theta and theta_d,\n%RSRE = 100 |w - w_d| / |w_d| " +
+      Printf("after the first %.2f s, off the stops, where |w_d| >= %.0f %% of its peak; tip link %.2f m)\n\n",
+             rules.transient_s, 100.0 * rules.near_null_fraction, rules.tip_link_length_m);
   t += Printf("%-40s %10s %10s %8s %5s %10s %10s\n", "run", "mean", "max", "in zone", "zone", "drift", "tip error");
   t += Printf("%-40s %10s %10s %8s %5s %10s %10s\n", "", "[%RSRE]", "[%RSRE]", "[%]", "", "[deg]", "[cm]");
   for (const RecordedLffcScore& r : runs) {
     const LffcScore& s = r.score;
-    t += Printf("%-40s %10.2f %10.2f %8s %5s %+10.2f %10.1f\n", r.source.c_str(), s.mean_rsre_pct, s.max_rsre_pct, r.zone_recorded ? Printf("%.1f", 100.0 * s.in_zone_fraction).c_str() : "-", r.zone_recorded ? (s.in_zone ? "yes" : "OUT") : "-", s.drift_rad / thesis::kDegree_rad, 100.0 * s.tip_error_m);
+    t += Printf("%-40s %10.2f %10.2f %8s %5s %+10.2f %10.1f\n", r.source.c_str(), s.mean_rsre_pct, s.max_rsre_pct,
+                r.zone_recorded ? Printf("%.1f", 100.0 * s.in_zone_fraction).c_str() : "-",
+                r.zone_recorded ? (s.in_zone ? "yes" : "OUT") : "-", s.drift_rad / thesis::kDegree_rad,
+                100.0 * s.tip_error_m);
   }
   return t;
 }
@@ -102,7 +108,9 @@ std::string RecordedStepTable(const std::vector<RecordedStepScore>& runs) {
   t += Printf("%-40s %9s %9s %10s %10s %10s %10s\n", "", "[mm]", "[s]", "[s]", "[%]", "[%]", "[s]");
   for (const RecordedStepScore& r : runs) {
     const StepMetrics& m = r.metrics;
-    t += Printf("%-40s %9.3f %9.3f %10s %10.2f %10.2f %10.3f\n", r.source.c_str(), r.step_m * 1e3, r.step_time_s, m.rose ? Printf("%.3f", m.rise_time_s).c_str() : "never", m.overshoot_pct, m.steady_state_error_pct, m.settling_time_s);
+    t += Printf("%-40s %9.3f %9.3f %10s %10.2f %10.2f %10.3f\n", r.source.c_str(), r.step_m * 1e3, r.step_time_s,
+                m.rose ? Printf("%.3f", m.rise_time_s).c_str() : "never", m.overshoot_pct, m.steady_state_error_pct,
+                m.settling_time_s);
   }
   return t;
 }

@@ -30,7 +30,8 @@ StepMetrics MeasureStep(std::span<const double> t, std::span<const double> y, do
   VALVEMAP_CHECK(final_fraction > 0.0 && final_fraction < 1.0);
   const std::size_t begin = static_cast<std::size_t>(std::lower_bound(t.begin(), t.end(), step_time_s) - t.begin());
   VALVEMAP_CHECK(begin < y.size());
-  const std::size_t tail = std::max<std::size_t>(1, static_cast<std::size_t>(final_fraction * static_cast<double>(y.size() - begin)));
+  const std::size_t tail =
+      std::max<std::size_t>(1, static_cast<std::size_t>(final_fraction * static_cast<double>(y.size() - begin)));
   double sum = 0.0;
   for (std::size_t k = y.size() - tail; k < y.size(); ++k) sum += y[k];
   StepMetrics m;

@@ -17,8 +17,7 @@ std::string Quoted(const std::string& text) { return "\"" + text + "\""; }
 }  // namespace
 
 std::expected<const nlohmann::json*, std::string> ResolvePointer(const nlohmann::json& document,
-                                                                 const std::string& pointer,
-                                                                 const std::string& file) {
+                                                                 const std::string& pointer, const std::string& file) {
   if (pointer.empty() || pointer == "/") return &document;
   const nlohmann::json* node = &document;
   std::string resolved;  // the RFC 6901 pointer so far, for messages
@@ -32,7 +31,8 @@ std::expected<const nlohmann::json*, std::string> ResolvePointer(const nlohmann:
       const std::size_t equals = segment.find('=');
       const std::string key = segment.substr(1, equals - 1);
       const std::string value = segment.substr(equals + 1, segment.size() - equals - 2);
-      if (!node->is_array()) return std::unexpected(resolved + " in " + file + " is not an array (for " + segment + ")");
+      if (!node->is_array())
+        return std::unexpected(resolved + " in " + file + " is not an array (for " + segment + ")");
       const auto match = std::find_if(node->begin(), node->end(), [&](const nlohmann::json& element) {
         return element.is_object() && element.contains(key) && element[key] == value;
       });
@@ -111,7 +111,8 @@ void EvaluatePoles(const Check& check, const nlohmann::json& value, CheckOutcome
   for (std::size_t i = 0; i < expected.size(); ++i) {
     const double scale = std::abs(expected[i]);
     const double error = std::abs(outcome.measured_poles[i] - expected[i]);
-    const double relative = scale > 0.0 ? error / scale : (error == 0.0 ? 0.0 : std::numeric_limits<double>::infinity());
+    const double relative =
+        scale > 0.0 ? error / scale : (error == 0.0 ? 0.0 : std::numeric_limits<double>::infinity());
     if (relative > worst || i == 0) {
       worst = relative;
       worst_index = i;
@@ -148,8 +149,7 @@ void EvaluateScalar(const Check& check, const nlohmann::json& document, CheckOut
       if (!outcome.pass) {
         outcome.message = "drifted " +
                           SignificantDigits(outcome.sigma > 0.0 ? std::abs(m - e) / outcome.sigma : INFINITY, 3) +
-                          " standard errors (allowed " +
-                          WithUnit(check.tolerance, "") + ")";
+                          " standard errors (allowed " + WithUnit(check.tolerance, "") + ")";
       }
       return;
     }
@@ -199,8 +199,7 @@ std::optional<std::string_view> TextFrom(std::string_view text, const std::strin
 }  // namespace
 
 void SortPolesByMagnitude(std::vector<std::complex<double>>& poles) {
-  std::stable_sort(poles.begin(), poles.end(),
-                   [](const auto& a, const auto& b) { return std::abs(a) < std::abs(b); });
+  std::stable_sort(poles.begin(), poles.end(), [](const auto& a, const auto& b) { return std::abs(a) < std::abs(b); });
 }
 
 std::string RoundTripNumber(double value) {
@@ -210,8 +209,7 @@ std::string RoundTripNumber(double value) {
   return std::string(text, result.ptr);  // "34", "0.0047", "1e+22": TOML integers or floats
 }
 
-CheckOutcome EvaluateCheck(const Check& check, std::string_view document_text,
-                           const nlohmann::json* expected_zone) {
+CheckOutcome EvaluateCheck(const Check& check, std::string_view document_text, const nlohmann::json* expected_zone) {
   CheckOutcome outcome;
   const auto finish = [&]() -> CheckOutcome& {
     if (!outcome.message.empty()) outcome.message = "figure " + Quoted(check.figure) + ": " + outcome.message;
@@ -269,7 +267,8 @@ CheckOutcome EvaluateCheck(const Check& check, std::string_view document_text,
       outcome.measured = ZoneIntersectionOverUnion(expected->polygons, measured->polygons, expected->scales);
       outcome.measured_available = true;
       outcome.pass = outcome.measured >= check.tolerance;
-      if (!outcome.pass) outcome.message = "the zone moved: IoU with " + check.expected_text + " below " + WithUnit(check.tolerance, "");
+      if (!outcome.pass)
+        outcome.message = "the zone moved: IoU with " + check.expected_text + " below " + WithUnit(check.tolerance, "");
       return finish();
     }
     default:
@@ -285,20 +284,28 @@ std::string FormatExpected(const Check& check) {
       SortPolesByMagnitude(poles);
       return FormatPoles(poles);
     }
-    case ToleranceKind::kZoneIou: return "zone of " + check.expected_text;
-    case ToleranceKind::kSha256: return check.expected_text.substr(0, 16);
-    case ToleranceKind::kLimits: return "-";
-    default: return WithUnit(check.expected, check.unit);
+    case ToleranceKind::kZoneIou:
+      return "zone of " + check.expected_text;
+    case ToleranceKind::kSha256:
+      return check.expected_text.substr(0, 16);
+    case ToleranceKind::kLimits:
+      return "-";
+    default:
+      return WithUnit(check.expected, check.unit);
   }
 }
 
 std::string FormatMeasured(const Check& check, const CheckOutcome& outcome) {
   if (!outcome.measured_available) return "-";
   switch (check.kind) {
-    case ToleranceKind::kPoles: return FormatPoles(outcome.measured_poles);
-    case ToleranceKind::kZoneIou: return "IoU " + WithUnit(outcome.measured, "");
-    case ToleranceKind::kSha256: return outcome.measured_text.substr(0, 16);
-    default: return WithUnit(outcome.measured, check.unit);
+    case ToleranceKind::kPoles:
+      return FormatPoles(outcome.measured_poles);
+    case ToleranceKind::kZoneIou:
+      return "IoU " + WithUnit(outcome.measured, "");
+    case ToleranceKind::kSha256:
+      return outcome.measured_text.substr(0, 16);
+    default:
+      return WithUnit(outcome.measured, check.unit);
   }
 }
 
@@ -309,13 +316,20 @@ std::string FormatTolerance(const Check& check, const CheckOutcome& outcome) {
       if (outcome.measured_available) text += " (" + WithUnit(check.tolerance * outcome.sigma, check.unit) + ")";
       return text;
     }
-    case ToleranceKind::kRelative: return "+- " + WithUnit(100.0 * check.tolerance, "%");
-    case ToleranceKind::kAbsolute: return "+- " + WithUnit(check.tolerance, check.unit);
-    case ToleranceKind::kMax: return "<= " + WithUnit(check.tolerance, check.unit);
-    case ToleranceKind::kMin: return ">= " + WithUnit(check.tolerance, check.unit);
-    case ToleranceKind::kPoles: return "+- " + WithUnit(100.0 * check.tolerance, "%") + " each";
-    case ToleranceKind::kZoneIou: return "IoU >= " + WithUnit(check.tolerance, "");
-    case ToleranceKind::kSha256: return "SHA-256 from " + Quoted(check.digest_from);
+    case ToleranceKind::kRelative:
+      return "+- " + WithUnit(100.0 * check.tolerance, "%");
+    case ToleranceKind::kAbsolute:
+      return "+- " + WithUnit(check.tolerance, check.unit);
+    case ToleranceKind::kMax:
+      return "<= " + WithUnit(check.tolerance, check.unit);
+    case ToleranceKind::kMin:
+      return ">= " + WithUnit(check.tolerance, check.unit);
+    case ToleranceKind::kPoles:
+      return "+- " + WithUnit(100.0 * check.tolerance, "%") + " each";
+    case ToleranceKind::kZoneIou:
+      return "IoU >= " + WithUnit(check.tolerance, "");
+    case ToleranceKind::kSha256:
+      return "SHA-256 from " + Quoted(check.digest_from);
     case ToleranceKind::kLimits:
       if (!check.maximum) return ">= " + WithUnit(*check.minimum, check.unit);
       if (!check.minimum) return "<= " + WithUnit(*check.maximum, check.unit);

@@ -48,9 +48,8 @@ Expected<ChildExit> RunChildProcess(const std::vector<std::string>& argv, const 
   std::vector<std::string> env_strings;
   for (char** e = environ; *e != nullptr; ++e) {
     const std::string_view entry(*e);
-    const bool replaced = std::any_of(environment.begin(), environment.end(), [&](const auto& kv) {
-      return entry.starts_with(kv.first + "=");
-    });
+    const bool replaced = std::any_of(environment.begin(), environment.end(),
+                                      [&](const auto& kv) { return entry.starts_with(kv.first + "="); });
     if (!replaced) env_strings.emplace_back(entry);
   }
   for (const auto& [key, value] : environment) env_strings.push_back(key + "=" + value);
@@ -64,10 +63,10 @@ Expected<ChildExit> RunChildProcess(const std::vector<std::string>& argv, const 
 
   SpawnActions spawn;
   if (posix_spawn_file_actions_addopen(&spawn.actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0) != 0 ||
-      posix_spawn_file_actions_addopen(&spawn.actions, STDOUT_FILENO, stdout_path.c_str(),
-                                       O_WRONLY | O_CREAT | O_TRUNC, 0644) != 0 ||
-      posix_spawn_file_actions_addopen(&spawn.actions, STDERR_FILENO, stderr_path.c_str(),
-                                       O_WRONLY | O_CREAT | O_TRUNC, 0644) != 0 ||
+      posix_spawn_file_actions_addopen(&spawn.actions, STDOUT_FILENO, stdout_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
+                                       0644) != 0 ||
+      posix_spawn_file_actions_addopen(&spawn.actions, STDERR_FILENO, stderr_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
+                                       0644) != 0 ||
       posix_spawn_file_actions_addchdir_np(&spawn.actions, directory.c_str()) != 0) {
     return BadInput("cannot prepare " + argv[0] + ": " + std::strerror(errno));
   }
@@ -80,8 +79,8 @@ Expected<ChildExit> RunChildProcess(const std::vector<std::string>& argv, const 
   // threads); the pause grows from 1 ms to 20 ms, so short steps end promptly and long ones cost
   // nothing measurable.
   using Clock = std::chrono::steady_clock;
-  const Clock::time_point deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                                        std::chrono::duration<double>(timeout_s));
+  const Clock::time_point deadline =
+      Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
   std::chrono::milliseconds pause(1);
   int status = 0;
   ChildExit exit;

@@ -11,9 +11,9 @@
 namespace valvemap::regress {
 
 struct ChildExit {
-  int exit_code = 0;   // the child's exit status (valid when !signalled)
+  int exit_code = 0;  // the child's exit status (valid when !signalled)
   bool signalled = false;
-  int signal = 0;      // the signal that ended it
+  int signal = 0;          // the signal that ended it
   bool timed_out = false;  // killed (SIGKILL) by the runner after the time limit
   double timeout_s = 0.0;  // that limit, for the message
   bool ok() const { return !signalled && exit_code == 0; }

@@ -14,21 +14,31 @@ namespace {
 // The margin described in the header; nullopt for a check without a scalar figure.
 std::optional<double> Margin(const Check& check, const CheckOutcome& o) {
   const double m = o.measured;
-  const auto one_sided = [](double distance, double bound) { return distance / (bound != 0.0 ? std::abs(bound) : 1.0); };
+  const auto one_sided = [](double distance, double bound) {
+    return distance / (bound != 0.0 ? std::abs(bound) : 1.0);
+  };
   switch (check.kind) {
     case ToleranceKind::kLimits:
       if (check.minimum && check.maximum) {
         const double width = *check.maximum - *check.minimum;
         return std::min(m - *check.minimum, *check.maximum - m) / (width > 0.0 ? width : 1.0);
       }
-      return check.minimum ? one_sided(m - *check.minimum, *check.minimum) : one_sided(*check.maximum - m, *check.maximum);
-    case ToleranceKind::kMin: return one_sided(m - check.tolerance, check.tolerance);
-    case ToleranceKind::kMax: return one_sided(check.tolerance - m, check.tolerance);
-    case ToleranceKind::kRelative: return 1.0 - std::abs(m - check.expected) / std::max(check.tolerance * std::abs(check.expected), 1e-300);
-    case ToleranceKind::kAbsolute: return 1.0 - std::abs(m - check.expected) / std::max(check.tolerance, 1e-300);
-    case ToleranceKind::kSigma: return 1.0 - std::abs(m - check.expected) / std::max(check.tolerance * o.sigma, 1e-300);
-    case ToleranceKind::kZoneIou: return one_sided(m - check.tolerance, check.tolerance);
-    default: return std::nullopt;
+      return check.minimum ? one_sided(m - *check.minimum, *check.minimum)
+                           : one_sided(*check.maximum - m, *check.maximum);
+    case ToleranceKind::kMin:
+      return one_sided(m - check.tolerance, check.tolerance);
+    case ToleranceKind::kMax:
+      return one_sided(check.tolerance - m, check.tolerance);
+    case ToleranceKind::kRelative:
+      return 1.0 - std::abs(m - check.expected) / std::max(check.tolerance * std::abs(check.expected), 1e-300);
+    case ToleranceKind::kAbsolute:
+      return 1.0 - std::abs(m - check.expected) / std::max(check.tolerance, 1e-300);
+    case ToleranceKind::kSigma:
+      return 1.0 - std::abs(m - check.expected) / std::max(check.tolerance * o.sigma, 1e-300);
+    case ToleranceKind::kZoneIou:
+      return one_sided(m - check.tolerance, check.tolerance);
+    default:
+      return std::nullopt;
   }
 }
 
@@ -54,7 +64,8 @@ FleetSummary SummarizeFleet(const RegressionResult& run) {
       const Check& check = c.checks[k];
       const CheckOutcome& o = r.outcomes[k];
       if (!o.pass) {
-        rejected.failing.push_back(o.message + (o.measured_available ? " (measured " + FormatMeasured(check, o) + ")" : ""));
+        rejected.failing.push_back(o.message +
+                                   (o.measured_available ? " (measured " + FormatMeasured(check, o) + ")" : ""));
       }
       const std::optional<double> margin = o.measured_available ? Margin(check, o) : std::nullopt;
       if (!margin) continue;
@@ -88,7 +99,8 @@ std::string FleetSummaryText(const FleetSummary& summary) {
   std::vector<Row> rows{{"figure", "min", "median", "max", "worst " + std::to_string(kWorstCases)}};
   for (const FigureSummary& f : summary.figures) {
     std::string worst;
-    for (const auto& [name, value] : f.worst) worst += (worst.empty() ? "" : ", ") + name + " " + WithUnit(value, f.unit);
+    for (const auto& [name, value] : f.worst)
+      worst += (worst.empty() ? "" : ", ") + name + " " + WithUnit(value, f.unit);
     rows.push_back({f.figure, WithUnit(f.min, f.unit), WithUnit(f.median, f.unit), WithUnit(f.max, f.unit), worst});
   }
   std::array<std::size_t, 5> width{};
@@ -120,13 +132,21 @@ nlohmann::ordered_json FleetSummaryJson(const FleetSummary& summary) {
   for (const FigureSummary& f : summary.figures) {
     Json worst = Json::array();
     for (const auto& [name, value] : f.worst) worst.push_back({{"name", name}, {"measured", value}});
-    figures.push_back({{"figure", f.figure}, {"unit", f.unit}, {"cases", f.cases}, {"min", f.min},
-                       {"median", f.median}, {"max", f.max}, {"worst", std::move(worst)}});
+    figures.push_back({{"figure", f.figure},
+                       {"unit", f.unit},
+                       {"cases", f.cases},
+                       {"min", f.min},
+                       {"median", f.median},
+                       {"max", f.max},
+                       {"worst", std::move(worst)}});
   }
   Json rejected = Json::array();
   for (const RejectedCase& r : summary.rejected) rejected.push_back({{"name", r.name}, {"failing", r.failing}});
-  return {{"cases", summary.cases}, {"accepted", summary.cases - summary.rejected.size()},
-          {"rejected_count", summary.rejected.size()}, {"figures", std::move(figures)}, {"rejected", std::move(rejected)}};
+  return {{"cases", summary.cases},
+          {"accepted", summary.cases - summary.rejected.size()},
+          {"rejected_count", summary.rejected.size()},
+          {"figures", std::move(figures)},
+          {"rejected", std::move(rejected)}};
 }
 
 }  // namespace valvemap::regress

@@ -23,8 +23,8 @@ inline constexpr std::size_t kWorstCases = 5;
 struct FigureSummary {
   std::string figure;
   std::string unit;
-  std::size_t cases = 0;  // cases that measured it
-  double min = 0.0, median = 0.0, max = 0.0;  // in `unit`; median of an even count: mean of the middle two
+  std::size_t cases = 0;                              // cases that measured it
+  double min = 0.0, median = 0.0, max = 0.0;          // in `unit`; median of an even count: mean of the middle two
   std::vector<std::pair<std::string, double>> worst;  // (case, measured), smallest margin first
 };
 

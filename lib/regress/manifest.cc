@@ -1,5 +1,7 @@
 #include "regress/manifest.h"
 
+#include <toml++/toml.h>
+
 #include <algorithm>
 #include <array>
 #include <cerrno>
@@ -10,19 +12,17 @@
 #include <fstream>
 #include <set>
 #include <sstream>
-#include <toml++/toml.h>
 
 namespace valvemap::regress {
 namespace {
 
-constexpr std::array<const char*, 8> kToleranceKeys = {"sigma", "rel", "abs", "max",
-                                                       "min", "poles_rel", "iou_min", "sha256_from"};
+constexpr std::array<const char*, 8> kToleranceKeys = {"sigma", "rel",       "abs",     "max",
+                                                       "min",   "poles_rel", "iou_min", "sha256_from"};
 constexpr std::array<const char*, 6> kCaseKeys = {"name", "description", "timeout_s", "pipeline", "steps", "check"};
 constexpr std::array<const char*, 4> kPipelineKeys = {"description", "timeout_s", "values", "steps"};
-constexpr std::array<const char*, 6> kCheckKeys = {"figure", "document", "pointer", "unit",
-                                                   "expected", "k"};
-constexpr std::array<const char*, 7> kTemplateKeys = {"name", "description", "for_each", "timeout_s",
-                                                      "pipeline", "steps", "check"};
+constexpr std::array<const char*, 6> kCheckKeys = {"figure", "document", "pointer", "unit", "expected", "k"};
+constexpr std::array<const char*, 7> kTemplateKeys = {"name",     "description", "for_each", "timeout_s",
+                                                      "pipeline", "steps",       "check"};
 constexpr std::array<const char*, 6> kTemplateCheckKeys = {"figure", "document", "pointer", "unit", "min", "max"};
 
 // What a table of the manifest describes: a case, or a template of cases (whose words may hold
@@ -38,8 +38,7 @@ SourcePosition KeyPosition(const toml::key& key) {
 }
 
 SourceRange Range(const toml::node& node) {
-  return {Begin(node), {static_cast<long>(node.source().end.line),
-                        static_cast<long>(node.source().end.column)}};
+  return {Begin(node), {static_cast<long>(node.source().end.line), static_cast<long>(node.source().end.column)}};
 }
 
 template <std::size_t N>
@@ -64,7 +63,8 @@ constexpr std::array<const char*, 4> kPlaceholderNames = {"data", "work", "name"
 bool IsValueName(const std::string& name) {
   return !name.empty() &&
          std::find(kPlaceholderNames.begin(), kPlaceholderNames.end(), name) == kPlaceholderNames.end() &&
-         std::all_of(name.begin(), name.end(), [](char ch) { return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_'; });
+         std::all_of(name.begin(), name.end(),
+                     [](char ch) { return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_'; });
 }
 
 // A number as a step's word: the shortest text that reads back as the same double (0.2174,
@@ -110,16 +110,15 @@ class ManifestReader {
   }
 
   template <std::size_t N>
-  Expected<void> CheckKeys(const toml::table& table, const std::array<const char*, N>& known,
-                           const std::string& where, bool tolerance_keys) const {
+  Expected<void> CheckKeys(const toml::table& table, const std::array<const char*, N>& known, const std::string& where,
+                           bool tolerance_keys) const {
     for (const auto& [key, node] : table) {
       const bool ok = std::find(known.begin(), known.end(), key.str()) != known.end() ||
                       (tolerance_keys && ToleranceKindFromString(key.str()).has_value());
       if (!ok) {
-        return ErrorAt(KeyPosition(key),
-                       "unknown key \"" + std::string(key.str()) + "\" in " + where +
-                           " (expected one of: " + JoinKeys(known) +
-                           (tolerance_keys ? ", " + JoinKeys(kToleranceKeys) : std::string()) + ")");
+        return ErrorAt(KeyPosition(key), "unknown key \"" + std::string(key.str()) + "\" in " + where +
+                                             " (expected one of: " + JoinKeys(known) +
+                                             (tolerance_keys ? ", " + JoinKeys(kToleranceKeys) : std::string()) + ")");
       }
     }
     return {};
@@ -181,15 +180,17 @@ class ManifestReader {
     std::size_t copied = 0;
     for (std::size_t open = text.find('{'); open != std::string::npos; open = text.find('{', open + 1)) {
       const std::size_t close = text.find('}', open);
-      const std::string name = close == std::string::npos ? text.substr(open + 1) : text.substr(open + 1, close - open - 1);
-      const bool placeholder = name == "data" || name == "work" ||
-                               (form == CaseForm::kTemplate && (name == "name" || name == "path"));
+      const std::string name =
+          close == std::string::npos ? text.substr(open + 1) : text.substr(open + 1, close - open - 1);
+      const bool placeholder =
+          name == "data" || name == "work" || (form == CaseForm::kTemplate && (name == "name" || name == "path"));
       const auto value = close == std::string::npos ? values_.end() : values_.find(name);
       if (!placeholder && value == values_.end()) {
         std::vector<std::string> expected = {"{data}", "{work}"};
         if (form == CaseForm::kTemplate) expected.insert(expected.end(), {"{name}", "{path}"});
         for (const auto& [known, unused] : values_) expected.push_back("{" + known + "}");
-        return ErrorAt(word, "unknown placeholder \"" + text.substr(open, close == std::string::npos ? close : close - open + 1) +
+        return ErrorAt(word, "unknown placeholder \"" +
+                                 text.substr(open, close == std::string::npos ? close : close - open + 1) +
                                  "\" (expected " + JoinAlternatives(expected) + ")");
       }
       if (value == values_.end()) continue;
@@ -210,8 +211,10 @@ class ManifestReader {
     for (const auto& [key, value] : *table) {
       const std::string name(key.str());
       if (!IsValueName(name)) {
-        return ErrorAt(KeyPosition(key), "expected a value name of letters, digits and '_' other than data, work, name "
-                                         "and path, got \"" + name + "\"");
+        return ErrorAt(KeyPosition(key),
+                       "expected a value name of letters, digits and '_' other than data, work, name "
+                       "and path, got \"" +
+                           name + "\"");
       }
       if (const auto* text = value.as_string()) {
         values[name] = text->get();
@@ -263,8 +266,10 @@ class ManifestReader {
     for (const char* key : {"figure", "document", "pointer", "unit"}) {
       Expected<std::string> value = String(table, key, check.position, "a template check", true);
       if (!value) return std::unexpected(value.error());
-      *(key == std::string("figure") ? &check.figure : key == std::string("document") ? &check.document
-        : key == std::string("pointer") ? &check.pointer : &check.unit) = *value;
+      *(key == std::string("figure")     ? &check.figure
+        : key == std::string("document") ? &check.document
+        : key == std::string("pointer")  ? &check.pointer
+                                         : &check.unit) = *value;
     }
     if (check.pointer.front() != '/') {
       return ErrorAt(*table.get("pointer"), "expected a JSON pointer starting with '/', got \"" + check.pointer + "\"");
@@ -290,7 +295,8 @@ class ManifestReader {
   Expected<Check> ReadCheck(const toml::node& node, CaseForm form) const {
     const toml::table* table = node.as_table();
     if (!table) {
-      return ErrorAt(node, form == CaseForm::kTemplate ? "expected a [[template.check]] table" : "expected a [[case.check]] table");
+      return ErrorAt(node, form == CaseForm::kTemplate ? "expected a [[template.check]] table"
+                                                       : "expected a [[case.check]] table");
     }
     Check check;
     // The check's first key in text order locates it (toml++ tables iterate by key name).
@@ -304,7 +310,8 @@ class ManifestReader {
     }
     if (check.position.line == 0) check.position = Begin(node);
     if (form == CaseForm::kTemplate) return ReadLimitsCheck(*table, std::move(check));
-    if (Expected<void> keys = CheckKeys(*table, kCheckKeys, "a check", true); !keys) return std::unexpected(keys.error());
+    if (Expected<void> keys = CheckKeys(*table, kCheckKeys, "a check", true); !keys)
+      return std::unexpected(keys.error());
     Expected<std::string> figure = String(*table, "figure", check.position, "a check", true);
     if (!figure) return std::unexpected(figure.error());
     check.figure = *figure;
@@ -319,8 +326,8 @@ class ManifestReader {
     }
     if (tolerance.size() != 1) {
       return ErrorAt(tolerance.size() > 1 ? Begin(*tolerance[1].second) : check.position,
-                     "expected exactly one tolerance key (" + JoinKeys(kToleranceKeys) + ") in " + where +
-                         ", found " + (tolerance.empty() ? std::string("none") : std::to_string(tolerance.size())));
+                     "expected exactly one tolerance key (" + JoinKeys(kToleranceKeys) + ") in " + where + ", found " +
+                         (tolerance.empty() ? std::string("none") : std::to_string(tolerance.size())));
     }
     check.kind = *ToleranceKindFromString(tolerance[0].first);
     const toml::node& tol = *tolerance[0].second;
@@ -489,7 +496,8 @@ bool IsCaseName(const std::string& name) {
 }
 
 std::string CaseNameExpected(const std::string& name) {
-  return "expected a case name of letters, digits, '-', '_' and '.' (it names the work directory), got \"" + name + "\"";
+  return "expected a case name of letters, digits, '-', '_' and '.' (it names the work directory), got \"" + name +
+         "\"";
 }
 
 Expected<ToleranceKind> ToleranceKindFromString(std::string_view key) {
@@ -527,10 +535,12 @@ Expected<Manifest> ParseManifest(std::string_view text, const std::string& path)
   const toml::node* templates = root.get("template");
   for (const toml::node* tables : {cases, templates}) {
     if (tables && (!tables->is_array_of_tables() || tables->as_array()->empty())) {
-      return reader.ErrorAt(*tables, std::string("expected [[") + (tables == cases ? "case" : "template") + "]] tables");
+      return reader.ErrorAt(*tables,
+                            std::string("expected [[") + (tables == cases ? "case" : "template") + "]] tables");
     }
   }
-  if (!cases && !templates) return reader.ErrorAt(SourcePosition{1, 1}, "expected at least one [[case]] or [[template]]");
+  if (!cases && !templates)
+    return reader.ErrorAt(SourcePosition{1, 1}, "expected at least one [[case]] or [[template]]");
   std::set<std::string> names;
   const toml::array no_tables;
   for (const toml::node& node : cases ? *cases->as_array() : no_tables) {
@@ -542,8 +552,8 @@ Expected<Manifest> ParseManifest(std::string_view text, const std::string& path)
   for (const toml::node& node : templates ? *templates->as_array() : no_tables) {
     Expected<Case> pattern = reader.ReadCase(node, CaseForm::kTemplate);
     if (!pattern) return std::unexpected(pattern.error());
-    Expected<std::string> for_each = reader.String(*node.as_table(), "for_each", pattern->position,
-                                                   "template \"" + pattern->name + "\"", true);
+    Expected<std::string> for_each =
+        reader.String(*node.as_table(), "for_each", pattern->position, "template \"" + pattern->name + "\"", true);
     if (!for_each) return std::unexpected(for_each.error());
     manifest.templates.push_back(Template{std::move(*pattern), *for_each, Begin(node)});
   }

@@ -1,6 +1,6 @@
-// The regression manifest (`valvemap regress`, the closed-loop and regression acceptance): a TOML file of cases, each what a user
-// would run on the command line (an ordered list of tool invocations in a fresh work directory)
-// followed by checks of the figures the steps wrote, each with its expected value and tolerance.
+// The regression manifest (`valvemap regress`, the closed-loop and regression acceptance): a TOML file of cases, each
+// what a user would run on the command line (an ordered list of tool invocations in a fresh work directory) followed by
+// checks of the figures the steps wrote, each with its expected value and tolerance.
 //
 //   [[case]]
 //   name = "fit"                          # unique; letters, digits, '-', '_', '.'
@@ -90,9 +90,9 @@ struct Check {
   std::string unit;      // unit of the figure as printed ("1" for a pure number); not given
                          // for poles (rad/s), iou_min and sha256_from
   ToleranceKind kind = ToleranceKind::kRelative;
-  double tolerance = 0.0;       // k, rel, abs, max, min, poles_rel or iou_min (unused: sha256)
-  std::string sigma_pointer;    // kSigma: pointer to the standard error in the same document
-  std::string digest_from;      // kSha256
+  double tolerance = 0.0;     // k, rel, abs, max, min, poles_rel or iou_min (unused: sha256)
+  std::string sigma_pointer;  // kSigma: pointer to the standard error in the same document
+  std::string digest_from;    // kSha256
   // The expected value: a number (kSigma .. kMin), poles (kPoles), the expected zone's file
   // (kZoneIou) or a lower-case hex digest (kSha256).
   double expected = 0.0;
@@ -138,9 +138,9 @@ struct Template {
 };
 
 struct Manifest {
-  std::string path;       // as given (for messages)
-  std::string directory;  // the manifest's directory (absolute): default {data}, expected files
-  std::string text;       // the manifest as read (for --update)
+  std::string path;                 // as given (for messages)
+  std::string directory;            // the manifest's directory (absolute): default {data}, expected files
+  std::string text;                 // the manifest as read (for --update)
   std::vector<Case> cases;          // the [[case]]s, then (once expanded) the templates' cases
   std::vector<Template> templates;  // in manifest order
 };
@@ -166,7 +166,7 @@ using NamedValues = std::map<std::string, std::string>;
 //   data/pipeline.toml:53:13: unknown placeholder "{spool_mass}" (expected {data}, {work},
 //     {corner_supply_range_Pa}, {spool_mass_kg} or {spring_rate_N_per_m})
 struct Pipeline {
-  std::string path;         // as given (for messages)
+  std::string path;  // as given (for messages)
   std::string description;
   double step_timeout_s = kDefaultStepTimeout_s;
   NamedValues values;       // [values], as substituted into `steps`

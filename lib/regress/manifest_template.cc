@@ -41,7 +41,7 @@ Expected<void> ExpandTemplates(Manifest& manifest, const std::string& data_dir) 
   for (const Case& c : manifest.cases) names.insert(c.name);
   for (const Template& t : manifest.templates) {
     const std::string pattern = ReplaceAll(t.for_each, "{data}", data_dir);
-    const std::vector<std::string> matches = IsGlobPattern(pattern) ? SortedGlob(pattern)
+    const std::vector<std::string> matches = IsGlobPattern(pattern)             ? SortedGlob(pattern)
                                              : std::filesystem::exists(pattern) ? std::vector{pattern}
                                                                                 : std::vector<std::string>{};
     if (matches.empty()) {

@@ -6,8 +6,8 @@
 #include <sstream>
 #include <tuple>
 
-#include "base/number_text.h"
 #include "base/json_document.h"
+#include "base/number_text.h"
 
 namespace valvemap::regress {
 namespace {
@@ -28,8 +28,10 @@ bool SameValue(const Check& check, const CheckOutcome& outcome) {
       SortPolesByMagnitude(expected);
       return expected == outcome.measured_poles;
     }
-    case ToleranceKind::kSha256: return check.expected_text == outcome.measured_text;
-    default: return check.expected == outcome.measured;
+    case ToleranceKind::kSha256:
+      return check.expected_text == outcome.measured_text;
+    default:
+      return check.expected == outcome.measured;
   }
 }
 
@@ -102,8 +104,8 @@ ManifestUpdate UpdateExpectations(const Manifest& manifest, const RegressionResu
           break;
         default:
           replacement = RoundTripNumber(o.measured);
-          change = WithUnit(check.expected, check.unit) + " -> " + WithUnit(o.measured, check.unit) +
-                   " (" + RoundTripNumber(check.expected) + " -> " + replacement + ")";
+          change = WithUnit(check.expected, check.unit) + " -> " + WithUnit(o.measured, check.unit) + " (" +
+                   RoundTripNumber(check.expected) + " -> " + replacement + ")";
       }
       const std::size_t begin = ByteOffset(manifest.text, check.expected_range.begin);
       const std::size_t end = ByteOffset(manifest.text, check.expected_range.end);
@@ -112,7 +114,8 @@ ManifestUpdate UpdateExpectations(const Manifest& manifest, const RegressionResu
     }
   }
   update.text = manifest.text;
-  std::sort(splices.begin(), splices.end(), [](const auto& a, const auto& b) { return std::get<0>(a) > std::get<0>(b); });
+  std::sort(splices.begin(), splices.end(),
+            [](const auto& a, const auto& b) { return std::get<0>(a) > std::get<0>(b); });
   for (const auto& [begin, end, text] : splices) update.text.replace(begin, end - begin, text);
   return update;
 }

@@ -23,11 +23,21 @@ std::string XmlEscaped(const std::string& text) {
   std::string escaped;
   for (const char c : text) {
     switch (c) {
-      case '&': escaped += "&amp;"; break;
-      case '<': escaped += "&lt;"; break;
-      case '>': escaped += "&gt;"; break;
-      case '"': escaped += "&quot;"; break;
-      case '\'': escaped += "&apos;"; break;
+      case '&':
+        escaped += "&amp;";
+        break;
+      case '<':
+        escaped += "&lt;";
+        break;
+      case '>':
+        escaped += "&gt;";
+        break;
+      case '"':
+        escaped += "&quot;";
+        break;
+      case '\'':
+        escaped += "&apos;";
+        break;
       default:
         // Control characters other than tab and newline are not allowed in XML 1.0.
         if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n') {
@@ -70,9 +80,9 @@ std::string RegressionTable(const Manifest& manifest, const Shard& shard, const 
   }
   std::ostringstream out;
   const int failed = run.failed();
-  out << manifest.path << ": " << run.cases.size() << " of " << manifest.cases.size() << " cases (shard "
-      << shard.index << "/" << shard.count << "), " << run.cases.size() - static_cast<std::size_t>(failed)
-      << " passed, " << failed << " failed\n";
+  out << manifest.path << ": " << run.cases.size() << " of " << manifest.cases.size() << " cases (shard " << shard.index
+      << "/" << shard.count << "), " << run.cases.size() - static_cast<std::size_t>(failed) << " passed, " << failed
+      << " failed\n";
   for (const Row& row : rows) {
     std::string line;
     for (std::size_t k = 0; k < row.size(); ++k) {
@@ -107,8 +117,11 @@ Json RegressionDocument(const Manifest& manifest, const Shard& shard, const Regr
     for (std::size_t k = 0; k < r.outcomes.size(); ++k) {
       const Check& check = c.checks[k];
       const CheckOutcome& o = r.outcomes[k];
-      Json entry{{"figure", check.figure}, {"document", check.document}, {"pointer", check.pointer},
-                 {"unit", check.unit}, {"tolerance_kind", ToString(check.kind)}};
+      Json entry{{"figure", check.figure},
+                 {"document", check.document},
+                 {"pointer", check.pointer},
+                 {"unit", check.unit},
+                 {"tolerance_kind", ToString(check.kind)}};
       const bool no_tolerance = check.kind == ToleranceKind::kSha256 || check.kind == ToleranceKind::kLimits;
       entry["tolerance"] = no_tolerance ? Json() : Json(check.tolerance);
       switch (check.kind) {
@@ -140,8 +153,12 @@ Json RegressionDocument(const Manifest& manifest, const Shard& shard, const Regr
       entry["message"] = o.message;
       checks.push_back(std::move(entry));
     }
-    cases.push_back(Json{{"name", c.name}, {"description", c.description}, {"pass", r.pass()}, {"steps_ok", r.steps_ok},
-                         {"message", r.message}, {"checks", std::move(checks)}});
+    cases.push_back(Json{{"name", c.name},
+                         {"description", c.description},
+                         {"pass", r.pass()},
+                         {"steps_ok", r.steps_ok},
+                         {"message", r.message},
+                         {"checks", std::move(checks)}});
   }
   document["cases"] = std::move(cases);
   return document;
@@ -159,8 +176,10 @@ std::string CaseList(const std::vector<const Case*>& cases) {
     }
     for (const Check& check : c->checks) {
       const std::string where = check.pointer.empty() ? check.document : check.pointer + " in " + check.document;
-      const std::string expected = check.kind == ToleranceKind::kLimits ? "" : "expected " + FormatExpected(check) + ", ";
-      text += "  check " + check.figure + ": " + where + ", " + expected + FormatTolerance(check, CheckOutcome{}) + "\n";
+      const std::string expected =
+          check.kind == ToleranceKind::kLimits ? "" : "expected " + FormatExpected(check) + ", ";
+      text +=
+          "  check " + check.figure + ": " + where + ", " + expected + FormatTolerance(check, CheckOutcome{}) + "\n";
     }
   }
   return text;

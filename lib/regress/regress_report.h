@@ -35,8 +35,7 @@ inline constexpr int kRegressVersion = 1;
 std::string RegressionTable(const Manifest& manifest, const Shard& shard, const RegressionResult& run);
 
 // The document above, without provenance.
-nlohmann::ordered_json RegressionDocument(const Manifest& manifest, const Shard& shard,
-                                          const RegressionResult& run);
+nlohmann::ordered_json RegressionDocument(const Manifest& manifest, const Shard& shard, const RegressionResult& run);
 
 // `--list`: per case its name, then indented its steps (placeholders {data} and {work} kept,
 // templates' {name} and {path} expanded, "> FILE" last) and its checks, e.g.

@@ -69,8 +69,8 @@ int RegressionResult::failed() const {
 std::vector<const Case*> SelectCases(const Manifest& manifest, const RegressionOptions& options) {
   std::vector<const Case*> selected;
   for (const Case& c : manifest.cases) {
-    const bool chosen = options.cases.empty() ||
-                        std::find(options.cases.begin(), options.cases.end(), c.name) != options.cases.end();
+    const bool chosen =
+        options.cases.empty() || std::find(options.cases.begin(), options.cases.end(), c.name) != options.cases.end();
     if (chosen && InShard(c.name, options.shard)) selected.push_back(&c);
   }
   return selected;
@@ -94,9 +94,11 @@ Expected<RegressionResult> RunRegression(const Manifest& manifest, const Regress
   }
   CaseEnvironment base;
   base.tools_dir = fs::absolute(options.tools_dir).lexically_normal().string();
-  base.data_dir = fs::absolute(options.data_dir.empty() ? manifest.directory : options.data_dir).lexically_normal().string();
+  base.data_dir =
+      fs::absolute(options.data_dir.empty() ? manifest.directory : options.data_dir).lexically_normal().string();
   base.manifest_dir = manifest.directory;
-  if (std::getenv("SOURCE_DATE_EPOCH") == nullptr) base.environment.emplace_back("SOURCE_DATE_EPOCH", kDefaultSourceDateEpoch);
+  if (std::getenv("SOURCE_DATE_EPOCH") == nullptr)
+    base.environment.emplace_back("SOURCE_DATE_EPOCH", kDefaultSourceDateEpoch);
 
   // Launch order: most steps first (longest-processing-time-first on the number of tool runs),
   // so the longest case does not start last and leave a core idle; ties in manifest order.
@@ -119,7 +121,8 @@ Expected<RegressionResult> RunRegression(const Manifest& manifest, const Regress
       std::snprintf(seconds, sizeof seconds, "%.1f s", r.seconds);
       const std::lock_guard lock(progress_mutex);
       progress << "[" << ++finished << "/" << run.cases.size() << "] " << r.name << (r.pass() ? " pass " : " FAIL ")
-               << seconds << (r.pass() ? "" : ": " + r.message) << "\n" << std::flush;
+               << seconds << (r.pass() ? "" : ": " + r.message) << "\n"
+               << std::flush;
     }
   };
   const std::size_t threads = std::min<std::size_t>(static_cast<std::size_t>(options.jobs), run.cases.size());

@@ -37,21 +37,22 @@ Expected<Json> MergeShardDocuments(const std::vector<ShardDocument>& shards) {
     const Json& d = shard.document;
     if (Text(d, "manifest_sha256").empty() || !d.contains("manifest_cases") || !d.contains("cases") ||
         Number(d, "index") < 0 || Number(d, "count") < 1) {
-      return BadInput(shard.path + ": expected a shard's document (valvemap regress --shard I/N -o FILE), "
-                                   "with manifest_sha256, manifest_cases, shard and cases");
+      return BadInput(shard.path +
+                      ": expected a shard's document (valvemap regress --shard I/N -o FILE), "
+                      "with manifest_sha256, manifest_cases, shard and cases");
     }
     if (Text(d, "manifest_sha256") != digest) {
-      return BadInput(shard.path + ": from another manifest: SHA-256 " + Text(d, "manifest_sha256").substr(0, kDigestDigits) +
-                      " of " + Text(d, "manifest") + ", not " + digest.substr(0, kDigestDigits) + " of " + manifest +
-                      " (" + first.path + ")");
+      return BadInput(shard.path + ": from another manifest: SHA-256 " +
+                      Text(d, "manifest_sha256").substr(0, kDigestDigits) + " of " + Text(d, "manifest") + ", not " +
+                      digest.substr(0, kDigestDigits) + " of " + manifest + " (" + first.path + ")");
     }
     if (d["manifest_cases"] != first.document["manifest_cases"]) {
       return BadInput(shard.path + ": " + manifest + " expanded to other cases than in " + first.path +
                       " (another --data?)");
     }
     if (Number(d, "count") != count) {
-      return BadInput(shard.path + ": shard " + ShardText(Number(d, "index"), Number(d, "count")) + ", not one of the " +
-                      std::to_string(count) + " shards of " + first.path);
+      return BadInput(shard.path + ": shard " + ShardText(Number(d, "index"), Number(d, "count")) +
+                      ", not one of the " + std::to_string(count) + " shards of " + first.path);
     }
   }
   std::map<int, const ShardDocument*> by_index;
@@ -70,7 +71,8 @@ Expected<Json> MergeShardDocuments(const std::vector<ShardDocument>& shards) {
     ++missing_count;
   }
   if (!missing.empty()) {
-    return BadInput(std::string(missing_count > 1 ? "missing shards " : "missing shard ") + missing + " of " + manifest);
+    return BadInput(std::string(missing_count > 1 ? "missing shards " : "missing shard ") + missing + " of " +
+                    manifest);
   }
 
   // Every case of the manifest from the shard it hashes to, exactly once.

@@ -23,8 +23,7 @@ inline constexpr int kIouSamplesPerAxis = 256;
 // the axes' scales (log axes geometrically: the areas are those of the zone figure). Both empty:
 // 1; one empty: 0. Precondition: samples_per_axis >= 1.
 double ZoneIntersectionOverUnion(const std::vector<ZonePolygon>& a, const std::vector<ZonePolygon>& b,
-                                 std::array<BinScale, 2> scales,
-                                 int samples_per_axis = kIouSamplesPerAxis);
+                                 std::array<BinScale, 2> scales, int samples_per_axis = kIouSamplesPerAxis);
 
 // A zone as the IoU check reads it from a valvemap/zone/1 document: "polygons" (SI) and the
 // axes' scales from "bins". kBadInput naming `source` and the field when they are malformed.

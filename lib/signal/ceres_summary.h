@@ -17,10 +17,16 @@ inline Summary SummaryFromCeres(const ceres::Solver::Summary& ceres_summary) {
   Summary summary;
   switch (ceres_summary.termination_type) {
     case ceres::CONVERGENCE:
-    case ceres::USER_SUCCESS: summary.termination = Termination::kConverged; break;
-    case ceres::NO_CONVERGENCE: summary.termination = Termination::kNoConvergence; break;
+    case ceres::USER_SUCCESS:
+      summary.termination = Termination::kConverged;
+      break;
+    case ceres::NO_CONVERGENCE:
+      summary.termination = Termination::kNoConvergence;
+      break;
     case ceres::FAILURE:
-    case ceres::USER_FAILURE: summary.termination = Termination::kFailed; break;
+    case ceres::USER_FAILURE:
+      summary.termination = Termination::kFailed;
+      break;
   }
   summary.message = ceres_summary.message;
   summary.iterations = std::max(0, static_cast<int>(ceres_summary.iterations.size()) - 1);

@@ -1,12 +1,12 @@
 #include "signal/delay_estimate.h"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <complex>
 #include <limits>
 #include <numeric>
 #include <string>
-#include <Eigen/Dense>
 #include <unsupported/Eigen/FFT>
 
 namespace valvemap {
@@ -20,11 +20,9 @@ constexpr double kUniformStepTolerance = 0.01;
 constexpr double kPeakFitDrop = 0.05;
 
 std::vector<double> MeanRemoved(std::span<const double> values) {
-  const double mean = std::accumulate(values.begin(), values.end(), 0.0) /
-                      static_cast<double>(values.size());
+  const double mean = std::accumulate(values.begin(), values.end(), 0.0) / static_cast<double>(values.size());
   std::vector<double> centred(values.size());
-  std::transform(values.begin(), values.end(), centred.begin(),
-                 [mean](double v) { return v - mean; });
+  std::transform(values.begin(), values.end(), centred.begin(), [mean](double v) { return v - mean; });
   return centred;
 }
 
@@ -36,8 +34,7 @@ double Energy(const std::vector<double>& values) {
 
 Expected<double> UniformSamplePeriod(std::span<const double> t_s, const std::string& source) {
   if (t_s.size() < 2) {
-    return BadInput(source + ": expected at least 2 samples for delay estimation, got " +
-                    std::to_string(t_s.size()));
+    return BadInput(source + ": expected at least 2 samples for delay estimation, got " + std::to_string(t_s.size()));
   }
   const double period = (t_s.back() - t_s.front()) / static_cast<double>(t_s.size() - 1);
   double shortest = std::numeric_limits<double>::infinity();
@@ -46,29 +43,25 @@ Expected<double> UniformSamplePeriod(std::span<const double> t_s, const std::str
     shortest = std::min(shortest, t_s[i] - t_s[i - 1]);
     longest = std::max(longest, t_s[i] - t_s[i - 1]);
   }
-  if (longest - period > kUniformStepTolerance * period ||
-      period - shortest > kUniformStepTolerance * period) {
+  if (longest - period > kUniformStepTolerance * period || period - shortest > kUniformStepTolerance * period) {
     return BadInput(source + ": expected uniform sampling for delay estimation (steps from " +
                     std::to_string(shortest) + " s to " + std::to_string(longest) + " s)");
   }
   return period;
 }
 
-Expected<DelayEstimate> EstimateDelay(std::span<const double> reference,
-                                      std::span<const double> delayed, double sample_period_s,
-                                      double max_delay_s) {
+Expected<DelayEstimate> EstimateDelay(std::span<const double> reference, std::span<const double> delayed,
+                                      double sample_period_s, double max_delay_s) {
   VALVEMAP_CHECK(reference.size() == delayed.size());
   const std::size_t n = reference.size();
   const long max_lag = std::lround(max_delay_s / sample_period_s);
   if (max_lag < 1) {
-    return BadInput("delay search range " + std::to_string(max_delay_s) +
-                    " s is shorter than one sample period (" + std::to_string(sample_period_s) +
-                    " s)");
+    return BadInput("delay search range " + std::to_string(max_delay_s) + " s is shorter than one sample period (" +
+                    std::to_string(sample_period_s) + " s)");
   }
   if (n < static_cast<std::size_t>(4 * max_lag + 4)) {
-    return BadInput("expected at least " + std::to_string(4 * max_lag + 4) +
-                    " samples to search delays up to " + std::to_string(max_delay_s) + " s, got " +
-                    std::to_string(n));
+    return BadInput("expected at least " + std::to_string(4 * max_lag + 4) + " samples to search delays up to " +
+                    std::to_string(max_delay_s) + " s, got " + std::to_string(n));
   }
   const std::vector<double> a = MeanRemoved(reference);
   const std::vector<double> b = MeanRemoved(delayed);
@@ -106,8 +99,7 @@ Expected<DelayEstimate> EstimateDelay(std::span<const double> reference,
     const std::size_t shift = static_cast<std::size_t>(std::labs(k));
     const double overlap_a = k >= 0 ? energy_a[n - shift] : energy_a[n] - energy_a[shift];
     const double overlap_b = k >= 0 ? energy_b[n] - energy_b[shift] : energy_b[n - shift];
-    const std::size_t index = static_cast<std::size_t>((k + static_cast<long>(size)) %
-                                                       static_cast<long>(size));
+    const std::size_t index = static_cast<std::size_t>((k + static_cast<long>(size)) % static_cast<long>(size));
     return circular[index] / std::sqrt(overlap_a * overlap_b);
   };
   long best = -max_lag;
@@ -158,8 +150,7 @@ std::vector<double> AdvanceBySamples(std::span<const double> values, double lag_
     if (position < 0.0 || position > static_cast<double>(n - 1)) continue;
     const std::size_t below = static_cast<std::size_t>(position);
     const double fraction = position - static_cast<double>(below);
-    advanced[i] = below + 1 < n ? values[below] + fraction * (values[below + 1] - values[below])
-                                : values[below];
+    advanced[i] = below + 1 < n ? values[below] + fraction * (values[below + 1] - values[below]) : values[below];
   }
   return advanced;
 }

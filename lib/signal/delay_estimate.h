@@ -13,9 +13,9 @@
 namespace valvemap {
 
 struct DelayEstimate {
-  double delay_s = 0.0;        // > 0: `delayed` lags `reference` by this much
-  double lag_samples = 0.0;    // the same in sample periods (sub-sample)
-  double correlation = 0.0;    // normalised cross-correlation at the peak lag, [-1, 1]
+  double delay_s = 0.0;          // > 0: `delayed` lags `reference` by this much
+  double lag_samples = 0.0;      // the same in sample periods (sub-sample)
+  double correlation = 0.0;      // normalised cross-correlation at the peak lag, [-1, 1]
   bool at_search_limit = false;  // the peak is at +-max_delay_s: the true delay may be larger
 };
 
@@ -33,9 +33,8 @@ Expected<double> UniformSamplePeriod(std::span<const double> t_s, const std::str
 // its peak (r(k-1), r(k), r(k+1) for a sharp peak, more for a slow signal's flat one).
 // kBadInput error when n < 4 K + 4 (too short for the search), K < 1, or either signal is
 // constant (nothing to correlate). Sizes that differ are a programmer error.
-Expected<DelayEstimate> EstimateDelay(std::span<const double> reference,
-                                      std::span<const double> delayed, double sample_period_s,
-                                      double max_delay_s);
+Expected<DelayEstimate> EstimateDelay(std::span<const double> reference, std::span<const double> delayed,
+                                      double sample_period_s, double max_delay_s);
 
 // `values` advanced by `lag_samples` (>= 0 or < 0, fractional): result[i] = values(i + lag) by
 // linear interpolation between samples; NaN where i + lag falls outside [0, n - 1]. Advancing a

@@ -39,7 +39,8 @@ Identifiability CheckIdentifiability(const Eigen::MatrixXd& scaled_jtj, const st
       constexpr double kShownComponent = 0.1;
       if (std::abs(v[k]) < kShownComponent) continue;
       if (direction.tellp() > 0) direction << " ";
-      direction << std::showpos << std::fixed << sign * v[k] << std::noshowpos << " " << names[static_cast<std::size_t>(k)];
+      direction << std::showpos << std::fixed << sign * v[k] << std::noshowpos << " "
+                << names[static_cast<std::size_t>(k)];
     }
     id.unidentifiable += (id.unidentifiable.empty() ? "" : "; ") + direction.str();
   }

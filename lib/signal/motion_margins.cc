@@ -7,8 +7,7 @@
 
 namespace valvemap {
 
-MotionMargins TrustedMotion(std::span<const double> velocity, double velocity_noise,
-                            int half_window) {
+MotionMargins TrustedMotion(std::span<const double> velocity, double velocity_noise, int half_window) {
   VALVEMAP_CHECK(half_window >= 1 && velocity_noise >= 0.0);
   const std::size_t n = velocity.size();
   const auto h = static_cast<std::size_t>(half_window);
@@ -20,8 +19,7 @@ MotionMargins TrustedMotion(std::span<const double> velocity, double velocity_no
   for (std::size_t k = 0; k < n; ++k) {
     if (std::abs(velocity[k]) <= still) {
       event[k] = true;
-    } else if (k > 0 && std::abs(velocity[k - 1]) > still &&
-               (velocity[k] < 0.0) != (velocity[k - 1] < 0.0)) {
+    } else if (k > 0 && std::abs(velocity[k - 1]) > still && (velocity[k] < 0.0) != (velocity[k - 1] < 0.0)) {
       event[k] = true;
     }
   }

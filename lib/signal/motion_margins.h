@@ -20,14 +20,13 @@ namespace valvemap {
 inline constexpr double kStillVelocitySigmas = 3.0;  // |v| <= this x the velocity noise: still
 
 struct MotionMargins {
-  std::vector<bool> keep;            // one per sample
-  std::size_t dropped_ends = 0;      // within h samples of the record's first or last sample
-  std::size_t dropped_events = 0;    // still, or within a window of a still sample or reversal
+  std::vector<bool> keep;          // one per sample
+  std::size_t dropped_ends = 0;    // within h samples of the record's first or last sample
+  std::size_t dropped_events = 0;  // still, or within a window of a still sample or reversal
 };
 
 // The samples of `velocity` (any unit) to keep, for a window of half width `half_window` >= 1
 // whose velocity noise is `velocity_noise` (same unit, >= 0).
-MotionMargins TrustedMotion(std::span<const double> velocity, double velocity_noise,
-                            int half_window);
+MotionMargins TrustedMotion(std::span<const double> velocity, double velocity_noise, int half_window);
 
 }  // namespace valvemap

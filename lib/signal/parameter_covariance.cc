@@ -25,9 +25,9 @@ double StudentT975(double dof) {
          (79.0 * z9 + 776.0 * z7 + 1482.0 * z5 - 1920.0 * z3 - 945.0 * z) / (92160.0 * v * v * v * v);
 }
 
-std::vector<double> PropagatedStandardErrors(
-    const std::function<std::vector<double>(std::span<const double>)>& figures, std::span<const double> parameters,
-    const ParameterCovariance& uncertainty) {
+std::vector<double> PropagatedStandardErrors(const std::function<std::vector<double>(std::span<const double>)>& figures,
+                                             std::span<const double> parameters,
+                                             const ParameterCovariance& uncertainty) {
   const auto p = static_cast<Eigen::Index>(parameters.size());
   VALVEMAP_CHECK(uncertainty.covariance.rows() >= p && uncertainty.standard_errors.size() >= parameters.size());
   const std::vector<double> at = figures(parameters);

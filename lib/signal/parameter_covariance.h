@@ -44,9 +44,9 @@ double ResidualVarianceInflation(const std::vector<std::span<const double>>& res
 // each parameter's standard error (parameters with none are held). `uncertainty` covers the
 // parameters (its covariance at least parameters.size() square). An output that is not finite
 // at the parameters or at a step gets a non-finite error: the caller reports it as undetermined.
-std::vector<double> PropagatedStandardErrors(
-    const std::function<std::vector<double>(std::span<const double>)>& figures, std::span<const double> parameters,
-    const ParameterCovariance& uncertainty);
+std::vector<double> PropagatedStandardErrors(const std::function<std::vector<double>(std::span<const double>)>& figures,
+                                             std::span<const double> parameters,
+                                             const ParameterCovariance& uncertainty);
 
 // The 0.975 quantile of Student's t with `dof` >= 1 degrees of freedom (exact for 1 and 2, the
 // Cornish-Fisher expansion beyond, within 0.1 % from 3 on).

@@ -8,8 +8,8 @@
 namespace valvemap {
 namespace {
 
-constexpr double kMadToSigma = 1.4826;  // sigma of a normal law / its median absolute value
-constexpr double kClipSigmas = 5.0;     // d2 beyond this many robust deviations are motion
+constexpr double kMadToSigma = 1.4826;             // sigma of a normal law / its median absolute value
+constexpr double kClipSigmas = 5.0;                // d2 beyond this many robust deviations are motion
 constexpr double kSecondDifferenceVariance = 6.0;  // var(d2) / sigma^2 for white noise
 
 }  // namespace
@@ -23,8 +23,7 @@ double EstimatePositionNoise(std::span<const double> position) {
   std::vector<double> sorted = d2;
   const auto middle = sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2);
   std::nth_element(sorted.begin(), middle, sorted.end());
-  const double clip = *middle > 0.0 ? kClipSigmas * kMadToSigma * *middle
-                                    : std::numeric_limits<double>::infinity();
+  const double clip = *middle > 0.0 ? kClipSigmas * kMadToSigma * *middle : std::numeric_limits<double>::infinity();
   double sum_squares = 0.0;
   std::size_t kept = 0;
   for (const double d : d2) {

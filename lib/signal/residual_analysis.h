@@ -14,10 +14,10 @@
 namespace valvemap {
 
 struct Correlogram {
-  std::vector<int> lags;              // samples
-  std::vector<double> values;         // correlation coefficient at each lag, in [-1, 1]
-  double bound_99 = 0.0;              // 2.58 / sqrt(N)
-  std::vector<int> failing_lags;      // lags where |value| > bound_99
+  std::vector<int> lags;          // samples
+  std::vector<double> values;     // correlation coefficient at each lag, in [-1, 1]
+  double bound_99 = 0.0;          // 2.58 / sqrt(N)
+  std::vector<int> failing_lags;  // lags where |value| > bound_99
 };
 
 struct ResidualAnalysis {

@@ -41,13 +41,10 @@ Expected<void> SteadyWindowOptions::Validate() const {
   return {};
 }
 
-std::vector<SteadyWindow> FindSteadyWindows(std::span<const double> t_s,
-                                            std::span<const double> x_m,
-                                            std::span<const double> dp_Pa,
-                                            std::span<const double> q_m3_per_s,
+std::vector<SteadyWindow> FindSteadyWindows(std::span<const double> t_s, std::span<const double> x_m,
+                                            std::span<const double> dp_Pa, std::span<const double> q_m3_per_s,
                                             const SteadyWindowOptions& options) {
-  VALVEMAP_CHECK(x_m.size() == t_s.size() && dp_Pa.size() == t_s.size() &&
-                 q_m3_per_s.size() == t_s.size());
+  VALVEMAP_CHECK(x_m.size() == t_s.size() && dp_Pa.size() == t_s.size() && q_m3_per_s.size() == t_s.size());
   std::vector<SteadyWindow> windows;
   const std::size_t n = t_s.size();
 
@@ -56,8 +53,7 @@ std::vector<SteadyWindow> FindSteadyWindows(std::span<const double> t_s,
   std::vector<char> outlier(n, 0);
   auto close = [&](std::size_t begin, std::size_t end) {
     if (end <= begin) return;
-    const std::size_t settle =
-        static_cast<std::size_t>(options.settle_fraction * static_cast<double>(end - begin));
+    const std::size_t settle = static_cast<std::size_t>(options.settle_fraction * static_cast<double>(end - begin));
     const std::size_t first = begin + settle;
     if (first >= end || t_s[end - 1] - t_s[first] < options.min_duration_s) return;
     RunningStats x, dp, q;
@@ -68,8 +64,8 @@ std::vector<SteadyWindow> FindSteadyWindows(std::span<const double> t_s,
       q.Add(q_m3_per_s[i]);
     }
     if (x.n < options.min_samples) return;
-    windows.push_back({first, end, x.n, t_s[first], t_s[end - 1], x.mean, x.spread(), dp.mean,
-                       dp.spread(), q.mean, q.spread()});
+    windows.push_back(
+        {first, end, x.n, t_s[first], t_s[end - 1], x.mean, x.spread(), dp.mean, dp.spread(), q.mean, q.spread()});
   };
 
   std::size_t begin = 0;

@@ -46,10 +46,8 @@ struct SteadyWindow {
 
 // Finds the steady windows of a recording, in time order. All spans have the same length
 // (programmer error otherwise); t strictly increasing (the reader guarantees it).
-std::vector<SteadyWindow> FindSteadyWindows(std::span<const double> t_s,
-                                            std::span<const double> x_m,
-                                            std::span<const double> dp_Pa,
-                                            std::span<const double> q_m3_per_s,
+std::vector<SteadyWindow> FindSteadyWindows(std::span<const double> t_s, std::span<const double> x_m,
+                                            std::span<const double> dp_Pa, std::span<const double> q_m3_per_s,
                                             const SteadyWindowOptions& options);
 
 // A held spool (HeldSpoolSamples): the LVDT within the x tolerance for at least this long [s]

@@ -38,7 +38,8 @@ Expected<StepFeatures> ExtractStepFeatures(std::span<const double> u, std::span<
                                            const std::string& source, const StepFeatureOptions& options) {
   if (Expected<void> valid = options.Validate(); !valid) return std::unexpected(valid.error());
   VALVEMAP_CHECK(u.size() == y.size() && ts_s > 0.0);
-  if (u.size() < 10) return BadInput(source + ": record too short for a step response (" + std::to_string(u.size()) + " samples)");
+  if (u.size() < 10)
+    return BadInput(source + ": record too short for a step response (" + std::to_string(u.size()) + " samples)");
   // The step: the split that best separates the input into two means (the single change-point
   // estimator, weight sqrt(i (n - i)) / n), robust to noise on a measured input, unlike the
   // largest sample-to-sample jump. Prefix sums keep it O(n).
@@ -50,16 +51,19 @@ Expected<StepFeatures> ExtractStepFeatures(std::span<const double> u, std::span<
   for (std::size_t i = 1; i < u.size(); ++i) {
     const double before = prefix[i] / static_cast<double>(i);
     const double after = (prefix[u.size()] - prefix[i]) / (n - static_cast<double>(i));
-    const double score = std::abs(after - before) * std::sqrt(static_cast<double>(i) * (n - static_cast<double>(i))) / n;
+    const double score =
+        std::abs(after - before) * std::sqrt(static_cast<double>(i) * (n - static_cast<double>(i))) / n;
     if (score > best) best = score, step = i;
   }
   const double jump = std::abs((prefix[u.size()] - prefix[step]) / (n - static_cast<double>(step)) -
                                prefix[step] / static_cast<double>(step));
-  const double u_scale = std::max(std::abs(*std::max_element(u.begin(), u.end())),
-                                  std::abs(*std::min_element(u.begin(), u.end())));
-  if (!(jump > options.flat_tolerance * u_scale) || jump == 0.0) return BadInput(source + ": no step in the input (the command is flat)");
+  const double u_scale =
+      std::max(std::abs(*std::max_element(u.begin(), u.end())), std::abs(*std::min_element(u.begin(), u.end())));
+  if (!(jump > options.flat_tolerance * u_scale) || jump == 0.0)
+    return BadInput(source + ": no step in the input (the command is flat)");
 
-  const std::size_t window = std::max<std::size_t>(2, static_cast<std::size_t>(options.settle_window_fraction * static_cast<double>(u.size())));
+  const std::size_t window = std::max<std::size_t>(
+      2, static_cast<std::size_t>(options.settle_window_fraction * static_cast<double>(u.size())));
   if (step + 2 * window > u.size()) {
     return BadInput(source + ": the step comes too late in the record to see the response");
   }
@@ -71,8 +75,8 @@ Expected<StepFeatures> ExtractStepFeatures(std::span<const double> u, std::span<
   features.initial_output = Mean(y.subspan(0, step));
   features.final_output = Mean(y.subspan(y.size() - window, window));
   const double dy = features.final_output - features.initial_output;
-  const double y_scale = std::max(std::abs(*std::max_element(y.begin(), y.end())),
-                                  std::abs(*std::min_element(y.begin(), y.end())));
+  const double y_scale =
+      std::max(std::abs(*std::max_element(y.begin(), y.end())), std::abs(*std::min_element(y.begin(), y.end())));
   // Spread of the samples about their own means: a change smaller than the noise is no response.
   double noise = 0.0;
   for (std::size_t i = y.size() - window; i < y.size(); ++i) noise += std::pow(y[i] - features.final_output, 2);
@@ -92,7 +96,8 @@ Expected<StepFeatures> ExtractStepFeatures(std::span<const double> u, std::span<
     }
   }
   if (crossing >= y.size() - window) {
-    return BadInput(source + ": the response never reaches 63 % of its change: the record is shorter than the time constant");
+    return BadInput(source +
+                    ": the response never reaches 63 % of its change: the record is shorter than the time constant");
   }
   features.t63_s = static_cast<double>(crossing - step) * ts_s;
 
@@ -109,7 +114,8 @@ Expected<StepFeatures> ExtractStepFeatures(std::span<const double> u, std::span<
     if (features.t63_s > 0.5 * after_step_s) {
       char message[160];
       std::snprintf(message, sizeof message,
-                    ": the response is still rising at the end: the record (%.3g s after the step) is shorter than the time constant",
+                    ": the response is still rising at the end: the record (%.3g s after the step) is shorter than the "
+                    "time constant",
                     after_step_s);
       return BadInput(source + message);
     }

@@ -49,7 +49,8 @@ struct StepFeatures {
 //   "<source>: no step in the input (the command is flat)"
 //   "<source>: the response is flat (no output change after the step)"
 //   "<source>: the response never reaches 63 % of its change: the record is shorter than the time constant"
-//   "<source>: the response is still rising at the end: the record (N s after the step) is shorter than the time constant"
+//   "<source>: the response is still rising at the end: the record (N s after the step) is shorter than the time
+//   constant"
 //   "<source>: the response does not settle within the record (drift N % of the step over the last M s)"
 Expected<StepFeatures> ExtractStepFeatures(std::span<const double> u, std::span<const double> y, double ts_s,
                                            const std::string& source, const StepFeatureOptions& options = {});

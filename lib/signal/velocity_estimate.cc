@@ -24,8 +24,7 @@ std::string Number(double v) {
   return text.str();
 }
 
-std::unexpected<VelocityError> Fail(VelocityError::Kind kind, std::size_t sample,
-                                    std::string message) {
+std::unexpected<VelocityError> Fail(VelocityError::Kind kind, std::size_t sample, std::string message) {
   return std::unexpected(VelocityError{kind, sample, std::move(message)});
 }
 
@@ -41,8 +40,8 @@ double CurvatureQuantile(const std::vector<double>& velocity, double period_s, i
   for (std::size_t k = lag; k + lag < velocity.size(); ++k) {
     curvature.push_back(std::abs(velocity[k + lag] - 2.0 * velocity[k] + velocity[k - lag]) * scale);
   }
-  const auto rank = curvature.begin() + static_cast<std::ptrdiff_t>(
-                                            kCurvatureQuantile * static_cast<double>(curvature.size() - 1));
+  const auto rank =
+      curvature.begin() + static_cast<std::ptrdiff_t>(kCurvatureQuantile * static_cast<double>(curvature.size() - 1));
   std::nth_element(curvature.begin(), rank, curvature.end());
   return *rank;
 }
@@ -60,21 +59,22 @@ std::expected<VelocityEstimate, VelocityError> EstimateVelocity(std::span<const 
                                                                 std::span<const double> position_m,
                                                                 const VelocityOptions& options) {
   VALVEMAP_CHECK(time_s.size() == position_m.size());
-  if (Expected<void> valid = options.Validate(); !valid) return Fail(VelocityError::Kind::kBadOptions, 0, valid.error().message);
+  if (Expected<void> valid = options.Validate(); !valid)
+    return Fail(VelocityError::Kind::kBadOptions, 0, valid.error().message);
   const std::size_t n = time_s.size();
   for (std::size_t k = 1; k < n; ++k) {
     if (!(time_s[k] > time_s[k - 1])) {
-      return Fail(VelocityError::Kind::kTimeNotIncreasing, k,
-                  "expected increasing time, got t = " + Number(time_s[k]) + " s after t = " +
-                      Number(time_s[k - 1]) + " s");
+      return Fail(
+          VelocityError::Kind::kTimeNotIncreasing, k,
+          "expected increasing time, got t = " + Number(time_s[k]) + " s after t = " + Number(time_s[k - 1]) + " s");
     }
   }
   // The automatic window is at most half the record, so at least 1 + 4 h samples for h = 1.
   const std::size_t min_automatic = 5;
   if (!options.window_s && n < min_automatic) {
     return Fail(VelocityError::Kind::kTooFewSamples, 0,
-                "expected at least " + std::to_string(min_automatic) +
-                    " samples for a velocity window, got " + std::to_string(n));
+                "expected at least " + std::to_string(min_automatic) + " samples for a velocity window, got " +
+                    std::to_string(n));
   }
   VelocityEstimate estimate;
   estimate.period_s = n >= 2 ? (time_s[n - 1] - time_s[0]) / static_cast<double>(n - 1) : 0.0;
@@ -85,8 +85,8 @@ std::expected<VelocityEstimate, VelocityError> EstimateVelocity(std::span<const 
     const auto needed = static_cast<std::size_t>(estimate.window_samples());
     if (n < needed) {
       return Fail(VelocityError::Kind::kTooFewSamples, 0,
-                  "expected at least " + std::to_string(needed) + " samples for a " +
-                      Number(*options.window_s) + " s velocity window, got " + std::to_string(n));
+                  "expected at least " + std::to_string(needed) + " samples for a " + Number(*options.window_s) +
+                      " s velocity window, got " + std::to_string(n));
     }
   }
 
@@ -95,9 +95,8 @@ std::expected<VelocityEstimate, VelocityError> EstimateVelocity(std::span<const 
   const double span_m = *highest - *lowest;
   if (span_m <= kNoMotionSigmas * estimate.position_noise_m) {
     return Fail(VelocityError::Kind::kNoMotion, 0,
-                "expected the position to move, it spans " + Number(span_m * kMmPerM) +
-                    " mm, within " + Number(kNoMotionSigmas) + " x its noise " +
-                    Number(estimate.position_noise_m * kMmPerM) + " mm");
+                "expected the position to move, it spans " + Number(span_m * kMmPerM) + " mm, within " +
+                    Number(kNoMotionSigmas) + " x its noise " + Number(estimate.position_noise_m * kMmPerM) + " mm");
   }
 
   const double dt = estimate.period_s;
@@ -108,8 +107,7 @@ std::expected<VelocityEstimate, VelocityError> EstimateVelocity(std::span<const 
     // motion's features sees them (the bias term).
     const int max_half_window = static_cast<int>((n - 1) / 4);
     double best_error = std::numeric_limits<double>::infinity();
-    for (int h = 1; h <= max_half_window;
-         h = std::max(h + 1, static_cast<int>(std::lround(h * kCandidateStep)))) {
+    for (int h = 1; h <= max_half_window; h = std::max(h + 1, static_cast<int>(std::lround(h * kCandidateStep)))) {
       const double curvature = CurvatureQuantile(CentredSlope(position_m, dt, h), dt, h);
       const double error = PredictedSlopeError(sigma, curvature, dt, h);
       if (error < best_error) {
@@ -121,12 +119,10 @@ std::expected<VelocityEstimate, VelocityError> EstimateVelocity(std::span<const 
   }
   estimate.velocity_m_per_s = CentredSlope(position_m, dt, estimate.half_window);
   if (!estimate.automatic) {
-    estimate.curvature_m_per_s3 =
-        CurvatureQuantile(estimate.velocity_m_per_s, dt, estimate.half_window);
+    estimate.curvature_m_per_s3 = CurvatureQuantile(estimate.velocity_m_per_s, dt, estimate.half_window);
   }
   estimate.velocity_noise_m_per_s = SlopeNoise(sigma, dt, estimate.half_window);
-  estimate.velocity_bias_m_per_s =
-      SlopeCurvatureBias(estimate.curvature_m_per_s3, dt, estimate.half_window);
+  estimate.velocity_bias_m_per_s = SlopeCurvatureBias(estimate.curvature_m_per_s3, dt, estimate.half_window);
   return estimate;
 }
 

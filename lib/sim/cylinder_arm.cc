@@ -41,8 +41,12 @@ double CylinderArm::HoldingCapPressure(const Rig& rig, double theta_rad, double 
 }
 
 CylinderArm::CylinderArm(const Rig& rig, double theta_rad, double cap_Pa, double rod_Pa)
-    : arm_(rig.arm), cylinder_(rig.cylinder), bulk_modulus_Pa_(rig.fluid.bulk_modulus_Pa),
-      theta_(theta_rad), p_a_(cap_Pa), p_b_(rod_Pa) {
+    : arm_(rig.arm),
+      cylinder_(rig.cylinder),
+      bulk_modulus_Pa_(rig.fluid.bulk_modulus_Pa),
+      theta_(theta_rad),
+      p_a_(cap_Pa),
+      p_b_(rod_Pa) {
   const Areas areas = CylinderAreas(cylinder_);
   cap_area_ = areas.cap_m2;
   rod_area_ = areas.rod_side_m2;
@@ -54,8 +58,8 @@ void CylinderArm::Step(double wave_a_Pa, double wave_b_Pa, double z, double dt) 
   const ArmGeometry& g = arm_.geometry;
   const double moment_arm = CylinderLengthPerAngle(g, theta_);  // eq 4.17 [m/rad]
   const double rate = moment_arm * omega_;
-  const double friction = cylinder_.viscous_Ns_per_m * rate +
-                          cylinder_.coulomb_N * std::tanh(rate / cylinder_.coulomb_velocity_m_per_s);
+  const double friction =
+      cylinder_.viscous_Ns_per_m * rate + cylinder_.coulomb_N * std::tanh(rate / cylinder_.coulomb_velocity_m_per_s);
   const double cylinder_force = p_a_ * cap_area_ - p_b_ * rod_area_ - friction;
   const double torque = cylinder_force * moment_arm -
                         arm_.mass_kg * kGravity_m_per_s2 * arm_.center_of_mass_m * std::cos(theta_) -

@@ -41,8 +41,12 @@ void Apply(FleetParameter parameter, double value, Rig& rig) {
       rig.metering_edge.overlap_m += value;
       rig.metering_edge.notch_end_m += value;
       return;
-    case FleetParameter::kSpringRate: rig.main_stage.spring_N_per_m *= value; return;
-    case FleetParameter::kDamping: rig.main_stage.damping_Ns_per_m *= value; return;
+    case FleetParameter::kSpringRate:
+      rig.main_stage.spring_N_per_m *= value;
+      return;
+    case FleetParameter::kDamping:
+      rig.main_stage.damping_Ns_per_m *= value;
+      return;
   }
 }
 
@@ -54,10 +58,14 @@ int DefectCount(const FleetOptions& options) {
 // The truth document's key for a drawn parameter.
 const char* LotKey(FleetParameter parameter) {
   switch (parameter) {
-    case FleetParameter::kOrificeGradient: return "orifice_gradient_factor";
-    case FleetParameter::kOverlap: return "overlap_shift_m";
-    case FleetParameter::kSpringRate: return "spring_rate_factor";
-    case FleetParameter::kDamping: return "damping_factor";
+    case FleetParameter::kOrificeGradient:
+      return "orifice_gradient_factor";
+    case FleetParameter::kOverlap:
+      return "overlap_shift_m";
+    case FleetParameter::kSpringRate:
+      return "spring_rate_factor";
+    case FleetParameter::kDamping:
+      return "damping_factor";
   }
   return "";
 }
@@ -66,10 +74,14 @@ const char* LotKey(FleetParameter parameter) {
 
 std::string ToString(FleetParameter parameter) {
   switch (parameter) {
-    case FleetParameter::kOrificeGradient: return "orifice gradient";
-    case FleetParameter::kOverlap: return "overlap";
-    case FleetParameter::kSpringRate: return "spring rate";
-    case FleetParameter::kDamping: return "damping";
+    case FleetParameter::kOrificeGradient:
+      return "orifice gradient";
+    case FleetParameter::kOverlap:
+      return "overlap";
+    case FleetParameter::kSpringRate:
+      return "spring rate";
+    case FleetParameter::kDamping:
+      return "damping";
   }
   return "";
 }
@@ -82,7 +94,8 @@ std::vector<FleetDistribution> DefaultFleetDistributions() {
 }
 
 Expected<void> FleetOptions::Validate() const {
-  if (valves < 1 || valves > 9999) return UsageError("--valves: expected 1 to 9999 valves, got " + std::to_string(valves));
+  if (valves < 1 || valves > 9999)
+    return UsageError("--valves: expected 1 to 9999 valves, got " + std::to_string(valves));
   if (out_of_tolerance < 0 || DefectCount(*this) > valves) {
     return UsageError("--out-of-tolerance: expected 0 to " + std::to_string(valves) + " valves, got " +
                       std::to_string(out_of_tolerance));
@@ -118,8 +131,9 @@ Expected<std::vector<FleetValve>> DrawFleet(const Rig& base, std::uint64_t seed,
   const int defects = DefectCount(options);
   for (int k = 0; k < defects; ++k) {
     const std::size_t remaining = order.size() - static_cast<std::size_t>(k);
-    const std::size_t j = static_cast<std::size_t>(k) +
-                          std::min(remaining - 1, static_cast<std::size_t>(pick.Uniform() * static_cast<double>(remaining)));
+    const std::size_t j =
+        static_cast<std::size_t>(k) +
+        std::min(remaining - 1, static_cast<std::size_t>(pick.Uniform() * static_cast<double>(remaining)));
     std::swap(order[static_cast<std::size_t>(k)], order[j]);
     FleetValve& valve = lot[order[static_cast<std::size_t>(k)]];
     valve.defect = k % static_cast<int>(options.distributions.size());
@@ -145,8 +159,12 @@ nlohmann::ordered_json FleetTruthDocument(std::uint64_t seed, const FleetOptions
   document["valves"] = lot.size();
   Json distributions = Json::array();
   for (const FleetDistribution& d : options.distributions) {
-    distributions.push_back({{"parameter", ToString(d.parameter)}, {"nominal", d.nominal}, {"sd", d.sd},
-                             {"truncation_sd", d.truncation_sd}, {"defect", d.defect}, {"unit", d.unit}});
+    distributions.push_back({{"parameter", ToString(d.parameter)},
+                             {"nominal", d.nominal},
+                             {"sd", d.sd},
+                             {"truncation_sd", d.truncation_sd},
+                             {"defect", d.defect},
+                             {"unit", d.unit}});
   }
   document["distributions"] = std::move(distributions);
   Json rejected = Json::array();
@@ -159,8 +177,10 @@ nlohmann::ordered_json FleetTruthDocument(std::uint64_t seed, const FleetOptions
     valves.push_back(std::move(entry));
     if (valve.defect < 0) continue;
     const FleetDistribution& d = options.distributions[static_cast<std::size_t>(valve.defect)];
-    rejected.push_back({{"serial", valve.serial}, {"parameter", ToString(d.parameter)},
-                        {"value", valve.drawn[static_cast<std::size_t>(valve.defect)]}, {"unit", d.unit}});
+    rejected.push_back({{"serial", valve.serial},
+                        {"parameter", ToString(d.parameter)},
+                        {"value", valve.drawn[static_cast<std::size_t>(valve.defect)]},
+                        {"unit", d.unit}});
   }
   document["out_of_tolerance"] = std::move(rejected);
   document["lot"] = std::move(valves);
@@ -172,8 +192,9 @@ Expected<void> WriteFleetRecordings(const std::vector<FleetValve>& lot, const st
   for (const FleetValve& valve : lot) {
     const SimulationSetup setup{valve.rig, rig_source, valve.recording_seed};
     const std::string folder = (std::filesystem::path(directory) / "valves" / valve.serial).string();
-    for (const auto& simulate : {+[](const SimulationSetup& s, const FleetOptions& o) { return SimulateStaticFlow(s, o.static_flow); },
-                                 +[](const SimulationSetup& s, const FleetOptions& o) { return SimulateMainStep(s, o.main_step); }}) {
+    for (const auto& simulate :
+         {+[](const SimulationSetup&s, const FleetOptions&o) { return SimulateStaticFlow(s, o.static_flow); },
+          +[](const SimulationSetup&s, const FleetOptions&o) { return SimulateMainStep(s, o.main_step); }}) {
       Expected<std::vector<SimulatedRun>> runs = simulate(setup, options);
       if (!runs) return std::unexpected(runs.error());
       if (auto written = WriteRuns(*runs, folder); !written) return std::unexpected(written.error());

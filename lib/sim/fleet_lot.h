@@ -70,11 +70,11 @@ struct FleetOptions {
 
 // One valve of the lot.
 struct FleetValve {
-  std::string serial;               // "SN-0001"
+  std::string serial;                // "SN-0001"
   std::uint64_t recording_seed = 0;  // the seed of its recordings' noise
-  std::vector<double> drawn;        // one value per distribution, in FleetOptions order
-  int defect = -1;                  // index of the distribution out of tolerance; -1: none
-  Rig rig;                          // the base rig with the drawn parameters applied
+  std::vector<double> drawn;         // one value per distribution, in FleetOptions order
+  int defect = -1;                   // index of the distribution out of tolerance; -1: none
+  Rig rig;                           // the base rig with the drawn parameters applied
 };
 
 // Draws the lot (no simulation): `base` with each valve's parameters applied.

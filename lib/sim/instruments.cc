@@ -5,8 +5,7 @@
 
 namespace valvemap::sim {
 
-Instruments::Instruments(const SensorParameters& sensors, double period_s, std::uint64_t seed,
-                         std::uint64_t stream)
+Instruments::Instruments(const SensorParameters& sensors, double period_s, std::uint64_t seed, std::uint64_t stream)
     : sensors_(sensors), period_s_(period_s), noise_(seed, stream) {
   // The mains phase relative to the start of the run is random, like the rig's.
   mains_phase_rad_ = 2.0 * std::numbers::pi * noise_.Uniform();
@@ -17,10 +16,9 @@ double Instruments::Quantise(double value, double quantum) const {
 }
 
 double Instruments::Pressure(double truth_Pa, double t_s, double phase_rad) {
-  const double mains = sensors_.mains_amplitude_Pa *
-                       std::sin(2.0 * std::numbers::pi * sensors_.mains_frequency_Hz * t_s + phase_rad);
-  return Quantise(truth_Pa + mains + sensors_.pressure_noise_Pa * noise_.Normal(),
-                  sensors_.pressure_quantum_Pa);
+  const double mains =
+      sensors_.mains_amplitude_Pa * std::sin(2.0 * std::numbers::pi * sensors_.mains_frequency_Hz * t_s + phase_rad);
+  return Quantise(truth_Pa + mains + sensors_.pressure_noise_Pa * noise_.Normal(), sensors_.pressure_quantum_Pa);
 }
 
 SensorReadings Instruments::Read(const PlantState& s) {
@@ -53,8 +51,8 @@ SensorReadings Instruments::Read(const PlantState& s) {
   }
   r.flow_m3_per_s = Quantise(flow, sensors_.flow_quantum_m3_per_s);
 
-  r.cylinder_m = Quantise(s.cylinder_m + sensors_.cylinder_lvdt_noise_m * noise_.Normal(),
-                          sensors_.cylinder_lvdt_quantum_m);
+  r.cylinder_m =
+      Quantise(s.cylinder_m + sensors_.cylinder_lvdt_noise_m * noise_.Normal(), sensors_.cylinder_lvdt_quantum_m);
   r.angle_rad = Quantise(s.angle_rad + sensors_.rvdt_noise_rad * noise_.Normal(), sensors_.rvdt_quantum_rad);
   r.temperature_degC = Quantise(s.temperature_degC + sensors_.thermocouple_noise_degC * noise_.Normal(),
                                 sensors_.thermocouple_quantum_degC);

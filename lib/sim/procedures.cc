@@ -8,13 +8,13 @@
 #include <memory>
 #include <numbers>
 
-#include "base/number_text.h"
 #include "base/json_document.h"
+#include "base/number_text.h"
 #include "base/provenance.h"
 #include "base/sha256.h"
 #include "kinematics/arm_kinematics.h"
-#include "sim/rig_simulator.h"
 #include "signal/noise_source.h"
+#include "sim/rig_simulator.h"
 #include "sim/spool_controller.h"
 
 namespace valvemap::sim {
@@ -132,8 +132,8 @@ std::string RigHash(const Rig& rig) {
 }
 
 // Run `index` of `count` of `procedure`, drawing its noise from `stream`.
-SimulatedRun Simulate(const SimulationSetup& setup, const Rig& rig, const std::string& procedure,
-             std::size_t index, std::size_t count, std::size_t stream, const RunSpec& spec) {
+SimulatedRun Simulate(const SimulationSetup& setup, const Rig& rig, const std::string& procedure, std::size_t index,
+                      std::size_t count, std::size_t stream, const RunSpec& spec) {
   const double period = rig.integration.control_period_s;
   RigSimulator sim(rig, spec.circuit, spec.conditions, setup.seed, stream);
   const Controller controller = spec.make_controller(rig);
@@ -142,9 +142,11 @@ SimulatedRun Simulate(const SimulationSetup& setup, const Rig& rig, const std::s
 
   std::vector<ColumnSpec> specs = spec.columns.empty() ? ColumnsFor(spec.circuit, spec.valve_flow) : spec.columns;
   if (spec.spool_command) {
-    specs.insert(specs.begin() + 2, ColumnSpec{"x_cmd", "mm", 9, [command = spec.spool_command](const SensorReadings& r, const PlantState&, double) {
-                                                 return command(r.t_s);
-                                               }});
+    specs.insert(specs.begin() + 2,
+                 ColumnSpec{"x_cmd", "mm", 9,
+                            [command = spec.spool_command](const SensorReadings& r, const PlantState&, double) {
+                              return command(r.t_s);
+                            }});
   }
   std::vector<std::vector<double>> values(specs.size());
   for (long long k = 0; k <= periods; ++k) {
@@ -152,7 +154,8 @@ SimulatedRun Simulate(const SimulationSetup& setup, const Rig& rig, const std::s
     const SensorReadings readings = sim.Sense();
     const double command = controller(readings);
     if (k % decimation == 0) {
-      for (std::size_t c = 0; c < specs.size(); ++c) values[c].push_back(specs[c].value(readings, sim.truth(), command));
+      for (std::size_t c = 0; c < specs.size(); ++c)
+        values[c].push_back(specs[c].value(readings, sim.truth(), command));
     }
     if (spec.stop && spec.stop(sim.truth())) break;
     sim.Advance(command);
@@ -188,7 +191,7 @@ SimulatedRun Simulate(const SimulationSetup& setup, const Rig& rig, const std::s
 
 // Run i of `specs` draws noise stream first_stream + i.
 std::vector<SimulatedRun> SimulateAll(const SimulationSetup& setup, const Rig& rig, const std::string& procedure,
-                             const std::vector<RunSpec>& specs, std::size_t first_stream = 0) {
+                                      const std::vector<RunSpec>& specs, std::size_t first_stream = 0) {
   std::vector<SimulatedRun> runs;
   for (std::size_t i = 0; i < specs.size(); ++i) {
     runs.push_back(Simulate(setup, rig, procedure, i, specs.size(), first_stream + i, specs[i]));
@@ -216,18 +219,18 @@ Expected<void> Require(bool condition, const std::string& message) {
 }
 
 bool AllPositive(const std::vector<double>& values) {
-  return !values.empty() && std::all_of(values.begin(), values.end(), [](double v) { return std::isfinite(v) && v > 0.0; });
+  return !values.empty() &&
+         std::all_of(values.begin(), values.end(), [](double v) { return std::isfinite(v) && v > 0.0; });
 }
 
 std::vector<std::pair<std::string, std::string>> Conditions(double supply_Pa, double temperature_degC) {
-  return {{"supply_pressure", WithUnit(supply_Pa / kMPa, "MPa")},
-          {"temperature", WithUnit(temperature_degC, "degC")}};
+  return {{"supply_pressure", WithUnit(supply_Pa / kMPa, "MPa")}, {"temperature", WithUnit(temperature_degC, "degC")}};
 }
 
 // One valve test (flow-triangle, pressure-gain, internal-leakage): the command triangle open
 // loop at the regulated valve drop.
-RunSpec ValveTest(Circuit circuit, const CommandTriangle& triangle, const ValveTestConditions& c,
-                  double tank_Pa, double relief_override_Pa_s_per_m3) {
+RunSpec ValveTest(Circuit circuit, const CommandTriangle& triangle, const ValveTestConditions& c, double tank_Pa,
+                  double relief_override_Pa_s_per_m3) {
   RunSpec spec;
   spec.name = "dp" + SixDigits(c.valve_drop_Pa / kMPa) + "MPa";
   spec.circuit = circuit;
@@ -275,7 +278,8 @@ Expected<void> CommandTriangle::Validate(const std::string& procedure) const {
 }
 
 Expected<void> ValveTestConditions::Validate(const std::string& procedure) const {
-  if (auto ok = Require(std::isfinite(valve_drop_Pa) && valve_drop_Pa > 0.0, procedure + ": valve drop must be positive");
+  if (auto ok =
+          Require(std::isfinite(valve_drop_Pa) && valve_drop_Pa > 0.0, procedure + ": valve drop must be positive");
       !ok) {
     return ok;
   }
@@ -300,8 +304,8 @@ Expected<void> InternalLeakageOptions::Validate() const {
 }
 
 const std::vector<double>& SimulatedRun::Values(const std::string& column_name) const {
-  const auto found = std::find_if(columns.begin(), columns.end(),
-                                  [&](const OutputColumn& c) { return c.name == column_name; });
+  const auto found =
+      std::find_if(columns.begin(), columns.end(), [&](const OutputColumn& c) { return c.name == column_name; });
   VALVEMAP_CHECK(found != columns.end());
   return found->values;
 }
@@ -310,8 +314,11 @@ Expected<void> StaticFlowOptions::Validate() const {
   if (auto ok = Require(AllPositive(spool_m), "static-flow: spool positions must be positive"); !ok) return ok;
   if (auto ok = Require(AllPositive(load_Pa), "static-flow: load pressures must be positive"); !ok) return ok;
   if (auto ok = Require(supply_Pa > *std::max_element(load_Pa.begin(), load_Pa.end()),
-                        "static-flow: every load pressure must be below the supply pressure"); !ok) return ok;
-  if (auto ok = Require(step_duration_s >= 10.0, "static-flow: each load step lasts >= 10 s (Sec. 3.2.1)"); !ok) return ok;
+                        "static-flow: every load pressure must be below the supply pressure");
+      !ok)
+    return ok;
+  if (auto ok = Require(step_duration_s >= 10.0, "static-flow: each load step lasts >= 10 s (Sec. 3.2.1)"); !ok)
+    return ok;
   return Require(sample_rate_Hz > 0.0, "static-flow: sample rate must be positive");
 }
 
@@ -319,14 +326,16 @@ Expected<void> LowFlowOptions::Validate() const {
   if (auto ok = Require(AllPositive(spool_m), "low-flow: spool positions must be positive"); !ok) return ok;
   if (auto ok = Require(AllPositive(supply_Pa), "low-flow: supply pressures must be positive"); !ok) return ok;
   if (auto ok = Require(max_duration_s > 0.0, "low-flow: duration must be positive"); !ok) return ok;
-  if (auto ok = Require(extension || retraction, "low-flow: record the extension or the retraction runs, or both"); !ok) return ok;
+  if (auto ok = Require(extension || retraction, "low-flow: record the extension or the retraction runs, or both"); !ok)
+    return ok;
   return Require(sample_rate_Hz > 0.0, "low-flow: sample rate must be positive");
 }
 
 Expected<void> PrimaryStaticOptions::Validate() const {
   if (auto ok = Require(AllPositive(supply_Pa), "primary-static: supply pressures must be positive"); !ok) return ok;
   if (auto ok = Require(repeats >= 1, "primary-static: repeats must be >= 1"); !ok) return ok;
-  if (auto ok = Require(step_V > 0.0 && max_V >= step_V, "primary-static: need 0 < step <= max voltage"); !ok) return ok;
+  if (auto ok = Require(step_V > 0.0 && max_V >= step_V, "primary-static: need 0 < step <= max voltage"); !ok)
+    return ok;
   if (auto ok = Require(step_duration_s > 0.0, "primary-static: step duration must be positive"); !ok) return ok;
   return Require(sample_rate_Hz > 0.0, "primary-static: sample rate must be positive");
 }
@@ -334,12 +343,16 @@ Expected<void> PrimaryStaticOptions::Validate() const {
 Expected<void> PrimaryStepOptions::Validate() const {
   if (auto ok = Require(!command_V.empty(), "primary-step: give at least one step voltage"); !ok) return ok;
   if (auto ok = Require(supply_Pa > 0.0, "primary-step: supply pressure must be positive"); !ok) return ok;
-  if (auto ok = Require(duration_s > step_time_s && step_time_s >= 0.0, "primary-step: the step must come before the end"); !ok) return ok;
+  if (auto ok =
+          Require(duration_s > step_time_s && step_time_s >= 0.0, "primary-step: the step must come before the end");
+      !ok)
+    return ok;
   return Require(sample_rate_Hz > 0.0, "primary-step: sample rate must be positive");
 }
 
 Expected<void> PrimaryRampOptions::Validate() const {
-  if (auto ok = Require(peak_V > 0.0 && ramp_rate_V_per_s > 0.0, "primary-ramp: peak and rate must be positive"); !ok) return ok;
+  if (auto ok = Require(peak_V > 0.0 && ramp_rate_V_per_s > 0.0, "primary-ramp: peak and rate must be positive"); !ok)
+    return ok;
   if (auto ok = Require(supply_Pa > 0.0, "primary-ramp: supply pressure must be positive"); !ok) return ok;
   return Require(sample_rate_Hz > 0.0, "primary-ramp: sample rate must be positive");
 }
@@ -347,23 +360,34 @@ Expected<void> PrimaryRampOptions::Validate() const {
 Expected<void> MainStepOptions::Validate() const {
   if (auto ok = Require(!temperature_degC.empty(), "main-step: give at least one temperature"); !ok) return ok;
   if (auto ok = Require(supply_Pa > 0.0, "main-step: supply pressure must be positive"); !ok) return ok;
-  if (auto ok = Require(duration_s > step_time_s && step_time_s >= 0.0, "main-step: the step must come before the end"); !ok) return ok;
+  if (auto ok = Require(duration_s > step_time_s && step_time_s >= 0.0, "main-step: the step must come before the end");
+      !ok)
+    return ok;
   return Require(sample_rate_Hz > 0.0, "main-step: sample rate must be positive");
 }
 
 Expected<void> KinematicsOptions::Validate() const {
   if (auto ok = Require(AllPositive(supply_Pa), "kinematics: supply pressures must be positive"); !ok) return ok;
-  if (auto ok = Require(duration_s > 0.0 && sample_rate_Hz > 0.0, "kinematics: duration and sample rate must be positive"); !ok) return ok;
-  if (auto ok = Require(min_spool_m > 0.0 && max_spool_m >= min_spool_m, "kinematics: need 0 < min spool <= max spool"); !ok) return ok;
-  if (auto ok = Require(min_hold_s > 0.0 && max_hold_s >= min_hold_s, "kinematics: need 0 < min hold <= max hold"); !ok) return ok;
+  if (auto ok =
+          Require(duration_s > 0.0 && sample_rate_Hz > 0.0, "kinematics: duration and sample rate must be positive");
+      !ok)
+    return ok;
+  if (auto ok = Require(min_spool_m > 0.0 && max_spool_m >= min_spool_m, "kinematics: need 0 < min spool <= max spool");
+      !ok)
+    return ok;
+  if (auto ok = Require(min_hold_s > 0.0 && max_hold_s >= min_hold_s, "kinematics: need 0 < min hold <= max hold"); !ok)
+    return ok;
   if (auto ok = Require(turn_margin_rad >= 0.0, "kinematics: the turn margin must not be negative"); !ok) return ok;
-  return Require(rvdt_noise_rad >= 0.0 && cylinder_lvdt_noise_m >= 0.0, "kinematics: sensor noise must not be negative");
+  return Require(rvdt_noise_rad >= 0.0 && cylinder_lvdt_noise_m >= 0.0,
+                 "kinematics: sensor noise must not be negative");
 }
 
 Expected<void> SinusoidOptions::Validate() const {
   if (auto ok = Require(AllPositive(frequency_Hz), "sinusoid: frequencies must be positive"); !ok) return ok;
   if (auto ok = Require(AllPositive(supply_Pa), "sinusoid: supply pressures must be positive"); !ok) return ok;
-  if (auto ok = Require(amplitude_m > 0.0 && duration_s > 0.0, "sinusoid: amplitude and duration must be positive"); !ok) return ok;
+  if (auto ok = Require(amplitude_m > 0.0 && duration_s > 0.0, "sinusoid: amplitude and duration must be positive");
+      !ok)
+    return ok;
   return Require(sample_rate_Hz > 0.0, "sinusoid: sample rate must be positive");
 }
 
@@ -418,10 +442,12 @@ Expected<std::vector<SimulatedRun>> SimulateLowFlow(const SimulationSetup& setup
         } else {
           spec.stop = [bottom](const PlantState& s) { return s.angle_rad <= bottom; };
           spec.valve_flow = [](const PlantState& s) { return s.a_to_t_m3_per_s; };
-          spec.metadata.push_back({"direction", "retraction: the arm lowered under its own weight, A->T meters out "
-                                                "(dP = p1 - pt), the blank side emptying"});
-          spec.metadata.push_back({"q_valve_true", "flow through the A->T edge, positive from A to T "
-                                                   "(q, the meter at the cap port, reads it negative)"});
+          spec.metadata.push_back({"direction",
+                                   "retraction: the arm lowered under its own weight, A->T meters out "
+                                   "(dP = p1 - pt), the blank side emptying"});
+          spec.metadata.push_back({"q_valve_true",
+                                   "flow through the A->T edge, positive from A to T "
+                                   "(q, the meter at the cap port, reads it negative)"});
         }
         specs.push_back(std::move(spec));
       }
@@ -431,8 +457,8 @@ Expected<std::vector<SimulatedRun>> SimulateLowFlow(const SimulationSetup& setup
   std::vector<SimulatedRun> runs;
   if (o.extension) runs = SimulateAll(setup, setup.rig, "low-flow", runs_for(1.0));
   if (o.retraction) {
-    std::vector<SimulatedRun> out = SimulateAll(setup, setup.rig, "low-flow-out", runs_for(-1.0),
-                                                o.spool_m.size() * o.supply_Pa.size());
+    std::vector<SimulatedRun> out =
+        SimulateAll(setup, setup.rig, "low-flow-out", runs_for(-1.0), o.spool_m.size() * o.supply_Pa.size());
     runs.insert(runs.end(), std::make_move_iterator(out.begin()), std::make_move_iterator(out.end()));
   }
   return runs;
@@ -497,8 +523,8 @@ Expected<std::vector<SimulatedRun>> SimulatePrimaryRamp(const SimulationSetup& s
       return sign * o.ramp_rate_V_per_s * (t <= rise_s ? t : std::max(2.0 * rise_s - t, 0.0));
     });
     spec.metadata = Conditions(o.supply_Pa, o.temperature_degC);
-    spec.metadata.push_back({"ramp", "0 V to " + SixDigits(sign * o.peak_V) + " V and back at " +
-                                         SixDigits(o.ramp_rate_V_per_s) + " V/s"});
+    spec.metadata.push_back(
+        {"ramp", "0 V to " + SixDigits(sign * o.peak_V) + " V and back at " + SixDigits(o.ramp_rate_V_per_s) + " V/s"});
     specs.push_back(std::move(spec));
   }
   return SimulateAll(setup, setup.rig, "primary-ramp", specs);
@@ -527,8 +553,8 @@ Expected<std::vector<SimulatedRun>> SimulateSinusoid(const SimulationSetup& setu
   const ArmGeometry& arm = setup.rig.arm.geometry;
   const double retracted = CylinderLengthFromAngle(arm, arm.theta_min_rad);
   const double stroke = CylinderLengthFromAngle(arm, arm.theta_max_rad) - retracted;
-  if (auto ok = Require(2.0 * o.amplitude_m < stroke, "sinusoid: the amplitude must fit in the stroke of " +
-                                                          WithUnit(stroke / kMm, "mm"));
+  if (auto ok = Require(2.0 * o.amplitude_m < stroke,
+                        "sinusoid: the amplitude must fit in the stroke of " + WithUnit(stroke / kMm, "mm"));
       !ok) {
     return std::unexpected(ok.error());
   }
@@ -546,8 +572,8 @@ Expected<std::vector<SimulatedRun>> SimulateSinusoid(const SimulationSetup& setu
       const double amplitude = o.amplitude_m;
       spec.make_controller = [=](const Rig& rig) {
         return MakeCylinderPositionController(
-            [=](double t) { return middle + amplitude * std::sin(2.0 * std::numbers::pi * f * t); },
-            kSinusoidLoop, SpoolLoopGains{}, rig.integration.control_period_s);
+            [=](double t) { return middle + amplitude * std::sin(2.0 * std::numbers::pi * f * t); }, kSinusoidLoop,
+            SpoolLoopGains{}, rig.integration.control_period_s);
       };
       spec.metadata = Conditions(ps, o.temperature_degC);
       spec.metadata.push_back({"frequency_Hz", SixDigits(f)});
@@ -596,27 +622,34 @@ Expected<std::vector<SimulatedRun>> SimulateInternalLeakage(const SimulationSetu
 
 Expected<void> FreqResponseOptions::Validate() const {
   if (auto ok = Require(rated_spool_m > 0.0, "freq-response: the rated command must be positive"); !ok) return ok;
-  if (auto ok = Require(AllPositive(amplitude_pct) && *std::max_element(amplitude_pct.begin(), amplitude_pct.end()) <= 100.0,
-                        "freq-response: amplitudes must be in (0, 100] % of the rated command");
+  if (auto ok =
+          Require(AllPositive(amplitude_pct) && *std::max_element(amplitude_pct.begin(), amplitude_pct.end()) <= 100.0,
+                  "freq-response: amplitudes must be in (0, 100] % of the rated command");
       !ok) {
     return ok;
   }
   for (const std::string& signal : signals) {
-    if (auto ok = Require(signal == "chirp" || signal == "multisine", "freq-response: unknown signal \"" + signal +
-                                                                         "\" (expected chirp or multisine)");
+    if (auto ok = Require(signal == "chirp" || signal == "multisine",
+                          "freq-response: unknown signal \"" + signal + "\" (expected chirp or multisine)");
         !ok) {
       return ok;
     }
   }
   for (const std::string& circuit : circuits) {
-    if (auto ok = Require(circuit == "blocked" || circuit == "flow", "freq-response: unknown circuit \"" + circuit +
-                                                                         "\" (expected blocked or flow)");
+    if (auto ok = Require(circuit == "blocked" || circuit == "flow",
+                          "freq-response: unknown circuit \"" + circuit + "\" (expected blocked or flow)");
         !ok) {
       return ok;
     }
   }
-  if (auto ok = Require(!signals.empty() && !circuits.empty(), "freq-response: give at least one signal and one circuit"); !ok) return ok;
-  if (auto ok = Require(sample_rate_Hz > 0.0 && duration_s > 0.0, "freq-response: sample rate and duration must be positive"); !ok) return ok;
+  if (auto ok =
+          Require(!signals.empty() && !circuits.empty(), "freq-response: give at least one signal and one circuit");
+      !ok)
+    return ok;
+  if (auto ok =
+          Require(sample_rate_Hz > 0.0 && duration_s > 0.0, "freq-response: sample rate and duration must be positive");
+      !ok)
+    return ok;
   if (auto ok = Require(f_low_Hz > 0.0 && f_high_Hz > f_low_Hz && f_high_Hz < 0.5 * sample_rate_Hz,
                         "freq-response: need 0 < f_low < f_high < half the sample rate");
       !ok) {
@@ -626,7 +659,8 @@ Expected<void> FreqResponseOptions::Validate() const {
   return Require(supply_Pa > load_Pa && load_Pa > 0.0, "freq-response: need 0 < load pressure < supply pressure");
 }
 
-std::function<double(double)> FreqResponseReference(const FreqResponseOptions& o, const std::string& signal, double amplitude_m) {
+std::function<double(double)> FreqResponseReference(const FreqResponseOptions& o, const std::string& signal,
+                                                    double amplitude_m) {
   constexpr double kTwoPi = 2.0 * std::numbers::pi;
   if (signal == "chirp") {
     const double k = std::log(o.f_high_Hz / o.f_low_Hz) / o.duration_s;
@@ -652,7 +686,8 @@ std::function<double(double)> FreqResponseReference(const FreqResponseOptions& o
   // Peak over one record at the sample rate, so the reference never exceeds the amplitude.
   double peak = 0.0;
   const auto samples = static_cast<long long>(std::llround(o.duration_s * o.sample_rate_Hz));
-  for (long long i = 0; i <= samples; ++i) peak = std::max(peak, std::abs(sum(static_cast<double>(i) / o.sample_rate_Hz)));
+  for (long long i = 0; i <= samples; ++i)
+    peak = std::max(peak, std::abs(sum(static_cast<double>(i) / o.sample_rate_Hz)));
   return [sum, scale = amplitude_m / peak](double t) { return scale * sum(t); };
 }
 
@@ -676,11 +711,12 @@ Expected<std::vector<SimulatedRun>> SimulateFreqResponse(const SimulationSetup& 
         };
         spec.metadata = Conditions(o.supply_Pa, o.temperature_degC);
         if (circuit == "flow") spec.metadata.push_back({"load_pressure", WithUnit(o.load_Pa / kMPa, "MPa")});
-        spec.metadata.push_back({"excitation", signal == "chirp" ? "logarithmic chirp" : "Schroeder-phased multisine, " +
-                                                                                             std::to_string(o.multisine_lines) + " lines"});
+        spec.metadata.push_back({"excitation", signal == "chirp" ? "logarithmic chirp"
+                                                                 : "Schroeder-phased multisine, " +
+                                                                       std::to_string(o.multisine_lines) + " lines"});
         spec.metadata.push_back({"band", SixDigits(o.f_low_Hz) + " .. " + SixDigits(o.f_high_Hz) + " Hz"});
-        spec.metadata.push_back({"amplitude", WithUnit(amplitude / kMm, "mm") + " (" + SixDigits(pct) + " % of the rated " +
-                                                  WithUnit(o.rated_spool_m / kMm, "mm") + ")"});
+        spec.metadata.push_back({"amplitude", WithUnit(amplitude / kMm, "mm") + " (" + SixDigits(pct) +
+                                                  " % of the rated " + WithUnit(o.rated_spool_m / kMm, "mm") + ")"});
         const SpoolLoopGains gains;
         spec.metadata.push_back({"spool_loop", "PI, P = " + SixDigits(gains.proportional_V_per_m) + " V/m, I = " +
                                                    SixDigits(gains.integral_V_per_m_s) + " V/(m s), command limit " +
@@ -699,7 +735,9 @@ namespace {
 class RandomOperator {
  public:
   RandomOperator(const KinematicsOptions& o, const ArmGeometry& arm, NoiseSource noise)
-      : o_(o), top_(arm.theta_max_rad - o.turn_margin_rad), bottom_(arm.theta_min_rad + o.turn_margin_rad),
+      : o_(o),
+        top_(arm.theta_max_rad - o.turn_margin_rad),
+        bottom_(arm.theta_min_rad + o.turn_margin_rad),
         noise_(std::move(noise)) {}
   // The spool reference [m] for the readings of this period.
   double SpoolReference(const SensorReadings& r) {
@@ -742,8 +780,9 @@ Expected<std::vector<SimulatedRun>> SimulateKinematics(const SimulationSetup& se
     spec.make_controller = [o, arm, seed = setup.seed, operator_stream](const Rig& r) {
       auto person = std::make_shared<RandomOperator>(o, arm, NoiseSource(seed, operator_stream));
       auto reading = std::make_shared<SensorReadings>();
-      Controller spool = MakeSpoolPositionController([reading, person](double) { return person->SpoolReference(*reading); },
-                                                     SpoolLoopGains{}, r.integration.control_period_s);
+      Controller spool =
+          MakeSpoolPositionController([reading, person](double) { return person->SpoolReference(*reading); },
+                                      SpoolLoopGains{}, r.integration.control_period_s);
       return Controller([reading, spool](const SensorReadings& now) {
         *reading = now;
         return spool(now);
@@ -751,9 +790,10 @@ Expected<std::vector<SimulatedRun>> SimulateKinematics(const SimulationSetup& se
     };
     spec.metadata = Conditions(ps, o.temperature_degC);
     spec.metadata.push_back({"operator", "random spool opening " + WithUnit(o.min_spool_m / kMm, "mm") + " .. " +
-                                             WithUnit(o.max_spool_m / kMm, "mm") + " held " + WithUnit(o.min_hold_s, "s") +
-                                             " .. " + WithUnit(o.max_hold_s, "s") + ", turned " +
-                                             WithUnit(o.turn_margin_rad / kDegree_rad, "deg") + " inside the range"});
+                                             WithUnit(o.max_spool_m / kMm, "mm") + " held " +
+                                             WithUnit(o.min_hold_s, "s") + " .. " + WithUnit(o.max_hold_s, "s") +
+                                             ", turned " + WithUnit(o.turn_margin_rad / kDegree_rad, "deg") +
+                                             " inside the range"});
     spec.metadata.push_back({"operator_stream", std::to_string(operator_stream)});
     spec.metadata.push_back({"rvdt_noise", WithUnit(o.rvdt_noise_rad / kDegree_rad, "deg")});
     spec.metadata.push_back({"cylinder_lvdt_noise", WithUnit(o.cylinder_lvdt_noise_m / 1e-6, "um")});

@@ -38,7 +38,7 @@ namespace valvemap::sim {
 
 // One recording.
 struct SimulatedRun {
-  std::string name;  // file stem, e.g. "main-step_30.2degC"
+  std::string name;                                           // file stem, e.g. "main-step_30.2degC"
   std::vector<std::pair<std::string, std::string>> metadata;  // "# key: value unit" lines
   std::vector<OutputColumn> columns;                          // SI values
   // The column named `name` (without unit); programmer error when absent.
@@ -157,9 +157,9 @@ struct CommandTriangle {
   double peak_V = 0.2;
   double step_V = 0.005;
   double hold_s = 15.0;
-  int steps_per_peak() const;            // peak_V / step_V, rounded
-  double duration_s() const;             // (4 steps_per_peak + 1) hold_s
-  double CommandAt(double t_s) const;    // [V]
+  int steps_per_peak() const;          // peak_V / step_V, rounded
+  double duration_s() const;           // (4 steps_per_peak + 1) hold_s
+  double CommandAt(double t_s) const;  // [V]
   Expected<void> Validate(const std::string& procedure) const;
 };
 
@@ -262,16 +262,22 @@ struct KinematicsOptions {
 // Each returns its runs, or a kUsage error when the options are out of range.
 Expected<std::vector<SimulatedRun>> SimulateStaticFlow(const SimulationSetup& setup, const StaticFlowOptions& options);
 Expected<std::vector<SimulatedRun>> SimulateLowFlow(const SimulationSetup& setup, const LowFlowOptions& options);
-Expected<std::vector<SimulatedRun>> SimulatePrimaryStatic(const SimulationSetup& setup, const PrimaryStaticOptions& options);
-Expected<std::vector<SimulatedRun>> SimulatePrimaryStep(const SimulationSetup& setup, const PrimaryStepOptions& options);
-Expected<std::vector<SimulatedRun>> SimulatePrimaryRamp(const SimulationSetup& setup, const PrimaryRampOptions& options);
+Expected<std::vector<SimulatedRun>> SimulatePrimaryStatic(const SimulationSetup& setup,
+                                                          const PrimaryStaticOptions& options);
+Expected<std::vector<SimulatedRun>> SimulatePrimaryStep(const SimulationSetup& setup,
+                                                        const PrimaryStepOptions& options);
+Expected<std::vector<SimulatedRun>> SimulatePrimaryRamp(const SimulationSetup& setup,
+                                                        const PrimaryRampOptions& options);
 Expected<std::vector<SimulatedRun>> SimulateMainStep(const SimulationSetup& setup, const MainStepOptions& options);
 Expected<std::vector<SimulatedRun>> SimulateSinusoid(const SimulationSetup& setup, const SinusoidOptions& options);
-Expected<std::vector<SimulatedRun>> SimulateFlowTriangle(const SimulationSetup& setup, const FlowTriangleOptions& options);
-Expected<std::vector<SimulatedRun>> SimulatePressureGain(const SimulationSetup& setup, const PressureGainOptions& options);
+Expected<std::vector<SimulatedRun>> SimulateFlowTriangle(const SimulationSetup& setup,
+                                                         const FlowTriangleOptions& options);
+Expected<std::vector<SimulatedRun>> SimulatePressureGain(const SimulationSetup& setup,
+                                                         const PressureGainOptions& options);
 Expected<std::vector<SimulatedRun>> SimulateInternalLeakage(const SimulationSetup& setup,
                                                             const InternalLeakageOptions& options);
-Expected<std::vector<SimulatedRun>> SimulateFreqResponse(const SimulationSetup& setup, const FreqResponseOptions& options);
+Expected<std::vector<SimulatedRun>> SimulateFreqResponse(const SimulationSetup& setup,
+                                                         const FreqResponseOptions& options);
 Expected<std::vector<SimulatedRun>> SimulateKinematics(const SimulationSetup& setup, const KinematicsOptions& options);
 
 // Writes <directory>/<run.name>.csv for every run (creating the directory), each atomically.

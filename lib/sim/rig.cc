@@ -167,8 +167,8 @@ Rig DefaultRig() {
            .viscous_Nms_per_rad = 20.0};
   // Hose compliance lowers the wave speed: 5 m / 500 m/s = 10 ms transmission delay.
   r.line = {.length_m = 5.0, .inner_diameter_m = 6.35e-3, .wave_speed_m_per_s = 500.0};
-  r.supply = {.pump_flow_m3_per_s = 6.67e-4,             // 40 L/min
-              .relief_override_Pa_s_per_m3 = 4.5e8,      // 0.3 MPa at full pump flow
+  r.supply = {.pump_flow_m3_per_s = 6.67e-4,         // 40 L/min
+              .relief_override_Pa_s_per_m3 = 4.5e8,  // 0.3 MPa at full pump flow
               .tank_pressure_Pa = 0.1e6,
               .load_valve_override_Pa_s_per_m3 = 3e8};
   r.sensors = {.lvdt_noise_m = 2e-6,
@@ -197,12 +197,12 @@ Rig DefaultRig() {
 Expected<void> Rig::Validate() const {
   for (const auto& field : Fields(*this)) {
     const double v = *field.value;
-    const bool ok = std::isfinite(v) && (field.range == Range::kAny ||
-                                         (field.range == Range::kPositive ? v > 0.0 : v >= 0.0));
+    const bool ok =
+        std::isfinite(v) && (field.range == Range::kAny || (field.range == Range::kPositive ? v > 0.0 : v >= 0.0));
     if (!ok) {
       return BadInput(std::string("rig: ") + field.section + "." + field.key + " must be " +
-                      (field.range == Range::kPositive ? "positive" : "finite and >= 0") +
-                      ", got " + std::to_string(v));
+                      (field.range == Range::kPositive ? "positive" : "finite and >= 0") + ", got " +
+                      std::to_string(v));
     }
   }
   if (integration.substeps < 1) return BadInput("rig: integration.substeps must be >= 1");
@@ -213,12 +213,13 @@ Expected<void> Rig::Validate() const {
   // K_T (valve_stages.h) needs the printed parabola's shape: a maximum, real roots, and the
   // full-gain temperature above the vertex.
   const PrimaryStageParameters& p = primary_stage;
-  const double discriminant = p.temperature_c1_per_degC * p.temperature_c1_per_degC -
-                              4.0 * p.temperature_c2_per_degC2 * p.temperature_c0;
+  const double discriminant =
+      p.temperature_c1_per_degC * p.temperature_c1_per_degC - 4.0 * p.temperature_c2_per_degC2 * p.temperature_c0;
   if (!(p.temperature_c2_per_degC2 < 0.0 && discriminant > 0.0 &&
         p.full_gain_temperature_degC > -p.temperature_c1_per_degC / (2.0 * p.temperature_c2_per_degC2))) {
-    return BadInput("rig: primary_stage temperature law needs c2 < 0, real roots and "
-                    "full_gain_temperature_degC above its vertex");
+    return BadInput(
+        "rig: primary_stage temperature law needs c2 < 0, real roots and "
+        "full_gain_temperature_degC above its vertex");
   }
   if (sensors.flow_spike_probability > 1.0) {
     return BadInput("rig: sensors.flow_spike_probability must be at most 1");
@@ -255,9 +256,8 @@ Expected<Rig> RigFromJson(const nlohmann::ordered_json& document, const std::str
         rig.integration.substeps = value.get<int>();
         continue;
       }
-      const auto found = std::find_if(fields.begin(), fields.end(), [&](const auto& f) {
-        return section == f.section && key == f.key;
-      });
+      const auto found = std::find_if(fields.begin(), fields.end(),
+                                      [&](const auto& f) { return section == f.section && key == f.key; });
       if (found == fields.end()) {
         return BadInput(source + ": unknown rig parameter \"" + section + "." + key + "\"");
       }

@@ -21,10 +21,10 @@ namespace valvemap::sim {
 // Hydraulic oil (ISO VG 32 mineral oil).
 struct FluidParameters {
   double density_kg_per_m3 = 870.0;
-  double viscosity_m2_per_s = 32e-6;          // kinematic viscosity at reference_temperature_degC
+  double viscosity_m2_per_s = 32e-6;  // kinematic viscosity at reference_temperature_degC
   double reference_temperature_degC = 40.0;
-  double viscosity_slope_per_degC = 0.0297;   // nu = nu_ref exp(-s (T - T_ref)); VG 32: 32 cSt at 40 C, 5.4 at 100 C
-  double bulk_modulus_Pa = 1.4e9;             // oil in steel: cylinder chambers
+  double viscosity_slope_per_degC = 0.0297;  // nu = nu_ref exp(-s (T - T_ref)); VG 32: 32 cSt at 40 C, 5.4 at 100 C
+  double bulk_modulus_Pa = 1.4e9;            // oil in steel: cylinder chambers
 };
 
 // Primary (jet-diverter) stage: dP = K_p(Ps) K_T(T) V through a first-order lag (eqs 2.17, 2.19,
@@ -47,10 +47,10 @@ struct MainStageParameters {
   double mass_kg = 0.0;
   double damping_Ns_per_m = 0.0;  // beta* (eq 2.35)
   double spring_N_per_m = 0.0;
-  double pilot_area_m2 = 0.0;     // A_p
-  double stiction_N = 0.0;        // break-away force: a spool at rest stays below it
-  double coulomb_N = 0.0;         // sliding friction, opposing the motion
-  double travel_limit_m = 0.0;    // |x| <= this (Sec. 2.2.3.2: 4 mm)
+  double pilot_area_m2 = 0.0;   // A_p
+  double stiction_N = 0.0;      // break-away force: a spool at rest stays below it
+  double coulomb_N = 0.0;       // sliding friction, opposing the motion
+  double travel_limit_m = 0.0;  // |x| <= this (Sec. 2.2.3.2: 4 mm)
 };
 
 // Geometry of one metering edge of the spool (all four edges are alike: a critically lapped,
@@ -58,15 +58,15 @@ struct MainStageParameters {
 // through the notches, then fast once the full edge opens at notch_end_m: the thesis's abrupt
 // change between 1.2 and 1.4 mm (Sec. 3.2.3).
 struct MeteringEdgeParameters {
-  double overlap_m = 0.0;                // closed for |x| below this (leakage only)
-  double notch_end_m = 0.0;              // spool position where the full edge starts to open
-  double notch_area_gradient_m = 0.0;    // dA/dx through the notches [m^2/m]
-  double full_area_gradient_m = 0.0;     // dA/dx of the full annular edge [m^2/m]
-  double discharge_coefficient = 0.0;    // turbulent limit Cd_inf
-  double critical_flow_number = 0.0;     // lambda_crit of Cd = Cd_inf tanh(2 lambda / lambda_crit)
-  double radial_clearance_m = 0.0;       // spool-bore clearance: laminar leakage when covered
+  double overlap_m = 0.0;              // closed for |x| below this (leakage only)
+  double notch_end_m = 0.0;            // spool position where the full edge starts to open
+  double notch_area_gradient_m = 0.0;  // dA/dx through the notches [m^2/m]
+  double full_area_gradient_m = 0.0;   // dA/dx of the full annular edge [m^2/m]
+  double discharge_coefficient = 0.0;  // turbulent limit Cd_inf
+  double critical_flow_number = 0.0;   // lambda_crit of Cd = Cd_inf tanh(2 lambda / lambda_crit)
+  double radial_clearance_m = 0.0;     // spool-bore clearance: laminar leakage when covered
   double spool_diameter_m = 0.0;
-  double min_seal_length_m = 0.0;        // shortest leakage path (an edge just covered)
+  double min_seal_length_m = 0.0;  // shortest leakage path (an edge just covered)
 };
 
 // Double-acting cylinder: cap side A (port A of the valve), rod side B.
@@ -111,18 +111,18 @@ struct SupplyParameters {
 
 // Instruments. Noise is Gaussian, standard deviations given.
 struct SensorParameters {
-  double lvdt_noise_m = 0.0;          // spool LVDT
+  double lvdt_noise_m = 0.0;  // spool LVDT
   double lvdt_quantum_m = 0.0;
-  double pressure_noise_Pa = 0.0;     // each pressure transducer
+  double pressure_noise_Pa = 0.0;  // each pressure transducer
   double pressure_quantum_Pa = 0.0;
-  double mains_amplitude_Pa = 0.0;    // 60 Hz pickup on the pressure channels (Sec. 2.2.2.1)
+  double mains_amplitude_Pa = 0.0;  // 60 Hz pickup on the pressure channels (Sec. 2.2.2.1)
   double mains_frequency_Hz = 0.0;
   double flow_time_constant_s = 0.0;  // flow meter lag
   double flow_floor_m3_per_s = 0.0;   // reads 0 below this (resolution floor, Fig. 3.3 note)
   double flow_quantum_m3_per_s = 0.0;
-  double flow_noise_fraction = 0.0;   // relative noise of the reading
+  double flow_noise_fraction = 0.0;     // relative noise of the reading
   double flow_spike_probability = 0.0;  // per sample
-  double flow_spike_fraction = 0.0;   // a spike adds this fraction of full scale
+  double flow_spike_fraction = 0.0;     // a spike adds this fraction of full scale
   double flow_full_scale_m3_per_s = 0.0;
   double rvdt_noise_rad = 0.0;
   double rvdt_quantum_rad = 0.0;

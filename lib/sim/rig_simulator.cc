@@ -33,8 +33,8 @@ double SolveNode(const F& residual, double lo, double hi, double guess) {
 
 }  // namespace
 
-RigSimulator::RigSimulator(const Rig& rig, Circuit circuit, const OperatingConditions& conditions,
-                           std::uint64_t seed, std::uint64_t stream)
+RigSimulator::RigSimulator(const Rig& rig, Circuit circuit, const OperatingConditions& conditions, std::uint64_t seed,
+                           std::uint64_t stream)
     : rig_(rig),
       circuit_(circuit),
       conditions_(conditions),
@@ -75,9 +75,9 @@ double RigSimulator::SolveSupply(double x_m) const {
     const EdgeFlow to_b = flow_law_.Edge(-x_m, p - port_b_Pa_);
     const bool relieving = p > crack;
     const double relief = relieving ? (p - crack) / s.relief_override_Pa_s_per_m3 : 0.0;
-    return Residual{s.pump_flow_m3_per_s - relief - to_a.q_m3_per_s - to_b.q_m3_per_s,
-                    -(relieving ? 1.0 / s.relief_override_Pa_s_per_m3 : 0.0) -
-                        to_a.dq_ddp_m3_per_s_Pa - to_b.dq_ddp_m3_per_s_Pa};
+    return Residual{
+        s.pump_flow_m3_per_s - relief - to_a.q_m3_per_s - to_b.q_m3_per_s,
+        -(relieving ? 1.0 / s.relief_override_Pa_s_per_m3 : 0.0) - to_a.dq_ddp_m3_per_s_Pa - to_b.dq_ddp_m3_per_s_Pa};
   };
   return SolveNode(residual, std::min({port_a_Pa_, port_b_Pa_, crack}),
                    std::max({port_a_Pa_, port_b_Pa_, conditions_.supply_Pa}), supply_Pa_);
@@ -124,9 +124,7 @@ void RigSimulator::Substep(double command_V, double dt) {
     case Circuit::kCylinder: {
       const double z = line_a_->impedance_Pa_s_per_m3();
       const double wave_a = line_a_->valve_end_wave_Pa(), wave_b = line_b_->valve_end_wave_Pa();
-      const auto hose = [z](double wave) {
-        return [z, wave](double p) { return Residual{(p - wave) / z, 1.0 / z}; };
-      };
+      const auto hose = [z](double wave) { return [z, wave](double p) { return Residual{(p - wave) / z, 1.0 / z}; }; };
       port_a_Pa_ = solve_port(1.0, port_a_Pa_, wave_a, wave_a, hose(wave_a));
       port_b_Pa_ = solve_port(-1.0, port_b_Pa_, wave_b, wave_b, hose(wave_b));
       const double cyl_wave_a = line_a_->cylinder_end_wave_Pa();
@@ -146,9 +144,9 @@ void RigSimulator::Substep(double command_V, double dt) {
       const auto residual = [&](double p) {
         const EdgeFlow in_a = flow_law_.Edge(x, ps - p), in_b = flow_law_.Edge(-x, ps - p);
         const EdgeFlow out_a = flow_law_.Edge(-x, p - tank), out_b = flow_law_.Edge(x, p - tank);
-        return Residual{in_a.q_m3_per_s + in_b.q_m3_per_s - out_a.q_m3_per_s - out_b.q_m3_per_s,
-                        -in_a.dq_ddp_m3_per_s_Pa - in_b.dq_ddp_m3_per_s_Pa - out_a.dq_ddp_m3_per_s_Pa -
-                            out_b.dq_ddp_m3_per_s_Pa};
+        return Residual{
+            in_a.q_m3_per_s + in_b.q_m3_per_s - out_a.q_m3_per_s - out_b.q_m3_per_s,
+            -in_a.dq_ddp_m3_per_s_Pa - in_b.dq_ddp_m3_per_s_Pa - out_a.dq_ddp_m3_per_s_Pa - out_b.dq_ddp_m3_per_s_Pa};
       };
       port_a_Pa_ = port_b_Pa_ = SolveNode(residual, std::min(tank, ps), std::max(tank, ps), port_a_Pa_);
       break;

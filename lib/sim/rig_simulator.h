@@ -43,17 +43,17 @@ enum class Circuit { kPortsBlocked, kLoadValve, kCylinder, kPortsConnected };
 using Controller = std::function<double(const SensorReadings&)>;
 
 struct OperatingConditions {
-  double supply_Pa = 0.0;       // relief setting: the supply pressure at zero valve flow
+  double supply_Pa = 0.0;  // relief setting: the supply pressure at zero valve flow
   double temperature_degC = 0.0;
-  double load_Pa = 0.0;         // kLoadValve: the load valve's cracking pressure
-  double arm_angle_rad = 0.0;   // kCylinder: initial arm angle (at rest)
+  double load_Pa = 0.0;        // kLoadValve: the load valve's cracking pressure
+  double arm_angle_rad = 0.0;  // kCylinder: initial arm angle (at rest)
 };
 
 class RigSimulator {
  public:
   // `stream` selects the noise stream (one per run of a procedure). Precondition: rig valid.
-  RigSimulator(const Rig& rig, Circuit circuit, const OperatingConditions& conditions,
-               std::uint64_t seed, std::uint64_t stream);
+  RigSimulator(const Rig& rig, Circuit circuit, const OperatingConditions& conditions, std::uint64_t seed,
+               std::uint64_t stream);
 
   void SetSupplyPressure(double supply_Pa) { conditions_.supply_Pa = supply_Pa; }
   void SetLoadPressure(double load_Pa) { conditions_.load_Pa = load_Pa; }

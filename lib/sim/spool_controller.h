@@ -10,15 +10,15 @@
 namespace valvemap::sim {
 
 struct SpoolLoopGains {
-  double proportional_V_per_m = 1e4;     // the thesis's P = 10000 (Sec. 2.3)
-  double integral_V_per_m_s = 1e5;       // zero at 10 rad/s: removes the type-0 offset
-  double command_limit_V = 3.0;          // the primary stage's linear range
+  double proportional_V_per_m = 1e4;  // the thesis's P = 10000 (Sec. 2.3)
+  double integral_V_per_m_s = 1e5;    // zero at 10 rad/s: removes the type-0 offset
+  double command_limit_V = 3.0;       // the primary stage's linear range
 };
 
 // V = P e + I int e, e = reference(t) - measured spool, clamped to +-limit (the integrator
 // stops while clamped: no wind-up). `period_s` is the control period.
-Controller MakeSpoolPositionController(std::function<double(double t_s)> spool_reference_m,
-                                       const SpoolLoopGains& gains, double period_s);
+Controller MakeSpoolPositionController(std::function<double(double t_s)> spool_reference_m, const SpoolLoopGains& gains,
+                                       double period_s);
 
 struct CylinderLoopGains {
   double proportional_per_s = 0.0;  // spool reference per position error [m/m]

@@ -12,9 +12,8 @@ SpoolFlowLaw::SpoolFlowLaw(const MeteringEdgeParameters& edge, const FluidParame
 }
 
 void SpoolFlowLaw::SetTemperature(double temperature_degC) {
-  viscosity_m2_per_s_ =
-      fluid_.viscosity_m2_per_s *
-      std::exp(-fluid_.viscosity_slope_per_degC * (temperature_degC - fluid_.reference_temperature_degC));
+  viscosity_m2_per_s_ = fluid_.viscosity_m2_per_s * std::exp(-fluid_.viscosity_slope_per_degC *
+                                                             (temperature_degC - fluid_.reference_temperature_degC));
   const double dynamic_viscosity_Pa_s = fluid_.density_kg_per_m3 * viscosity_m2_per_s_;
   const double c = edge_.radial_clearance_m;
   leakage_coefficient_ = std::numbers::pi * edge_.spool_diameter_m * c * c * c / (12.0 * dynamic_viscosity_Pa_s);
@@ -59,8 +58,6 @@ ValveFlows SpoolFlowLaw::Flows(double x_m, double ps_Pa, double pa_Pa, double pb
           Edge(-x_m, ps_Pa - pb_Pa).q_m3_per_s, Edge(x_m, pb_Pa - pt_Pa).q_m3_per_s};
 }
 
-double SpoolFlowLaw::MeterInFlow(double x_m, double dp_Pa) const {
-  return Edge(std::abs(x_m), dp_Pa).q_m3_per_s;
-}
+double SpoolFlowLaw::MeterInFlow(double x_m, double dp_Pa) const { return Edge(std::abs(x_m), dp_Pa).q_m3_per_s; }
 
 }  // namespace valvemap::sim

@@ -6,12 +6,12 @@
 
 namespace valvemap::sim {
 
-TransmissionLine::TransmissionLine(const LineParameters& line, const FluidParameters& fluid,
-                                   double step_s, double initial_Pa) {
+TransmissionLine::TransmissionLine(const LineParameters& line, const FluidParameters& fluid, double step_s,
+                                   double initial_Pa) {
   const double area = std::numbers::pi * line.inner_diameter_m * line.inner_diameter_m / 4.0;
   impedance_ = fluid.density_kg_per_m3 * line.wave_speed_m_per_s / area;
-  const auto steps = std::max<std::size_t>(
-      1, static_cast<std::size_t>(std::lround(line.length_m / line.wave_speed_m_per_s / step_s)));
+  const auto steps =
+      std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(line.length_m / line.wave_speed_m_per_s / step_s)));
   delay_s_ = static_cast<double>(steps) * step_s;
   to_valve_.assign(steps, initial_Pa);
   to_cylinder_.assign(steps, initial_Pa);

@@ -20,14 +20,13 @@ class TransmissionLine {
  public:
   // `step_s` is the integration step: the delay is rounded to a whole number (>= 1) of steps.
   // The line starts at rest at `initial_Pa`.
-  TransmissionLine(const LineParameters& line, const FluidParameters& fluid, double step_s,
-                   double initial_Pa);
+  TransmissionLine(const LineParameters& line, const FluidParameters& fluid, double step_s, double initial_Pa);
 
   double impedance_Pa_s_per_m3() const { return impedance_; }
   double delay_s() const { return delay_s_; }
 
   // Characteristics for the current step.
-  double valve_end_wave_Pa() const { return to_valve_[head_]; }     // c1
+  double valve_end_wave_Pa() const { return to_valve_[head_]; }        // c1
   double cylinder_end_wave_Pa() const { return to_cylinder_[head_]; }  // c2
 
   // Stores this step's end states (p1, q1 at the valve; p2, q2 at the cylinder) and advances.
@@ -36,7 +35,7 @@ class TransmissionLine {
  private:
   double impedance_ = 0.0;
   double delay_s_ = 0.0;
-  std::vector<double> to_valve_;     // ring buffers of p + Z q sent from the far end
+  std::vector<double> to_valve_;  // ring buffers of p + Z q sent from the far end
   std::vector<double> to_cylinder_;
   std::size_t head_ = 0;
 };

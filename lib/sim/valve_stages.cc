@@ -10,7 +10,7 @@ double TemperatureGainFactor(const PrimaryStageParameters& p, double t) {
   const double c2 = p.temperature_c2_per_degC2, c1 = p.temperature_c1_per_degC, c0 = p.temperature_c0;
   const double vertex = -c1 / (2.0 * c2);
   const double lower_root = vertex + std::sqrt(c1 * c1 - 4.0 * c2 * c0) / (2.0 * c2);  // c2 < 0
-  const double polynomial = (c2 * t + c1) * t + c0;  // eq 2.28
+  const double polynomial = (c2 * t + c1) * t + c0;                                    // eq 2.28
   if (t <= lower_root) return 0.0;
   if (t <= vertex) return polynomial;
   if (t >= p.full_gain_temperature_degC) return 1.0;
@@ -22,8 +22,7 @@ double PrimaryGain(const PrimaryStageParameters& p, double supply_Pa) {
   return p.gain_slope_per_V * supply_Pa + p.gain_offset_Pa_per_V;  // eq 2.17
 }
 
-ValveStages::ValveStages(const PrimaryStageParameters& primary, const MainStageParameters& main,
-                         double step_s)
+ValveStages::ValveStages(const PrimaryStageParameters& primary, const MainStageParameters& main, double step_s)
     : primary_(primary), main_(main) {
   // Continuous model, state [dP, x, x'], inputs [w = K_p K_T V_eff (Pa), F_f (N)].
   Eigen::Matrix<double, 5, 5> augmented = Eigen::Matrix<double, 5, 5>::Zero();

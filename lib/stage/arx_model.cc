@@ -17,9 +17,10 @@ int FirstPredicted(const ArxOrders& orders) { return std::max(orders.na, orders.
 Expected<ArxOrders> ArxOrdersFromString(const std::string& text) {
   ArxOrders orders;
   char tail = 0;
-  if (std::sscanf(text.c_str(), "arx:%d,%d,%d%c", &orders.na, &orders.nb, &orders.nk, &tail) != 3 ||
-      orders.na < 0 || orders.nb < 1 || orders.nk < 0 || orders.na > 20 || orders.nb > 20 || orders.nk > 100) {
-    return UsageError("bad ARX orders \"" + text + "\" (expected arx:na,nb,nk with 0 <= na <= 20, "
+  if (std::sscanf(text.c_str(), "arx:%d,%d,%d%c", &orders.na, &orders.nb, &orders.nk, &tail) != 3 || orders.na < 0 ||
+      orders.nb < 1 || orders.nk < 0 || orders.na > 20 || orders.nb > 20 || orders.nk > 100) {
+    return UsageError("bad ARX orders \"" + text +
+                      "\" (expected arx:na,nb,nk with 0 <= na <= 20, "
                       "1 <= nb <= 20, 0 <= nk <= 100, e.g. arx:3,2,1)");
   }
   return orders;
@@ -31,7 +32,8 @@ std::vector<double> ArxModel::Simulate(std::span<const double> u, std::span<cons
   for (std::size_t t = 0; t < start; ++t) y[t] = y_initial[t];
   for (std::size_t t = start; t < u.size(); ++t) {
     double value = constant;
-    for (int i = 1; i <= orders.na; ++i) value -= a[static_cast<std::size_t>(i - 1)] * y[t - static_cast<std::size_t>(i)];
+    for (int i = 1; i <= orders.na; ++i)
+      value -= a[static_cast<std::size_t>(i - 1)] * y[t - static_cast<std::size_t>(i)];
     for (int j = 0; j < orders.nb; ++j) {
       value += b[static_cast<std::size_t>(j)] * u[t - static_cast<std::size_t>(orders.nk + j)];
     }
@@ -52,8 +54,8 @@ Expected<ArxModel> FitArx(std::span<const double> u, std::span<const double> y, 
   const int unknowns = orders.na + orders.nb + (with_constant ? 1 : 0);
   const long rows = static_cast<long>(y.size()) - start;
   if (rows <= unknowns) {
-    return BadInput("record too short for ARX [" + std::to_string(orders.na) + " " + std::to_string(orders.nb) +
-                    " " + std::to_string(orders.nk) + "]: " + std::to_string(y.size()) + " samples");
+    return BadInput("record too short for ARX [" + std::to_string(orders.na) + " " + std::to_string(orders.nb) + " " +
+                    std::to_string(orders.nk) + "]: " + std::to_string(y.size()) + " samples");
   }
   const auto [low, high] = std::minmax_element(u.begin(), u.end());
   if (!(*high > *low)) return BadInput("the input is flat (no excitation), nothing to identify");

@@ -24,11 +24,11 @@ Expected<ArxOrders> ArxOrdersFromString(const std::string& text);
 
 struct ArxModel {
   ArxOrders orders;
-  std::vector<double> a;       // a1..a_na
-  std::vector<double> b;       // b1..b_nb
-  double constant = 0.0;       // c (output unit)
+  std::vector<double> a;                // a1..a_na
+  std::vector<double> b;                // b1..b_nb
+  double constant = 0.0;                // c (output unit)
   std::vector<double> standard_errors;  // of [a, b, c], from the least-squares covariance
-  double one_step_rms = 0.0;   // prediction RMS on the estimation data
+  double one_step_rms = 0.0;            // prediction RMS on the estimation data
 
   // Free-run simulation over the whole of u: the first max(na, nk + nb - 1) outputs are taken
   // from `y_initial` (the measured record), the rest from the model's own outputs.

@@ -46,18 +46,28 @@ Expected<std::string> WriteResidualFigure(const std::string& directory, const st
                                           const ResidualAnalysis& residuals) {
   const auto as_double = [](const std::vector<int>& lags) { return std::vector<double>(lags.begin(), lags.end()); };
   const Correlogram& cross = residuals.cross_correlation;
-  const double first = cross.lags.empty() ? 0.0 : cross.lags.front(), last = cross.lags.empty() ? 0.0 : cross.lags.back();
+  const double first = cross.lags.empty() ? 0.0 : cross.lags.front(),
+               last = cross.lags.empty() ? 0.0 : cross.lags.back();
   plot::Chart chart;
-  chart.title = prefix + ": residual analysis (99 % band of white noise, +-" + std::to_string(cross.bound_99).substr(0, 5) + ")";
+  chart.title =
+      prefix + ": residual analysis (99 % band of white noise, +-" + std::to_string(cross.bound_99).substr(0, 5) + ")";
   chart.x_axis = {"lag", "samples"};
   chart.y_axis = {"correlation coefficient", "1", 1.0};
   chart.legend = true;
-  chart.series.push_back({.label = "residual autocorrelation", .x = as_double(residuals.whiteness.lags),
-                          .y = residuals.whiteness.values, .color = plot::kBlue, .style = plot::SeriesStyle::kLineAndMarkers});
-  chart.series.push_back({.label = "input-residual cross-correlation", .x = as_double(cross.lags), .y = cross.values,
-                          .color = plot::kVermillion, .style = plot::SeriesStyle::kLineAndMarkers});
-  chart.series.push_back({.label = "99 % band", .x = {first, last}, .y = {cross.bound_99, cross.bound_99}, .color = plot::kGrey});
-  chart.series.push_back({.label = "", .x = {first, last}, .y = {-cross.bound_99, -cross.bound_99}, .color = plot::kGrey});
+  chart.series.push_back({.label = "residual autocorrelation",
+                          .x = as_double(residuals.whiteness.lags),
+                          .y = residuals.whiteness.values,
+                          .color = plot::kBlue,
+                          .style = plot::SeriesStyle::kLineAndMarkers});
+  chart.series.push_back({.label = "input-residual cross-correlation",
+                          .x = as_double(cross.lags),
+                          .y = cross.values,
+                          .color = plot::kVermillion,
+                          .style = plot::SeriesStyle::kLineAndMarkers});
+  chart.series.push_back(
+      {.label = "99 % band", .x = {first, last}, .y = {cross.bound_99, cross.bound_99}, .color = plot::kGrey});
+  chart.series.push_back(
+      {.label = "", .x = {first, last}, .y = {-cross.bound_99, -cross.bound_99}, .color = plot::kGrey});
   const std::string path = (std::filesystem::path(directory) / (prefix + "-residuals.png")).string();
   if (Expected<void> written = plot::WriteChartPng(chart, path); !written) return std::unexpected(written.error());
   return path;
@@ -74,7 +84,8 @@ Expected<void> WriteStepFitFigures(const std::string& directory, const std::stri
     shown.back().name = std::filesystem::path(run.record.name).stem().string() + "-validation";
     curves.push_back(run.simulated);
   }
-  Expected<std::vector<std::string>> paths = WriteFitFigures(directory, prefix, shown, curves, axis, fit.simulated_half_width_95);
+  Expected<std::vector<std::string>> paths =
+      WriteFitFigures(directory, prefix, shown, curves, axis, fit.simulated_half_width_95);
   if (!paths) return std::unexpected(paths.error());
   return {};
 }

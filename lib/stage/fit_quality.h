@@ -11,10 +11,10 @@
 namespace valvemap {
 
 struct FitQuality {
-  double fit_pct = 0.0;             // 100 (1 - NRMSE) [%]
-  double rms = 0.0;                 // sqrt(mean((y - y_sim)^2)), unit of y
+  double fit_pct = 0.0;              // 100 (1 - NRMSE) [%]
+  double rms = 0.0;                  // sqrt(mean((y - y_sim)^2)), unit of y
   double max_autocorrelation = 0.0;  // max |r_k| of the residual, lags 1..kWhitenessLags
-  bool residual_white = false;      // every |r_k| < 2.58 / sqrt(N) (99 % band for white noise)
+  bool residual_white = false;       // every |r_k| < 2.58 / sqrt(N) (99 % band for white noise)
 };
 
 inline constexpr int kWhitenessLags = 20;

@@ -46,8 +46,8 @@ std::string NotSeparableText(const std::string& run_kind, double supply_Pa, doub
   char pressure[32], gain[32];
   std::snprintf(pressure, sizeof pressure, "%#.3g MPa", supply_Pa * 1e-6);
   std::snprintf(gain, sizeof gain, "%#.3g Pa/V", gain_Pa_per_V);
-  return "a and b are not separable: every " + run_kind + " is at Ps = " + pressure + "; K_p(" + pressure + ") = " + gain +
-         " is determined";
+  return "a and b are not separable: every " + run_kind + " is at Ps = " + pressure + "; K_p(" + pressure +
+         ") = " + gain + " is determined";
 }
 
 }  // namespace valvemap

@@ -29,8 +29,8 @@ struct GainLaw {
   double offset_se_Pa_per_V = 0.0;
   double slope_half_width_95_per_V = 0.0;  // 95 % interval: estimate +- this
   double offset_half_width_95_Pa_per_V = 0.0;
-  double dof = 0.0;              // degrees of freedom of the intervals
-  double r_squared = 0.0;        // of the line through per-run gains (static fit)
+  double dof = 0.0;        // degrees of freedom of the intervals
+  double r_squared = 0.0;  // of the line through per-run gains (static fit)
   // Not separable: the gain at the one tested supply pressure, with its error and interval.
   double supply_Pa = 0.0;
   double gain_Pa_per_V = 0.0;

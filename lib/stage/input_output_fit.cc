@@ -19,7 +19,8 @@ std::vector<double> Tail(const std::vector<double>& values, std::size_t first) {
 
 // The 95 % band of a validation simulation `simulate` of the fitted process model, from the
 // covariance of its dynamics and first offset; empty when the fit has none.
-std::vector<double> ValidationBand(const ProcessFit& fit, const std::function<std::vector<double>(const ProcessModel&)>& simulate) {
+std::vector<double> ValidationBand(const ProcessFit& fit,
+                                   const std::function<std::vector<double>(const ProcessModel&)>& simulate) {
   if (!fit.fit.uncertainty) return {};
   const std::size_t own = fit.model.parameters.size();  // the dynamics and the first offset
   return SimulatedHalfWidth95(
@@ -37,11 +38,13 @@ Expected<void> InputOutputFitOptions::Validate() const {
   } else if (Expected<ProcessModelSpec> spec = ProcessModelSpecFromString(model); !spec) {
     return std::unexpected(spec.error());
   }
-  if (split && !(*split > 0.0 && *split < 1.0)) return UsageError("--split must be between 0 and 1 (the estimation fraction)");
+  if (split && !(*split > 0.0 && *split < 1.0))
+    return UsageError("--split must be between 0 and 1 (the estimation fraction)");
   return {};
 }
 
-Expected<InputOutputFit> FitInputOutput(const std::vector<StageRecord>& records, const std::vector<StageRecord>& validation,
+Expected<InputOutputFit> FitInputOutput(const std::vector<StageRecord>& records,
+                                        const std::vector<StageRecord>& validation,
                                         const InputOutputFitOptions& options) {
   if (Expected<void> valid = options.Validate(); !valid) return std::unexpected(valid.error());
   VALVEMAP_CHECK(!records.empty());
@@ -49,9 +52,9 @@ Expected<InputOutputFit> FitInputOutput(const std::vector<StageRecord>& records,
   for (const std::vector<StageRecord>* group : {&records, &validation}) {
     for (const StageRecord& other : *group) {
       if (other.input_unit != first.input_unit || other.output_unit != first.output_unit) {
-        return BadInput(other.name + ": input in " + other.input_unit + " and output in " + other.output_unit + ", but " +
-                        first.name + " has input in " + first.input_unit + " and output in " + first.output_unit +
-                        ": every record must carry the same quantities");
+        return BadInput(other.name + ": input in " + other.input_unit + " and output in " + other.output_unit +
+                        ", but " + first.name + " has input in " + first.input_unit + " and output in " +
+                        first.output_unit + ": every record must carry the same quantities");
       }
     }
   }
@@ -59,26 +62,31 @@ Expected<InputOutputFit> FitInputOutput(const std::vector<StageRecord>& records,
     return UsageError("--split cuts one record: give one fitting record, or the validation records with --validate");
   }
   const bool arx = options.model.starts_with("arx");
-  if (arx && records.size() > 1) return UsageError("an ARX model fits one record: give one, or a process model (p1d, ...)");
+  if (arx && records.size() > 1)
+    return UsageError("an ARX model fits one record: give one, or a process model (p1d, ...)");
 
   const std::size_t n = first.input.size();
   std::size_t estimation = n;
   if (options.split) {
     estimation = static_cast<std::size_t>(std::floor(*options.split * static_cast<double>(n)));
     if (estimation < 10 || n - estimation < 10) {
-      return BadInput(first.name + ": --split " + std::to_string(*options.split) + " leaves fewer than 10 samples on one side (" +
-                      std::to_string(n) + " samples)");
+      return BadInput(first.name + ": --split " + std::to_string(*options.split) +
+                      " leaves fewer than 10 samples on one side (" + std::to_string(n) + " samples)");
     }
   }
   std::vector<ResponseRecord> parts;
   for (const StageRecord& record : records) {
     const auto end = static_cast<std::ptrdiff_t>(options.split ? estimation : record.input.size());
-    parts.push_back({record.name, {record.input.begin(), record.input.begin() + end},
-                     {record.output.begin(), record.output.begin() + end}, record.ts_s, std::nullopt});
+    parts.push_back({record.name,
+                     {record.input.begin(), record.input.begin() + end},
+                     {record.output.begin(), record.output.begin() + end},
+                     record.ts_s,
+                     std::nullopt});
   }
   InputOutputFit fit;
   if (arx) {
-    Expected<ArxModel> model = FitArx(parts.front().u, parts.front().y, *ArxOrdersFromString(options.model), options.offset);
+    Expected<ArxModel> model =
+        FitArx(parts.front().u, parts.front().y, *ArxOrdersFromString(options.model), options.offset);
     if (!model) return std::unexpected(Error{model.error().kind, first.name + ": " + model.error().message});
     fit.arx = std::move(*model);
   } else {
@@ -97,7 +105,8 @@ Expected<InputOutputFit> FitInputOutput(const std::vector<StageRecord>& records,
     } else {
       part.simulated = fit.process->fit.simulated[run];
       part.offset = fit.process->offsets[run];
-      if (!fit.process->fit.simulated_half_width_95.empty()) part.half_width_95 = fit.process->fit.simulated_half_width_95[run];
+      if (!fit.process->fit.simulated_half_width_95.empty())
+        part.half_width_95 = fit.process->fit.simulated_half_width_95[run];
     }
     part.quality = EvaluateFit(part.record.y, part.simulated);
     fit.estimation_samples += part.record.y.size();
@@ -122,17 +131,23 @@ Expected<InputOutputFit> FitInputOutput(const std::vector<StageRecord>& records,
   simulated.clear();
   if (options.split) {
     const std::vector<double> whole = Simulate(fit, first.input, first.output, first.ts_s);
-    RecordFit tail{{first.name, Tail(first.input, estimation), Tail(first.output, estimation), first.ts_s, std::nullopt},
-                   Tail(whole, estimation), {}, std::nullopt, {}};
+    RecordFit tail{
+        {first.name, Tail(first.input, estimation), Tail(first.output, estimation), first.ts_s, std::nullopt},
+        Tail(whole, estimation),
+        {},
+        std::nullopt,
+        {}};
     if (fit.process) {
       tail.offset = fit.process->offsets.front();
       tail.half_width_95 = ValidationBand(*fit.process, [&](const ProcessModel& model) {
-        return Tail(SimulateRecord({first.name, first.input, first.output, first.ts_s, std::nullopt}, model.ToResponse()), estimation);
+        return Tail(
+            SimulateRecord({first.name, first.input, first.output, first.ts_s, std::nullopt}, model.ToResponse()),
+            estimation);
       });
     }
     tail.quality = EvaluateFit(tail.record.y, tail.simulated);
-    fit.validation_source = "split " + std::to_string(*options.split).substr(0, 4) + " of " + first.name + " (samples " +
-                            std::to_string(estimation) + ".." + std::to_string(n - 1) + ", 0-based)";
+    fit.validation_source = "split " + std::to_string(*options.split).substr(0, 4) + " of " + first.name +
+                            " (samples " + std::to_string(estimation) + ".." + std::to_string(n - 1) + ", 0-based)";
     fit.validation_records.push_back(std::move(tail));
   }
   for (const StageRecord& record : validation) {

@@ -49,9 +49,9 @@ struct InputOutputFit {
   std::size_t estimation_samples = 0;  // over every fitting record
   FitQuality estimation;               // simulation on the estimation samples, records concatenated
   std::vector<RecordFit> estimation_records;
-  ResidualAnalysis residuals;          // of the estimation records: whiteness, input cross-correlation
+  ResidualAnalysis residuals;            // of the estimation records: whiteness, input cross-correlation
   std::optional<FitQuality> validation;  // over every validation record concatenated
-  std::string validation_source;      // "split 0.5 (samples 512..1023)" or the files
+  std::string validation_source;         // "split 0.5 (samples 512..1023)" or the files
   std::size_t validation_samples = 0;
   std::vector<RecordFit> validation_records;  // the split's tail, or each validation record
 };
@@ -59,7 +59,8 @@ struct InputOutputFit {
 // kBadInput from the fitters (flat, too short), when a split leaves fewer than 10 samples on
 // either side, or when a record's input or output unit differs from the first record's; kUsage
 // for a split of several records or ARX on several. Precondition: records not empty.
-Expected<InputOutputFit> FitInputOutput(const std::vector<StageRecord>& records, const std::vector<StageRecord>& validation,
+Expected<InputOutputFit> FitInputOutput(const std::vector<StageRecord>& records,
+                                        const std::vector<StageRecord>& validation,
                                         const InputOutputFitOptions& options);
 
 }  // namespace valvemap

@@ -81,8 +81,7 @@ DiscreteSystem DiscretiseZoh(const TransferFunction& g, double ts_s, double dela
     system.gamma_early = Eigen::VectorXd::Zero(n);
   }
   const Eigen::FullPivLU<Eigen::MatrixXd> lu(ss.a);
-  system.steady_state_per_input =
-      lu.isInvertible() ? Eigen::VectorXd(-lu.solve(ss.b)) : Eigen::VectorXd::Zero(n);
+  system.steady_state_per_input = lu.isInvertible() ? Eigen::VectorXd(-lu.solve(ss.b)) : Eigen::VectorXd::Zero(n);
   return system;
 }
 
@@ -130,16 +129,26 @@ void SimulateResponse(const DiscreteSystem& system, std::span<const double> u, s
       }
       break;
     }
-    case 1: Propagate<1>(system, u, rest, y); break;
-    case 2: Propagate<2>(system, u, rest, y); break;
-    case 3: Propagate<3>(system, u, rest, y); break;
-    case 4: Propagate<4>(system, u, rest, y); break;
-    default: Propagate<Eigen::Dynamic>(system, u, rest, y); break;
+    case 1:
+      Propagate<1>(system, u, rest, y);
+      break;
+    case 2:
+      Propagate<2>(system, u, rest, y);
+      break;
+    case 3:
+      Propagate<3>(system, u, rest, y);
+      break;
+    case 4:
+      Propagate<4>(system, u, rest, y);
+      break;
+    default:
+      Propagate<Eigen::Dynamic>(system, u, rest, y);
+      break;
   }
 }
 
-std::vector<double> SimulateResponse(const TransferFunction& g, std::span<const double> u,
-                                     double ts_s, double delay_s, std::optional<double> rest_input) {
+std::vector<double> SimulateResponse(const TransferFunction& g, std::span<const double> u, double ts_s, double delay_s,
+                                     std::optional<double> rest_input) {
   return SimulateResponse(DiscretiseZoh(g, ts_s, delay_s), u, rest_input);
 }
 

@@ -36,9 +36,8 @@ DiscreteSystem DiscretiseZoh(const TransferFunction& g, double ts_s, double dela
 // from zero state. On a measured, noisy input give the mean level before the test: a noise spike
 // in u[0] would start a slow system far from rest. Output has the size of u, in the unit of g
 // times the unit of u.
-std::vector<double> SimulateResponse(const TransferFunction& g, std::span<const double> u,
-                                     double ts_s, double delay_s = 0.0,
-                                     std::optional<double> rest_input = std::nullopt);
+std::vector<double> SimulateResponse(const TransferFunction& g, std::span<const double> u, double ts_s,
+                                     double delay_s = 0.0, std::optional<double> rest_input = std::nullopt);
 std::vector<double> SimulateResponse(const DiscreteSystem& system, std::span<const double> u,
                                      std::optional<double> rest_input = std::nullopt);
 // The same written into `y` (caller-owned, y.size() == u.size()), for fits that simulate

@@ -18,8 +18,8 @@ struct MainStageModel {
   double m_kg = 0.0;
   double beta_Ns_per_m = 0.0;
   double k_N_per_m = 0.0;
-  double pilot_area_m2 = 0.0;   // A_p
-  double spool_limit_m = 0.0;   // saturation |x| (0 when unknown)
+  double pilot_area_m2 = 0.0;  // A_p
+  double spool_limit_m = 0.0;  // saturation |x| (0 when unknown)
   // Force threshold below which the spool does not move (stiction), when the tests showed one.
   std::optional<double> stiction_force_N;
   // K_T(T) on the primary gain, when runs at several temperatures were fitted (eq 2.28 form).

@@ -54,7 +54,8 @@ Expected<std::vector<ValidationRun>> ValidateMainStep(const MainStageModel& mode
 Expected<void> MainStepOptions::Validate(bool fits_temperature_factor) const {
   for (const auto& [name, value] : fixed) {
     if (std::find(std::begin(kNames), std::end(kNames), name) == std::end(kNames)) {
-      return UsageError("--fix " + name + ": unknown parameter (expected m_kg, beta_Ns_per_m or k_N_per_m; m, beta, k accepted)");
+      return UsageError("--fix " + name +
+                        ": unknown parameter (expected m_kg, beta_Ns_per_m or k_N_per_m; m, beta, k accepted)");
     }
     if (!(value > 0.0)) return UsageError("--fix " + name + ": must be positive");
   }
@@ -73,7 +74,8 @@ Expected<MainStepFit> FitMainStep(const std::vector<StageRecord>& runs, const Ma
   std::vector<double> supplies;
   for (const StageRecord& run : runs) {
     if (options.primary && !run.supply_Pa) {
-      return BadInput(run.name + ": no supply pressure (a 'ps' column or '# supply pressure: ...' metadata); "
+      return BadInput(run.name +
+                      ": no supply pressure (a 'ps' column or '# supply pressure: ...' metadata); "
                       "the primary stage's gain K_p = a Ps + b needs it");
     }
     ResponseRecord record = ToResponseRecord(run);
@@ -102,7 +104,8 @@ Expected<MainStepFit> FitMainStep(const std::vector<StageRecord>& runs, const Ma
   const std::set<double> temperatures(result.temperatures_degC.begin(), result.temperatures_degC.end());
   const bool fit_k_t = options.primary && temperatures.size() >= 2;
   if (fit_k_t && result.temperatures_degC.size() != result.records.size()) {
-    return BadInput("runs at several temperatures, but not every run gives one (a 'temp' column or '# temperature: ...')");
+    return BadInput(
+        "runs at several temperatures, but not every run gives one (a 'temp' column or '# temperature: ...')");
   }
   if (Expected<void> valid = options.Validate(fit_k_t); !valid) return std::unexpected(valid.error());
 
@@ -120,9 +123,10 @@ Expected<MainStepFit> FitMainStep(const std::vector<StageRecord>& runs, const Ma
   const double m0 = value_or("m_kg", thesis::kSpoolMass_kg);
   const double beta0 = value_or("beta_Ns_per_m", std::max(k0 * tau0, 2.0 * std::sqrt(m0 * k0)));
   const double inf = std::numeric_limits<double>::infinity();
-  std::vector<FitParameter> parameters{{"m_kg", m0, m0 * 1e-6, inf, options.fixed.contains("m_kg")},
-                                       {"beta_Ns_per_m", beta0, beta0 * 1e-6, inf, options.fixed.contains("beta_Ns_per_m")},
-                                       {"k_N_per_m", k0, k0 * 1e-6, inf, options.fixed.contains("k_N_per_m")}};
+  std::vector<FitParameter> parameters{
+      {"m_kg", m0, m0 * 1e-6, inf, options.fixed.contains("m_kg")},
+      {"beta_Ns_per_m", beta0, beta0 * 1e-6, inf, options.fixed.contains("beta_Ns_per_m")},
+      {"k_N_per_m", k0, k0 * 1e-6, inf, options.fixed.contains("k_N_per_m")}};
   std::vector<int> run_factor(result.records.size(), -1);
   if (fit_k_t) {
     std::vector<double> levels(temperatures.begin(), temperatures.end());
@@ -151,7 +155,8 @@ Expected<MainStepFit> FitMainStep(const std::vector<StageRecord>& runs, const Ma
   ResponseFitOptions fit_options;
   fit_options.max_iterations = options.max_iterations;
   if (fit_k_t) {
-    for (std::size_t r = 0; r < result.records.size(); ++r) fit_options.run_parameters.push_back({0, 1, 2, run_factor[r]});
+    for (std::size_t r = 0; r < result.records.size(); ++r)
+      fit_options.run_parameters.push_back({0, 1, 2, run_factor[r]});
   }
   Expected<ResponseFit> fitted = FitResponse(result.records, parameters, model, fit_options);
   if (!fitted) return std::unexpected(fitted.error());
@@ -170,10 +175,10 @@ Expected<MainStepFit> FitMainStep(const std::vector<StageRecord>& runs, const Ma
     result.model.temperature_factor = FitTemperatureFactor(result.temperatures_degC, result.temperature_factors);
   }
   if (!result.no_motion.empty()) {
-    result.model.stiction_force_N = std::max_element(result.no_motion.begin(), result.no_motion.end(),
-                                                     [](const auto& a, const auto& b) {
-                                                       return a.command_force_N < b.command_force_N;
-                                                     })->command_force_N;
+    result.model.stiction_force_N =
+        std::max_element(result.no_motion.begin(), result.no_motion.end(), [](const auto& a, const auto& b) {
+          return a.command_force_N < b.command_force_N;
+        })->command_force_N;
   }
   return result;
 }

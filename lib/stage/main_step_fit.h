@@ -46,11 +46,11 @@ struct MainStepFit {
   MainStageModel model;
   std::vector<std::string> parameter_names;  // m_kg, beta_Ns_per_m, k_N_per_m, [k_t_<T>...]
   ResponseFit fit;
-  std::vector<ResponseRecord> records;       // the runs fitted (moving ones)
-  std::vector<double> temperatures_degC;     // per fitted run, when known
-  std::vector<double> temperature_factors;   // K_T per fitted run (1 when not fitted)
+  std::vector<ResponseRecord> records;      // the runs fitted (moving ones)
+  std::vector<double> temperatures_degC;    // per fitted run, when known
+  std::vector<double> temperature_factors;  // K_T per fitted run (1 when not fitted)
   std::vector<NoMotionRun> no_motion;
-  SaturationEstimate spool_travel;           // from the end-stop runs, when given (model.spool_limit_m)
+  SaturationEstimate spool_travel;  // from the end-stop runs, when given (model.spool_limit_m)
 };
 
 // The held parameters of `sysid step --fix NAME=VALUE` items (SI): m, beta and k stand for

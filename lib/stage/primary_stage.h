@@ -12,12 +12,12 @@
 namespace valvemap {
 
 struct PrimaryStageModel {
-  double slope_per_V = 0.0;         // a [1/V] (Pa of dP per Pa of supply, per volt)
-  double offset_Pa_per_V = 0.0;     // b [Pa/V]
-  double tau_s = 0.0;               // tau [s]
-  double delay_s = 0.0;             // dead time [s]
-  double linear_range_V = 0.0;      // |V| beyond which the stage saturates [V]
-  double supply_min_Pa = 0.0;       // tested supply range [Pa]
+  double slope_per_V = 0.0;      // a [1/V] (Pa of dP per Pa of supply, per volt)
+  double offset_Pa_per_V = 0.0;  // b [Pa/V]
+  double tau_s = 0.0;            // tau [s]
+  double delay_s = 0.0;          // dead time [s]
+  double linear_range_V = 0.0;   // |V| beyond which the stage saturates [V]
+  double supply_min_Pa = 0.0;    // tested supply range [Pa]
   double supply_max_Pa = 0.0;
 
   // K_p(Ps) [Pa/V] (eq 2.17).

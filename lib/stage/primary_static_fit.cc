@@ -18,7 +18,8 @@ Expected<double> RampHysteresis(const StageRecord& ramp) {
   const auto [v_low, v_high] = std::minmax_element(ramp.input.begin(), ramp.input.end());
   const auto [p_low, p_high] = std::minmax_element(ramp.output.begin(), ramp.output.end());
   const double width = (*v_high - *v_low) / kBins;
-  if (!(width > 0.0) || !(*p_high > *p_low)) return BadInput(ramp.name + ": the ramp has no command or pressure change");
+  if (!(width > 0.0) || !(*p_high > *p_low))
+    return BadInput(ramp.name + ": the ramp has no command or pressure change");
   std::vector<double> sum[2] = {std::vector<double>(kBins, 0.0), std::vector<double>(kBins, 0.0)};
   std::vector<int> count[2] = {std::vector<int>(kBins, 0), std::vector<int>(kBins, 0)};
   for (std::size_t i = 1; i < ramp.input.size(); ++i) {
@@ -79,13 +80,15 @@ Expected<PrimaryStaticFit> FitPrimaryStatic(const std::vector<StageRecord>& stai
   PrimaryStaticFit fit;
   std::vector<double> supplies, gains;
   for (const StageRecord& record : staircases) {
-    if (!record.supply_Pa) return BadInput(record.name + ": no supply pressure (a 'ps' column or '# supply pressure: ...' metadata)");
+    if (!record.supply_Pa)
+      return BadInput(record.name + ": no supply pressure (a 'ps' column or '# supply pressure: ...' metadata)");
     StaticRun run;
     run.name = record.name;
     run.supply_Pa = *record.supply_Pa;
     for (const InputPlateau& plateau : FindInputPlateaus(record.input, options.level_tolerance_V, 4)) {
       const std::size_t length = plateau.end - plateau.begin;
-      const std::size_t kept = std::max<std::size_t>(2, static_cast<std::size_t>(options.settled_fraction * static_cast<double>(length)));
+      const std::size_t kept =
+          std::max<std::size_t>(2, static_cast<std::size_t>(options.settled_fraction * static_cast<double>(length)));
       const std::span<const double> settled(record.output.data() + plateau.end - kept, kept);
       const double mean = std::accumulate(settled.begin(), settled.end(), 0.0) / static_cast<double>(kept);
       double squares = 0.0;
@@ -93,9 +96,11 @@ Expected<PrimaryStaticFit> FitPrimaryStatic(const std::vector<StageRecord>& stai
       run.levels.push_back({plateau.level, mean, std::sqrt(squares / static_cast<double>(kept - 1)), true});
     }
     std::set<double> voltages;
-    for (const StaticLevel& level : run.levels) voltages.insert(std::round(level.voltage_V / options.level_tolerance_V));
+    for (const StaticLevel& level : run.levels)
+      voltages.insert(std::round(level.voltage_V / options.level_tolerance_V));
     if (voltages.size() < 3) {
-      return BadInput(record.name + ": a staircase needs at least 3 distinct held command levels, found " + std::to_string(voltages.size()));
+      return BadInput(record.name + ": a staircase needs at least 3 distinct held command levels, found " +
+                      std::to_string(voltages.size()));
     }
     // Linear range: grow from the smallest |V| while each next level stays on the line.
     std::vector<std::size_t> order(run.levels.size());
@@ -154,8 +159,11 @@ Expected<PrimaryStaticFit> FitPrimaryStatic(const std::vector<StageRecord>& stai
     law.gain_Pa_per_V = mean;
     // Several runs: their scatter, n - 1 dof; one run: its line's error, levels - 2 dof.
     law.gain_se_Pa_per_V = gains.size() > 1 ? std::sqrt(squares / (n - 1.0) / n) : fit.runs.front().gain_se_Pa_per_V;
-    law.dof = gains.size() > 1 ? n - 1.0 : static_cast<double>(std::count_if(fit.runs.front().levels.begin(), fit.runs.front().levels.end(),
-                                                                       [](const StaticLevel& l) { return l.in_linear_range; })) - 2.0;
+    law.dof = gains.size() > 1
+                  ? n - 1.0
+                  : static_cast<double>(std::count_if(fit.runs.front().levels.begin(), fit.runs.front().levels.end(),
+                                                      [](const StaticLevel& l) { return l.in_linear_range; })) -
+                        2.0;
     law.gain_half_width_95_Pa_per_V = law.dof >= 1.0 ? StudentT975(law.dof) * law.gain_se_Pa_per_V : 0.0;
     law.note = NotSeparableText("staircase", law.supply_Pa, mean);
   }

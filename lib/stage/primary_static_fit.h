@@ -32,8 +32,8 @@ struct PrimaryStaticOptions {
 
 struct StaticLevel {
   double voltage_V = 0.0;
-  double dp_Pa = 0.0;         // mean over the settled part
-  double spread_Pa = 0.0;     // sample standard deviation there
+  double dp_Pa = 0.0;      // mean over the settled part
+  double spread_Pa = 0.0;  // sample standard deviation there
   bool in_linear_range = true;
 };
 
@@ -45,10 +45,9 @@ struct StaticRun {
   double gain_se_Pa_per_V = 0.0;  // its standard error
   double bias_Pa = 0.0;           // dP at V = 0 (removed before the gain law, as in the thesis)
   double r_squared = 0.0;
-  double linear_range_V = 0.0;    // largest |V| inside the linear range
-  bool saturation_seen = false;   // a level beyond the linear range was found
+  double linear_range_V = 0.0;   // largest |V| inside the linear range
+  bool saturation_seen = false;  // a level beyond the linear range was found
 };
-
 
 struct PrimaryStaticFit {
   PrimaryStageModel model;  // tau_s = 0 (statics only)

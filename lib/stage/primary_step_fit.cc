@@ -82,7 +82,8 @@ Expected<PrimaryStepFit> FitPrimaryStep(const std::vector<StageRecord>& runs, co
   std::vector<double> gains, t63s;
   for (const StageRecord& run : runs) {
     if (!run.supply_Pa && !options.free_gain) {
-      return BadInput(run.name + ": no supply pressure (a 'ps' column or '# supply pressure: ...' metadata); "
+      return BadInput(run.name +
+                      ": no supply pressure (a 'ps' column or '# supply pressure: ...' metadata); "
                       "the gain law K_p = a Ps + b needs it (or use --free-gain)");
     }
     MainsEstimate mains;
@@ -100,10 +101,14 @@ Expected<PrimaryStepFit> FitPrimaryStep(const std::vector<StageRecord>& runs, co
   }
 
   // What the runs determine of the gain (stage/gain_law.h): a and b need two supply settings.
-  const bool all_supplies = std::all_of(runs.begin(), runs.end(), [](const StageRecord& run) { return run.supply_Pa.has_value(); });
+  const bool all_supplies =
+      std::all_of(runs.begin(), runs.end(), [](const StageRecord& run) { return run.supply_Pa.has_value(); });
   const bool separable = all_supplies && GainLawIdentifiability(result.supply_Pa).identifiable;
   enum class Gain { kPerRun, kHeldLaw, kLaw, kOne };
-  const Gain form = options.free_gain ? Gain::kPerRun : options.gain_law ? Gain::kHeldLaw : separable ? Gain::kLaw : Gain::kOne;
+  const Gain form = options.free_gain  ? Gain::kPerRun
+                    : options.gain_law ? Gain::kHeldLaw
+                    : separable        ? Gain::kLaw
+                                       : Gain::kOne;
   std::vector<double> magnitudes;
   for (double g : gains) magnitudes.push_back(std::abs(g));
   const double gain_scale = std::max(Median(magnitudes), std::numeric_limits<double>::min());
@@ -131,7 +136,9 @@ Expected<PrimaryStepFit> FitPrimaryStep(const std::vector<StageRecord>& runs, co
       parameters.push_back({"offset_Pa_per_V", law.intercept, -inf, inf, false, gain_scale});
       break;
     }
-    case Gain::kOne: parameters.push_back({"gain_Pa_per_V", Median(gains), -inf, inf, false, gain_scale}); break;
+    case Gain::kOne:
+      parameters.push_back({"gain_Pa_per_V", Median(gains), -inf, inf, false, gain_scale});
+      break;
   }
   const std::size_t gain_count = parameters.size();
   const double ts = result.records.front().ts_s;
@@ -196,7 +203,8 @@ Expected<PrimaryStepFit> FitPrimaryStep(const std::vector<StageRecord>& runs, co
     law.offset_half_width_95_Pa_per_V = t * law.offset_se_Pa_per_V;
   } else {  // one supply setting: K_p there (the per-run gains' mean, or the one fitted gain)
     law.separable = false;
-    const Eigen::VectorXd mean = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(gain_count), 1.0 / static_cast<double>(gain_count));
+    const Eigen::VectorXd mean =
+        Eigen::VectorXd::Constant(static_cast<Eigen::Index>(gain_count), 1.0 / static_cast<double>(gain_count));
     law.gain_Pa_per_V = Eigen::Map<const Eigen::VectorXd>(p.data(), static_cast<Eigen::Index>(gain_count)).dot(mean);
     law.gain_se_Pa_per_V = combined_se(mean);
     law.gain_half_width_95_Pa_per_V = t * law.gain_se_Pa_per_V;

@@ -42,9 +42,9 @@ struct PrimaryStepFit {
   // supply setting), tau_s, [delay_s]
   std::vector<std::string> parameter_names;
   ResponseFit fit;
-  std::vector<double> supply_Pa;              // per run
-  std::vector<MainsEstimate> mains;           // per run, when removed
-  std::vector<ResponseRecord> records;        // what was fitted (after mains removal)
+  std::vector<double> supply_Pa;        // per run
+  std::vector<MainsEstimate> mains;     // per run, when removed
+  std::vector<ResponseRecord> records;  // what was fitted (after mains removal)
 };
 
 // kBadInput when a run has no supply pressure (gain law) or a step feature check fails (flat,

@@ -22,7 +22,7 @@ bool IsFlat(const std::vector<double>& values) {
 // sum (y - y_r)^2 - gain sum (s - s_r)(y - y_r) (without offsets the same with the means 0).
 // Each response is simulated into one buffer.
 struct GridStart {
-  std::size_t candidate = 0;    // index into the candidates
+  std::size_t candidate = 0;  // index into the candidates
   double gain = 0.0;
   std::vector<double> offsets;  // per record
   double cost = 0.0;            // sum of squared errors, unit of y squared
@@ -33,7 +33,8 @@ struct GridCandidate {
   double delay_s = 0.0;
 };
 
-GridStart BestCandidate(const std::vector<ResponseRecord>& records, bool offset, const std::vector<GridCandidate>& candidates) {
+GridStart BestCandidate(const std::vector<ResponseRecord>& records, bool offset,
+                        const std::vector<GridCandidate>& candidates) {
   std::size_t longest = 0;
   std::vector<double> y_mean(records.size(), 0.0);
   double yy = 0.0;  // sum (y - y_r)^2 over every record
@@ -123,8 +124,8 @@ Expected<ProcessFit> FitProcessModel(const std::vector<ResponseRecord>& records,
   double ts_low = std::numeric_limits<double>::infinity(), longest = 0.0, shortest = ts_low;
   for (const ResponseRecord& record : records) {
     if (record.u.size() < 10) {
-      return BadInput(record.name + ": record too short for a process model fit (" +
-                      std::to_string(record.u.size()) + " samples, need at least 10)");
+      return BadInput(record.name + ": record too short for a process model fit (" + std::to_string(record.u.size()) +
+                      " samples, need at least 10)");
     }
     if (IsFlat(record.u)) return BadInput(record.name + ": the input is flat (no excitation), nothing to identify");
     if (IsFlat(record.y)) return BadInput(record.name + ": the output is flat (no response to the input)");
@@ -148,7 +149,9 @@ Expected<ProcessFit> FitProcessModel(const std::vector<ResponseRecord>& records,
   }
   const double t_low = ts_low / 100.0, t_high = 100.0 * longest;
   const double inf = std::numeric_limits<double>::infinity();
-  const auto time_constant = [&](double value) { return FitParameter{"", std::clamp(value, t_low, t_high), t_low, t_high}; };
+  const auto time_constant = [&](double value) {
+    return FitParameter{"", std::clamp(value, t_low, t_high), t_low, t_high};
+  };
   const std::vector<std::string> names = spec.ParameterNames();
   const std::size_t dynamics = names.size() - 1;
   // Record `run` sees the shared dynamics and its own offset, in ParameterNames() order.
@@ -190,8 +193,10 @@ Expected<ProcessFit> FitProcessModel(const std::vector<ResponseRecord>& records,
   Expected<ResponseFit> fitted = FitResponse(records, parameters, model, fit_options);
   if (!fitted) return std::unexpected(fitted.error());
   result.fit = std::move(*fitted);
-  result.offsets.assign(result.fit.parameters.begin() + static_cast<std::ptrdiff_t>(dynamics), result.fit.parameters.end());
-  result.model = {spec, {result.fit.parameters.begin(), result.fit.parameters.begin() + static_cast<std::ptrdiff_t>(dynamics + 1)}};
+  result.offsets.assign(result.fit.parameters.begin() + static_cast<std::ptrdiff_t>(dynamics),
+                        result.fit.parameters.end());
+  result.model = {
+      spec, {result.fit.parameters.begin(), result.fit.parameters.begin() + static_cast<std::ptrdiff_t>(dynamics + 1)}};
   return result;
 }
 

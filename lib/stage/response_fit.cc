@@ -55,8 +55,13 @@ class RecordResidual {
   RecordResidual(const ResponseRecord& record, std::size_t run, std::vector<int> indices,
                  const std::vector<FitParameter>& parameters, const ResponseModel& model,
                  const std::vector<double>& full, bool initial_state)
-      : record_(record), run_(run), indices_(std::move(indices)), parameters_(parameters),
-        model_(model), full_(full), initial_state_(initial_state) {}
+      : record_(record),
+        run_(run),
+        indices_(std::move(indices)),
+        parameters_(parameters),
+        model_(model),
+        full_(full),
+        initial_state_(initial_state) {}
 
   bool operator()(double const* const* blocks, double* residuals) const {
     std::vector<double> values = full_;
@@ -146,10 +151,12 @@ void InitialiseGlobally(const std::vector<ResponseRecord>& records, const std::v
 }  // namespace
 
 Expected<void> ResponseFitOptions::Validate(std::size_t parameters, std::size_t records) const {
-  if (!run_parameters.empty() && run_parameters.size() != records) return UsageError("run_parameters must list every record");
+  if (!run_parameters.empty() && run_parameters.size() != records)
+    return UsageError("run_parameters must list every record");
   for (const auto& indices : run_parameters) {
     for (int index : indices) {
-      if (index < 0 || static_cast<std::size_t>(index) >= parameters) return UsageError("run_parameters index out of range");
+      if (index < 0 || static_cast<std::size_t>(index) >= parameters)
+        return UsageError("run_parameters index out of range");
     }
   }
   if (max_iterations < 1) return UsageError("max_iterations must be positive");
@@ -175,7 +182,8 @@ double FitInitialState(const ResponseRecord& record, const LtiResponse& response
     free = free * system.phi;
   }
   Eigen::VectorXd residual(n);
-  for (Eigen::Index k = 0; k < n; ++k) residual(k) = record.y[static_cast<std::size_t>(k)] - simulated[static_cast<std::size_t>(k)];
+  for (Eigen::Index k = 0; k < n; ++k)
+    residual(k) = record.y[static_cast<std::size_t>(k)] - simulated[static_cast<std::size_t>(k)];
   const Eigen::VectorXd coefficients = design.colPivHouseholderQr().solve(residual);
   const Eigen::VectorXd correction = design * coefficients;
   for (Eigen::Index k = 0; k < n; ++k) simulated[static_cast<std::size_t>(k)] += correction(k);
@@ -190,8 +198,9 @@ std::vector<double> SimulatedHalfWidth95(const std::function<std::vector<double>
   return half_width;
 }
 
-Expected<ResponseFit> FitResponse(const std::vector<ResponseRecord>& records, const std::vector<FitParameter>& parameters,
-                                  const ResponseModel& model, const ResponseFitOptions& options) {
+Expected<ResponseFit> FitResponse(const std::vector<ResponseRecord>& records,
+                                  const std::vector<FitParameter>& parameters, const ResponseModel& model,
+                                  const ResponseFitOptions& options) {
   VALVEMAP_CHECK(!records.empty() && !parameters.empty());
   if (Expected<void> valid = options.Validate(parameters.size(), records.size()); !valid) {
     return std::unexpected(valid.error());
@@ -251,7 +260,8 @@ Expected<ResponseFit> FitResponse(const std::vector<ResponseRecord>& records, co
     const FitParameter& p = parameters[i];
     // Ceres projects onto an active bound exactly; the margin covers NLopt's stops beside it.
     const double margin = 1e-9 * std::max({std::abs(p.scale), std::abs(p.initial), std::abs(fit.parameters[i])});
-    fit.on_bound.push_back(!p.fixed && (fit.parameters[i] - p.lower <= margin || p.upper - fit.parameters[i] <= margin));
+    fit.on_bound.push_back(!p.fixed &&
+                           (fit.parameters[i] - p.lower <= margin || p.upper - fit.parameters[i] <= margin));
   }
 
   std::vector<double> all_measured, all_simulated;
@@ -297,7 +307,8 @@ Expected<ResponseFit> FitResponse(const std::vector<ResponseRecord>& records, co
   // Row `row` of the Jacobian (unit of y per parameter unit), dense.
   const auto jacobian_row = [&jacobian, p](int row) {
     Eigen::VectorXd j_row = Eigen::VectorXd::Zero(p);
-    for (int k = jacobian.rows[static_cast<std::size_t>(row)]; k < jacobian.rows[static_cast<std::size_t>(row) + 1]; ++k) {
+    for (int k = jacobian.rows[static_cast<std::size_t>(row)]; k < jacobian.rows[static_cast<std::size_t>(row) + 1];
+         ++k) {
       j_row[jacobian.cols[static_cast<std::size_t>(k)]] = jacobian.values[static_cast<std::size_t>(k)];
     }
     return j_row;
@@ -315,11 +326,12 @@ Expected<ResponseFit> FitResponse(const std::vector<ResponseRecord>& records, co
   std::vector<std::vector<double>> residuals;
   for (std::size_t run = 0; run < records.size(); ++run) {
     residuals.emplace_back(records[run].y.size());
-    for (std::size_t k = 0; k < records[run].y.size(); ++k) residuals.back()[k] = fit.simulated[run][k] - records[run].y[k];
+    for (std::size_t k = 0; k < records[run].y.size(); ++k)
+      residuals.back()[k] = fit.simulated[run][k] - records[run].y[k];
   }
   const std::vector<std::span<const double>> views(residuals.begin(), residuals.end());
-  const ParameterCovariance free = CovarianceFromScaledJacobian(scaled_jtj, scales, 2.0 * cost, static_cast<double>(total),
-                                                                ResidualVarianceInflation(views));
+  const ParameterCovariance free = CovarianceFromScaledJacobian(
+      scaled_jtj, scales, 2.0 * cost, static_cast<double>(total), ResidualVarianceInflation(views));
   ParameterCovariance all = free;  // expanded to every parameter, fixed ones 0
   const auto n = static_cast<Eigen::Index>(parameters.size());
   all.covariance = Eigen::MatrixXd::Zero(n, n);

@@ -84,7 +84,7 @@ struct ResponseFit {
   // reported; it is held there for the covariance and identifiability of the others.
   std::vector<bool> on_bound;
   std::vector<FitQuality> per_run;
-  FitQuality overall;  // over all records concatenated
+  FitQuality overall;                          // over all records concatenated
   std::vector<std::vector<double>> simulated;  // y_sim per record
   // Present with `uncertainty`: per record and sample, the half width of the 95 % confidence band
   // of y_sim (unit of y), t_{0.975}(dof) sqrt(j Cov j^T) with j the sample's row of the Jacobian
@@ -101,8 +101,8 @@ struct ResponseFit {
 // Preconditions (programmer errors): non-empty records with u.size() == y.size() >= 2, ts_s > 0,
 // initial values inside bounds. A fit that does not converge is a summary, not an error.
 Expected<ResponseFit> FitResponse(const std::vector<ResponseRecord>& records,
-                        const std::vector<FitParameter>& parameters, const ResponseModel& model,
-                        const ResponseFitOptions& options = {});
+                                  const std::vector<FitParameter>& parameters, const ResponseModel& model,
+                                  const ResponseFitOptions& options = {});
 
 // The half width of the 95 % confidence band of a simulated response (unit of y) that was not
 // part of the fit (a validation record): t_{0.975}(dof) sqrt(j Cov j^T), j the response's

@@ -42,7 +42,9 @@ Expected<std::optional<Knee>> RampKnee(const StageRecord& ramp, double min_flat_
     u.push_back(std::abs(ramp.input[i]));
     y.push_back(std::copysign(1.0, ramp.input[i]) * ramp.output[i]);  // dP follows the command's sign
   }
-  if (u.size() < 10) return BadInput(ramp.name + ": a ramp needs at least 10 samples moving away from 0 V, found " + std::to_string(u.size()));
+  if (u.size() < 10)
+    return BadInput(ramp.name + ": a ramp needs at least 10 samples moving away from 0 V, found " +
+                    std::to_string(u.size()));
   const double u_max = *std::max_element(u.begin(), u.end());
   largest_V = std::max(largest_V, u_max);
   // Profile over the sampled |V|, keeping 3 samples on each side of the knee.
@@ -54,7 +56,8 @@ Expected<std::optional<Knee>> RampKnee(const StageRecord& ramp, double min_flat_
     const ClampedLine line = FitClampedLine(u, y, sorted[j]);
     if (line.sse < best.sse) best = line, best_knee = sorted[j];
   }
-  const std::size_t flat = static_cast<std::size_t>(std::count_if(u.begin(), u.end(), [&](double v) { return v > best_knee; }));
+  const std::size_t flat =
+      static_cast<std::size_t>(std::count_if(u.begin(), u.end(), [&](double v) { return v > best_knee; }));
   if (u_max - best_knee < min_flat_fraction * u_max || flat < 3 || !(best.k > 0.0)) return std::optional<Knee>();
   // Gauss-Newton covariance of (c, K, knee): d/dknee of K min(u, knee) is K beyond the knee.
   const std::vector<double> scales = {std::max(std::abs(best.c), best.k * u_max), best.k, u_max};
@@ -62,7 +65,8 @@ Expected<std::optional<Knee>> RampKnee(const StageRecord& ramp, double min_flat_
   std::vector<double> residuals(u.size());
   for (std::size_t i = 0; i < u.size(); ++i) {
     const double z = std::min(u[i], best_knee);
-    jacobian.row(static_cast<Eigen::Index>(i)) << scales[0], z * scales[1], (u[i] > best_knee ? best.k : 0.0) * scales[2];
+    jacobian.row(static_cast<Eigen::Index>(i)) << scales[0], z * scales[1],
+        (u[i] > best_knee ? best.k : 0.0) * scales[2];
     residuals[i] = y[i] - best.c - best.k * z;
   }
   const double inflation = ResidualVarianceInflation({std::span<const double>(residuals)});
@@ -73,8 +77,10 @@ Expected<std::optional<Knee>> RampKnee(const StageRecord& ramp, double min_flat_
 
 }  // namespace
 
-Expected<SaturationEstimate> EstimateCommandSaturation(const std::vector<StageRecord>& ramps, double min_flat_fraction) {
-  if (ramps.empty()) return SaturationEstimate{std::nullopt, std::nullopt, "no ramp recordings: no command saturation identified"};
+Expected<SaturationEstimate> EstimateCommandSaturation(const std::vector<StageRecord>& ramps,
+                                                       double min_flat_fraction) {
+  if (ramps.empty())
+    return SaturationEstimate{std::nullopt, std::nullopt, "no ramp recordings: no command saturation identified"};
   double largest_V = 0.0, weights = 0.0, weighted = 0.0;
   for (const StageRecord& ramp : ramps) {
     Expected<std::optional<Knee>> knee = RampKnee(ramp, min_flat_fraction, largest_V);
@@ -97,7 +103,8 @@ Expected<SaturationEstimate> EstimateCommandSaturation(const std::vector<StageRe
 }
 
 SaturationEstimate EstimateSpoolTravel(const std::vector<StageRecord>& steps) {
-  if (steps.empty()) return SaturationEstimate{std::nullopt, std::nullopt, "no step recordings: no spool travel limit identified"};
+  if (steps.empty())
+    return SaturationEstimate{std::nullopt, std::nullopt, "no step recordings: no spool travel limit identified"};
   constexpr double kMinLevelSigmas = 50.0;  // a held level this far above the noise: the spool moved
   constexpr double kHeldBandSigmas = 4.0;   // the held samples: within this of the level
   // (t95 - t10) / (t50 - t10) of the rise to the held level: 4.9 for an exponential approach

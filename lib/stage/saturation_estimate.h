@@ -33,7 +33,8 @@ struct SaturationEstimate {
 // From ramp records (input command [V], output dP [Pa]). The knee counts only when the flat part
 // is at least `min_flat_fraction` of the largest |V| reached. kBadInput when a ramp has fewer than
 // 10 samples moving away from 0 V.
-Expected<SaturationEstimate> EstimateCommandSaturation(const std::vector<StageRecord>& ramps, double min_flat_fraction = 0.05);
+Expected<SaturationEstimate> EstimateCommandSaturation(const std::vector<StageRecord>& ramps,
+                                                       double min_flat_fraction = 0.05);
 
 // From step records (output spool position [m]); records whose spool does not arrive at an end
 // stop are passed over.

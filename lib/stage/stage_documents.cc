@@ -50,7 +50,8 @@ nlohmann::ordered_json GainLawJson(const GainLaw& law) {
 nlohmann::ordered_json IntervalsJson(const ResponseFit& fit, std::span<const std::string> names) {
   nlohmann::ordered_json intervals;
   for (std::size_t i = 0; i < names.size(); ++i) {
-    intervals[names[i]] = fit.on_bound[i] ? nlohmann::ordered_json() : Interval(fit.parameters[i], fit.uncertainty->half_width_95[i]);
+    intervals[names[i]] =
+        fit.on_bound[i] ? nlohmann::ordered_json() : Interval(fit.parameters[i], fit.uncertainty->half_width_95[i]);
   }
   return intervals;
 }
@@ -91,7 +92,8 @@ nlohmann::ordered_json RecordFitsJson(const std::vector<RecordFit>& records, con
   nlohmann::ordered_json list = nlohmann::ordered_json::array();
   for (std::size_t run = 0; run < records.size(); ++run) {
     const RecordFit& record = records[run];
-    nlohmann::ordered_json entry{{"file", record.record.name}, {"samples", record.record.y.size()}, {"ts_s", record.record.ts_s}};
+    nlohmann::ordered_json entry{
+        {"file", record.record.name}, {"samples", record.record.y.size()}, {"ts_s", record.record.ts_s}};
     entry["offset"] = OptionalNumber(record.offset);
     if (fit) {
       const std::size_t index = fit->parameters.size() - records.size() + run;
@@ -131,13 +133,19 @@ nlohmann::ordered_json PrimaryStaticBody(const PrimaryStaticFit& fit) {
   for (const StaticRun& run : fit.runs) {
     nlohmann::ordered_json levels = nlohmann::ordered_json::array();
     for (const StaticLevel& level : run.levels) {
-      levels.push_back({{"voltage_V", level.voltage_V}, {"dp_Pa", level.dp_Pa}, {"spread_Pa", level.spread_Pa},
+      levels.push_back({{"voltage_V", level.voltage_V},
+                        {"dp_Pa", level.dp_Pa},
+                        {"spread_Pa", level.spread_Pa},
                         {"in_linear_range", level.in_linear_range}});
     }
-    body["static_runs"].push_back({{"file", run.name}, {"supply_Pa", run.supply_Pa},
-                                   {"gain_Pa_per_V", run.gain_Pa_per_V}, {"gain_se_Pa_per_V", run.gain_se_Pa_per_V},
-                                   {"bias_Pa", run.bias_Pa}, {"r_squared", run.r_squared},
-                                   {"linear_range_V", run.linear_range_V}, {"saturation_seen", run.saturation_seen},
+    body["static_runs"].push_back({{"file", run.name},
+                                   {"supply_Pa", run.supply_Pa},
+                                   {"gain_Pa_per_V", run.gain_Pa_per_V},
+                                   {"gain_se_Pa_per_V", run.gain_se_Pa_per_V},
+                                   {"bias_Pa", run.bias_Pa},
+                                   {"r_squared", run.r_squared},
+                                   {"linear_range_V", run.linear_range_V},
+                                   {"saturation_seen", run.saturation_seen},
                                    {"levels", levels}});
   }
   return body;
@@ -163,8 +171,10 @@ nlohmann::ordered_json PrimaryStepBody(const PrimaryStepFit& fit) {
   quality["solver"] = fit.fit.solver_report;
   quality["runs"] = nlohmann::ordered_json::array();
   for (std::size_t r = 0; r < fit.records.size(); ++r) {
-    nlohmann::ordered_json run{{"file", fit.records[r].name}, {"supply_Pa", fit.supply_Pa[r]},
-                               {"fit_pct", fit.fit.per_run[r].fit_pct}, {"rms_Pa", fit.fit.per_run[r].rms}};
+    nlohmann::ordered_json run{{"file", fit.records[r].name},
+                               {"supply_Pa", fit.supply_Pa[r]},
+                               {"fit_pct", fit.fit.per_run[r].fit_pct},
+                               {"rms_Pa", fit.fit.per_run[r].rms}};
     if (fit.parameter_names[0].starts_with("gain_") && fit.parameter_names[0] != "gain_Pa_per_V") {  // --free-gain
       run["gain_Pa_per_V"] = fit.fit.parameters[r];
       if (fit.fit.uncertainty) run["gain_se_Pa_per_V"] = fit.fit.uncertainty->standard_errors[r];
@@ -211,13 +221,18 @@ nlohmann::ordered_json MainStageBody(const MainStepFit& fit, const MainStepOptio
   body["fit"]["solver"] = fit.fit.solver_report;
   if (model.temperature_factor) {
     const TemperatureFactor& f = *model.temperature_factor;
-    body["temperature_factor"] = {{"c2_per_degC2", f.c2_per_degC2}, {"c1_per_degC", f.c1_per_degC}, {"c0", f.c0},
-                                  {"valid_min_degC", f.min_degC}, {"valid_max_degC", f.max_degC},
-                                  {"note", "K_T = c2 T^2 + c1 T + c0 (eq 2.28 form), valid only inside the tested "
-                                           "temperatures; never extrapolated"}};
+    body["temperature_factor"] = {{"c2_per_degC2", f.c2_per_degC2},
+                                  {"c1_per_degC", f.c1_per_degC},
+                                  {"c0", f.c0},
+                                  {"valid_min_degC", f.min_degC},
+                                  {"valid_max_degC", f.max_degC},
+                                  {"note",
+                                   "K_T = c2 T^2 + c1 T + c0 (eq 2.28 form), valid only inside the tested "
+                                   "temperatures; never extrapolated"}};
   }
   nlohmann::ordered_json still = nlohmann::ordered_json::array();
-  for (const NoMotionRun& run : fit.no_motion) still.push_back({{"file", run.name}, {"command_force_N", run.command_force_N}});
+  for (const NoMotionRun& run : fit.no_motion)
+    still.push_back({{"file", run.name}, {"command_force_N", run.command_force_N}});
   AddSaturation(fit.spool_travel, "spool_limit_m", "spool_limit_se_m", "spool_limit_note", body);
   body["stiction"] = {{"force_N", OptionalNumber(model.stiction_force_N)}, {"runs", still}};
   body["runs"] = nlohmann::ordered_json::array();
@@ -238,22 +253,32 @@ nlohmann::ordered_json ValvePlantBody(const ValvePlant& plant, const OperatingRa
   body["model"] = "X/V = K_T K_p(Ps) A_p / ((tau_p s + 1)(m s^2 + beta s + k)), K_p = a Ps + b (eq 2.36)";
   body["primary"] = GainLawJson(plant.primary);
   body["primary"]["tau_s"] = plant.primary.tau_s;
-  body["main"] = {{"m_kg", plant.main.m_kg}, {"beta_Ns_per_m", plant.main.beta_Ns_per_m},
-                  {"k_N_per_m", plant.main.k_N_per_m}, {"pilot_area_m2", plant.main.pilot_area_m2}};
+  body["main"] = {{"m_kg", plant.main.m_kg},
+                  {"beta_Ns_per_m", plant.main.beta_Ns_per_m},
+                  {"k_N_per_m", plant.main.k_N_per_m},
+                  {"pilot_area_m2", plant.main.pilot_area_m2}};
   if (plant.main.temperature_factor) {
     const TemperatureFactor& f = *plant.main.temperature_factor;
-    body["temperature_factor"] = {{"c2_per_degC2", f.c2_per_degC2}, {"c1_per_degC", f.c1_per_degC}, {"c0", f.c0},
-                                  {"valid_min_degC", f.min_degC}, {"valid_max_degC", f.max_degC}};
+    body["temperature_factor"] = {{"c2_per_degC2", f.c2_per_degC2},
+                                  {"c1_per_degC", f.c1_per_degC},
+                                  {"c0", f.c0},
+                                  {"valid_min_degC", f.min_degC},
+                                  {"valid_max_degC", f.max_degC}};
   }
-  body["operating_range"] = {{"supply_min_Pa", range.supply_min_Pa}, {"supply_max_Pa", range.supply_max_Pa},
+  body["operating_range"] = {{"supply_min_Pa", range.supply_min_Pa},
+                             {"supply_max_Pa", range.supply_max_Pa},
                              {"temperature_min_degC", range.temperature_min_degC},
                              {"temperature_max_degC", range.temperature_max_degC}};
   body["corners"] = nlohmann::ordered_json::array();
   for (const CornerPlant& corner : corners) {
-    body["corners"].push_back({{"name", corner.name}, {"supply_Pa", corner.supply_Pa},
-                               {"temperature_degC", corner.temperature_degC}, {"k_t", corner.temperature_factor},
-                               {"numerator", corner.g.numerator}, {"denominator", corner.g.denominator},
-                               {"dc_gain_m_per_V", corner.g.DcGain()}, {"poles_rad_s", PolesJson(corner.g.Poles())}});
+    body["corners"].push_back({{"name", corner.name},
+                               {"supply_Pa", corner.supply_Pa},
+                               {"temperature_degC", corner.temperature_degC},
+                               {"k_t", corner.temperature_factor},
+                               {"numerator", corner.g.numerator},
+                               {"denominator", corner.g.denominator},
+                               {"dc_gain_m_per_V", corner.g.DcGain()},
+                               {"poles_rad_s", PolesJson(corner.g.Poles())}});
   }
   return body;
 }
@@ -291,19 +316,23 @@ nlohmann::ordered_json InputOutputBody(const InputOutputFit& fit, const InputOut
     body["poles_z"] = PolesJson(fit.arx->Poles());
     body["one_step_rms"] = fit.arx->one_step_rms;
   }
-  body["estimation"] = {{"samples", fit.estimation_samples}, {"fit_pct", fit.estimation.fit_pct},
-                        {"rms", fit.estimation.rms}, {"residual_white", fit.estimation.residual_white}};
+  body["estimation"] = {{"samples", fit.estimation_samples},
+                        {"fit_pct", fit.estimation.fit_pct},
+                        {"rms", fit.estimation.rms},
+                        {"residual_white", fit.estimation.residual_white}};
   body["estimation"]["records"] = RecordFitsJson(fit.estimation_records, fit.process ? &fit.process->fit : nullptr);
   const auto correlogram = [](const Correlogram& c) {
-    return nlohmann::ordered_json{{"lags", c.lags}, {"values", c.values}, {"bound_99", c.bound_99},
-                                  {"failing_lags", c.failing_lags}};
+    return nlohmann::ordered_json{
+        {"lags", c.lags}, {"values", c.values}, {"bound_99", c.bound_99}, {"failing_lags", c.failing_lags}};
   };
   body["residuals"] = {{"samples", fit.residuals.samples},
                        {"whiteness", correlogram(fit.residuals.whiteness)},
                        {"cross_correlation", correlogram(fit.residuals.cross_correlation)}};
   if (fit.validation) {
-    body["validation"] = {{"source", fit.validation_source}, {"samples", fit.validation_samples},
-                          {"fit_pct", fit.validation->fit_pct}, {"rms", fit.validation->rms}};
+    body["validation"] = {{"source", fit.validation_source},
+                          {"samples", fit.validation_samples},
+                          {"fit_pct", fit.validation->fit_pct},
+                          {"rms", fit.validation->rms}};
     body["validation"]["records"] = RecordFitsJson(fit.validation_records, nullptr);
   }
   return body;
@@ -316,7 +345,9 @@ Expected<MainStageModel> ReadMainStage(const std::string& path) {
   const struct {
     const char* key;
     double* value;
-  } fields[] = {{"m_kg", &model.m_kg}, {"beta_Ns_per_m", &model.beta_Ns_per_m}, {"k_N_per_m", &model.k_N_per_m},
+  } fields[] = {{"m_kg", &model.m_kg},
+                {"beta_Ns_per_m", &model.beta_Ns_per_m},
+                {"k_N_per_m", &model.k_N_per_m},
                 {"pilot_area_m2", &model.pilot_area_m2}};
   for (const auto& field : fields) {
     const std::optional<double> value = Number(*document, field.key);
@@ -328,7 +359,8 @@ Expected<MainStageModel> ReadMainStage(const std::string& path) {
     const std::optional<double> c2 = Number(f, "c2_per_degC2"), c1 = Number(f, "c1_per_degC"), c0 = Number(f, "c0"),
                                 low = Number(f, "valid_min_degC"), high = Number(f, "valid_max_degC");
     if (!c2 || !c1 || !c0 || !low || !high) {
-      return BadInput(path + ": temperature_factor needs c2_per_degC2, c1_per_degC, c0, valid_min_degC, valid_max_degC");
+      return BadInput(path +
+                      ": temperature_factor needs c2_per_degC2, c1_per_degC, c0, valid_min_degC, valid_max_degC");
     }
     model.temperature_factor = TemperatureFactor{*c2, *c1, *c0, *low, *high};
   }
@@ -350,14 +382,16 @@ Expected<std::optional<double>> ReadCommandSaturation(const std::string& path, s
 Expected<PrimaryStageModel> ReadPrimaryStage(const std::string& path, bool need_dynamics) {
   Expected<nlohmann::ordered_json> document = ReadDocument(path, "primary-stage", 1);
   if (!document) return std::unexpected(document.error());
-  const nlohmann::ordered_json& law = document->contains("gain_law") ? (*document)["gain_law"] : nlohmann::ordered_json();
+  const nlohmann::ordered_json& law =
+      document->contains("gain_law") ? (*document)["gain_law"] : nlohmann::ordered_json();
   const std::optional<double> a = Number(law, "slope_per_V"), b = Number(law, "offset_Pa_per_V");
   // A law not separable (one supply setting) holds K_p at that pressure: a = 0, b = K_p there.
-  const bool not_separable = law.is_object() && law.contains("separable") && law["separable"].is_boolean() &&
-                            !law["separable"].get<bool>();
+  const bool not_separable =
+      law.is_object() && law.contains("separable") && law["separable"].is_boolean() && !law["separable"].get<bool>();
   const std::optional<double> one_gain = not_separable ? Number(law, "gain_Pa_per_V") : std::nullopt;
   if (!(a && b) && !one_gain) {
-    return BadInput(path + ": expected gain_law.slope_per_V and gain_law.offset_Pa_per_V numbers "
+    return BadInput(path +
+                    ": expected gain_law.slope_per_V and gain_law.offset_Pa_per_V numbers "
                     "(or gain_law.gain_Pa_per_V of a law not separable)");
   }
   PrimaryStageModel model;
@@ -371,7 +405,8 @@ Expected<PrimaryStageModel> ReadPrimaryStage(const std::string& path, bool need_
   }
   const std::optional<double> tau = Number(*document, "tau_s");
   if (need_dynamics && !(tau && *tau > 0.0)) {
-    return BadInput(path + ": expected tau_s (a primary-stage step fit, sysid step --stage primary); "
+    return BadInput(path +
+                    ": expected tau_s (a primary-stage step fit, sysid step --stage primary); "
                     "a static fit has no dynamics");
   }
   model.tau_s = tau.value_or(0.0);
@@ -381,8 +416,9 @@ Expected<PrimaryStageModel> ReadPrimaryStage(const std::string& path, bool need_
 nlohmann::ordered_json UncertaintyJson(const Identifiability& identifiability,
                                        const std::optional<ParameterCovariance>& uncertainty) {
   nlohmann::ordered_json json;
-  json["method"] = "whitened Gauss-Newton covariance of the scaled Jacobian; variance inflated for residual "
-                   "autocorrelation (effective sample size); 95 % intervals +- t(0.975, dof) SE";
+  json["method"] =
+      "whitened Gauss-Newton covariance of the scaled Jacobian; variance inflated for residual "
+      "autocorrelation (effective sample size); 95 % intervals +- t(0.975, dof) SE";
   json["identifiable"] = identifiability.identifiable;
   json["singular_values"] = identifiability.singular_values;
   json["weakest_direction"] = identifiability.unidentifiable;

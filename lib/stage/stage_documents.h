@@ -3,9 +3,9 @@
 // valvemap/primary-stage/1 (sysid static / step --stage primary)
 //   gain_law          {separable, slope_per_V (a), offset_Pa_per_V (b), slope_se_per_V,
 //                      offset_se_Pa_per_V, slope_ci95_per_V, offset_ci95_Pa_per_V [low, high], dof,
-//                      [r_squared]} (held from --gain-law: held true, errors 0, no interval): K_p = a Ps + b [Pa/V] (eq 2.17); not separable (one supply
-//                      setting): slope_per_V and offset_Pa_per_V null, note, supply_Pa,
-//                      gain_Pa_per_V (K_p there), gain_se_Pa_per_V, gain_ci95_Pa_per_V, dof
+//                      [r_squared]} (held from --gain-law: held true, errors 0, no interval): K_p = a Ps + b [Pa/V]
+//                      (eq 2.17); not separable (one supply setting): slope_per_V and offset_Pa_per_V null, note,
+//                      supply_Pa, gain_Pa_per_V (K_p there), gain_se_Pa_per_V, gain_ci95_Pa_per_V, dof
 //   tau_s, [tau_se_s, tau_ci95_s], delay_s, pole_rad_s    first-order dynamics (eq 2.19; step only)
 //   uncertainty       {method, identifiable, singular_values, weakest_direction, samples,
 //                      variance_inflation, effective_samples, dof}             (step)
@@ -20,8 +20,8 @@
 //                      in_linear_range}}                              (static)
 // valvemap/main-stage/1 (sysid step --stage main)
 //   m_kg, beta_Ns_per_m, k_N_per_m, pilot_area_m2; standard_errors {same names} (fixed: 0;
-//   null when unidentifiable); ci95 {same names: [low, high]}; uncertainty (as above); fixed [names]; input "pressure" | "voltage"
-//   poles_rad_s [[re, im]...], time_constants_s [...], dominant_pole_rad_s, fit_pct, rms_m
+//   null when unidentifiable); ci95 {same names: [low, high]}; uncertainty (as above); fixed [names]; input "pressure"
+//   | "voltage" poles_rad_s [[re, im]...], time_constants_s [...], dominant_pole_rad_s, fit_pct, rms_m
 //   temperature_factor {c2_per_degC2, c1_per_degC, c0, valid_min_degC, valid_max_degC, note}
 //   spool_limit_m, spool_limit_se_m (null, with spool_limit_note, when no run reaches an end stop)
 //   stiction {force_N (largest command force with no motion), runs [{file, command_force_N}]}

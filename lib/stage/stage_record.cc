@@ -39,11 +39,13 @@ Expected<StageRecord> ToStageRecord(const Recording& recording, const RecordColu
   std::string names;
   for (const Column& column : recording.columns) names += (names.empty() ? "" : ", ") + column.name;
   const Column* input = FindColumn(recording, columns.input);
-  if (input == nullptr) return BadInput(recording.source + ": missing input column \"" + columns.input + "\" (columns: " + names + ")");
+  if (input == nullptr)
+    return BadInput(recording.source + ": missing input column \"" + columns.input + "\" (columns: " + names + ")");
   const Column* output = FindColumn(recording, columns.output);
   const bool fallback = output == nullptr && columns.output_fallback;
   if (fallback) output = FindColumn(recording, *columns.output_fallback);
-  if (output == nullptr) return BadInput(recording.source + ": missing output column \"" + columns.output + "\" (columns: " + names + ")");
+  if (output == nullptr)
+    return BadInput(recording.source + ": missing output column \"" + columns.output + "\" (columns: " + names + ")");
 
   StageRecord record;
   record.name = recording.source;

@@ -12,12 +12,12 @@
 namespace valvemap {
 
 struct StageRecord {
-  std::string name;             // source file
-  double ts_s = 0.0;            // sample period [s]
+  std::string name;                  // source file
+  double ts_s = 0.0;                 // sample period [s]
   bool ts_from_time_column = false;  // false: RecordColumns::default_ts_s was used
-  std::vector<double> input;    // SI (V, Pa)
-  std::vector<double> output;   // SI (Pa, m)
-  std::string input_unit;       // the SI unit of the columns' quantities ("V", "Pa", "1")
+  std::vector<double> input;         // SI (V, Pa)
+  std::vector<double> output;        // SI (Pa, m)
+  std::string input_unit;            // the SI unit of the columns' quantities ("V", "Pa", "1")
   std::string output_unit;
   std::optional<double> supply_Pa;
   std::optional<double> temperature_degC;

@@ -6,8 +6,8 @@
 namespace valvemap::stage {
 
 std::string WithInterval(double value, double se, double half_width_95, const std::string& unit) {
-  return WithUnit(value, unit, 5) + " +- " + WithUnit(se, unit, 2) + " (95 % CI " + WithUnit(value - half_width_95, "", 4) + " .. " +
-         WithUnit(value + half_width_95, unit, 4) + ")";
+  return WithUnit(value, unit, 5) + " +- " + WithUnit(se, unit, 2) + " (95 % CI " +
+         WithUnit(value - half_width_95, "", 4) + " .. " + WithUnit(value + half_width_95, unit, 4) + ")";
 }
 
 std::string ParameterWithInterval(const ResponseFit& fit, std::size_t i, const std::string& unit) {
@@ -19,19 +19,21 @@ std::string ParameterWithInterval(const ResponseFit& fit, std::size_t i, const s
 
 std::string GainLawLine(const GainLaw& law) {
   if (!law.separable) {
-    return law.note + "\n  K_p = " + WithInterval(law.gain_Pa_per_V, law.gain_se_Pa_per_V, law.gain_half_width_95_Pa_per_V, "Pa/V") +
-           ", dof " + WithUnit(law.dof, "", 4) + "\n";
+    return law.note + "\n  K_p = " +
+           WithInterval(law.gain_Pa_per_V, law.gain_se_Pa_per_V, law.gain_half_width_95_Pa_per_V, "Pa/V") + ", dof " +
+           WithUnit(law.dof, "", 4) + "\n";
   }
   return "gain law: a = " + WithInterval(law.slope_per_V, law.slope_se_per_V, law.slope_half_width_95_per_V, "1/V") +
-         ", b = " + WithInterval(law.offset_Pa_per_V, law.offset_se_Pa_per_V, law.offset_half_width_95_Pa_per_V, "Pa/V") +
+         ", b = " +
+         WithInterval(law.offset_Pa_per_V, law.offset_se_Pa_per_V, law.offset_half_width_95_Pa_per_V, "Pa/V") +
          ", dof " + WithUnit(law.dof, "", 4) + "\n";
 }
 
 std::string UncertaintyLine(const ResponseFit& fit) {
   if (!fit.uncertainty) return "  standard errors: none (the covariance could not be formed)\n";
   const ParameterCovariance& u = *fit.uncertainty;
-  std::string line = "  standard errors: whitened Gauss-Newton covariance, " + WithUnit(u.samples, "samples", 6) + ", dof " +
-                     WithUnit(u.dof, "", 5);
+  std::string line = "  standard errors: whitened Gauss-Newton covariance, " + WithUnit(u.samples, "samples", 6) +
+                     ", dof " + WithUnit(u.dof, "", 5);
   if (u.variance_inflation > 1.0) {
     line += "; residuals correlated: variance x " + WithUnit(u.variance_inflation, "", 3) + " (effective sample size " +
             WithUnit(u.effective_samples, "", 5) + ")";

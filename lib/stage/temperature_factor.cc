@@ -17,8 +17,8 @@ std::optional<double> TemperatureFactor::At(double temperature_degC) const {
 
 TemperatureFactor ThesisTemperatureFactor() {
   const auto& tested = thesis::kMainStepTemperatures_degC;
-  return {thesis::kTemperatureFactorC2_per_degC2, thesis::kTemperatureFactorC1_per_degC,
-          thesis::kTemperatureFactorC0, *std::min_element(std::begin(tested), std::end(tested)),
+  return {thesis::kTemperatureFactorC2_per_degC2, thesis::kTemperatureFactorC1_per_degC, thesis::kTemperatureFactorC0,
+          *std::min_element(std::begin(tested), std::end(tested)),
           *std::max_element(std::begin(tested), std::end(tested))};
 }
 

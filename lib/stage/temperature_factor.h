@@ -16,9 +16,7 @@ struct TemperatureFactor {
   double min_degC = 0.0;  // validity range (the tested temperatures)
   double max_degC = 0.0;
 
-  bool IsValidAt(double temperature_degC) const {
-    return temperature_degC >= min_degC && temperature_degC <= max_degC;
-  }
+  bool IsValidAt(double temperature_degC) const { return temperature_degC >= min_degC && temperature_degC <= max_degC; }
   // K_T(T) (eq 2.28 form), or nothing outside the validity range.
   std::optional<double> At(double temperature_degC) const;
 };
@@ -29,7 +27,6 @@ TemperatureFactor ThesisTemperatureFactor();
 // Least-squares polynomial through (T_i, K_T,i): degree 2 (eq 2.28) with three or more distinct
 // temperatures, degree 1 with two, constant with one. Validity range = [min T_i, max T_i].
 // Precondition: equal, non-empty sizes.
-TemperatureFactor FitTemperatureFactor(std::span<const double> temperatures_degC,
-                                       std::span<const double> factors);
+TemperatureFactor FitTemperatureFactor(std::span<const double> temperatures_degC, std::span<const double> factors);
 
 }  // namespace valvemap

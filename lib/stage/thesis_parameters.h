@@ -7,7 +7,7 @@ namespace valvemap::thesis {
 
 // Primary stage static gain law K_p = a Ps + b (eq 2.17, printed in MPa/V with Ps in MPa:
 // dP/V = 1.58e-2 Ps + 0.123). Eq 2.22 prints 1.28e-2 for the same slope; eq 2.17 is used here.
-inline constexpr double kPrimaryGainSlope_per_V = 1.58e-2;    // a [Pa/(Pa V)] = [1/V]
+inline constexpr double kPrimaryGainSlope_per_V = 1.58e-2;     // a [Pa/(Pa V)] = [1/V]
 inline constexpr double kPrimaryGainOffset_Pa_per_V = 1.23e5;  // b [Pa/V]
 inline constexpr double kPrimaryLinearRange_V = 3.0;           // linear for |V| <= 3 V (Sec. 2.2.1)
 

@@ -38,9 +38,7 @@ std::vector<std::complex<double>> PolynomialRoots(const std::vector<double>& coe
   return roots;
 }
 
-double TransferFunction::DcGain() const {
-  return EvaluateAtZero(numerator) / EvaluateAtZero(denominator);
-}
+double TransferFunction::DcGain() const { return EvaluateAtZero(numerator) / EvaluateAtZero(denominator); }
 
 std::vector<std::complex<double>> TransferFunction::Poles() const { return PolynomialRoots(denominator); }
 std::vector<std::complex<double>> TransferFunction::Zeros() const { return PolynomialRoots(numerator); }
@@ -51,8 +49,7 @@ bool TransferFunction::IsStable() const {
 }
 
 TransferFunction Multiply(const TransferFunction& g1, const TransferFunction& g2) {
-  return {MultiplyPolynomials(g1.numerator, g2.numerator),
-          MultiplyPolynomials(g1.denominator, g2.denominator)};
+  return {MultiplyPolynomials(g1.numerator, g2.numerator), MultiplyPolynomials(g1.denominator, g2.denominator)};
 }
 
 std::complex<double> DominantPole(const TransferFunction& g) {

@@ -65,7 +65,8 @@ Expected<OperatingRange> CornerOperatingRange(const ValvePlant& plant, const std
     range.supply_max_Pa = choice.supply_Pa[1];
   }
   if (!choice.temperature_degC.empty()) {
-    if (!ordered(choice.temperature_degC)) return UsageError("--temperature-range-degc: expected MIN,MAX with MIN <= MAX");
+    if (!ordered(choice.temperature_degC))
+      return UsageError("--temperature-range-degc: expected MIN,MAX with MIN <= MAX");
     range.temperature_min_degC = choice.temperature_degC[0];
     range.temperature_max_degC = choice.temperature_degC[1];
   }

@@ -25,11 +25,11 @@ struct ValvePlant {
 };
 
 struct CornerPlant {
-  std::string name;          // "high" (fastest) or "low" (slowest)
+  std::string name;  // "high" (fastest) or "low" (slowest)
   double supply_Pa = 0.0;
   double temperature_degC = 0.0;
   double temperature_factor = 0.0;  // K_T used
-  TransferFunction g;        // X/V [m/V], denominator leading coefficient m (eq 2.37 form)
+  TransferFunction g;               // X/V [m/V], denominator leading coefficient m (eq 2.37 form)
 };
 
 // The operating range the corners span.
@@ -53,8 +53,8 @@ Expected<std::vector<CornerPlant>> CornerPlants(const ValvePlant& plant, const O
 // What a user gives instead of the tested range (`sysid step --stage valve`); each empty when
 // not given.
 struct OperatingRangeChoice {
-  std::vector<double> supply_Pa;         // MIN,MAX [Pa]
-  std::vector<double> temperature_degC;  // MIN,MAX [degC]
+  std::vector<double> supply_Pa;            // MIN,MAX [Pa]
+  std::vector<double> temperature_degC;     // MIN,MAX [degC]
   std::vector<double> temperature_factors;  // K_T at HIGH,LOW (overrides the fitted factor)
 };
 

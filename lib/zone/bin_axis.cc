@@ -25,8 +25,10 @@ int BinAxis::Cell(double value) const {
   }
   int cell = std::clamp(static_cast<int>(t * n), 0, n - 1);
   // The closed form can land one cell off at an edge through rounding: settle on the edges.
-  if (value < edges[cell]) --cell;
-  else if (cell + 1 < n && value >= edges[cell + 1]) ++cell;
+  if (value < edges[cell])
+    --cell;
+  else if (cell + 1 < n && value >= edges[cell + 1])
+    ++cell;
   return cell;
 }
 

@@ -41,14 +41,12 @@ RunCheck CheckStaticRun(const ZoneRun& run, const ZoneOptions& options) {
   for (const double e : errors) sum += e;
   check.mean_percent = sum / static_cast<double>(errors.size());
   check.p95_percent = Percentile(errors, 0.95);
-  const double statistic =
-      options.statistic == ZoneStatistic::kMean ? check.mean_percent : check.p95_percent;
+  const double statistic = options.statistic == ZoneStatistic::kMean ? check.mean_percent : check.p95_percent;
   check.pass = statistic <= options.threshold_percent;
   return check;
 }
 
-Expected<DynamicCheck> CheckDynamicRun(const ZoneRun& run, const ZoneMap& map,
-                                       const ZoneOptions& options) {
+Expected<DynamicCheck> CheckDynamicRun(const ZoneRun& run, const ZoneMap& map, const ZoneOptions& options) {
   const Expected<double> period = UniformSamplePeriod(run.t_s, run.source);
   if (!period) return std::unexpected(period.error());
   Expected<DelayEstimate> delay =
@@ -95,8 +93,7 @@ std::optional<double> ZoneAnalysis::MedianDelay() const {
 }
 
 std::array<double, 2> ZonePoint(ZoneAxes axes, double x_m, double dp_Pa, double q_m3_per_s) {
-  return axes == ZoneAxes::kPressureFlow ? std::array<double, 2>{dp_Pa, q_m3_per_s}
-                                         : std::array<double, 2>{x_m, dp_Pa};
+  return axes == ZoneAxes::kPressureFlow ? std::array<double, 2>{dp_Pa, q_m3_per_s} : std::array<double, 2>{x_m, dp_Pa};
 }
 
 Expected<ZoneAnalysis> AnalyseZone(const std::vector<ZoneRun>& runs, const ZoneOptions& options) {
@@ -121,8 +118,10 @@ Expected<ZoneAnalysis> AnalyseZone(const std::vector<ZoneRun>& runs, const ZoneO
     analysis.runs.push_back(CheckStaticRun(run, options));
   }
   if (a.empty()) {
-    return BadInput("expected at least one static recording (held spool and pressure) to map the "
-                    "zone; all " + std::to_string(runs.size()) + " are time-varying");
+    return BadInput(
+        "expected at least one static recording (held spool and pressure) to map the "
+        "zone; all " +
+        std::to_string(runs.size()) + " are time-varying");
   }
   analysis.map = BuildZoneMap(a, b, rsre, options);
   for (const ZoneRun& run : runs) {

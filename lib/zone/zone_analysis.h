@@ -40,16 +40,16 @@ struct RunCheck {
   std::array<double, 2> min{};  // SI, the map's axes: kRunRangeLow percentile
   std::array<double, 2> max{};  // kRunRangeHigh percentile
   std::size_t samples = 0;
-  double mean_percent = 0.0;    // mean %RSRE over the run's samples
+  double mean_percent = 0.0;  // mean %RSRE over the run's samples
   double p95_percent = 0.0;
-  bool pass = false;            // the statistic chosen in the options <= threshold
+  bool pass = false;  // the statistic chosen in the options <= threshold
 };
 
 // A dynamic run's check against the zone.
 struct DynamicCheck {
   std::string source;
   DelayEstimate delay;
-  std::size_t samples_in_zone = 0;   // aligned samples whose operating point is in the zone
+  std::size_t samples_in_zone = 0;     // aligned samples whose operating point is in the zone
   std::optional<double> mean_percent;  // over those samples; none when there are none
   std::optional<double> std_percent;   // sample standard deviation (n - 1), >= 2 samples
   bool pass = false;                   // mean <= threshold

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <sstream>
 
-#include "base/number_text.h"
 #include "base/json_document.h"
+#include "base/number_text.h"
 
 namespace valvemap {
 namespace {
@@ -17,8 +17,8 @@ constexpr double kLitrePerMinutePerCubicMetrePerSecond = 60000.0;
 constexpr double kMillimetrePerMetre = 1e3;
 
 struct AxisNames {
-  std::string field;    // JSON, "dp_Pa"
-  plot::Axis printed;   // figure axis
+  std::string field;   // JSON, "dp_Pa"
+  plot::Axis printed;  // figure axis
 };
 
 AxisNames PressureAxis() { return {"dp_Pa", plot::Axis{"pressure drop dp", "MPa", kMegapascalPerPascal}}; }
@@ -45,9 +45,9 @@ std::string Printed(const plot::Axis& axis, double si) {
 
 std::string RangeText(const std::array<AxisNames, 2>& names, const std::array<double, 2>& min,
                       const std::array<double, 2>& max) {
-  return names[0].printed.name + " " + Printed(names[0].printed, min[0]) + " .. " +
-         Printed(names[0].printed, max[0]) + ", " + names[1].printed.name + " " +
-         Printed(names[1].printed, min[1]) + " .. " + Printed(names[1].printed, max[1]);
+  return names[0].printed.name + " " + Printed(names[0].printed, min[0]) + " .. " + Printed(names[0].printed, max[0]) +
+         ", " + names[1].printed.name + " " + Printed(names[1].printed, min[1]) + " .. " +
+         Printed(names[1].printed, max[1]);
 }
 
 }  // namespace
@@ -75,9 +75,8 @@ Json ZoneDocument(const ZoneAnalysis& analysis) {
   for (const ZonePolygon& polygon : map.polygons) polygons.push_back(PolygonJson(polygon));
   document["polygons"] = polygons;
   document["polygon"] = map.empty() ? Json(nullptr) : PolygonJson(map.polygons.front());
-  document["rectangle"] = map.rectangle ? Json{{"min", Pair(map.rectangle->min)},
-                                               {"max", Pair(map.rectangle->max)}}
-                                        : Json(nullptr);
+  document["rectangle"] =
+      map.rectangle ? Json{{"min", Pair(map.rectangle->min)}, {"max", Pair(map.rectangle->max)}} : Json(nullptr);
   Json cells = Json::array();
   for (int iy = 0; iy < map.y.cells(); ++iy) {
     for (int ix = 0; ix < map.x.cells(); ++ix) {
@@ -124,9 +123,8 @@ Json ZoneDocument(const ZoneAnalysis& analysis) {
 
 std::string EmptyZoneMessage(const ZoneAnalysis& analysis) {
   const ZoneOptions& options = analysis.options;
-  std::string message = "empty zone: no cell with at least " + std::to_string(options.min_count) +
-                        " samples has " + ToString(options.statistic) + " %RSRE <= " +
-                        SixDigits(options.threshold_percent) + " %";
+  std::string message = "empty zone: no cell with at least " + std::to_string(options.min_count) + " samples has " +
+                        ToString(options.statistic) + " %RSRE <= " + SixDigits(options.threshold_percent) + " %";
   if (const auto best = analysis.map.BestStatistic(options.statistic)) {
     message += " (best cell " + SignificantDigits(*best, 3) + " %)";
   } else {
@@ -146,21 +144,16 @@ std::string ZoneTable(const ZoneAnalysis& analysis) {
     in_zone += cell.in_zone;
     no_data += cell.state == CellState::kNoData;
   }
-  out << "zone of confidence: " << ToString(options.statistic) << " %RSRE <= "
-      << SixDigits(options.threshold_percent) << " % on " << ToString(options.axes) << ", "
-      << map.x.cells() << " x " << map.y.cells() << " cells ("
+  out << "zone of confidence: " << ToString(options.statistic) << " %RSRE <= " << SixDigits(options.threshold_percent)
+      << " % on " << ToString(options.axes) << ", " << map.x.cells() << " x " << map.y.cells() << " cells ("
       << (map.x.scale == BinScale::kLog ? "log" : "linear") << " x "
-      << (map.y.scale == BinScale::kLog ? "log" : "linear") << "), " << map.samples
-      << " samples\n";
-  out << "  cells in zone: " << in_zone << ", no data (< " << options.min_count
-      << " samples): " << no_data << "\n";
+      << (map.y.scale == BinScale::kLog ? "log" : "linear") << "), " << map.samples << " samples\n";
+  out << "  cells in zone: " << in_zone << ", no data (< " << options.min_count << " samples): " << no_data << "\n";
   if (map.empty()) {
     out << "  " << EmptyZoneMessage(analysis) << "\n";
   } else {
-    out << "  parts: " << map.polygons.size() << ", largest polygon: "
-        << map.polygons.front().size() << " vertices\n";
-    out << "  largest rectangle: " << RangeText(names, map.rectangle->min, map.rectangle->max)
-        << "\n";
+    out << "  parts: " << map.polygons.size() << ", largest polygon: " << map.polygons.front().size() << " vertices\n";
+    out << "  largest rectangle: " << RangeText(names, map.rectangle->min, map.rectangle->max) << "\n";
   }
   for (const RunCheck& run : analysis.runs) {
     out << "  run " << run.source << ": " << RangeText(names, run.min, run.max) << ", mean "
@@ -169,8 +162,8 @@ std::string ZoneTable(const ZoneAnalysis& analysis) {
   }
   for (const DynamicCheck& check : analysis.dynamic) {
     out << "  dynamic " << check.source << ": delay " << SignificantDigits(check.delay.delay_s, 4) << " s"
-        << (check.delay.at_search_limit ? " (at the search limit)" : "") << ", "
-        << check.samples_in_zone << " samples in the zone";
+        << (check.delay.at_search_limit ? " (at the search limit)" : "") << ", " << check.samples_in_zone
+        << " samples in the zone";
     if (check.mean_percent) {
       out << ", mean " << SignificantDigits(*check.mean_percent, 3) << " %";
       if (check.std_percent) out << " +- " << SignificantDigits(*check.std_percent, 3) << " %";
@@ -186,8 +179,8 @@ plot::HeatMap ZoneHeatMap(const ZoneAnalysis& analysis) {
   const ZoneMap& map = analysis.map;
   const auto names = ZoneAxisNames(options.axes);
   plot::HeatMap heat;
-  heat.title = "Zone of confidence: mean %RSRE per cell (eq 3.15), zone <= " +
-               SixDigits(options.threshold_percent) + " %";
+  heat.title =
+      "Zone of confidence: mean %RSRE per cell (eq 3.15), zone <= " + SixDigits(options.threshold_percent) + " %";
   heat.x_axis = names[0].printed;
   heat.y_axis = names[1].printed;
   heat.x_axis.scale = map.x.scale == BinScale::kLog ? plot::AxisScale::kLog : plot::AxisScale::kLinear;
@@ -200,20 +193,18 @@ plot::HeatMap ZoneHeatMap(const ZoneAnalysis& analysis) {
     heat.values.push_back(cell.state == CellState::kNoData ? NAN : cell.mean_percent);
   }
   const auto rectangle = [](const std::array<double, 2>& min, const std::array<double, 2>& max) {
-    return std::vector<std::array<double, 2>>{{min[0], min[1]}, {max[0], min[1]}, {max[0], max[1]},
-                                              {min[0], max[1]}};
+    return std::vector<std::array<double, 2>>{{min[0], min[1]}, {max[0], min[1]}, {max[0], max[1]}, {min[0], max[1]}};
   };
   for (const RunCheck& run : analysis.runs) {
-    heat.overlays.push_back(plot::Overlay{rectangle(run.min, run.max),
-                                          run.pass ? plot::kGreen : plot::kVermillion, 1, true,
-                                          run.pass ? "run: pass" : "run: fail"});
+    heat.overlays.push_back(plot::Overlay{rectangle(run.min, run.max), run.pass ? plot::kGreen : plot::kVermillion, 1,
+                                          true, run.pass ? "run: pass" : "run: fail"});
   }
   for (const ZonePolygon& polygon : map.polygons) {
     heat.overlays.push_back(plot::Overlay{polygon, plot::kOrange, 3, true, "zone"});
   }
   if (map.rectangle) {
-    heat.overlays.push_back(plot::Overlay{rectangle(map.rectangle->min, map.rectangle->max),
-                                          plot::kSkyBlue, 2, true, "largest rectangle"});
+    heat.overlays.push_back(
+        plot::Overlay{rectangle(map.rectangle->min, map.rectangle->max), plot::kSkyBlue, 2, true, "largest rectangle"});
   }
   return heat;
 }

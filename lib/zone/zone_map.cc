@@ -19,9 +19,12 @@ double Statistic(const ZoneCell& cell, ZoneStatistic statistic) {
 
 std::string ToString(CellState state) {
   switch (state) {
-    case CellState::kNoData: return "no-data";
-    case CellState::kGood: return "good";
-    case CellState::kBad: break;
+    case CellState::kNoData:
+      return "no-data";
+    case CellState::kGood:
+      return "good";
+    case CellState::kBad:
+      break;
   }
   return "bad";
 }
@@ -41,8 +44,8 @@ std::optional<double> ZoneMap::BestStatistic(ZoneStatistic statistic) const {
   return best;
 }
 
-ZoneMap BuildZoneMap(std::span<const double> a, std::span<const double> b,
-                     std::span<const double> rsre, const ZoneOptions& options) {
+ZoneMap BuildZoneMap(std::span<const double> a, std::span<const double> b, std::span<const double> rsre,
+                     const ZoneOptions& options) {
   VALVEMAP_CHECK(a.size() == b.size() && a.size() == rsre.size() && !a.empty());
   ZoneMap map;
   map.x = ChooseBinAxis(a, options.grid_x);
@@ -79,19 +82,16 @@ ZoneMap BuildZoneMap(std::span<const double> a, std::span<const double> b,
     if (cell.count == 0) continue;
     cell.mean_percent = sums[c] / static_cast<double>(cell.count);
     const auto first = sorted.begin() + static_cast<std::ptrdiff_t>(start[c]);
-    const auto rank = static_cast<std::ptrdiff_t>(
-        std::ceil(kPercentile * static_cast<double>(cell.count))) - 1;
+    const auto rank = static_cast<std::ptrdiff_t>(std::ceil(kPercentile * static_cast<double>(cell.count))) - 1;
     std::nth_element(first, first + rank, first + static_cast<std::ptrdiff_t>(cell.count));
     cell.p95_percent = *(first + rank);
     if (cell.count < options.min_count) continue;
     has_data[c] = 1;
-    cell.state = Statistic(cell, options.statistic) <= options.threshold_percent ? CellState::kGood
-                                                                                  : CellState::kBad;
+    cell.state = Statistic(cell, options.statistic) <= options.threshold_percent ? CellState::kGood : CellState::kBad;
     good[c] = cell.state == CellState::kGood;
   }
 
-  const CellMask zone = CleanCellMask(good, has_data, nx, ny, options.min_part_cells,
-                                      options.max_hole_cells);
+  const CellMask zone = CleanCellMask(good, has_data, nx, ny, options.min_part_cells, options.max_hole_cells);
   for (std::size_t c = 0; c < cell_count; ++c) map.cells[c].in_zone = zone[c] != 0;
   map.polygons = MaskPolygons(zone, map.x, map.y);
   map.rectangle = LargestRectangle(zone, map.x, map.y);

@@ -10,9 +10,7 @@ constexpr int kMaxGridCells = 500;
 
 }  // namespace
 
-std::string ToString(ZoneAxes axes) {
-  return axes == ZoneAxes::kPressureFlow ? "dp,q" : "x,dp";
-}
+std::string ToString(ZoneAxes axes) { return axes == ZoneAxes::kPressureFlow ? "dp,q" : "x,dp"; }
 
 Expected<ZoneAxes> ZoneAxesFromString(const std::string& text) {
   if (text == "dp,q") return ZoneAxes::kPressureFlow;
@@ -20,9 +18,7 @@ Expected<ZoneAxes> ZoneAxesFromString(const std::string& text) {
   return UsageError("expected --axes dp,q or x,dp, got \"" + text + "\"");
 }
 
-std::string ToString(ZoneStatistic statistic) {
-  return statistic == ZoneStatistic::kMean ? "mean" : "p95";
-}
+std::string ToString(ZoneStatistic statistic) { return statistic == ZoneStatistic::kMean ? "mean" : "p95"; }
 
 Expected<ZoneStatistic> ZoneStatisticFromString(const std::string& text) {
   if (text == "mean") return ZoneStatistic::kMean;
@@ -53,8 +49,7 @@ Expected<void> ParseGrid(const std::string& text, ZoneOptions* options) {
   const char* end = text.data() + text.size();
   const auto [after_x, error_x] = std::from_chars(begin, begin + cross, nx);
   const auto [after_y, error_y] = std::from_chars(begin + cross + 1, end, ny);
-  if (error_x != std::errc() || error_y != std::errc() || after_x != begin + cross ||
-      after_y != end) {
+  if (error_x != std::errc() || error_y != std::errc() || after_x != begin + cross || after_y != end) {
     return bad();
   }
   options->grid_x = nx;

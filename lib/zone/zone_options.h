@@ -29,9 +29,9 @@ struct ZoneOptions {
   double threshold_percent = kThesisRsreThresholdPercent;
   ZoneStatistic statistic = ZoneStatistic::kMean;
   ZoneAxes axes = ZoneAxes::kPressureFlow;
-  int grid_x = 20;                 // cells across (first axis)
-  int grid_y = 20;                 // cells up (second axis)
-  std::size_t min_count = 20;      // fewer samples in a cell: "no data", never in the zone
+  int grid_x = 20;             // cells across (first axis)
+  int grid_y = 20;             // cells up (second axis)
+  std::size_t min_count = 20;  // fewer samples in a cell: "no data", never in the zone
   // Cleaning (zone_shape.h, CleanCellMask): parts of the zone with fewer cells, surrounded by
   // bad cells, are specks and removed; enclosed holes of at most this many cells with data in every
   // cell are filled (a hole of no-data cells is never filled: no data is never good).

@@ -41,7 +41,8 @@ Expected<ZoneRun> MakeZoneRun(const Recording& recording, const ModifiedOrifice&
     run.q_estimated_m3_per_s[i] = prediction->q_model_m3_per_s[i];
   }
   if (run.unusable == n) {
-    return BadInput(recording.source + ": no usable sample (x on the model's branch, dP > 0, "
+    return BadInput(recording.source +
+                    ": no usable sample (x on the model's branch, dP > 0, "
                     "Q != 0)");
   }
   if (run.t_s.empty()) return run;  // no time: a static run, nothing to track dynamically

@@ -24,7 +24,7 @@ struct ZoneRun {
   bool dynamic = false;
   // Every sample, in branch coordinates (x >= 0, dp, q >= 0 as the model sees them; 0 for
   // samples on the other branch, with dp <= 0 or with x = 0, which `usable` marks false).
-  std::vector<double> t_s;           // empty when the recording has no time column (static)
+  std::vector<double> t_s;  // empty when the recording has no time column (static)
   std::vector<double> x_m;
   std::vector<double> dp_Pa;
   std::vector<double> q_measured_m3_per_s;

@@ -25,8 +25,8 @@ cv::Mat ToMat(const CellMask& mask, int nx, int ny) {
 
 }  // namespace
 
-CellMask CleanCellMask(const CellMask& mask, const CellMask& has_data, int nx, int ny,
-                       int min_part_cells, int max_hole_cells) {
+CellMask CleanCellMask(const CellMask& mask, const CellMask& has_data, int nx, int ny, int min_part_cells,
+                       int max_hole_cells) {
   cv::Mat image = ToMat(mask, nx, ny);
   cv::Mat labels;
   cv::Mat stats;
@@ -44,8 +44,7 @@ CellMask CleanCellMask(const CellMask& mask, const CellMask& has_data, int nx, i
     if (cv::countNonZero(ring & ~bad) == 0) image.setTo(0, part);
   }
   cv::Mat holes_image = image == 0;
-  const int holes = cv::connectedComponentsWithStats(holes_image, labels, stats, centroids, 4,
-                                                     CV_32S);
+  const int holes = cv::connectedComponentsWithStats(holes_image, labels, stats, centroids, 4, CV_32S);
   for (int label = 1; label < holes; ++label) {
     const int left = stats.at<int>(label, cv::CC_STAT_LEFT);
     const int top = stats.at<int>(label, cv::CC_STAT_TOP);
@@ -73,8 +72,7 @@ std::vector<ZonePolygon> MaskPolygons(const CellMask& mask, const BinAxis& x, co
     cv::approxPolyDP(contour, simple, kSimplifyCells * kPixelsPerCell, true);
     sized.emplace_back(cv::contourArea(contour), std::move(simple));
   }
-  std::stable_sort(sized.begin(), sized.end(),
-                   [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::stable_sort(sized.begin(), sized.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
   std::vector<ZonePolygon> polygons;
   for (const auto& [area, contour] : sized) {
     ZonePolygon polygon;
@@ -89,8 +87,7 @@ std::vector<ZonePolygon> MaskPolygons(const CellMask& mask, const BinAxis& x, co
   return polygons;
 }
 
-std::optional<ZoneRectangle> LargestRectangle(const CellMask& mask, const BinAxis& x,
-                                              const BinAxis& y) {
+std::optional<ZoneRectangle> LargestRectangle(const CellMask& mask, const BinAxis& x, const BinAxis& y) {
   const int nx = x.cells();
   const int ny = y.cells();
   VALVEMAP_CHECK(mask.size() == static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny));

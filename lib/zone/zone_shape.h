@@ -33,8 +33,8 @@ using CellMask = std::vector<std::uint8_t>;
 //    next to cells without data, like a held operating point of a static test, is kept);
 //  - holes: 4-connected regions of 0 not touching the grid border, of at most `max_hole_cells`
 //    cells, all with data, are filled (a hole without data stays: no data is never good).
-CellMask CleanCellMask(const CellMask& mask, const CellMask& has_data, int nx, int ny,
-                       int min_part_cells, int max_hole_cells);
+CellMask CleanCellMask(const CellMask& mask, const CellMask& has_data, int nx, int ny, int min_part_cells,
+                       int max_hole_cells);
 
 // Outer boundaries of the parts of `mask`, largest (in cells) first, simplified to within a
 // quarter of a cell, vertices converted to SI through the axes' edges (on the cell edges to
@@ -43,8 +43,7 @@ std::vector<ZonePolygon> MaskPolygons(const CellMask& mask, const BinAxis& x, co
 
 // The largest rectangle (most cells; the first found in row-major order among equals) whose
 // cells are all in `mask`; nullopt for an empty mask.
-std::optional<ZoneRectangle> LargestRectangle(const CellMask& mask, const BinAxis& x,
-                                              const BinAxis& y);
+std::optional<ZoneRectangle> LargestRectangle(const CellMask& mask, const BinAxis& x, const BinAxis& y);
 
 // True when `point` (SI) lies inside or on one of `polygons` (cv::pointPolygonTest).
 bool PolygonsContain(const std::vector<ZonePolygon>& polygons, std::array<double, 2> point);

@@ -21,8 +21,8 @@ struct ChirpRecord {
 // The simulation holds each interval's midpoint value u(t_k + ts/2) (lti_simulation.h holds
 // its input over the interval): the response is then that of the continuous chirp to O(ts^2),
 // where holding u(t_k) would add the hold's half-sample lag to the analytic phase.
-inline ChirpRecord SimulateChirp(const TransferFunction& g, double delay_s, double ts_s, double duration_s, double f0_hz,
-                                 double f1_hz, double noise_fraction, std::uint64_t seed) {
+inline ChirpRecord SimulateChirp(const TransferFunction& g, double delay_s, double ts_s, double duration_s,
+                                 double f0_hz, double f1_hz, double noise_fraction, std::uint64_t seed) {
   ChirpRecord record{{}, {}, ts_s};
   const auto n = static_cast<std::size_t>(std::llround(duration_s / ts_s));
   const double k = std::log(f1_hz / f0_hz) / duration_s;

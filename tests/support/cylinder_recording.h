@@ -86,9 +86,7 @@ inline std::vector<std::string> Eq38CylinderRuns(const std::array<double, 6>& tr
   std::vector<std::string> runs;
   for (int i = 1; i <= 7; ++i) {
     const double x = 4e-5 * i;
-    const auto hold = [&](double t) {
-      return std::min(static_cast<std::size_t>(t / kCycle_s), dp_holds.size() - 1);
-    };
+    const auto hold = [&](double t) { return std::min(static_cast<std::size_t>(t / kCycle_s), dp_holds.size() - 1); };
     const auto spool = [&](double t) { return std::fmod(t, kCycle_s) >= kClosed_s ? direction * x : 0.0; };
     const auto dp = [&](double t) { return dp_holds[hold(t)]; };
     // Position: the integral of Q / A over the open intervals so far.
@@ -105,8 +103,7 @@ inline std::vector<std::string> Eq38CylinderRuns(const std::array<double, 6>& tr
     lvdt.seed = static_cast<std::uint64_t>(i);
     const double duration_s = static_cast<double>(dp_holds.size()) * kCycle_s - 0.01;
     if (edge == Eq38Edge::kDpColumn) {
-      runs.push_back(CylinderRecording(lvdt, duration_s, position, spool, dp,
-                                       {{"piston area", "1.77 in^2"}}));
+      runs.push_back(CylinderRecording(lvdt, duration_s, position, spool, dp, {{"piston area", "1.77 in^2"}}));
       continue;
     }
     const bool meter_in = edge == Eq38Edge::kPA;

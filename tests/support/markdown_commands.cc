@@ -12,8 +12,8 @@ namespace {
 struct Line {
   int number = 0;
   std::string text;
-  bool fenced = false;       // inside a fenced block, or one of its fence lines
-  std::string language;      // the block's info string (first word), for lines inside one
+  bool fenced = false;   // inside a fenced block, or one of its fence lines
+  std::string language;  // the block's info string (first word), for lines inside one
 };
 
 // Splits the page into lines and marks the fenced blocks (``` or ~~~, closed by a fence of the
@@ -82,18 +82,15 @@ std::string WithoutCodeSpans(const std::string& text) {
   return out;
 }
 
-bool IsShell(const std::string& language) {
-  return language == "sh" || language == "bash" || language == "shell";
-}
+bool IsShell(const std::string& language) { return language == "sh" || language == "bash" || language == "shell"; }
 
 // Splits one logical shell line into simple commands; `heredoc` receives the here-document
 // delimiters it opens, in order.
-std::vector<std::vector<std::string>> SplitCommands(const std::string& line,
-                                                    std::vector<std::string>& heredoc) {
+std::vector<std::vector<std::string>> SplitCommands(const std::string& line, std::vector<std::string>& heredoc) {
   std::vector<std::vector<std::string>> commands(1);
   std::string word;
   bool in_word = false;
-  bool drop_next_word = false;    // the target of a redirection
+  bool drop_next_word = false;     // the target of a redirection
   bool heredoc_next_word = false;  // the delimiter of a here-document
   auto end_word = [&] {
     if (!in_word) return;
@@ -160,12 +157,11 @@ std::vector<std::vector<std::string>> SplitCommands(const std::string& line,
 // Drops assignments and the prefixes that only run the program that follows them.
 void DropPrefixes(std::vector<std::string>& words) {
   static const std::regex kAssignment(R"(^[A-Za-z_][A-Za-z0-9_]*=.*$)");
-  static const std::vector<std::string> kPrefixes = {"env", "time", "/usr/bin/time", "do", "then",
-                                                     "else", "!", "(", "{"};
+  static const std::vector<std::string> kPrefixes = {"env", "time", "/usr/bin/time", "do", "then", "else", "!",
+                                                     "(",   "{"};
   std::size_t first = 0;
-  while (first < words.size() &&
-         (std::regex_match(words[first], kAssignment) ||
-          std::find(kPrefixes.begin(), kPrefixes.end(), words[first]) != kPrefixes.end())) {
+  while (first < words.size() && (std::regex_match(words[first], kAssignment) ||
+                                  std::find(kPrefixes.begin(), kPrefixes.end(), words[first]) != kPrefixes.end())) {
     ++first;
   }
   words.erase(words.begin(), words.begin() + static_cast<std::ptrdiff_t>(first));
@@ -212,7 +208,8 @@ std::vector<MarkdownLink> Links(const std::string& markdown) {
   std::vector<MarkdownLink> links;
   for (auto it = std::sregex_iterator(prose.begin(), prose.end(), kLink); it != std::sregex_iterator(); ++it) {
     const auto offset = static_cast<std::size_t>(it->position(0));
-    const int line = 1 + static_cast<int>(std::count(prose.begin(), prose.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
+    const int line =
+        1 + static_cast<int>(std::count(prose.begin(), prose.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
     links.push_back({line, (*it)[1]});
   }
   return links;

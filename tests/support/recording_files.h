@@ -4,15 +4,14 @@
 #pragma once
 
 #include <gtest/gtest.h>
+#include <hdf5.h>
+#include <matio.h>
 
 #include <cstdio>
 #include <fstream>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <hdf5.h>
-#include <matio.h>
 
 namespace valvemap::testing {
 
@@ -28,11 +27,11 @@ struct TestTable {
 };
 
 enum class MatLayout {
-  kVectors,         // one vector per signal; units in a struct variable "units"
-  kMatrixCellNames, // "data" matrix, "names" cell array with "name [unit]"
-  kMatrixCharNames, // "data" matrix, "names" and "units" char matrices
-  kStruct,          // struct "run" of vectors, its "units" field a struct of strings
-  kSimulink,        // "Structure with time" "log": time, signals(i).values, .label "name [unit]"
+  kVectors,          // one vector per signal; units in a struct variable "units"
+  kMatrixCellNames,  // "data" matrix, "names" cell array with "name [unit]"
+  kMatrixCharNames,  // "data" matrix, "names" and "units" char matrices
+  kStruct,           // struct "run" of vectors, its "units" field a struct of strings
+  kSimulink,         // "Structure with time" "log": time, signals(i).values, .label "name [unit]"
 };
 enum class Hdf5Layout {
   kGroup,     // group "/run" of 1-D datasets with a "units" attribute each
@@ -72,8 +71,7 @@ inline matvar_t* MatVector(const char* name, const std::vector<double>& values) 
 }
 
 // A char matrix of `rows`, space padded as MATLAB's char() pads.
-inline matvar_t* MatCharMatrix(const char* name, const std::vector<std::string>& rows,
-                               std::vector<char>* storage) {
+inline matvar_t* MatCharMatrix(const char* name, const std::vector<std::string>& rows, std::vector<char>* storage) {
   std::size_t width = 1;
   for (const std::string& row : rows) width = std::max(width, row.size());
   storage->assign(rows.size() * width, ' ');
@@ -100,8 +98,7 @@ inline void Write(mat_t* file, matvar_t* variable) {
 
 }  // namespace detail
 
-inline void WriteMat(const std::string& path, const TestTable& table, MatLayout layout,
-                     mat_ft version) {
+inline void WriteMat(const std::string& path, const TestTable& table, MatLayout layout, mat_ft version) {
   using namespace detail;
   mat_t* file = Mat_CreateVer(path.c_str(), nullptr, version);
   ASSERT_NE(file, nullptr);
@@ -116,7 +113,8 @@ inline void WriteMat(const std::string& path, const TestTable& table, MatLayout 
     for (const auto& [key, text] : table.metadata) Write(file, MatText(key.c_str(), text));
   }
   std::vector<double> matrix;
-  for (const TableColumn& column : table.columns) matrix.insert(matrix.end(), column.values.begin(), column.values.end());
+  for (const TableColumn& column : table.columns)
+    matrix.insert(matrix.end(), column.values.begin(), column.values.end());
   std::vector<char> names_storage, units_storage;
   switch (layout) {
     case MatLayout::kVectors: {
@@ -172,9 +170,9 @@ inline void WriteMat(const std::string& path, const TestTable& table, MatLayout 
         Mat_VarSetStructFieldByName(signals, "values", c - 1, MatVector(nullptr, table.columns[c].values));
         const double one = 1.0;
         size_t scalar[2] = {1, 1};
-        Mat_VarSetStructFieldByName(signals, "dimensions", c - 1,
-                                    Mat_VarCreate(nullptr, MAT_C_DOUBLE, MAT_T_DOUBLE, 2, scalar,
-                                                  const_cast<double*>(&one), 0));
+        Mat_VarSetStructFieldByName(
+            signals, "dimensions", c - 1,
+            Mat_VarCreate(nullptr, MAT_C_DOUBLE, MAT_T_DOUBLE, 2, scalar, const_cast<double*>(&one), 0));
         Mat_VarSetStructFieldByName(signals, "label", c - 1, MatText(nullptr, headers[c]));
       }
       Mat_VarSetStructFieldByName(log, "signals", 0, signals);
@@ -216,8 +214,8 @@ inline void WriteHdf5(const std::string& path, const TestTable& table, Hdf5Layou
     const hid_t group = H5Gcreate2(file, "run", H5P_DEFAULT, create, H5P_DEFAULT);
     for (const TableColumn& column : table.columns) {
       const hid_t space = H5Screate_simple(1, &rows, nullptr);
-      const hid_t dataset = H5Dcreate2(group, column.name.c_str(), H5T_IEEE_F64LE, space,
-                                       H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+      const hid_t dataset =
+          H5Dcreate2(group, column.name.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
       H5Dwrite(dataset, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, column.values.data());
       if (!column.unit.empty()) Hdf5StringAttribute(dataset, "units", column.unit);
       H5Dclose(dataset);

@@ -11,8 +11,8 @@
 namespace valvemap::testing {
 
 struct SampledLvdt {
-  double noise_m = 10e-6;   // sigma of the white noise
-  double step_m = 5e-6;     // quantisation step (0: none)
+  double noise_m = 10e-6;  // sigma of the white noise
+  double step_m = 5e-6;    // quantisation step (0: none)
   double rate_Hz = 100.0;
   std::uint64_t seed = 1;
 
@@ -20,8 +20,8 @@ struct SampledLvdt {
   double EffectiveNoise() const { return std::sqrt(noise_m * noise_m + step_m * step_m / 12.0); }
 
   // Times [s] and readings [m] of `position_m(t)` for `duration_s`.
-  void Sample(const std::function<double(double)>& position_m, double duration_s,
-              std::vector<double>* t_s, std::vector<double>* x_m) const {
+  void Sample(const std::function<double(double)>& position_m, double duration_s, std::vector<double>* t_s,
+              std::vector<double>* x_m) const {
     std::mt19937_64 random(seed);
     std::normal_distribution<double> noise(0.0, noise_m);
     const auto n = static_cast<long>(std::lround(duration_s * rate_Hz)) + 1;

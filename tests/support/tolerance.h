@@ -19,9 +19,8 @@ inline ::testing::AssertionResult IsNearRelative(double actual, double expected,
   if (std::isfinite(actual) && error <= allowed) return ::testing::AssertionSuccess();
   std::ostringstream message;
   message.precision(17);
-  message << what << " = " << actual << ", expected " << expected << " within "
-          << tolerance * 100.0 << " % (relative error " << (expected != 0 ? error / std::abs(expected) : error)
-          << ")";
+  message << what << " = " << actual << ", expected " << expected << " within " << tolerance * 100.0
+          << " % (relative error " << (expected != 0 ? error / std::abs(expected) : error) << ")";
   return ::testing::AssertionFailure() << message.str();
 }
 
@@ -32,8 +31,7 @@ inline ::testing::AssertionResult IsNearAbsolute(double actual, double expected,
   if (std::isfinite(actual) && error <= tolerance) return ::testing::AssertionSuccess();
   std::ostringstream message;
   message.precision(17);
-  message << what << " = " << actual << ", expected " << expected << " +- " << tolerance
-          << " (off by " << error << ")";
+  message << what << " = " << actual << ", expected " << expected << " +- " << tolerance << " (off by " << error << ")";
   return ::testing::AssertionFailure() << message.str();
 }
 

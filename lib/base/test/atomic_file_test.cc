@@ -25,17 +25,14 @@ TEST(WriteFileAtomically, ReplacesTargetAndLeavesNoTemporaryFile) {
   ASSERT_TRUE(WriteFileAtomically(target.string(), "new content\n").has_value());
   EXPECT_EQ(ReadAll(target), "new content\n");
   // Only the target is left in the folder: the temporary was renamed, not copied.
-  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(folder),
-                          std::filesystem::directory_iterator()),
-            1);
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(folder), std::filesystem::directory_iterator()), 1);
   std::filesystem::remove_all(folder);
 }
 
 TEST(WriteFileAtomically, UnwritableFolderIsAnErrorAndWritesNothing) {
   const Expected<void> result = WriteFileAtomically("/nonexistent-folder/x.json", "data");
   ASSERT_FALSE(result.has_value());
-  EXPECT_EQ(result.error().message,
-            "cannot write /nonexistent-folder/x.json: No such file or directory");
+  EXPECT_EQ(result.error().message, "cannot write /nonexistent-folder/x.json: No such file or directory");
   EXPECT_FALSE(std::filesystem::exists("/nonexistent-folder/x.json"));
 }
 

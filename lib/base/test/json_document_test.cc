@@ -39,9 +39,9 @@ TEST(ReadDocument, ChecksSchemaAndReportsParseErrorLocation) {
   EXPECT_TRUE(ReadDocument(good, "zone", 1).has_value());
   const auto wrong_kind = ReadDocument(good, "orifice-model", 1);
   ASSERT_FALSE(wrong_kind.has_value());
-  EXPECT_EQ(wrong_kind.error().message,
-            good + ": expected a document with schema \"valvemap/orifice-model/1\", found "
-                   "\"valvemap/zone/1\"");
+  EXPECT_EQ(wrong_kind.error().message, good +
+                                            ": expected a document with schema \"valvemap/orifice-model/1\", found "
+                                            "\"valvemap/zone/1\"");
   const auto parse_error = ReadDocument(bad, "zone", 1);
   ASSERT_FALSE(parse_error.has_value());
   EXPECT_EQ(parse_error.error().message.rfind(bad + ":2:13: expected valid JSON", 0), 0u)
@@ -79,12 +79,13 @@ TEST(ParseDocument, NumberOverflowIsBadInputAtTheNumber) {
 // Nesting deeper than any document of ours is bad input at the bracket too deep, not a stack
 // overflow when the value is copied or walked (brackets inside strings do not count).
 TEST(ParseDocument, NestingBeyondAHundredLevelsIsBadInput) {
-  const std::string deep = "{\"schema\": \"valvemap/zone/1\", \"s\": \"[[[\",\n\"a\": " +
-                           std::string(300000, '[') + std::string(300000, ']') + "}";
+  const std::string deep = "{\"schema\": \"valvemap/zone/1\", \"s\": \"[[[\",\n\"a\": " + std::string(300000, '[') +
+                           std::string(300000, ']') + "}";
   const auto error = ParseDocument(deep, "deep.json", "zone", 1);
   ASSERT_FALSE(error.has_value());
   EXPECT_EQ(error.error().message, "deep.json:2:105: expected at most 100 levels of nested arrays and objects");
-  const std::string hundred = "{\"schema\": \"valvemap/zone/1\", \"a\": " + std::string(99, '[') + std::string(99, ']') + "}";
+  const std::string hundred =
+      "{\"schema\": \"valvemap/zone/1\", \"a\": " + std::string(99, '[') + std::string(99, ']') + "}";
   EXPECT_TRUE(ParseDocument(hundred, "ok.json", "zone", 1).has_value());
 }
 

@@ -1,9 +1,9 @@
+#include "base/number_text.h"
+
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <limits>
-
-#include "base/number_text.h"
 
 namespace valvemap {
 namespace {

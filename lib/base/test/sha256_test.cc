@@ -13,8 +13,8 @@ TEST(Sha256, MatchesFipsVectors) {
 
 TEST(Sha256, OfBundledDataFileMatchesItsSourceRecord) {
   // SOURCE.md of the Linköping data states the checksum of actuator.mat.
-  const Expected<std::string> hash = Sha256HexOfFile(
-      std::string(VALVEMAP_SOURCE_DIR) + "/data/external/hydraulic-actuator-sjoberg/actuator.mat");
+  const Expected<std::string> hash =
+      Sha256HexOfFile(std::string(VALVEMAP_SOURCE_DIR) + "/data/external/hydraulic-actuator-sjoberg/actuator.mat");
   ASSERT_TRUE(hash.has_value()) << hash.error().message;
   EXPECT_EQ(*hash, "35d1f95176afd856eb4fe0e2f87e3dff39657db8e6fcf7c531078c8f4eb571e4");
 }

@@ -1,6 +1,6 @@
-#include <gtest/gtest.h>
-
 #include "base/summary.h"
+
+#include <gtest/gtest.h>
 
 namespace valvemap {
 namespace {

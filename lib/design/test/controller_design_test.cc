@@ -25,8 +25,7 @@ constexpr double kThesisTolerance = 0.01;
 constexpr double kDiscretisationTolerance = 1e-6;
 
 std::vector<DesignCorner> ThesisCorners() {
-  const std::vector<double> denominator(std::begin(thesis::kCornerDenominator),
-                                        std::end(thesis::kCornerDenominator));
+  const std::vector<double> denominator(std::begin(thesis::kCornerDenominator), std::end(thesis::kCornerDenominator));
   return {{"high", {{thesis::kHighCornerGain_m_per_V_s3}, denominator}},
           {"low", {{thesis::kLowCornerGain_m_per_V_s3}, denominator}}};
 }
@@ -44,12 +43,12 @@ TEST(ControllerDesignTest, ReproducesTheThesisReferenceModel) {
   ASSERT_TRUE(design) << design.error().message;
   // Sec. 2.3: dominant pole -18.4 rad/s, settling time 0.218 s; digest: poles -83562, -181.8.
   ASSERT_EQ(design->reference_loop_poles.size(), 3u);
-  EXPECT_TRUE(IsNearRelative(design->reference_loop_poles[0].real(),
-                             thesis::kReferenceDominantPole_rad_s, kThesisTolerance, "dominant pole [rad/s]"));
+  EXPECT_TRUE(IsNearRelative(design->reference_loop_poles[0].real(), thesis::kReferenceDominantPole_rad_s,
+                             kThesisTolerance, "dominant pole [rad/s]"));
   EXPECT_TRUE(IsNearRelative(design->reference_loop_poles[1].real(), -181.8, kThesisTolerance, "second pole [rad/s]"));
   EXPECT_TRUE(IsNearRelative(design->dropped_pole.real(), -83562, kThesisTolerance, "dropped pole [rad/s]"));
-  EXPECT_TRUE(IsNearRelative(design->reference_loop_settling_time_s, thesis::kReferenceSettlingTime_s,
-                             kThesisTolerance, "settling time [s]"));
+  EXPECT_TRUE(IsNearRelative(design->reference_loop_settling_time_s, thesis::kReferenceSettlingTime_s, kThesisTolerance,
+                             "settling time [s]"));
   // eq 2.39 and the digest: s^2 + 200.2 s + 3344 (thesis 200.36, 3341.52), DC gain 0.988 of the
   // full loop, numerator ~3303 (the printed 3003 is G_low's gain).
   const TransferFunction& g = design->reference_model;
@@ -69,16 +68,16 @@ TEST(ControllerDesignTest, AutomaticLoopGainPlacesThePole) {
   const Expected<ControllerDesign> design = DesignController(ThesisCorners(), options);
   ASSERT_TRUE(design) << design.error().message;
   // P = -D(-18.4) / 6000 = 10002 V/m: the thesis's 10000 to 1 %.
-  EXPECT_TRUE(IsNearRelative(design->loop_gain_V_per_m, thesis::kReferenceLoopGain_V_per_m,
-                             kThesisTolerance, "loop gain [V/m]"));
+  EXPECT_TRUE(IsNearRelative(design->loop_gain_V_per_m, thesis::kReferenceLoopGain_V_per_m, kThesisTolerance,
+                             "loop gain [V/m]"));
   EXPECT_TRUE(IsNearRelative(design->reference_loop_poles[0].real(), options.pole_rad_s, 1e-9, "pole [rad/s]"));
   // Without --reference-plant-gain: the geometric mean of the corner gains.
   options.reference_plant_gain.reset();
   const Expected<ControllerDesign> mid = DesignController(ThesisCorners(), options);
   ASSERT_TRUE(mid);
   EXPECT_TRUE(IsNearRelative(mid->reference_plant_gain,
-                             std::sqrt(thesis::kHighCornerGain_m_per_V_s3 * thesis::kLowCornerGain_m_per_V_s3),
-                             1e-12, "reference plant gain"));
+                             std::sqrt(thesis::kHighCornerGain_m_per_V_s3 * thesis::kLowCornerGain_m_per_V_s3), 1e-12,
+                             "reference plant gain"));
 }
 
 // Closed form: n0 / ((s - p1)(s - p2)) has the step response
@@ -132,8 +131,8 @@ TEST(ControllerDesignTest, CornersAndSpoolLoop) {
     // Type-0 spool loop: spool / command at rest = DC(ref) K P / (D(0) + K P).
     const double kp = corner.plant.numerator[0] * design->spool_gain_V_per_m;
     EXPECT_TRUE(IsNearRelative(corner.steady_state_ratio,
-                               design->reference_model.DcGain() * kp / (thesis::kCornerDenominator[3] + kp),
-                               1e-9, corner.name + " steady state"));
+                               design->reference_model.DcGain() * kp / (thesis::kCornerDenominator[3] + kp), 1e-9,
+                               corner.name + " steady state"));
     EXPECT_LE(corner.dominant_pole_rad_s, -1.0);
     EXPECT_GT(corner.settling_time_s, design->reference_model_settling_time_s * 0.99);
   }
@@ -173,9 +172,8 @@ TEST(ControllerDesignTest, SummarySaysWhetherTheDesignCanBeRight) {
   ASSERT_TRUE(unstable.has_value()) << unstable.error().message;
   EXPECT_EQ(unstable->summary.termination, Termination::kNumericallyImpossible);
   EXPECT_FALSE(unstable->summary.IsSolutionUsable());
-  EXPECT_EQ(unstable->summary.BriefReport(),
-            "numerically impossible: the reference loop with P = " + SixDigits(2.0 * routh_limit_V_per_m) +
-                " V/m is unstable");
+  EXPECT_EQ(unstable->summary.BriefReport(), "numerically impossible: the reference loop with P = " +
+                                                 SixDigits(2.0 * routh_limit_V_per_m) + " V/m is unstable");
   // The design as far as it got: the loop's poles, a complex pair in the right half plane.
   ASSERT_EQ(unstable->reference_loop_poles.size(), 3u);
   EXPECT_GT(unstable->reference_loop_poles.front().real(), 0.0);
@@ -201,15 +199,15 @@ TEST(ControllerDesignTest, BadOptions) {
 // The spool's slew rate from the plant document's stage models: V_max (a Ps_min + b) A_p / beta*
 // (docs/closed-loop.md's ~8 mm/s at 5.17 MPa for the default valve), carried by the controller document.
 TEST(ControllerDocumentTest, SlewRateFromThePlantAndBackFromTheDocument) {
-  const nlohmann::ordered_json plant = {
-      {"primary", {{"slope_per_V", 0.0157}, {"offset_Pa_per_V", 122000.0}}},
-      {"main", {{"pilot_area_m2", 2.54e-4}, {"beta_Ns_per_m", 18165.0}}},
-      {"operating_range", {{"supply_min_Pa", 3.45e6}}}};
+  const nlohmann::ordered_json plant = {{"primary", {{"slope_per_V", 0.0157}, {"offset_Pa_per_V", 122000.0}}},
+                                        {"main", {{"pilot_area_m2", 2.54e-4}, {"beta_Ns_per_m", 18165.0}}},
+                                        {"operating_range", {{"supply_min_Pa", 3.45e6}}}};
   Expected<std::optional<double>> slew = SpoolSlewRate_m_per_s(plant, "plant.json", 3.0);
   ASSERT_TRUE(slew.has_value() && slew->has_value());
   EXPECT_TRUE(IsNearRelative(**slew, 3.0 * (0.0157 * 3.45e6 + 122000.0) * 2.54e-4 / 18165.0, 1e-15, "slew [m/s]"));
   // Corner plants alone (no stage models): none.
-  Expected<std::optional<double>> none = SpoolSlewRate_m_per_s({{"corners", nlohmann::ordered_json::array()}}, "plant.json", 3.0);
+  Expected<std::optional<double>> none =
+      SpoolSlewRate_m_per_s({{"corners", nlohmann::ordered_json::array()}}, "plant.json", 3.0);
   ASSERT_TRUE(none.has_value());
   EXPECT_FALSE(none->has_value());
   nlohmann::ordered_json stalled = plant;

@@ -80,8 +80,7 @@ int main(int argc, char** argv) {
       const vm_map_update_config* u = &valve_map_update_config;
       if (!Near(u->forgetting, a, a) || !Near(u->bound, b, b) || !Near(u->covariance_initial, c, c) ||
           !Near(u->covariance_max, d, d) || !Near(u->common_drift, g, g) ||
-          !Near(valve_steady_flow_gate.window_s, e, e) ||
-          !Near(valve_steady_flow_gate.tolerance, f, f) ||
+          !Near(valve_steady_flow_gate.window_s, e, e) || !Near(valve_steady_flow_gate.tolerance, f, f) ||
           vm_map_update_init(&adaptation, &valve_metering.meter_in, u) != VM_OK ||
           vm_map_update_init(&adaptation, &valve_metering.meter_out, u) != VM_OK) {
         ++failures;

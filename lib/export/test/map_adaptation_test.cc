@@ -36,8 +36,7 @@ TEST(MapAdaptationOptions, EachValueOutOfRangeNamesItsFlag) {
   };
   EXPECT_EQ(message([](MapAdaptationOptions& o) { o.bound = 1.0; }),
             "--adapt-bound: expected a fraction in (0, 1), e.g. 20%");
-  EXPECT_EQ(message([](MapAdaptationOptions& o) { o.forgetting = 0.0; }),
-            "--forgetting: expected a factor in (0, 1]");
+  EXPECT_EQ(message([](MapAdaptationOptions& o) { o.forgetting = 0.0; }), "--forgetting: expected a factor in (0, 1]");
   EXPECT_EQ(message([](MapAdaptationOptions& o) { o.covariance_initial = -1.0; }),
             "--covariance-initial: expected a positive number");
   EXPECT_EQ(message([](MapAdaptationOptions& o) { o.covariance_max = 3e-4; }),

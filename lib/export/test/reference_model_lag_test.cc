@@ -65,7 +65,8 @@ TEST(ReferenceModelLag, IsTheDelayOfASlowSinusoid) {
   // The command crosses zero upwards at t = 15 s (3 periods); the model's output T_p later.
   const double phase_delay = std::atan2(kA1 * w, kA0 - w * w) / w + kPeriod_s / 2;
   constexpr double kCrossingTolerance_s = 1e-6;
-  EXPECT_TRUE(testing::IsNearAbsolute(crossing - 15.0, phase_delay, kCrossingTolerance_s, "delay of the 0.2 Hz output [s]"));
+  EXPECT_TRUE(
+      testing::IsNearAbsolute(crossing - 15.0, phase_delay, kCrossingTolerance_s, "delay of the 0.2 Hz output [s]"));
   constexpr double kLowFrequencyTerms_s = 1e-4;
   EXPECT_TRUE(testing::IsNearAbsolute(lag, phase_delay, kLowFrequencyTerms_s, "T_p against the 0.2 Hz delay [s]"));
 }

@@ -38,7 +38,7 @@ TEST(MonotoneSpoolRange, SkipsAFallingStretchNearClosureOutsideTheData) {
   // A map fitted to openings 1..3 mm (bundled simulated data): K = C4 + C5 e^{C6 x} < 0 near
   // x = 0, so Q first falls; the inverse must use the rising branch that covers the data.
   ModifiedOrifice model;
-  model.c = {1.0079018877477987e-13, 7.4202893329018229e-10, -4517.6906793503176,
+  model.c = {1.0079018877477987e-13, 7.4202893329018229e-10,  -4517.6906793503176,
              9.5716391482244994e-05, -0.00048735737428822384, -1213.7924792518438};
   model.domain = {0.99984e-3, 3.0001e-3, 714102.6, 6383191.5, 8.3e-6, 6.16e-4};
   const auto [lo, hi] = MonotoneSpoolRange(model);

@@ -1,7 +1,7 @@
 // Writes the inputs of the golden-vector test into a folder - the thesis's optimised valve map
-// (Sec. 3.2.3) for meter-in and a variant of it as the meter-out edge's own map, a zone in (dP, Q) with two parts and a rectangle, the controller designed for
-// the thesis's corner plants (Sec. 2.3), an arm (Ch. 4) - and exports the header and golden vectors from them
-// with the library behind `valvemap export`, exactly as the command does.
+// (Sec. 3.2.3) for meter-in and a variant of it as the meter-out edge's own map, a zone in (dP, Q) with two parts and a
+// rectangle, the controller designed for the thesis's corner plants (Sec. 2.3), an arm (Ch. 4) - and exports the header
+// and golden vectors from them with the library behind `valvemap export`, exactly as the command does.
 //   write_golden_fixture OUT_DIR PREFIX
 #include <cmath>
 #include <cstdio>
@@ -77,14 +77,13 @@ int main(int argc, char** argv) {
   // The arm (valvemap/arm/1 as sysid kinematics writes it, its fitted fields): the header's
   // vm_arm then compiles in every runtime build.
   const ArmGeometry arm = testing::TestArmGeometry();
-  const nlohmann::ordered_json arm_document = {
-      {"schema", SchemaName(kArmKind, kArmVersion)},
-      {"l_bc_m", CombinedLinkLength<double>(arm)},
-      {"l_ac_m", arm.l_ca_m},
-      {"lvdt_zero_m", CylinderLengthFromAngle(arm, arm.theta_min_rad)},
-      {"angle_offset_rad", std::atan(arm.l_bd_m / arm.l_dc_m)},
-      {"range_rad", {arm.theta_min_rad, arm.theta_max_rad}},
-      {"piston_area_m2", testing::kTestPistonArea_m2}};
+  const nlohmann::ordered_json arm_document = {{"schema", SchemaName(kArmKind, kArmVersion)},
+                                               {"l_bc_m", CombinedLinkLength<double>(arm)},
+                                               {"l_ac_m", arm.l_ca_m},
+                                               {"lvdt_zero_m", CylinderLengthFromAngle(arm, arm.theta_min_rad)},
+                                               {"angle_offset_rad", std::atan(arm.l_bd_m / arm.l_dc_m)},
+                                               {"range_rad", {arm.theta_min_rad, arm.theta_max_rad}},
+                                               {"piston_area_m2", testing::kTestPistonArea_m2}};
   if (!Write(dir + "/arm.json", arm_document)) return Fail("cannot write arm.json");
 
   ExportOptions export_options;

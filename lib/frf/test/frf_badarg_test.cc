@@ -50,7 +50,8 @@ namespace {
 
 TEST(FrfBadInput, ModelDocumentWithAStringCoefficient) {
   const std::string path = (std::filesystem::temp_directory_path() / "frf_badarg_model.json").string();
-  std::ofstream(path) << R"({"schema": "valvemap/process-model/1", "numerator": ["one"], "denominator": [1, 1], "delay_s": 0})";
+  std::ofstream(path)
+      << R"({"schema": "valvemap/process-model/1", "numerator": ["one"], "denominator": [1, 1], "delay_s": 0})";
   Expected<TimeDomainModel> model = ReadTimeDomainModel(path);
   ASSERT_FALSE(model.has_value());
   EXPECT_EQ(model.error().message.rfind(path + ": a model field is not of its type (", 0), 0u) << model.error().message;

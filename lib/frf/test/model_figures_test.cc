@@ -38,8 +38,9 @@ TEST(ModelFiguresTest, FirstOrderFiguresAreTheTimeConstantsClosedForms) {
   ASSERT_TRUE(figures[1].standard_error.has_value());
   EXPECT_TRUE(testing::IsNearRelative(*figures[1].standard_error, se / (two_pi * t1 * t1), 1e-3, "-3 dB SE"));
   ASSERT_TRUE(figures[1].half_width_95.has_value());
-  EXPECT_TRUE(testing::IsNearRelative(*figures[1].half_width_95, StudentT975(fit->fit.uncertainty->dof) * *figures[1].standard_error,
-                                      1e-12, "-3 dB half width"));
+  EXPECT_TRUE(testing::IsNearRelative(*figures[1].half_width_95,
+                                      StudentT975(fit->fit.uncertainty->dof) * *figures[1].standard_error, 1e-12,
+                                      "-3 dB half width"));
 }
 
 }  // namespace

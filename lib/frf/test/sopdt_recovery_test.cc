@@ -71,8 +71,10 @@ FrfAnalysis* SopdtRecovery::analysis_ = nullptr;
 TEST_F(SopdtRecovery, BandwidthAndPhaseCrossingWithinThreePercent) {
   ASSERT_TRUE(analysis_->crossings.bandwidth_3db.found);
   ASSERT_TRUE(analysis_->crossings.phase_90.found);
-  EXPECT_TRUE(IsNearRelative(analysis_->crossings.bandwidth_3db.f_hz, AnalyticBandwidth_hz(), kCrossingTolerance, "-3 dB [Hz]"));
-  EXPECT_TRUE(IsNearRelative(analysis_->crossings.phase_90.f_hz, AnalyticPhase90_hz(), kCrossingTolerance, "-90 deg [Hz]"));
+  EXPECT_TRUE(IsNearRelative(analysis_->crossings.bandwidth_3db.f_hz, AnalyticBandwidth_hz(), kCrossingTolerance,
+                             "-3 dB [Hz]"));
+  EXPECT_TRUE(
+      IsNearRelative(analysis_->crossings.phase_90.f_hz, AnalyticPhase90_hz(), kCrossingTolerance, "-90 deg [Hz]"));
   // The 1-sigma uncertainties are small against the 3 % but not zero (the coherence is < 1).
   EXPECT_GT(analysis_->crossings.bandwidth_3db.se_hz, 0.0);
   EXPECT_LT(analysis_->crossings.bandwidth_3db.se_hz, kCrossingTolerance * AnalyticBandwidth_hz());
@@ -84,8 +86,10 @@ TEST_F(SopdtRecovery, FittedModelGivesTheAnalyticCrossings) {
   ASSERT_TRUE(analysis_->fit.has_value()) << analysis_->fit_note;
   EXPECT_GT(analysis_->fit->fit_pct, 95.0);  // 1 % noise: the model explains nearly all of H
   ASSERT_TRUE(analysis_->fit_crossings.bandwidth_3db.found && analysis_->fit_crossings.phase_90.found);
-  EXPECT_TRUE(IsNearRelative(analysis_->fit_crossings.bandwidth_3db.f_hz, AnalyticBandwidth_hz(), kCrossingTolerance, "fit -3 dB [Hz]"));
-  EXPECT_TRUE(IsNearRelative(analysis_->fit_crossings.phase_90.f_hz, AnalyticPhase90_hz(), kCrossingTolerance, "fit -90 deg [Hz]"));
+  EXPECT_TRUE(IsNearRelative(analysis_->fit_crossings.bandwidth_3db.f_hz, AnalyticBandwidth_hz(), kCrossingTolerance,
+                             "fit -3 dB [Hz]"));
+  EXPECT_TRUE(IsNearRelative(analysis_->fit_crossings.phase_90.f_hz, AnalyticPhase90_hz(), kCrossingTolerance,
+                             "fit -90 deg [Hz]"));
   EXPECT_TRUE(IsNearRelative(analysis_->fit->model.delay_s(), kDelay_s, 0.1, "fit delay [s]"));
 }
 
@@ -143,7 +147,8 @@ TEST_F(SopdtRecovery, FrequencyAndTimeDomainFitsAgreeOnTheDominantPole) {
   const std::complex<double> td = DominantPole(time_domain->model.ToTransferFunction());
   ASSERT_TRUE(analysis_->fit.has_value()) << analysis_->fit_note;
   const std::complex<double> fd = DominantPole(analysis_->fit->model.ToTransferFunction());
-  EXPECT_LE(std::abs(fd - td), kPoleTolerance * std::abs(td)) << "frequency domain " << fd << ", time domain " << td << " rad/s";
+  EXPECT_LE(std::abs(fd - td), kPoleTolerance * std::abs(td))
+      << "frequency domain " << fd << ", time domain " << td << " rad/s";
 }
 
 }  // namespace
@@ -156,8 +161,11 @@ namespace {
 TEST(TimeDomainModel, ProcessModelDocumentGivesTheAnalyticCrossings) {
   const std::string path = (std::filesystem::temp_directory_path() / "frf_test_process_model.json").string();
   const TransferFunction g = Plant();
-  nlohmann::ordered_json document{{"schema", "valvemap/process-model/1"}, {"model", "p2ud"},
-                                  {"numerator", g.numerator}, {"denominator", g.denominator}, {"delay_s", kDelay_s}};
+  nlohmann::ordered_json document{{"schema", "valvemap/process-model/1"},
+                                  {"model", "p2ud"},
+                                  {"numerator", g.numerator},
+                                  {"denominator", g.denominator},
+                                  {"delay_s", kDelay_s}};
   std::ofstream(path) << document.dump();
   Expected<TimeDomainModel> model = ReadTimeDomainModel(path);
   ASSERT_TRUE(model.has_value()) << model.error().message;
@@ -173,8 +181,9 @@ TEST(TimeDomainModel, ArxDocumentIsRefused) {
   std::ofstream(path) << R"({"schema": "valvemap/process-model/1", "model": "arx:2,2,1", "a": [0.5, 0.1]})";
   Expected<TimeDomainModel> model = ReadTimeDomainModel(path);
   ASSERT_FALSE(model.has_value());
-  EXPECT_EQ(model.error().message, path + ": no \"numerator\" and \"denominator\" (an ARX model is discrete: refit a "
-                                          "process model, e.g. --model p2d)");
+  EXPECT_EQ(model.error().message, path +
+                                       ": no \"numerator\" and \"denominator\" (an ARX model is discrete: refit a "
+                                       "process model, e.g. --model p2d)");
   std::filesystem::remove(path);
 }
 

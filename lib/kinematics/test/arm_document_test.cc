@@ -7,7 +7,7 @@ namespace valvemap {
 namespace {
 
 nlohmann::ordered_json Good() {
-  return {{"schema", "valvemap/arm/1"}, {"l_bc_m", 0.304}, {"l_ac_m", 0.35},       {"lvdt_zero_m", 0.339},
+  return {{"schema", "valvemap/arm/1"}, {"l_bc_m", 0.304},           {"l_ac_m", 0.35},           {"lvdt_zero_m", 0.339},
           {"angle_offset_rad", 0.165},  {"range_rad", {-0.32, 0.5}}, {"piston_area_m2", 1.14e-3}};
 }
 
@@ -29,14 +29,16 @@ TEST(ArmDocument, BadFieldsAreNamed) {
   EXPECT_EQ(ArmFromDocument(missing, "arm.json").error().message, "arm.json: l_ac_m: expected a positive number");
   nlohmann::ordered_json negative = Good();
   negative["piston_area_m2"] = -1.0;
-  EXPECT_EQ(ArmFromDocument(negative, "arm.json").error().message, "arm.json: piston_area_m2: expected a positive number");
+  EXPECT_EQ(ArmFromDocument(negative, "arm.json").error().message,
+            "arm.json: piston_area_m2: expected a positive number");
   nlohmann::ordered_json empty_range = Good();
   empty_range["range_rad"] = {0.5, 0.5};
   EXPECT_EQ(ArmFromDocument(empty_range, "arm.json").error().message,
             "arm.json: range_rad: expected [min, max] with min < max (rad)");
   nlohmann::ordered_json text_offset = Good();
   text_offset["angle_offset_rad"] = "9 deg";
-  EXPECT_EQ(ArmFromDocument(text_offset, "arm.json").error().message, "arm.json: angle_offset_rad: expected a finite number");
+  EXPECT_EQ(ArmFromDocument(text_offset, "arm.json").error().message,
+            "arm.json: angle_offset_rad: expected a finite number");
 }
 
 }  // namespace

@@ -33,7 +33,8 @@ struct Truth {
   double l_bc_m, l_ac_m, lvdt_zero_m, offset_rad;
 };
 Truth TruthOf(const ArmGeometry& g) {
-  return {CombinedLinkLength<double>(g), g.l_ca_m, sim::PinDistance(g, g.theta_min_rad), std::atan(g.l_bd_m / g.l_dc_m)};
+  return {CombinedLinkLength<double>(g), g.l_ca_m, sim::PinDistance(g, g.theta_min_rad),
+          std::atan(g.l_bd_m / g.l_dc_m)};
 }
 
 ArmFit FitSimulated(double sample_rate_Hz) {

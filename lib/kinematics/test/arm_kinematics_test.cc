@@ -27,10 +27,8 @@ TEST(ArmKinematics, Eq411EqualsTheDistanceBetweenThePins) {
     const double theta_star = ThetaStarFromTheta(g, theta);
     const double l_bc = CombinedLinkLength<double>(g);
     // Law of cosines in triangle ABC, angle at C = 90 deg + theta*.
-    const double expected = std::sqrt(l_bc * l_bc + g.l_ca_m * g.l_ca_m +
-                                      2.0 * l_bc * g.l_ca_m * std::sin(theta_star));
-    EXPECT_TRUE(IsNearAbsolute(CylinderLengthFromAngle(g, theta), expected, kRoundingLength_m,
-                               "l_AB [m]"));
+    const double expected = std::sqrt(l_bc * l_bc + g.l_ca_m * g.l_ca_m + 2.0 * l_bc * g.l_ca_m * std::sin(theta_star));
+    EXPECT_TRUE(IsNearAbsolute(CylinderLengthFromAngle(g, theta), expected, kRoundingLength_m, "l_AB [m]"));
   }
 }
 
@@ -38,8 +36,8 @@ TEST(ArmKinematics, AngleFromLengthInvertsEq411) {
   const ArmGeometry g = TestArm();
   constexpr double kRoundTrip_rad = 1e-9;  // acos near its ends loses about half the digits
   for (double theta = g.theta_min_rad; theta <= g.theta_max_rad; theta += 1.0 * kDeg) {
-    EXPECT_TRUE(IsNearAbsolute(AngleFromCylinderLength(g, CylinderLengthFromAngle(g, theta)),
-                               theta, kRoundTrip_rad, "theta [rad]"));
+    EXPECT_TRUE(IsNearAbsolute(AngleFromCylinderLength(g, CylinderLengthFromAngle(g, theta)), theta, kRoundTrip_rad,
+                               "theta [rad]"));
   }
 }
 
@@ -49,10 +47,10 @@ TEST(ArmKinematics, Eq417IsTheDerivativeOfEq411) {
   constexpr double kStep_rad = 1e-6;
   constexpr double kDifferenceError = 1e-8;  // relative
   for (double theta = g.theta_min_rad; theta <= g.theta_max_rad; theta += 2.0 * kDeg) {
-    const double numeric = (CylinderLengthFromAngle(g, theta + kStep_rad) -
-                            CylinderLengthFromAngle(g, theta - kStep_rad)) / (2.0 * kStep_rad);
-    EXPECT_TRUE(IsNearRelative(CylinderLengthPerAngle(g, theta), numeric, kDifferenceError,
-                               "dl_AB/dtheta [m/rad]"));
+    const double numeric =
+        (CylinderLengthFromAngle(g, theta + kStep_rad) - CylinderLengthFromAngle(g, theta - kStep_rad)) /
+        (2.0 * kStep_rad);
+    EXPECT_TRUE(IsNearRelative(CylinderLengthPerAngle(g, theta), numeric, kDifferenceError, "dl_AB/dtheta [m/rad]"));
   }
 }
 
@@ -62,8 +60,7 @@ TEST(ArmKinematics, LawOfSinesFormEq420AgreesWithEq417) {
   constexpr double kRounding = 1e-12;      // relative
   for (double theta = g.theta_min_rad; theta <= g.theta_max_rad; theta += 2.0 * kDeg) {
     EXPECT_TRUE(IsNearRelative(CylinderVelocityFromAngularVelocity(g, theta, kRate_rad_per_s),
-                               kRate_rad_per_s * CylinderLengthPerAngle(g, theta), kRounding,
-                               "l_AB' [m/s]"));
+                               kRate_rad_per_s * CylinderLengthPerAngle(g, theta), kRounding, "l_AB' [m/s]"));
   }
 }
 

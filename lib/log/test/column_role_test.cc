@@ -13,23 +13,49 @@ namespace {
 
 // Every alias, with the role it must map to.
 const std::vector<std::pair<std::string, Role>> kAliases = {
-    {"t", Role::kTime},           {"time", Role::kTime},
-    {"x", Role::kSpool},          {"xv", Role::kSpool},          {"x_v", Role::kSpool},
-    {"spool", Role::kSpool},      {"lvdt", Role::kSpool},
-    {"dp", Role::kPressureDrop},  {"delta_p", Role::kPressureDrop},
-    {"p1", Role::kPressureA},     {"pa", Role::kPressureA},      {"p_a", Role::kPressureA},
-    {"p2", Role::kPressureB},     {"pb", Role::kPressureB},      {"p_b", Role::kPressureB},
-    {"ps", Role::kSupply},        {"supply", Role::kSupply},
-    {"pt", Role::kTank},          {"tank", Role::kTank},
-    {"q", Role::kFlow},           {"flow", Role::kFlow},
-    {"v", Role::kVoltage},        {"u", Role::kVoltage},         {"cmd", Role::kVoltage},
-    {"voltage", Role::kVoltage},  {"input", Role::kVoltage},
-    {"temp", Role::kTemperature}, {"T", Role::kTemperature},     {"temperature", Role::kTemperature},
-    {"theta", Role::kAngle},      {"angle", Role::kAngle},
-    {"cyl", Role::kCylinder},     {"cylinder", Role::kCylinder}, {"stroke", Role::kCylinder},
-    {"actuator", Role::kCylinder}, {"piston", Role::kCylinder},  {"rod position", Role::kCylinder},
-    {"theta_d", Role::kDesiredAngle}, {"desired angle", Role::kDesiredAngle}, {"theta_ref", Role::kDesiredAngle},
-    {"x_cmd", Role::kSpoolCommand}, {"spool command", Role::kSpoolCommand}, {"x_d", Role::kSpoolCommand},
+    {"t", Role::kTime},
+    {"time", Role::kTime},
+    {"x", Role::kSpool},
+    {"xv", Role::kSpool},
+    {"x_v", Role::kSpool},
+    {"spool", Role::kSpool},
+    {"lvdt", Role::kSpool},
+    {"dp", Role::kPressureDrop},
+    {"delta_p", Role::kPressureDrop},
+    {"p1", Role::kPressureA},
+    {"pa", Role::kPressureA},
+    {"p_a", Role::kPressureA},
+    {"p2", Role::kPressureB},
+    {"pb", Role::kPressureB},
+    {"p_b", Role::kPressureB},
+    {"ps", Role::kSupply},
+    {"supply", Role::kSupply},
+    {"pt", Role::kTank},
+    {"tank", Role::kTank},
+    {"q", Role::kFlow},
+    {"flow", Role::kFlow},
+    {"v", Role::kVoltage},
+    {"u", Role::kVoltage},
+    {"cmd", Role::kVoltage},
+    {"voltage", Role::kVoltage},
+    {"input", Role::kVoltage},
+    {"temp", Role::kTemperature},
+    {"T", Role::kTemperature},
+    {"temperature", Role::kTemperature},
+    {"theta", Role::kAngle},
+    {"angle", Role::kAngle},
+    {"cyl", Role::kCylinder},
+    {"cylinder", Role::kCylinder},
+    {"stroke", Role::kCylinder},
+    {"actuator", Role::kCylinder},
+    {"piston", Role::kCylinder},
+    {"rod position", Role::kCylinder},
+    {"theta_d", Role::kDesiredAngle},
+    {"desired angle", Role::kDesiredAngle},
+    {"theta_ref", Role::kDesiredAngle},
+    {"x_cmd", Role::kSpoolCommand},
+    {"spool command", Role::kSpoolCommand},
+    {"x_d", Role::kSpoolCommand},
 };
 
 TEST(RoleFromAlias, MapsEveryAlias) {
@@ -115,16 +141,24 @@ TEST(MatchRoles, WholeHeaderAliasesKeepTheirRole) {
 }
 
 TEST(MatchRoles, MoreRigHeadersReadByTheirWords) {
-  const std::vector<std::pair<std::string, Role>> headers = {
-      {"Pressure B", Role::kPressureB},    {"P 2", Role::kPressureB},
-      {"Port A pressure", Role::kPressureA}, {"Pump pressure", Role::kSupply},
-      {"p_t", Role::kTank},                {"Return pressure", Role::kTank},
-      {"Differential pressure", Role::kPressureDrop}, {"Pressure drop", Role::kPressureDrop},
-      {"Valve command", Role::kVoltage},   {"u_cmd", Role::kVoltage},
-      {"Arm angle", Role::kAngle},         {"RVDT", Role::kAngle},
-      {"x_cyl", Role::kCylinder},          {"Piston pos", Role::kCylinder},
-      {"Time", Role::kTime},               {"Spool-Position", Role::kSpool},
-      {"Flow meter", Role::kFlow},         {"fluid.temperature", Role::kTemperature}};
+  const std::vector<std::pair<std::string, Role>> headers = {{"Pressure B", Role::kPressureB},
+                                                             {"P 2", Role::kPressureB},
+                                                             {"Port A pressure", Role::kPressureA},
+                                                             {"Pump pressure", Role::kSupply},
+                                                             {"p_t", Role::kTank},
+                                                             {"Return pressure", Role::kTank},
+                                                             {"Differential pressure", Role::kPressureDrop},
+                                                             {"Pressure drop", Role::kPressureDrop},
+                                                             {"Valve command", Role::kVoltage},
+                                                             {"u_cmd", Role::kVoltage},
+                                                             {"Arm angle", Role::kAngle},
+                                                             {"RVDT", Role::kAngle},
+                                                             {"x_cyl", Role::kCylinder},
+                                                             {"Piston pos", Role::kCylinder},
+                                                             {"Time", Role::kTime},
+                                                             {"Spool-Position", Role::kSpool},
+                                                             {"Flow meter", Role::kFlow},
+                                                             {"fluid.temperature", Role::kTemperature}};
   for (const auto& [header, role] : headers) {
     const std::vector<RoleMatch> matches = MatchRoles(header);
     ASSERT_EQ(matches.size(), 1u) << header;
@@ -158,11 +192,11 @@ TEST(MatchRoles, HeaderNamingTwoRolesGivesBoth) {
 
 TEST(Role, NamesRoundTripAndQuantitiesMatchTheRoles) {
   const std::vector<std::pair<std::string, Quantity>> expected = {
-      {"t", Quantity::kTime},         {"x", Quantity::kLength},    {"dp", Quantity::kPressure},
-      {"p1", Quantity::kPressure},    {"p2", Quantity::kPressure}, {"ps", Quantity::kPressure},
-      {"pt", Quantity::kPressure},    {"q", Quantity::kFlow},      {"v", Quantity::kVoltage},
-      {"temp", Quantity::kTemperature}, {"theta", Quantity::kAngle},
-      {"cyl", Quantity::kLength},     {"theta_d", Quantity::kAngle}, {"x_cmd", Quantity::kLength}};
+      {"t", Quantity::kTime},           {"x", Quantity::kLength},    {"dp", Quantity::kPressure},
+      {"p1", Quantity::kPressure},      {"p2", Quantity::kPressure}, {"ps", Quantity::kPressure},
+      {"pt", Quantity::kPressure},      {"q", Quantity::kFlow},      {"v", Quantity::kVoltage},
+      {"temp", Quantity::kTemperature}, {"theta", Quantity::kAngle}, {"cyl", Quantity::kLength},
+      {"theta_d", Quantity::kAngle},    {"x_cmd", Quantity::kLength}};
   ASSERT_EQ(AllRoles().size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i) {
     const Role role = AllRoles()[i];

@@ -77,8 +77,7 @@ TEST(CsvReaderBadInput, EmptyFile) {
 }
 
 TEST(CsvReaderBadInput, RaggedRows) {
-  ExpectBadInput("t [s],x [mm],q [lpm]\n0,1,2\n1,2\n",
-                 "run.csv:3: expected 3 cells as in the header, got 2");
+  ExpectBadInput("t [s],x [mm],q [lpm]\n0,1,2\n1,2\n", "run.csv:3: expected 3 cells as in the header, got 2");
   ExpectBadInput("t [s],x [mm]\n0,1,2\n", "run.csv:2: expected 2 cells as in the header, got 3");
 }
 
@@ -131,8 +130,7 @@ TEST(CsvReaderBadInput, ColumnOverrideNamingNoHeader) {
 TEST(CsvReaderBadInput, TwoColumnOverridesNamingOneHeader) {
   ReadOptions options;
   options.column_overrides = {{Role::kPressureA, "p"}, {Role::kPressureB, "p [bar]"}};
-  ExpectUsage("t [s],p [bar]\n0,1\n",
-              "run.csv: --column p2=\"p [bar]\" names the column already given to role 'p1'",
+  ExpectUsage("t [s],p [bar]\n0,1\n", "run.csv: --column p2=\"p [bar]\" names the column already given to role 'p1'",
               options);
 }
 
@@ -141,8 +139,7 @@ TEST(CsvReaderBadInput, UnitOverrideUnknownOrOfTheWrongQuantity) {
   unknown.unit_overrides[Role::kFlow] = "furlong";
   const Error error = ParseError("q\n1\n", unknown);
   EXPECT_EQ(error.kind, Error::Kind::kUsage);
-  EXPECT_TRUE(error.message.starts_with("--unit q=furlong: unknown unit \"furlong\" (known: s,"))
-      << error.message;
+  EXPECT_TRUE(error.message.starts_with("--unit q=furlong: unknown unit \"furlong\" (known: s,")) << error.message;
 
   ReadOptions wrong;
   wrong.unit_overrides[Role::kSpool] = "psi";
@@ -168,7 +165,8 @@ TEST(ParseRoleAssignmentsBadArg, MalformedUnknownOrRepeatedRole) {
   expect_usage({"=mm"}, "expected ROLE=VALUE, got \"=mm\"");
   expect_usage({"x="}, "expected ROLE=VALUE, got \"x=\"");
   expect_usage({"spool=mm"},
-               "unknown role \"spool\" in \"spool=mm\" (roles: t, x, dp, p1, p2, ps, pt, q, v, temp, theta, cyl, theta_d, x_cmd)");
+               "unknown role \"spool\" in \"spool=mm\" (roles: t, x, dp, p1, p2, ps, pt, q, v, temp, theta, cyl, "
+               "theta_d, x_cmd)");
   expect_usage({"x=a", "x=b"}, "role 'x' given twice (\"x=a\", \"x=b\")");
 }
 

@@ -1,13 +1,12 @@
 #include "log/csv_reader.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
 #include <string>
 #include <vector>
-
-#include <unistd.h>
 
 #include "log/csv_writer.h"
 #include "tolerance.h"
@@ -49,8 +48,7 @@ TEST(ParseRecording, ReadsHeaderUnitsAndRowsIntoSi) {
   EXPECT_EQ(r.columns[2].unit_text, "psi");
   EXPECT_EQ(r.columns[2].role, Role::kPressureDrop);
   EXPECT_TRUE(IsNearRelative(r.Values(Role::kSpool)[1], 1e-3, kConversionTolerance, "x [m]"));
-  EXPECT_TRUE(IsNearRelative(r.Values(Role::kPressureDrop)[0], 689475.7293168361,
-                             kConversionTolerance, "dp [Pa]"));
+  EXPECT_TRUE(IsNearRelative(r.Values(Role::kPressureDrop)[0], 689475.7293168361, kConversionTolerance, "dp [Pa]"));
   EXPECT_TRUE(IsNearRelative(r.Values(Role::kFlow)[1], 2e-4, kConversionTolerance, "q [m^3/s]"));
   EXPECT_EQ(r.Values(Role::kTime)[1], 0.001);
   EXPECT_FALSE(r.Has(Role::kSupply));
@@ -80,8 +78,7 @@ TEST(ParseRecording, AcceptsCrlfByteOrderMarkUtf8DegreesQuotesAndBlankLines) {
   EXPECT_EQ(r.columns[1].unit.symbol, "°C");
   EXPECT_EQ(r.Values(Role::kTemperature)[1], -5.0);
   EXPECT_TRUE(IsNearRelative(r.Values(Role::kTime)[1], 0.01, kConversionTolerance, "t [s]"));
-  EXPECT_TRUE(IsNearRelative(r.Values(Role::kAngle)[1], 3.141592653589793, kConversionTolerance,
-                             "theta [rad]"));
+  EXPECT_TRUE(IsNearRelative(r.Values(Role::kAngle)[1], 3.141592653589793, kConversionTolerance, "theta [rad]"));
   ASSERT_EQ(r.metadata.size(), 1u);
   EXPECT_EQ(r.metadata[0].text, "bench 2");
 }
@@ -90,8 +87,7 @@ TEST(ParseRecording, ConvertsTemperaturesWithOffsetsToDegC) {
   const Parsed kelvin = ParseOk("t,temp [K]\n0,313.15\n");
   EXPECT_TRUE(IsNearRelative(kelvin.recording.Values(Role::kTemperature)[0], 40.0, kConversionTolerance));
   const Parsed fahrenheit = ParseOk("t,temp (degF)\n0,104\n");
-  EXPECT_TRUE(IsNearRelative(fahrenheit.recording.Values(Role::kTemperature)[0], 40.0,
-                             kConversionTolerance));
+  EXPECT_TRUE(IsNearRelative(fahrenheit.recording.Values(Role::kTemperature)[0], 40.0, kConversionTolerance));
 }
 
 TEST(ParseRecording, ReadsEveryMetadataLineForm) {
@@ -150,8 +146,8 @@ TEST(ParseRecording, ReadsEveryMetadataLineForm) {
 // the number or in the key; 1 in^2 = 645.16 mm^2 exactly.
 TEST(CsvReader, AreaMetadataInAnyAreaUnit) {
   std::vector<std::string> warnings;
-  auto r = ParseRecording("# piston area: 1.77 in^2\n# rod area [cm^2]: 8\nt [s]\n0\n", "run.csv",
-                          ReadOptions{}, &warnings);
+  auto r =
+      ParseRecording("# piston area: 1.77 in^2\n# rod area [cm^2]: 8\nt [s]\n0\n", "run.csv", ReadOptions{}, &warnings);
   ASSERT_TRUE(r.has_value()) << r.error().message;
   EXPECT_TRUE(warnings.empty());
   EXPECT_EQ(r->FindMetadata("piston_area")->unit->quantity, Quantity::kArea);
@@ -211,20 +207,24 @@ TEST(ParseRecording, RealRigHeadersNeedNoColumnFlags) {
       "Time [s],LVDT spool [mm],Pressure A [psi],P_B [psi],p_supply [bar],Flow rate [L/min],"
       "Valve command [V],T_oil [degC],Cyl LVDT [mm]\n0,1.5,100,40,210,6,2.5,38,97\n",
       options);
-  const std::vector<std::pair<Role, std::string>> expected = {
-      {Role::kTime, "alias \"Time\""},         {Role::kSpool, "words \"lvdt\", \"spool\""},
-      {Role::kPressureA, "words \"pressure\", \"a\""}, {Role::kPressureB, "alias \"P_B\""},
-      {Role::kSupply, "words \"p\", \"supply\""},  {Role::kFlow, "word \"flow\""},
-      {Role::kVoltage, "word \"command\""},      {Role::kTemperature, "words \"t\", \"oil\""},
-      {Role::kCylinder, "words \"cyl\", \"lvdt\""}, {Role::kPressureDrop, "p1 - p2"}};
+  const std::vector<std::pair<Role, std::string>> expected = {{Role::kTime, "alias \"Time\""},
+                                                              {Role::kSpool, "words \"lvdt\", \"spool\""},
+                                                              {Role::kPressureA, "words \"pressure\", \"a\""},
+                                                              {Role::kPressureB, "alias \"P_B\""},
+                                                              {Role::kSupply, "words \"p\", \"supply\""},
+                                                              {Role::kFlow, "word \"flow\""},
+                                                              {Role::kVoltage, "word \"command\""},
+                                                              {Role::kTemperature, "words \"t\", \"oil\""},
+                                                              {Role::kCylinder, "words \"cyl\", \"lvdt\""},
+                                                              {Role::kPressureDrop, "p1 - p2"}};
   ASSERT_EQ(p.recording.columns.size(), expected.size());
   for (std::size_t c = 0; c < expected.size(); ++c) {
     EXPECT_EQ(p.recording.columns[c].role, expected[c].first) << p.recording.columns[c].header;
     EXPECT_EQ(p.recording.columns[c].role_match, expected[c].second) << p.recording.columns[c].header;
   }
   EXPECT_TRUE(IsNearRelative(p.recording.Values(Role::kSpool)[0], 1.5e-3, kConversionTolerance, "x [m]"));
-  EXPECT_TRUE(IsNearRelative(p.recording.Values(Role::kPressureDrop)[0], 60 * 6894.757293168361,
-                             kConversionTolerance, "dp = p1 - p2 [Pa]"));
+  EXPECT_TRUE(IsNearRelative(p.recording.Values(Role::kPressureDrop)[0], 60 * 6894.757293168361, kConversionTolerance,
+                             "dp = p1 - p2 [Pa]"));
   EXPECT_TRUE(IsNearRelative(p.recording.Values(Role::kSupply)[0], 210e5, kConversionTolerance, "ps [Pa]"));
   EXPECT_TRUE(IsNearRelative(p.recording.Values(Role::kFlow)[0], 1e-4, kConversionTolerance, "q [m^3/s]"));
   EXPECT_TRUE(IsNearRelative(p.recording.Values(Role::kCylinder)[0], 97e-3, kConversionTolerance, "cyl [m]"));
@@ -272,15 +272,17 @@ TEST(ParseRecording, DropsAndCountsRowsWithEmptyOrNanCells) {
 TEST(ParseRecording, LocatesEveryValueAtItsLineAndColumn) {
   const std::string padding(300, ' ');  // a step of 300 characters: above the 1-byte range
   const Parsed p = ParseOk(
-      "# rig: A\n"                                    // line 1
-      "t [s],x [mm],p1 [MPa],p2 [MPa]\n"              // line 2
-      "0,0.5,3,1\n"                                   // line 3: row 0
-      "\n"                                            // line 4: blank
-      "0.1,  \"-0.25\",3.5,1\n"                       // line 5: row 1
-      "0.2,nan,3,1\n"                                 // line 6: dropped (NaN)
-      "# pause\n"                                     // line 7: comment
-      "0.3,0.75," + padding + "4,1\n"                 // line 8: row 2
-      "0.4,1,4,2\n");                                 // line 9: row 3
+      "# rig: A\n"                        // line 1
+      "t [s],x [mm],p1 [MPa],p2 [MPa]\n"  // line 2
+      "0,0.5,3,1\n"                       // line 3: row 0
+      "\n"                                // line 4: blank
+      "0.1,  \"-0.25\",3.5,1\n"           // line 5: row 1
+      "0.2,nan,3,1\n"                     // line 6: dropped (NaN)
+      "# pause\n"                         // line 7: comment
+      "0.3,0.75," +
+      padding +
+      "4,1\n"          // line 8: row 2
+      "0.4,1,4,2\n");  // line 9: row 3
   const Recording& r = p.recording;
   ASSERT_EQ(r.rows, 4u);
   const Column& x = *r.Find(Role::kSpool);
@@ -291,7 +293,7 @@ TEST(ParseRecording, LocatesEveryValueAtItsLineAndColumn) {
     return std::to_string(position.line) + ":" + std::to_string(position.column);
   };
   EXPECT_EQ(at(0, x), "3:3");
-  EXPECT_EQ(at(1, x), "5:8");   // "0.1,  \"" is 7 characters
+  EXPECT_EQ(at(1, x), "5:8");  // "0.1,  \"" is 7 characters
   EXPECT_EQ(at(1, p1), "5:15");
   EXPECT_EQ(at(2, x), "8:5");
   EXPECT_EQ(at(2, p1), "8:310");  // 9 characters, 300 spaces, then the number
@@ -320,11 +322,10 @@ TEST(ReadRecording, RoundTripsAFileWrittenInPsiLitresPerMinuteAndMillimetres) {
   const std::vector<double> x = {1.0 / 3.0 * 1e-3, 2.0 / 7.0 * 1e-3, -1.1e-4, 7.77e-3};
   const std::vector<double> dp = {4.4815922405594348e6, 1.0 / 9.0 * 1e7, 12345.678, -2e5};
   const std::vector<double> q = {1.2345678901e-4, 3.3e-5, -2.0 / 3.0 * 1e-4, 1e-6};
-  const std::filesystem::path path = std::filesystem::temp_directory_path() /
-                                     ("valvemap_round_trip_" + std::to_string(::getpid()) + ".csv");
+  const std::filesystem::path path =
+      std::filesystem::temp_directory_path() / ("valvemap_round_trip_" + std::to_string(::getpid()) + ".csv");
   ASSERT_TRUE(WriteRecording(path.string(), {{"supply pressure", "650 psi"}},
-                             {{"t", "s", t, 17}, {"x", "mm", x, 17}, {"dp", "psi", dp, 17},
-                              {"q", "L/min", q, 17}})
+                             {{"t", "s", t, 17}, {"x", "mm", x, 17}, {"dp", "psi", dp, 17}, {"q", "L/min", q, 17}})
                   .has_value());
   std::vector<std::string> warnings;
   const Expected<Recording> r = ReadRecording(path.string(), {}, &warnings);
@@ -338,8 +339,7 @@ TEST(ReadRecording, RoundTripsAFileWrittenInPsiLitresPerMinuteAndMillimetres) {
     EXPECT_TRUE(IsNearRelative(r->Values(Role::kPressureDrop)[i], dp[i], kRoundTripTolerance, "dp"));
     EXPECT_TRUE(IsNearRelative(r->Values(Role::kFlow)[i], q[i], kRoundTripTolerance, "q"));
   }
-  EXPECT_TRUE(IsNearRelative(*r->MetadataValue("supply_pressure"), 650 * 6894.757293168361,
-                             kRoundTripTolerance));
+  EXPECT_TRUE(IsNearRelative(*r->MetadataValue("supply_pressure"), 650 * 6894.757293168361, kRoundTripTolerance));
 }
 
 // The bundled recordings, read with the header words as they are: each column keeps the role
@@ -347,8 +347,7 @@ TEST(ReadRecording, RoundTripsAFileWrittenInPsiLitresPerMinuteAndMillimetres) {
 // read), and the simulator's truth and pilot columns (valvesim) get none.
 std::vector<std::filesystem::path> BundledRecordings() {
   std::vector<std::filesystem::path> files;
-  for (const auto& entry :
-       std::filesystem::recursive_directory_iterator(std::string(VALVEMAP_SOURCE_DIR) + "/data")) {
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(std::string(VALVEMAP_SOURCE_DIR) + "/data")) {
     if (entry.is_regular_file() && entry.path().extension() == ".csv") files.push_back(entry.path());
   }
   std::sort(files.begin(), files.end());

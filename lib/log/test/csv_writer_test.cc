@@ -1,24 +1,22 @@
 #include "log/csv_writer.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 
-#include <unistd.h>
-
 namespace valvemap {
 namespace {
 
 TEST(FormatRecording, WritesMetadataHeaderAndRowsConvertedFromSi) {
-  const std::string text = FormatRecording(
-      {{"supply pressure", "650 psi"}, {"rig", "bench 2"}},
-      {{"t", "s", {0.0, 0.001}, 9},
-       {"x", "mm", {0.0, 0.00125}, 9},
-       {"q", "L/min", {1e-3, 5e-4}, 6},
-       {"flag", "", {1.0, 0.0}, 3}});
+  const std::string text =
+      FormatRecording({{"supply pressure", "650 psi"}, {"rig", "bench 2"}}, {{"t", "s", {0.0, 0.001}, 9},
+                                                                             {"x", "mm", {0.0, 0.00125}, 9},
+                                                                             {"q", "L/min", {1e-3, 5e-4}, 6},
+                                                                             {"flag", "", {1.0, 0.0}, 3}});
   // 1e-3 m^3/s = 60 L/min; 5e-4 m^3/s = 30 L/min; 1.25e-3 m = 1.25 mm.
   EXPECT_EQ(text,
             "# supply pressure: 650 psi\n"
@@ -40,8 +38,7 @@ TEST(FormatRecording, IsByteForByteDeterministic) {
 
 TEST(WriteRecording, WritesTheFormattedTextToTheFile) {
   const std::filesystem::path path =
-      std::filesystem::temp_directory_path() /
-      ("valvemap_csv_writer_test_" + std::to_string(::getpid()) + ".csv");
+      std::filesystem::temp_directory_path() / ("valvemap_csv_writer_test_" + std::to_string(::getpid()) + ".csv");
   const std::vector<OutputColumn> columns = {{"t", "ms", {0.5}, 9}};
   ASSERT_TRUE(WriteRecording(path.string(), {{"k", "v"}}, columns).has_value());
   std::ifstream file(path);
@@ -52,8 +49,7 @@ TEST(WriteRecording, WritesTheFormattedTextToTheFile) {
 }
 
 TEST(WriteRecording, UnwritableFolderIsAnError) {
-  const Expected<void> written =
-      WriteRecording("/nonexistent/folder/out.csv", {}, {{"t", "s", {0.0}, 9}});
+  const Expected<void> written = WriteRecording("/nonexistent/folder/out.csv", {}, {{"t", "s", {0.0}, 9}});
   ASSERT_FALSE(written.has_value());
   EXPECT_EQ(written.error().kind, Error::Kind::kBadInput);
 }

@@ -1,11 +1,11 @@
 // The child process of isolated_reader_test: `isolated_child WHAT` behaves as a reading process
 // that replies with a table (table), its own error (usage-error), is killed (kill), never
 // answers (hang) or asks for 8 GiB (huge), through ReplyToParent as valvemap-read does.
+#include <unistd.h>
+
 #include <csignal>
 #include <string>
 #include <vector>
-
-#include <unistd.h>
 
 #include "log/isolated_reader.h"
 
@@ -39,7 +39,6 @@ Expected<SignalTable> Behave(const std::string& what, std::vector<std::string>* 
 int main(int argc, char** argv) {
   if (argc != 3) return 2;
   const std::string what = argv[1];
-  valvemap::ReplyToParent(
-      [&](std::vector<std::string>* warnings) { return valvemap::Behave(what, warnings); },
-      std::stoul(argv[2]), "file: cannot be read as HDF5");
+  valvemap::ReplyToParent([&](std::vector<std::string>* warnings) { return valvemap::Behave(what, warnings); },
+                          std::stoul(argv[2]), "file: cannot be read as HDF5");
 }

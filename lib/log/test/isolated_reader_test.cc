@@ -1,14 +1,14 @@
 // The child-process reader (log/isolated_reader.h): what the child returns arrives whole, and a
 // child that dies is bad input naming how it died. The children are isolated_child (their
 // behaviours) and valvemap-read (the fuzz findings).
+#include "log/isolated_reader.h"
+
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
 
-#include <unistd.h>
-
-#include "log/isolated_reader.h"
 #include "log/recording_reader.h"
 
 namespace valvemap {
@@ -27,8 +27,8 @@ constexpr bool kSanitized = false;
 #endif
 
 // isolated_child (lib/log/test/isolated_child.cc) run as the reading process, behaving as `what`.
-Expected<SignalTable> ReadFromChild(const std::string& what, std::size_t file_bytes,
-                                    const std::string& failure_prefix, std::vector<std::string>* warnings) {
+Expected<SignalTable> ReadFromChild(const std::string& what, std::size_t file_bytes, const std::string& failure_prefix,
+                                    std::vector<std::string>* warnings) {
   return ReadIsolated({VALVEMAP_ISOLATED_CHILD, what, std::to_string(file_bytes)}, file_bytes, failure_prefix,
                       "HDF5 library", warnings);
 }
@@ -38,9 +38,8 @@ TEST(IsolatedReader, TableAndWarningsArriveWhole) {
   std::vector<std::string> warnings{"before"};
   Expected<SignalTable> table = ReadFromChild("table", 1000, "file: cannot be read as HDF5", &warnings);
   ASSERT_TRUE(table.has_value()) << table.error().message;
-  const std::vector<NamedSignal> expected = {
-      {"spool [mm]", "", "log.signals(1).values", {0.0, 0.125, -1e-300, 1e300}},
-      {"q", "L/min", "q", {1.0, 2.0, 3.0, 4.0}}};
+  const std::vector<NamedSignal> expected = {{"spool [mm]", "", "log.signals(1).values", {0.0, 0.125, -1e-300, 1e300}},
+                                             {"q", "L/min", "q", {1.0, 2.0, 3.0, 4.0}}};
   ASSERT_EQ(table->signals.size(), 2u);
   for (std::size_t s = 0; s < 2; ++s) {
     EXPECT_EQ(table->signals[s].header, expected[s].header);
@@ -77,7 +76,8 @@ TEST(IsolatedReader, AChildThatHangsIsStopped) {
   std::vector<std::string> warnings;
   Expected<SignalTable> table = ReadFromChild("hang", 1000, "file: cannot be read as HDF5", &warnings);
   ASSERT_FALSE(table.has_value());
-  EXPECT_EQ(table.error().message, "file: cannot be read as HDF5: the HDF5 library failed on it (still reading after 20 s)");
+  EXPECT_EQ(table.error().message,
+            "file: cannot be read as HDF5: the HDF5 library failed on it (still reading after 20 s)");
 }
 
 // The address-space limit: 4 GiB plus 16 times the file. A sanitizer build has none (its
@@ -106,8 +106,9 @@ TEST(IsolatedReader, AMissingReadingProcessIsNamed) {
   if (was != nullptr) ::setenv("VALVEMAP_READ", saved.c_str(), 1);
   ASSERT_FALSE(read.has_value());
   EXPECT_EQ(read.error().kind, Error::Kind::kBadInput);
-  EXPECT_EQ(read.error().message,
-            file + ": cannot be read as MAT v7.3: valvemap-read not found at /nonexistent/valvemap-read (VALVEMAP_READ)");
+  EXPECT_EQ(
+      read.error().message,
+      file + ": cannot be read as MAT v7.3: valvemap-read not found at /nonexistent/valvemap-read (VALVEMAP_READ)");
   ASSERT_FALSE(beside.has_value());
   EXPECT_EQ(beside.error().message, file + ": cannot be read as MAT v7.3: valvemap-read not found beside " +
                                         std::filesystem::read_symlink("/proc/self/exe").parent_path().string());

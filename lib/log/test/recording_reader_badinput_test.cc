@@ -1,12 +1,11 @@
 // Bad MAT and HDF5 input: exit-3 errors with their exact texts, and never a partial recording.
 #include <gtest/gtest.h>
+#include <zlib.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
-
-#include <zlib.h>
 
 #include "log/recording_reader.h"
 #include "recording_files.h"
@@ -27,9 +26,7 @@ std::string Bytes(const fs::path& path) {
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
-void Put(const fs::path& path, const std::string& bytes) {
-  std::ofstream(path, std::ios::binary) << bytes;
-}
+void Put(const fs::path& path, const std::string& bytes) { std::ofstream(path, std::ios::binary) << bytes; }
 
 // The error reading `path` gives; it must be bad input (exit 3), with no recording.
 std::string ErrorOf(const fs::path& path, const ReadOptions& options = {}) {
@@ -69,8 +66,8 @@ TEST(RecordingReaderBadInput, ComplexMatrixWhereAVectorBelongs) {
   mat_complex_split_t split{re.data(), im.data()};
   size_t dims[2] = {3, 2};
   WriteWith(path, Run1441(), Mat_VarCreate("q", MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims, &split, MAT_F_COMPLEX));
-  EXPECT_EQ(ErrorOf(path), path.string() +
-                               ": variable 'q': expected a real vector of 1441 values, got a 3x2 complex matrix");
+  EXPECT_EQ(ErrorOf(path),
+            path.string() + ": variable 'q': expected a real vector of 1441 values, got a 3x2 complex matrix");
 }
 
 TEST(RecordingReaderBadInput, MismatchedLengths) {
@@ -78,8 +75,8 @@ TEST(RecordingReaderBadInput, MismatchedLengths) {
   std::vector<double> q = Ramp(1440, 1.0);
   size_t dims[2] = {1440, 1};
   WriteWith(path, Run1441(), Mat_VarCreate("q", MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims, q.data(), 0));
-  EXPECT_EQ(ErrorOf(path), path.string() +
-                               ": variable 'q': expected a real vector of 1441 values, got a real vector of 1440 values");
+  EXPECT_EQ(ErrorOf(path),
+            path.string() + ": variable 'q': expected a real vector of 1441 values, got a real vector of 1440 values");
 }
 
 TEST(RecordingReaderBadInput, EmptyStruct) {
@@ -111,10 +108,10 @@ TEST(RecordingReaderBadInput, TruncatedMat5) {
 // MAT v4 records: 20-byte header + "p\0" + 1024 doubles; the third starts at 2 x 8214 = 16428.
 TEST(RecordingReaderBadInput, TruncatedMat4) {
   const fs::path cut = Scratch("actuator-cut.mat");
-  Put(cut, Bytes(fs::path(VALVEMAP_SOURCE_DIR) / "data/external/hydraulic-actuator-sjoberg/actuator.mat")
-               .substr(0, 20000));
-  EXPECT_EQ(ErrorOf(cut), cut.string() +
-                              ": truncated: variable 'p' at byte 16428 needs 8192 bytes of data, 3550 follow");
+  Put(cut,
+      Bytes(fs::path(VALVEMAP_SOURCE_DIR) / "data/external/hydraulic-actuator-sjoberg/actuator.mat").substr(0, 20000));
+  EXPECT_EQ(ErrorOf(cut),
+            cut.string() + ": truncated: variable 'p' at byte 16428 needs 8192 bytes of data, 3550 follow");
 }
 
 TEST(RecordingReaderBadInput, WrongEndianIndicator) {
@@ -124,15 +121,15 @@ TEST(RecordingReaderBadInput, WrongEndianIndicator) {
   bytes[126] = 'X';
   bytes[127] = 'Y';
   Put(path, bytes);
-  EXPECT_EQ(ErrorOf(path), path.string() +
-                               ": MAT-file header: endian indicator \"XY\" at byte 126, expected \"IM\" or \"MI\"");
+  EXPECT_EQ(ErrorOf(path),
+            path.string() + ": MAT-file header: endian indicator \"XY\" at byte 126, expected \"IM\" or \"MI\"");
 }
 
 TEST(RecordingReaderBadInput, BinaryThatIsNoKnownFormat) {
   const fs::path path = Scratch("noise.h5");
   Put(path, std::string("\x89HDF\r\n\x1b\n", 8) + std::string(600, '\0'));  // one signature byte off
-  EXPECT_EQ(ErrorOf(path), path.string() +
-                               ": not a recording: binary, with no MAT-file header, HDF5 signature or MAT v4 record");
+  EXPECT_EQ(ErrorOf(path),
+            path.string() + ": not a recording: binary, with no MAT-file header, HDF5 signature or MAT v4 record");
 }
 
 // A zlib stream with its middle overwritten: the layout check inflates it first and names the
@@ -149,7 +146,8 @@ TEST(RecordingReaderBadInput, CorruptCompressedElement) {
   std::string bytes = Bytes(path);
   for (std::size_t i = 128 + 8 + 2; i < bytes.size() - 8; ++i) bytes[i] = static_cast<char>(0xA5 ^ i);
   Put(path, bytes);
-  EXPECT_EQ(ErrorOf(path), path.string() + ": element 1 at byte 128: a corrupt compressed element (zlib: invalid block type)");
+  EXPECT_EQ(ErrorOf(path),
+            path.string() + ": element 1 at byte 128: a corrupt compressed element (zlib: invalid block type)");
 }
 
 // The libFuzzer harness's findings (fuzz/recording_bytes_fuzzer.cc), kept as found: matio
@@ -164,16 +162,16 @@ TEST(RecordingReaderBadInput, FuzzFindingsOfPromisedGigabytes) {
                                ": element 4 at byte 488: variable 'q' declares 8x33554432 values, its 112 "
                                "bytes hold at most 112");
   const fs::path second = data / "fuzz-mat5-zlib-bad-checksum.mat";
-  EXPECT_EQ(ErrorOf(second), second.string() +
-                                 ": element 1 at byte 128: a corrupt compressed element (zlib: incorrect data check)");
+  EXPECT_EQ(ErrorOf(second),
+            second.string() + ": element 1 at byte 128: a corrupt compressed element (zlib: incorrect data check)");
   // matio leaves the fourth variable, a char array, without dimensions (UBSan: a load of null).
   const fs::path no_dims = data / "fuzz-mat5-char-without-dimensions.mat";
   EXPECT_EQ(ErrorOf(no_dims), no_dims.string() + ": element 4 at byte 488: no dimensions (a corrupt element)");
   // A 1x17 char array (its name empty) whose UTF-8 data declares 1,730,181,137 bytes: matio
   // allocated them.
   const fs::path text = data / "fuzz-mat5-char-data-promise-1.7GB.mat";
-  EXPECT_EQ(ErrorOf(text), text.string() +
-                               ": element 2 at byte 440: variable '': its data declares 1730181137 bytes, 24 follow");
+  EXPECT_EQ(ErrorOf(text),
+            text.string() + ": element 2 at byte 440: variable '': its data declares 1730181137 bytes, 24 follow");
 }
 
 // The same promise one struct deep and inside a compressed element: the walk inflates the
@@ -203,7 +201,8 @@ TEST(RecordingReaderBadInput, PromiseInsideACompressedStruct) {
   uLongf packed_size = compressBound(matrix.size());
   std::string packed(packed_size, '\0');
   ASSERT_EQ(compress(reinterpret_cast<Bytef*>(packed.data()), &packed_size,
-                     reinterpret_cast<const Bytef*>(matrix.data()), matrix.size()), Z_OK);
+                     reinterpret_cast<const Bytef*>(matrix.data()), matrix.size()),
+            Z_OK);
   packed.resize(packed_size);
   const auto word = [](std::uint32_t v) { return std::string(reinterpret_cast<const char*>(&v), 4); };
   Put(path, bytes.substr(0, 128) + word(15) + word(static_cast<std::uint32_t>(packed.size())) + packed);
@@ -220,9 +219,9 @@ TEST(RecordingReaderBadInput, TruncatedHdf5AndMat73) {
   const fs::path cut = Scratch("truncated.h5");
   const std::string bytes = Bytes(whole);
   Put(cut, bytes.substr(0, bytes.size() / 2));
-  EXPECT_EQ(ErrorOf(cut), cut.string() + ": cannot be read as HDF5: truncated file: eof = " +
-                              std::to_string(bytes.size() / 2) + ", sblock->base_addr = 0, stored_eof = " +
-                              std::to_string(bytes.size()));
+  EXPECT_EQ(ErrorOf(cut), cut.string() +
+                              ": cannot be read as HDF5: truncated file: eof = " + std::to_string(bytes.size() / 2) +
+                              ", sblock->base_addr = 0, stored_eof = " + std::to_string(bytes.size()));
 
   const fs::path whole73 = Scratch("whole73.mat");
   testing::WriteMat(whole73.string(), Run1441(), testing::MatLayout::kVectors, MAT_FT_MAT73);
@@ -260,8 +259,8 @@ TEST(RecordingReaderBadInput, TimeNotIncreasingAndStrictNaN) {
   table.columns[0].values[3] = table.columns[0].values[2];
   const fs::path path = Scratch("time.mat");
   testing::WriteMat(path.string(), table, testing::MatLayout::kStruct, MAT_FT_MAT5);
-  EXPECT_EQ(ErrorOf(path), path.string() +
-                               ": variable 'run.t': time not strictly increasing (t = 0.1 s after 0.1 s, sample 4)");
+  EXPECT_EQ(ErrorOf(path),
+            path.string() + ": variable 'run.t': time not strictly increasing (t = 0.1 s after 0.1 s, sample 4)");
 
   table = Run1441();
   table.columns[1].values[16] = std::nan("");

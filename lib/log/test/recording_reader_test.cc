@@ -70,8 +70,8 @@ const MatCase kMatCases[] = {
 };
 
 TEST(RecordingReader, EveryMatLayoutInV5AndV73) {
-  for (const auto& [version, format] : {std::pair{MAT_FT_MAT5, RecordingFormat::kMat5},
-                                        std::pair{MAT_FT_MAT73, RecordingFormat::kMat73}}) {
+  for (const auto& [version, format] :
+       {std::pair{MAT_FT_MAT5, RecordingFormat::kMat5}, std::pair{MAT_FT_MAT73, RecordingFormat::kMat73}}) {
     for (const MatCase& c : kMatCases) {
       SCOPED_TRACE(std::string(ToString(format)) + " layout " + std::to_string(static_cast<int>(c.layout)));
       const fs::path path = Scratch("small.mat");
@@ -177,11 +177,11 @@ TEST(RecordingReader, SimulinkMatrixSignalIsOneColumnPerElement) {
   size_t label_dims[2] = {1, label.size()};
   Mat_VarSetStructFieldByName(log, "time", 0,
                               Mat_VarCreate(nullptr, MAT_C_DOUBLE, MAT_T_DOUBLE, 2, time_dims, time.data(), 0));
-  Mat_VarSetStructFieldByName(signals, "values", 0,
-                              Mat_VarCreate(nullptr, MAT_C_DOUBLE, MAT_T_DOUBLE, 2, pressure_dims, pressures.data(), 0));
-  Mat_VarSetStructFieldByName(signals, "label", 0,
-                              Mat_VarCreate(nullptr, MAT_C_CHAR, MAT_T_UTF8, 2, label_dims,
-                                            const_cast<char*>(label.data()), 0));
+  Mat_VarSetStructFieldByName(
+      signals, "values", 0, Mat_VarCreate(nullptr, MAT_C_DOUBLE, MAT_T_DOUBLE, 2, pressure_dims, pressures.data(), 0));
+  Mat_VarSetStructFieldByName(
+      signals, "label", 0,
+      Mat_VarCreate(nullptr, MAT_C_CHAR, MAT_T_UTF8, 2, label_dims, const_cast<char*>(label.data()), 0));
   Mat_VarSetStructFieldByName(log, "signals", 0, signals);
   ASSERT_EQ(Mat_VarWrite(file, log, MAT_COMPRESSION_ZLIB), 0);
   Mat_VarFree(log);

@@ -15,8 +15,7 @@ constexpr double kArithmeticTolerance = 1e-14;
 
 TEST(Summarize, GivesRangeMeanDurationAndSampleRateInSi) {
   std::vector<std::string> warnings;
-  const Expected<Recording> r = ParseRecording(
-      "t [ms],x [mm]\n0,1\n2,4\n4,-2\n6,5\n", "run.csv", {}, &warnings);
+  const Expected<Recording> r = ParseRecording("t [ms],x [mm]\n0,1\n2,4\n4,-2\n6,5\n", "run.csv", {}, &warnings);
   ASSERT_TRUE(r.has_value()) << r.error().message;
   const RecordingSummary s = Summarize(*r);
   EXPECT_EQ(s.rows, 4u);

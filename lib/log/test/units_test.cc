@@ -31,18 +31,18 @@ const UnitCase kUnitCases[] = {
     {"mm", Quantity::kLength, 1.5, 1.5e-3},
     {"um", Quantity::kLength, 12.0, 12e-6},
     {"µm", Quantity::kLength, 12.0, 12e-6},
-    {"in", Quantity::kLength, 2.0, 0.0508},                      // 1 in = 25.4 mm exactly
+    {"in", Quantity::kLength, 2.0, 0.0508},  // 1 in = 25.4 mm exactly
     {"Pa", Quantity::kPressure, 101325.0, 101325.0},
     {"kPa", Quantity::kPressure, 101.325, 101325.0},
     {"MPa", Quantity::kPressure, 21.0, 21e6},
     {"bar", Quantity::kPressure, 210.0, 21e6},
-    {"psi", Quantity::kPressure, 1.0, 6894.757293168361},        // lbf / in^2
+    {"psi", Quantity::kPressure, 1.0, 6894.757293168361},  // lbf / in^2
     {"m^3/s", Quantity::kFlow, 1e-3, 1e-3},
     {"m3/s", Quantity::kFlow, 1e-3, 1e-3},
-    {"L/min", Quantity::kFlow, 60.0, 1e-3},                      // 60 L/min = 1 L/s
+    {"L/min", Quantity::kFlow, 60.0, 1e-3},  // 60 L/min = 1 L/s
     {"l/min", Quantity::kFlow, 60.0, 1e-3},
     {"lpm", Quantity::kFlow, 60.0, 1e-3},
-    {"gpm", Quantity::kFlow, 60.0, 3.785411784e-3},              // US gallon = 3.785411784 L
+    {"gpm", Quantity::kFlow, 60.0, 3.785411784e-3},  // US gallon = 3.785411784 L
     {"V", Quantity::kVoltage, 10.0, 10.0},
     {"mV", Quantity::kVoltage, 250.0, 0.25},
     {"A", Quantity::kCurrent, 0.02, 0.02},
@@ -123,10 +123,9 @@ TEST(SiUnitName, NamesTheInternalUnitOfEveryQuantity) {
   EXPECT_EQ(SiUnitName(Quantity::kArea), "m^2");
   EXPECT_EQ(SiUnitName(Quantity::kDimensionless), "1");
   // Every internal unit name parses back to itself with scale 1 and offset 0.
-  for (const Quantity q : {Quantity::kTime, Quantity::kLength, Quantity::kPressure, Quantity::kFlow,
-                           Quantity::kVoltage, Quantity::kCurrent, Quantity::kTemperature,
-                           Quantity::kAngle, Quantity::kVelocity, Quantity::kAngularVelocity, Quantity::kArea,
-                           Quantity::kDimensionless}) {
+  for (const Quantity q : {Quantity::kTime, Quantity::kLength, Quantity::kPressure, Quantity::kFlow, Quantity::kVoltage,
+                           Quantity::kCurrent, Quantity::kTemperature, Quantity::kAngle, Quantity::kVelocity,
+                           Quantity::kAngularVelocity, Quantity::kArea, Quantity::kDimensionless}) {
     const Expected<Unit> unit = ParseUnit(SiUnitName(q));
     ASSERT_TRUE(unit.has_value()) << ToString(q);
     EXPECT_EQ(unit->quantity, q);

@@ -1,10 +1,9 @@
 // Bad input of the flow from displacement, messages pinned (lines and columns 1-based, counted
 // from the texts below).
-#include "orifice/displacement_flow.h"
-
 #include <gtest/gtest.h>
 
 #include "log/csv_reader.h"
+#include "orifice/displacement_flow.h"
 
 namespace valvemap {
 namespace {
@@ -62,17 +61,22 @@ TEST(DisplacementFlowBadInput, NonMonotonicTimeAtItsRow) {
   recording.source = "run.csv";
   recording.rows = 6;
   recording.metadata.push_back({"piston_area_m2", "piston_area_m2", "0.00114", 0.00114, {}});
-  recording.columns.push_back({"t [s]", "t", "s", SiUnit(Quantity::kTime), Role::kTime,
-                               {0.0, 0.01, 0.02, 0.015, 0.04, 0.05}, 0, ""});
-  recording.columns.push_back({"cyl [mm]", "cyl", "mm", SiUnit(Quantity::kLength),
-                               Role::kCylinder, {0.0, 1e-4, 2e-4, 3e-4, 4e-4, 5e-4}, 1, ""});
+  recording.columns.push_back(
+      {"t [s]", "t", "s", SiUnit(Quantity::kTime), Role::kTime, {0.0, 0.01, 0.02, 0.015, 0.04, 0.05}, 0, ""});
+  recording.columns.push_back({"cyl [mm]",
+                               "cyl",
+                               "mm",
+                               SiUnit(Quantity::kLength),
+                               Role::kCylinder,
+                               {0.0, 1e-4, 2e-4, 3e-4, 4e-4, 5e-4},
+                               1,
+                               ""});
   std::vector<Recording> runs = {recording};
   std::vector<std::string> warnings;
   auto flows = UseDisplacementFlow(&runs, {}, &warnings);
   ASSERT_FALSE(flows.has_value());
   EXPECT_EQ(flows.error().kind, Error::Kind::kBadInput);
-  EXPECT_EQ(flows.error().message,
-            "run.csv: data row 4: expected increasing time, got t = 0.015 s after t = 0.02 s");
+  EXPECT_EQ(flows.error().message, "run.csv: data row 4: expected increasing time, got t = 0.015 s after t = 0.02 s");
 }
 
 TEST(DisplacementFlowBadInput, FlatPosition) {

@@ -39,8 +39,8 @@ double Stroke(double t) { return 0.05 + kAmplitude_m * std::sin(kOmega_rad_per_s
 double StrokeVelocity(double t) { return kAmplitude_m * kOmega_rad_per_s * std::cos(kOmega_rad_per_s * t); }
 
 std::string SineStrokeRun(const std::vector<std::pair<std::string, std::string>>& metadata) {
-  return CylinderRecording(SampledLvdt{}, 60.0, Stroke, [](double) { return 1e-3; },
-                           [](double) { return 3e6; }, metadata);
+  return CylinderRecording(
+      SampledLvdt{}, 60.0, Stroke, [](double) { return 1e-3; }, [](double) { return 3e6; }, metadata);
 }
 
 struct FlowError {
@@ -79,8 +79,8 @@ TEST(DisplacementFlow, AnalyticCylinderWithTheAreaInSquareInches) {
   EXPECT_EQ(runs.front().Find(Role::kFlow)->name, kDisplacementFlowColumn);
 
   const FlowError e = AgainstAnalytic(runs.front(), kPistonArea_m2, kPistonArea_m2);
-  const double predicted = kPistonArea_m2 * std::hypot(flow.velocity.velocity_noise_m_per_s,
-                                                       flow.velocity.velocity_bias_m_per_s);
+  const double predicted =
+      kPistonArea_m2 * std::hypot(flow.velocity.velocity_noise_m_per_s, flow.velocity.velocity_bias_m_per_s);
   // The error model (signal/velocity_window.h) predicts the RMS flow error to 25 % (the
   // 90th-percentile curvature stands for the record's RMS curvature; white noise exactly).
   constexpr double kPredictionFactor = 0.25;
@@ -104,8 +104,7 @@ TEST(DisplacementFlow, AnalyticCylinderWithTheAreaInSquareInches) {
 }
 
 TEST(DisplacementFlow, RodSideAreaWhileRetractingAndTheOptionOverMetadata) {
-  std::vector<Recording> runs = {Parse(SineStrokeRun({{"piston_area_m2", "0.005"},
-                                                      {"rod area", "8 cm^2"}}))};
+  std::vector<Recording> runs = {Parse(SineStrokeRun({{"piston_area_m2", "0.005"}, {"rod area", "8 cm^2"}}))};
   std::vector<std::string> warnings;
   DisplacementFlowOptions options;
   options.areas.piston_area_m2 = kPistonArea_m2;  // wins over the metadata's 0.005 m^2
@@ -117,8 +116,8 @@ TEST(DisplacementFlow, RodSideAreaWhileRetractingAndTheOptionOverMetadata) {
   EXPECT_TRUE(IsNearRelative(*flow.areas.rod_m2, 8e-4, 1e-12, "rod area [m^2]"));
   EXPECT_EQ(flow.side(), "blank and rod");
   // Half the stroke each way.
-  EXPECT_TRUE(IsNearRelative(static_cast<double>(flow.rod_side),
-                             static_cast<double>(flow.blank_side), 0.02, "rod/blank samples"));
+  EXPECT_TRUE(IsNearRelative(static_cast<double>(flow.rod_side), static_cast<double>(flow.blank_side), 0.02,
+                             "rod/blank samples"));
   const FlowError e = AgainstAnalytic(runs.front(), kPistonArea_m2, 8e-4);
   EXPECT_LT(e.rms_m3_per_s, 2e-3 * kPistonArea_m2 * kAmplitude_m * kOmega_rad_per_s);
   const nlohmann::ordered_json source = FlowSourceJson(*flows);
@@ -135,8 +134,7 @@ TEST(DisplacementFlow, RodSideAreaWhileRetractingAndTheOptionOverMetadata) {
 // rod side, though the metadata gives both.
 TEST(DisplacementFlow, AnEdgesWorkPortSetsTheAreaBothWays) {
   for (const MeteringEdge edge : {MeteringEdge::kPA, MeteringEdge::kAT, MeteringEdge::kPB, MeteringEdge::kBT}) {
-    std::vector<Recording> runs = {Parse(SineStrokeRun({{"piston area", "1.77 in^2"},
-                                                        {"rod area", "8 cm^2"}}))};
+    std::vector<Recording> runs = {Parse(SineStrokeRun({{"piston area", "1.77 in^2"}, {"rod area", "8 cm^2"}}))};
     std::vector<std::string> warnings;
     DisplacementFlowOptions options;
     options.port_side = WorkPortSide(edge);

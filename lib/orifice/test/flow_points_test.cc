@@ -38,8 +38,7 @@ std::string HeldRun(const std::vector<Hold>& holds) {
   for (const Hold& hold : holds) {
     for (int i = 0; i < hold.samples; ++i, ++k) {
       char line[96];
-      std::snprintf(line, sizeof line, "%.1f,%g,%g,%g\n", 0.1 * k, hold.x_mm, hold.dp_MPa,
-                    hold.q_L_per_min);
+      std::snprintf(line, sizeof line, "%.1f,%g,%g,%g\n", 0.1 * k, hold.x_mm, hold.dp_MPa, hold.q_L_per_min);
       text += line;
     }
   }

@@ -10,10 +10,10 @@
 namespace valvemap {
 namespace {
 
-constexpr double kC4 = 2.5e-5;        // m^2/(s Pa^0.5)
-constexpr double kSigmaC4 = 5e-7;     // 2 % of C4
+constexpr double kC4 = 2.5e-5;     // m^2/(s Pa^0.5)
+constexpr double kSigmaC4 = 5e-7;  // 2 % of C4
 constexpr double kX_m = 2e-3, kDp_Pa = 4e6;
-constexpr double kRelative = 1e-12;   // closed forms, exact derivatives (jets)
+constexpr double kRelative = 1e-12;  // closed forms, exact derivatives (jets)
 
 ModifiedOrifice LinearMap() {
   ModifiedOrifice model;
@@ -62,7 +62,8 @@ TEST(MapUncertaintyTest, RatedFlowAndFlowGainAreTheClosedForms) {
   ASSERT_EQ(figures.size(), 2u);
   const double rated_regressor = 3e-3 * std::sqrt(5e6), gain_regressor = std::sqrt(3e6);
   EXPECT_NEAR(figures[0].value, kC4 * rated_regressor, kRelative * kC4 * rated_regressor);
-  EXPECT_NEAR(figures[0].half_width_95, kNormal975 * kSigmaC4 * rated_regressor, kRelative * kSigmaC4 * rated_regressor);
+  EXPECT_NEAR(figures[0].half_width_95, kNormal975 * kSigmaC4 * rated_regressor,
+              kRelative * kSigmaC4 * rated_regressor);
   EXPECT_EQ(figures[1].x_m, 2e-3);
   EXPECT_NEAR(figures[1].value, kC4 * gain_regressor, kRelative * kC4 * gain_regressor);
   EXPECT_NEAR(figures[1].half_width_95, kNormal975 * kSigmaC4 * gain_regressor, 1e-6 * kSigmaC4 * gain_regressor);

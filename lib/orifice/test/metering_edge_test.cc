@@ -84,8 +84,8 @@ TEST(MeteringEdge, PressureDropSideAndFlowOfEachEdge) {
     for (std::size_t i = 0; i < 2; ++i) {
       EXPECT_TRUE(IsNearRelative(points.x_m[i], c.x_mm[i] * kMm, kRounding, edge + " |x| [m]"));
       EXPECT_TRUE(IsNearRelative(points.dp_Pa[i], c.dp_MPa[i] * kMPa, kRounding, edge + " dP [Pa]"));
-      EXPECT_TRUE(IsNearRelative(points.q_m3_per_s[i], c.q_L_per_min[i] * kLitresPerMinute, kRounding,
-                                 edge + " Q [m^3/s]"));
+      EXPECT_TRUE(
+          IsNearRelative(points.q_m3_per_s[i], c.q_L_per_min[i] * kLitresPerMinute, kRounding, edge + " Q [m^3/s]"));
     }
     ASSERT_EQ(warnings.size(), 1u) << edge;  // the two rows of the other side
     EXPECT_EQ(warnings[0], "run.csv: 2 fitted samples on the other side of the spool (--branch " +

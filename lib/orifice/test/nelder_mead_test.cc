@@ -21,8 +21,8 @@ TEST(NelderMeadTest, ReproducesTheThesisToyProblem) {
     for (int k = 1; k <= 7; ++k) {
       x.push_back(0.2e-3 * i);  // 0.2..2 mm: e^{-1000 x} from 0.82 to 0.14
       dp.push_back(1e6 * k);
-      q.push_back((thesis::kToyOptimum[0] + std::exp(thesis::kToyOptimum[1] * x.back())) *
-                  x.back() * std::sqrt(dp.back()));
+      q.push_back((thesis::kToyOptimum[0] + std::exp(thesis::kToyOptimum[1] * x.back())) * x.back() *
+                  std::sqrt(dp.back()));
     }
   }
   const auto loss = [&](const std::vector<double>& c) {
@@ -52,8 +52,7 @@ TEST(NelderMeadTest, StopsAtTheEvaluationLimitAndSaysSo) {
   options.initial_step = {1.0};
   options.max_evaluations = 5;
   const Expected<NelderMeadResult> result =
-      MinimizeNelderMead([](const std::vector<double>& c) { return (c[0] - 3.0) * (c[0] - 3.0); },
-                         {0.0}, options);
+      MinimizeNelderMead([](const std::vector<double>& c) { return (c[0] - 3.0) * (c[0] - 3.0); }, {0.0}, options);
   EXPECT_EQ(result->summary.termination, Termination::kNoConvergence);
   EXPECT_EQ(result->summary.message, "MAXEVAL_REACHED");
   EXPECT_EQ(result->summary.iterations, 5);
@@ -65,11 +64,9 @@ TEST(NelderMeadTest, BriefReportAtAnEvaluationLimitOfOne) {
   options.initial_step = {1.0};
   options.max_evaluations = 1;
   const Expected<NelderMeadResult> result =
-      MinimizeNelderMead([](const std::vector<double>& c) { return (c[0] - 3.0) * (c[0] - 3.0); },
-                         {0.0}, options);
+      MinimizeNelderMead([](const std::vector<double>& c) { return (c[0] - 3.0) * (c[0] - 3.0); }, {0.0}, options);
   ASSERT_TRUE(result.has_value());
-  EXPECT_EQ(result->summary.BriefReport(),
-            "not converged after 1 iteration, cost 9.0e+00 -> 9.0e+00: MAXEVAL_REACHED");
+  EXPECT_EQ(result->summary.BriefReport(), "not converged after 1 iteration, cost 9.0e+00 -> 9.0e+00: MAXEVAL_REACHED");
 }
 
 TEST(NelderMeadTest, InvalidOptionsAreAnErrorNotAnAbort) {

@@ -3,9 +3,10 @@
 // S_optimized, 1.5 % meter noise, no spikes) the bootstrap's SEs of the nearly linear
 // coefficients agree with the linear (covariance) SEs, its intervals cover the truth, and its
 // numbers follow the seed.
+#include "orifice/orifice_bootstrap.h"
+
 #include <gtest/gtest.h>
 
-#include "orifice/orifice_bootstrap.h"
 #include "orifice/orifice_fit.h"
 #include "orifice/test/synthetic_flow.h"
 

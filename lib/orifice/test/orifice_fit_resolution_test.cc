@@ -153,8 +153,7 @@ TEST(ScaledOrificeProblemTest, HeldLinearCoefficientsLeaveTheRestOfTheProjection
   const FlowPoints points = testing::MakeSyntheticSamples(truth, 3000);
   const std::vector<double> w(points.size(), 1.0);
   const OrificeScales scales{0.28e-3, 6.9e6, 7e-4};
-  const ScaledOrificeProblem problem(points.x_m, points.dp_Pa, points.q_m3_per_s, w,
-                                     Weighting::kRelative, scales);
+  const ScaledOrificeProblem problem(points.x_m, points.dp_Pa, points.q_m3_per_s, w, Weighting::kRelative, scales);
   const auto p = scales.ScaledFromSi(thesis::kOptimizedCoefficients);
   double free_cost = 0.0;
   const auto free = problem.ProjectLinear(p[2], p[5], &free_cost);

@@ -1,15 +1,13 @@
 #include "orifice/orifice_fit.h"
 
-#include <gtest/gtest.h>
-
 #include <ceres/jet.h>
 #include <ceres/loss_function.h>
+#include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "log/csv_reader.h"
 #include "orifice/scaled_orifice_problem.h"
-
 #include "orifice/test/synthetic_flow.h"
 #include "tolerance.h"
 
@@ -145,8 +143,7 @@ TEST(ScaledOrificeProblemTest, SumsPerSpoolReadingEqualThePointByPointPass) {
   }
   const std::vector<double> w(points.size(), 1.0);
   const OrificeScales scales{0.28e-3, 6.9e6, 7e-4};
-  const ScaledOrificeProblem problem(points.x_m, points.dp_Pa, points.q_m3_per_s, w,
-                                     Weighting::kRelative, scales);
+  const ScaledOrificeProblem problem(points.x_m, points.dp_Pa, points.q_m3_per_s, w, Weighting::kRelative, scales);
   EXPECT_LT(problem.spool_readings(), points.size());  // the grid's repeats were merged
   // The first 65536 points are distinct readings, each looked up; past them one entry per run
   // of equal consecutive readings.
@@ -174,8 +171,7 @@ TEST(ScaledOrificeProblemTest, SumsPerSpoolReadingEqualThePointByPointPass) {
   for (double r : problem.Residuals(projected)) residual_squares += r * r;
   // The closed form t't - 2 b'h + b'Hb cancels: relative to t't (= N here), round-off.
   constexpr double kClosedFormCancellation = 1e-9;
-  EXPECT_NEAR(projected_cost, residual_squares,
-              kClosedFormCancellation * static_cast<double>(points.size()));
+  EXPECT_NEAR(projected_cost, residual_squares, kClosedFormCancellation * static_cast<double>(points.size()));
 }
 
 // Binning x for the simplex merges nothing that was distinct on a grid: with far more bins
@@ -187,8 +183,8 @@ TEST(ScaledOrificeProblemTest, BinnedPassOnAGridIsTheExactPass) {
   const std::vector<double> w(points.size(), 1.0);
   const OrificeScales scales{0.28e-3, 6.9e6, 7e-4};
   const ScaledOrificeProblem exact(points.x_m, points.dp_Pa, points.q_m3_per_s, w, Weighting::kRelative, scales);
-  const ScaledOrificeProblem binned = ScaledOrificeProblem::Binned(points.x_m, points.dp_Pa, points.q_m3_per_s, w,
-                                                                   Weighting::kRelative, scales, 4096);
+  const ScaledOrificeProblem binned =
+      ScaledOrificeProblem::Binned(points.x_m, points.dp_Pa, points.q_m3_per_s, w, Weighting::kRelative, scales, 4096);
   const auto p = scales.ScaledFromSi(thesis::kOptimizedCoefficients);
   const NormalEquations a = exact.Evaluate(p, nullptr), b = binned.Evaluate(p, nullptr);
   // A bin's mean of equal readings is the reading to a round-off; sums in another order.

@@ -26,8 +26,10 @@ TEST(OrificeFitUncertaintyTest, CoefficientsUnderMeterNoise) {
   for (int i = 0; i < 6; ++i) rows.push_back({names[i], truth.truth[i], {}, {}, 0});
   for (int k = 0; k < testing::kMonteCarloRealisations; ++k) {
     truth.seed = 2033 + static_cast<std::uint64_t>(k);
-    const Expected<OrificeFit> fit = FitModifiedOrifice(testing::MakeSyntheticSamples(truth, samples), OrificeFitOptions{});
-    EXPECT_TRUE(fit.has_value() && fit->summary.IsSolutionUsable()) << (fit ? fit->summary.message : fit.error().message);
+    const Expected<OrificeFit> fit =
+        FitModifiedOrifice(testing::MakeSyntheticSamples(truth, samples), OrificeFitOptions{});
+    EXPECT_TRUE(fit.has_value() && fit->summary.IsSolutionUsable())
+        << (fit ? fit->summary.message : fit.error().message);
     if (!fit || !fit->covariance) continue;
     EXPECT_EQ(fit->dof, static_cast<double>(samples) - 6.0);  // N less the six coefficients
     for (int i = 0; i < 6; ++i) rows[i].Add(fit->model.c[i], fit->standard_error[i], fit->half_width_95[i]);

@@ -55,8 +55,7 @@ struct SpoolLawBench {
   // The recording as CSV text (t [s], x [mm], dP [MPa], Q [L/min]).
   std::string Recording() const {
     return MakeRecordingOfLaw([&](double x, double dp) { return TrueFlow(x, dp); },
-                              "static-flow (spool flow law: laminar-turbulent Cd, leakage)", grid,
-                              4.0, 50.0);
+                              "static-flow (spool flow law: laminar-turbulent Cd, leakage)", grid, 4.0, 50.0);
   }
 };
 

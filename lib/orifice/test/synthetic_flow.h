@@ -22,10 +22,10 @@ struct SyntheticFlowOptions {
   std::array<double, 6> truth = thesis::kOptimizedCoefficients;
   std::vector<double> x_m = GridX();
   std::vector<double> dp_Pa = GridDp();
-  double noise_rel = 0.015;          // 1.5 % of reading (the map-fit acceptance figure)
-  double spike_probability = 1e-3;   // per sample
-  double spike_factor = 1.5;         // a spike reads 50 % high
-  std::uint64_t seed = 4;            // recorded noise seed (any fixed value)
+  double noise_rel = 0.015;         // 1.5 % of reading (the map-fit acceptance figure)
+  double spike_probability = 1e-3;  // per sample
+  double spike_factor = 1.5;        // a spike reads 50 % high
+  std::uint64_t seed = 4;           // recorded noise seed (any fixed value)
 
   static std::vector<double> GridX() {
     std::vector<double> x;
@@ -87,8 +87,8 @@ inline FlowPoints MakeContinuousSamples(const SyntheticFlowOptions& o, std::size
 // `law(x_m, dp_Pa)` [m^3/s]: each grid point of `o` held `hold_s` at `rate_Hz` with the noise
 // and spikes of `o`, CSV text with t [s], x [mm], dP [MPa], Q [L/min].
 template <typename Law>
-std::string MakeRecordingOfLaw(const Law& law, const std::string& procedure,
-                               const SyntheticFlowOptions& o, double hold_s, double rate_Hz) {
+std::string MakeRecordingOfLaw(const Law& law, const std::string& procedure, const SyntheticFlowOptions& o,
+                               double hold_s, double rate_Hz) {
   std::mt19937_64 rng(o.seed);
   OutputColumn t{"t", "s", {}}, x{"x", "mm", {}}, dp{"dP", "MPa", {}}, q{"Q", "L/min", {}};
   double time = 0.0;
@@ -107,11 +107,9 @@ std::string MakeRecordingOfLaw(const Law& law, const std::string& procedure,
 }
 
 // The same with eq 3.8 at `o.truth` as the law.
-inline std::string MakeSyntheticRecording(const SyntheticFlowOptions& o, double hold_s,
-                                          double rate_Hz) {
-  return MakeRecordingOfLaw(
-      [&](double x, double dp) { return ModifiedOrificeFlow(o.truth, x, dp); },
-      "static-flow (synthetic, eq 3.8 truth)", o, hold_s, rate_Hz);
+inline std::string MakeSyntheticRecording(const SyntheticFlowOptions& o, double hold_s, double rate_Hz) {
+  return MakeRecordingOfLaw([&](double x, double dp) { return ModifiedOrificeFlow(o.truth, x, dp); },
+                            "static-flow (synthetic, eq 3.8 truth)", o, hold_s, rate_Hz);
 }
 
 }  // namespace valvemap::testing

@@ -62,23 +62,26 @@ class PipelineRunTest : public ::testing::Test {
 
 TEST_F(PipelineRunTest, RunsTheStepsInOrderInTheWorkDirectory) {
   std::string printed;
-  Expected<regress::Pipeline> run =
-      Run("  [\"valvemap\", \"fit\", \"{data}/*.csv\", \"-o\", \"model.json\"],\n  [\"sysid\", \"design\"],\n", &printed);
+  Expected<regress::Pipeline> run = Run(
+      "  [\"valvemap\", \"fit\", \"{data}/*.csv\", \"-o\", \"model.json\"],\n  [\"sysid\", \"design\"],\n", &printed);
   ASSERT_TRUE(run.has_value()) << run.error().message;
   ASSERT_EQ(run->steps.size(), 2u);
   const std::string data = fs::canonical(root_ / "data").string();
   const std::string work = fs::canonical(root_ / "work").string();
-  EXPECT_EQ(printed, "$ valvemap fit {data}/*.csv -o model.json\n"
-                     "valvemap fit " + data + "/a.csv " + data + "/b.csv -o model.json\n\n"
-                     "$ sysid design\n"
-                     "sysid in " + work + "\n\n");
+  EXPECT_EQ(printed,
+            "$ valvemap fit {data}/*.csv -o model.json\n"
+            "valvemap fit " +
+                data + "/a.csv " + data +
+                "/b.csv -o model.json\n\n"
+                "$ sysid design\n"
+                "sysid in " +
+                work + "\n\n");
   EXPECT_EQ(testing::ReadAll((root_ / "work" / "model.json").string()), "made\n");
 }
 
 TEST_F(PipelineRunTest, AFailingStepStopsTheRunWithItsExitStatusAndStderr) {
   std::string printed;
-  Expected<regress::Pipeline> run =
-      Run("  [\"valvemap\", \"fit\", \"bad\"],\n  [\"sysid\", \"design\"],\n", &printed);
+  Expected<regress::Pipeline> run = Run("  [\"valvemap\", \"fit\", \"bad\"],\n  [\"sysid\", \"design\"],\n", &printed);
   ASSERT_FALSE(run.has_value());
   EXPECT_EQ(run.error().kind, Error::Kind::kBadInput);
   EXPECT_EQ(run.error().message, (root_ / "data" / "pipeline.toml").string() +

@@ -36,8 +36,7 @@ TEST(LinearTicksTest, TicksInsideRangeAndExactDecimals) {
   EXPECT_EQ(LinearTicks(0.1, 0.7, 7), (std::vector<double>{0.2, 0.4, 0.6}));
   EXPECT_EQ(LinearTicks(0.0, 6.2, 6), (std::vector<double>{0.0, 2.0, 4.0, 6.0}));
   EXPECT_EQ(LinearTicks(-0.35, 0.35, 6), (std::vector<double>{-0.2, 0.0, 0.2}));
-  EXPECT_EQ(LinearTicks(0.0, 6e-4, 6),
-            (std::vector<double>{0.0, 2e-4, 4e-4, 6e-4}));
+  EXPECT_EQ(LinearTicks(0.0, 6e-4, 6), (std::vector<double>{0.0, 2e-4, 4e-4, 6e-4}));
 }
 
 TEST(LogTicksTest, DecadesWhenThreeOrMore) {
@@ -49,12 +48,9 @@ TEST(LogTicksTest, OneTwoFiveWithinShortRanges) {
 }
 
 TEST(TickLabelsTest, DecimalsFollowStep) {
-  EXPECT_EQ(TickLabels({-0.2, -0.0, 0.2}, AxisScale::kLinear),
-            (std::vector<std::string>{"-0.2", "0.0", "0.2"}));
-  EXPECT_EQ(TickLabels({0.0, 5.0, 10.0}, AxisScale::kLinear),
-            (std::vector<std::string>{"0", "5", "10"}));
-  EXPECT_EQ(TickLabels({1e-5, 1e-4, 1e-3}, AxisScale::kLog),
-            (std::vector<std::string>{"1e-05", "0.0001", "0.001"}));
+  EXPECT_EQ(TickLabels({-0.2, -0.0, 0.2}, AxisScale::kLinear), (std::vector<std::string>{"-0.2", "0.0", "0.2"}));
+  EXPECT_EQ(TickLabels({0.0, 5.0, 10.0}, AxisScale::kLinear), (std::vector<std::string>{"0", "5", "10"}));
+  EXPECT_EQ(TickLabels({1e-5, 1e-4, 1e-3}, AxisScale::kLog), (std::vector<std::string>{"1e-05", "0.0001", "0.001"}));
 }
 
 TEST(AxisMapTest, LinearAndFlipped) {

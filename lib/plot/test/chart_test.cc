@@ -1,10 +1,10 @@
 #include "plot/chart.h"
 
 #include <gtest/gtest.h>
+#include <spng.h>
 
 #include <cmath>
 #include <opencv2/imgproc.hpp>
-#include <spng.h>
 
 #include "plot/png_file.h"
 #include "tolerance.h"
@@ -18,8 +18,8 @@ using valvemap::testing::IsNearAbsolute;
 constexpr double kPixelTolerance = 1e-9;
 
 Color PixelColor(const cv::Mat& image, PixelPoint point) {
-  const cv::Vec3b bgr = image.at<cv::Vec3b>(static_cast<int>(std::lround(point.y)),
-                                            static_cast<int>(std::lround(point.x)));
+  const cv::Vec3b bgr =
+      image.at<cv::Vec3b>(static_cast<int>(std::lround(point.y)), static_cast<int>(std::lround(point.x)));
   return Color{bgr[2], bgr[1], bgr[0]};
 }
 
@@ -43,10 +43,10 @@ TEST(ChartFrameTest, DataToPixelFollowsTheBox) {
   EXPECT_TRUE(IsNearAbsolute(corner.x, frame.box_right, kPixelTolerance, "right [px]"));
   EXPECT_TRUE(IsNearAbsolute(corner.y, frame.box_top, kPixelTolerance, "top [px]"));
   const PixelPoint middle = frame.ToPixel(2.5, 1e-3);
-  EXPECT_TRUE(IsNearAbsolute(middle.x, frame.box_left + 0.25 * (frame.box_right - frame.box_left),
-                             kPixelTolerance, "quarter column [px]"));
-  EXPECT_TRUE(IsNearAbsolute(middle.y, frame.box_bottom - 0.25 * (frame.box_bottom - frame.box_top),
-                             kPixelTolerance, "quarter row [px]"));
+  EXPECT_TRUE(IsNearAbsolute(middle.x, frame.box_left + 0.25 * (frame.box_right - frame.box_left), kPixelTolerance,
+                             "quarter column [px]"));
+  EXPECT_TRUE(IsNearAbsolute(middle.y, frame.box_bottom - 0.25 * (frame.box_bottom - frame.box_top), kPixelTolerance,
+                             "quarter row [px]"));
   EXPECT_EQ(frame.x_ticks, (std::vector<double>{0.0, 2.0, 4.0, 6.0, 8.0, 10.0}));
 }
 
@@ -67,8 +67,8 @@ TEST(RenderChartTest, LogAxisPlacesDecadesEvenly) {
   chart.y_axis = Axis{"flow q", "m^3/s", 1.0, AxisScale::kLog, 1e-5, 1e-3};
   chart.series.push_back(Series{"", {5.0}, {1e-4}, kPurple, SeriesStyle::kMarkers});
   const Frame frame = ChartFrame(chart);
-  EXPECT_TRUE(IsNearAbsolute(frame.ToPixel(5.0, 1e-4).y, 0.5 * (frame.box_top + frame.box_bottom),
-                             kPixelTolerance, "row of 1e-4 [px]"));
+  EXPECT_TRUE(IsNearAbsolute(frame.ToPixel(5.0, 1e-4).y, 0.5 * (frame.box_top + frame.box_bottom), kPixelTolerance,
+                             "row of 1e-4 [px]"));
   EXPECT_EQ(PixelColor(RenderChart(chart), frame.ToPixel(5.0, 1e-4)), kPurple);
 }
 

@@ -8,8 +8,8 @@ namespace valvemap::plot {
 namespace {
 
 Color PixelColor(const cv::Mat& image, PixelPoint point) {
-  const cv::Vec3b bgr = image.at<cv::Vec3b>(static_cast<int>(std::lround(point.y)),
-                                            static_cast<int>(std::lround(point.x)));
+  const cv::Vec3b bgr =
+      image.at<cv::Vec3b>(static_cast<int>(std::lround(point.y)), static_cast<int>(std::lround(point.x)));
   return Color{bgr[2], bgr[1], bgr[0]};
 }
 
@@ -44,8 +44,8 @@ TEST(HeatMapTest, CellsTakeTheirColourAndNoDataIsGrey) {
 
 TEST(HeatMapTest, OverlayDrawnOverTheCells) {
   HeatMap map = TwoByTwo();
-  map.overlays.push_back(Overlay{{{1.2e6, 2e-5}, {2.8e6, 2e-5}, {2.8e6, 8e-4}, {1.2e6, 8e-4}},
-                                 kVermillion, 3, true, "zone"});
+  map.overlays.push_back(
+      Overlay{{{1.2e6, 2e-5}, {2.8e6, 2e-5}, {2.8e6, 8e-4}, {1.2e6, 8e-4}}, kVermillion, 3, true, "zone"});
   const cv::Mat image = RenderHeatMap(map);
   const Frame frame = HeatMapFrame(map);
   // On the left edge of the overlay, half-way up; and the middle of the top edge.
@@ -63,8 +63,7 @@ TEST(HeatMapTest, ColourBarRunsFromMinimumToMaximum) {
   const double column = frame.box_right + 16 + 9;
   const double rows = frame.box_bottom - frame.box_top;
   EXPECT_EQ(PixelColor(image, {column, frame.box_bottom - 1.0}), HeatMapColor(map, 10.0 / rows));
-  EXPECT_EQ(PixelColor(image, {column, frame.box_top + 1.0}),
-            HeatMapColor(map, 10.0 - 10.0 / rows));
+  EXPECT_EQ(PixelColor(image, {column, frame.box_top + 1.0}), HeatMapColor(map, 10.0 - 10.0 / rows));
   EXPECT_EQ(PixelColor(image, {column, frame.box_top + rows / 2}), HeatMapColor(map, 5.0));
 }
 

@@ -34,7 +34,8 @@ std::string WriteIdentifiedArm(const testing::ScratchDir& dir, const sim::Rig& r
   Expected<std::vector<sim::SimulatedRun>> runs = sim::SimulateKinematics(setup, options);
   EXPECT_TRUE(runs.has_value());
   const sim::SimulatedRun& run = runs->front();
-  Expected<ArmFit> fit = FitArmKinematics({{run.name, 1.0 / options.sample_rate_Hz, run.Values("theta"), run.Values("cyl")}});
+  Expected<ArmFit> fit =
+      FitArmKinematics({{run.name, 1.0 / options.sample_rate_Hz, run.Values("theta"), run.Values("cyl")}});
   EXPECT_TRUE(fit.has_value());
   nlohmann::ordered_json document;
   document["schema"] = SchemaName(kArmKind, kArmVersion);

@@ -15,14 +15,37 @@ namespace valvemap::proof {
 namespace {
 
 std::vector<double> Values(const vm_valve_map& m) {
-  return {m.c[0], m.c[1], m.c[2], m.c[3], m.c[4], m.c[5], m.spool_min_m, m.spool_max_m,
-          m.domain.x_min_m, m.domain.x_max_m, m.domain.dp_min_Pa, m.domain.dp_max_Pa,
-          m.domain.q_min_m3_per_s, m.domain.q_max_m3_per_s};
+  return {m.c[0],
+          m.c[1],
+          m.c[2],
+          m.c[3],
+          m.c[4],
+          m.c[5],
+          m.spool_min_m,
+          m.spool_max_m,
+          m.domain.x_min_m,
+          m.domain.x_max_m,
+          m.domain.dp_min_Pa,
+          m.domain.dp_max_Pa,
+          m.domain.q_min_m3_per_s,
+          m.domain.q_max_m3_per_s};
 }
 
 std::vector<double> Values(const vm_spool_controller& s) {
-  return {s.a[0][0], s.a[0][1], s.a[1][0], s.a[1][1], s.b[0], s.b[1], s.c[0], s.c[1], s.proportional_V_per_m,
-          s.integral_V_per_m_s, s.period_s, s.voltage_min_V, s.voltage_max_V, s.command_limit_m};
+  return {s.a[0][0],
+          s.a[0][1],
+          s.a[1][0],
+          s.a[1][1],
+          s.b[0],
+          s.b[1],
+          s.c[0],
+          s.c[1],
+          s.proportional_V_per_m,
+          s.integral_V_per_m_s,
+          s.period_s,
+          s.voltage_min_V,
+          s.voltage_max_V,
+          s.command_limit_m};
 }
 
 std::vector<double> Values(const vm_zone& z) {
@@ -47,8 +70,7 @@ TEST(HeaderReader, ReadsBackExactlyWhatExportWrote) {
   model.domain = {1.4e-3, 2.6e-3, 0.5e6, 6.2e6, 1.0 / 3.0 * 1e-4, 6e-4};
   ExportZone zone;
   zone.empty = false;
-  zone.polygons = {{{1e6, 1e-4}, {3e6, 1.1e-4}, {2.5e6, 3.3e-4}},
-                   {{4e6, 2e-5}, {6e6, 2e-5}, {6e6, 4e-5}, {4e6, 4e-5}}};
+  zone.polygons = {{{1e6, 1e-4}, {3e6, 1.1e-4}, {2.5e6, 3.3e-4}}, {{4e6, 2e-5}, {6e6, 2e-5}, {6e6, 4e-5}, {4e6, 4e-5}}};
   zone.rectangle = std::array<double, 4>{1.2e6, 1.05e-4, 2.4e6, 2.9e-4};
   Expected<RuntimeParameters> written = MakeRuntimeParameters(model, zone, *controller, 1.5e-4);
   ASSERT_TRUE(written.has_value());
@@ -130,7 +152,8 @@ TEST(HeaderReader, ZoneCountsMustBeWholeNumbersInRange) {
   for (int i = 0; i < 29; ++i) metering += (i ? ", " : "") + std::string("0");
   const auto header = [&](const std::string& zone) {
     return "static const vm_valve_map v_map = {0, 0, 0, 0, 0, 0, 0, 0.004, {0, 0.004, 0, 1e7, 0, 1e-3}};\n"
-           "static const vm_metering v_metering = {" + metering + "};\n" + zone + "\n";
+           "static const vm_metering v_metering = {" +
+           metering + "};\n" + zone + "\n";
   };
   const std::string good = "static const vm_zone v_zone = {0, 1, {0}, {3}, {1, 2, 3}, {1, 2, 3}, 0, 1, 0, 1};";
   Expected<RuntimeParameters> read = ParseExportedHeader(header(good), "h.h");
@@ -147,7 +170,8 @@ TEST(HeaderReader, ZoneCountsMustBeWholeNumbersInRange) {
       {"{0, 1, {0}, {3}, {1, 2, 3}, {1, 2, 3}, {0}, 1, 0, 1}", "expected 4 rectangle numbers"},
   };
   for (const auto& [zone, expected] : bad) {
-    Expected<RuntimeParameters> error = ParseExportedHeader(header("static const vm_zone v_zone = " + zone + ";"), "h.h");
+    Expected<RuntimeParameters> error =
+        ParseExportedHeader(header("static const vm_zone v_zone = " + zone + ";"), "h.h");
     ASSERT_FALSE(error.has_value()) << zone;
     EXPECT_EQ(error.error().message, "h.h:3:31: " + expected + " in the vm_zone initializer") << zone;
   }

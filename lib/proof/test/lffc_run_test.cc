@@ -173,8 +173,9 @@ TEST(LffcRun, ReversalLeadCentresTheCrossingOfTheOverlap) {
   const sim::Rig rig = OverlappedRig();
   ControllerDesign design = testing::ThesisCornerDesign(true);
   const nlohmann::ordered_json plant = {
-      {"primary", {{"slope_per_V", rig.primary_stage.gain_slope_per_V},
-                   {"offset_Pa_per_V", rig.primary_stage.gain_offset_Pa_per_V}}},
+      {"primary",
+       {{"slope_per_V", rig.primary_stage.gain_slope_per_V},
+        {"offset_Pa_per_V", rig.primary_stage.gain_offset_Pa_per_V}}},
       {"main", {{"pilot_area_m2", rig.main_stage.pilot_area_m2}, {"beta_Ns_per_m", rig.main_stage.damping_Ns_per_m}}},
       {"operating_range", {{"supply_min_Pa", 3.45e6}}}};
   Expected<std::optional<double>> slew = SpoolSlewRate_m_per_s(plant, "plant.json", rig.primary_stage.saturation_V);

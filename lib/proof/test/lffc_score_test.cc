@@ -46,7 +46,8 @@ TEST(ScoreLffcRecord, ConstantVelocityFivePercentFast) {
   EXPECT_FALSE(s.in_zone);
   // Drift: mean of 0.05 w t over the last 100 samples (t = 3.901 .. 4.0 s).
   EXPECT_TRUE(testing::IsNearAbsolute(s.drift_rad, 0.05 * w * 3.9505, 1e-12, "drift [rad]"));
-  EXPECT_TRUE(testing::IsNearAbsolute(s.tip_error_m, 1.2 * std::abs(std::sin(start + 1.05 * w * 4.0) - std::sin(start + w * 4.0)),
+  EXPECT_TRUE(testing::IsNearAbsolute(s.tip_error_m,
+                                      1.2 * std::abs(std::sin(start + 1.05 * w * 4.0) - std::sin(start + w * 4.0)),
                                       1e-12, "tip error [m]"));
   EXPECT_TRUE(testing::IsNearAbsolute(trace.desired_rad_s[2000], w, kSlopeRounding * w, "w_d [rad/s]"));
 }

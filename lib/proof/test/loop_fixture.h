@@ -4,12 +4,12 @@
 // the documents path of the commands is what the tests run.
 #pragma once
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
-
-#include <unistd.h>
 
 #include "base/json_document.h"
 #include "design/controller_design.h"
@@ -59,10 +59,13 @@ inline sim::Rig ExactMapRig() {
 // The rig's flow law as eq 3.8: C4 = Cd w sqrt(2 / rho), every other coefficient 0.
 inline ModifiedOrifice ExactMap(const sim::Rig& rig) {
   ModifiedOrifice model;
-  model.c = {0.0, 0.0, 0.0,
+  model.c = {0.0,
+             0.0,
+             0.0,
              rig.metering_edge.discharge_coefficient * rig.metering_edge.notch_area_gradient_m *
                  std::sqrt(2.0 / rig.fluid.density_kg_per_m3),
-             0.0, 0.0};
+             0.0,
+             0.0};
   model.domain = {0.0, 4e-3, 0.1e6, 8e6, 0.0, 1e-3};
   return model;
 }

@@ -39,11 +39,12 @@ TEST(MrcStep, CornerPlantsFollowTheDesignedClosedLoop) {
   const ControllerDesign design = testing::ThesisCornerDesign();
   const vm_spool_controller controller = ExportedController(design);
   for (const CornerAnalysis& corner : design.corners) {
-    const SpoolStepResult r =
-        RunSpoolStep(controller, TransferFunctionPlant(corner.plant, controller.period_s), kStep_m, kStepTime_s, kDuration_s);
+    const SpoolStepResult r = RunSpoolStep(controller, TransferFunctionPlant(corner.plant, controller.period_s),
+                                           kStep_m, kStepTime_s, kDuration_s);
     EXPECT_EQ(r.saturated_periods, 0) << corner.name << ": a linear comparison needs an unsaturated loop";
     // The design's step, sampled like the loop, delayed to the step time.
-    const std::vector<double> unit = StepResponse(corner.overall, controller.period_s, static_cast<int>(r.trace.t_s.size()));
+    const std::vector<double> unit =
+        StepResponse(corner.overall, controller.period_s, static_cast<int>(r.trace.t_s.size()));
     std::vector<double> expected(r.trace.t_s.size(), 0.0);
     const std::size_t offset = static_cast<std::size_t>(std::lround(kStepTime_s / controller.period_s));
     for (std::size_t k = offset; k < expected.size(); ++k) expected[k] = kStep_m * unit[k - offset];
@@ -64,8 +65,8 @@ TEST(MrcStep, HighCornerTracksTheReferenceModel) {
   const vm_spool_controller controller = ExportedController(design);
   const CornerAnalysis& high = design.corners.front();
   ASSERT_EQ(high.name, "high");
-  const SpoolStepResult r =
-      RunSpoolStep(controller, TransferFunctionPlant(high.plant, controller.period_s), kStep_m, kStepTime_s, kDuration_s);
+  const SpoolStepResult r = RunSpoolStep(controller, TransferFunctionPlant(high.plant, controller.period_s), kStep_m,
+                                         kStepTime_s, kDuration_s);
   EXPECT_TRUE(IsNearRelative(r.spool.rise_time_s, r.reference.rise_time_s, kModelTracking, "rise time [s]"));
   // No overshoot: the final value (mean of the last 10 %) may sit 1e-10 % below the last samples.
   EXPECT_TRUE(valvemap::testing::IsNearAbsolute(r.spool.overshoot_pct, 0.0, 1e-6, "overshoot [%]"));

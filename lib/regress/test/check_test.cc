@@ -1,9 +1,10 @@
 // Each tolerance kind passing and failing on known numbers, and the zone IoU on shapes whose
 // overlap is known analytically.
+#include "regress/check.h"
+
 #include <gtest/gtest.h>
 
 #include "base/sha256.h"
-#include "regress/check.h"
 #include "regress/zone_overlap.h"
 
 namespace valvemap::regress {
@@ -68,8 +69,7 @@ TEST(CheckTest, MissingOrNonNumericFiguresFailWithTheReason) {
   check.pointer = "/c/C5";
   EXPECT_EQ(EvaluateCheck(check, kDocument, nullptr).message, "figure \"C4\": /c/C5 not found in m.json");
   check.pointer = "/name";
-  EXPECT_EQ(EvaluateCheck(check, kDocument, nullptr).message,
-            "figure \"C4\": /name in m.json is not a number (\"x\")");
+  EXPECT_EQ(EvaluateCheck(check, kDocument, nullptr).message, "figure \"C4\": /name in m.json is not a number (\"x\")");
   EXPECT_EQ(EvaluateCheck(check, "{not json", nullptr).message, "figure \"C4\": m.json is not a JSON document");
   EXPECT_FALSE(EvaluateCheck(check, "{not json", nullptr).measured_available);
 }
@@ -121,8 +121,8 @@ TEST(CheckTest, DigestFromAMarkerLine) {
   EXPECT_TRUE(EvaluateCheck(check, "/* made in /ci/b on Tuesday */\n" + body, nullptr).pass);
   const CheckOutcome changed = EvaluateCheck(check, "/* */\n#ifndef X\nint y;\n#endif\n", nullptr);
   EXPECT_FALSE(changed.pass);
-  EXPECT_EQ(changed.message, "figure \"header\": h.h changed (SHA-256 " +
-                                 Sha256Hex("#ifndef X\nint y;\n#endif\n") + ")");
+  EXPECT_EQ(changed.message,
+            "figure \"header\": h.h changed (SHA-256 " + Sha256Hex("#ifndef X\nint y;\n#endif\n") + ")");
   EXPECT_EQ(EvaluateCheck(check, "int x;\n", nullptr).message,
             "figure \"header\": no line of h.h starts with \"#ifndef\"");
 }
@@ -142,8 +142,7 @@ TEST(ZoneOverlapTest, IouOfKnownShapes) {
   // On a log axis areas are those of the figure: [1, 10] and [10, 100] in y are equal halves
   // of [1, 100], so A = [0,1] x [1,100] and B = [0,1] x [10,100] have IoU 1/2 (linear: 0.909).
   const std::array<BinScale, 2> log_y{BinScale::kLinear, BinScale::kLog};
-  EXPECT_NEAR(ZoneIntersectionOverUnion({Square(0, 1, 1, 100)}, {Square(0, 10, 1, 100)}, log_y), 0.5,
-              kGridResolution);
+  EXPECT_NEAR(ZoneIntersectionOverUnion({Square(0, 1, 1, 100)}, {Square(0, 10, 1, 100)}, log_y), 0.5, kGridResolution);
   EXPECT_NEAR(ZoneIntersectionOverUnion({Square(0, 1, 1, 100)}, {Square(0, 10, 1, 100)}, linear), 90.0 / 99.0,
               kGridResolution);
 }

@@ -42,8 +42,11 @@ class FleetLotFixture {
            "  document = \"{name}.json\"\n"
            "  pointer = \"/x\"\n"
            "  unit = \"m\"\n"
-           "  min = " + std::to_string(min_x) + "\n"
-           "  max = " + std::to_string(max_x) + "\n";
+           "  min = " +
+           std::to_string(min_x) +
+           "\n"
+           "  max = " +
+           std::to_string(max_x) + "\n";
   }
 
   // The manifest parsed as `path` and expanded over this lot.

@@ -1,9 +1,10 @@
 // --summary on a lot whose figures are known: min, median and max, the worst cases by margin to
 // the limits (beyond a limit first), and the rejected cases with their failing figure.
+#include "regress/fleet_summary.h"
+
 #include <gtest/gtest.h>
 
 #include "fleet_lot_fixture.h"
-#include "regress/fleet_summary.h"
 
 namespace valvemap::regress {
 namespace {

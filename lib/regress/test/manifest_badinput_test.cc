@@ -25,7 +25,8 @@ TEST(ManifestBadInputTest, InvalidToml) {
 
 TEST(ManifestBadInputTest, NoCase) {
   EXPECT_EQ(ErrorOf("# nothing\n"), "r.toml:1:1: expected at least one [[case]] or [[template]]");
-  EXPECT_EQ(ErrorOf("title = \"x\"\n"), "r.toml:1:1: unknown key \"title\" (expected values = \"FILE\", [[case]] or [[template]] tables)");
+  EXPECT_EQ(ErrorOf("title = \"x\"\n"),
+            "r.toml:1:1: unknown key \"title\" (expected values = \"FILE\", [[case]] or [[template]] tables)");
 }
 
 TEST(ManifestBadInputTest, UnknownKeysAreNamedWithTheKnownOnes) {
@@ -47,8 +48,9 @@ TEST(ManifestBadInputTest, TimeoutMustBePositiveSeconds) {
 TEST(ManifestBadInputTest, Steps) {
   EXPECT_EQ(ErrorOf("[[case]]\nname = \"c\"\nsteps = [[\"rm\", \"-rf\"]]\n" + std::string(kCheck) + "rel = 0.1\n"),
             "r.toml:3:11: expected a tool (valvemap, sysid or valvesim), got \"rm\"");
-  EXPECT_EQ(ErrorOf("[[case]]\nname = \"c\"\nsteps = [[\"sysid\", \"{dat}/x\"]]\n" + std::string(kCheck) + "rel = 0.1\n"),
-            "r.toml:3:20: unknown placeholder \"{dat}\" (expected {data} or {work})");
+  EXPECT_EQ(
+      ErrorOf("[[case]]\nname = \"c\"\nsteps = [[\"sysid\", \"{dat}/x\"]]\n" + std::string(kCheck) + "rel = 0.1\n"),
+      "r.toml:3:20: unknown placeholder \"{dat}\" (expected {data} or {work})");
   EXPECT_EQ(ErrorOf("[[case]]\nname = \"c\"\nsteps = [[\"sysid\", \">\", \"a\", \"b\"]]\n" + std::string(kCheck) +
                     "rel = 0.1\n"),
             "r.toml:3:20: expected \">\" to be followed by one file name, last in the step");
@@ -86,7 +88,7 @@ TEST(ManifestBadInputTest, RequiredFieldsAndDuplicates) {
   EXPECT_EQ(ErrorOf(std::string(kCaseHead) + kCheck + "rel = 0.1\n" + kCaseHead + kCheck + "rel = 0.1\n"),
             "r.toml:11:1: case \"c\" appears twice");
   EXPECT_EQ(ErrorOf(std::string(kCaseHead) + "[[case.check]]\nfigure = \"C4\"\ndocument = \"m.json\"\n"
-                    "pointer = \"/c\"\nexpected = 1\nrel = 0.1\n"),
+                                             "pointer = \"/c\"\nexpected = 1\nrel = 0.1\n"),
             "r.toml:5:1: expected unit = \"...\" in check \"C4\"");
 }
 

@@ -21,10 +21,11 @@ std::string ParseError(const std::string& text) {
 TEST(ManifestTemplateTest, MatchesBecomeCasesInSortedOrderAfterTheOwnCases) {
   const FleetLotFixture lot({"SN-0003", "SN-0001", "SN-0002"});
   std::ofstream(lot.directory() + "/valves/notes.txt") << "not a folder\n";  // "*/" skips files
-  const std::string text = "[[case]]\nname = \"own\"\nsteps = [[\"sysid\", \"static\"]]\n"
-                           "  [[case.check]]\n  figure = \"f\"\n  document = \"d.json\"\n  pointer = \"/f\"\n"
-                           "  unit = \"1\"\n  expected = 1\n  rel = 0.1\n" +
-                           FleetLotFixture::TemplateText(1.0, 2.0);
+  const std::string text =
+      "[[case]]\nname = \"own\"\nsteps = [[\"sysid\", \"static\"]]\n"
+      "  [[case.check]]\n  figure = \"f\"\n  document = \"d.json\"\n  pointer = \"/f\"\n"
+      "  unit = \"1\"\n  expected = 1\n  rel = 0.1\n" +
+      FleetLotFixture::TemplateText(1.0, 2.0);
   const Manifest manifest = lot.Expanded(text);
   ASSERT_EQ(manifest.cases.size(), 4u);
   EXPECT_EQ(manifest.cases[0].name, "own");
@@ -33,9 +34,9 @@ TEST(ManifestTemplateTest, MatchesBecomeCasesInSortedOrderAfterTheOwnCases) {
   EXPECT_EQ(manifest.cases[3].name, "SN-0003");
   const Case& c = manifest.cases[2];
   EXPECT_EQ(c.description, "valve SN-0002");
-  EXPECT_EQ(c.steps[0].args, (std::vector<std::string>{"valvemap", "fit",
-                                                       lot.directory() + "/valves/SN-0002/static-flow_*.csv", "-o",
-                                                       "SN-0002.json"}));
+  EXPECT_EQ(c.steps[0].args,
+            (std::vector<std::string>{"valvemap", "fit", lot.directory() + "/valves/SN-0002/static-flow_*.csv", "-o",
+                                      "SN-0002.json"}));
   ASSERT_EQ(c.checks.size(), 1u);
   EXPECT_EQ(c.checks[0].kind, ToleranceKind::kLimits);
   EXPECT_EQ(c.checks[0].document, "SN-0002.json");
@@ -51,15 +52,21 @@ TEST(ManifestTemplateTest, ListPrintsTheExpandedCases) {
   const std::string d = lot.directory();
   EXPECT_EQ(CaseList(SelectCases(manifest, RegressionOptions{})),
             "SN-0001\n"
-            "  valvemap fit " + d + "/valves/SN-0001/static-flow_*.csv -o SN-0001.json\n"
-            "  check x: /x in SN-0001.json, 0.5 m .. 1.5 m\n"
-            "SN-0002\n"
-            "  valvemap fit " + d + "/valves/SN-0002/static-flow_*.csv -o SN-0002.json\n"
-            "  check x: /x in SN-0002.json, 0.5 m .. 1.5 m\n");
+            "  valvemap fit " +
+                d +
+                "/valves/SN-0001/static-flow_*.csv -o SN-0001.json\n"
+                "  check x: /x in SN-0001.json, 0.5 m .. 1.5 m\n"
+                "SN-0002\n"
+                "  valvemap fit " +
+                d +
+                "/valves/SN-0002/static-flow_*.csv -o SN-0002.json\n"
+                "  check x: /x in SN-0002.json, 0.5 m .. 1.5 m\n");
   EXPECT_EQ(CaseList(SelectCases(manifest, options)),
             "SN-0002\n"
-            "  valvemap fit " + d + "/valves/SN-0002/static-flow_*.csv -o SN-0002.json\n"
-            "  check x: /x in SN-0002.json, 0.5 m .. 1.5 m\n");
+            "  valvemap fit " +
+                d +
+                "/valves/SN-0002/static-flow_*.csv -o SN-0002.json\n"
+                "  check x: /x in SN-0002.json, 0.5 m .. 1.5 m\n");
 }
 
 TEST(ManifestTemplateTest, FilesAreNamedWithoutTheirExtension) {
@@ -95,8 +102,9 @@ TEST(ManifestTemplateTest, ExpansionErrorsNameTheTemplate) {
 }
 
 TEST(ManifestTemplateTest, TemplateChecksAreAcceptanceLimits) {
-  const std::string head = "[[template]]\nfor_each = \"{data}/*/\"\nsteps = [[\"sysid\", \"{path}\"]]\n"
-                           "[[template.check]]\nfigure = \"k\"\ndocument = \"m.json\"\npointer = \"/k\"\nunit = \"N/m\"\n";
+  const std::string head =
+      "[[template]]\nfor_each = \"{data}/*/\"\nsteps = [[\"sysid\", \"{path}\"]]\n"
+      "[[template.check]]\nfigure = \"k\"\ndocument = \"m.json\"\npointer = \"/k\"\nunit = \"N/m\"\n";
   EXPECT_EQ(ParseError(head + "max = 2\nexpected = 1\n"),
             "t.toml:10:1: unknown key \"expected\" in a template check (expected one of: figure, document, "
             "pointer, unit, min, max)");

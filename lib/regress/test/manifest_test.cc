@@ -1,12 +1,12 @@
 // The manifest reader on a valid manifest: cases, steps, "> FILE", placeholders kept for the
 // runner, each tolerance kind with its defaults, and the source ranges --update splices at.
+#include "regress/manifest.h"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
-
-#include "regress/manifest.h"
 
 namespace valvemap::regress {
 namespace {
@@ -104,9 +104,9 @@ TEST(ManifestTest, ReadsCasesStepsAndChecks) {
 }
 
 TEST(ManifestTest, ToleranceKindsRoundTripAsStrings) {
-  for (const ToleranceKind kind : {ToleranceKind::kSigma, ToleranceKind::kRelative, ToleranceKind::kAbsolute,
-                                   ToleranceKind::kMax, ToleranceKind::kMin, ToleranceKind::kPoles,
-                                   ToleranceKind::kZoneIou, ToleranceKind::kSha256}) {
+  for (const ToleranceKind kind :
+       {ToleranceKind::kSigma, ToleranceKind::kRelative, ToleranceKind::kAbsolute, ToleranceKind::kMax,
+        ToleranceKind::kMin, ToleranceKind::kPoles, ToleranceKind::kZoneIou, ToleranceKind::kSha256}) {
     Expected<ToleranceKind> back = ToleranceKindFromString(ToString(kind));
     ASSERT_TRUE(back.has_value());
     EXPECT_EQ(*back, kind);
@@ -125,13 +125,15 @@ TEST(ManifestTest, APipelineKeyPutsTheDescriptionsStepsFirst) {
                                    "         [\"sysid\", \"design\", \"plant.json\"]]\n";
   std::ofstream(dir / "bad.toml") << "steps = [[\"valvemap\", \"fit\"]]\nname = \"x\"\n";
   const std::string head = "[[case]]\nname = \"c\"\npipeline = \"";
-  const std::string check = "  [[case.check]]\n  figure = \"f\"\n  document = \"d.json\"\n  pointer = \"/x\"\n"
-                            "  unit = \"1\"\n  expected = 1\n  rel = 0.1\n";
-  Expected<Manifest> m = ParseManifest(head + "p.toml\"\nsteps = [[\"valvesim\", \"lffc\"]]\n" + check,
-                                       (dir / "r.toml").string());
+  const std::string check =
+      "  [[case.check]]\n  figure = \"f\"\n  document = \"d.json\"\n  pointer = \"/x\"\n"
+      "  unit = \"1\"\n  expected = 1\n  rel = 0.1\n";
+  Expected<Manifest> m =
+      ParseManifest(head + "p.toml\"\nsteps = [[\"valvesim\", \"lffc\"]]\n" + check, (dir / "r.toml").string());
   ASSERT_TRUE(m.has_value()) << m.error().message;
   ASSERT_EQ(m->cases[0].steps.size(), 3u);
-  EXPECT_EQ(m->cases[0].steps[0].args, (std::vector<std::string>{"valvemap", "fit", "{data}/a.csv", "-o", "model.json"}));
+  EXPECT_EQ(m->cases[0].steps[0].args,
+            (std::vector<std::string>{"valvemap", "fit", "{data}/a.csv", "-o", "model.json"}));
   EXPECT_EQ(m->cases[0].steps[1].args, (std::vector<std::string>{"sysid", "design", "plant.json"}));
   EXPECT_EQ(m->cases[0].steps[2].args, (std::vector<std::string>{"valvesim", "lffc"}));
   // Without steps of its own the case runs the pipeline alone.

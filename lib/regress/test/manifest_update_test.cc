@@ -1,8 +1,8 @@
 // --update: the measured values spliced into the manifest text at the expected values' source
 // ranges; comments, spacing, order and every other value stay byte for byte.
-#include <gtest/gtest.h>
-
 #include "regress/manifest_update.h"
+
+#include <gtest/gtest.h>
 
 namespace valvemap::regress {
 namespace {

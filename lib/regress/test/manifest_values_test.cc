@@ -47,9 +47,10 @@ TEST(ManifestValuesTest, ValuesReplaceTheirPlaceholdersAndLeaveDataAndWork) {
 // A float is written back as the shortest text with the same double: TOML's 3.45e6 is the word
 // "3450000", 1e-7 is "1e-07"; both read back (std::stod) as the value written.
 TEST(ManifestValuesTest, AFloatBecomesItsShortestRoundTripText) {
-  Expected<Pipeline> p = ParsePipeline("values.a = 3.45e6\nvalues.b = 1e-7\nvalues.c = -0.1\n"
-                                       "steps = [[\"sysid\", \"{a}\", \"{b}\", \"{c}\"]]\n",
-                                       "p.toml");
+  Expected<Pipeline> p = ParsePipeline(
+      "values.a = 3.45e6\nvalues.b = 1e-7\nvalues.c = -0.1\n"
+      "steps = [[\"sysid\", \"{a}\", \"{b}\", \"{c}\"]]\n",
+      "p.toml");
   ASSERT_TRUE(p.has_value()) << p.error().message;
   EXPECT_EQ(p->steps[0].args, (std::vector<std::string>{"sysid", "3450000", "1e-07", "-0.1"}));
   EXPECT_EQ(std::stod(p->steps[0].args[2]), 1e-7);
@@ -83,26 +84,31 @@ TEST(ManifestValuesTest, AManifestTakesTheValuesOfADescription) {
   const fs::path dir = fs::temp_directory_path() / ("manifest_values_test_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   std::ofstream(dir / "p.toml") << kValues << "steps = [[\"sysid\", \"design\", \"plant.json\"]]\n";
-  const std::string check = "  [[case.check]]\n  figure = \"f\"\n  document = \"d.json\"\n  pointer = \"/x\"\n"
-                            "  unit = \"1\"\n  expected = 1\n  rel = 0.1\n";
-  Expected<Manifest> m = ParseManifest("values = \"p.toml\"\n[[case]]\nname = \"c\"\n"
-                                       "steps = [[\"sysid\", \"step\", \"--fix\", \"k={spring_rate_N_per_m}\"]]\n" + check,
-                                       (dir / "r.toml").string());
+  const std::string check =
+      "  [[case.check]]\n  figure = \"f\"\n  document = \"d.json\"\n  pointer = \"/x\"\n"
+      "  unit = \"1\"\n  expected = 1\n  rel = 0.1\n";
+  Expected<Manifest> m = ParseManifest(
+      "values = \"p.toml\"\n[[case]]\nname = \"c\"\n"
+      "steps = [[\"sysid\", \"step\", \"--fix\", \"k={spring_rate_N_per_m}\"]]\n" +
+          check,
+      (dir / "r.toml").string());
   ASSERT_TRUE(m.has_value()) << m.error().message;
   EXPECT_EQ(m->cases[0].steps[0].args, (std::vector<std::string>{"sysid", "step", "--fix", "k=3720"}));
-  m = ParseManifest("values = \"p.toml\"\n[[template]]\nfor_each = \"{data}/v/*/\"\n"
-                    "steps = [[\"sysid\", \"{path}s.csv\", \"m={spool_mass_kg}\", \"{nam}\"]]\n"
-                    "  [[template.check]]\n  figure = \"f\"\n  document = \"d.json\"\n  pointer = \"/x\"\n"
-                    "  unit = \"1\"\n  min = 0\n",
-                    (dir / "r.toml").string());
+  m = ParseManifest(
+      "values = \"p.toml\"\n[[template]]\nfor_each = \"{data}/v/*/\"\n"
+      "steps = [[\"sysid\", \"{path}s.csv\", \"m={spool_mass_kg}\", \"{nam}\"]]\n"
+      "  [[template.check]]\n  figure = \"f\"\n  document = \"d.json\"\n  pointer = \"/x\"\n"
+      "  unit = \"1\"\n  min = 0\n",
+      (dir / "r.toml").string());
   ASSERT_FALSE(m.has_value());
   EXPECT_EQ(m.error().message, (dir / "r.toml").string() +
                                    ":4:56: unknown placeholder \"{nam}\" (expected {data}, {work}, {name}, {path}, "
                                    "{corner_supply_range_Pa}, {spool_mass_kg} or {spring_rate_N_per_m})");
   m = ParseManifest("values = 1\n[[case]]\nname = \"c\"\nsteps = [[\"sysid\"]]\n" + check, (dir / "r.toml").string());
   ASSERT_FALSE(m.has_value());
-  EXPECT_EQ(m.error().message, (dir / "r.toml").string() +
-                                   ":1:10: expected values = \"FILE\" (a pipeline description, relative to the manifest)");
+  EXPECT_EQ(m.error().message,
+            (dir / "r.toml").string() +
+                ":1:10: expected values = \"FILE\" (a pipeline description, relative to the manifest)");
   fs::remove_all(dir);
 }
 

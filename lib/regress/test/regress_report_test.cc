@@ -1,10 +1,10 @@
 // The JUnit XML a CI server reads: well-formed (libxml2 parses it), one testcase per case, the
 // failure count and a failure message naming the case and the figure, special characters escaped.
+#include "regress/regress_report.h"
+
 #include <gtest/gtest.h>
 #include <libxml/parser.h>
 #include <libxml/xpath.h>
-
-#include "regress/regress_report.h"
 
 namespace valvemap::regress {
 namespace {

@@ -1,13 +1,14 @@
 // --merge: shards of a template run merged into exactly the document, table and verdicts one
 // run of the whole manifest gives; the exact messages for a missing shard, a shard from another
 // manifest and a shard given twice.
+#include "regress/shard_merge.h"
+
 #include <gtest/gtest.h>
 
 #include "base/sha256.h"
 #include "fleet_lot_fixture.h"
 #include "regress/regress_record.h"
 #include "regress/regress_report.h"
-#include "regress/shard_merge.h"
 
 namespace valvemap::regress {
 namespace {
@@ -91,30 +92,31 @@ TEST_F(ShardMergeTest, AShardOfAnotherManifestIsNamed) {
   shards[1] = Shards(other)[1];
   const std::string ours = Sha256Hex(manifest_.text).substr(0, 12);
   const std::string theirs = Sha256Hex(other_text).substr(0, 12);
-  EXPECT_EQ(MergeShardDocuments(shards).error().message,
-            "shard_1.json: from another manifest: SHA-256 " + theirs + " of other.toml, not " + ours +
-                " of fleet.toml (shard_0.json)");
+  EXPECT_EQ(MergeShardDocuments(shards).error().message, "shard_1.json: from another manifest: SHA-256 " + theirs +
+                                                             " of other.toml, not " + ours +
+                                                             " of fleet.toml (shard_0.json)");
 }
 
 TEST_F(ShardMergeTest, AnotherLotOrShardCountOrAPartialShardIsRefused) {
   const FleetLotFixture smaller({"v00", "v01"});
   std::vector<ShardDocument> shards = Shards(manifest_);
-  shards[2] = ShardDocument{"shard_2.json", RegressionDocument(smaller.Expanded(FleetLotFixture::TemplateText()), {2, kShards},
-                                                               RegressionResult{})};
+  shards[2] = ShardDocument{"shard_2.json", RegressionDocument(smaller.Expanded(FleetLotFixture::TemplateText()),
+                                                               {2, kShards}, RegressionResult{})};
   EXPECT_EQ(MergeShardDocuments(shards).error().message,
             "shard_2.json: fleet.toml expanded to other cases than in shard_0.json (another --data?)");
 
   shards = Shards(manifest_);
   shards[2].document["shard"]["count"] = 4;
-  EXPECT_EQ(MergeShardDocuments(shards).error().message, "shard_2.json: shard 2/4, not one of the 3 shards of shard_0.json");
+  EXPECT_EQ(MergeShardDocuments(shards).error().message,
+            "shard_2.json: shard 2/4, not one of the 3 shards of shard_0.json");
 
   shards = Shards(manifest_);
   const std::size_t own = shards[0].document["cases"].size();
   ASSERT_GT(own, 0u);
   shards[0].document["cases"].erase(0);
-  EXPECT_EQ(MergeShardDocuments(shards).error().message,
-            "shard_0.json: shard 0/3 holds " + std::to_string(own - 1) + " of its " + std::to_string(own) +
-                " cases (was it run with --case?)");
+  EXPECT_EQ(MergeShardDocuments(shards).error().message, "shard_0.json: shard 0/3 holds " + std::to_string(own - 1) +
+                                                             " of its " + std::to_string(own) +
+                                                             " cases (was it run with --case?)");
 }
 
 }  // namespace

@@ -1,13 +1,13 @@
-// --shard I/N: every case in exactly one shard for N = 1..7 (the closed-loop and regression acceptance), the hash that decides
-// it (FNV-1a 64 reference values; a function of the name alone, so adding cases moves no other
-// case), and bad arguments.
+// --shard I/N: every case in exactly one shard for N = 1..7 (the closed-loop and regression acceptance), the hash that
+// decides it (FNV-1a 64 reference values; a function of the name alone, so adding cases moves no other case), and bad
+// arguments.
+#include "regress/shard.h"
+
 #include <gtest/gtest.h>
 
 #include <map>
 #include <string>
 #include <vector>
-
-#include "regress/shard.h"
 
 namespace valvemap::regress {
 namespace {
@@ -15,8 +15,8 @@ namespace {
 TEST(ShardTest, EveryCaseInExactlyOneShard) {
   std::vector<std::string> names;
   for (int i = 0; i < 40; ++i) names.push_back("valve-" + std::to_string(i));
-  for (const char* name : {"fit", "zone", "sysid-static", "sysid-primary-step", "sysid-main-step",
-                           "valve-design", "export-golden", "closed-loop"}) {
+  for (const char* name : {"fit", "zone", "sysid-static", "sysid-primary-step", "sysid-main-step", "valve-design",
+                           "export-golden", "closed-loop"}) {
     names.push_back(name);
   }
   for (int n = 1; n <= 7; ++n) {

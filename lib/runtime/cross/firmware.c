@@ -41,10 +41,9 @@ int main(void) {
 #endif
   status = vm_feedforward_step(&controller, &state, &input, &output);
   status |= vm_map_update_init(&adaptation, &valve_map, &adapt_config);
-  status |= vm_map_update_step(&adaptation, 0, output.spool_command_m, output.dp_Pa,
-                               output.flow_desired_m3_per_s,
-                               vm_steady_flow_step(&gate, &steady, output.spool_command_m,
-                                                   output.flow_desired_m3_per_s, 1e-3f));
+  status |= vm_map_update_step(
+      &adaptation, 0, output.spool_command_m, output.dp_Pa, output.flow_desired_m3_per_s,
+      vm_steady_flow_step(&gate, &steady, output.spool_command_m, output.flow_desired_m3_per_s, 1e-3f));
   vm_firmware_sink = output.voltage_V + vm_map_update_map(&adaptation)->c[0];
   vm_firmware_status = status;
   return 0;

@@ -2,16 +2,13 @@
 #include "runtime/arm_kinematics.h"
 
 static int vm_arm_usable(const vm_arm* arm) {
-  return arm != 0 && vm_is_finite(arm->l_bc_m) && vm_is_finite(arm->l_ac_m) &&
-         vm_is_finite(arm->theta_offset_rad) && vm_is_finite(arm->theta_min_rad) &&
-         vm_is_finite(arm->theta_max_rad) && vm_is_finite(arm->piston_area_m2) &&
-         arm->l_bc_m > 0 && arm->l_ac_m > 0 && arm->theta_min_rad <= arm->theta_max_rad &&
-         arm->piston_area_m2 > 0;
+  return arm != 0 && vm_is_finite(arm->l_bc_m) && vm_is_finite(arm->l_ac_m) && vm_is_finite(arm->theta_offset_rad) &&
+         vm_is_finite(arm->theta_min_rad) && vm_is_finite(arm->theta_max_rad) && vm_is_finite(arm->piston_area_m2) &&
+         arm->l_bc_m > 0 && arm->l_ac_m > 0 && arm->theta_min_rad <= arm->theta_max_rad && arm->piston_area_m2 > 0;
 }
 
 /* sin and cos of theta* = theta - offset (eq 4.2) at theta clamped to the range. */
-static vm_status vm_arm_angle(const vm_arm* arm, vm_real theta_rad, vm_real* sin_t,
-                              vm_real* cos_t) {
+static vm_status vm_arm_angle(const vm_arm* arm, vm_real theta_rad, vm_real* sin_t, vm_real* cos_t) {
   vm_status status = VM_OK;
   vm_real theta_star;
   if (!vm_is_finite(theta_rad)) {
@@ -34,8 +31,7 @@ static vm_real vm_arm_length(const vm_arm* arm, vm_real sin_t, vm_real cos_t) {
   return VM_SQRT(horizontal * horizontal + vertical * vertical);
 }
 
-vm_status vm_actuator_length_from_angle(const vm_arm* arm, vm_real theta_rad,
-                                        vm_real* length_m) {
+vm_status vm_actuator_length_from_angle(const vm_arm* arm, vm_real theta_rad, vm_real* length_m) {
   vm_status status;
   vm_real sin_t, cos_t;
   if (length_m == 0) return VM_STATUS_INVALID_ARGUMENT;
@@ -46,8 +42,7 @@ vm_status vm_actuator_length_from_angle(const vm_arm* arm, vm_real theta_rad,
   return status;
 }
 
-vm_status vm_actuator_velocity_from_angular_velocity(const vm_arm* arm, vm_real theta_rad,
-                                                     vm_real theta_dot_rad_per_s,
+vm_status vm_actuator_velocity_from_angular_velocity(const vm_arm* arm, vm_real theta_rad, vm_real theta_dot_rad_per_s,
                                                      vm_real* velocity_m_per_s) {
   vm_status status;
   vm_real sin_t, cos_t, length, velocity;

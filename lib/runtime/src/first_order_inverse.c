@@ -1,17 +1,15 @@
 /* The thesis's first-order inverse-map solver (Sec. 5.3, eqs 5.5-5.9). */
 #include "runtime/first_order_inverse.h"
 
-vm_status vm_first_order_inverse_step(const vm_valve_map* map,
-                                      const vm_first_order_inverse_params* params,
-                                      vm_first_order_inverse_state* state, vm_real q_m3_per_s,
-                                      vm_real dp_Pa, vm_real* x_m) {
+vm_status vm_first_order_inverse_step(const vm_valve_map* map, const vm_first_order_inverse_params* params,
+                                      vm_first_order_inverse_state* state, vm_real q_m3_per_s, vm_real dp_Pa,
+                                      vm_real* x_m) {
   vm_status status = VM_OK;
   vm_real x, q_now, next;
   if (x_m == 0) return VM_STATUS_INVALID_ARGUMENT;
   *x_m = 0;
-  if (state == 0 || params == 0 || vm_valve_map_check(map) != VM_OK ||
-      !(params->gain_Pa05_per_m2 > 0) || !(params->period_s > 0) ||
-      !vm_is_finite(params->gain_Pa05_per_m2) || !vm_is_finite(params->period_s)) {
+  if (state == 0 || params == 0 || vm_valve_map_check(map) != VM_OK || !(params->gain_Pa05_per_m2 > 0) ||
+      !(params->period_s > 0) || !vm_is_finite(params->gain_Pa05_per_m2) || !vm_is_finite(params->period_s)) {
     return VM_STATUS_INVALID_ARGUMENT;
   }
   /* A corrupted state is brought back into range rather than propagated. */

@@ -34,8 +34,7 @@ static void vm_reset_covariance(vm_map_update_state* s) {
   }
 }
 
-vm_status vm_map_update_init(vm_map_update_state* state, const vm_valve_map* map,
-                             const vm_map_update_config* config) {
+vm_status vm_map_update_init(vm_map_update_state* state, const vm_valve_map* map, const vm_map_update_config* config) {
   int i, k;
   if (state == 0 || map == 0 || config == 0) return VM_STATUS_INVALID_ARGUMENT;
   if (vm_valve_map_check(map) != VM_OK) return VM_STATUS_INVALID_ARGUMENT;
@@ -49,8 +48,7 @@ vm_status vm_map_update_init(vm_map_update_state* state, const vm_valve_map* map
   if (!vm_is_finite(config->forgetting) || !(config->forgetting > 0) || !(config->forgetting <= 1) ||
       !vm_is_finite(config->bound) || !(config->bound > 0) || !(config->bound < 1) ||
       !vm_is_finite(config->covariance_initial) || !(config->covariance_initial > 0) ||
-      !vm_is_finite(config->covariance_max) ||
-      !(config->covariance_max >= 4 * config->covariance_initial) ||
+      !vm_is_finite(config->covariance_max) || !(config->covariance_max >= 4 * config->covariance_initial) ||
       !vm_is_finite(config->common_drift) || !(config->common_drift >= 0)) {
     return VM_STATUS_INVALID_ARGUMENT;
   }
@@ -62,8 +60,8 @@ vm_status vm_map_update_init(vm_map_update_state* state, const vm_valve_map* map
   for (i = 0; i < VM_MAP_UPDATE_PARAMETERS; ++i) state->theta[i] = 1;
   vm_reset_covariance(state);
   for (k = 0; k < VM_MAP_UPDATE_GRID; ++k) {
-    const vm_real x = map->spool_min_m + (map->spool_max_m - map->spool_min_m) * (vm_real)k /
-                                             (vm_real)(VM_MAP_UPDATE_GRID - 1);
+    const vm_real x =
+        map->spool_min_m + (map->spool_max_m - map->spool_min_m) * (vm_real)k / (vm_real)(VM_MAP_UPDATE_GRID - 1);
     state->grid_x_m[k] = x;
     state->grid_e3[k] = VM_EXP(map->c[2] * x);
     state->grid_e6[k] = VM_EXP(map->c[5] * x);
@@ -73,8 +71,8 @@ vm_status vm_map_update_init(vm_map_update_state* state, const vm_valve_map* map
   return VM_OK;
 }
 
-vm_status vm_map_update_step(vm_map_update_state* state, const vm_zone* zone, vm_real x_m,
-                             vm_real dp_Pa, vm_real q_m3_per_s, int32_t steady) {
+vm_status vm_map_update_step(vm_map_update_state* state, const vm_zone* zone, vm_real x_m, vm_real dp_Pa,
+                             vm_real q_m3_per_s, int32_t steady) {
   const vm_map_domain* d;
   const vm_real* c0;
   vm_real phi[VM_MAP_UPDATE_PARAMETERS], p_phi[VM_MAP_UPDATE_PARAMETERS];
@@ -129,8 +127,7 @@ vm_status vm_map_update_step(vm_map_update_state* state, const vm_zone* zone, vm
     }
     for (j = 0; j <= i; ++j) {
       /* Symmetric by construction: (P phi)(P phi)' is, so the lower half is mirrored. */
-      p[i][j] = (state->p[i][j] - p_phi[i] * p_phi[j] / denominator) / lambda +
-                state->config.common_drift;
+      p[i][j] = (state->p[i][j] - p_phi[i] * p_phi[j] / denominator) / lambda + state->config.common_drift;
       p[j][i] = p[i][j];
     }
     trace += p[i][i];
@@ -159,6 +156,4 @@ vm_status vm_map_update_step(vm_map_update_state* state, const vm_zone* zone, vm
   return status;
 }
 
-const vm_valve_map* vm_map_update_map(const vm_map_update_state* state) {
-  return state == 0 ? 0 : &state->map;
-}
+const vm_valve_map* vm_map_update_map(const vm_map_update_state* state) { return state == 0 ? 0 : &state->map; }

@@ -4,9 +4,8 @@
 /* The signed spool position for flow magnitude q_abs (m^3/s, >= 0) on one edge: meter-in
  * (supply -> blank side) or meter-out (blank side -> tank, with the deadzone bias of Sec. 5.3).
  * q_abs = 0 gives the edge's opening start. Inputs already checked finite. */
-static vm_status vm_edge_spool(const vm_metering* metering, int32_t meter_in, vm_real q_abs,
-                               vm_real supply_Pa, vm_real blank_Pa, vm_real tank_Pa,
-                               vm_real* spool_m, vm_real* dp_Pa) {
+static vm_status vm_edge_spool(const vm_metering* metering, int32_t meter_in, vm_real q_abs, vm_real supply_Pa,
+                               vm_real blank_Pa, vm_real tank_Pa, vm_real* spool_m, vm_real* dp_Pa) {
   vm_status status;
   vm_real opening;
   if (meter_in) {
@@ -33,22 +32,19 @@ static vm_status vm_edge_spool(const vm_metering* metering, int32_t meter_in, vm
 }
 
 /* The checks both entry points share: VM_OK when the call may proceed. */
-static vm_status vm_metering_inputs(const vm_metering* metering, vm_real q, vm_real supply_Pa,
-                                    vm_real blank_Pa, vm_real tank_Pa) {
-  if (metering == 0 || !vm_is_finite(metering->meter_out_bias_m) ||
-      !(metering->meter_out_bias_m >= 0)) {
+static vm_status vm_metering_inputs(const vm_metering* metering, vm_real q, vm_real supply_Pa, vm_real blank_Pa,
+                                    vm_real tank_Pa) {
+  if (metering == 0 || !vm_is_finite(metering->meter_out_bias_m) || !(metering->meter_out_bias_m >= 0)) {
     return VM_STATUS_INVALID_ARGUMENT;
   }
-  if (!vm_is_finite(q) || !vm_is_finite(supply_Pa) || !vm_is_finite(blank_Pa) ||
-      !vm_is_finite(tank_Pa)) {
+  if (!vm_is_finite(q) || !vm_is_finite(supply_Pa) || !vm_is_finite(blank_Pa) || !vm_is_finite(tank_Pa)) {
     return VM_STATUS_NONFINITE_INPUT;
   }
   return VM_OK;
 }
 
-vm_status vm_spool_from_blank_flow(const vm_metering* metering, vm_real q_blank_m3_per_s,
-                                   vm_real supply_Pa, vm_real blank_Pa, vm_real tank_Pa,
-                                   vm_real* spool_m, vm_real* dp_Pa) {
+vm_status vm_spool_from_blank_flow(const vm_metering* metering, vm_real q_blank_m3_per_s, vm_real supply_Pa,
+                                   vm_real blank_Pa, vm_real tank_Pa, vm_real* spool_m, vm_real* dp_Pa) {
   vm_status status;
   vm_real dp = 0;
   if (dp_Pa != 0) *dp_Pa = 0;
@@ -61,15 +57,14 @@ vm_status vm_spool_from_blank_flow(const vm_metering* metering, vm_real q_blank_
     if (dp_Pa != 0) *dp_Pa = supply_Pa - blank_Pa;
     return VM_OK;
   }
-  status = vm_edge_spool(metering, q_blank_m3_per_s > 0,
-                         q_blank_m3_per_s > 0 ? q_blank_m3_per_s : -q_blank_m3_per_s, supply_Pa,
-                         blank_Pa, tank_Pa, spool_m, &dp);
+  status = vm_edge_spool(metering, q_blank_m3_per_s > 0, q_blank_m3_per_s > 0 ? q_blank_m3_per_s : -q_blank_m3_per_s,
+                         supply_Pa, blank_Pa, tank_Pa, spool_m, &dp);
   if (dp_Pa != 0) *dp_Pa = dp;
   return status;
 }
 
-vm_status vm_spool_opening_start(const vm_metering* metering, int32_t meter_in, vm_real supply_Pa,
-                                 vm_real blank_Pa, vm_real tank_Pa, vm_real* spool_m) {
+vm_status vm_spool_opening_start(const vm_metering* metering, int32_t meter_in, vm_real supply_Pa, vm_real blank_Pa,
+                                 vm_real tank_Pa, vm_real* spool_m) {
   vm_status status;
   vm_real dp = 0;
   if (spool_m == 0) return VM_STATUS_INVALID_ARGUMENT;

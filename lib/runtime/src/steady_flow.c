@@ -8,13 +8,12 @@ static int vm_near_mean(vm_real value, vm_real mean, vm_real tolerance) {
   return mean != 0 && deviation <= allowed && -deviation <= allowed;
 }
 
-int32_t vm_steady_flow_step(const vm_steady_flow_gate* gate, vm_steady_flow_state* state,
-                            vm_real x_m, vm_real q_m3_per_s, vm_real period_s) {
+int32_t vm_steady_flow_step(const vm_steady_flow_gate* gate, vm_steady_flow_state* state, vm_real x_m,
+                            vm_real q_m3_per_s, vm_real period_s) {
   vm_real weight;
   if (gate == 0 || state == 0) return 0;
   if (!vm_is_finite(gate->window_s) || !(gate->window_s > 0) || !vm_is_finite(gate->tolerance) ||
-      !(gate->tolerance > 0) || !(gate->tolerance < 1) || !vm_is_finite(period_s) ||
-      !(period_s > 0)) {
+      !(gate->tolerance > 0) || !(gate->tolerance < 1) || !vm_is_finite(period_s) || !(period_s > 0)) {
     return 0;
   }
   if (!vm_is_finite(x_m) || !vm_is_finite(q_m3_per_s) || !vm_is_finite(state->x_mean_m) ||

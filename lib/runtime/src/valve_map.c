@@ -2,8 +2,7 @@
 #include "runtime/valve_map.h"
 
 /* K(x, dP) = (C1 + C2 e^{C3 x}) dP + C4 + C5 e^{C6 x} (eqs 3.4-3.7) and dK/dx. */
-static void vm_discharge_factor(const vm_valve_map* map, vm_real x_m, vm_real dp_Pa, vm_real* k,
-                                vm_real* dk_dx) {
+static void vm_discharge_factor(const vm_valve_map* map, vm_real x_m, vm_real dp_Pa, vm_real* k, vm_real* dk_dx) {
   const vm_real e_slope = VM_EXP(map->c[2] * x_m);
   const vm_real e_intercept = VM_EXP(map->c[5] * x_m);
   *k = (map->c[0] + map->c[1] * e_slope) * dp_Pa + map->c[3] + map->c[4] * e_intercept;
@@ -11,8 +10,8 @@ static void vm_discharge_factor(const vm_valve_map* map, vm_real x_m, vm_real dp
 }
 
 static int vm_in_domain(const vm_map_domain* d, vm_real x_m, vm_real dp_Pa, vm_real q) {
-  return x_m >= d->x_min_m && x_m <= d->x_max_m && dp_Pa >= d->dp_min_Pa &&
-         dp_Pa <= d->dp_max_Pa && q >= d->q_min_m3_per_s && q <= d->q_max_m3_per_s;
+  return x_m >= d->x_min_m && x_m <= d->x_max_m && dp_Pa >= d->dp_min_Pa && dp_Pa <= d->dp_max_Pa &&
+         q >= d->q_min_m3_per_s && q <= d->q_max_m3_per_s;
 }
 
 vm_status vm_valve_map_check(const vm_valve_map* map) {
@@ -21,21 +20,19 @@ vm_status vm_valve_map_check(const vm_valve_map* map) {
   for (i = 0; i < 6; ++i) {
     if (!vm_is_finite(map->c[i])) return VM_STATUS_INVALID_ARGUMENT;
   }
-  if (!vm_is_finite(map->spool_min_m) || !vm_is_finite(map->spool_max_m) ||
-      !vm_is_finite(map->domain.x_min_m) || !vm_is_finite(map->domain.x_max_m) ||
-      !vm_is_finite(map->domain.dp_min_Pa) || !vm_is_finite(map->domain.dp_max_Pa) ||
-      !vm_is_finite(map->domain.q_min_m3_per_s) || !vm_is_finite(map->domain.q_max_m3_per_s)) {
+  if (!vm_is_finite(map->spool_min_m) || !vm_is_finite(map->spool_max_m) || !vm_is_finite(map->domain.x_min_m) ||
+      !vm_is_finite(map->domain.x_max_m) || !vm_is_finite(map->domain.dp_min_Pa) ||
+      !vm_is_finite(map->domain.dp_max_Pa) || !vm_is_finite(map->domain.q_min_m3_per_s) ||
+      !vm_is_finite(map->domain.q_max_m3_per_s)) {
     return VM_STATUS_INVALID_ARGUMENT;
   }
-  if (!(map->spool_min_m >= 0) || !(map->spool_max_m > map->spool_min_m) ||
-      !(map->domain.dp_max_Pa > 0)) {
+  if (!(map->spool_min_m >= 0) || !(map->spool_max_m > map->spool_min_m) || !(map->domain.dp_max_Pa > 0)) {
     return VM_STATUS_INVALID_ARGUMENT;
   }
   return VM_OK;
 }
 
-vm_status vm_flow_from_spool(const vm_valve_map* map, vm_real x_m, vm_real dp_Pa,
-                             vm_real* q_m3_per_s) {
+vm_status vm_flow_from_spool(const vm_valve_map* map, vm_real x_m, vm_real dp_Pa, vm_real* q_m3_per_s) {
   vm_status status = VM_OK;
   vm_real k, dk_dx, q;
   if (q_m3_per_s == 0) return VM_STATUS_INVALID_ARGUMENT;
@@ -59,8 +56,8 @@ vm_status vm_flow_from_spool(const vm_valve_map* map, vm_real x_m, vm_real dp_Pa
   return status;
 }
 
-vm_status vm_spool_from_flow(const vm_valve_map* map, vm_real q_m3_per_s, vm_real dp_Pa,
-                             vm_real* x_m, int32_t* iterations) {
+vm_status vm_spool_from_flow(const vm_valve_map* map, vm_real q_m3_per_s, vm_real dp_Pa, vm_real* x_m,
+                             int32_t* iterations) {
   vm_status status = VM_OK;
   vm_real target, lo, hi, x, k, dk_dx, h, dh_dx, step, x_next;
   int32_t n = 0;

@@ -77,8 +77,7 @@ TEST(MeteringTest, MeterInAndMeterOutWithBias) {
   // No flow wanted: null spool, no bias. Supply below the blank side: no meter-in possible.
   EXPECT_EQ(vm_spool_from_blank_flow(&metering, 0, supply, blank, tank, &spool, &dp), VM_OK);
   EXPECT_EQ(spool, 0);
-  EXPECT_EQ(vm_spool_from_blank_flow(&metering, q, blank, supply, tank, &spool, &dp),
-            VM_STATUS_DP_NONPOSITIVE);
+  EXPECT_EQ(vm_spool_from_blank_flow(&metering, q, blank, supply, tank, &spool, &dp), VM_STATUS_DP_NONPOSITIVE);
   EXPECT_EQ(spool, 0);
 }
 
@@ -115,13 +114,12 @@ TEST(SpoolControllerTest, ProportionalErrorAndIntegralAction) {
   constexpr double kPlantGain = 0.5e-3;  // m/V: P g = 0.5, loop pole -0.5
   // After 2000 periods the model (pole 0.9) and the loop have settled to 1e-16 of the step.
   const double expected = 1e-3 / (1.0 + 1000 * kPlantGain);
-  EXPECT_TRUE(IsNearRelative(SettledError(StaticTestController(0), kPlantGain, 2000), expected,
-                             64 * kRealEpsilon, "P-only steady error [m]"));
+  EXPECT_TRUE(IsNearRelative(SettledError(StaticTestController(0), kPlantGain, 2000), expected, 64 * kRealEpsilon,
+                             "P-only steady error [m]"));
   // PI: closed-loop poles 0.966 and -0.466 (g K_i T = 0.05), so 5000 periods leave 1e-75.
   constexpr double kZeroError_m = 1e-15;  // against a 1 mm command; float: its rounding
   EXPECT_TRUE(IsNearAbsolute(SettledError(StaticTestController(1e5), kPlantGain, 5000), 0,
-                             kRealIsDouble ? kZeroError_m : 1e-3 * 64 * kRealEpsilon,
-                             "PI steady error [m]"));
+                             kRealIsDouble ? kZeroError_m : 1e-3 * 64 * kRealEpsilon, "PI steady error [m]"));
 }
 
 TEST(SpoolControllerTest, VoltageLimitsAndBadInputs) {
@@ -129,14 +127,12 @@ TEST(SpoolControllerTest, VoltageLimitsAndBadInputs) {
   vm_spool_controller_state state{};
   vm_real u = 0;
   // Measured 5 mm away from a reference at rest: P e = -5 V, limited to -3 V.
-  EXPECT_EQ(vm_spool_controller_step(&p, &state, 0, static_cast<vm_real>(5e-3), &u, 0),
-            VM_STATUS_SATURATED);
+  EXPECT_EQ(vm_spool_controller_step(&p, &state, 0, static_cast<vm_real>(5e-3), &u, 0), VM_STATUS_SATURATED);
   EXPECT_EQ(u, -3);
   EXPECT_EQ(state.integral_V, 0) << "no integration into saturation";
   EXPECT_EQ(vm_spool_controller_step(&p, &state, NAN, 0, &u, 0), VM_STATUS_NONFINITE_INPUT);
   EXPECT_EQ(u, 0);
-  EXPECT_EQ(vm_spool_controller_step(&p, &state, 1, 0, &u, 0) & VM_STATUS_CLAMPED,
-            VM_STATUS_CLAMPED);
+  EXPECT_EQ(vm_spool_controller_step(&p, &state, 1, 0, &u, 0) & VM_STATUS_CLAMPED, VM_STATUS_CLAMPED);
   vm_spool_controller broken = p;
   broken.voltage_min_V = 5;  // min > max
   EXPECT_EQ(vm_spool_controller_step(&broken, &state, 0, 0, &u, 0), VM_STATUS_INVALID_ARGUMENT);
@@ -154,11 +150,10 @@ TEST(ArmKinematicsTest, MatchesToolkitKinematics) {
     vm_real length = 0, velocity = 0;
     EXPECT_EQ(vm_actuator_length_from_angle(&arm, static_cast<vm_real>(theta), &length), VM_OK);
     EXPECT_TRUE(IsNearRelative(length, CylinderLengthFromAngle(g, theta), tolerance, "l_AB [m]"));
-    EXPECT_EQ(vm_actuator_velocity_from_angular_velocity(&arm, static_cast<vm_real>(theta),
-                                                         static_cast<vm_real>(0.3), &velocity),
+    EXPECT_EQ(vm_actuator_velocity_from_angular_velocity(&arm, static_cast<vm_real>(theta), static_cast<vm_real>(0.3),
+                                                         &velocity),
               VM_OK);
-    EXPECT_TRUE(IsNearRelative(velocity, CylinderVelocityFromAngularVelocity(g, theta, 0.3),
-                               tolerance, "l_AB' [m/s]"));
+    EXPECT_TRUE(IsNearRelative(velocity, CylinderVelocityFromAngularVelocity(g, theta, 0.3), tolerance, "l_AB' [m/s]"));
   }
   vm_real length = 0;
   EXPECT_EQ(vm_actuator_length_from_angle(&arm, 3.0, &length), VM_STATUS_CLAMPED);
@@ -183,18 +178,18 @@ TEST(FeedforwardControllerTest, OnePeriodComposesTheStages) {
   const ArmGeometry g = TestArmGeometry();
   vm_feedforward_controller c = ThesisMapController();
   vm_feedforward_state state{};
-  const vm_feedforward_input in = {static_cast<vm_real>(0.2), static_cast<vm_real>(0.1), 7e6, 3e6, 0,
+  const vm_feedforward_input in = {static_cast<vm_real>(0.2),    static_cast<vm_real>(0.1), 7e6, 3e6, 0,
                                    static_cast<vm_real>(0.5e-3), static_cast<vm_real>(0.2)};
   vm_feedforward_output out{};
   const vm_status status = vm_feedforward_step(&c, &state, &in, &out);
   // Desired flow = piston area x l_AB' (Sec. 5.2, eq 4.21).
   const double velocity = CylinderVelocityFromAngularVelocity(g, 0.1, 0.2);
-  EXPECT_TRUE(IsNearRelative(out.flow_desired_m3_per_s, kTestPistonArea_m2 * velocity,
-                             16 * kRealEpsilon, "desired flow [m^3/s]"));
+  EXPECT_TRUE(IsNearRelative(out.flow_desired_m3_per_s, kTestPistonArea_m2 * velocity, 16 * kRealEpsilon,
+                             "desired flow [m^3/s]"));
   // The spool command delivers that flow at the meter-in drop.
   EXPECT_EQ(out.dp_Pa, 4e6);
-  EXPECT_TRUE(IsNearRelative(model.Flow<double>(out.spool_command_m, 4e6),
-                             out.flow_desired_m3_per_s, 1e-4, "Q at the command [m^3/s]"));
+  EXPECT_TRUE(IsNearRelative(model.Flow<double>(out.spool_command_m, 4e6), out.flow_desired_m3_per_s, 1e-4,
+                             "Q at the command [m^3/s]"));
   // First period: the reference model is at rest (x_ref = 0), so u = P (0 - x) = -0.5 V.
   EXPECT_TRUE(IsNearAbsolute(out.voltage_V, -0.5, 1e-12 + 8 * kRealEpsilon, "u [V]"));
   // ~1.2e-4 m^3/s at 4 MPa: inside the test zone's outer ring, outside its hole.
@@ -202,10 +197,10 @@ TEST(FeedforwardControllerTest, OnePeriodComposesTheStages) {
   EXPECT_EQ(out.in_zone, 1);
   EXPECT_EQ(status & ~VM_STATUS_OUT_OF_ZONE, VM_OK);  // the opening is below the map's data
   // Retracting at 0.1 MPa of blank pressure: ~1.2e-4 m^3/s at 0.1 MPa is outside the zone.
-  const vm_feedforward_input down = {static_cast<vm_real>(-0.2), static_cast<vm_real>(0.1), 7e6,
-                                     static_cast<vm_real>(0.1e6), 0, 0, static_cast<vm_real>(-0.2)};
-  EXPECT_EQ(vm_feedforward_step(&c, &state, &down, &out) & VM_STATUS_OUT_OF_ZONE,
-            VM_STATUS_OUT_OF_ZONE);
+  const vm_feedforward_input down = {
+      static_cast<vm_real>(-0.2), static_cast<vm_real>(0.1), 7e6, static_cast<vm_real>(0.1e6), 0, 0,
+      static_cast<vm_real>(-0.2)};
+  EXPECT_EQ(vm_feedforward_step(&c, &state, &down, &out) & VM_STATUS_OUT_OF_ZONE, VM_STATUS_OUT_OF_ZONE);
   EXPECT_EQ(out.in_zone, 0);
   EXPECT_LT(out.spool_command_m, 0);
 }
@@ -228,8 +223,9 @@ TEST(FeedforwardControllerTest, RetractionIsCheckedAgainstTheMeterOutZone) {
   vm_feedforward_output out{};
   // Retracting at 0.1 MPa of blank pressure, ~1.2e-4 m^3/s: inside the meter-out zone only (the
   // status still says OUT_OF_ZONE: 0.1 MPa is below the map's data domain, valve_map.h).
-  const vm_feedforward_input down = {static_cast<vm_real>(-0.2), static_cast<vm_real>(0.1), 7e6,
-                                     static_cast<vm_real>(0.1e6), 0, 0, static_cast<vm_real>(-0.2)};
+  const vm_feedforward_input down = {
+      static_cast<vm_real>(-0.2), static_cast<vm_real>(0.1), 7e6, static_cast<vm_real>(0.1e6), 0, 0,
+      static_cast<vm_real>(-0.2)};
   vm_feedforward_step(&c, &state, &down, &out);
   EXPECT_EQ(out.in_zone, 1);
   EXPECT_EQ(out.dp_Pa, static_cast<vm_real>(0.1e6));
@@ -238,8 +234,9 @@ TEST(FeedforwardControllerTest, RetractionIsCheckedAgainstTheMeterOutZone) {
                                    static_cast<vm_real>(0.2)};
   vm_feedforward_step(&c, &state, &up, &out);
   EXPECT_EQ(out.in_zone, 1);
-  const vm_feedforward_input up_low = {static_cast<vm_real>(0.2), static_cast<vm_real>(0.1), 7e6,
-                                       static_cast<vm_real>(0.1e6), 0, 0, static_cast<vm_real>(0.2)};
+  const vm_feedforward_input up_low = {
+      static_cast<vm_real>(0.2), static_cast<vm_real>(0.1), 7e6, static_cast<vm_real>(0.1e6), 0, 0,
+      static_cast<vm_real>(0.2)};
   EXPECT_EQ(vm_feedforward_step(&c, &state, &up_low, &out) & VM_STATUS_OUT_OF_ZONE, VM_STATUS_OUT_OF_ZONE);
   EXPECT_EQ(out.in_zone, 0);
 }
@@ -260,16 +257,16 @@ TEST(FeedforwardControllerTest, PreviewEvaluatesTheKinematicsAheadAndZeroIsTheTh
   const vm_status status_ahead = vm_feedforward_step(&c, &state_ahead, &in, &ahead);
   EXPECT_EQ(status_ahead, status_now);
   EXPECT_TRUE(IsNearRelative(now.flow_desired_m3_per_s,
-                             kTestPistonArea_m2 * CylinderVelocityFromAngularVelocity(g, theta, w),
-                             16 * kRealEpsilon, "desired flow, no preview [m^3/s]"));
+                             kTestPistonArea_m2 * CylinderVelocityFromAngularVelocity(g, theta, w), 16 * kRealEpsilon,
+                             "desired flow, no preview [m^3/s]"));
   EXPECT_TRUE(IsNearRelative(ahead.flow_desired_m3_per_s,
                              kTestPistonArea_m2 * CylinderVelocityFromAngularVelocity(g, theta + preview * w, w),
                              16 * kRealEpsilon, "desired flow at the previewed angle [m^3/s]"));
   EXPECT_NE(ahead.flow_desired_m3_per_s, now.flow_desired_m3_per_s);
   // Near the top stop the prediction stops at the stop, without a CLAMPED flag (the measured
   // angle is inside the range).
-  const vm_feedforward_input top = {static_cast<vm_real>(w), static_cast<vm_real>(g.theta_max_rad - 1e-3), 7e6,
-                                    3e6, 0, 0, static_cast<vm_real>(w)};
+  const vm_feedforward_input top = {
+      static_cast<vm_real>(w), static_cast<vm_real>(g.theta_max_rad - 1e-3), 7e6, 3e6, 0, 0, static_cast<vm_real>(w)};
   vm_feedforward_state state_top{};
   EXPECT_EQ(vm_feedforward_step(&c, &state_top, &top, &ahead) & VM_STATUS_CLAMPED, 0);
   EXPECT_TRUE(IsNearRelative(ahead.flow_desired_m3_per_s,

@@ -20,18 +20,23 @@ constexpr int kRandomInputs = 20000;
 // Special values plus random magnitudes over 600 decades, both signs.
 std::vector<vm_real> FuzzValues() {
   const vm_real inf = std::numeric_limits<vm_real>::infinity();
-  std::vector<vm_real> values = {0, -0.0f, NAN, inf, -inf,
+  std::vector<vm_real> values = {0,
+                                 -0.0f,
+                                 NAN,
+                                 inf,
+                                 -inf,
                                  std::numeric_limits<vm_real>::max(),
                                  -std::numeric_limits<vm_real>::max(),
                                  std::numeric_limits<vm_real>::min(),
                                  std::numeric_limits<vm_real>::denorm_min(),
-                                 static_cast<vm_real>(1e-3), static_cast<vm_real>(4e-3),
-                                 static_cast<vm_real>(3e6), static_cast<vm_real>(3e-4)};
+                                 static_cast<vm_real>(1e-3),
+                                 static_cast<vm_real>(4e-3),
+                                 static_cast<vm_real>(3e6),
+                                 static_cast<vm_real>(3e-4)};
   std::mt19937_64 random(kSeed);
   std::uniform_real_distribution<double> exponent(-300, 300), sign(-1, 1);
   for (int i = 0; i < kRandomInputs; ++i) {
-    values.push_back(static_cast<vm_real>((sign(random) < 0 ? -1 : 1) *
-                                          std::pow(10.0, exponent(random))));
+    values.push_back(static_cast<vm_real>((sign(random) < 0 ? -1 : 1) * std::pow(10.0, exponent(random))));
   }
   return values;
 }
@@ -84,9 +89,8 @@ TEST(FuzzTest, ControllerZoneMeteringKinematics) {
   std::uniform_int_distribution<std::size_t> pick(0, values.size() - 1);
   vm_feedforward_state state{};
   for (int i = 0; i < 2 * kRandomInputs; ++i) {
-    const vm_feedforward_input in = {values[pick(random)], values[pick(random)],
-                                     values[pick(random)], values[pick(random)],
-                                     values[pick(random)], values[pick(random)],
+    const vm_feedforward_input in = {values[pick(random)], values[pick(random)], values[pick(random)],
+                                     values[pick(random)], values[pick(random)], values[pick(random)],
                                      values[pick(random)]};
     vm_feedforward_output out{};
     vm_feedforward_step(&c, &state, &in, &out);

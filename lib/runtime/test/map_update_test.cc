@@ -36,7 +36,8 @@ ModifiedOrifice Truth() {
 vm_valve_map ScaledMap(const double factor[4]) {
   const ModifiedOrifice truth = Truth();
   vm_valve_map map = RuntimeMap(truth);
-  for (int i = 0; i < 4; ++i) map.c[kAdapted[i]] = static_cast<vm_real>(truth.c[static_cast<std::size_t>(kAdapted[i])] * factor[i]);
+  for (int i = 0; i < 4; ++i)
+    map.c[kAdapted[i]] = static_cast<vm_real>(truth.c[static_cast<std::size_t>(kAdapted[i])] * factor[i]);
   return map;
 }
 
@@ -47,7 +48,8 @@ struct Point {
 // In-zone points: openings and drops drawn over the domain until the flow is inside it too.
 Point Measure(std::mt19937_64& random, double noise_rel) {
   const ModifiedOrifice truth = Truth();
-  std::uniform_real_distribution<double> x(truth.domain.x_min_m, truth.domain.x_max_m), dp(truth.domain.dp_min_Pa, truth.domain.dp_max_Pa);
+  std::uniform_real_distribution<double> x(truth.domain.x_min_m, truth.domain.x_max_m),
+      dp(truth.domain.dp_min_Pa, truth.domain.dp_max_Pa);
   std::normal_distribution<double> noise(0.0, noise_rel);
   for (;;) {
     Point p{x(random), dp(random), 0.0};
@@ -161,8 +163,8 @@ TEST(MapUpdateTest, AFuzzedStreamNeverLeavesTheBounds) {
   ASSERT_EQ(vm_map_update_init(&state, &exported, &config), VM_OK);
   std::mt19937_64 random(kSeed + 2);
   const vm_real inf = std::numeric_limits<vm_real>::infinity();
-  const vm_real special[] = {NAN, inf, -inf, 0, -1, std::numeric_limits<vm_real>::max(),
-                             std::numeric_limits<vm_real>::denorm_min()};
+  const vm_real special[] = {
+      NAN, inf, -inf, 0, -1, std::numeric_limits<vm_real>::max(), std::numeric_limits<vm_real>::denorm_min()};
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   int held = 0;
   for (int n = 0; n < 50000; ++n) {
@@ -207,16 +209,19 @@ TEST(MapUpdateTest, GatesAndInvalidArguments) {
   vm_map_update_config config = Config(0.999, 0.2);
   ASSERT_EQ(vm_map_update_init(&state, &exported, &config), VM_OK);
   EXPECT_EQ(vm_map_update_step(&state, nullptr, static_cast<vm_real>(1e-3), static_cast<vm_real>(5e6),
-                               static_cast<vm_real>(2e-4), 0), VM_STATUS_NOT_UPDATED);
+                               static_cast<vm_real>(2e-4), 0),
+            VM_STATUS_NOT_UPDATED);
   EXPECT_EQ(vm_map_update_step(&state, nullptr, static_cast<vm_real>(0.1e-3), static_cast<vm_real>(5e6),
-                               static_cast<vm_real>(2e-4), 1), VM_STATUS_NOT_UPDATED | VM_STATUS_OUT_OF_ZONE);
+                               static_cast<vm_real>(2e-4), 1),
+            VM_STATUS_NOT_UPDATED | VM_STATUS_OUT_OF_ZONE);
   vm_zone zone{};
   zone.rect_dp_min_Pa = static_cast<vm_real>(1e6);
   zone.rect_dp_max_Pa = static_cast<vm_real>(2e6);
   zone.rect_q_min_m3_per_s = 0;
   zone.rect_q_max_m3_per_s = static_cast<vm_real>(1e-3);
   EXPECT_EQ(vm_map_update_step(&state, &zone, static_cast<vm_real>(1e-3), static_cast<vm_real>(5e6),
-                               static_cast<vm_real>(2e-4), 1), VM_STATUS_NOT_UPDATED | VM_STATUS_OUT_OF_ZONE);
+                               static_cast<vm_real>(2e-4), 1),
+            VM_STATUS_NOT_UPDATED | VM_STATUS_OUT_OF_ZONE);
   EXPECT_EQ(vm_map_update_step(&state, nullptr, NAN, static_cast<vm_real>(5e6), static_cast<vm_real>(2e-4), 1),
             VM_STATUS_NOT_UPDATED | VM_STATUS_NONFINITE_INPUT);
   EXPECT_EQ(state.updates, 0u);

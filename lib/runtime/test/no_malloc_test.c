@@ -12,10 +12,22 @@ void* __real_realloc(void* p, size_t size);
 void __real_free(void* p);
 
 static long allocations = 0;
-void* __wrap_malloc(size_t size) { ++allocations; return __real_malloc(size); }
-void* __wrap_calloc(size_t count, size_t size) { ++allocations; return __real_calloc(count, size); }
-void* __wrap_realloc(void* p, size_t size) { ++allocations; return __real_realloc(p, size); }
-void __wrap_free(void* p) { ++allocations; __real_free(p); }
+void* __wrap_malloc(size_t size) {
+  ++allocations;
+  return __real_malloc(size);
+}
+void* __wrap_calloc(size_t count, size_t size) {
+  ++allocations;
+  return __real_calloc(count, size);
+}
+void* __wrap_realloc(void* p, size_t size) {
+  ++allocations;
+  return __real_realloc(p, size);
+}
+void __wrap_free(void* p) {
+  ++allocations;
+  __real_free(p);
+}
 
 int main(void) {
   static const vm_real inputs[] = {0, 1e-4, 2e-3, 3e6, -1, 1e300, -1e300, 1e-300};
@@ -25,8 +37,7 @@ int main(void) {
   vm_first_order_inverse_state solver_state = {0};
   size_t i, j;
   const size_t n = sizeof inputs / sizeof inputs[0];
-  vm_valve_map map = {{1e-11, 5e-11, -1e4, 5e-4, 2e-3, -1e4}, 0, 4e-3,
-                      {1e-4, 4e-3, 1e5, 1e7, 0, 1e-3}};
+  vm_valve_map map = {{1e-11, 5e-11, -1e4, 5e-4, 2e-3, -1e4}, 0, 4e-3, {1e-4, 4e-3, 1e5, 1e7, 0, 1e-3}};
   c.metering.meter_in = map;
   c.metering.meter_out = map;
   c.arm.l_bc_m = 0.6;

@@ -21,8 +21,12 @@ inline constexpr bool kRealIsDouble = sizeof(vm_real) == sizeof(double);
 inline ModifiedOrifice ThesisOrifice() {
   ModifiedOrifice model;
   model.c = thesis::kOptimizedCoefficients;
-  model.domain = {.x_min_m = 0.2e-3, .x_max_m = thesis::kSpoolSaturation_m, .dp_min_Pa = 0.2e6,
-                  .dp_max_Pa = 10e6, .q_min_m3_per_s = 0.0, .q_max_m3_per_s = 6e-4};
+  model.domain = {.x_min_m = 0.2e-3,
+                  .x_max_m = thesis::kSpoolSaturation_m,
+                  .dp_min_Pa = 0.2e6,
+                  .dp_max_Pa = 10e6,
+                  .q_min_m3_per_s = 0.0,
+                  .q_max_m3_per_s = 6e-4};
   return model;
 }
 
@@ -31,20 +35,20 @@ inline vm_valve_map RuntimeMap(const ModifiedOrifice& model) {
   for (int i = 0; i < 6; ++i) map.c[i] = static_cast<vm_real>(model.c[i]);
   map.spool_min_m = 0;
   map.spool_max_m = static_cast<vm_real>(model.domain.x_max_m);
-  map.domain = {static_cast<vm_real>(model.domain.x_min_m),
-                static_cast<vm_real>(model.domain.x_max_m),
-                static_cast<vm_real>(model.domain.dp_min_Pa),
-                static_cast<vm_real>(model.domain.dp_max_Pa),
-                static_cast<vm_real>(model.domain.q_min_m3_per_s),
-                static_cast<vm_real>(model.domain.q_max_m3_per_s)};
+  map.domain = {static_cast<vm_real>(model.domain.x_min_m),        static_cast<vm_real>(model.domain.x_max_m),
+                static_cast<vm_real>(model.domain.dp_min_Pa),      static_cast<vm_real>(model.domain.dp_max_Pa),
+                static_cast<vm_real>(model.domain.q_min_m3_per_s), static_cast<vm_real>(model.domain.q_max_m3_per_s)};
   return map;
 }
 
 // An arm of the laboratory robot's proportions (the thesis prints no lengths, Ch. 4), range
 // -18.5..28.75 deg (Sec. 4), a 50.8 mm (2 in) bore.
 inline ArmGeometry TestArmGeometry() {
-  return {.l_ca_m = 0.35, .l_dc_m = 0.6, .l_bd_m = 0.05,
-          .theta_min_rad = -18.5 * M_PI / 180.0, .theta_max_rad = 28.75 * M_PI / 180.0};
+  return {.l_ca_m = 0.35,
+          .l_dc_m = 0.6,
+          .l_bd_m = 0.05,
+          .theta_min_rad = -18.5 * M_PI / 180.0,
+          .theta_max_rad = 28.75 * M_PI / 180.0};
 }
 
 inline vm_arm RuntimeArm(const ArmGeometry& g, double piston_area_m2) {

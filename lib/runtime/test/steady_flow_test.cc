@@ -31,7 +31,8 @@ TEST(SteadyFlowTest, OpensAfterTheWindowOfStillSignals) {
   const int periods = PeriodsUntilSteady(&state, 1e-3, 2e-4, 1000);
   EXPECT_NEAR(periods, 50, 1);
   EXPECT_EQ(vm_steady_flow_step(&kGate, &state, static_cast<vm_real>(1e-3), static_cast<vm_real>(2e-4),
-                                static_cast<vm_real>(kPeriod_s)), 1);
+                                static_cast<vm_real>(kPeriod_s)),
+            1);
 }
 
 TEST(SteadyFlowTest, AStepBeyondTheToleranceClosesItAndSmallNoiseDoesNot) {
@@ -39,10 +40,12 @@ TEST(SteadyFlowTest, AStepBeyondTheToleranceClosesItAndSmallNoiseDoesNot) {
   ASSERT_GT(PeriodsUntilSteady(&state, 1e-3, 2e-4, 1000), 0);
   // 3 % below the mean: inside the 5 % tolerance, still steady.
   EXPECT_EQ(vm_steady_flow_step(&kGate, &state, static_cast<vm_real>(1e-3), static_cast<vm_real>(0.97 * 2e-4),
-                                static_cast<vm_real>(kPeriod_s)), 1);
+                                static_cast<vm_real>(kPeriod_s)),
+            1);
   // A flow step of 20 %: closed at once, open again a window after the means have caught up.
   EXPECT_EQ(vm_steady_flow_step(&kGate, &state, static_cast<vm_real>(1e-3), static_cast<vm_real>(2.4e-4),
-                                static_cast<vm_real>(kPeriod_s)), 0);
+                                static_cast<vm_real>(kPeriod_s)),
+            0);
   // The mean m approaches 2.4e-4 from 2e-4 by 1/50 a period; the flow is within 5 % of it once
   // m >= 2.4e-4 / 1.05, after ln(0.4 / (2.4 - 2.4 / 1.05)) / -ln(1 - 1/50) = 62 periods (one
   // already taken by the step), then the window of 50: 111-112 periods.
@@ -50,7 +53,8 @@ TEST(SteadyFlowTest, AStepBeyondTheToleranceClosesItAndSmallNoiseDoesNot) {
   EXPECT_NEAR(reopened, 111.5, 1.5);
   // An opening step closes it too.
   EXPECT_EQ(vm_steady_flow_step(&kGate, &state, static_cast<vm_real>(1.2e-3), static_cast<vm_real>(2.4e-4),
-                                static_cast<vm_real>(kPeriod_s)), 0);
+                                static_cast<vm_real>(kPeriod_s)),
+            0);
 }
 
 TEST(SteadyFlowTest, NonFiniteInputsAndUnusableGatesKeepItShut) {
@@ -59,11 +63,13 @@ TEST(SteadyFlowTest, NonFiniteInputsAndUnusableGatesKeepItShut) {
   vm_steady_flow_state state{};
   ASSERT_GT(PeriodsUntilSteady(&state, 1e-3, 2e-4, 1000), 0);
   EXPECT_EQ(vm_steady_flow_step(&kGate, &state, static_cast<vm_real>(nan), static_cast<vm_real>(2e-4),
-                                static_cast<vm_real>(kPeriod_s)), 0);
+                                static_cast<vm_real>(kPeriod_s)),
+            0);
   EXPECT_EQ(state.held_s, 0);  // reset: a full window again before it opens
   EXPECT_NEAR(PeriodsUntilSteady(&state, 1e-3, 2e-4, 1000), 50, 1);
   EXPECT_EQ(vm_steady_flow_step(&kGate, &state, static_cast<vm_real>(1e-3), static_cast<vm_real>(inf),
-                                static_cast<vm_real>(kPeriod_s)), 0);
+                                static_cast<vm_real>(kPeriod_s)),
+            0);
   const vm_steady_flow_gate bad_tolerance = {static_cast<vm_real>(0.05), static_cast<vm_real>(1.5)};
   const vm_steady_flow_gate bad_window = {static_cast<vm_real>(nan), static_cast<vm_real>(0.05)};
   EXPECT_EQ(vm_steady_flow_step(&bad_tolerance, &state, 1, 1, static_cast<vm_real>(kPeriod_s)), 0);

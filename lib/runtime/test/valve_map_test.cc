@@ -40,8 +40,7 @@ TEST(ValveMapTest, FlowMatchesModifiedOrifice) {
   for (int i = 0; i < kGrid; i += 7) {
     for (int j = 0; j < kGrid; j += 7) {
       const vm_real x = static_cast<vm_real>(GridValue(0, model.domain.x_max_m, i));
-      const vm_real dp = static_cast<vm_real>(
-          GridValue(model.domain.dp_min_Pa, model.domain.dp_max_Pa, j));
+      const vm_real dp = static_cast<vm_real>(GridValue(model.domain.dp_min_Pa, model.domain.dp_max_Pa, j));
       vm_real q = -1;
       const vm_status status = vm_flow_from_spool(&map, x, dp, &q);
       EXPECT_EQ(status & ~VM_STATUS_OUT_OF_ZONE, VM_OK);
@@ -93,17 +92,14 @@ TEST(ValveMapTest, InverseDenseGridAccuracyAndIterationCount) {
   for (int i = 0; i < kGrid; ++i) {
     for (int j = 0; j < kGrid; ++j) {
       const double x_true = GridValue(model.domain.x_min_m, model.domain.x_max_m, i);
-      const vm_real dp = static_cast<vm_real>(
-          GridValue(model.domain.dp_min_Pa, model.domain.dp_max_Pa, j));
+      const vm_real dp = static_cast<vm_real>(GridValue(model.domain.dp_min_Pa, model.domain.dp_max_Pa, j));
       const vm_real q = static_cast<vm_real>(model.Flow<double>(x_true, dp));
       vm_real x = -1;
       int32_t iterations = -1;
       const vm_status status = vm_spool_from_flow(&map, q, dp, &x, &iterations);
       // At the full opening the rounded q may exceed Q(x_max): clamped there, flagged.
       const vm_status allowed = i == kGrid - 1 ? VM_STATUS_CLAMPED : VM_OK;
-      ASSERT_EQ(status & (VM_STATUS_NOT_CONVERGED | VM_STATUS_CLAMPED | VM_STATUS_INVALID_ARGUMENT) &
-                    ~allowed,
-                VM_OK)
+      ASSERT_EQ(status & (VM_STATUS_NOT_CONVERGED | VM_STATUS_CLAMPED | VM_STATUS_INVALID_ARGUMENT) & ~allowed, VM_OK)
           << "q = " << q << " m^3/s, dp = " << dp << " Pa";
       ASSERT_GE(x, map.spool_min_m);
       ASSERT_LE(x, map.spool_max_m);
@@ -115,8 +111,8 @@ TEST(ValveMapTest, InverseDenseGridAccuracyAndIterationCount) {
   EXPECT_LE(worst_residual, kInverseTolerance) << "worst relative flow residual";
   EXPECT_LE(worst_iterations, kWorstCaseIterationsInDomain);
   EXPECT_GE(worst_iterations, 2) << "the count is measured, not trivially small";
-  std::printf("inverse: worst relative residual %.3g, worst iteration count %d (cap %d)\n",
-              worst_residual, worst_iterations, VM_INVERSE_MAX_ITERATIONS);
+  std::printf("inverse: worst relative residual %.3g, worst iteration count %d (cap %d)\n", worst_residual,
+              worst_iterations, VM_INVERSE_MAX_ITERATIONS);
 }
 
 TEST(ValveMapTest, InverseEdgeCases) {
@@ -128,8 +124,7 @@ TEST(ValveMapTest, InverseEdgeCases) {
   EXPECT_EQ(x, 0);
   EXPECT_EQ(iterations, 0);
   // More flow than the full opening gives: the full opening, flagged.
-  EXPECT_EQ(vm_spool_from_flow(&map, 1.0, 3e6, &x, &iterations) & VM_STATUS_CLAMPED,
-            VM_STATUS_CLAMPED);
+  EXPECT_EQ(vm_spool_from_flow(&map, 1.0, 3e6, &x, &iterations) & VM_STATUS_CLAMPED, VM_STATUS_CLAMPED);
   EXPECT_EQ(x, map.spool_max_m);
   // dp <= 0 and NaN: null spool, flagged.
   EXPECT_EQ(vm_spool_from_flow(&map, 1e-4, 0, &x, 0), VM_STATUS_DP_NONPOSITIVE);
@@ -137,8 +132,7 @@ TEST(ValveMapTest, InverseEdgeCases) {
   EXPECT_EQ(vm_spool_from_flow(&map, NAN, 3e6, &x, 0), VM_STATUS_NONFINITE_INPUT);
   EXPECT_EQ(x, map.spool_min_m);
   // A request outside the data domain is solved and flagged.
-  EXPECT_EQ(vm_spool_from_flow(&map, 1e-4, 15e6, &x, 0) & VM_STATUS_OUT_OF_ZONE,
-            VM_STATUS_OUT_OF_ZONE);
+  EXPECT_EQ(vm_spool_from_flow(&map, 1e-4, 15e6, &x, 0) & VM_STATUS_OUT_OF_ZONE, VM_STATUS_OUT_OF_ZONE);
   // NULL parameters.
   EXPECT_EQ(vm_spool_from_flow(0, 1e-4, 3e6, &x, 0), VM_STATUS_INVALID_ARGUMENT);
   EXPECT_EQ(x, 0);
@@ -149,14 +143,12 @@ TEST(FirstOrderInverseTest, FirstStepStabilityAndConvergence) {
   const ModifiedOrifice model = ThesisOrifice();
   const vm_valve_map map = RuntimeMap(model);
   const vm_real period = static_cast<vm_real>(thesis::kControlPeriod_s);
-  const vm_first_order_inverse_params thesis_gain = {
-      static_cast<vm_real>(thesis::kFirstOrderSolverGain), period};
+  const vm_first_order_inverse_params thesis_gain = {static_cast<vm_real>(thesis::kFirstOrderSolverGain), period};
   // eqs 5.9-5.10: from x = 0 the first step is (Q/sqrt(dP)) K_s dT = 4.2426e-7 K_s = 0.5 mm; the
   // thesis rounds K_s to 1.18e6, hence 0.5006 mm.
   vm_first_order_inverse_state state = {0};
   vm_real x = -1;
-  vm_first_order_inverse_step(&map, &thesis_gain, &state,
-                              static_cast<vm_real>(thesis::kFirstOrderHighKFlow_m3_per_s),
+  vm_first_order_inverse_step(&map, &thesis_gain, &state, static_cast<vm_real>(thesis::kFirstOrderHighKFlow_m3_per_s),
                               static_cast<vm_real>(thesis::kFirstOrderHighKDrop_Pa), &x);
   constexpr double kSizingTolerance = 0.002;  // K_s rounded to 3 digits by the thesis
   EXPECT_TRUE(IsNearRelative(x, thesis::kFirstOrderFirstStep_m, kSizingTolerance, "x after 1 step [m]"));
@@ -178,8 +170,8 @@ TEST(FirstOrderInverseTest, FirstStepStabilityAndConvergence) {
   // 12 ms for its own map):
   const auto& c = model.c;
   const double k_max = (c[0] + c[1]) * model.domain.dp_max_Pa + c[3] + c[4];
-  const vm_first_order_inverse_params stable_gain = {
-      static_cast<vm_real>(1.0 / (thesis::kControlPeriod_s * k_max)), period};
+  const vm_first_order_inverse_params stable_gain = {static_cast<vm_real>(1.0 / (thesis::kControlPeriod_s * k_max)),
+                                                     period};
   state.x_m = 0;
   int periods_95 = 0;
   for (int k = 1; k <= 1000 && periods_95 == 0; ++k) {

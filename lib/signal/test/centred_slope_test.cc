@@ -34,7 +34,8 @@ TEST(CentredSlope, SinusoidGain) {
   const double gain = 3.0 * (std::sin(u) - u * std::cos(u)) / (u * u * u);
   // Discrete window (201 samples) against the continuous formula: O((dt / T)^2) = 2.5e-5 relative.
   constexpr double kDiscreteWindow = 1e-4;
-  EXPECT_TRUE(IsNearRelative(slope[2000], 0.15 * w * std::cos(w * 2.0) * gain, kDiscreteWindow, "slope at 2 s [rad/s]"));
+  EXPECT_TRUE(
+      IsNearRelative(slope[2000], 0.15 * w * std::cos(w * 2.0) * gain, kDiscreteWindow, "slope at 2 s [rad/s]"));
 }
 
 }  // namespace

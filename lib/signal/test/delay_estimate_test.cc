@@ -78,8 +78,7 @@ TEST(EstimateDelayTest, RefusesConstantAndShortSignals) {
   const Pair pair = MakePair(0.01, 100, 4);
   const auto short_signal = EstimateDelay(pair.reference, pair.delayed, kPeriod, 0.5);
   ASSERT_FALSE(short_signal);
-  EXPECT_EQ(short_signal.error().message,
-            "expected at least 404 samples to search delays up to 0.500000 s, got 100");
+  EXPECT_EQ(short_signal.error().message, "expected at least 404 samples to search delays up to 0.500000 s, got 100");
 }
 
 TEST(UniformSamplePeriodTest, MeanStepOrError) {

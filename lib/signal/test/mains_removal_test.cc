@@ -21,7 +21,7 @@ struct Record {
 };
 
 constexpr double kTs = 1e-4;
-constexpr double kHum = 2e4;      // Pa, fundamental amplitude
+constexpr double kHum = 2e4;       // Pa, fundamental amplitude
 constexpr double kHarmonic = 5e3;  // Pa, second harmonic
 
 Record MakeRecord(double frequency) {

@@ -1,12 +1,12 @@
 // Residual analysis (signal/residual_analysis.h) against analytic truths: white noise inside its
 // 99 % band, AR(1) residuals at rho^k, and a residual that carries the input at a known lag.
+#include "signal/residual_analysis.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <random>
-
-#include "signal/residual_analysis.h"
 
 namespace valvemap {
 namespace {
@@ -50,7 +50,8 @@ TEST(ResidualAnalysis, Ar1ResidualsFollowRhoToTheK) {
   }
   const ResidualAnalysis a = AnalyseResiduals({e}, {u});
   for (int k = 1; k <= 5; ++k) {
-    EXPECT_NEAR(a.whiteness.values[static_cast<std::size_t>(k - 1)], std::pow(rho, k), 3.0 / std::sqrt(20000.0) * 2) << k;
+    EXPECT_NEAR(a.whiteness.values[static_cast<std::size_t>(k - 1)], std::pow(rho, k), 3.0 / std::sqrt(20000.0) * 2)
+        << k;
   }
   EXPECT_EQ(a.whiteness.failing_lags.front(), 1);
 }

@@ -42,13 +42,15 @@ TEST(StepFeaturesTest, BadStepsAreRefusedWithTheirReason) {
   FirstOrder(8.0, 12.0, u, y);
   Expected<StepFeatures> features = ExtractStepFeatures(u, y, kTs, "slow.csv");
   ASSERT_FALSE(features.has_value());
-  EXPECT_NE(features.error().message.find("slow.csv: the response does not settle within the record"), std::string::npos)
+  EXPECT_NE(features.error().message.find("slow.csv: the response does not settle within the record"),
+            std::string::npos)
       << features.error().message;
 
   FirstOrder(5.0, 3.0, u, y);
   features = ExtractStepFeatures(u, y, kTs, "short.csv");
   ASSERT_FALSE(features.has_value());
-  EXPECT_NE(features.error().message.find("is shorter than the time constant"), std::string::npos) << features.error().message;
+  EXPECT_NE(features.error().message.find("is shorter than the time constant"), std::string::npos)
+      << features.error().message;
 
   FirstOrder(0.5, 10.0, u, y);
   std::fill(y.begin(), y.end(), 0.7);

@@ -55,8 +55,7 @@ TEST(PositionNoise, ReadsNoiseAndQuantisationOfAMovingLvdt) {
   // 6000 second differences estimate a variance to about 2 %, sigma to 1 %; the 5 um steps are
   // not exactly white (they correlate with the noise): 5 % allowed.
   constexpr double kNoiseEstimate = 0.05;
-  EXPECT_TRUE(IsNearRelative(EstimatePositionNoise(r.x), lvdt.EffectiveNoise(), kNoiseEstimate,
-                             "position noise [m]"));
+  EXPECT_TRUE(IsNearRelative(EstimatePositionNoise(r.x), lvdt.EffectiveNoise(), kNoiseEstimate, "position noise [m]"));
 }
 
 TEST(VelocityEstimate, ChoosesTheWindowTheErrorModelPredictsForTheTrueMotion) {
@@ -66,8 +65,7 @@ TEST(VelocityEstimate, ChoosesTheWindowTheErrorModelPredictsForTheTrueMotion) {
   ASSERT_TRUE(v.has_value()) << v.error().message;
   // The window the error model picks with the true noise and the true 90th percentile of
   // |v''| = a w^3 |cos| over a period: a w^3 cos(0.05 pi).
-  const double true_curvature =
-      kAmplitude_m * std::pow(kOmega_rad_per_s, 3) * std::cos(0.05 * std::numbers::pi);
+  const double true_curvature = kAmplitude_m * std::pow(kOmega_rad_per_s, 3) * std::cos(0.05 * std::numbers::pi);
   const int ideal = BestHalfWindow(lvdt.EffectiveNoise(), true_curvature, 0.01, 1500);
   // The error is flat near its optimum (N^-3/2 against N^2): a window within a factor 1.5 of
   // the ideal one costs under 10 % more error. Both estimates (noise, curvature) come from
@@ -109,8 +107,8 @@ TEST(VelocityEstimate, FixedWindowIsUsedAsGiven) {
   EXPECT_EQ(v->window_samples(), 51);
   EXPECT_FALSE(v->automatic);
   // Its noise follows the formula with the estimated sigma.
-  EXPECT_TRUE(IsNearRelative(v->velocity_noise_m_per_s, SlopeNoise(lvdt.EffectiveNoise(), 0.01, 25),
-                             0.05, "velocity noise [m/s]"));
+  EXPECT_TRUE(IsNearRelative(v->velocity_noise_m_per_s, SlopeNoise(lvdt.EffectiveNoise(), 0.01, 25), 0.05,
+                             "velocity noise [m/s]"));
 }
 
 TEST(VelocityEstimate, ExactOnAStraightStrokeWithoutNoise) {
@@ -148,8 +146,7 @@ TEST(VelocityEstimateBadInput, FlatPosition) {
   auto v = EstimateVelocity(t, x, {});
   ASSERT_FALSE(v.has_value());
   EXPECT_EQ(v.error().kind, VelocityError::Kind::kNoMotion);
-  EXPECT_EQ(v.error().message,
-            "expected the position to move, it spans 0.005 mm, within 10 x its noise 0.004082 mm");
+  EXPECT_EQ(v.error().message, "expected the position to move, it spans 0.005 mm, within 10 x its noise 0.004082 mm");
 }
 
 TEST(VelocityEstimateBadInput, ExactlyConstantPosition) {

@@ -15,23 +15,27 @@ namespace {
 using testing::IsNearRelative;
 
 // Short versions of every procedure (the full defaults take seconds each).
-std::vector<std::pair<std::string, std::function<Expected<std::vector<SimulatedRun>>(const SimulationSetup&)>>> ShortProcedures() {
+std::vector<std::pair<std::string, std::function<Expected<std::vector<SimulatedRun>>(const SimulationSetup&)>>>
+ShortProcedures() {
   return {
-      {"static-flow", [](const SimulationSetup& s) {
+      {"static-flow",
+       [](const SimulationSetup& s) {
          StaticFlowOptions o;
          o.spool_m = {1.6e-3};
          o.load_Pa = {1e6, 3e6};
          o.step_duration_s = 10.0;
          return SimulateStaticFlow(s, o);
        }},
-      {"low-flow", [](const SimulationSetup& s) {
+      {"low-flow",
+       [](const SimulationSetup& s) {
          LowFlowOptions o;
          o.spool_m = {1.6e-3};
          o.supply_Pa = {4.13e6};
          o.max_duration_s = 2.0;
          return SimulateLowFlow(s, o);
        }},
-      {"primary-static", [](const SimulationSetup& s) {
+      {"primary-static",
+       [](const SimulationSetup& s) {
          PrimaryStaticOptions o;
          o.supply_Pa = {5.17e6};
          o.repeats = 1;
@@ -39,24 +43,28 @@ std::vector<std::pair<std::string, std::function<Expected<std::vector<SimulatedR
          return SimulatePrimaryStatic(s, o);
        }},
       {"primary-step", [](const SimulationSetup& s) { return SimulatePrimaryStep(s, PrimaryStepOptions{}); }},
-      {"primary-ramp", [](const SimulationSetup& s) {
+      {"primary-ramp",
+       [](const SimulationSetup& s) {
          PrimaryRampOptions o;
          o.ramp_rate_V_per_s = 5.0;
          return SimulatePrimaryRamp(s, o);
        }},
-      {"main-step", [](const SimulationSetup& s) {
+      {"main-step",
+       [](const SimulationSetup& s) {
          MainStepOptions o;
          o.duration_s = 5.0;
          return SimulateMainStep(s, o);
        }},
-      {"sinusoid", [](const SimulationSetup& s) {
+      {"sinusoid",
+       [](const SimulationSetup& s) {
          SinusoidOptions o;
          o.frequency_Hz = {0.2};
          o.supply_Pa = {5.52e6};
          o.duration_s = 3.0;
          return SimulateSinusoid(s, o);
        }},
-      {"freq-response", [](const SimulationSetup& s) {
+      {"freq-response",
+       [](const SimulationSetup& s) {
          FreqResponseOptions o;
          o.signals = {"chirp", "multisine"};
          o.amplitude_pct = {25.0};
@@ -138,7 +146,8 @@ TEST(Procedures, CommandTriangleClimbsFallsAndReturnsInHeldSteps) {
   EXPECT_DOUBLE_EQ(triangle.CommandAt(1e6), 0.0);
   PressureGainOptions bad;
   bad.triangle.step_V = 0.0;
-  EXPECT_EQ(SimulatePressureGain(SimulationSetup{}, bad).error().message, "pressure-gain: need 0 < step <= peak voltage");
+  EXPECT_EQ(SimulatePressureGain(SimulationSetup{}, bad).error().message,
+            "pressure-gain: need 0 < step <= peak voltage");
 }
 
 // The valve tests hold ps - pt at the valve drop whatever the valve draws (the regulated supply),
@@ -155,8 +164,8 @@ TEST(Procedures, ValveTestsHoldTheValveDrop) {
   const Expected<Recording> recording =
       ParseRecording(FormatRecording(run.metadata, run.columns), "flow.csv", ReadOptions{}, &warnings);
   ASSERT_TRUE(recording.has_value());
-  for (const Role role : {Role::kVoltage, Role::kSpool, Role::kFlow, Role::kSupply, Role::kTank, Role::kPressureA,
-                          Role::kPressureB}) {
+  for (const Role role :
+       {Role::kVoltage, Role::kSpool, Role::kFlow, Role::kSupply, Role::kTank, Role::kPressureA, Role::kPressureB}) {
     EXPECT_TRUE(recording->Has(role)) << ToString(role);
   }
   // At the end of the +0.2 V step (t = 29.5 s) the valve draws over 20 L/min; the supply,

@@ -33,7 +33,8 @@ TEST(RigBadInput, OutOfRangeParameterIsNamed) {
 }
 
 TEST(RigBadInput, SyntaxErrorHasLineAndColumn) {
-  const std::string path = WriteTemp("valvemap_bad_rig.json", "{\n  \"schema\": \"valvemap/rig/1\",\n  \"fluid\": {,}\n}\n");
+  const std::string path =
+      WriteTemp("valvemap_bad_rig.json", "{\n  \"schema\": \"valvemap/rig/1\",\n  \"fluid\": {,}\n}\n");
   const Expected<Rig> rig = ReadRig(path);
   ASSERT_FALSE(rig.has_value());
   EXPECT_EQ(rig.error().message.rfind(path + ":3:", 0), 0u) << rig.error().message;

@@ -53,7 +53,8 @@ TEST(RigSimulator, SteadyFlowEqualsTheOrificeLaw) {
       const auto i = static_cast<std::size_t>(
           std::lround((static_cast<double>(step) * options.step_duration_s - 0.1) * options.sample_rate_Hz));
       ASSERT_LT(i, q.size());
-      const double law_flow = law.MeterInFlow(x[i], dp[i]) - law.Edge(-x[i], p1[i] - rig.supply.tank_pressure_Pa).q_m3_per_s;
+      const double law_flow =
+          law.MeterInFlow(x[i], dp[i]) - law.Edge(-x[i], p1[i] - rig.supply.tank_pressure_Pa).q_m3_per_s;
       const double load_flow = (p1[i] - options.load_Pa[step - 1]) / rig.supply.load_valve_override_Pa_s_per_m3;
       EXPECT_TRUE(IsNearRelative(load_flow, law_flow, kNodeSolve, run.name + " load-valve Q [m^3/s]"));
       EXPECT_TRUE(IsNearRelative(q[i], law_flow, kNodeSolve, run.name + " metered Q [m^3/s]"));
@@ -75,7 +76,8 @@ TEST(RigSimulator, ControllerPlugsInPerControlPeriod) {
   };
   for (int k = 0; k < 3000; ++k) sim.Advance(controller(sim.Sense()));
   EXPECT_EQ(calls, 3000);
-  const double loop = p_gain * PrimaryGain(rig.primary_stage, ps) * rig.main_stage.pilot_area_m2 / rig.main_stage.spring_N_per_m;
+  const double loop =
+      p_gain * PrimaryGain(rig.primary_stage, ps) * rig.main_stage.pilot_area_m2 / rig.main_stage.spring_N_per_m;
   // Hysteresis (h = 0.02 V) and stiction (0.8 N) leave an offset of at most their equivalent
   // spool error; 2 um LVDT noise on top.
   const double offset_bound = rig.primary_stage.hysteresis_half_width_V / p_gain +
@@ -119,11 +121,13 @@ TEST(RigSimulator, JoinedPortsSplitTheDropInHalf) {
   EXPECT_TRUE(IsNearAbsolute(s.port_a_Pa, s.tank_Pa + 0.5 * drop, kNodeTolerance_Pa, "p_A [Pa]"));
   EXPECT_TRUE(IsNearAbsolute(s.port_b_Pa, s.port_a_Pa, kNodeTolerance_Pa, "p_B [Pa]"));
   const MeteringEdgeParameters& e = rig.metering_edge;
-  const double area = e.notch_area_gradient_m * (e.notch_end_m - e.overlap_m) + e.full_area_gradient_m * (s.spool_m - e.notch_end_m);
+  const double area =
+      e.notch_area_gradient_m * (e.notch_end_m - e.overlap_m) + e.full_area_gradient_m * (s.spool_m - e.notch_end_m);
   // Cd = Cd_inf: the flow number is far above critical. Besides the orifice, the clearance leaks
   // along the open edge's shortest seal and back along the covered A->T edge (spool_flow_law.h).
-  const double viscosity = rig.fluid.viscosity_m2_per_s * std::exp(-rig.fluid.viscosity_slope_per_degC *
-                                                                      (temperature_degC - rig.fluid.reference_temperature_degC));
+  const double viscosity =
+      rig.fluid.viscosity_m2_per_s *
+      std::exp(-rig.fluid.viscosity_slope_per_degC * (temperature_degC - rig.fluid.reference_temperature_degC));
   const double annulus = std::numbers::pi * e.spool_diameter_m * std::pow(e.radial_clearance_m, 3) * 0.5 * drop /
                          (12.0 * rig.fluid.density_kg_per_m3 * viscosity);
   const double flow = e.discharge_coefficient * area * std::sqrt(drop / rig.fluid.density_kg_per_m3) +

@@ -45,7 +45,8 @@ TEST(Rig, SubstepsBeyondIntAreBadInput) {
     EXPECT_EQ(rig.error().message,
               std::string("r.json: integration.substeps must be an integer of at most 2147483647, found ") + found);
   }
-  const Expected<Rig> ten = RigFromJson(nlohmann::ordered_json::parse("{\"integration\": {\"substeps\": 10}}"), "r.json");
+  const Expected<Rig> ten =
+      RigFromJson(nlohmann::ordered_json::parse("{\"integration\": {\"substeps\": 10}}"), "r.json");
   ASSERT_TRUE(ten.has_value());
   EXPECT_EQ(ten->integration.substeps, 10);
 }

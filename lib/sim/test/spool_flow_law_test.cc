@@ -66,7 +66,8 @@ TEST_F(SpoolFlowLawTest, FlowGainScalesTheOrificesNotTheLeakage) {
 TEST_F(SpoolFlowLawTest, TurbulentLimitIsEq32) {
   const MeteringEdgeParameters& e = rig_.metering_edge;
   const double x = 4.0 * kMm, dp = 7.0 * kMPa;
-  const double area = e.notch_area_gradient_m * (e.notch_end_m - e.overlap_m) + e.full_area_gradient_m * (x - e.notch_end_m);
+  const double area =
+      e.notch_area_gradient_m * (e.notch_end_m - e.overlap_m) + e.full_area_gradient_m * (x - e.notch_end_m);
   const double turbulent = e.discharge_coefficient * area * std::sqrt(2.0 * dp / rig_.fluid.density_kg_per_m3);
   // Plus the clearance leakage along the shortest seal (laminar annulus, the law's third path).
   const double mu = rig_.fluid.density_kg_per_m3 * rig_.fluid.viscosity_m2_per_s;  // at T_ref
@@ -79,9 +80,10 @@ TEST_F(SpoolFlowLawTest, TurbulentLimitIsEq32) {
 
 // Tiny dp: laminar, Q proportional to dp (eq 3.3 form).
 TEST_F(SpoolFlowLawTest, LaminarLimitIsLinearInDp) {
-  const double x = 2.0 * kMm, dp = 1.0;  // 1 Pa: lambda ~ 5, deep in the laminar range
+  const double x = 2.0 * kMm, dp = 1.0;       // 1 Pa: lambda ~ 5, deep in the laminar range
   constexpr double kLaminarLinearity = 1e-3;  // tanh(u) = u (1 - u^2 / 3): u ~ 0.01 here
-  EXPECT_TRUE(IsNearRelative(law_.MeterInFlow(x, 2.0 * dp), 2.0 * law_.MeterInFlow(x, dp), kLaminarLinearity, "Q(2 dp)"));
+  EXPECT_TRUE(
+      IsNearRelative(law_.MeterInFlow(x, 2.0 * dp), 2.0 * law_.MeterInFlow(x, dp), kLaminarLinearity, "Q(2 dp)"));
 }
 
 // Thesis Sec. 3.2.3: the flow changes abruptly between 1.2 and 1.4 mm.

@@ -35,7 +35,8 @@ TEST(TemperatureGainFactor, FollowsEq228OnItsRisingBranchAndIsOneAtThePrimaryTes
   EXPECT_EQ(TemperatureGainFactor(p, 38.0), 1.0);
   EXPECT_EQ(TemperatureGainFactor(p, 45.0), 1.0);
   // Continuous and rising between the vertex (31.5 degC) and 38 degC.
-  EXPECT_TRUE(IsNearRelative(TemperatureGainFactor(p, 31.5), -0.055 * 31.5 * 31.5 + 3.466 * 31.5 - 54.091, 1e-9, "K_T(vertex)"));
+  EXPECT_TRUE(IsNearRelative(TemperatureGainFactor(p, 31.5), -0.055 * 31.5 * 31.5 + 3.466 * 31.5 - 54.091, 1e-9,
+                             "K_T(vertex)"));
   EXPECT_LT(TemperatureGainFactor(p, 33.0), TemperatureGainFactor(p, 36.0));
 }
 
@@ -105,8 +106,9 @@ TEST(PrimaryStage, SaturatesBeyondThreeVoltsAndItsHysteresisIsUnderTwoPercent) {
 TEST(MainStage, StepSettlesWithTheDominantPole) {
   const Rig rig = FrictionlessRig();
   const MainStageParameters& m = rig.main_stage;
-  const double dominant = (-m.damping_Ns_per_m + std::sqrt(m.damping_Ns_per_m * m.damping_Ns_per_m -
-                                                             4.0 * m.mass_kg * m.spring_N_per_m)) / (2.0 * m.mass_kg);
+  const double dominant =
+      (-m.damping_Ns_per_m + std::sqrt(m.damping_Ns_per_m * m.damping_Ns_per_m - 4.0 * m.mass_kg * m.spring_N_per_m)) /
+      (2.0 * m.mass_kg);
   EXPECT_TRUE(IsNearRelative(dominant, -0.2048, 1e-3, "dominant pole [rad/s]"));  // ~ -k / beta*
 
   MainStepOptions options;

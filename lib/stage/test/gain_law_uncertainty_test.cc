@@ -9,11 +9,11 @@
 #include <random>
 #include <span>
 
+#include "monte_carlo.h"
 #include "signal/parameter_covariance.h"
 #include "stage/lti_simulation.h"
 #include "stage/primary_step_fit.h"
 #include "stage/thesis_parameters.h"
-#include "monte_carlo.h"
 #include "tolerance.h"
 
 namespace valvemap {
@@ -58,8 +58,8 @@ std::vector<StageRecord> Records(std::mt19937& random, double ar_coefficient,
 std::vector<CoverageRow> MonteCarlo(unsigned seed, double ar_coefficient, bool free_gain, bool one_setting = false) {
   constexpr double kOneSetting_Pa[] = {4.48e6, 4.48e6, 4.48e6};
   std::vector<CoverageRow> rows{{"a [1/V]", kTruth.slope_per_V, {}, {}, 0},
-                        {"b [Pa/V]", kTruth.offset_Pa_per_V, {}, {}, 0},
-                        {"tau [s]", kTruth.tau_s, {}, {}, 0}};
+                                {"b [Pa/V]", kTruth.offset_Pa_per_V, {}, {}, 0},
+                                {"tau [s]", kTruth.tau_s, {}, {}, 0}};
   if (one_setting) rows = {{"K_p(4.48 MPa) [Pa/V]", kTruth.GainAt(4.48e6), {}, {}, 0}, rows[2]};
   std::mt19937 random(seed);
   PrimaryStepOptions options;
@@ -70,9 +70,10 @@ std::vector<CoverageRow> MonteCarlo(unsigned seed, double ar_coefficient, bool f
   options.features.settle_tolerance = kSettleTolerance;
   double inflation = 0.0;
   for (int k = 0; k < kRealisations; ++k) {
-    const Expected<PrimaryStepFit> fit =
-        FitPrimaryStep(one_setting ? Records(random, ar_coefficient, kOneSetting_Pa) : Records(random, ar_coefficient), options);
-    EXPECT_TRUE(fit.has_value() && fit->fit.summary.IsSolutionUsable() && fit->fit.uncertainty && fit->gain_law.separable != one_setting)
+    const Expected<PrimaryStepFit> fit = FitPrimaryStep(
+        one_setting ? Records(random, ar_coefficient, kOneSetting_Pa) : Records(random, ar_coefficient), options);
+    EXPECT_TRUE(fit.has_value() && fit->fit.summary.IsSolutionUsable() && fit->fit.uncertainty &&
+                fit->gain_law.separable != one_setting)
         << (fit ? fit->fit.summary.BriefReport() : fit.error().message);
     if (!fit || !fit->fit.uncertainty) continue;
     const GainLaw& law = fit->gain_law;
@@ -83,16 +84,21 @@ std::vector<CoverageRow> MonteCarlo(unsigned seed, double ar_coefficient, bool f
       rows[0].Add(law.slope_per_V, law.slope_se_per_V, law.slope_half_width_95_per_V);
       rows[1].Add(law.offset_Pa_per_V, law.offset_se_Pa_per_V, law.offset_half_width_95_Pa_per_V);
     }
-    rows.back().Add(fit->model.tau_s, fit->fit.uncertainty->standard_errors[tau], fit->fit.uncertainty->half_width_95[tau]);
+    rows.back().Add(fit->model.tau_s, fit->fit.uncertainty->standard_errors[tau],
+                    fit->fit.uncertainty->half_width_95[tau]);
     inflation += fit->fit.uncertainty->variance_inflation / kRealisations;
   }
   std::cout << "mean variance inflation " << inflation << "\n";
   return rows;
 }
 
-TEST(GainLawUncertaintyTest, WhiteNoiseGainLawFit) { ExpectCalibrated(MonteCarlo(2026, 0.0, false), "gain law, white"); }
+TEST(GainLawUncertaintyTest, WhiteNoiseGainLawFit) {
+  ExpectCalibrated(MonteCarlo(2026, 0.0, false), "gain law, white");
+}
 
-TEST(GainLawUncertaintyTest, WhiteNoiseLawThroughFreeGains) { ExpectCalibrated(MonteCarlo(2027, 0.0, true), "free gains, white"); }
+TEST(GainLawUncertaintyTest, WhiteNoiseLawThroughFreeGains) {
+  ExpectCalibrated(MonteCarlo(2027, 0.0, true), "free gains, white");
+}
 
 TEST(GainLawUncertaintyTest, WhiteNoiseOneSettingGain) {
   ExpectCalibrated(MonteCarlo(2029, 0.0, false, true), "one setting, white");

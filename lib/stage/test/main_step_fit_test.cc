@@ -67,7 +67,8 @@ TEST(MainStepFitTest, VoltageStepsGiveDampingAndTemperatureFactor) {
   const Expected<MainStepFit> fit = FitMainStep(runs, options);
   ASSERT_TRUE(fit.has_value()) << fit.error().message;
   EXPECT_TRUE(fit->fit.summary.IsSolutionUsable()) << fit->fit.summary.BriefReport();
-  EXPECT_TRUE(IsNearRelative(fit->model.beta_Ns_per_m, thesis::kEffectiveDamping_Ns_per_m, kDampingTolerance, "beta [N s/m]"));
+  EXPECT_TRUE(
+      IsNearRelative(fit->model.beta_Ns_per_m, thesis::kEffectiveDamping_Ns_per_m, kDampingTolerance, "beta [N s/m]"));
   EXPECT_TRUE(IsNearRelative(fit->model.DominantPole_rad_s(), truth.main.DominantPole_rad_s(), kPoleTolerance,
                              "dominant pole [rad/s]"));
   ASSERT_TRUE(fit->model.temperature_factor.has_value());
@@ -98,8 +99,8 @@ TEST(MainStepFitTest, TemperatureFactorWithFreeSpringIsAUsageError) {
   const ValvePlant truth{ThesisPrimaryStage(), ThesisMainStage()};
   std::vector<StageRecord> runs;
   for (double temperature : {29.4, 30.2}) {
-    runs.push_back(Simulate(truth.PositionFromVoltage(kSupply_Pa, *truth.main.temperature_factor->At(temperature)),
-                            0.5, temperature, 9));
+    runs.push_back(Simulate(truth.PositionFromVoltage(kSupply_Pa, *truth.main.temperature_factor->At(temperature)), 0.5,
+                            temperature, 9));
   }
   MainStepOptions options = ThesisOptions();
   options.fixed.erase("k_N_per_m");

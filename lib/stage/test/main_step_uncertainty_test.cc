@@ -43,10 +43,12 @@ std::vector<CoverageRow> MonteCarlo(unsigned seed, double ar_coefficient) {
   std::mt19937 random(seed);
   for (int k = 0; k < testing::kMonteCarloRealisations; ++k) {
     const Expected<MainStepFit> fit = FitMainStep({StepRecord(random, ar_coefficient)}, options);
-    EXPECT_TRUE(fit.has_value() && fit->fit.summary.IsSolutionUsable() && fit->fit.uncertainty) << (fit ? fit->fit.summary.BriefReport() : fit.error().message);
+    EXPECT_TRUE(fit.has_value() && fit->fit.summary.IsSolutionUsable() && fit->fit.uncertainty)
+        << (fit ? fit->fit.summary.BriefReport() : fit.error().message);
     if (!fit || !fit->fit.uncertainty) continue;
     constexpr std::size_t kBeta = 1;  // m_kg, beta_Ns_per_m, k_N_per_m
-    rows[0].Add(fit->model.beta_Ns_per_m, fit->fit.uncertainty->standard_errors[kBeta], fit->fit.uncertainty->half_width_95[kBeta]);
+    rows[0].Add(fit->model.beta_Ns_per_m, fit->fit.uncertainty->standard_errors[kBeta],
+                fit->fit.uncertainty->half_width_95[kBeta]);
   }
   return rows;
 }
@@ -54,7 +56,9 @@ std::vector<CoverageRow> MonteCarlo(unsigned seed, double ar_coefficient) {
 TEST(MainStepUncertaintyTest, WhiteLvdtNoiseDamping) { ExpectCalibrated(MonteCarlo(2031, 0.0), "main beta, white"); }
 
 // AR(1) noise with rho = 0.6: the effective-sample-size inflation must restore the errors.
-TEST(MainStepUncertaintyTest, CorrelatedNoiseDamping) { ExpectCalibrated(MonteCarlo(2032, 0.6), "main beta, AR(1) 0.6"); }
+TEST(MainStepUncertaintyTest, CorrelatedNoiseDamping) {
+  ExpectCalibrated(MonteCarlo(2032, 0.6), "main beta, AR(1) 0.6");
+}
 
 }  // namespace
 }  // namespace valvemap

@@ -39,7 +39,8 @@ StageRecord Simulate(const std::vector<double>& volts, double ts, double supply,
   record.input = volts;
   record.output = SimulateResponse(kTruth.TransferFunctionAt(supply), volts, ts);
   for (std::size_t k = 0; k < volts.size(); ++k) {
-    record.output[k] += noise(random) + hum * std::sin(2.0 * std::numbers::pi * 60.0 * static_cast<double>(k) * ts + 0.3);
+    record.output[k] +=
+        noise(random) + hum * std::sin(2.0 * std::numbers::pi * 60.0 * static_cast<double>(k) * ts + 0.3);
   }
   record.supply_Pa = supply;
   return record;
@@ -159,8 +160,9 @@ TEST(PrimaryStaticFitTest, OneSupplySettingGivesKpThereNotALaw) {
       FitPrimaryStatic({Simulate(volts, 0.01, kOneSetting_Pa[0], 3), Simulate(volts, 0.01, kOneSetting_Pa[1], 4)}, {});
   ASSERT_TRUE(fit.has_value()) << fit.error().message;
   EXPECT_FALSE(fit->gain_law.separable);
-  EXPECT_EQ(fit->gain_law.note,
-            "a and b are not separable: every staircase is at Ps = 4.48 MPa; K_p(4.48 MPa) = 1.94e+05 Pa/V is determined");
+  EXPECT_EQ(
+      fit->gain_law.note,
+      "a and b are not separable: every staircase is at Ps = 4.48 MPa; K_p(4.48 MPa) = 1.94e+05 Pa/V is determined");
   EXPECT_TRUE(IsNearRelative(fit->gain_law.gain_Pa_per_V, kTruth.GainAt(4.48e6), kGainLawTolerance, "K_p [Pa/V]"));
   EXPECT_EQ(fit->gain_law.dof, 1.0);  // two staircases: their scatter, n - 1
 }

@@ -1,5 +1,7 @@
 // Process models and ARX: synthetic records with known truth, and the Linköping hydraulic
 // actuator benchmark (data/external/hydraulic-actuator-sjoberg, see its SOURCE.md).
+#include "stage/process_fit.h"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -9,7 +11,6 @@
 #include "stage/arx_model.h"
 #include "stage/fit_quality.h"
 #include "stage/lti_simulation.h"
-#include "stage/process_fit.h"
 #include "tolerance.h"
 
 namespace valvemap {
@@ -130,8 +131,8 @@ TEST(ArxTest, ActuatorBenchmarkReproducesTheReferenceNumbers) {
   const Expected<ArxModel> with_constant = FitArx(u_est, p_est, orders, true);
   ASSERT_TRUE(with_constant.has_value());
   const std::vector<double> simulated = with_constant->Simulate(data.u, data.p);
-  const FitQuality validation = EvaluateFit(std::span<const double>(data.p).subspan(512),
-                                            std::span<const double>(simulated).subspan(512));
+  const FitQuality validation =
+      EvaluateFit(std::span<const double>(data.p).subspan(512), std::span<const double>(simulated).subspan(512));
   EXPECT_TRUE(IsNearAbsolute(validation.rms, 0.9519, kRmsTolerance, "validation simulation RMS"));
   EXPECT_TRUE(IsNearAbsolute(validation.fit_pct, 39.9, kFitPctTolerance, "validation fit [%]"));
 }

@@ -47,38 +47,50 @@ std::vector<CoverageRow> MonteCarlo(unsigned seed, double ar_coefficient, double
                                 {"y0", kOffset, {}, {}, 0}};
   const ResponseRecord noise_free = NoiseFreeStep(delay_s);
   for (std::size_t k : kBandSamples) {
-    rows.push_back({"y_sim(" + std::to_string(static_cast<double>(k) * kSamplePeriod_s).substr(0, 4) + " s)", noise_free.y[k], {}, {}, 0});
+    rows.push_back({"y_sim(" + std::to_string(static_cast<double>(k) * kSamplePeriod_s).substr(0, 4) + " s)",
+                    noise_free.y[k],
+                    {},
+                    {},
+                    0});
   }
   const Expected<ProcessModelSpec> spec = ProcessModelSpecFromString("p1d");
   EXPECT_TRUE(spec.has_value());
   std::mt19937 random(seed);
   for (int k = 0; k < testing::kMonteCarloRealisations; ++k) {
     const Expected<ProcessFit> fit = FitProcessModel({StepRecord(random, ar_coefficient, delay_s)}, *spec);
-    EXPECT_TRUE(fit.has_value() && fit->fit.summary.IsSolutionUsable() && fit->fit.uncertainty) << (fit ? fit->fit.summary.BriefReport() : fit.error().message);
+    EXPECT_TRUE(fit.has_value() && fit->fit.summary.IsSolutionUsable() && fit->fit.uncertainty)
+        << (fit ? fit->fit.summary.BriefReport() : fit.error().message);
     if (!fit || !fit->fit.uncertainty) continue;
     const std::size_t parameters = fit->model.parameters.size();
     for (std::size_t i = 0; i < parameters; ++i) {
-      rows[i].Add(fit->model.parameters[i], fit->fit.uncertainty->standard_errors[i], fit->fit.uncertainty->half_width_95[i]);
+      rows[i].Add(fit->model.parameters[i], fit->fit.uncertainty->standard_errors[i],
+                  fit->fit.uncertainty->half_width_95[i]);
     }
     for (std::size_t b = 0; b < std::size(kBandSamples); ++b) {
       const std::size_t sample = kBandSamples[b];
       const double half_width = fit->fit.simulated_half_width_95[0][sample];
-      rows[parameters + b].Add(fit->fit.simulated[0][sample], half_width / StudentT975(fit->fit.uncertainty->dof), half_width);
+      rows[parameters + b].Add(fit->fit.simulated[0][sample], half_width / StudentT975(fit->fit.uncertainty->dof),
+                               half_width);
     }
   }
   return rows;
 }
 
-TEST(ProcessFitUncertaintyTest, WhiteNoiseFirstOrderPlusDeadTime) { ExpectCalibrated(MonteCarlo(2030, 0.0), "p1d, white"); }
+TEST(ProcessFitUncertaintyTest, WhiteNoiseFirstOrderPlusDeadTime) {
+  ExpectCalibrated(MonteCarlo(2030, 0.0), "p1d, white");
+}
 
-TEST(ProcessFitUncertaintyTest, DelayOnASampleInstant) { ExpectCalibrated(MonteCarlo(2034, 0.0, 0.13), "p1d, Td = 13 samples"); }
+TEST(ProcessFitUncertaintyTest, DelayOnASampleInstant) {
+  ExpectCalibrated(MonteCarlo(2034, 0.0, 0.13), "p1d, Td = 13 samples");
+}
 
 // AR(1) noise with rho = 0.6: the effective-sample-size inflation must restore the parameters'
 // errors. The response band is printed, not checked: on the rise it covers 89.5 % (spread/SE
 // 1.14), the inflation being derived for the parameters (docs/uncertainty.md).
 TEST(ProcessFitUncertaintyTest, CorrelatedNoiseFirstOrderPlusDeadTime) {
   std::vector<CoverageRow> rows = MonteCarlo(2035, 0.6);
-  for (std::size_t b = rows.size() - std::size(kBandSamples); b < rows.size(); ++b) testing::PrintCoverage(rows[b], "p1d, AR(1) 0.6");
+  for (std::size_t b = rows.size() - std::size(kBandSamples); b < rows.size(); ++b)
+    testing::PrintCoverage(rows[b], "p1d, AR(1) 0.6");
   rows.resize(rows.size() - std::size(kBandSamples));
   ExpectCalibrated(rows, "p1d, AR(1) 0.6");
 }
@@ -94,11 +106,14 @@ TEST(ProcessFitUncertaintyTest, ValidationBandIsTheFitsOwnBandOnTheFittedRecord)
   const Expected<ProcessFit> fit = FitProcessModel({record}, *spec);
   ASSERT_TRUE(fit.has_value() && fit->fit.uncertainty);
   const std::vector<double> band = SimulatedHalfWidth95(
-      [&](std::span<const double> p) { return SimulateRecord(record, ProcessModel{*spec, {p.begin(), p.end()}}.ToResponse()); },
+      [&](std::span<const double> p) {
+        return SimulateRecord(record, ProcessModel{*spec, {p.begin(), p.end()}}.ToResponse());
+      },
       fit->fit.parameters, *fit->fit.uncertainty);
   ASSERT_EQ(band.size(), kSamples);
   for (std::size_t k = 0; k < kSamples; ++k) {
-    EXPECT_NEAR(band[k], fit->fit.simulated_half_width_95[0][k], 1e-3 * fit->fit.simulated_half_width_95[0][k] + 1e-9) << "sample " << k;
+    EXPECT_NEAR(band[k], fit->fit.simulated_half_width_95[0][k], 1e-3 * fit->fit.simulated_half_width_95[0][k] + 1e-9)
+        << "sample " << k;
   }
 }
 

@@ -21,7 +21,8 @@ TEST(ResponseFitIdentifiabilityTest, GainsSeenOnlyAsAProductAreNotDetermined) {
     return LtiResponse{{{p[0] * p[1]}, {p[2], 1.0}}, 0.0, 0.0};
   };
   record.y = SimulateRecord(record, model(std::vector<double>{2.0, 3.0, 0.1}, 0));
-  const Expected<ResponseFit> fitted = FitResponse({record}, {{"k1", 2.0}, {"k2", 3.0}, {"tau_s", 0.1, 1e-3, 10.0}}, model);
+  const Expected<ResponseFit> fitted =
+      FitResponse({record}, {{"k1", 2.0}, {"k2", 3.0}, {"tau_s", 0.1, 1e-3, 10.0}}, model);
   ASSERT_TRUE(fitted.has_value()) << fitted.error().message;
   const ResponseFit& fit = *fitted;
   EXPECT_FALSE(fit.identifiability.identifiable);

@@ -11,12 +11,13 @@ namespace valvemap {
 namespace {
 
 TEST(StepOptionsTest, FixItemsNameTheMainStagesParameters) {
-  Expected<std::map<std::string, double>> fixed = ParseFixedParameters({"m=0.2174", "k=3720", "beta=1.8e4", "k_t_30=1"});
+  Expected<std::map<std::string, double>> fixed =
+      ParseFixedParameters({"m=0.2174", "k=3720", "beta=1.8e4", "k_t_30=1"});
   ASSERT_TRUE(fixed.has_value()) << fixed.error().message;
   EXPECT_EQ(*fixed, (std::map<std::string, double>{{"beta_Ns_per_m", 1.8e4},
-                                                    {"k_N_per_m", thesis::kSpringRate_N_per_m},
-                                                    {"k_t_30", 1.0},
-                                                    {"m_kg", thesis::kSpoolMass_kg}}));
+                                                   {"k_N_per_m", thesis::kSpringRate_N_per_m},
+                                                   {"k_t_30", 1.0},
+                                                   {"m_kg", thesis::kSpoolMass_kg}}));
   Expected<std::map<std::string, double>> bad = ParseFixedParameters({"m0.2174"});
   ASSERT_FALSE(bad.has_value());
   EXPECT_EQ(bad.error().kind, Error::Kind::kUsage);
@@ -62,7 +63,8 @@ TEST(StepOptionsTest, TheCornersDefaultToTheTestedRanges) {
 }
 
 TEST(StepOptionsTest, AGivenRangeReplacesTheTestedOne) {
-  Expected<OperatingRange> range = CornerOperatingRange(TestedPlant(), {29.4}, {{3.45e6, 6.89e6}, {29.0, 36.0}, {1.084, 0.335}});
+  Expected<OperatingRange> range =
+      CornerOperatingRange(TestedPlant(), {29.4}, {{3.45e6, 6.89e6}, {29.0, 36.0}, {1.084, 0.335}});
   ASSERT_TRUE(range.has_value());
   EXPECT_EQ(range->supply_min_Pa, 3.45e6);
   EXPECT_EQ(range->supply_max_Pa, 6.89e6);

@@ -38,8 +38,12 @@ TEST(ThesisFiguresTest, PrimaryPoleIsMinusTwoHundred) {
 
 TEST(ThesisFiguresTest, CornerPlantsMatchEquations237And238) {
   const ValvePlant plant{ThesisPrimaryStage(), ThesisMainStage()};
-  OperatingRange range{thesis::kLowCornerSupply_Pa, thesis::kHighCornerSupply_Pa,
-                       thesis::kLowCornerTemperature_degC, thesis::kHighCornerTemperature_degC, {}, {}};
+  OperatingRange range{thesis::kLowCornerSupply_Pa,
+                       thesis::kHighCornerSupply_Pa,
+                       thesis::kLowCornerTemperature_degC,
+                       thesis::kHighCornerTemperature_degC,
+                       {},
+                       {}};
   // Eq 2.28 is not valid at 36 degC (outside its tested range): the corners are refused...
   EXPECT_FALSE(CornerPlants(plant, range).has_value());
   // ...and given the K_T the printed corner gains imply, the plants are eqs 2.37-2.38.

@@ -109,8 +109,7 @@ TEST(SimulatedZoneTest, ZoneAndRunRectanglesMatchTheTruth) {
       if (!run.usable[i]) continue;
       // The true zone: where the fitted map is within the threshold of the noise-free flow at
       // the true operating point.
-      const double truth_rsre =
-          RootSquaredRelativeError_pct(q_true[i], s.model.Flow(std::abs(x_true[i]), dp_true[i]));
+      const double truth_rsre = RootSquaredRelativeError_pct(q_true[i], s.model.Flow(std::abs(x_true[i]), dp_true[i]));
       const bool truth = truth_rsre <= options.threshold_percent;
       const bool computed = analysis->map.Contains(run.dp_Pa[i], run.q_measured_m3_per_s[i]);
       both += truth && computed;
@@ -120,15 +119,18 @@ TEST(SimulatedZoneTest, ZoneAndRunRectanglesMatchTheTruth) {
       truth_q.push_back(q_true[i]);
     }
     const RunCheck& check = analysis->runs[r];
-    const bool truth_pass =
-        truth_sum / static_cast<double>(truth_dp.size()) <= options.threshold_percent;
+    const bool truth_pass = truth_sum / static_cast<double>(truth_dp.size()) <= options.threshold_percent;
     EXPECT_EQ(check.pass, truth_pass) << check.source;
     passes += check.pass;
     if (!truth_pass) continue;  // a failed run's flows include the meter's floor and spikes
-    EXPECT_TRUE(IsNearRelative(check.min[0], NearestRank(truth_dp, kRunRangeLow), kRectangleTolerance, check.source + " dp min [Pa]"));
-    EXPECT_TRUE(IsNearRelative(check.max[0], NearestRank(truth_dp, kRunRangeHigh), kRectangleTolerance, check.source + " dp max [Pa]"));
-    EXPECT_TRUE(IsNearRelative(check.min[1], NearestRank(truth_q, kRunRangeLow), kRectangleTolerance, check.source + " q min [m^3/s]"));
-    EXPECT_TRUE(IsNearRelative(check.max[1], NearestRank(truth_q, kRunRangeHigh), kRectangleTolerance, check.source + " q max [m^3/s]"));
+    EXPECT_TRUE(IsNearRelative(check.min[0], NearestRank(truth_dp, kRunRangeLow), kRectangleTolerance,
+                               check.source + " dp min [Pa]"));
+    EXPECT_TRUE(IsNearRelative(check.max[0], NearestRank(truth_dp, kRunRangeHigh), kRectangleTolerance,
+                               check.source + " dp max [Pa]"));
+    EXPECT_TRUE(IsNearRelative(check.min[1], NearestRank(truth_q, kRunRangeLow), kRectangleTolerance,
+                               check.source + " q min [m^3/s]"));
+    EXPECT_TRUE(IsNearRelative(check.max[1], NearestRank(truth_q, kRunRangeHigh), kRectangleTolerance,
+                               check.source + " q max [m^3/s]"));
   }
   // The map fitted to the rig is good in the middle of its range only: some runs pass, some fail.
   EXPECT_GT(passes, 0u);

@@ -31,8 +31,7 @@ inline double TrueFlow(double x_m, double dp_Pa) {
   return dp_Pa < kBreakPressure ? model : kHighFactor * model;
 }
 
-inline Column MakeColumn(const std::string& name, Role role, Quantity quantity,
-                         std::vector<double> values) {
+inline Column MakeColumn(const std::string& name, Role role, Quantity quantity, std::vector<double> values) {
   Column column;
   column.header = name;
   column.name = name;
@@ -42,9 +41,8 @@ inline Column MakeColumn(const std::string& name, Role role, Quantity quantity,
   return column;
 }
 
-inline Recording MakeRecording(const std::string& source, std::vector<double> t,
-                               std::vector<double> x, std::vector<double> dp,
-                               std::vector<double> q) {
+inline Recording MakeRecording(const std::string& source, std::vector<double> t, std::vector<double> x,
+                               std::vector<double> dp, std::vector<double> q) {
   Recording recording;
   recording.source = source;
   recording.rows = x.size();
@@ -61,8 +59,8 @@ inline constexpr double kSamplePeriod = 0.01;  // 100 Hz [s]
 
 // A static run: spool held at x_m, pressure drop ramped slowly and linearly from dp_lo to dp_hi
 // over `duration` s (a fixed-spool, variable-pressure test, Sec. 3.3.1).
-inline Recording StaticRun(const std::string& source, double x_m, double dp_lo, double dp_hi,
-                           double duration, unsigned seed) {
+inline Recording StaticRun(const std::string& source, double x_m, double dp_lo, double dp_hi, double duration,
+                           unsigned seed) {
   std::mt19937 rng(seed);
   std::normal_distribution<double> noise(0.0, kFlowNoise);
   std::vector<double> t, x, dp, q;
@@ -79,15 +77,13 @@ inline Recording StaticRun(const std::string& source, double x_m, double dp_lo, 
 
 // A dynamic run: spool x = x0 + a sin(2 pi f t), dp constant, measured flow the true law
 // delayed by `delay` s (the line between valve and cylinder), with noise.
-inline Recording SinusoidRun(const std::string& source, double x0, double amplitude, double f,
-                             double dp_Pa, double delay, double duration, unsigned seed) {
+inline Recording SinusoidRun(const std::string& source, double x0, double amplitude, double f, double dp_Pa,
+                             double delay, double duration, unsigned seed) {
   std::mt19937 rng(seed);
   std::normal_distribution<double> noise(0.0, kFlowNoise);
   std::vector<double> t, x, dp, q;
   const int n = static_cast<int>(duration / kSamplePeriod);
-  const auto spool = [&](double time) {
-    return x0 + amplitude * std::sin(2 * std::numbers::pi * f * time);
-  };
+  const auto spool = [&](double time) { return x0 + amplitude * std::sin(2 * std::numbers::pi * f * time); };
   for (int i = 0; i < n; ++i) {
     const double time = i * kSamplePeriod;
     t.push_back(time);

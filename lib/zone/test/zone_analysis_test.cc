@@ -5,9 +5,9 @@
 #include <algorithm>
 #include <vector>
 
+#include "orifice/flow_metrics.h"
 #include "synthetic_runs.h"
 #include "tolerance.h"
-#include "orifice/flow_metrics.h"
 #include "zone/zone_document.h"
 #include "zone/zone_run.h"
 
@@ -27,8 +27,8 @@ constexpr double kMinIou = 0.8;
 constexpr double kRectangleFlowTolerance = 4 * kFlowNoise;
 // Inside the zone the model is exact: %RSRE is the meter noise alone, mean |N(0, 1 %)| = 0.8 %,
 // plus what is left of the delay; 2 % bounds both.
-constexpr double kNoiseOnlyRsre = 2.0;  // [%]
-constexpr std::size_t kLowRank = 19;    // nearest rank ceil(0.01 * 2000) = 20, 0-based
+constexpr double kNoiseOnlyRsre = 2.0;   // [%]
+constexpr std::size_t kLowRank = 19;     // nearest rank ceil(0.01 * 2000) = 20, 0-based
 constexpr std::size_t kHighRank = 1979;  // ceil(0.99 * 2000) = 1980
 
 struct Runs {
@@ -44,8 +44,8 @@ Runs TenStaticRuns() {
     const double x = 0.8e-3 + 0.2e-3 * k;
     const double lo = k < 4 ? 0.5e6 : (k < 7 ? 1.0e6 : 3.5e6);
     const double hi = k < 4 ? 2.5e6 : (k < 7 ? 4.0e6 : 6.0e6);
-    runs.recordings.push_back(valvemap::testing::StaticRun("run" + std::to_string(k) + ".csv", x,
-                                                           lo, hi, 20.0, 100 + k));
+    runs.recordings.push_back(
+        valvemap::testing::StaticRun("run" + std::to_string(k) + ".csv", x, lo, hi, 20.0, 100 + k));
   }
   return runs;
 }
@@ -75,12 +75,11 @@ TEST(AnalyseZoneTest, MatchesTheTrueZoneAndTheRunVerdicts) {
   std::size_t both = 0, either = 0, both_polygon = 0, either_polygon = 0;
   for (const ZoneRun& run : prepared) {
     for (std::size_t i = 0; i < run.size(); ++i) {
-      const double truth_rsre =
-          RootSquaredRelativeError_pct(valvemap::testing::TrueFlow(run.x_m[i], run.dp_Pa[i]), run.q_estimated_m3_per_s[i]);
+      const double truth_rsre = RootSquaredRelativeError_pct(valvemap::testing::TrueFlow(run.x_m[i], run.dp_Pa[i]),
+                                                             run.q_estimated_m3_per_s[i]);
       const bool truth = truth_rsre <= kThesisRsreThresholdPercent;
       const bool computed = analysis->map.Contains(run.dp_Pa[i], run.q_measured_m3_per_s[i]);
-      const bool polygon =
-          PolygonsContain(analysis->map.polygons, {run.dp_Pa[i], run.q_measured_m3_per_s[i]});
+      const bool polygon = PolygonsContain(analysis->map.polygons, {run.dp_Pa[i], run.q_measured_m3_per_s[i]});
       both += truth && computed;
       either += truth || computed;
       both_polygon += truth && polygon;
@@ -121,8 +120,7 @@ TEST(AnalyseZoneTest, MatchesTheTrueZoneAndTheRunVerdicts) {
 TEST(AnalyseZoneTest, DynamicCheckRemovesTheLineDelay) {
   Runs runs = TenStaticRuns();
   const double delay = 0.0537;  // [s], 5.37 samples
-  runs.recordings.push_back(valvemap::testing::SinusoidRun("sinusoid.csv", 1.6e-3, 0.8e-3, 0.16,
-                                                           2e6, delay, 30.0, 7));
+  runs.recordings.push_back(valvemap::testing::SinusoidRun("sinusoid.csv", 1.6e-3, 0.8e-3, 0.16, 2e6, delay, 30.0, 7));
   const std::vector<ZoneRun> prepared = Prepare(runs.recordings, valvemap::testing::SyntheticModel());
   ASSERT_TRUE(prepared.back().dynamic);
   const auto analysis = AnalyseZone(prepared, ZoneOptions{});
@@ -146,8 +144,7 @@ TEST(AnalyseZoneTest, NeverMeetingTheThresholdIsAnEmptyZone) {
   EXPECT_TRUE(analysis->map.empty());
   EXPECT_FALSE(analysis->map.rectangle);
   const std::string message = EmptyZoneMessage(*analysis);
-  EXPECT_TRUE(message.starts_with(
-      "empty zone: no cell with at least 20 samples has mean %RSRE <= 10 % (best cell "))
+  EXPECT_TRUE(message.starts_with("empty zone: no cell with at least 20 samples has mean %RSRE <= 10 % (best cell "))
       << message;
   const auto document = ZoneDocument(*analysis);
   EXPECT_TRUE(document["empty"].get<bool>());

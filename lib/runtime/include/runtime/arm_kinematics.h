@@ -24,18 +24,16 @@ typedef struct vm_arm {
   vm_real theta_offset_rad; /* atan(|r_BD| / |r_DC|) of eq 4.2 (rad) */
   vm_real theta_min_rad;    /* range of motion (rad); angles are clamped to it */
   vm_real theta_max_rad;
-  vm_real piston_area_m2;   /* blank-side piston area (m^2), > 0: flow = area x l_AB' */
+  vm_real piston_area_m2; /* blank-side piston area (m^2), > 0: flow = area x l_AB' */
 } vm_arm;
 
 /* Actuator length l_AB (m) at arm angle theta_rad, eq 4.11. theta outside the range is clamped
  * (VM_STATUS_CLAMPED); NaN gives the length at theta_min (VM_STATUS_NONFINITE_INPUT). */
-vm_status vm_actuator_length_from_angle(const vm_arm* arm, vm_real theta_rad,
-                                        vm_real* length_m);
+vm_status vm_actuator_length_from_angle(const vm_arm* arm, vm_real theta_rad, vm_real* length_m);
 
 /* Actuator velocity l_AB' (m/s) at arm angle theta_rad (rad) and angular velocity
  * theta_dot_rad_per_s (rad/s), eq 4.21. NaN inputs give 0 (VM_STATUS_NONFINITE_INPUT). */
-vm_status vm_actuator_velocity_from_angular_velocity(const vm_arm* arm, vm_real theta_rad,
-                                                     vm_real theta_dot_rad_per_s,
+vm_status vm_actuator_velocity_from_angular_velocity(const vm_arm* arm, vm_real theta_rad, vm_real theta_dot_rad_per_s,
                                                      vm_real* velocity_m_per_s);
 
 #ifdef __cplusplus

@@ -35,7 +35,7 @@ extern "C" {
 typedef struct vm_feedforward_controller {
   vm_arm arm;
   vm_metering metering;
-  vm_zone zone;  /* zone of the meter-in map: checked on the meter-in side's (dP, Q) */
+  vm_zone zone; /* zone of the meter-in map: checked on the meter-in side's (dP, Q) */
   vm_spool_controller spool;
   /* Preview time T_p (s), >= 0: the lag of the spool reference model, written by `valvemap export`
    * as <prefix>_preview_s. Its mean delay (centroid of the impulse response h[j] = C A^(j-1) B,
@@ -62,34 +62,33 @@ typedef struct vm_feedforward_state {
 /* Measurements and the operator's demand for one period (SI). */
 typedef struct vm_feedforward_input {
   vm_real theta_dot_desired_rad_per_s; /* desired at t + params->preview_s (rad/s) */
-  vm_real theta_rad;        /* measured arm angle (RVDT), rad */
+  vm_real theta_rad;                   /* measured arm angle (RVDT), rad */
   vm_real supply_Pa;
-  vm_real blank_Pa;         /* blank (piston) side of the actuator */
+  vm_real blank_Pa; /* blank (piston) side of the actuator */
   vm_real tank_Pa;
-  vm_real spool_measured_m; /* LVDT on the spool */
+  vm_real spool_measured_m;                     /* LVDT on the spool */
   vm_real theta_dot_desired_reversal_rad_per_s; /* desired at t + params->reversal_lead_s (rad/s);
                                                    only its sign is used */
 } vm_feedforward_input;
 
 typedef struct vm_feedforward_output {
-  vm_real voltage_V;               /* valve command */
-  vm_real spool_command_m;         /* signed desired spool position */
-  vm_real flow_desired_m3_per_s;   /* blank-side flow, + extends */
+  vm_real voltage_V;             /* valve command */
+  vm_real spool_command_m;       /* signed desired spool position */
+  vm_real flow_desired_m3_per_s; /* blank-side flow, + extends */
   vm_real actuator_velocity_m_per_s;
-  vm_real dp_Pa;                   /* pressure drop across the active edge */
-  int32_t in_zone;                 /* 1 when (dp, |flow|) is inside the active edge's zone, or no
-                                      flow wanted */
-  int32_t reversing;               /* 1 when the spool is sent to the other edge's opening start
-                                      ahead of a reversal (spool_command_m is that opening) */
+  vm_real dp_Pa;     /* pressure drop across the active edge */
+  int32_t in_zone;   /* 1 when (dp, |flow|) is inside the active edge's zone, or no
+                        flow wanted */
+  int32_t reversing; /* 1 when the spool is sent to the other edge's opening start
+                        ahead of a reversal (spool_command_m is that opening) */
 } vm_feedforward_output;
 
 /* One control period. The status ORs those of the stages; VM_STATUS_OUT_OF_ZONE also when the
  * operating point is outside the zone (of the flow wanted now, also while reversing). A preview_s
  * or reversal_lead_s that is negative or not finite: VM_STATUS_INVALID_ARGUMENT and zero outputs.
  * Outputs are always finite. */
-vm_status vm_feedforward_step(const vm_feedforward_controller* params,
-                              vm_feedforward_state* state, const vm_feedforward_input* input,
-                              vm_feedforward_output* output);
+vm_status vm_feedforward_step(const vm_feedforward_controller* params, vm_feedforward_state* state,
+                              const vm_feedforward_input* input, vm_feedforward_output* output);
 
 #ifdef __cplusplus
 }

@@ -31,10 +31,9 @@ typedef struct vm_first_order_inverse_state {
  *                      (VM_STATUS_CLAMPED when the step had to be limited)
  * dP <= 0 or NaN inputs leave the state unchanged (VM_STATUS_DP_NONPOSITIVE /
  * VM_STATUS_NONFINITE_INPUT); the loop is stable while K_s dT K(x, dP) < 2. */
-vm_status vm_first_order_inverse_step(const vm_valve_map* map,
-                                      const vm_first_order_inverse_params* params,
-                                      vm_first_order_inverse_state* state, vm_real q_m3_per_s,
-                                      vm_real dp_Pa, vm_real* x_m);
+vm_status vm_first_order_inverse_step(const vm_valve_map* map, const vm_first_order_inverse_params* params,
+                                      vm_first_order_inverse_state* state, vm_real q_m3_per_s, vm_real dp_Pa,
+                                      vm_real* x_m);
 
 #ifdef __cplusplus
 }

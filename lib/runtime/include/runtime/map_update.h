@@ -59,31 +59,30 @@ typedef struct vm_map_update_config {
 
 /* Caller-owned state; vm_map_update_init fills every field. */
 typedef struct vm_map_update_state {
-  vm_valve_map exported;                 /* the map the adaptation starts from and is bounded by */
-  vm_valve_map map;                      /* the last good adapted map (vm_map_update_map) */
+  vm_valve_map exported; /* the map the adaptation starts from and is bounded by */
+  vm_valve_map map;      /* the last good adapted map (vm_map_update_map) */
   vm_map_update_config config;
   vm_real theta[VM_MAP_UPDATE_PARAMETERS]; /* C1, C2, C4, C5 over their exported values */
   vm_real p[VM_MAP_UPDATE_PARAMETERS][VM_MAP_UPDATE_PARAMETERS];
-  vm_real q_scale_m3_per_s;              /* the domain's largest flow (m^3/s) */
-  vm_real grid_x_m[VM_MAP_UPDATE_GRID];  /* openings of the monotonicity check (m) */
-  vm_real grid_e3[VM_MAP_UPDATE_GRID];   /* e^{C3 x} there */
-  vm_real grid_e6[VM_MAP_UPDATE_GRID];   /* e^{C6 x} there */
-  uint32_t updates;                      /* accepted updates */
+  vm_real q_scale_m3_per_s;             /* the domain's largest flow (m^3/s) */
+  vm_real grid_x_m[VM_MAP_UPDATE_GRID]; /* openings of the monotonicity check (m) */
+  vm_real grid_e3[VM_MAP_UPDATE_GRID];  /* e^{C3 x} there */
+  vm_real grid_e6[VM_MAP_UPDATE_GRID];  /* e^{C6 x} there */
+  uint32_t updates;                     /* accepted updates */
 } vm_map_update_state;
 
 /* Starts from `map` (a valid exported map: finite, 0 <= spool_min_m < spool_max_m, domain with
  * dp_max_Pa > dp_min_Pa > 0 and q_max_m3_per_s > 0, none of C1, C2, C4, C5 zero) with `config`.
  * VM_STATUS_INVALID_ARGUMENT otherwise, and the state is then not usable. */
-vm_status vm_map_update_init(vm_map_update_state* state, const vm_valve_map* map,
-                             const vm_map_update_config* config);
+vm_status vm_map_update_init(vm_map_update_state* state, const vm_valve_map* map, const vm_map_update_config* config);
 
 /* One measurement: opening x_m (m), pressure drop dp_Pa (Pa), measured flow q_m3_per_s (m^3/s),
  * `steady` nonzero when the caller's flow estimate is steady; `zone` may be NULL (domain only).
  * VM_OK when the map was updated; VM_STATUS_NOT_UPDATED (with VM_STATUS_OUT_OF_ZONE or
  * VM_STATUS_NONFINITE_INPUT saying why) when the point was not used; VM_STATUS_MAP_HELD when
  * the candidate was refused; VM_STATUS_CLAMPED when a coefficient reached its bound. */
-vm_status vm_map_update_step(vm_map_update_state* state, const vm_zone* zone, vm_real x_m,
-                             vm_real dp_Pa, vm_real q_m3_per_s, int32_t steady);
+vm_status vm_map_update_step(vm_map_update_state* state, const vm_zone* zone, vm_real x_m, vm_real dp_Pa,
+                             vm_real q_m3_per_s, int32_t steady);
 
 /* The adapted map (always a valid map: the exported one until an update is accepted). */
 const vm_valve_map* vm_map_update_map(const vm_map_update_state* state);

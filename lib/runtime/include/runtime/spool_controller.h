@@ -20,15 +20,15 @@ extern "C" {
 #endif
 
 typedef struct vm_spool_controller {
-  vm_real a[2][2];             /* A of the discrete reference model (row-major, 1) */
-  vm_real b[2];                /* B (per m of command) */
-  vm_real c[2];                /* C (output x_ref = c . z, m) */
+  vm_real a[2][2]; /* A of the discrete reference model (row-major, 1) */
+  vm_real b[2];    /* B (per m of command) */
+  vm_real c[2];    /* C (output x_ref = c . z, m) */
   vm_real proportional_V_per_m;
-  vm_real integral_V_per_m_s;  /* 0: no integral action */
-  vm_real period_s;            /* T (s) */
+  vm_real integral_V_per_m_s; /* 0: no integral action */
+  vm_real period_s;           /* T (s) */
   vm_real voltage_min_V;
   vm_real voltage_max_V;
-  vm_real command_limit_m;     /* |r| is limited to this (m): the spool's travel */
+  vm_real command_limit_m; /* |r| is limited to this (m): the spool's travel */
 } vm_spool_controller;
 
 /* Caller-owned state; zero-initialise it (spool at rest at 0). */
@@ -45,9 +45,8 @@ typedef struct vm_spool_controller_state {
  *   reference_m out (may be NULL): x_ref(k) (m)
  * NaN/inf inputs: 0 V (inside the limits: nearest to 0), state unchanged, VM_STATUS_NONFINITE_INPUT.
  * An unusable parameter struct (non-finite, min > max): 0 V and VM_STATUS_INVALID_ARGUMENT. */
-vm_status vm_spool_controller_step(const vm_spool_controller* params,
-                                   vm_spool_controller_state* state, vm_real command_m,
-                                   vm_real measured_m, vm_real* voltage_V, vm_real* reference_m);
+vm_status vm_spool_controller_step(const vm_spool_controller* params, vm_spool_controller_state* state,
+                                   vm_real command_m, vm_real measured_m, vm_real* voltage_V, vm_real* reference_m);
 
 #ifdef __cplusplus
 }

@@ -33,8 +33,8 @@ typedef struct vm_steady_flow_state {
  * Returns 1 when steady (pass it as vm_map_update_step's `steady`), else 0; 0 also for a NULL
  * pointer, an unusable gate (window_s or tolerance out of range) or a non-finite input (which
  * resets the state). */
-int32_t vm_steady_flow_step(const vm_steady_flow_gate* gate, vm_steady_flow_state* state,
-                            vm_real x_m, vm_real q_m3_per_s, vm_real period_s);
+int32_t vm_steady_flow_step(const vm_steady_flow_gate* gate, vm_steady_flow_state* state, vm_real x_m,
+                            vm_real q_m3_per_s, vm_real period_s);
 
 #ifdef __cplusplus
 }

@@ -48,8 +48,7 @@ typedef struct vm_valve_map {
  *              domain.dp_max_Pa it is clamped there (VM_STATUS_CLAMPED | VM_STATUS_OUT_OF_ZONE)
  *   q_m3_per_s out: flow (m^3/s), >= 0 and finite; 0 on any error
  * Outside the data domain the value is the model's extrapolation, flagged VM_STATUS_OUT_OF_ZONE. */
-vm_status vm_flow_from_spool(const vm_valve_map* map, vm_real x_m, vm_real dp_Pa,
-                             vm_real* q_m3_per_s);
+vm_status vm_flow_from_spool(const vm_valve_map* map, vm_real x_m, vm_real dp_Pa, vm_real* q_m3_per_s);
 
 /* Inverse map, eq 5.4: the opening x in [spool_min_m, spool_max_m] with Q(x, dP) = q.
  * A safeguarded Newton iteration on h(x) = K(x, dP) x - q / sqrt(dP), kept inside a bracket
@@ -66,8 +65,8 @@ vm_status vm_flow_from_spool(const vm_valve_map* map, vm_real x_m, vm_real dp_Pa
  *   iterations out (may be NULL): iterations used, 0..VM_INVERSE_MAX_ITERATIONS
  * Flags VM_STATUS_OUT_OF_ZONE when (x, dP, q) lies outside map->domain. NaN in: spool_min_m and
  * VM_STATUS_NONFINITE_INPUT. */
-vm_status vm_spool_from_flow(const vm_valve_map* map, vm_real q_m3_per_s, vm_real dp_Pa,
-                             vm_real* x_m, int32_t* iterations);
+vm_status vm_spool_from_flow(const vm_valve_map* map, vm_real q_m3_per_s, vm_real dp_Pa, vm_real* x_m,
+                             int32_t* iterations);
 
 /* Validates map (finite values, ordered ranges). VM_OK or VM_STATUS_INVALID_ARGUMENT. */
 vm_status vm_valve_map_check(const vm_valve_map* map);
