@@ -108,7 +108,7 @@ TEST(SysidSimTest, PrimaryGainLawTimeConstantAndMainStageFromTheRig) {
   valve.stage = "valve";
   valve.primary_path = primary.output_options.output_path;
   valve.main_path = main.output_options.output_path;
-  valve.supply_range_Pa = {3.45e6, 6.89e6};
+  valve.supply_range_Pa = {thesis::kSpoolTestSupplyRange_Pa[0], thesis::kSpoolTestSupplyRange_Pa[1]};
   valve.output_options.json = true;
   std::ostringstream valve_out;
   ASSERT_EQ(RunStep(valve, valve_out), 0) << valve_out.str();
@@ -122,7 +122,8 @@ TEST(SysidSimTest, PrimaryGainLawTimeConstantAndMainStageFromTheRig) {
   EXPECT_TRUE(IsNearRelative(high["denominator"][3], k / tau, kTimeConstantTolerance, "corner s^0 coefficient"));
   // DC gain K_T K_p(Ps) A_p / k at the high corner (6.89 MPa, 30.2 degC).
   const double expected_gain = sim::TemperatureGainFactor(rig.primary_stage, 30.2) *
-                               sim::PrimaryGain(rig.primary_stage, 6.89e6) * rig.main_stage.pilot_area_m2 / k;
+                               sim::PrimaryGain(rig.primary_stage, thesis::kSpoolTestSupplyRange_Pa[1]) *
+                               rig.main_stage.pilot_area_m2 / k;
   EXPECT_TRUE(
       IsNearRelative(high["dc_gain_m_per_V"], expected_gain, kTemperatureFactorTolerance, "high corner DC gain [m/V]"));
 }

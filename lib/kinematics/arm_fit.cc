@@ -247,7 +247,7 @@ Expected<ArmFit> FitArmKinematics(const std::vector<ArmRecording>& recordings, c
   // Fig. 4.6: eq 4.21 on the differentiated RVDT against the differentiated LVDT.
   std::vector<double> measured, predicted;
   for (const ArmRecording& r : recordings) {
-    ArmVelocityTrace trace{r.name, r.ts_s, CentredSlope(r.cylinder_m, r.ts_s, options.slope_half_window), {}};
+    ArmVelocityTrace trace{r.name, r.ts_s, CentredSlope(r.cylinder_m, r.ts_s, options.slope_half_window), {}, {}};
     const std::vector<double> theta_dot = CentredSlope(r.theta_rad, r.ts_s, options.slope_half_window);
     for (std::size_t k = 0; k < theta_dot.size(); ++k) {
       trace.predicted_m_per_s.push_back(

@@ -47,7 +47,7 @@ Expected<NelderMeadResult> MinimizeNelderMead(const std::function<double(const s
   if (Expected<void> valid = options.Validate(start.size()); !valid) return std::unexpected(valid.error());
   const unsigned n = static_cast<unsigned>(start.size());
   nlopt_opt opt = nlopt_create(NLOPT_LN_NELDERMEAD, n);
-  Callback callback{&objective, {}};
+  Callback callback{&objective, {}, std::nullopt};
   nlopt_set_min_objective(opt, Evaluate, &callback);
   if (!options.lower.empty()) nlopt_set_lower_bounds(opt, options.lower.data());
   if (!options.upper.empty()) nlopt_set_upper_bounds(opt, options.upper.data());

@@ -37,6 +37,9 @@ inline constexpr double kHighCornerSupply_Pa = 10.3e6;
 inline constexpr double kLowCornerSupply_Pa = 3.4e6;
 inline constexpr double kHighCornerTemperature_degC = 36.0;
 inline constexpr double kLowCornerTemperature_degC = 29.0;
+// The spool tests' supplies (Sec. 2.2.1: 3.45 to 6.89 MPa), the range the bundled pipeline's
+// corner plants span (data/pipeline.toml's corner_supply_range_Pa).
+inline constexpr double kSpoolTestSupplyRange_Pa[] = {3.45e6, 6.89e6};
 
 }  // namespace valvemap::thesis
 

@@ -121,7 +121,11 @@ TEST(ManifestValuesTest, TheBundledFilesTakeTheThesissValuesFromThePipeline) {
   ASSERT_TRUE(p.has_value()) << p.error().message;
   EXPECT_EQ(std::stod(p->values.at("spool_mass_kg")), thesis::kSpoolMass_kg);
   EXPECT_EQ(std::stod(p->values.at("spring_rate_N_per_m")), thesis::kSpringRate_N_per_m);
-  EXPECT_EQ(p->values.at("corner_supply_range_Pa"), "3.45e6,6.89e6");
+  const std::string range = p->values.at("corner_supply_range_Pa");
+  const std::size_t comma = range.find(',');
+  ASSERT_NE(comma, std::string::npos) << range;
+  EXPECT_EQ(std::stod(range.substr(0, comma)), thesis::kSpoolTestSupplyRange_Pa[0]);
+  EXPECT_EQ(std::stod(range.substr(comma + 1)), thesis::kSpoolTestSupplyRange_Pa[1]);
   const auto has = [](const std::vector<Step>& steps, const std::string& word) {
     for (const Step& step : steps) {
       if (std::find(step.args.begin(), step.args.end(), word) != step.args.end()) return true;
