@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "base/json_document.h"
+#include "base/number_text.h"
 #include "orifice/map_uncertainty.h"
 #include "orifice/orifice_model_file.h"
 
@@ -17,12 +18,6 @@ constexpr std::array<const char*, 6> kUnits = {"m^2/(s Pa^1.5)", "m^2/(s Pa^1.5)
                                                "m^2/(s Pa^0.5)", "m^2/(s Pa^0.5)", "1/m"};
 // The map-fit acceptance: the modified equation must beat the classical orifice's mean %RSRE by this factor.
 constexpr double kRequiredImprovement = 3.0;
-
-std::string Format(const char* format, auto... values) {
-  char buffer[512];
-  std::snprintf(buffer, sizeof buffer, format, values...);
-  return buffer;
-}
 
 nlohmann::ordered_json MetricsJson(const FlowMetrics& m) {
   return {{"rmse_m3_per_s", m.rmse_m3_per_s},
@@ -60,7 +55,7 @@ double MaxBandPercent(const OrificeFit& fit, const BandPoint** where) {
 }
 
 std::string ScalingDescription(const OrificeFit& fit) {
-  return Format(
+  return Printf(
       "x / %.6g mm, dP / %.6g MPa, Q / %.6g m^3/s; exponents C3, C6 in units of "
       "1/x_max; C1, C2, C4, C5 scaled to the flow (scaled_orifice_problem.h)",
       fit.scales.x_m * 1e3, fit.scales.dp_Pa * 1e-6, fit.scales.q_m3_per_s);
@@ -238,19 +233,19 @@ std::string FitTable(const OrificeFit& fit, const std::vector<FlowPointSource>& 
   out << "Weighting: " << WeightingDescription(fit)
       << (fit.spread_weights ? "; points weighted by 1/(standard error of their window mean)" : "") << "\n";
   out << "Loss: " << ToString(fit.loss);
-  if (fit.loss != RobustLoss::kNone) out << Format(" (scale %.3g, residual units)", fit.loss_scale);
+  if (fit.loss != RobustLoss::kNone) out << Printf(" (scale %.3g, residual units)", fit.loss_scale);
   out << "\nScaling: " << ScalingDescription(fit) << "\n";
   out << "Status: " << ToString(fit.summary.termination)
       << (fit.summary.message.empty() ? "" : " - " + fit.summary.message) << "\n";
   out << ResolutionLine(fit) << "\n";
 
-  out << Format("  %-4s %16s %12s  %s\n", "", "value", "std error", "unit");
+  out << Printf("  %-4s %16s %12s  %s\n", "", "value", "std error", "unit");
   for (int i = 0; i < 6; ++i) {
     const std::string error = fit.removed[i]   ? "removed"
                               : fit.fixed[i]   ? "fixed"
-                              : fit.covariance ? Format("%.2e", fit.standard_error[i])
+                              : fit.covariance ? Printf("%.2e", fit.standard_error[i])
                                                : "-";
-    out << Format("  %-4s %16.6e %12s  %s\n", kNames[i], fit.model.c[i], error.c_str(), kUnits[i]);
+    out << Printf("  %-4s %16.6e %12s  %s\n", kNames[i], fit.model.c[i], error.c_str(), kUnits[i]);
   }
   out << "\nStarts (simplex over the scaled exponents with the linear coefficients solved, then Ceres LM):\n";
   for (const FitStart& s : fit.starts) {
@@ -258,24 +253,24 @@ std::string FitTable(const OrificeFit& fit, const std::vector<FlowPointSource>& 
       out << "  " << s.name << ": unavailable (" << s.note << ")\n";
       continue;
     }
-    out << Format("  %s: simplex %s (%d evaluations, cost %.6g) -> Ceres %s (%d iterations, cost %.6g)\n",
+    out << Printf("  %s: simplex %s (%d evaluations, cost %.6g) -> Ceres %s (%d iterations, cost %.6g)\n",
                   s.name.c_str(), s.simplex.summary.message.c_str(), s.simplex.summary.iterations.value_or(0),
                   s.simplex_cost, s.ceres_termination.c_str(), s.ceres_iterations, s.refined_cost);
   }
   out << "  best: " << fit.starts[fit.best_start].name << "\n";
   const Identifiability& id = fit.identifiability;
   out << "\nIdentifiability: singular values of the scaled Jacobian";
-  for (double v : id.singular_values) out << Format(" %.3g", v);
-  out << Format(" (smallest/largest %.3g): ", id.reciprocal_condition)
+  for (double v : id.singular_values) out << Printf(" %.3g", v);
+  out << Printf(" (smallest/largest %.3g): ", id.reciprocal_condition)
       << (id.identifiable ? DeterminedText(id) : "NOT determined along " + id.unidentifiable) << "\n";
 
-  out << Format("\nBaselines on the same %zu points: %14s %11s %11s %9s\n", fit.points, "RMSE [m^3/s]", "mean %RSRE",
+  out << Printf("\nBaselines on the same %zu points: %14s %11s %11s %9s\n", fit.points, "RMSE [m^3/s]", "mean %RSRE",
                 "max %RSRE", "R^2");
   auto row = [&](const std::string& name, const FlowMetrics& m) {
-    out << Format("  %-41s %14.4e %10.3f%% %10.3f%% %9.5f\n", name.c_str(), m.rmse_m3_per_s, m.mean_rsre_pct,
+    out << Printf("  %-41s %14.4e %10.3f%% %10.3f%% %9.5f\n", name.c_str(), m.rmse_m3_per_s, m.mean_rsre_pct,
                   m.max_rsre_pct, m.r_squared);
   };
-  row(Format("turbulent orifice (Cd w = %.4g m)", fit.turbulent_model.cd_w_m), fit.turbulent);
+  row(Printf("turbulent orifice (Cd w = %.4g m)", fit.turbulent_model.cd_w_m), fit.turbulent);
   if (fit.curve_route.available) {
     row("curve-fit route (eqs 3.5-3.7)", fit.curve_fit);
   } else {
@@ -284,33 +279,33 @@ std::string FitTable(const OrificeFit& fit, const std::vector<FlowPointSource>& 
   row("Nelder-Mead alone", fit.simplex);
   row("Nelder-Mead + Ceres (the fit)", fit.fit);
   const double improvement = Improvement(fit);
-  out << Format(
+  out << Printf(
       "Modified equation vs classical orifice: mean %%RSRE %.3f%% vs %.3f%%, %.1fx better (%s the 3x acceptance)\n",
       fit.fit.mean_rsre_pct, fit.turbulent.mean_rsre_pct, improvement,
       improvement >= kRequiredImprovement ? "meets" : "does NOT meet");
 
   out << "\nPer spool position:   x [mm]   points   mean %RSRE fit   turbulent\n";
   for (std::size_t g = 0; g < fit.groups.center_m.size(); ++g) {
-    out << Format("  %22.4f %8zu %15.3f%% %10.3f%%\n", fit.groups.center_m[g] * 1e3, fit.groups.size[g],
+    out << Printf("  %22.4f %8zu %15.3f%% %10.3f%%\n", fit.groups.center_m[g] * 1e3, fit.groups.size[g],
                   fit.fit.per_spool_mean_rsre_pct[g], fit.turbulent.per_spool_mean_rsre_pct[g]);
   }
   const BandPoint* worst = nullptr;
   const double worst_pct = MaxBandPercent(fit, &worst);
   if (worst != nullptr) {
-    out << Format(
+    out << Printf(
         "\n95 %% prediction band over the data domain (9 x 9 grid): max half-width %.3f%% of Q "
         "at x = %.4g mm, dP = %.4g MPa (residual sigma %.4g)\n",
         worst_pct, worst->x_m * 1e3, worst->dp_Pa * 1e-6, fit.residual_sigma);
   }
   const std::vector<MapFigure> figures = MapFigures(fit.model, fit.covariance);
-  out << Format("Rated flow at x = %.4g mm, dP = %.4g MPa: %.4g L/min", figures[0].x_m * 1e3, figures[0].dp_Pa * 1e-6,
+  out << Printf("Rated flow at x = %.4g mm, dP = %.4g MPa: %.4g L/min", figures[0].x_m * 1e3, figures[0].dp_Pa * 1e-6,
                 figures[0].value * 6e4);
   if (std::isfinite(figures[0].half_width_95))
-    out << Format(" +- %.2g L/min (95 %%, coefficients)", figures[0].half_width_95 * 6e4);
-  out << Format("\nFlow gain dQ/dx at x = %.4g mm, dP = %.4g MPa: %.4g (L/min)/mm", figures[1].x_m * 1e3,
+    out << Printf(" +- %.2g L/min (95 %%, coefficients)", figures[0].half_width_95 * 6e4);
+  out << Printf("\nFlow gain dQ/dx at x = %.4g mm, dP = %.4g MPa: %.4g (L/min)/mm", figures[1].x_m * 1e3,
                 figures[1].dp_Pa * 1e-6, figures[1].value * 6e4 * 1e-3);
   if (std::isfinite(figures[1].half_width_95)) {
-    out << Format(" +- %.2g (L/min)/mm (95 %%, coefficients)", figures[1].half_width_95 * 6e4 * 1e-3);
+    out << Printf(" +- %.2g (L/min)/mm (95 %%, coefficients)", figures[1].half_width_95 * 6e4 * 1e-3);
   }
   out << "\n";
   return out.str();
@@ -329,14 +324,14 @@ nlohmann::ordered_json BootstrapDocument(const OrificeBootstrap& bootstrap) {
 
 std::string BootstrapTable(const OrificeFit& fit, const OrificeBootstrap& bootstrap) {
   std::string out =
-      Format("\nParametric bootstrap: %zu replicates (seed %llu), %zu failed refits", bootstrap.replicates,
+      Printf("\nParametric bootstrap: %zu replicates (seed %llu), %zu failed refits", bootstrap.replicates,
              static_cast<unsigned long long>(bootstrap.seed), bootstrap.failed_refits);
   if (!bootstrap.valid) return out + ": fewer than two refits converged, no bootstrap interval\n";
-  out += Format("\n  %-4s %27s %10s %27s %10s  %s\n", "", "linear 95 % interval", "linear SE",
+  out += Printf("\n  %-4s %27s %10s %27s %10s  %s\n", "", "linear 95 % interval", "linear SE",
                 "bootstrap 95 % interval", "boot SE", "unit");
   for (int i = 0; i < 6; ++i) {
     const double c = fit.model.c[i], h = fit.half_width_95[i];
-    out += Format("  %-4s [%12.4e, %12.4e] %10.2e [%12.4e, %12.4e] %10.2e  %s\n", kNames[i], c - h, c + h,
+    out += Printf("  %-4s [%12.4e, %12.4e] %10.2e [%12.4e, %12.4e] %10.2e  %s\n", kNames[i], c - h, c + h,
                   fit.standard_error[i], bootstrap.ci95_low[i], bootstrap.ci95_high[i], bootstrap.standard_error[i],
                   kUnits[i]);
   }
