@@ -9,6 +9,17 @@ if(VALVEMAP_HAVE_LLD)
   add_link_options(-fuse-ld=lld)
 endif()
 
+# valvemap_unity_build(target): the target's sources compiled a few at a time as one translation
+# unit. Each file of a stage or command library includes the same heavy headers (Eigen, Ceres,
+# nlohmann/json, CLI11) and emits the same inline functions of them; in batches of 5 they are
+# parsed and optimised once per batch: the three tools' build took 540 s of compiler time file
+# by file and 170 s in batches for the command libraries (docs/performance.md). Names at file
+# scope (anonymous namespaces included) must therefore be unique within a library. The test
+# executables keep one file per translation unit.
+function(valvemap_unity_build target)
+  set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 5)
+endfunction()
+
 # valvemap_add_library(NAME stage SOURCES ... DEPS ...)
 # One static library per pipeline stage, aliased valvemap::<stage>, headers included as
 # "<stage>/<file>.h" from lib/.
@@ -19,6 +30,7 @@ function(valvemap_add_library)
   target_include_directories(valvemap_${ARG_NAME} PUBLIC ${PROJECT_SOURCE_DIR}/lib)
   target_link_libraries(valvemap_${ARG_NAME} PUBLIC ${ARG_DEPS})
   target_compile_options(valvemap_${ARG_NAME} PRIVATE ${VALVEMAP_CXX_WARNINGS})
+  valvemap_unity_build(valvemap_${ARG_NAME})
 endfunction()
 
 # valvemap_add_test(NAME name SOURCES ... DEPS ... [LABELS ...])

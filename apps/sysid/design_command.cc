@@ -13,7 +13,7 @@
 namespace valvemap {
 namespace {
 
-constexpr const char* kTool = "sysid design";
+constexpr const char* kDesignTool = "sysid design";
 
 std::string PolesText(const Poles& poles) {
   std::string text;
@@ -77,34 +77,34 @@ int RunDesign(const DesignCommandOptions& given, std::ostream& out) {
   if (!options.primary_path.empty()) {
     std::string note;
     Expected<std::optional<double>> saturation = ReadCommandSaturation(options.primary_path, note);
-    if (!saturation) return cli::ReportError(kTool, saturation.error());
+    if (!saturation) return cli::ReportError(kDesignTool, saturation.error());
     if (*saturation) {
       options.design.voltage_limit_V = **saturation;  // linear up to V_s, clamped beyond (Sec. 2.2.1.5)
     } else {
-      std::cerr << kTool << ": warning: " << options.primary_path << ": " << note << "; output limit +-"
+      std::cerr << kDesignTool << ": warning: " << options.primary_path << ": " << note << "; output limit +-"
                 << WithUnit(options.design.voltage_limit_V, "V", 5) << " kept\n";
     }
   }
   Expected<nlohmann::ordered_json> plant = ReadDocument(options.plant_path, "valve-plant", 1);
-  if (!plant) return cli::ReportError(kTool, plant.error());
+  if (!plant) return cli::ReportError(kDesignTool, plant.error());
   Expected<std::vector<DesignCorner>> corners = DesignCornersFromDocument(*plant, options.plant_path);
-  if (!corners) return cli::ReportError(kTool, corners.error());
+  if (!corners) return cli::ReportError(kDesignTool, corners.error());
   Expected<ControllerDesign> design = DesignController(*corners, options.design);
-  if (!design) return cli::ReportError(kTool, design.error());
+  if (!design) return cli::ReportError(kDesignTool, design.error());
   if (!design->summary.IsSolutionUsable()) {  // the job ran but its design cannot be right
-    return cli::ReportError(kTool, Error{Error::Kind::kCheckFailed, design->summary.message});
+    return cli::ReportError(kDesignTool, Error{Error::Kind::kCheckFailed, design->summary.message});
   }
   Expected<std::optional<double>> slew =
       SpoolSlewRate_m_per_s(*plant, options.plant_path, options.design.voltage_limit_V);
-  if (!slew) return cli::ReportError(kTool, slew.error());
+  if (!slew) return cli::ReportError(kDesignTool, slew.error());
   design->slew_rate_m_per_s = *slew;
   Expected<nlohmann::ordered_json> document = sysid::MakeDocument(
-      kControllerKind, kTool,
+      kControllerKind, kDesignTool,
       options.primary_path.empty() ? std::vector<std::string>{options.plant_path}
                                    : std::vector<std::string>{options.plant_path, options.primary_path},
       ProvenanceOptions(options), ControllerBody(*design));
-  if (!document) return cli::ReportError(kTool, document.error());
-  return cli::Deliver(kTool, options.output, *document, Table(*design), out);
+  if (!document) return cli::ReportError(kDesignTool, document.error());
+  return cli::Deliver(kDesignTool, options.output, *document, Table(*design), out);
 }
 
 cli::Runner SetupDesignCommand(CLI::App& tool) {

@@ -15,7 +15,7 @@
 namespace valvemap {
 namespace {
 
-constexpr const char* kTool = "sysid fit";
+constexpr const char* kFitTool = "sysid fit";
 
 // One line per record: file, samples, period, offset, fit % and RMS.
 void RecordLines(std::ostream& table, const std::vector<RecordFit>& records, const std::string& unit) {
@@ -32,7 +32,7 @@ std::string Table(const InputOutputFit& fit, const FitCommandOptions& options, c
   std::ostringstream table;
   const std::string& unit = record.output_unit;
   const std::size_t more = fit.estimation_records.size() - 1;
-  table << kTool << ": " << record.name << (more > 0 ? " and " + std::to_string(more) + " more" : "") << ", "
+  table << kFitTool << ": " << record.name << (more > 0 ? " and " + std::to_string(more) + " more" : "") << ", "
         << options.input << " -> " << options.output << ", model " << options.model << ", Ts "
         << WithUnit(record.ts_s, "s", 5) << "\n";
   if (fit.process) {
@@ -94,31 +94,31 @@ std::string Table(const InputOutputFit& fit, const FitCommandOptions& options, c
 
 int RunFit(const FitCommandOptions& options, std::ostream& out) {
   InputOutputFitOptions fit_options{options.model, options.split, !options.no_offset};
-  if (Expected<void> valid = fit_options.Validate(); !valid) return cli::ReportError(kTool, valid.error());
+  if (Expected<void> valid = fit_options.Validate(); !valid) return cli::ReportError(kFitTool, valid.error());
   if (options.split && !options.validate.empty()) {
-    return cli::ReportError(kTool, {Error::Kind::kUsage, "give --split or --validate, not both"});
+    return cli::ReportError(kFitTool, {Error::Kind::kUsage, "give --split or --validate, not both"});
   }
   if (options.ts_s && !(*options.ts_s > 0.0))
-    return cli::ReportError(kTool, {Error::Kind::kUsage, "--ts must be positive"});
+    return cli::ReportError(kFitTool, {Error::Kind::kUsage, "--ts must be positive"});
   std::vector<std::string> files = options.files;
   files.insert(files.end(), options.validate.begin(), options.validate.end());
   const RecordColumns columns{options.input, options.output, options.ts_s.value_or(1.0)};
   Expected<std::vector<StageRecord>> records =
-      sysid::ReadStageRecords(kTool, files, options.ingest, columns, std::cerr);
-  if (!records) return cli::ReportError(kTool, records.error());
+      sysid::ReadStageRecords(kFitTool, files, options.ingest, columns, std::cerr);
+  if (!records) return cli::ReportError(kFitTool, records.error());
   for (const StageRecord& record : *records) {
     if (!options.ts_s && !record.ts_from_time_column) {
-      std::cerr << kTool << ": warning: " << record.name
+      std::cerr << kFitTool << ": warning: " << record.name
                 << " has no time column: the sample period is --ts, default 1 s (one sample)\n";
     }
   }
   const auto fitted = records->begin() + static_cast<std::ptrdiff_t>(options.files.size());
   Expected<InputOutputFit> fit = FitInputOutput({records->begin(), fitted}, {fitted, records->end()}, fit_options);
-  if (!fit) return cli::ReportError(kTool, fit.error());
+  if (!fit) return cli::ReportError(kFitTool, fit.error());
   // As the step fits: a parameter the data do not determine is never printed as a result.
   if (fit->process) {
     if (const std::optional<Error> undetermined = sysid::Undetermined(fit->process->fit)) {
-      return cli::ReportError(kTool, *undetermined);
+      return cli::ReportError(kFitTool, *undetermined);
     }
   }
 
@@ -138,9 +138,9 @@ int RunFit(const FitCommandOptions& options, std::ostream& out) {
     }
     Expected<std::vector<std::string>> paths = WriteFitFigures(
         options.plot_dir, "fit", shown, simulated, {options.output, records->front().output_unit, 1.0}, bands);
-    if (!paths) return cli::ReportError(kTool, paths.error());
+    if (!paths) return cli::ReportError(kFitTool, paths.error());
     if (Expected<std::string> residuals = WriteResidualFigure(options.plot_dir, "fit", fit->residuals); !residuals) {
-      return cli::ReportError(kTool, residuals.error());
+      return cli::ReportError(kFitTool, residuals.error());
     }
   }
   const nlohmann::json provenance_options{{"input", options.input},
@@ -156,11 +156,11 @@ int RunFit(const FitCommandOptions& options, std::ostream& out) {
   body["output"] = options.output;
   if (fit->process) body["derived"] = DerivedFiguresJson(ProcessModelFigures(*fit->process, records->front().ts_s));
   Expected<nlohmann::ordered_json> document =
-      sysid::MakeDocument("process-model", kTool, files, provenance_options, body);
-  if (!document) return cli::ReportError(kTool, document.error());
+      sysid::MakeDocument("process-model", kFitTool, files, provenance_options, body);
+  if (!document) return cli::ReportError(kFitTool, document.error());
   const double judged = fit->validation ? fit->validation->fit_pct : fit->estimation.fit_pct;
   const bool converged = !fit->process || fit->process->fit.summary.IsSolutionUsable();
-  return sysid::DeliverChecked(kTool, options.output_options, *document, Table(*fit, options, records->front()), out,
+  return sysid::DeliverChecked(kFitTool, options.output_options, *document, Table(*fit, options, records->front()), out,
                                judged, options.min_fit_pct, converged);
 }
 

@@ -12,7 +12,7 @@
 namespace valvemap {
 namespace {
 
-constexpr const char* kTool = "sysid frf";
+constexpr const char* kFrfTool = "sysid frf";
 
 std::string Crossing(const CrossingFrequency& c, bool with_error) {
   if (!c.found) return "not crossed between reliable points";
@@ -22,7 +22,7 @@ std::string Crossing(const CrossingFrequency& c, bool with_error) {
 std::string Table(const FrfAnalysis& a, const FrfCommandOptions& options, const StageRecord& record) {
   const FrequencyResponseEstimate& e = a.estimate;
   std::ostringstream table;
-  table << kTool << ": " << record.name
+  table << kFrfTool << ": " << record.name
         << (options.files.size() > 1 ? " and " + std::to_string(options.files.size() - 1) + " more" : "") << ", "
         << options.input << " -> " << options.output << ", Ts " << WithUnit(e.ts_s, "s", 5) << "\n";
   table << "  H1 by Welch: Hann window, " << e.segment_samples << " samples per segment ("
@@ -79,45 +79,47 @@ std::string Table(const FrfAnalysis& a, const FrfCommandOptions& options, const 
 int RunFrf(const FrfCommandOptions& options, std::ostream& out) {
   FrfOptions analysis_options = options.analysis;
   if (!options.band_hz.empty()) {
-    if (options.band_hz.size() != 2) return cli::ReportError(kTool, {Error::Kind::kUsage, "--band-hz takes LOW,HIGH"});
+    if (options.band_hz.size() != 2)
+      return cli::ReportError(kFrfTool, {Error::Kind::kUsage, "--band-hz takes LOW,HIGH"});
     analysis_options.welch.band_low_hz = options.band_hz[0];
     analysis_options.welch.band_high_hz = options.band_hz[1];
   }
-  if (Expected<void> valid = analysis_options.welch.Validate(); !valid) return cli::ReportError(kTool, valid.error());
+  if (Expected<void> valid = analysis_options.welch.Validate(); !valid)
+    return cli::ReportError(kFrfTool, valid.error());
   if (Expected<ProcessModelSpec> spec = ProcessModelSpecFromString(analysis_options.model); !spec) {
-    return cli::ReportError(kTool, spec.error());
+    return cli::ReportError(kFrfTool, spec.error());
   }
   if (options.ts_s && !(*options.ts_s > 0.0))
-    return cli::ReportError(kTool, {Error::Kind::kUsage, "--ts must be positive"});
+    return cli::ReportError(kFrfTool, {Error::Kind::kUsage, "--ts must be positive"});
   std::optional<TimeDomainModel> time_domain;
   if (!options.model_document.empty()) {
     Expected<TimeDomainModel> model = ReadTimeDomainModel(options.model_document);
-    if (!model) return cli::ReportError(kTool, model.error());
+    if (!model) return cli::ReportError(kFrfTool, model.error());
     time_domain = std::move(*model);
   }
   const RecordColumns columns{options.input, options.output, options.ts_s.value_or(1.0)};
   Expected<std::vector<StageRecord>> records =
-      sysid::ReadStageRecords(kTool, options.files, options.ingest, columns, std::cerr);
-  if (!records) return cli::ReportError(kTool, records.error());
+      sysid::ReadStageRecords(kFrfTool, options.files, options.ingest, columns, std::cerr);
+  if (!records) return cli::ReportError(kFrfTool, records.error());
   const double ts_s = records->front().ts_s;
   std::vector<IoRecord> pairs;
   for (const StageRecord& record : *records) {
     if (!options.ts_s && !record.ts_from_time_column) {
-      std::cerr << kTool << ": warning: " << record.name
+      std::cerr << kFrfTool << ": warning: " << record.name
                 << " has no time column: the sample period is --ts, default 1 s (frequencies in cycles per sample)\n";
     }
     if (std::abs(record.ts_s - ts_s) > 1e-9 * ts_s) {
       return cli::ReportError(
-          kTool, {Error::Kind::kBadInput, record.name + ": sample period " + WithUnit(record.ts_s, "s", 5) +
-                                              " differs from " + records->front().name + "'s " +
-                                              WithUnit(ts_s, "s", 5) + " (the spectra are averaged together)"});
+          kFrfTool, {Error::Kind::kBadInput, record.name + ": sample period " + WithUnit(record.ts_s, "s", 5) +
+                                                 " differs from " + records->front().name + "'s " +
+                                                 WithUnit(ts_s, "s", 5) + " (the spectra are averaged together)"});
     }
     pairs.push_back({record.name, record.input, record.output});
   }
   Expected<FrfAnalysis> analysis = AnalyseFrequencyResponse(pairs, ts_s, analysis_options, time_domain);
-  if (!analysis) return cli::ReportError(kTool, analysis.error());
+  if (!analysis) return cli::ReportError(kFrfTool, analysis.error());
   if (analysis->rate_limit.rate_limited) {
-    std::cerr << kTool << ": warning: the output is rate-limited ("
+    std::cerr << kFrfTool << ": warning: the output is rate-limited ("
               << WithUnit(100.0 * analysis->rate_limit.fraction_at_peak, "%", 3) << " of samples at its peak rate "
               << WithUnit(analysis->rate_limit.peak_rate, records->front().output_unit + "/s", 4)
               << "): the -3 dB and -90 deg figures are large-signal, not the linear response\n";
@@ -128,10 +130,10 @@ int RunFrf(const FrfCommandOptions& options, std::ostream& out) {
     std::filesystem::create_directories(options.plot_dir, error);
     if (error)
       return cli::ReportError(
-          kTool, {Error::Kind::kBadInput, "cannot create directory " + options.plot_dir + ": " + error.message()});
+          kFrfTool, {Error::Kind::kBadInput, "cannot create directory " + options.plot_dir + ": " + error.message()});
     const std::string path = (std::filesystem::path(options.plot_dir) / "frf-bode.png").string();
     if (Expected<void> written = WriteBodeFigure(*analysis, labels, path); !written)
-      return cli::ReportError(kTool, written.error());
+      return cli::ReportError(kFrfTool, written.error());
   }
   const nlohmann::json provenance_options{
       {"input", options.input},
@@ -148,9 +150,9 @@ int RunFrf(const FrfCommandOptions& options, std::ostream& out) {
   std::vector<std::string> inputs = options.files;
   if (!options.model_document.empty()) inputs.push_back(options.model_document);
   Expected<nlohmann::ordered_json> document = sysid::MakeDocument(
-      "frf", kTool, inputs, provenance_options, FrfBody(*analysis, analysis_options, labels, records->size()));
-  if (!document) return cli::ReportError(kTool, document.error());
-  return cli::Deliver(kTool, options.output_options, *document, Table(*analysis, options, records->front()), out);
+      "frf", kFrfTool, inputs, provenance_options, FrfBody(*analysis, analysis_options, labels, records->size()));
+  if (!document) return cli::ReportError(kFrfTool, document.error());
+  return cli::Deliver(kFrfTool, options.output_options, *document, Table(*analysis, options, records->front()), out);
 }
 
 cli::Runner SetupFrfCommand(CLI::App& tool) {

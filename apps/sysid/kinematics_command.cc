@@ -18,7 +18,7 @@
 namespace valvemap {
 namespace {
 
-constexpr const char* kTool = "sysid kinematics";
+constexpr const char* kKinematicsTool = "sysid kinematics";
 constexpr double kDegree_rad = std::numbers::pi / 180.0;
 
 // Fig. 4.6: measured (differentiated LVDT) and computed (eq 4.21) actuator velocity over time.
@@ -70,10 +70,11 @@ std::string ParameterLine(const ArmParameterEstimate& p) {
 }  // namespace
 
 int RunKinematicsFit(const KinematicsFitCommandOptions& options, std::ostream& out) {
-  if (options.files.empty()) return cli::ReportError(kTool, {Error::Kind::kUsage, "no recordings of the arm given"});
+  if (options.files.empty())
+    return cli::ReportError(kKinematicsTool, {Error::Kind::kUsage, "no recordings of the arm given"});
   ArmFitOptions fit_options;
   if (options.longer_link != "ac" && options.longer_link != "bc") {
-    return cli::ReportError(kTool,
+    return cli::ReportError(kKinematicsTool,
                             {Error::Kind::kUsage, "--longer-link " + options.longer_link + ": expected ac or bc"});
   }
   fit_options.longer_link = options.longer_link == "ac" ? LongerLink::kAc : LongerLink::kBc;
@@ -81,36 +82,36 @@ int RunKinematicsFit(const KinematicsFitCommandOptions& options, std::ostream& o
   fit_options.slope_half_window = options.slope_half_window;
   if (!options.range_deg.empty()) {
     if (options.range_deg.size() != 2)
-      return cli::ReportError(kTool, {Error::Kind::kUsage, "--range-deg: expected MIN,MAX"});
+      return cli::ReportError(kKinematicsTool, {Error::Kind::kUsage, "--range-deg: expected MIN,MAX"});
     fit_options.range_rad =
         std::array<double, 2>{options.range_deg[0] * kDegree_rad, options.range_deg[1] * kDegree_rad};
   }
-  if (Expected<void> valid = fit_options.Validate(); !valid) return cli::ReportError(kTool, valid.error());
+  if (Expected<void> valid = fit_options.Validate(); !valid) return cli::ReportError(kKinematicsTool, valid.error());
   const PistonAreaOptions area_options{options.piston_area_m2, options.rod_area_m2};
-  if (Expected<void> valid = area_options.Validate(); !valid) return cli::ReportError(kTool, valid.error());
+  if (Expected<void> valid = area_options.Validate(); !valid) return cli::ReportError(kKinematicsTool, valid.error());
 
   Expected<ReadOptions> read = options.ingest.ToReadOptions();
-  if (!read) return cli::ReportError(kTool, read.error());
-  Expected<std::vector<Recording>> recordings = cli::ReadRecordings(kTool, options.files, *read, std::cerr);
-  if (!recordings) return cli::ReportError(kTool, recordings.error());
+  if (!read) return cli::ReportError(kKinematicsTool, read.error());
+  Expected<std::vector<Recording>> recordings = cli::ReadRecordings(kKinematicsTool, options.files, *read, std::cerr);
+  if (!recordings) return cli::ReportError(kKinematicsTool, recordings.error());
   std::vector<ArmRecording> arm_recordings;
   for (const Recording& recording : *recordings) {
     Expected<StageRecord> record =
         ToStageRecord(recording, RecordColumns{options.theta, options.cylinder, std::nullopt});
-    if (!record) return cli::ReportError(kTool, record.error());
+    if (!record) return cli::ReportError(kKinematicsTool, record.error());
     arm_recordings.push_back({record->name, record->ts_s, record->input, record->output});
   }
   Expected<PistonAreas> areas = ResolvePistonAreas(recordings->front(), area_options);
-  if (!areas) return cli::ReportError(kTool, areas.error());
+  if (!areas) return cli::ReportError(kKinematicsTool, areas.error());
   Expected<ArmFit> fit = FitArmKinematics(arm_recordings, fit_options);
-  if (!fit) return cli::ReportError(kTool, fit.error());
+  if (!fit) return cli::ReportError(kKinematicsTool, fit.error());
   if (!options.plot_dir.empty()) {
     if (Expected<void> plotted = PlotVelocities(options.plot_dir, *fit); !plotted)
-      return cli::ReportError(kTool, plotted.error());
+      return cli::ReportError(kKinematicsTool, plotted.error());
   }
 
   std::ostringstream table;
-  table << kTool << ": single-link geometry (eqs 4.1-4.21) from " << fit->traces.size() << " recording(s), "
+  table << kKinematicsTool << ": single-link geometry (eqs 4.1-4.21) from " << fit->traces.size() << " recording(s), "
         << fit->samples << " samples over " << WithUnit(fit->recorded_min_rad / kDegree_rad, "deg", 4) << " .. "
         << WithUnit(fit->recorded_max_rad / kDegree_rad, "deg", 4) << "\n";
   for (const ArmParameterEstimate& p : fit->parameters) table << ParameterLine(p);
@@ -141,11 +142,11 @@ int RunKinematicsFit(const KinematicsFitCommandOptions& options, std::ostream& o
                                           {"slope_half_window", options.slope_half_window},
                                           {"min_fit_pct", options.min_fit_pct},
                                           {"ingest", options.ingest.ToJson()}};
-  Expected<nlohmann::ordered_json> document =
-      sysid::MakeDocument(kArmKind, kTool, options.files, provenance_options, ArmFitBody(*fit, fit_options, arm_areas));
-  if (!document) return cli::ReportError(kTool, document.error());
-  return sysid::DeliverChecked(kTool, options.output_options, *document, table.str(), out, fit->velocity.fit_pct,
-                               options.min_fit_pct, fit->summary.IsSolutionUsable());
+  Expected<nlohmann::ordered_json> document = sysid::MakeDocument(
+      kArmKind, kKinematicsTool, options.files, provenance_options, ArmFitBody(*fit, fit_options, arm_areas));
+  if (!document) return cli::ReportError(kKinematicsTool, document.error());
+  return sysid::DeliverChecked(kKinematicsTool, options.output_options, *document, table.str(), out,
+                               fit->velocity.fit_pct, options.min_fit_pct, fit->summary.IsSolutionUsable());
 }
 
 cli::Runner SetupKinematicsFitCommand(CLI::App& tool) {

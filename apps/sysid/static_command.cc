@@ -14,7 +14,7 @@
 namespace valvemap {
 namespace {
 
-constexpr const char* kTool = "sysid static";
+constexpr const char* kStaticTool = "sysid static";
 
 // dP against command per supply pressure: the held levels and the fitted lines.
 Expected<void> PlotLevels(const std::string& directory, const PrimaryStaticFit& fit) {
@@ -47,29 +47,30 @@ Expected<void> PlotLevels(const std::string& directory, const PrimaryStaticFit& 
 
 int RunStatic(const StaticCommandOptions& options, std::ostream& out) {
   if (options.stage != "primary") {
-    return cli::ReportError(
-        kTool, {Error::Kind::kUsage, "--stage " + options.stage + ": static tests exist for the primary stage only"});
+    return cli::ReportError(kStaticTool, {Error::Kind::kUsage, "--stage " + options.stage +
+                                                                   ": static tests exist for the primary stage only"});
   }
-  if (options.files.empty()) return cli::ReportError(kTool, {Error::Kind::kUsage, "no staircase recordings given"});
+  if (options.files.empty())
+    return cli::ReportError(kStaticTool, {Error::Kind::kUsage, "no staircase recordings given"});
   PrimaryStaticOptions fit_options;
   fit_options.settled_fraction = options.settled_fraction;
   fit_options.saturation_tolerance = options.saturation_tolerance;
-  if (Expected<void> valid = fit_options.Validate(); !valid) return cli::ReportError(kTool, valid.error());
+  if (Expected<void> valid = fit_options.Validate(); !valid) return cli::ReportError(kStaticTool, valid.error());
   const RecordColumns columns{options.input, options.output, std::nullopt};
   Expected<std::vector<StageRecord>> staircases =
-      sysid::ReadStageRecords(kTool, options.files, options.ingest, columns, std::cerr);
-  if (!staircases) return cli::ReportError(kTool, staircases.error());
+      sysid::ReadStageRecords(kStaticTool, options.files, options.ingest, columns, std::cerr);
+  if (!staircases) return cli::ReportError(kStaticTool, staircases.error());
   Expected<std::vector<StageRecord>> ramps =
-      sysid::ReadStageRecords(kTool, options.ramps, options.ingest, columns, std::cerr);
-  if (!ramps) return cli::ReportError(kTool, ramps.error());
+      sysid::ReadStageRecords(kStaticTool, options.ramps, options.ingest, columns, std::cerr);
+  if (!ramps) return cli::ReportError(kStaticTool, ramps.error());
   Expected<PrimaryStaticFit> fit = FitPrimaryStatic(*staircases, *ramps, fit_options);
-  if (!fit) return cli::ReportError(kTool, fit.error());
+  if (!fit) return cli::ReportError(kStaticTool, fit.error());
   if (!options.plot_dir.empty()) {
     if (Expected<void> plotted = PlotLevels(options.plot_dir, *fit); !plotted)
-      return cli::ReportError(kTool, plotted.error());
+      return cli::ReportError(kStaticTool, plotted.error());
   }
 
-  const std::string table = stage::PrimaryStaticTable(kTool, *fit);
+  const std::string table = stage::PrimaryStaticTable(kStaticTool, *fit);
 
   std::vector<std::string> inputs = options.files;
   inputs.insert(inputs.end(), options.ramps.begin(), options.ramps.end());
@@ -82,14 +83,14 @@ int RunStatic(const StaticCommandOptions& options, std::ostream& out) {
                                           {"min_r2", options.min_r_squared},
                                           {"ingest", options.ingest.ToJson()}};
   Expected<nlohmann::ordered_json> document =
-      sysid::MakeDocument("primary-stage", kTool, inputs, provenance_options, PrimaryStaticBody(*fit));
-  if (!document) return cli::ReportError(kTool, document.error());
-  if (const int code = cli::Deliver(kTool, options.output_options, *document, table, out); code != 0) return code;
+      sysid::MakeDocument("primary-stage", kStaticTool, inputs, provenance_options, PrimaryStaticBody(*fit));
+  if (!document) return cli::ReportError(kStaticTool, document.error());
+  if (const int code = cli::Deliver(kStaticTool, options.output_options, *document, table, out); code != 0) return code;
   const GainLaw& law = fit->gain_law;
   if (law.separable && law.r_squared < options.min_r_squared) {  // one setting: no line, no R^2
     return cli::ReportError(
-        kTool, {Error::Kind::kCheckFailed, "check failed: gain law R^2 " + WithUnit(law.r_squared, "", 4) +
-                                               " is below --min-r2 " + WithUnit(options.min_r_squared, "", 4)});
+        kStaticTool, {Error::Kind::kCheckFailed, "check failed: gain law R^2 " + WithUnit(law.r_squared, "", 4) +
+                                                     " is below --min-r2 " + WithUnit(options.min_r_squared, "", 4)});
   }
   return 0;
 }

@@ -18,7 +18,7 @@
 namespace valvemap {
 namespace {
 
-constexpr const char* kTool = "sysid step";
+constexpr const char* kStepTool = "sysid step";
 
 Expected<MainsRemovalOptions> ParseMains(const std::string& text, bool& remove) {
   MainsRemovalOptions mains;
@@ -69,11 +69,11 @@ int RunPrimary(const StepCommandOptions& options, std::ostream& out) {
   fit_options.delay = options.delay;
   Expected<MainsRemovalOptions> mains =
       ParseMains(options.mains.empty() ? "auto" : options.mains, fit_options.remove_mains);
-  if (!mains) return cli::ReportError(kTool, mains.error());
+  if (!mains) return cli::ReportError(kStepTool, mains.error());
   fit_options.mains = *mains;
   if (!options.gain_law_path.empty()) {
     Expected<PrimaryStageModel> law = ReadPrimaryStage(options.gain_law_path, false);
-    if (!law) return cli::ReportError(kTool, law.error());
+    if (!law) return cli::ReportError(kStepTool, law.error());
     fit_options.gain_law = *law;
   }
   // Without --output: the pilot dP column, else (ports blocked, the pilot chambers logged as
@@ -82,39 +82,39 @@ int RunPrimary(const StepCommandOptions& options, std::ostream& out) {
                         options.output.empty() ? "dp_pilot" : options.output, std::nullopt};
   if (options.output.empty()) columns.output_fallback = std::string(kDerivedDpHeader);
   Expected<std::vector<StageRecord>> runs =
-      sysid::ReadStageRecords(kTool, options.files, options.ingest, columns, std::cerr);
-  if (!runs) return cli::ReportError(kTool, runs.error());
+      sysid::ReadStageRecords(kStepTool, options.files, options.ingest, columns, std::cerr);
+  if (!runs) return cli::ReportError(kStepTool, runs.error());
   Expected<std::vector<StageRecord>> others =
-      sysid::ReadStageRecords(kTool, options.validate, options.ingest, columns, std::cerr);
-  if (!others) return cli::ReportError(kTool, others.error());
+      sysid::ReadStageRecords(kStepTool, options.validate, options.ingest, columns, std::cerr);
+  if (!others) return cli::ReportError(kStepTool, others.error());
   for (const std::vector<StageRecord>* records : {&*runs, &*others}) {
     for (const StageRecord& record : *records) {
       if (record.output_from_fallback) {
-        std::cerr << kTool << ": " << record.name
+        std::cerr << kStepTool << ": " << record.name
                   << ": no dp_pilot column; the primary-stage dP is taken as dp = p1 - p2\n";
       }
     }
   }
   Expected<PrimaryStepFit> fit = FitPrimaryStep(*runs, fit_options);
-  if (!fit) return cli::ReportError(kTool, fit.error());
+  if (!fit) return cli::ReportError(kStepTool, fit.error());
   if (const std::optional<Error> undetermined = sysid::Undetermined(fit->fit))
-    return cli::ReportError(kTool, *undetermined);
+    return cli::ReportError(kStepTool, *undetermined);
   Expected<std::vector<ValidationRun>> validation = ValidatePrimaryStep(fit->model, *others, fit_options);
-  if (!validation) return cli::ReportError(kTool, validation.error());
+  if (!validation) return cli::ReportError(kStepTool, validation.error());
   if (Expected<void> plotted = WriteStepFitFigures(options.plot_dir, "primary-step", fit->records, fit->fit,
                                                    *validation, {"primary-stage dP", "MPa", 1e-6});
       !plotted) {
-    return cli::ReportError(kTool, plotted.error());
+    return cli::ReportError(kStepTool, plotted.error());
   }
 
   const std::string table =
-      stage::PrimaryStepTable(kTool, *fit, runs->size(), !options.gain_law_path.empty(), *validation);
+      stage::PrimaryStepTable(kStepTool, *fit, runs->size(), !options.gain_law_path.empty(), *validation);
   nlohmann::ordered_json body = PrimaryStepBody(*fit);
   if (!validation->empty()) body["validation"] = ValidationJson(*validation, "rms_Pa");
   Expected<nlohmann::ordered_json> document =
-      sysid::MakeDocument("primary-stage", kTool, Inputs(options), ProvenanceOptions(options), body);
-  if (!document) return cli::ReportError(kTool, document.error());
-  return sysid::DeliverChecked(kTool, options.output_options, *document, table, out, fit->fit.overall.fit_pct,
+      sysid::MakeDocument("primary-stage", kStepTool, Inputs(options), ProvenanceOptions(options), body);
+  if (!document) return cli::ReportError(kStepTool, document.error());
+  return sysid::DeliverChecked(kStepTool, options.output_options, *document, table, out, fit->fit.overall.fit_pct,
                                options.min_fit_pct, fit->fit.summary.IsSolutionUsable());
 }
 
@@ -142,10 +142,10 @@ Expected<MainResult> FitMain(const StepCommandOptions& options, bool need_primar
   const RecordColumns columns{options.input.empty() ? (result.options.primary ? "v" : "dp_pilot") : options.input,
                               options.output.empty() ? "x" : options.output, std::nullopt};
   Expected<std::vector<StageRecord>> runs =
-      sysid::ReadStageRecords(kTool, options.files, options.ingest, columns, std::cerr);
+      sysid::ReadStageRecords(kStepTool, options.files, options.ingest, columns, std::cerr);
   if (!runs) return std::unexpected(runs.error());
   Expected<std::vector<StageRecord>> others =
-      sysid::ReadStageRecords(kTool, options.validate, options.ingest, columns, std::cerr);
+      sysid::ReadStageRecords(kStepTool, options.validate, options.ingest, columns, std::cerr);
   if (!others) return std::unexpected(others.error());
   Expected<MainStepFit> fit = FitMainStep(*runs, result.options);
   if (!fit) return std::unexpected(fit.error());
@@ -156,7 +156,7 @@ Expected<MainResult> FitMain(const StepCommandOptions& options, bool need_primar
   result.validation = std::move(*validation);
   // The travel limit from every run (the fitted ones settle inside the travel and are passed over).
   Expected<std::vector<StageRecord>> travel =
-      sysid::ReadStageRecords(kTool, options.travel, options.ingest, columns, std::cerr);
+      sysid::ReadStageRecords(kStepTool, options.travel, options.ingest, columns, std::cerr);
   if (!travel) return std::unexpected(travel.error());
   travel->insert(travel->end(), runs->begin(), runs->end());
   result.fit.spool_travel = EstimateSpoolTravel(*travel);
@@ -167,19 +167,19 @@ Expected<MainResult> FitMain(const StepCommandOptions& options, bool need_primar
     return std::unexpected(plotted.error());
   }
 
-  result.table = stage::MainStepTable(kTool, result.fit, result.options, result.validation);
+  result.table = stage::MainStepTable(kStepTool, result.fit, result.options, result.validation);
   return result;
 }
 
 int RunMain(const StepCommandOptions& options, std::ostream& out) {
   Expected<MainResult> result = FitMain(options, false);
-  if (!result) return cli::ReportError(kTool, result.error());
+  if (!result) return cli::ReportError(kStepTool, result.error());
   nlohmann::ordered_json body = MainStageBody(result->fit, result->options);
   if (!result->validation.empty()) body["validation"] = ValidationJson(result->validation, "rms_m");
   Expected<nlohmann::ordered_json> document =
-      sysid::MakeDocument("main-stage", kTool, Inputs(options), ProvenanceOptions(options), body);
-  if (!document) return cli::ReportError(kTool, document.error());
-  return sysid::DeliverChecked(kTool, options.output_options, *document, result->table, out,
+      sysid::MakeDocument("main-stage", kStepTool, Inputs(options), ProvenanceOptions(options), body);
+  if (!document) return cli::ReportError(kStepTool, document.error());
+  return sysid::DeliverChecked(kStepTool, options.output_options, *document, result->table, out,
                                result->fit.fit.overall.fit_pct, options.min_fit_pct,
                                result->fit.fit.summary.IsSolutionUsable());
 }
@@ -190,40 +190,40 @@ int RunValve(const StepCommandOptions& options, std::ostream& out) {
   std::vector<double> run_supplies, run_temperatures;
   if (options.files.empty()) {
     if (options.primary_path.empty() || options.main_path.empty()) {
-      return cli::ReportError(kTool, {Error::Kind::kUsage,
-                                      "--stage valve needs step recordings and --primary, "
-                                      "or --primary and --main documents"});
+      return cli::ReportError(kStepTool, {Error::Kind::kUsage,
+                                          "--stage valve needs step recordings and --primary, "
+                                          "or --primary and --main documents"});
     }
     Expected<PrimaryStageModel> primary = ReadPrimaryStage(options.primary_path, true);
-    if (!primary) return cli::ReportError(kTool, primary.error());
+    if (!primary) return cli::ReportError(kStepTool, primary.error());
     Expected<MainStageModel> main = ReadMainStage(options.main_path);
-    if (!main) return cli::ReportError(kTool, main.error());
+    if (!main) return cli::ReportError(kStepTool, main.error());
     plant = {*primary, *main};
   } else {
     Expected<MainResult> result = FitMain(options, true);
-    if (!result) return cli::ReportError(kTool, result.error());
+    if (!result) return cli::ReportError(kStepTool, result.error());
     fitted = std::move(*result);
     plant = {*fitted->options.primary, fitted->fit.model};
     run_temperatures = fitted->fit.temperatures_degC;
   }
   Expected<OperatingRange> range = CornerOperatingRange(
       plant, run_temperatures, {options.supply_range_Pa, options.temperature_range_degC, options.corner_k_t});
-  if (!range) return cli::ReportError(kTool, range.error());
+  if (!range) return cli::ReportError(kStepTool, range.error());
   Expected<std::vector<CornerPlant>> corners = CornerPlants(plant, *range);
-  if (!corners) return cli::ReportError(kTool, corners.error());
+  if (!corners) return cli::ReportError(kStepTool, corners.error());
 
   std::ostringstream table;
   if (fitted) table << fitted->table;
-  table << stage::CornerPlantTable(kTool, *corners);
+  table << stage::CornerPlantTable(kStepTool, *corners);
   nlohmann::ordered_json body = ValvePlantBody(plant, *range, *corners);
   if (fitted) {
     body["main_stage_fit"] = MainStageBody(fitted->fit, fitted->options);
     if (!fitted->validation.empty()) body["validation"] = ValidationJson(fitted->validation, "rms_m");
   }
   Expected<nlohmann::ordered_json> document =
-      sysid::MakeDocument("valve-plant", kTool, Inputs(options), ProvenanceOptions(options), body);
-  if (!document) return cli::ReportError(kTool, document.error());
-  return sysid::DeliverChecked(kTool, options.output_options, *document, table.str(), out,
+      sysid::MakeDocument("valve-plant", kStepTool, Inputs(options), ProvenanceOptions(options), body);
+  if (!document) return cli::ReportError(kStepTool, document.error());
+  return sysid::DeliverChecked(kStepTool, options.output_options, *document, table.str(), out,
                                fitted ? fitted->fit.fit.overall.fit_pct : 100.0, fitted ? options.min_fit_pct : 0.0,
                                fitted ? fitted->fit.fit.summary.IsSolutionUsable() : true);
 }
@@ -232,11 +232,11 @@ int RunValve(const StepCommandOptions& options, std::ostream& out) {
 
 int RunStep(const StepCommandOptions& options, std::ostream& out) {
   if (options.stage == "primary" || options.stage == "main") {
-    if (options.files.empty()) return cli::ReportError(kTool, {Error::Kind::kUsage, "no step recordings given"});
+    if (options.files.empty()) return cli::ReportError(kStepTool, {Error::Kind::kUsage, "no step recordings given"});
     return options.stage == "primary" ? RunPrimary(options, out) : RunMain(options, out);
   }
   if (options.stage == "valve") return RunValve(options, out);
-  return cli::ReportError(kTool,
+  return cli::ReportError(kStepTool,
                           {Error::Kind::kUsage, "--stage " + options.stage + ": expected primary, main or valve"});
 }
 

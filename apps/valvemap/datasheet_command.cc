@@ -12,7 +12,7 @@
 namespace valvemap {
 namespace {
 
-constexpr const char* kTool = "valvemap datasheet";
+constexpr const char* kDatasheetTool = "valvemap datasheet";
 
 nlohmann::json OptionsJson(const DatasheetCommandOptions& command) {
   nlohmann::json options = {{"rated_drop_MPa", command.rated_drop_MPa}, {"ingest", command.ingest.ToJson()}};
@@ -25,37 +25,37 @@ nlohmann::json OptionsJson(const DatasheetCommandOptions& command) {
 
 int RunDatasheet(const DatasheetCommandOptions& command, std::ostream& out) {
   Expected<ReadOptions> read = command.ingest.ToReadOptions();
-  if (!read) return cli::ReportError(kTool, read.error());
-  Expected<std::vector<Recording>> recordings = cli::ReadRecordings(kTool, command.runs, *read, std::cerr);
-  if (!recordings) return cli::ReportError(kTool, recordings.error());
+  if (!read) return cli::ReportError(kDatasheetTool, read.error());
+  Expected<std::vector<Recording>> recordings = cli::ReadRecordings(kDatasheetTool, command.runs, *read, std::cerr);
+  if (!recordings) return cli::ReportError(kDatasheetTool, recordings.error());
   datasheet::DatasheetRecords records;
   for (const Recording& recording : *recordings) {
     if (Expected<void> assigned = datasheet::AssignRecord(recording, records); !assigned) {
-      return cli::ReportError(kTool, assigned.error());
+      return cli::ReportError(kDatasheetTool, assigned.error());
     }
   }
   datasheet::DatasheetOptions options;
   options.rated_drop_Pa = command.rated_drop_MPa * 1e6;
   options.rated_command_V = command.rated_command_V;
   Expected<datasheet::Datasheet> sheet = datasheet::ComputeDatasheet(records, options);
-  if (!sheet) return cli::ReportError(kTool, sheet.error());
+  if (!sheet) return cli::ReportError(kDatasheetTool, sheet.error());
   std::vector<std::string> inputs = command.runs;
   if (!command.frf_path.empty()) {
     Expected<datasheet::FrequencyFigures> frequency = datasheet::ReadFrequencyFigures(command.frf_path);
-    if (!frequency) return cli::ReportError(kTool, frequency.error());
+    if (!frequency) return cli::ReportError(kDatasheetTool, frequency.error());
     sheet->frequency = *frequency;
     inputs.push_back(command.frf_path);
   }
-  Expected<nlohmann::json> provenance = MakeProvenance(kTool, inputs, OptionsJson(command));
-  if (!provenance) return cli::ReportError(kTool, provenance.error());
+  Expected<nlohmann::json> provenance = MakeProvenance(kDatasheetTool, inputs, OptionsJson(command));
+  if (!provenance) return cli::ReportError(kDatasheetTool, provenance.error());
   nlohmann::ordered_json document = datasheet::DatasheetToJson(*sheet);
   document["provenance"] = *provenance;
   if (!command.plot_path.empty()) {
     if (Expected<void> written = datasheet::WriteDatasheetFigure(*sheet, command.plot_path); !written) {
-      return cli::ReportError(kTool, written.error());
+      return cli::ReportError(kDatasheetTool, written.error());
     }
   }
-  return cli::Deliver(kTool, command.output, document, datasheet::DatasheetTable(*sheet), out);
+  return cli::Deliver(kDatasheetTool, command.output, document, datasheet::DatasheetTable(*sheet), out);
 }
 
 cli::Runner SetupDatasheetCommand(CLI::App& tool) {

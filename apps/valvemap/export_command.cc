@@ -12,7 +12,7 @@
 namespace valvemap {
 namespace {
 
-constexpr const char* kTool = "valvemap export";
+constexpr const char* kExportTool = "valvemap export";
 
 std::string WithUnit(double value, const char* unit) {
   char text[64];
@@ -24,35 +24,35 @@ std::string WithUnit(double value, const char* unit) {
 
 int RunExport(const ExportCommandOptions& options, std::ostream& out) {
   if (options.header_path.empty()) {
-    return cli::ReportError(kTool, {Error::Kind::kUsage, "expected -o FILE for the header"});
+    return cli::ReportError(kExportTool, {Error::Kind::kUsage, "expected -o FILE for the header"});
   }
   ExportOptions export_options = options.export_options;
   if (options.adapt) {
     Expected<double> bound = ParseFraction(options.adapt_bound, "--adapt-bound");
-    if (!bound) return cli::ReportError(kTool, bound.error());
+    if (!bound) return cli::ReportError(kExportTool, bound.error());
     export_options.adaptation = options.adaptation;
     export_options.adaptation->bound = *bound;
   }
   Expected<ExportResult> result = ExportController(export_options);
-  if (!result) return cli::ReportError(kTool, result.error());
+  if (!result) return cli::ReportError(kExportTool, result.error());
   const RuntimeParameters& p = result->parameters;
   if (result->reused_meter_in_map) {
-    std::cerr << kTool << ": warning: no --meter-out model: the meter-out edge (A->T) reuses the meter-in map "
+    std::cerr << kExportTool << ": warning: no --meter-out model: the meter-out edge (A->T) reuses the meter-in map "
               << "(thesis Sec. 5.3) with a bias of " << WithUnit(p.metering.meter_out_bias_m, "m")
               << "; fit the retraction runs with valvemap fit --edge AT and give --meter-out\n";
   }
   if (p.monotone_branch_cut) {
-    std::cerr << kTool << ": warning: the map's flow rises with the opening only on "
+    std::cerr << kExportTool << ": warning: the map's flow rises with the opening only on "
               << WithUnit(p.map.spool_min_m, "m") << " .. " << WithUnit(p.map.spool_max_m, "m") << " of 0 .. "
               << WithUnit(p.map.domain.x_max_m, "m") << " (data from " << WithUnit(p.map.domain.x_min_m, "m")
               << "); the inverse is limited to that branch\n";
   }
   if (Expected<void> written = WriteFileAtomically(options.header_path, result->header); !written) {
-    return cli::ReportError(kTool, written.error());
+    return cli::ReportError(kExportTool, written.error());
   }
   if (!options.golden_path.empty()) {
     if (Expected<void> written = WriteFileAtomically(options.golden_path, result->golden); !written) {
-      return cli::ReportError(kTool, written.error());
+      return cli::ReportError(kExportTool, written.error());
     }
   }
   const int vertices = p.zone ? [&] {
@@ -90,7 +90,7 @@ int RunExport(const ExportCommandOptions& options, std::ostream& out) {
                                                           {"steady_tolerance", p.steady_flow->tolerance}}
                                  : nlohmann::ordered_json();
     Expected<std::string> text = SerializeDocument(document);
-    if (!text) return cli::ReportError(kTool, text.error());
+    if (!text) return cli::ReportError(kExportTool, text.error());
     out << *text;
     return 0;
   }

@@ -19,7 +19,7 @@
 namespace valvemap {
 namespace {
 
-constexpr const char* kTool = "valvemap fit";
+constexpr const char* kFitTool = "valvemap fit";
 
 nlohmann::json OptionsJson(const MapFitCommandOptions& o) {
   nlohmann::json options = {{"samples", o.samples},
@@ -141,18 +141,18 @@ Expected<std::pair<FlowPointOptions, OrificeFitOptions>> ToOptions(const MapFitC
 
 int RunMapFit(const MapFitCommandOptions& command, std::ostream& out) {
   auto options = ToOptions(command);
-  if (!options) return cli::ReportError(kTool, options.error());
+  if (!options) return cli::ReportError(kFitTool, options.error());
   auto& [point_options, fit_options] = *options;
   Expected<std::optional<MeteringEdge>> edge = ApplyEdge(command, &point_options, &fit_options);
-  if (!edge) return cli::ReportError(kTool, edge.error());
+  if (!edge) return cli::ReportError(kFitTool, edge.error());
   std::vector<Role> required = {Role::kSpool, Role::kFlow};
   if (!command.samples) required.push_back(Role::kTime);
   Expected<ReadOptions> read = command.flow_source.ToReadOptions(command.ingest, required);
-  if (!read) return cli::ReportError(kTool, read.error());
-  Expected<std::vector<Recording>> recordings = cli::ReadRecordings(kTool, command.runs, *read, std::cerr);
-  if (!recordings) return cli::ReportError(kTool, recordings.error());
-  Expected<std::vector<DisplacementFlow>> flows = command.flow_source.Apply(kTool, &*recordings, *edge, std::cerr);
-  if (!flows) return cli::ReportError(kTool, flows.error());
+  if (!read) return cli::ReportError(kFitTool, read.error());
+  Expected<std::vector<Recording>> recordings = cli::ReadRecordings(kFitTool, command.runs, *read, std::cerr);
+  if (!recordings) return cli::ReportError(kFitTool, recordings.error());
+  Expected<std::vector<DisplacementFlow>> flows = command.flow_source.Apply(kFitTool, &*recordings, *edge, std::cerr);
+  if (!flows) return cli::ReportError(kFitTool, flows.error());
   if (command.flow_source.from_displacement()) {
     point_options.zero_flow_reason = "dropped from the flow from displacement";
   }
@@ -163,23 +163,23 @@ int RunMapFit(const MapFitCommandOptions& command, std::ostream& out) {
   for (Recording& recording : *recordings) {
     if (*edge) {
       Expected<EdgeFlowSign> sign = SelectMeteringEdge(**edge, &recording);
-      if (!sign) return cli::ReportError(kTool, sign.error());
+      if (!sign) return cli::ReportError(kFitTool, sign.error());
       negated_flow_files += sign->negated ? 1 : 0;
       against_edge += sign->against_edge;
     }
     std::vector<std::string> warnings;
     auto source = AppendFlowPoints(recording, point_options, &points, &warnings);
-    for (const std::string& warning : warnings) std::cerr << kTool << ": warning: " << warning << "\n";
-    if (!source) return cli::ReportError(kTool, source.error());
+    for (const std::string& warning : warnings) std::cerr << kFitTool << ": warning: " << warning << "\n";
+    if (!source) return cli::ReportError(kFitTool, source.error());
     sources.push_back(*source);
   }
   if (negated_flow_files > 0) {
-    std::cerr << kTool << ": warning: " << negated_flow_files << " of " << recordings->size()
+    std::cerr << kFitTool << ": warning: " << negated_flow_files << " of " << recordings->size()
               << " files read the flow negative with " << FlowPath(**edge)
               << " open (a signed meter at the work port): the edge's flow is taken as -q there\n";
   }
   if (against_edge > 0) {
-    std::cerr << kTool << ": warning: " << against_edge << " flow readings against the direction of "
+    std::cerr << kFitTool << ": warning: " << against_edge << " flow readings against the direction of "
               << FlowPath(**edge) << " with it open (meter spikes through zero, or a reversed flow) dropped "
               << "(counted above as Q = 0)\n";
   }
@@ -188,9 +188,9 @@ int RunMapFit(const MapFitCommandOptions& command, std::ostream& out) {
   recordings->clear();
   recordings->shrink_to_fit();
   Expected<OrificeFit> fit = FitModifiedOrifice(points, fit_options);
-  if (!fit) return cli::ReportError(kTool, fit.error());
+  if (!fit) return cli::ReportError(kFitTool, fit.error());
   if (fit->resolution.kind != ResolutionKind::kNone) {
-    std::cerr << kTool << ": warning: degenerate best optimum resolved (" << ToString(fit->resolution.kind) << ", "
+    std::cerr << kFitTool << ": warning: degenerate best optimum resolved (" << ToString(fit->resolution.kind) << ", "
               << fit->resolution.start << "): " << fit->resolution.reason << "\n";
   }
   const EdgeDeadzone deadzone = EstimateEdgeDeadzone(points, fit->groups);
@@ -199,14 +199,14 @@ int RunMapFit(const MapFitCommandOptions& command, std::ostream& out) {
     Expected<OrificeBootstrap> run = BootstrapModifiedOrifice(
         points, fit_options, *fit,
         {static_cast<std::size_t>(*command.bootstrap), command.seed.value_or(kDefaultBootstrapSeed)});
-    if (!run) return cli::ReportError(kTool, run.error());
+    if (!run) return cli::ReportError(kFitTool, run.error());
     bootstrap = *run;
   }
 
   std::vector<std::string> inputs = command.runs;
   if (!command.start_path.empty()) inputs.push_back(command.start_path);
-  Expected<nlohmann::json> provenance = MakeProvenance(kTool, inputs, OptionsJson(command));
-  if (!provenance) return cli::ReportError(kTool, provenance.error());
+  Expected<nlohmann::json> provenance = MakeProvenance(kFitTool, inputs, OptionsJson(command));
+  if (!provenance) return cli::ReportError(kFitTool, provenance.error());
   nlohmann::ordered_json document = FitDocument(*fit, sources, command.samples);
   document["flow_source"] = FlowSourceJson(*flows);
   if (*edge) document["edge"] = EdgeJson(**edge);
@@ -224,20 +224,20 @@ int RunMapFit(const MapFitCommandOptions& command, std::ostream& out) {
 
   if (!command.plot_dir.empty()) {
     if (auto written = WriteFitFigures(*fit, points, command.plot_dir); !written) {
-      return cli::ReportError(kTool, written.error());
+      return cli::ReportError(kFitTool, written.error());
     }
   }
   const bool converged = fit->summary.IsSolutionUsable();
   cli::OutputOptions output = command.output;
   if (!converged) output.output_path.clear();  // never hand on a model that failed its check
-  if (const int delivered = cli::Deliver(kTool, output, document, table + FlowSourceTable(*flows), out);
+  if (const int delivered = cli::Deliver(kFitTool, output, document, table + FlowSourceTable(*flows), out);
       delivered != 0) {
     return delivered;
   }
   if (!converged) {
     std::string message = ToString(fit->summary.termination) + ": " + fit->summary.message;
     if (!command.output.output_path.empty()) message += "; " + command.output.output_path + " not written";
-    return cli::ReportError(kTool, CheckFailed(message).error());
+    return cli::ReportError(kFitTool, CheckFailed(message).error());
   }
   return static_cast<int>(ExitCode::kOk);
 }

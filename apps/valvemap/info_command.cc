@@ -14,7 +14,7 @@
 namespace valvemap {
 namespace {
 
-constexpr const char* kTool = "valvemap info";
+constexpr const char* kInfoTool = "valvemap info";
 
 // A number for people: 6 significant digits, then its unit.
 std::string WithUnit(double value, std::string_view unit) {
@@ -129,11 +129,11 @@ std::string FileTable(const Recording& r, const RecordingSummary& s) {
 
 int RunInfo(const InfoOptions& options, std::ostream& out) {
   Expected<ReadOptions> read = options.ingest.ToReadOptions();
-  if (!read) return cli::ReportError(kTool, read.error());
-  Expected<std::vector<Recording>> recordings = cli::ReadRecordings(kTool, options.files, *read, std::cerr);
-  if (!recordings) return cli::ReportError(kTool, recordings.error());
-  Expected<nlohmann::json> provenance = MakeProvenance(kTool, options.files, options.ingest.ToJson());
-  if (!provenance) return cli::ReportError(kTool, provenance.error());
+  if (!read) return cli::ReportError(kInfoTool, read.error());
+  Expected<std::vector<Recording>> recordings = cli::ReadRecordings(kInfoTool, options.files, *read, std::cerr);
+  if (!recordings) return cli::ReportError(kInfoTool, recordings.error());
+  Expected<nlohmann::json> provenance = MakeProvenance(kInfoTool, options.files, options.ingest.ToJson());
+  if (!provenance) return cli::ReportError(kInfoTool, provenance.error());
 
   nlohmann::ordered_json document;
   document["schema"] = SchemaName("info", 1);
@@ -146,7 +146,7 @@ int RunInfo(const InfoOptions& options, std::ostream& out) {
     if (!table.empty()) table += "\n";
     table += FileTable(recording, summary);
   }
-  return cli::Deliver(kTool, options.output, document, table, out);
+  return cli::Deliver(kInfoTool, options.output, document, table, out);
 }
 
 cli::Runner SetupInfoCommand(CLI::App& tool) {

@@ -16,7 +16,7 @@
 namespace valvemap {
 namespace {
 
-constexpr const char* kTool = "valvemap invert";
+constexpr const char* kInvertTool = "valvemap invert";
 
 Expected<double> ToSi(double value, const std::string& unit_text, Quantity quantity, const std::string& flag) {
   Expected<Unit> unit = ParseUnit(unit_text);
@@ -29,13 +29,13 @@ Expected<double> ToSi(double value, const std::string& unit_text, Quantity quant
 
 int RunInvert(const InvertCommandOptions& command, std::ostream& out) {
   Expected<double> q = ToSi(command.q, command.q_unit, Quantity::kFlow, "--q-unit");
-  if (!q) return cli::ReportError(kTool, q.error());
+  if (!q) return cli::ReportError(kInvertTool, q.error());
   Expected<double> dp = ToSi(command.dp, command.dp_unit, Quantity::kPressure, "--dp-unit");
-  if (!dp) return cli::ReportError(kTool, dp.error());
+  if (!dp) return cli::ReportError(kInvertTool, dp.error());
   Expected<OrificeModelFile> model = ReadOrificeModel(command.model_path);
-  if (!model) return cli::ReportError(kTool, model.error());
+  if (!model) return cli::ReportError(kInvertTool, model.error());
   Expected<SpoolFromFlow> x = SolveSpoolFromFlow(model->model, *q, *dp);
-  if (!x) return cli::ReportError(kTool, x.error());
+  if (!x) return cli::ReportError(kInvertTool, x.error());
 
   nlohmann::ordered_json document;
   document["schema"] = SchemaName("inverse", 1);
@@ -50,16 +50,16 @@ int RunInvert(const InvertCommandOptions& command, std::ostream& out) {
   document["iterations"] = x->iterations;
   document["solver"] = "vm_spool_from_flow (lib/runtime)";
   Expected<std::optional<Matrix6>> covariance = ModelCovariance(*model, command.model_path);
-  if (!covariance) return cli::ReportError(kTool, covariance.error());
+  if (!covariance) return cli::ReportError(kInvertTool, covariance.error());
   std::optional<double> band;
   if (*covariance) band = SpoolHalfWidth95(model->model, **covariance, x->x_m, *dp);
   // The opening's 95 % confidence interval from the map's coefficient covariance
   // (orifice/map_uncertainty.h); null without a covariance or a local inverse.
   document["x_half_width_95_m"] = band ? nlohmann::json(*band) : nlohmann::json();
   Expected<nlohmann::json> provenance =
-      MakeProvenance(kTool, {command.model_path},
+      MakeProvenance(kInvertTool, {command.model_path},
                      {{"q", command.q}, {"q_unit", command.q_unit}, {"dp", command.dp}, {"dp_unit", command.dp_unit}});
-  if (!provenance) return cli::ReportError(kTool, provenance.error());
+  if (!provenance) return cli::ReportError(kInvertTool, provenance.error());
   document["provenance"] = *provenance;
 
   char band_text[96] = "no coefficient covariance in the model";
@@ -70,13 +70,14 @@ int RunInvert(const InvertCommandOptions& command, std::ostream& out) {
                 "check: eq 3.8 at x gives Q = %.6g m^3/s; %d iterations; flags: %s\n",
                 x->spool_m * 1e3, x->spool_m, ToString(model->model.branch).c_str(), *q, *dp * 1e-6, band_text,
                 x->q_check_m3_per_s, static_cast<int>(x->iterations), x->flags.empty() ? "none" : x->flags.c_str());
-  if (const int delivered = cli::Deliver(kTool, command.output, document, table, out); delivered != 0) {
+  if (const int delivered = cli::Deliver(kInvertTool, command.output, document, table, out); delivered != 0) {
     return delivered;
   }
   if (x->status & VM_STATUS_CLAMPED) {
-    return cli::ReportError(kTool, CheckFailed("the desired flow needs more than the largest fitted opening " +
-                                               std::to_string(model->model.domain.x_max_m * 1e3) + " mm (clamped)")
-                                       .error());
+    return cli::ReportError(kInvertTool,
+                            CheckFailed("the desired flow needs more than the largest fitted opening " +
+                                        std::to_string(model->model.domain.x_max_m * 1e3) + " mm (clamped)")
+                                .error());
   }
   return static_cast<int>(ExitCode::kOk);
 }

@@ -12,7 +12,7 @@
 namespace valvemap {
 namespace {
 
-constexpr const char* kTool = "valvemap pipeline";
+constexpr const char* kPipelineTool = "valvemap pipeline";
 
 }  // namespace
 
@@ -36,7 +36,7 @@ cli::Runner SetupPipelineCommand(CLI::App& tool) {
   return [options, quiet] {
     options->show_output = !*quiet;
     Expected<regress::Pipeline> run = pipeline::RunPipeline(*options, std::cout);
-    if (!run) return cli::ReportError(kTool, run.error());
+    if (!run) return cli::ReportError(kPipelineTool, run.error());
     std::cout << "pipeline: " << run->steps.size() << " steps done; documents in " << options->work_dir << "\n";
     return static_cast<int>(ExitCode::kOk);
   };

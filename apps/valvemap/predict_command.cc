@@ -14,39 +14,40 @@
 namespace valvemap {
 namespace {
 
-constexpr const char* kTool = "valvemap predict";
+constexpr const char* kPredictTool = "valvemap predict";
 
 }  // namespace
 
 int RunPredict(const PredictCommandOptions& command, std::ostream& out) {
   Expected<OrificeModelFile> model = ReadOrificeModel(command.model_path);
-  if (!model) return cli::ReportError(kTool, model.error());
+  if (!model) return cli::ReportError(kPredictTool, model.error());
   Expected<ReadOptions> read = command.flow_source.ToReadOptions(command.ingest, {Role::kSpool});
-  if (!read) return cli::ReportError(kTool, read.error());
-  Expected<std::vector<Recording>> recordings = cli::ReadRecordings(kTool, {command.run_path}, *read, std::cerr);
-  if (!recordings) return cli::ReportError(kTool, recordings.error());
+  if (!read) return cli::ReportError(kPredictTool, read.error());
+  Expected<std::vector<Recording>> recordings = cli::ReadRecordings(kPredictTool, {command.run_path}, *read, std::cerr);
+  if (!recordings) return cli::ReportError(kPredictTool, recordings.error());
   // A map of one metering edge (valvemap fit --edge) is predicted on that edge's pressure drop
   // and compared with its flow, as it was fitted (the flow from displacement with its work
   // port's area).
   Expected<std::optional<MeteringEdge>> edge = ModelEdge(*model, command.model_path);
-  if (!edge) return cli::ReportError(kTool, edge.error());
-  Expected<std::vector<DisplacementFlow>> flows = command.flow_source.Apply(kTool, &*recordings, *edge, std::cerr);
-  if (!flows) return cli::ReportError(kTool, flows.error());
+  if (!edge) return cli::ReportError(kPredictTool, edge.error());
+  Expected<std::vector<DisplacementFlow>> flows =
+      command.flow_source.Apply(kPredictTool, &*recordings, *edge, std::cerr);
+  if (!flows) return cli::ReportError(kPredictTool, flows.error());
   if (*edge) {
     if (Expected<EdgeFlowSign> selected = SelectMeteringEdge(**edge, &recordings->front()); !selected) {
-      return cli::ReportError(kTool, selected.error());
+      return cli::ReportError(kPredictTool, selected.error());
     }
   }
   const Recording& recording = recordings->front();
   Expected<RecordingPrediction> prediction = PredictRecording(model->model, recording);
-  if (!prediction) return cli::ReportError(kTool, prediction.error());
+  if (!prediction) return cli::ReportError(kPredictTool, prediction.error());
   if (prediction->off_branch > 0) {
-    std::cerr << kTool << ": warning: " << recording.source << ": " << prediction->off_branch
+    std::cerr << kPredictTool << ": warning: " << recording.source << ": " << prediction->off_branch
               << " rows off the model's " << ToString(model->model.branch)
               << " branch or with dP <= 0 Pa: q_model = 0\n";
   }
   if (prediction->outside_domain > 0) {
-    std::cerr << kTool << ": warning: " << recording.source << ": " << prediction->outside_domain
+    std::cerr << kPredictTool << ": warning: " << recording.source << ": " << prediction->outside_domain
               << " rows outside the model's fitted domain (extrapolated)\n";
   }
 
@@ -64,7 +65,7 @@ int RunPredict(const PredictCommandOptions& command, std::ostream& out) {
     return static_cast<int>(ExitCode::kOk);
   }
   if (auto written = WriteRecording(command.output_path, metadata, columns); !written) {
-    return cli::ReportError(kTool, written.error());
+    return cli::ReportError(kPredictTool, written.error());
   }
   char line[256];
   std::snprintf(line, sizeof line, "%s: %zu rows -> %s; mean %%RSRE %.3f %%, max %.3f %%\n", recording.source.c_str(),

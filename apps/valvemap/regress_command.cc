@@ -20,7 +20,7 @@
 namespace valvemap {
 namespace {
 
-constexpr const char* kTool = "valvemap regress";
+constexpr const char* kRegressTool = "valvemap regress";
 
 // What a run and a merge deliver alike: the JUnit file, the document (with the summary when
 // asked) and the table, then the exit code of the verdicts.
@@ -28,7 +28,7 @@ int DeliverResult(const RegressCommandOptions& options, const regress::Manifest&
                   const regress::RegressionResult& run, nlohmann::ordered_json document, std::ostream& out) {
   if (!options.junit_path.empty()) {
     if (Expected<void> written = WriteFileAtomically(options.junit_path, regress::JUnitXml(manifest, run)); !written) {
-      return cli::ReportError(kTool, written.error());
+      return cli::ReportError(kRegressTool, written.error());
     }
   }
   std::string table = regress::RegressionTable(manifest, shard, run);
@@ -37,7 +37,7 @@ int DeliverResult(const RegressCommandOptions& options, const regress::Manifest&
     table += regress::FleetSummaryText(summary);
     document["summary"] = regress::FleetSummaryJson(summary);
   }
-  const int delivered = cli::Deliver(kTool, options.output, document, table, out);
+  const int delivered = cli::Deliver(kRegressTool, options.output, document, table, out);
   if (delivered != 0) return delivered;
   return static_cast<int>(run.failed() == 0 ? ExitCode::kOk : ExitCode::kCheckFailed);
 }
@@ -45,20 +45,21 @@ int DeliverResult(const RegressCommandOptions& options, const regress::Manifest&
 int RunMerge(const RegressCommandOptions& options, std::ostream& out) {
   if (!options.manifest_path.empty() || options.update || options.list || !options.cases.empty()) {
     return cli::ReportError(
-        kTool, UsageError("--merge takes shard documents only (no MANIFEST, --update, --list or --case)").error());
+        kRegressTool,
+        UsageError("--merge takes shard documents only (no MANIFEST, --update, --list or --case)").error());
   }
   std::vector<regress::ShardDocument> shards;
   for (const std::string& path : options.merge) {
     Expected<nlohmann::ordered_json> document = ReadDocument(path, regress::kRegressKind, regress::kRegressVersion);
-    if (!document) return cli::ReportError(kTool, document.error());
+    if (!document) return cli::ReportError(kRegressTool, document.error());
     shards.push_back({path, std::move(*document)});
   }
   Expected<nlohmann::ordered_json> merged = regress::MergeShardDocuments(shards);
-  if (!merged) return cli::ReportError(kTool, merged.error());
+  if (!merged) return cli::ReportError(kRegressTool, merged.error());
   Expected<std::unique_ptr<regress::RegressionRecord>> record = regress::ReadRegressionRecord(*merged, "--merge");
-  if (!record) return cli::ReportError(kTool, record.error());
-  Expected<nlohmann::json> provenance = MakeProvenance(kTool, options.merge, {{"merge", options.merge}});
-  if (!provenance) return cli::ReportError(kTool, provenance.error());
+  if (!record) return cli::ReportError(kRegressTool, record.error());
+  Expected<nlohmann::json> provenance = MakeProvenance(kRegressTool, options.merge, {{"merge", options.merge}});
+  if (!provenance) return cli::ReportError(kRegressTool, provenance.error());
   (*merged)["provenance"] = *provenance;
   const regress::RegressionRecord& r = **record;
   return DeliverResult(options, r.manifest, r.shard, r.run, std::move(*merged), out);
@@ -69,19 +70,19 @@ int RunMerge(const RegressCommandOptions& options, std::ostream& out) {
 int RunRegress(const RegressCommandOptions& options, std::ostream& out) {
   if (!options.merge.empty()) return RunMerge(options, out);
   if (options.manifest_path.empty()) {
-    return cli::ReportError(kTool, UsageError("expected a MANIFEST, or --merge SHARD.json...").error());
+    return cli::ReportError(kRegressTool, UsageError("expected a MANIFEST, or --merge SHARD.json...").error());
   }
   Expected<regress::Manifest> manifest = regress::ReadManifest(options.manifest_path);
-  if (!manifest) return cli::ReportError(kTool, manifest.error());
+  if (!manifest) return cli::ReportError(kRegressTool, manifest.error());
   const std::string data_dir =
       std::filesystem::absolute(options.data_dir.empty() ? manifest->directory : options.data_dir)
           .lexically_normal()
           .string();
   if (Expected<void> expanded = regress::ExpandTemplates(*manifest, data_dir); !expanded) {
-    return cli::ReportError(kTool, expanded.error());
+    return cli::ReportError(kRegressTool, expanded.error());
   }
   Expected<regress::Shard> shard = regress::ParseShard(options.shard);
-  if (!shard) return cli::ReportError(kTool, shard.error());
+  if (!shard) return cli::ReportError(kRegressTool, shard.error());
   regress::RegressionOptions run_options;
   run_options.tools_dir = options.tools_dir.empty() ? ToolsDirectory() : options.tools_dir;
   run_options.data_dir = options.data_dir;
@@ -91,40 +92,42 @@ int RunRegress(const RegressCommandOptions& options, std::ostream& out) {
   run_options.shard = *shard;
   run_options.cases = options.cases;
   if (options.list) {
-    if (Expected<void> valid = run_options.Validate(*manifest); !valid) return cli::ReportError(kTool, valid.error());
+    if (Expected<void> valid = run_options.Validate(*manifest); !valid)
+      return cli::ReportError(kRegressTool, valid.error());
     out << regress::CaseList(regress::SelectCases(*manifest, run_options));
     return static_cast<int>(ExitCode::kOk);
   }
   Expected<regress::RegressionResult> run = regress::RunRegression(*manifest, run_options, std::cerr);
-  if (!run) return cli::ReportError(kTool, run.error());
+  if (!run) return cli::ReportError(kRegressTool, run.error());
 
   if (options.update) {
     if (!options.junit_path.empty()) {
       if (Expected<void> written = WriteFileAtomically(options.junit_path, regress::JUnitXml(*manifest, *run));
           !written) {
-        return cli::ReportError(kTool, written.error());
+        return cli::ReportError(kRegressTool, written.error());
       }
     }
     const regress::ManifestUpdate update = regress::UpdateExpectations(*manifest, *run);
     for (const auto& [path, text] : update.files) {
       if (Expected<void> written = WriteFileAtomically(path, text); !written)
-        return cli::ReportError(kTool, written.error());
+        return cli::ReportError(kRegressTool, written.error());
     }
     if (update.text != manifest->text) {
       if (Expected<void> written = WriteFileAtomically(options.manifest_path, update.text); !written) {
-        return cli::ReportError(kTool, written.error());
+        return cli::ReportError(kRegressTool, written.error());
       }
     }
     out << options.manifest_path << ": " << update.changes.size() << " expected value(s) updated\n";
     for (const std::string& change : update.changes) out << "  " << change << "\n";
-    for (const std::string& skipped : update.skipped) std::cerr << kTool << ": not updated: " << skipped << "\n";
+    for (const std::string& skipped : update.skipped) std::cerr << kRegressTool << ": not updated: " << skipped << "\n";
     return static_cast<int>(update.skipped.empty() ? ExitCode::kOk : ExitCode::kCheckFailed);
   }
 
   nlohmann::ordered_json document = regress::RegressionDocument(*manifest, *shard, *run);
-  Expected<nlohmann::json> provenance = MakeProvenance(
-      kTool, {options.manifest_path}, {{"shard", options.shard}, {"cases", options.cases}, {"data", options.data_dir}});
-  if (!provenance) return cli::ReportError(kTool, provenance.error());
+  Expected<nlohmann::json> provenance =
+      MakeProvenance(kRegressTool, {options.manifest_path},
+                     {{"shard", options.shard}, {"cases", options.cases}, {"data", options.data_dir}});
+  if (!provenance) return cli::ReportError(kRegressTool, provenance.error());
   document["provenance"] = *provenance;
   return DeliverResult(options, *manifest, *shard, *run, std::move(document), out);
 }

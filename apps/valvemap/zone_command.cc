@@ -15,7 +15,7 @@
 namespace valvemap {
 namespace {
 
-constexpr const char* kTool = "valvemap zone";
+constexpr const char* kZoneTool = "valvemap zone";
 
 Expected<ZoneOptions> ToZoneOptions(const ZoneCommandOptions& command) {
   ZoneOptions options;
@@ -50,23 +50,23 @@ nlohmann::json OptionsJson(const ZoneCommandOptions& command) {
 
 int RunZone(const ZoneCommandOptions& command, std::ostream& out) {
   Expected<ZoneOptions> options = ToZoneOptions(command);
-  if (!options) return cli::ReportError(kTool, options.error());
+  if (!options) return cli::ReportError(kZoneTool, options.error());
   Expected<ReadOptions> read = command.flow_source.ToReadOptions(command.ingest, {});
-  if (!read) return cli::ReportError(kTool, read.error());
+  if (!read) return cli::ReportError(kZoneTool, read.error());
   Expected<OrificeModelFile> model = ReadOrificeModel(command.model_path);
-  if (!model) return cli::ReportError(kTool, model.error());
-  Expected<std::vector<Recording>> recordings = cli::ReadRecordings(kTool, command.runs, *read, std::cerr);
-  if (!recordings) return cli::ReportError(kTool, recordings.error());
+  if (!model) return cli::ReportError(kZoneTool, model.error());
+  Expected<std::vector<Recording>> recordings = cli::ReadRecordings(kZoneTool, command.runs, *read, std::cerr);
+  if (!recordings) return cli::ReportError(kZoneTool, recordings.error());
   // A map of one metering edge (valvemap fit --edge) is checked on that edge's pressure drop and
   // flow, as it was fitted (the flow from displacement with its work port's area).
   Expected<std::optional<MeteringEdge>> edge = ModelEdge(*model, command.model_path);
-  if (!edge) return cli::ReportError(kTool, edge.error());
-  Expected<std::vector<DisplacementFlow>> flows = command.flow_source.Apply(kTool, &*recordings, *edge, std::cerr);
-  if (!flows) return cli::ReportError(kTool, flows.error());
+  if (!edge) return cli::ReportError(kZoneTool, edge.error());
+  Expected<std::vector<DisplacementFlow>> flows = command.flow_source.Apply(kZoneTool, &*recordings, *edge, std::cerr);
+  if (!flows) return cli::ReportError(kZoneTool, flows.error());
   if (*edge) {
     for (Recording& recording : *recordings) {
       if (Expected<EdgeFlowSign> selected = SelectMeteringEdge(**edge, &recording); !selected) {
-        return cli::ReportError(kTool, selected.error());
+        return cli::ReportError(kZoneTool, selected.error());
       }
     }
   }
@@ -76,55 +76,55 @@ int RunZone(const ZoneCommandOptions& command, std::ostream& out) {
     const Recording& recording = (*recordings)[i];
     if (!flows->empty() && (*flows)[i].kept == 0) {
       // A run whose cylinder never moved steadily (a deadzone opening, say) has no flow to map.
-      std::cerr << kTool << ": warning: " << recording.source
+      std::cerr << kZoneTool << ": warning: " << recording.source
                 << ": no sample kept by the flow from displacement: not mapped\n";
       continue;
     }
     Expected<ZoneRun> run = MakeZoneRun(recording, model->model);
-    if (!run) return cli::ReportError(kTool, run.error());
+    if (!run) return cli::ReportError(kZoneTool, run.error());
     if (run->unusable > 0) {
-      std::cerr << kTool << ": warning: " << recording.source << ": " << run->unusable
+      std::cerr << kZoneTool << ": warning: " << recording.source << ": " << run->unusable
                 << " samples off the model's branch, with dP <= 0 Pa or Q = 0 m^3/s left out\n";
     }
     if (run->not_held > 0) {
-      std::cerr << kTool << ": warning: " << recording.source << ": " << run->not_held
+      std::cerr << kZoneTool << ": warning: " << recording.source << ": " << run->not_held
                 << " samples while the spool was not held left out of the map\n";
     }
     runs.push_back(std::move(*run));
   }
   Expected<ZoneAnalysis> analysis = AnalyseZone(runs, *options);
-  if (!analysis) return cli::ReportError(kTool, analysis.error());
+  if (!analysis) return cli::ReportError(kZoneTool, analysis.error());
   for (const std::string& source : analysis->skipped) {
-    std::cerr << kTool << ": warning: " << source
+    std::cerr << kZoneTool << ": warning: " << source
               << ": no sample with the spool held, the flow measured and dP > 0 Pa: not mapped\n";
   }
   for (const DynamicCheck& check : analysis->dynamic) {
     if (check.delay.at_search_limit) {
-      std::cerr << kTool << ": warning: " << check.source << ": delay at the search limit " << command.max_delay_s
+      std::cerr << kZoneTool << ": warning: " << check.source << ": delay at the search limit " << command.max_delay_s
                 << " s; raise --max-delay\n";
     }
   }
 
   std::vector<std::string> inputs{command.model_path};
   inputs.insert(inputs.end(), command.runs.begin(), command.runs.end());
-  Expected<nlohmann::json> provenance = MakeProvenance(kTool, inputs, OptionsJson(command));
-  if (!provenance) return cli::ReportError(kTool, provenance.error());
+  Expected<nlohmann::json> provenance = MakeProvenance(kZoneTool, inputs, OptionsJson(command));
+  if (!provenance) return cli::ReportError(kZoneTool, provenance.error());
   nlohmann::ordered_json document = ZoneDocument(*analysis);
   document["flow_source"] = FlowSourceJson(*flows);
   document["provenance"] = *provenance;
 
   if (!command.png_path.empty()) {
     if (Expected<void> written = plot::WriteHeatMapPng(ZoneHeatMap(*analysis), command.png_path); !written) {
-      return cli::ReportError(kTool, written.error());
+      return cli::ReportError(kZoneTool, written.error());
     }
   }
   if (const int delivered =
-          cli::Deliver(kTool, command.output, document, ZoneTable(*analysis) + FlowSourceTable(*flows), out);
+          cli::Deliver(kZoneTool, command.output, document, ZoneTable(*analysis) + FlowSourceTable(*flows), out);
       delivered != 0) {
     return delivered;
   }
   if (analysis->map.empty()) {
-    return cli::ReportError(kTool, CheckFailed(EmptyZoneMessage(*analysis)).error());
+    return cli::ReportError(kZoneTool, CheckFailed(EmptyZoneMessage(*analysis)).error());
   }
   return static_cast<int>(ExitCode::kOk);
 }

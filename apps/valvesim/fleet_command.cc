@@ -11,7 +11,7 @@
 namespace valvemap {
 namespace {
 
-constexpr const char* kTool = "valvesim fleet";
+constexpr const char* kFleetTool = "valvesim fleet";
 
 }  // namespace
 
@@ -30,28 +30,29 @@ cli::Runner SetupFleetCommand(CLI::App& tool) {
 
 int RunFleet(const FleetCommandOptions& options, std::ostream& out) {
   const Expected<sim::Rig> rig = sim::ReadRig(options.common.rig_path);
-  if (!rig) return cli::ReportError(kTool, rig.error());
+  if (!rig) return cli::ReportError(kFleetTool, rig.error());
   const Expected<std::vector<sim::FleetValve>> lot = sim::DrawFleet(*rig, options.common.seed, options.lot);
-  if (!lot) return cli::ReportError(kTool, lot.error());
+  if (!lot) return cli::ReportError(kFleetTool, lot.error());
   const std::string rig_source = options.common.rig_path.empty() ? "default" : options.common.rig_path;
   if (auto written = sim::WriteFleetRecordings(*lot, rig_source, options.lot, options.common.output_directory);
       !written) {
-    return cli::ReportError(kTool, written.error());
+    return cli::ReportError(kFleetTool, written.error());
   }
   nlohmann::ordered_json truth = sim::FleetTruthDocument(options.common.seed, options.lot, *lot);
   Expected<nlohmann::json> provenance = MakeProvenance(
-      kTool, options.common.rig_path.empty() ? std::vector<std::string>{} : std::vector{options.common.rig_path},
+      kFleetTool, options.common.rig_path.empty() ? std::vector<std::string>{} : std::vector{options.common.rig_path},
       {{"seed", options.common.seed},
        {"valves", options.lot.valves},
        {"out_of_tolerance", options.lot.out_of_tolerance}});
-  if (!provenance) return cli::ReportError(kTool, provenance.error());
+  if (!provenance) return cli::ReportError(kFleetTool, provenance.error());
   truth["provenance"] = *provenance;
   const Expected<std::string> text = SerializeDocument(truth);
-  if (!text) return cli::ReportError(kTool, text.error());
+  if (!text) return cli::ReportError(kFleetTool, text.error());
   const std::string truth_path = (std::filesystem::path(options.common.output_directory) / "truth.json").string();
-  if (auto written = WriteFileAtomically(truth_path, *text); !written) return cli::ReportError(kTool, written.error());
+  if (auto written = WriteFileAtomically(truth_path, *text); !written)
+    return cli::ReportError(kFleetTool, written.error());
 
-  out << kTool << ": " << lot->size() << " valves in " << options.common.output_directory << "/valves, seed "
+  out << kFleetTool << ": " << lot->size() << " valves in " << options.common.output_directory << "/valves, seed "
       << options.common.seed << ", rig " << rig_source << " (simulated data)\n";
   out << "  out of tolerance by construction:";
   for (const auto& entry : truth["out_of_tolerance"]) {

@@ -1,8 +1,9 @@
 #include "base/summary.h"
 
 #include <array>
-#include <cstdio>
 #include <utility>
+
+#include "base/number_text.h"
 
 namespace valvemap {
 namespace {
@@ -21,12 +22,6 @@ std::string Words(Termination termination) {
   for (char& c : text) {
     if (c == '_') c = ' ';
   }
-  return text;
-}
-
-std::string TwoDigits(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.1e", value);
   return text;
 }
 
@@ -52,10 +47,10 @@ std::string Summary::BriefReport() const {
     report += " after " + std::to_string(*iterations) + (*iterations == 1 ? " iteration" : " iterations");
   }
   if (initial_cost && final_cost) {
-    report +=
-        std::string(iterations ? "," : "") + " cost " + TwoDigits(*initial_cost) + " -> " + TwoDigits(*final_cost);
+    report += std::string(iterations ? "," : "") + " cost " + Printf("%.1e", *initial_cost) + " -> " +
+              Printf("%.1e", *final_cost);
   } else if (final_cost) {
-    report += std::string(iterations ? "," : "") + " cost " + TwoDigits(*final_cost);
+    report += std::string(iterations ? "," : "") + " cost " + Printf("%.1e", *final_cost);
   }
   if (!message.empty()) report += ": " + message;
   return report;

@@ -36,25 +36,7 @@ void WriteMap(std::ostringstream& h, const vm_valve_map& m, const std::string& i
     << indent << "  " << R(m.domain.q_min_m3_per_s) << ", " << R(m.domain.q_max_m3_per_s) << "}} /* Q [m^3/s] */";
 }
 
-bool SameMap(const vm_valve_map& a, const vm_valve_map& b) {
-  const auto values = [](const vm_valve_map& m) {
-    return std::array<double, 14>{m.c[0],
-                                  m.c[1],
-                                  m.c[2],
-                                  m.c[3],
-                                  m.c[4],
-                                  m.c[5],
-                                  m.spool_min_m,
-                                  m.spool_max_m,
-                                  m.domain.x_min_m,
-                                  m.domain.x_max_m,
-                                  m.domain.dp_min_Pa,
-                                  m.domain.dp_max_Pa,
-                                  m.domain.q_min_m3_per_s,
-                                  m.domain.q_max_m3_per_s};
-  };
-  return values(a) == values(b);
-}
+bool SameMap(const vm_valve_map& a, const vm_valve_map& b) { return ValveMapValues(a) == ValveMapValues(b); }
 
 // A vm_zone initializer: `name`, with `comment` above it.
 void WriteZone(std::ostringstream& h, const vm_zone& z, const std::string& name, const std::string& comment) {

@@ -250,4 +250,21 @@ vm_arm RuntimeArm(const ArmDocument& a) {
   return arm;
 }
 
+std::array<double, 14> ValveMapValues(const vm_valve_map& map) {
+  return {map.c[0],
+          map.c[1],
+          map.c[2],
+          map.c[3],
+          map.c[4],
+          map.c[5],
+          map.spool_min_m,
+          map.spool_max_m,
+          map.domain.x_min_m,
+          map.domain.x_max_m,
+          map.domain.dp_min_Pa,
+          map.domain.dp_max_Pa,
+          map.domain.q_min_m3_per_s,
+          map.domain.q_max_m3_per_s};
+}
+
 }  // namespace valvemap

@@ -60,6 +60,11 @@ struct RuntimeParameters {
 // the domain. {0, x_max_m} when Q rises throughout; {0, 0} when it rises nowhere.
 std::array<double, 2> MonotoneSpoolRange(const ModifiedOrifice& model);
 
+// The fourteen numbers of a runtime valve map in the header's order: C1..C6 (eq 3.8), the
+// inverse's opening range [m] and the data domain (x [m], dP [Pa], Q [m^3/s]). Two maps with
+// the same values are the same map.
+std::array<double, 14> ValveMapValues(const vm_valve_map& map);
+
 // The runtime structs. The map's opening range is MonotoneSpoolRange; both metering edges
 // use the one model (measured on the positive side, Sec. 5.3: SetMeterOutMap gives the
 // meter-out edge its own) with the meter-out deadzone bias;

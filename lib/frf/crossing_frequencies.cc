@@ -8,7 +8,6 @@ namespace valvemap {
 namespace {
 
 constexpr double kDbPerNeper = 20.0 / std::numbers::ln10;  // d(20 log10 |H|) / d(ln |H|)
-constexpr double kRadian_deg = 180.0 / std::numbers::pi;
 constexpr int kModelPointsPerDecade = 200;
 constexpr int kBisections = 60;
 

@@ -10,10 +10,14 @@
 // model: its DC gain and the phase of its sign.
 #pragma once
 
+#include <numbers>
+
 #include "frf/welch_estimate.h"
 #include "stage/transfer_function.h"
 
 namespace valvemap {
+
+inline constexpr double kRadian_deg = 180.0 / std::numbers::pi;  // [deg/rad]
 
 struct CrossingFrequency {
   bool found = false;

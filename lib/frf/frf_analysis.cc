@@ -13,7 +13,6 @@
 namespace valvemap {
 namespace {
 
-constexpr double kRadian_deg = 180.0 / std::numbers::pi;
 constexpr double kBandSigmas = 2.0;  // the figure's confidence band: +- 2 sigma (about 95 %)
 constexpr int kCurvePointsPerDecade = 100;
 

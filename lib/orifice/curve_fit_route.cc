@@ -10,9 +10,8 @@
 namespace valvemap {
 namespace {
 
-// Exponents are searched in units of 1/x_max (as in the main fit), over this range...
-constexpr double kMaxScaledExponent = 50.0;
-// ...on a grid this fine before the simplex refines the best grid point.
+// Exponents are searched in units of 1/x_max (as in the main fit), within kMaxScaledExponent, on
+// a grid this fine before the simplex refines the best grid point.
 constexpr double kExponentGridStep = 0.5;
 
 struct OffsetExponential {

@@ -14,6 +14,11 @@
 
 namespace valvemap {
 
+// Scaled exponents a = C x_max (C3, C6 of eq 3.8 in units of 1/x_max) are kept within +-50, in
+// the main fit and in this route (e^{-50} ~ 2e-22: a term that vanishes over the whole spool
+// range long before this bound is unidentifiable anyway).
+inline constexpr double kMaxScaledExponent = 50.0;
+
 struct CurveFitRoute {
   bool available = false;
   std::string note;               // why the route is unavailable

@@ -13,7 +13,6 @@
 namespace valvemap {
 namespace {
 
-constexpr std::array<const char*, 6> kNames = {"C1", "C2", "C3", "C4", "C5", "C6"};
 constexpr std::array<const char*, 6> kUnits = {"m^2/(s Pa^1.5)", "m^2/(s Pa^1.5)", "1/m",
                                                "m^2/(s Pa^0.5)", "m^2/(s Pa^0.5)", "1/m"};
 // The map-fit acceptance: the modified equation must beat the classical orifice's mean %RSRE by this factor.
@@ -104,7 +103,7 @@ nlohmann::ordered_json FitDocument(const OrificeFit& fit, const std::vector<Flow
   if (std::find(fit.fixed.begin(), fit.fixed.end(), true) != fit.fixed.end()) {
     nlohmann::ordered_json fixed;
     for (int i = 0; i < 6; ++i) {
-      if (fit.fixed[i]) fixed[kNames[i]] = fit.model.c[i];
+      if (fit.fixed[i]) fixed[kCoefficientNames[i]] = fit.model.c[i];
     }
     document["fixed"] = fixed;
   }
@@ -245,7 +244,7 @@ std::string FitTable(const OrificeFit& fit, const std::vector<FlowPointSource>& 
                               : fit.fixed[i]   ? "fixed"
                               : fit.covariance ? Printf("%.2e", fit.standard_error[i])
                                                : "-";
-    out << Printf("  %-4s %16.6e %12s  %s\n", kNames[i], fit.model.c[i], error.c_str(), kUnits[i]);
+    out << Printf("  %-4s %16.6e %12s  %s\n", kCoefficientNames[i], fit.model.c[i], error.c_str(), kUnits[i]);
   }
   out << "\nStarts (simplex over the scaled exponents with the linear coefficients solved, then Ceres LM):\n";
   for (const FitStart& s : fit.starts) {
@@ -331,7 +330,7 @@ std::string BootstrapTable(const OrificeFit& fit, const OrificeBootstrap& bootst
                 "bootstrap 95 % interval", "boot SE", "unit");
   for (int i = 0; i < 6; ++i) {
     const double c = fit.model.c[i], h = fit.half_width_95[i];
-    out += Printf("  %-4s [%12.4e, %12.4e] %10.2e [%12.4e, %12.4e] %10.2e  %s\n", kNames[i], c - h, c + h,
+    out += Printf("  %-4s [%12.4e, %12.4e] %10.2e [%12.4e, %12.4e] %10.2e  %s\n", kCoefficientNames[i], c - h, c + h,
                   fit.standard_error[i], bootstrap.ci95_low[i], bootstrap.ci95_high[i], bootstrap.standard_error[i],
                   kUnits[i]);
   }

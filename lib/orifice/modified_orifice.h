@@ -13,6 +13,9 @@
 
 namespace valvemap {
 
+// The coefficients' names in the order of ModifiedOrifice::c (eq 3.8).
+inline constexpr std::array<const char*, 6> kCoefficientNames = {"C1", "C2", "C3", "C4", "C5", "C6"};
+
 // The region of the data a model was fitted to; a model is only trusted inside it.
 struct OrificeDomain {
   double x_min_m = 0.0;

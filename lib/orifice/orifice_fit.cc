@@ -15,11 +15,6 @@
 namespace valvemap {
 namespace {
 
-constexpr std::array<const char*, 6> kNames = {"C1", "C2", "C3", "C4", "C5", "C6"};
-
-// Scaled exponents a = C x_max are kept within +-50 (e^{-50} ~ 2e-22: a term that vanishes
-// over the whole spool range long before this bound is unidentifiable anyway).
-constexpr double kMaxScaledExponent = 50.0;
 // Initial simplex: 10 % of each exponent (eq 3.11), at least 0.1 for an exponent near zero.
 constexpr double kMinSimplexStep = 0.1;
 // Huber and Cauchy parameters for 95 % efficiency under Gaussian noise (Holland and Welsch
@@ -155,7 +150,7 @@ Eigen::MatrixXd Restricted(const Matrix6& jtj, const std::vector<int>& free) {
 
 Identifiability CheckIdentifiability(const Matrix6& jtj, const std::vector<int>& free) {
   std::vector<std::string> names;
-  for (int i : free) names.push_back(kNames[i]);
+  for (int i : free) names.push_back(kCoefficientNames[i]);
   return valvemap::CheckIdentifiability(Restricted(jtj, free), names);
 }
 
@@ -276,7 +271,7 @@ Expected<void> OrificeFitOptions::Validate() const {
   if (!(spool_group_tolerance_m > 0.0)) return UsageError("spool group tolerance must be > 0 m");
   for (std::size_t i = 0; i < fixed.size(); ++i) {
     if (fixed[i] && !std::isfinite(*fixed[i])) {
-      return UsageError(std::string("the held value of ") + kNames[i] + " is not finite");
+      return UsageError(std::string("the held value of ") + kCoefficientNames[i] + " is not finite");
     }
   }
   if (std::all_of(fixed.begin(), fixed.end(), [](const auto& v) { return v.has_value(); })) {
@@ -638,7 +633,7 @@ Expected<OrificeFit> FitModifiedOrifice(const FlowPoints& points, const OrificeF
       for (int i : term) {
         candidate.fixed[i] = false;
         candidate.removed[i] = true;
-        removed.push_back(kNames[i]);
+        removed.push_back(kCoefficientNames[i]);
       }
       return resolved(std::move(candidate), ResolutionKind::kReduced, std::move(removed));
     }

@@ -9,8 +9,6 @@
 namespace valvemap {
 namespace {
 
-constexpr std::array<const char*, 6> kCoefficientNames = {"C1", "C2", "C3", "C4", "C5", "C6"};
-
 // A finite number at document[object][key], or a kBadInput error naming both.
 Expected<double> ReadNumber(const nlohmann::ordered_json& document, const std::string& path, const char* object,
                             const char* key) {

@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <array>
-#include <cstdio>
 #include <sstream>
 
 #include "base/json_document.h"
+#include "base/number_text.h"
 #include "base/sha256.h"
 
 namespace valvemap::regress {
@@ -48,12 +48,6 @@ std::string XmlEscaped(const std::string& text) {
     }
   }
   return escaped;
-}
-
-std::string Seconds(double seconds) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.3f", seconds);
-  return text;
 }
 
 }  // namespace
@@ -190,13 +184,13 @@ std::string JUnitXml(const Manifest& manifest, const RegressionResult& run) {
   const std::string counts = "tests=\"" + std::to_string(run.cases.size()) + "\" failures=\"" +
                              std::to_string(run.failed()) + "\" errors=\"0\"";
   xml << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-      << "<testsuites name=\"valvemap regress\" " << counts << " time=\"" << Seconds(run.seconds) << "\">\n"
+      << "<testsuites name=\"valvemap regress\" " << counts << " time=\"" << Printf("%.3f", run.seconds) << "\">\n"
       << "  <testsuite name=\"" << XmlEscaped(manifest.path) << "\" " << counts << " skipped=\"0\" time=\""
-      << Seconds(run.seconds) << "\">\n";
+      << Printf("%.3f", run.seconds) << "\">\n";
   for (std::size_t i = 0; i < run.cases.size(); ++i) {
     const CaseResult& r = run.results[i];
-    xml << "    <testcase classname=\"regress\" name=\"" << XmlEscaped(r.name) << "\" time=\"" << Seconds(r.seconds)
-        << "\"";
+    xml << "    <testcase classname=\"regress\" name=\"" << XmlEscaped(r.name) << "\" time=\""
+        << Printf("%.3f", r.seconds) << "\"";
     if (r.pass()) {
       xml << "/>\n";
       continue;

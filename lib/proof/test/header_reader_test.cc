@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <string>
 #include <utility>
 #include <vector>
@@ -15,20 +16,8 @@ namespace valvemap::proof {
 namespace {
 
 std::vector<double> Values(const vm_valve_map& m) {
-  return {m.c[0],
-          m.c[1],
-          m.c[2],
-          m.c[3],
-          m.c[4],
-          m.c[5],
-          m.spool_min_m,
-          m.spool_max_m,
-          m.domain.x_min_m,
-          m.domain.x_max_m,
-          m.domain.dp_min_Pa,
-          m.domain.dp_max_Pa,
-          m.domain.q_min_m3_per_s,
-          m.domain.q_max_m3_per_s};
+  const std::array<double, 14> values = ValveMapValues(m);
+  return {values.begin(), values.end()};
 }
 
 std::vector<double> Values(const vm_spool_controller& s) {
