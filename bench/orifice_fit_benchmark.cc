@@ -43,10 +43,12 @@ void BM_FitSamples(benchmark::State& state) {
 }
 BENCHMARK(BM_FitSamples)->RangeMultiplier(10)->Range(1000, 1000000)->Unit(benchmark::kMillisecond);
 
-// The same with every x reading distinct (the spool moving continuously), 1e6 samples.
+// The same with every x reading distinct (the spool moving continuously), 1e6 samples, on
+// range(1) threads for the passes over the points (the same fit on any count).
 void BM_FitContinuousSamples(benchmark::State& state) {
   const FlowPoints points = testing::MakeContinuousSamples(BenchmarkCase(), static_cast<std::size_t>(state.range(0)));
-  const OrificeFitOptions options;
+  OrificeFitOptions options;
+  options.threads = static_cast<unsigned>(state.range(1));
   for (auto _ : state) {
     auto fit = FitModifiedOrifice(points, options);
     if (!fit || !fit->summary.IsSolutionUsable()) state.SkipWithError("fit did not converge");
@@ -54,7 +56,11 @@ void BM_FitContinuousSamples(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations() * state.range(0));
 }
-BENCHMARK(BM_FitContinuousSamples)->Arg(1000000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FitContinuousSamples)
+    ->ArgsProduct({{1000000}, {1, 2}})
+    ->ArgNames({"", "threads"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // valvemap fit --bootstrap 200 on the synthetic grid read twice (252 samples, as
 // lib/orifice/test/orifice_bootstrap_test.cc): 200 simulated data sets, each refitted.

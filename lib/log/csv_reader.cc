@@ -14,6 +14,7 @@
 #include <optional>
 
 #include "base/number_text.h"
+#include "base/parallel_chunks.h"
 #include "log/text.h"
 
 namespace valvemap {
@@ -67,7 +68,8 @@ long CharacterColumn(std::string_view line, std::size_t offset) {
 // Walks `text` line by line: '\n' ends a line, a '\r' before it is dropped; numbers are 1-based.
 class LineCursor {
  public:
-  explicit LineCursor(std::string_view text) : text_(text) {}
+  // `first_line` - 1 is the number of the line before `text` (its first line is numbered first_line).
+  explicit LineCursor(std::string_view text, long first_line = 1) : text_(text), line_number_(first_line - 1) {}
 
   bool Next(std::string_view* line, long* number) {
     if (position_ >= text_.size()) return false;
@@ -82,13 +84,9 @@ class LineCursor {
     return true;
   }
 
-  // Lines left, counted by their '\n' (plus an unterminated last one): a capacity estimate.
-  std::size_t RemainingLineEstimate() const {
-    if (position_ >= text_.size()) return 0;
-    return static_cast<std::size_t>(
-               std::count(text_.begin() + static_cast<std::ptrdiff_t>(position_), text_.end(), '\n')) +
-           1;
-  }
+  // The text not yet walked.
+  std::string_view Rest() const { return position_ >= text_.size() ? std::string_view() : text_.substr(position_); }
+  long line_number() const { return line_number_; }
 
  private:
   std::string_view text_;
@@ -187,6 +185,207 @@ const char* ParseLeadingNumber(std::string_view text, double* value) {
 // True when all of `text` is one number (NaN included, infinities not).
 bool ParseNumber(std::string_view text, double* value) {
   return ParseLeadingNumber(text, value) == text.data() + text.size() && !std::isinf(*value);
+}
+
+// What the data rows need from the header.
+struct RowFormat {
+  char delimiter = ',';
+  std::size_t width = 0;
+  std::vector<double> scale, offset;  // per column, the affine map to SI
+  std::optional<std::size_t> time_column;
+  bool strict = false;
+};
+
+// A data-row error: "source:line:column: what", or "source:line: what" where column is 0.
+struct RowError {
+  long line = 0, column = 0;
+  std::string what;
+};
+
+// The data rows of one contiguous run of whole lines (a part of the file), written into the
+// shared columns from row `first_row` on; line numbers as the part's cursor counts them.
+struct RowPart {
+  std::string_view text;
+  long first_line = 0;  // the number of the part's first line
+  std::size_t first_row = 0;
+  std::size_t lines = 0;  // the part's lines: at most this many rows
+  std::size_t rows = 0, dropped_rows = 0;
+  long first_dropped_line = 0, last_line = 0;
+  std::vector<Recording::LineRun> line_runs;             // rows counted from first_row
+  std::vector<std::pair<std::size_t, long>> long_steps;  // cells counted from first_row * width
+  std::optional<RowError> error;
+};
+
+std::size_t CountLines(std::string_view text) {
+  return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) +
+         (!text.empty() && text.back() != '\n' ? 1 : 0);
+}
+
+// Parses the rows of `part` into values[c][first_row + r] and steps[(first_row + r) * width + c]
+// (both sized for part->lines rows from first_row); stops at the part's first error.
+void ParseRows(const RowFormat& format, const std::vector<double*>& values, std::uint8_t* steps, RowPart* part) {
+  const std::size_t width = format.width;
+  LineCursor cursor(part->text, part->first_line);
+  std::string_view line;
+  long line_number = 0;
+  std::vector<double> row(width);
+  std::vector<std::size_t> number_start(width);  // byte offsets in the line
+  long last_row_line = 0;
+  while (cursor.Next(&line, &line_number)) {
+    // A line starting with a number's character is neither blank nor a comment (fast path).
+    const bool plain = !line.empty() && line.front() != ' ' && line.front() != '\t' && line.front() != '#';
+    if (!plain && (IsBlank(line) || IsComment(line))) continue;
+    bool missing = false;
+    std::size_t start = 0;
+    for (std::size_t c = 0; c < width; ++c) {
+      const std::size_t end = line.find(format.delimiter, start);
+      if ((end == std::string_view::npos) != (c + 1 == width)) {
+        const auto cell_count = static_cast<std::size_t>(std::count(line.begin(), line.end(), format.delimiter)) + 1;
+        part->error = RowError{
+            line_number, 0,
+            "expected " + std::to_string(width) + " cells as in the header, got " + std::to_string(cell_count)};
+        return;
+      }
+      const std::string_view raw = line.substr(start, end - start);
+      const std::string_view cell = StripQuotes(TrimCell(raw));
+      number_start[c] = static_cast<std::size_t>(cell.data() - line.data());
+      double value = 0.0;
+      const bool parsed = !cell.empty() && ParseNumber(cell, &value);
+      if (!parsed || std::isnan(value)) {
+        const bool bad_number = !cell.empty() && !parsed;
+        if (bad_number || format.strict) {
+          part->error = RowError{line_number, CharacterColumn(line, number_start[c]),
+                                 bad_number ? "expected a number, got " + Quoted(cell)
+                                 : parsed   ? "NaN cell (--strict)"
+                                            : "empty cell (--strict)"};
+          return;
+        }
+        missing = true;
+      }
+      row[c] = value * format.scale[c] + format.offset[c];
+      start = end + 1;
+    }
+    if (missing) {
+      if (part->dropped_rows++ == 0) part->first_dropped_line = line_number;
+      continue;
+    }
+    const std::size_t r = part->first_row + part->rows;
+    if (format.time_column && part->rows > 0) {
+      const double previous = values[*format.time_column][r - 1];
+      if (!(row[*format.time_column] > previous)) {
+        part->error = RowError{line_number, 0,
+                               "time not strictly increasing (t = " + SixDigits(row[*format.time_column]) +
+                                   " s after " + SixDigits(previous) + " s)"};
+        return;
+      }
+    }
+    for (std::size_t c = 0; c < width; ++c) values[c][r] = row[c];
+    // Source positions (recording.h). A kept row's cells are numbers, so bytes are characters.
+    if (line_number != last_row_line + 1 || part->rows == 0) part->line_runs.push_back({part->rows, line_number});
+    last_row_line = line_number;
+    part->last_line = line_number;
+    std::size_t previous_column = 0;
+    for (std::size_t c = 0; c < width; ++c) {
+      const std::size_t column = number_start[c] + 1;  // 1-based
+      const std::size_t step = column - previous_column;
+      previous_column = column;
+      const std::size_t cell = part->rows * width + c;
+      if (step >= Recording::kLongStep) part->long_steps.emplace_back(cell, static_cast<long>(step));
+      steps[r * width + c] = static_cast<std::uint8_t>(std::min<std::size_t>(step, Recording::kLongStep));
+    }
+    ++part->rows;
+  }
+}
+
+// The data rows from `rows_text` on (the text after the header line, whose number is
+// `header_line`) into `recording`'s columns, in the parts SplitRows cuts: the first error in
+// file order as the whole file numbers its lines, whichever part found it.
+//   Parts: 2 from kMinSplitBytes of rows on, so that the two halves parse on two threads (the
+//   numbers are parsed exactly: the recording is the same on any thread count). 1 MiB is about
+//   50,000 rows of three numbers, 3 ms to parse, some 50 times a thread's start and join.
+constexpr std::size_t kMinSplitBytes = std::size_t{1} << 20;
+
+std::vector<RowPart> SplitRows(std::string_view rows_text) {
+  std::vector<RowPart> parts(1);
+  parts[0].text = rows_text;
+  if (rows_text.size() < kMinSplitBytes) return parts;
+  const std::size_t newline = rows_text.find('\n', rows_text.size() / 2);
+  if (newline == std::string_view::npos || newline + 1 == rows_text.size()) return parts;
+  parts.resize(2);
+  parts[0].text = rows_text.substr(0, newline + 1);  // whole lines: the second part starts a line
+  parts[1].text = rows_text.substr(newline + 1);
+  return parts;
+}
+
+Expected<void> ReadRows(std::string_view rows_text, long header_line, const RowFormat& format, Recording* recording,
+                        long* first_dropped_line) {
+  std::vector<RowPart> parts = SplitRows(rows_text);
+  const unsigned threads = DefaultThreads();
+  RunChunks(parts.size(), threads, [&](std::size_t p) { parts[p].lines = CountLines(parts[p].text); });
+  std::size_t capacity = 0;
+  long line = header_line;
+  for (RowPart& part : parts) {
+    part.first_row = capacity;
+    part.first_line = line + 1;
+    capacity += part.lines;
+    line += static_cast<long>(part.lines);
+  }
+  const std::size_t width = format.width;
+  std::vector<double*> values(width);
+  for (std::size_t c = 0; c < width; ++c) {
+    recording->columns[c].values.resize(capacity);
+    values[c] = recording->columns[c].values.data();
+  }
+  recording->cell_steps.resize(capacity * width);
+  RunChunks(parts.size(), threads,
+            [&](std::size_t p) { ParseRows(format, values, recording->cell_steps.data(), &parts[p]); });
+
+  // Joined in file order, as one pass over the file would have met them.
+  const std::string& source = recording->source;
+  auto error_at = [&](const RowError& error) {
+    const std::string line_text = source + ":" + std::to_string(error.line);
+    return BadInput(error.column > 0 ? line_text + ":" + std::to_string(error.column) + ": " + error.what
+                                     : line_text + ": " + error.what);
+  };
+  long last_row_line = 0;
+  for (const RowPart& part : parts) {
+    if (part.rows > 0 && recording->rows > 0) {
+      if (format.time_column) {  // the one check that spans the parts
+        const std::vector<double>& t = recording->columns[*format.time_column].values;
+        const double previous = t[recording->rows - 1], now = t[part.first_row];
+        if (!(now > previous)) {
+          return error_at(
+              {part.line_runs.front().line, 0,
+               "time not strictly increasing (t = " + SixDigits(now) + " s after " + SixDigits(previous) + " s)"});
+        }
+      }
+    }
+    if (part.error) return error_at(*part.error);
+    if (part.dropped_rows > 0 && recording->dropped_rows == 0) {
+      *first_dropped_line = part.first_dropped_line;
+    }
+    recording->dropped_rows += part.dropped_rows;
+    if (part.rows == 0) continue;
+    // The part's rows move down to follow the rows before them (where those had skipped lines).
+    const std::size_t to = recording->rows;
+    if (to != part.first_row) {
+      for (std::size_t c = 0; c < width; ++c) {
+        std::copy_n(values[c] + part.first_row, part.rows, values[c] + to);
+      }
+      std::copy_n(recording->cell_steps.begin() + static_cast<std::ptrdiff_t>(part.first_row * width),
+                  part.rows * width, recording->cell_steps.begin() + static_cast<std::ptrdiff_t>(to * width));
+    }
+    for (const Recording::LineRun& run : part.line_runs) {
+      if (run.row == 0 && to > 0 && run.line == last_row_line + 1) continue;  // continues the last run
+      recording->line_runs.push_back({to + run.row, run.line});
+    }
+    for (const auto& [cell, step] : part.long_steps) recording->long_steps.emplace_back(to * width + cell, step);
+    last_row_line = part.last_line;
+    recording->rows += part.rows;
+  }
+  for (std::size_t c = 0; c < width; ++c) recording->columns[c].values.resize(recording->rows);
+  recording->cell_steps.resize(recording->rows * width);
+  return {};
 }
 
 }  // namespace
@@ -459,82 +658,20 @@ Expected<Recording> ParseRecording(std::string_view text, const std::string& sou
   }
 
   // Data rows. Per column the affine map to SI; the time column for the monotonicity check.
-  const std::size_t width = recording.columns.size();
-  std::vector<double> scale(width), offset(width);
-  std::optional<std::size_t> time_column;
-  const std::size_t capacity = cursor.RemainingLineEstimate();
-  for (std::size_t c = 0; c < width; ++c) {
-    Column& column = recording.columns[c];
-    scale[c] = column.unit.scale;
-    offset[c] = column.unit.offset;
-    column.values.reserve(capacity);
-    if (column.role == Role::kTime) time_column = c;
+  RowFormat format;
+  format.delimiter = delimiter;
+  format.width = recording.columns.size();
+  format.strict = options.strict;
+  for (std::size_t c = 0; c < format.width; ++c) {
+    const Column& column = recording.columns[c];
+    format.scale.push_back(column.unit.scale);
+    format.offset.push_back(column.unit.offset);
+    if (column.role == Role::kTime) format.time_column = c;
   }
-  recording.fields = width;
-  recording.cell_steps.reserve(capacity * width);
-  std::vector<double> row(width);
-  std::vector<std::size_t> number_start(width);  // byte offsets in the line
-  long last_row_line = 0;
-  std::size_t first_dropped_line = 0;
-  while (cursor.Next(&line, &line_number)) {
-    // A line starting with a number's character is neither blank nor a comment (fast path).
-    const bool plain = !line.empty() && line.front() != ' ' && line.front() != '\t' && line.front() != '#';
-    if (!plain && (IsBlank(line) || IsComment(line))) continue;
-    bool missing = false;
-    std::size_t start = 0;
-    for (std::size_t c = 0; c < width; ++c) {
-      const std::size_t end = line.find(delimiter, start);
-      if ((end == std::string_view::npos) != (c + 1 == width)) {
-        const std::size_t cell_count = static_cast<std::size_t>(std::count(line.begin(), line.end(), delimiter)) + 1;
-        return BadInput(source + ":" + std::to_string(line_number) + ": expected " + std::to_string(width) +
-                        " cells as in the header, got " + std::to_string(cell_count));
-      }
-      const std::string_view raw = line.substr(start, end - start);
-      const std::string_view cell = StripQuotes(TrimCell(raw));
-      number_start[c] = static_cast<std::size_t>(cell.data() - line.data());
-      double value = 0.0;
-      const bool parsed = !cell.empty() && ParseNumber(cell, &value);
-      if (!parsed || std::isnan(value)) {
-        const bool bad_number = !cell.empty() && !parsed;
-        if (bad_number || options.strict) {
-          return BadInputAt(source, line_number, CharacterColumn(line, number_start[c]),
-                            bad_number ? "expected a number, got " + Quoted(cell)
-                            : parsed   ? "NaN cell (--strict)"
-                                       : "empty cell (--strict)");
-        }
-        missing = true;
-      }
-      row[c] = value * scale[c] + offset[c];
-      start = end + 1;
-    }
-    if (missing) {
-      if (recording.dropped_rows++ == 0) first_dropped_line = static_cast<std::size_t>(line_number);
-      continue;
-    }
-    if (time_column && recording.rows > 0) {
-      const double previous = recording.columns[*time_column].values.back();
-      if (!(row[*time_column] > previous)) {
-        return BadInput(source + ":" + std::to_string(line_number) + ": time not strictly increasing (t = " +
-                        SixDigits(row[*time_column]) + " s after " + SixDigits(previous) + " s)");
-      }
-    }
-    for (std::size_t c = 0; c < width; ++c) recording.columns[c].values.push_back(row[c]);
-    // Source positions (recording.h). A kept row's cells are numbers, so bytes are characters.
-    if (line_number != last_row_line + 1 || recording.rows == 0) {
-      recording.line_runs.push_back({recording.rows, line_number});
-    }
-    last_row_line = line_number;
-    std::size_t previous_column = 0;
-    for (std::size_t c = 0; c < width; ++c) {
-      const std::size_t column = number_start[c] + 1;  // 1-based
-      const std::size_t step = column - previous_column;
-      previous_column = column;
-      if (step >= Recording::kLongStep) {
-        recording.long_steps.emplace_back(recording.cell_steps.size(), static_cast<long>(step));
-      }
-      recording.cell_steps.push_back(static_cast<std::uint8_t>(std::min<std::size_t>(step, Recording::kLongStep)));
-    }
-    ++recording.rows;
+  recording.fields = format.width;
+  long first_dropped_line = 0;
+  if (Expected<void> rows = ReadRows(cursor.Rest(), header_line, format, &recording, &first_dropped_line); !rows) {
+    return std::unexpected(rows.error());
   }
   if (recording.dropped_rows > 0) {
     warnings->push_back(source + ": dropped " + std::to_string(recording.dropped_rows) + " row" +

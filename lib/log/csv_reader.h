@@ -30,6 +30,9 @@
 //   --unit x=psi: "psi" is a pressure unit; role 'x' needs a length unit
 // Line and column are 1-based; columns count UTF-8 characters.
 // Empty or NaN cells: the row is dropped and counted in a warning; with `strict`, an error.
+// From 1 MiB of data rows on, the rows are parsed in two halves split at a line boundary, on
+// two threads (base/parallel_chunks.h): the same recording, and the same first error in file
+// order with the whole file's line number, as one pass.
 #pragma once
 
 #include <functional>

@@ -283,6 +283,7 @@ Expected<void> OrificeFitOptions::Validate() const {
     return UsageError("at least one coefficient must stay free, all six are held");
   }
   if (simplex_points < 7) return UsageError("the simplex needs at least 7 points");
+  if (threads < 1) return UsageError("the fit needs at least 1 thread");
   if (!(density_kg_per_m3 > 0.0)) return UsageError("density must be > 0 kg/m^3");
   if (user_start) {
     for (double v : *user_start) {
@@ -323,8 +324,8 @@ OrificeFit FitOnce(const FlowPoints& points, const OrificeFitOptions& options, c
   const std::vector<double> weight =
       fit.spread_weights ? PointWeights(points, options.weighting, fit.scales.q_m3_per_s, true) : std::vector<double>{};
   auto weight_of = [&](std::size_t i) { return weight.empty() ? 1.0 : weight[i]; };
-  const ScaledOrificeProblem problem(points.x_m, points.dp_Pa, points.q_m3_per_s, weight, options.weighting,
-                                     fit.scales);
+  ScaledOrificeProblem problem(points.x_m, points.dp_Pa, points.q_m3_per_s, weight, options.weighting, fit.scales);
+  problem.set_threads(options.threads);
   const std::size_t stride = (points.size() + options.simplex_points - 1) / options.simplex_points;
   const ScaledOrificeProblem subsample(points.x_m, points.dp_Pa, points.q_m3_per_s, weight, options.weighting,
                                        fit.scales, stride);

@@ -35,6 +35,7 @@
 #include <vector>
 
 #include "base/error.h"
+#include "base/parallel_chunks.h"
 #include "base/summary.h"
 #include "orifice/curve_fit_route.h"
 #include "orifice/flow_metrics.h"
@@ -74,6 +75,9 @@ struct OrificeFitOptions {
                                                              // on all points binned into this many bins of x
   double density_kg_per_m3 = thesis::kOilDensity_kg_per_m3;  // turbulent baseline (eq 3.2)
   HeldCoefficients fixed;  // held coefficients (finite; at least one coefficient stays free)
+  // Threads for the passes over the points (>= 1); the fit is the same, bit for bit, on any
+  // count (ScaledOrificeProblem::set_threads).
+  unsigned threads = DefaultThreads();
 
   Expected<void> Validate() const;  // kUsage error naming the bad field
 };

@@ -212,7 +212,7 @@ void ScaledOrificeProblem::ForEachPoint(double a3, double a6, Visit&& visit) con
     }
     return;
   }
-  ForEachBlock(a3, a6, [&](std::size_t begin, Eigen::Index count, const PointBlock& k) {
+  ForEachBlock(a3, a6, 0, Blocks(), [&](std::size_t begin, Eigen::Index count, const PointBlock& k) {
     for (Eigen::Index j = 0; j < count; ++j) {
       const std::size_t i = begin + static_cast<std::size_t>(j);
       visit(static_cast<int>(i % kLanes), i, k.xi[j], k.e3[j], k.e6[j]);
@@ -233,11 +233,11 @@ Eigen::Index ScaledOrificeProblem::LoadBlock(std::size_t begin, BlockArray* xi, 
 }
 
 template <typename Visit>
-void ScaledOrificeProblem::ForEachBlock(double a3, double a6, Visit&& visit) const {
-  const std::size_t n = size();
+void ScaledOrificeProblem::ForEachBlock(double a3, double a6, std::size_t first_block, std::size_t last_block,
+                                        Visit&& visit) const {
   PointBlock block;
   BlockArray pi, q, w;
-  for (std::size_t begin = 0; begin < n; begin += kBlock) {
+  for (std::size_t begin = first_block * kBlock; begin < last_block * kBlock; begin += kBlock) {
     const Eigen::Index count = LoadBlock(begin, &block.xi, &pi);
     for (Eigen::Index j = 0; j < count; ++j) {
       q[j] = q_m3_per_s_[(begin + static_cast<std::size_t>(j)) * stride_] / scales_.q_m3_per_s;
@@ -260,6 +260,18 @@ void ScaledOrificeProblem::ForEachBlock(double a3, double a6, Visit&& visit) con
   }
 }
 
+template <typename Partial, typename Visit>
+std::vector<Partial> ScaledOrificeProblem::ChunkedBlocks(double a3, double a6, Visit&& visit) const {
+  std::vector<Partial> partial(Chunks());
+  RunChunks(partial.size(), threads_, [&](std::size_t c) {
+    const ChunkRange blocks = ChunkOf(Blocks(), partial.size(), c);
+    ForEachBlock(a3, a6, blocks.begin, blocks.end, [&](std::size_t begin, Eigen::Index count, const PointBlock& k) {
+      visit(partial[c], begin, count, k);
+    });
+  });
+  return partial;
+}
+
 std::array<double, 6> ScaledOrificeProblem::ProjectLinear(double a3, double a6, double* cost,
                                                           const std::array<std::optional<double>, 4>* held) const {
   Eigen::Matrix4d hth;
@@ -267,18 +279,29 @@ std::array<double, 6> ScaledOrificeProblem::ProjectLinear(double a3, double a6, 
   double tt = 0.0;
   if (per_point_) {
     // h_n = (a, a e3, b, b e6) of each point, t_n its target.
+    struct Sums {
+      Eigen::Matrix4d hth = Eigen::Matrix4d::Zero();
+      Eigen::Vector4d htt = Eigen::Vector4d::Zero();
+      double tt = 0.0;
+    };
+    const std::vector<Sums> chunks =
+        ChunkedBlocks<Sums>(a3, a6, [](Sums& sums, std::size_t, Eigen::Index, const PointBlock& k) {
+          Eigen::Matrix<double, kBlock, 4> h;
+          h.col(0) = k.a.matrix();
+          h.col(1) = (k.a * k.e3).matrix();
+          h.col(2) = k.b.matrix();
+          h.col(3) = (k.b * k.e6).matrix();
+          sums.hth.noalias() += h.transpose() * h;
+          sums.htt.noalias() += h.transpose() * k.t.matrix();
+          sums.tt += k.t.square().sum();
+        });
     hth.setZero();
     htt.setZero();
-    Eigen::Matrix<double, kBlock, 4> h;
-    ForEachBlock(a3, a6, [&](std::size_t, Eigen::Index, const PointBlock& k) {
-      h.col(0) = k.a.matrix();
-      h.col(1) = (k.a * k.e3).matrix();
-      h.col(2) = k.b.matrix();
-      h.col(3) = (k.b * k.e6).matrix();
-      hth.noalias() += h.transpose() * h;
-      htt.noalias() += h.transpose() * k.t.matrix();
-      tt += k.t.square().sum();
-    });
+    for (const Sums& chunk : chunks) {
+      hth += chunk.hth;
+      htt += chunk.htt;
+      tt += chunk.tt;
+    }
   } else {
     Eigen::ArrayXd e3, e6;
     Exponentials(a3, a6, &e3, &e6);
@@ -339,32 +362,37 @@ NormalEquations ScaledOrificeProblem::Evaluate(const std::array<double, 6>& p, c
   NormalEquations result;
   if (per_point_) {
     // The same rows a block at a time: J^T W J and J^T W r as matrix products.
-    Eigen::Matrix<double, kBlock, 6> j;
-    BlockArray r, w = BlockArray::Ones();
-    ForEachBlock(p[2], p[5], [&](std::size_t, Eigen::Index count, const PointBlock& k) {
-      j.col(0) = k.a.matrix();
-      j.col(1) = (k.a * k.e3).matrix();
-      j.col(2) = (p[1] * k.xi * k.a * k.e3).matrix();
-      j.col(3) = k.b.matrix();
-      j.col(4) = (k.b * k.e6).matrix();
-      j.col(5) = (p[4] * k.xi * k.b * k.e6).matrix();
-      r = p[0] * k.a + p[1] * k.a * k.e3 + p[3] * k.b + p[4] * k.b * k.e6 - k.t;
-      if (loss == nullptr) {
-        result.cost += r.square().sum();  // padding: r = 0
-        result.jtj.noalias() += j.transpose() * j;
-        result.jtr.noalias() += j.transpose() * r.matrix();
-        return;
-      }
-      w.setZero();
-      for (Eigen::Index i = 0; i < count; ++i) {
-        double rho[3];
-        loss->Evaluate(r[i] * r[i], rho);
-        result.cost += rho[0];
-        w[i] = rho[1];
-      }
-      result.jtj.noalias() += j.transpose() * w.matrix().asDiagonal() * j;
-      result.jtr.noalias() += j.transpose() * (w * r).matrix();
-    });
+    const std::vector<NormalEquations> chunks = ChunkedBlocks<NormalEquations>(
+        p[2], p[5], [&](NormalEquations& chunk_sums, std::size_t, Eigen::Index count, const PointBlock& k) {
+          Eigen::Matrix<double, kBlock, 6> j;
+          j.col(0) = k.a.matrix();
+          j.col(1) = (k.a * k.e3).matrix();
+          j.col(2) = (p[1] * k.xi * k.a * k.e3).matrix();
+          j.col(3) = k.b.matrix();
+          j.col(4) = (k.b * k.e6).matrix();
+          j.col(5) = (p[4] * k.xi * k.b * k.e6).matrix();
+          const BlockArray r = p[0] * k.a + p[1] * k.a * k.e3 + p[3] * k.b + p[4] * k.b * k.e6 - k.t;
+          if (loss == nullptr) {
+            chunk_sums.cost += r.square().sum();  // padding: r = 0
+            chunk_sums.jtj.noalias() += j.transpose() * j;
+            chunk_sums.jtr.noalias() += j.transpose() * r.matrix();
+            return;
+          }
+          BlockArray w = BlockArray::Zero();
+          for (Eigen::Index i = 0; i < count; ++i) {
+            double rho[3];
+            loss->Evaluate(r[i] * r[i], rho);
+            chunk_sums.cost += rho[0];
+            w[i] = rho[1];
+          }
+          chunk_sums.jtj.noalias() += j.transpose() * w.matrix().asDiagonal() * j;
+          chunk_sums.jtr.noalias() += j.transpose() * (w * r).matrix();
+        });
+    for (const NormalEquations& chunk : chunks) {
+      result.cost += chunk.cost;
+      result.jtj += chunk.jtj;
+      result.jtr += chunk.jtr;
+    }
     return result;
   }
   if (loss != nullptr) {
@@ -412,13 +440,17 @@ void ScaledOrificeProblem::Predict(const std::array<double, 6>& p, std::vector<d
   if (per_point_) {
     // The expression below a block at a time, vectorised: element by element the same operations
     // in the same order, so the same predictions, without the residual terms of ForEachBlock.
-    BlockArray xi, pi, predicted;
-    for (std::size_t begin = 0; begin < size(); begin += kBlock) {
-      const Eigen::Index count = LoadBlock(begin, &xi, &pi);
-      const BlockArray e3 = (p[2] * xi).exp(), e6 = (p[5] * xi).exp();
-      predicted = scales_.q_m3_per_s * (((p[0] + p[1] * e3) * pi + p[3] + p[4] * e6) * xi * pi.sqrt());
-      std::copy(predicted.data(), predicted.data() + count, q->begin() + static_cast<std::ptrdiff_t>(begin));
-    }
+    // Each point's prediction is its own, so the chunks only share the work.
+    RunChunks(Chunks(), threads_, [&](std::size_t c) {
+      const ChunkRange blocks = ChunkOf(Blocks(), Chunks(), c);
+      BlockArray xi, pi, predicted;
+      for (std::size_t begin = blocks.begin * kBlock; begin < blocks.end * kBlock; begin += kBlock) {
+        const Eigen::Index count = LoadBlock(begin, &xi, &pi);
+        const BlockArray e3 = (p[2] * xi).exp(), e6 = (p[5] * xi).exp();
+        predicted = scales_.q_m3_per_s * (((p[0] + p[1] * e3) * pi + p[3] + p[4] * e6) * xi * pi.sqrt());
+        std::copy(predicted.data(), predicted.data() + count, q->begin() + static_cast<std::ptrdiff_t>(begin));
+      }
+    });
     return;
   }
   ForEachPoint(p[2], p[5], [&](int, std::size_t n, double xi, double e3, double e6) {

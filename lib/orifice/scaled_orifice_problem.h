@@ -16,12 +16,15 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <span>
 #include <vector>
+
+#include "base/parallel_chunks.h"
 
 namespace ceres {
 class LossFunction;
@@ -96,6 +99,11 @@ class ScaledOrificeProblem {
   // Predicted flows Q_n at p, SI (m^3/s), for the metrics; `q` is resized to size().
   void Predict(const std::array<double, 6>& p, std::vector<double>* q) const;
 
+  // Threads for the passes over the points (ProjectLinear, Evaluate, Predict; default
+  // DefaultThreads(), base/parallel_chunks.h). The passes give the same numbers, bit for bit, on
+  // any count: the chunks of points and the order their sums are added in depend on size() only.
+  void set_threads(unsigned threads) { threads_ = std::max(1u, threads); }
+
  private:
   // e^{a3 xi} and e^{a6 xi} once per distinct spool reading (a held position read by an ADC
   // repeats its value; a grid has one per position), gathered per point: exact, and it spares
@@ -115,8 +123,24 @@ class ScaledOrificeProblem {
   struct PointBlock {
     BlockArray xi, a, b, t, e3, e6;
   };
+  // visit(begin, count, block) for the blocks [first_block, last_block) in order.
   template <typename Visit>
-  void ForEachBlock(double a3, double a6, Visit&& visit) const;  // visit(begin, count, block)
+  void ForEachBlock(double a3, double a6, std::size_t first_block, std::size_t last_block, Visit&& visit) const;
+  std::size_t Blocks() const { return (size_ + kBlock - 1) / kBlock; }
+  // The passes over the points cut the blocks into Chunks() contiguous chunks, one partial sum
+  // each, added in chunk order: 1 below kMinChunkedPoints points (the order of a single running
+  // sum, as on one thread), else kChunks.
+  //   kMinChunkedPoints: a pass costs about 15 ns a point, so at 50,000 points it takes
+  //   0.75 ms, some 15 times a thread's start and join; below that the threads would not pay.
+  //   kChunks: fixed, so the sums are the same on any thread count; 8 keeps 2 threads (and up
+  //   to 8) evenly loaded.
+  static constexpr std::size_t kMinChunkedPoints = 50000;
+  static constexpr std::size_t kChunks = 8;
+  std::size_t Chunks() const { return size_ < kMinChunkedPoints ? 1 : kChunks; }
+  // visit(partial, begin, count, block) over every block, each chunk into its own Partial
+  // (default-constructed zero sums), on threads_ threads; the partials in chunk order.
+  template <typename Partial, typename Visit>
+  std::vector<Partial> ChunkedBlocks(double a3, double a6, Visit&& visit) const;
   // The scaled xi and pi of the block of points from `begin`, padded with zeros; returns the
   // number of points in it.
   Eigen::Index LoadBlock(std::size_t begin, BlockArray* xi, BlockArray* pi) const;
@@ -137,6 +161,7 @@ class ScaledOrificeProblem {
   void AccumulateMoments();
   bool per_point_ = false;  // no sums per spool reading: spool_, spool_xi_, moments_ empty
   bool relative_ = true;
+  unsigned threads_ = DefaultThreads();
   OrificeScales scales_;
   std::vector<std::uint32_t> spool_;  // per point, the index of its distinct spool reading
   std::vector<double> spool_xi_;      // xi of each distinct spool reading, in order of appearance

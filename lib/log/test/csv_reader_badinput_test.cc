@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "large_recording.h"
 #include "log/csv_reader.h"
 
 namespace valvemap {
@@ -68,6 +69,32 @@ TEST(CsvReaderBadInput, TimeNotStrictlyIncreasingNamesTheFirstOffendingLine) {
                  "run.csv:4: time not strictly increasing (t = 0.1 s after 0.1 s)");
   ExpectBadInput("t [ms],x [mm]\n0,1\n20,1\n10,2\n",
                  "run.csv:4: time not strictly increasing (t = 0.01 s after 0.02 s)");
+}
+
+// Over 1 MiB of rows the reader parses two halves on two threads: an error in the second half
+// carries the whole file's line number, and the first error in file order is the one reported.
+TEST(CsvReaderBadInput, LargeFileErrorsCarryTheWholeFilesLineNumbers) {
+  std::string text = testing::LargeRecording();
+  testing::SetLargeRow(&text, 90000, "0090000,abcdefg");
+  ExpectBadInput(text, "run.csv:90002:9: expected a number, got \"abcdefg\"");
+  testing::SetLargeRow(&text, 70000, "0070000,01400,1");
+  ExpectBadInput(text, "run.csv:70002: expected 2 cells as in the header, got 3");
+  testing::SetLargeRow(&text, 10000, "0010000,1e5e5xx");
+  ExpectBadInput(text, "run.csv:10002:9: expected a number, got \"1e5e5xx\"");
+}
+
+// The time check spans the halves: a repeated time at each row around the middle of the rows
+// (where the halves meet) is reported at its line.
+TEST(CsvReaderBadInput, LargeFileTimeCheckSpansTheHalves) {
+  for (std::size_t k = testing::kLargeRows / 2 - 2; k <= testing::kLargeRows / 2 + 2; ++k) {
+    std::string text = testing::LargeRecording();
+    char row[32];
+    std::snprintf(row, sizeof row, "%07zu,%07zu", k - 1, 2 * k);
+    testing::SetLargeRow(&text, k, row);
+    const std::string t = std::to_string(k - 1);
+    ExpectBadInput(text, "run.csv:" + std::to_string(k + 2) + ": time not strictly increasing (t = " + t + " s after " +
+                             t + " s)");
+  }
 }
 
 TEST(CsvReaderBadInput, EmptyFile) {

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "large_recording.h"
 #include "log/csv_writer.h"
 #include "tolerance.h"
 
@@ -32,6 +33,38 @@ Parsed ParseOk(std::string_view text, const ReadOptions& options = {}) {
   EXPECT_TRUE(recording.has_value()) << recording.error().message;
   if (recording) parsed.recording = std::move(*recording);
   return parsed;
+}
+
+// Over 1 MiB of rows the reader parses two halves on two threads; the recording is what one
+// pass over the file gives: every kept row's values and source position, skipped lines and
+// dropped rows in both halves, a row at the start of the second half with its own layout.
+TEST(ParseRecording, LargeFileReadsEveryRowWithItsSourcePosition) {
+  std::string text = testing::LargeRecording();
+  testing::SetLargeRow(&text, 20000, "               ");  // blank line (first half)
+  testing::SetLargeRow(&text, 30000, "0030000,       ");  // empty cell: dropped (first half)
+  testing::SetLargeRow(&text, 50001, " 050001,0100002");  // the second half's first row, t at column 2
+  testing::SetLargeRow(&text, 60000, "# a comment    ");  // comment (second half)
+  testing::SetLargeRow(&text, 80000, "0080000,nan    ");  // NaN cell: dropped (second half)
+  const Parsed p = ParseOk(text);
+  const Recording& r = p.recording;
+  ASSERT_EQ(r.rows, testing::kLargeRows - 4);
+  EXPECT_EQ(r.dropped_rows, 2u);
+  EXPECT_EQ(p.warnings,
+            std::vector<std::string>{"run.csv: dropped 2 rows with an empty or NaN cell (first at line 30002)"});
+  const Column& t = *r.Find(Role::kTime);
+  const Column& x = *r.Find(Role::kSpool);
+  std::size_t row = 0;
+  for (std::size_t k = 0; k < testing::kLargeRows; ++k) {
+    if (k == 20000 || k == 30000 || k == 60000 || k == 80000) continue;
+    ASSERT_EQ(t.values[row], static_cast<double>(k)) << k;
+    ASSERT_TRUE(IsNearRelative(x.values[row], 2e-3 * static_cast<double>(k), kConversionTolerance)) << k;
+    const SourcePosition at_t = r.Locate(row, t), at_x = r.Locate(row, x);
+    ASSERT_EQ(at_t.line, static_cast<long>(k) + 2) << k;
+    ASSERT_EQ(at_t.column, k == 50001 ? 2 : 1) << k;
+    ASSERT_EQ(at_x.line, static_cast<long>(k) + 2) << k;
+    ASSERT_EQ(at_x.column, 9) << k;
+    ++row;
+  }
 }
 
 TEST(ParseRecording, ReadsHeaderUnitsAndRowsIntoSi) {

@@ -4,7 +4,9 @@
 #include <ceres/loss_function.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <thread>
 
 #include "log/csv_reader.h"
 #include "orifice/scaled_orifice_problem.h"
@@ -219,6 +221,34 @@ TEST(OrificeFitTest, BinnedSimplexReachesTheExactOptimum) {
   constexpr double kSameOptimum = 1e-6;
   for (int i = 0; i < 6; ++i) {
     EXPECT_TRUE(testing::IsNearRelative(binned->model.c[i], exact->model.c[i], kSameOptimum, "C"));
+  }
+}
+
+// The passes over the points share their chunks among threads; the chunks and the order their
+// sums are added in depend on the data only, so the fit is the same bit for bit on 1, 2 or any
+// number of threads (squared and robust loss), and it recovers the law. 120,000 samples with
+// every x distinct: per-point passes, cut into chunks.
+TEST(OrificeFitTest, SameFitBitForBitOnAnyThreadCount) {
+  SyntheticFlowOptions truth;
+  const FlowPoints points = testing::MakeContinuousSamples(truth, 120000);
+  for (const RobustLoss loss : {RobustLoss::kNone, RobustLoss::kHuber}) {
+    OrificeFitOptions options;
+    options.loss = loss;
+    options.threads = 1;
+    const auto one = FitModifiedOrifice(points, options);
+    ASSERT_TRUE(one.has_value()) << one.error().message;
+    EXPECT_EQ(one->summary.termination, Termination::kConverged) << one->summary.message;
+    EXPECT_LT(RmsRelativeErrorOverDomain(one->model, truth.truth), kDomainRmsTolerance);
+    for (const unsigned threads : {2u, std::max(3u, std::thread::hardware_concurrency())}) {
+      options.threads = threads;
+      const auto many = FitModifiedOrifice(points, options);
+      ASSERT_TRUE(many.has_value()) << many.error().message;
+      for (int i = 0; i < 6; ++i) EXPECT_EQ(many->model.c[i], one->model.c[i]) << "C" << i + 1 << ", " << threads;
+      EXPECT_EQ(many->summary.final_cost, one->summary.final_cost) << threads;
+      EXPECT_EQ(many->standard_error, one->standard_error) << threads;
+      EXPECT_EQ(many->fit.mean_rsre_pct, one->fit.mean_rsre_pct) << threads;  // the predictions
+      EXPECT_EQ(many->fit.rmse_m3_per_s, one->fit.rmse_m3_per_s) << threads;
+    }
   }
 }
 
