@@ -9,6 +9,7 @@
 #include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <fstream>
 #include <optional>
@@ -216,9 +217,23 @@ struct RowPart {
   std::optional<RowError> error;
 };
 
+// Lines in `text`: its '\n' bytes, counted 8 at a time (std::count goes byte by byte, a
+// tenth of the parse), plus an unterminated last line. In a word w, the bytes of
+// v = w ^ 0x0A0A... that are zero are the newlines; ~(((v & 0x7F..) + 0x7F..) | v | 0x7F..)
+// has 0x80 exactly there (the sum cannot carry from one byte into the next).
 std::size_t CountLines(std::string_view text) {
-  return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) +
-         (!text.empty() && text.back() != '\n' ? 1 : 0);
+  constexpr std::uint64_t kLow7 = 0x7F7F7F7F7F7F7F7FULL, kNewlines = 0x0A0A0A0A0A0A0A0AULL;
+  constexpr std::uint64_t kByteSum = 0x0101010101010101ULL;  // (flags * kByteSum) >> 56 adds the 8 bytes
+  std::size_t newlines = 0, i = 0;
+  for (; i + 8 <= text.size(); i += 8) {
+    std::uint64_t word;
+    std::memcpy(&word, text.data() + i, sizeof word);
+    const std::uint64_t v = word ^ kNewlines;
+    const std::uint64_t zero_bytes = ~(((v & kLow7) + kLow7) | v | kLow7);
+    newlines += static_cast<std::size_t>(((zero_bytes >> 7) * kByteSum) >> 56);
+  }
+  for (; i < text.size(); ++i) newlines += text[i] == '\n' ? 1 : 0;
+  return newlines + (!text.empty() && text.back() != '\n' ? 1 : 0);
 }
 
 // Parses the rows of `part` into values[c][first_row + r] and steps[(first_row + r) * width + c]
@@ -269,6 +284,7 @@ void ParseRows(const RowFormat& format, const std::vector<double*>& values, std:
       if (part->dropped_rows++ == 0) part->first_dropped_line = line_number;
       continue;
     }
+    VALVEMAP_CHECK(part->rows < part->lines);  // CountLines counts the lines the cursor walks
     const std::size_t r = part->first_row + part->rows;
     if (format.time_column && part->rows > 0) {
       const double previous = values[*format.time_column][r - 1];

@@ -305,12 +305,15 @@ OrificeFit FitOnce(const FlowPoints& points, const OrificeFitOptions& options, c
   fit.model.branch = options.branch;
 
   OrificeDomain& domain = fit.model.domain;
-  domain.x_min_m = *std::min_element(points.x_m.begin(), points.x_m.end());
-  domain.x_max_m = *std::max_element(points.x_m.begin(), points.x_m.end());
-  domain.dp_min_Pa = *std::min_element(points.dp_Pa.begin(), points.dp_Pa.end());
-  domain.dp_max_Pa = *std::max_element(points.dp_Pa.begin(), points.dp_Pa.end());
-  domain.q_min_m3_per_s = *std::min_element(points.q_m3_per_s.begin(), points.q_m3_per_s.end());
-  domain.q_max_m3_per_s = *std::max_element(points.q_m3_per_s.begin(), points.q_m3_per_s.end());
+  const auto [x_min, x_max] = std::minmax_element(points.x_m.begin(), points.x_m.end());
+  const auto [dp_min, dp_max] = std::minmax_element(points.dp_Pa.begin(), points.dp_Pa.end());
+  const auto [q_min, q_max] = std::minmax_element(points.q_m3_per_s.begin(), points.q_m3_per_s.end());
+  domain.x_min_m = *x_min;
+  domain.x_max_m = *x_max;
+  domain.dp_min_Pa = *dp_min;
+  domain.dp_max_Pa = *dp_max;
+  domain.q_min_m3_per_s = *q_min;
+  domain.q_max_m3_per_s = *q_max;
   fit.scales = {domain.x_max_m, domain.dp_max_Pa, domain.q_max_m3_per_s};
   const Holding holding = MakeHolding(held_values, fit.scales);
   for (int i = 0; i < 6; ++i) fit.fixed[i] = held_values[i].has_value();
@@ -324,23 +327,33 @@ OrificeFit FitOnce(const FlowPoints& points, const OrificeFitOptions& options, c
   const std::vector<double> weight =
       fit.spread_weights ? PointWeights(points, options.weighting, fit.scales.q_m3_per_s, true) : std::vector<double>{};
   auto weight_of = [&](std::size_t i) { return weight.empty() ? 1.0 : weight[i]; };
-  ScaledOrificeProblem problem(points.x_m, points.dp_Pa, points.q_m3_per_s, weight, options.weighting, fit.scales);
-  problem.set_threads(options.threads);
-  const std::size_t stride = (points.size() + options.simplex_points - 1) / options.simplex_points;
-  const ScaledOrificeProblem subsample(points.x_m, points.dp_Pa, points.q_m3_per_s, weight, options.weighting,
-                                       fit.scales, stride);
-  // Each simplex evaluation costs O(distinct spool readings) (sufficient statistics): on a grid
-  // or on window means that is every point; on data whose x wanders sample to sample, every
-  // point binned finely in x bounds it, and Ceres then refines on the exact points.
-  std::optional<ScaledOrificeProblem> binned;
-  if (problem.spool_readings() > options.simplex_points) {
-    binned = ScaledOrificeProblem::Binned(points.x_m, points.dp_Pa, points.q_m3_per_s, weight, options.weighting,
-                                          fit.scales, options.simplex_points);
-  }
+  // The exact problem, its subsample and (on data whose x wanders sample to sample) the binned
+  // problem on one side; the spool groups and the curve-fit route on the other. The two sides
+  // share nothing, so on large data they run on two threads (the same results as on one).
+  std::optional<ScaledOrificeProblem> exact, subsampled, binned;
+  auto build_problems = [&] {
+    exact.emplace(points.x_m, points.dp_Pa, points.q_m3_per_s, weight, options.weighting, fit.scales);
+    exact->set_threads(options.threads);
+    const std::size_t stride = (points.size() + options.simplex_points - 1) / options.simplex_points;
+    subsampled.emplace(points.x_m, points.dp_Pa, points.q_m3_per_s, weight, options.weighting, fit.scales, stride);
+    // Each simplex evaluation costs O(distinct spool readings) (sufficient statistics): on a
+    // grid or on window means that is every point; on data whose x wanders sample to sample,
+    // every point binned finely in x bounds it, and Ceres then refines on the exact points.
+    if (exact->spool_readings() > options.simplex_points) {
+      binned = ScaledOrificeProblem::Binned(points.x_m, points.dp_Pa, points.q_m3_per_s, weight, options.weighting,
+                                            fit.scales, options.simplex_points);
+    }
+  };
+  auto group_positions = [&] {
+    fit.groups = GroupSpoolPositions(points.x_m, options.spool_group_tolerance_m);
+    fit.curve_route = FitCurveFitRoute(points, fit.groups);
+  };
+  const unsigned threads = points.size() >= ScaledOrificeProblem::kMinChunkedPoints ? options.threads : 1;
+  RunChunks(2, threads, [&](std::size_t side) { side == 0 ? build_problems() : group_positions(); });
+  const ScaledOrificeProblem& problem = *exact;
+  const ScaledOrificeProblem& subsample = *subsampled;
   const ScaledOrificeProblem& simplex_problem = binned ? *binned : problem;
   fit.simplex_points = simplex_problem.size();
-  fit.groups = GroupSpoolPositions(points.x_m, options.spool_group_tolerance_m);
-  fit.curve_route = FitCurveFitRoute(points, fit.groups);
 
   // Starts (the map-fit acceptance, item 2).
   auto add_start = [&](std::string name, bool available, std::string note, const std::array<double, 6>& c) {
@@ -546,34 +559,42 @@ OrificeFit FitOnce(const FlowPoints& points, const OrificeFitOptions& options, c
     }
   }
 
-  // Baselines on the same points (the map-fit acceptance, item 5).
+  // Baselines on the same points (the map-fit acceptance, item 5): the fit's and the simplex's
+  // on one side, the curve-fit route's and the classical orifice's on the other, each side with
+  // its own prediction buffer; on two threads for large data (the same metrics on one).
   const std::span<const double> measured = points.q_m3_per_s;
-  std::vector<double> predicted;
-  auto metrics = [&](const std::array<double, 6>& c) {
-    problem.Predict(fit.scales.ScaledFromSi(c), &predicted);
-    return ComputeFlowMetrics(measured, predicted, fit.groups);
+  auto metrics = [&](const std::array<double, 6>& c, std::vector<double>* predicted) {
+    problem.Predict(fit.scales.ScaledFromSi(c), predicted);
+    return ComputeFlowMetrics(measured, *predicted, fit.groups);
   };
-  fit.fit = metrics(fit.model.c);
-  fit.simplex = metrics(fit.starts[best_simplex].simplex_c);
-  if (fit.curve_route.available) fit.curve_fit = metrics(fit.curve_route.c);
-  // Classical orifice, eq 3.2 with A = w x: Q = (Cd w) h, h = x sqrt(2 dP / rho); Cd w by
-  // linear least squares under the same weighting.
-  fit.turbulent_model.density_kg_per_m3 = options.density_kg_per_m3;
-  fit.turbulent_model.cd_w_m = 1.0;
-  double num = 0.0, den = 0.0;
-  std::vector<double>& h = predicted;  // the buffer of the metrics above, reused
-  h.resize(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    h[i] = fit.turbulent_model.Flow(points.x_m[i], points.dp_Pa[i]);
-    const double s = weight_of(i) / (options.weighting == Weighting::kRelative ? points.q_m3_per_s[i] : 1.0);
-    const double target =
-        options.weighting == Weighting::kRelative ? weight_of(i) : weight_of(i) * points.q_m3_per_s[i];
-    num += s * h[i] * target;
-    den += s * h[i] * s * h[i];
-  }
-  fit.turbulent_model.cd_w_m = num / den;
-  for (double& v : h) v *= fit.turbulent_model.cd_w_m;
-  fit.turbulent = ComputeFlowMetrics(measured, h, fit.groups);
+  auto model_side = [&] {
+    std::vector<double> predicted;
+    fit.fit = metrics(fit.model.c, &predicted);
+    fit.simplex = metrics(fit.starts[best_simplex].simplex_c, &predicted);
+  };
+  auto baseline_side = [&] {
+    std::vector<double> predicted;
+    if (fit.curve_route.available) fit.curve_fit = metrics(fit.curve_route.c, &predicted);
+    // Classical orifice, eq 3.2 with A = w x: Q = (Cd w) h, h = x sqrt(2 dP / rho); Cd w by
+    // linear least squares under the same weighting.
+    fit.turbulent_model.density_kg_per_m3 = options.density_kg_per_m3;
+    fit.turbulent_model.cd_w_m = 1.0;
+    double num = 0.0, den = 0.0;
+    std::vector<double>& h = predicted;  // the buffer of the metrics above, reused
+    h.resize(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      h[i] = fit.turbulent_model.Flow(points.x_m[i], points.dp_Pa[i]);
+      const double s = weight_of(i) / (options.weighting == Weighting::kRelative ? points.q_m3_per_s[i] : 1.0);
+      const double target =
+          options.weighting == Weighting::kRelative ? weight_of(i) : weight_of(i) * points.q_m3_per_s[i];
+      num += s * h[i] * target;
+      den += s * h[i] * s * h[i];
+    }
+    fit.turbulent_model.cd_w_m = num / den;
+    for (double& v : h) v *= fit.turbulent_model.cd_w_m;
+    fit.turbulent = ComputeFlowMetrics(measured, h, fit.groups);
+  };
+  RunChunks(2, threads, [&](std::size_t side) { side == 0 ? model_side() : baseline_side(); });
   return fit;
 }
 

@@ -103,6 +103,10 @@ class ScaledOrificeProblem {
   // DefaultThreads(), base/parallel_chunks.h). The passes give the same numbers, bit for bit, on
   // any count: the chunks of points and the order their sums are added in depend on size() only.
   void set_threads(unsigned threads) { threads_ = std::max(1u, threads); }
+  // Below this many points a pass is one chunk on the calling thread. A pass costs about 15 ns a
+  // point, so at 50,000 points it takes 0.75 ms, some 15 times a thread's start and join; below
+  // that threads would not pay.
+  static constexpr std::size_t kMinChunkedPoints = 50000;
 
  private:
   // e^{a3 xi} and e^{a6 xi} once per distinct spool reading (a held position read by an ADC
@@ -130,11 +134,8 @@ class ScaledOrificeProblem {
   // The passes over the points cut the blocks into Chunks() contiguous chunks, one partial sum
   // each, added in chunk order: 1 below kMinChunkedPoints points (the order of a single running
   // sum, as on one thread), else kChunks.
-  //   kMinChunkedPoints: a pass costs about 15 ns a point, so at 50,000 points it takes
-  //   0.75 ms, some 15 times a thread's start and join; below that the threads would not pay.
   //   kChunks: fixed, so the sums are the same on any thread count; 8 keeps 2 threads (and up
   //   to 8) evenly loaded.
-  static constexpr std::size_t kMinChunkedPoints = 50000;
   static constexpr std::size_t kChunks = 8;
   std::size_t Chunks() const { return size_ < kMinChunkedPoints ? 1 : kChunks; }
   // visit(partial, begin, count, block) over every block, each chunk into its own Partial

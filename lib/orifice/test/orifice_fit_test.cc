@@ -246,8 +246,17 @@ TEST(OrificeFitTest, SameFitBitForBitOnAnyThreadCount) {
       for (int i = 0; i < 6; ++i) EXPECT_EQ(many->model.c[i], one->model.c[i]) << "C" << i + 1 << ", " << threads;
       EXPECT_EQ(many->summary.final_cost, one->summary.final_cost) << threads;
       EXPECT_EQ(many->standard_error, one->standard_error) << threads;
-      EXPECT_EQ(many->fit.mean_rsre_pct, one->fit.mean_rsre_pct) << threads;  // the predictions
-      EXPECT_EQ(many->fit.rmse_m3_per_s, one->fit.rmse_m3_per_s) << threads;
+      // The baselines' metrics (the predictions of every model).
+      for (const auto member :
+           {&OrificeFit::fit, &OrificeFit::simplex, &OrificeFit::curve_fit, &OrificeFit::turbulent}) {
+        const FlowMetrics& a = (*many).*member;
+        const FlowMetrics& b = (*one).*member;
+        EXPECT_EQ(a.rmse_m3_per_s, b.rmse_m3_per_s) << threads;
+        EXPECT_EQ(a.mean_rsre_pct, b.mean_rsre_pct) << threads;
+        EXPECT_EQ(a.per_spool_mean_rsre_pct, b.per_spool_mean_rsre_pct) << threads;
+      }
+      EXPECT_EQ(many->turbulent_model.cd_w_m, one->turbulent_model.cd_w_m) << threads;
+      EXPECT_EQ(many->groups.id, one->groups.id) << threads;
     }
   }
 }
