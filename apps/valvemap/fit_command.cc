@@ -168,7 +168,7 @@ int RunMapFit(const MapFitCommandOptions& command, std::ostream& out) {
       against_edge += sign->against_edge;
     }
     std::vector<std::string> warnings;
-    auto source = AppendFlowPoints(recording, point_options, &points, &warnings);
+    auto source = AppendFlowPoints(std::move(recording), point_options, &points, &warnings);  // cleared below
     for (const std::string& warning : warnings) std::cerr << kTool << ": warning: " << warning << "\n";
     if (!source) return cli::ReportError(kTool, source.error());
     sources.push_back(*source);

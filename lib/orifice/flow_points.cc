@@ -49,8 +49,19 @@ void FlowPoints::AddSample(double x, double dp, double q) {
   }
 }
 
-Expected<FlowPointSource> AppendFlowPoints(const Recording& recording, const FlowPointOptions& options,
-                                           FlowPoints* points, std::vector<std::string>* warnings) {
+namespace {
+
+// The values of `recording`'s column with `role` (which it has), moved out.
+std::vector<double> TakeValues(Recording* recording, Role role) {
+  const auto column = std::find_if(recording->columns.begin(), recording->columns.end(),
+                                   [role](const Column& c) { return c.role == role; });
+  VALVEMAP_CHECK(column != recording->columns.end());
+  return std::move(column->values);
+}
+
+// Both AppendFlowPoints: `movable` (null, or `recording` itself) may give up its columns.
+Expected<FlowPointSource> AppendPoints(const Recording& recording, Recording* movable, const FlowPointOptions& options,
+                                       FlowPoints* points, std::vector<std::string>* warnings) {
   if (Expected<void> valid = options.Validate(); !valid) return std::unexpected(valid.error());
   const std::string& file = recording.source;
   const auto x = recording.Values(Role::kSpool);
@@ -169,7 +180,14 @@ Expected<FlowPointSource> AppendFlowPoints(const Recording& recording, const Flo
   const auto on_branch = [&](double x_m) { return x_m < 0.0 ? use_negative : use_positive; };
   const auto flow = [&](double x_m, double q_m3_per_s) { return x_m < 0.0 ? negative_sign * q_m3_per_s : q_m3_per_s; };
   std::size_t other_branch = 0;
-  if (options.samples) {
+  if (options.samples && movable != nullptr && points->size() == 0 && fitted.size() == x.size() &&
+      fitted_negative == 0 && use_positive) {
+    // Every row a point as read: x > 0, so |x| = x, and Q on the meter-in side as read.
+    points->x_m = TakeValues(movable, Role::kSpool);
+    points->dp_Pa = TakeValues(movable, Role::kPressureDrop);
+    points->q_m3_per_s = TakeValues(movable, Role::kFlow);
+    source.points = points->size();
+  } else if (options.samples) {
     points->Reserve(points->size() + fitted.size());
     for (const std::uint32_t i : fitted) {
       if (!on_branch(x[i])) {
@@ -229,6 +247,18 @@ Expected<FlowPointSource> AppendFlowPoints(const Recording& recording, const Flo
     }
   }
   return source;
+}
+
+}  // namespace
+
+Expected<FlowPointSource> AppendFlowPoints(const Recording& recording, const FlowPointOptions& options,
+                                           FlowPoints* points, std::vector<std::string>* warnings) {
+  return AppendPoints(recording, nullptr, options, points, warnings);
+}
+
+Expected<FlowPointSource> AppendFlowPoints(Recording&& recording, const FlowPointOptions& options, FlowPoints* points,
+                                           std::vector<std::string>* warnings) {
+  return AppendPoints(recording, &recording, options, points, warnings);
 }
 
 }  // namespace valvemap

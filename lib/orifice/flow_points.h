@@ -71,5 +71,11 @@ struct FlowPointSource {
 // with no usable point) are appended to `warnings`.
 Expected<FlowPointSource> AppendFlowPoints(const Recording& recording, const FlowPointOptions& options,
                                            FlowPoints* points, std::vector<std::string>* warnings);
+// The same, consuming the recording: where its rows become the points as read (`samples`,
+// every row fitted, none at x < 0, no earlier points), its x, dp and q columns move into the
+// points instead of being copied (on 1e6 rows 24 MB fewer written, and of the peak memory).
+// The recording is left for destruction only.
+Expected<FlowPointSource> AppendFlowPoints(Recording&& recording, const FlowPointOptions& options, FlowPoints* points,
+                                           std::vector<std::string>* warnings);
 
 }  // namespace valvemap

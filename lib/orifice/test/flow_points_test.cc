@@ -107,6 +107,38 @@ TEST(FlowPointsTest, NegativeBranchFitsTheMagnitudes) {
   EXPECT_EQ(warnings[0], "run.csv: 1 fitted sample on the other side of the spool (--branch negative) dropped");
 }
 
+// A consumed recording whose rows are the points as read gives its columns to the points: the
+// same points as a copy, bit for bit; one that needs a row dropped or a sign changed, or points
+// already there, is copied as before.
+TEST(FlowPointsTest, ConsumedRecordingGivesTheSamePointsAsACopy) {
+  const std::string as_read = "x [mm],dp [MPa],q [L/min]\n0.5,3,10\n0.75,2,12\n1.25,4,30\n";
+  const std::string negative = "x [mm],dp [MPa],q [L/min]\n0.5,3,10\n-0.5,3,-12\n0.75,2,12\n";
+  for (const auto& [text, branch] :
+       {std::pair{as_read, OrificeBranch::kPositive}, std::pair{negative, OrificeBranch::kMirrored}}) {
+    FlowPointOptions options = Samples();
+    options.branch = branch;
+    FlowPoints copied, moved, appended;
+    std::vector<std::string> warnings;
+    ASSERT_TRUE(AppendFlowPoints(Parse(text), options, &moved, &warnings).has_value());
+    const Recording r = Parse(text);
+    ASSERT_TRUE(AppendFlowPoints(r, options, &copied, &warnings).has_value());
+    ASSERT_EQ(moved.size(), 3u);
+    EXPECT_EQ(moved.x_m, copied.x_m);
+    EXPECT_EQ(moved.dp_Pa, copied.dp_Pa);
+    EXPECT_EQ(moved.q_m3_per_s, copied.q_m3_per_s);
+    EXPECT_TRUE(moved.count.empty() && moved.q_sem_m3_per_s.empty());
+    // The truth of the texts: |x| in m, dP in Pa, Q positive in m^3/s.
+    EXPECT_DOUBLE_EQ(moved.x_m[1], branch == OrificeBranch::kPositive ? 0.75e-3 : 0.5e-3);
+    EXPECT_DOUBLE_EQ(moved.q_m3_per_s[1], 12.0 * kLitresPerMinute);
+    // Into earlier points: appended after them.
+    appended.AddSample(2e-3, 1e6, 1e-4);
+    ASSERT_TRUE(AppendFlowPoints(Parse(text), options, &appended, &warnings).has_value());
+    ASSERT_EQ(appended.size(), 4u);
+    EXPECT_EQ(appended.x_m[0], 2e-3);
+    EXPECT_EQ(std::vector<double>(appended.x_m.begin() + 1, appended.x_m.end()), copied.x_m);
+  }
+}
+
 // Single samples store no spread and count (--samples memory); a window mean arriving later
 // gives the earlier samples their standard error 0 and count 1.
 TEST(FlowPointsTest, SingleSamplesCarryNoSpreadUntilAWindowMeanArrives) {
