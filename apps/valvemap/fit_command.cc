@@ -4,6 +4,7 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <thread>
 
 #include "base/provenance.h"
 #include "orifice/edge_deadzone.h"
@@ -151,6 +152,12 @@ int RunMapFit(const MapFitCommandOptions& command, std::ostream& out) {
   if (!read) return cli::ReportError(kTool, read.error());
   Expected<std::vector<Recording>> recordings = cli::ReadRecordings(kTool, command.runs, *read, std::cerr);
   if (!recordings) return cli::ReportError(kTool, recordings.error());
+  // The inputs' SHA-256 for the provenance (about 20 ms for 21 MB of CSV) on a thread of its own
+  // beside the fit; an unreadable input is still reported after the fit, as before.
+  std::vector<std::string> inputs = command.runs;
+  if (!command.start_path.empty()) inputs.push_back(command.start_path);
+  std::optional<Expected<nlohmann::json>> provenance;
+  std::jthread hashing([&] { provenance.emplace(MakeProvenance(kTool, inputs, OptionsJson(command))); });
   Expected<std::vector<DisplacementFlow>> flows = command.flow_source.Apply(kTool, &*recordings, *edge, std::cerr);
   if (!flows) return cli::ReportError(kTool, flows.error());
   if (command.flow_source.from_displacement()) {
@@ -203,16 +210,14 @@ int RunMapFit(const MapFitCommandOptions& command, std::ostream& out) {
     bootstrap = *run;
   }
 
-  std::vector<std::string> inputs = command.runs;
-  if (!command.start_path.empty()) inputs.push_back(command.start_path);
-  Expected<nlohmann::json> provenance = MakeProvenance(kTool, inputs, OptionsJson(command));
-  if (!provenance) return cli::ReportError(kTool, provenance.error());
+  hashing.join();
+  if (!*provenance) return cli::ReportError(kTool, provenance->error());
   nlohmann::ordered_json document = FitDocument(*fit, sources, command.samples);
   document["flow_source"] = FlowSourceJson(*flows);
   if (*edge) document["edge"] = EdgeJson(**edge);
   document["deadzone"] = DeadzoneJson(deadzone);
   if (bootstrap) document["bootstrap"] = BootstrapDocument(*bootstrap);
-  document["provenance"] = *provenance;
+  document["provenance"] = **provenance;
   std::string table = FitTable(*fit, sources, command.samples);
   if (*edge) {
     table += "edge              " + FlowPath(**edge) + " (--edge " + ToString(**edge) +

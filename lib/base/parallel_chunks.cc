@@ -1,6 +1,7 @@
 #include "base/parallel_chunks.h"
 
 #include <algorithm>
+#include <atomic>
 #include <thread>
 #include <vector>
 
@@ -10,14 +11,14 @@ unsigned DefaultThreads() { return std::clamp(std::thread::hardware_concurrency(
 
 void RunChunks(std::size_t chunks, unsigned threads, const std::function<void(std::size_t chunk)>& work) {
   const std::size_t used = std::clamp<std::size_t>(threads, 1, std::max<std::size_t>(chunks, 1));
-  auto share = [&](std::size_t t) {
-    const ChunkRange range = ChunkOf(chunks, used, t);
-    for (std::size_t c = range.begin; c < range.end; ++c) work(c);
+  std::atomic<std::size_t> next{0};
+  auto share = [&] {
+    for (std::size_t c = next++; c < chunks; c = next++) work(c);
   };
   {
     std::vector<std::jthread> helpers;
-    for (std::size_t t = 1; t < used; ++t) helpers.emplace_back(share, t);
-    share(0);
+    for (std::size_t t = 1; t < used; ++t) helpers.emplace_back(share);
+    share();
   }  // the helpers join here
 }
 

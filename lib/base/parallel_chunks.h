@@ -14,8 +14,9 @@ namespace valvemap {
 unsigned DefaultThreads();
 
 // work(chunk) for every chunk in [0, chunks), on min(threads, chunks) threads, the calling one
-// among them; thread t takes the contiguous chunks [t chunks / T, (t + 1) chunks / T). Returns
-// when every chunk is done. `work` must touch only its chunk's own data.
+// among them, each taking the next chunk not yet taken (a thread that loses its core to another
+// process leaves its chunks to the others). Returns when every chunk is done. `work` must
+// touch only its chunk's own data.
 void RunChunks(std::size_t chunks, unsigned threads, const std::function<void(std::size_t chunk)>& work);
 
 // The half-open range [begin, end) of chunk `chunk` of `chunks` over `items` items: contiguous,

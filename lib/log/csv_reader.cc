@@ -347,12 +347,17 @@ Expected<void> ReadRows(std::string_view rows_text, long header_line, const RowF
     line += static_cast<long>(part.lines);
   }
   const std::size_t width = format.width;
+  // Sized once; the sizing (the first touch of fresh pages, which the kernel clears) shared
+  // among the threads too.
+  RunChunks(width + 1, threads, [&](std::size_t c) {
+    if (c < width) {
+      recording->columns[c].values.resize(capacity);
+    } else {
+      recording->cell_steps.resize(capacity * width);
+    }
+  });
   std::vector<double*> values(width);
-  for (std::size_t c = 0; c < width; ++c) {
-    recording->columns[c].values.resize(capacity);
-    values[c] = recording->columns[c].values.data();
-  }
-  recording->cell_steps.resize(capacity * width);
+  for (std::size_t c = 0; c < width; ++c) values[c] = recording->columns[c].values.data();
   RunChunks(parts.size(), threads,
             [&](std::size_t p) { ParseRows(format, values, recording->cell_steps.data(), &parts[p]); });
 
