@@ -51,6 +51,9 @@ TEST(ParseRecording, LargeFileReadsEveryRowWithItsSourcePosition) {
   EXPECT_EQ(r.dropped_rows, 2u);
   EXPECT_EQ(p.warnings,
             std::vector<std::string>{"run.csv: dropped 2 rows with an empty or NaN cell (first at line 30002)"});
+  // A run of consecutive lines from the first row and after each skipped line (4), the halves'
+  // meeting none: as one pass records them.
+  EXPECT_EQ(r.line_runs.size(), 5u);
   const Column& t = *r.Find(Role::kTime);
   const Column& x = *r.Find(Role::kSpool);
   std::size_t row = 0;
