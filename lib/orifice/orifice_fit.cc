@@ -6,7 +6,6 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <memory>
 #include <sstream>
 
@@ -328,38 +327,29 @@ OrificeFit FitOnce(const FlowPoints& points, const OrificeFitOptions& options, c
   const std::vector<double> weight =
       fit.spread_weights ? PointWeights(points, options.weighting, fit.scales.q_m3_per_s, true) : std::vector<double>{};
   auto weight_of = [&](std::size_t i) { return weight.empty() ? 1.0 : weight[i]; };
-  // Jobs that share nothing: the exact problem and its subsample; the spool groups and the
-  // curve-fit route; the binned problem for the simplex. Each simplex evaluation costs
-  // O(distinct spool readings) (sufficient statistics): on a grid or on window means that is
-  // every point; on data whose x wanders sample to sample, every point binned finely in x bounds
-  // it, and Ceres then refines on the exact points. Only the exact problem tells which, so on
-  // large data, where the jobs run on two threads, the binned problem is built beside it and
-  // dropped when the exact one has few readings; otherwise it is built when needed. The same
-  // results either way.
+  // The exact problem, its subsample and (on data whose x wanders sample to sample) the binned
+  // problem on one side; the spool groups and the curve-fit route on the other. The two sides
+  // share nothing, so on large data they run on two threads (the same results as on one).
   std::optional<ScaledOrificeProblem> exact, subsampled, binned;
-  auto build_exact = [&] {
+  auto build_problems = [&] {
     exact.emplace(points.x_m, points.dp_Pa, points.q_m3_per_s, weight, options.weighting, fit.scales);
     exact->set_threads(options.threads);
     const std::size_t stride = (points.size() + options.simplex_points - 1) / options.simplex_points;
     subsampled.emplace(points.x_m, points.dp_Pa, points.q_m3_per_s, weight, options.weighting, fit.scales, stride);
+    // Each simplex evaluation costs O(distinct spool readings) (sufficient statistics): on a
+    // grid or on window means that is every point; on data whose x wanders sample to sample,
+    // every point binned finely in x bounds it, and Ceres then refines on the exact points.
+    if (exact->spool_readings() > options.simplex_points) {
+      binned = ScaledOrificeProblem::Binned(points.x_m, points.dp_Pa, points.q_m3_per_s, weight, options.weighting,
+                                            fit.scales, options.simplex_points);
+    }
   };
   auto group_positions = [&] {
     fit.groups = GroupSpoolPositions(points.x_m, options.spool_group_tolerance_m);
     fit.curve_route = FitCurveFitRoute(points, fit.groups);
   };
-  auto build_binned = [&] {
-    binned = ScaledOrificeProblem::Binned(points.x_m, points.dp_Pa, points.q_m3_per_s, weight, options.weighting,
-                                          fit.scales, options.simplex_points);
-  };
-  const bool parallel = points.size() >= ScaledOrificeProblem::kMinChunkedPoints && options.threads > 1;
-  std::vector<std::function<void()>> jobs = {build_exact, group_positions};
-  if (parallel && points.size() > options.simplex_points) jobs.push_back(build_binned);
-  RunChunks(jobs.size(), parallel ? options.threads : 1, [&](std::size_t job) { jobs[job](); });
-  if (exact->spool_readings() <= options.simplex_points) {
-    binned.reset();
-  } else if (!binned) {
-    build_binned();
-  }
+  const unsigned threads = points.size() >= ScaledOrificeProblem::kMinChunkedPoints ? options.threads : 1;
+  RunChunks(2, threads, [&](std::size_t side) { side == 0 ? build_problems() : group_positions(); });
   const ScaledOrificeProblem& problem = *exact;
   const ScaledOrificeProblem& subsample = *subsampled;
   const ScaledOrificeProblem& simplex_problem = binned ? *binned : problem;
@@ -604,7 +594,7 @@ OrificeFit FitOnce(const FlowPoints& points, const OrificeFitOptions& options, c
     for (double& v : h) v *= fit.turbulent_model.cd_w_m;
     fit.turbulent = ComputeFlowMetrics(measured, h, fit.groups);
   };
-  RunChunks(2, parallel ? options.threads : 1, [&](std::size_t side) { side == 0 ? model_side() : baseline_side(); });
+  RunChunks(2, threads, [&](std::size_t side) { side == 0 ? model_side() : baseline_side(); });
   return fit;
 }
 
