@@ -4,6 +4,7 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <thread>
 
 #include "base/provenance.h"
 #include "orifice/edge_deadzone.h"
@@ -151,6 +152,12 @@ int RunMapFit(const MapFitCommandOptions& command, std::ostream& out) {
   if (!read) return cli::ReportError(kFitTool, read.error());
   Expected<std::vector<Recording>> recordings = cli::ReadRecordings(kFitTool, command.runs, *read, std::cerr);
   if (!recordings) return cli::ReportError(kFitTool, recordings.error());
+  // The inputs' SHA-256 for the provenance (about 20 ms for 21 MB of CSV) on a thread of its own
+  // beside the fit; an unreadable input is still reported after the fit, as before.
+  std::vector<std::string> inputs = command.runs;
+  if (!command.start_path.empty()) inputs.push_back(command.start_path);
+  std::optional<Expected<nlohmann::json>> provenance;
+  std::jthread hashing([&] { provenance.emplace(MakeProvenance(kFitTool, inputs, OptionsJson(command))); });
   Expected<std::vector<DisplacementFlow>> flows = command.flow_source.Apply(kFitTool, &*recordings, *edge, std::cerr);
   if (!flows) return cli::ReportError(kFitTool, flows.error());
   if (command.flow_source.from_displacement()) {
@@ -168,7 +175,7 @@ int RunMapFit(const MapFitCommandOptions& command, std::ostream& out) {
       against_edge += sign->against_edge;
     }
     std::vector<std::string> warnings;
-    auto source = AppendFlowPoints(recording, point_options, &points, &warnings);
+    auto source = AppendFlowPoints(std::move(recording), point_options, &points, &warnings);  // cleared below
     for (const std::string& warning : warnings) std::cerr << kFitTool << ": warning: " << warning << "\n";
     if (!source) return cli::ReportError(kFitTool, source.error());
     sources.push_back(*source);
@@ -203,16 +210,14 @@ int RunMapFit(const MapFitCommandOptions& command, std::ostream& out) {
     bootstrap = *run;
   }
 
-  std::vector<std::string> inputs = command.runs;
-  if (!command.start_path.empty()) inputs.push_back(command.start_path);
-  Expected<nlohmann::json> provenance = MakeProvenance(kFitTool, inputs, OptionsJson(command));
-  if (!provenance) return cli::ReportError(kFitTool, provenance.error());
+  hashing.join();
+  if (!*provenance) return cli::ReportError(kFitTool, provenance->error());
   nlohmann::ordered_json document = FitDocument(*fit, sources, command.samples);
   document["flow_source"] = FlowSourceJson(*flows);
   if (*edge) document["edge"] = EdgeJson(**edge);
   document["deadzone"] = DeadzoneJson(deadzone);
   if (bootstrap) document["bootstrap"] = BootstrapDocument(*bootstrap);
-  document["provenance"] = *provenance;
+  document["provenance"] = **provenance;
   std::string table = FitTable(*fit, sources, command.samples);
   if (*edge) {
     table += "edge              " + FlowPath(**edge) + " (--edge " + ToString(**edge) +
