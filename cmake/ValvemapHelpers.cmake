@@ -12,10 +12,11 @@ endif()
 # valvemap_unity_build(target): the target's sources compiled a few at a time as one translation
 # unit. Each file of a stage or command library includes the same heavy headers (Eigen, Ceres,
 # nlohmann/json, CLI11) and emits the same inline functions of them; in batches of 5 they are
-# parsed and optimised once per batch: the three tools' build took 540 s of compiler time file
-# by file and 170 s in batches for the command libraries (docs/performance.md). Names at file
-# scope (anonymous namespaces included) must therefore be unique within a library. The test
-# executables keep one file per translation unit.
+# parsed and optimised once per batch: the command libraries' files took 494 s of compiler time
+# one by one (the 32 slowest of 36), their 8 batches 171 s; scripts/demo from a fresh clone went
+# from 423 s to 266 s (docs/performance.md). Names at file scope (anonymous namespaces included)
+# must therefore be unique within a library. The test executables keep one file per translation
+# unit.
 function(valvemap_unity_build target)
   set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 5)
 endfunction()
