@@ -16,7 +16,7 @@ unsigned DefaultThreads();
 // work(chunk) for every chunk in [0, chunks), on min(threads, chunks) threads, the calling one
 // among them, each taking the next chunk not yet taken (a thread that loses its core to another
 // process leaves its chunks to the others). Returns when every chunk is done. `work` must
-// touch only its chunk's own data.
+// touch only its chunk's own data, or guard what it shares (valvemap regress's progress lines).
 void RunChunks(std::size_t chunks, unsigned threads, const std::function<void(std::size_t chunk)>& work);
 
 // The half-open range [begin, end) of chunk `chunk` of `chunks` over `items` items: contiguous,

@@ -1,18 +1,18 @@
 #include "regress/regression.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cerrno>
 #include <chrono>
-#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <mutex>
 #include <numeric>
 #include <ostream>
-#include <thread>
 #include <utility>
+
+#include "base/number_text.h"
+#include "base/parallel_chunks.h"
 
 namespace valvemap::regress {
 namespace {
@@ -107,29 +107,19 @@ Expected<RegressionResult> RunRegression(const Manifest& manifest, const Regress
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
     return run.cases[a]->steps.size() > run.cases[b]->steps.size();
   });
-  std::atomic<std::size_t> next{0};
   std::mutex progress_mutex;
   std::size_t finished = 0;
-  const auto worker = [&] {
-    for (std::size_t k = next++; k < run.cases.size(); k = next++) {
-      const std::size_t i = order[k];
-      CaseEnvironment environment = base;
-      environment.work_dir = (fs::absolute(work_root) / run.cases[i]->name).string();
-      run.results[i] = RunCase(*run.cases[i], environment);
-      const CaseResult& r = run.results[i];
-      char seconds[32];
-      std::snprintf(seconds, sizeof seconds, "%.1f s", r.seconds);
-      const std::lock_guard lock(progress_mutex);
-      progress << "[" << ++finished << "/" << run.cases.size() << "] " << r.name << (r.pass() ? " pass " : " FAIL ")
-               << seconds << (r.pass() ? "" : ": " + r.message) << "\n"
-               << std::flush;
-    }
-  };
-  const std::size_t threads = std::min<std::size_t>(static_cast<std::size_t>(options.jobs), run.cases.size());
-  {
-    std::vector<std::jthread> pool;
-    for (std::size_t t = 0; t < threads; ++t) pool.emplace_back(worker);
-  }
+  RunChunks(run.cases.size(), static_cast<unsigned>(options.jobs), [&](std::size_t k) {
+    const std::size_t i = order[k];
+    CaseEnvironment environment = base;
+    environment.work_dir = (fs::absolute(work_root) / run.cases[i]->name).string();
+    run.results[i] = RunCase(*run.cases[i], environment);
+    const CaseResult& r = run.results[i];
+    const std::lock_guard lock(progress_mutex);
+    progress << "[" << ++finished << "/" << run.cases.size() << "] " << r.name << (r.pass() ? " pass " : " FAIL ")
+             << Printf("%.1f s", r.seconds) << (r.pass() ? "" : ": " + r.message) << "\n"
+             << std::flush;
+  });
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return run;
 }
