@@ -197,6 +197,12 @@ struct RowFormat {
   bool strict = false;
 };
 
+// The error of a time column that does not rise: within a part (ParseRows) and where two parts
+// meet (ReadRows). Times [s].
+std::string TimeNotIncreasing(double now_s, double previous_s) {
+  return "time not strictly increasing (t = " + SixDigits(now_s) + " s after " + SixDigits(previous_s) + " s)";
+}
+
 // A data-row error: "source:line:column: what", or "source:line: what" where column is 0.
 struct RowError {
   long line = 0, column = 0;
@@ -289,9 +295,7 @@ void ParseRows(const RowFormat& format, const std::vector<double*>& values, std:
     if (format.time_column && part->rows > 0) {
       const double previous = values[*format.time_column][r - 1];
       if (!(row[*format.time_column] > previous)) {
-        part->error = RowError{line_number, 0,
-                               "time not strictly increasing (t = " + SixDigits(row[*format.time_column]) +
-                                   " s after " + SixDigits(previous) + " s)"};
+        part->error = RowError{line_number, 0, TimeNotIncreasing(row[*format.time_column], previous)};
         return;
       }
     }
@@ -375,9 +379,7 @@ Expected<void> ReadRows(std::string_view rows_text, long header_line, const RowF
         const std::vector<double>& t = recording->columns[*format.time_column].values;
         const double previous = t[recording->rows - 1], now = t[part.first_row];
         if (!(now > previous)) {
-          return error_at(
-              {part.line_runs.front().line, 0,
-               "time not strictly increasing (t = " + SixDigits(now) + " s after " + SixDigits(previous) + " s)"});
+          return error_at({part.line_runs.front().line, 0, TimeNotIncreasing(now, previous)});
         }
       }
     }
